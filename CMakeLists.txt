@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(Telar VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Author and simulate cloth scenes")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(TELAR_PHYSICS_ONLY "Build only the Qt-free physics library, its tests and the bench" OFF)
+option(TELAR_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TELAR_BUILD_APP "Build the Qt3D desktop app (needs Qt6 3D)" ON)
+option(TELAR_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
+option(TELAR_USE_OPENMP "Use OpenMP for the physics hot loops" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TelarHelpers)
+
+# Where plugins land in the build tree; the registry scans it.
+set(TELAR_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+include(GNUInstallDirs)
+set(TELAR_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/telar/plugins)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(TELAR_USE_OPENMP)
+    find_package(OpenMP COMPONENTS CXX)
+endif()
+
+if(TELAR_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+endif()
+
+add_subdirectory(core)
+if(NOT TELAR_PHYSICS_ONLY)
+    add_subdirectory(plugins)
+    add_subdirectory(resources)
+    add_subdirectory(translations)
+endif()
+add_subdirectory(app)
+if(TELAR_BUILD_TESTS)
+    add_subdirectory(tests)
+endif()

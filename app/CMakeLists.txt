@@ -1,0 +1,15 @@
+# telar-cli: headless runner and benchmark. The bench part links telar_physics only.
+add_library(telar_bench STATIC cli/BenchScenario.cpp cli/BenchCommand.cpp cli/ArgParser.cpp)
+target_include_directories(telar_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(telar_bench PUBLIC telar_physics)
+telar_target_defaults(telar_bench)
+
+if(TELAR_PHYSICS_ONLY)
+    add_executable(telar-cli cli/main.cpp cli/CliCommandsNone.cpp)
+    target_link_libraries(telar-cli PRIVATE telar_bench)
+else()
+    add_executable(telar-cli cli/main.cpp cli/CliCommandsNone.cpp)
+    target_link_libraries(telar-cli PRIVATE telar_bench)
+endif()
+telar_target_defaults(telar-cli)
+install(TARGETS telar-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

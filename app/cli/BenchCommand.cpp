@@ -1,0 +1,205 @@
+#include "BenchCommand.h"
+
+#include "ArgParser.h"
+#include "BenchScenario.h"
+#include "physics/ClothBuilder.h"
+#include "physics/Parallel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <sys/resource.h>
+
+namespace telar::cli {
+
+using namespace telar::physics;
+using telar::bench::BenchConfig;
+
+namespace {
+
+struct BenchResult {
+    BenchConfig config;
+    double dt = 0;
+    std::size_t particles = 0, springs = 0, steps = 0;
+    double wallPerSimSecond = 0; ///< median over repeats
+    double particleStepsPerSecond = 0;
+    double peakRssMiB = 0;
+    double lowestY = 0;
+    double stretch = 0;       ///< hang: how far the lowest point is below 1.0 m, m
+    double maxStrain = 0;     ///< largest structural strain at the end
+    double penetration = 0;   ///< deepest penetration left after any step, m
+    double overshoot = 0;     ///< deepest penetration found before projection, m
+    double asymmetry = 0;     ///< hang: largest left/right mirror difference, m
+    double kineticEnergy = 0; ///< J at the end
+    bool healthy = true;
+    std::string issue;
+    int threads = 1;
+    int repeats = 1;
+};
+
+double peakRssMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
+}
+
+double mirrorAsymmetry(const World& w) {
+    const Cloth& c = w.cloths().front();
+    const auto& x = w.state().x;
+    double worst = 0;
+    for (int j = 0; j < c.height; ++j)
+        for (int i = 0; i < c.width / 2; ++i) {
+            const Vec3& a = x[c.global(i, j)];
+            const Vec3& b = x[c.global(c.width - 1 - i, j)];
+            worst = std::max(
+                {worst, std::abs(a.x() + b.x()), std::abs(a.y() - b.y()), std::abs(a.z() - b.z())});
+        }
+    return worst;
+}
+
+BenchResult runOnce(const BenchConfig& cfg, double dt) {
+    BenchResult r;
+    r.config = cfg;
+    r.dt = dt;
+    auto world = bench::buildScenario(cfg);
+    r.particles = world->state().size();
+    r.springs = world->springs().size();
+    const auto steps = static_cast<std::size_t>(std::ceil(cfg.duration / dt - 1e-9));
+    double penetration = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t done = 0;
+    for (; done < steps; ++done) {
+        if (auto bad = world->step(dt)) {
+            r.healthy = false;
+            r.issue = bad->message();
+            break;
+        }
+        penetration = std::max(penetration, world->collisionStats().maxPenetrationAfter);
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const double wall = std::chrono::duration<double>(t1 - t0).count();
+    const double simulated = static_cast<double>(done) * dt;
+    r.steps = done;
+    r.wallPerSimSecond = simulated > 0 ? wall / simulated : 0;
+    r.particleStepsPerSecond = wall > 0 ? static_cast<double>(r.particles * done) / wall : 0;
+    double lowest = 1e300;
+    for (const Vec3& p : world->state().x)
+        lowest = std::min(lowest, p.y());
+    r.lowestY = lowest;
+    r.stretch = cfg.scenario == "hang" ? std::max(0.0, -lowest - 1.0) : 0.0;
+    r.maxStrain = world->maxStrain(SpringKind::Structural);
+    r.penetration = std::max(penetration, world->maxPenetration());
+    r.overshoot = world->collisionStats().maxPenetrationBefore;
+    r.asymmetry = cfg.scenario == "hang" ? mirrorAsymmetry(*world) : 0.0;
+    r.kineticEnergy = world->kineticEnergy();
+    return r;
+}
+
+std::string jsonEscape(const std::string& s) {
+    std::string o;
+    for (char ch : s) {
+        if (ch == '"' || ch == '\\') {
+            o += '\\';
+            o += ch;
+        } else if (static_cast<unsigned char>(ch) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", ch);
+            o += buf;
+        } else {
+            o += ch;
+        }
+    }
+    return o;
+}
+
+void print(const BenchResult& r, bool json) {
+    std::ostringstream os;
+    os.precision(6);
+    if (json) {
+        os << "{\"scenario\":\"" << r.config.scenario << "\",\"grid\":" << r.config.grid
+           << ",\"integrator\":\"" << r.config.integrator << "\",\"particles\":" << r.particles
+           << ",\"springs\":" << r.springs << ",\"dt\":" << r.dt << ",\"steps\":" << r.steps
+           << ",\"stiffness\":" << r.config.stiffness << ",\"threads\":" << r.threads
+           << ",\"repeats\":" << r.repeats << ",\"wall_per_sim_s\":" << r.wallPerSimSecond
+           << ",\"particle_steps_per_s\":" << r.particleStepsPerSecond
+           << ",\"peak_rss_mib\":" << r.peakRssMiB << ",\"lowest_y\":" << r.lowestY
+           << ",\"stretch\":" << r.stretch << ",\"max_strain\":" << r.maxStrain
+           << ",\"penetration\":" << r.penetration << ",\"overshoot\":" << r.overshoot
+           << ",\"asymmetry\":" << r.asymmetry << ",\"kinetic_energy\":" << r.kineticEnergy
+           << ",\"healthy\":" << (r.healthy ? "true" : "false");
+        if (!r.healthy)
+            os << ",\"issue\":\"" << jsonEscape(r.issue) << "\"";
+        os << "}";
+    } else {
+        os << r.config.scenario << " N=" << r.config.grid << " " << r.config.integrator
+           << " particles=" << r.particles << " springs=" << r.springs << " dt=" << r.dt
+           << " steps=" << r.steps << " k=" << r.config.stiffness << " threads=" << r.threads
+           << " wall/sim=" << r.wallPerSimSecond << " particle-steps/s=" << r.particleStepsPerSecond
+           << " peakRSS=" << r.peakRssMiB << "MiB"
+           << " lowest_y=" << r.lowestY << " stretch=" << r.stretch << " max_strain=" << r.maxStrain
+           << " penetration=" << r.penetration << " overshoot=" << r.overshoot
+           << " asymmetry=" << r.asymmetry << " KE=" << r.kineticEnergy
+           << " healthy=" << (r.healthy ? "yes" : "no");
+        if (!r.healthy)
+            os << " (" << r.issue << ")";
+    }
+    std::cout << os.str() << std::endl;
+}
+
+} // namespace
+
+int runBench(const std::vector<std::string>& args) {
+    ArgParser p(
+        args,
+        {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads", "duration"},
+        {"json", "sweep"});
+    if (!p.positional().empty())
+        throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
+    BenchConfig cfg;
+    cfg.scenario = p.string("scenario", "hang");
+    if (cfg.scenario != "hang" && cfg.scenario != "drop")
+        throw UsageError("--scenario: unknown '" + cfg.scenario + "' (allowed: hang, drop)");
+    cfg.grid = p.integer("grid", 32, 2, kMaxGridSide);
+    cfg.integrator = p.string("integrator", "rk4");
+    if (!makeIntegrator(cfg.integrator)) {
+        std::string allowed;
+        for (const char* id : integratorIds())
+            allowed += (allowed.empty() ? "" : ", ") + std::string(id);
+        throw UsageError("--integrator: unknown '" + cfg.integrator + "' (allowed: " + allowed +
+                         ")");
+    }
+    cfg.stiffness = p.number("stiffness", cfg.stiffness, 0.0, 1e9, true);
+    cfg.duration = p.number("duration", 2.0, 0.0, 1e6, true);
+    const double dt = p.number("dt", bench::defaultTimeStep(cfg), 0.0, 10.0, true);
+    const int repeat = p.integer("repeat", 1, 1, 1000);
+    const int threads = p.integer("threads", 1, 1, 64);
+    const bool json = p.flag("json");
+    if (p.flag("sweep"))
+        throw UsageError("--sweep: not available yet (comes with the implicit and XPBD solvers)");
+    setThreadCount(threads);
+
+    std::vector<BenchResult> runs;
+    for (int r = 0; r < repeat; ++r)
+        runs.push_back(runOnce(cfg, dt));
+    std::vector<double> walls;
+    for (const auto& r : runs)
+        walls.push_back(r.wallPerSimSecond);
+    std::sort(walls.begin(), walls.end());
+    BenchResult out = runs.back();
+    out.wallPerSimSecond = walls[walls.size() / 2];
+    std::vector<double> rates;
+    for (const auto& r : runs)
+        rates.push_back(r.particleStepsPerSecond);
+    std::sort(rates.begin(), rates.end());
+    out.particleStepsPerSecond = rates[rates.size() / 2];
+    out.peakRssMiB = peakRssMiB();
+    out.threads = threads;
+    out.repeats = repeat;
+    print(out, json);
+    return out.healthy ? 0 : 3;
+}
+
+} // namespace telar::cli

@@ -1,0 +1,80 @@
+#include "BenchScenario.h"
+
+#include "physics/ClothBuilder.h"
+#include "physics/StandardForces.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace telar::bench {
+
+using namespace telar::physics;
+
+namespace {
+ClothBuilder clothFor(const BenchConfig& c) {
+    ClothBuilder b;
+    b.name = c.scenario;
+    b.width = b.height = c.grid;
+    b.spacing = 1.0 / (c.grid - 1);
+    b.totalMass = 1.0;
+    const double m = 1.0 / (static_cast<double>(c.grid) * c.grid);
+    // Damping as a fraction of each spring's critical damping 2√(k m): resolution
+    // independent, so every grid settles alike.
+    auto params = [m](double k, double zeta) {
+        return SpringParams{k, zeta * 2.0 * std::sqrt(k * m)};
+    };
+    b.structural = params(c.stiffness, 0.1);
+    b.shear = params(0.5 * c.stiffness, 0.1);
+    b.bend = params(0.05 * c.stiffness, 0.05);
+    return b;
+}
+} // namespace
+
+double defaultTimeStep(const BenchConfig& c) {
+    const double m = 1.0 / (static_cast<double>(c.grid) * c.grid);
+    // Every particle has up to 4 structural, 4 shear and 4 bend springs: the effective
+    // stiffness along one axis is about 2k + 2·0.5k·(1/2)·2 + 2·0.05k ≈ 3.1k.
+    const double omega = 2.0 * std::sqrt(3.1 * c.stiffness / m);
+    const double limit = 2.0 / omega; // explicit Euler-like limit
+    double factor = 0.5;
+    if (c.integrator == "rk4")
+        factor = 1.2; // RK4's real-axis stability limit is 2.78/ω
+    else if (c.integrator == "euler")
+        factor = 0.05;
+    return factor * limit;
+}
+
+std::unique_ptr<World> buildScenario(const BenchConfig& c) {
+    if (c.scenario != "hang" && c.scenario != "drop")
+        throw std::invalid_argument("--scenario: unknown '" + c.scenario + "' (hang, drop)");
+    auto w = std::make_unique<World>();
+    ClothBuilder b = clothFor(c);
+    if (c.scenario == "hang") {
+        b.origin = Vec3(-0.5, 0.0, 0.0);
+        b.u = Vec3(1, 0, 0);
+        b.v = Vec3(0, -1, 0);
+        b.pins = {{0, 0}, {c.grid - 1, 0}};
+    } else {
+        b.origin = Vec3(-0.5, 1.0, -0.5);
+        b.u = Vec3(1, 0, 0);
+        b.v = Vec3(0, 0, 1);
+        auto sphere = std::make_unique<SphereCollider>(Vec3::Zero(), 0.3);
+        w->addCollider(std::move(sphere));
+        auto floor = std::make_unique<FloorCollider>();
+        floor->y = -0.5;
+        floor->xMin = floor->zMin = -5.0;
+        floor->xMax = floor->zMax = 5.0;
+        floor->friction = 0.5;
+        w->addCollider(std::move(floor));
+    }
+    b.addTo(*w);
+    w->addForce(std::make_unique<GravityForce>(Vec3(0, -9.81, 0)));
+    auto integ = makeIntegrator(c.integrator);
+    if (!integ)
+        throw std::invalid_argument("--integrator: unknown '" + c.integrator + "'");
+    w->setIntegrator(std::move(integ));
+    w->finalize();
+    return w;
+}
+
+} // namespace telar::bench

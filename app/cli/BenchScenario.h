@@ -1,0 +1,29 @@
+#pragma once
+// The two fixed benchmark scenarios of `telar-cli bench`, built straight on telar_physics.
+#include "physics/World.h"
+
+#include <memory>
+#include <string>
+
+namespace telar::bench {
+
+struct BenchConfig {
+    std::string scenario = "hang"; ///< "hang" or "drop"
+    int grid = 32;                 ///< N: N×N particles
+    std::string integrator = "rk4";
+    double dt = 0.0;           ///< s; 0 = the scenario's default for (N, K, integrator)
+    double stiffness = 2000.0; ///< structural k, N/m
+    double duration = 2.0;     ///< simulated seconds
+};
+
+/// Builds the world of a scenario: a 1 m × 1 m, 1 kg cloth of N×N particles.
+/// hang: vertical in the x-y plane, top edge at y = 0, pinned at its two top corners.
+/// drop: horizontal at y = 1, falling onto a fixed sphere (r = 0.3 at the origin) and a
+/// floor at y = -0.5. Gravity 9.81 m/s² in both.
+std::unique_ptr<physics::World> buildScenario(const BenchConfig& c);
+
+/// The default time step: a fraction of the explicit stability limit of the stiffest
+/// spring, 2/ω with ω = 2√(k/m) for a particle between two springs.
+double defaultTimeStep(const BenchConfig& c);
+
+} // namespace telar::bench

@@ -1,0 +1,44 @@
+// telar-cli: the headless front end. Subcommands dispatch to their own files.
+#include "ArgParser.h"
+#include "BenchCommand.h"
+#include "CliCommands.h"
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+void usage(std::ostream& os) {
+    os << "usage: telar-cli COMMAND [OPTIONS]\n"
+          "commands:\n"
+          "  bench   [--scenario hang|drop] [--grid N] [--integrator ID] [--dt S]\n"
+          "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
+       << telar::cli::extraUsage();
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        usage(args.empty() ? std::cerr : std::cout);
+        return args.empty() ? 2 : 0;
+    }
+    const std::string cmd = args[0];
+    args.erase(args.begin());
+    try {
+        if (cmd == "bench")
+            return telar::cli::runBench(args);
+        if (auto code = telar::cli::runExtraCommand(cmd, argc, argv, args))
+            return *code;
+        std::cerr << "telar-cli: unknown command '" << cmd << "'\n";
+        usage(std::cerr);
+        return 2;
+    } catch (const telar::cli::UsageError& e) {
+        std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
+        return 2;
+    }
+}

@@ -1,0 +1,20 @@
+# telar_physics: the simulation. C++20 + Eigen only: no Qt header may be reachable here.
+add_library(telar_physics STATIC
+    ClothBuilder.cpp
+    Colliders.cpp
+    Force.cpp
+    Integrators.cpp
+    Normals.cpp
+    Parallel.cpp
+    SpringSet.cpp
+    StandardForces.cpp
+    World.cpp
+)
+target_include_directories(telar_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(telar_physics PUBLIC Eigen3::Eigen)
+set_target_properties(telar_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)
+telar_target_defaults(telar_physics)
+if(OpenMP_CXX_FOUND)
+    target_link_libraries(telar_physics PUBLIC OpenMP::OpenMP_CXX)
+    target_compile_definitions(telar_physics PUBLIC TELAR_HAVE_OPENMP)
+endif()

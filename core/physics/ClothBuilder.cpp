@@ -1,0 +1,94 @@
+#include "ClothBuilder.h"
+
+#include "World.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace telar::physics {
+
+void ClothBuilder::validate() const {
+    auto fail = [this](const std::string& what) {
+        throw std::invalid_argument("cloth '" + name + "': " + what);
+    };
+    if (width < 2 || height < 2)
+        fail("grid must be at least 2×2, got " + std::to_string(width) + "×" +
+             std::to_string(height));
+    if (width > kMaxGridSide || height > kMaxGridSide)
+        fail("grid side above the maximum " + std::to_string(kMaxGridSide));
+    if (!(spacing > 0.0) || !std::isfinite(spacing))
+        fail("spacing must be > 0");
+    if (!(totalMass > 0.0) || !std::isfinite(totalMass))
+        fail("total mass must be > 0");
+    if (!(std::abs(u.norm() - 1.0) < 1e-6) || !(std::abs(v.norm() - 1.0) < 1e-6))
+        fail("u and v must be unit vectors");
+    for (const SpringParams* p : {&structural, &bend, &shear})
+        if (!(p->stiffness >= 0.0) || !(p->damping >= 0.0))
+            fail("spring stiffness and damping must be ≥ 0");
+    for (auto [i, j] : pins)
+        if (i < 0 || i >= width || j < 0 || j >= height)
+            fail("pin (" + std::to_string(i) + ", " + std::to_string(j) + ") is outside the grid");
+}
+
+int ClothBuilder::addTo(World& w) const {
+    validate();
+    const std::size_t n = static_cast<std::size_t>(width) * height;
+    Cloth c;
+    c.name = name;
+    c.width = width;
+    c.height = height;
+    c.spacing = spacing;
+    c.first = w.addParticles(n);
+    ParticleState& s = w.state();
+    const double invM = static_cast<double>(n) / totalMass;
+    c.uvs.resize(n);
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const Index g = c.global(i, j);
+            s.x[g] = origin + (i * spacing) * u + (j * spacing) * v;
+            s.v[g].setZero();
+            s.invMass[g] = invM;
+            c.uvs[c.local(i, j)] = {static_cast<float>(i) / (width - 1),
+                                    static_cast<float>(j) / (height - 1)};
+        }
+    for (auto [i, j] : pins)
+        s.invMass[c.global(i, j)] = 0.0;
+
+    // Two triangles per cell, diagonals alternating so the mesh has no preferred shear.
+    c.triangles.reserve(static_cast<std::size_t>(width - 1) * (height - 1) * 2);
+    for (int j = 0; j + 1 < height; ++j)
+        for (int i = 0; i + 1 < width; ++i) {
+            const Index a = c.local(i, j), b = c.local(i + 1, j), cc = c.local(i, j + 1),
+                        d = c.local(i + 1, j + 1);
+            if ((i + j) % 2 == 0) {
+                c.triangles.push_back({a, cc, d});
+                c.triangles.push_back({a, d, b});
+            } else {
+                c.triangles.push_back({a, cc, b});
+                c.triangles.push_back({b, cc, d});
+            }
+        }
+
+    SpringSet& sp = w.springs();
+    const double diag = std::sqrt(2.0) * spacing;
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const Index p = c.global(i, j);
+            if (i + 1 < width)
+                sp.add(p, c.global(i + 1, j), spacing, SpringKind::Structural, structural);
+            if (j + 1 < height)
+                sp.add(p, c.global(i, j + 1), spacing, SpringKind::Structural, structural);
+            if (i + 2 < width)
+                sp.add(p, c.global(i + 2, j), 2.0 * spacing, SpringKind::Bend, bend);
+            if (j + 2 < height)
+                sp.add(p, c.global(i, j + 2), 2.0 * spacing, SpringKind::Bend, bend);
+            if (i + 1 < width && j + 1 < height) {
+                sp.add(p, c.global(i + 1, j + 1), diag, SpringKind::Shear, shear);
+                sp.add(c.global(i + 1, j), c.global(i, j + 1), diag, SpringKind::Shear, shear);
+            }
+        }
+    return w.addCloth(std::move(c));
+}
+
+} // namespace telar::physics

@@ -1,0 +1,46 @@
+#pragma once
+#include "SpringSet.h"
+#include "Types.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace telar::physics {
+
+class World;
+
+/// Describes a W×H grid of particles, its springs and pins, and adds it to a World.
+/// The grid spans origin + i·spacing·u + j·spacing·v for i < width, j < height (u, v unit
+/// vectors). Springs follow the seed's §3.7.2: structural to the 4-neighbours (rest =
+/// spacing), bend two apart along rows and columns (rest = 2·spacing), shear along both
+/// diagonals (rest = √2·spacing).
+struct ClothBuilder {
+    std::string name = "cloth";
+    int width = 16;              ///< particles along u (≥ 2)
+    int height = 16;             ///< particles along v (≥ 2)
+    double spacing = 1.0 / 15.0; ///< m
+    Vec3 origin = Vec3::Zero();  ///< particle (0, 0), m
+    Vec3 u = Vec3(1, 0, 0);      ///< column direction (unit)
+    Vec3 v = Vec3(0, -1, 0);     ///< row direction (unit)
+    double totalMass = 1.0;      ///< kg, spread evenly
+    SpringParams structural{200.0, 0.05};
+    SpringParams bend{20.0, 0.01};
+    SpringParams shear{50.0, 0.02};
+    std::vector<std::pair<int, int>> pins; ///< (i, j) grid coordinates of pinned particles
+
+    /// Sets spacing so that the grid is `size` metres along u.
+    ClothBuilder& sizeAlongU(double size) {
+        spacing = size / (width - 1);
+        return *this;
+    }
+    /// Throws std::invalid_argument naming the bad field.
+    void validate() const;
+    /// Adds the cloth to w and returns its index.
+    int addTo(World& w) const;
+};
+
+/// Limits that protect against allocating absurd grids.
+inline constexpr int kMaxGridSide = 1024;
+
+} // namespace telar::physics

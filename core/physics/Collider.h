@@ -1,0 +1,73 @@
+#pragma once
+#include "ParticleState.h"
+
+#include <string>
+#include <vector>
+
+namespace telar::physics {
+
+/// Running collision figures, kept by the world over a run.
+struct CollisionStats {
+    double maxPenetrationBefore = 0.0; ///< deepest violation found before projection, m
+    double maxPenetrationAfter = 0.0;  ///< deepest violation left after projection, m
+    std::size_t contacts = 0;          ///< particle contacts resolved in the last step
+};
+
+/// A constraint applied after each step: moves particles out of the obstacle and fixes
+/// their velocities. prevX holds the positions at the start of the step.
+class Collider {
+public:
+    virtual ~Collider() = default;
+    virtual std::string kind() const = 0;
+    virtual void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
+                       CollisionStats& stats) = 0;
+    /// How deep particle position p is inside the obstacle (<= 0 outside).
+    virtual double penetration(const Vec3& p) const = 0;
+};
+
+/// A sphere that cloth cannot enter, following the seed's §3.5.2:
+/// 1 d = x - c; 2–4 remove the inward normal component of the velocity; 5–6 put the
+/// particle on the surface at c + r d̂; 7–8 for a moving sphere the normal component of
+/// the sphere's velocity is given to the particle. We apply 2–4 and 7–8 together on the
+/// velocity relative to the sphere, v_n' = max(v·n̂, v_s·n̂): identical for a fixed
+/// sphere and for a particle at rest, and never adds energy when the particle is already
+/// leaving faster than the sphere.
+class SphereCollider final : public Collider {
+public:
+    SphereCollider(const Vec3& c, double r, const Vec3& vel = Vec3::Zero(), double mu = 0.0)
+        : center(c), radius(r), velocity(vel), friction(mu) {}
+    std::string kind() const override { return "sphere"; }
+    void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
+               CollisionStats& stats) override;
+    double penetration(const Vec3& p) const override;
+
+    Vec3 center;
+    double radius;
+    Vec3 velocity;      ///< m/s, for moving spheres
+    double friction;    ///< Coulomb μ on the tangential velocity (0 = frictionless, seed)
+    double skin = 1e-4; ///< particles are kept this far outside, m (a thin cloth thickness)
+    int bodyIndex = -1; ///< >= 0: follows World body of that index
+};
+
+/// A horizontal floor rectangle at height y with Coulomb friction. It has finite edges:
+/// a particle outside [xMin,xMax]×[zMin,zMax] is not supported and falls. Only particles
+/// that were on or above the surface at the start of the step are caught, so a particle
+/// that fell past an edge is never snapped back up.
+class FloorCollider final : public Collider {
+public:
+    std::string kind() const override { return "floor"; }
+    void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
+               CollisionStats& stats) override;
+    double penetration(const Vec3& p) const override;
+    bool contains(const Vec3& p) const {
+        return p.x() >= xMin && p.x() <= xMax && p.z() >= zMin && p.z() <= zMax;
+    }
+
+    double y = 0.0;                   ///< m
+    double xMin = -1e30, xMax = 1e30; ///< m
+    double zMin = -1e30, zMax = 1e30; ///< m
+    double friction = 0.3;            ///< Coulomb μ
+    double skin = 0.0;                ///< rest height above y, m
+};
+
+} // namespace telar::physics

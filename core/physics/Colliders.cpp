@@ -1,0 +1,104 @@
+#include "Collider.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace telar::physics {
+
+// --- SphereCollider ---------------------------------------------------------------------
+
+void SphereCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double /*dt*/,
+                           CollisionStats& stats) {
+    const double target = radius + skin;
+    const double target2 = target * target;
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.invMass[i] == 0.0)
+            continue;
+        Vec3 d = s.x[i] - center; // step 1
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= target2)
+            continue;
+        const double dist = std::sqrt(dist2);
+        stats.maxPenetrationBefore = std::max(stats.maxPenetrationBefore, radius - dist);
+        ++stats.contacts;
+        Vec3 nrm;
+        if (dist > 1e-12) {
+            nrm = d / dist;
+        } else {
+            // At the very centre: push out the way the particle came from, else up.
+            const Vec3 back = prevX[i] - center;
+            nrm = back.norm() > 1e-12 ? Vec3(back.normalized()) : Vec3::UnitY();
+        }
+        // Steps 2–4 and 7–8: keep the normal velocity at least the sphere's.
+        Vec3& v = s.v[i];
+        const double vn = v.dot(nrm);
+        const double vsn = velocity.dot(nrm);
+        if (vn < vsn) {
+            const double removed = vsn - vn;
+            v += removed * nrm;
+            if (friction > 0.0) {
+                // Coulomb friction on the velocity relative to the sphere's surface.
+                const Vec3 rel = v - velocity;
+                const Vec3 vt = rel - rel.dot(nrm) * nrm;
+                const double vtl = vt.norm();
+                if (vtl > 0.0)
+                    v -= std::min(1.0, friction * removed / vtl) * vt;
+            }
+        }
+        // Steps 5–6: onto the surface along the ray from the centre.
+        s.x[i] = center + target * nrm;
+        stats.maxPenetrationAfter =
+            std::max(stats.maxPenetrationAfter, radius - (s.x[i] - center).norm());
+    }
+}
+
+double SphereCollider::penetration(const Vec3& p) const {
+    return radius - (p - center).norm();
+}
+
+// --- FloorCollider ----------------------------------------------------------------------
+
+void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double /*dt*/,
+                          CollisionStats& stats) {
+    const double top = y + skin;
+    // A particle must have been at or above the surface (within this tolerance) at the
+    // start of the step to be caught: one that dropped past an edge is never lifted.
+    constexpr double kCatchTolerance = 1e-3;
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.invMass[i] == 0.0)
+            continue;
+        Vec3& x = s.x[i];
+        if (x.y() - top > 1e-9 || !contains(x) || prevX[i].y() < y - kCatchTolerance)
+            continue;
+        ++stats.contacts;
+        if (x.y() < top) {
+            stats.maxPenetrationBefore = std::max(stats.maxPenetrationBefore, y - x.y());
+            x.y() = top;
+        }
+        Vec3& v = s.v[i];
+        if (v.y() < 0.0) {
+            const double removed = -v.y(); // normal impulse per unit mass
+            v.y() = 0.0;
+            const double vt = std::hypot(v.x(), v.z());
+            if (vt > 0.0) {
+                const double scale = std::max(0.0, 1.0 - friction * removed / vt);
+                v.x() *= scale;
+                v.z() *= scale;
+            }
+        }
+        stats.maxPenetrationAfter = std::max(stats.maxPenetrationAfter, y - x.y());
+    }
+}
+
+double FloorCollider::penetration(const Vec3& p) const {
+    // Only a thin band under the surface counts: a particle that fell past an edge and is
+    // far below the floor's plane is not "inside" it.
+    constexpr double kBand = 0.25;
+    if (!contains(p) || p.y() >= y || p.y() < y - kBand)
+        return 0.0;
+    return y - p.y();
+}
+
+} // namespace telar::physics

@@ -1,0 +1,79 @@
+#pragma once
+#include "ParticleState.h"
+
+#include <memory>
+#include <span>
+#include <string>
+
+namespace telar::physics {
+
+struct JacobianBlocks;
+
+/// What an integrator integrates: accelerations a(x, v, t) of all particles. Pinned
+/// particles (inverse mass 0) always get a = 0.
+class DynamicSystem {
+public:
+    virtual ~DynamicSystem() = default;
+    virtual void acceleration(const StateView& s, std::span<Vec3> a) = 0;
+    /// Forces (not accelerations) and their Jacobians, for implicit solvers.
+    virtual void forces(const StateView& s, std::span<Vec3> f) = 0;
+    virtual void jacobians(const StateView& s, JacobianBlocks& j) = 0;
+};
+
+/// Advances a ParticleState by one step h. Implementations keep their scratch buffers.
+class Integrator {
+public:
+    virtual ~Integrator() = default;
+    virtual std::string id() const = 0;
+    virtual void step(ParticleState& s, double t, double h, DynamicSystem& sys) = 0;
+};
+
+/// "euler", "symplectic", "verlet", "rk4"; nullptr for an unknown id.
+std::unique_ptr<Integrator> makeIntegrator(const std::string& id);
+/// The ids makeIntegrator() knows, for messages.
+std::span<const char* const> integratorIds();
+
+/// Explicit (forward) Euler: x += h v, v += h a(x, v). First order; unstable for stiff springs.
+class ExplicitEuler final : public Integrator {
+public:
+    std::string id() const override { return "euler"; }
+    void step(ParticleState& s, double t, double h, DynamicSystem& sys) override;
+
+private:
+    std::vector<Vec3> a_;
+};
+
+/// Semi-implicit (symplectic) Euler: v += h a(x, v), x += h v. First order, symplectic.
+class SemiImplicitEuler final : public Integrator {
+public:
+    std::string id() const override { return "symplectic"; }
+    void step(ParticleState& s, double t, double h, DynamicSystem& sys) override;
+
+private:
+    std::vector<Vec3> a_;
+};
+
+/// Velocity Verlet (kick-drift-kick): second order for position-only forces; with
+/// velocity-dependent forces the second kick uses the half-step velocity.
+class VelocityVerlet final : public Integrator {
+public:
+    std::string id() const override { return "verlet"; }
+    void step(ParticleState& s, double t, double h, DynamicSystem& sys) override;
+
+private:
+    std::vector<Vec3> a_, vh_;
+};
+
+/// Classic fourth-order Runge-Kutta on y = (x, v):
+/// y' = y + h/6 (k1 + 2 k2 + 2 k3 + k4) — the seed's §3.7.1.3 formula has "y_{i-1}" and
+/// "- 2k3", both typos.
+class RungeKutta4 final : public Integrator {
+public:
+    std::string id() const override { return "rk4"; }
+    void step(ParticleState& s, double t, double h, DynamicSystem& sys) override;
+
+private:
+    std::vector<Vec3> x0_, v0_, xs_, vs_, ax_, av_, a_;
+};
+
+} // namespace telar::physics

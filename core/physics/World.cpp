@@ -1,0 +1,263 @@
+#include "World.h"
+
+#include "Parallel.h"
+#include "StandardForces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace telar::physics {
+
+World::World() : integrator_(std::make_unique<RungeKutta4>()) {}
+World::~World() = default;
+
+Index World::addParticles(std::size_t count) {
+    const auto first = static_cast<Index>(state_.size());
+    state_.resize(state_.size() + count);
+    finalized_ = false;
+    return first;
+}
+
+int World::addCloth(Cloth c) {
+    cloths_.push_back(std::move(c));
+    finalized_ = false;
+    return static_cast<int>(cloths_.size()) - 1;
+}
+
+Force& World::addForce(std::unique_ptr<Force> f) {
+    forces_.push_back(std::move(f));
+    return *forces_.back();
+}
+
+Collider& World::addCollider(std::unique_ptr<Collider> c) {
+    colliders_.push_back(std::move(c));
+    return *colliders_.back();
+}
+
+int World::addBody(const Body& b, double clothFriction) {
+    bodies_.push_back(b);
+    const int index = static_cast<int>(bodies_.size()) - 1;
+    auto sphere = std::make_unique<SphereCollider>(b.x, b.radius, b.v, clothFriction);
+    sphere->bodyIndex = index;
+    addCollider(std::move(sphere));
+    return index;
+}
+
+void World::setIntegrator(std::unique_ptr<Integrator> i) {
+    if (i)
+        integrator_ = std::move(i);
+}
+
+void World::finalize() {
+    springs_.finalize(state_.size());
+    finalized_ = true;
+}
+
+Vec3 World::gravity() const {
+    Vec3 g = Vec3::Zero();
+    for (const auto& f : forces_)
+        if (f->isActive())
+            if (const auto* gf = dynamic_cast<const GravityForce*>(f.get()))
+                g += gf->acceleration();
+    return g;
+}
+
+void World::forces(const StateView& s, std::span<Vec3> f) {
+    const std::size_t n = s.x.size();
+    std::fill(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(n), Vec3::Zero());
+    springs_.accumulate(s, f);
+    const ForceContext ctx{cloths_};
+    for (const auto& force : forces_)
+        if (force->isActive())
+            force->accumulate(s, ctx, f);
+}
+
+void World::acceleration(const StateView& s, std::span<Vec3> a) {
+    forces(s, a);
+    const std::size_t n = s.x.size();
+    const double* im = s.invMass.data();
+    Vec3* out = a.data();
+    TELAR_PARALLEL_FOR(n)
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] *= im[i];
+}
+
+void World::jacobians(const StateView& s, JacobianBlocks& j) {
+    j.clear();
+    springs_.addJacobians(s, j);
+    const ForceContext ctx{cloths_};
+    for (const auto& force : forces_)
+        if (force->isActive() && force->hasJacobians())
+            force->addJacobians(s, ctx, j);
+}
+
+void World::stepBodies(double dt) {
+    const Vec3 g = gravity();
+    for (Body& b : bodies_) {
+        const Vec3 prev = b.x;
+        if (!b.fixed && b.mass > 0.0) {
+            Vec3 a = (b.controlForce - b.drag * b.v) / b.mass;
+            if (b.gravity)
+                a += g;
+            b.v += dt * a; // semi-implicit Euler: bodies are few and smooth
+        }
+        b.x += dt * b.v;
+        for (const auto& c : colliders_) {
+            const auto* floor = dynamic_cast<const FloorCollider*>(c.get());
+            if (!floor || !floor->contains(b.x))
+                continue;
+            const double top = floor->y + b.radius;
+            if (b.x.y() < top && prev.y() >= top - 1e-3) {
+                b.x.y() = top;
+                if (b.v.y() < 0.0) {
+                    const double removed = -b.v.y();
+                    b.v.y() = 0.0;
+                    const double vt = std::hypot(b.v.x(), b.v.z());
+                    if (vt > 0.0) {
+                        const double k = std::max(0.0, 1.0 - floor->friction * removed / vt);
+                        b.v.x() *= k;
+                        b.v.z() *= k;
+                    }
+                }
+            }
+        }
+    }
+}
+
+void World::syncBodyColliders() {
+    for (const auto& c : colliders_)
+        if (auto* s = dynamic_cast<SphereCollider*>(c.get()))
+            if (s->bodyIndex >= 0 && s->bodyIndex < static_cast<int>(bodies_.size())) {
+                const Body& b = bodies_[s->bodyIndex];
+                s->center = b.x;
+                s->velocity = b.v;
+                s->radius = b.radius;
+            }
+}
+
+std::optional<HealthIssue> World::step(double dt) {
+    if (!finalized_)
+        finalize();
+    prevX_ = state_.x;
+    prevV_ = state_.v;
+    const std::vector<Body> prevBodies = bodies_;
+
+    integrator_->step(state_, t_, dt, *this);
+    stepBodies(dt);
+    syncBodyColliders();
+    stats_.contacts = 0;
+    for (const auto& c : colliders_)
+        c->apply(state_, prevX_, dt, stats_);
+
+    std::optional<HealthIssue> bad = checkHealth();
+    if (bad) {
+        bad->time = t_ + dt;
+        state_.x = prevX_;
+        state_.v = prevV_;
+        bodies_ = prevBodies;
+        syncBodyColliders();
+        issue_ = bad;
+        return bad;
+    }
+    t_ += dt;
+    issue_.reset();
+    return std::nullopt;
+}
+
+std::optional<HealthIssue> World::checkHealth() const {
+    auto make = [this](HealthIssue::Reason r, Index p, double value) {
+        HealthIssue h;
+        h.reason = r;
+        h.time = t_;
+        h.particle = p;
+        h.value = value;
+        const int c = clothOf(p, &h.i, &h.j);
+        if (c >= 0)
+            h.cloth = cloths_[c].name;
+        return h;
+    };
+    const std::size_t n = state_.size();
+    const double maxV2 = limits_.maxSpeed * limits_.maxSpeed;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& x = state_.x[i];
+        const Vec3& v = state_.v[i];
+        if (!x.allFinite() || !v.allFinite())
+            return make(HealthIssue::Reason::NotFinite, static_cast<Index>(i), NAN);
+        if (v.squaredNorm() > maxV2)
+            return make(HealthIssue::Reason::TooFast, static_cast<Index>(i), v.norm());
+    }
+    Index worst = 0;
+    const double strain = springs_.maxStrain(state_.x, SpringKind::Structural, &worst);
+    if (strain + 1.0 > limits_.maxStretchRatio)
+        return make(HealthIssue::Reason::OverStretched, springs_.endA(worst), strain + 1.0);
+    for (const Body& b : bodies_)
+        if (!b.x.allFinite() || !b.v.allFinite()) {
+            HealthIssue h;
+            h.time = t_;
+            h.cloth = "";
+            return h;
+        }
+    return std::nullopt;
+}
+
+double World::kineticEnergy() const {
+    double e = 0.0;
+    for (std::size_t i = 0; i < state_.size(); ++i)
+        if (state_.invMass[i] > 0.0)
+            e += 0.5 * state_.v[i].squaredNorm() / state_.invMass[i];
+    return e;
+}
+
+double World::maxStrain(SpringKind kind) const {
+    return springs_.maxStrain(state_.x, kind);
+}
+
+double World::maxPenetration() const {
+    double worst = 0.0;
+    for (const auto& c : colliders_)
+        for (std::size_t i = 0; i < state_.size(); ++i)
+            if (state_.invMass[i] > 0.0)
+                worst = std::max(worst, c->penetration(state_.x[i]));
+    return worst;
+}
+
+int World::clothOf(Index particle, int* i, int* j) const {
+    for (std::size_t c = 0; c < cloths_.size(); ++c) {
+        const Cloth& cl = cloths_[c];
+        if (particle >= cl.first && particle < cl.first + cl.count()) {
+            const Index local = particle - cl.first;
+            if (i)
+                *i = static_cast<int>(local % cl.width);
+            if (j)
+                *j = static_cast<int>(local / cl.width);
+            return static_cast<int>(c);
+        }
+    }
+    return -1;
+}
+
+std::string HealthIssue::message() const {
+    std::ostringstream os;
+    os << "simulation became unstable at t = " << time << " s: ";
+    switch (reason) {
+    case Reason::NotFinite:
+        os << "a position or velocity is not a number";
+        break;
+    case Reason::OverStretched:
+        os << "a structural spring is stretched to " << value << "× its rest length";
+        break;
+    case Reason::TooFast:
+        os << "a particle moves at " << value << " m/s";
+        break;
+    }
+    if (!cloth.empty())
+        os << " (cloth '" << cloth << "', particle " << particle << " at grid " << i << "," << j
+           << ")";
+    else
+        os << " (particle " << particle << ")";
+    os << ". Hint: reduce the time step, lower the spring stiffness, or use more substeps.";
+    return os.str();
+}
+
+} // namespace telar::physics

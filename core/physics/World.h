@@ -1,0 +1,103 @@
+#pragma once
+#include "Body.h"
+#include "Cloth.h"
+#include "Collider.h"
+#include "Force.h"
+#include "Health.h"
+#include "Integrator.h"
+#include "ParticleState.h"
+#include "SpringSet.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace telar::physics {
+
+/// Everything that is simulated: cloths (ranges of one ParticleState), their springs,
+/// force fields, colliders, rigid sphere bodies, the integrator and the clock.
+///
+/// One step: integrate particles (springs + forces), integrate bodies, sync body
+/// spheres, apply colliders, then check health. A failed health check restores the
+/// state from before the step, so positions handed out are never garbage.
+class World final : public DynamicSystem {
+public:
+    World();
+    ~World() override;
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    // --- building -------------------------------------------------------------------
+    /// Appends `count` particles and returns the index of the first.
+    Index addParticles(std::size_t count);
+    int addCloth(Cloth c); ///< c.first must already refer to added particles
+    Force& addForce(std::unique_ptr<Force> f);
+    Collider& addCollider(std::unique_ptr<Collider> c);
+    /// Adds a body and a sphere collider that follows it; returns the body index.
+    int addBody(const Body& b, double clothFriction = 0.0);
+    void setIntegrator(std::unique_ptr<Integrator> i);
+    /// Call after building (or after changing springs); step() does it when needed.
+    void finalize();
+
+    // --- access ---------------------------------------------------------------------
+    ParticleState& state() { return state_; }
+    const ParticleState& state() const { return state_; }
+    SpringSet& springs() { return springs_; }
+    const SpringSet& springs() const { return springs_; }
+    const std::vector<Cloth>& cloths() const { return cloths_; }
+    std::vector<std::unique_ptr<Force>>& forces() { return forces_; }
+    const std::vector<std::unique_ptr<Force>>& forces() const { return forces_; }
+    std::vector<std::unique_ptr<Collider>>& colliders() { return colliders_; }
+    std::vector<Body>& bodies() { return bodies_; }
+    const std::vector<Body>& bodies() const { return bodies_; }
+    Integrator& integrator() { return *integrator_; }
+    double time() const { return t_; }
+    void setTime(double t) { t_ = t; }
+    /// Gravity used for bodies: the sum of active GravityForce accelerations.
+    Vec3 gravity() const;
+    HealthLimits& healthLimits() { return limits_; }
+    const CollisionStats& collisionStats() const { return stats_; }
+    void resetCollisionStats() { stats_ = {}; }
+
+    // --- running --------------------------------------------------------------------
+    /// Advances by dt. On failure the state is left as it was before the step, time is
+    /// not advanced, and the issue is returned (and kept in lastIssue()).
+    std::optional<HealthIssue> step(double dt);
+    const std::optional<HealthIssue>& lastIssue() const { return issue_; }
+    /// Checks the current state without stepping.
+    std::optional<HealthIssue> checkHealth() const;
+
+    // --- measuring ------------------------------------------------------------------
+    double kineticEnergy() const;
+    double maxStrain(SpringKind kind = SpringKind::Structural) const;
+    /// Deepest penetration of any particle into any collider now, m (0 if none).
+    double maxPenetration() const;
+    /// (cloth index, i, j) of a world particle index, or cloth -1 if not in a cloth.
+    int clothOf(Index particle, int* i = nullptr, int* j = nullptr) const;
+
+    // --- DynamicSystem --------------------------------------------------------------
+    void acceleration(const StateView& s, std::span<Vec3> a) override;
+    void forces(const StateView& s, std::span<Vec3> f) override;
+    void jacobians(const StateView& s, JacobianBlocks& j) override;
+
+private:
+    void stepBodies(double dt);
+    void syncBodyColliders();
+
+    ParticleState state_;
+    SpringSet springs_;
+    std::vector<Cloth> cloths_;
+    std::vector<std::unique_ptr<Force>> forces_;
+    std::vector<std::unique_ptr<Collider>> colliders_;
+    std::vector<Body> bodies_;
+    std::unique_ptr<Integrator> integrator_;
+    double t_ = 0.0;
+    bool finalized_ = false;
+    HealthLimits limits_;
+    CollisionStats stats_;
+    std::optional<HealthIssue> issue_;
+    // scratch
+    std::vector<Vec3> prevX_, prevV_, fscratch_;
+};
+
+} // namespace telar::physics

@@ -1,0 +1,8 @@
+add_subdirectory(physics)
+if(NOT TELAR_PHYSICS_ONLY)
+    foreach(dir core plugins app)
+        if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+            add_subdirectory(${dir})
+        endif()
+    endforeach()
+endif()

@@ -1,0 +1,5 @@
+file(GLOB PHYSICS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Tests.cpp)
+add_executable(telar_physics_tests ${PHYSICS_TEST_SOURCES})
+target_link_libraries(telar_physics_tests PRIVATE telar_physics telar_bench GTest::gtest_main)
+telar_target_defaults(telar_physics_tests)
+gtest_discover_tests(telar_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics)

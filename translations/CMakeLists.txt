@@ -1,0 +1,1 @@
+# translations: filled in by later issues
