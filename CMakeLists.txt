@@ -31,6 +31,8 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 include(GNUInstallDirs)
 set(TELAR_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/telar/plugins)
+# Installed binaries find telar_core/telar_physics relative to themselves, wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(TELAR_USE_OPENMP)
@@ -43,6 +45,10 @@ if(TELAR_BUILD_TESTS)
     include(GoogleTest)
 endif()
 
+if(NOT TELAR_PHYSICS_ONLY)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+    qt_standard_project_setup()
+endif()
 add_subdirectory(core)
 if(NOT TELAR_PHYSICS_ONLY)
     add_subdirectory(plugins)

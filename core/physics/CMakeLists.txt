@@ -1,5 +1,5 @@
 # telar_physics: the simulation. C++20 + Eigen only: no Qt header may be reachable here.
-add_library(telar_physics STATIC
+add_library(telar_physics SHARED
     ClothBuilder.cpp
     Colliders.cpp
     Force.cpp
@@ -18,3 +18,4 @@ if(OpenMP_CXX_FOUND)
     target_link_libraries(telar_physics PUBLIC OpenMP::OpenMP_CXX)
     target_compile_definitions(telar_physics PUBLIC TELAR_HAVE_OPENMP)
 endif()
+install(TARGETS telar_physics LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

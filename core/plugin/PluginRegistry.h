@@ -1,0 +1,67 @@
+#pragma once
+#include "ForcePlugin.h"
+#include "ScenePlugin.h"
+
+#include <QList>
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+
+class QPluginLoader;
+
+namespace telar {
+
+struct PluginInfo {
+    QString id;
+    QString kind; ///< "scene" or "force"
+    QString name;
+    QString description;
+    QString version;
+    int apiVersion = 0;
+    QString file;
+};
+
+struct PluginFailure {
+    QString file;
+    QString reason; ///< one readable line
+};
+
+/// Finds, checks and loads the scene and force plugins.
+///
+/// Scans, in order: the build tree's plugin folder, the installed folder (relative to
+/// the executable: ../lib/telar/plugins), and each folder of TELAR_PLUGIN_PATH. For every
+/// file it reads metaData() first (IID, apiVersion, id, kind), loads with
+/// QLibrary::ResolveAllSymbolsHint, and keeps a readable failure for anything wrong (not
+/// a plugin, wrong IID or API version, missing symbol, duplicate id), then goes on.
+class PluginRegistry {
+public:
+    PluginRegistry();
+    ~PluginRegistry();
+    PluginRegistry(const PluginRegistry&) = delete;
+    PluginRegistry& operator=(const PluginRegistry&) = delete;
+
+    /// The default folders described above.
+    static QStringList defaultFolders();
+    /// Scans defaultFolders().
+    void scanDefault();
+    /// Scans one folder (non-recursive, then its "scenes" and "forces" subfolders).
+    void scanFolder(const QString& folder);
+    /// Loads one file; false (with a failure recorded) if it is not a valid plugin.
+    bool loadFile(const QString& file);
+
+    const ScenePlugin* scene(const QString& id) const;
+    const ForcePlugin* force(const QString& id) const;
+    QList<PluginInfo> scenes() const; ///< sorted by id
+    QList<PluginInfo> forces() const;
+    const PluginInfo* info(const QString& kind, const QString& id) const;
+    QList<PluginFailure> failures() const { return failures_; }
+
+private:
+    struct Entry;
+    std::vector<std::unique_ptr<Entry>> entries_;
+    QList<PluginFailure> failures_;
+    QStringList scannedFiles_;
+};
+
+} // namespace telar

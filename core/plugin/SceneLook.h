@@ -1,0 +1,50 @@
+#pragma once
+// What a scene looks like besides its simulated state: textures, props, sky, camera.
+// Plain data, read by the viewport and stored in recordings.
+#include "physics/Types.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace telar {
+
+struct ClothLook {
+    QString texture; ///< Qt resource (":/scenes/flag/spain.png") or file path; "" = colour
+    QString color = "#d0d0d0"; ///< used when there is no texture, and as tint
+    bool doubleSided = true;
+};
+
+struct BodyLook {
+    QString color = "#c03030";
+    QString texture;
+};
+
+/// Static decoration: poles, floor, boxes.
+struct Prop {
+    enum class Kind { Cylinder, Box, Sphere, Plane };
+    Kind kind = Kind::Cylinder;
+    physics::Vec3 a = physics::Vec3::Zero(); ///< Cylinder: one end; Box/Sphere/Plane: centre
+    physics::Vec3 b = physics::Vec3::Zero(); ///< Cylinder: other end; Box: half extents; Plane:
+                                             ///< (half x, 0, half z)
+    double radius = 0.02;                    ///< Cylinder/Sphere, m
+    QString color = "#808080";
+    QString texture;
+};
+
+struct CameraSpec {
+    physics::Vec3 position = physics::Vec3(0, 1.5, 4);
+    physics::Vec3 target = physics::Vec3(0, 0.5, 0);
+    double fovDegrees = 45.0;
+};
+
+struct SceneLook {
+    std::vector<ClothLook> cloths; ///< parallel to World::cloths()
+    std::vector<BodyLook> bodies;  ///< parallel to World::bodies()
+    std::vector<Prop> props;
+    QString skyTop = "#6fa8dc";
+    QString skyBottom = "#e8f1fa";
+    CameraSpec camera;
+};
+
+} // namespace telar

@@ -1,0 +1,48 @@
+#pragma once
+#include "plugin/SceneLook.h"
+#include "plugin/ScenePlugin.h"
+
+#include <QString>
+#include <QStringList>
+#include <QVariantMap>
+
+namespace telar {
+
+/// A force instance in a scene document.
+struct ForceInstance {
+    QString id;         ///< force plugin id
+    QString version;    ///< plugin version that wrote it ("" if unknown)
+    ParamValues values; ///< complete after validation
+    bool enabled = true;
+    bool operator==(const ForceInstance&) const = default;
+};
+
+/// What the user edits and saves: the scene type and its values, the force instances,
+/// the simulation settings and the camera. It never holds simulation state.
+struct SceneDescription {
+    QString sceneId;
+    QString sceneVersion;
+    ParamValues values;
+    QList<ForceInstance> forces;
+    SimulationSettings simulation;
+    bool hasCamera = false;
+    CameraSpec camera;
+    /// Unknown keys found when reading, kept so that saving does not lose them (JSON path → value).
+    QVariantMap unknown;
+
+    bool operator==(const SceneDescription& o) const;
+};
+
+class PluginRegistry;
+
+/// A new description of scene `sceneId` with the plugin's defaults and default forces.
+/// Returns false with *error set if the plugin (or one of its forces) is missing.
+bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
+                            SceneDescription* out, QString* error);
+
+/// Validates every value of d against the plugins' schemas (filling missing keys with
+/// defaults); error messages name the JSON path: "forces[1].strength: ...".
+bool validateDescription(const PluginRegistry& reg, SceneDescription* d, QString* error,
+                         QStringList* warnings = nullptr);
+
+} // namespace telar
