@@ -59,7 +59,7 @@ double SphereCollider::penetration(const Vec3& p) const {
 
 // --- FloorCollider ----------------------------------------------------------------------
 
-void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double /*dt*/,
+void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                           CollisionStats& stats) {
     const double top = y + skin;
     // A particle must have been at or above the surface (within this tolerance) at the
@@ -84,6 +84,20 @@ void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double 
             const double vt = std::hypot(v.x(), v.z());
             if (vt > 0.0) {
                 const double scale = std::max(0.0, 1.0 - friction * removed / vt);
+                // The integrator moved the particle with its frictionless velocity, but
+                // friction acted during the whole step. Correct the position too, or a
+                // particle held by static friction creeps by ½ a dt² every step:
+                // - held (static friction): it did not slide, keep its start position;
+                // - sliding: friction is a constant deceleration over the step, which takes
+                //   ½ dt Δv off the displacement (exact for the second-order integrators).
+                if (scale == 0.0) {
+                    x.x() = prevX[i].x();
+                    x.z() = prevX[i].z();
+                } else {
+                    const double back = 0.5 * dt * (1.0 - scale);
+                    x.x() -= back * v.x();
+                    x.z() -= back * v.z();
+                }
                 v.x() *= scale;
                 v.z() *= scale;
             }
