@@ -20,6 +20,15 @@ option(TELAR_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TELAR_BUILD_APP "Build the Qt3D desktop app (needs Qt6 3D)" ON)
 option(TELAR_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 option(TELAR_USE_OPENMP "Use OpenMP for the physics hot loops" ON)
+option(TELAR_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(TELAR_SANITIZE)
+    # Any report aborts the program (no recovery), so a test that trips one fails.
+    set(TELAR_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                             -fno-sanitize-recover=all)
+    add_compile_options(${TELAR_SANITIZE_FLAGS})
+    add_link_options(${TELAR_SANITIZE_FLAGS})
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TelarHelpers)
