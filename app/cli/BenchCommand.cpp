@@ -46,20 +46,6 @@ double peakRssMiB() {
     return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
-double mirrorAsymmetry(const World& w) {
-    const Cloth& c = w.cloths().front();
-    const auto& x = w.state().x;
-    double worst = 0;
-    for (int j = 0; j < c.height; ++j)
-        for (int i = 0; i < c.width / 2; ++i) {
-            const Vec3& a = x[c.global(i, j)];
-            const Vec3& b = x[c.global(c.width - 1 - i, j)];
-            worst = std::max(
-                {worst, std::abs(a.x() + b.x()), std::abs(a.y() - b.y()), std::abs(a.z() - b.z())});
-        }
-    return worst;
-}
-
 BenchResult runOnce(const BenchConfig& cfg, double dt) {
     BenchResult r;
     r.config = cfg;
@@ -93,7 +79,7 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
     r.maxStrain = world->maxStrain(SpringKind::Structural);
     r.penetration = std::max(penetration, world->maxPenetration());
     r.overshoot = world->collisionStats().maxPenetrationBefore;
-    r.asymmetry = cfg.scenario == "hang" ? mirrorAsymmetry(*world) : 0.0;
+    r.asymmetry = cfg.scenario == "hang" ? bench::mirrorAsymmetry(*world) : 0.0;
     r.kineticEnergy = world->kineticEnergy();
     return r;
 }

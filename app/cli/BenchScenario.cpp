@@ -3,6 +3,7 @@
 #include "physics/ClothBuilder.h"
 #include "physics/StandardForces.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -75,6 +76,20 @@ std::unique_ptr<World> buildScenario(const BenchConfig& c) {
     w->setIntegrator(std::move(integ));
     w->finalize();
     return w;
+}
+
+double mirrorAsymmetry(const World& w) {
+    const Cloth& c = w.cloths().front();
+    const auto& x = w.state().x;
+    double worst = 0;
+    for (int j = 0; j < c.height; ++j)
+        for (int i = 0; i < c.width / 2; ++i) {
+            const Vec3& a = x[c.global(i, j)];
+            const Vec3& b = x[c.global(c.width - 1 - i, j)];
+            worst = std::max(
+                {worst, std::abs(a.x() + b.x()), std::abs(a.y() - b.y()), std::abs(a.z() - b.z())});
+        }
+    return worst;
 }
 
 } // namespace telar::bench

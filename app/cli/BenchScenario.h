@@ -26,4 +26,8 @@ std::unique_ptr<physics::World> buildScenario(const BenchConfig& c);
 /// spring, 2/ω with ω = 2√(k/m) for a particle between two springs.
 double defaultTimeStep(const BenchConfig& c);
 
+/// The largest difference between the first cloth and its mirror image about the plane
+/// x = 0 (grid column i against column width-1-i), m: 0 for a perfectly symmetric hang.
+double mirrorAsymmetry(const physics::World& w);
+
 } // namespace telar::bench

@@ -15,34 +15,14 @@
 namespace telar::physics {
 namespace {
 
-/// Damping as a fraction ζ of a spring's critical damping 2√(k m).
-SpringParams damped(double k, double zeta, double particleMass) {
-    return SpringParams{k, zeta * 2.0 * std::sqrt(k * particleMass)};
-}
-
-/// A 1 m × 1 m, 1 kg cloth of n×n particles hanging in the x-y plane from its two top
-/// corners at (±0.5, 0, 0).
-ClothBuilder hangingCloth(int n, double k) {
-    ClothBuilder b;
-    b.name = "curtain";
-    b.width = b.height = n;
-    b.sizeAlongU(1.0);
-    b.origin = Vec3(-0.5, 0, 0);
-    b.u = Vec3(1, 0, 0);
-    b.v = Vec3(0, -1, 0);
-    b.totalMass = 1.0;
-    const double m = 1.0 / (n * n);
-    b.structural = damped(k, 0.1, m);
-    b.shear = damped(0.5 * k, 0.1, m);
-    b.bend = damped(0.05 * k, 0.05, m);
-    b.pins = {{0, 0}, {n - 1, 0}};
-    return b;
-}
-
 TEST(ClothBuilder, BuildsGridSpringsAndPins) {
     World w;
-    ClothBuilder b = hangingCloth(5, 100.0);
+    ClothBuilder b;
+    b.width = 5;
     b.height = 4;
+    b.sizeAlongU(1.0);
+    b.origin = Vec3(-0.5, 0, 0);
+    b.pins = {{0, 0}, {4, 0}};
     const int c = b.addTo(w);
     ASSERT_EQ(c, 0);
     const Cloth& cloth = w.cloths()[0];
@@ -79,30 +59,34 @@ TEST(ClothBuilder, RejectsBadInputNamingTheField) {
 }
 
 TEST(HangingCloth, SettlesBelowPinsSymmetrically) {
-    const int n = 16;
-    World w;
-    const ClothBuilder b = hangingCloth(n, 500.0);
-    b.addTo(w);
-    w.addForce(std::make_unique<GravityForce>(Vec3(0, -9.81, 0)));
-    w.addForce(std::make_unique<DragForce>(1.0, true)); // air: dv/dt = -v / (1 s)
-    const Cloth& c = w.cloths()[0];
-    const Vec3 leftPin = w.state().x[c.global(0, 0)];
-    const Vec3 rightPin = w.state().x[c.global(n - 1, 0)];
+    // The bench's hang: 1 m × 1 m, 1 kg, pinned at (±0.5, 0, 0), springs damped at 10% of
+    // critical; plus still air, dv/dt = -v / (1 s), so that it comes to rest.
+    bench::BenchConfig cfg;
+    cfg.grid = 16;
+    cfg.stiffness = 500.0;
+    auto w = bench::buildScenario(cfg);
+    w->addForce(std::make_unique<DragForce>(1.0, true));
+    const int n = cfg.grid;
+    const Cloth& c = w->cloths()[0];
+    const Vec3 leftPin = w->state().x[c.global(0, 0)];
+    const Vec3 rightPin = w->state().x[c.global(n - 1, 0)];
+    ASSERT_EQ(leftPin, Vec3(-0.5, 0, 0));
 
     // "Settled": the rms speed of the 1 kg cloth below 1 mm/s, i.e. KE < ½ M (1 mm/s)².
     const double settled = 0.5 * 1.0 * 1e-3 * 1e-3;
-    const double dt = 1e-3;
+    const double dt = 1e-3; // half the default step: RK4 far inside its stability limit
+    ASSERT_LT(dt, bench::defaultTimeStep(cfg));
     double peak = 0.0, lateMax = 0.0;
     for (int s = 0; s < 15000; ++s) { // 15 s
-        ASSERT_FALSE(w.step(dt)) << w.lastIssue()->message();
-        peak = std::max(peak, w.kineticEnergy());
+        ASSERT_FALSE(w->step(dt)) << w->lastIssue()->message();
+        peak = std::max(peak, w->kineticEnergy());
         if (s >= 14000) // the whole last second, not one lucky instant
-            lateMax = std::max(lateMax, w.kineticEnergy());
+            lateMax = std::max(lateMax, w->kineticEnergy());
     }
     EXPECT_GT(peak, 100.0 * settled); // it did swing
     EXPECT_LT(lateMax, settled);
 
-    const auto& x = w.state().x;
+    const auto& x = w->state().x;
     EXPECT_EQ(x[c.global(0, 0)], leftPin);
     EXPECT_EQ(x[c.global(n - 1, 0)], rightPin);
     double lowest = 1e9;
@@ -112,17 +96,8 @@ TEST(HangingCloth, SettlesBelowPinsSymmetrically) {
     // springs carry its weight; but not torn apart either.
     EXPECT_LT(lowest, leftPin.y() - 1.0);
     EXPECT_GT(lowest, leftPin.y() - 1.3);
-    EXPECT_LT(w.maxStrain(), 0.3);
-    // Mirror symmetry about x = 0.
-    double asym = 0.0;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const Vec3& a = x[c.global(i, j)];
-            const Vec3& m = x[c.global(n - 1 - i, j)];
-            asym = std::max(
-                {asym, std::abs(a.x() + m.x()), std::abs(a.y() - m.y()), std::abs(a.z() - m.z())});
-        }
-    EXPECT_LT(asym, 1e-4);
+    EXPECT_LT(w->maxStrain(), 0.3);
+    EXPECT_LT(bench::mirrorAsymmetry(*w), 1e-4); // left/right symmetric about x = 0
 }
 
 TEST(Normals, FlatGridNormalsAreUnitAndPerpendicular) {
