@@ -30,6 +30,7 @@ struct BenchResult {
     double lowestY = 0;
     double stretch = 0;       ///< hang: how far the lowest point is below 1.0 m, m
     double maxStrain = 0;     ///< largest structural strain at the end
+    double peakStrain = 0;    ///< largest structural strain after any step
     double penetration = 0;   ///< deepest penetration left after any step, m
     double overshoot = 0;     ///< deepest penetration found before projection, m
     double asymmetry = 0;     ///< hang: largest left/right mirror difference, m
@@ -64,6 +65,7 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
             break;
         }
         penetration = std::max(penetration, world->collisionStats().maxPenetrationAfter);
+        r.peakStrain = std::max(r.peakStrain, world->lastMaxStrain());
     }
     const auto t1 = std::chrono::steady_clock::now();
     const double wall = std::chrono::duration<double>(t1 - t0).count();
@@ -113,8 +115,9 @@ void print(const BenchResult& r, bool json) {
            << ",\"particle_steps_per_s\":" << r.particleStepsPerSecond
            << ",\"peak_rss_mib\":" << r.peakRssMiB << ",\"lowest_y\":" << r.lowestY
            << ",\"stretch\":" << r.stretch << ",\"max_strain\":" << r.maxStrain
-           << ",\"penetration\":" << r.penetration << ",\"overshoot\":" << r.overshoot
-           << ",\"asymmetry\":" << r.asymmetry << ",\"kinetic_energy\":" << r.kineticEnergy
+           << ",\"peak_strain\":" << r.peakStrain << ",\"penetration\":" << r.penetration
+           << ",\"overshoot\":" << r.overshoot << ",\"asymmetry\":" << r.asymmetry
+           << ",\"kinetic_energy\":" << r.kineticEnergy
            << ",\"healthy\":" << (r.healthy ? "true" : "false");
         if (!r.healthy)
             os << ",\"issue\":\"" << jsonEscape(r.issue) << "\"";
@@ -126,9 +129,9 @@ void print(const BenchResult& r, bool json) {
            << " wall/sim=" << r.wallPerSimSecond << " particle-steps/s=" << r.particleStepsPerSecond
            << " peakRSS=" << r.peakRssMiB << "MiB"
            << " lowest_y=" << r.lowestY << " stretch=" << r.stretch << " max_strain=" << r.maxStrain
-           << " penetration=" << r.penetration << " overshoot=" << r.overshoot
-           << " asymmetry=" << r.asymmetry << " KE=" << r.kineticEnergy
-           << " healthy=" << (r.healthy ? "yes" : "no");
+           << " peak_strain=" << r.peakStrain << " penetration=" << r.penetration
+           << " overshoot=" << r.overshoot << " asymmetry=" << r.asymmetry
+           << " KE=" << r.kineticEnergy << " healthy=" << (r.healthy ? "yes" : "no");
         if (!r.healthy)
             os << " (" << r.issue << ")";
     }

@@ -160,7 +160,8 @@ std::optional<HealthIssue> World::step(double dt) {
     for (const auto& c : colliders_)
         c->apply(state_, prevX_, dt, stats_);
 
-    std::optional<HealthIssue> bad = checkHealth();
+    double strain = 0.0;
+    std::optional<HealthIssue> bad = checkHealth(strain);
     if (bad) {
         bad->time = t_ + dt;
         state_.x = prevX_;
@@ -171,11 +172,17 @@ std::optional<HealthIssue> World::step(double dt) {
         return bad;
     }
     t_ += dt;
+    lastStrain_ = strain;
     issue_.reset();
     return std::nullopt;
 }
 
 std::optional<HealthIssue> World::checkHealth() const {
+    double strain = 0.0;
+    return checkHealth(strain);
+}
+
+std::optional<HealthIssue> World::checkHealth(double& strain) const {
     auto make = [this](HealthIssue::Reason r, Index p, double value) {
         HealthIssue h;
         h.reason = r;
@@ -198,7 +205,7 @@ std::optional<HealthIssue> World::checkHealth() const {
             return make(HealthIssue::Reason::TooFast, static_cast<Index>(i), v.norm());
     }
     Index worst = 0;
-    const double strain = springs_.maxStrain(state_.x, SpringKind::Structural, &worst);
+    strain = springs_.maxStrain(state_.x, SpringKind::Structural, &worst);
     if (strain + 1.0 > limits_.maxStretchRatio)
         return make(HealthIssue::Reason::OverStretched, springs_.endA(worst), strain + 1.0);
     for (const Body& b : bodies_)

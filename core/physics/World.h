@@ -66,6 +66,9 @@ public:
     const std::optional<HealthIssue>& lastIssue() const { return issue_; }
     /// Checks the current state without stepping.
     std::optional<HealthIssue> checkHealth() const;
+    /// The largest structural strain (|d| - L0) / L0 after the last successful step, as
+    /// found by its health check (so measuring it every step costs nothing extra).
+    double lastMaxStrain() const { return lastStrain_; }
 
     // --- measuring ------------------------------------------------------------------
     double kineticEnergy() const;
@@ -82,6 +85,7 @@ public:
 
 private:
     void stepBodies(double dt);
+    std::optional<HealthIssue> checkHealth(double& strain) const;
     void syncBodyColliders();
 
     ParticleState state_;
@@ -96,6 +100,7 @@ private:
     HealthLimits limits_;
     CollisionStats stats_;
     std::optional<HealthIssue> issue_;
+    double lastStrain_ = 0.0;
     // scratch
     std::vector<Vec3> prevX_, prevV_, fscratch_;
 };

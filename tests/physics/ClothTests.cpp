@@ -97,6 +97,7 @@ TEST(HangingCloth, SettlesBelowPinsSymmetrically) {
     EXPECT_LT(lowest, leftPin.y() - 1.0);
     EXPECT_GT(lowest, leftPin.y() - 1.3);
     EXPECT_LT(w->maxStrain(), 0.3);
+    EXPECT_EQ(w->lastMaxStrain(), w->maxStrain()); // the health check's figure, same number
     EXPECT_LT(bench::mirrorAsymmetry(*w), 1e-4); // left/right symmetric about x = 0
 }
 
