@@ -2,8 +2,9 @@
 """Searches the bench's settings for docs/benchmarks.md (Python 3 standard library only).
 
 For a grid N: the smallest structural stiffness K (on a 5% ladder) that keeps the largest
-structural strain of `hang`, over the whole run, under 10%; then for each scenario the largest RK4 time step that stays
-healthy for the whole run (bisection to 1%). Prints one JSON object per finding.
+structural strain of `hang`, over the whole run, under 10%; then for each scenario the
+largest RK4 time step that stays healthy for the whole run (bisection to 1%). Prints one
+JSON object per finding.
 
 usage: scripts/bench-search.py N [--duration S] [--cli build/bin/telar-cli]
 """
