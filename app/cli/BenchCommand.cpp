@@ -154,7 +154,8 @@ void print(const BenchResult& r, bool json) {
 int runBench(const std::vector<std::string>& args) {
     ArgParser p(
         args,
-        {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads", "duration"},
+        {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads", "duration",
+         "substeps", "iterations", "long-range", "strain-limit"},
         {"json", "sweep"});
     if (!p.positional().empty())
         throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
@@ -173,6 +174,13 @@ int runBench(const std::vector<std::string>& args) {
     }
     cfg.stiffness = p.number("stiffness", cfg.stiffness, 0.0, 1e9, true);
     cfg.duration = p.number("duration", 2.0, 0.0, 1e6, true);
+    cfg.solver.substeps = p.integer("substeps", 0, 0, 10000);
+    cfg.solver.iterations = p.integer("iterations", 0, 0, 100000);
+    const std::string longRange = p.string("long-range", "on");
+    if (longRange != "on" && longRange != "off")
+        throw UsageError("--long-range: expected on or off, got '" + longRange + "'");
+    cfg.solver.longRange = longRange == "on";
+    cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
     const double dt = p.number("dt", bench::defaultTimeStep(cfg), 0.0, 10.0, true);
     const int repeat = p.integer("repeat", 1, 1, 1000);
     const int threads = p.integer("threads", 1, 1, 64);

@@ -11,6 +11,11 @@ namespace telar::bench {
 using namespace telar::physics;
 
 namespace {
+/// Implicit Euler is stable at any step; 1/60 s keeps its damping and its CG cost modest.
+constexpr double kImplicitTimeStep = 1.0 / 60.0;
+/// XPBD: a 60 Hz frame, cut into SolverSettings::substeps substeps.
+constexpr double kXpbdTimeStep = 1.0 / 60.0;
+
 ClothBuilder clothFor(const BenchConfig& c) {
     ClothBuilder b;
     b.name = c.scenario;
@@ -31,6 +36,10 @@ ClothBuilder clothFor(const BenchConfig& c) {
 } // namespace
 
 double defaultTimeStep(const BenchConfig& c) {
+    if (c.integrator == "implicit")
+        return kImplicitTimeStep;
+    if (c.integrator == "xpbd")
+        return kXpbdTimeStep;
     const double m = 1.0 / (static_cast<double>(c.grid) * c.grid);
     // Every particle has up to 4 structural, 4 shear and 4 bend springs: the effective
     // stiffness along one axis is about 2k + 2·0.5k·(1/2)·2 + 2·0.05k ≈ 3.1k.
@@ -69,10 +78,11 @@ std::unique_ptr<World> buildScenario(const BenchConfig& c) {
     }
     b.addTo(*w);
     w->addForce(std::make_unique<GravityForce>(Vec3(0, -9.81, 0)));
-    auto integ = makeIntegrator(c.integrator);
+    auto integ = makeIntegrator(c.integrator, c.solver);
     if (!integ)
         throw std::invalid_argument("--integrator: unknown '" + c.integrator + "'");
     w->setIntegrator(std::move(integ));
+    w->setStrainLimit(c.strainLimit);
     w->finalize();
     return w;
 }

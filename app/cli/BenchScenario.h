@@ -14,6 +14,8 @@ struct BenchConfig {
     double dt = 0.0;           ///< s; 0 = the scenario's default for (N, K, integrator)
     double stiffness = 2000.0; ///< structural k, N/m
     double duration = 2.0;     ///< simulated seconds
+    physics::SolverSettings solver; ///< substeps, iterations, long range (implicit, xpbd)
+    double strainLimit = 0.0;       ///< Provot strain limit after each step (0 = off)
 };
 
 /// Builds the world of a scenario: a 1 m × 1 m, 1 kg cloth of N×N particles.
@@ -22,8 +24,9 @@ struct BenchConfig {
 /// floor at y = -0.5. Gravity 9.81 m/s² in both.
 std::unique_ptr<physics::World> buildScenario(const BenchConfig& c);
 
-/// The default time step: a fraction of the explicit stability limit of the stiffest
-/// spring, 2/ω with ω = 2√(k/m) for a particle between two springs.
+/// The default time step. Explicit integrators: a fraction of the explicit stability
+/// limit of the stiffest spring, 2/ω with ω = 2√(k/m) for a particle between two
+/// springs. Implicit Euler and XPBD are unconditionally stable: a frame-sized step.
 double defaultTimeStep(const BenchConfig& c);
 
 } // namespace telar::bench

@@ -2,13 +2,17 @@
 add_library(telar_physics STATIC
     ClothBuilder.cpp
     Colliders.cpp
+    ConstraintColoring.cpp
     Force.cpp
+    ImplicitEuler.cpp
     Integrators.cpp
     Normals.cpp
     Parallel.cpp
     SpringSet.cpp
     StandardForces.cpp
+    StrainLimiter.cpp
     World.cpp
+    XpbdSolver.cpp
 )
 target_include_directories(telar_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(telar_physics PUBLIC Eigen3::Eigen)

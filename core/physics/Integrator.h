@@ -1,5 +1,7 @@
 #pragma once
+#include "Cloth.h"
 #include "ParticleState.h"
+#include "SolverSettings.h"
 
 #include <memory>
 #include <span>
@@ -8,6 +10,7 @@
 namespace telar::physics {
 
 struct JacobianBlocks;
+class SpringSet;
 
 /// What an integrator integrates: accelerations a(x, v, t) of all particles. Pinned
 /// particles (inverse mass 0) always get a = 0.
@@ -18,6 +21,22 @@ public:
     /// Forces (not accelerations) and their Jacobians, for implicit solvers.
     virtual void forces(const StateView& s, std::span<Vec3> f) = 0;
     virtual void jacobians(const StateView& s, JacobianBlocks& j) = 0;
+
+    // --- optional structure, for solvers that treat springs and contacts themselves --
+    /// The springs, for solvers that use them directly (implicit: assembled Jacobians;
+    /// XPBD: as distance constraints). nullptr: forces() is all there is.
+    virtual const SpringSet* springSet() const { return nullptr; }
+    /// Forces and Jacobians of everything except springSet() (gravity, drag, wind, ...).
+    /// The defaults are right when springSet() is nullptr.
+    virtual void externalForces(const StateView& s, std::span<Vec3> f) { forces(s, f); }
+    virtual void externalJacobians(const StateView& s, JacobianBlocks& j) { jacobians(s, j); }
+    /// Cloth grids (rest layout), e.g. for long-range attachments.
+    virtual std::span<const Cloth> clothTopology() const { return {}; }
+    /// Collision constraints inside a step, for integrators whose handlesCollisions() is
+    /// true: obstacles are placed as they are at fraction `alpha` in (0, 1] of the current
+    /// step; prevX are the positions at the start of the substep of length h.
+    virtual void collide(ParticleState& /*s*/, std::span<const Vec3> /*prevX*/, double /*h*/,
+                         double /*alpha*/) {}
 };
 
 /// Advances a ParticleState by one step h. Implementations keep their scratch buffers.
@@ -26,10 +45,15 @@ public:
     virtual ~Integrator() = default;
     virtual std::string id() const = 0;
     virtual void step(ParticleState& s, double t, double h, DynamicSystem& sys) = 0;
+    /// true: step() applies the system's colliders itself (per substep) through
+    /// DynamicSystem::collide(); the world still runs them once after the step.
+    virtual bool handlesCollisions() const { return false; }
 };
 
-/// "euler", "symplectic", "verlet", "rk4"; nullptr for an unknown id.
-std::unique_ptr<Integrator> makeIntegrator(const std::string& id);
+/// "euler", "symplectic", "verlet", "rk4", "implicit", "xpbd"; nullptr for an unknown id.
+/// `settings` tunes the solvers that have knobs (substeps, iterations, long range).
+std::unique_ptr<Integrator> makeIntegrator(const std::string& id,
+                                           const SolverSettings& settings = {});
 /// The ids makeIntegrator() knows, for messages.
 std::span<const char* const> integratorIds();
 

@@ -1,5 +1,8 @@
 #include "Integrator.h"
 
+#include "ImplicitEuler.h"
+#include "XpbdSolver.h"
+
 #include "Parallel.h"
 
 #include <array>
@@ -7,7 +10,8 @@
 namespace telar::physics {
 
 namespace {
-constexpr std::array<const char*, 4> kIds = {"euler", "symplectic", "verlet", "rk4"};
+constexpr std::array<const char*, 6> kIds = {"euler",    "symplectic", "verlet",
+                                             "rk4",      "implicit",   "xpbd"};
 
 StateView view(const std::vector<Vec3>& x, const std::vector<Vec3>& v, const ParticleState& s,
                double t) {
@@ -19,7 +23,7 @@ std::span<const char* const> integratorIds() {
     return kIds;
 }
 
-std::unique_ptr<Integrator> makeIntegrator(const std::string& id) {
+std::unique_ptr<Integrator> makeIntegrator(const std::string& id, const SolverSettings& settings) {
     if (id == "euler")
         return std::make_unique<ExplicitEuler>();
     if (id == "symplectic")
@@ -28,6 +32,10 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& id) {
         return std::make_unique<VelocityVerlet>();
     if (id == "rk4")
         return std::make_unique<RungeKutta4>();
+    if (id == "implicit")
+        return std::make_unique<ImplicitEuler>(settings);
+    if (id == "xpbd")
+        return std::make_unique<XpbdSolver>(settings);
     return nullptr;
 }
 

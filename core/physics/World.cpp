@@ -73,6 +73,39 @@ void World::forces(const StateView& s, std::span<Vec3> f) {
             force->accumulate(s, ctx, f);
 }
 
+void World::externalForces(const StateView& s, std::span<Vec3> f) {
+    const std::size_t n = s.x.size();
+    std::fill(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(n), Vec3::Zero());
+    const ForceContext ctx{cloths_};
+    for (const auto& force : forces_)
+        if (force->isActive())
+            force->accumulate(s, ctx, f);
+}
+
+void World::externalJacobians(const StateView& s, JacobianBlocks& j) {
+    j.clear();
+    const ForceContext ctx{cloths_};
+    for (const auto& force : forces_)
+        if (force->isActive() && force->hasJacobians())
+            force->addJacobians(s, ctx, j);
+}
+
+void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) {
+    // Bodies were stepped before the particles: place their spheres where they are at
+    // this fraction of the step.
+    for (const auto& c : colliders_)
+        if (auto* sc = dynamic_cast<SphereCollider*>(c.get()))
+            if (sc->bodyIndex >= 0 && sc->bodyIndex < static_cast<int>(bodies_.size()) &&
+                static_cast<std::size_t>(sc->bodyIndex) < bodyStartX_.size()) {
+                const Body& b = bodies_[sc->bodyIndex];
+                sc->center = bodyStartX_[sc->bodyIndex] + alpha * (b.x - bodyStartX_[sc->bodyIndex]);
+                sc->velocity = b.v;
+                sc->radius = b.radius;
+            }
+    for (const auto& c : colliders_)
+        c->apply(s, prevX, h, stats_);
+}
+
 void World::acceleration(const StateView& s, std::span<Vec3> a) {
     forces(s, a);
     const std::size_t n = s.x.size();
@@ -143,9 +176,14 @@ std::optional<HealthIssue> World::step(double dt) {
     prevV_ = state_.v;
     const std::vector<Body> prevBodies = bodies_;
 
-    integrator_->step(state_, t_, dt, *this);
+    bodyStartX_.resize(bodies_.size());
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+        bodyStartX_[b] = bodies_[b].x;
     stepBodies(dt);
+    integrator_->step(state_, t_, dt, *this);
     syncBodyColliders();
+    if (strainLimit_ > 0.0)
+        limiter_.apply(state_, springs_, cloths_, strainLimit_, dt, strainSweeps_);
     stats_.contacts = 0;
     for (const auto& c : colliders_)
         c->apply(state_, prevX_, dt, stats_);

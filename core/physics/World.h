@@ -7,6 +7,7 @@
 #include "Integrator.h"
 #include "ParticleState.h"
 #include "SpringSet.h"
+#include "StrainLimiter.h"
 
 #include <memory>
 #include <optional>
@@ -17,8 +18,10 @@ namespace telar::physics {
 /// Everything that is simulated: cloths (ranges of one ParticleState), their springs,
 /// force fields, colliders, rigid sphere bodies, the integrator and the clock.
 ///
-/// One step: integrate particles (springs + forces), integrate bodies, sync body
-/// spheres, apply colliders, then check health. A failed health check restores the
+/// One step: integrate bodies (one-way coupled, so they may go first), integrate
+/// particles (springs + forces; an integrator that handlesCollisions() also collides per
+/// substep, against the bodies interpolated over the step), sync body spheres, limit
+/// strain (Provot 1995, when strainLimit() > 0), apply colliders, then check health. A failed health check restores the
 /// state from before the step, so positions handed out are never garbage.
 class World final : public DynamicSystem {
 public:
@@ -58,6 +61,13 @@ public:
     HealthLimits& healthLimits() { return limits_; }
     const CollisionStats& collisionStats() const { return stats_; }
     void resetCollisionStats() { stats_ = {}; }
+    /// Strain limiting after each step (Provot 1995): structural springs are kept within
+    /// (1 + limit) × rest length by up to `sweeps` correction sweeps. 0 = off.
+    void setStrainLimit(double limit, int sweeps = 10) {
+        strainLimit_ = limit > 0.0 ? limit : 0.0;
+        strainSweeps_ = sweeps > 0 ? sweeps : 1;
+    }
+    double strainLimit() const { return strainLimit_; }
 
     // --- running --------------------------------------------------------------------
     /// Advances by dt. On failure the state is left as it was before the step, time is
@@ -79,6 +89,11 @@ public:
     void acceleration(const StateView& s, std::span<Vec3> a) override;
     void forces(const StateView& s, std::span<Vec3> f) override;
     void jacobians(const StateView& s, JacobianBlocks& j) override;
+    const SpringSet* springSet() const override { return &springs_; }
+    void externalForces(const StateView& s, std::span<Vec3> f) override;
+    void externalJacobians(const StateView& s, JacobianBlocks& j) override;
+    std::span<const Cloth> clothTopology() const override { return cloths_; }
+    void collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) override;
 
 private:
     void stepBodies(double dt);
@@ -96,6 +111,10 @@ private:
     HealthLimits limits_;
     CollisionStats stats_;
     std::optional<HealthIssue> issue_;
+    double strainLimit_ = 0.0; ///< 0 = off; 0.1 = structural springs ≤ 110 % of rest
+    int strainSweeps_ = 10;
+    StrainLimiter limiter_;
+    std::vector<Vec3> bodyStartX_; ///< body centres at the start of the step, m
     // scratch
     std::vector<Vec3> prevX_, prevV_, fscratch_;
 };

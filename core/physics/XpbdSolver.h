@@ -1,0 +1,76 @@
+#pragma once
+#include "ConstraintColoring.h"
+#include "Integrator.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace telar::physics {
+
+/// Extended position-based dynamics: Macklin, Müller & Chentanez 2016, "XPBD:
+/// Position-Based Simulation of Compliant Constrained Dynamics", run as many substeps of
+/// one iteration each (Macklin et al. 2019, "Small Steps in Physics Simulation").
+///
+/// Every spring of the world becomes a distance constraint C = |x_b - x_a| - L0 with
+/// compliance α = 1/k. That mapping is exact, not a tuning: XPBD minimises
+/// ½ α⁻¹ C² = ½ k (|d| - L0)², the very potential of the Hooke spring, so a scene means
+/// the same cloth whichever solver runs it (converged, XPBD is implicit Euler on these
+/// springs). The spring damping c (N·s/m along the axis) is the constraint damping β of
+/// Macklin 2016 eq. 26, γ = α̃ β̃ / h = c / (k h). Few iterations leave the solve
+/// unconverged, which makes the cloth softer, never stiffer; substeps fix that cheaply.
+///
+/// Optional long-range attachments (Kim, Chentanez & Müller 2012, "Long Range
+/// Attachments"): each free particle of a cloth with pins may not get farther from its
+/// nearest pin than their distance in the rest cloth (a unilateral, hard constraint),
+/// which removes the rubbery stretch of a hanging cloth at no iteration cost.
+///
+/// Collisions run per substep through DynamicSystem::collide(). Constraints are
+/// projected colour by colour (ConstraintColoring); a colour's constraints share no
+/// particle and run in parallel, so results are bit-identical for any thread count.
+class XpbdSolver final : public Integrator {
+public:
+    explicit XpbdSolver(const SolverSettings& s = {});
+    std::string id() const override { return "xpbd"; }
+    void step(ParticleState& s, double t, double h, DynamicSystem& sys) override;
+    bool handlesCollisions() const override { return true; }
+
+    int substeps() const { return substeps_; }
+    int iterations() const { return iterations_; }
+
+private:
+    /// One distance constraint in colour order; 40 bytes.
+    struct Constraint {
+        Index a, b;
+        double rest;     ///< L0, m
+        double alphaT;   ///< α̃ = α / h² = 1 / (k h²), for the current substep
+        double gamma;    ///< γ = α β / h = c / (k h)
+        double invDenom; ///< 1 / ((1 + γ)(w_a + w_b) + α̃), 0 when both ends are pinned
+    };
+    /// A long-range attachment of a particle to a pin; 16 bytes.
+    struct Tether {
+        Index particle, pin;
+        double maxDistance; ///< m
+    };
+
+    void rebuild(const ParticleState& s, const SpringSet& springs, std::span<const Cloth> cloths);
+    bool topologyChanged(const ParticleState& s, const SpringSet& springs) const;
+    void buildTethers(const ParticleState& s, std::span<const Cloth> cloths);
+    void refreshParams(const SpringSet& springs, const ParticleState& s, double h);
+    void project(ParticleState& s);
+
+    int substeps_;
+    int iterations_;
+    bool longRange_;
+    double tetherSlack_;
+
+    std::vector<Constraint> cons_;     // in colour order
+    std::vector<Index> springOf_;      // spring index of cons_[k]
+    std::vector<Index> colourStart_;   // colour c is cons_[colourStart_[c] .. [c+1])
+    std::vector<double> lambda_;       // per constraint, reset each substep
+    std::vector<Tether> tethers_;
+    std::vector<std::uint8_t> pinned_; // pin pattern the tethers were built for
+    std::size_t particleCount_ = 0;
+    std::vector<Vec3> xPrev_, f_;
+};
+
+} // namespace telar::physics
