@@ -4,6 +4,7 @@
 #include "SpringSet.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -13,6 +14,10 @@ namespace {
 /// Below this many constraints a sweep runs on one thread: a colour then holds too few
 /// constraints to pay for a barrier.
 constexpr std::size_t kXpbdParallelThreshold = 8192;
+/// Pins each particle is tethered to. Two, not one: with a single nearest pin, the
+/// particles either side of the line halfway between two pins are pulled towards
+/// different pins, which tears the cloth apart along that line.
+constexpr std::size_t kTethersPerParticle = 2; // Tether::pin holds two
 } // namespace
 
 XpbdSolver::XpbdSolver(const SolverSettings& s)
@@ -31,9 +36,26 @@ void XpbdSolver::rebuild(const ParticleState& s, const SpringSet& springs,
         a[k] = springs.endA(k);
         b[k] = springs.endB(k);
     }
-    const ConstraintColoring col = ConstraintColoring::build(a, b, s.size(), cloths);
-    springOf_ = col.order;
-    colourStart_ = col.start;
+    // Each family is coloured on its own and swept in the order bend, shear, structural:
+    // the constraints projected last are the best satisfied at the end of a sweep, and
+    // the structural ones are the stretch the eye (and the strain limit) cares about.
+    springOf_.clear();
+    colourStart_.assign(1, 0);
+    for (SpringKind kind : {SpringKind::Bend, SpringKind::Shear, SpringKind::Structural}) {
+        std::vector<Index> fa, fb, which;
+        for (std::size_t k = 0; k < m; ++k)
+            if (springs.kind(k) == kind) {
+                fa.push_back(a[k]);
+                fb.push_back(b[k]);
+                which.push_back(static_cast<Index>(k));
+            }
+        const ConstraintColoring col = ConstraintColoring::build(fa, fb, s.size(), cloths);
+        for (std::size_t c = 0; c < col.colours(); ++c) {
+            for (Index q = col.start[c]; q < col.start[c + 1]; ++q)
+                springOf_.push_back(which[col.order[q]]);
+            colourStart_.push_back(static_cast<Index>(springOf_.size()));
+        }
+    }
     cons_.resize(m);
     for (std::size_t k = 0; k < m; ++k) {
         const Index sp = springOf_[k];
@@ -67,19 +89,28 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
                 const Index p = c.global(i, j);
                 if (pinned_[p])
                     continue;
-                long best = std::numeric_limits<long>::max();
-                std::pair<int, int> at{0, 0};
-                for (auto [pi, pj] : pins) {
+                // The nearest kTethersPerParticle pins, nearest first (ties by index).
+                std::array<std::pair<long, std::size_t>, kTethersPerParticle> best;
+                best.fill({std::numeric_limits<long>::max(), 0});
+                for (std::size_t q = 0; q < pins.size(); ++q) {
+                    const auto [pi, pj] = pins[q];
                     const long d2 = static_cast<long>(pi - i) * (pi - i) +
                                     static_cast<long>(pj - j) * (pj - j);
-                    if (d2 < best) {
-                        best = d2;
-                        at = {pi, pj};
-                    }
+                    std::pair<long, std::size_t> cand{d2, q};
+                    for (auto& slot : best)
+                        if (cand < slot)
+                            std::swap(cand, slot);
                 }
-                const double dist = std::sqrt(static_cast<double>(best)) * c.spacing;
-                tethers_.push_back(Tether{p, c.global(at.first, at.second),
-                                          dist * (1.0 + tetherSlack_)});
+                if (best[1].first == std::numeric_limits<long>::max())
+                    best[1] = best[0];
+                Tether t{p, {}, {}};
+                for (std::size_t q = 0; q < kTethersPerParticle; ++q) {
+                    const auto [pi, pj] = pins[best[q].second];
+                    t.pin[q] = c.global(pi, pj);
+                    t.maxDistance[q] = std::sqrt(static_cast<double>(best[q].first)) *
+                                       c.spacing * (1.0 + tetherSlack_);
+                }
+                tethers_.push_back(t);
             }
     }
 }
@@ -133,10 +164,12 @@ void XpbdSolver::project(ParticleState& s) {
     // Kim et al. 2012: the particle is pulled back onto the sphere around its pin.
     auto tether = [=](std::size_t k) {
         const Tether& t = teth[k];
-        const Vec3 d = x[t.particle] - x[t.pin];
-        const double len2 = d.squaredNorm();
-        if (len2 > t.maxDistance * t.maxDistance)
-            x[t.particle] = x[t.pin] + (t.maxDistance / std::sqrt(len2)) * d;
+        for (int q = 0; q < 2; ++q) {
+            const Vec3 d = x[t.particle] - x[t.pin[q]];
+            const double len2 = d.squaredNorm();
+            if (len2 > t.maxDistance[q] * t.maxDistance[q])
+                x[t.particle] = x[t.pin[q]] + (t.maxDistance[q] / std::sqrt(len2)) * d;
+        }
     };
 
     [[maybe_unused]] const bool parallel =
@@ -147,24 +180,24 @@ void XpbdSolver::project(ParticleState& s) {
 #pragma omp parallel if (parallel) num_threads(threadCount())
     {
         for (int it = 0; it < iterations; ++it) {
+#pragma omp for schedule(static)
+            for (std::size_t k = 0; k < nt; ++k)
+                tether(k);
             for (std::size_t c = 0; c < colours; ++c) {
                 const std::size_t b = cstart[c], e = cstart[c + 1];
 #pragma omp for schedule(static)
                 for (std::size_t k = b; k < e; ++k)
                     solve(k);
             }
-#pragma omp for schedule(static)
-            for (std::size_t k = 0; k < nt; ++k)
-                tether(k);
         }
     }
 #else
     for (int it = 0; it < iterations; ++it) {
+        for (std::size_t k = 0; k < nt; ++k)
+            tether(k);
         for (std::size_t c = 0; c < colours; ++c)
             for (std::size_t k = cstart[c]; k < cstart[c + 1]; ++k)
                 solve(k);
-        for (std::size_t k = 0; k < nt; ++k)
-            tether(k);
     }
 #endif
 }

@@ -46,10 +46,13 @@ private:
         double gamma;    ///< γ = α β / h = c / (k h)
         double invDenom; ///< 1 / ((1 + γ)(w_a + w_b) + α̃), 0 when both ends are pinned
     };
-    /// A long-range attachment of a particle to a pin; 16 bytes.
+    /// Long-range attachments of one particle to its two nearest pins (the same pin
+    /// twice when the cloth has one); one item per particle, so items run in parallel.
+    /// 32 bytes.
     struct Tether {
-        Index particle, pin;
-        double maxDistance; ///< m
+        Index particle;
+        Index pin[2];
+        double maxDistance[2]; ///< m
     };
 
     void rebuild(const ParticleState& s, const SpringSet& springs, std::span<const Cloth> cloths);
