@@ -4,6 +4,7 @@
 #include "BenchScenario.h"
 #include "physics/ClothBuilder.h"
 #include "physics/Parallel.h"
+#include "physics/XpbdSolver.h"
 
 #include <algorithm>
 #include <chrono>
@@ -38,6 +39,7 @@ struct BenchResult {
     std::string issue;
     int threads = 1;
     int repeats = 1;
+    int substeps = 0; ///< XPBD substeps actually used (0 = not a substepping solver)
 };
 
 double peakRssMiB() {
@@ -66,6 +68,8 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
     r.dt = dt;
     auto world = bench::buildScenario(cfg);
     r.particles = world->state().size();
+    if (const auto* x = dynamic_cast<const XpbdSolver*>(&world->integrator()))
+        r.substeps = x->substeps();
     r.springs = world->springs().size();
     const auto steps = static_cast<std::size_t>(std::ceil(cfg.duration / dt - 1e-9));
     double penetration = 0;
@@ -122,7 +126,10 @@ void print(const BenchResult& r, bool json) {
         os << "{\"scenario\":\"" << r.config.scenario << "\",\"grid\":" << r.config.grid
            << ",\"integrator\":\"" << r.config.integrator << "\",\"particles\":" << r.particles
            << ",\"springs\":" << r.springs << ",\"dt\":" << r.dt << ",\"steps\":" << r.steps
-           << ",\"stiffness\":" << r.config.stiffness << ",\"threads\":" << r.threads
+           << ",\"stiffness\":" << r.config.stiffness << ",\"substeps\":" << r.substeps
+           << ",\"iterations\":" << r.config.solver.iterations
+           << ",\"long_range\":" << (r.config.solver.longRange ? "true" : "false")
+           << ",\"strain_limit\":" << r.config.strainLimit << ",\"threads\":" << r.threads
            << ",\"repeats\":" << r.repeats << ",\"wall_per_sim_s\":" << r.wallPerSimSecond
            << ",\"particle_steps_per_s\":" << r.particleStepsPerSecond
            << ",\"peak_rss_mib\":" << r.peakRssMiB << ",\"lowest_y\":" << r.lowestY
@@ -136,7 +143,12 @@ void print(const BenchResult& r, bool json) {
     } else {
         os << r.config.scenario << " N=" << r.config.grid << " " << r.config.integrator
            << " particles=" << r.particles << " springs=" << r.springs << " dt=" << r.dt
-           << " steps=" << r.steps << " k=" << r.config.stiffness << " threads=" << r.threads
+           << " steps=" << r.steps << " k=" << r.config.stiffness;
+        if (r.substeps > 0)
+            os << " substeps=" << r.substeps;
+        if (r.config.strainLimit > 0)
+            os << " strain_limit=" << r.config.strainLimit;
+        os << " threads=" << r.threads
            << " wall/sim=" << r.wallPerSimSecond << " particle-steps/s=" << r.particleStepsPerSecond
            << " peakRSS=" << r.peakRssMiB << "MiB"
            << " lowest_y=" << r.lowestY << " stretch=" << r.stretch << " max_strain=" << r.maxStrain
@@ -147,6 +159,78 @@ void print(const BenchResult& r, bool json) {
             os << " (" << r.issue << ")";
     }
     std::cout << os.str() << std::endl;
+}
+
+/// Runs cfg `repeat` times and keeps the median wall time and rate.
+BenchResult runRepeated(const BenchConfig& cfg, double dt, int repeat, int threads) {
+    std::vector<BenchResult> runs;
+    for (int r = 0; r < repeat; ++r)
+        runs.push_back(runOnce(cfg, dt));
+    std::vector<double> walls, rates;
+    for (const auto& r : runs) {
+        walls.push_back(r.wallPerSimSecond);
+        rates.push_back(r.particleStepsPerSecond);
+    }
+    std::sort(walls.begin(), walls.end());
+    std::sort(rates.begin(), rates.end());
+    BenchResult out = runs.back();
+    out.wallPerSimSecond = walls[walls.size() / 2];
+    out.particleStepsPerSecond = rates[rates.size() / 2];
+    out.peakRssMiB = peakRssMiB();
+    out.threads = threads;
+    out.repeats = repeat;
+    return out;
+}
+
+/// Rows predicted to take longer than this (all repeats) are skipped in a sweep, s.
+constexpr double kSweepBudgetSeconds = 60.0;
+
+/// The sweep: for N = 32..256, both scenarios, every solver at settings that keep it
+/// healthy (explicit ones at their default step, implicit at 1/60 s, XPBD at 1/60 s with
+/// 2..16 substeps): wall time per simulated second against stretch, the Pareto front.
+int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
+    struct Variant {
+        std::string integrator;
+        int substeps;
+    };
+    const std::vector<Variant> variants = {{"symplectic", 0}, {"rk4", 0},  {"implicit", 0},
+                                           {"xpbd", 2},       {"xpbd", 4}, {"xpbd", 8},
+                                           {"xpbd", 16}};
+    bool allHealthy = true;
+    for (int grid : {32, 64, 128, 256})
+        for (const char* scenario : {"hang", "drop"})
+            for (const Variant& var : variants) {
+                BenchConfig cfg = base;
+                cfg.grid = grid;
+                cfg.scenario = scenario;
+                cfg.integrator = var.integrator;
+                cfg.solver.substeps = var.substeps;
+                const double dt = bench::defaultTimeStep(cfg);
+                // Predict from a short probe run of a few steps (with a 20 % margin).
+                BenchConfig probe = cfg;
+                probe.duration = std::min(cfg.duration, 12.0 * dt);
+                const BenchResult pr = runOnce(probe, dt);
+                const double predicted = 1.2 * pr.wallPerSimSecond * cfg.duration * repeat;
+                if (predicted > kSweepBudgetSeconds) {
+                    std::ostringstream os;
+                    if (json)
+                        os << "{\"scenario\":\"" << scenario << "\",\"grid\":" << grid
+                           << ",\"integrator\":\"" << var.integrator
+                           << "\",\"substeps\":" << var.substeps << ",\"dt\":" << dt
+                           << ",\"skipped\":true,\"predicted_wall_s\":" << predicted << "}";
+                    else
+                        os << scenario << " N=" << grid << " " << var.integrator
+                           << (var.substeps ? " substeps=" + std::to_string(var.substeps) : "")
+                           << " dt=" << dt << " skipped (predicted " << predicted
+                           << " s > " << kSweepBudgetSeconds << " s)";
+                    std::cout << os.str() << std::endl;
+                    continue;
+                }
+                const BenchResult r = runRepeated(cfg, dt, repeat, threads);
+                allHealthy = allHealthy && r.healthy;
+                print(r, json);
+            }
+    return allHealthy ? 0 : 3;
 }
 
 } // namespace
@@ -181,31 +265,15 @@ int runBench(const std::vector<std::string>& args) {
         throw UsageError("--long-range: expected on or off, got '" + longRange + "'");
     cfg.solver.longRange = longRange == "on";
     cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
-    const double dt = p.number("dt", bench::defaultTimeStep(cfg), 0.0, 10.0, true);
     const int repeat = p.integer("repeat", 1, 1, 1000);
     const int threads = p.integer("threads", 1, 1, 64);
     const bool json = p.flag("json");
-    if (p.flag("sweep"))
-        throw UsageError("--sweep: not available yet (comes with the implicit and XPBD solvers)");
     setThreadCount(threads);
+    if (p.flag("sweep"))
+        return runSweep(cfg, repeat, threads, json);
 
-    std::vector<BenchResult> runs;
-    for (int r = 0; r < repeat; ++r)
-        runs.push_back(runOnce(cfg, dt));
-    std::vector<double> walls;
-    for (const auto& r : runs)
-        walls.push_back(r.wallPerSimSecond);
-    std::sort(walls.begin(), walls.end());
-    BenchResult out = runs.back();
-    out.wallPerSimSecond = walls[walls.size() / 2];
-    std::vector<double> rates;
-    for (const auto& r : runs)
-        rates.push_back(r.particleStepsPerSecond);
-    std::sort(rates.begin(), rates.end());
-    out.particleStepsPerSecond = rates[rates.size() / 2];
-    out.peakRssMiB = peakRssMiB();
-    out.threads = threads;
-    out.repeats = repeat;
+    const double dt = p.number("dt", bench::defaultTimeStep(cfg), 0.0, 10.0, true);
+    const BenchResult out = runRepeated(cfg, dt, repeat, threads);
     print(out, json);
     return out.healthy ? 0 : 3;
 }

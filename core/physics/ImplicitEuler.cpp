@@ -11,6 +11,8 @@ namespace telar::physics {
 namespace {
 /// Rows per chunk of a reduction: fixed, so sums are thread-count independent.
 constexpr std::size_t kChunk = 512;
+/// Absolute CG floor: a mass-weighted RMS velocity error of this much is good enough, m/s.
+constexpr double kVelocityTolerance = 1e-4;
 } // namespace
 
 ImplicitEuler::ImplicitEuler(const SolverSettings& s)
@@ -181,7 +183,10 @@ void ImplicitEuler::step(ParticleState& s, double t, double h, DynamicSystem& sy
 
     // Right-hand side b = h (f₀ + h ∂f/∂x v₀), filtered; preconditioner P = diag⁻¹.
     b_.resize(n);
-    dv_.assign(n, Vec3::Zero());
+    // Warm start from the previous step's Δv (a steady fall or rest repeats it); the
+    // filter keeps pinned particles at Δv = 0.
+    if (dv_.size() != n)
+        dv_.assign(n, Vec3::Zero());
     r_.resize(n);
     c_.resize(n);
     q_.resize(n);
@@ -207,20 +212,35 @@ void ImplicitEuler::step(ParticleState& s, double t, double h, DynamicSystem& sy
             if (free_[p])
                 b_[p] += h2 * extKv[p];
 
-    // Modified PCG (Baraff & Witkin §5.3) with Δv₀ = z = 0 (pinned keep their velocity).
+    // Modified PCG (Baraff & Witkin §5.3), started from the warm Δv; z = 0 (pinned
+    // particles keep their velocity).
     auto precondition = [&](const std::vector<Vec3>& in, std::vector<Vec3>& out) {
         TELAR_PARALLEL_FOR(n)
         for (std::size_t p = 0; p < n; ++p)
             out[p] = precon_[p] * in[p];
     };
+    for (std::size_t p = 0; p < n; ++p)
+        if (!free_[p])
+            dv_[p].setZero();
     precondition(b_, z_);
     const double delta0 = dot(b_, z_);
-    r_ = b_; // r = S(b - A Δv) with Δv = 0
+    multiply(dv_, q_);
+    TELAR_PARALLEL_FOR(n)
+    for (std::size_t p = 0; p < n; ++p)
+        r_[p] = b_[p] - q_[p]; // S(b - A Δv): multiply() already zeroes pinned rows
     precondition(r_, c_);
     double deltaNew = dot(r_, c_);
+    // Stop at the relative tolerance, or once rᵀPr ≈ Σ mᵢ|eᵢ|² (e the velocity error)
+    // is below the absolute floor: a cloth at rest has a tiny b, and chasing a relative
+    // tolerance of it costs iterations that change nothing visible.
+    double mass = 0.0;
+    for (std::size_t p = 0; p < n; ++p)
+        if (free_[p])
+            mass += 1.0 / s.invMass[p];
+    const double floor2 = mass * kVelocityTolerance * kVelocityTolerance;
     const double eps2 = tolerance_ * tolerance_;
     int it = 0;
-    while (it < maxIterations_ && deltaNew > eps2 * delta0 && delta0 > 0.0) {
+    while (it < maxIterations_ && deltaNew > std::max(eps2 * delta0, floor2)) {
         multiply(c_, q_);
         const double cq = dot(c_, q_);
         if (!(cq > 0.0))
