@@ -148,9 +148,9 @@ void print(const BenchResult& r, bool json) {
             os << " substeps=" << r.substeps;
         if (r.config.strainLimit > 0)
             os << " strain_limit=" << r.config.strainLimit;
-        os << " threads=" << r.threads
-           << " wall/sim=" << r.wallPerSimSecond << " particle-steps/s=" << r.particleStepsPerSecond
-           << " peakRSS=" << r.peakRssMiB << "MiB"
+        os << " threads=" << r.threads << " wall/sim=" << r.wallPerSimSecond
+           << " particle-steps/s=" << r.particleStepsPerSecond << " peakRSS=" << r.peakRssMiB
+           << "MiB"
            << " lowest_y=" << r.lowestY << " stretch=" << r.stretch << " max_strain=" << r.maxStrain
            << " penetration=" << r.penetration << " overshoot=" << r.overshoot
            << " asymmetry=" << r.asymmetry << " KE=" << r.kineticEnergy
@@ -221,8 +221,8 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
                     else
                         os << scenario << " N=" << grid << " " << var.integrator
                            << (var.substeps ? " substeps=" + std::to_string(var.substeps) : "")
-                           << " dt=" << dt << " skipped (predicted " << predicted
-                           << " s > " << kSweepBudgetSeconds << " s)";
+                           << " dt=" << dt << " skipped (predicted " << predicted << " s > "
+                           << kSweepBudgetSeconds << " s)";
                     std::cout << os.str() << std::endl;
                     continue;
                 }
@@ -236,11 +236,10 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
 } // namespace
 
 int runBench(const std::vector<std::string>& args) {
-    ArgParser p(
-        args,
-        {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads", "duration",
-         "substeps", "iterations", "long-range", "strain-limit"},
-        {"json", "sweep"});
+    ArgParser p(args,
+                {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
+                 "duration", "substeps", "iterations", "long-range", "strain-limit"},
+                {"json", "sweep"});
     if (!p.positional().empty())
         throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
     BenchConfig cfg;

@@ -11,9 +11,9 @@ struct BenchConfig {
     std::string scenario = "hang"; ///< "hang" or "drop"
     int grid = 32;                 ///< N: N×N particles
     std::string integrator = "rk4";
-    double dt = 0.0;           ///< s; 0 = the scenario's default for (N, K, integrator)
-    double stiffness = 2000.0; ///< structural k, N/m
-    double duration = 2.0;     ///< simulated seconds
+    double dt = 0.0;                ///< s; 0 = the scenario's default for (N, K, integrator)
+    double stiffness = 2000.0;      ///< structural k, N/m
+    double duration = 2.0;          ///< simulated seconds
     physics::SolverSettings solver; ///< substeps, iterations, long range (implicit, xpbd)
     double strainLimit = 0.0;       ///< Provot strain limit after each step (0 = off)
 };

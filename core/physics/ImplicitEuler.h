@@ -45,10 +45,10 @@ private:
     std::vector<Index> rowStart_, col_, spr_;
     std::vector<Index> endA_, endB_;
     // Values, refreshed every step.
-    std::vector<Mat3> diag_;   ///< A_pp
-    std::vector<Mat3> off_;    ///< per spring: A_ab = A_ba = -(h ∂f/∂v + h² ∂f/∂x) block
-    std::vector<Mat3> precon_; ///< inverse diagonal blocks (0 for pinned)
-    std::vector<Vec3> kv_;     ///< per spring: ∂f_a/∂x_b (v_b - v_a)
+    std::vector<Mat3> diag_;    ///< A_pp
+    std::vector<Mat3> off_;     ///< per spring: A_ab = A_ba = -(h ∂f/∂v + h² ∂f/∂x) block
+    std::vector<Mat3> precon_;  ///< inverse diagonal blocks (0 for pinned)
+    std::vector<Vec3> kv_;      ///< per spring: ∂f_a/∂x_b (v_b - v_a)
     std::vector<Block3> extra_; ///< off-diagonal blocks of other forces (A entries)
     std::vector<std::uint8_t> free_; ///< 1 = free, 0 = pinned (S = 0)
     JacobianBlocks ext_;

@@ -10,8 +10,8 @@
 namespace telar::physics {
 
 namespace {
-constexpr std::array<const char*, 6> kIds = {"euler",    "symplectic", "verlet",
-                                             "rk4",      "implicit",   "xpbd"};
+constexpr std::array<const char*, 6> kIds = {"euler", "symplectic", "verlet",
+                                             "rk4",   "implicit",   "xpbd"};
 
 StateView view(const std::vector<Vec3>& x, const std::vector<Vec3>& v, const ParticleState& s,
                double t) {

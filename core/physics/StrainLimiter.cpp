@@ -44,8 +44,7 @@ std::size_t StrainLimiter::apply(ParticleState& s, const SpringSet& springs,
         std::size_t fixes = 0; // an integer sum: exact in any order
         for (std::size_t c = 0; c + 1 < colourStart_.size(); ++c) {
             const std::size_t b = colourStart_[c], e = colourStart_[c + 1];
-            [[maybe_unused]] const bool parallel =
-                e - b >= kParallelThreshold && threadCount() > 1;
+            [[maybe_unused]] const bool parallel = e - b >= kParallelThreshold && threadCount() > 1;
 #if defined(TELAR_HAVE_OPENMP)
 #pragma omp parallel for schedule(static) reduction(+ : fixes) if (parallel)                     \
     num_threads(threadCount())

@@ -98,7 +98,8 @@ void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, dou
             if (sc->bodyIndex >= 0 && sc->bodyIndex < static_cast<int>(bodies_.size()) &&
                 static_cast<std::size_t>(sc->bodyIndex) < bodyStartX_.size()) {
                 const Body& b = bodies_[sc->bodyIndex];
-                sc->center = bodyStartX_[sc->bodyIndex] + alpha * (b.x - bodyStartX_[sc->bodyIndex]);
+                sc->center =
+                    bodyStartX_[sc->bodyIndex] + alpha * (b.x - bodyStartX_[sc->bodyIndex]);
                 sc->velocity = b.v;
                 sc->radius = b.radius;
             }

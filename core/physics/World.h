@@ -21,8 +21,8 @@ namespace telar::physics {
 /// One step: integrate bodies (one-way coupled, so they may go first), integrate
 /// particles (springs + forces; an integrator that handlesCollisions() also collides per
 /// substep, against the bodies interpolated over the step), sync body spheres, limit
-/// strain (Provot 1995, when strainLimit() > 0), apply colliders, then check health. A failed health check restores the
-/// state from before the step, so positions handed out are never garbage.
+/// strain (Provot 1995, when strainLimit() > 0), apply colliders, then check health. A failed
+/// health check restores the state from before the step, so positions handed out are never garbage.
 class World final : public DynamicSystem {
 public:
     World();

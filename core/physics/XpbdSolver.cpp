@@ -94,8 +94,8 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
                 best.fill({std::numeric_limits<long>::max(), 0});
                 for (std::size_t q = 0; q < pins.size(); ++q) {
                     const auto [pi, pj] = pins[q];
-                    const long d2 = static_cast<long>(pi - i) * (pi - i) +
-                                    static_cast<long>(pj - j) * (pj - j);
+                    const long d2 =
+                        static_cast<long>(pi - i) * (pi - i) + static_cast<long>(pj - j) * (pj - j);
                     std::pair<long, std::size_t> cand{d2, q};
                     for (auto& slot : best)
                         if (cand < slot)
@@ -107,8 +107,8 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
                 for (std::size_t q = 0; q < kTethersPerParticle; ++q) {
                     const auto [pi, pj] = pins[best[q].second];
                     t.pin[q] = c.global(pi, pj);
-                    t.maxDistance[q] = std::sqrt(static_cast<double>(best[q].first)) *
-                                       c.spacing * (1.0 + tetherSlack_);
+                    t.maxDistance[q] = std::sqrt(static_cast<double>(best[q].first)) * c.spacing *
+                                       (1.0 + tetherSlack_);
                 }
                 tethers_.push_back(t);
             }

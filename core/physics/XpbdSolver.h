@@ -66,10 +66,10 @@ private:
     bool longRange_;
     double tetherSlack_;
 
-    std::vector<Constraint> cons_;     // in colour order
-    std::vector<Index> springOf_;      // spring index of cons_[k]
-    std::vector<Index> colourStart_;   // colour c is cons_[colourStart_[c] .. [c+1])
-    std::vector<double> lambda_;       // per constraint, reset each substep
+    std::vector<Constraint> cons_;   // in colour order
+    std::vector<Index> springOf_;    // spring index of cons_[k]
+    std::vector<Index> colourStart_; // colour c is cons_[colourStart_[c] .. [c+1])
+    std::vector<double> lambda_;     // per constraint, reset each substep
     std::vector<Tether> tethers_;
     std::vector<std::uint8_t> pinned_; // pin pattern the tethers were built for
     std::size_t particleCount_ = 0;
