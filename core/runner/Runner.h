@@ -81,6 +81,18 @@ public:
     };
     const std::vector<ActionEvent>& actionLog() const { return log_; }
 
+    // --- additions (core branch) ---------------------------------------------------
+    /// The scene plugin's controller (may be null), e.g. to save/restore its state.
+    SceneController* controller();
+    /// The last state sent for action `id` (false before any): lets a caller flip a Toggle.
+    bool actionState(const QString& id) const;
+    /// dt steps taken since the last load/rebuild.
+    std::uint64_t steps() const;
+    /// Warnings of the last load (unknown keys kept, newer plugin versions).
+    const QStringList& warnings() const;
+    /// World force slot of description force `index`, or -1 when it is disabled / out of range.
+    int worldForceSlot(int index) const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> d_;

@@ -45,4 +45,27 @@ bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
 bool validateDescription(const PluginRegistry& reg, SceneDescription* d, QString* error,
                          QStringList* warnings = nullptr);
 
+// --- simulation settings (shared by the file reader, the runner and the CLI) -------------
+/// "integrator", "dt", "substeps", "seed".
+QStringList simulationKeys();
+/// The integrator ids physics::makeIntegrator() knows.
+QStringList knownIntegrators();
+/// Limits of the settings: dt in (0, kMaxDt], substeps 1..kMaxSubsteps, 0 <= seed <= kMaxSeed
+/// (2^53, so that a seed survives a JSON number).
+inline constexpr double kMaxDt = 0.1;
+inline constexpr int kMaxSubsteps = 1000;
+inline constexpr double kMaxSeed = 9007199254740992.0;
+/// Checks every setting; the message names "<prefix><key>" and the allowed values.
+bool validateSimulation(const SimulationSettings& s, QString* error,
+                        const QString& prefix = QStringLiteral("simulation."));
+/// Validates and sets one setting from a JSON-like value (string, number).
+bool setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
+                        QString* error, const QString& prefix = QStringLiteral("simulation."));
+/// Same from command-line text ("rk4", "0.001", "4").
+bool parseSimulationValue(SimulationSettings* s, const QString& key, const QString& text,
+                          QString* error, const QString& prefix = QStringLiteral("simulation."));
+/// "a, b, c" of the loaded scene / force plugin ids, for "available: ..." messages.
+QString availableScenes(const PluginRegistry& reg);
+QString availableForces(const PluginRegistry& reg);
+
 } // namespace telar

@@ -1,0 +1,226 @@
+#include "PluginRegistry.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonObject>
+#include <QPluginLoader>
+#include <QtGlobal>
+
+#include <algorithm>
+
+namespace telar {
+
+struct PluginRegistry::Entry {
+    PluginInfo info;
+    // The loader is kept (never unloaded): forces and controllers created by a plugin must
+    // not outlive its code, and Qt shares one library instance between loaders anyway.
+    std::unique_ptr<QPluginLoader> loader;
+    ScenePlugin* scene = nullptr;
+    ForcePlugin* force = nullptr;
+};
+
+PluginRegistry::PluginRegistry() = default;
+PluginRegistry::~PluginRegistry() = default;
+
+QStringList PluginRegistry::defaultFolders() {
+    QStringList folders;
+#ifdef TELAR_PLUGIN_BUILD_DIR
+    folders << QStringLiteral(TELAR_PLUGIN_BUILD_DIR);
+#endif
+#ifdef TELAR_PLUGIN_INSTALL_REL
+    // applicationDirPath() needs an application object (it warns and returns "" without).
+    if (QCoreApplication::instance())
+        folders << QDir::cleanPath(QCoreApplication::applicationDirPath() +
+                                   QStringLiteral("/../") +
+                                   QStringLiteral(TELAR_PLUGIN_INSTALL_REL));
+#endif
+    const QString env = qEnvironmentVariable("TELAR_PLUGIN_PATH");
+    for (const QString& f : env.split(QLatin1Char(':'), Qt::SkipEmptyParts))
+        folders << f;
+    return folders;
+}
+
+void PluginRegistry::scanDefault() {
+    for (const QString& f : defaultFolders())
+        scanFolder(f);
+}
+
+void PluginRegistry::scanFolder(const QString& folder) {
+    const QDir dir(folder);
+    if (!dir.exists())
+        return;
+    const QStringList files =
+        dir.entryList({QStringLiteral("*.so")}, QDir::Files | QDir::NoDotAndDotDot, QDir::Name);
+    for (const QString& f : files)
+        loadFile(dir.filePath(f));
+    for (const char* sub : {"scenes", "forces"}) {
+        const QDir subDir(dir.filePath(QLatin1String(sub)));
+        if (!subDir.exists())
+            continue;
+        const QStringList subFiles = subDir.entryList({QStringLiteral("*.so")},
+                                                      QDir::Files | QDir::NoDotAndDotDot, QDir::Name);
+        for (const QString& f : subFiles)
+            loadFile(subDir.filePath(f));
+    }
+}
+
+bool PluginRegistry::loadFile(const QString& file) {
+    const QFileInfo fi(file);
+    const QString path = fi.canonicalFilePath().isEmpty() ? fi.absoluteFilePath()
+                                                          : fi.canonicalFilePath();
+    // The same file reached twice (overlapping folders) is not a duplicate plugin.
+    if (scannedFiles_.contains(path))
+        return entries_.end() != std::find_if(entries_.begin(), entries_.end(),
+                                              [&](const auto& e) { return e->info.file == path; });
+    scannedFiles_ << path;
+
+    auto fail = [&](const QString& reason) {
+        failures_.append(PluginFailure{path, reason});
+        return false;
+    };
+    if (!fi.exists())
+        return fail(QCoreApplication::translate("PluginRegistry", "file does not exist"));
+
+    auto loader = std::make_unique<QPluginLoader>(path);
+    const QJsonObject meta = loader->metaData();
+    if (meta.isEmpty())
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "not a Qt plugin (no plugin metadata): %1")
+                        .arg(loader->errorString()));
+
+    const QString iid = meta.value(QStringLiteral("IID")).toString();
+    QString expectedKind;
+    if (iid == QLatin1String(TELAR_SCENE_PLUGIN_IID))
+        expectedKind = QStringLiteral("scene");
+    else if (iid == QLatin1String(TELAR_FORCE_PLUGIN_IID))
+        expectedKind = QStringLiteral("force");
+    else
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "wrong interface IID \"%1\" (expected \"%2\" or "
+                                                "\"%3\")")
+                        .arg(iid, QStringLiteral(TELAR_SCENE_PLUGIN_IID),
+                             QStringLiteral(TELAR_FORCE_PLUGIN_IID)));
+
+    const QJsonValue mdv = meta.value(QStringLiteral("MetaData"));
+    if (!mdv.isObject())
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "no \"MetaData\" object in the plugin metadata"));
+    const QJsonObject md = mdv.toObject();
+
+    PluginInfo info;
+    info.file = path;
+    info.id = md.value(QStringLiteral("id")).toString();
+    info.kind = md.value(QStringLiteral("kind")).toString();
+    info.name = md.value(QStringLiteral("name")).toString();
+    info.description = md.value(QStringLiteral("description")).toString();
+    info.version = md.value(QStringLiteral("version")).toString();
+    const QJsonValue api = md.value(QStringLiteral("apiVersion"));
+
+    if (info.id.isEmpty())
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "metadata has no \"id\" string"));
+    if (info.kind != expectedKind)
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "plugin '%1': metadata \"kind\" is \"%2\" but its "
+                                                "interface is a %3 plugin")
+                        .arg(info.id, info.kind, expectedKind));
+    if (!api.isDouble())
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "plugin '%1': metadata has no numeric "
+                                                "\"apiVersion\" (this build needs %2)")
+                        .arg(info.id)
+                        .arg(kPluginApiVersion));
+    info.apiVersion = api.toInt();
+    if (api.toDouble() != kPluginApiVersion)
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "plugin '%1': wrong API version %2 (this build "
+                                                "needs apiVersion %3)")
+                        .arg(info.id, QString::number(api.toDouble()))
+                        .arg(kPluginApiVersion));
+    if (const PluginInfo* other = this->info(info.kind, info.id))
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "duplicate %1 plugin id '%2' (already loaded "
+                                                "from %3)")
+                        .arg(info.kind, info.id, other->file));
+
+    // Resolve everything now: a missing symbol must fail here with a message, not crash later.
+    loader->setLoadHints(QLibrary::ResolveAllSymbolsHint);
+    if (!loader->load())
+        return fail(QCoreApplication::translate("PluginRegistry", "plugin '%1': cannot load: %2")
+                        .arg(info.id, loader->errorString()));
+    QObject* obj = loader->instance();
+    if (!obj)
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "plugin '%1': no instance: %2")
+                        .arg(info.id, loader->errorString()));
+
+    auto entry = std::make_unique<Entry>();
+    entry->info = info;
+    QString actualId;
+    if (expectedKind == QLatin1String("scene")) {
+        entry->scene = qobject_cast<ScenePlugin*>(obj);
+        if (entry->scene)
+            actualId = entry->scene->id();
+    } else {
+        entry->force = qobject_cast<ForcePlugin*>(obj);
+        if (entry->force)
+            actualId = entry->force->id();
+    }
+    if (!entry->scene && !entry->force)
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "plugin '%1': declares %2 but does not implement "
+                                                "it (missing Q_INTERFACES?)")
+                        .arg(info.id, iid));
+    if (actualId != info.id)
+        return fail(QCoreApplication::translate("PluginRegistry",
+                                                "plugin id mismatch: metadata says '%1' but id() "
+                                                "returns '%2'")
+                        .arg(info.id, actualId));
+    entry->loader = std::move(loader);
+    entries_.push_back(std::move(entry));
+    return true;
+}
+
+const ScenePlugin* PluginRegistry::scene(const QString& id) const {
+    for (const auto& e : entries_)
+        if (e->scene && e->info.id == id)
+            return e->scene;
+    return nullptr;
+}
+
+const ForcePlugin* PluginRegistry::force(const QString& id) const {
+    for (const auto& e : entries_)
+        if (e->force && e->info.id == id)
+            return e->force;
+    return nullptr;
+}
+
+QList<PluginInfo> PluginRegistry::scenes() const {
+    QList<PluginInfo> out;
+    for (const auto& e : entries_)
+        if (e->scene)
+            out << e->info;
+    std::sort(out.begin(), out.end(),
+              [](const PluginInfo& a, const PluginInfo& b) { return a.id < b.id; });
+    return out;
+}
+
+QList<PluginInfo> PluginRegistry::forces() const {
+    QList<PluginInfo> out;
+    for (const auto& e : entries_)
+        if (e->force)
+            out << e->info;
+    std::sort(out.begin(), out.end(),
+              [](const PluginInfo& a, const PluginInfo& b) { return a.id < b.id; });
+    return out;
+}
+
+const PluginInfo* PluginRegistry::info(const QString& kind, const QString& id) const {
+    for (const auto& e : entries_)
+        if (e->info.kind == kind && e->info.id == id)
+            return &e->info;
+    return nullptr;
+}
+
+} // namespace telar
