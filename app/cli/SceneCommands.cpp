@@ -1,27 +1,447 @@
-// plugins, schema, new, run. (Being implemented.)
+// plugins, schema, new, run: the scene side of telar-cli.
 #include "ArgParser.h"
 
+#include "plugin/PluginRegistry.h"
+#include "runner/RunScene.h"
+#include "runner/Runner.h"
+#include "scene/SceneFile.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace telar::cli {
+
 namespace {
-int notYet(const char* what) {
-    std::cerr << "telar-cli " << what << ": not implemented yet\n";
-    return 2;
+
+QString tr(const char* s) {
+    return QCoreApplication::translate("telar-cli", s);
 }
+
+[[noreturn]] void usageError(const QString& msg) {
+    throw UsageError(msg.toStdString());
+}
+
+void printJson(const QJsonObject& o) {
+    std::cout << QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString();
+}
+
+QJsonArray vec3Json(const physics::Vec3& v) {
+    return QJsonArray{v.x(), v.y(), v.z()};
+}
+
+std::string fmt(double v, int precision = 6) {
+    return QString::number(v, 'g', precision).toStdString();
+}
+
+std::string vec3Text(const physics::Vec3& v) {
+    return "(" + fmt(v.x(), 4) + ", " + fmt(v.y(), 4) + ", " + fmt(v.z(), 4) + ")";
+}
+
+/// ArgParser takes long options only; "-o FILE" is the conventional short form.
+std::vector<std::string> expandShort(std::vector<std::string> args) {
+    for (std::string& a : args)
+        if (a == "-o")
+            a = "--output";
+        else if (a.rfind("-o=", 0) == 0)
+            a = "--output=" + a.substr(3);
+    return args;
+}
+
+void loadPlugins(PluginRegistry& reg) {
+    reg.scanDefault();
+}
+
+/// " (N plugins failed to load: see telar-cli plugins)" when some did.
+QString failureHint(const PluginRegistry& reg) {
+    if (reg.failures().isEmpty())
+        return {};
+    return tr(" (%1 plugin file(s) failed to load: see telar-cli plugins)")
+        .arg(reg.failures().size());
+}
+
+QJsonObject infoJson(const PluginInfo& i) {
+    return QJsonObject{{QStringLiteral("id"), i.id},
+                       {QStringLiteral("kind"), i.kind},
+                       {QStringLiteral("name"), i.name},
+                       {QStringLiteral("description"), i.description},
+                       {QStringLiteral("version"), i.version},
+                       {QStringLiteral("apiVersion"), i.apiVersion},
+                       {QStringLiteral("file"), i.file}};
+}
+
+QJsonObject simulationJson(const SimulationSettings& s) {
+    return QJsonObject{{QStringLiteral("integrator"), s.integrator},
+                       {QStringLiteral("dt"), s.dt},
+                       {QStringLiteral("substeps"), s.substeps},
+                       {QStringLiteral("seed"), static_cast<qint64>(s.seed)}};
+}
+
+void printSchemaText(const ParamSchema& schema) {
+    for (const ParamSpec& s : schema.specs()) {
+        std::string line = "  " + s.key.toStdString() + "  " + paramTypeName(s.type).toStdString();
+        QString def = QJsonDocument(QJsonArray{QJsonValue::fromVariant(s.defaultValue)})
+                          .toJson(QJsonDocument::Compact);
+        def = def.mid(1, def.size() - 2);
+        line += "  default " + def.toStdString();
+        if (s.type == ParamType::Double || s.type == ParamType::Int || s.type == ParamType::Vec3) {
+            if (s.hasRange())
+                line += "  range " + fmt(s.minimum) + " to " + fmt(s.maximum);
+        }
+        if (!s.unit.isEmpty())
+            line += "  " + s.unit.toStdString();
+        if (s.type == ParamType::Enum) {
+            QStringList ids;
+            for (const EnumItem& it : s.enumItems)
+                ids << it.id;
+            line += "  one of " + ids.join(QStringLiteral(", ")).toStdString();
+        }
+        line += s.apply == ApplyMode::Live ? "  (live)" : "  (rebuild)";
+        if (!s.label.isEmpty())
+            line += "  — " + s.label.toStdString();
+        std::cout << line << "\n";
+    }
+}
+
 } // namespace
-int runPlugins(const std::vector<std::string>&) {
-    return notYet("plugins");
+
+int runPlugins(const std::vector<std::string>& args) {
+    ArgParser p(args, {}, {"json"});
+    if (!p.positional().empty())
+        throw UsageError("unexpected argument '" + p.positional()[0] + "'");
+    PluginRegistry reg;
+    loadPlugins(reg);
+    if (p.flag("json")) {
+        QJsonArray scenes, forces, failures, folders;
+        for (const PluginInfo& i : reg.scenes())
+            scenes.append(infoJson(i));
+        for (const PluginInfo& i : reg.forces())
+            forces.append(infoJson(i));
+        for (const PluginFailure& f : reg.failures())
+            failures.append(QJsonObject{{QStringLiteral("file"), f.file},
+                                        {QStringLiteral("reason"), f.reason}});
+        for (const QString& f : PluginRegistry::defaultFolders())
+            folders.append(f);
+        printJson(QJsonObject{{QStringLiteral("scenes"), scenes},
+                              {QStringLiteral("forces"), forces},
+                              {QStringLiteral("failures"), failures},
+                              {QStringLiteral("folders"), folders}});
+        return 0;
+    }
+    auto list = [](const char* title, const QList<PluginInfo>& infos) {
+        std::cout << title << " (" << infos.size() << "):\n";
+        for (const PluginInfo& i : infos)
+            std::cout << "  " << i.id.toStdString() << "  " << i.version.toStdString() << "  "
+                      << i.name.toStdString() << "  " << i.file.toStdString() << "\n";
+    };
+    list("scenes", reg.scenes());
+    list("forces", reg.forces());
+    if (!reg.failures().isEmpty()) {
+        std::cout << "failures (" << reg.failures().size() << "):\n";
+        for (const PluginFailure& f : reg.failures())
+            std::cout << "  " << f.file.toStdString() << ": " << f.reason.toStdString() << "\n";
+    }
+    if (reg.scenes().isEmpty() && reg.forces().isEmpty()) {
+        std::cout << "no plugins found in:";
+        for (const QString& f : PluginRegistry::defaultFolders())
+            std::cout << " " << f.toStdString();
+        std::cout << "\n";
+    }
+    return 0;
 }
-int runSchema(const std::vector<std::string>&) {
-    return notYet("schema");
+
+int runSchema(const std::vector<std::string>& args) {
+    ArgParser p(args, {}, {"json"});
+    if (p.positional().size() != 1)
+        throw UsageError("expected one plugin id: telar-cli schema ID [--json]");
+    const QString id = QString::fromStdString(p.positional()[0]);
+    PluginRegistry reg;
+    loadPlugins(reg);
+    const ScenePlugin* sp = reg.scene(id);
+    const ForcePlugin* fp = sp ? nullptr : reg.force(id);
+    if (!sp && !fp)
+        usageError(tr("unknown plugin \"%1\" (scenes: %2; forces: %3)%4")
+                       .arg(id, availableScenes(reg), availableForces(reg), failureHint(reg)));
+    const PluginInfo* info = reg.info(sp ? QStringLiteral("scene") : QStringLiteral("force"), id);
+    const ParamSchema schema = sp ? sp->schema() : fp->schema();
+    if (p.flag("json")) {
+        QJsonObject o = schema.toJson();
+        o[QStringLiteral("id")] = id;
+        o[QStringLiteral("kind")] = info->kind;
+        o[QStringLiteral("name")] = info->name;
+        o[QStringLiteral("version")] = info->version;
+        if (sp) {
+            QJsonArray actions, forces;
+            for (const SceneAction& a : sp->actions())
+                actions.append(QJsonObject{{QStringLiteral("id"), a.id},
+                                           {QStringLiteral("label"), a.label},
+                                           {QStringLiteral("defaultKey"), a.defaultKey},
+                                           {QStringLiteral("kind"), actionKindName(a.kind)}});
+            for (const ForceRef& f : sp->defaultForces())
+                forces.append(QJsonObject{{QStringLiteral("id"), f.id},
+                                          {QStringLiteral("enabled"), f.enabled},
+                                          {QStringLiteral("values"),
+                                           QJsonObject::fromVariantMap(f.values)}});
+            o[QStringLiteral("actions")] = actions;
+            o[QStringLiteral("defaultForces")] = forces;
+            o[QStringLiteral("simulation")] = simulationJson(sp->defaultSimulation());
+        }
+        printJson(o);
+        return 0;
+    }
+    std::cout << info->kind.toStdString() << " " << id.toStdString() << " "
+              << info->version.toStdString() << ": " << info->name.toStdString() << "\n";
+    if (!info->description.isEmpty())
+        std::cout << info->description.toStdString() << "\n";
+    std::cout << "parameters (" << (sp ? "scene." : "force.<index>.") << "<key>):\n";
+    printSchemaText(schema);
+    if (sp) {
+        std::cout << "actions:\n";
+        for (const SceneAction& a : sp->actions())
+            std::cout << "  " << a.id.toStdString() << "  " << actionKindName(a.kind).toStdString()
+                      << "  key " << a.defaultKey.toStdString() << "  — " << a.label.toStdString()
+                      << "\n";
+        std::cout << "default forces:\n";
+        const QList<ForceRef> forces = sp->defaultForces();
+        for (int i = 0; i < forces.size(); ++i) {
+            std::cout << "  force." << i << "  " << forces[i].id.toStdString()
+                      << (forces[i].enabled ? "" : "  (disabled)");
+            if (!forces[i].values.isEmpty())
+                std::cout << "  " << QJsonDocument(QJsonObject::fromVariantMap(forces[i].values))
+                                         .toJson(QJsonDocument::Compact)
+                                         .toStdString();
+            std::cout << "\n";
+        }
+        const SimulationSettings s = sp->defaultSimulation();
+        std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt "
+                  << fmt(s.dt) << " s, substeps " << s.substeps << ", seed " << s.seed << "\n";
+    }
+    return 0;
 }
-int runNew(const std::vector<std::string>&) {
-    return notYet("new");
+
+int runNew(const std::vector<std::string>& args) {
+    ArgParser p(expandShort(args), {"output"}, {});
+    if (p.positional().size() != 1)
+        throw UsageError("expected one scene id: telar-cli new SCENE_ID -o FILE");
+    if (!p.value("output"))
+        throw UsageError("-o FILE is required: telar-cli new SCENE_ID -o FILE");
+    const QString id = QString::fromStdString(p.positional()[0]);
+    const QString out = QString::fromStdString(*p.value("output"));
+    PluginRegistry reg;
+    loadPlugins(reg);
+    SceneDescription d;
+    QString e;
+    if (!makeDefaultDescription(reg, id, &d, &e))
+        usageError(e + failureHint(reg));
+    if (!SceneFile::write(out, d, reg, &e))
+        usageError(e);
+    std::cout << "wrote " << out.toStdString() << " (scene " << id.toStdString() << ", "
+              << d.forces.size() << " forces)\n";
+    return 0;
 }
-int runRun(const std::vector<std::string>&) {
-    return notYet("run");
+
+namespace {
+
+/// A scene id or a .telar file.
+SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStringList* warnings) {
+    const QFileInfo fi(what);
+    if (fi.exists() || what.endsWith(QLatin1String(".telar")) || what.contains(QLatin1Char('/'))) {
+        const SceneFile::ReadResult r = SceneFile::read(what, reg);
+        if (!r.ok)
+            usageError(r.error + (r.error.contains(QLatin1String("unknown"))
+                                      ? failureHint(reg)
+                                      : QString()));
+        *warnings << r.warnings;
+        return r.description;
+    }
+    SceneDescription d;
+    QString e;
+    if (!reg.scene(what))
+        usageError(tr("\"%1\" is neither a scene id (available: %2) nor a scene file%3")
+                       .arg(what, availableScenes(reg), failureHint(reg)));
+    if (!makeDefaultDescription(reg, what, &d, &e))
+        usageError(e);
+    return d;
 }
+
+struct PlannedAction {
+    double time;
+    QString id;
+    std::optional<bool> on;
+};
+
+PlannedAction parseAction(const std::string& text) {
+    const QString t = QString::fromStdString(text);
+    const QStringList parts = t.split(QLatin1Char(':'));
+    if (parts.size() < 2 || parts.size() > 3 || parts[1].isEmpty())
+        usageError(tr("--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)").arg(t));
+    const auto time = parseDouble(parts[0].toStdString());
+    if (!time || *time < 0)
+        usageError(tr("--action %1: \"%2\" is not a time in seconds >= 0").arg(t, parts[0]));
+    PlannedAction a{*time, parts[1], std::nullopt};
+    if (parts.size() == 3) {
+        if (parts[2] == QLatin1String("on"))
+            a.on = true;
+        else if (parts[2] == QLatin1String("off"))
+            a.on = false;
+        else
+            usageError(tr("--action %1: \"%2\" is not on or off").arg(t, parts[2]));
+    }
+    return a;
+}
+
+QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary& s,
+                        double wall, const QStringList& warnings) {
+    QJsonArray cloths, bodies, warn;
+    for (const auto& c : s.cloths)
+        cloths.append(QJsonObject{{QStringLiteral("name"), c.name},
+                                  {QStringLiteral("centroid"), vec3Json(c.centroid)},
+                                  {QStringLiteral("boxMin"), vec3Json(c.boxMin)},
+                                  {QStringLiteral("boxMax"), vec3Json(c.boxMax)}});
+    for (std::size_t i = 0; i < s.bodies.size(); ++i)
+        bodies.append(QJsonObject{
+            {QStringLiteral("name"), i < r.world().bodies().size()
+                                         ? QString::fromStdString(r.world().bodies()[i].name)
+                                         : QString()},
+            {QStringLiteral("position"), vec3Json(s.bodies[i])}});
+    for (const QString& w : warnings)
+        warn.append(w);
+    const double physicsSteps =
+        static_cast<double>(s.steps) * r.description().simulation.substeps;
+    QJsonObject o{{QStringLiteral("scene"), scene},
+                  {QStringLiteral("particles"), static_cast<qint64>(s.particles)},
+                  {QStringLiteral("steps"), static_cast<qint64>(s.steps)},
+                  {QStringLiteral("physicsSteps"), physicsSteps},
+                  {QStringLiteral("simulated"), s.simulated},
+                  {QStringLiteral("wall"), wall},
+                  {QStringLiteral("stepsPerSecond"), wall > 0 ? physicsSteps / wall : 0.0},
+                  {QStringLiteral("lowestY"), s.lowestY},
+                  {QStringLiteral("highestY"), s.highestY},
+                  {QStringLiteral("maxStrain"), s.maxStrain},
+                  {QStringLiteral("kineticEnergy"), s.kineticEnergy},
+                  {QStringLiteral("maxPenetration"), s.maxPenetration},
+                  {QStringLiteral("healthy"), s.healthy},
+                  {QStringLiteral("cloths"), cloths},
+                  {QStringLiteral("bodies"), bodies},
+                  {QStringLiteral("warnings"), warn}};
+    if (!s.healthy)
+        o[QStringLiteral("issue")] = s.issue;
+    return o;
+}
+
+void printSummaryText(const QString& scene, const Runner& r, const RunSummary& s, double wall) {
+    const double physicsSteps =
+        static_cast<double>(s.steps) * r.description().simulation.substeps;
+    std::cout << "scene                " << scene.toStdString() << "\n"
+              << "particles            " << s.particles << "\n"
+              << "steps                " << s.steps << " (" << fmt(physicsSteps, 12)
+              << " physics steps)\n"
+              << "simulated            " << fmt(s.simulated) << " s\n"
+              << "wall                 " << fmt(wall, 4) << " s\n"
+              << "steps/s              " << fmt(wall > 0 ? physicsSteps / wall : 0.0, 4)
+              << " (physics steps per wall second)\n"
+              << "lowest y             " << fmt(s.lowestY) << " m\n"
+              << "highest y            " << fmt(s.highestY) << " m\n"
+              << "largest strain       " << fmt(s.maxStrain, 4) << "\n"
+              << "kinetic energy       " << fmt(s.kineticEnergy, 4) << " J\n"
+              << "deepest penetration  " << fmt(s.maxPenetration, 4) << " m\n"
+              << "healthy              " << (s.healthy ? "yes" : "no") << "\n";
+    for (const auto& c : s.cloths)
+        std::cout << "cloth '" << c.name.toStdString() << "'  centroid " << vec3Text(c.centroid)
+                  << "  box " << vec3Text(c.boxMin) << " to " << vec3Text(c.boxMax) << "\n";
+    for (std::size_t i = 0; i < s.bodies.size(); ++i)
+        std::cout << "body '"
+                  << (i < r.world().bodies().size() ? r.world().bodies()[i].name : std::string())
+                  << "'  position " << vec3Text(s.bodies[i]) << "\n";
+}
+
+} // namespace
+
+int runRun(const std::vector<std::string>& args) {
+    ArgParser p(args, {"duration", "fps", "record", "set", "action"}, {"json"}, {"set", "action"});
+    if (p.positional().size() != 1)
+        throw UsageError("expected one scene id or file: telar-cli run SCENE_ID|FILE [options]");
+    const double duration = p.number("duration", 5.0, 0.0, 3600.0, true);
+    if (p.value("fps"))
+        p.number("fps", 30.0, 0.0, 1000.0, true);
+    if (p.value("record"))
+        throw UsageError("--record: recordings are not available in this build");
+
+    PluginRegistry reg;
+    loadPlugins(reg);
+    const QString what = QString::fromStdString(p.positional()[0]);
+    QStringList warnings;
+    const SceneDescription d = loadScene(reg, what, &warnings);
+    Runner runner(reg);
+    QString e;
+    if (!runner.load(d, &e))
+        usageError(e);
+    for (const QString& w : runner.warnings())
+        if (!warnings.contains(w) && !std::any_of(warnings.begin(), warnings.end(),
+                                                  [&](const QString& x) { return x.endsWith(w); }))
+            warnings << w;
+
+    for (const std::string& kv : p.values("set")) {
+        const QString s = QString::fromStdString(kv);
+        const int eq = s.indexOf(QLatin1Char('='));
+        if (eq <= 0)
+            usageError(tr("--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, "
+                          "force.0.strength=2, simulation.dt=0.001)")
+                           .arg(s));
+        QString key = s.left(eq).trimmed();
+        // A bare scene parameter name is accepted as scene.<key>.
+        if (!key.contains(QLatin1Char('.')) && reg.scene(d.sceneId)->schema().find(key))
+            key = QStringLiteral("scene.") + key;
+        if (!runner.setValueText(key, s.mid(eq + 1), &e))
+            usageError(QStringLiteral("--set ") + e);
+    }
+
+    // Actions in time order; a toggle without :on|off flips the state it had before.
+    std::vector<PlannedAction> planned;
+    for (const std::string& a : p.values("action"))
+        planned.push_back(parseAction(a));
+    std::stable_sort(planned.begin(), planned.end(),
+                     [](const PlannedAction& a, const PlannedAction& b) { return a.time < b.time; });
+    std::map<QString, bool> toggles;
+    for (const PlannedAction& a : planned) {
+        bool on = a.on.value_or(true);
+        for (const SceneAction& sa : runner.actions())
+            if (sa.id == a.id && sa.kind == SceneAction::Kind::Toggle && !a.on)
+                on = !toggles[a.id];
+        toggles[a.id] = on;
+        if (!runner.scheduleAction(a.time, a.id, on, &e))
+            usageError(QStringLiteral("--action ") + e);
+    }
+
+    for (const QString& w : warnings)
+        std::cerr << "telar-cli run: warning: " << w.toStdString() << "\n";
+
+    // The loop is runScene(): a recorder adds its per-step callback there.
+    QElapsedTimer timer;
+    timer.start();
+    const auto issue = runScene(runner, duration);
+    const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+    const RunSummary s = runner.summary();
+    const QString scene = d.sceneId;
+    if (p.flag("json"))
+        printJson(summaryJson(scene, runner, s, wall, warnings));
+    else
+        printSummaryText(scene, runner, s, wall);
+    if (issue) {
+        std::cerr << "telar-cli run: " << issue->message() << "\n";
+        return 3;
+    }
+    return 0;
+}
+
 } // namespace telar::cli

@@ -1,0 +1,539 @@
+#include "SceneFile.h"
+
+#include "plugin/PluginRegistry.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
+#include <QSaveFile>
+
+#include <cmath>
+
+#ifndef TELAR_VERSION
+#define TELAR_VERSION "0.0.0"
+#endif
+
+namespace telar::SceneFile {
+
+namespace {
+
+QString tr(const char* s) {
+    return QCoreApplication::translate("SceneFile", s);
+}
+
+/// Refuse absurd inputs before parsing them (a scene file is a few kilobytes).
+constexpr qint64 kMaxFileBytes = 64 * 1024 * 1024;
+
+QString jsonType(const QJsonValue& v) {
+    switch (v.type()) {
+    case QJsonValue::Null:
+        return QStringLiteral("null");
+    case QJsonValue::Bool:
+        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QJsonValue::Double:
+        return QString::number(v.toDouble(), 'g', 10);
+    case QJsonValue::String:
+        return QStringLiteral("\"%1\"").arg(v.toString().left(40));
+    case QJsonValue::Array:
+        return tr("a list");
+    case QJsonValue::Object:
+        return tr("an object");
+    case QJsonValue::Undefined:
+        break;
+    }
+    return tr("nothing");
+}
+
+/// QJsonParseError's texts are terse; these say what was expected.
+QString parseErrorText(const QJsonParseError& e) {
+    switch (e.error) {
+    case QJsonParseError::UnterminatedObject:
+        return tr("expected ',' or '}'");
+    case QJsonParseError::MissingNameSeparator:
+        return tr("expected ':'");
+    case QJsonParseError::UnterminatedArray:
+        return tr("expected ',' or ']'");
+    case QJsonParseError::MissingValueSeparator:
+        return tr("expected ','");
+    case QJsonParseError::IllegalValue:
+        return tr("expected a value (number, string, true, false, null, [ or {)");
+    case QJsonParseError::TerminationByNumber:
+        return tr("unexpected end of file after a number");
+    case QJsonParseError::IllegalNumber:
+        return tr("invalid number");
+    case QJsonParseError::IllegalEscapeSequence:
+        return tr("invalid escape sequence in a string");
+    case QJsonParseError::IllegalUTF8String:
+        return tr("invalid UTF-8 in a string");
+    case QJsonParseError::UnterminatedString:
+        return tr("unterminated string");
+    case QJsonParseError::MissingObject:
+        return tr("expected an object");
+    case QJsonParseError::DeepNesting:
+        return tr("nested too deeply");
+    case QJsonParseError::DocumentTooLarge:
+        return tr("document too large");
+    case QJsonParseError::GarbageAtEnd:
+        return tr("unexpected text after the end of the document");
+    case QJsonParseError::NoError:
+        break;
+    }
+    return e.errorString();
+}
+
+/// 1-based line and column (in characters) of a byte offset.
+void lineColumn(const QByteArray& bytes, qsizetype offset, int* line, int* col) {
+    offset = std::clamp<qsizetype>(offset, 0, bytes.size());
+    int l = 1, c = 1;
+    for (qsizetype i = 0; i < offset; ++i) {
+        const auto ch = static_cast<unsigned char>(bytes[i]);
+        if (ch == '\n') {
+            ++l;
+            c = 1;
+        } else if ((ch & 0xC0) != 0x80) { // not a UTF-8 continuation byte
+            ++c;
+        }
+    }
+    *line = l;
+    *col = c;
+}
+
+struct Reader {
+    QString name;
+    SceneDescription* d;
+    QStringList* warnings;
+    QString error;
+
+    bool fail(const QString& path, const QString& msg) {
+        error = path.isEmpty() ? QStringLiteral("%1: %2").arg(name, msg)
+                               : QStringLiteral("%1: %2: %3").arg(name, path, msg);
+        return false;
+    }
+    void unknownKey(const QString& path, const QJsonValue& v) {
+        d->unknown.insert(path, v.toVariant());
+        warnings->append(tr("%1: %2: unknown key (kept, not used)").arg(name, path));
+    }
+    /// Optional string member; false + error if present with another type.
+    bool string(const QJsonObject& o, const QString& key, const QString& path, QString* out,
+                bool required = false) {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined()) {
+            if (required)
+                return fail(path, tr("missing (expected a string)"));
+            return true;
+        }
+        if (!v.isString())
+            return fail(path, tr("%1 is not a string").arg(jsonType(v)));
+        *out = v.toString();
+        return true;
+    }
+    bool values(const QJsonObject& o, const QString& path, ParamValues* out) {
+        const QJsonValue v = o.value(QStringLiteral("values"));
+        if (v.isUndefined())
+            return true;
+        if (!v.isObject())
+            return fail(path, tr("%1 is not an object").arg(jsonType(v)));
+        *out = v.toObject().toVariantMap();
+        return true;
+    }
+    bool vec3(const QJsonValue& v, const QString& path, physics::Vec3* out) {
+        const QJsonArray a = v.toArray();
+        if (!v.isArray() || a.size() != 3)
+            return fail(path, tr("%1 is not a list of 3 numbers").arg(jsonType(v)));
+        for (int i = 0; i < 3; ++i) {
+            if (!a[i].isDouble())
+                return fail(QStringLiteral("%1[%2]").arg(path).arg(i),
+                            tr("%1 is not a number").arg(jsonType(a[i])));
+            (*out)[i] = a[i].toDouble();
+            if (!std::isfinite((*out)[i]))
+                return fail(QStringLiteral("%1[%2]").arg(path).arg(i), tr("not a finite number"));
+        }
+        return true;
+    }
+
+    bool readVersion(const QJsonObject& root) {
+        const QJsonValue v = root.value(QStringLiteral("version"));
+        QString text;
+        if (v.isString())
+            text = v.toString();
+        else if (v.isDouble())
+            text = QString::number(v.toDouble());
+        else if (v.isUndefined())
+            return fail(QStringLiteral("version"), tr("missing (expected e.g. \"%1.%2\")")
+                                                       .arg(kFormatMajor)
+                                                       .arg(kFormatMinor));
+        else
+            return fail(QStringLiteral("version"), tr("%1 is not a version").arg(jsonType(v)));
+        bool ok = false;
+        const int major = text.section(QLatin1Char('.'), 0, 0).toInt(&ok);
+        if (!ok || major < 0)
+            return fail(QStringLiteral("version"),
+                        tr("\"%1\" is not a version like \"%2.%3\"")
+                            .arg(text)
+                            .arg(kFormatMajor)
+                            .arg(kFormatMinor));
+        if (major > kFormatMajor)
+            return fail(QString(), tr("written by a newer Telar (scene format %1; this build reads "
+                                      "format %2.x): update Telar to open it")
+                                       .arg(text)
+                                       .arg(kFormatMajor));
+        if (major < 1)
+            return fail(QStringLiteral("version"),
+                        tr("\"%1\" is not a known scene format version").arg(text));
+        return true;
+    }
+
+    bool readScene(const QJsonObject& root) {
+        const QJsonValue sv = root.value(QStringLiteral("scene"));
+        if (sv.isUndefined())
+            return fail(QStringLiteral("scene"), tr("missing (expected {\"id\": ..., \"values\": "
+                                                    "{...}})"));
+        if (!sv.isObject())
+            return fail(QStringLiteral("scene"), tr("%1 is not an object").arg(jsonType(sv)));
+        const QJsonObject s = sv.toObject();
+        if (!string(s, QStringLiteral("id"), QStringLiteral("scene.id"), &d->sceneId, true) ||
+            !string(s, QStringLiteral("version"), QStringLiteral("scene.version"),
+                    &d->sceneVersion) ||
+            !values(s, QStringLiteral("scene.values"), &d->values))
+            return false;
+        for (auto it = s.begin(); it != s.end(); ++it)
+            if (it.key() != QLatin1String("id") && it.key() != QLatin1String("version") &&
+                it.key() != QLatin1String("values"))
+                unknownKey(QStringLiteral("scene.") + it.key(), it.value());
+        return true;
+    }
+
+    bool readForces(const QJsonObject& root, const ScenePlugin* sp, const PluginRegistry& reg) {
+        const QJsonValue fv = root.value(QStringLiteral("forces"));
+        if (fv.isUndefined()) {
+            // No list at all: the scene's own default forces (an empty list means none).
+            for (const ForceRef& r : sp->defaultForces()) {
+                ForceInstance f;
+                f.id = r.id;
+                f.values = r.values;
+                f.enabled = r.enabled;
+                if (const PluginInfo* i = reg.info(QStringLiteral("force"), r.id))
+                    f.version = i->version;
+                d->forces << f;
+            }
+            return true;
+        }
+        if (!fv.isArray())
+            return fail(QStringLiteral("forces"), tr("%1 is not a list").arg(jsonType(fv)));
+        const QJsonArray a = fv.toArray();
+        for (int i = 0; i < a.size(); ++i) {
+            const QString path = QStringLiteral("forces[%1]").arg(i);
+            if (!a[i].isObject())
+                return fail(path, tr("%1 is not an object").arg(jsonType(a[i])));
+            const QJsonObject o = a[i].toObject();
+            ForceInstance f;
+            if (!string(o, QStringLiteral("id"), path + QStringLiteral(".id"), &f.id, true) ||
+                !string(o, QStringLiteral("version"), path + QStringLiteral(".version"),
+                        &f.version) ||
+                !values(o, path + QStringLiteral(".values"), &f.values))
+                return false;
+            const QJsonValue en = o.value(QStringLiteral("enabled"));
+            if (!en.isUndefined()) {
+                if (!en.isBool())
+                    return fail(path + QStringLiteral(".enabled"),
+                                tr("%1 is not true or false").arg(jsonType(en)));
+                f.enabled = en.toBool();
+            }
+            for (auto it = o.begin(); it != o.end(); ++it)
+                if (it.key() != QLatin1String("id") && it.key() != QLatin1String("version") &&
+                    it.key() != QLatin1String("values") && it.key() != QLatin1String("enabled"))
+                    unknownKey(path + QLatin1Char('.') + it.key(), it.value());
+            d->forces << f;
+        }
+        return true;
+    }
+
+    bool readSimulation(const QJsonObject& root, const ScenePlugin* sp) {
+        d->simulation = sp->defaultSimulation();
+        const QJsonValue sv = root.value(QStringLiteral("simulation"));
+        if (sv.isUndefined())
+            return true;
+        if (!sv.isObject())
+            return fail(QStringLiteral("simulation"), tr("%1 is not an object").arg(jsonType(sv)));
+        const QJsonObject s = sv.toObject();
+        for (auto it = s.begin(); it != s.end(); ++it) {
+            const QString path = QStringLiteral("simulation.") + it.key();
+            if (!simulationKeys().contains(it.key())) {
+                unknownKey(path, it.value());
+                continue;
+            }
+            QVariant v = it.value().toVariant();
+            if (it.value().isString() && it.key() != QLatin1String("integrator"))
+                return fail(path, tr("%1 is not a number").arg(jsonType(it.value())));
+            QString e;
+            if (!setSimulationValue(&d->simulation, it.key(), v, &e))
+                return fail(QString(), e);
+        }
+        return true;
+    }
+
+    bool readCamera(const QJsonObject& root) {
+        const QJsonValue cv = root.value(QStringLiteral("camera"));
+        if (cv.isUndefined())
+            return true;
+        if (!cv.isObject())
+            return fail(QStringLiteral("camera"), tr("%1 is not an object").arg(jsonType(cv)));
+        const QJsonObject c = cv.toObject();
+        d->hasCamera = true;
+        for (auto it = c.begin(); it != c.end(); ++it) {
+            const QString path = QStringLiteral("camera.") + it.key();
+            if (it.key() == QLatin1String("position")) {
+                if (!vec3(it.value(), path, &d->camera.position))
+                    return false;
+            } else if (it.key() == QLatin1String("target")) {
+                if (!vec3(it.value(), path, &d->camera.target))
+                    return false;
+            } else if (it.key() == QLatin1String("fov")) {
+                if (!it.value().isDouble())
+                    return fail(path, tr("%1 is not a number").arg(jsonType(it.value())));
+                d->camera.fovDegrees = it.value().toDouble();
+            } else {
+                unknownKey(path, it.value());
+            }
+        }
+        return true;
+    }
+};
+
+QJsonArray vec3Json(const physics::Vec3& v) {
+    return QJsonArray{v.x(), v.y(), v.z()};
+}
+
+/// Puts value at a dotted JSON path ("forces[1].values.foo") unless something is there
+/// already (known keys win over kept unknown ones). Paths that no longer resolve are dropped.
+void insertAt(QJsonObject& root, const QStringList& parts, int k, const QJsonValue& value);
+
+void insertInValue(QJsonValue& slot, const QStringList& parts, int k, const QJsonValue& value) {
+    if (!slot.isObject() && !slot.isUndefined() && !slot.isNull())
+        return;
+    QJsonObject o = slot.toObject();
+    insertAt(o, parts, k, value);
+    slot = o;
+}
+
+void insertAt(QJsonObject& obj, const QStringList& parts, int k, const QJsonValue& value) {
+    if (k >= parts.size())
+        return;
+    QString key = parts[k];
+    int index = -1;
+    if (const int b = key.indexOf(QLatin1Char('[')); b > 0 && key.endsWith(QLatin1Char(']'))) {
+        bool ok = false;
+        index = key.mid(b + 1, key.size() - b - 2).toInt(&ok);
+        if (!ok)
+            index = -1;
+        else
+            key = key.left(b);
+    }
+    const bool last = k == parts.size() - 1;
+    if (index >= 0) {
+        QJsonValue av = obj.value(key);
+        if (!av.isArray())
+            return;
+        QJsonArray a = av.toArray();
+        if (index >= a.size())
+            return;
+        QJsonValue e = a[index];
+        if (last)
+            return; // an array element itself is never an unknown key
+        insertInValue(e, parts, k + 1, value);
+        a[index] = e;
+        obj[key] = a;
+        return;
+    }
+    if (last) {
+        if (!obj.contains(key))
+            obj[key] = value;
+        return;
+    }
+    QJsonValue child = obj.value(key);
+    insertInValue(child, parts, k + 1, value);
+    obj[key] = child;
+}
+
+/// Messages are one line: control characters from keys or values are shown escaped.
+QString oneLine(QString s) {
+    for (QChar& c : s)
+        if (c.unicode() < 0x20 || c.unicode() == 0x7f)
+            c = QLatin1Char('?');
+    return s;
+}
+
+ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg);
+
+} // namespace
+
+ReadResult parse(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
+    ReadResult r = parseImpl(bytes, name, reg);
+    r.error = oneLine(r.error);
+    for (QString& w : r.warnings)
+        w = oneLine(w);
+    return r;
+}
+
+namespace {
+
+ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
+    ReadResult r;
+    if (bytes.size() > kMaxFileBytes) {
+        r.error = tr("%1: file too large (%2 bytes; a scene file is at most %3)")
+                      .arg(name)
+                      .arg(bytes.size())
+                      .arg(kMaxFileBytes);
+        return r;
+    }
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &pe);
+    if (pe.error != QJsonParseError::NoError) {
+        int line = 1, col = 1;
+        lineColumn(bytes, pe.offset, &line, &col);
+        r.error = QStringLiteral("%1:%2:%3: %4").arg(name).arg(line).arg(col).arg(parseErrorText(pe));
+        return r;
+    }
+    if (!doc.isObject()) {
+        r.error = tr("%1: not a Telar scene file (the top level is not a JSON object)").arg(name);
+        return r;
+    }
+    const QJsonObject root = doc.object();
+    const QJsonValue format = root.value(QStringLiteral("format"));
+    if (format.toString() != QLatin1String("telar-scene")) {
+        r.error = format.isUndefined()
+                      ? tr("%1: not a Telar scene file (no \"format\": \"telar-scene\")").arg(name)
+                      : tr("%1: format: %2 is not \"telar-scene\"").arg(name, jsonType(format));
+        return r;
+    }
+
+    Reader rd{name, &r.description, &r.warnings, {}};
+    if (!rd.readVersion(root) || !rd.readScene(root)) {
+        r.error = rd.error;
+        return r;
+    }
+    const QJsonValue app = root.value(QStringLiteral("app"));
+    if (!app.isUndefined() && !app.isString())
+        r.warnings << tr("%1: app: %2 is not a version string (ignored)").arg(name, jsonType(app));
+    static const QStringList known = {QStringLiteral("format"),     QStringLiteral("version"),
+                                      QStringLiteral("app"),        QStringLiteral("scene"),
+                                      QStringLiteral("forces"),     QStringLiteral("simulation"),
+                                      QStringLiteral("camera")};
+    for (auto it = root.begin(); it != root.end(); ++it)
+        if (!known.contains(it.key()))
+            rd.unknownKey(it.key(), it.value());
+
+    const ScenePlugin* sp = reg.scene(r.description.sceneId);
+    if (!sp) {
+        r.error = tr("%1: scene.id: unknown scene \"%2\" (available: %3)")
+                      .arg(name, r.description.sceneId, availableScenes(reg));
+        return r;
+    }
+    if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp) || !rd.readCamera(root)) {
+        r.error = rd.error;
+        return r;
+    }
+    QString e;
+    QStringList w;
+    if (!validateDescription(reg, &r.description, &e, &w)) {
+        r.error = QStringLiteral("%1: %2").arg(name, e);
+        return r;
+    }
+    for (const QString& s : w)
+        r.warnings << QStringLiteral("%1: %2").arg(name, s);
+    r.warnings.removeDuplicates();
+    r.ok = true;
+    return r;
+}
+
+} // namespace
+
+ReadResult read(const QString& path, const PluginRegistry& reg) {
+    ReadResult r;
+    const QString name = QFileInfo(path).fileName().isEmpty() ? path : QFileInfo(path).fileName();
+    QFile f(path);
+    if (QFileInfo(path).isDir()) {
+        r.error = tr("%1: is a folder, not a scene file").arg(path);
+        return r;
+    }
+    if (!f.open(QIODevice::ReadOnly)) {
+        r.error = tr("%1: cannot open: %2").arg(path, f.errorString());
+        return r;
+    }
+    if (f.size() > kMaxFileBytes) {
+        r.error = tr("%1: file too large (%2 bytes)").arg(name).arg(f.size());
+        return r;
+    }
+    return parse(f.readAll(), name, reg);
+}
+
+QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
+    QJsonObject root;
+    root[QStringLiteral("format")] = QStringLiteral("telar-scene");
+    root[QStringLiteral("version")] = QStringLiteral("%1.%2").arg(kFormatMajor).arg(kFormatMinor);
+    root[QStringLiteral("app")] = QStringLiteral(TELAR_VERSION);
+
+    QString sceneVersion = d.sceneVersion;
+    if (const PluginInfo* i = reg.info(QStringLiteral("scene"), d.sceneId))
+        sceneVersion = i->version;
+    root[QStringLiteral("scene")] =
+        QJsonObject{{QStringLiteral("id"), d.sceneId},
+                    {QStringLiteral("version"), sceneVersion},
+                    {QStringLiteral("values"), QJsonObject::fromVariantMap(d.values)}};
+    QJsonArray forces;
+    for (const ForceInstance& f : d.forces) {
+        QString version = f.version;
+        if (const PluginInfo* i = reg.info(QStringLiteral("force"), f.id))
+            version = i->version;
+        forces.append(QJsonObject{{QStringLiteral("id"), f.id},
+                                  {QStringLiteral("version"), version},
+                                  {QStringLiteral("enabled"), f.enabled},
+                                  {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
+    }
+    root[QStringLiteral("forces")] = forces;
+    root[QStringLiteral("simulation")] =
+        QJsonObject{{QStringLiteral("integrator"), d.simulation.integrator},
+                    {QStringLiteral("dt"), d.simulation.dt},
+                    {QStringLiteral("substeps"), d.simulation.substeps},
+                    {QStringLiteral("seed"), static_cast<qint64>(d.simulation.seed)}};
+    if (d.hasCamera)
+        root[QStringLiteral("camera")] =
+            QJsonObject{{QStringLiteral("position"), vec3Json(d.camera.position)},
+                        {QStringLiteral("target"), vec3Json(d.camera.target)},
+                        {QStringLiteral("fov"), d.camera.fovDegrees}};
+    for (auto it = d.unknown.begin(); it != d.unknown.end(); ++it)
+        insertAt(root, it.key().split(QLatin1Char('.')), 0, QJsonValue::fromVariant(it.value()));
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+bool write(const QString& path, const SceneDescription& d, const PluginRegistry& reg,
+           QString* error) {
+    const QByteArray bytes = serialize(d, reg);
+    QSaveFile f(path);
+    // Only ever replace the file atomically: never write in place, even where the
+    // folder does not allow a temporary file beside it.
+    f.setDirectWriteFallback(false);
+    if (!f.open(QIODevice::WriteOnly)) {
+        if (error)
+            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
+        return false;
+    }
+    if (f.write(bytes) != bytes.size()) {
+        if (error)
+            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
+        f.cancelWriting();
+        return false;
+    }
+    if (!f.commit()) {
+        if (error)
+            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
+        return false;
+    }
+    return true;
+}
+
+} // namespace telar::SceneFile

@@ -1,0 +1,159 @@
+// The plugin host: good plugins load, every broken one is refused with a reason that
+// names its cause, and scanning goes on past each failure.
+#include "TestSupport.h"
+
+#include "plugin/PluginRegistry.h"
+
+#include <QDir>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace telar;
+
+namespace {
+
+const PluginFailure* failureFor(const PluginRegistry& reg, const QString& fileContains) {
+    for (const PluginFailure& f : reg.failures())
+        if (f.file.contains(fileContains))
+            return &f;
+    return nullptr;
+}
+
+::testing::AssertionResult reasonMentions(const PluginRegistry& reg, const QString& file,
+                                          const QStringList& words) {
+    const PluginFailure* f = failureFor(reg, file);
+    if (!f)
+        return ::testing::AssertionFailure() << "no failure recorded for " << file.toStdString();
+    for (const QString& w : words)
+        if (!f->reason.contains(w, Qt::CaseInsensitive))
+            return ::testing::AssertionFailure()
+                   << "reason for " << file.toStdString() << " is '" << f->reason.toStdString()
+                   << "', expected it to mention '" << w.toStdString() << "'";
+    return ::testing::AssertionSuccess();
+}
+
+class BrokenPlugins : public ::testing::Test {
+protected:
+    void SetUp() override { reg.scanFolder(QStringLiteral(TELAR_TEST_BROKEN_DIR)); }
+    PluginRegistry reg;
+};
+
+} // namespace
+
+TEST(PluginRegistry, LoadsTheGoodTestPlugins) {
+    PluginRegistry reg;
+    reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+    EXPECT_TRUE(reg.failures().isEmpty())
+        << reg.failures().value(0).file.toStdString() << ": "
+        << reg.failures().value(0).reason.toStdString();
+    ASSERT_EQ(reg.scenes().size(), 1);
+    EXPECT_EQ(reg.scenes()[0].id, "test-cloth");
+    EXPECT_EQ(reg.scenes()[0].version, "1.2.0");
+    EXPECT_EQ(reg.scenes()[0].kind, "scene");
+    EXPECT_EQ(reg.scenes()[0].apiVersion, kPluginApiVersion);
+    EXPECT_TRUE(reg.scenes()[0].file.endsWith(".so"));
+    ASSERT_EQ(reg.forces().size(), 2);
+    EXPECT_EQ(reg.forces()[0].id, "test-push"); // sorted by id
+    EXPECT_EQ(reg.forces()[1].id, "test-wind");
+    ASSERT_NE(reg.scene("test-cloth"), nullptr);
+    EXPECT_EQ(reg.scene("test-cloth")->id(), "test-cloth");
+    ASSERT_NE(reg.force("test-wind"), nullptr);
+    EXPECT_EQ(reg.force("test-cloth"), nullptr); // kinds are separate
+    EXPECT_EQ(reg.scene("test-wind"), nullptr);
+    ASSERT_NE(reg.info("force", "test-push"), nullptr);
+    EXPECT_EQ(reg.info("scene", "test-push"), nullptr);
+}
+
+TEST(PluginRegistry, ScanningTheSameFolderTwiceIsNotADuplicate) {
+    PluginRegistry reg;
+    reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+    reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+    EXPECT_TRUE(reg.failures().isEmpty());
+    EXPECT_EQ(reg.forces().size(), 2);
+}
+
+TEST(PluginRegistry, MissingFolderIsQuietlySkipped) {
+    PluginRegistry reg;
+    reg.scanFolder(QStringLiteral("/nonexistent/telar/plugins"));
+    EXPECT_TRUE(reg.failures().isEmpty());
+    EXPECT_TRUE(reg.scenes().isEmpty());
+}
+
+TEST(PluginRegistry, DefaultFoldersIncludeBuildInstalledAndEnvironment) {
+    qputenv("TELAR_PLUGIN_PATH", "/tmp/telar-a:/tmp/telar-b");
+    const QStringList f = PluginRegistry::defaultFolders();
+    qunsetenv("TELAR_PLUGIN_PATH");
+    ASSERT_GE(f.size(), 4);
+    EXPECT_TRUE(f[0].endsWith("/plugins")) << f[0].toStdString(); // build tree
+    EXPECT_TRUE(f[1].endsWith("telar/plugins")) << f[1].toStdString(); // installed
+    EXPECT_EQ(f[f.size() - 2], "/tmp/telar-a");
+    EXPECT_EQ(f.last(), "/tmp/telar-b");
+}
+
+TEST(PluginRegistry, FailingFileIsRecorded) {
+    PluginRegistry reg;
+    EXPECT_FALSE(reg.loadFile(QStringLiteral("/nonexistent/libnothing.so")));
+    ASSERT_EQ(reg.failures().size(), 1);
+    EXPECT_TRUE(reg.failures()[0].reason.contains("does not exist"));
+}
+
+TEST_F(BrokenPlugins, WrongIidIsRefused) {
+    EXPECT_TRUE(reasonMentions(reg, "broken_wrong_iid", {"IID", "org.example.NotTelar/1",
+                                                          "org.telar.ScenePlugin/1"}));
+    EXPECT_EQ(reg.info("scene", "test-wrong-iid"), nullptr);
+}
+
+TEST_F(BrokenPlugins, WrongApiVersionIsRefused) {
+    EXPECT_TRUE(reasonMentions(reg, "broken_wrong_api", {"API version", "99", "test-wrong-api"}));
+    EXPECT_EQ(reg.scene("test-wrong-api"), nullptr);
+}
+
+TEST_F(BrokenPlugins, KindNotMatchingTheInterfaceIsRefused) {
+    EXPECT_TRUE(reasonMentions(reg, "broken_kind_mismatch", {"kind", "scene", "force"}));
+}
+
+TEST_F(BrokenPlugins, MissingSymbolIsRefusedWithTheLoaderMessage) {
+    EXPECT_TRUE(reasonMentions(reg, "broken_missing_symbol",
+                               {"cannot load", "telar_test_function_that_is_never_defined"}));
+    EXPECT_EQ(reg.force("test-missing-symbol"), nullptr);
+}
+
+TEST_F(BrokenPlugins, DuplicateIdFirstWins) {
+    ASSERT_NE(reg.force("test-dup"), nullptr);
+    EXPECT_TRUE(reg.info("force", "test-dup")->file.contains("broken_dup_a"));
+    EXPECT_TRUE(reasonMentions(reg, "broken_dup_b", {"duplicate", "test-dup", "broken_dup_a"}));
+    EXPECT_EQ(failureFor(reg, "broken_dup_a"), nullptr);
+}
+
+TEST_F(BrokenPlugins, IdMismatchIsRefused) {
+    EXPECT_TRUE(reasonMentions(reg, "broken_id_mismatch",
+                               {"mismatch", "test-mismatch-meta", "test-mismatch-code"}));
+    EXPECT_EQ(reg.force("test-mismatch-meta"), nullptr);
+    EXPECT_EQ(reg.force("test-mismatch-code"), nullptr);
+}
+
+TEST_F(BrokenPlugins, NonPluginLibraryAndTextFileAreRefused) {
+    EXPECT_TRUE(reasonMentions(reg, "broken_not_a_plugin", {"not a Qt plugin"}));
+    EXPECT_TRUE(reasonMentions(reg, "text_named.so", {"not a Qt plugin"}));
+}
+
+TEST_F(BrokenPlugins, NonLibraryFilesAreIgnoredAndEveryOtherFileIsAccountedFor) {
+    EXPECT_EQ(failureFor(reg, "README.txt"), nullptr);
+    // 8 broken files + the duplicate that loaded: scanning went on past every failure.
+    EXPECT_EQ(reg.failures().size(), 8);
+    EXPECT_EQ(reg.forces().size(), 1);
+    for (const PluginFailure& f : reg.failures()) {
+        EXPECT_FALSE(f.reason.isEmpty()) << f.file.toStdString();
+        EXPECT_FALSE(f.reason.contains('\n')) << f.reason.toStdString();
+    }
+}
+
+TEST(PluginRegistry, GoodAndBrokenTogether) {
+    PluginRegistry reg;
+    reg.scanFolder(QStringLiteral(TELAR_TEST_BROKEN_DIR));
+    reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+    EXPECT_EQ(reg.scenes().size(), 1);
+    EXPECT_EQ(reg.forces().size(), 3);
+    EXPECT_EQ(reg.failures().size(), 8);
+}
