@@ -517,14 +517,19 @@ bool write(const QString& path, const SceneDescription& d, const PluginRegistry&
     // Only ever replace the file atomically: never write in place, even where the
     // folder does not allow a temporary file beside it.
     f.setDirectWriteFallback(false);
-    if (!f.open(QIODevice::WriteOnly)) {
+    // Unbuffered: a buffered QSaveFile flushes at commit() and (Qt 6.4) commits a file cut
+    // short by a partial write (file-size limit, full disk). Unbuffered, write() reports it.
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
         if (error)
             *error = tr("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
     if (f.write(bytes) != bytes.size()) {
         if (error)
-            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
+            *error = tr("%1: cannot write: %2")
+                         .arg(path, f.error() == QFileDevice::NoError ? tr("short write (disk full "
+                                                                           "or file too large)")
+                                                                      : f.errorString());
         f.cancelWriting();
         return false;
     }

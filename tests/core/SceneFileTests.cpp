@@ -6,6 +6,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sys/resource.h>
@@ -144,7 +146,9 @@ TEST(SceneFile, WritesTheDocumentedLayout) {
 TEST(SceneFile, MissingKeysTakeDefaults) {
     const auto r = parse(minimal());
     ASSERT_TRUE(r.ok) << msg(r);
-    EXPECT_TRUE(r.description == defaults());
+    SceneDescription expected = defaults();
+    expected.sceneVersion.clear(); // the file did not say which version wrote it
+    EXPECT_TRUE(r.description == expected);
     const auto r2 = parse(minimal(", \"forces\": [], \"simulation\": {\"dt\": 0.01}"));
     ASSERT_TRUE(r2.ok) << msg(r2);
     EXPECT_TRUE(r2.description.forces.isEmpty()); // an empty list is kept empty
