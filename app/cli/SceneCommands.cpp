@@ -71,13 +71,11 @@ QString failureHint(const PluginRegistry& reg) {
 }
 
 QJsonObject infoJson(const PluginInfo& i) {
-    return QJsonObject{{QStringLiteral("id"), i.id},
-                       {QStringLiteral("kind"), i.kind},
-                       {QStringLiteral("name"), i.name},
-                       {QStringLiteral("description"), i.description},
-                       {QStringLiteral("version"), i.version},
-                       {QStringLiteral("apiVersion"), i.apiVersion},
-                       {QStringLiteral("file"), i.file}};
+    return QJsonObject{
+        {QStringLiteral("id"), i.id},           {QStringLiteral("kind"), i.kind},
+        {QStringLiteral("name"), i.name},       {QStringLiteral("description"), i.description},
+        {QStringLiteral("version"), i.version}, {QStringLiteral("apiVersion"), i.apiVersion},
+        {QStringLiteral("file"), i.file}};
 }
 
 QJsonObject simulationJson(const SimulationSettings& s) {
@@ -188,10 +186,10 @@ int runSchema(const std::vector<std::string>& args) {
                                            {QStringLiteral("defaultKey"), a.defaultKey},
                                            {QStringLiteral("kind"), actionKindName(a.kind)}});
             for (const ForceRef& f : sp->defaultForces())
-                forces.append(QJsonObject{{QStringLiteral("id"), f.id},
-                                          {QStringLiteral("enabled"), f.enabled},
-                                          {QStringLiteral("values"),
-                                           QJsonObject::fromVariantMap(f.values)}});
+                forces.append(
+                    QJsonObject{{QStringLiteral("id"), f.id},
+                                {QStringLiteral("enabled"), f.enabled},
+                                {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
             o[QStringLiteral("actions")] = actions;
             o[QStringLiteral("defaultForces")] = forces;
             o[QStringLiteral("simulation")] = simulationJson(sp->defaultSimulation());
@@ -217,14 +215,15 @@ int runSchema(const std::vector<std::string>& args) {
             std::cout << "  force." << i << "  " << forces[i].id.toStdString()
                       << (forces[i].enabled ? "" : "  (disabled)");
             if (!forces[i].values.isEmpty())
-                std::cout << "  " << QJsonDocument(QJsonObject::fromVariantMap(forces[i].values))
-                                         .toJson(QJsonDocument::Compact)
-                                         .toStdString();
+                std::cout << "  "
+                          << QJsonDocument(QJsonObject::fromVariantMap(forces[i].values))
+                                 .toJson(QJsonDocument::Compact)
+                                 .toStdString();
             std::cout << "\n";
         }
         const SimulationSettings s = sp->defaultSimulation();
-        std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt "
-                  << fmt(s.dt) << " s, substeps " << s.substeps << ", seed " << s.seed << "\n";
+        std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt " << fmt(s.dt)
+                  << " s, substeps " << s.substeps << ", seed " << s.seed << "\n";
     }
     return 0;
 }
@@ -258,9 +257,8 @@ SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStri
     if (fi.exists() || what.endsWith(QLatin1String(".telar")) || what.contains(QLatin1Char('/'))) {
         const SceneFile::ReadResult r = SceneFile::read(what, reg);
         if (!r.ok)
-            usageError(r.error + (r.error.contains(QLatin1String("unknown"))
-                                      ? failureHint(reg)
-                                      : QString()));
+            usageError(r.error +
+                       (r.error.contains(QLatin1String("unknown")) ? failureHint(reg) : QString()));
         *warnings << r.warnings;
         return r.description;
     }
@@ -278,6 +276,7 @@ struct PlannedAction {
     double time;
     QString id;
     std::optional<bool> on;
+    QString text; ///< as given, for messages
 };
 
 PlannedAction parseAction(const std::string& text) {
@@ -288,7 +287,7 @@ PlannedAction parseAction(const std::string& text) {
     const auto time = parseDouble(parts[0].toStdString());
     if (!time || *time < 0)
         usageError(tr("--action %1: \"%2\" is not a time in seconds >= 0").arg(t, parts[0]));
-    PlannedAction a{*time, parts[1], std::nullopt};
+    PlannedAction a{*time, parts[1], std::nullopt, t};
     if (parts.size() == 3) {
         if (parts[2] == QLatin1String("on"))
             a.on = true;
@@ -300,8 +299,8 @@ PlannedAction parseAction(const std::string& text) {
     return a;
 }
 
-QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary& s,
-                        double wall, const QStringList& warnings) {
+QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary& s, double wall,
+                        const QStringList& warnings) {
     QJsonArray cloths, bodies, warn;
     for (const auto& c : s.cloths)
         cloths.append(QJsonObject{{QStringLiteral("name"), c.name},
@@ -316,8 +315,7 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
             {QStringLiteral("position"), vec3Json(s.bodies[i])}});
     for (const QString& w : warnings)
         warn.append(w);
-    const double physicsSteps =
-        static_cast<double>(s.steps) * r.description().simulation.substeps;
+    const double physicsSteps = static_cast<double>(s.steps) * r.description().simulation.substeps;
     QJsonObject o{{QStringLiteral("scene"), scene},
                   {QStringLiteral("particles"), static_cast<qint64>(s.particles)},
                   {QStringLiteral("steps"), static_cast<qint64>(s.steps)},
@@ -340,8 +338,7 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
 }
 
 void printSummaryText(const QString& scene, const Runner& r, const RunSummary& s, double wall) {
-    const double physicsSteps =
-        static_cast<double>(s.steps) * r.description().simulation.substeps;
+    const double physicsSteps = static_cast<double>(s.steps) * r.description().simulation.substeps;
     std::cout << "scene                " << scene.toStdString() << "\n"
               << "particles            " << s.particles << "\n"
               << "steps                " << s.steps << " (" << fmt(physicsSteps, 12)
@@ -410,8 +407,9 @@ int runRun(const std::vector<std::string>& args) {
     std::vector<PlannedAction> planned;
     for (const std::string& a : p.values("action"))
         planned.push_back(parseAction(a));
-    std::stable_sort(planned.begin(), planned.end(),
-                     [](const PlannedAction& a, const PlannedAction& b) { return a.time < b.time; });
+    std::stable_sort(
+        planned.begin(), planned.end(),
+        [](const PlannedAction& a, const PlannedAction& b) { return a.time < b.time; });
     std::map<QString, bool> toggles;
     for (const PlannedAction& a : planned) {
         bool on = a.on.value_or(true);
@@ -420,7 +418,7 @@ int runRun(const std::vector<std::string>& args) {
                 on = !toggles[a.id];
         toggles[a.id] = on;
         if (!runner.scheduleAction(a.time, a.id, on, &e))
-            usageError(QStringLiteral("--action ") + e);
+            usageError(QStringLiteral("--action %1: ").arg(a.text) + e);
     }
 
     for (const QString& w : warnings)

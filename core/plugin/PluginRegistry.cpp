@@ -31,8 +31,7 @@ QStringList PluginRegistry::defaultFolders() {
 #ifdef TELAR_PLUGIN_INSTALL_REL
     // applicationDirPath() needs an application object (it warns and returns "" without).
     if (QCoreApplication::instance())
-        folders << QDir::cleanPath(QCoreApplication::applicationDirPath() +
-                                   QStringLiteral("/../") +
+        folders << QDir::cleanPath(QCoreApplication::applicationDirPath() + QStringLiteral("/../") +
                                    QStringLiteral(TELAR_PLUGIN_INSTALL_REL));
 #endif
     const QString env = qEnvironmentVariable("TELAR_PLUGIN_PATH");
@@ -58,8 +57,8 @@ void PluginRegistry::scanFolder(const QString& folder) {
         const QDir subDir(dir.filePath(QLatin1String(sub)));
         if (!subDir.exists())
             continue;
-        const QStringList subFiles = subDir.entryList({QStringLiteral("*.so")},
-                                                      QDir::Files | QDir::NoDotAndDotDot, QDir::Name);
+        const QStringList subFiles = subDir.entryList(
+            {QStringLiteral("*.so")}, QDir::Files | QDir::NoDotAndDotDot, QDir::Name);
         for (const QString& f : subFiles)
             loadFile(subDir.filePath(f));
     }
@@ -67,8 +66,8 @@ void PluginRegistry::scanFolder(const QString& folder) {
 
 bool PluginRegistry::loadFile(const QString& file) {
     const QFileInfo fi(file);
-    const QString path = fi.canonicalFilePath().isEmpty() ? fi.absoluteFilePath()
-                                                          : fi.canonicalFilePath();
+    const QString path =
+        fi.canonicalFilePath().isEmpty() ? fi.absoluteFilePath() : fi.canonicalFilePath();
     // The same file reached twice (overlapping folders) is not a duplicate plugin.
     if (scannedFiles_.contains(path))
         return entries_.end() != std::find_if(entries_.begin(), entries_.end(),
@@ -118,8 +117,7 @@ bool PluginRegistry::loadFile(const QString& file) {
     const QJsonValue api = md.value(QStringLiteral("apiVersion"));
 
     if (info.id.isEmpty())
-        return fail(QCoreApplication::translate("PluginRegistry",
-                                                "metadata has no \"id\" string"));
+        return fail(QCoreApplication::translate("PluginRegistry", "metadata has no \"id\" string"));
     if (info.kind != expectedKind)
         return fail(QCoreApplication::translate("PluginRegistry",
                                                 "plugin '%1': metadata \"kind\" is \"%2\" but its "
@@ -151,8 +149,7 @@ bool PluginRegistry::loadFile(const QString& file) {
                         .arg(info.id, loader->errorString()));
     QObject* obj = loader->instance();
     if (!obj)
-        return fail(QCoreApplication::translate("PluginRegistry",
-                                                "plugin '%1': no instance: %2")
+        return fail(QCoreApplication::translate("PluginRegistry", "plugin '%1': no instance: %2")
                         .arg(info.id, loader->errorString()));
 
     auto entry = std::make_unique<Entry>();

@@ -73,7 +73,9 @@ QString keyList(const ParamSchema& s, const QStringList& extra = {}) {
 } // namespace
 
 struct Runner::Impl {
-    explicit Impl(const PluginRegistry& r) : reg(r) { b.world = std::make_unique<physics::World>(); }
+    explicit Impl(const PluginRegistry& r) : reg(r) {
+        b.world = std::make_unique<physics::World>();
+    }
 
     const PluginRegistry& reg;
     Built b;
@@ -135,7 +137,8 @@ struct Runner::Impl {
         try {
             inst = sp->build(d.values);
         } catch (const std::exception& e) {
-            return setErr(error, tr("scene \"%1\": %2").arg(d.sceneId, QString::fromUtf8(e.what())));
+            return setErr(error,
+                          tr("scene \"%1\": %2").arg(d.sceneId, QString::fromUtf8(e.what())));
         } catch (...) {
             return setErr(error, tr("scene \"%1\": the plugin failed to build it").arg(d.sceneId));
         }
@@ -357,11 +360,12 @@ QString actionList(const QList<SceneAction>& actions) {
 
 bool Runner::action(const QString& id, bool on, QString* error) {
     if (!findAction(actions_, id))
-        return setErr(error, actions_.isEmpty()
-                                 ? tr("unknown action \"%1\" (scene \"%2\" has no actions)")
-                                       .arg(id, desc_.sceneId)
-                                 : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
-                                       .arg(id, desc_.sceneId, actionList(actions_)));
+        return setErr(
+            error,
+            actions_.isEmpty()
+                ? tr("unknown action \"%1\" (scene \"%2\" has no actions)").arg(id, desc_.sceneId)
+                : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
+                      .arg(id, desc_.sceneId, actionList(actions_)));
     d_->queue.emplace_back(id, on);
     return true;
 }
@@ -370,8 +374,8 @@ bool Runner::scheduleAction(double t, const QString& id, bool on, QString* error
     if (!findAction(actions_, id))
         return action(id, on, error); // same message
     if (!std::isfinite(t) || t < 0.0)
-        return setErr(error, tr("action \"%1\": time %2 is not a time >= 0 s")
-                                 .arg(id, QString::number(t)));
+        return setErr(
+            error, tr("action \"%1\": time %2 is not a time >= 0 s").arg(id, QString::number(t)));
     auto& s = d_->schedule;
     auto pos = std::upper_bound(s.begin(), s.end(), t,
                                 [](double v, const Scheduled& e) { return v < e.time; });
@@ -380,9 +384,9 @@ bool Runner::scheduleAction(double t, const QString& id, bool on, QString* error
 }
 
 namespace {
-const QString kPathHelp = QStringLiteral(
-    "use scene.<key>, force.<index>.<key>, force.<index>.enabled or "
-    "simulation.integrator|dt|substeps|seed");
+const QString kPathHelp =
+    QStringLiteral("use scene.<key>, force.<index>.<key>, force.<index>.enabled or "
+                   "simulation.integrator|dt|substeps|seed");
 
 /// Splits "force.<i>.<key>" into index and key; false + message if malformed.
 bool splitForcePath(const QString& path, const SceneDescription& d, int* index, QString* key,
@@ -449,12 +453,13 @@ bool Runner::setValue(const QString& path, const QVariant& value, QString* error
         } else {
             const ForcePlugin* fp = reg.force(f.id);
             if (!fp)
-                return setErr(error, tr("force.%1: force plugin \"%2\" is not loaded").arg(i).arg(f.id));
+                return setErr(error,
+                              tr("force.%1: force plugin \"%2\" is not loaded").arg(i).arg(f.id));
             const ParamSchema schema = fp->schema();
             if (!schema.find(key))
-                return setErr(error, tr("%1: unknown parameter of force \"%2\" (known: %3)")
-                                         .arg(path, f.id,
-                                              keyList(schema, {QStringLiteral("enabled")})));
+                return setErr(error,
+                              tr("%1: unknown parameter of force \"%2\" (known: %3)")
+                                  .arg(path, f.id, keyList(schema, {QStringLiteral("enabled")})));
             QVariant canon;
             if (auto e = schema.validate(key, value, &canon, QStringLiteral("force.%1.").arg(i)))
                 return setErr(error, *e);

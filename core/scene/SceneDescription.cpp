@@ -112,8 +112,8 @@ bool validateSimulation(const SimulationSettings& s, QString* error, const QStri
     return setSimulationValue(&tmp, QStringLiteral("integrator"), s.integrator, error, prefix) &&
            setSimulationValue(&tmp, QStringLiteral("dt"), s.dt, error, prefix) &&
            setSimulationValue(&tmp, QStringLiteral("substeps"), s.substeps, error, prefix) &&
-           setSimulationValue(&tmp, QStringLiteral("seed"), static_cast<qulonglong>(s.seed),
-                              error, prefix);
+           setSimulationValue(&tmp, QStringLiteral("seed"), static_cast<qulonglong>(s.seed), error,
+                              prefix);
 }
 
 bool setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
@@ -121,9 +121,9 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
     const QString name = prefix + key;
     if (key == QLatin1String("integrator")) {
         if (v.typeId() != QMetaType::QString)
-            return setErr(error, tr("%1: %2 is not a string (one of %3)")
-                                     .arg(name, describe(v),
-                                          knownIntegrators().join(QStringLiteral(", "))));
+            return setErr(
+                error, tr("%1: %2 is not a string (one of %3)")
+                           .arg(name, describe(v), knownIntegrators().join(QStringLiteral(", "))));
         const QString id = v.toString();
         if (!physics::makeIntegrator(id.toStdString()))
             return setErr(error, tr("%1: unknown integrator \"%2\" (one of %3)")
@@ -149,8 +149,8 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
                                      .arg(name, describe(v))
                                      .arg(kMaxSubsteps));
         if (d < 1 || d > kMaxSubsteps)
-            return setErr(error,
-                          tr("%1: %2 is out of range (1 to %3)").arg(name, num(d)).arg(kMaxSubsteps));
+            return setErr(
+                error, tr("%1: %2 is out of range (1 to %3)").arg(name, num(d)).arg(kMaxSubsteps));
         s->substeps = static_cast<int>(d);
         return true;
     }
@@ -165,8 +165,9 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
         }
         const double d = v.toDouble();
         if (!isNumber(v) || !std::isfinite(d) || std::floor(d) != d)
-            return setErr(error, tr("%1: %2 is not a whole number (0 to %3)")
-                                     .arg(name, describe(v), num(kMaxSeed)));
+            return setErr(
+                error,
+                tr("%1: %2 is not a whole number (0 to %3)").arg(name, describe(v), num(kMaxSeed)));
         if (d < 0 || d > kMaxSeed)
             return setErr(error,
                           tr("%1: %2 is out of range (0 to %3)").arg(name, num(d), num(kMaxSeed)));
@@ -202,8 +203,8 @@ bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
                             SceneDescription* out, QString* error) {
     const ScenePlugin* sp = reg.scene(sceneId);
     if (!sp)
-        return setErr(error, tr("unknown scene \"%1\" (available: %2)")
-                                 .arg(sceneId, availableScenes(reg)));
+        return setErr(
+            error, tr("unknown scene \"%1\" (available: %2)").arg(sceneId, availableScenes(reg)));
     SceneDescription d;
     d.sceneId = sceneId;
     if (const PluginInfo* i = reg.info(QStringLiteral("scene"), sceneId))

@@ -163,19 +163,18 @@ struct Reader {
         else if (v.isDouble())
             text = QString::number(v.toDouble());
         else if (v.isUndefined())
-            return fail(QStringLiteral("version"), tr("missing (expected e.g. \"%1.%2\")")
-                                                       .arg(kFormatMajor)
-                                                       .arg(kFormatMinor));
+            return fail(
+                QStringLiteral("version"),
+                tr("missing (expected e.g. \"%1.%2\")").arg(kFormatMajor).arg(kFormatMinor));
         else
             return fail(QStringLiteral("version"), tr("%1 is not a version").arg(jsonType(v)));
         bool ok = false;
         const int major = text.section(QLatin1Char('.'), 0, 0).toInt(&ok);
         if (!ok || major < 0)
-            return fail(QStringLiteral("version"),
-                        tr("\"%1\" is not a version like \"%2.%3\"")
-                            .arg(text)
-                            .arg(kFormatMajor)
-                            .arg(kFormatMinor));
+            return fail(QStringLiteral("version"), tr("\"%1\" is not a version like \"%2.%3\"")
+                                                       .arg(text)
+                                                       .arg(kFormatMajor)
+                                                       .arg(kFormatMinor));
         if (major > kFormatMajor)
             return fail(QString(), tr("written by a newer Telar (scene format %1; this build reads "
                                       "format %2.x): update Telar to open it")
@@ -395,7 +394,8 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     if (pe.error != QJsonParseError::NoError) {
         int line = 1, col = 1;
         lineColumn(bytes, pe.offset, &line, &col);
-        r.error = QStringLiteral("%1:%2:%3: %4").arg(name).arg(line).arg(col).arg(parseErrorText(pe));
+        r.error =
+            QStringLiteral("%1:%2:%3: %4").arg(name).arg(line).arg(col).arg(parseErrorText(pe));
         return r;
     }
     if (!doc.isObject()) {
@@ -419,9 +419,9 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     const QJsonValue app = root.value(QStringLiteral("app"));
     if (!app.isUndefined() && !app.isString())
         r.warnings << tr("%1: app: %2 is not a version string (ignored)").arg(name, jsonType(app));
-    static const QStringList known = {QStringLiteral("format"),     QStringLiteral("version"),
-                                      QStringLiteral("app"),        QStringLiteral("scene"),
-                                      QStringLiteral("forces"),     QStringLiteral("simulation"),
+    static const QStringList known = {QStringLiteral("format"), QStringLiteral("version"),
+                                      QStringLiteral("app"),    QStringLiteral("scene"),
+                                      QStringLiteral("forces"), QStringLiteral("simulation"),
                                       QStringLiteral("camera")};
     for (auto it = root.begin(); it != root.end(); ++it)
         if (!known.contains(it.key()))
@@ -489,10 +489,11 @@ QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
         QString version = f.version;
         if (const PluginInfo* i = reg.info(QStringLiteral("force"), f.id))
             version = i->version;
-        forces.append(QJsonObject{{QStringLiteral("id"), f.id},
-                                  {QStringLiteral("version"), version},
-                                  {QStringLiteral("enabled"), f.enabled},
-                                  {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
+        forces.append(
+            QJsonObject{{QStringLiteral("id"), f.id},
+                        {QStringLiteral("version"), version},
+                        {QStringLiteral("enabled"), f.enabled},
+                        {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
     }
     root[QStringLiteral("forces")] = forces;
     root[QStringLiteral("simulation")] =

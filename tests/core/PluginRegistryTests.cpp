@@ -44,9 +44,8 @@ protected:
 TEST(PluginRegistry, LoadsTheGoodTestPlugins) {
     PluginRegistry reg;
     reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
-    EXPECT_TRUE(reg.failures().isEmpty())
-        << reg.failures().value(0).file.toStdString() << ": "
-        << reg.failures().value(0).reason.toStdString();
+    EXPECT_TRUE(reg.failures().isEmpty()) << reg.failures().value(0).file.toStdString() << ": "
+                                          << reg.failures().value(0).reason.toStdString();
     ASSERT_EQ(reg.scenes().size(), 1);
     EXPECT_EQ(reg.scenes()[0].id, "test-cloth");
     EXPECT_EQ(reg.scenes()[0].version, "1.2.0");
@@ -85,7 +84,7 @@ TEST(PluginRegistry, DefaultFoldersIncludeBuildInstalledAndEnvironment) {
     const QStringList f = PluginRegistry::defaultFolders();
     qunsetenv("TELAR_PLUGIN_PATH");
     ASSERT_GE(f.size(), 4);
-    EXPECT_TRUE(f[0].endsWith("/plugins")) << f[0].toStdString(); // build tree
+    EXPECT_TRUE(f[0].endsWith("/plugins")) << f[0].toStdString();      // build tree
     EXPECT_TRUE(f[1].endsWith("telar/plugins")) << f[1].toStdString(); // installed
     EXPECT_EQ(f[f.size() - 2], "/tmp/telar-a");
     EXPECT_EQ(f.last(), "/tmp/telar-b");
@@ -99,8 +98,8 @@ TEST(PluginRegistry, FailingFileIsRecorded) {
 }
 
 TEST_F(BrokenPlugins, WrongIidIsRefused) {
-    EXPECT_TRUE(reasonMentions(reg, "broken_wrong_iid", {"IID", "org.example.NotTelar/1",
-                                                          "org.telar.ScenePlugin/1"}));
+    EXPECT_TRUE(reasonMentions(reg, "broken_wrong_iid",
+                               {"IID", "org.example.NotTelar/1", "org.telar.ScenePlugin/1"}));
     EXPECT_EQ(reg.info("scene", "test-wrong-iid"), nullptr);
 }
 

@@ -131,7 +131,8 @@ TEST(Runner, UnknownActionListsTheScenesActions) {
     Loaded l;
     QString e;
     EXPECT_FALSE(l.runner.action("jump", true, &e));
-    EXPECT_EQ(e, "unknown action \"jump\" (scene \"test-cloth\" has: release, hold-lift, toggle-pin)");
+    EXPECT_EQ(e,
+              "unknown action \"jump\" (scene \"test-cloth\" has: release, hold-lift, toggle-pin)");
     EXPECT_FALSE(l.runner.scheduleAction(1.0, "jump", true, &e));
     EXPECT_TRUE(e.contains("release, hold-lift, toggle-pin"));
     EXPECT_FALSE(l.runner.scheduleAction(-1.0, "release", true, &e));

@@ -45,8 +45,8 @@ SceneFile::ReadResult parse(const QByteArray& b) {
 
 /// The JSON of the defaults with one member replaced by path (a.b.c, arrays by index).
 QByteArray withValue(const QStringList& path, const QJsonValue& v) {
-    QJsonObject root = QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry()))
-                           .object();
+    QJsonObject root =
+        QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
     std::function<QJsonValue(QJsonValue, int)> set = [&](QJsonValue node, int k) -> QJsonValue {
         if (k == path.size())
             return v;
@@ -79,7 +79,7 @@ TEST(SceneFile, DefaultDescriptionHasPluginDefaults) {
     EXPECT_EQ(d.values.value("height").toInt(), 5);
     ASSERT_EQ(d.forces.size(), 2);
     EXPECT_EQ(d.forces[0].id, "test-push");
-    EXPECT_EQ(d.forces[1].values.value("gusts").toBool(), false); // the scene's override
+    EXPECT_EQ(d.forces[1].values.value("gusts").toBool(), false);       // the scene's override
     EXPECT_EQ(d.forces[1].values.value("velocity").toList().size(), 3); // filled default
     EXPECT_EQ(d.simulation.dt, 0.005);
     EXPECT_EQ(d.simulation.substeps, 2);
@@ -175,8 +175,8 @@ TEST(SceneFile, SyntaxErrorsGiveLineAndColumn) {
 
 TEST(SceneFile, TruncatedJsonIsAnErrorAtTheEnd) {
     const QByteArray full = SceneFile::serialize(defaults(), testRegistry());
-    for (qsizetype cut : {qsizetype(0), qsizetype(1), full.size() / 3, full.size() / 2,
-                          full.size() - 3}) {
+    for (qsizetype cut :
+         {qsizetype(0), qsizetype(1), full.size() / 3, full.size() / 2, full.size() - 3}) {
         const auto r = parse(full.left(cut));
         ASSERT_FALSE(r.ok) << cut;
         EXPECT_TRUE(QRegularExpression("^flag\\.telar:\\d+:\\d+: ").match(r.error).hasMatch())
@@ -188,8 +188,8 @@ TEST(SceneFile, NotASceneFile) {
     EXPECT_TRUE(parse("[1, 2]").error.contains("not a Telar scene file"));
     EXPECT_TRUE(parse("{}").error.contains("telar-scene"));
     EXPECT_TRUE(parse("{\"format\": \"other\"}").error.contains("format"));
-    EXPECT_TRUE(parse("{\"format\": \"telar-scene\", \"version\": \"1.0\"}").error.contains(
-        "scene: missing"));
+    EXPECT_TRUE(parse("{\"format\": \"telar-scene\", \"version\": \"1.0\"}")
+                    .error.contains("scene: missing"));
 }
 
 TEST(SceneFile, WrongTypesNameTheJsonPath) {
@@ -225,16 +225,16 @@ TEST(SceneFile, WrongTypesNameTheJsonPath) {
 
 TEST(SceneFile, NonFiniteNumbersAreRefused) {
     // JSON has no NaN literal; numbers too large for a double are the way in.
-    auto r = parse(withValue({"scene", "values", "size"}, QJsonValue(1.0)).replace(
-        "\"size\": 1", "\"size\": 1e999"));
+    auto r = parse(withValue({"scene", "values", "size"}, QJsonValue(1.0))
+                       .replace("\"size\": 1", "\"size\": 1e999"));
     EXPECT_FALSE(r.ok);
     r = parse(minimal(", \"simulation\": {\"dt\": 1e999}"));
     EXPECT_FALSE(r.ok);
     EXPECT_FALSE(r.error.isEmpty());
     // Through the API: NaN and infinities never get past validation.
-    for (double bad : {std::numeric_limits<double>::quiet_NaN(),
-                       std::numeric_limits<double>::infinity(),
-                       -std::numeric_limits<double>::infinity()}) {
+    for (double bad :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()}) {
         SceneDescription d = defaults();
         d.values["size"] = bad;
         QString e;
@@ -327,7 +327,8 @@ TEST(SceneFile, UnknownKeysAreKeptAndWarned) {
     for (const char* p : {"futureFeature", "scene.values.sparkle", "scene.note",
                           "forces[1].values.swirl", "simulation.gpu"}) {
         EXPECT_TRUE(r.description.unknown.contains(p)) << p;
-        EXPECT_TRUE(r.warnings.join("\n").contains(QStringLiteral("flag.telar: %1: unknown").arg(p)))
+        EXPECT_TRUE(
+            r.warnings.join("\n").contains(QStringLiteral("flag.telar: %1: unknown").arg(p)))
             << p;
     }
     EXPECT_FALSE(r.description.values.contains("sparkle")); // not handed to the plugin

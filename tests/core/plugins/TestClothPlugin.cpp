@@ -57,7 +57,8 @@ ParamSchema TestClothPlugin::schema() const {
                 100.0, QStringLiteral("kg"));
     s.addDouble(QStringLiteral("stiffness"), QStringLiteral("Stiffness"), QStringLiteral("Springs"),
                 200.0, 1.0, 1e6, QStringLiteral("N/m"));
-    s.addBool(QStringLiteral("pinTop"), QStringLiteral("Pin top row"), QStringLiteral("Cloth"), true);
+    s.addBool(QStringLiteral("pinTop"), QStringLiteral("Pin top row"), QStringLiteral("Cloth"),
+              true);
     s.addVec3(QStringLiteral("offset"), QStringLiteral("Offset"), QStringLiteral("Cloth"),
               physics::Vec3(0, 2, 0), -100.0, 100.0, QStringLiteral("m"));
     s.addEnum(QStringLiteral("style"), QStringLiteral("Style"), QStringLiteral("Look"),
@@ -68,8 +69,8 @@ ParamSchema TestClothPlugin::schema() const {
                QStringLiteral("#aabbcc"));
     s.addString(QStringLiteral("label"), QStringLiteral("Label"), QStringLiteral("Look"),
                 QStringLiteral("cloth"));
-    s.addDouble(QStringLiteral("liveLift"), QStringLiteral("Live lift"), QStringLiteral("Live"), 0.0,
-                -10.0, 10.0, {}, {}, ApplyMode::Live);
+    s.addDouble(QStringLiteral("liveLift"), QStringLiteral("Live lift"), QStringLiteral("Live"),
+                0.0, -10.0, 10.0, {}, {}, ApplyMode::Live);
     // Declared live, but the controller refuses it: the runner must fall back to a rebuild.
     s.addDouble(QStringLiteral("liveRefused"), QStringLiteral("Live refused"),
                 QStringLiteral("Live"), 0.0, -10.0, 10.0, {}, {}, ApplyMode::Live);
@@ -77,12 +78,21 @@ ParamSchema TestClothPlugin::schema() const {
 }
 
 QList<SceneAction> TestClothPlugin::actions() const {
-    return {{QStringLiteral("release"), QStringLiteral("Release"), QStringLiteral("Space"),
-             SceneAction::Kind::Press, {}},
-            {QStringLiteral("hold-lift"), QStringLiteral("Lift"), QStringLiteral("Up"),
-             SceneAction::Kind::Hold, {}},
-            {QStringLiteral("toggle-pin"), QStringLiteral("Toggle pin"), QStringLiteral("P"),
-             SceneAction::Kind::Toggle, {}}};
+    return {{QStringLiteral("release"),
+             QStringLiteral("Release"),
+             QStringLiteral("Space"),
+             SceneAction::Kind::Press,
+             {}},
+            {QStringLiteral("hold-lift"),
+             QStringLiteral("Lift"),
+             QStringLiteral("Up"),
+             SceneAction::Kind::Hold,
+             {}},
+            {QStringLiteral("toggle-pin"),
+             QStringLiteral("Toggle pin"),
+             QStringLiteral("P"),
+             SceneAction::Kind::Toggle,
+             {}}};
 }
 
 QList<ForceRef> TestClothPlugin::defaultForces() const {

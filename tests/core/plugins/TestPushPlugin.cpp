@@ -15,7 +15,7 @@ ParamSchema TestPushPlugin::schema() const {
 }
 
 std::unique_ptr<physics::Force> TestPushPlugin::create(const ParamValues& v, quint64) const {
-    return std::make_unique<physics::ConstantForce>(
-        paramVec3(v, QStringLiteral("acceleration")) * paramDouble(v, QStringLiteral("strength")),
-        true);
+    return std::make_unique<physics::ConstantForce>(paramVec3(v, QStringLiteral("acceleration")) *
+                                                        paramDouble(v, QStringLiteral("strength")),
+                                                    true);
 }
