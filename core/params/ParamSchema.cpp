@@ -22,6 +22,8 @@ QString describe(const QVariant& v) {
             parts << describe(e);
         return QStringLiteral("[%1]").arg(parts.join(QStringLiteral(", ")));
     }
+    if (v.typeId() == QMetaType::QVariantMap)
+        return QStringLiteral("an object");
     if (!v.isValid() || v.isNull())
         return QStringLiteral("null");
     return v.toString();
