@@ -1,0 +1,19 @@
+#pragma once
+#include "plugin/ForcePlugin.h"
+
+namespace telar {
+
+/// Wind: Gusty wind acting through the cloth's normals, the seed's FuerzaViento (§3.7.2, §5.1).
+class WindForcePlugin final : public QObject, public ForcePlugin {
+    Q_OBJECT
+    Q_PLUGIN_METADATA(IID TELAR_FORCE_PLUGIN_IID FILE "wind.json")
+    Q_INTERFACES(telar::ForcePlugin)
+public:
+    QString id() const override { return QStringLiteral("wind"); }
+    QString name() const override;
+    QString description() const override;
+    ParamSchema schema() const override;
+    std::unique_ptr<physics::Force> create(const ParamValues& values, quint64 seed) const override;
+};
+
+} // namespace telar
