@@ -1,0 +1,104 @@
+#pragma once
+// A flag on a pole, the model of the seed's §5.1 shared by the flag and flags scenes: a
+// vertical pole standing on the ground and a cloth pinned at a few points along the
+// pole edge, flying downwind (+x).
+#include "plugin/SceneLook.h"
+#include "physics/ClothBuilder.h"
+#include "physics/World.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace telar::scenes {
+
+struct FlagRig {
+    std::string name = "flag";
+    int columns = 20;       ///< particles along the flag's length (hoist → fly)
+    double length = 1.5;    ///< m, hoist to fly
+    double height = 1.0;    ///< m, along the pole (rounded to whole square cells)
+    double mass = 0.2;      ///< kg (flag fabric ≈ 130 g/m²)
+    int pins = 4;           ///< pinned points along the pole edge, top and bottom included
+    double yawDegrees = 10; ///< initial angle of the cloth about the pole from +x (towards -z)
+    physics::SpringParams structural, bend, shear;
+    physics::Vec3 poleBase = physics::Vec3::Zero(); ///< m, on the ground
+    double poleHeight = 3.0;                        ///< m
+    double poleRadius = 0.035;                      ///< m
+    QString poleColor = QStringLiteral("#d9d9d9");
+    QString finialColor = QStringLiteral("#d4af37");
+
+    double spacing() const { return length / (columns - 1); }
+    /// Rows of square cells closest to the height.
+    int rows() const { return 1 + static_cast<int>(std::lround(height / spacing())); }
+    /// Height of the flag's top edge above the pole base, m: just below the finial.
+    double topHeight() const { return poleHeight - 3.0 * poleRadius; }
+
+    /// Adds the cloth (pinned along its hoist edge, column 0) to w and the pole and its
+    /// finial to look; returns the cloth index. Throws std::invalid_argument with a
+    /// readable message if the flag does not fit.
+    int addTo(physics::World& w, SceneLook& look, int maxSide = 256) const {
+        const int r = rows();
+        if (r < 2 || r > maxSide)
+            throw std::invalid_argument(
+                name + ": " + std::to_string(r) + " rows (height / spacing) are outside 2.." +
+                std::to_string(maxSide) + "; change the height or the columns");
+        if (pins > r)
+            throw std::invalid_argument(name + ": " + std::to_string(pins) +
+                                        " pins do not fit on " + std::to_string(r) + " rows");
+        const double drop = (r - 1) * spacing();
+        if (drop > topHeight())
+            throw std::invalid_argument(name + ": the flag (" + std::to_string(drop) +
+                                        " m) is taller than its pole");
+        physics::ClothBuilder b;
+        b.name = name;
+        b.width = columns;
+        b.height = r;
+        b.spacing = spacing();
+        b.totalMass = mass;
+        b.structural = structural;
+        b.bend = bend;
+        b.shear = shear;
+        const double yaw = yawDegrees * std::numbers::pi / 180.0;
+        b.u = physics::Vec3(std::cos(yaw), 0.0, -std::sin(yaw));
+        b.v = physics::Vec3(0, -1, 0);
+        b.origin = poleBase + physics::Vec3(0, topHeight(), 0) + poleRadius * b.u;
+        for (int k = 0; k < pins; ++k)
+            b.pins.emplace_back(
+                0, pins == 1 ? 0 : static_cast<int>(std::lround(k * (r - 1.0) / (pins - 1))));
+        const int cloth = b.addTo(w);
+
+        Prop pole;
+        pole.kind = Prop::Kind::Cylinder;
+        pole.a = poleBase;
+        pole.b = poleBase + physics::Vec3(0, poleHeight, 0);
+        pole.radius = poleRadius;
+        pole.color = poleColor;
+        look.props.push_back(pole);
+        Prop finial;
+        finial.kind = Prop::Kind::Sphere;
+        finial.a = pole.b + physics::Vec3(0, poleRadius, 0);
+        finial.radius = 1.8 * poleRadius;
+        finial.color = finialColor;
+        look.props.push_back(finial);
+        return cloth;
+    }
+};
+
+/// A grass floor at y = 0: a Plane prop and a floor collider, so that a flag that drops
+/// far never sinks through the ground.
+inline void addGround(physics::World& w, SceneLook& look, const QString& color,
+                      double halfSize = 30.0) {
+    auto floor = std::make_unique<physics::FloorCollider>();
+    floor->y = 0.0;
+    floor->friction = 0.5;
+    w.addCollider(std::move(floor));
+    Prop ground;
+    ground.kind = Prop::Kind::Plane;
+    ground.a = physics::Vec3::Zero();
+    ground.b = physics::Vec3(halfSize, 0, halfSize);
+    ground.color = color;
+    look.props.push_back(ground);
+}
+
+} // namespace telar::scenes
