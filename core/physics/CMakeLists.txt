@@ -2,6 +2,7 @@
 add_library(telar_physics SHARED
     ClothBuilder.cpp
     Colliders.cpp
+    CylinderCollider.cpp
     Force.cpp
     Integrators.cpp
     Normals.cpp

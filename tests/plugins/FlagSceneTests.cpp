@@ -53,7 +53,8 @@ TEST(FlagScene, DescribesPoleGroundActionsAndTexture) {
     EXPECT_TRUE(pole);
     EXPECT_TRUE(ground);
     ASSERT_EQ(r.look().cloths.size(), 1u);
-    EXPECT_TRUE(QFile::exists(r.look().cloths[0].texture)) << r.look().cloths[0].texture.toStdString();
+    EXPECT_TRUE(QFile::exists(r.look().cloths[0].texture))
+        << r.look().cloths[0].texture.toStdString();
 
     const auto actions = p->actions();
     ASSERT_EQ(actions.size(), 1);

@@ -63,8 +63,8 @@ SceneRun::SceneRun(const QString& sceneId, const ParamValues& overrides,
         if (!fp)
             throw std::runtime_error("no force plugin '" + ref.id.toStdString() + "'");
         ParamValues fv;
-        if (auto err = fp->schema().validateAll(ref.values, &fv,
-                                                QStringLiteral("forces[%1].").arg(index)))
+        if (auto err =
+                fp->schema().validateAll(ref.values, &fv, QStringLiteral("forces[%1].").arg(index)))
             throw std::runtime_error(err->toStdString());
         auto force = fp->create(fv, sim_.seed * 1000003ull + static_cast<quint64>(index));
         force->setActive(ref.enabled);

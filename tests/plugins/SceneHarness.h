@@ -2,9 +2,9 @@
 // Runs a scene plugin headless the way the runner does: defaults + overrides validated by
 // the schema, the scene's default forces created through the force plugins, the
 // controller called before every dt, `substeps` physics steps per dt.
+#include "physics/StandardForces.h"
 #include "plugin/ForcePlugin.h"
 #include "plugin/ScenePlugin.h"
-#include "physics/StandardForces.h"
 
 #include <QString>
 

@@ -2,9 +2,10 @@
 // A flag on a pole, the model of the seed's §5.1 shared by the flag and flags scenes: a
 // vertical pole standing on the ground and a cloth pinned at a few points along the
 // pole edge, flying downwind (+x).
-#include "plugin/SceneLook.h"
 #include "physics/ClothBuilder.h"
+#include "physics/CylinderCollider.h"
 #include "physics/World.h"
+#include "plugin/SceneLook.h"
 
 #include <cmath>
 #include <numbers>
@@ -35,8 +36,8 @@ struct FlagRig {
     double topHeight() const { return poleHeight - 3.0 * poleRadius; }
 
     /// Adds the cloth (pinned along its hoist edge, column 0) to w and the pole and its
-    /// finial to look; returns the cloth index. Throws std::invalid_argument with a
-    /// readable message if the flag does not fit.
+    /// finial to look (and the pole as a collider to w); returns the cloth index. Throws
+    /// std::invalid_argument with a readable message if the flag does not fit.
     int addTo(physics::World& w, SceneLook& look, int maxSide = 256) const {
         const int r = rows();
         if (r < 2 || r > maxSide)
@@ -67,6 +68,9 @@ struct FlagRig {
             b.pins.emplace_back(
                 0, pins == 1 ? 0 : static_cast<int>(std::lround(k * (r - 1.0) / (pins - 1))));
         const int cloth = b.addTo(w);
+        // The pole is solid: a flag that drops in a lull hangs beside it, never through it.
+        w.addCollider(std::make_unique<physics::CylinderCollider>(
+            poleBase, poleBase + physics::Vec3(0, poleHeight, 0), poleRadius, 0.2));
 
         Prop pole;
         pole.kind = Prop::Kind::Cylinder;

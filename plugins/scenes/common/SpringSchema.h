@@ -32,15 +32,21 @@ inline void addSpringParams(ParamSchema& s, const SpringDefaults& d) {
         const char* what;
     };
     const Row rows[] = {
-        {physics::SpringKind::Structural, &d.structural, QT_TRANSLATE_NOOP("telar::scenes", "Structural"),
-         QT_TRANSLATE_NOOP("telar::scenes", "Springs to the four neighbours: resist stretching and compression (seed "
-                    "§2.1, §2.2, §3.2.1).")},
+        {physics::SpringKind::Structural, &d.structural,
+         QT_TRANSLATE_NOOP("telar::scenes", "Structural"),
+         QT_TRANSLATE_NOOP(
+             "telar::scenes",
+             "Springs to the four neighbours: resist stretching and compression (seed "
+             "§2.1, §2.2, §3.2.1).")},
         {physics::SpringKind::Bend, &d.bend, QT_TRANSLATE_NOOP("telar::scenes", "Bend"),
-         QT_TRANSLATE_NOOP("telar::scenes", "Springs two particles apart: resist folding; stiffer = stiffer fabric "
-                    "(seed §2.3, §3.2.2).")},
+         QT_TRANSLATE_NOOP("telar::scenes",
+                           "Springs two particles apart: resist folding; stiffer = stiffer fabric "
+                           "(seed §2.3, §3.2.2).")},
         {physics::SpringKind::Shear, &d.shear, QT_TRANSLATE_NOOP("telar::scenes", "Shear"),
-         QT_TRANSLATE_NOOP("telar::scenes", "Diagonal springs: resist trellising, the cells turning into rhombi (seed "
-                    "§2.4, §3.2.3).")},
+         QT_TRANSLATE_NOOP(
+             "telar::scenes",
+             "Diagonal springs: resist trellising, the cells turning into rhombi (seed "
+             "§2.4, §3.2.3).")},
     };
     for (const Row& r : rows) {
         const QString label = tr(r.label);
@@ -52,10 +58,10 @@ inline void addSpringParams(ParamSchema& s, const SpringDefaults& d) {
                               ApplyMode::Live);
         k.step = 10.0;
         k.decimals = 1;
-        auto& c = s.addDouble(springKey(r.kind, true), label + tr(" damping"), group,
-                              r.p->damping, 0.0, 1.0e3, QStringLiteral("N·s/m"),
-                              tr("Damping along the spring axis: takes out vibration."),
-                              ApplyMode::Live);
+        auto& c =
+            s.addDouble(springKey(r.kind, true), label + tr(" damping"), group, r.p->damping, 0.0,
+                        1.0e3, QStringLiteral("N·s/m"),
+                        tr("Damping along the spring axis: takes out vibration."), ApplyMode::Live);
         c.step = 0.005;
         c.decimals = 4;
     }
@@ -67,8 +73,8 @@ inline physics::SpringParams springParams(const ParamValues& v, physics::SpringK
 
 /// The spring kind a key belongs to, or false when it is not a spring key.
 inline bool springKindOfKey(const QString& key, physics::SpringKind* out) {
-    for (physics::SpringKind k : {physics::SpringKind::Structural, physics::SpringKind::Bend,
-                                  physics::SpringKind::Shear})
+    for (physics::SpringKind k :
+         {physics::SpringKind::Structural, physics::SpringKind::Bend, physics::SpringKind::Shear})
         if (key == springKey(k, false) || key == springKey(k, true)) {
             *out = k;
             return true;

@@ -24,16 +24,15 @@ ParamSchema FlagScenePlugin::schema() const {
     s.addInt(QStringLiteral("columns"), tr("Columns"), cloth, 20, 2, 256, {},
              tr("Particles along the flag's length; the rows follow from the height so that "
                 "the cells are square (at most 256 per side)."));
-    s.addDouble(QStringLiteral("length"), tr("Length"), cloth, 1.5, 0.1, 10.0,
-                QStringLiteral("m"), tr("From the pole (hoist) to the free edge (fly)."))
+    s.addDouble(QStringLiteral("length"), tr("Length"), cloth, 1.5, 0.1, 10.0, QStringLiteral("m"),
+                tr("From the pole (hoist) to the free edge (fly)."))
         .step = 0.05;
-    s.addDouble(QStringLiteral("height"), tr("Height"), cloth, 1.0, 0.1, 10.0,
-                QStringLiteral("m"), tr("Along the pole; rounded to whole cells."))
+    s.addDouble(QStringLiteral("height"), tr("Height"), cloth, 1.0, 0.1, 10.0, QStringLiteral("m"),
+                tr("Along the pole; rounded to whole cells."))
         .step = 0.05;
     s.addDouble(QStringLiteral("totalMass"), tr("Mass"), cloth, 0.2, 0.001, 100.0,
                 QStringLiteral("kg"),
-                tr("Mass of the whole flag (flag fabric weighs about 130 g/m²)."),
-                ApplyMode::Live)
+                tr("Mass of the whole flag (flag fabric weighs about 130 g/m²)."), ApplyMode::Live)
         .step = 0.01;
     s.addInt(QStringLiteral("pins"), tr("Pinned points"), cloth, 4, 1, 256, {},
              tr("Points of the pole edge tied to the pole, top and bottom included (the seed "
@@ -60,10 +59,10 @@ ParamSchema FlagScenePlugin::schema() const {
     s.addColor(QStringLiteral("clothColor"), tr("Tint"), look, QStringLiteral("#ffffff"),
                tr("Multiplies the texture (the colour of the flag when there is none)."),
                ApplyMode::Rebuild);
-    s.addColor(QStringLiteral("poleColor"), tr("Pole colour"), look, QStringLiteral("#d9d9d9"),
+    s.addColor(QStringLiteral("poleColor"), tr("Pole colour"), look, QStringLiteral("#d9d9d9"), {},
+               ApplyMode::Rebuild);
+    s.addColor(QStringLiteral("groundColor"), tr("Ground colour"), look, QStringLiteral("#6a8f4e"),
                {}, ApplyMode::Rebuild);
-    s.addColor(QStringLiteral("groundColor"), tr("Ground colour"), look,
-               QStringLiteral("#6a8f4e"), {}, ApplyMode::Rebuild);
     return s;
 }
 
@@ -80,10 +79,10 @@ QList<SceneAction> FlagScenePlugin::actions() const {
 
 QList<ForceRef> FlagScenePlugin::defaultForces() const {
     ForceRef gravity{QStringLiteral("gravity"), {}, true};
-    ForceRef drag{QStringLiteral("drag"),
-                  {{QStringLiteral("coefficient"), 0.02},
-                   {QStringLiteral("massProportional"), true}},
-                  true};
+    ForceRef drag{
+        QStringLiteral("drag"),
+        {{QStringLiteral("coefficient"), 0.02}, {QStringLiteral("massProportional"), true}},
+        true};
     // A fresh breeze (7 m/s) reached over 3 s, with a lull every ~4 s (seed §5.1).
     ForceRef wind{QStringLiteral("wind"),
                   {{QStringLiteral("velocity"), vec3ToVariant(physics::Vec3(7.0, 0.0, 0.0))},

@@ -1,0 +1,233 @@
+#include "DropScenePlugin.h"
+
+#include "DropController.h"
+#include "SpringSchema.h"
+
+#include "physics/ClothBuilder.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace telar {
+
+namespace {
+QString sphereKey(int k, const char* what) {
+    return QStringLiteral("sphere%1%2").arg(k + 1).arg(QLatin1String(what));
+}
+
+struct SphereDefault {
+    physics::Vec3 center;
+    double radius;
+    const char* color;
+};
+// Three spheres at different heights under the cloth (seed §5.2: "a distintas alturas"),
+// placed so that the cloth meets them one after the other and drapes down between them.
+const SphereDefault kSphereDefaults[DropScenePlugin::kSpheres] = {
+    {physics::Vec3(-0.35, 0.85, -0.2), 0.35, "#3b6fb6"},
+    {physics::Vec3(0.5, 0.5, 0.35), 0.3, "#e0a526"},
+    {physics::Vec3(0.3, 0.26, -0.6), 0.25, "#3f9b5a"},
+};
+} // namespace
+
+QString DropScenePlugin::name() const {
+    return tr("Cloth on spheres");
+}
+
+QString DropScenePlugin::description() const {
+    return tr("A horizontal cloth falls freely onto fixed spheres at different heights and "
+              "drapes over them (seed §5.2).");
+}
+
+ParamSchema DropScenePlugin::schema() const {
+    ParamSchema s;
+    const QString cloth = tr("Cloth");
+    s.addInt(QStringLiteral("columns"), tr("Columns"), cloth, 25, 2, 256, {},
+             tr("Particles along x; the rows follow from the depth so that the cells are square "
+                "(at most 256 per side)."));
+    s.addDouble(QStringLiteral("sizeX"), tr("Width"), cloth, 2.0, 0.1, 20.0, QStringLiteral("m"),
+                tr("Along x."))
+        .step = 0.1;
+    s.addDouble(QStringLiteral("sizeZ"), tr("Depth"), cloth, 2.0, 0.1, 20.0, QStringLiteral("m"),
+                tr("Along z; rounded to whole cells."))
+        .step = 0.1;
+    s.addDouble(QStringLiteral("totalMass"), tr("Mass"), cloth, 0.5, 0.001, 100.0,
+                QStringLiteral("kg"), tr("Mass of the whole cloth (a tablecloth: ~125 g/m²)."),
+                ApplyMode::Live)
+        .step = 0.05;
+    s.addDouble(QStringLiteral("dropHeight"), tr("Drop height"), cloth, 1.6, 0.0, 50.0,
+                QStringLiteral("m"), tr("Height of the flat cloth when it is released."))
+        .step = 0.1;
+    s.addDouble(QStringLiteral("tilt"), tr("Tilt"), cloth, 0.0, -60.0, 60.0, QStringLiteral("°"),
+                tr("Initial tilt of the cloth about the x axis (0 = horizontal, as in the "
+                   "seed)."))
+        .step = 5.0;
+    // Soft bending so that the cloth folds into draping curtains between the spheres.
+    scenes::SpringDefaults springs;
+    springs.structural = {600.0, 0.08};
+    springs.bend = {6.0, 0.002};
+    springs.shear = {200.0, 0.03};
+    scenes::addSpringParams(s, springs);
+
+    const QString spheres = tr("Spheres");
+    for (int k = 0; k < kSpheres; ++k) {
+        const SphereDefault& d = kSphereDefaults[k];
+        s.addBool(sphereKey(k, "Enabled"), tr("Sphere %1").arg(k + 1), spheres, true);
+        s.addVec3(sphereKey(k, "Center"), tr("Sphere %1 centre").arg(k + 1), spheres, d.center,
+                  -50.0, 50.0, QStringLiteral("m"));
+        s.addDouble(sphereKey(k, "Radius"), tr("Sphere %1 radius").arg(k + 1), spheres, d.radius,
+                    0.02, 10.0, QStringLiteral("m"))
+            .step = 0.05;
+        s.addColor(sphereKey(k, "Color"), tr("Sphere %1 colour").arg(k + 1), spheres,
+                   QString::fromLatin1(d.color), {}, ApplyMode::Rebuild);
+    }
+    s.addDouble(QStringLiteral("sphereFriction"), tr("Sphere friction"), spheres, 0.5, 0.0, 2.0, {},
+                tr("Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off "
+                   "(the seed's frictionless spheres), higher keeps it draped."))
+        .step = 0.05;
+
+    const QString floor = tr("Floor");
+    s.addDouble(QStringLiteral("floorHeight"), tr("Floor height"), floor, 0.0, -50.0, 50.0,
+                QStringLiteral("m"))
+        .step = 0.1;
+    s.addDouble(QStringLiteral("floorSize"), tr("Floor size"), floor, 8.0, 0.1, 200.0,
+                QStringLiteral("m"), tr("Side of the square floor; the cloth falls off its edges."))
+        .step = 0.5;
+    s.addDouble(QStringLiteral("floorFriction"), tr("Floor friction"), floor, 0.6, 0.0, 2.0, {})
+        .step = 0.05;
+
+    const QString look = tr("Look");
+    s.addFile(QStringLiteral("clothTexture"), tr("Cloth texture"), look,
+              QStringLiteral(":/scenes/drop/cloth.png"), tr("Images (*.png *.jpg *.jpeg *.bmp)"));
+    s.addColor(QStringLiteral("clothColor"), tr("Cloth tint"), look, QStringLiteral("#ffffff"), {},
+               ApplyMode::Rebuild);
+    s.addColor(QStringLiteral("floorColor"), tr("Floor colour"), look, QStringLiteral("#b9ad9a"),
+               {}, ApplyMode::Rebuild);
+    return s;
+}
+
+QList<SceneAction> DropScenePlugin::actions() const {
+    SceneAction reset;
+    reset.id = QStringLiteral("reset-drop");
+    reset.label = tr("Drop again");
+    reset.defaultKey = QStringLiteral("R");
+    reset.kind = SceneAction::Kind::Press;
+    reset.tooltip = tr("Puts the cloth back up, flat and at rest, and lets it fall again.");
+    return {reset};
+}
+
+QList<ForceRef> DropScenePlugin::defaultForces() const {
+    ForceRef gravity{QStringLiteral("gravity"), {}, true};
+    ForceRef drag{
+        QStringLiteral("drag"),
+        {{QStringLiteral("coefficient"), 0.05}, {QStringLiteral("massProportional"), true}},
+        true};
+    // Still air: the wind force with no wind resists the cloth's motion through its normals,
+    // so the cloth falls like fabric (terminal speed ~3 m/s) and its edges flutter.
+    ForceRef air{QStringLiteral("wind"),
+                 {{QStringLiteral("velocity"), vec3ToVariant(physics::Vec3::Zero())},
+                  {QStringLiteral("normalCoeff"), 0.15},
+                  {QStringLiteral("tangentCoeff"), 0.01},
+                  {QStringLiteral("rampTime"), 0.0},
+                  {QStringLiteral("turbulence"), 0.0},
+                  {QStringLiteral("gusts"), false}},
+                 true};
+    return {gravity, drag, air};
+}
+
+SimulationSettings DropScenePlugin::defaultSimulation() const {
+    SimulationSettings s;
+    s.integrator = QStringLiteral("rk4");
+    s.dt = 1.0 / 600.0;
+    s.substeps = 2;
+    return s;
+}
+
+SceneInstance DropScenePlugin::build(const ParamValues& v) const {
+    SceneInstance inst;
+    inst.world = std::make_unique<physics::World>();
+    physics::World& w = *inst.world;
+    SceneLook& look = inst.look;
+
+    physics::ClothBuilder b;
+    b.name = "cloth";
+    const double sx = paramDouble(v, QStringLiteral("sizeX"));
+    const double sz = paramDouble(v, QStringLiteral("sizeZ"));
+    b.width = paramInt(v, QStringLiteral("columns"));
+    b.spacing = sx / (b.width - 1);
+    b.height = 1 + static_cast<int>(std::lround(sz / b.spacing));
+    if (b.height < 2 || b.height > 256)
+        throw std::invalid_argument(
+            QStringLiteral("scene.sizeZ: %1 rows (depth / spacing) are outside 2..256; change "
+                           "the depth or the columns")
+                .arg(b.height)
+                .toStdString());
+    b.totalMass = paramDouble(v, QStringLiteral("totalMass"));
+    b.structural = scenes::springParams(v, physics::SpringKind::Structural);
+    b.bend = scenes::springParams(v, physics::SpringKind::Bend);
+    b.shear = scenes::springParams(v, physics::SpringKind::Shear);
+    const double tilt = paramDouble(v, QStringLiteral("tilt")) * std::acos(-1.0) / 180.0;
+    const double h = paramDouble(v, QStringLiteral("dropHeight"));
+    const double depth = (b.height - 1) * b.spacing;
+    b.u = physics::Vec3(1, 0, 0);
+    b.v = physics::Vec3(0, -std::sin(tilt), std::cos(tilt));
+    b.origin = physics::Vec3(-0.5 * sx, h, 0.0) - 0.5 * depth * b.v;
+    b.addTo(w);
+
+    const double floorY = paramDouble(v, QStringLiteral("floorHeight"));
+    if (floorY >= h)
+        throw std::invalid_argument("scene.floorHeight: the floor must be below the drop height");
+    const double friction = paramDouble(v, QStringLiteral("sphereFriction"));
+    for (int k = 0; k < kSpheres; ++k) {
+        if (!paramBool(v, sphereKey(k, "Enabled")))
+            continue;
+        physics::Body body;
+        body.name = "sphere" + std::to_string(k + 1);
+        body.x = paramVec3(v, sphereKey(k, "Center"));
+        body.radius = paramDouble(v, sphereKey(k, "Radius"));
+        body.fixed = true;
+        // A cloth particle starting inside a sphere would be thrown out violently.
+        const auto& x = w.state().x;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if ((x[i] - body.x).norm() < body.radius)
+                throw std::invalid_argument(
+                    QStringLiteral("scene.sphere%1Center: sphere %1 reaches into the cloth's "
+                                   "starting position; lower it or raise the drop height")
+                        .arg(k + 1)
+                        .toStdString());
+        w.addBody(body, friction);
+        BodyLook bl;
+        bl.color = paramString(v, sphereKey(k, "Color"));
+        look.bodies.push_back(bl);
+    }
+
+    const double half = 0.5 * paramDouble(v, QStringLiteral("floorSize"));
+    auto floor = std::make_unique<physics::FloorCollider>();
+    floor->y = floorY;
+    floor->xMin = floor->zMin = -half;
+    floor->xMax = floor->zMax = half;
+    floor->friction = paramDouble(v, QStringLiteral("floorFriction"));
+    w.addCollider(std::move(floor));
+    Prop floorProp;
+    floorProp.kind = Prop::Kind::Plane;
+    floorProp.a = physics::Vec3(0, floorY, 0);
+    floorProp.b = physics::Vec3(half, 0, half);
+    floorProp.color = paramString(v, QStringLiteral("floorColor"));
+    look.props.push_back(floorProp);
+
+    ClothLook cl;
+    cl.texture = paramString(v, QStringLiteral("clothTexture"));
+    cl.color = paramString(v, QStringLiteral("clothColor"));
+    look.cloths.push_back(cl);
+    look.skyTop = QStringLiteral("#8fa9c4");
+    look.skyBottom = QStringLiteral("#eef2f6");
+    const double reach = std::max(sx, sz);
+    look.camera.position = physics::Vec3(1.3 * reach, floorY + 0.9 * h + 0.4, 1.7 * reach);
+    look.camera.target = physics::Vec3(0.0, floorY + 0.35 * h, 0.0);
+    look.camera.fovDegrees = 45.0;
+
+    w.finalize();
+    inst.controller = std::make_unique<scenes::DropController>(v, w);
+    return inst;
+}
+
+} // namespace telar
