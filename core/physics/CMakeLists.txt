@@ -3,6 +3,7 @@ add_library(telar_physics SHARED
     ClothBuilder.cpp
     Colliders.cpp
     ConstraintColoring.cpp
+    CylinderCollider.cpp
     Force.cpp
     ImplicitEuler.cpp
     Integrators.cpp
