@@ -97,9 +97,13 @@ TEST(DropScene, ResetDropPutsTheClothBackUp) {
 }
 
 TEST(DropScene, RejectsASphereInsideTheStartingCloth) {
-    EXPECT_THROW(SceneRun(QStringLiteral("drop"),
-                          {{QStringLiteral("sphere1Center"), QVariantList{0.0, 1.7, 0.0}}}),
-                 std::invalid_argument);
+    try {
+        SceneRun r(QStringLiteral("drop"),
+                   {{QStringLiteral("sphere1Center"), QVariantList{0.0, 1.5, 0.0}}});
+        FAIL() << "loaded a cloth that starts inside a sphere";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("sphere1Center"), std::string::npos) << e.what();
+    }
 }
 
 TEST(DropScene, HealthyForTenSecondsAtDefaults) {

@@ -27,8 +27,8 @@ physics::Vec3 meanFreeEdge(SceneRun& r, double t0, double t1) {
 } // namespace
 
 TEST(FlagScene, DescribesPoleGroundActionsAndTexture) {
-    const ScenePlugin* p = test::PluginSet::instance().scene(QStringLiteral("flag"));
-    ASSERT_NE(p, nullptr) << test::PluginSet::instance().failures().join("\n").toStdString();
+    const ScenePlugin* p = test::plugins().scene(QStringLiteral("flag"));
+    ASSERT_NE(p, nullptr);
     SceneRun r(QStringLiteral("flag"));
     ASSERT_EQ(r.world().cloths().size(), 1u);
     const physics::Cloth& c = r.cloth();

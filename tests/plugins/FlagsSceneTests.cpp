@@ -30,7 +30,7 @@ TEST(FlagsScene, FiveFlagsOnFivePolesWithDistinctTextures) {
         EXPECT_EQ(r.cloth(k).count(), r.cloth(0).count());
         EXPECT_NEAR(r.at(k, 0, 0).x() - r.at(k - 1, 0, 0).x(), 2.2, 1e-9);
     }
-    const auto actions = test::PluginSet::instance().scene("flags")->actions();
+    const auto actions = test::plugins().scene("flags")->actions();
     ASSERT_EQ(actions.size(), 1);
     EXPECT_EQ(actions[0].id, QStringLiteral("toggle-wind"));
     EXPECT_EQ(actions[0].defaultKey, QStringLiteral("W"));

@@ -1,63 +1,46 @@
 #pragma once
-// Runs a scene plugin headless the way the runner does: defaults + overrides validated by
-// the schema, the scene's default forces created through the force plugins, the
-// controller called before every dt, `substeps` physics steps per dt.
+// Runs a scene plugin headless through the real PluginRegistry and Runner: the scene's
+// defaults plus overrides, its default forces and simulation settings, the controller
+// called before every dt, `substeps` physics steps per dt.
 #include "physics/StandardForces.h"
-#include "plugin/ForcePlugin.h"
-#include "plugin/ScenePlugin.h"
+#include "plugin/PluginRegistry.h"
+#include "runner/Runner.h"
 
 #include <QString>
 
-#include <map>
 #include <memory>
 #include <optional>
-#include <vector>
-
-class QPluginLoader;
 
 namespace telar::test {
 
-/// Every plugin in the build tree's plugin folder, loaded with QPluginLoader.
-class PluginSet {
-public:
-    static const PluginSet& instance();
-    const ScenePlugin* scene(const QString& id) const;
-    const ForcePlugin* force(const QString& id) const;
-    QStringList failures() const { return failures_; }
-
-private:
-    PluginSet();
-    std::map<QString, const ScenePlugin*> scenes_;
-    std::map<QString, const ForcePlugin*> forces_;
-    std::vector<std::unique_ptr<QPluginLoader>> loaders_;
-    QStringList failures_;
-};
+/// The registry over the build tree's plugin folder, scanned once.
+const PluginRegistry& plugins();
 
 class SceneRun {
 public:
-    /// Throws std::runtime_error (with the message) when anything does not validate.
+    /// Throws std::invalid_argument with the runner's message when the scene does not load.
     explicit SceneRun(const QString& sceneId, const ParamValues& overrides = {},
                       std::optional<SimulationSettings> sim = std::nullopt);
 
-    physics::World& world() { return *inst_.world; }
-    const SceneLook& look() const { return inst_.look; }
-    SceneController* controller() { return inst_.controller.get(); }
-    const SimulationSettings& simulation() const { return sim_; }
-    const ParamValues& values() const { return values_; }
-    const physics::Cloth& cloth(int c = 0) const { return inst_.world->cloths()[c]; }
+    Runner& runner() { return *runner_; }
+    physics::World& world() { return runner_->world(); }
+    const SceneLook& look() const { return runner_->look(); }
+    const SimulationSettings& simulation() const { return runner_->description().simulation; }
+    const physics::Cloth& cloth(int c = 0) const { return runner_->world().cloths()[c]; }
 
-    /// One dt. Returns false (and keeps the issue) once the world is unhealthy.
+    /// One dt. Returns false once the world is unhealthy.
     bool step();
     /// Steps until time() >= t; false if the world became unhealthy.
     bool advanceTo(double t);
-    double time() const { return inst_.world->time(); }
-    const std::optional<physics::HealthIssue>& issue() const { return issue_; }
+    double time() const { return runner_->time(); }
+    const std::optional<physics::HealthIssue>& issue() const { return runner_->issue(); }
     std::uint64_t physicsSteps() const { return physicsSteps_; }
+    /// Queued; the controller gets it before the next step (as from a key press).
     void action(const QString& id, bool on);
 
     /// The first force of the world of that kind (nullptr if none).
     template <class T> T* findForce() {
-        for (auto& f : inst_.world->forces())
+        for (auto& f : world().forces())
             if (auto* p = dynamic_cast<T*>(f.get()))
                 return p;
         return nullptr;
@@ -68,10 +51,7 @@ public:
     physics::Vec3 columnMean(int c, int i) const;
 
 private:
-    SceneInstance inst_;
-    SimulationSettings sim_;
-    ParamValues values_;
-    std::optional<physics::HealthIssue> issue_;
+    std::unique_ptr<Runner> runner_;
     std::uint64_t physicsSteps_ = 0;
 };
 

@@ -70,7 +70,8 @@ struct FlagRig {
         const int cloth = b.addTo(w);
         // The pole is solid: a flag that drops in a lull hangs beside it, never through it.
         w.addCollider(std::make_unique<physics::CylinderCollider>(
-            poleBase, poleBase + physics::Vec3(0, poleHeight, 0), poleRadius, 0.2));
+            poleBase, poleBase + physics::Vec3(0, poleHeight, 0), poleRadius,
+            0.0)); // frictionless: a hanging flag slides off the pole when the wind returns
 
         Prop pole;
         pole.kind = Prop::Kind::Cylinder;
