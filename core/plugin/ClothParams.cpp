@@ -1,0 +1,117 @@
+#include "ClothParams.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+
+namespace telar::clothparams {
+
+namespace {
+
+QString tr(const char* s) {
+    return QCoreApplication::translate("ClothParams", s);
+}
+
+struct SpringKeys {
+    physics::SpringKind kind;
+    const char* stiffness;
+    const char* damping;
+};
+
+constexpr SpringKeys kSpringKeys[] = {
+    {physics::SpringKind::Structural, "structuralStiffness", "structuralDamping"},
+    {physics::SpringKind::Bend, "bendStiffness", "bendDamping"},
+    {physics::SpringKind::Shear, "shearStiffness", "shearDamping"},
+};
+
+} // namespace
+
+void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
+           const QString& massLabel) {
+    s.addInt(QStringLiteral("gridWidth"), tr("Grid width"), group, d.gridWidth, 2, d.maxGrid,
+             tr("particles"), tr("Particles along the cloth's width."));
+    s.addInt(QStringLiteral("gridHeight"), tr("Grid height"), group, d.gridHeight, 2, d.maxGrid,
+             tr("particles"),
+             tr("Particles along the cloth's height. Cells are square: the height is "
+                "width · (grid height − 1) / (grid width − 1)."));
+    s.addDouble(QStringLiteral("clothWidth"), tr("Width"), group, d.width, 0.01, d.maxWidth,
+                QStringLiteral("m"), tr("Rest width of the cloth."))
+        .step = 0.05;
+    s.addDouble(QStringLiteral("clothMass"), massLabel.isEmpty() ? tr("Total mass") : massLabel,
+                group, d.mass, 1e-4, 1000.0, QStringLiteral("kg"),
+                tr("Mass of the cloth, spread evenly over its particles."))
+        .step = 0.01;
+    const QString springs = tr("Springs");
+    const physics::SpringParams* defs[] = {&d.structural, &d.bend, &d.shear};
+    const char* names[] = {QT_TRANSLATE_NOOP("ClothParams", "Structural"),
+                           QT_TRANSLATE_NOOP("ClothParams", "Bend"),
+                           QT_TRANSLATE_NOOP("ClothParams", "Shear")};
+    const char* tips[] = {
+        QT_TRANSLATE_NOOP("ClothParams",
+                          "springs to the four neighbours: stretching (seed §3.2.1)"),
+        QT_TRANSLATE_NOOP("ClothParams", "springs two particles apart: bending (seed §3.2.2)"),
+        QT_TRANSLATE_NOOP("ClothParams", "diagonal springs: trellising (seed §3.2.3)")};
+    for (int k = 0; k < 3; ++k) {
+        const QString name = tr(names[k]);
+        s.addDouble(QString::fromLatin1(kSpringKeys[k].stiffness), tr("%1 stiffness").arg(name),
+                    springs, defs[k]->stiffness, 0.0, 1e6, QStringLiteral("N/m"),
+                    tr("Hooke constant k of the %1.").arg(tr(tips[k])), ApplyMode::Live)
+            .step = 1.0;
+        s.addDouble(QString::fromLatin1(kSpringKeys[k].damping), tr("%1 damping").arg(name),
+                    springs, defs[k]->damping, 0.0, 1e3, QStringLiteral("N·s/m"),
+                    tr("Damping along the spring axis of the %1.").arg(tr(tips[k])),
+                    ApplyMode::Live)
+            .step = 0.01;
+    }
+}
+
+physics::SpringParams springs(const ParamValues& v, physics::SpringKind kind) {
+    for (const SpringKeys& k : kSpringKeys)
+        if (k.kind == kind)
+            return {paramDouble(v, QString::fromLatin1(k.stiffness)),
+                    paramDouble(v, QString::fromLatin1(k.damping))};
+    return {};
+}
+
+void apply(const ParamValues& v, physics::ClothBuilder* b) {
+    b->width = paramInt(v, QStringLiteral("gridWidth"));
+    b->height = paramInt(v, QStringLiteral("gridHeight"));
+    b->sizeAlongU(paramDouble(v, QStringLiteral("clothWidth")));
+    b->totalMass = paramDouble(v, QStringLiteral("clothMass"));
+    b->structural = springs(v, physics::SpringKind::Structural);
+    b->bend = springs(v, physics::SpringKind::Bend);
+    b->shear = springs(v, physics::SpringKind::Shear);
+}
+
+double height(const ParamValues& v) {
+    const int w = paramInt(v, QStringLiteral("gridWidth"));
+    const int h = paramInt(v, QStringLiteral("gridHeight"));
+    return paramDouble(v, QStringLiteral("clothWidth")) * (h - 1) / std::max(1, w - 1);
+}
+
+bool applyLive(physics::World& w, const QString& key, const QVariant& value) {
+    for (const SpringKeys& k : kSpringKeys) {
+        const bool isK = key == QLatin1String(k.stiffness);
+        const bool isC = key == QLatin1String(k.damping);
+        if (!isK && !isC)
+            continue;
+        bool ok = false;
+        const double x = value.toDouble(&ok);
+        if (!ok || !(x >= 0.0))
+            return false;
+        // Keep the other half of the pair as it is now in the world.
+        physics::SpringParams p;
+        const physics::SpringSet& sp = w.springs();
+        for (std::size_t s = 0; s < sp.size(); ++s)
+            if (sp.kind(s) == k.kind) {
+                p = {sp.stiffness(s), sp.damping(s)};
+                break;
+            }
+        (isK ? p.stiffness : p.damping) = x;
+        w.springs().setParams(k.kind, p);
+        return true;
+    }
+    return false;
+}
+
+} // namespace telar::clothparams

@@ -1,0 +1,3 @@
+telar_add_plugin(telar_scene_curtain KIND scene CLASS_NAME CurtainScenePlugin
+    SOURCES CurtainScenePlugin.h CurtainScenePlugin.cpp CurtainController.h CurtainController.cpp
+            curtain.json)

@@ -1,0 +1,235 @@
+#include "CurtainScenePlugin.h"
+
+#include "CurtainController.h"
+#include "plugin/ClothParams.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace telar {
+
+namespace {
+
+using physics::Vec3;
+
+QString key(const char* k) {
+    return QString::fromLatin1(k);
+}
+
+} // namespace
+
+QString CurtainScenePlugin::name() const {
+    return tr("Curtain and sphere");
+}
+
+QString CurtainScenePlugin::description() const {
+    return tr("A curtain hangs from its rail and moves in the wind; steer the sphere into it "
+              "with the arrow keys and Page Up (seed §5.3).");
+}
+
+ParamSchema CurtainScenePlugin::schema() const {
+    ParamSchema s;
+    // A light cotton curtain, 2.4 m wide and 2.1 m tall (0.16 kg/m²).
+    ClothParamDefaults cloth;
+    cloth.gridWidth = 32;
+    cloth.gridHeight = 28;
+    cloth.width = 2.4;
+    cloth.mass = 0.8;
+    cloth.structural = {300.0, 0.04};
+    cloth.bend = {6.0, 0.004};
+    cloth.shear = {60.0, 0.01};
+    clothparams::addTo(s, cloth, tr("Curtain"));
+
+    const QString curtain = tr("Curtain");
+    s.addDouble(key("railHeight"), tr("Rail height"), curtain, 2.3, 0.2, 20.0, QStringLiteral("m"),
+                tr("Height of the curtain rail; the curtain hangs from it."))
+        .step = 0.05;
+    s.addInt(key("hooks"), tr("Hooks"), curtain, 9, 2, 256, {},
+             tr("Number of top particles fixed to the rail, evenly spaced from edge to edge "
+                "(seed §5.3: \"fijamos varias de sus partículas superiores\"). Between hooks "
+                "the top edge sags a little."));
+    s.addColor(key("curtainColor"), tr("Colour"), curtain, QStringLiteral("#efe4d0"),
+               tr("The curtain's colour, or the tint over its texture."), ApplyMode::Rebuild);
+    s.addFile(key("curtainTexture"), tr("Texture"), curtain, QString(),
+              tr("Images (*.png *.jpg *.jpeg)"),
+              tr("An image stretched over the curtain; empty "
+                 "for a plain colour."));
+
+    const QString sphere = tr("Sphere");
+    s.addDouble(key("sphereRadius"), tr("Radius"), sphere, 0.3, 0.02, 5.0, QStringLiteral("m"))
+        .step = 0.01;
+    s.addDouble(key("sphereMass"), tr("Mass"), sphere, 2.0, 0.01, 1000.0, QStringLiteral("kg"))
+        .step = 0.1;
+    s.addDouble(key("sphereDrag"), tr("Air drag"), sphere, 4.0, 0.0, 1000.0,
+                QStringLiteral("N·s/m"),
+                tr("Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and "
+                   "the medium like a particle). Sets the top speed: push force / drag."),
+                ApplyMode::Live)
+        .step = 0.1;
+    s.addVec3(key("sphereStart"), tr("Start position"), sphere, Vec3(0.0, 0.3, 1.4), -50.0, 50.0,
+              QStringLiteral("m"),
+              tr("Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in "
+                 "front of it at z > 0)."));
+    s.addDouble(key("pushForce"), tr("Push force"), sphere, 12.0, 0.0, 10000.0, QStringLiteral("N"),
+                tr("Horizontal force while an arrow key is held."), ApplyMode::Live)
+        .step = 1.0;
+    s.addDouble(key("liftForce"), tr("Lift force"), sphere, 30.0, 0.0, 10000.0, QStringLiteral("N"),
+                tr("Upward force while Page Up is held; above mass · g the sphere rises."),
+                ApplyMode::Live)
+        .step = 1.0;
+    s.addDouble(key("sphereFriction"), tr("Friction with the cloth"), sphere, 0.15, 0.0, 2.0, {},
+                tr("Coulomb coefficient between the sphere and the cloth sliding over it."))
+        .step = 0.05;
+    s.addColor(key("sphereColor"), tr("Colour"), sphere, QStringLiteral("#c0392b"), {},
+               ApplyMode::Rebuild);
+
+    const QString floor = tr("Floor");
+    s.addDouble(key("floorSize"), tr("Size"), floor, 8.0, 1.0, 200.0, QStringLiteral("m"),
+                tr("Side of the square floor."))
+        .step = 0.5;
+    s.addDouble(key("floorFriction"), tr("Friction"), floor, 0.4, 0.0, 2.0, {},
+                tr("Coulomb coefficient of the floor, for the sphere and the curtain's hem."),
+                ApplyMode::Live)
+        .step = 0.05;
+    s.addColor(key("floorColor"), tr("Colour"), floor, QStringLiteral("#8a6a4a"), {},
+               ApplyMode::Rebuild);
+    return s;
+}
+
+QList<SceneAction> CurtainScenePlugin::actions() const {
+    using K = SceneAction::Kind;
+    return {
+        {key("forward"), tr("Forward"), QStringLiteral("Up"), K::Hold,
+         tr("Push the sphere towards the curtain.")},
+        {key("back"), tr("Back"), QStringLiteral("Down"), K::Hold,
+         tr("Push the sphere away from the curtain.")},
+        {key("left"), tr("Left"), QStringLiteral("Left"), K::Hold, tr("Push the sphere left.")},
+        {key("right"), tr("Right"), QStringLiteral("Right"), K::Hold, tr("Push the sphere right.")},
+        {key("up"), tr("Up"), QStringLiteral("PgUp"), K::Hold,
+         tr("Lift the sphere against gravity.")},
+        {key("reset-sphere"), tr("Reset sphere"), QStringLiteral("Home"), K::Press,
+         tr("Put the sphere back at its start position, at rest.")},
+    };
+}
+
+QList<ForceRef> CurtainScenePlugin::defaultForces() const {
+    // A light breeze through an open window behind the curtain: it billows the curtain
+    // into the room, towards the sphere, and its lulls make it breathe (seed §5.3:
+    // "afectada por la fuerza del viento").
+    ForceRef wind{key("wind"),
+                  {{key("velocity"), vec3ToVariant(Vec3(0.2, 0.0, 0.9))},
+                   {key("rampTime"), 3.0},
+                   {key("turbulence"), 0.3},
+                   {key("gusts"), true},
+                   {key("gustMeanInterval"), 4.0},
+                   {key("gustDuration"), 1.5},
+                   {key("gustFloor"), 0.2}},
+                  true};
+    return {{key("gravity"), {}, true}, {key("drag"), {{key("coefficient"), 0.1}}, true}, wind};
+}
+
+SimulationSettings CurtainScenePlugin::defaultSimulation() const {
+    SimulationSettings s;
+    s.integrator = QStringLiteral("rk4");
+    s.dt = 1.0 / 600.0;
+    s.substeps = 2;
+    return s;
+}
+
+SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
+    SceneInstance inst;
+    inst.world = std::make_unique<physics::World>();
+    physics::World& w = *inst.world;
+
+    physics::ClothBuilder cb;
+    cb.name = "curtain";
+    clothparams::apply(v, &cb);
+    const double width = paramDouble(v, key("clothWidth"));
+    const double rail = paramDouble(v, key("railHeight"));
+    const double height = clothparams::height(v);
+    // The top row hangs just under the rail; the curtain spans x in [−width/2, width/2].
+    cb.origin = Vec3(-0.5 * width, rail - 0.03, 0.0);
+    cb.u = Vec3(1, 0, 0);
+    cb.v = Vec3(0, -1, 0);
+    const int hooks = std::min(paramInt(v, key("hooks")), cb.width);
+    for (int k = 0; k < hooks; ++k) {
+        const int i = static_cast<int>(std::lround(k * (cb.width - 1.0) / (hooks - 1)));
+        cb.pins.emplace_back(i, 0);
+    }
+    if (rail - 0.03 - height < -0.5)
+        throw std::invalid_argument(
+            tr("scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high")
+                .arg(height, 0, 'f', 2)
+                .arg(rail, 0, 'f', 2)
+                .toStdString());
+    try {
+        cb.addTo(w);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("scene: ") + e.what());
+    }
+
+    // The floor catches the sphere and the curtain's hem.
+    const double half = 0.5 * paramDouble(v, key("floorSize"));
+    auto floor = std::make_unique<physics::FloorCollider>();
+    floor->y = 0.0;
+    floor->xMin = floor->zMin = -half;
+    floor->xMax = floor->zMax = half;
+    floor->friction = paramDouble(v, key("floorFriction"));
+    floor->skin = 0.005;
+    w.addCollider(std::move(floor));
+
+    physics::Body b;
+    b.name = "sphere";
+    b.radius = paramDouble(v, key("sphereRadius"));
+    b.mass = paramDouble(v, key("sphereMass"));
+    b.drag = paramDouble(v, key("sphereDrag"));
+    b.fixed = false;
+    b.gravity = true;
+    b.x = paramVec3(v, key("sphereStart"));
+    b.x.y() = std::max(b.x.y(), b.radius); // never start inside the floor
+    const int body = w.addBody(b, paramDouble(v, key("sphereFriction")));
+    w.finalize();
+
+    SceneLook& look = inst.look;
+    look.cloths.push_back(
+        {paramString(v, key("curtainTexture")), paramString(v, key("curtainColor")), true});
+    look.bodies.push_back({paramString(v, key("sphereColor")), QString()});
+    // The rail with a finial at each end.
+    Prop rod;
+    rod.kind = Prop::Kind::Cylinder;
+    rod.a = Vec3(-0.5 * width - 0.15, rail, 0.0);
+    rod.b = Vec3(0.5 * width + 0.15, rail, 0.0);
+    rod.radius = 0.02;
+    rod.color = QStringLiteral("#b08d57");
+    look.props.push_back(rod);
+    for (double sx : {-1.0, 1.0}) {
+        Prop knob;
+        knob.kind = Prop::Kind::Sphere;
+        knob.a = Vec3(sx * (0.5 * width + 0.17), rail, 0.0);
+        knob.radius = 0.04;
+        knob.color = rod.color;
+        look.props.push_back(knob);
+    }
+    Prop ground;
+    ground.kind = Prop::Kind::Plane;
+    ground.a = Vec3::Zero();
+    ground.b = Vec3(half, 0.0, half);
+    ground.color = paramString(v, key("floorColor"));
+    look.props.push_back(ground);
+    look.skyTop = QStringLiteral("#7fb2e5");
+    look.skyBottom = QStringLiteral("#f2f5f8");
+    // Three-quarter view from the sphere's side: the sphere, the curtain and the dent.
+    look.camera.position = Vec3(3.0, 1.9, 3.9);
+    look.camera.target = Vec3(0.0, 1.0, 0.3);
+    look.camera.fovDegrees = 45.0;
+
+    CurtainController::Settings cs;
+    cs.body = body;
+    cs.pushForce = paramDouble(v, key("pushForce"));
+    cs.liftForce = paramDouble(v, key("liftForce"));
+    cs.start = b.x;
+    inst.controller = std::make_unique<CurtainController>(cs);
+    return inst;
+}
+
+} // namespace telar

@@ -1,0 +1,121 @@
+// The curtain scene (seed §5.3) as a viewer would see it: the steered sphere moves, hits
+// the curtain and dents it; the scene stays healthy at its defaults.
+#include "SceneHarness.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using telar::physics::Vec3;
+using telar::test::SceneHarness;
+
+namespace {
+
+// A smaller curtain keeps the test fast; the behaviour does not depend on the resolution.
+telar::ParamValues smallCurtain() {
+    return {{QStringLiteral("gridWidth"), 20}, {QStringLiteral("gridHeight"), 18}};
+}
+
+} // namespace
+
+TEST(CurtainScene, StaysHealthyForTenSecondsAtDefaults) {
+    SceneHarness h(QStringLiteral("curtain"));
+    ASSERT_TRUE(h.ok()) << h.error().toStdString();
+    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    auto bad = h.runUntil(10.0);
+    ASSERT_FALSE(bad) << bad->message();
+    auto& w = h.world();
+    double lowest = 1e9, highest = -1e9;
+    for (const Vec3& x : w.state().x) {
+        lowest = std::min(lowest, x.y());
+        highest = std::max(highest, x.y());
+    }
+    const double strain = w.maxStrain();
+    std::printf("curtain 10 s: y in [%.3f, %.3f] m, max strain %.4f, KE %.4f J, sphere y %.3f\n",
+                lowest, highest, strain, w.kineticEnergy(), w.bodies()[0].x.y());
+    EXPECT_GT(lowest, -0.01);                    // the hem never goes through the floor
+    EXPECT_LT(highest, 2.3);                     // nothing above the rail
+    EXPECT_LT(strain, 0.15);                     // a cotton curtain, not rubber
+    EXPECT_NEAR(w.bodies()[0].x.y(), 0.3, 0.01); // the sphere rests on the floor
+    // The wind moves it: the curtain is not hanging flat in z = 0 any more.
+    double maxZ = 0.0;
+    for (const Vec3& x : w.state().x)
+        maxZ = std::max(maxZ, std::abs(x.z()));
+    EXPECT_GT(maxZ, 0.05);
+}
+
+TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
+    SceneHarness pushed(QStringLiteral("curtain")), still(QStringLiteral("curtain"));
+    ASSERT_TRUE(pushed.ok()) << pushed.error().toStdString();
+    ASSERT_TRUE(pushed.build(smallCurtain())) << pushed.error().toStdString();
+    ASSERT_TRUE(still.build(smallCurtain())) << still.error().toStdString();
+    ASSERT_FALSE(pushed.runUntil(1.0));
+    ASSERT_FALSE(still.runUntil(1.0));
+    const Vec3 start = pushed.world().bodies()[0].x;
+    // Drive it forward along the floor into the curtain's lower part.
+    pushed.action(QStringLiteral("forward"), true);
+    // Until the sphere's front passes the curtain plane by 0.25 m.
+    double t = 1.0;
+    while (pushed.world().bodies()[0].x.z() - 0.3 > -0.25 && t < 5.0) {
+        t += 0.05;
+        ASSERT_FALSE(pushed.runUntil(t));
+        ASSERT_FALSE(still.runUntil(t));
+    }
+    const auto& b = pushed.world().bodies()[0];
+    std::printf("sphere from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f) at t = %.2f s\n", start.x(),
+                start.y(), start.z(), b.x.x(), b.x.y(), b.x.z(), t);
+    EXPECT_LT(b.x.z(), start.z() - 1.0); // it moved forward by more than a metre
+    // Curtain particles in front of the sphere (within 0.3 m of its axis) are pushed along
+    // −z compared with the same curtain without the sphere.
+    const auto& xp = pushed.world().state().x;
+    const auto& xs = still.world().state().x;
+    double sum = 0.0, deepest = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < xp.size(); ++i) {
+        const double dx = xs[i].x() - b.x.x(), dy = xs[i].y() - b.x.y();
+        if (dx * dx + dy * dy > 0.3 * 0.3)
+            continue;
+        const double dz = xs[i].z() - xp[i].z();
+        sum += dz;
+        deepest = std::max(deepest, dz);
+        ++n;
+    }
+    ASSERT_GT(n, 3);
+    std::printf("dent: %d particles, mean %.3f m, deepest %.3f m along the push\n", n, sum / n,
+                deepest);
+    EXPECT_GT(sum / n, 0.15);
+    EXPECT_GT(deepest, 0.25);
+    // and nothing is inside the sphere
+    EXPECT_LT(pushed.world().maxPenetration(), 0.01);
+}
+
+TEST(CurtainScene, UpLiftsTheSphereAndItFallsBackToTheFloor) {
+    SceneHarness h(QStringLiteral("curtain"));
+    ASSERT_TRUE(h.build(smallCurtain())) << h.error().toStdString();
+    ASSERT_FALSE(h.runUntil(0.5));
+    const double y0 = h.world().bodies()[0].x.y();
+    h.action(QStringLiteral("up"), true);
+    ASSERT_FALSE(h.runUntil(1.5));
+    const double y1 = h.world().bodies()[0].x.y();
+    h.action(QStringLiteral("up"), false);
+    ASSERT_FALSE(h.runUntil(4.0));
+    const double y2 = h.world().bodies()[0].x.y();
+    std::printf("sphere y: %.3f → %.3f (1 s of lift) → %.3f (2.5 s later)\n", y0, y1, y2);
+    EXPECT_GT(y1, y0 + 0.4);
+    EXPECT_NEAR(y2, 0.3, 0.01);
+}
+
+TEST(CurtainScene, BackAndSidewaysMoveTheSphere) {
+    SceneHarness h(QStringLiteral("curtain"));
+    ASSERT_TRUE(h.build(smallCurtain())) << h.error().toStdString();
+    const Vec3 x0 = h.world().bodies()[0].x;
+    h.action(QStringLiteral("back"), true);
+    h.action(QStringLiteral("right"), true);
+    ASSERT_FALSE(h.runUntil(1.0));
+    const Vec3 x1 = h.world().bodies()[0].x;
+    EXPECT_GT(x1.z() - x0.z(), 0.3);
+    EXPECT_GT(x1.x() - x0.x(), 0.3);
+    h.action(QStringLiteral("reset-sphere"), true);
+    ASSERT_FALSE(h.step());
+    EXPECT_LT((h.world().bodies()[0].x - x0).norm(), 0.01);
+}
