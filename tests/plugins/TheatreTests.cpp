@@ -1,0 +1,126 @@
+// The theatre scene (seed §5.4) as a viewer would see it: "open" widens the gap between
+// the inner edges of the two halves, "close" narrows it again; healthy for 10 s.
+#include "SceneHarness.h"
+
+#include <QFile>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using telar::physics::Vec3;
+using telar::test::SceneHarness;
+
+namespace {
+
+/// Mean over the rows of the x distance between the inner edges (left half's last column,
+/// right half's last column: the right half is the left one turned 180°). Negative when
+/// the closed halves overlap.
+double innerGap(const telar::physics::World& w) {
+    const auto& l = w.cloths()[0];
+    const auto& r = w.cloths()[1];
+    double sum = 0.0;
+    for (int j = 0; j < l.height; ++j)
+        sum += w.state().x[r.global(r.width - 1, j)].x() - w.state().x[l.global(l.width - 1, j)].x();
+    return sum / l.height;
+}
+
+double topGap(const telar::physics::World& w) {
+    const auto& l = w.cloths()[0];
+    const auto& r = w.cloths()[1];
+    return w.state().x[r.global(r.width - 1, 0)].x() - w.state().x[l.global(l.width - 1, 0)].x();
+}
+
+} // namespace
+
+TEST(TheatreScene, StaysHealthyForTenSecondsAtDefaults) {
+    SceneHarness h(QStringLiteral("theatre"));
+    ASSERT_TRUE(h.ok()) << h.error().toStdString();
+    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    // Open and close within the ten seconds so that the moving pins are covered too.
+    ASSERT_FALSE(h.runUntil(1.0));
+    h.action(QStringLiteral("open"), true);
+    ASSERT_FALSE(h.runUntil(5.0));
+    h.action(QStringLiteral("close"), true);
+    auto bad = h.runUntil(10.0);
+    ASSERT_FALSE(bad) << bad->message();
+    double lowest = 1e9;
+    for (const Vec3& x : h.world().state().x)
+        lowest = std::min(lowest, x.y());
+    std::printf("theatre 10 s: lowest y %.3f m, max strain %.4f, KE %.3f J\n", lowest,
+                h.world().maxStrain(), h.world().kineticEnergy());
+    EXPECT_GT(lowest, -0.01);
+    EXPECT_LT(h.world().maxStrain(), 0.2);
+}
+
+TEST(TheatreScene, HangsGatheredFromFivePins) {
+    SceneHarness h(QStringLiteral("theatre"));
+    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    const auto& w = h.world();
+    ASSERT_EQ(w.cloths().size(), 2u);
+    for (const auto& c : w.cloths()) {
+        std::vector<double> pinX;
+        for (int i = 0; i < c.width; ++i)
+            if (w.state().invMass[c.global(i, 0)] == 0.0)
+                pinX.push_back(w.state().x[c.global(i, 0)].x());
+        ASSERT_EQ(pinX.size(), 5u) << c.name;
+        // The pins are closer together than the cloth between them is long.
+        const double pinned = std::abs(pinX.back() - pinX.front());
+        const double rest = c.spacing * (c.width - 1);
+        EXPECT_LT(pinned, 0.8 * rest) << c.name;
+    }
+    // The two halves are mirror images: the same pins at opposite x.
+    EXPECT_NEAR(w.state().x[w.cloths()[0].global(0, 0)].x(),
+                -w.state().x[w.cloths()[1].global(0, 0)].x(), 1e-9);
+}
+
+TEST(TheatreScene, OpenWidensAndCloseNarrowsTheGap) {
+    SceneHarness h(QStringLiteral("theatre"));
+    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    ASSERT_FALSE(h.runUntil(1.0));
+    const double closed = innerGap(h.world());
+    const double closedTop = topGap(h.world());
+    h.action(QStringLiteral("open"), true);
+    std::vector<double> opening;
+    for (double t = 2.0; t <= 7.0; t += 1.0) {
+        ASSERT_FALSE(h.runUntil(t));
+        opening.push_back(innerGap(h.world()));
+    }
+    const double open = innerGap(h.world());
+    const double openTop = topGap(h.world());
+    h.action(QStringLiteral("close"), true);
+    std::vector<double> closing;
+    for (double t = 8.0; t <= 14.0; t += 1.0) {
+        ASSERT_FALSE(h.runUntil(t));
+        closing.push_back(innerGap(h.world()));
+    }
+    const double reclosed = innerGap(h.world());
+    std::printf("gap between the inner edges: closed %.2f m → open %.2f m (top %.2f m) → "
+                "closed %.2f m\n  opening:",
+                closed, open, openTop, reclosed);
+    for (double g : opening)
+        std::printf(" %.2f", g);
+    std::printf("\n  closing:");
+    for (double g : closing)
+        std::printf(" %.2f", g);
+    std::printf("\n");
+    EXPECT_LT(closed, 0.05);      // closed: the halves meet (they overlap a little)
+    EXPECT_GT(open, closed + 3.5); // open: a stage-wide gap
+    EXPECT_GT(openTop, 4.5);
+    for (std::size_t k = 1; k < opening.size(); ++k)
+        EXPECT_GT(opening[k], opening[k - 1] - 0.05) << "while opening, step " << k;
+    for (std::size_t k = 1; k < closing.size(); ++k)
+        EXPECT_LT(closing[k], closing[k - 1] + 0.05) << "while closing, step " << k;
+    EXPECT_LT(reclosed, open - 3.5);
+    // The pins return exactly; the hem drapes a little differently after the journey.
+    EXPECT_NEAR(topGap(h.world()), closedTop, 0.01);
+    EXPECT_NEAR(reclosed, closed, 0.5);
+}
+
+TEST(TheatreScene, TexturesAreEmbedded) {
+    SceneHarness h(QStringLiteral("theatre"));
+    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    const QString tex = h.look().cloths.at(0).texture;
+    EXPECT_TRUE(QFile::exists(tex)) << tex.toStdString();
+    EXPECT_TRUE(QFile::exists(QStringLiteral(":/scenes/theatre/textures/planks.png")));
+}
