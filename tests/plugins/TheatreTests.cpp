@@ -21,7 +21,8 @@ double innerGap(const telar::physics::World& w) {
     const auto& r = w.cloths()[1];
     double sum = 0.0;
     for (int j = 0; j < l.height; ++j)
-        sum += w.state().x[r.global(r.width - 1, j)].x() - w.state().x[l.global(l.width - 1, j)].x();
+        sum +=
+            w.state().x[r.global(r.width - 1, j)].x() - w.state().x[l.global(l.width - 1, j)].x();
     return sum / l.height;
 }
 
@@ -104,7 +105,7 @@ TEST(TheatreScene, OpenWidensAndCloseNarrowsTheGap) {
     for (double g : closing)
         std::printf(" %.2f", g);
     std::printf("\n");
-    EXPECT_LT(closed, 0.05);      // closed: the halves meet (they overlap a little)
+    EXPECT_LT(closed, 0.05);       // closed: the halves meet (they overlap a little)
     EXPECT_GT(open, closed + 3.5); // open: a stage-wide gap
     EXPECT_GT(openTop, 4.5);
     for (std::size_t k = 1; k < opening.size(); ++k)

@@ -25,8 +25,8 @@ public:
 
     struct Half {
         std::array<physics::Index, kPins> pins{}; ///< world particle indices, outer → inner
-        double inward = 1.0;      ///< +1: closing moves towards +x (left half), −1: right half
-        double outer = 0.0;       ///< inward coordinate (inward · x) of the fixed outer pin, m
+        double inward = 1.0; ///< +1: closing moves towards +x (left half), −1: right half
+        double outer = 0.0;  ///< inward coordinate (inward · x) of the fixed outer pin, m
         std::array<double, kPins> closedOffset{}; ///< pin k's inward offset from the outer
                                                   ///< pin when closed, m
         std::array<double, kPins> openOffset{};   ///< … and when open, m

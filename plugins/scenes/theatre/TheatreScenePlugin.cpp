@@ -85,8 +85,8 @@ ParamSchema TheatreScenePlugin::schema() const {
                tr("Tint over the texture, or the colour when there is no texture (e.g. "
                   "#8b0a1a)."),
                ApplyMode::Rebuild);
-    s.addColor(key("frameColor"), tr("Proscenium colour"), lookGroup, QStringLiteral("#3d0b12"),
-               {}, ApplyMode::Rebuild);
+    s.addColor(key("frameColor"), tr("Proscenium colour"), lookGroup, QStringLiteral("#3d0b12"), {},
+               ApplyMode::Rebuild);
     s.addColor(key("trimColor"), tr("Trim colour"), lookGroup, QStringLiteral("#c9a13b"), {},
                ApplyMode::Rebuild);
     return s;
@@ -214,8 +214,8 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
                              QStringLiteral("#6b4a2e"),
                              QStringLiteral(":/scenes/theatre/textures/planks.png")));
     // The apron's front face and the orchestra pit's black.
-    look.props.push_back(box(Vec3(0, -0.6, 5.55), Vec3(openHalf + 2.0, 0.6, 0.05),
-                             QStringLiteral("#2a1a10")));
+    look.props.push_back(
+        box(Vec3(0, -0.6, 5.55), Vec3(openHalf + 2.0, 0.6, 0.05), QStringLiteral("#2a1a10")));
     // Proscenium: two pillars and a header, with gold trim along the opening.
     for (double sx : {-1.0, 1.0}) {
         look.props.push_back(box(Vec3(sx * (openHalf + 0.6), 0.5 * frameTop, 0.45),
@@ -223,8 +223,8 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
         look.props.push_back(box(Vec3(sx * (openHalf + 0.03), 0.5 * frameTop, 0.67),
                                  Vec3(0.05, 0.5 * frameTop, 0.03), trim));
     }
-    look.props.push_back(box(Vec3(0, frameTop + 0.5, 0.45), Vec3(openHalf + 1.2, 0.5 + 0.02, 0.2),
-                             frame));
+    look.props.push_back(
+        box(Vec3(0, frameTop + 0.5, 0.45), Vec3(openHalf + 1.2, 0.5 + 0.02, 0.2), frame));
     look.props.push_back(
         box(Vec3(0, frameTop - 0.03, 0.67), Vec3(openHalf + 0.05, 0.05, 0.03), trim));
     // A velvet valance hides the rail.
@@ -239,7 +239,8 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
     rod.color = QStringLiteral("#2b2b2b");
     look.props.push_back(rod);
     // Back wall of the stage.
-    look.props.push_back(box(Vec3(0, 0.5 * frameTop, -2.5), Vec3(openHalf + 2.0, 0.5 * frameTop, 0.05),
+    look.props.push_back(box(Vec3(0, 0.5 * frameTop, -2.5),
+                             Vec3(openHalf + 2.0, 0.5 * frameTop, 0.05),
                              QStringLiteral("#140a0a")));
     // Footlights along the front edge.
     for (int k = 0; k <= 10; ++k) {
