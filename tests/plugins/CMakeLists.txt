@@ -4,7 +4,7 @@ file(GLOB PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Tes
 add_executable(telar_plugin_tests ${PLUGIN_TEST_SOURCES})
 target_link_libraries(telar_plugin_tests PRIVATE telar_core GTest::gtest_main)
 target_compile_definitions(telar_plugin_tests PRIVATE
-    TELAR_TEST_PLUGIN_DIR="${TELAR_PLUGIN_BUILD_DIR}")
+    TELAR_SCENE_TEST_PLUGIN_DIR="${TELAR_PLUGIN_BUILD_DIR}")
 telar_target_defaults(telar_plugin_tests)
 # The plugins are loaded at run time: build them with the tests.
 foreach(p telar_scene_curtain telar_scene_theatre telar_scene_strips telar_force_gravity

@@ -1,116 +1,42 @@
 #include "SceneHarness.h"
 
-#include <QDir>
-#include <QPluginLoader>
+#include "scene/SceneDescription.h"
 
-#include <map>
+#include <gtest/gtest.h>
 
 namespace telar::test {
 
-struct SceneHarness::Loaded {
-    std::unique_ptr<QPluginLoader> loader;
-};
-
-namespace {
-std::map<QString, const ForcePlugin*>& forcePlugins() {
-    static std::map<QString, const ForcePlugin*> m;
-    return m;
+const PluginRegistry& registry() {
+    static PluginRegistry* reg = [] {
+        auto* r = new PluginRegistry; // never freed: plugin code must outlive every test
+        r->scanFolder(QStringLiteral(TELAR_SCENE_TEST_PLUGIN_DIR));
+        return r;
+    }();
+    return *reg;
 }
-} // namespace
 
-SceneHarness::SceneHarness(const QString& sceneId) {
-    const QDir root(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
-    for (const QString& kind : {QStringLiteral("scenes"), QStringLiteral("forces")}) {
-        const QDir dir(root.filePath(kind));
-        for (const QString& f : dir.entryList(QDir::Files)) {
-            auto l = std::make_unique<Loaded>();
-            l->loader = std::make_unique<QPluginLoader>(dir.filePath(f));
-            QObject* o = l->loader->instance();
-            if (!o)
-                continue;
-            if (auto* s = qobject_cast<ScenePlugin*>(o); s && s->id() == sceneId)
-                scene_ = s;
-            if (auto* fp = qobject_cast<ForcePlugin*>(o))
-                forcePlugins()[fp->id()] = fp;
-            loaded_.push_back(std::move(l));
-        }
+SceneHarness::SceneHarness(const QString& sceneId) : sceneId_(sceneId), runner_(registry()) {
+    if (!ok()) {
+        error_ = QStringLiteral("scene plugin '%1' not found in %2")
+                     .arg(sceneId, QStringLiteral(TELAR_SCENE_TEST_PLUGIN_DIR));
+        for (const PluginFailure& f : registry().failures())
+            error_ += QStringLiteral("\n  %1: %2").arg(f.file, f.reason);
     }
-    if (!scene_)
-        error_ = QStringLiteral("scene plugin '%1' not found in %2").arg(sceneId, root.path());
-}
-
-SceneHarness::~SceneHarness() {
-    inst_ = {}; // the world's forces and controller come from the plugins: free them first
 }
 
 bool SceneHarness::build(const ParamValues& values) {
-    if (!scene_)
+    SceneDescription d;
+    if (!makeDefaultDescription(registry(), sceneId_, &d, &error_))
         return false;
-    ParamValues full = scene_->schema().defaults();
     for (auto it = values.begin(); it != values.end(); ++it)
-        full[it.key()] = it.value();
-    ParamValues checked;
-    if (auto e = scene_->schema().validateAll(full, &checked, QStringLiteral("scene."))) {
-        error_ = *e;
-        return false;
-    }
-    try {
-        inst_ = scene_->build(checked);
-    } catch (const std::exception& e) {
-        error_ = QString::fromUtf8(e.what());
-        return false;
-    }
-    sim_ = scene_->defaultSimulation();
-    int index = 0;
-    for (const ForceRef& r : scene_->defaultForces()) {
-        auto it = forcePlugins().find(r.id);
-        if (it == forcePlugins().end()) {
-            error_ = QStringLiteral("force plugin '%1' not found").arg(r.id);
-            return false;
-        }
-        ParamValues fv;
-        QStringList unknown;
-        if (auto e = it->second->schema().validateAll(
-                r.values, &fv, QStringLiteral("forces[%1].").arg(index), &unknown)) {
-            error_ = *e;
-            return false;
-        }
-        if (!unknown.isEmpty()) {
-            error_ = QStringLiteral("forces[%1] (%2): unknown keys %3")
-                         .arg(index)
-                         .arg(r.id, unknown.join(QStringLiteral(", ")));
-            return false;
-        }
-        auto f = it->second->create(fv, sim_.seed * 1000003ull + static_cast<quint64>(index));
-        f->setActive(r.enabled);
-        inst_.world->addForce(std::move(f));
-        ++index;
-    }
-    inst_.world->setIntegrator(physics::makeIntegrator(sim_.integrator.toStdString()));
-    return true;
+        d.values[it.key()] = it.value();
+    return runner_.load(d, &error_);
 }
 
 void SceneHarness::action(const QString& id, bool on) {
-    if (inst_.controller)
-        inst_.controller->action(*inst_.world, id, on);
-}
-
-std::optional<physics::HealthIssue> SceneHarness::step() {
-    physics::World& w = *inst_.world;
-    if (inst_.controller)
-        inst_.controller->update(w, w.time(), sim_.dt);
-    const double h = sim_.dt / sim_.substeps;
-    for (int k = 0; k < sim_.substeps; ++k)
-        if (auto bad = w.step(h))
-            return bad;
-    return std::nullopt;
-}
-
-std::optional<physics::HealthIssue> SceneHarness::runUntil(double t) {
-    while (time() < t - 1e-9)
-        if (auto bad = step())
-            return bad;
-    return std::nullopt;
+    QString err;
+    if (!runner_.action(id, on, &err))
+        ADD_FAILURE() << err.toStdString();
 }
 
 physics::Vec3 clothCentroid(const physics::World& w, int c) {

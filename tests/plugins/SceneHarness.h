@@ -1,9 +1,9 @@
 #pragma once
-// Runs a scene plugin headless the way the app does: defaults → build → the scene's
-// default forces through the force plugins → controller update before every dt →
-// `substeps` physics steps. Loads the real plugin files from the build tree.
-#include "plugin/ForcePlugin.h"
-#include "plugin/ScenePlugin.h"
+// Runs a scene headless exactly as the app and telar-cli do: the real plugin files from
+// the build tree through PluginRegistry, the scene's default description (its values,
+// default forces and simulation settings) through Runner.
+#include "plugin/PluginRegistry.h"
+#include "runner/Runner.h"
 
 #include <QString>
 
@@ -12,37 +12,34 @@
 
 namespace telar::test {
 
+/// The registry of the build tree's plugins, scanned once per test program.
+const PluginRegistry& registry();
+
 class SceneHarness {
 public:
-    /// Loads the scene plugin `sceneId` and every force plugin; on failure ok() is false and
-    /// error() says why.
     explicit SceneHarness(const QString& sceneId);
-    ~SceneHarness();
 
-    bool ok() const { return scene_ != nullptr; }
+    bool ok() const { return registry().scene(sceneId_) != nullptr; }
     const QString& error() const { return error_; }
-    const ScenePlugin& scene() const { return *scene_; }
 
-    /// Builds with the schema defaults overridden by `values`; false + error() on failure.
+    /// Loads the default description with `values` overriding scene values; false +
+    /// error() on failure.
     bool build(const ParamValues& values = {});
-    physics::World& world() { return *inst_.world; }
-    const SceneLook& look() const { return inst_.look; }
-    SimulationSettings& simulation() { return sim_; }
+    Runner& runner() { return runner_; }
+    physics::World& world() { return runner_.world(); }
+    const SceneLook& look() const { return runner_.look(); }
+    const SceneDescription& description() const { return runner_.description(); }
 
+    /// Queued, applied before the next step (as a key press in the app).
     void action(const QString& id, bool on);
-    /// One dt; returns the health issue if the world became unhealthy.
-    std::optional<physics::HealthIssue> step();
-    /// Steps until time() >= t; stops at the first issue.
-    std::optional<physics::HealthIssue> runUntil(double t);
-    double time() const { return inst_.world->time(); }
+    std::optional<physics::HealthIssue> step() { return runner_.step(); }
+    std::optional<physics::HealthIssue> runUntil(double t) { return runner_.advanceTo(t); }
+    double time() const { return runner_.time(); }
 
 private:
-    struct Loaded;
-    std::vector<std::unique_ptr<Loaded>> loaded_;
-    const ScenePlugin* scene_ = nullptr;
+    QString sceneId_;
     QString error_;
-    SceneInstance inst_;
-    SimulationSettings sim_;
+    Runner runner_;
 };
 
 /// Mean position of the particles of cloth c.

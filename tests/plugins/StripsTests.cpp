@@ -57,6 +57,7 @@ TEST(StripsScene, ReleasedStripsSlideOffTheFloorAndFallWhileTheOthersHang) {
         pinStart[c] = w.state().x[w.cloths()[c].global(0, 0)];
     ASSERT_FALSE(h.runUntil(1.5)); // the wind ramps up
     h.action(QStringLiteral("release"), true);
+    ASSERT_FALSE(h.step());
     std::vector<int> released;
     for (int c = 0; c < n; ++c)
         if (!pinned(w, c))
