@@ -1,0 +1,47 @@
+#pragma once
+// Exports of a recording for other tools.
+//
+// OBJ + PC2 (one pair per cloth): `<out>/<cloth>.obj` holds the mesh at frame 0 (v, vt, and
+// faces as v/vt, vertices in the recording's order) and `<out>/<cloth>.pc2` the point cache
+// of every frame (the format read by Blender's Mesh Cache modifier, 3ds Max and Maya):
+//   char[12] "POINTCACHE2\0", i32 version = 1, i32 points, f32 start frame, f32 sampling,
+//   i32 samples, then f32 x,y,z per point per sample; all little-endian.
+// Coordinates are Telar's: metres, y up.
+//
+// Files are written under temporary names and renamed into place only when every file is
+// complete: a cancelled or failed export leaves nothing behind.
+#include <QString>
+#include <QStringList>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+namespace telar {
+
+class RecordingReader;
+
+namespace Exporters {
+
+struct Options {
+    /// Called after each frame; return false to cancel. May be empty.
+    std::function<bool(std::uint64_t done, std::uint64_t total)> progress;
+    /// Set (from another thread or a signal handler) to cancel.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+struct Result {
+    bool ok = false;
+    bool cancelled = false;
+    QString error;     ///< one line when !ok and !cancelled
+    QStringList files; ///< written files (when ok)
+};
+
+/// File name (without extension) for cloth `index` named `name`: safe characters only,
+/// "cloth<index>" when empty, unique among `taken`.
+QString clothFileName(const QString& name, int index, QStringList* taken);
+
+Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Options& opts = {});
+
+} // namespace Exporters
+} // namespace telar

@@ -1,0 +1,39 @@
+#pragma once
+// Payload encoders and decoders of the .telarrec chunks (see RecordingFormat.h), shared by
+// RecordingWriter and RecordingReader. Decoders never trust a count: every count is
+// checked against the bytes left in the payload before anything is allocated.
+#include "RecordingInfo.h"
+#include "runner/FrameSnapshot.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <vector>
+
+namespace telar::RecordingCodec {
+
+QByteArray encodeMeta(const RecordingInfo& info);
+bool decodeMeta(const QByteArray& payload, RecordingInfo* info, QString* error);
+
+QByteArray encodeTopology(const RecordingInfo& info);
+/// Checks triangle indices against vertex counts and UVs against vertices.
+bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* error);
+
+QByteArray encodeActions(const std::vector<RecordedAction>& actions);
+bool decodeActions(const QByteArray& payload, std::uint32_t count, std::vector<RecordedAction>* out,
+                   QString* error);
+
+/// Appends one frame. The frame must match the topology (checkFrame first).
+void encodeFrame(const RecordingInfo& info, const FrameSnapshot& f, QByteArray* out);
+/// Empty if the frame fits the topology, else why not.
+QString checkFrame(const RecordingInfo& info, const FrameSnapshot& f);
+/// True if the frame's CRC matches (p points at info.frameSize() bytes).
+bool frameIntact(const RecordingInfo& info, const char* p);
+/// Decodes info.frameSize() bytes at p. Normals are computed from the triangles when asked.
+void decodeFrame(const RecordingInfo& info, const char* p, FrameSnapshot* f, bool normals);
+
+/// Area-weighted vertex normals (seed §3.3: the average of the adjacent faces' normals).
+void computeNormals(const RecordingInfo::Cloth& c, const std::vector<float>& positions,
+                    std::vector<float>* normals);
+
+} // namespace telar::RecordingCodec

@@ -1,0 +1,396 @@
+#include "RecordingReader.h"
+
+#include "Crc32.h"
+#include "LittleEndianReader.h"
+#include "RecordingCodec.h"
+#include "RecordingFormat.h"
+
+#include <QBuffer>
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cstring>
+
+namespace telar {
+namespace {
+QString tr(const char* s) {
+    return QCoreApplication::translate("RecordingReader", s);
+}
+QString tagName(const RecordingFormat::Tag& t) {
+    QString s;
+    for (char c : t)
+        s += (c >= 0x20 && c < 0x7f) ? QChar(c) : QChar('?');
+    return s.trimmed();
+}
+constexpr std::int64_t kCrcBlock = 4 << 20; // bytes read at a time to check a frame chunk
+} // namespace
+
+RecordingReader::RecordingReader() = default;
+RecordingReader::~RecordingReader() = default;
+
+void RecordingReader::close() {
+    device_.reset();
+    error_.clear();
+    warnings_.clear();
+    damage_ = {};
+    info_ = {};
+    actions_.clear();
+    chunks_.clear();
+    frameCount_ = 0;
+    size_ = 0;
+    versionMajor_ = versionMinor_ = 0;
+    firstTime_ = lastTime_ = 0.0;
+    finished_ = false;
+}
+
+bool RecordingReader::open(const QString& path) {
+    auto file = std::make_unique<QFile>(path);
+    const QString name = QFileInfo(path).fileName();
+    if (!file->open(QIODevice::ReadOnly)) {
+        close();
+        name_ = name;
+        return fatal(tr("cannot open: %1").arg(file->errorString()));
+    }
+    return openDevice(std::move(file), name);
+}
+
+bool RecordingReader::openBytes(const QByteArray& bytes, const QString& name) {
+    auto buffer = std::make_unique<QBuffer>();
+    buffer->setData(bytes);
+    buffer->open(QIODevice::ReadOnly);
+    return openDevice(std::move(buffer), name);
+}
+
+bool RecordingReader::openDevice(std::unique_ptr<QIODevice> device, const QString& name) {
+    close();
+    name_ = name;
+    if (!device || !device->isOpen() || !device->isReadable() || device->isSequential())
+        return fatal(tr("cannot read: not a random-access device open for reading"));
+    device_ = std::move(device);
+    if (!walk()) {
+        device_.reset();
+        return false;
+    }
+    return true;
+}
+
+bool RecordingReader::fatal(const QString& why) {
+    error_ = tr("%1: %2").arg(name_, why);
+    return false;
+}
+
+bool RecordingReader::readAt(std::int64_t offset, char* dst, std::int64_t n) const {
+    if (offset < 0 || n < 0 || offset > size_ || n > size_ - offset)
+        return false;
+    return device_->seek(offset) && device_->read(dst, n) == n;
+}
+
+void RecordingReader::setDamage(Damage::Kind kind, std::int64_t offset, std::uint64_t framesLost,
+                                bool estimated, const QString& what) {
+    damage_.kind = kind;
+    damage_.offset = offset;
+    damage_.bytesLost = std::max<std::int64_t>(0, size_ - offset);
+    damage_.framesLost = framesLost;
+    damage_.framesLostEstimated = estimated;
+    damage_.message = tr("%1: %2").arg(name_, what);
+    warnings_.prepend(damage_.message);
+}
+
+std::uint32_t RecordingReader::scanFrames(std::int64_t offset, std::int64_t available,
+                                          std::uint32_t maxCount) const {
+    const auto fs = std::int64_t(info_.frameSize());
+    QByteArray buf(qsizetype(fs), Qt::Uninitialized);
+    std::uint32_t kept = 0;
+    while (kept < maxCount && std::int64_t(kept + 1) * fs <= available) {
+        if (!readAt(offset + std::int64_t(kept) * fs, buf.data(), fs) ||
+            !RecordingCodec::frameIntact(info_, buf.constData()))
+            break;
+        ++kept;
+    }
+    return kept;
+}
+
+bool RecordingReader::walk() {
+    using namespace RecordingFormat;
+    size_ = device_->size();
+    char hb[kFileHeaderSize];
+    const bool magicOk = size_ >= 8 && readAt(0, hb, 8) && std::memcmp(hb, kMagic, 8) == 0;
+    if (!magicOk)
+        return fatal(tr("not a Telar recording (it does not start with TELARREC)"));
+    if (size_ < kFileHeaderSize || !readAt(0, hb, kFileHeaderSize))
+        return fatal(
+            tr("cut off inside the file header (%1 of %2 bytes)").arg(size_).arg(kFileHeaderSize));
+    const FileHeader h = decodeHeader(hb);
+    if (Crc32::of(hb, kFileHeaderSize - 4) != h.headerCrc)
+        return fatal(tr("the file header is corrupted (checksum mismatch)"));
+    if (h.endianMarker == kEndianMarkerSwapped)
+        return fatal(tr("written in big-endian byte order; Telar recordings are little-endian"));
+    if (h.endianMarker != kEndianMarker)
+        return fatal(tr("unknown byte-order marker 0x%1").arg(h.endianMarker, 8, 16, QChar('0')));
+    versionMajor_ = h.versionMajor;
+    versionMinor_ = h.versionMinor;
+    if (h.versionMajor > kVersionMajor || h.versionMajor == 0)
+        return fatal(tr("recording format version %1.%2 is not supported (this Telar reads %3.x)")
+                         .arg(h.versionMajor)
+                         .arg(h.versionMinor)
+                         .arg(kVersionMajor));
+    if (h.floatSize != sizeof(float))
+        return fatal(tr("positions are stored as %1-byte floats; this Telar reads 4-byte floats")
+                         .arg(h.floatSize));
+    if (h.headerSize < kFileHeaderSize || h.headerSize > size_)
+        return fatal(tr("invalid header size %1").arg(h.headerSize));
+
+    bool haveMeta = false, haveTopo = false, warnedUnknown = false;
+    std::uint32_t expectedSeq = 0;
+    std::int64_t pos = h.headerSize;
+    auto framesAfter = [&](std::int64_t from) -> std::uint64_t {
+        return haveTopo ? std::uint64_t(std::max<std::int64_t>(0, size_ - from)) / info_.frameSize()
+                        : 0;
+    };
+    auto corrupted = [&](std::int64_t at, const QString& what) {
+        const std::uint64_t lost = framesAfter(at);
+        setDamage(Damage::Kind::Corrupted, at, lost, true,
+                  tr("corrupted at byte %1 (%2): frames from #%3 on are ignored (%4 bytes, "
+                     "about %5 frames)")
+                      .arg(at)
+                      .arg(what)
+                      .arg(frameCount_)
+                      .arg(size_ - at)
+                      .arg(lost));
+    };
+
+    while (true) {
+        const std::int64_t remaining = size_ - pos;
+        if (remaining == 0)
+            break;
+        if (remaining < kChunkHeaderSize) {
+            setDamage(Damage::Kind::Truncated, pos, 0, true,
+                      tr("cut off at byte %1 inside a chunk header: %2 bytes ignored; the "
+                         "frames being written then are lost")
+                          .arg(size_)
+                          .arg(remaining));
+            break;
+        }
+        char chb[kChunkHeaderSize];
+        if (!readAt(pos, chb, kChunkHeaderSize))
+            return fatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+        if (!chunkHeaderIntact(chb)) {
+            corrupted(pos, tr("chunk header checksum mismatch"));
+            break;
+        }
+        const ChunkHeader c = decodeChunkHeader(chb);
+        const std::int64_t payloadPos = pos + kChunkHeaderSize;
+        const std::int64_t available = remaining - kChunkHeaderSize;
+        if (c.sequence != expectedSeq) {
+            corrupted(pos,
+                      tr("chunk number %1 where %2 was expected").arg(c.sequence).arg(expectedSeq));
+            break;
+        }
+        const bool isFrames = c.tag == kTagFrames;
+        if (isFrames && !haveTopo)
+            return fatal(tr("frames at byte %1 come before the topology").arg(pos));
+        if (isFrames && std::uint64_t(c.length) != std::uint64_t(c.count) * info_.frameSize()) {
+            corrupted(pos, tr("a frame chunk of %1 bytes cannot hold %2 frames of %3 bytes")
+                               .arg(c.length)
+                               .arg(c.count)
+                               .arg(info_.frameSize()));
+            break;
+        }
+        if (std::int64_t(c.length) > available) {
+            if (isFrames) {
+                const std::uint32_t kept = scanFrames(payloadPos, available, c.count);
+                if (kept > 0)
+                    chunks_.push_back({payloadPos, kept, frameCount_});
+                frameCount_ += kept;
+                const std::int64_t used =
+                    payloadPos + std::int64_t(kept) * std::int64_t(info_.frameSize());
+                setDamage(Damage::Kind::Truncated, used, c.count - kept, false,
+                          tr("cut off at byte %1: the last frame chunk (byte %2) has %3 of its "
+                             "%4 frames complete; %5 frames lost, %6 bytes ignored")
+                              .arg(size_)
+                              .arg(pos)
+                              .arg(kept)
+                              .arg(c.count)
+                              .arg(c.count - kept)
+                              .arg(size_ - used));
+            } else {
+                setDamage(Damage::Kind::Truncated, pos, 0, true,
+                          tr("cut off at byte %1 inside the %2 chunk at byte %3: %4 bytes "
+                             "ignored")
+                              .arg(size_)
+                              .arg(tagName(c.tag))
+                              .arg(pos)
+                              .arg(remaining));
+            }
+            break;
+        }
+        ++expectedSeq;
+        if (isFrames) {
+            // Check the chunk's CRC block by block: memory stays bounded for any chunk size.
+            std::uint32_t crc = 0;
+            QByteArray block;
+            bool readOk = true;
+            for (std::int64_t done = 0; done < std::int64_t(c.length);) {
+                const std::int64_t n = std::min<std::int64_t>(kCrcBlock, c.length - done);
+                block.resize(qsizetype(n));
+                if (!readAt(payloadPos + done, block.data(), n)) {
+                    readOk = false;
+                    break;
+                }
+                crc = Crc32::update(crc, block.constData(), std::size_t(n));
+                done += n;
+            }
+            if (!readOk)
+                return fatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+            if (crc != c.payloadCrc) {
+                const std::uint32_t kept = scanFrames(payloadPos, c.length, c.count);
+                if (kept > 0)
+                    chunks_.push_back({payloadPos, kept, frameCount_});
+                frameCount_ += kept;
+                const std::int64_t bad =
+                    payloadPos + std::int64_t(kept) * std::int64_t(info_.frameSize());
+                const std::uint64_t lost = framesAfter(bad);
+                setDamage(Damage::Kind::Corrupted, bad, lost, true,
+                          tr("corrupted frame #%1 at byte %2 (in the frame chunk at byte %3): "
+                             "the %1 frames before it are kept, the rest (%4 bytes, about %5 "
+                             "frames) ignored")
+                              .arg(frameCount_)
+                              .arg(bad)
+                              .arg(pos)
+                              .arg(size_ - bad)
+                              .arg(lost));
+                break;
+            }
+            if (c.count > 0)
+                chunks_.push_back({payloadPos, c.count, frameCount_});
+            frameCount_ += c.count;
+            pos = payloadPos + c.length;
+            continue;
+        }
+        if (c.length > kMaxMetaChunk) {
+            corrupted(pos, tr("a %1 chunk of %2 bytes").arg(tagName(c.tag)).arg(c.length));
+            break;
+        }
+        QByteArray payload(qsizetype(c.length), Qt::Uninitialized);
+        if (!readAt(payloadPos, payload.data(), c.length))
+            return fatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+        if (Crc32::of(payload.constData(), payload.size()) != c.payloadCrc) {
+            corrupted(pos, tr("%1 chunk checksum mismatch").arg(tagName(c.tag)));
+            break;
+        }
+        QString why;
+        if (c.tag == kTagMeta) {
+            if (!RecordingCodec::decodeMeta(payload, &info_, &why))
+                return fatal(why);
+            haveMeta = true;
+        } else if (c.tag == kTagTopology) {
+            if (!haveMeta)
+                return fatal(tr("the topology comes before the META chunk"));
+            if (haveTopo)
+                return fatal(tr("a second topology chunk at byte %1").arg(pos));
+            if (!RecordingCodec::decodeTopology(payload, &info_, &why))
+                return fatal(why);
+            haveTopo = true;
+        } else if (c.tag == kTagScene) {
+            info_.sceneDescription = payload;
+        } else if (c.tag == kTagActions) {
+            if (!RecordingCodec::decodeActions(payload, c.count, &actions_, &why)) {
+                corrupted(pos, why);
+                break;
+            }
+        } else if (c.tag == kTagEnd) {
+            finished_ = true;
+            pos = payloadPos + c.length;
+            if (pos < size_)
+                warnings_ << tr("%1: %2 bytes after the end of the recording are ignored")
+                                 .arg(name_)
+                                 .arg(size_ - pos);
+            break;
+        } else if (!warnedUnknown) {
+            warnedUnknown = true;
+            warnings_ << tr("%1: unknown chunk '%2' at byte %3 skipped (written by a newer "
+                            "Telar?)")
+                             .arg(name_, tagName(c.tag))
+                             .arg(pos);
+        }
+        pos = payloadPos + c.length;
+    }
+
+    if (!haveMeta || !haveTopo) {
+        const QString missing = !haveMeta ? tr("no META chunk") : tr("no topology chunk");
+        return fatal(damage_.kind != Damage::Kind::None ? tr("%1; %2").arg(missing, damage_.message)
+                                                        : missing);
+    }
+    if (!finished_ && damage_.kind == Damage::Kind::None)
+        setDamage(Damage::Kind::Unfinished, size_, 0, true,
+                  tr("the recording was not finished (no end marker): its %1 frames are "
+                     "intact, later ones may be missing")
+                      .arg(frameCount_));
+    if (frameCount_ > 0 &&
+        (!readFrameTime(0, &firstTime_) || !readFrameTime(frameCount_ - 1, &lastTime_)))
+        return fatal(tr("read error: %1").arg(device_->errorString()));
+    return true;
+}
+
+bool RecordingReader::readFrameTime(std::uint64_t k, double* t) const {
+    auto it =
+        std::upper_bound(chunks_.begin(), chunks_.end(), k,
+                         [](std::uint64_t v, const FrameChunk& c) { return v < c.firstFrame; });
+    if (it == chunks_.begin())
+        return false;
+    --it;
+    char b[8];
+    if (!readAt(it->offset + std::int64_t((k - it->firstFrame) * info_.frameSize()), b, 8))
+        return false;
+    LittleEndianReader r(b, 8);
+    *t = r.f64();
+    return true;
+}
+
+bool RecordingReader::readFrame(std::uint64_t k, FrameSnapshot* out, QString* error,
+                                bool normals) const {
+    if (!device_ || k >= frameCount_) {
+        if (error)
+            *error =
+                tr("%1: no frame %2 (the recording has %3)").arg(name_).arg(k).arg(frameCount_);
+        return false;
+    }
+    auto it =
+        std::upper_bound(chunks_.begin(), chunks_.end(), k,
+                         [](std::uint64_t v, const FrameChunk& c) { return v < c.firstFrame; });
+    --it; // chunks_ starts at frame 0, so it != begin()
+    const auto fs = std::int64_t(info_.frameSize());
+    const std::int64_t at = it->offset + std::int64_t(k - it->firstFrame) * fs;
+    QByteArray buf(qsizetype(fs), Qt::Uninitialized);
+    if (!readAt(at, buf.data(), fs) || !RecordingCodec::frameIntact(info_, buf.constData())) {
+        if (error)
+            *error = tr("%1: frame %2 at byte %3 cannot be read or changed since the file was "
+                        "opened")
+                         .arg(name_)
+                         .arg(k)
+                         .arg(at);
+        return false;
+    }
+    RecordingCodec::decodeFrame(info_, buf.constData(), out, normals);
+    return true;
+}
+
+std::uint64_t RecordingReader::frameAt(double t) const {
+    // Frame times grow with k: binary search over times read on demand.
+    std::uint64_t lo = 0, hi = frameCount_;
+    while (hi - lo > 1) {
+        const std::uint64_t mid = lo + (hi - lo) / 2;
+        double tm = 0;
+        if (!readFrameTime(mid, &tm))
+            break;
+        if (tm <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+} // namespace telar

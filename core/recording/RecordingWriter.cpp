@@ -1,0 +1,207 @@
+#include "RecordingWriter.h"
+
+#include "Crc32.h"
+#include "LittleEndianWriter.h"
+#include "RecordingCodec.h"
+#include "RecordingFormat.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+#include <cstdio>
+
+namespace telar {
+namespace {
+QString tr(const char* s) {
+    return QCoreApplication::translate("RecordingWriter", s);
+}
+} // namespace
+
+RecordingWriter::RecordingWriter() = default;
+
+RecordingWriter::~RecordingWriter() {
+    abort();
+}
+
+QString RecordingWriter::temporaryPath() const {
+    return path_.isEmpty() ? QString() : path_ + QStringLiteral(".part");
+}
+
+bool RecordingWriter::fail(const QString& why, QString* error) {
+    if (failure_.isEmpty())
+        failure_ = why;
+    if (error)
+        *error = why;
+    return false;
+}
+
+bool RecordingWriter::open(const QString& path, const RecordingInfo& info, QString* error) {
+    abort();
+    path_ = path;
+    file_ = std::make_unique<QFile>(temporaryPath());
+    if (!file_->open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+        const QString why =
+            tr("%1: cannot write: %2").arg(QFileInfo(path).fileName(), file_->errorString());
+        file_.reset();
+        path_.clear();
+        return fail(why, error);
+    }
+    device_ = file_.get();
+    return start(info, error);
+}
+
+bool RecordingWriter::open(QIODevice* device, const RecordingInfo& info, QString* error) {
+    abort();
+    device_ = device;
+    return start(info, error);
+}
+
+bool RecordingWriter::start(const RecordingInfo& info, QString* error) {
+    info_ = info;
+    if (info_.framesPerChunk == 0)
+        info_.framesPerChunk = 1;
+    failure_.clear();
+    frames_ = actions_ = written_ = 0;
+    sequence_ = 0;
+    pendingFrames_.clear();
+    pendingCount_ = 0;
+    pendingActions_.clear();
+    lastTime_ = 0.0;
+    if (info_.frameSize() > 0xFFFFFFFFull / info_.framesPerChunk)
+        info_.framesPerChunk = std::uint32_t(std::max<std::uint64_t>(
+            1, 0x7FFFFFFFull / std::max<std::uint64_t>(1, info_.frameSize())));
+    const QByteArray header = RecordingFormat::encodeHeader(RecordingFormat::makeHeader());
+    if (device_->write(header) != header.size()) {
+        const QString why = tr("cannot write the recording: %1").arg(device_->errorString());
+        abort();
+        return fail(why, error);
+    }
+    written_ += std::uint64_t(header.size());
+    if (!writeChunk(RecordingFormat::kTagMeta, 0, RecordingCodec::encodeMeta(info_), error) ||
+        !writeChunk(RecordingFormat::kTagTopology, 0, RecordingCodec::encodeTopology(info_),
+                    error) ||
+        !writeChunk(RecordingFormat::kTagScene, 0, info_.sceneDescription, error)) {
+        abort();
+        return false;
+    }
+    return true;
+}
+
+bool RecordingWriter::writeChunk(const std::array<char, 4>& tag, std::uint32_t count,
+                                 const QByteArray& payload, QString* error) {
+    RecordingFormat::ChunkHeader h{};
+    h.tag = tag;
+    h.length = std::uint32_t(payload.size());
+    h.count = count;
+    h.sequence = sequence_++;
+    h.payloadCrc = Crc32::of(payload.constData(), std::size_t(payload.size()));
+    const QByteArray hb = RecordingFormat::encodeChunkHeader(h);
+    if (device_->write(hb) != hb.size() || device_->write(payload) != payload.size())
+        return fail(tr("cannot write the recording: %1").arg(device_->errorString()), error);
+    // Hand each chunk to the OS at once: a crash of the app then loses at most the chunk
+    // being filled.
+    if (file_)
+        file_->flush();
+    written_ += std::uint64_t(hb.size() + payload.size());
+    return true;
+}
+
+bool RecordingWriter::addAction(const RecordedAction& a, QString* error) {
+    if (!device_)
+        return fail(tr("the recording is not open"), error);
+    pendingActions_.push_back(a);
+    ++actions_;
+    return true;
+}
+
+bool RecordingWriter::flushFrames(QString* error) {
+    if (!pendingActions_.empty()) {
+        if (!writeChunk(RecordingFormat::kTagActions, std::uint32_t(pendingActions_.size()),
+                        RecordingCodec::encodeActions(pendingActions_), error))
+            return false;
+        pendingActions_.clear();
+    }
+    if (pendingCount_ > 0) {
+        if (!writeChunk(RecordingFormat::kTagFrames, pendingCount_, pendingFrames_, error))
+            return false;
+        pendingFrames_.clear();
+        pendingCount_ = 0;
+    }
+    return true;
+}
+
+bool RecordingWriter::addFrame(const FrameSnapshot& frame, QString* error) {
+    if (!device_)
+        return fail(tr("the recording is not open"), error);
+    if (!failure_.isEmpty())
+        return fail(failure_, error);
+    const QString bad = RecordingCodec::checkFrame(info_, frame);
+    if (!bad.isEmpty()) {
+        if (error)
+            *error = tr("frame %1 does not fit the recording: %2").arg(frames_).arg(bad);
+        return false;
+    }
+    if (pendingCount_ == 0)
+        pendingFrames_.reserve(qsizetype(info_.frameSize() * info_.framesPerChunk));
+    RecordingCodec::encodeFrame(info_, frame, &pendingFrames_);
+    ++pendingCount_;
+    ++frames_;
+    lastTime_ = frame.time;
+    if (pendingCount_ >= info_.framesPerChunk)
+        return flushFrames(error);
+    return true;
+}
+
+bool RecordingWriter::finish(QString* error) {
+    if (!device_)
+        return fail(tr("the recording is not open"), error);
+    if (!failure_.isEmpty()) {
+        const QString why = failure_;
+        abort();
+        return fail(why, error);
+    }
+    QByteArray end;
+    LittleEndianWriter w(&end);
+    w.u64(frames_);
+    w.u64(actions_);
+    w.f64(lastTime_);
+    if (!flushFrames(error) || !writeChunk(RecordingFormat::kTagEnd, 0, end, error)) {
+        abort();
+        return false;
+    }
+    if (file_) {
+        if (!file_->flush()) {
+            const QString why = tr("cannot write the recording: %1").arg(file_->errorString());
+            abort();
+            return fail(why, error);
+        }
+        file_->close();
+        // rename(2) replaces an existing file atomically; QFile::rename would refuse.
+        if (std::rename(QFile::encodeName(temporaryPath()).constData(),
+                        QFile::encodeName(path_).constData()) != 0) {
+            const QString why = tr("%1: cannot move the finished recording into place")
+                                    .arg(QFileInfo(path_).fileName());
+            abort();
+            return fail(why, error);
+        }
+        file_.reset();
+    }
+    device_ = nullptr;
+    path_.clear();
+    return true;
+}
+
+void RecordingWriter::abort() {
+    if (file_) {
+        file_->close();
+        file_->remove();
+        file_.reset();
+    }
+    device_ = nullptr;
+    path_.clear();
+    pendingFrames_.clear();
+    pendingCount_ = 0;
+    pendingActions_.clear();
+}
+
+} // namespace telar

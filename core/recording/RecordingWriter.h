@@ -1,0 +1,77 @@
+#pragma once
+// Streams a .telarrec file while the simulation runs. Frames are buffered into chunks of
+// `framesPerChunk` frames; each full chunk is checksummed and written out at once, so
+// memory stays at one chunk whatever the length of the run, and a crash leaves a file
+// whose complete chunks are all readable.
+//
+// The file is written under a temporary name (`<path>.part`) and renamed to `path` by
+// finish(), so a file with the final name is always a finished recording. The bytes
+// depend only on the info, frames and actions given (no timestamps, no host-dependent
+// layout): the same run records to the same bytes.
+#include "RecordingInfo.h"
+#include "runner/FrameSnapshot.h"
+
+#include <QByteArray>
+#include <QFile>
+#include <QString>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+class QIODevice;
+
+namespace telar {
+
+class RecordingWriter {
+public:
+    RecordingWriter();
+    /// Aborts (removes the temporary file) unless finish() succeeded.
+    ~RecordingWriter();
+    RecordingWriter(const RecordingWriter&) = delete;
+    RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+    /// Starts `path` (through `<path>.part`): writes the header, META, TOPO and SCEN chunks.
+    bool open(const QString& path, const RecordingInfo& info, QString* error);
+    /// Writes into a caller-owned open device (tests, fuzz seeds); finish() does not close it.
+    bool open(QIODevice* device, const RecordingInfo& info, QString* error);
+
+    /// Logs an action at simulated time t; written before the frames that follow it.
+    bool addAction(const RecordedAction& a, QString* error = nullptr);
+    /// Appends a frame (its shape must match the topology given to open()).
+    bool addFrame(const FrameSnapshot& frame, QString* error = nullptr);
+
+    /// Flushes the last chunk, writes END and renames the file into place.
+    bool finish(QString* error);
+    /// Stops and removes the temporary file.
+    void abort();
+
+    bool isOpen() const { return device_ != nullptr; }
+    const RecordingInfo& info() const { return info_; }
+    std::uint64_t frameCount() const { return frames_; }
+    /// Bytes written to the device so far (chunks still buffered not included).
+    std::uint64_t bytesWritten() const { return written_; }
+    /// The temporary file being written (empty for device output).
+    QString temporaryPath() const;
+
+private:
+    bool start(const RecordingInfo& info, QString* error);
+    bool writeChunk(const std::array<char, 4>& tag, std::uint32_t count, const QByteArray& payload,
+                    QString* error);
+    bool flushFrames(QString* error);
+    bool fail(const QString& why, QString* error);
+
+    RecordingInfo info_;
+    std::unique_ptr<QFile> file_;
+    QIODevice* device_ = nullptr;
+    QString path_;
+    QByteArray pendingFrames_;
+    std::uint32_t pendingCount_ = 0;
+    std::vector<RecordedAction> pendingActions_;
+    std::uint64_t frames_ = 0, actions_ = 0, written_ = 0;
+    std::uint32_t sequence_ = 0;
+    double lastTime_ = 0.0;
+    QString failure_;
+};
+
+} // namespace telar

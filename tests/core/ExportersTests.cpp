@@ -1,0 +1,139 @@
+// OBJ + PC2 export: byte layout, values, cancellation.
+#include "RecordingTestData.h"
+#include "recording/Exporters.h"
+#include "recording/LittleEndianReader.h"
+#include "recording/RecordingReader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+using namespace telar;
+
+namespace {
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+} // namespace
+
+TEST(Exporters, ObjAndPc2HaveTheDocumentedLayout) {
+    RecordingReader rec;
+    ASSERT_TRUE(rec.openBytes(test::sampleRecording(10)));
+    QTemporaryDir tmp;
+    const QString out = tmp.filePath("out");
+    std::uint64_t lastDone = 0, calls = 0;
+    Exporters::Options opts;
+    opts.progress = [&](std::uint64_t done, std::uint64_t total) {
+        EXPECT_EQ(total, 10u);
+        EXPECT_GE(done, lastDone);
+        lastDone = done;
+        ++calls;
+        return true;
+    };
+    const auto res = Exporters::exportObjPc2(rec, out, opts);
+    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    EXPECT_EQ(lastDone, 10u);
+    EXPECT_EQ(calls, 11u);
+    QStringList names = QDir(out).entryList(QDir::Files, QDir::Name);
+    EXPECT_EQ(names, QStringList({"flag.obj", "flag.pc2", "small_one.obj", "small_one.pc2"}));
+    EXPECT_EQ(res.files.size(), 4);
+
+    const RecordingInfo info = test::sampleInfo();
+    const QByteArray pc2 = readAll(out + "/flag.pc2");
+    ASSERT_EQ(pc2.size(), 32 + 10 * 12 * 12);
+    EXPECT_EQ(pc2.left(12), QByteArray("POINTCACHE2\0", 12));
+    LittleEndianReader r(pc2);
+    r.skip(12);
+    EXPECT_EQ(r.i32(), 1);    // version
+    EXPECT_EQ(r.i32(), 12);   // points
+    EXPECT_EQ(r.f32(), 0.0f); // start frame
+    EXPECT_EQ(r.f32(), 1.0f); // sampling
+    EXPECT_EQ(r.i32(), 10);   // samples
+    for (std::uint64_t k = 0; k < 10; ++k) {
+        const FrameSnapshot f = test::sampleFrame(info, k);
+        for (float want : f.cloths[0].positions)
+            ASSERT_EQ(r.f32(), want) << "sample " << k;
+    }
+    EXPECT_EQ(r.left(), 0);
+    EXPECT_FALSE(r.failed());
+
+    const QList<QByteArray> lines = readAll(out + "/flag.obj").split('\n');
+    int v = 0, vt = 0, faces = 0;
+    const FrameSnapshot f0 = test::sampleFrame(info, 0);
+    for (const QByteArray& line : lines) {
+        const QList<QByteArray> w = line.split(' ');
+        if (w[0] == "v") {
+            ASSERT_EQ(w.size(), 4);
+            for (int k = 0; k < 3; ++k)
+                EXPECT_EQ(w[k + 1].toFloat(), f0.cloths[0].positions[std::size_t(3 * v + k)]);
+            ++v;
+        } else if (w[0] == "vt") {
+            EXPECT_EQ(w[1].toFloat(), info.cloths[0].uvs[std::size_t(vt)][0]);
+            ++vt;
+        } else if (w[0] == "f") {
+            ASSERT_EQ(w.size(), 4);
+            const auto& t = info.cloths[0].triangles[std::size_t(faces)];
+            for (int k = 0; k < 3; ++k) {
+                const QByteArray n = QByteArray::number(t[std::size_t(k)] + 1);
+                EXPECT_EQ(w[k + 1], n + "/" + n);
+            }
+            ++faces;
+        }
+    }
+    EXPECT_EQ(v, 12);
+    EXPECT_EQ(vt, 12);
+    EXPECT_EQ(faces, 12);
+}
+
+TEST(Exporters, CancelledExportLeavesNothing) {
+    RecordingReader rec;
+    ASSERT_TRUE(rec.openBytes(test::sampleRecording(10)));
+    QTemporaryDir tmp;
+    // Into a new folder: the folder goes too.
+    Exporters::Options opts;
+    opts.progress = [](std::uint64_t done, std::uint64_t) { return done < 5; };
+    const QString fresh = tmp.filePath("fresh");
+    auto res = Exporters::exportObjPc2(rec, fresh, opts);
+    EXPECT_FALSE(res.ok);
+    EXPECT_TRUE(res.cancelled);
+    EXPECT_FALSE(QDir(fresh).exists());
+    // Into an existing folder: its other files stay, nothing is added.
+    const QString existing = tmp.filePath("existing");
+    QDir().mkpath(existing);
+    QFile keep(existing + "/keep.txt");
+    ASSERT_TRUE(keep.open(QIODevice::WriteOnly));
+    keep.close();
+    std::atomic<bool> cancel{true};
+    Exporters::Options opts2;
+    opts2.cancel = &cancel;
+    res = Exporters::exportObjPc2(rec, existing, opts2);
+    EXPECT_TRUE(res.cancelled);
+    EXPECT_EQ(QDir(existing).entryList(QDir::Files), QStringList({"keep.txt"}));
+}
+
+TEST(Exporters, FailureIsOneLine) {
+    RecordingReader rec;
+    ASSERT_TRUE(rec.openBytes(test::sampleRecording(2)));
+    QTemporaryDir tmp;
+    QFile blocker(tmp.filePath("file"));
+    ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
+    blocker.close();
+    const auto res = Exporters::exportObjPc2(rec, tmp.filePath("file/sub"));
+    EXPECT_FALSE(res.ok);
+    EXPECT_FALSE(res.cancelled);
+    EXPECT_FALSE(res.error.isEmpty());
+    EXPECT_FALSE(res.error.contains('\n'));
+}
+
+TEST(Exporters, ClothFileNamesAreSafeAndUnique) {
+    QStringList taken;
+    EXPECT_EQ(Exporters::clothFileName("flag", 0, &taken), "flag");
+    EXPECT_EQ(Exporters::clothFileName("Flag", 1, &taken), "Flag_2");
+    EXPECT_EQ(Exporters::clothFileName("../etc/passwd", 2, &taken), "_etc_passwd");
+    EXPECT_EQ(Exporters::clothFileName("", 3, &taken), "cloth3");
+}
