@@ -1,17 +1,272 @@
-// info, export. (Being implemented.)
+// telar-cli info REC [--json] and telar-cli export REC --format obj-pc2|png|mp4 -o OUT.
 #include "ArgParser.h"
+#include "recording/Exporters.h"
+#include "recording/RecordingReader.h"
 
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace telar::cli {
-int runInfo(const std::vector<std::string>&) {
-    std::cerr << "telar-cli info: not implemented yet\n";
-    return 2;
+namespace {
+
+QString tr(const char* s) {
+    return QCoreApplication::translate("telar-cli", s);
 }
-int runExport(const std::vector<std::string>&) {
-    std::cerr << "telar-cli export: not implemented yet\n";
-    return 2;
+
+/// "-o X" is the documented short form of "--output X".
+std::vector<std::string> expandShort(std::vector<std::string> args) {
+    for (std::string& a : args)
+        if (a == "-o")
+            a = "--output";
+    return args;
 }
+
+std::string onePositional(const ArgParser& p, const char* what) {
+    if (p.positional().size() != 1)
+        throw UsageError(p.positional().empty() ? std::string("missing ") + what
+                                                : "expected one " + std::string(what) + ", got " +
+                                                      std::to_string(p.positional().size()));
+    return p.positional().front();
+}
+
+const char* damageKind(RecordingReader::Damage::Kind k) {
+    switch (k) {
+    case RecordingReader::Damage::Kind::None:
+        return "none";
+    case RecordingReader::Damage::Kind::Unfinished:
+        return "unfinished";
+    case RecordingReader::Damage::Kind::Truncated:
+        return "truncated";
+    case RecordingReader::Damage::Kind::Corrupted:
+        return "corrupted";
+    }
+    return "?";
+}
+
+QString seconds(double s) {
+    return QString::number(s, 'f', 3);
+}
+
+QJsonObject infoJson(const RecordingReader& r) {
+    const RecordingInfo& info = r.info();
+    QJsonObject o;
+    o["file"] = r.name();
+    o["bytes"] = double(r.fileSize());
+    o["format"] = QStringLiteral("%1.%2").arg(r.versionMajor()).arg(r.versionMinor());
+    o["app"] = info.appVersion;
+    o["scene"] = info.sceneId;
+    o["frames"] = double(r.frameCount());
+    o["fps"] = info.fps;
+    o["dt"] = info.dt;
+    o["duration"] = r.duration();
+    o["firstTime"] = r.firstTime();
+    o["lastTime"] = r.lastTime();
+    o["bytesPerFrame"] = double(info.frameSize());
+    o["finished"] = r.finished();
+    QJsonArray cloths;
+    for (std::size_t i = 0; i < info.cloths.size(); ++i) {
+        const auto& c = info.cloths[i];
+        QJsonObject co;
+        co["name"] = c.name;
+        co["width"] = double(c.width);
+        co["height"] = double(c.height);
+        co["vertices"] = double(c.vertexCount);
+        co["triangles"] = double(c.triangles.size());
+        if (i < info.look.cloths.size()) {
+            co["texture"] = info.look.cloths[i].texture;
+            co["color"] = info.look.cloths[i].color;
+        }
+        cloths.append(co);
+    }
+    o["cloths"] = cloths;
+    QJsonArray bodies;
+    for (const auto& b : info.bodies)
+        bodies.append(b.name);
+    o["bodies"] = bodies;
+    QJsonArray actions;
+    for (const RecordedAction& a : r.actions())
+        actions.append(QJsonObject{{"time", a.time}, {"id", a.id}, {"on", a.on}});
+    o["actions"] = actions;
+    const auto& d = r.damage();
+    if (d.kind == RecordingReader::Damage::Kind::None) {
+        o["damage"] = QJsonValue::Null;
+    } else {
+        o["damage"] = QJsonObject{{"kind", damageKind(d.kind)},
+                                  {"offset", double(d.offset)},
+                                  {"bytesLost", double(d.bytesLost)},
+                                  {"framesLost", double(d.framesLost)},
+                                  {"framesLostEstimated", d.framesLostEstimated},
+                                  {"message", d.message}};
+    }
+    o["warnings"] = QJsonArray::fromStringList(r.warnings());
+    // The scene it came from, when the description is JSON (it is for Telar's own files).
+    const QJsonDocument scene = QJsonDocument::fromJson(info.sceneDescription);
+    if (scene.isObject())
+        o["description"] = scene.object();
+    return o;
+}
+
+void printInfo(const RecordingReader& r) {
+    const RecordingInfo& info = r.info();
+    QString s;
+    s += tr("recording: %1 (%2 bytes, format %3.%4, written by Telar %5)\n")
+             .arg(r.name())
+             .arg(r.fileSize())
+             .arg(r.versionMajor())
+             .arg(r.versionMinor())
+             .arg(info.appVersion.isEmpty() ? tr("?") : info.appVersion);
+    s += tr("scene: %1 (description: %2 bytes)\n")
+             .arg(info.sceneId.isEmpty() ? tr("?") : info.sceneId)
+             .arg(info.sceneDescription.size());
+    s += tr("frames: %1 at %2 fps, %3 s (t = %4 to %5 s), %6 bytes each; dt %7 s\n")
+             .arg(r.frameCount())
+             .arg(info.fps)
+             .arg(seconds(r.duration()), seconds(r.firstTime()), seconds(r.lastTime()))
+             .arg(info.frameSize())
+             .arg(info.dt);
+    s += tr("cloths: %1\n").arg(info.cloths.size());
+    for (std::size_t i = 0; i < info.cloths.size(); ++i) {
+        const auto& c = info.cloths[i];
+        const QString look = i < info.look.cloths.size() && !info.look.cloths[i].texture.isEmpty()
+                                 ? tr(", texture %1").arg(info.look.cloths[i].texture)
+                                 : QString();
+        s += tr("  %1: %2x%3 grid, %4 vertices, %5 triangles%6\n")
+                 .arg(c.name)
+                 .arg(c.width)
+                 .arg(c.height)
+                 .arg(c.vertexCount)
+                 .arg(c.triangles.size())
+                 .arg(look);
+    }
+    QStringList bodies;
+    for (const auto& b : info.bodies)
+        bodies << b.name;
+    s += tr("bodies: %1%2\n")
+             .arg(info.bodies.size())
+             .arg(bodies.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(bodies.join(", ")));
+    s += tr("actions: %1\n").arg(r.actions().size());
+    for (const RecordedAction& a : r.actions())
+        s += QStringLiteral("  %1 s  %2%3\n")
+                 .arg(seconds(a.time), a.id, a.on ? QString() : tr(" (off)"));
+    s += tr("damage: %1\n")
+             .arg(r.damage().kind == RecordingReader::Damage::Kind::None ? tr("none")
+                                                                         : r.damage().message);
+    for (const QString& w : r.warnings())
+        if (w != r.damage().message)
+            s += tr("warning: %1\n").arg(w);
+    std::cout << s.toStdString();
+}
+
+std::atomic<bool> gInterrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+extern "C" void onSigint(int) {
+    gInterrupted.store(true);
+}
+
+} // namespace
+
+int runInfo(const std::vector<std::string>& args) {
+    ArgParser p(args, {}, {"json"});
+    const std::string path = onePositional(p, "recording (telar-cli info REC)");
+    RecordingReader r;
+    if (!r.open(QString::fromStdString(path))) {
+        std::cerr << "telar-cli info: " << r.error().toStdString() << "\n";
+        return 2;
+    }
+    if (p.flag("json"))
+        std::cout << QJsonDocument(infoJson(r)).toJson(QJsonDocument::Compact).toStdString()
+                  << "\n";
+    else
+        printInfo(r);
+    return 0;
+}
+
+int runExport(const std::vector<std::string>& args) {
+    ArgParser p(expandShort(args), {"format", "output"}, {});
+    const std::string path = onePositional(p, "recording (telar-cli export REC ...)");
+    const std::string format = p.string("format", "");
+    if (format.empty())
+        throw UsageError("--format is required: obj-pc2, png or mp4");
+    if (format == "png" || format == "mp4") {
+        std::cerr << "telar-cli export: --format " << format
+                  << " needs the desktop renderer: not available yet\n";
+        return 2;
+    }
+    if (format != "obj-pc2")
+        throw UsageError("unknown --format '" + format + "' (obj-pc2, png or mp4)");
+    const std::string out = p.string("output", "");
+    if (out.empty())
+        throw UsageError("-o OUT (the output folder) is required");
+    if (QFileInfo(QString::fromStdString(out)).isFile()) {
+        std::cerr << "telar-cli export: " << out << ": is a file, not a folder\n";
+        return 2;
+    }
+
+    RecordingReader r;
+    if (!r.open(QString::fromStdString(path))) {
+        std::cerr << "telar-cli export: " << r.error().toStdString() << "\n";
+        return 2;
+    }
+    for (const QString& w : r.warnings())
+        std::cerr << "telar-cli export: warning: " << w.toStdString() << "\n";
+
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    int lastTenth = -1;
+    Exporters::Options opts;
+    opts.cancel = &gInterrupted;
+    opts.progress = [&](std::uint64_t done, std::uint64_t total) {
+        const int percent = total ? int(done * 100 / total) : 100;
+        if (tty) {
+            std::fprintf(stderr, "\rexporting: %llu/%llu frames (%d%%)",
+                         static_cast<unsigned long long>(done),
+                         static_cast<unsigned long long>(total), percent);
+            if (done == total)
+                std::fputc('\n', stderr);
+            std::fflush(stderr);
+        } else if (percent / 10 != lastTenth) {
+            // Logs get a line per 10%, not one per frame.
+            lastTenth = percent / 10;
+            std::fprintf(stderr, "exporting: %llu/%llu frames (%d%%)\n",
+                         static_cast<unsigned long long>(done),
+                         static_cast<unsigned long long>(total), percent);
+        }
+        return true;
+    };
+    gInterrupted.store(false);
+    struct sigaction sa = {}, old = {};
+    sa.sa_handler = onSigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old);
+    const auto res = Exporters::exportObjPc2(r, QString::fromStdString(out), opts);
+    sigaction(SIGINT, &old, nullptr);
+    if (res.cancelled) {
+        if (tty)
+            std::fputc('\n', stderr);
+        std::cerr << "telar-cli export: interrupted; no files were written\n";
+        return 130;
+    }
+    if (!res.ok) {
+        std::cerr << "telar-cli export: " << res.error.toStdString() << "\n";
+        return 2;
+    }
+    std::cout << "wrote " << res.files.size() << " files to " << out << " (" << r.frameCount()
+              << " frames, " << r.info().cloths.size() << " cloths at " << r.info().fps
+              << " fps)\n";
+    for (const QString& f : res.files)
+        std::cout << "  " << QFileInfo(f).fileName().toStdString() << "\n";
+    return 0;
+}
+
 } // namespace telar::cli
