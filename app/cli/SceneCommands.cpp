@@ -2,6 +2,7 @@
 #include "ArgParser.h"
 
 #include "plugin/PluginRegistry.h"
+#include "recording/RunRecorder.h"
 #include "runner/RunScene.h"
 #include "runner/Runner.h"
 #include "scene/SceneFile.h"
@@ -71,13 +72,11 @@ QString failureHint(const PluginRegistry& reg) {
 }
 
 QJsonObject infoJson(const PluginInfo& i) {
-    return QJsonObject{{QStringLiteral("id"), i.id},
-                       {QStringLiteral("kind"), i.kind},
-                       {QStringLiteral("name"), i.name},
-                       {QStringLiteral("description"), i.description},
-                       {QStringLiteral("version"), i.version},
-                       {QStringLiteral("apiVersion"), i.apiVersion},
-                       {QStringLiteral("file"), i.file}};
+    return QJsonObject{
+        {QStringLiteral("id"), i.id},           {QStringLiteral("kind"), i.kind},
+        {QStringLiteral("name"), i.name},       {QStringLiteral("description"), i.description},
+        {QStringLiteral("version"), i.version}, {QStringLiteral("apiVersion"), i.apiVersion},
+        {QStringLiteral("file"), i.file}};
 }
 
 QJsonObject simulationJson(const SimulationSettings& s) {
@@ -188,10 +187,10 @@ int runSchema(const std::vector<std::string>& args) {
                                            {QStringLiteral("defaultKey"), a.defaultKey},
                                            {QStringLiteral("kind"), actionKindName(a.kind)}});
             for (const ForceRef& f : sp->defaultForces())
-                forces.append(QJsonObject{{QStringLiteral("id"), f.id},
-                                          {QStringLiteral("enabled"), f.enabled},
-                                          {QStringLiteral("values"),
-                                           QJsonObject::fromVariantMap(f.values)}});
+                forces.append(
+                    QJsonObject{{QStringLiteral("id"), f.id},
+                                {QStringLiteral("enabled"), f.enabled},
+                                {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
             o[QStringLiteral("actions")] = actions;
             o[QStringLiteral("defaultForces")] = forces;
             o[QStringLiteral("simulation")] = simulationJson(sp->defaultSimulation());
@@ -217,14 +216,15 @@ int runSchema(const std::vector<std::string>& args) {
             std::cout << "  force." << i << "  " << forces[i].id.toStdString()
                       << (forces[i].enabled ? "" : "  (disabled)");
             if (!forces[i].values.isEmpty())
-                std::cout << "  " << QJsonDocument(QJsonObject::fromVariantMap(forces[i].values))
-                                         .toJson(QJsonDocument::Compact)
-                                         .toStdString();
+                std::cout << "  "
+                          << QJsonDocument(QJsonObject::fromVariantMap(forces[i].values))
+                                 .toJson(QJsonDocument::Compact)
+                                 .toStdString();
             std::cout << "\n";
         }
         const SimulationSettings s = sp->defaultSimulation();
-        std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt "
-                  << fmt(s.dt) << " s, substeps " << s.substeps << ", seed " << s.seed << "\n";
+        std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt " << fmt(s.dt)
+                  << " s, substeps " << s.substeps << ", seed " << s.seed << "\n";
     }
     return 0;
 }
@@ -258,9 +258,8 @@ SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStri
     if (fi.exists() || what.endsWith(QLatin1String(".telar")) || what.contains(QLatin1Char('/'))) {
         const SceneFile::ReadResult r = SceneFile::read(what, reg);
         if (!r.ok)
-            usageError(r.error + (r.error.contains(QLatin1String("unknown"))
-                                      ? failureHint(reg)
-                                      : QString()));
+            usageError(r.error +
+                       (r.error.contains(QLatin1String("unknown")) ? failureHint(reg) : QString()));
         *warnings << r.warnings;
         return r.description;
     }
@@ -300,8 +299,8 @@ PlannedAction parseAction(const std::string& text) {
     return a;
 }
 
-QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary& s,
-                        double wall, const QStringList& warnings) {
+QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary& s, double wall,
+                        const QStringList& warnings) {
     QJsonArray cloths, bodies, warn;
     for (const auto& c : s.cloths)
         cloths.append(QJsonObject{{QStringLiteral("name"), c.name},
@@ -316,8 +315,7 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
             {QStringLiteral("position"), vec3Json(s.bodies[i])}});
     for (const QString& w : warnings)
         warn.append(w);
-    const double physicsSteps =
-        static_cast<double>(s.steps) * r.description().simulation.substeps;
+    const double physicsSteps = static_cast<double>(s.steps) * r.description().simulation.substeps;
     QJsonObject o{{QStringLiteral("scene"), scene},
                   {QStringLiteral("particles"), static_cast<qint64>(s.particles)},
                   {QStringLiteral("steps"), static_cast<qint64>(s.steps)},
@@ -340,8 +338,7 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
 }
 
 void printSummaryText(const QString& scene, const Runner& r, const RunSummary& s, double wall) {
-    const double physicsSteps =
-        static_cast<double>(s.steps) * r.description().simulation.substeps;
+    const double physicsSteps = static_cast<double>(s.steps) * r.description().simulation.substeps;
     std::cout << "scene                " << scene.toStdString() << "\n"
               << "particles            " << s.particles << "\n"
               << "steps                " << s.steps << " (" << fmt(physicsSteps, 12)
@@ -372,10 +369,10 @@ int runRun(const std::vector<std::string>& args) {
     if (p.positional().size() != 1)
         throw UsageError("expected one scene id or file: telar-cli run SCENE_ID|FILE [options]");
     const double duration = p.number("duration", 5.0, 0.0, 3600.0, true);
-    if (p.value("fps"))
-        p.number("fps", 30.0, 0.0, 1000.0, true);
-    if (p.value("record"))
-        throw UsageError("--record: recordings are not available in this build");
+    const double fps = p.number("fps", 30.0, 0.0, 1000.0, true);
+    const std::string recordPath = p.string("record", "");
+    if (p.value("record") && recordPath.empty())
+        throw UsageError("--record needs a file name (OUT.telarrec)");
 
     PluginRegistry reg;
     loadPlugins(reg);
@@ -410,8 +407,9 @@ int runRun(const std::vector<std::string>& args) {
     std::vector<PlannedAction> planned;
     for (const std::string& a : p.values("action"))
         planned.push_back(parseAction(a));
-    std::stable_sort(planned.begin(), planned.end(),
-                     [](const PlannedAction& a, const PlannedAction& b) { return a.time < b.time; });
+    std::stable_sort(
+        planned.begin(), planned.end(),
+        [](const PlannedAction& a, const PlannedAction& b) { return a.time < b.time; });
     std::map<QString, bool> toggles;
     for (const PlannedAction& a : planned) {
         bool on = a.on.value_or(true);
@@ -429,14 +427,41 @@ int runRun(const std::vector<std::string>& args) {
     // The loop is runScene(): a recorder adds its per-step callback there.
     QElapsedTimer timer;
     timer.start();
-    const auto issue = runScene(runner, duration);
+    RunRecorder recorder;
+    if (!recordPath.empty() &&
+        !recorder.start(runner, reg, QString::fromStdString(recordPath), fps, &e)) {
+        std::cerr << "telar-cli run: --record " << e.toStdString() << "\n";
+        return 2;
+    }
+    const auto issue = runScene(runner, duration, [&](const Runner& r) {
+        if (!recordPath.empty())
+            recorder.afterStep(r);
+    });
+    // An unhealthy run still keeps the frames recorded up to the last healthy step.
+    if (!recordPath.empty() && !recorder.finish(runner, &e)) {
+        std::cerr << "telar-cli run: --record " << e.toStdString() << "\n";
+        return 2;
+    }
     const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     const RunSummary s = runner.summary();
     const QString scene = d.sceneId;
-    if (p.flag("json"))
-        printJson(summaryJson(scene, runner, s, wall, warnings));
-    else
+    if (p.flag("json")) {
+        QJsonObject o = summaryJson(scene, runner, s, wall, warnings);
+        if (!recordPath.empty())
+            o[QStringLiteral("recording")] =
+                QJsonObject{{QStringLiteral("file"), QString::fromStdString(recordPath)},
+                            {QStringLiteral("frames"), double(recorder.writer().frameCount())},
+                            {QStringLiteral("fps"), fps},
+                            {QStringLiteral("bytes"),
+                             double(QFileInfo(QString::fromStdString(recordPath)).size())}};
+        printJson(o);
+    } else {
         printSummaryText(scene, runner, s, wall);
+        if (!recordPath.empty())
+            std::cout << "recorded " << recorder.writer().frameCount() << " frames at " << fps
+                      << " fps to " << recordPath << " ("
+                      << QFileInfo(QString::fromStdString(recordPath)).size() << " bytes)\n";
+    }
     if (issue) {
         std::cerr << "telar-cli run: " << issue->message() << "\n";
         return 3;

@@ -1,0 +1,130 @@
+#include "RunRecorder.h"
+
+#include "RecordingReader.h"
+#include "runner/RunScene.h"
+#include "runner/Runner.h"
+#include "scene/SceneFile.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+
+namespace telar {
+namespace {
+QString tr(const char* s) {
+    return QCoreApplication::translate("RunRecorder", s);
+}
+} // namespace
+
+RecordingInfo RunRecorder::infoFor(const Runner& runner, const PluginRegistry& reg, double fps) {
+    RecordingInfo info = RecordingInfo::fromWorld(runner.world(), runner.look());
+    info.appVersion = QStringLiteral(TELAR_VERSION);
+    info.sceneId = runner.description().sceneId;
+    info.fps = fps;
+    info.dt = runner.description().simulation.dt;
+    // About one chunk per simulated second, but at most ~4 MiB per chunk so that a crash
+    // loses little and the writer's buffer stays small.
+    const std::uint64_t perChunkCap = std::max<std::uint64_t>(1, (4u << 20) / info.frameSize());
+    info.framesPerChunk =
+        std::uint32_t(std::clamp<std::uint64_t>(std::uint64_t(std::ceil(fps)), 1, perChunkCap));
+    info.sceneDescription = SceneFile::serialize(runner.description(), reg);
+    return info;
+}
+
+bool RunRecorder::start(const Runner& runner, const PluginRegistry& reg, const QString& path,
+                        double fps, QString* error) {
+    fps_ = fps;
+    if (!writer_.open(path, infoFor(runner, reg, fps), error))
+        return false;
+    return begin(runner, error);
+}
+
+bool RunRecorder::start(const Runner& runner, const PluginRegistry& reg, QIODevice* device,
+                        double fps, QString* error) {
+    fps_ = fps;
+    if (!writer_.open(device, infoFor(runner, reg, fps), error))
+        return false;
+    return begin(runner, error);
+}
+
+bool RunRecorder::begin(const Runner& runner, QString* error) {
+    error_.clear();
+    t0_ = runner.time();
+    nextFrame_ = 0;
+    actionsSeen_ = runner.actionLog().size();
+    if (!afterStep(runner)) {
+        if (error)
+            *error = error_;
+        writer_.abort();
+        return false;
+    }
+    return true;
+}
+
+void RunRecorder::logActions(const Runner& runner) {
+    const auto& log = runner.actionLog();
+    if (log.size() < actionsSeen_) // the scene was rebuilt: its log starts again
+        actionsSeen_ = 0;
+    for (; actionsSeen_ < log.size(); ++actionsSeen_) {
+        const auto& a = log[actionsSeen_];
+        writer_.addAction({a.time, a.id, a.on});
+    }
+}
+
+bool RunRecorder::afterStep(const Runner& runner) {
+    if (!error_.isEmpty() || !writer_.isOpen())
+        return false;
+    logActions(runner);
+    // Frame n is due at t0 + n/fps; a small tolerance absorbs the rounding of t += dt.
+    const double eps = 1e-6 * std::max(runner.description().simulation.dt, 1e-9);
+    const double t = runner.time();
+    if (t + eps < t0_ + double(nextFrame_) / fps_)
+        return true;
+    QString e;
+    if (!writer_.addFrame(runner.snapshot(), &e)) {
+        error_ = e;
+        return false;
+    }
+    // Skip frame times already passed (fps above 1/dt): at most one frame per step.
+    while (t + eps >= t0_ + double(nextFrame_) / fps_)
+        ++nextFrame_;
+    return true;
+}
+
+bool RunRecorder::finish(const Runner& runner, QString* error) {
+    if (!error_.isEmpty()) {
+        if (error)
+            *error = error_;
+        writer_.abort();
+        return false;
+    }
+    logActions(runner);
+    return writer_.finish(error);
+}
+
+bool RunRecorder::resimulate(const RecordingReader& rec, const PluginRegistry& reg, QIODevice* out,
+                             QString* error) {
+    const SceneFile::ReadResult parsed =
+        SceneFile::parse(rec.info().sceneDescription, rec.name(), reg);
+    if (!parsed.ok) {
+        *error = tr("%1: its scene description cannot be used: %2").arg(rec.name(), parsed.error);
+        return false;
+    }
+    Runner runner(reg);
+    if (!runner.load(parsed.description, error))
+        return false;
+    double end = rec.lastTime();
+    for (const RecordedAction& a : rec.actions()) {
+        if (!runner.scheduleAction(a.time, a.id, a.on, error))
+            return false;
+        end = std::max(end, a.time);
+    }
+    RunRecorder recorder;
+    if (!recorder.start(runner, reg, out, rec.info().fps, error))
+        return false;
+    runScene(runner, end - runner.time(), [&](const Runner& r) { recorder.afterStep(r); });
+    return recorder.finish(runner, error);
+}
+
+} // namespace telar

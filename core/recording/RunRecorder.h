@@ -1,0 +1,60 @@
+#pragma once
+// Records a Runner's run into a .telarrec: hooked after every dt step (runScene's perStep,
+// or the app's simulation thread), it writes a frame whenever the next frame time (one per
+// 1/fps simulated seconds, the first at the start) has been reached, and every action the
+// runner applied since the last step. The scene description at the start is stored with
+// the recording (SceneFile::serialize), so a recording can be re-simulated: same
+// description + same actions at the same times = the same frames (resimulate()).
+#include "RecordingWriter.h"
+
+#include <QString>
+
+#include <cstdint>
+
+class QIODevice;
+
+namespace telar {
+
+class PluginRegistry;
+class RecordingReader;
+class Runner;
+
+class RunRecorder {
+public:
+    /// The recording's header for the runner's current scene (topology, look, description).
+    static RecordingInfo infoFor(const Runner& runner, const PluginRegistry& reg, double fps);
+
+    /// Starts recording into `path` and writes the current state as frame 0.
+    bool start(const Runner& runner, const PluginRegistry& reg, const QString& path, double fps,
+               QString* error);
+    /// Same into a caller-owned device.
+    bool start(const Runner& runner, const PluginRegistry& reg, QIODevice* device, double fps,
+               QString* error);
+    /// Call after every step. False once writing failed (error() says why).
+    bool afterStep(const Runner& runner);
+    /// Writes the actions not yet written and closes the recording.
+    bool finish(const Runner& runner, QString* error);
+    void abort() { writer_.abort(); }
+
+    QString error() const { return error_; }
+    const RecordingWriter& writer() const { return writer_; }
+
+    /// Re-runs a recording from its own scene description and actions and records the
+    /// result into `out`, with the same fps and frame count. With a deterministic
+    /// simulation the bytes equal the original's.
+    static bool resimulate(const RecordingReader& rec, const PluginRegistry& reg, QIODevice* out,
+                           QString* error);
+
+private:
+    bool begin(const Runner& runner, QString* error);
+    void logActions(const Runner& runner);
+
+    RecordingWriter writer_;
+    double fps_ = 30.0;
+    double t0_ = 0.0;
+    std::uint64_t nextFrame_ = 0;
+    std::size_t actionsSeen_ = 0;
+    QString error_;
+};
+
+} // namespace telar
