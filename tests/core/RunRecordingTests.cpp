@@ -1,0 +1,186 @@
+// Recording a Runner: determinism (same scene + same actions = same bytes), re-simulation
+// from the recording's own description and actions, and telar-cli run --record/info/export.
+#include "TestSupport.h"
+
+#include "recording/RecordingReader.h"
+#include "recording/RunRecorder.h"
+#include "runner/RunScene.h"
+#include "runner/Runner.h"
+
+#include <QBuffer>
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace telar;
+using telar::test::testRegistry;
+
+namespace {
+
+SceneDescription testScene() {
+    SceneDescription d;
+    QString e;
+    EXPECT_TRUE(makeDefaultDescription(testRegistry(), "test-cloth", &d, &e)) << e.toStdString();
+    return d;
+}
+
+/// Runs the test scene for `duration` s with a release at 0.3 s and a lift held from 0.1
+/// to 0.2 s, recording at `fps` into memory.
+QByteArray recordRun(double duration, double fps) {
+    Runner runner(testRegistry());
+    QString e;
+    EXPECT_TRUE(runner.load(testScene(), &e)) << e.toStdString();
+    EXPECT_TRUE(runner.scheduleAction(0.1, "hold-lift", true, &e));
+    EXPECT_TRUE(runner.scheduleAction(0.2, "hold-lift", false, &e));
+    EXPECT_TRUE(runner.scheduleAction(0.3, "release", true, &e));
+    QByteArray bytes;
+    QBuffer buf(&bytes);
+    buf.open(QIODevice::WriteOnly);
+    RunRecorder rec;
+    EXPECT_TRUE(rec.start(runner, testRegistry(), &buf, fps, &e)) << e.toStdString();
+    runScene(runner, duration, [&](const Runner& r) { EXPECT_TRUE(rec.afterStep(r)); });
+    EXPECT_TRUE(rec.finish(runner, &e)) << e.toStdString();
+    return bytes;
+}
+
+QString cli() {
+    return QStringLiteral(TELAR_CLI_PATH);
+}
+
+struct CliRun {
+    int code = -1;
+    QProcess::ExitStatus status = QProcess::CrashExit;
+    QString out, err;
+};
+
+CliRun runCli(const QStringList& args) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("TELAR_PLUGIN_PATH", QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+    p.setProcessEnvironment(env);
+    p.start(cli(), args);
+    p.waitForFinished(120000);
+    return {p.exitCode(), p.exitStatus(), QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+} // namespace
+
+TEST(RunRecording, SameSceneAndActionsGiveByteIdenticalRecordings) {
+    const QByteArray a = recordRun(0.6, 30.0), b = recordRun(0.6, 30.0);
+    EXPECT_GT(a.size(), 1000);
+    EXPECT_EQ(a, b);
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(a));
+    EXPECT_EQ(r.frameCount(), 19u); // t = 0, 1/30, ..., 18/30 = 0.6
+    EXPECT_NEAR(r.lastTime(), 0.6, 1e-9);
+    EXPECT_EQ(r.info().sceneId, "test-cloth");
+    EXPECT_EQ(r.info().cloths.size(), 1u);
+    EXPECT_EQ(r.info().cloths[0].vertexCount, 30u); // 6 x 5 default grid
+    ASSERT_EQ(r.actions().size(), 3u);
+    EXPECT_EQ(r.actions()[0].id, "hold-lift");
+    EXPECT_NEAR(r.actions()[0].time, 0.1, 1e-9);
+    EXPECT_FALSE(r.actions()[1].on);
+    EXPECT_EQ(r.actions()[2].id, "release");
+    // The released cloth falls: its lowest point at the end is below the start.
+    FrameSnapshot first, last;
+    ASSERT_TRUE(r.readFrame(0, &first));
+    ASSERT_TRUE(r.readFrame(18, &last));
+    auto lowest = [](const FrameSnapshot& f) {
+        float y = 1e9f;
+        for (std::size_t i = 1; i < f.cloths[0].positions.size(); i += 3)
+            y = std::min(y, f.cloths[0].positions[i]);
+        return y;
+    };
+    EXPECT_LT(lowest(last), lowest(first) - 0.05f);
+}
+
+TEST(RunRecording, ResimulatingFromTheRecordingGivesTheSameBytes) {
+    const QByteArray original = recordRun(0.5, 20.0);
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(original, "orig.telarrec"));
+    QByteArray again;
+    QBuffer buf(&again);
+    buf.open(QIODevice::WriteOnly);
+    QString e;
+    ASSERT_TRUE(RunRecorder::resimulate(r, testRegistry(), &buf, &e)) << e.toStdString();
+    EXPECT_EQ(again.size(), original.size());
+    EXPECT_EQ(again, original);
+}
+
+TEST(RunRecording, CliRecordsInfosAndExports) {
+    QTemporaryDir tmp;
+    const QString rec = tmp.filePath("run.telarrec");
+    CliRun run = runCli({"run", "test-cloth", "--duration", "0.5", "--fps", "20", "--record", rec,
+                         "--action", "0.25:release"});
+    ASSERT_EQ(run.code, 0) << run.err.toStdString();
+    EXPECT_TRUE(run.out.contains("recorded 11 frames")) << run.out.toStdString();
+    EXPECT_FALSE(QFile::exists(rec + ".part"));
+
+    CliRun info = runCli({"info", rec, "--json"});
+    ASSERT_EQ(info.code, 0) << info.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(info.out.toUtf8()).object();
+    EXPECT_EQ(o["scene"].toString(), "test-cloth");
+    EXPECT_EQ(o["frames"].toInt(), 11);
+    EXPECT_EQ(o["fps"].toDouble(), 20.0);
+    EXPECT_NEAR(o["duration"].toDouble(), 0.5, 1e-9);
+    EXPECT_TRUE(o["damage"].isNull());
+    EXPECT_EQ(o["description"].toObject()["format"].toString(), "telar-scene");
+
+    CliRun text = runCli({"info", rec});
+    ASSERT_EQ(text.code, 0);
+    EXPECT_TRUE(text.out.contains("frames: 11 at 20 fps")) << text.out.toStdString();
+    EXPECT_TRUE(text.out.contains("damage: none"));
+
+    const QString out = tmp.filePath("export");
+    CliRun ex = runCli({"export", rec, "--format", "obj-pc2", "-o", out});
+    ASSERT_EQ(ex.code, 0) << ex.err.toStdString();
+    EXPECT_EQ(QDir(out).entryList(QDir::Files), QStringList({"cloth.obj", "cloth.pc2"}));
+    EXPECT_EQ(QFileInfo(out + "/cloth.pc2").size(), 32 + 11 * 30 * 12);
+
+    CliRun mp4 = runCli({"export", rec, "--format", "mp4", "-o", out});
+    EXPECT_EQ(mp4.code, 2);
+    EXPECT_TRUE(mp4.err.contains("needs the desktop renderer")) << mp4.err.toStdString();
+}
+
+TEST(RunRecording, CliRefusesBadRecordingsWithExitTwo) {
+    QTemporaryDir tmp;
+    const QString rec = tmp.filePath("run.telarrec");
+    ASSERT_EQ(runCli({"run", "test-cloth", "--duration", "0.3", "--record", rec}).code, 0);
+    QFile f(rec);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray good = f.readAll();
+    f.close();
+    auto write = [&](const QString& name, const QByteArray& b) {
+        QFile o(tmp.filePath(name));
+        EXPECT_TRUE(o.open(QIODevice::WriteOnly));
+        o.write(b);
+        return o.fileName();
+    };
+    for (const auto& [name, bytes] :
+         std::vector<std::pair<QString, QByteArray>>{{"empty.telarrec", QByteArray()},
+                                                     {"text.telarrec", "hello"},
+                                                     {"head.telarrec", good.left(40)}}) {
+        const QString path = write(name, bytes);
+        for (const QStringList& args :
+             {QStringList{"info", path},
+              QStringList{"export", path, "--format", "obj-pc2", "-o", tmp.filePath("x")}}) {
+            CliRun r = runCli(args);
+            EXPECT_EQ(r.status, QProcess::NormalExit) << name.toStdString();
+            EXPECT_EQ(r.code, 2) << name.toStdString();
+            EXPECT_EQ(r.err.trimmed().count('\n'), 0) << r.err.toStdString();
+            EXPECT_TRUE(r.err.contains(name)) << r.err.toStdString();
+        }
+    }
+    EXPECT_FALSE(QDir(tmp.filePath("x")).exists());
+    // A damaged but usable file: info says so, exit 0.
+    const QString cut = write("cut.telarrec", good.left(good.size() - 100));
+    CliRun r = runCli({"info", cut});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(r.out.contains("cut off")) << r.out.toStdString();
+}
