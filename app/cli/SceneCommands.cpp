@@ -2,6 +2,7 @@
 #include "ArgParser.h"
 
 #include "plugin/PluginRegistry.h"
+#include "recording/RunRecorder.h"
 #include "runner/RunScene.h"
 #include "runner/Runner.h"
 #include "scene/SceneFile.h"
@@ -369,10 +370,10 @@ int runRun(const std::vector<std::string>& args) {
     if (p.positional().size() != 1)
         throw UsageError("expected one scene id or file: telar-cli run SCENE_ID|FILE [options]");
     const double duration = p.number("duration", 5.0, 0.0, 3600.0, true);
-    if (p.value("fps"))
-        p.number("fps", 30.0, 0.0, 1000.0, true);
-    if (p.value("record"))
-        throw UsageError("--record: recordings are not available in this build");
+    const double fps = p.number("fps", 30.0, 0.0, 1000.0, true);
+    const std::string recordPath = p.string("record", "");
+    if (p.value("record") && recordPath.empty())
+        throw UsageError("--record needs a file name (OUT.telarrec)");
 
     PluginRegistry reg;
     loadPlugins(reg);
@@ -427,14 +428,41 @@ int runRun(const std::vector<std::string>& args) {
     // The loop is runScene(): a recorder adds its per-step callback there.
     QElapsedTimer timer;
     timer.start();
-    const auto issue = runScene(runner, duration);
+    RunRecorder recorder;
+    if (!recordPath.empty() &&
+        !recorder.start(runner, reg, QString::fromStdString(recordPath), fps, &e)) {
+        std::cerr << "telar-cli run: --record " << e.toStdString() << "\n";
+        return 2;
+    }
+    const auto issue = runScene(runner, duration, [&](const Runner& r) {
+        if (!recordPath.empty())
+            recorder.afterStep(r);
+    });
+    // An unhealthy run still keeps the frames recorded up to the last healthy step.
+    if (!recordPath.empty() && !recorder.finish(runner, &e)) {
+        std::cerr << "telar-cli run: --record " << e.toStdString() << "\n";
+        return 2;
+    }
     const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     const RunSummary s = runner.summary();
     const QString scene = d.sceneId;
-    if (p.flag("json"))
-        printJson(summaryJson(scene, runner, s, wall, warnings));
-    else
+    if (p.flag("json")) {
+        QJsonObject o = summaryJson(scene, runner, s, wall, warnings);
+        if (!recordPath.empty())
+            o[QStringLiteral("recording")] =
+                QJsonObject{{QStringLiteral("file"), QString::fromStdString(recordPath)},
+                            {QStringLiteral("frames"), double(recorder.writer().frameCount())},
+                            {QStringLiteral("fps"), fps},
+                            {QStringLiteral("bytes"),
+                             double(QFileInfo(QString::fromStdString(recordPath)).size())}};
+        printJson(o);
+    } else {
         printSummaryText(scene, runner, s, wall);
+        if (!recordPath.empty())
+            std::cout << "recorded " << recorder.writer().frameCount() << " frames at " << fps
+                      << " fps to " << recordPath << " ("
+                      << QFileInfo(QString::fromStdString(recordPath)).size() << " bytes)\n";
+    }
     if (issue) {
         std::cerr << "telar-cli run: " << issue->message() << "\n";
         return 3;
