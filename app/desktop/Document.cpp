@@ -1,0 +1,291 @@
+#include "Document.h"
+
+#include "DescriptionCommand.h"
+#include "SetValueCommand.h"
+#include "SimulationSchema.h"
+
+#include "plugin/PluginRegistry.h"
+#include "scene/SceneFile.h"
+
+#include <QFileInfo>
+
+namespace telar::desktop {
+
+namespace {
+/// Splits "force.3.strength" into ("force", 3, "strength"); index -1 for other roots.
+struct ParsedPath {
+    QString root;
+    int index = -1;
+    QString key;
+    bool ok = false;
+};
+
+ParsedPath parsePath(const QString& path) {
+    ParsedPath p;
+    const QStringList parts = path.split(QLatin1Char('.'));
+    if (parts.size() == 2 && (parts[0] == QLatin1String("scene") ||
+                              parts[0] == QLatin1String("simulation"))) {
+        p.root = parts[0];
+        p.key = parts[1];
+        p.ok = !p.key.isEmpty();
+    } else if (parts.size() == 3 && parts[0] == QLatin1String("force")) {
+        bool isNumber = false;
+        p.index = parts[1].toInt(&isNumber);
+        p.root = parts[0];
+        p.key = parts[2];
+        p.ok = isNumber && p.index >= 0 && !p.key.isEmpty();
+    }
+    return p;
+}
+} // namespace
+
+Document::Document(const PluginRegistry& registry, QObject* parent)
+    : QObject(parent), registry_(registry) {
+    connect(&undo_, &QUndoStack::cleanChanged, this,
+            [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+}
+
+QString Document::displayName() const {
+    if (!path_.isEmpty())
+        return QFileInfo(path_).fileName();
+    if (desc_.sceneId.isEmpty())
+        return tr("Untitled");
+    return tr("Untitled %1").arg(desc_.sceneId);
+}
+
+void Document::adopt(const SceneDescription& d, const QString& path) {
+    desc_ = d;
+    undo_.clear();
+    mergeSerial_ = 0;
+    const bool pathChanged = path != path_;
+    path_ = path;
+    Q_EMIT descriptionReplaced();
+    if (pathChanged)
+        Q_EMIT filePathChanged(path_);
+    Q_EMIT modifiedChanged(false);
+}
+
+bool Document::newScene(const QString& sceneId, QString* error) {
+    SceneDescription d;
+    if (!makeDefaultDescription(registry_, sceneId, &d, error))
+        return false;
+    adopt(d, QString());
+    return true;
+}
+
+bool Document::open(const QString& path, QString* error, QStringList* warnings) {
+    SceneFile::ReadResult r = SceneFile::read(path, registry_);
+    if (!r.ok) {
+        if (error)
+            *error = r.error;
+        return false;
+    }
+    if (warnings)
+        *warnings = r.warnings;
+    adopt(r.description, QFileInfo(path).absoluteFilePath());
+    return true;
+}
+
+bool Document::save(const QString& path, QString* error) {
+    if (!SceneFile::write(path, desc_, registry_, error))
+        return false;
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    const bool changed = absolute != path_;
+    path_ = absolute;
+    undo_.setClean();
+    if (changed)
+        Q_EMIT filePathChanged(path_);
+    return true;
+}
+
+bool Document::revert(QString* error) {
+    if (path_.isEmpty())
+        return newScene(desc_.sceneId, error);
+    return open(path_, error);
+}
+
+ParamSchema Document::sceneSchema() const {
+    const QString cacheKey = QStringLiteral("scene:") + desc_.sceneId;
+    auto it = schemaCache_.find(cacheKey);
+    if (it == schemaCache_.end()) {
+        const ScenePlugin* p = registry_.scene(desc_.sceneId);
+        it = schemaCache_.insert(cacheKey, p ? p->schema() : ParamSchema());
+    }
+    return *it;
+}
+
+ParamSchema Document::forceSchema(const QString& id) const {
+    const QString cacheKey = QStringLiteral("force:") + id;
+    auto it = schemaCache_.find(cacheKey);
+    if (it == schemaCache_.end()) {
+        const ForcePlugin* p = registry_.force(id);
+        it = schemaCache_.insert(cacheKey, p ? p->schema() : ParamSchema());
+    }
+    return *it;
+}
+
+const ParamSpec* Document::spec(const QString& path) const {
+    const ParsedPath p = parsePath(path);
+    if (!p.ok)
+        return nullptr;
+    if (p.root == QLatin1String("simulation"))
+        return simulationSchema().find(p.key);
+    if (p.root == QLatin1String("scene")) {
+        sceneSchema(); // fills the cache
+        return schemaCache_[QStringLiteral("scene:") + desc_.sceneId].find(p.key);
+    }
+    if (p.index >= desc_.forces.size())
+        return nullptr;
+    const QString& id = desc_.forces[p.index].id;
+    forceSchema(id);
+    return schemaCache_[QStringLiteral("force:") + id].find(p.key);
+}
+
+QVariant Document::value(const QString& path) const {
+    const ParsedPath p = parsePath(path);
+    if (!p.ok)
+        return {};
+    if (p.root == QLatin1String("scene"))
+        return desc_.values.value(p.key);
+    if (p.root == QLatin1String("simulation")) {
+        const SimulationSettings& s = desc_.simulation;
+        if (p.key == QLatin1String("integrator"))
+            return s.integrator;
+        if (p.key == QLatin1String("dt"))
+            return s.dt;
+        if (p.key == QLatin1String("substeps"))
+            return s.substeps;
+        if (p.key == QLatin1String("seed"))
+            return int(s.seed);
+        return {};
+    }
+    if (p.index >= desc_.forces.size())
+        return {};
+    const ForceInstance& f = desc_.forces[p.index];
+    if (p.key == QLatin1String("enabled"))
+        return f.enabled;
+    return f.values.value(p.key);
+}
+
+bool Document::setValue(const QString& path, const QVariant& v, QString* error) {
+    const ParsedPath p = parsePath(path);
+    if (!p.ok || (p.root == QLatin1String("force") && p.index >= desc_.forces.size())) {
+        if (error)
+            *error = tr("%1: no such parameter").arg(path);
+        return false;
+    }
+    QVariant canonical = v;
+    if (p.root == QLatin1String("force") && p.key == QLatin1String("enabled")) {
+        canonical = v.toBool();
+    } else {
+        const ParamSpec* s = spec(path);
+        if (!s) {
+            if (error)
+                *error = tr("%1: no such parameter").arg(path);
+            return false;
+        }
+        ParamSchema one;
+        one.add(*s);
+        if (auto e = one.validate(s->key, v, &canonical, p.root + QLatin1Char('.'))) {
+            if (error)
+                *error = *e;
+            return false;
+        }
+    }
+    if (value(path) == canonical)
+        return true;
+    if (p.root == QLatin1String("scene")) {
+        desc_.values[p.key] = canonical;
+    } else if (p.root == QLatin1String("simulation")) {
+        SimulationSettings& s = desc_.simulation;
+        if (p.key == QLatin1String("integrator"))
+            s.integrator = canonical.toString();
+        else if (p.key == QLatin1String("dt"))
+            s.dt = canonical.toDouble();
+        else if (p.key == QLatin1String("substeps"))
+            s.substeps = canonical.toInt();
+        else if (p.key == QLatin1String("seed"))
+            s.seed = canonical.toULongLong();
+    } else {
+        ForceInstance& f = desc_.forces[p.index];
+        if (p.key == QLatin1String("enabled"))
+            f.enabled = canonical.toBool();
+        else
+            f.values[p.key] = canonical;
+    }
+    Q_EMIT valueChanged(path, canonical);
+    return true;
+}
+
+void Document::replaceDescription(const SceneDescription& d) {
+    desc_ = d;
+    Q_EMIT structureChanged();
+}
+
+void Document::editValue(const QString& path, const QVariant& v) {
+    const QVariant before = value(path);
+    // Validate on a copy first, so a bad value never reaches the undo stack.
+    SceneDescription saved = desc_;
+    QString error;
+    {
+        const QSignalBlocker block(this);
+        if (!setValue(path, v, &error)) {
+            desc_ = saved;
+            return;
+        }
+    }
+    const QVariant after = value(path);
+    desc_ = saved;
+    if (after == before)
+        return;
+    const ParamSpec* s = spec(path);
+    const QString label = s ? s->label : tr("Enabled");
+    undo_.push(new SetValueCommand(this, path, before, after, mergeSerial_,
+                                   tr("Change %1").arg(label)));
+}
+
+void Document::pushDescription(const SceneDescription& after, const QString& text) {
+    undo_.push(new DescriptionCommand(this, desc_, after, text));
+    ++mergeSerial_;
+}
+
+void Document::addForce(const QString& forceId) {
+    const ForcePlugin* p = registry_.force(forceId);
+    if (!p)
+        return;
+    SceneDescription d = desc_;
+    ForceInstance f;
+    f.id = forceId;
+    if (const PluginInfo* info = registry_.info(QStringLiteral("force"), forceId))
+        f.version = info->version;
+    f.values = p->schema().defaults();
+    f.enabled = true;
+    d.forces.append(f);
+    pushDescription(d, tr("Add %1").arg(p->name()));
+}
+
+void Document::removeForce(int index) {
+    if (index < 0 || index >= desc_.forces.size())
+        return;
+    SceneDescription d = desc_;
+    const ForcePlugin* p = registry_.force(d.forces[index].id);
+    d.forces.removeAt(index);
+    pushDescription(d, tr("Remove %1").arg(p ? p->name() : desc_.forces[index].id));
+}
+
+void Document::moveForce(int from, int to) {
+    if (from < 0 || from >= desc_.forces.size() || to < 0 || to >= desc_.forces.size() ||
+        from == to)
+        return;
+    SceneDescription d = desc_;
+    d.forces.move(from, to);
+    const ForcePlugin* p = registry_.force(d.forces[to].id);
+    pushDescription(d, tr("Move %1").arg(p ? p->name() : d.forces[to].id));
+}
+
+void Document::setForceEnabled(int index, bool enabled) {
+    editValue(QStringLiteral("force.%1.enabled").arg(index), enabled);
+    endEdit();
+}
+
+} // namespace telar::desktop

@@ -1,0 +1,66 @@
+#pragma once
+// What the GUI thread knows about the scene being simulated: the parts that change only
+// when the scene is (re)built. Per-frame data travels separately as FrameSnapshot.
+#include "plugin/SceneAction.h"
+#include "plugin/SceneLook.h"
+#include "runner/FrameSnapshot.h"
+
+#include <QList>
+#include <QMetaType>
+#include <QString>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace telar {
+class Runner;
+namespace physics {
+class World;
+}
+} // namespace telar
+
+namespace telar::desktop {
+
+/// The topology of one cloth, copied out of the world on the simulation thread.
+struct ClothTopology {
+    QString name;
+    int width = 0;
+    int height = 0;
+    std::vector<std::array<std::uint32_t, 3>> triangles; ///< local indices
+    std::vector<std::array<float, 2>> uvs;               ///< per particle
+    std::size_t count() const { return static_cast<std::size_t>(width) * height; }
+};
+
+/// Immutable once published; shared between threads through shared_ptr<const SceneInfo>.
+struct SceneInfo {
+    QString sceneId;
+    std::vector<ClothTopology> cloths;
+    SceneLook look;
+    QList<SceneAction> actions;
+    std::size_t particles = 0;
+    std::uint64_t generation = 0; ///< increases with every rebuild
+
+    /// Copies topology, look and actions from a world and its look.
+    static std::shared_ptr<SceneInfo> fromWorld(const physics::World& w, const SceneLook& look,
+                                                const QList<SceneAction>& actions);
+    static std::shared_ptr<SceneInfo> fromRunner(const Runner& r);
+};
+
+using SceneInfoPtr = std::shared_ptr<const SceneInfo>;
+using FramePtr = std::shared_ptr<const FrameSnapshot>;
+
+/// A snapshot of a world built by hand (positions and per-vertex normals of every cloth,
+/// bodies), for the viewport's tests and for anything not driven by a Runner.
+FrameSnapshot snapshotOfWorld(const physics::World& w);
+
+/// Topology signature: true if a and b have the same cloths (sizes) and bodies count.
+bool sameTopology(const SceneInfo& a, const SceneInfo& b);
+/// Field-by-field comparison of two looks (SceneLook has no operator==).
+bool sameLook(const SceneLook& a, const SceneLook& b);
+
+} // namespace telar::desktop
+
+Q_DECLARE_METATYPE(telar::desktop::SceneInfoPtr)
+Q_DECLARE_METATYPE(telar::desktop::FramePtr)

@@ -1,0 +1,60 @@
+#pragma once
+#include "SceneInfo.h"
+
+#include "scene/SceneDescription.h"
+
+#include <QObject>
+#include <QThread>
+
+namespace telar {
+class PluginRegistry;
+}
+
+namespace telar::desktop {
+
+class SimulationWorker;
+
+/// The GUI thread's handle on the simulation thread. Every request is posted to the
+/// worker's queue (applied between steps); the GUI reads only latestFrame().
+class SimulationController : public QObject {
+    Q_OBJECT
+public:
+    explicit SimulationController(const PluginRegistry& registry, QObject* parent = nullptr);
+    ~SimulationController() override;
+
+    /// Builds the scene on the simulation thread and waits for the result (a build takes
+    /// milliseconds; failing loudly here beats a half-loaded window).
+    bool load(const SceneDescription& d, QString* error);
+    void setValue(const QString& path, const QVariant& value);
+    void applyDescription(const SceneDescription& d);
+    void action(const QString& id, bool on);
+    void setPlaying(bool playing);
+    void step();
+    void reset();
+    /// Blocks until the simulation has stepped to simulated time t (paused first).
+    void advanceToBlocking(double t);
+
+    bool isPlaying() const { return playing_; }
+    bool isHealthy() const { return healthy_; }
+    QString healthMessage() const { return healthMessage_; }
+    FramePtr latestFrame() const;
+    double stepsPerSecond() const;
+    std::uint64_t totalSteps() const;
+    SceneInfoPtr scene() const { return scene_; }
+
+Q_SIGNALS:
+    void sceneChanged(telar::desktop::SceneInfoPtr info, bool fresh);
+    void playingChanged(bool playing);
+    void healthChanged(bool healthy, const QString& message);
+    void errorOccurred(const QString& message);
+
+private:
+    QThread thread_;
+    SimulationWorker* worker_ = nullptr;
+    bool playing_ = false;
+    bool healthy_ = true;
+    QString healthMessage_;
+    SceneInfoPtr scene_;
+};
+
+} // namespace telar::desktop
