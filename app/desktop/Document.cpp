@@ -283,6 +283,13 @@ void Document::moveForce(int from, int to) {
     pushDescription(d, tr("Move %1").arg(p ? p->name() : d.forces[to].id));
 }
 
+void Document::setCamera(const CameraSpec& c) {
+    SceneDescription d = desc_;
+    d.hasCamera = true;
+    d.camera = c;
+    pushDescription(d, tr("Store camera"));
+}
+
 void Document::setForceEnabled(int index, bool enabled) {
     editValue(QStringLiteral("force.%1.enabled").arg(index), enabled);
     endEdit();

@@ -37,6 +37,8 @@ public:
     /// Writes atomically; on success the document becomes clean and takes the path.
     bool save(const QString& path, QString* error);
     bool revert(QString* error);
+    /// Starts a new, unsaved document from a description (command line, --set).
+    void startNew(const SceneDescription& d) { adopt(d, QString()); }
 
     // --- values -----------------------------------------------------------------------
     QVariant value(const QString& path) const;
@@ -59,6 +61,8 @@ public:
     void removeForce(int index);
     void moveForce(int from, int to);
     void setForceEnabled(int index, bool enabled);
+    /// Stores a camera in the scene (saved with it); undoable.
+    void setCamera(const CameraSpec& c);
 
 Q_SIGNALS:
     void valueChanged(const QString& path, const QVariant& value);

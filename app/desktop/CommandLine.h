@@ -1,0 +1,30 @@
+#pragma once
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace telar::desktop {
+
+/// telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
+///       [--set KEY=VALUE]... [--paused] [--measure SECONDS]
+struct CommandLine {
+    QString file;
+    QString scene; ///< empty: flag (when no file)
+    QString grab;  ///< PNG path: simulate, capture, quit
+    double after = 0.0;
+    bool hasAfter = false;
+    QSize size;              ///< invalid: default
+    QStringList settings;    ///< "scene.gridWidth=128", applied like telar-cli --set
+    bool paused = false;     ///< start paused
+    double measure = 0.0;    ///< > 0: play that many wall seconds, print figures, quit
+    bool help = false;
+    bool version = false;
+
+    /// Parses arguments (without the program name). On error returns the one-line message.
+    static std::optional<QString> parse(const QStringList& args, CommandLine* out);
+    static QString usage();
+};
+
+} // namespace telar::desktop

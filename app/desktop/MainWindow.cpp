@@ -1,0 +1,700 @@
+#include "MainWindow.h"
+
+#include "Document.h"
+#include "ForceListWidget.h"
+#include "ParamForm.h"
+#include "PluginsDialog.h"
+#include "SimulationController.h"
+#include "SimulationSchema.h"
+#include "Viewport.h"
+
+#include "plugin/PluginRegistry.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QAbstractSpinBox>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTextEdit>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <QWindow>
+
+namespace telar::desktop {
+
+namespace {
+constexpr int kMaxRecent = 8;
+const char* kRecentKey = "recentFiles";
+
+QString fileFilter() {
+    return QCoreApplication::translate("MainWindow", "Telar scenes (*.telar);;All files (*)");
+}
+
+/// Keys typed into a text field belong to it, not to the scene.
+bool focusIsTextInput() {
+    QWidget* w = QApplication::focusWidget();
+    return qobject_cast<QLineEdit*>(w) || qobject_cast<QAbstractSpinBox*>(w) ||
+           qobject_cast<QTextEdit*>(w);
+}
+} // namespace
+
+MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
+    : QMainWindow(parent), registry_(registry) {
+    setObjectName(QStringLiteral("MainWindow"));
+    doc_ = new Document(registry_, this);
+    sim_ = new SimulationController(registry_, this);
+    viewport_ = new Viewport(this);
+    viewport_->setFrameSource([sim = sim_] { return sim->latestFrame(); });
+    setCentralWidget(viewport_);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+
+    createActions();
+    createDocks();
+    createMenus();
+    createStatusBar();
+
+    connect(doc_, &Document::descriptionReplaced, this, [this] {
+        rebuildSceneForm();
+        simForm_->setValues({{QStringLiteral("integrator"), doc_->value(QStringLiteral("simulation.integrator"))},
+                             {QStringLiteral("dt"), doc_->value(QStringLiteral("simulation.dt"))},
+                             {QStringLiteral("substeps"), doc_->value(QStringLiteral("simulation.substeps"))},
+                             {QStringLiteral("seed"), doc_->value(QStringLiteral("simulation.seed"))}});
+        loadSimulation();
+        updateTitle();
+    });
+    connect(doc_, &Document::valueChanged, this, [this](const QString& path, const QVariant& v) {
+        sim_->setValue(path, v);
+        if (path.startsWith(QLatin1String("scene.")) && sceneForm_)
+            sceneForm_->setValue(path.mid(6), v);
+        else if (path.startsWith(QLatin1String("simulation.")))
+            simForm_->setValue(path.mid(11), v);
+    });
+    connect(doc_, &Document::structureChanged, this, [this] {
+        sim_->applyDescription(doc_->description());
+        if (sceneForm_)
+            sceneForm_->setValues(doc_->description().values);
+        if (doc_->description().hasCamera)
+            viewport_->setHomeCamera(doc_->description().camera);
+    });
+    connect(doc_, &Document::modifiedChanged, this, &QWidget::setWindowModified);
+    connect(doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
+
+    connect(sim_, &SimulationController::sceneChanged, this, &MainWindow::onSceneChanged);
+    connect(sim_, &SimulationController::playingChanged, this, [this](bool playing) {
+        const QSignalBlocker block(playAction_);
+        playAction_->setChecked(playing);
+        playAction_->setText(playing ? tr("&Pause") : tr("&Play"));
+        playAction_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause
+                                                           : QStyle::SP_MediaPlay));
+    });
+    connect(sim_, &SimulationController::healthChanged, this, &MainWindow::onHealthChanged);
+    connect(sim_, &SimulationController::errorOccurred, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+
+    auto* statusTimer = new QTimer(this);
+    connect(statusTimer, &QTimer::timeout, this, &MainWindow::updateStatus);
+    statusTimer->start(250);
+
+    qApp->installEventFilter(this);
+    readSettings();
+    updateTitle();
+}
+
+MainWindow::~MainWindow() { qApp->removeEventFilter(this); }
+
+QAction* MainWindow::action(const QString& name) const { return findChild<QAction*>(name); }
+
+// --- construction -------------------------------------------------------------------------
+
+void MainWindow::createActions() {
+    auto make = [this](const QString& name, const QString& text, const QKeySequence& key,
+                       QStyle::StandardPixmap icon = QStyle::SP_CustomBase) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(name);
+        if (!key.isEmpty())
+            a->setShortcut(key);
+        if (icon != QStyle::SP_CustomBase)
+            a->setIcon(style()->standardIcon(icon));
+        return a;
+    };
+    connect(make(QStringLiteral("actionOpen"), tr("&Open…"), QKeySequence::Open,
+                 QStyle::SP_DialogOpenButton),
+            &QAction::triggered, this, [this] {
+                const QString path = askOpenPath();
+                if (!path.isEmpty())
+                    openFile(path);
+            });
+    connect(make(QStringLiteral("actionSave"), tr("&Save"), QKeySequence::Save,
+                 QStyle::SP_DialogSaveButton),
+            &QAction::triggered, this, &MainWindow::save);
+    connect(make(QStringLiteral("actionSaveAs"), tr("Save &As…"), QKeySequence::SaveAs),
+            &QAction::triggered, this, &MainWindow::saveAs);
+    connect(make(QStringLiteral("actionRevert"), tr("&Revert"), QKeySequence()),
+            &QAction::triggered, this, &MainWindow::revert);
+    connect(make(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit),
+            &QAction::triggered, this, &QWidget::close);
+
+    QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("actionUndo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
+    QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("actionRedo"));
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(tr("Ctrl+Y"))});
+    redo->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
+
+    playAction_ = make(QStringLiteral("actionPlay"), tr("&Play"), QKeySequence(Qt::Key_F5),
+                       QStyle::SP_MediaPlay);
+    playAction_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence(tr("Ctrl+Space"))});
+    playAction_->setCheckable(true);
+    playAction_->setToolTip(tr("Play or pause the simulation (F5)"));
+    connect(playAction_, &QAction::toggled, this, &MainWindow::setPlaying);
+    QAction* step = make(QStringLiteral("actionStep"), tr("S&tep"), QKeySequence(Qt::Key_F6),
+                         QStyle::SP_MediaSeekForward);
+    step->setToolTip(tr("Pause and advance by one time step (F6)"));
+    connect(step, &QAction::triggered, this, [this] {
+        wantPlaying_ = false;
+        sim_->step();
+    });
+    QAction* reset = make(QStringLiteral("actionReset"), tr("&Reset"), QKeySequence(tr("Ctrl+R")),
+                          QStyle::SP_MediaSkipBackward);
+    reset->setToolTip(tr("Restart the scene from time 0 with the current parameters (Ctrl+R)"));
+    connect(reset, &QAction::triggered, this, [this] {
+        sim_->reset();
+        if (wantPlaying_)
+            sim_->setPlaying(true);
+    });
+    QAction* resetView = make(QStringLiteral("actionResetView"), tr("Reset &View"),
+                              QKeySequence(tr("Ctrl+0")), QStyle::SP_BrowserReload);
+    resetView->setToolTip(tr("Back to the scene's camera (Ctrl+0)"));
+    connect(resetView, &QAction::triggered, viewport_, &Viewport::resetView);
+    QAction* storeCam = make(QStringLiteral("actionStoreCamera"), tr("&Store Camera in Scene"),
+                             QKeySequence());
+    storeCam->setToolTip(tr("Save the current view with the scene as its starting camera"));
+    connect(storeCam, &QAction::triggered, this, &MainWindow::storeCamera);
+    connect(make(QStringLiteral("actionPlugins"), tr("&Plugins…"), QKeySequence()),
+            &QAction::triggered, this, &MainWindow::showPlugins);
+    connect(make(QStringLiteral("actionAbout"), tr("&About Telar"), QKeySequence()),
+            &QAction::triggered, this, &MainWindow::showAbout);
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    newMenu_ = file->addMenu(style()->standardIcon(QStyle::SP_FileIcon), tr("&New from Template"));
+    newMenu_->setObjectName(QStringLiteral("menuNew"));
+    bool first = true;
+    for (const PluginInfo& info : registry_.scenes()) {
+        QAction* a = newMenu_->addAction(info.name.isEmpty() ? info.id : info.name);
+        a->setObjectName(QStringLiteral("newScene:") + info.id);
+        a->setToolTip(info.description);
+        a->setStatusTip(info.description);
+        if (first && info.id == QLatin1String("flag"))
+            a->setShortcut(QKeySequence::New);
+        connect(a, &QAction::triggered, this, [this, id = info.id] { newFromTemplate(id); });
+    }
+    if (newMenu_->isEmpty())
+        newMenu_->addAction(tr("No scene plugins loaded"))->setEnabled(false);
+    first = false;
+    file->addAction(action(QStringLiteral("actionOpen")));
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    recentMenu_->setObjectName(QStringLiteral("menuRecent"));
+    file->addSeparator();
+    file->addAction(action(QStringLiteral("actionSave")));
+    file->addAction(action(QStringLiteral("actionSaveAs")));
+    file->addAction(action(QStringLiteral("actionRevert")));
+    file->addSeparator();
+    file->addAction(action(QStringLiteral("actionQuit")));
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(action(QStringLiteral("actionUndo")));
+    edit->addAction(action(QStringLiteral("actionRedo")));
+
+    QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
+    simulation->addAction(playAction_);
+    simulation->addAction(action(QStringLiteral("actionStep")));
+    simulation->addAction(action(QStringLiteral("actionReset")));
+
+    sceneMenu_ = menuBar()->addMenu(tr("S&cene"));
+    sceneMenu_->setObjectName(QStringLiteral("menuScene"));
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    viewMenu_->addAction(action(QStringLiteral("actionResetView")));
+    viewMenu_->addAction(action(QStringLiteral("actionStoreCamera")));
+    viewMenu_->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        viewMenu_->addAction(dock->toggleViewAction());
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(action(QStringLiteral("actionPlugins")));
+    help->addAction(action(QStringLiteral("actionAbout")));
+
+    mainToolBar_ = addToolBar(tr("Main"));
+    mainToolBar_->setObjectName(QStringLiteral("mainToolBar"));
+    mainToolBar_->addAction(action(QStringLiteral("actionOpen")));
+    mainToolBar_->addAction(action(QStringLiteral("actionSave")));
+    mainToolBar_->addSeparator();
+    mainToolBar_->addAction(action(QStringLiteral("actionUndo")));
+    mainToolBar_->addAction(action(QStringLiteral("actionRedo")));
+    mainToolBar_->addSeparator();
+    mainToolBar_->addAction(playAction_);
+    mainToolBar_->addAction(action(QStringLiteral("actionStep")));
+    mainToolBar_->addAction(action(QStringLiteral("actionReset")));
+    mainToolBar_->addAction(action(QStringLiteral("actionResetView")));
+    sceneToolBar_ = addToolBar(tr("Scene Actions"));
+    sceneToolBar_->setObjectName(QStringLiteral("sceneToolBar"));
+    sceneToolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    updateRecentMenu();
+}
+
+void MainWindow::createDocks() {
+    auto* sceneDock = new QDockWidget(tr("Scene"), this);
+    sceneDock->setObjectName(QStringLiteral("sceneDock"));
+    sceneScroll_ = new QScrollArea(sceneDock);
+    sceneScroll_->setWidgetResizable(true);
+    sceneScroll_->setFrameShape(QFrame::NoFrame);
+    sceneDock->setWidget(sceneScroll_);
+    addDockWidget(Qt::LeftDockWidgetArea, sceneDock);
+
+    auto* forceDock = new QDockWidget(tr("Forces"), this);
+    forceDock->setObjectName(QStringLiteral("forcesDock"));
+    forces_ = new ForceListWidget(doc_, forceDock);
+    forceDock->setWidget(forces_);
+    addDockWidget(Qt::RightDockWidgetArea, forceDock);
+
+    auto* simDock = new QDockWidget(tr("Simulation"), this);
+    simDock->setObjectName(QStringLiteral("simulationDock"));
+    auto* simWidget = new QWidget(simDock);
+    auto* simLayout = new QVBoxLayout(simWidget);
+    simLayout->setContentsMargins(2, 2, 2, 2);
+    auto* buttons = new QHBoxLayout;
+    for (const char* name : {"actionPlay", "actionStep", "actionReset"}) {
+        auto* b = new QToolButton(simWidget);
+        b->setDefaultAction(name == QLatin1String("actionPlay") ? playAction_
+                                                                 : action(QLatin1String(name)));
+        b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+        buttons->addWidget(b);
+    }
+    buttons->addStretch(1);
+    simLayout->addLayout(buttons);
+    simForm_ = new ParamForm(simulationSchema(), QStringLiteral("simulation."), simWidget);
+    connect(simForm_, &ParamForm::edited, doc_, &Document::editValue);
+    connect(simForm_, &ParamForm::editFinished, doc_, [this] { doc_->endEdit(); });
+    simLayout->addWidget(simForm_, 1);
+    simDock->setWidget(simWidget);
+    addDockWidget(Qt::RightDockWidgetArea, simDock);
+    splitDockWidget(forceDock, simDock, Qt::Vertical);
+    resizeDocks({sceneDock, forceDock}, {330, 330}, Qt::Horizontal);
+}
+
+void MainWindow::createStatusBar() {
+    auto label = [this](const QString& name, const QString& tip) {
+        auto* l = new QLabel(this);
+        l->setObjectName(name);
+        l->setToolTip(tip);
+        l->setMinimumWidth(90);
+        statusBar()->addPermanentWidget(l);
+        return l;
+    };
+    warningLabel_ = new QLabel(this);
+    warningLabel_->setObjectName(QStringLiteral("healthWarning"));
+    warningLabel_->setStyleSheet(QStringLiteral(
+        "QLabel { color: white; background: #b71c1c; padding: 1px 6px; border-radius: 3px; }"));
+    warningLabel_->setVisible(false);
+    statusBar()->addWidget(warningLabel_, 1);
+    timeLabel_ = label(QStringLiteral("timeLabel"), tr("Simulated time"));
+    fpsLabel_ = label(QStringLiteral("fpsLabel"), tr("Frames drawn per second"));
+    spsLabel_ = label(QStringLiteral("spsLabel"), tr("Simulation steps per second"));
+    particlesLabel_ = label(QStringLiteral("particlesLabel"), tr("Particles simulated"));
+}
+
+// --- documents ----------------------------------------------------------------------------
+
+void MainWindow::startWith(const SceneDescription& d) { doc_->startNew(d); }
+
+bool MainWindow::newFromTemplate(const QString& sceneId) {
+    if (!maybeSave())
+        return false;
+    QString error;
+    if (!doc_->newScene(sceneId, &error)) {
+        showMessage(tr("New Scene"), error);
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::openFile(const QString& path) {
+    if (!maybeSave())
+        return false;
+    QString error;
+    QStringList warnings;
+    if (!doc_->open(path, &error, &warnings)) {
+        showMessage(tr("Open"), error);
+        return false;
+    }
+    addRecentFile(doc_->filePath());
+    if (!warnings.isEmpty())
+        statusBar()->showMessage(warnings.join(QStringLiteral("; ")), 10000);
+    return true;
+}
+
+bool MainWindow::save() {
+    if (doc_->filePath().isEmpty())
+        return saveAs();
+    QString error;
+    if (!doc_->save(doc_->filePath(), &error)) {
+        showMessage(tr("Save"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(doc_->filePath()), 4000);
+    return true;
+}
+
+bool MainWindow::saveAs() {
+    QString path = askSavePath();
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".telar");
+    QString error;
+    if (!doc_->save(path, &error)) {
+        showMessage(tr("Save As"), error);
+        return false;
+    }
+    addRecentFile(doc_->filePath());
+    updateTitle();
+    statusBar()->showMessage(tr("Saved %1").arg(doc_->filePath()), 4000);
+    return true;
+}
+
+bool MainWindow::revert() {
+    if (doc_->isModified() && !askRevert())
+        return false;
+    QString error;
+    if (!doc_->revert(&error)) {
+        showMessage(tr("Revert"), error);
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::maybeSave() {
+    if (!doc_->isModified())
+        return true;
+    switch (askSaveChanges()) {
+    case SaveChoice::Save:
+        return save();
+    case SaveChoice::Discard:
+        return true;
+    case SaveChoice::Cancel:
+        return false;
+    }
+    return false;
+}
+
+MainWindow::SaveChoice MainWindow::askSaveChanges() {
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved Changes"),
+        tr("%1 has unsaved changes. Save them first?").arg(doc_->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    return answer == QMessageBox::Save      ? SaveChoice::Save
+           : answer == QMessageBox::Discard ? SaveChoice::Discard
+                                            : SaveChoice::Cancel;
+}
+
+QString MainWindow::askOpenPath() {
+    return QFileDialog::getOpenFileName(this, tr("Open Scene"), QString(), fileFilter());
+}
+
+QString MainWindow::askSavePath() {
+    QString start = doc_->filePath();
+    if (start.isEmpty())
+        start = doc_->description().sceneId + QStringLiteral(".telar");
+    return QFileDialog::getSaveFileName(this, tr("Save Scene"), start, fileFilter());
+}
+
+bool MainWindow::askRevert() {
+    return QMessageBox::question(this, tr("Revert"),
+                                 tr("Discard every change since %1 was last saved?")
+                                     .arg(doc_->displayName())) == QMessageBox::Yes;
+}
+
+void MainWindow::showMessage(const QString& title, const QString& text) {
+    QMessageBox::warning(this, title, text);
+}
+
+QStringList MainWindow::recentFiles() const {
+    return QSettings().value(QLatin1String(kRecentKey)).toStringList();
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QStringList files = recentFiles();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecent)
+        files.removeLast();
+    QSettings().setValue(QLatin1String(kRecentKey), files);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = recentFiles();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString& path = files[i];
+        QAction* a = recentMenu_->addAction(
+            QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        a->setToolTip(path);
+        a->setStatusTip(path);
+        a->setEnabled(QFileInfo::exists(path));
+        connect(a, &QAction::triggered, this, [this, path] { openFile(path); });
+    }
+    if (files.isEmpty()) {
+        recentMenu_->addAction(tr("No recent files"))->setEnabled(false);
+    } else {
+        recentMenu_->addSeparator();
+        connect(recentMenu_->addAction(tr("&Clear List")), &QAction::triggered, this, [this] {
+            QSettings().remove(QLatin1String(kRecentKey));
+            updateRecentMenu();
+        });
+    }
+}
+
+// --- document ↔ simulation ----------------------------------------------------------------
+
+void MainWindow::rebuildSceneForm() {
+    const SceneDescription& d = doc_->description();
+    sceneForm_ = new ParamForm(doc_->sceneSchema(), QStringLiteral("scene."));
+    sceneForm_->setObjectName(QStringLiteral("sceneForm"));
+    sceneForm_->setValues(d.values);
+    connect(sceneForm_, &ParamForm::edited, doc_, &Document::editValue);
+    connect(sceneForm_, &ParamForm::editFinished, doc_, [this] { doc_->endEdit(); });
+    if (QWidget* old = sceneScroll_->takeWidget())
+        old->deleteLater();
+    sceneScroll_->setWidget(sceneForm_);
+    if (auto* dock = findChild<QDockWidget*>(QStringLiteral("sceneDock"))) {
+        const ScenePlugin* p = registry_.scene(d.sceneId);
+        dock->setWindowTitle(p ? tr("Scene: %1").arg(p->name()) : tr("Scene"));
+    }
+}
+
+void MainWindow::loadSimulation() {
+    QString error;
+    releaseHeldKeys();
+    if (!sim_->load(doc_->description(), &error)) {
+        showMessage(tr("Scene"), error);
+        return;
+    }
+    onHealthChanged(true, QString());
+    if (wantPlaying_)
+        sim_->setPlaying(true);
+}
+
+void MainWindow::setPlaying(bool playing) {
+    wantPlaying_ = playing;
+    sim_->setPlaying(playing);
+}
+
+void MainWindow::onSceneChanged(const SceneInfoPtr& info, bool fresh) {
+    viewport_->setScene(info, fresh);
+    if (fresh && doc_->description().hasCamera) {
+        viewport_->setHomeCamera(doc_->description().camera);
+        viewport_->resetView();
+    }
+    rebuildSceneActions(info);
+}
+
+void MainWindow::rebuildSceneActions(const SceneInfoPtr& info) {
+    QStringList ids;
+    for (const SceneAction& a : info->actions)
+        ids << a.id + QLatin1Char('/') + a.defaultKey + QLatin1Char('/') + actionKindName(a.kind);
+    if (ids == actionIds_)
+        return; // a rebuild of the same scene: keep toggles as they are
+    actionIds_ = ids;
+    releaseHeldKeys();
+    for (QAction* old : sceneMenu_->actions())
+        old->deleteLater();
+    sceneMenu_->clear();
+    sceneToolBar_->clear();
+    holdKeys_.clear();
+    for (const SceneAction& sa : info->actions) {
+        auto* a = new QAction(sa.label, this);
+        a->setObjectName(QStringLiteral("sceneAction:") + sa.id);
+        const QKeySequence key(sa.defaultKey);
+        QString tip = sa.tooltip.isEmpty() ? sa.label : sa.tooltip;
+        if (!key.isEmpty())
+            tip += QStringLiteral(" (%1)").arg(key.toString(QKeySequence::NativeText));
+        a->setToolTip(tip);
+        a->setStatusTip(tip);
+        const QString id = sa.id;
+        switch (sa.kind) {
+        case SceneAction::Kind::Press:
+            a->setShortcut(key);
+            connect(a, &QAction::triggered, this, [this, id] { sim_->action(id, true); });
+            break;
+        case SceneAction::Kind::Toggle:
+            a->setShortcut(key);
+            a->setCheckable(true);
+            connect(a, &QAction::toggled, this, [this, id](bool on) { sim_->action(id, on); });
+            break;
+        case SceneAction::Kind::Hold:
+            // Shortcuts only see presses: the key is handled in eventFilter (press and
+            // release); the menu shows it without owning it.
+            if (!key.isEmpty()) {
+                a->setText(sa.label + QLatin1Char('\t') + key.toString(QKeySequence::NativeText));
+                holdKeys_.append({key, id});
+            }
+            connect(a, &QAction::triggered, this, [this, id] {
+                // From the menu: a short press.
+                sim_->action(id, true);
+                QTimer::singleShot(250, this, [this, id] { sim_->action(id, false); });
+            });
+            break;
+        }
+        sceneMenu_->addAction(a);
+        if (sa.kind != SceneAction::Kind::Hold) {
+            sceneToolBar_->addAction(a);
+            continue;
+        }
+        // Held with the mouse: on while the button is down.
+        auto* button = new QToolButton(sceneToolBar_);
+        button->setObjectName(QStringLiteral("holdButton:") + id);
+        button->setText(sa.label);
+        button->setToolTip(tip);
+        connect(button, &QToolButton::pressed, this, [this, id] { sim_->action(id, true); });
+        connect(button, &QToolButton::released, this, [this, id] { sim_->action(id, false); });
+        sceneToolBar_->addWidget(button);
+    }
+    if (info->actions.isEmpty())
+        sceneMenu_->addAction(tr("This scene has no actions"))->setEnabled(false);
+    sceneToolBar_->setVisible(!info->actions.isEmpty());
+}
+
+void MainWindow::releaseHeldKeys() {
+    for (const QString& id : std::as_const(held_))
+        sim_->action(id, false);
+    held_.clear();
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    const QEvent::Type type = event->type();
+    if (type == QEvent::ApplicationDeactivate) {
+        releaseHeldKeys(); // a key released in another window must not stay held here
+        return false;
+    }
+    if ((type != QEvent::KeyPress && type != QEvent::KeyRelease) || holdKeys_.isEmpty())
+        return false;
+    // Key events reach the window first, then the focus widget: act once, on the window.
+    auto* window = qobject_cast<QWindow*>(watched);
+    if (!window || !isActiveWindow())
+        return false;
+    auto* e = static_cast<QKeyEvent*>(event);
+    if (e->isAutoRepeat()) {
+        for (const HoldKey& h : std::as_const(holdKeys_))
+            if (h.key == QKeySequence(e->keyCombination()))
+                return true; // swallow repeats of held keys
+        return false;
+    }
+    if (focusIsTextInput())
+        return false;
+    for (const HoldKey& h : std::as_const(holdKeys_)) {
+        if (h.key != QKeySequence(e->keyCombination()) &&
+            !(type == QEvent::KeyRelease && held_.contains(h.id) &&
+              h.key[0].key() == e->key()))
+            continue;
+        if (type == QEvent::KeyPress && !held_.contains(h.id)) {
+            held_.insert(h.id);
+            sim_->action(h.id, true);
+        } else if (type == QEvent::KeyRelease && held_.contains(h.id)) {
+            held_.remove(h.id);
+            sim_->action(h.id, false);
+        }
+        return true;
+    }
+    return false;
+}
+
+void MainWindow::onHealthChanged(bool healthy, const QString& message) {
+    warningLabel_->setVisible(!healthy);
+    warningLabel_->setText(tr("⚠ Simulation stopped: %1 — change a parameter or Reset")
+                               .arg(message));
+    warningLabel_->setToolTip(message);
+    playAction_->setEnabled(healthy);
+    action(QStringLiteral("actionStep"))->setEnabled(healthy);
+}
+
+void MainWindow::updateStatus() {
+    const FramePtr frame = sim_->latestFrame();
+    const double t = frame ? frame->time : 0.0;
+    timeLabel_->setText(tr("t = %1 s").arg(t, 0, 'f', 2));
+    fpsLabel_->setText(tr("%1 fps").arg(viewport_->framesPerSecond(), 0, 'f', 0));
+    spsLabel_->setText(tr("%1 steps/s").arg(sim_->stepsPerSecond(), 0, 'f', 0));
+    const SceneInfoPtr info = sim_->scene();
+    particlesLabel_->setText(tr("%n particle(s)", nullptr, info ? int(info->particles) : 0));
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(tr("%1[*] — Telar").arg(doc_->displayName()));
+    setWindowModified(doc_->isModified());
+    setWindowFilePath(doc_->filePath());
+    action(QStringLiteral("actionRevert"))->setEnabled(!doc_->isEmpty());
+}
+
+void MainWindow::storeCamera() { doc_->setCamera(viewport_->camera()); }
+
+// --- settings, dialogs ------------------------------------------------------------------
+
+void MainWindow::readSettings() {
+    QSettings s;
+    if (!restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray()))
+        resize(1280, 800);
+    restoreState(s.value(QStringLiteral("windowState")).toByteArray());
+}
+
+void MainWindow::writeSettings() {
+    QSettings s;
+    s.setValue(QStringLiteral("geometry"), saveGeometry());
+    s.setValue(QStringLiteral("windowState"), saveState());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    writeSettings();
+    sim_->setPlaying(false);
+    event->accept();
+}
+
+void MainWindow::showPlugins() {
+    PluginsDialog dialog(registry_, this);
+    dialog.exec();
+}
+
+void MainWindow::showAbout() {
+    QMessageBox::about(
+        this, tr("About Telar"),
+        tr("<h3>Telar %1</h3>"
+           "<p>Author and simulate cloth scenes: flags, curtains, strips and cloth dropped "
+           "on spheres, as mass-spring systems (Provot 1995; Baraff &amp; Witkin 1998).</p>"
+           "<p>Built with Qt %2 and Qt 3D.</p>")
+            .arg(QStringLiteral(TELAR_VERSION_STRING), QString::fromLatin1(qVersion())));
+}
+
+} // namespace telar::desktop

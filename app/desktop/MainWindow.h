@@ -1,0 +1,127 @@
+#pragma once
+#include "SceneInfo.h"
+
+#include "scene/SceneDescription.h"
+
+#include <QMainWindow>
+#include <QSet>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QScrollArea;
+class QToolBar;
+
+namespace telar {
+class PluginRegistry;
+}
+
+namespace telar::desktop {
+
+class Document;
+class ForceListWidget;
+class ParamForm;
+class SimulationController;
+class Viewport;
+
+/// The main window: viewport in the centre, Scene / Forces / Simulation docks, menus,
+/// toolbars and the status bar. It owns the Document and the SimulationController and
+/// wires one to the other: document changes go to the simulation thread as messages.
+///
+/// Every question it asks the user goes through a virtual hook (askSaveChanges, askOpenPath,
+/// askSavePath, askRevert, showMessage), so tests answer them without modal dialogs.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    enum class SaveChoice { Save, Discard, Cancel };
+
+    explicit MainWindow(const PluginRegistry& registry, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Document* document() const { return doc_; }
+    SimulationController* simulation() const { return sim_; }
+    Viewport* viewport() const { return viewport_; }
+    ParamForm* sceneForm() const { return sceneForm_; }
+    ParamForm* simulationForm() const { return simForm_; }
+    ForceListWidget* forceList() const { return forces_; }
+    /// An action by object name ("actionSave", "sceneAction:<id>", ...).
+    QAction* action(const QString& name) const;
+
+    // --- documents --------------------------------------------------------------------
+    /// Starts on a description that did not come from a file (command line, tests).
+    void startWith(const SceneDescription& d);
+    bool newFromTemplate(const QString& sceneId);
+    bool openFile(const QString& path);
+    bool save();
+    bool saveAs();
+    bool revert();
+    /// True when it is fine to drop the document (saved, discarded or unchanged).
+    bool maybeSave();
+
+    void setPlaying(bool playing);
+    QStringList recentFiles() const;
+
+protected:
+    // Hooks (overridden by tests).
+    virtual SaveChoice askSaveChanges();
+    virtual QString askOpenPath();
+    virtual QString askSavePath();
+    virtual bool askRevert();
+    virtual void showMessage(const QString& title, const QString& text);
+
+    void closeEvent(QCloseEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void createActions();
+    void createMenus();
+    void createDocks();
+    void createStatusBar();
+    void rebuildSceneForm();
+    void rebuildSceneActions(const SceneInfoPtr& info);
+    void updateTitle();
+    void updateStatus();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    void loadSimulation();
+    void onSceneChanged(const SceneInfoPtr& info, bool fresh);
+    void onHealthChanged(bool healthy, const QString& message);
+    void readSettings();
+    void writeSettings();
+    void showPlugins();
+    void showAbout();
+    void storeCamera();
+    void releaseHeldKeys();
+
+    const PluginRegistry& registry_;
+    Document* doc_ = nullptr;
+    SimulationController* sim_ = nullptr;
+    Viewport* viewport_ = nullptr;
+    ForceListWidget* forces_ = nullptr;
+    ParamForm* sceneForm_ = nullptr;
+    ParamForm* simForm_ = nullptr;
+    QScrollArea* sceneScroll_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* newMenu_ = nullptr;
+    QMenu* sceneMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QToolBar* mainToolBar_ = nullptr;
+    QToolBar* sceneToolBar_ = nullptr;
+    QAction* playAction_ = nullptr;
+    QLabel* timeLabel_ = nullptr;
+    QLabel* fpsLabel_ = nullptr;
+    QLabel* spsLabel_ = nullptr;
+    QLabel* particlesLabel_ = nullptr;
+    QLabel* warningLabel_ = nullptr;
+
+    struct HoldKey {
+        QKeySequence key;
+        QString id;
+    };
+    QList<HoldKey> holdKeys_;
+    QSet<QString> held_;
+    QStringList actionIds_;
+    bool wantPlaying_ = true;
+};
+
+} // namespace telar::desktop
