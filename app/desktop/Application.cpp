@@ -1,6 +1,7 @@
 #include "Application.h"
 
 #include "CommandLine.h"
+#include "Document.h"
 #include "GrabSession.h"
 #include "MainWindow.h"
 #include "SimulationController.h"
@@ -17,6 +18,7 @@
 #include <QLocale>
 #include <QTimer>
 #include <QTranslator>
+#include <QUndoStack>
 
 #include <cstdio>
 

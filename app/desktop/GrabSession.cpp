@@ -5,6 +5,7 @@
 
 #include "runner/Runner.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFileInfo>

@@ -1,11 +1,62 @@
-# Widget tests (offscreen) and viewport tests (under Xvfb: Qt3D needs a real X server).
+# Widget tests (offscreen platform) and viewport tests (under Xvfb: Qt3D needs a real X
+# server and renders with Mesa llvmpipe; it fails on the offscreen platform).
+find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
+
+add_executable(telar_app_tests TestMain.cpp ParamFormTests.cpp DocumentTests.cpp
+                               MainWindowTests.cpp)
+target_link_libraries(telar_app_tests PRIVATE telar_desktop GTest::gtest Qt6::Test)
+telar_target_defaults(telar_app_tests)
+gtest_discover_tests(telar_app_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS app
+               ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0")
+
 add_executable(telar_viewport_tests TestMain.cpp ViewportTests.cpp)
 target_link_libraries(telar_viewport_tests PRIVATE telar_desktop GTest::gtest)
 telar_target_defaults(telar_viewport_tests)
+
+# Checks a capture: the fraction of pixels off the sky gradient, and that two captures differ.
+add_executable(telar_capture_check CaptureCheck.cpp)
+target_link_libraries(telar_capture_check PRIVATE telar_core Qt6::Gui)
+telar_target_defaults(telar_capture_check)
+
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-    add_test(NAME viewport.handbuilt
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:telar_viewport_tests>)
+    set(XVFB ${XVFB_RUN} -a -s "-screen 0 1280x800x24")
+    add_test(NAME viewport.handbuilt COMMAND ${XVFB} $<TARGET_FILE:telar_viewport_tests>)
     set_tests_properties(viewport.handbuilt PROPERTIES LABELS "app;xvfb" TIMEOUT 120
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    set(capture_dir ${CMAKE_CURRENT_BINARY_DIR}/captures)
+    file(MAKE_DIRECTORY ${capture_dir})
+    foreach(scene flag flags drop curtain theatre strips)
+        foreach(t 0.5 3)
+            add_test(NAME viewport.grab.${scene}.${t}
+                     COMMAND ${XVFB} $<TARGET_FILE:telar> --scene ${scene}
+                             --grab ${capture_dir}/${scene}-${t}.png --after ${t} --size 640x400)
+            set_tests_properties(viewport.grab.${scene}.${t} PROPERTIES
+                LABELS "app;xvfb" TIMEOUT 180 FIXTURES_SETUP grab.${scene}.${t}
+                ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+        endforeach()
+        add_test(NAME viewport.capture.${scene}
+                 COMMAND $<TARGET_FILE:telar_capture_check> --scene ${scene}
+                         ${capture_dir}/${scene}-0.5.png ${capture_dir}/${scene}-3.png)
+        set_tests_properties(viewport.capture.${scene} PROPERTIES LABELS "app;xvfb"
+            FIXTURES_REQUIRED "grab.${scene}.0.5;grab.${scene}.3"
+            ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0")
+    endforeach()
 endif()
+
+# Bad command lines exit 2 with a one-line message.
+set(bad_args_1 --size 12)
+set(bad_args_2 --after 1)
+set(bad_args_3 --grab)
+set(bad_args_4 --bogus)
+set(bad_args_5 --scene no-such-scene --grab bad.png)
+set(bad_args_6 no-such-file.telar --grab bad.png)
+foreach(i RANGE 1 6)
+    string(REPLACE ";" " " label "${bad_args_${i}}")
+    add_test(NAME "telar.badargs.${label}"
+             COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:telar>;${bad_args_${i}}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
+    set_tests_properties("telar.badargs.${label}" PROPERTIES LABELS app
+                         ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()

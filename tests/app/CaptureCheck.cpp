@@ -1,0 +1,96 @@
+// telar_capture_check --scene ID EARLY.png LATE.png
+// Checks two viewport captures of a scene: in each, the share of pixels off the sky
+// gradient (the cloth, its props and the floor) is plausible, and the two differ (the
+// cloth moved). Prints the figures; exit 0 pass, 1 fail, 2 bad input.
+#include "plugin/PluginRegistry.h"
+#include "runner/Runner.h"
+#include "scene/SceneDescription.h"
+
+#include <QColor>
+#include <QGuiApplication>
+#include <QImage>
+
+#include <algorithm>
+#include <cstdio>
+
+using namespace telar;
+
+namespace {
+/// Distance in RGB from c to the segment between the sky's two colours.
+double skyDistance(QColor c, QColor top, QColor bottom) {
+    const double ax = top.red(), ay = top.green(), az = top.blue();
+    const double bx = bottom.red() - ax, by = bottom.green() - ay, bz = bottom.blue() - az;
+    const double px = c.red() - ax, py = c.green() - ay, pz = c.blue() - az;
+    const double len2 = bx * bx + by * by + bz * bz;
+    const double t = std::clamp(len2 > 0 ? (px * bx + py * by + pz * bz) / len2 : 0.0, 0.0, 1.0);
+    const double dx = px - t * bx, dy = py - t * by, dz = pz - t * bz;
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+double offSkyFraction(const QImage& img, QColor top, QColor bottom) {
+    long long off = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x)
+            if (skyDistance(img.pixelColor(x, y), top, bottom) > 24.0)
+                ++off;
+    return double(off) / double(img.width() * img.height());
+}
+
+/// Share of pixels whose colour changed by more than 24 (max channel).
+double changedFraction(const QImage& a, const QImage& b) {
+    long long changed = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            const int d = std::max({std::abs(p.red() - q.red()), std::abs(p.green() - q.green()),
+                                    std::abs(p.blue() - q.blue())});
+            if (d > 24)
+                ++changed;
+        }
+    return double(changed) / double(a.width() * a.height());
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    QGuiApplication app(argc, argv);
+    const QStringList args = app.arguments().mid(1);
+    if (args.size() != 4 || args[0] != "--scene") {
+        std::fprintf(stderr, "usage: telar_capture_check --scene ID EARLY.png LATE.png\n");
+        return 2;
+    }
+    PluginRegistry reg;
+    reg.scanDefault();
+    SceneDescription d;
+    QString error;
+    Runner runner(reg);
+    if (!makeDefaultDescription(reg, args[1], &d, &error) || !runner.load(d, &error)) {
+        std::fprintf(stderr, "telar_capture_check: %s\n", qPrintable(error));
+        return 2;
+    }
+    const QColor top(runner.look().skyTop), bottom(runner.look().skyBottom);
+    QImage images[2];
+    for (int i = 0; i < 2; ++i) {
+        images[i] = QImage(args[2 + i]).convertToFormat(QImage::Format_RGB32);
+        if (images[i].isNull()) {
+            std::fprintf(stderr, "telar_capture_check: cannot read %s\n", qPrintable(args[2 + i]));
+            return 2;
+        }
+    }
+    if (images[0].size() != images[1].size()) {
+        std::fprintf(stderr, "telar_capture_check: the captures differ in size\n");
+        return 1;
+    }
+    bool ok = true;
+    for (int i = 0; i < 2; ++i) {
+        const double f = offSkyFraction(images[i], top, bottom);
+        const bool plausible = f > 0.03 && f < 0.97;
+        std::printf("%s: %.1f%% of pixels off the sky%s\n", qPrintable(args[2 + i]), 100 * f,
+                    plausible ? "" : "  <-- implausible (expected 3%..97%)");
+        ok = ok && plausible;
+    }
+    const double changed = changedFraction(images[0], images[1]);
+    const bool moved = changed > 0.002;
+    std::printf("changed between the captures: %.2f%% of pixels%s\n", 100 * changed,
+                moved ? "" : "  <-- the captures are (nearly) identical");
+    return ok && moved ? 0 : 1;
+}

@@ -1,0 +1,134 @@
+// Document + undo: edits change the description and undo restores it; merging.
+#include "Document.h"
+#include "SetValueCommand.h"
+
+#include "plugin/PluginRegistry.h"
+
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+
+using namespace telar;
+using namespace telar::desktop;
+
+namespace {
+const PluginRegistry& registry() {
+    static PluginRegistry* reg = [] {
+        auto* r = new PluginRegistry;
+        r->scanDefault();
+        return r;
+    }();
+    return *reg;
+}
+
+/// The first Double scene parameter with a range, for edits that must validate.
+const ParamSpec* firstRangedDouble(const ParamSchema& s) {
+    for (const ParamSpec& spec : s.specs())
+        if (spec.type == ParamType::Double && spec.hasRange() && spec.maximum > spec.minimum)
+            return &spec;
+    return nullptr;
+}
+} // namespace
+
+class DocumentTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!registry().scene("flag"))
+            GTEST_SKIP() << "flag scene plugin not built";
+        QString error;
+        ASSERT_TRUE(doc.newScene("flag", &error)) << error.toStdString();
+        schema = doc.sceneSchema();
+        spec = firstRangedDouble(schema);
+        ASSERT_NE(spec, nullptr);
+        path = "scene." + spec->key;
+        original = doc.value(path).toDouble();
+        other = original == spec->maximum ? spec->minimum : (original + spec->maximum) / 2;
+    }
+    Document doc{registry()};
+    ParamSchema schema;
+    const ParamSpec* spec = nullptr;
+    QString path;
+    double original = 0, other = 0;
+};
+
+TEST_F(DocumentTest, EditChangesTheDocumentAndUndoRestoresIt) {
+    QSignalSpy changed(&doc, &Document::valueChanged);
+    EXPECT_FALSE(doc.isModified());
+    doc.editValue(path, other);
+    EXPECT_DOUBLE_EQ(doc.value(path).toDouble(), other);
+    EXPECT_DOUBLE_EQ(doc.description().values.value(spec->key).toDouble(), other);
+    EXPECT_TRUE(doc.isModified());
+    ASSERT_EQ(changed.count(), 1);
+    EXPECT_EQ(changed[0][0].toString(), path);
+    doc.undoStack()->undo();
+    EXPECT_DOUBLE_EQ(doc.value(path).toDouble(), original);
+    EXPECT_FALSE(doc.isModified());
+    doc.undoStack()->redo();
+    EXPECT_DOUBLE_EQ(doc.value(path).toDouble(), other);
+}
+
+TEST_F(DocumentTest, OneDragIsOneUndoStepAndABackAndForthDragIsNone) {
+    const double a = original + (other - original) * 0.3;
+    const double b = original + (other - original) * 0.6;
+    doc.editValue(path, a);
+    doc.editValue(path, b);
+    doc.editValue(path, other);
+    EXPECT_EQ(doc.undoStack()->count(), 1);
+    doc.endEdit();
+    doc.editValue(path, a);
+    EXPECT_EQ(doc.undoStack()->count(), 2) << "a new interaction is a new step";
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    EXPECT_DOUBLE_EQ(doc.value(path).toDouble(), original);
+    // a drag that returns to where it started leaves nothing on the stack
+    doc.undoStack()->clear();
+    doc.endEdit();
+    doc.editValue(path, a);
+    doc.editValue(path, original);
+    EXPECT_EQ(doc.undoStack()->count(), 0);
+    EXPECT_FALSE(doc.isModified());
+}
+
+TEST_F(DocumentTest, RefusesValuesOutsideTheSchema) {
+    doc.editValue(path, spec->maximum * 10 + 1e6);
+    EXPECT_DOUBLE_EQ(doc.value(path).toDouble(), original);
+    EXPECT_EQ(doc.undoStack()->count(), 0);
+}
+
+TEST_F(DocumentTest, ForceEditsAreUndoable) {
+    const int n = int(doc.description().forces.size());
+    const QList<PluginInfo> forces = registry().forces();
+    ASSERT_FALSE(forces.isEmpty());
+    doc.addForce(forces.first().id);
+    ASSERT_EQ(doc.description().forces.size(), n + 1);
+    doc.setForceEnabled(n, false);
+    EXPECT_FALSE(doc.description().forces[n].enabled);
+    if (n >= 1) {
+        doc.moveForce(n, 0);
+        EXPECT_EQ(doc.description().forces[0].id, forces.first().id);
+    }
+    doc.removeForce(0);
+    EXPECT_EQ(doc.description().forces.size(), n);
+    while (doc.undoStack()->canUndo())
+        doc.undoStack()->undo();
+    EXPECT_EQ(doc.description().forces.size(), n);
+    EXPECT_FALSE(doc.isModified());
+}
+
+TEST_F(DocumentTest, SimulationSettingsAreValuesToo) {
+    const SimulationSettings before = doc.description().simulation;
+    const int substeps = before.substeps == 3 ? 4 : 3;
+    doc.editValue("simulation.substeps", substeps);
+    EXPECT_EQ(doc.description().simulation.substeps, substeps);
+    const QString integrator = before.integrator == "symplectic" ? "verlet" : "symplectic";
+    doc.editValue("simulation.integrator", integrator);
+    EXPECT_EQ(doc.description().simulation.integrator, integrator);
+    doc.undoStack()->undo();
+    doc.undoStack()->undo();
+    EXPECT_TRUE(doc.description().simulation == before);
+}
+
+TEST(SetValueCommand, HasOneIdPerPath) {
+    EXPECT_EQ(SetValueCommand::idForPath("scene.a"), SetValueCommand::idForPath("scene.a"));
+    EXPECT_NE(SetValueCommand::idForPath("scene.a"), SetValueCommand::idForPath("scene.b"));
+}
