@@ -6,6 +6,11 @@ structural strain of `hang`, over the whole run, under 10%; then for each scenar
 largest RK4 time step that stays healthy for the whole run (bisection to 1%). Prints one
 JSON object per finding.
 
+"Healthy" is stricter than the world's health check alone, whose limits (10x stretch,
+1e4 m/s) are for catching explosions: just past RK4's stability limit a run can pass it
+while its energy has grown a thousandfold. A run counts as healthy when the check passes
+and its peak structural strain stays under twice the 10% design limit.
+
 usage: scripts/bench-search.py N [--duration S] [--cli build/bin/telar-cli]
 """
 import argparse
@@ -24,6 +29,10 @@ def bench(cli, scenario, grid, k, duration, dt=None, repeat=1):
     if out.returncode not in (0, 3):
         sys.exit(f"{' '.join(cmd)}: exit {out.returncode}: {out.stderr}")
     return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def healthy(r, strain_limit=0.20):
+    return r["healthy"] and r["peak_strain"] < strain_limit
 
 
 def stiffness_for(cli, grid, duration, limit=0.10):
@@ -46,13 +55,20 @@ def stiffness_for(cli, grid, duration, limit=0.10):
 
 def largest_dt(cli, scenario, grid, k, duration):
     """Bisection on dt between a healthy default and an unhealthy multiple of it."""
-    lo = bench(cli, scenario, grid, k, duration)["dt"]
-    hi = 2.0 * lo
-    while bench(cli, scenario, grid, k, duration, hi)["healthy"]:
-        lo, hi = hi, 2.0 * hi
+    def fmt(dt):  # the value passed on the command line is the value tested
+        return float(f"{dt:.4g}")
+
+    lo = fmt(bench(cli, scenario, grid, k, duration)["dt"])
+    if not healthy(bench(cli, scenario, grid, k, duration, lo)):
+        sys.exit(f"{scenario} N={grid} K={k}: not healthy at the default dt {lo}")
+    hi = fmt(2.0 * lo)
+    while healthy(bench(cli, scenario, grid, k, duration, hi)):
+        lo, hi = hi, fmt(2.0 * hi)
     while hi / lo > 1.01:
-        mid = math.sqrt(lo * hi)
-        if bench(cli, scenario, grid, k, duration, mid)["healthy"]:
+        mid = fmt(math.sqrt(lo * hi))
+        if mid in (lo, hi):
+            break
+        if healthy(bench(cli, scenario, grid, k, duration, mid)):
             lo = mid
         else:
             hi = mid
@@ -71,7 +87,7 @@ def main():
     for scenario in ("hang", "drop"):
         dt = largest_dt(a.cli, scenario, a.grid, round(k, 1), a.duration)
         print(json.dumps({"grid": a.grid, "scenario": scenario, "stiffness": round(k, 1),
-                          "largest_healthy_dt": float(f"{dt:.4g}")}), flush=True)
+                          "largest_healthy_dt": dt}), flush=True)
 
 
 if __name__ == "__main__":
