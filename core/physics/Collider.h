@@ -63,6 +63,15 @@ public:
         return p.x() >= xMin && p.x() <= xMax && p.z() >= zMin && p.z() <= zMax;
     }
 
+    /// The response of a point x (velocity v, at `start` when the step began) that touches
+    /// the floor: the inward normal velocity is removed and that impulse feeds Coulomb
+    /// friction, |Δv_t| <= μ |Δv_n|. The tangential position is corrected by
+    /// positionShare·dt·Δv_t (the share of the step's displacement the integrator computed
+    /// from the velocity friction changed: ½ for RK4/Verlet, 1 for semi-implicit Euler), or
+    /// reset to `start` when static friction holds it.
+    static void contact(Vec3& x, Vec3& v, const Vec3& start, double mu, double dt,
+                        double positionShare);
+
     double y = 0.0;                   ///< m
     double xMin = -1e30, xMax = 1e30; ///< m
     double zMin = -1e30, zMax = 1e30; ///< m

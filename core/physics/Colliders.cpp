@@ -59,6 +59,32 @@ double SphereCollider::penetration(const Vec3& p) const {
 
 // --- FloorCollider ----------------------------------------------------------------------
 
+void FloorCollider::contact(Vec3& x, Vec3& v, const Vec3& start, double mu, double dt,
+                            double positionShare) {
+    if (v.y() >= 0.0)
+        return;
+    const double removed = -v.y(); // normal impulse per unit mass
+    v.y() = 0.0;
+    const double vt = std::hypot(v.x(), v.z());
+    if (vt <= 0.0)
+        return;
+    const double scale = std::max(0.0, 1.0 - mu * removed / vt);
+    // The integrator moved x with the frictionless velocity, but friction acted during the
+    // whole step: correct the position too, or a point held by static friction creeps by
+    // about ½ a dt² every step. Held: it did not slide, back to its start. Sliding: friction
+    // is a constant deceleration over the step; take its share of Δv·dt off the motion.
+    if (scale == 0.0) {
+        x.x() = start.x();
+        x.z() = start.z();
+    } else {
+        const double back = positionShare * dt * (1.0 - scale);
+        x.x() -= back * v.x();
+        x.z() -= back * v.z();
+    }
+    v.x() *= scale;
+    v.z() *= scale;
+}
+
 void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                           CollisionStats& stats) {
     const double top = y + skin;
@@ -77,31 +103,8 @@ void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double 
             stats.maxPenetrationBefore = std::max(stats.maxPenetrationBefore, y - x.y());
             x.y() = top;
         }
-        Vec3& v = s.v[i];
-        if (v.y() < 0.0) {
-            const double removed = -v.y(); // normal impulse per unit mass
-            v.y() = 0.0;
-            const double vt = std::hypot(v.x(), v.z());
-            if (vt > 0.0) {
-                const double scale = std::max(0.0, 1.0 - friction * removed / vt);
-                // The integrator moved the particle with its frictionless velocity, but
-                // friction acted during the whole step. Correct the position too, or a
-                // particle held by static friction creeps by ½ a dt² every step:
-                // - held (static friction): it did not slide, keep its start position;
-                // - sliding: friction is a constant deceleration over the step, which takes
-                //   ½ dt Δv off the displacement (exact for the second-order integrators).
-                if (scale == 0.0) {
-                    x.x() = prevX[i].x();
-                    x.z() = prevX[i].z();
-                } else {
-                    const double back = 0.5 * dt * (1.0 - scale);
-                    x.x() -= back * v.x();
-                    x.z() -= back * v.z();
-                }
-                v.x() *= scale;
-                v.z() *= scale;
-            }
-        }
+        // RK4 and Verlet moved x with a velocity that friction then changes: half its Δv.
+        contact(x, s.v[i], prevX[i], friction, dt, 0.5);
         stats.maxPenetrationAfter = std::max(stats.maxPenetrationAfter, y - x.y());
     }
 }

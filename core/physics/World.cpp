@@ -110,26 +110,8 @@ void World::stepBodies(double dt) {
             const double top = floor->y + b.radius;
             if (b.x.y() < top && prev.y() >= top - 1e-3) {
                 b.x.y() = top;
-                if (b.v.y() < 0.0) {
-                    const double removed = -b.v.y();
-                    b.v.y() = 0.0;
-                    const double vt = std::hypot(b.v.x(), b.v.z());
-                    if (vt > 0.0) {
-                        const double k = std::max(0.0, 1.0 - floor->friction * removed / vt);
-                        // The position above used the frictionless velocity: take friction's
-                        // Δv back from it too (held: no slide at all), else a body held by
-                        // static friction creeps by a dt² per step (see FloorCollider).
-                        if (k == 0.0) {
-                            b.x.x() = prev.x();
-                            b.x.z() = prev.z();
-                        } else {
-                            b.x.x() -= dt * (1.0 - k) * b.v.x();
-                            b.x.z() -= dt * (1.0 - k) * b.v.z();
-                        }
-                        b.v.x() *= k;
-                        b.v.z() *= k;
-                    }
-                }
+                // Semi-implicit Euler moved x with the whole pre-friction velocity.
+                FloorCollider::contact(b.x, b.v, prev, floor->friction, dt, 1.0);
             }
         }
     }
