@@ -1,0 +1,66 @@
+// The real plugins of the build tree (when built): every scene's defaults survive a file
+// round trip, load in the runner and run healthy for a moment. Skipped without plugins.
+#include "TestSupport.h"
+
+#include "runner/RunScene.h"
+#include "runner/Runner.h"
+#include "scene/SceneFile.h"
+
+#include <gtest/gtest.h>
+
+using namespace telar;
+
+namespace {
+const PluginRegistry& realRegistry() {
+    static PluginRegistry* reg = [] {
+        auto* r = new PluginRegistry;
+        r->scanFolder(QStringLiteral(TELAR_PLUGIN_BUILD_DIR));
+        return r;
+    }();
+    return *reg;
+}
+} // namespace
+
+TEST(RealPlugins, AllLoad) {
+    const PluginRegistry& reg = realRegistry();
+    if (reg.scenes().isEmpty() && reg.failures().isEmpty())
+        GTEST_SKIP() << "no plugins built in " << TELAR_PLUGIN_BUILD_DIR;
+    for (const PluginFailure& f : reg.failures())
+        ADD_FAILURE() << f.file.toStdString() << ": " << f.reason.toStdString();
+}
+
+TEST(RealPlugins, EverySceneRoundTripsAndRuns) {
+    const PluginRegistry& reg = realRegistry();
+    if (reg.scenes().isEmpty())
+        GTEST_SKIP() << "no scene plugins built in " << TELAR_PLUGIN_BUILD_DIR;
+    for (const PluginInfo& info : reg.scenes()) {
+        SCOPED_TRACE(info.id.toStdString());
+        SceneDescription d;
+        QString e;
+        ASSERT_TRUE(makeDefaultDescription(reg, info.id, &d, &e)) << e.toStdString();
+        const QByteArray bytes = SceneFile::serialize(d, reg);
+        const auto r = SceneFile::parse(bytes, info.id + ".telar", reg);
+        ASSERT_TRUE(r.ok) << r.error.toStdString();
+        EXPECT_TRUE(r.warnings.isEmpty()) << r.warnings.join("; ").toStdString();
+        EXPECT_TRUE(r.description == d);
+        EXPECT_EQ(SceneFile::serialize(r.description, reg), bytes);
+
+        Runner runner(reg);
+        ASSERT_TRUE(runner.load(r.description, &e)) << e.toStdString();
+        // The world's forces follow the description's enabled forces.
+        int enabled = 0;
+        for (const ForceInstance& f : d.forces)
+            enabled += f.enabled ? 1 : 0;
+        EXPECT_GE(runner.world().forces().size(), static_cast<std::size_t>(enabled));
+        const auto issue = runScene(runner, 0.05);
+        EXPECT_FALSE(issue) << (issue ? issue->message() : std::string());
+        EXPECT_GT(runner.steps(), 0u);
+        const FrameSnapshot s = runner.snapshot();
+        EXPECT_EQ(s.cloths.size(), runner.world().cloths().size());
+        EXPECT_EQ(runner.look().cloths.size(), runner.world().cloths().size());
+        // Every action is accepted.
+        for (const SceneAction& a : runner.actions())
+            EXPECT_TRUE(runner.action(a.id, true, &e)) << e.toStdString();
+        EXPECT_FALSE(runner.step());
+    }
+}
