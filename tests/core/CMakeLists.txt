@@ -54,7 +54,6 @@ target_link_libraries(telar_core_tests PRIVATE telar_core GTest::gtest)
 target_compile_definitions(telar_core_tests PRIVATE
     TELAR_TEST_PLUGIN_DIR="${TELAR_TEST_PLUGIN_DIR}"
     TELAR_TEST_BROKEN_DIR="${TELAR_TEST_BROKEN_DIR}"
-    TELAR_PLUGIN_BUILD_DIR="${TELAR_PLUGIN_BUILD_DIR}"
     TELAR_CLI_PATH="$<TARGET_FILE:telar-cli>")
 add_dependencies(telar_core_tests ${TELAR_TEST_PLUGIN_TARGETS} broken_not_a_plugin telar-cli)
 telar_target_defaults(telar_core_tests)

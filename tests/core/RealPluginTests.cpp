@@ -11,10 +11,15 @@
 using namespace telar;
 
 namespace {
+/// The build tree's plugin folder: the first of the default folders.
+const QString& buildFolder() {
+    static const QString f = PluginRegistry::defaultFolders().value(0);
+    return f;
+}
 const PluginRegistry& realRegistry() {
     static PluginRegistry* reg = [] {
         auto* r = new PluginRegistry;
-        r->scanFolder(QStringLiteral(TELAR_PLUGIN_BUILD_DIR));
+        r->scanFolder(buildFolder());
         return r;
     }();
     return *reg;
@@ -24,7 +29,7 @@ const PluginRegistry& realRegistry() {
 TEST(RealPlugins, AllLoad) {
     const PluginRegistry& reg = realRegistry();
     if (reg.scenes().isEmpty() && reg.failures().isEmpty())
-        GTEST_SKIP() << "no plugins built in " << TELAR_PLUGIN_BUILD_DIR;
+        GTEST_SKIP() << "no plugins built in " << buildFolder().toStdString();
     for (const PluginFailure& f : reg.failures())
         ADD_FAILURE() << f.file.toStdString() << ": " << f.reason.toStdString();
 }
@@ -32,7 +37,7 @@ TEST(RealPlugins, AllLoad) {
 TEST(RealPlugins, EverySceneRoundTripsAndRuns) {
     const PluginRegistry& reg = realRegistry();
     if (reg.scenes().isEmpty())
-        GTEST_SKIP() << "no scene plugins built in " << TELAR_PLUGIN_BUILD_DIR;
+        GTEST_SKIP() << "no scene plugins built in " << buildFolder().toStdString();
     for (const PluginInfo& info : reg.scenes()) {
         SCOPED_TRACE(info.id.toStdString());
         SceneDescription d;
