@@ -20,7 +20,7 @@ int runExport(const std::vector<std::string>& args);
 
 std::string extraUsage() {
     return "  plugins [--json]\n"
-           "  schema ID\n"
+           "  schema ID [--json]\n"
            "  new SCENE_ID -o FILE\n"
            "  run SCENE_ID|FILE [--duration S] [--fps F] [--record REC] [--set KEY=VALUE]...\n"
            "          [--action T:ID[:on|off]]... [--json]\n"

@@ -11,7 +11,10 @@ namespace telar {
 
 class PluginRegistry;
 
-/// Summary figures of a run (telar-cli run, tests).
+/// Summary figures of a run (telar-cli run, tests). steps counts dt steps (each is
+/// `substeps` physics steps); wall is the seconds spent inside step(); maxStrain is the
+/// largest structural strain seen after any dt since the last (re)build; maxPenetration the
+/// deepest collider penetration left over the run (or now); lowestY/highestY are now.
 struct RunSummary {
     std::size_t particles = 0;
     std::uint64_t steps = 0;
