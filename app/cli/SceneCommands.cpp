@@ -254,7 +254,10 @@ namespace {
 /// A scene id or a .telar file.
 SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStringList* warnings) {
     const QFileInfo fi(what);
-    if (fi.exists() || what.endsWith(QLatin1String(".telar")) || what.contains(QLatin1Char('/'))) {
+    const bool looksLikeFile =
+        what.endsWith(QLatin1String(".telar")) || what.contains(QLatin1Char('/'));
+    // A scene id wins over a file of the same name in the current folder.
+    if (looksLikeFile || (fi.exists() && !reg.scene(what))) {
         const SceneFile::ReadResult r = SceneFile::read(what, reg);
         if (!r.ok)
             usageError(r.error +

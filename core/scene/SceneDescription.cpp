@@ -146,8 +146,7 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
         const double d = v.toDouble();
         if (!isNumber(v) || !std::isfinite(d) || std::floor(d) != d)
             return setErr(error, tr("%1: %2 is not a whole number (1 to %3)")
-                                     .arg(name, describe(v))
-                                     .arg(kMaxSubsteps));
+                                     .arg(name, describe(v), QString::number(kMaxSubsteps)));
         if (d < 1 || d > kMaxSubsteps)
             return setErr(
                 error, tr("%1: %2 is out of range (1 to %3)").arg(name, num(d)).arg(kMaxSubsteps));

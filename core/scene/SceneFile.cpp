@@ -172,14 +172,12 @@ struct Reader {
         const int major = text.section(QLatin1Char('.'), 0, 0).toInt(&ok);
         if (!ok || major < 0)
             return fail(QStringLiteral("version"), tr("\"%1\" is not a version like \"%2.%3\"")
-                                                       .arg(text)
-                                                       .arg(kFormatMajor)
-                                                       .arg(kFormatMinor));
+                                                       .arg(text, QString::number(kFormatMajor),
+                                                            QString::number(kFormatMinor)));
         if (major > kFormatMajor)
             return fail(QString(), tr("written by a newer Telar (scene format %1; this build reads "
                                       "format %2.x): update Telar to open it")
-                                       .arg(text)
-                                       .arg(kFormatMajor));
+                                       .arg(text, QString::number(kFormatMajor)));
         if (major < 1)
             return fail(QStringLiteral("version"),
                         tr("\"%1\" is not a known scene format version").arg(text));
@@ -384,9 +382,7 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     ReadResult r;
     if (bytes.size() > kMaxFileBytes) {
         r.error = tr("%1: file too large (%2 bytes; a scene file is at most %3)")
-                      .arg(name)
-                      .arg(bytes.size())
-                      .arg(kMaxFileBytes);
+                      .arg(name, QString::number(bytes.size()), QString::number(kMaxFileBytes));
         return r;
     }
     QJsonParseError pe;
@@ -394,8 +390,8 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     if (pe.error != QJsonParseError::NoError) {
         int line = 1, col = 1;
         lineColumn(bytes, pe.offset, &line, &col);
-        r.error =
-            QStringLiteral("%1:%2:%3: %4").arg(name).arg(line).arg(col).arg(parseErrorText(pe));
+        r.error = QStringLiteral("%1:%2:%3: %4")
+                      .arg(name, QString::number(line), QString::number(col), parseErrorText(pe));
         return r;
     }
     if (!doc.isObject()) {

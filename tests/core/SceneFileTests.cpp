@@ -411,7 +411,21 @@ TEST(SceneFile, ReadErrorsNameTheFile) {
 TEST(SceneFile, MutatedInputsNeverCrash) {
     // A small in-test fuzzer (the real one lives with the recording tests): flips, cuts and
     // splices of a valid file must each give either a description or one error line.
-    const QByteArray good = SceneFile::serialize(defaults(), testRegistry());
+    // Start from a file with unknown keys of awkward shapes (dots, brackets, empty).
+    QJsonObject seed =
+        QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
+    seed["a.b"] = 1;
+    seed["a"] = QJsonObject{{"c", 2}};
+    seed["forces[0]"] = 3;
+    seed[""] = "empty";
+    QJsonObject sc = seed["scene"].toObject();
+    QJsonObject vals = sc["values"].toObject();
+    vals["x[1]"] = 4;
+    vals["width.z"] = 5;
+    sc["values"] = vals;
+    seed["scene"] = sc;
+    const QByteArray good = QJsonDocument(seed).toJson();
+    ASSERT_TRUE(parse(good).ok) << msg(parse(good));
     std::mt19937 rng(1234);
     const char pieces[] = "{}[]\",:0123456789.eE-+ tfnul\\\n";
     int ok = 0, bad = 0;
@@ -443,6 +457,11 @@ TEST(SceneFile, MutatedInputsNeverCrash) {
             QString e;
             SceneDescription d = r.description;
             EXPECT_TRUE(validateDescription(testRegistry(), &d, &e)) << e.toStdString();
+            // What it writes reads back and writes the same bytes again (a fixed point).
+            const QByteArray again = SceneFile::serialize(r.description, testRegistry());
+            const auto r2 = parse(again);
+            ASSERT_TRUE(r2.ok) << msg(r2) << "\n" << again.toStdString();
+            EXPECT_EQ(SceneFile::serialize(r2.description, testRegistry()), again);
         } else {
             ++bad;
             EXPECT_FALSE(r.error.isEmpty());
