@@ -30,7 +30,9 @@ struct ForceRef {
 
 /// Per-scene logic called by the runner between physics steps: moves pins, switches
 /// wind, releases strips, steers the sphere. It should (re)apply its state in update()
-/// every step, so that a rebuilt force list picks it up again.
+/// every step, so that a rebuilt force list picks it up again. Never keep pointers to the
+/// World's forces between calls: the runner replaces a force object when it is edited,
+/// enabled or disabled (look them up by kind() each time; the active flag is carried over).
 class SceneController {
 public:
     virtual ~SceneController() = default;
