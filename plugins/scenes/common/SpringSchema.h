@@ -9,9 +9,11 @@
 
 namespace telar::scenes {
 
+/// Defaults tuned for flag fabric on a ~0.08 m grid: taut in the wind (strain < 5 %) and
+/// soft in bending so that ripples run down the flag.
 struct SpringDefaults {
-    physics::SpringParams structural{400.0, 0.08};
-    physics::SpringParams bend{20.0, 0.005};
+    physics::SpringParams structural{400.0, 0.04};
+    physics::SpringParams bend{4.0, 0.002};
     physics::SpringParams shear{150.0, 0.03};
 };
 

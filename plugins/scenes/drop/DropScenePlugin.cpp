@@ -221,7 +221,7 @@ SceneInstance DropScenePlugin::build(const ParamValues& v) const {
     look.skyTop = QStringLiteral("#8fa9c4");
     look.skyBottom = QStringLiteral("#eef2f6");
     const double reach = std::max(sx, sz);
-    look.camera.position = physics::Vec3(1.3 * reach, floorY + 0.9 * h + 0.4, 1.7 * reach);
+    look.camera.position = physics::Vec3(1.1 * reach, floorY + 0.8 * h + 0.4, 1.45 * reach);
     look.camera.target = physics::Vec3(0.0, floorY + 0.35 * h, 0.0);
     look.camera.fovDegrees = 45.0;
 

@@ -134,10 +134,12 @@ SceneInstance FlagScenePlugin::build(const ParamValues& v) const {
     look.cloths.push_back(cl);
     look.skyTop = QStringLiteral("#4f8fd0");
     look.skyBottom = QStringLiteral("#dcebf7");
-    // Three-quarter view from downwind-left, the whole flying flag and the pole top in frame.
+    // Three-quarter view from the front and a little downwind: the whole flying flag and
+    // the top of the pole in frame, the ground below.
     const double top = rig.topHeight();
-    look.camera.position = physics::Vec3(0.6 * rig.length + 1.6, top - 0.4, 2.2 + 2.2 * rig.length);
-    look.camera.target = physics::Vec3(0.5 * rig.length, top - 0.6 * rig.height, 0.0);
+    look.camera.position =
+        physics::Vec3(1.2 * rig.length, top - 0.9 * rig.height, 1.2 + 2.0 * rig.length);
+    look.camera.target = physics::Vec3(0.55 * rig.length, top - 0.6 * rig.height, 0.0);
     look.camera.fovDegrees = 45.0;
 
     inst.world->finalize();
