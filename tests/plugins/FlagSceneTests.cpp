@@ -111,3 +111,44 @@ TEST(FlagScene, HealthyForTenSecondsAtDefaults) {
     ASSERT_TRUE(ok) << (r.issue() ? r.issue()->message() : std::string());
     EXPECT_LT(r.world().maxStrain(), 0.2);
 }
+
+TEST(FlagScene, CutWindSurvivesARebuiltWindForce) {
+    SceneRun r(QStringLiteral("flag"));
+    ASSERT_TRUE(r.advanceTo(5.0));
+    r.action(QStringLiteral("cut-wind"), true);
+    ASSERT_TRUE(r.step());
+    QString error;
+    // A live edit replaces the wind force with a fresh one (active by default)...
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("force.2.velocity"), QVariantList{9.0, 0.0, 0.0},
+                                    &error))
+        << error.toStdString();
+    ASSERT_TRUE(r.step());
+    auto* wind = r.findForce<physics::WindForce>();
+    ASSERT_NE(wind, nullptr);
+    EXPECT_DOUBLE_EQ(wind->params().velocity.x(), 9.0);
+    EXPECT_FALSE(wind->isActive()) << "...and the controller switches it off again";
+    EXPECT_GT(r.time(), 5.0) << "live: no rebuild";
+    r.action(QStringLiteral("cut-wind"), false);
+    ASSERT_TRUE(r.step());
+    EXPECT_TRUE(r.findForce<physics::WindForce>()->isActive());
+}
+
+TEST(FlagScene, SpringsAndMassAreLive) {
+    SceneRun r(QStringLiteral("flag"));
+    ASSERT_TRUE(r.advanceTo(1.0));
+    QString error;
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 800.0, &error))
+        << error.toStdString();
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.4, &error))
+        << error.toStdString();
+    EXPECT_GE(r.time(), 1.0) << "applied without a rebuild";
+    const auto& springs = r.world().springs();
+    for (std::size_t s = 0; s < springs.size(); ++s)
+        if (springs.kind(s) == physics::SpringKind::Structural) {
+            ASSERT_DOUBLE_EQ(springs.stiffness(s), 800.0);
+        }
+    const physics::Index free = r.cloth().global(10, 5);
+    EXPECT_DOUBLE_EQ(r.world().state().invMass[free], r.cloth().count() / 0.4);
+    EXPECT_TRUE(r.world().state().isPinned(r.cloth().global(0, 0))) << "pins stay pinned";
+    ASSERT_TRUE(r.advanceTo(2.0));
+}

@@ -8,6 +8,7 @@
 #include "plugin/SceneLook.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,11 @@ struct FlagRig {
     QString poleColor = QStringLiteral("#d9d9d9");
     QString finialColor = QStringLiteral("#d4af37");
 
+    static std::string metres(double m) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2f m", m);
+        return buf;
+    }
     double spacing() const { return length / (columns - 1); }
     /// Rows of square cells closest to the height.
     int rows() const { return 1 + static_cast<int>(std::lround(height / spacing())); }
@@ -39,18 +45,22 @@ struct FlagRig {
     /// finial to look (and the pole as a collider to w); returns the cloth index. Throws
     /// std::invalid_argument with a readable message if the flag does not fit.
     int addTo(physics::World& w, SceneLook& look, int maxSide = 256) const {
+        // Messages name the scene keys (the flag and flags scenes share them).
         const int r = rows();
         if (r < 2 || r > maxSide)
             throw std::invalid_argument(
-                name + ": " + std::to_string(r) + " rows (height / spacing) are outside 2.." +
-                std::to_string(maxSide) + "; change the height or the columns");
+                "scene.height: " + name + " would have " + std::to_string(r) +
+                " rows (height / spacing), outside 2.." + std::to_string(maxSide) +
+                "; change the height or the columns");
         if (pins > r)
-            throw std::invalid_argument(name + ": " + std::to_string(pins) +
-                                        " pins do not fit on " + std::to_string(r) + " rows");
+            throw std::invalid_argument("scene.pins: " + std::to_string(pins) +
+                                        " pins do not fit on the " + std::to_string(r) +
+                                        " rows of " + name);
         const double drop = (r - 1) * spacing();
         if (drop > topHeight())
-            throw std::invalid_argument(name + ": the flag (" + std::to_string(drop) +
-                                        " m) is taller than its pole");
+            throw std::invalid_argument("scene.height: " + name + " (" + metres(drop) +
+                                        ") is taller than its pole allows (" + metres(topHeight()) +
+                                        " up to its top edge)");
         physics::ClothBuilder b;
         b.name = name;
         b.width = columns;

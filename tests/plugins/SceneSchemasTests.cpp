@@ -1,0 +1,69 @@
+// What every scene of plugins-a promises besides its physics: a complete, documented
+// schema whose defaults build, a look matching the world, sane default settings.
+#include "SceneHarness.h"
+
+#include <gtest/gtest.h>
+
+using namespace telar;
+
+namespace {
+const char* const kScenes[] = {"flag", "flags", "drop"};
+}
+
+TEST(SceneSchemas, DefaultsValidateAndEveryParameterIsLabelledAndGrouped) {
+    for (const char* id : kScenes) {
+        const ScenePlugin* p = test::plugins().scene(QLatin1String(id));
+        ASSERT_NE(p, nullptr) << id;
+        const ParamSchema s = p->schema();
+        ParamValues out;
+        EXPECT_FALSE(s.validateAll(s.defaults(), &out).has_value()) << id;
+        for (const ParamSpec& spec : s.specs()) {
+            EXPECT_FALSE(spec.label.isEmpty()) << id << "." << spec.key.toStdString();
+            EXPECT_FALSE(spec.group.isEmpty()) << id << "." << spec.key.toStdString();
+            if (spec.type == ParamType::Int && spec.key == QLatin1String("columns")) {
+                EXPECT_EQ(spec.maximum, 256.0) << id;
+            }
+        }
+        for (const char* key :
+             {"columns", "totalMass", "structuralStiffness", "bendDamping", "shearStiffness"})
+            EXPECT_NE(s.find(QLatin1String(key)), nullptr) << id << " has " << key;
+        const PluginInfo* info = test::plugins().info(QStringLiteral("scene"), QLatin1String(id));
+        ASSERT_NE(info, nullptr);
+        EXPECT_EQ(info->name, p->name());
+    }
+}
+
+TEST(SceneSchemas, LookMatchesTheWorldAndTheCameraSeesTheCloth) {
+    for (const char* id : kScenes) {
+        test::SceneRun r{QString::fromLatin1(id)};
+        EXPECT_EQ(r.look().cloths.size(), r.world().cloths().size()) << id;
+        EXPECT_EQ(r.look().bodies.size(), r.world().bodies().size()) << id;
+        // The camera looks towards the cloth: the centroid is within 25° of the view axis.
+        physics::Vec3 c = physics::Vec3::Zero();
+        for (const auto& x : r.world().state().x)
+            c += x;
+        c /= static_cast<double>(r.world().state().size());
+        const physics::Vec3 view = (r.look().camera.target - r.look().camera.position).normalized();
+        const physics::Vec3 toCloth = (c - r.look().camera.position).normalized();
+        EXPECT_GT(view.dot(toCloth), std::cos(25.0 * 3.14159265 / 180.0)) << id;
+        EXPECT_GT(r.look().camera.position.y(), 0.0) << id << ": camera above the ground";
+    }
+}
+
+TEST(SceneSchemas, DefaultSimulationIsRk4WithSubsteps) {
+    for (const char* id : kScenes) {
+        const SimulationSettings s = test::plugins().scene(QLatin1String(id))->defaultSimulation();
+        EXPECT_EQ(s.integrator, QStringLiteral("rk4")) << id;
+        EXPECT_LE(s.dt / s.substeps, 1.0 / 1000.0) << id;
+    }
+}
+
+TEST(SceneSchemas, ARebuildParameterRebuildsTheScene) {
+    test::SceneRun r(QStringLiteral("flag"));
+    ASSERT_TRUE(r.advanceTo(0.5));
+    QString error;
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.columns"), 12, &error))
+        << error.toStdString();
+    EXPECT_EQ(r.cloth().width, 12);
+    EXPECT_LT(r.time(), 1e-9) << "rebuilt from the start";
+}
