@@ -9,6 +9,9 @@
 
 namespace telar {
 
+/// Texture orientation: the image's top-left pixel is uv (0, 0), i.e. grid particle (0, 0)
+/// (Cloth::uvs: u along i, v along j, v growing down the image). A flag's particle (0, 0)
+/// is its top corner at the pole, so the image shows upright on the side facing +z.
 struct ClothLook {
     QString texture; ///< Qt resource (":/scenes/flag/spain.png") or file path; "" = colour
     QString color = "#d0d0d0"; ///< used when there is no texture, and as tint

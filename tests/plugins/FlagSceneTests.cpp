@@ -152,3 +152,22 @@ TEST(FlagScene, SpringsAndMassAreLive) {
     EXPECT_TRUE(r.world().state().isPinned(r.cloth().global(0, 0))) << "pins stay pinned";
     ASSERT_TRUE(r.advanceTo(2.0));
 }
+
+TEST(FlagScene, SameSeedSameFlightOtherSeedOtherGusts) {
+    auto run = [](quint64 seed) {
+        SimulationSettings sim = test::plugins().scene("flag")->defaultSimulation();
+        sim.seed = seed;
+        SceneRun r(QStringLiteral("flag"), {}, sim);
+        r.advanceTo(2.0);
+        return r.world().state().x;
+    };
+    const auto a = run(1), b = run(1), c = run(2);
+    ASSERT_EQ(a.size(), b.size());
+    double diffAB = 0.0, diffAC = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        diffAB = std::max(diffAB, (a[i] - b[i]).norm());
+        diffAC = std::max(diffAC, (a[i] - c[i]).norm());
+    }
+    EXPECT_EQ(diffAB, 0.0) << "bit for bit";
+    EXPECT_GT(diffAC, 1e-3) << "the seed drives the gusts and turbulence";
+}
