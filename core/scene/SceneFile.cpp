@@ -163,24 +163,21 @@ struct Reader {
         else if (v.isDouble())
             text = QString::number(v.toDouble());
         else if (v.isUndefined())
-            return fail(QStringLiteral("version"), tr("missing (expected e.g. \"%1.%2\")")
-                                                       .arg(kFormatMajor)
-                                                       .arg(kFormatMinor));
+            return fail(
+                QStringLiteral("version"),
+                tr("missing (expected e.g. \"%1.%2\")").arg(kFormatMajor).arg(kFormatMinor));
         else
             return fail(QStringLiteral("version"), tr("%1 is not a version").arg(jsonType(v)));
         bool ok = false;
         const int major = text.section(QLatin1Char('.'), 0, 0).toInt(&ok);
         if (!ok || major < 0)
-            return fail(QStringLiteral("version"),
-                        tr("\"%1\" is not a version like \"%2.%3\"")
-                            .arg(text)
-                            .arg(kFormatMajor)
-                            .arg(kFormatMinor));
+            return fail(QStringLiteral("version"), tr("\"%1\" is not a version like \"%2.%3\"")
+                                                       .arg(text, QString::number(kFormatMajor),
+                                                            QString::number(kFormatMinor)));
         if (major > kFormatMajor)
             return fail(QString(), tr("written by a newer Telar (scene format %1; this build reads "
                                       "format %2.x): update Telar to open it")
-                                       .arg(text)
-                                       .arg(kFormatMajor));
+                                       .arg(text, QString::number(kFormatMajor)));
         if (major < 1)
             return fail(QStringLiteral("version"),
                         tr("\"%1\" is not a known scene format version").arg(text));
@@ -385,9 +382,7 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     ReadResult r;
     if (bytes.size() > kMaxFileBytes) {
         r.error = tr("%1: file too large (%2 bytes; a scene file is at most %3)")
-                      .arg(name)
-                      .arg(bytes.size())
-                      .arg(kMaxFileBytes);
+                      .arg(name, QString::number(bytes.size()), QString::number(kMaxFileBytes));
         return r;
     }
     QJsonParseError pe;
@@ -395,7 +390,8 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     if (pe.error != QJsonParseError::NoError) {
         int line = 1, col = 1;
         lineColumn(bytes, pe.offset, &line, &col);
-        r.error = QStringLiteral("%1:%2:%3: %4").arg(name).arg(line).arg(col).arg(parseErrorText(pe));
+        r.error = QStringLiteral("%1:%2:%3: %4")
+                      .arg(name, QString::number(line), QString::number(col), parseErrorText(pe));
         return r;
     }
     if (!doc.isObject()) {
@@ -419,9 +415,9 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     const QJsonValue app = root.value(QStringLiteral("app"));
     if (!app.isUndefined() && !app.isString())
         r.warnings << tr("%1: app: %2 is not a version string (ignored)").arg(name, jsonType(app));
-    static const QStringList known = {QStringLiteral("format"),     QStringLiteral("version"),
-                                      QStringLiteral("app"),        QStringLiteral("scene"),
-                                      QStringLiteral("forces"),     QStringLiteral("simulation"),
+    static const QStringList known = {QStringLiteral("format"), QStringLiteral("version"),
+                                      QStringLiteral("app"),    QStringLiteral("scene"),
+                                      QStringLiteral("forces"), QStringLiteral("simulation"),
                                       QStringLiteral("camera")};
     for (auto it = root.begin(); it != root.end(); ++it)
         if (!known.contains(it.key()))
@@ -489,10 +485,11 @@ QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
         QString version = f.version;
         if (const PluginInfo* i = reg.info(QStringLiteral("force"), f.id))
             version = i->version;
-        forces.append(QJsonObject{{QStringLiteral("id"), f.id},
-                                  {QStringLiteral("version"), version},
-                                  {QStringLiteral("enabled"), f.enabled},
-                                  {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
+        forces.append(
+            QJsonObject{{QStringLiteral("id"), f.id},
+                        {QStringLiteral("version"), version},
+                        {QStringLiteral("enabled"), f.enabled},
+                        {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
     }
     root[QStringLiteral("forces")] = forces;
     root[QStringLiteral("simulation")] =
@@ -517,14 +514,19 @@ bool write(const QString& path, const SceneDescription& d, const PluginRegistry&
     // Only ever replace the file atomically: never write in place, even where the
     // folder does not allow a temporary file beside it.
     f.setDirectWriteFallback(false);
-    if (!f.open(QIODevice::WriteOnly)) {
+    // Unbuffered: a buffered QSaveFile flushes at commit() and (Qt 6.4) commits a file cut
+    // short by a partial write (file-size limit, full disk). Unbuffered, write() reports it.
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
         if (error)
             *error = tr("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
     if (f.write(bytes) != bytes.size()) {
         if (error)
-            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
+            *error = tr("%1: cannot write: %2")
+                         .arg(path, f.error() == QFileDevice::NoError ? tr("short write (disk full "
+                                                                           "or file too large)")
+                                                                      : f.errorString());
         f.cancelWriting();
         return false;
     }

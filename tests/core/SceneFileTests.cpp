@@ -6,6 +6,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sys/resource.h>
@@ -43,8 +45,8 @@ SceneFile::ReadResult parse(const QByteArray& b) {
 
 /// The JSON of the defaults with one member replaced by path (a.b.c, arrays by index).
 QByteArray withValue(const QStringList& path, const QJsonValue& v) {
-    QJsonObject root = QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry()))
-                           .object();
+    QJsonObject root =
+        QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
     std::function<QJsonValue(QJsonValue, int)> set = [&](QJsonValue node, int k) -> QJsonValue {
         if (k == path.size())
             return v;
@@ -77,7 +79,7 @@ TEST(SceneFile, DefaultDescriptionHasPluginDefaults) {
     EXPECT_EQ(d.values.value("height").toInt(), 5);
     ASSERT_EQ(d.forces.size(), 2);
     EXPECT_EQ(d.forces[0].id, "test-push");
-    EXPECT_EQ(d.forces[1].values.value("gusts").toBool(), false); // the scene's override
+    EXPECT_EQ(d.forces[1].values.value("gusts").toBool(), false);       // the scene's override
     EXPECT_EQ(d.forces[1].values.value("velocity").toList().size(), 3); // filled default
     EXPECT_EQ(d.simulation.dt, 0.005);
     EXPECT_EQ(d.simulation.substeps, 2);
@@ -144,7 +146,9 @@ TEST(SceneFile, WritesTheDocumentedLayout) {
 TEST(SceneFile, MissingKeysTakeDefaults) {
     const auto r = parse(minimal());
     ASSERT_TRUE(r.ok) << msg(r);
-    EXPECT_TRUE(r.description == defaults());
+    SceneDescription expected = defaults();
+    expected.sceneVersion.clear(); // the file did not say which version wrote it
+    EXPECT_TRUE(r.description == expected);
     const auto r2 = parse(minimal(", \"forces\": [], \"simulation\": {\"dt\": 0.01}"));
     ASSERT_TRUE(r2.ok) << msg(r2);
     EXPECT_TRUE(r2.description.forces.isEmpty()); // an empty list is kept empty
@@ -171,8 +175,8 @@ TEST(SceneFile, SyntaxErrorsGiveLineAndColumn) {
 
 TEST(SceneFile, TruncatedJsonIsAnErrorAtTheEnd) {
     const QByteArray full = SceneFile::serialize(defaults(), testRegistry());
-    for (qsizetype cut : {qsizetype(0), qsizetype(1), full.size() / 3, full.size() / 2,
-                          full.size() - 3}) {
+    for (qsizetype cut :
+         {qsizetype(0), qsizetype(1), full.size() / 3, full.size() / 2, full.size() - 3}) {
         const auto r = parse(full.left(cut));
         ASSERT_FALSE(r.ok) << cut;
         EXPECT_TRUE(QRegularExpression("^flag\\.telar:\\d+:\\d+: ").match(r.error).hasMatch())
@@ -184,8 +188,8 @@ TEST(SceneFile, NotASceneFile) {
     EXPECT_TRUE(parse("[1, 2]").error.contains("not a Telar scene file"));
     EXPECT_TRUE(parse("{}").error.contains("telar-scene"));
     EXPECT_TRUE(parse("{\"format\": \"other\"}").error.contains("format"));
-    EXPECT_TRUE(parse("{\"format\": \"telar-scene\", \"version\": \"1.0\"}").error.contains(
-        "scene: missing"));
+    EXPECT_TRUE(parse("{\"format\": \"telar-scene\", \"version\": \"1.0\"}")
+                    .error.contains("scene: missing"));
 }
 
 TEST(SceneFile, WrongTypesNameTheJsonPath) {
@@ -221,16 +225,16 @@ TEST(SceneFile, WrongTypesNameTheJsonPath) {
 
 TEST(SceneFile, NonFiniteNumbersAreRefused) {
     // JSON has no NaN literal; numbers too large for a double are the way in.
-    auto r = parse(withValue({"scene", "values", "size"}, QJsonValue(1.0)).replace(
-        "\"size\": 1", "\"size\": 1e999"));
+    auto r = parse(withValue({"scene", "values", "size"}, QJsonValue(1.0))
+                       .replace("\"size\": 1", "\"size\": 1e999"));
     EXPECT_FALSE(r.ok);
     r = parse(minimal(", \"simulation\": {\"dt\": 1e999}"));
     EXPECT_FALSE(r.ok);
     EXPECT_FALSE(r.error.isEmpty());
     // Through the API: NaN and infinities never get past validation.
-    for (double bad : {std::numeric_limits<double>::quiet_NaN(),
-                       std::numeric_limits<double>::infinity(),
-                       -std::numeric_limits<double>::infinity()}) {
+    for (double bad :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()}) {
         SceneDescription d = defaults();
         d.values["size"] = bad;
         QString e;
@@ -323,7 +327,8 @@ TEST(SceneFile, UnknownKeysAreKeptAndWarned) {
     for (const char* p : {"futureFeature", "scene.values.sparkle", "scene.note",
                           "forces[1].values.swirl", "simulation.gpu"}) {
         EXPECT_TRUE(r.description.unknown.contains(p)) << p;
-        EXPECT_TRUE(r.warnings.join("\n").contains(QStringLiteral("flag.telar: %1: unknown").arg(p)))
+        EXPECT_TRUE(
+            r.warnings.join("\n").contains(QStringLiteral("flag.telar: %1: unknown").arg(p)))
             << p;
     }
     EXPECT_FALSE(r.description.values.contains("sparkle")); // not handed to the plugin
@@ -406,7 +411,21 @@ TEST(SceneFile, ReadErrorsNameTheFile) {
 TEST(SceneFile, MutatedInputsNeverCrash) {
     // A small in-test fuzzer (the real one lives with the recording tests): flips, cuts and
     // splices of a valid file must each give either a description or one error line.
-    const QByteArray good = SceneFile::serialize(defaults(), testRegistry());
+    // Start from a file with unknown keys of awkward shapes (dots, brackets, empty).
+    QJsonObject seed =
+        QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
+    seed["a.b"] = 1;
+    seed["a"] = QJsonObject{{"c", 2}};
+    seed["forces[0]"] = 3;
+    seed[""] = "empty";
+    QJsonObject sc = seed["scene"].toObject();
+    QJsonObject vals = sc["values"].toObject();
+    vals["x[1]"] = 4;
+    vals["width.z"] = 5;
+    sc["values"] = vals;
+    seed["scene"] = sc;
+    const QByteArray good = QJsonDocument(seed).toJson();
+    ASSERT_TRUE(parse(good).ok) << msg(parse(good));
     std::mt19937 rng(1234);
     const char pieces[] = "{}[]\",:0123456789.eE-+ tfnul\\\n";
     int ok = 0, bad = 0;
@@ -438,6 +457,11 @@ TEST(SceneFile, MutatedInputsNeverCrash) {
             QString e;
             SceneDescription d = r.description;
             EXPECT_TRUE(validateDescription(testRegistry(), &d, &e)) << e.toStdString();
+            // What it writes reads back and writes the same bytes again (a fixed point).
+            const QByteArray again = SceneFile::serialize(r.description, testRegistry());
+            const auto r2 = parse(again);
+            ASSERT_TRUE(r2.ok) << msg(r2) << "\n" << again.toStdString();
+            EXPECT_EQ(SceneFile::serialize(r2.description, testRegistry()), again);
         } else {
             ++bad;
             EXPECT_FALSE(r.error.isEmpty());
