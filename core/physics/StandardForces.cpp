@@ -126,8 +126,11 @@ double WindForce::gustFactor(int cloth, double t) const {
 
 Vec3 WindForce::windAt(int cloth, double t) const {
     double ramp = 1.0;
-    if (p_.rampTime > 0.0 && t < p_.rampTime) {
-        const double u = std::max(0.0, t / p_.rampTime);
+    const double since = t - p_.rampStart;
+    if (since < 0.0) {
+        ramp = 0.0;
+    } else if (p_.rampTime > 0.0 && since < p_.rampTime) {
+        const double u = since / p_.rampTime;
         ramp = u * u * (3.0 - 2.0 * u);
     }
     Vec3 w = p_.velocity * (ramp * gustFactor(cloth, t));

@@ -90,6 +90,8 @@ public:
         double normalCoeff = 0.6;      ///< c_n, kg/m³ (≈ ½ ρ_air C_d)
         double tangentCoeff = 0.02;    ///< c_t, kg/m²/s... (skin friction)
         double rampTime = 2.0;         ///< s to reach full speed (0 = at once)
+        double rampStart = 0.0;        ///< s, when the ramp begins: calm before (scenes that
+                                       ///< switch the wind on later move it)
         bool gusts = true;
         double gustMeanInterval = 3.0; ///< mean time between lulls, s
         double gustDuration = 0.8;     ///< mean lull length, s

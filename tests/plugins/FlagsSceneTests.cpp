@@ -88,7 +88,7 @@ TEST(FlagsScene, ToggleWindSwitchesTheWindOffAndOn) {
     r.action(QStringLiteral("toggle-wind"), false);
     const double calm = downwind(r, 0, 9.0, 10.0);
     r.action(QStringLiteral("toggle-wind"), true);
-    const double again = downwind(r, 0, 11.0, 13.0);
+    const double again = downwind(r, 0, 14.0, 15.0); // after the 3 s ramp from calm
     ASSERT_TRUE(r.issue() == std::nullopt);
     std::printf("free edge downwind of the pole: flying %.3f, calm %.3f, again %.3f m\n", flying,
                 calm, again);
@@ -102,6 +102,22 @@ TEST(FlagsScene, WindAtStartOffKeepsTheFlagsHanging) {
                {{QStringLiteral("windAtStart"), false}, {QStringLiteral("flagCount"), 1}});
     ASSERT_TRUE(r.advanceTo(5.0));
     EXPECT_LT(r.columnMean(0, r.cloth(0).width - 1).x(), 0.6);
+}
+
+TEST(FlagsScene, SwitchingTheWindOnRampsItUpFromCalm) {
+    SceneRun r(QStringLiteral("flags"),
+               {{QStringLiteral("windAtStart"), false}, {QStringLiteral("flagCount"), 1}});
+    ASSERT_TRUE(r.advanceTo(4.0));
+    r.action(QStringLiteral("toggle-wind"), true);
+    ASSERT_TRUE(r.step());
+    const auto* wind = r.findForce<physics::WindForce>();
+    ASSERT_TRUE(wind->isActive());
+    const double full = wind->params().velocity.norm();
+    const double ramp = wind->params().rampTime;
+    EXPECT_LT(wind->windAt(0, 4.0 + 0.1 * ramp).norm(), 0.2 * full) << "still nearly calm";
+    EXPECT_GT(wind->windAt(0, 4.0 + 0.6 * ramp).norm(), 0.4 * full) << "growing";
+    const double flying = downwind(r, 0, 4.0 + ramp + 2.0, 4.0 + ramp + 3.0);
+    EXPECT_GT(flying, 0.9) << "and flying once ramped up";
 }
 
 TEST(FlagsScene, HealthyForTenSecondsAtDefaults) {

@@ -119,4 +119,11 @@ TEST(ForcePlugins, WindGustsFollowTheSeed) {
     EXPECT_NEAR(w->windAt(0, 0.0).norm(), 0.0, 1e-12);
     EXPECT_NEAR(w->windAt(0, 1.0).x(), 2.5, 1e-12);
     EXPECT_NEAR(w->windAt(0, 3.0).x(), 5.0, 1e-12);
+    // A later ramp start (a scene switching the wind on at 5 s): calm before, same ramp after.
+    physics::WindForce::Params p = w->params();
+    p.rampStart = 5.0;
+    w->setParams(p);
+    EXPECT_EQ(w->windAt(0, 4.0).norm(), 0.0);
+    EXPECT_NEAR(w->windAt(0, 6.0).x(), 2.5, 1e-12);
+    EXPECT_NEAR(w->windAt(0, 8.0).x(), 5.0, 1e-12);
 }

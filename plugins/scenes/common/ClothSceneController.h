@@ -2,6 +2,7 @@
 // Base of the cloth scenes' controllers: keeps the scene values and applies the live
 // edits every cloth scene shares (spring stiffness and damping, cloth mass).
 #include "SpringSchema.h"
+#include "physics/StandardForces.h"
 #include "plugin/ScenePlugin.h"
 
 namespace telar::scenes {

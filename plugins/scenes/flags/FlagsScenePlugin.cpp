@@ -83,7 +83,8 @@ QList<SceneAction> FlagsScenePlugin::actions() const {
     t.label = tr("Wind on/off");
     t.defaultKey = QStringLiteral("W");
     t.kind = SceneAction::Kind::Toggle;
-    t.tooltip = tr("Switches the wind on all the flags on and off.");
+    t.tooltip = tr("Switches the wind on all the flags off, or on again: it then grows from "
+                   "calm over its ramp-up time.");
     return {t};
 }
 
