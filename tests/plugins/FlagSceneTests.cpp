@@ -111,3 +111,63 @@ TEST(FlagScene, HealthyForTenSecondsAtDefaults) {
     ASSERT_TRUE(ok) << (r.issue() ? r.issue()->message() : std::string());
     EXPECT_LT(r.world().maxStrain(), 0.2);
 }
+
+TEST(FlagScene, CutWindSurvivesARebuiltWindForce) {
+    SceneRun r(QStringLiteral("flag"));
+    ASSERT_TRUE(r.advanceTo(5.0));
+    r.action(QStringLiteral("cut-wind"), true);
+    ASSERT_TRUE(r.step());
+    QString error;
+    // A live edit replaces the wind force with a fresh one (active by default)...
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("force.2.velocity"), QVariantList{9.0, 0.0, 0.0},
+                                    &error))
+        << error.toStdString();
+    ASSERT_TRUE(r.step());
+    auto* wind = r.findForce<physics::WindForce>();
+    ASSERT_NE(wind, nullptr);
+    EXPECT_DOUBLE_EQ(wind->params().velocity.x(), 9.0);
+    EXPECT_FALSE(wind->isActive()) << "...and the controller switches it off again";
+    EXPECT_GT(r.time(), 5.0) << "live: no rebuild";
+    r.action(QStringLiteral("cut-wind"), false);
+    ASSERT_TRUE(r.step());
+    EXPECT_TRUE(r.findForce<physics::WindForce>()->isActive());
+}
+
+TEST(FlagScene, SpringsAndMassAreLive) {
+    SceneRun r(QStringLiteral("flag"));
+    ASSERT_TRUE(r.advanceTo(1.0));
+    QString error;
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 800.0, &error))
+        << error.toStdString();
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.4, &error))
+        << error.toStdString();
+    EXPECT_GE(r.time(), 1.0) << "applied without a rebuild";
+    const auto& springs = r.world().springs();
+    for (std::size_t s = 0; s < springs.size(); ++s)
+        if (springs.kind(s) == physics::SpringKind::Structural) {
+            ASSERT_DOUBLE_EQ(springs.stiffness(s), 800.0);
+        }
+    const physics::Index free = r.cloth().global(10, 5);
+    EXPECT_DOUBLE_EQ(r.world().state().invMass[free], r.cloth().count() / 0.4);
+    EXPECT_TRUE(r.world().state().isPinned(r.cloth().global(0, 0))) << "pins stay pinned";
+    ASSERT_TRUE(r.advanceTo(2.0));
+}
+
+TEST(FlagScene, SameSeedSameFlightOtherSeedOtherGusts) {
+    auto run = [](quint64 seed) {
+        SimulationSettings sim = test::plugins().scene("flag")->defaultSimulation();
+        sim.seed = seed;
+        SceneRun r(QStringLiteral("flag"), {}, sim);
+        r.advanceTo(2.0);
+        return r.world().state().x;
+    };
+    const auto a = run(1), b = run(1), c = run(2);
+    ASSERT_EQ(a.size(), b.size());
+    double diffAB = 0.0, diffAC = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        diffAB = std::max(diffAB, (a[i] - b[i]).norm());
+        diffAC = std::max(diffAC, (a[i] - c[i]).norm());
+    }
+    EXPECT_EQ(diffAB, 0.0) << "bit for bit";
+    EXPECT_GT(diffAC, 1e-3) << "the seed drives the gusts and turbulence";
+}
