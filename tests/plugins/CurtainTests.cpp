@@ -7,7 +7,7 @@
 #include <cmath>
 
 using telar::physics::Vec3;
-using telar::test::SceneHarness;
+using telar::test::SceneRun;
 
 namespace {
 
@@ -19,11 +19,8 @@ telar::ParamValues smallCurtain() {
 } // namespace
 
 TEST(CurtainScene, StaysHealthyForTenSecondsAtDefaults) {
-    SceneHarness h(QStringLiteral("curtain"));
-    ASSERT_TRUE(h.ok()) << h.error().toStdString();
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
-    auto bad = h.runUntil(10.0);
-    ASSERT_FALSE(bad) << bad->message();
+    SceneRun h(QStringLiteral("curtain"));
+    ASSERT_TRUE(h.advanceTo(10.0)) << h.issue()->message();
     auto& w = h.world();
     double lowest = 1e9, highest = -1e9;
     for (const Vec3& x : w.state().x) {
@@ -45,12 +42,10 @@ TEST(CurtainScene, StaysHealthyForTenSecondsAtDefaults) {
 }
 
 TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
-    SceneHarness pushed(QStringLiteral("curtain")), still(QStringLiteral("curtain"));
-    ASSERT_TRUE(pushed.ok()) << pushed.error().toStdString();
-    ASSERT_TRUE(pushed.build(smallCurtain())) << pushed.error().toStdString();
-    ASSERT_TRUE(still.build(smallCurtain())) << still.error().toStdString();
-    ASSERT_FALSE(pushed.runUntil(1.0));
-    ASSERT_FALSE(still.runUntil(1.0));
+    SceneRun pushed(QStringLiteral("curtain"), smallCurtain());
+    SceneRun still(QStringLiteral("curtain"), smallCurtain());
+    ASSERT_TRUE(pushed.advanceTo(1.0));
+    ASSERT_TRUE(still.advanceTo(1.0));
     const Vec3 start = pushed.world().bodies()[0].x;
     // Drive it forward along the floor into the curtain's lower part.
     pushed.action(QStringLiteral("forward"), true);
@@ -58,8 +53,8 @@ TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
     double t = 1.0;
     while (pushed.world().bodies()[0].x.z() - 0.3 > -0.25 && t < 5.0) {
         t += 0.05;
-        ASSERT_FALSE(pushed.runUntil(t));
-        ASSERT_FALSE(still.runUntil(t));
+        ASSERT_TRUE(pushed.advanceTo(t));
+        ASSERT_TRUE(still.advanceTo(t));
     }
     const auto& b = pushed.world().bodies()[0];
     std::printf("sphere from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f) at t = %.2f s\n", start.x(),
@@ -90,15 +85,14 @@ TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
 }
 
 TEST(CurtainScene, UpLiftsTheSphereAndItFallsBackToTheFloor) {
-    SceneHarness h(QStringLiteral("curtain"));
-    ASSERT_TRUE(h.build(smallCurtain())) << h.error().toStdString();
-    ASSERT_FALSE(h.runUntil(0.5));
+    SceneRun h(QStringLiteral("curtain"), smallCurtain());
+    ASSERT_TRUE(h.advanceTo(0.5));
     const double y0 = h.world().bodies()[0].x.y();
     h.action(QStringLiteral("up"), true);
-    ASSERT_FALSE(h.runUntil(1.5));
+    ASSERT_TRUE(h.advanceTo(1.5));
     const double y1 = h.world().bodies()[0].x.y();
     h.action(QStringLiteral("up"), false);
-    ASSERT_FALSE(h.runUntil(4.0));
+    ASSERT_TRUE(h.advanceTo(4.0));
     const double y2 = h.world().bodies()[0].x.y();
     std::printf("sphere y: %.3f → %.3f (1 s of lift) → %.3f (2.5 s later)\n", y0, y1, y2);
     EXPECT_GT(y1, y0 + 0.4);
@@ -106,16 +100,15 @@ TEST(CurtainScene, UpLiftsTheSphereAndItFallsBackToTheFloor) {
 }
 
 TEST(CurtainScene, BackAndSidewaysMoveTheSphere) {
-    SceneHarness h(QStringLiteral("curtain"));
-    ASSERT_TRUE(h.build(smallCurtain())) << h.error().toStdString();
+    SceneRun h(QStringLiteral("curtain"), smallCurtain());
     const Vec3 x0 = h.world().bodies()[0].x;
     h.action(QStringLiteral("back"), true);
     h.action(QStringLiteral("right"), true);
-    ASSERT_FALSE(h.runUntil(1.0));
+    ASSERT_TRUE(h.advanceTo(1.0));
     const Vec3 x1 = h.world().bodies()[0].x;
     EXPECT_GT(x1.z() - x0.z(), 0.3);
     EXPECT_GT(x1.x() - x0.x(), 0.3);
     h.action(QStringLiteral("reset-sphere"), true);
-    ASSERT_FALSE(h.step());
+    ASSERT_TRUE(h.step());
     EXPECT_LT((h.world().bodies()[0].x - x0).norm(), 0.01);
 }

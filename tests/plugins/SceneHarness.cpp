@@ -1,50 +1,62 @@
 #include "SceneHarness.h"
 
-#include "scene/SceneDescription.h"
-
-#include <gtest/gtest.h>
+#include <stdexcept>
 
 namespace telar::test {
 
-const PluginRegistry& registry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry; // never freed: plugin code must outlive every test
-        r->scanFolder(QStringLiteral(TELAR_SCENE_TEST_PLUGIN_DIR));
+const PluginRegistry& plugins() {
+    static const PluginRegistry* reg = [] {
+        auto* r = new PluginRegistry; // lives to the end: plugins are never unloaded mid-test
+        r->scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
         return r;
     }();
     return *reg;
 }
 
-SceneHarness::SceneHarness(const QString& sceneId) : sceneId_(sceneId), runner_(registry()) {
-    if (!ok()) {
-        error_ = QStringLiteral("scene plugin '%1' not found in %2")
-                     .arg(sceneId, QStringLiteral(TELAR_SCENE_TEST_PLUGIN_DIR));
-        for (const PluginFailure& f : registry().failures())
-            error_ += QStringLiteral("\n  %1: %2").arg(f.file, f.reason);
-    }
-}
-
-bool SceneHarness::build(const ParamValues& values) {
+SceneRun::SceneRun(const QString& sceneId, const ParamValues& overrides,
+                   std::optional<SimulationSettings> sim)
+    : runner_(std::make_unique<Runner>(plugins())) {
     SceneDescription d;
-    if (!makeDefaultDescription(registry(), sceneId_, &d, &error_))
-        return false;
-    for (auto it = values.begin(); it != values.end(); ++it)
+    QString error;
+    if (!makeDefaultDescription(plugins(), sceneId, &d, &error))
+        throw std::invalid_argument(error.toStdString());
+    for (auto it = overrides.begin(); it != overrides.end(); ++it)
         d.values[it.key()] = it.value();
-    return runner_.load(d, &error_);
+    if (sim)
+        d.simulation = *sim;
+    if (!validateDescription(plugins(), &d, &error) || !runner_->load(d, &error))
+        throw std::invalid_argument(error.toStdString());
 }
 
-void SceneHarness::action(const QString& id, bool on) {
-    QString err;
-    if (!runner_.action(id, on, &err))
-        ADD_FAILURE() << err.toStdString();
+bool SceneRun::step() {
+    if (runner_->step())
+        return false;
+    physicsSteps_ += static_cast<std::uint64_t>(std::max(1, simulation().substeps));
+    return true;
 }
 
-physics::Vec3 clothCentroid(const physics::World& w, int c) {
-    const physics::Cloth& cl = w.cloths()[static_cast<std::size_t>(c)];
-    physics::Vec3 sum = physics::Vec3::Zero();
-    for (physics::Index k = 0; k < cl.count(); ++k)
-        sum += w.state().x[cl.first + k];
-    return sum / cl.count();
+bool SceneRun::advanceTo(double t) {
+    while (time() < t - 1e-9)
+        if (!step())
+            return false;
+    return true;
+}
+
+void SceneRun::action(const QString& id, bool on) {
+    QString error;
+    if (!runner_->action(id, on, &error))
+        throw std::invalid_argument(error.toStdString());
+}
+
+physics::Vec3 SceneRun::at(int c, int i, int j) const {
+    return runner_->world().state().x[cloth(c).global(i, j)];
+}
+
+physics::Vec3 SceneRun::columnMean(int c, int i) const {
+    physics::Vec3 m = physics::Vec3::Zero();
+    for (int j = 0; j < cloth(c).height; ++j)
+        m += at(c, i, j);
+    return m / cloth(c).height;
 }
 
 } // namespace telar::test
