@@ -43,7 +43,7 @@ ParamSchema StripsScenePlugin::schema() const {
     cloth.mass = 0.012;
     cloth.maxWidth = 5.0;
     cloth.structural = {20.0, 0.002};
-    cloth.bend = {0.3, 0.0003};
+    cloth.bend = {1.0, 0.0005};
     cloth.shear = {5.0, 0.0005};
     clothparams::addTo(s, cloth, tr("Strips"), tr("Mass per strip"));
 
@@ -246,8 +246,8 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
     look.skyTop = paramString(v, key("skyTop"));
     look.skyBottom = paramString(v, key("skyBottom"));
     // From the front left, looking downwind: the poles, the floor and its far edge.
-    look.camera.position = Vec3(-4.6, 3.4, 6.4);
-    look.camera.target = Vec3(0.8, 1.2, 0.0);
+    look.camera.position = Vec3(-4.0, 2.3, 5.6);
+    look.camera.target = Vec3(0.6, 1.5, -0.2);
     look.camera.fovDegrees = 50.0;
 
     // Release order.

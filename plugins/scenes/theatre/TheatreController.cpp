@@ -69,6 +69,12 @@ bool TheatreController::applyLive(physics::World& w, const QString& key, const Q
         speed_ = x;
         return true;
     }
+    if (key == QLatin1String("floorFriction")) {
+        for (const auto& c : w.colliders())
+            if (auto* f = dynamic_cast<physics::FloorCollider*>(c.get()))
+                f->friction = v.toDouble();
+        return true;
+    }
     return false;
 }
 
