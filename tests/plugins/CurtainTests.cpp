@@ -2,6 +2,8 @@
 // the curtain and dents it; the scene stays healthy at its defaults.
 #include "SceneHarness.h"
 
+#include <QFile>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,4 +113,28 @@ TEST(CurtainScene, BackAndSidewaysMoveTheSphere) {
     h.action(QStringLiteral("reset-sphere"), true);
     ASSERT_TRUE(h.step());
     EXPECT_LT((h.world().bodies()[0].x - x0).norm(), 0.01);
+}
+
+TEST(CurtainScene, LooksLikeACurtainOnARail) {
+    SceneRun h(QStringLiteral("curtain"));
+    const auto& look = h.look();
+    ASSERT_EQ(look.cloths.size(), 1u);
+    EXPECT_TRUE(QFile::exists(look.cloths[0].texture)) << look.cloths[0].texture.toStdString();
+    ASSERT_EQ(look.bodies.size(), 1u);
+    bool rail = false, floor = false;
+    for (const telar::Prop& p : look.props) {
+        rail |= p.kind == telar::Prop::Kind::Cylinder && std::abs(p.a.y() - 2.3) < 1e-9 &&
+                std::abs(p.b.x() - p.a.x()) > 2.4;
+        floor |= p.kind == telar::Prop::Kind::Plane && p.a.y() == 0.0;
+    }
+    EXPECT_TRUE(rail);
+    EXPECT_TRUE(floor);
+    // Nine hooks on the rail, the rest of the top row hangs free.
+    const auto& c = h.world().cloths()[0];
+    int pins = 0;
+    for (int i = 0; i < c.width; ++i)
+        pins += h.world().state().invMass[c.global(i, 0)] == 0.0 ? 1 : 0;
+    EXPECT_EQ(pins, 9);
+    // The camera looks at the curtain from the sphere's side.
+    EXPECT_GT(look.camera.position.z(), 1.0);
 }

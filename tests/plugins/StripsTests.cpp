@@ -158,3 +158,19 @@ TEST(StripsScene, RefusesAbsurdSizesWithAMessage) {
     const std::string wide = message({{QStringLiteral("clothWidth"), 1.0}});
     EXPECT_NE(wide.find("scene.clothWidth"), std::string::npos) << wide;
 }
+
+TEST(StripsScene, SameSeedGivesTheSameFlight) {
+    const telar::ParamValues small{{QStringLiteral("poleCount"), 2},
+                                   {QStringLiteral("stripsPerPole"), 4}};
+    SceneRun a(QStringLiteral("strips"), small), b(QStringLiteral("strips"), small);
+    for (SceneRun* r : {&a, &b}) {
+        ASSERT_TRUE(r->advanceTo(0.5));
+        r->action(QStringLiteral("release"), true);
+        ASSERT_TRUE(r->advanceTo(2.5));
+    }
+    const auto& xa = a.world().state().x;
+    const auto& xb = b.world().state().x;
+    ASSERT_EQ(xa.size(), xb.size());
+    for (std::size_t i = 0; i < xa.size(); ++i)
+        ASSERT_EQ(xa[i], xb[i]) << "particle " << i;
+}

@@ -48,9 +48,10 @@ ParamSchema CurtainScenePlugin::schema() const {
              tr("Number of top particles fixed to the rail, evenly spaced from edge to edge "
                 "(seed §5.3: \"fijamos varias de sus partículas superiores\"). Between hooks "
                 "the top edge sags a little."));
-    s.addColor(key("curtainColor"), tr("Colour"), curtain, QStringLiteral("#efe4d0"),
+    s.addColor(key("curtainColor"), tr("Colour"), curtain, QStringLiteral("#ffffff"),
                tr("The curtain's colour, or the tint over its texture."), ApplyMode::Rebuild);
-    s.addFile(key("curtainTexture"), tr("Texture"), curtain, QString(),
+    s.addFile(key("curtainTexture"), tr("Texture"), curtain,
+              QStringLiteral(":/scenes/curtain/textures/linen.png"),
               tr("Images (*.png *.jpg *.jpeg)"),
               tr("An image stretched over the curtain; empty "
                  "for a plain colour."));
