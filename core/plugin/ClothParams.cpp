@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <cmath>
 
 namespace telar::clothparams {
 
@@ -31,11 +32,14 @@ void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
     s.addInt(QStringLiteral("gridWidth"), tr("Grid width"), group, d.gridWidth, 2, d.maxGrid,
              tr("particles"), tr("Particles along the cloth's width."));
     s.addInt(QStringLiteral("gridHeight"), tr("Grid height"), group, d.gridHeight, 2, d.maxGrid,
-             tr("particles"),
-             tr("Particles along the cloth's height. Cells are square: the height is "
-                "width · (grid height − 1) / (grid width − 1)."));
+             tr("particles"), tr("Particles along the cloth's height."));
     s.addDouble(QStringLiteral("clothWidth"), tr("Width"), group, d.width, 0.01, d.maxWidth,
                 QStringLiteral("m"), tr("Rest width of the cloth."))
+        .step = 0.05;
+    s.addDouble(QStringLiteral("clothHeight"), tr("Height"), group, d.height, 0.01, d.maxWidth,
+                QStringLiteral("m"),
+                tr("Rest height of the cloth. Cells are best kept near square: width / (grid "
+                   "width − 1) ≈ height / (grid height − 1)."))
         .step = 0.05;
     s.addDouble(QStringLiteral("clothMass"), massLabel.isEmpty() ? tr("Total mass") : massLabel,
                 group, d.mass, 1e-4, 1000.0, QStringLiteral("kg"),
@@ -84,9 +88,30 @@ void apply(const ParamValues& v, physics::ClothBuilder* b) {
 }
 
 double height(const ParamValues& v) {
-    const int w = paramInt(v, QStringLiteral("gridWidth"));
-    const int h = paramInt(v, QStringLiteral("gridHeight"));
-    return paramDouble(v, QStringLiteral("clothWidth")) * (h - 1) / std::max(1, w - 1);
+    return paramDouble(v, QStringLiteral("clothHeight"));
+}
+
+double spacingAlongV(const ParamValues& v) {
+    return height(v) / std::max(1, paramInt(v, QStringLiteral("gridHeight")) - 1);
+}
+
+int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w) {
+    const std::size_t firstSpring = w.springs().size();
+    const int ci = b.addTo(w);
+    const double sv = spacingAlongV(v);
+    if (std::abs(sv - b.spacing) <= 1e-12 * b.spacing)
+        return ci;
+    // ClothBuilder makes square cells; stretch the rows apart along v and rest every
+    // spring of this cloth at its new flat length.
+    const physics::Cloth& c = w.cloths()[static_cast<std::size_t>(ci)];
+    auto& x = w.state().x;
+    for (int j = 0; j < c.height; ++j)
+        for (int i = 0; i < c.width; ++i)
+            x[c.global(i, j)] = b.origin + (i * b.spacing) * b.u + (j * sv) * b.v;
+    physics::SpringSet& sp = w.springs();
+    for (std::size_t s = firstSpring; s < sp.size(); ++s)
+        sp.setRestLength(s, (x[sp.endB(s)] - x[sp.endA(s)]).norm());
+    return ci;
 }
 
 bool applyLive(physics::World& w, const QString& key, const QVariant& value) {

@@ -12,32 +12,42 @@ namespace telar {
 struct ClothParamDefaults {
     int gridWidth = 32;                            ///< particles along u
     int gridHeight = 32;                           ///< particles along v
-    double width = 2.0;                            ///< m along u; spacing = width / (gridWidth - 1)
+    double width = 2.0;                            ///< m along u
+    double height = 2.0;                           ///< m along v
     double mass = 1.0;                             ///< kg, whole cloth
     physics::SpringParams structural{200.0, 0.05}; ///< N/m, N·s/m
     physics::SpringParams bend{20.0, 0.01};
     physics::SpringParams shear{50.0, 0.02};
     int maxGrid = 256;      ///< largest grid side offered
-    double maxWidth = 20.0; ///< m
+    double maxWidth = 20.0; ///< m, also the largest height
 };
 
 namespace clothparams {
 
-/// Adds gridWidth, gridHeight, clothWidth, clothMass and {structural,bend,shear}
-/// {Stiffness,Damping} to s. Stiffness and damping are live; the rest rebuilds.
+/// Adds gridWidth, gridHeight, clothWidth, clothHeight, clothMass and
+/// {structural,bend,shear}{Stiffness,Damping} to s. Stiffness and damping are live; the
+/// rest rebuilds. Size and resolution are independent: a coarser grid is the same cloth.
 /// `massLabel` names what the mass is (e.g. "Mass per strip").
 void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
            const QString& massLabel = {});
 
-/// Fills width, height, spacing, totalMass and the spring parameters of b from validated
-/// values.
+/// Fills width, height, spacing (along u), totalMass and the spring parameters of b from
+/// validated values.
 void apply(const ParamValues& v, physics::ClothBuilder* b);
+
+/// Adds b to w as a cloth clothWidth × clothHeight metres: b.addTo(w), then, when the
+/// cells are not square, stretches the rows to clothHeight and gives the cloth's springs
+/// the rest lengths of that flat grid. Returns the cloth index; throws
+/// std::invalid_argument like ClothBuilder::addTo.
+int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w);
 
 /// The spring parameters of one family from validated values.
 physics::SpringParams springs(const ParamValues& v, physics::SpringKind kind);
 
-/// Cloth height in metres for these values: spacing · (gridHeight - 1).
+/// Cloth height in metres (clothHeight).
 double height(const ParamValues& v);
+/// Rest distance between neighbours along v, m.
+double spacingAlongV(const ParamValues& v);
 
 /// If key is one of the live spring keys, sets that value on every spring of its family
 /// in w and returns true; otherwise returns false and changes nothing.

@@ -138,3 +138,21 @@ TEST(CurtainScene, LooksLikeACurtainOnARail) {
     // The camera looks at the curtain from the sphere's side.
     EXPECT_GT(look.camera.position.z(), 1.0);
 }
+
+TEST(CurtainScene, GridResolutionDoesNotChangeTheCurtainsSize) {
+    SceneRun coarse(QStringLiteral("curtain"),
+                    {{QStringLiteral("gridWidth"), 12}, {QStringLiteral("gridHeight"), 7}});
+    const auto& w = coarse.world();
+    const auto& c = w.cloths()[0];
+    const Vec3 a = w.state().x[c.global(0, 0)];
+    const Vec3 b = w.state().x[c.global(c.width - 1, c.height - 1)];
+    EXPECT_NEAR(b.x() - a.x(), 2.4, 1e-9);
+    EXPECT_NEAR(a.y() - b.y(), 2.1, 1e-9);
+    // Every spring rests at its length in the flat grid (non-square cells: 0.218 × 0.35 m).
+    const auto& sp = w.springs();
+    for (std::size_t s = 0; s < sp.size(); ++s)
+        ASSERT_NEAR(sp.restLength(s), (w.state().x[sp.endB(s)] - w.state().x[sp.endA(s)]).norm(),
+                    1e-12);
+    ASSERT_TRUE(coarse.advanceTo(2.0));
+    EXPECT_LT(coarse.world().maxStrain(), 0.1);
+}

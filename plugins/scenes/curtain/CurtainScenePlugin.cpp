@@ -34,6 +34,7 @@ ParamSchema CurtainScenePlugin::schema() const {
     cloth.gridWidth = 32;
     cloth.gridHeight = 28;
     cloth.width = 2.4;
+    cloth.height = 2.1;
     cloth.mass = 0.8;
     cloth.structural = {300.0, 0.04};
     cloth.bend = {6.0, 0.004};
@@ -164,7 +165,7 @@ SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
                 .arg(rail, 0, 'f', 2)
                 .toStdString());
     try {
-        cb.addTo(w);
+        clothparams::build(v, cb, w);
     } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string("scene: ") + e.what());
     }

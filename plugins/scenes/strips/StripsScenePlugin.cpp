@@ -40,6 +40,7 @@ ParamSchema StripsScenePlugin::schema() const {
     cloth.gridWidth = 4;
     cloth.gridHeight = 16;
     cloth.width = 0.15;
+    cloth.height = 0.75;
     cloth.mass = 0.012;
     cloth.maxWidth = 5.0;
     cloth.structural = {20.0, 0.002};
@@ -203,7 +204,7 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
                 cb.pins.emplace_back(i, 0);
             int ci = 0;
             try {
-                ci = cb.addTo(w);
+                ci = clothparams::build(v, cb, w);
             } catch (const std::invalid_argument& e) {
                 throw std::invalid_argument(std::string("scene: ") + e.what());
             }

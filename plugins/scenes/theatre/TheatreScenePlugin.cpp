@@ -45,6 +45,7 @@ ParamSchema TheatreScenePlugin::schema() const {
     cloth.gridWidth = 25;
     cloth.gridHeight = 23;
     cloth.width = 4.3;
+    cloth.height = 3.95;
     cloth.mass = 6.0;
     cloth.structural = {1000.0, 0.2};
     cloth.bend = {15.0, 0.02};
@@ -168,7 +169,7 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
             cb.pins.emplace_back(c, 0);
         int ci = 0;
         try {
-            ci = cb.addTo(w);
+            ci = clothparams::build(v, cb, w);
         } catch (const std::invalid_argument& e) {
             throw std::invalid_argument(std::string("scene: ") + e.what());
         }
