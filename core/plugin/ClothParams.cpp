@@ -29,21 +29,21 @@ constexpr SpringKeys kSpringKeys[] = {
 
 void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
            const QString& massLabel) {
-    s.addInt(QStringLiteral("gridWidth"), tr("Grid width"), group, d.gridWidth, 2, d.maxGrid,
+    s.addInt(QStringLiteral("columns"), tr("Columns"), group, d.columns, 2, d.maxGrid,
              tr("particles"), tr("Particles along the cloth's width."));
-    s.addInt(QStringLiteral("gridHeight"), tr("Grid height"), group, d.gridHeight, 2, d.maxGrid,
-             tr("particles"), tr("Particles along the cloth's height."));
-    s.addDouble(QStringLiteral("clothWidth"), tr("Width"), group, d.width, 0.01, d.maxWidth,
+    s.addInt(QStringLiteral("rows"), tr("Rows"), group, d.rows, 2, d.maxGrid, tr("particles"),
+             tr("Particles along the cloth's height."));
+    s.addDouble(QStringLiteral("width"), tr("Width"), group, d.width, 0.01, d.maxWidth,
                 QStringLiteral("m"), tr("Rest width of the cloth."))
         .step = 0.05;
-    s.addDouble(QStringLiteral("clothHeight"), tr("Height"), group, d.height, 0.01, d.maxWidth,
+    s.addDouble(QStringLiteral("height"), tr("Height"), group, d.height, 0.01, d.maxWidth,
                 QStringLiteral("m"),
-                tr("Rest height of the cloth. Cells are best kept near square: width / (grid "
-                   "width − 1) ≈ height / (grid height − 1)."))
+                tr("Rest height of the cloth. Cells are best kept near square: width / "
+                   "(columns − 1) ≈ height / (rows − 1)."))
         .step = 0.05;
-    s.addDouble(QStringLiteral("clothMass"), massLabel.isEmpty() ? tr("Total mass") : massLabel,
+    s.addDouble(QStringLiteral("totalMass"), massLabel.isEmpty() ? tr("Total mass") : massLabel,
                 group, d.mass, 1e-4, 1000.0, QStringLiteral("kg"),
-                tr("Mass of the cloth, spread evenly over its particles."))
+                tr("Mass of the cloth, spread evenly over its particles."), ApplyMode::Live)
         .step = 0.01;
     const QString springs = tr("Springs");
     const physics::SpringParams* defs[] = {&d.structural, &d.bend, &d.shear};
@@ -78,21 +78,21 @@ physics::SpringParams springs(const ParamValues& v, physics::SpringKind kind) {
 }
 
 void apply(const ParamValues& v, physics::ClothBuilder* b) {
-    b->width = paramInt(v, QStringLiteral("gridWidth"));
-    b->height = paramInt(v, QStringLiteral("gridHeight"));
-    b->sizeAlongU(paramDouble(v, QStringLiteral("clothWidth")));
-    b->totalMass = paramDouble(v, QStringLiteral("clothMass"));
+    b->width = paramInt(v, QStringLiteral("columns"));
+    b->height = paramInt(v, QStringLiteral("rows"));
+    b->sizeAlongU(paramDouble(v, QStringLiteral("width")));
+    b->totalMass = paramDouble(v, QStringLiteral("totalMass"));
     b->structural = springs(v, physics::SpringKind::Structural);
     b->bend = springs(v, physics::SpringKind::Bend);
     b->shear = springs(v, physics::SpringKind::Shear);
 }
 
 double height(const ParamValues& v) {
-    return paramDouble(v, QStringLiteral("clothHeight"));
+    return paramDouble(v, QStringLiteral("height"));
 }
 
 double spacingAlongV(const ParamValues& v) {
-    return height(v) / std::max(1, paramInt(v, QStringLiteral("gridHeight")) - 1);
+    return height(v) / std::max(1, paramInt(v, QStringLiteral("rows")) - 1);
 }
 
 int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w) {
@@ -115,6 +115,20 @@ int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& 
 }
 
 bool applyLive(physics::World& w, const QString& key, const QVariant& value) {
+    if (key == QLatin1String("totalMass")) {
+        bool ok = false;
+        const double m = value.toDouble(&ok);
+        if (!ok || !(m > 0.0))
+            return false;
+        auto& s = w.state();
+        for (const physics::Cloth& c : w.cloths()) {
+            const double invM = static_cast<double>(c.count()) / m;
+            for (physics::Index k = 0; k < c.count(); ++k)
+                if (s.invMass[c.first + k] != 0.0)
+                    s.invMass[c.first + k] = invM;
+        }
+        return true;
+    }
     for (const SpringKeys& k : kSpringKeys) {
         const bool isK = key == QLatin1String(k.stiffness);
         const bool isC = key == QLatin1String(k.damping);

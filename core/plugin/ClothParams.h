@@ -10,8 +10,8 @@ namespace telar {
 
 /// Default values a scene offers for its cloth parameters.
 struct ClothParamDefaults {
-    int gridWidth = 32;                            ///< particles along u
-    int gridHeight = 32;                           ///< particles along v
+    int columns = 32;                              ///< particles along u
+    int rows = 32;                                 ///< particles along v
     double width = 2.0;                            ///< m along u
     double height = 2.0;                           ///< m along v
     double mass = 1.0;                             ///< kg, whole cloth
@@ -24,9 +24,10 @@ struct ClothParamDefaults {
 
 namespace clothparams {
 
-/// Adds gridWidth, gridHeight, clothWidth, clothHeight, clothMass and
-/// {structural,bend,shear}{Stiffness,Damping} to s. Stiffness and damping are live; the
-/// rest rebuilds. Size and resolution are independent: a coarser grid is the same cloth.
+/// Adds columns, rows, width, height, totalMass and {structural,bend,shear}{Stiffness,
+/// Damping} to s (the key names plugins/scenes/common/SpringSchema.h uses too). Mass,
+/// stiffness and damping are live; the rest rebuilds. Size and resolution are
+/// independent: a coarser grid is the same cloth.
 /// `massLabel` names what the mass is (e.g. "Mass per strip").
 void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
            const QString& massLabel = {});
@@ -35,8 +36,8 @@ void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
 /// validated values.
 void apply(const ParamValues& v, physics::ClothBuilder* b);
 
-/// Adds b to w as a cloth clothWidth × clothHeight metres: b.addTo(w), then, when the
-/// cells are not square, stretches the rows to clothHeight and gives the cloth's springs
+/// Adds b to w as a cloth width × height metres: b.addTo(w), then, when the
+/// cells are not square, stretches the rows to the height and gives the cloth's springs
 /// the rest lengths of that flat grid. Returns the cloth index; throws
 /// std::invalid_argument like ClothBuilder::addTo.
 int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w);
@@ -44,13 +45,14 @@ int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& 
 /// The spring parameters of one family from validated values.
 physics::SpringParams springs(const ParamValues& v, physics::SpringKind kind);
 
-/// Cloth height in metres (clothHeight).
+/// Cloth height in metres ("height").
 double height(const ParamValues& v);
 /// Rest distance between neighbours along v, m.
 double spacingAlongV(const ParamValues& v);
 
 /// If key is one of the live spring keys, sets that value on every spring of its family
-/// in w and returns true; otherwise returns false and changes nothing.
+/// in w and returns true; "totalMass" gives every free particle of every cloth its new
+/// mass share (pins stay pinned). Otherwise returns false and changes nothing.
 bool applyLive(physics::World& w, const QString& key, const QVariant& value);
 
 } // namespace clothparams

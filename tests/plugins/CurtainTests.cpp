@@ -15,7 +15,7 @@ namespace {
 
 // A smaller curtain keeps the test fast; the behaviour does not depend on the resolution.
 telar::ParamValues smallCurtain() {
-    return {{QStringLiteral("gridWidth"), 20}, {QStringLiteral("gridHeight"), 18}};
+    return {{QStringLiteral("columns"), 20}, {QStringLiteral("rows"), 18}};
 }
 
 } // namespace
@@ -141,7 +141,7 @@ TEST(CurtainScene, LooksLikeACurtainOnARail) {
 
 TEST(CurtainScene, GridResolutionDoesNotChangeTheCurtainsSize) {
     SceneRun coarse(QStringLiteral("curtain"),
-                    {{QStringLiteral("gridWidth"), 12}, {QStringLiteral("gridHeight"), 7}});
+                    {{QStringLiteral("columns"), 12}, {QStringLiteral("rows"), 7}});
     const auto& w = coarse.world();
     const auto& c = w.cloths()[0];
     const Vec3 a = w.state().x[c.global(0, 0)];

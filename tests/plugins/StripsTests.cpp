@@ -153,10 +153,10 @@ TEST(StripsScene, RefusesAbsurdSizesWithAMessage) {
         return std::string();
     };
     const std::string huge =
-        message({{QStringLiteral("gridWidth"), 256}, {QStringLiteral("gridHeight"), 256}});
+        message({{QStringLiteral("columns"), 256}, {QStringLiteral("rows"), 256}});
     EXPECT_NE(huge.find("particles"), std::string::npos) << huge;
-    const std::string wide = message({{QStringLiteral("clothWidth"), 1.0}});
-    EXPECT_NE(wide.find("scene.clothWidth"), std::string::npos) << wide;
+    const std::string wide = message({{QStringLiteral("width"), 1.0}});
+    EXPECT_NE(wide.find("scene.width"), std::string::npos) << wide;
 }
 
 TEST(StripsScene, SameSeedGivesTheSameFlight) {

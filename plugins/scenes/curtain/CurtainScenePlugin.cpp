@@ -31,8 +31,8 @@ ParamSchema CurtainScenePlugin::schema() const {
     ParamSchema s;
     // A light cotton curtain, 2.4 m wide and 2.1 m tall (0.16 kg/m²).
     ClothParamDefaults cloth;
-    cloth.gridWidth = 32;
-    cloth.gridHeight = 28;
+    cloth.columns = 32;
+    cloth.rows = 28;
     cloth.width = 2.4;
     cloth.height = 2.1;
     cloth.mass = 0.8;
@@ -146,7 +146,7 @@ SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
     physics::ClothBuilder cb;
     cb.name = "curtain";
     clothparams::apply(v, &cb);
-    const double width = paramDouble(v, key("clothWidth"));
+    const double width = paramDouble(v, key("width"));
     const double rail = paramDouble(v, key("railHeight"));
     const double height = clothparams::height(v);
     // The top row hangs just under the rail; the curtain spans x in [−width/2, width/2].

@@ -39,8 +39,14 @@ void StripsController::action(physics::World& w, const QString& id, bool on) {
 }
 
 bool StripsController::applyLive(physics::World& w, const QString& key, const QVariant& v) {
-    if (clothparams::applyLive(w, key, v))
+    if (clothparams::applyLive(w, key, v)) {
+        // A strip's particles get their mass back when released: keep it current (strip k
+        // is cloth k).
+        if (key == QLatin1String("totalMass"))
+            for (std::size_t k = 0; k < strips_.size() && k < w.cloths().size(); ++k)
+                strips_[k].invMass = static_cast<double>(w.cloths()[k].count()) / v.toDouble();
         return true;
+    }
     if (key == QLatin1String("releaseBatch")) {
         batch_ = std::max(1, v.toInt());
         return true;

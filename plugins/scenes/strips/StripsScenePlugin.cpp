@@ -37,8 +37,8 @@ ParamSchema StripsScenePlugin::schema() const {
     ParamSchema s;
     // A light fabric ribbon, 15 cm × 75 cm, 12 g (about 0.1 kg/m²).
     ClothParamDefaults cloth;
-    cloth.gridWidth = 4;
-    cloth.gridHeight = 16;
+    cloth.columns = 4;
+    cloth.rows = 16;
     cloth.width = 0.15;
     cloth.height = 0.75;
     cloth.mass = 0.012;
@@ -165,11 +165,11 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
                 .arg(kMaxParticles)
                 .toStdString());
     const double poleLength = paramDouble(v, key("poleLength"));
-    const double stripWidth = paramDouble(v, key("clothWidth"));
+    const double stripWidth = paramDouble(v, key("width"));
     const double pitch = poleLength / perPole;
     if (stripWidth > pitch * 1.001)
         throw std::invalid_argument(
-            tr("scene.clothWidth: %1 strips %2 m wide do not fit side by side on a %3 m pole")
+            tr("scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole")
                 .arg(perPole)
                 .arg(stripWidth, 0, 'g', 3)
                 .arg(poleLength, 0, 'g', 3)

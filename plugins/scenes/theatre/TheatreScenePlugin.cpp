@@ -42,8 +42,8 @@ ParamSchema TheatreScenePlugin::schema() const {
     ParamSchema s;
     // Heavy velvet, about 0.4 kg/m²: each half 4.3 m wide at rest, 3.9 m tall.
     ClothParamDefaults cloth;
-    cloth.gridWidth = 25;
-    cloth.gridHeight = 23;
+    cloth.columns = 25;
+    cloth.rows = 23;
     cloth.width = 4.3;
     cloth.height = 3.95;
     cloth.mass = 6.0;
@@ -128,7 +128,7 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
     physics::ClothBuilder cb;
     clothparams::apply(v, &cb);
     if (cb.width < 5)
-        throw std::invalid_argument("scene.gridWidth: the theatre curtain needs at least 5 "
+        throw std::invalid_argument("scene.columns: the theatre curtain needs at least 5 "
                                     "particles across, one per pin");
     const double rail = paramDouble(v, key("railHeight"));
     const double top = rail - 0.02;
