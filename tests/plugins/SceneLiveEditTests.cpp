@@ -59,3 +59,16 @@ TEST(SceneLiveEdits, SpringStiffnessReachesTheWorld) {
             break;
         }
 }
+
+TEST(SceneLiveEdits, StripMassAppliesToHangingAndLaterReleasedStrips) {
+    SceneRun r(QStringLiteral("strips"),
+               {{QStringLiteral("poleCount"), 1}, {QStringLiteral("stripsPerPole"), 2}});
+    QString err;
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.032, &err));
+    r.action(QStringLiteral("release-all"), true);
+    ASSERT_TRUE(r.step());
+    const auto& w = r.world();
+    for (const auto& c : w.cloths())
+        for (telar::physics::Index k = 0; k < c.count(); ++k)
+            ASSERT_DOUBLE_EQ(w.state().invMass[c.first + k], c.count() / 0.032) << c.name;
+}
