@@ -119,3 +119,26 @@ TEST(TheatreScene, TexturesAreEmbedded) {
     EXPECT_TRUE(QFile::exists(tex)) << tex.toStdString();
     EXPECT_TRUE(QFile::exists(QStringLiteral(":/scenes/theatre/textures/planks.png")));
 }
+
+TEST(TheatreScene, StopHoldsTheCurtainWhereItIs) {
+    SceneRun h(QStringLiteral("theatre"),
+               {{QStringLiteral("columns"), 13}, {QStringLiteral("rows"), 12}});
+    h.action(QStringLiteral("open"), true);
+    ASSERT_TRUE(h.advanceTo(1.5));
+    h.action(QStringLiteral("stop"), true);
+    ASSERT_TRUE(h.step());
+    const double stopped = topGap(h.world());
+    ASSERT_TRUE(h.advanceTo(3.0));
+    EXPECT_NEAR(topGap(h.world()), stopped, 1e-9);
+    EXPECT_GT(stopped, 1.0); // it had opened part of the way
+    // The controller's state survives a save and restore (branching from a recording).
+    const QVariantMap state = h.runner().controller()->saveState();
+    EXPECT_EQ(state.value(QStringLiteral("motion")).toString(), QStringLiteral("still"));
+    h.action(QStringLiteral("open"), true);
+    ASSERT_TRUE(h.step());
+    const QVariantMap opening = h.runner().controller()->saveState();
+    EXPECT_EQ(opening.value(QStringLiteral("motion")).toString(), QStringLiteral("opening"));
+    h.runner().controller()->restoreState(h.world(), state);
+    ASSERT_TRUE(h.advanceTo(3.5));
+    EXPECT_NEAR(topGap(h.world()), stopped, 0.01);
+}
