@@ -1,29 +1,28 @@
 // The curtain scene (seed §5.3) as a viewer would see it: the steered sphere moves, hits
 // the curtain and dents it; the scene stays healthy at its defaults.
-#include "HeadlessScene.h"
+#include "SceneHarness.h"
+
+#include <QFile>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 using telar::physics::Vec3;
-using telar::test::SceneHarness;
+using telar::test::SceneRun;
 
 namespace {
 
 // A smaller curtain keeps the test fast; the behaviour does not depend on the resolution.
 telar::ParamValues smallCurtain() {
-    return {{QStringLiteral("gridWidth"), 20}, {QStringLiteral("gridHeight"), 18}};
+    return {{QStringLiteral("columns"), 20}, {QStringLiteral("rows"), 18}};
 }
 
 } // namespace
 
 TEST(CurtainScene, StaysHealthyForTenSecondsAtDefaults) {
-    SceneHarness h(QStringLiteral("curtain"));
-    ASSERT_TRUE(h.ok()) << h.error().toStdString();
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
-    auto bad = h.runUntil(10.0);
-    ASSERT_FALSE(bad) << bad->message();
+    SceneRun h(QStringLiteral("curtain"));
+    ASSERT_TRUE(h.advanceTo(10.0)) << h.issue()->message();
     auto& w = h.world();
     double lowest = 1e9, highest = -1e9;
     for (const Vec3& x : w.state().x) {
@@ -45,12 +44,10 @@ TEST(CurtainScene, StaysHealthyForTenSecondsAtDefaults) {
 }
 
 TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
-    SceneHarness pushed(QStringLiteral("curtain")), still(QStringLiteral("curtain"));
-    ASSERT_TRUE(pushed.ok()) << pushed.error().toStdString();
-    ASSERT_TRUE(pushed.build(smallCurtain())) << pushed.error().toStdString();
-    ASSERT_TRUE(still.build(smallCurtain())) << still.error().toStdString();
-    ASSERT_FALSE(pushed.runUntil(1.0));
-    ASSERT_FALSE(still.runUntil(1.0));
+    SceneRun pushed(QStringLiteral("curtain"), smallCurtain());
+    SceneRun still(QStringLiteral("curtain"), smallCurtain());
+    ASSERT_TRUE(pushed.advanceTo(1.0));
+    ASSERT_TRUE(still.advanceTo(1.0));
     const Vec3 start = pushed.world().bodies()[0].x;
     // Drive it forward along the floor into the curtain's lower part.
     pushed.action(QStringLiteral("forward"), true);
@@ -58,8 +55,8 @@ TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
     double t = 1.0;
     while (pushed.world().bodies()[0].x.z() - 0.3 > -0.25 && t < 5.0) {
         t += 0.05;
-        ASSERT_FALSE(pushed.runUntil(t));
-        ASSERT_FALSE(still.runUntil(t));
+        ASSERT_TRUE(pushed.advanceTo(t));
+        ASSERT_TRUE(still.advanceTo(t));
     }
     const auto& b = pushed.world().bodies()[0];
     std::printf("sphere from (%.2f, %.2f, %.2f) to (%.2f, %.2f, %.2f) at t = %.2f s\n", start.x(),
@@ -90,15 +87,14 @@ TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
 }
 
 TEST(CurtainScene, UpLiftsTheSphereAndItFallsBackToTheFloor) {
-    SceneHarness h(QStringLiteral("curtain"));
-    ASSERT_TRUE(h.build(smallCurtain())) << h.error().toStdString();
-    ASSERT_FALSE(h.runUntil(0.5));
+    SceneRun h(QStringLiteral("curtain"), smallCurtain());
+    ASSERT_TRUE(h.advanceTo(0.5));
     const double y0 = h.world().bodies()[0].x.y();
     h.action(QStringLiteral("up"), true);
-    ASSERT_FALSE(h.runUntil(1.5));
+    ASSERT_TRUE(h.advanceTo(1.5));
     const double y1 = h.world().bodies()[0].x.y();
     h.action(QStringLiteral("up"), false);
-    ASSERT_FALSE(h.runUntil(4.0));
+    ASSERT_TRUE(h.advanceTo(4.0));
     const double y2 = h.world().bodies()[0].x.y();
     std::printf("sphere y: %.3f → %.3f (1 s of lift) → %.3f (2.5 s later)\n", y0, y1, y2);
     EXPECT_GT(y1, y0 + 0.4);
@@ -106,16 +102,57 @@ TEST(CurtainScene, UpLiftsTheSphereAndItFallsBackToTheFloor) {
 }
 
 TEST(CurtainScene, BackAndSidewaysMoveTheSphere) {
-    SceneHarness h(QStringLiteral("curtain"));
-    ASSERT_TRUE(h.build(smallCurtain())) << h.error().toStdString();
+    SceneRun h(QStringLiteral("curtain"), smallCurtain());
     const Vec3 x0 = h.world().bodies()[0].x;
     h.action(QStringLiteral("back"), true);
     h.action(QStringLiteral("right"), true);
-    ASSERT_FALSE(h.runUntil(1.0));
+    ASSERT_TRUE(h.advanceTo(1.0));
     const Vec3 x1 = h.world().bodies()[0].x;
     EXPECT_GT(x1.z() - x0.z(), 0.3);
     EXPECT_GT(x1.x() - x0.x(), 0.3);
     h.action(QStringLiteral("reset-sphere"), true);
-    ASSERT_FALSE(h.step());
+    ASSERT_TRUE(h.step());
     EXPECT_LT((h.world().bodies()[0].x - x0).norm(), 0.01);
+}
+
+TEST(CurtainScene, LooksLikeACurtainOnARail) {
+    SceneRun h(QStringLiteral("curtain"));
+    const auto& look = h.look();
+    ASSERT_EQ(look.cloths.size(), 1u);
+    EXPECT_TRUE(QFile::exists(look.cloths[0].texture)) << look.cloths[0].texture.toStdString();
+    ASSERT_EQ(look.bodies.size(), 1u);
+    bool rail = false, floor = false;
+    for (const telar::Prop& p : look.props) {
+        rail |= p.kind == telar::Prop::Kind::Cylinder && std::abs(p.a.y() - 2.3) < 1e-9 &&
+                std::abs(p.b.x() - p.a.x()) > 2.4;
+        floor |= p.kind == telar::Prop::Kind::Plane && p.a.y() == 0.0;
+    }
+    EXPECT_TRUE(rail);
+    EXPECT_TRUE(floor);
+    // Nine hooks on the rail, the rest of the top row hangs free.
+    const auto& c = h.world().cloths()[0];
+    int pins = 0;
+    for (int i = 0; i < c.width; ++i)
+        pins += h.world().state().invMass[c.global(i, 0)] == 0.0 ? 1 : 0;
+    EXPECT_EQ(pins, 9);
+    // The camera looks at the curtain from the sphere's side.
+    EXPECT_GT(look.camera.position.z(), 1.0);
+}
+
+TEST(CurtainScene, GridResolutionDoesNotChangeTheCurtainsSize) {
+    SceneRun coarse(QStringLiteral("curtain"),
+                    {{QStringLiteral("columns"), 12}, {QStringLiteral("rows"), 7}});
+    const auto& w = coarse.world();
+    const auto& c = w.cloths()[0];
+    const Vec3 a = w.state().x[c.global(0, 0)];
+    const Vec3 b = w.state().x[c.global(c.width - 1, c.height - 1)];
+    EXPECT_NEAR(b.x() - a.x(), 2.4, 1e-9);
+    EXPECT_NEAR(a.y() - b.y(), 2.1, 1e-9);
+    // Every spring rests at its length in the flat grid (non-square cells: 0.218 × 0.35 m).
+    const auto& sp = w.springs();
+    for (std::size_t s = 0; s < sp.size(); ++s)
+        ASSERT_NEAR(sp.restLength(s), (w.state().x[sp.endB(s)] - w.state().x[sp.endA(s)]).norm(),
+                    1e-12);
+    ASSERT_TRUE(coarse.advanceTo(2.0));
+    EXPECT_LT(coarse.world().maxStrain(), 0.1);
 }

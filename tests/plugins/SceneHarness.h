@@ -56,3 +56,14 @@ private:
 };
 
 } // namespace telar::test
+
+namespace telar::test {
+/// Mean position of the particles of cloth c.
+inline physics::Vec3 clothCentroid(const physics::World& w, int c) {
+    const physics::Cloth& cl = w.cloths()[static_cast<std::size_t>(c)];
+    physics::Vec3 sum = physics::Vec3::Zero();
+    for (physics::Index k = 0; k < cl.count(); ++k)
+        sum += w.state().x[cl.first + k];
+    return sum / cl.count();
+}
+} // namespace telar::test

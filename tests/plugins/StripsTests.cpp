@@ -1,7 +1,7 @@
 // The strips scene (seed §5.5) as a viewer would see it: released strips fall onto the
 // floor, are dragged across it by the wind, go over its edge and fall into the void;
 // strips not released still hang from their poles.
-#include "HeadlessScene.h"
+#include "SceneHarness.h"
 
 #include <QFile>
 
@@ -10,7 +10,7 @@
 #include <cmath>
 
 using telar::physics::Vec3;
-using telar::test::SceneHarness;
+using telar::test::SceneRun;
 
 namespace {
 
@@ -28,16 +28,13 @@ bool pinned(const telar::physics::World& w, int c) {
 } // namespace
 
 TEST(StripsScene, StaysHealthyForTenSecondsAtDefaults) {
-    SceneHarness h(QStringLiteral("strips"));
-    ASSERT_TRUE(h.ok()) << h.error().toStdString();
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    SceneRun h(QStringLiteral("strips"));
     ASSERT_EQ(h.world().cloths().size(), 32u);
-    ASSERT_FALSE(h.runUntil(1.0));
+    ASSERT_TRUE(h.advanceTo(1.0));
     h.action(QStringLiteral("release"), true);
-    ASSERT_FALSE(h.runUntil(3.0));
+    ASSERT_TRUE(h.advanceTo(3.0));
     h.action(QStringLiteral("release"), true);
-    auto bad = h.runUntil(10.0);
-    ASSERT_FALSE(bad) << bad->message();
+    ASSERT_TRUE(h.advanceTo(10.0)) << h.issue()->message();
     int free = 0;
     for (int c = 0; c < static_cast<int>(h.world().cloths().size()); ++c)
         free += pinned(h.world(), c) ? 0 : 1;
@@ -48,16 +45,15 @@ TEST(StripsScene, StaysHealthyForTenSecondsAtDefaults) {
 }
 
 TEST(StripsScene, ReleasedStripsSlideOffTheFloorAndFallWhileTheOthersHang) {
-    SceneHarness h(QStringLiteral("strips"));
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    SceneRun h(QStringLiteral("strips"));
     auto& w = h.world();
     const int n = static_cast<int>(w.cloths().size());
     std::vector<Vec3> pinStart(n);
     for (int c = 0; c < n; ++c)
         pinStart[c] = w.state().x[w.cloths()[c].global(0, 0)];
-    ASSERT_FALSE(h.runUntil(1.5)); // the wind ramps up
+    ASSERT_TRUE(h.advanceTo(1.5)); // the wind ramps up
     h.action(QStringLiteral("release"), true);
-    ASSERT_FALSE(h.step());
+    ASSERT_TRUE(h.step());
     std::vector<int> released;
     for (int c = 0; c < n; ++c)
         if (!pinned(w, c))
@@ -72,7 +68,7 @@ TEST(StripsScene, ReleasedStripsSlideOffTheFloorAndFallWhileTheOthersHang) {
     std::vector<StripTrack> track(n);
     const double end = 14.0;
     while (h.time() < end) {
-        ASSERT_FALSE(h.runUntil(h.time() + 0.05));
+        ASSERT_TRUE(h.advanceTo(h.time() + 0.05));
         for (int c : released) {
             const auto& cl = w.cloths()[c];
             const Vec3 cen = telar::test::clothCentroid(w, c);
@@ -119,24 +115,22 @@ TEST(StripsScene, ReleasedStripsSlideOffTheFloorAndFallWhileTheOthersHang) {
 }
 
 TEST(StripsScene, ReleaseAllLetsEveryStripGo) {
-    SceneHarness h(QStringLiteral("strips"));
-    ASSERT_TRUE(h.build({{QStringLiteral("poleCount"), 2}, {QStringLiteral("stripsPerPole"), 3}}))
-        << h.error().toStdString();
+    SceneRun h(QStringLiteral("strips"),
+               {{QStringLiteral("poleCount"), 2}, {QStringLiteral("stripsPerPole"), 3}});
     h.action(QStringLiteral("release"), true);
-    ASSERT_FALSE(h.step());
+    ASSERT_TRUE(h.step());
     int free = 0;
     for (int c = 0; c < 6; ++c)
         free += pinned(h.world(), c) ? 0 : 1;
     EXPECT_EQ(free, 3);
     h.action(QStringLiteral("release-all"), true);
-    ASSERT_FALSE(h.step());
+    ASSERT_TRUE(h.step());
     for (int c = 0; c < 6; ++c)
         EXPECT_FALSE(pinned(h.world(), c));
 }
 
 TEST(StripsScene, IconsAreEmbeddedAndDiffer) {
-    SceneHarness h(QStringLiteral("strips"));
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    SceneRun h(QStringLiteral("strips"));
     QStringList seen;
     for (const auto& l : h.look().cloths) {
         EXPECT_TRUE(QFile::exists(l.texture)) << l.texture.toStdString();
@@ -150,10 +144,33 @@ TEST(StripsScene, IconsAreEmbeddedAndDiffer) {
 }
 
 TEST(StripsScene, RefusesAbsurdSizesWithAMessage) {
-    SceneHarness h(QStringLiteral("strips"));
-    EXPECT_FALSE(
-        h.build({{QStringLiteral("gridWidth"), 256}, {QStringLiteral("gridHeight"), 256}}));
-    EXPECT_TRUE(h.error().contains(QStringLiteral("particles"))) << h.error().toStdString();
-    EXPECT_FALSE(h.build({{QStringLiteral("clothWidth"), 1.0}}));
-    EXPECT_TRUE(h.error().contains(QStringLiteral("scene.clothWidth"))) << h.error().toStdString();
+    auto message = [](const telar::ParamValues& v) {
+        try {
+            SceneRun r(QStringLiteral("strips"), v);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string huge =
+        message({{QStringLiteral("columns"), 256}, {QStringLiteral("rows"), 256}});
+    EXPECT_NE(huge.find("particles"), std::string::npos) << huge;
+    const std::string wide = message({{QStringLiteral("width"), 1.0}});
+    EXPECT_NE(wide.find("scene.width"), std::string::npos) << wide;
+}
+
+TEST(StripsScene, SameSeedGivesTheSameFlight) {
+    const telar::ParamValues small{{QStringLiteral("poleCount"), 2},
+                                   {QStringLiteral("stripsPerPole"), 4}};
+    SceneRun a(QStringLiteral("strips"), small), b(QStringLiteral("strips"), small);
+    for (SceneRun* r : {&a, &b}) {
+        ASSERT_TRUE(r->advanceTo(0.5));
+        r->action(QStringLiteral("release"), true);
+        ASSERT_TRUE(r->advanceTo(2.5));
+    }
+    const auto& xa = a.world().state().x;
+    const auto& xb = b.world().state().x;
+    ASSERT_EQ(xa.size(), xb.size());
+    for (std::size_t i = 0; i < xa.size(); ++i)
+        ASSERT_EQ(xa[i], xb[i]) << "particle " << i;
 }

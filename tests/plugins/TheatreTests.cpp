@@ -1,6 +1,6 @@
 // The theatre scene (seed §5.4) as a viewer would see it: "open" widens the gap between
 // the inner edges of the two halves, "close" narrows it again; healthy for 10 s.
-#include "HeadlessScene.h"
+#include "SceneHarness.h"
 
 #include <QFile>
 
@@ -9,7 +9,7 @@
 #include <cmath>
 
 using telar::physics::Vec3;
-using telar::test::SceneHarness;
+using telar::test::SceneRun;
 
 namespace {
 
@@ -35,16 +35,13 @@ double topGap(const telar::physics::World& w) {
 } // namespace
 
 TEST(TheatreScene, StaysHealthyForTenSecondsAtDefaults) {
-    SceneHarness h(QStringLiteral("theatre"));
-    ASSERT_TRUE(h.ok()) << h.error().toStdString();
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    SceneRun h(QStringLiteral("theatre"));
     // Open and close within the ten seconds so that the moving pins are covered too.
-    ASSERT_FALSE(h.runUntil(1.0));
+    ASSERT_TRUE(h.advanceTo(1.0));
     h.action(QStringLiteral("open"), true);
-    ASSERT_FALSE(h.runUntil(5.0));
+    ASSERT_TRUE(h.advanceTo(5.0));
     h.action(QStringLiteral("close"), true);
-    auto bad = h.runUntil(10.0);
-    ASSERT_FALSE(bad) << bad->message();
+    ASSERT_TRUE(h.advanceTo(10.0)) << h.issue()->message();
     double lowest = 1e9;
     for (const Vec3& x : h.world().state().x)
         lowest = std::min(lowest, x.y());
@@ -55,8 +52,7 @@ TEST(TheatreScene, StaysHealthyForTenSecondsAtDefaults) {
 }
 
 TEST(TheatreScene, HangsGatheredFromFivePins) {
-    SceneHarness h(QStringLiteral("theatre"));
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    SceneRun h(QStringLiteral("theatre"));
     const auto& w = h.world();
     ASSERT_EQ(w.cloths().size(), 2u);
     for (const auto& c : w.cloths()) {
@@ -76,15 +72,14 @@ TEST(TheatreScene, HangsGatheredFromFivePins) {
 }
 
 TEST(TheatreScene, OpenWidensAndCloseNarrowsTheGap) {
-    SceneHarness h(QStringLiteral("theatre"));
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
-    ASSERT_FALSE(h.runUntil(1.0));
+    SceneRun h(QStringLiteral("theatre"));
+    ASSERT_TRUE(h.advanceTo(1.0));
     const double closed = innerGap(h.world());
     const double closedTop = topGap(h.world());
     h.action(QStringLiteral("open"), true);
     std::vector<double> opening;
     for (double t = 2.0; t <= 7.0; t += 1.0) {
-        ASSERT_FALSE(h.runUntil(t));
+        ASSERT_TRUE(h.advanceTo(t));
         opening.push_back(innerGap(h.world()));
     }
     const double open = innerGap(h.world());
@@ -92,7 +87,7 @@ TEST(TheatreScene, OpenWidensAndCloseNarrowsTheGap) {
     h.action(QStringLiteral("close"), true);
     std::vector<double> closing;
     for (double t = 8.0; t <= 14.0; t += 1.0) {
-        ASSERT_FALSE(h.runUntil(t));
+        ASSERT_TRUE(h.advanceTo(t));
         closing.push_back(innerGap(h.world()));
     }
     const double reclosed = innerGap(h.world());
@@ -119,9 +114,31 @@ TEST(TheatreScene, OpenWidensAndCloseNarrowsTheGap) {
 }
 
 TEST(TheatreScene, TexturesAreEmbedded) {
-    SceneHarness h(QStringLiteral("theatre"));
-    ASSERT_TRUE(h.build()) << h.error().toStdString();
+    SceneRun h(QStringLiteral("theatre"));
     const QString tex = h.look().cloths.at(0).texture;
     EXPECT_TRUE(QFile::exists(tex)) << tex.toStdString();
     EXPECT_TRUE(QFile::exists(QStringLiteral(":/scenes/theatre/textures/planks.png")));
+}
+
+TEST(TheatreScene, StopHoldsTheCurtainWhereItIs) {
+    SceneRun h(QStringLiteral("theatre"),
+               {{QStringLiteral("columns"), 13}, {QStringLiteral("rows"), 12}});
+    h.action(QStringLiteral("open"), true);
+    ASSERT_TRUE(h.advanceTo(1.5));
+    h.action(QStringLiteral("stop"), true);
+    ASSERT_TRUE(h.step());
+    const double stopped = topGap(h.world());
+    ASSERT_TRUE(h.advanceTo(3.0));
+    EXPECT_NEAR(topGap(h.world()), stopped, 1e-9);
+    EXPECT_GT(stopped, 1.0); // it had opened part of the way
+    // The controller's state survives a save and restore (branching from a recording).
+    const QVariantMap state = h.runner().controller()->saveState();
+    EXPECT_EQ(state.value(QStringLiteral("motion")).toString(), QStringLiteral("still"));
+    h.action(QStringLiteral("open"), true);
+    ASSERT_TRUE(h.step());
+    const QVariantMap opening = h.runner().controller()->saveState();
+    EXPECT_EQ(opening.value(QStringLiteral("motion")).toString(), QStringLiteral("opening"));
+    h.runner().controller()->restoreState(h.world(), state);
+    ASSERT_TRUE(h.advanceTo(3.5));
+    EXPECT_NEAR(topGap(h.world()), stopped, 0.01);
 }

@@ -31,9 +31,10 @@ ParamSchema CurtainScenePlugin::schema() const {
     ParamSchema s;
     // A light cotton curtain, 2.4 m wide and 2.1 m tall (0.16 kg/m²).
     ClothParamDefaults cloth;
-    cloth.gridWidth = 32;
-    cloth.gridHeight = 28;
+    cloth.columns = 32;
+    cloth.rows = 28;
     cloth.width = 2.4;
+    cloth.height = 2.1;
     cloth.mass = 0.8;
     cloth.structural = {300.0, 0.04};
     cloth.bend = {6.0, 0.004};
@@ -48,9 +49,10 @@ ParamSchema CurtainScenePlugin::schema() const {
              tr("Number of top particles fixed to the rail, evenly spaced from edge to edge "
                 "(seed §5.3: \"fijamos varias de sus partículas superiores\"). Between hooks "
                 "the top edge sags a little."));
-    s.addColor(key("curtainColor"), tr("Colour"), curtain, QStringLiteral("#efe4d0"),
+    s.addColor(key("curtainColor"), tr("Colour"), curtain, QStringLiteral("#ffffff"),
                tr("The curtain's colour, or the tint over its texture."), ApplyMode::Rebuild);
-    s.addFile(key("curtainTexture"), tr("Texture"), curtain, QString(),
+    s.addFile(key("curtainTexture"), tr("Texture"), curtain,
+              QStringLiteral(":/scenes/curtain/textures/linen.png"),
               tr("Images (*.png *.jpg *.jpeg)"),
               tr("An image stretched over the curtain; empty "
                  "for a plain colour."));
@@ -144,7 +146,7 @@ SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
     physics::ClothBuilder cb;
     cb.name = "curtain";
     clothparams::apply(v, &cb);
-    const double width = paramDouble(v, key("clothWidth"));
+    const double width = paramDouble(v, key("width"));
     const double rail = paramDouble(v, key("railHeight"));
     const double height = clothparams::height(v);
     // The top row hangs just under the rail; the curtain spans x in [−width/2, width/2].
@@ -163,7 +165,7 @@ SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
                 .arg(rail, 0, 'f', 2)
                 .toStdString());
     try {
-        cb.addTo(w);
+        clothparams::build(v, cb, w);
     } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string("scene: ") + e.what());
     }
