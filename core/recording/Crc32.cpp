@@ -4,10 +4,11 @@
 
 namespace telar::Crc32 {
 namespace {
-// Slicing-by-4 tables: about 4x faster than the byte-wise loop, which matters because
-// every frame chunk is checksummed while recording (and on every open).
+// Slicing-by-8 tables (Intel's "slicing-by-N", Kounavis & Berry 2005): about 6x faster
+// than the byte-wise loop, which matters because every frame is checksummed while recording
+// and again on every open.
 struct Tables {
-    std::array<std::array<std::uint32_t, 256>, 4> t{};
+    std::array<std::array<std::uint32_t, 256>, 8> t{};
     constexpr Tables() {
         for (std::uint32_t i = 0; i < 256; ++i) {
             std::uint32_t c = i;
@@ -16,7 +17,7 @@ struct Tables {
             t[0][i] = c;
         }
         for (std::uint32_t i = 0; i < 256; ++i)
-            for (int s = 1; s < 4; ++s)
+            for (int s = 1; s < 8; ++s)
                 t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xFFu];
     }
 };
@@ -27,13 +28,16 @@ std::uint32_t update(std::uint32_t crc, const void* data, std::size_t size) {
     const auto* p = static_cast<const unsigned char*>(data);
     const auto& t = kTables.t;
     crc = ~crc;
-    while (size >= 4) {
-        crc ^= std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) | (std::uint32_t(p[2]) << 16) |
-               (std::uint32_t(p[3]) << 24);
-        crc = t[3][crc & 0xFFu] ^ t[2][(crc >> 8) & 0xFFu] ^ t[1][(crc >> 16) & 0xFFu] ^
-              t[0][crc >> 24];
-        p += 4;
-        size -= 4;
+    while (size >= 8) {
+        const std::uint32_t lo = crc ^ (std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) |
+                                        (std::uint32_t(p[2]) << 16) | (std::uint32_t(p[3]) << 24));
+        const std::uint32_t hi = std::uint32_t(p[4]) | (std::uint32_t(p[5]) << 8) |
+                                 (std::uint32_t(p[6]) << 16) | (std::uint32_t(p[7]) << 24);
+        crc = t[7][lo & 0xFFu] ^ t[6][(lo >> 8) & 0xFFu] ^ t[5][(lo >> 16) & 0xFFu] ^
+              t[4][lo >> 24] ^ t[3][hi & 0xFFu] ^ t[2][(hi >> 8) & 0xFFu] ^
+              t[1][(hi >> 16) & 0xFFu] ^ t[0][hi >> 24];
+        p += 8;
+        size -= 8;
     }
     while (size--)
         crc = t[0][(crc ^ *p++) & 0xFFu] ^ (crc >> 8);

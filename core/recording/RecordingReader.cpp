@@ -48,7 +48,8 @@ void RecordingReader::close() {
 bool RecordingReader::open(const QString& path) {
     auto file = std::make_unique<QFile>(path);
     const QString name = QFileInfo(path).fileName();
-    if (!file->open(QIODevice::ReadOnly)) {
+    // Unbuffered: frames and CRC blocks are read in large pieces, QFile's buffer only copies.
+    if (!file->open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
         close();
         name_ = name;
         return fatal(tr("cannot open: %1").arg(file->errorString()));

@@ -124,7 +124,7 @@ bool RecordingWriter::flushFrames(QString* error) {
     if (pendingCount_ > 0) {
         if (!writeChunk(RecordingFormat::kTagFrames, pendingCount_, pendingFrames_, error))
             return false;
-        pendingFrames_.clear();
+        pendingFrames_.resize(0); // keeps the capacity for the next chunk
         pendingCount_ = 0;
     }
     return true;

@@ -31,16 +31,19 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const QByteArray bytes(reinterpret_cast<const char*>(data), qsizetype(size));
-    const SceneFile::ReadResult r = SceneFile::parse(bytes, QStringLiteral("fuzz.telar"), *gRegistry);
+    const SceneFile::ReadResult r =
+        SceneFile::parse(bytes, QStringLiteral("fuzz.telar"), *gRegistry);
     if (!r.ok) {
         if (r.error.isEmpty())
             __builtin_trap(); // a refusal must say why
         return 0;
     }
     const QByteArray again = SceneFile::serialize(r.description, *gRegistry);
-    const SceneFile::ReadResult r2 = SceneFile::parse(again, QStringLiteral("again.telar"), *gRegistry);
+    const SceneFile::ReadResult r2 =
+        SceneFile::parse(again, QStringLiteral("again.telar"), *gRegistry);
     if (!r2.ok || !(r2.description == r.description)) {
-        std::fprintf(stderr, "round trip failed: %s\n%s\n", qPrintable(r2.error), again.constData());
+        std::fprintf(stderr, "round trip failed: %s\n%s\n", qPrintable(r2.error),
+                     again.constData());
         __builtin_trap();
     }
     return 0;
