@@ -127,8 +127,18 @@ void printInfo(const RecordingReader& r) {
              .arg(r.versionMajor())
              .arg(r.versionMinor())
              .arg(info.appVersion.isEmpty() ? tr("?") : info.appVersion);
-    s += tr("scene: %1 (description: %2 bytes)\n")
-             .arg(info.sceneId.isEmpty() ? tr("?") : info.sceneId)
+    // The description is the .telar JSON: show what decides the run at a glance.
+    const QJsonObject desc = QJsonDocument::fromJson(info.sceneDescription).object();
+    const QJsonObject sim = desc.value("simulation").toObject();
+    QString settings;
+    if (!sim.isEmpty())
+        settings = tr("integrator %1, %2 substeps, seed %3, %4 forces; ")
+                       .arg(sim.value("integrator").toString())
+                       .arg(sim.value("substeps").toInt())
+                       .arg(sim.value("seed").toVariant().toString())
+                       .arg(desc.value("forces").toArray().size());
+    s += tr("scene: %1 (%2description: %3 bytes)\n")
+             .arg(info.sceneId.isEmpty() ? tr("?") : info.sceneId, settings)
              .arg(info.sceneDescription.size());
     s += tr("frames: %1 at %2 fps, %3 s (t = %4 to %5 s), %6 bytes each; dt %7 s\n")
              .arg(r.frameCount())
@@ -223,12 +233,15 @@ int runExport(const std::vector<std::string>& args) {
         std::cerr << "telar-cli export: warning: " << w.toStdString() << "\n";
 
     const bool tty = isatty(STDERR_FILENO) != 0;
-    int lastTenth = -1;
+    int lastTenth = -1, lastPercent = -1;
     Exporters::Options opts;
     opts.cancel = &gInterrupted;
     opts.progress = [&](std::uint64_t done, std::uint64_t total) {
         const int percent = total ? int(done * 100 / total) : 100;
         if (tty) {
+            if (percent == lastPercent && done != total)
+                return true; // redraw only when the figure changes
+            lastPercent = percent;
             std::fprintf(stderr, "\rexporting: %llu/%llu frames (%d%%)",
                          static_cast<unsigned long long>(done),
                          static_cast<unsigned long long>(total), percent);
@@ -264,7 +277,9 @@ int runExport(const std::vector<std::string>& args) {
     std::cout << "wrote " << res.files.size() << " files to " << out << " (" << r.frameCount()
               << " frames, " << r.info().cloths.size() << " cloths at " << r.info().fps
               << " fps)\n";
-    for (const QString& f : res.files)
+    QStringList files = res.files;
+    files.sort();
+    for (const QString& f : files)
         std::cout << "  " << QFileInfo(f).fileName().toStdString() << "\n";
     return 0;
 }
