@@ -57,10 +57,9 @@ TEST(FuzzRegressions, SceneInputsNeverCrash) {
             EXPECT_FALSE(r.error.isEmpty());
             continue;
         }
-        const auto again =
-            SceneFile::parse(SceneFile::serialize(r.description, test::testRegistry()),
-                             "again.telar", test::testRegistry());
+        const QByteArray bytes = SceneFile::serialize(r.description, test::testRegistry());
+        const auto again = SceneFile::parse(bytes, "again.telar", test::testRegistry());
         ASSERT_TRUE(again.ok) << again.error.toStdString();
-        EXPECT_TRUE(again.description == r.description);
+        EXPECT_EQ(SceneFile::serialize(again.description, test::testRegistry()), bytes);
     }
 }

@@ -1,6 +1,6 @@
 // libFuzzer target: SceneFile::parse on arbitrary bytes with a registry of the test
-// plugins (and this build's real plugins). A parsed description must serialize and parse
-// again to an equal description.
+// plugins (and this build's real plugins). A parsed description must serialize to bytes
+// that parse and serialize to the same bytes again.
 #include "plugin/PluginRegistry.h"
 #include "scene/SceneFile.h"
 
@@ -38,10 +38,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             __builtin_trap(); // a refusal must say why
         return 0;
     }
+    // serialize() fills what the input left out (the plugin's version, defaults), so the
+    // property is a fixed point: what it writes reads back to a description that writes
+    // the same bytes again.
     const QByteArray again = SceneFile::serialize(r.description, *gRegistry);
     const SceneFile::ReadResult r2 =
         SceneFile::parse(again, QStringLiteral("again.telar"), *gRegistry);
-    if (!r2.ok || !(r2.description == r.description)) {
+    if (!r2.ok || SceneFile::serialize(r2.description, *gRegistry) != again) {
         std::fprintf(stderr, "round trip failed: %s\n%s\n", qPrintable(r2.error),
                      again.constData());
         __builtin_trap();
