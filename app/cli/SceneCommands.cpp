@@ -277,6 +277,7 @@ struct PlannedAction {
     double time;
     QString id;
     std::optional<bool> on;
+    QString text; ///< as given, for messages
 };
 
 PlannedAction parseAction(const std::string& text) {
@@ -287,7 +288,7 @@ PlannedAction parseAction(const std::string& text) {
     const auto time = parseDouble(parts[0].toStdString());
     if (!time || *time < 0)
         usageError(tr("--action %1: \"%2\" is not a time in seconds >= 0").arg(t, parts[0]));
-    PlannedAction a{*time, parts[1], std::nullopt};
+    PlannedAction a{*time, parts[1], std::nullopt, t};
     if (parts.size() == 3) {
         if (parts[2] == QLatin1String("on"))
             a.on = true;
@@ -418,7 +419,7 @@ int runRun(const std::vector<std::string>& args) {
                 on = !toggles[a.id];
         toggles[a.id] = on;
         if (!runner.scheduleAction(a.time, a.id, on, &e))
-            usageError(QStringLiteral("--action ") + e);
+            usageError(QStringLiteral("--action %1: ").arg(a.text) + e);
     }
 
     for (const QString& w : warnings)
