@@ -25,9 +25,9 @@ cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelW
     -DTELAR_BUILD_FUZZERS=ON -DTELAR_BUILD_APP=OFF -DTELAR_BUILD_TESTS=OFF \
     -DTELAR_USE_OPENMP=OFF >"$build.configure.log" 2>&1 ||
     { cat "$build.configure.log" >&2; exit 1; }
-build_targets=()
-for t in $targets; do build_targets+=("telar_fuzz_$t"); done
-cmake --build "$build" -j"${FUZZ_JOBS:-2}" --target "${build_targets[@]}"
+# Everything, not only the fuzz targets: the scene fuzzer also loads the real plugins of
+# this build (instrumented like the rest), so their schemas are fuzzed too.
+cmake --build "$build" -j"${FUZZ_JOBS:-2}"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:allocator_may_return_null=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}

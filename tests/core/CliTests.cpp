@@ -161,7 +161,9 @@ TEST(Cli, BadInputExitsWithTwo) {
     expectBadInput({"run", "test-cloth", "--set", "simulation.integrator=magic"}, {"magic", "rk4"});
     expectBadInput({"run", "test-cloth", "--set", "width"}, {"KEY=VALUE"});
     expectBadInput({"run", "test-cloth", "--duration", "-1"}, {"--duration"});
-    expectBadInput({"run", "test-cloth", "--record", "x.telarrec"}, {"--record"});
+    expectBadInput(
+        {"run", "test-cloth", "--duration", "0.1", "--record", "/nonexistent/dir/x.telarrec"},
+        {"--record", "x.telarrec"});
     expectBadInput({"run", broken}, {"broken.telar:2:", "expected ','"});
     expectBadInput({"run", dir.filePath("missing.telar")}, {"missing.telar"});
     expectBadInput({"run"}, {"scene"});
