@@ -56,7 +56,8 @@ target_compile_definitions(telar_core_tests PRIVATE
     TELAR_TEST_PLUGIN_DIR="${TELAR_TEST_PLUGIN_DIR}"
     TELAR_TEST_BROKEN_DIR="${TELAR_TEST_BROKEN_DIR}"
     TELAR_CLI_PATH="$<TARGET_FILE:telar-cli>"
-    TELAR_FUZZ_DIR="${CMAKE_SOURCE_DIR}/tests/fuzz")
+    TELAR_FUZZ_DIR="${CMAKE_SOURCE_DIR}/tests/fuzz"
+    TELAR_PLUGIN_BUILD_DIR="${TELAR_PLUGIN_BUILD_DIR}")
 add_dependencies(telar_core_tests ${TELAR_TEST_PLUGIN_TARGETS} broken_not_a_plugin telar-cli)
 telar_target_defaults(telar_core_tests)
 gtest_discover_tests(telar_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

@@ -2,6 +2,7 @@
 // from the recording's own description and actions, and telar-cli run --record/info/export.
 #include "TestSupport.h"
 
+#include "plugin/PluginRegistry.h"
 #include "recording/RecordingReader.h"
 #include "recording/RunRecorder.h"
 #include "runner/RunScene.h"
@@ -183,4 +184,36 @@ TEST(RunRecording, CliRefusesBadRecordingsWithExitTwo) {
     CliRun r = runCli({"info", cut});
     EXPECT_EQ(r.code, 0);
     EXPECT_TRUE(r.out.contains("cut off")) << r.out.toStdString();
+}
+
+// Every real scene plugin of this build: record 0.3 s from its defaults, re-simulate the
+// recording from its own description, compare bytes.
+TEST(RunRecording, EveryBuiltSceneResimulatesToTheSameBytes) {
+    PluginRegistry reg;
+    reg.scanFolder(QStringLiteral(TELAR_PLUGIN_BUILD_DIR));
+    if (reg.scenes().isEmpty())
+        GTEST_SKIP() << "no scene plugins built in " << TELAR_PLUGIN_BUILD_DIR;
+    for (const PluginInfo& s : reg.scenes()) {
+        SCOPED_TRACE(s.id.toStdString());
+        SceneDescription d;
+        QString e;
+        ASSERT_TRUE(makeDefaultDescription(reg, s.id, &d, &e)) << e.toStdString();
+        Runner runner(reg);
+        ASSERT_TRUE(runner.load(d, &e)) << e.toStdString();
+        QByteArray original;
+        QBuffer buf(&original);
+        buf.open(QIODevice::WriteOnly);
+        RunRecorder rec;
+        ASSERT_TRUE(rec.start(runner, reg, &buf, 30.0, &e)) << e.toStdString();
+        runScene(runner, 0.3, [&](const Runner& r) { rec.afterStep(r); });
+        ASSERT_TRUE(rec.finish(runner, &e)) << e.toStdString();
+        RecordingReader r;
+        ASSERT_TRUE(r.openBytes(original, s.id + ".telarrec")) << r.error().toStdString();
+        EXPECT_EQ(r.frameCount(), 10u);
+        QByteArray again;
+        QBuffer buf2(&again);
+        buf2.open(QIODevice::WriteOnly);
+        ASSERT_TRUE(RunRecorder::resimulate(r, reg, &buf2, &e)) << e.toStdString();
+        EXPECT_TRUE(again == original) << again.size() << " vs " << original.size() << " bytes";
+    }
 }
