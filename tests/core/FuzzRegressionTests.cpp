@@ -3,6 +3,7 @@
 // build: none may crash, and every refusal must say why.
 #include "TestSupport.h"
 
+#include "plugin/PluginRegistry.h"
 #include "recording/RecordingReader.h"
 #include "scene/SceneFile.h"
 
@@ -23,6 +24,16 @@ QStringList filesIn(const QStringList& folders) {
                 out << d.filePath(name);
     }
     return out;
+}
+/// The test plugins and the real plugins of this build, as the scene fuzzer has them.
+const PluginRegistry& fuzzRegistry() {
+    static PluginRegistry* reg = [] {
+        auto* r = new PluginRegistry;
+        r->scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+        r->scanFolder(QStringLiteral(TELAR_PLUGIN_BUILD_DIR));
+        return r;
+    }();
+    return *reg;
 }
 QByteArray readAll(const QString& path) {
     QFile f(path);
@@ -51,15 +62,14 @@ TEST(FuzzRegressions, SceneInputsNeverCrash) {
     EXPECT_GE(files.size(), 3);
     for (const QString& path : files) {
         SCOPED_TRACE(path.toStdString());
-        const auto r =
-            SceneFile::parse(readAll(path), QFileInfo(path).fileName(), test::testRegistry());
+        const auto r = SceneFile::parse(readAll(path), QFileInfo(path).fileName(), fuzzRegistry());
         if (!r.ok) {
             EXPECT_FALSE(r.error.isEmpty());
             continue;
         }
-        const QByteArray bytes = SceneFile::serialize(r.description, test::testRegistry());
-        const auto again = SceneFile::parse(bytes, "again.telar", test::testRegistry());
+        const QByteArray bytes = SceneFile::serialize(r.description, fuzzRegistry());
+        const auto again = SceneFile::parse(bytes, "again.telar", fuzzRegistry());
         ASSERT_TRUE(again.ok) << again.error.toStdString();
-        EXPECT_EQ(SceneFile::serialize(again.description, test::testRegistry()), bytes);
+        EXPECT_EQ(SceneFile::serialize(again.description, fuzzRegistry()), bytes);
     }
 }
