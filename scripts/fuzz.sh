@@ -21,10 +21,11 @@ if ! command -v "$cxx" >/dev/null; then
     exit 2
 fi
 
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DTELAR_BUILD_FUZZERS=ON -DTELAR_BUILD_APP=OFF -DTELAR_BUILD_TESTS=OFF \
-    -DTELAR_USE_OPENMP=OFF >"$build.configure.log" 2>&1 ||
-    { cat "$build.configure.log" >&2; exit 1; }
+    -DTELAR_USE_OPENMP=OFF >"$build/configure.log" 2>&1 ||
+    { cat "$build/configure.log" >&2; exit 1; }
 # Everything, not only the fuzz targets: the scene fuzzer also loads the real plugins of
 # this build (instrumented like the rest), so their schemas are fuzzed too.
 cmake --build "$build" -j"${FUZZ_JOBS:-2}"
