@@ -104,6 +104,10 @@ int runApplication(int argc, char** argv) {
         return 0;
     }
 
+    // Qt 3D's RHI renderer (the Qt 6 default) returns captures upside down and ignores
+    // QTextureImage materials on Mesa in Qt 6.4; the OpenGL renderer draws them right.
+    if (!qEnvironmentVariableIsSet("QT3D_RENDERER"))
+        qputenv("QT3D_RENDERER", "opengl");
     QApplication::setOrganizationName(QStringLiteral("Telar"));
     QApplication::setApplicationName(QStringLiteral("telar"));
     QApplication::setApplicationVersion(QStringLiteral(TELAR_VERSION_STRING));

@@ -115,8 +115,8 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look,
 
     auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(this);
     const QColor tint(look.color);
-    material->setSpecular(QColor(28, 28, 28)); // cloth is matte
-    material->setShininess(8.0f);
+    material->setSpecular(QColor(14, 14, 14)); // cloth is matte: a faint sheen only
+    material->setShininess(6.0f);
     if (!look.texture.isEmpty()) {
         auto* texture = new Qt3DRender::QTexture2D(material);
         auto* image = new Qt3DRender::QTextureImage(texture);

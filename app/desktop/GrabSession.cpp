@@ -65,6 +65,8 @@ int GrabSession::run(const QString& pngPath, double after, QSize size) {
     constexpr int kTimeoutMs = 60000;
     while (!view.texturesSettled() && clock.elapsed() < kTimeoutMs / 2)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (qEnvironmentVariableIsSet("TELAR_DEBUG_GRAB"))
+        say(QStringLiteral("textures settled after %1 ms").arg(clock.elapsed()));
     QStringList failed;
     view.texturesSettled(&failed);
     for (const QString& t : failed)
@@ -85,6 +87,8 @@ int GrabSession::run(const QString& pngPath, double after, QSize size) {
         }
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     }
+    if (qEnvironmentVariableIsSet("TELAR_DEBUG_GRAB"))
+        say(QStringLiteral("captured after %1 ms").arg(clock.elapsed()));
     if (!image || image->isNull()) {
         say(QStringLiteral("no frame was rendered within %1 s (Qt 3D needs an OpenGL-capable "
                            "display, e.g. xvfb-run; platform: %2)")

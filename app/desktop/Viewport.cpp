@@ -125,8 +125,6 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         const ClothLook clothLook = k < look.cloths.size() ? look.cloths[k] : ClothLook{};
         auto* mesh = new ClothMesh(scene_->cloths[k], clothLook, content_);
         cloths_.push_back(mesh);
-        const auto images = mesh->findChildren<Qt3DRender::QTextureImage*>();
-        textures_.insert(textures_.end(), images.begin(), images.end());
     }
     for (std::size_t k = 0; k < look.bodies.size(); ++k) {
         auto* entity = new Qt3DCore::QEntity(content_);
@@ -148,6 +146,8 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         bodies_.push_back(transform);
     }
     buildProps(look);
+    const auto textures = content_->findChildren<Qt3DRender::QAbstractTexture*>();
+    textures_.assign(textures.begin(), textures.end());
     if (resetCamera) {
         home_ = look.camera;
         resetView();
@@ -211,13 +211,14 @@ void Viewport::buildProps(const SceneLook& look) {
             texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
             texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
             material->setDiffuse(QVariant::fromValue<Qt3DRender::QAbstractTexture*>(texture));
-            textures_.push_back(image);
         } else {
             material->setDiffuse(c);
         }
         material->setAmbient(c.darker(250));
-        material->setSpecular(QColor(40, 40, 40));
-        material->setShininess(16.0f);
+        // Grounds and boards are matte; poles and balls get a little shine.
+        const bool matte = p.kind == Prop::Kind::Plane || p.kind == Prop::Kind::Box;
+        material->setSpecular(matte ? QColor(0, 0, 0) : QColor(60, 60, 60));
+        material->setShininess(matte ? 1.0f : 24.0f);
         entity->addComponent(material);
         entity->addComponent(transform);
     }
@@ -358,13 +359,15 @@ void Viewport::capture(std::function<void(const QImage&)> done) {
 
 bool Viewport::texturesSettled(QStringList* errors) const {
     bool settled = true;
-    for (const Qt3DRender::QTextureImage* image : textures_) {
-        switch (image->status()) {
-        case Qt3DRender::QTextureImage::Ready:
+    for (const Qt3DRender::QAbstractTexture* texture : textures_) {
+        switch (texture->status()) {
+        case Qt3DRender::QAbstractTexture::Ready:
             break;
-        case Qt3DRender::QTextureImage::Error:
+        case Qt3DRender::QAbstractTexture::Error:
             if (errors)
-                errors->append(image->source().toString());
+                for (const auto* image : texture->textureImages())
+                    if (const auto* file = qobject_cast<const Qt3DRender::QTextureImage*>(image))
+                        errors->append(file->source().toString());
             break;
         default:
             settled = false;

@@ -18,7 +18,7 @@ class Qt3DWindow;
 }
 namespace Qt3DRender {
 class QRenderCapture;
-class QTextureImage;
+class QAbstractTexture;
 } // namespace Qt3DRender
 
 namespace telar::desktop {
@@ -83,7 +83,7 @@ private:
     Qt3DRender::QRenderCapture* capture_ = nullptr;
     std::vector<ClothMesh*> cloths_;
     std::vector<Qt3DCore::QTransform*> bodies_;
-    std::vector<Qt3DRender::QTextureImage*> textures_;
+    std::vector<Qt3DRender::QAbstractTexture*> textures_;
     SceneInfoPtr scene_;
     FramePtr frame_;
     std::function<FramePtr()> source_;
