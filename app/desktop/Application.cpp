@@ -147,7 +147,7 @@ int runApplication(int argc, char** argv) {
         SimulationController* sim = window.simulation();
         Viewport* view = window.viewport();
         struct Start {
-            std::uint64_t frames = 0, steps = 0;
+            std::uint64_t frames = 0, engine = 0, steps = 0;
             double time = 0;
         };
         auto start = std::make_shared<Start>();
@@ -156,6 +156,7 @@ int runApplication(int argc, char** argv) {
             window.setPlaying(true);
             QTimer::singleShot(1000, &window, [=] {
                 start->frames = view->framesDrawn();
+                start->engine = view->engineFrames();
                 start->steps = sim->totalSteps();
                 start->time = sim->latestFrame() ? sim->latestFrame()->time : 0.0;
                 wall->start();
@@ -165,10 +166,12 @@ int runApplication(int argc, char** argv) {
             const double seconds = wall->nsecsElapsed() * 1e-9;
             const double t = sim->latestFrame() ? sim->latestFrame()->time : 0.0;
             const auto info = sim->scene();
-            std::printf("{\"framesPerSecond\": %.1f, \"stepsPerSecond\": %.1f, "
+            std::printf("{\"framesPerSecond\": %.1f, \"engineFramesPerSecond\": %.1f, "
+                        "\"stepsPerSecond\": %.1f, "
                         "\"simulatedPerWallSecond\": %.3f, \"particles\": %zu, "
                         "\"wall\": %.2f, \"healthy\": %s}\n",
                         double(view->framesDrawn() - start->frames) / seconds,
+                        double(view->engineFrames() - start->engine) / seconds,
                         double(sim->totalSteps() - start->steps) / seconds,
                         (t - start->time) / seconds, info ? info->particles : std::size_t(0),
                         seconds, sim->isHealthy() ? "true" : "false");

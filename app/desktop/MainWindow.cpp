@@ -198,19 +198,17 @@ void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     newMenu_ = file->addMenu(style()->standardIcon(QStyle::SP_FileIcon), tr("&New from Template"));
     newMenu_->setObjectName(QStringLiteral("menuNew"));
-    bool first = true;
     for (const PluginInfo& info : registry_.scenes()) {
         QAction* a = newMenu_->addAction(info.name.isEmpty() ? info.id : info.name);
         a->setObjectName(QStringLiteral("newScene:") + info.id);
         a->setToolTip(info.description);
         a->setStatusTip(info.description);
-        if (first && info.id == QLatin1String("flag"))
+        if (info.id == QLatin1String("flag"))
             a->setShortcut(QKeySequence::New);
         connect(a, &QAction::triggered, this, [this, id = info.id] { newFromTemplate(id); });
     }
     if (newMenu_->isEmpty())
         newMenu_->addAction(tr("No scene plugins loaded"))->setEnabled(false);
-    first = false;
     file->addAction(action(QStringLiteral("actionOpen")));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->setObjectName(QStringLiteral("menuRecent"));
@@ -600,8 +598,11 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if ((type != QEvent::KeyPress && type != QEvent::KeyRelease) || holdKeys_.isEmpty())
         return false;
     // Key events reach the window first, then the focus widget: act once, on the window.
-    auto* window = qobject_cast<QWindow*>(watched);
-    if (!window || !isActiveWindow())
+    // Only keys for this window or the 3D view inside it (not for a dialog on top).
+    QWindow* window = qobject_cast<QWindow*>(watched);
+    while (window && window != windowHandle())
+        window = window->parent();
+    if (!window)
         return false;
     auto* e = static_cast<QKeyEvent*>(event);
     if (e->isAutoRepeat()) {

@@ -12,6 +12,7 @@
 #include <Qt3DExtras/QPlaneMesh>
 #include <Qt3DExtras/QSphereMesh>
 #include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DLogic/QFrameAction>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QRenderCapture>
@@ -62,6 +63,9 @@ Viewport::Viewport(QWidget* parent) : QWidget(parent) {
 
     root_ = new Qt3DCore::QEntity();
     sky_ = new SkyBackground(root_);
+    auto* frameAction = new Qt3DLogic::QFrameAction(root_);
+    connect(frameAction, &Qt3DLogic::QFrameAction::triggered, this, [this] { ++engineFrames_; });
+    root_->addComponent(frameAction);
 
     // A key light from above front-left and a weak fill from the back, so the side of a
     // cloth turned away from the key light is dim but readable.

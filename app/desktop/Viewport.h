@@ -62,6 +62,8 @@ public:
     /// New frames uploaded (and so drawn) per second, over the last second.
     double framesPerSecond() const { return fps_; }
     std::uint64_t framesDrawn() const { return framesDrawn_; }
+    /// Frames of Qt 3D's aspect engine (Qt3DLogic::QFrameAction), for comparison.
+    std::uint64_t engineFrames() const { return engineFrames_; }
     const SceneInfoPtr& scene() const { return scene_; }
 
 Q_SIGNALS:
@@ -100,6 +102,7 @@ private:
     int fpsFrames_ = 0;
     double fps_ = 0.0;
     std::uint64_t framesDrawn_ = 0;
+    std::uint64_t engineFrames_ = 0;
 };
 
 } // namespace telar::desktop
