@@ -127,7 +127,7 @@ int runApplication(int argc, char** argv) {
 
     if (!cl.grab.isEmpty()) {
         GrabSession grab(registry, *desc);
-        return grab.run(cl.grab, cl.after, cl.size);
+        return grab.run(cl.grab, cl.after, cl.size, cl.hideCloths);
     }
 
     MainWindow window(registry);

@@ -22,6 +22,7 @@ QString CommandLine::usage() {
               "  --set KEY=VALUE   set a parameter first, e.g. --set scene.gridWidth=64\n"
               "  --paused          do not start playing\n"
               "  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit\n"
+              "  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)\n"
               "exit codes: 0 done, 1 could not render or write, 2 bad input,\n"
               "            3 the simulation became unhealthy\n");
 }
@@ -57,6 +58,8 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
             c.version = true;
         } else if (a == QLatin1String("--paused")) {
             c.paused = true;
+        } else if (a == QLatin1String("--hide-cloths")) {
+            c.hideCloths = true;
         } else if (name == QLatin1String("--scene")) {
             if (auto e = needValue(i, name, &value))
                 return e;
@@ -111,6 +114,8 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
         return tr("give either a FILE or --scene, not both");
     if (c.hasAfter && c.grab.isEmpty())
         return tr("--after only makes sense with --grab");
+    if (c.hideCloths && c.grab.isEmpty())
+        return tr("--hide-cloths only makes sense with --grab");
     if (!c.grab.isEmpty() && c.measure > 0.0)
         return tr("--grab and --measure cannot be combined");
     *out = c;

@@ -8,7 +8,7 @@
 namespace telar::desktop {
 
 /// telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
-///       [--set KEY=VALUE]... [--paused] [--measure SECONDS]
+///       [--set KEY=VALUE]... [--paused] [--measure SECONDS] [--hide-cloths]
 struct CommandLine {
     QString file;
     QString scene; ///< empty: flag (when no file)
@@ -18,6 +18,7 @@ struct CommandLine {
     QSize size;              ///< invalid: default
     QStringList settings;    ///< "scene.gridWidth=128", applied like telar-cli --set
     bool paused = false;     ///< start paused
+    bool hideCloths = false; ///< --grab without the cloths (tests measure the cloth's coverage)
     double measure = 0.0;    ///< > 0: play that many wall seconds, print figures, quit
     bool help = false;
     bool version = false;

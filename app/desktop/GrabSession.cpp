@@ -25,7 +25,7 @@ void say(const QString& s) { std::fprintf(stderr, "telar: %s\n", qPrintable(s));
 GrabSession::GrabSession(const PluginRegistry& registry, SceneDescription description)
     : registry_(registry), desc_(std::move(description)) {}
 
-int GrabSession::run(const QString& pngPath, double after, QSize size) {
+int GrabSession::run(const QString& pngPath, double after, QSize size, bool hideCloths) {
     const QFileInfo out(pngPath);
     if (!out.absoluteDir().exists()) {
         say(QStringLiteral("--grab: folder '%1' does not exist").arg(out.absolutePath()));
@@ -58,6 +58,7 @@ int GrabSession::run(const QString& pngPath, double after, QSize size) {
         view.resetView();
     }
     view.setFrame(std::make_shared<FrameSnapshot>(runner.snapshot()));
+    view.setClothsVisible(!hideCloths);
     view.show();
 
     QElapsedTimer clock;

@@ -18,7 +18,7 @@ public:
     GrabSession(const PluginRegistry& registry, SceneDescription description);
     /// Exit code: 0 written, 1 could not render or write, 2 bad scene, 3 unhealthy (the
     /// image is still written, to show what went wrong).
-    int run(const QString& pngPath, double after, QSize size);
+    int run(const QString& pngPath, double after, QSize size, bool hideCloths = false);
 
 private:
     const PluginRegistry& registry_;

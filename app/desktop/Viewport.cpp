@@ -106,6 +106,11 @@ void Viewport::setAlwaysRender(bool always) {
                                                       : Qt3DRender::QRenderSettings::OnDemand);
 }
 
+void Viewport::setClothsVisible(bool visible) {
+    for (ClothMesh* mesh : cloths_)
+        mesh->setEnabled(visible);
+}
+
 void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     scene_ = std::move(info);
     frame_.reset();

@@ -54,6 +54,8 @@ public:
     /// Renders continuously (true) or only when something changed (false, the default:
     /// keeps the CPU for the simulation when Mesa renders in software).
     void setAlwaysRender(bool always);
+    /// Shows or hides every cloth (props and bodies stay).
+    void setClothsVisible(bool visible);
     /// Captures the next rendered frame through Qt3DRender::QRenderCapture.
     void capture(std::function<void(const QImage&)> done);
     /// True once every texture has loaded (or failed); failures are listed in *errors.

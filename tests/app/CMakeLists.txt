@@ -36,11 +36,18 @@ if(XVFB_RUN)
                 LABELS "app;xvfb" TIMEOUT 180 FIXTURES_SETUP grab.${scene}.${t}
                 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
         endforeach()
+        add_test(NAME viewport.grab.${scene}.empty
+                 COMMAND ${XVFB} $<TARGET_FILE:telar> --scene ${scene} --hide-cloths
+                         --grab ${capture_dir}/${scene}-empty.png --after 0.5 --size 640x400)
+        set_tests_properties(viewport.grab.${scene}.empty PROPERTIES
+            LABELS "app;xvfb" TIMEOUT 180 FIXTURES_SETUP grab.${scene}.empty
+            ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
         add_test(NAME viewport.capture.${scene}
                  COMMAND $<TARGET_FILE:telar_capture_check> --scene ${scene}
-                         ${capture_dir}/${scene}-0.5.png ${capture_dir}/${scene}-3.png)
+                         ${capture_dir}/${scene}-0.5.png ${capture_dir}/${scene}-3.png
+                         ${capture_dir}/${scene}-empty.png)
         set_tests_properties(viewport.capture.${scene} PROPERTIES LABELS "app;xvfb"
-            FIXTURES_REQUIRED "grab.${scene}.0.5;grab.${scene}.3"
+            FIXTURES_REQUIRED "grab.${scene}.0.5;grab.${scene}.3;grab.${scene}.empty"
             ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0")
     endforeach()
 endif()

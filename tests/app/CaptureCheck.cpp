@@ -1,13 +1,15 @@
-// telar_capture_check --scene ID EARLY.png LATE.png
+// telar_capture_check --scene ID EARLY.png LATE.png [EMPTY.png]
 // Checks two viewport captures of a scene: in each, the share of pixels off the sky
 // gradient (the cloth, its props and the floor) is plausible, and the two differ (the
-// cloth moved). Prints the figures; exit 0 pass, 1 fail, 2 bad input.
+// cloth moved). With EMPTY (EARLY's scene and time rendered without the cloths, telar
+// --hide-cloths) it also checks the share of the image the cloth itself covers.
+// Prints the figures; exit 0 pass, 1 fail, 2 bad input.
 #include "plugin/PluginRegistry.h"
 #include "runner/Runner.h"
 #include "scene/SceneDescription.h"
 
 #include <QColor>
-#include <QGuiApplication>
+#include <QCoreApplication>
 #include <QImage>
 
 #include <algorithm>
@@ -52,10 +54,10 @@ double changedFraction(const QImage& a, const QImage& b) {
 } // namespace
 
 int main(int argc, char** argv) {
-    QGuiApplication app(argc, argv);
+    QCoreApplication app(argc, argv); // QImage needs no display
     const QStringList args = app.arguments().mid(1);
-    if (args.size() != 4 || args[0] != "--scene") {
-        std::fprintf(stderr, "usage: telar_capture_check --scene ID EARLY.png LATE.png\n");
+    if ((args.size() != 4 && args.size() != 5) || args[0] != "--scene") {
+        std::fprintf(stderr, "usage: telar_capture_check --scene ID EARLY.png LATE.png [EMPTY.png]\n");
         return 2;
     }
     PluginRegistry reg;
@@ -68,15 +70,16 @@ int main(int argc, char** argv) {
         return 2;
     }
     const QColor top(runner.look().skyTop), bottom(runner.look().skyBottom);
-    QImage images[2];
-    for (int i = 0; i < 2; ++i) {
+    const int count = int(args.size()) - 2;
+    QImage images[3];
+    for (int i = 0; i < count; ++i) {
         images[i] = QImage(args[2 + i]).convertToFormat(QImage::Format_RGB32);
         if (images[i].isNull()) {
             std::fprintf(stderr, "telar_capture_check: cannot read %s\n", qPrintable(args[2 + i]));
             return 2;
         }
     }
-    if (images[0].size() != images[1].size()) {
+    if (images[0].size() != images[1].size() || (count == 3 && images[2].size() != images[0].size())) {
         std::fprintf(stderr, "telar_capture_check: the captures differ in size\n");
         return 1;
     }
@@ -92,5 +95,12 @@ int main(int argc, char** argv) {
     const bool moved = changed > 0.002;
     std::printf("changed between the captures: %.2f%% of pixels%s\n", 100 * changed,
                 moved ? "" : "  <-- the captures are (nearly) identical");
+    if (count == 3) {
+        const double cloth = changedFraction(images[0], images[2]);
+        const bool plausible = cloth > 0.005 && cloth < 0.9;
+        std::printf("the cloth covers %.2f%% of the image%s\n", 100 * cloth,
+                    plausible ? "" : "  <-- implausible (expected 0.5%..90%)");
+        ok = ok && plausible;
+    }
     return ok && moved ? 0 : 1;
 }

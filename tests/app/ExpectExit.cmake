@@ -4,7 +4,7 @@ execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_
 if(NOT rc EQUAL EXPECTED)
     message(FATAL_ERROR "exit code ${rc}, expected ${EXPECTED}\nstdout: ${out}\nstderr: ${err}")
 endif()
-if(NOT err MATCHES "^telar: ")
+if(NOT err MATCHES "(^|\n)telar: ")
     message(FATAL_ERROR "expected a 'telar: ...' message on stderr, got: ${err}")
 endif()
 message(STATUS "exit ${rc}: ${err}")
