@@ -25,7 +25,9 @@
 namespace telar::desktop {
 
 namespace {
-void say(const QString& s) { std::fprintf(stderr, "telar: %s\n", qPrintable(s)); }
+void say(const QString& s) {
+    std::fprintf(stderr, "telar: %s\n", qPrintable(s));
+}
 
 void installTranslations(QApplication& app) {
     auto* qt = new QTranslator(&app);

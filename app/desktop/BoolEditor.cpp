@@ -20,7 +20,9 @@ BoolEditor::BoolEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spe
     setValue(spec.defaultValue);
 }
 
-QVariant BoolEditor::value() const { return box_->isChecked(); }
+QVariant BoolEditor::value() const {
+    return box_->isChecked();
+}
 
 void BoolEditor::setValue(const QVariant& v) {
     const QSignalBlocker b(box_);

@@ -27,8 +27,7 @@ QUrl ClothMesh::textureUrl(const QString& path) {
     return QUrl::fromLocalFile(path);
 }
 
-ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look,
-                     Qt3DCore::QNode* parent)
+ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DCore::QNode* parent)
     : Qt3DCore::QEntity(parent), count_(topology.count()), doubleSided_(look.doubleSided) {
     using Qt3DCore::QAttribute;
     const std::size_t copies = doubleSided_ ? 2 : 1;

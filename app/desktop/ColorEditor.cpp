@@ -33,7 +33,9 @@ void ColorEditor::pick(const QColor& c) {
     Q_EMIT editFinished();
 }
 
-QVariant ColorEditor::value() const { return color_.name(QColor::HexRgb); }
+QVariant ColorEditor::value() const {
+    return color_.name(QColor::HexRgb);
+}
 
 void ColorEditor::setValue(const QVariant& v) {
     const QColor c(v.toString());

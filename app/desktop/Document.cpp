@@ -23,8 +23,8 @@ struct ParsedPath {
 ParsedPath parsePath(const QString& path) {
     ParsedPath p;
     const QStringList parts = path.split(QLatin1Char('.'));
-    if (parts.size() == 2 && (parts[0] == QLatin1String("scene") ||
-                              parts[0] == QLatin1String("simulation"))) {
+    if (parts.size() == 2 &&
+        (parts[0] == QLatin1String("scene") || parts[0] == QLatin1String("simulation"))) {
         p.root = parts[0];
         p.key = parts[1];
         p.ok = !p.key.isEmpty();
@@ -240,8 +240,8 @@ void Document::editValue(const QString& path, const QVariant& v) {
         return;
     const ParamSpec* s = spec(path);
     const QString label = s ? s->label : tr("Enabled");
-    undo_.push(new SetValueCommand(this, path, before, after, mergeSerial_,
-                                   tr("Change %1").arg(label)));
+    undo_.push(
+        new SetValueCommand(this, path, before, after, mergeSerial_, tr("Change %1").arg(label)));
 }
 
 void Document::pushDescription(const SceneDescription& after, const QString& text) {

@@ -73,7 +73,9 @@ double DoubleEditor::fromSlider(int s) const {
     return lo + (hi - lo) * double(s) / kSliderSteps;
 }
 
-QVariant DoubleEditor::value() const { return spin_->value(); }
+QVariant DoubleEditor::value() const {
+    return spin_->value();
+}
 
 void DoubleEditor::setValue(const QVariant& v) {
     const QSignalBlocker b1(spin_);

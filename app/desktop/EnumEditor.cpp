@@ -21,7 +21,9 @@ EnumEditor::EnumEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spe
     setValue(spec.defaultValue);
 }
 
-QVariant EnumEditor::value() const { return combo_->currentData(); }
+QVariant EnumEditor::value() const {
+    return combo_->currentData();
+}
 
 void EnumEditor::setValue(const QVariant& v) {
     const QSignalBlocker b(combo_);

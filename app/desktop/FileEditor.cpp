@@ -28,10 +28,10 @@ FileEditor::FileEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spe
         Q_EMIT editFinished();
     });
     connect(browse_, &QToolButton::clicked, this, [this] {
-        const QString start = edit_->text().isEmpty() ? QString()
-                                                      : QFileInfo(edit_->text()).absolutePath();
-        const QString file = QFileDialog::getOpenFileName(this, spec_.label, start,
-                                                          spec_.fileFilter);
+        const QString start =
+            edit_->text().isEmpty() ? QString() : QFileInfo(edit_->text()).absolutePath();
+        const QString file =
+            QFileDialog::getOpenFileName(this, spec_.label, start, spec_.fileFilter);
         if (file.isEmpty() || file == edit_->text())
             return;
         setValue(file);
@@ -41,7 +41,9 @@ FileEditor::FileEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spe
     setValue(spec.defaultValue);
 }
 
-QVariant FileEditor::value() const { return edit_->text(); }
+QVariant FileEditor::value() const {
+    return edit_->text();
+}
 
 void FileEditor::setValue(const QVariant& v) {
     const QSignalBlocker b(edit_);

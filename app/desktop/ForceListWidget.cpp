@@ -46,7 +46,8 @@ ForceListWidget::ForceListWidget(Document* doc, QWidget* parent) : QWidget(paren
     remove_->setToolTip(tr("Remove the selected force"));
     up_ = new QToolButton(this);
     up_->setArrowType(Qt::UpArrow);
-    up_->setToolTip(tr("Move the selected force up (forces are summed; order matters only for display and files)"));
+    up_->setToolTip(tr("Move the selected force up (forces are summed; order matters only for "
+                       "display and files)"));
     down_ = new QToolButton(this);
     down_->setArrowType(Qt::DownArrow);
     down_->setToolTip(tr("Move the selected force down"));
@@ -101,7 +102,9 @@ ForceListWidget::ForceListWidget(Document* doc, QWidget* parent) : QWidget(paren
     rebuild();
 }
 
-int ForceListWidget::currentIndex() const { return list_->currentRow(); }
+int ForceListWidget::currentIndex() const {
+    return list_->currentRow();
+}
 
 void ForceListWidget::setCurrentIndex(int index) {
     list_->setCurrentRow(index);
@@ -122,7 +125,8 @@ void ForceListWidget::rebuild() {
         item->setToolTip(p ? p->description() : tr("The plugin of this force is not loaded"));
         item->setData(Qt::UserRole, f.id);
     }
-    const int row = forces.isEmpty() ? -1 : std::clamp(keep < 0 ? 0 : keep, 0, int(forces.size()) - 1);
+    const int row =
+        forces.isEmpty() ? -1 : std::clamp(keep < 0 ? 0 : keep, 0, int(forces.size()) - 1);
     list_->setCurrentRow(row);
     rebuilding_ = false;
     formIndex_ = -2; // force a new form: indices may now name other forces

@@ -19,7 +19,9 @@
 namespace telar::desktop {
 
 namespace {
-void say(const QString& s) { std::fprintf(stderr, "telar: %s\n", qPrintable(s)); }
+void say(const QString& s) {
+    std::fprintf(stderr, "telar: %s\n", qPrintable(s));
+}
 } // namespace
 
 GrabSession::GrabSession(const PluginRegistry& registry, SceneDescription description)

@@ -14,8 +14,10 @@ IntEditor::IntEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spec,
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     spin_ = new QSpinBox(this);
-    const int lo = std::isfinite(spec.minimum) ? int(std::max<double>(spec.minimum, INT_MIN)) : INT_MIN;
-    const int hi = std::isfinite(spec.maximum) ? int(std::min<double>(spec.maximum, INT_MAX)) : INT_MAX;
+    const int lo =
+        std::isfinite(spec.minimum) ? int(std::max<double>(spec.minimum, INT_MIN)) : INT_MIN;
+    const int hi =
+        std::isfinite(spec.maximum) ? int(std::min<double>(spec.maximum, INT_MAX)) : INT_MAX;
     spin_->setRange(lo, hi);
     spin_->setSingleStep(spec.step >= 1.0 ? int(spec.step) : 1);
     if (!spec.unit.isEmpty())
@@ -48,7 +50,9 @@ IntEditor::IntEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spec,
     setValue(spec.defaultValue);
 }
 
-QVariant IntEditor::value() const { return spin_->value(); }
+QVariant IntEditor::value() const {
+    return spin_->value();
+}
 
 void IntEditor::setValue(const QVariant& v) {
     const QSignalBlocker b1(spin_);

@@ -10,6 +10,7 @@
 
 #include "plugin/PluginRegistry.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -22,7 +23,6 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QAbstractSpinBox>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -71,10 +71,11 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
 
     connect(doc_, &Document::descriptionReplaced, this, [this] {
         rebuildSceneForm();
-        simForm_->setValues({{QStringLiteral("integrator"), doc_->value(QStringLiteral("simulation.integrator"))},
-                             {QStringLiteral("dt"), doc_->value(QStringLiteral("simulation.dt"))},
-                             {QStringLiteral("substeps"), doc_->value(QStringLiteral("simulation.substeps"))},
-                             {QStringLiteral("seed"), doc_->value(QStringLiteral("simulation.seed"))}});
+        simForm_->setValues(
+            {{QStringLiteral("integrator"), doc_->value(QStringLiteral("simulation.integrator"))},
+             {QStringLiteral("dt"), doc_->value(QStringLiteral("simulation.dt"))},
+             {QStringLiteral("substeps"), doc_->value(QStringLiteral("simulation.substeps"))},
+             {QStringLiteral("seed"), doc_->value(QStringLiteral("simulation.seed"))}});
         loadSimulation();
         updateTitle();
     });
@@ -100,8 +101,8 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
         const QSignalBlocker block(playAction_);
         playAction_->setChecked(playing);
         playAction_->setText(playing ? tr("&Pause") : tr("&Play"));
-        playAction_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause
-                                                           : QStyle::SP_MediaPlay));
+        playAction_->setIcon(
+            style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     });
     connect(sim_, &SimulationController::healthChanged, this, &MainWindow::onHealthChanged);
     connect(sim_, &SimulationController::errorOccurred, this,
@@ -116,9 +117,13 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     updateTitle();
 }
 
-MainWindow::~MainWindow() { qApp->removeEventFilter(this); }
+MainWindow::~MainWindow() {
+    qApp->removeEventFilter(this);
+}
 
-QAction* MainWindow::action(const QString& name) const { return findChild<QAction*>(name); }
+QAction* MainWindow::action(const QString& name) const {
+    return findChild<QAction*>(name);
+}
 
 // --- construction -------------------------------------------------------------------------
 
@@ -184,8 +189,8 @@ void MainWindow::createActions() {
                               QKeySequence(tr("Ctrl+0")), QStyle::SP_BrowserReload);
     resetView->setToolTip(tr("Back to the scene's camera (Ctrl+0)"));
     connect(resetView, &QAction::triggered, viewport_, &Viewport::resetView);
-    QAction* storeCam = make(QStringLiteral("actionStoreCamera"), tr("&Store Camera in Scene"),
-                             QKeySequence());
+    QAction* storeCam =
+        make(QStringLiteral("actionStoreCamera"), tr("&Store Camera in Scene"), QKeySequence());
     storeCam->setToolTip(tr("Save the current view with the scene as its starting camera"));
     connect(storeCam, &QAction::triggered, this, &MainWindow::storeCamera);
     connect(make(QStringLiteral("actionPlugins"), tr("&Plugins…"), QKeySequence()),
@@ -284,7 +289,7 @@ void MainWindow::createDocks() {
     for (const char* name : {"actionPlay", "actionStep", "actionReset"}) {
         auto* b = new QToolButton(simWidget);
         b->setDefaultAction(name == QLatin1String("actionPlay") ? playAction_
-                                                                 : action(QLatin1String(name)));
+                                                                : action(QLatin1String(name)));
         b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
         buttons->addWidget(b);
     }
@@ -297,7 +302,7 @@ void MainWindow::createDocks() {
     simDock->setWidget(simWidget);
     addDockWidget(Qt::RightDockWidgetArea, simDock);
     splitDockWidget(forceDock, simDock, Qt::Vertical);
-    resizeDocks({sceneDock, forceDock}, {330, 330}, Qt::Horizontal);
+    resizeDocks({sceneDock, forceDock}, {360, 340}, Qt::Horizontal);
 }
 
 void MainWindow::createStatusBar() {
@@ -323,7 +328,9 @@ void MainWindow::createStatusBar() {
 
 // --- documents ----------------------------------------------------------------------------
 
-void MainWindow::startWith(const SceneDescription& d) { doc_->startNew(d); }
+void MainWindow::startWith(const SceneDescription& d) {
+    doc_->startNew(d);
+}
 
 bool MainWindow::newFromTemplate(const QString& sceneId) {
     if (!maybeSave())
@@ -427,9 +434,10 @@ QString MainWindow::askSavePath() {
 }
 
 bool MainWindow::askRevert() {
-    return QMessageBox::question(this, tr("Revert"),
-                                 tr("Discard every change since %1 was last saved?")
-                                     .arg(doc_->displayName())) == QMessageBox::Yes;
+    return QMessageBox::question(
+               this, tr("Revert"),
+               tr("Discard every change since %1 was last saved?").arg(doc_->displayName())) ==
+           QMessageBox::Yes;
 }
 
 void MainWindow::showMessage(const QString& title, const QString& text) {
@@ -615,8 +623,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
         return false;
     for (const HoldKey& h : std::as_const(holdKeys_)) {
         if (h.key != QKeySequence(e->keyCombination()) &&
-            !(type == QEvent::KeyRelease && held_.contains(h.id) &&
-              h.key[0].key() == e->key()))
+            !(type == QEvent::KeyRelease && held_.contains(h.id) && h.key[0].key() == e->key()))
             continue;
         if (type == QEvent::KeyPress && !held_.contains(h.id)) {
             held_.insert(h.id);
@@ -632,8 +639,8 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 
 void MainWindow::onHealthChanged(bool healthy, const QString& message) {
     warningLabel_->setVisible(!healthy);
-    warningLabel_->setText(tr("⚠ Simulation stopped: %1 — change a parameter or Reset")
-                               .arg(message));
+    warningLabel_->setText(
+        tr("⚠ Simulation stopped: %1 — change a parameter or Reset").arg(message));
     warningLabel_->setToolTip(message);
     playAction_->setEnabled(healthy);
     action(QStringLiteral("actionStep"))->setEnabled(healthy);
@@ -656,7 +663,9 @@ void MainWindow::updateTitle() {
     action(QStringLiteral("actionRevert"))->setEnabled(!doc_->isEmpty());
 }
 
-void MainWindow::storeCamera() { doc_->setCamera(viewport_->camera()); }
+void MainWindow::storeCamera() {
+    doc_->setCamera(viewport_->camera());
+}
 
 // --- settings, dialogs ------------------------------------------------------------------
 

@@ -35,8 +35,8 @@ PluginsDialog::PluginsDialog(const PluginRegistry& registry, QWidget* parent) : 
     auto* failed = new QTreeWidgetItem(tree, {tr("Failed (%1)").arg(failures.size())});
     failed->setFirstColumnSpanned(true);
     for (const PluginFailure& f : failures) {
-        auto* item = new QTreeWidgetItem(failed, {f.file.section(QLatin1Char('/'), -1), QString(),
-                                                  QString(), f.reason});
+        auto* item = new QTreeWidgetItem(
+            failed, {f.file.section(QLatin1Char('/'), -1), QString(), QString(), f.reason});
         item->setToolTip(0, f.file);
         item->setToolTip(3, f.reason);
         item->setForeground(3, QColor(0xb0, 0x20, 0x20));

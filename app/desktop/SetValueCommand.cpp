@@ -21,8 +21,12 @@ SetValueCommand::SetValueCommand(Document* doc, QString path, QVariant before, Q
     setObsolete(before_ == after_);
 }
 
-void SetValueCommand::undo() { doc_->setValue(path_, before_); }
-void SetValueCommand::redo() { doc_->setValue(path_, after_); }
+void SetValueCommand::undo() {
+    doc_->setValue(path_, before_);
+}
+void SetValueCommand::redo() {
+    doc_->setValue(path_, after_);
+}
 
 bool SetValueCommand::mergeWith(const QUndoCommand* other) {
     const auto* o = static_cast<const SetValueCommand*>(other); // same id => same type

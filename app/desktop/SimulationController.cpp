@@ -11,11 +11,10 @@ SimulationController::SimulationController(const PluginRegistry& registry, QObje
     worker_ = new SimulationWorker(registry);
     worker_->moveToThread(&thread_);
     thread_.setObjectName(QStringLiteral("telar-simulation"));
-    connect(worker_, &SimulationWorker::sceneChanged, this,
-            [this](SceneInfoPtr info, bool fresh) {
-                scene_ = info;
-                Q_EMIT sceneChanged(info, fresh);
-            });
+    connect(worker_, &SimulationWorker::sceneChanged, this, [this](SceneInfoPtr info, bool fresh) {
+        scene_ = info;
+        Q_EMIT sceneChanged(info, fresh);
+    });
     connect(worker_, &SimulationWorker::playingChanged, this, [this](bool playing) {
         playing_ = playing;
         Q_EMIT playingChanged(playing);
@@ -26,14 +25,13 @@ SimulationController::SimulationController(const PluginRegistry& registry, QObje
                 healthMessage_ = message;
                 Q_EMIT healthChanged(healthy, message);
             });
-    connect(worker_, &SimulationWorker::errorOccurred, this,
-            &SimulationController::errorOccurred);
+    connect(worker_, &SimulationWorker::errorOccurred, this, &SimulationController::errorOccurred);
     thread_.start();
 }
 
 SimulationController::~SimulationController() {
-    QMetaObject::invokeMethod(worker_, [w = worker_] { w->setPlaying(false); },
-                              Qt::BlockingQueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->setPlaying(false); }, Qt::BlockingQueuedConnection);
     thread_.quit();
     thread_.wait();
     delete worker_; // its thread has finished: safe from here
@@ -50,31 +48,33 @@ bool SimulationController::load(const SceneDescription& d, QString* error) {
 }
 
 void SimulationController::setValue(const QString& path, const QVariant& value) {
-    QMetaObject::invokeMethod(worker_, [w = worker_, path, value] { w->setValue(path, value); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, path, value] { w->setValue(path, value); }, Qt::QueuedConnection);
 }
 
 void SimulationController::applyDescription(const SceneDescription& d) {
-    QMetaObject::invokeMethod(worker_, [w = worker_, d] { w->applyDescription(d); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, d] { w->applyDescription(d); }, Qt::QueuedConnection);
 }
 
 void SimulationController::action(const QString& id, bool on) {
-    QMetaObject::invokeMethod(worker_, [w = worker_, id, on] { w->action(id, on); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, id, on] { w->action(id, on); }, Qt::QueuedConnection);
 }
 
 void SimulationController::setPlaying(bool playing) {
-    QMetaObject::invokeMethod(worker_, [w = worker_, playing] { w->setPlaying(playing); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, playing] { w->setPlaying(playing); }, Qt::QueuedConnection);
 }
 
 void SimulationController::step() {
-    QMetaObject::invokeMethod(worker_, [w = worker_] { w->stepOnce(); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->stepOnce(); }, Qt::QueuedConnection);
 }
 
 void SimulationController::reset() {
-    QMetaObject::invokeMethod(worker_, [w = worker_] { w->reset(); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->reset(); }, Qt::QueuedConnection);
 }
 
 void SimulationController::advanceToBlocking(double t) {
@@ -87,8 +87,14 @@ void SimulationController::advanceToBlocking(double t) {
         Qt::BlockingQueuedConnection);
 }
 
-FramePtr SimulationController::latestFrame() const { return worker_->latestFrame(); }
-double SimulationController::stepsPerSecond() const { return worker_->stepsPerSecond(); }
-std::uint64_t SimulationController::totalSteps() const { return worker_->totalSteps(); }
+FramePtr SimulationController::latestFrame() const {
+    return worker_->latestFrame();
+}
+double SimulationController::stepsPerSecond() const {
+    return worker_->stepsPerSecond();
+}
+std::uint64_t SimulationController::totalSteps() const {
+    return worker_->totalSteps();
+}
 
 } // namespace telar::desktop

@@ -31,12 +31,10 @@ ParamSchema build() {
         items.append({QString::fromLatin1(id), integratorLabel(QString::fromLatin1(id))});
     s.addEnum(QStringLiteral("integrator"), tr("Integrator"), tr("Solver"), items,
               QStringLiteral("rk4"),
-              tr("How each step advances positions and velocities (seed §3.7.1)"),
-              ApplyMode::Live);
-    ParamSpec& dt = s.addDouble(QStringLiteral("dt"), tr("Time step"), tr("Solver"), 1.0 / 600.0,
-                                1e-5, 0.05, tr("s"),
-                                tr("Simulated time per step; scene logic runs once per step"),
-                                ApplyMode::Live);
+              tr("How each step advances positions and velocities (seed §3.7.1)"), ApplyMode::Live);
+    ParamSpec& dt = s.addDouble(
+        QStringLiteral("dt"), tr("Time step"), tr("Solver"), 1.0 / 600.0, 1e-5, 0.05, tr("s"),
+        tr("Simulated time per step; scene logic runs once per step"), ApplyMode::Live);
     dt.decimals = 6;
     dt.step = 1e-4;
     s.addInt(QStringLiteral("substeps"), tr("Substeps"), tr("Solver"), 1, 1, 64, {},

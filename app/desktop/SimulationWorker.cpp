@@ -179,8 +179,8 @@ void SimulationWorker::checkHealth() {
         setPlaying(false);
         publishFrame();
     }
-    Q_EMIT healthChanged(healthy, healthy ? QString()
-                                          : QString::fromStdString(runner_->issue()->message()));
+    Q_EMIT healthChanged(healthy,
+                         healthy ? QString() : QString::fromStdString(runner_->issue()->message()));
 }
 
 FramePtr SimulationWorker::latestFrame() const {

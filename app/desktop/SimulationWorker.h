@@ -74,8 +74,8 @@ private:
     std::uint64_t generation_ = 0;
 
     QElapsedTimer wall_;
-    double simAnchor_ = 0.0;   ///< simulated time at the pacing anchor, s
-    qint64 wallAnchorNs_ = 0;  ///< wall time at the pacing anchor, ns
+    double simAnchor_ = 0.0;  ///< simulated time at the pacing anchor, s
+    qint64 wallAnchorNs_ = 0; ///< wall time at the pacing anchor, ns
     qint64 lastPublishNs_ = 0;
     qint64 rateWindowNs_ = 0;
     std::uint64_t rateSteps_ = 0;

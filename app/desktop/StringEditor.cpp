@@ -22,7 +22,9 @@ StringEditor::StringEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor
     setValue(spec.defaultValue);
 }
 
-QVariant StringEditor::value() const { return edit_->text(); }
+QVariant StringEditor::value() const {
+    return edit_->text();
+}
 
 void StringEditor::setValue(const QVariant& v) {
     const QSignalBlocker b(edit_);

@@ -21,6 +21,9 @@
 #include <Qt3DRender/QTextureImage>
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -31,8 +34,12 @@
 namespace telar::desktop {
 
 namespace {
-QVector3D toQt(const physics::Vec3& v) { return QVector3D(float(v.x()), float(v.y()), float(v.z())); }
-physics::Vec3 toVec(const QVector3D& v) { return physics::Vec3(v.x(), v.y(), v.z()); }
+QVector3D toQt(const physics::Vec3& v) {
+    return QVector3D(float(v.x()), float(v.y()), float(v.z()));
+}
+physics::Vec3 toVec(const QVector3D& v) {
+    return physics::Vec3(v.x(), v.y(), v.z());
+}
 
 QColor colorOr(const QString& text, const QColor& fallback) {
     const QColor c(text);
@@ -40,10 +47,38 @@ QColor colorOr(const QString& text, const QColor& fallback) {
 }
 
 constexpr float kMaxPitch = 1.55f; // just short of straight up/down: keeps "up" defined
+
+/// Multisampling costs a software rasteriser (Mesa llvmpipe under Xvfb or in a VM) about
+/// as many times its fill rate as there are samples, CPU the simulation thread needs:
+/// 4x on real GPUs, none in software. TELAR_MSAA=<samples> overrides.
+int multisampleCount() {
+    bool set = false;
+    const int forced = qEnvironmentVariableIntValue("TELAR_MSAA", &set);
+    if (set)
+        return std::max(0, forced);
+    static const int samples = [] {
+        QOffscreenSurface surface;
+        surface.create();
+        QOpenGLContext context;
+        if (!context.create() || !context.makeCurrent(&surface))
+            return 0;
+        const auto* text =
+            reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+        const QByteArray renderer = QByteArray(text ? text : "").toLower();
+        context.doneCurrent();
+        const bool software = renderer.contains("llvmpipe") || renderer.contains("softpipe") ||
+                              renderer.contains("swiftshader") || renderer.contains("software");
+        return software ? 0 : 4;
+    }();
+    return samples;
+}
 } // namespace
 
 Viewport::Viewport(QWidget* parent) : QWidget(parent) {
     window_ = new Qt3DExtras::Qt3DWindow();
+    QSurfaceFormat format = window_->format();
+    format.setSamples(multisampleCount());
+    window_->setFormat(format);
     window_->installEventFilter(this);
     container_ = QWidget::createWindowContainer(window_, this);
     container_->setFocusPolicy(Qt::StrongFocus);
@@ -99,7 +134,9 @@ Viewport::~Viewport() {
     window_->removeEventFilter(this);
 }
 
-void Viewport::setFrameSource(std::function<FramePtr()> source) { source_ = std::move(source); }
+void Viewport::setFrameSource(std::function<FramePtr()> source) {
+    source_ = std::move(source);
+}
 
 void Viewport::setAlwaysRender(bool always) {
     window_->renderSettings()->setRenderPolicy(always ? Qt3DRender::QRenderSettings::Always
@@ -274,14 +311,16 @@ void Viewport::setCamera(const CameraSpec& c) {
     target_ = toQt(c.target);
     const QVector3D d = toQt(c.position) - target_;
     distance_ = std::max(0.05f, d.length());
-    pitch_ = std::clamp(std::asin(std::clamp(d.y() / distance_, -1.0f, 1.0f)), -kMaxPitch,
-                        kMaxPitch);
+    pitch_ =
+        std::clamp(std::asin(std::clamp(d.y() / distance_, -1.0f, 1.0f)), -kMaxPitch, kMaxPitch);
     yaw_ = std::atan2(d.x(), d.z());
     fov_ = float(std::clamp(c.fovDegrees, 5.0, 150.0));
     applyCamera();
 }
 
-void Viewport::resetView() { setCamera(home_); }
+void Viewport::resetView() {
+    setCamera(home_);
+}
 
 void Viewport::applyCamera() {
     Qt3DRender::QCamera* cam = window_->camera();
@@ -328,10 +367,10 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         } else {
             // Move the target in the view plane so the point under the cursor follows it.
             const float h = float(std::max(1, window_->height()));
-            const float perPixel =
-                2.0f * distance_ * std::tan(fov_ * float(M_PI) / 360.0f) / h;
+            const float perPixel = 2.0f * distance_ * std::tan(fov_ * float(M_PI) / 360.0f) / h;
             const QVector3D forward = (target_ - toQt(camera().position)).normalized();
-            const QVector3D right = QVector3D::crossProduct(forward, QVector3D(0, 1, 0)).normalized();
+            const QVector3D right =
+                QVector3D::crossProduct(forward, QVector3D(0, 1, 0)).normalized();
             const QVector3D up = QVector3D::crossProduct(right, forward).normalized();
             target_ += (-right * float(d.x()) + up * float(d.y())) * perPixel;
         }

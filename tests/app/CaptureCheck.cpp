@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
     QCoreApplication app(argc, argv); // QImage needs no display
     const QStringList args = app.arguments().mid(1);
     if ((args.size() != 4 && args.size() != 5) || args[0] != "--scene") {
-        std::fprintf(stderr, "usage: telar_capture_check --scene ID EARLY.png LATE.png [EMPTY.png]\n");
+        std::fprintf(stderr,
+                     "usage: telar_capture_check --scene ID EARLY.png LATE.png [EMPTY.png]\n");
         return 2;
     }
     PluginRegistry reg;
@@ -79,7 +80,8 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (images[0].size() != images[1].size() || (count == 3 && images[2].size() != images[0].size())) {
+    if (images[0].size() != images[1].size() ||
+        (count == 3 && images[2].size() != images[0].size())) {
         std::fprintf(stderr, "telar_capture_check: the captures differ in size\n");
         return 1;
     }

@@ -1,8 +1,8 @@
 // The main window through its UI actions: edits and undo reach the document, save and
 // reopen keep every value, a dirty document asks before it is dropped. The questions are
 // answered by overriding the window's hooks: nothing modal ever opens.
-#include "DoubleEditor.h"
 #include "Document.h"
+#include "DoubleEditor.h"
 #include "ForceListWidget.h"
 #include "MainWindow.h"
 #include "ParamForm.h"

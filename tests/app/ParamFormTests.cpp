@@ -125,7 +125,8 @@ TEST(ParamForm, BuildsForEveryLoadedPluginSchema) {
         ParamForm form(schema, "scene.");
         EXPECT_EQ(form.keys().size(), schema.specs().size()) << info.id.toStdString();
         for (const ParamSpec& spec : schema.specs())
-            EXPECT_STREQ(typeName(form.editor(spec.key)), paramTypeName(spec.type).toUtf8().constData());
+            EXPECT_STREQ(typeName(form.editor(spec.key)),
+                         paramTypeName(spec.type).toUtf8().constData());
     }
     for (const PluginInfo& info : reg.forces()) {
         const ParamSchema schema = reg.force(info.id)->schema();
