@@ -25,7 +25,9 @@
 namespace telar::desktop {
 
 namespace {
-void say(const QString& s) { std::fprintf(stderr, "telar: %s\n", qPrintable(s)); }
+void say(const QString& s) {
+    std::fprintf(stderr, "telar: %s\n", qPrintable(s));
+}
 
 void installTranslations(QApplication& app) {
     auto* qt = new QTranslator(&app);
@@ -104,6 +106,10 @@ int runApplication(int argc, char** argv) {
         return 0;
     }
 
+    // Qt 3D's RHI renderer (the Qt 6 default) returns captures upside down and ignores
+    // QTextureImage materials on Mesa in Qt 6.4; the OpenGL renderer draws them right.
+    if (!qEnvironmentVariableIsSet("QT3D_RENDERER"))
+        qputenv("QT3D_RENDERER", "opengl");
     QApplication::setOrganizationName(QStringLiteral("Telar"));
     QApplication::setApplicationName(QStringLiteral("telar"));
     QApplication::setApplicationVersion(QStringLiteral(TELAR_VERSION_STRING));
@@ -123,7 +129,7 @@ int runApplication(int argc, char** argv) {
 
     if (!cl.grab.isEmpty()) {
         GrabSession grab(registry, *desc);
-        return grab.run(cl.grab, cl.after, cl.size);
+        return grab.run(cl.grab, cl.after, cl.size, cl.hideCloths);
     }
 
     MainWindow window(registry);
@@ -143,7 +149,7 @@ int runApplication(int argc, char** argv) {
         SimulationController* sim = window.simulation();
         Viewport* view = window.viewport();
         struct Start {
-            std::uint64_t frames = 0, steps = 0;
+            std::uint64_t frames = 0, engine = 0, steps = 0;
             double time = 0;
         };
         auto start = std::make_shared<Start>();
@@ -152,6 +158,7 @@ int runApplication(int argc, char** argv) {
             window.setPlaying(true);
             QTimer::singleShot(1000, &window, [=] {
                 start->frames = view->framesDrawn();
+                start->engine = view->engineFrames();
                 start->steps = sim->totalSteps();
                 start->time = sim->latestFrame() ? sim->latestFrame()->time : 0.0;
                 wall->start();
@@ -161,10 +168,12 @@ int runApplication(int argc, char** argv) {
             const double seconds = wall->nsecsElapsed() * 1e-9;
             const double t = sim->latestFrame() ? sim->latestFrame()->time : 0.0;
             const auto info = sim->scene();
-            std::printf("{\"framesPerSecond\": %.1f, \"stepsPerSecond\": %.1f, "
+            std::printf("{\"framesPerSecond\": %.1f, \"engineFramesPerSecond\": %.1f, "
+                        "\"stepsPerSecond\": %.1f, "
                         "\"simulatedPerWallSecond\": %.3f, \"particles\": %zu, "
                         "\"wall\": %.2f, \"healthy\": %s}\n",
                         double(view->framesDrawn() - start->frames) / seconds,
+                        double(view->engineFrames() - start->engine) / seconds,
                         double(sim->totalSteps() - start->steps) / seconds,
                         (t - start->time) / seconds, info ? info->particles : std::size_t(0),
                         seconds, sim->isHealthy() ? "true" : "false");

@@ -19,13 +19,15 @@
 namespace telar::desktop {
 
 namespace {
-void say(const QString& s) { std::fprintf(stderr, "telar: %s\n", qPrintable(s)); }
+void say(const QString& s) {
+    std::fprintf(stderr, "telar: %s\n", qPrintable(s));
+}
 } // namespace
 
 GrabSession::GrabSession(const PluginRegistry& registry, SceneDescription description)
     : registry_(registry), desc_(std::move(description)) {}
 
-int GrabSession::run(const QString& pngPath, double after, QSize size) {
+int GrabSession::run(const QString& pngPath, double after, QSize size, bool hideCloths) {
     const QFileInfo out(pngPath);
     if (!out.absoluteDir().exists()) {
         say(QStringLiteral("--grab: folder '%1' does not exist").arg(out.absolutePath()));
@@ -58,6 +60,7 @@ int GrabSession::run(const QString& pngPath, double after, QSize size) {
         view.resetView();
     }
     view.setFrame(std::make_shared<FrameSnapshot>(runner.snapshot()));
+    view.setClothsVisible(!hideCloths);
     view.show();
 
     QElapsedTimer clock;
@@ -65,6 +68,8 @@ int GrabSession::run(const QString& pngPath, double after, QSize size) {
     constexpr int kTimeoutMs = 60000;
     while (!view.texturesSettled() && clock.elapsed() < kTimeoutMs / 2)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (qEnvironmentVariableIsSet("TELAR_DEBUG_GRAB"))
+        say(QStringLiteral("textures settled after %1 ms").arg(clock.elapsed()));
     QStringList failed;
     view.texturesSettled(&failed);
     for (const QString& t : failed)
@@ -85,6 +90,8 @@ int GrabSession::run(const QString& pngPath, double after, QSize size) {
         }
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     }
+    if (qEnvironmentVariableIsSet("TELAR_DEBUG_GRAB"))
+        say(QStringLiteral("captured after %1 ms").arg(clock.elapsed()));
     if (!image || image->isNull()) {
         say(QStringLiteral("no frame was rendered within %1 s (Qt 3D needs an OpenGL-capable "
                            "display, e.g. xvfb-run; platform: %2)")

@@ -12,6 +12,7 @@
 #include <Qt3DExtras/QPlaneMesh>
 #include <Qt3DExtras/QSphereMesh>
 #include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DLogic/QFrameAction>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QRenderCapture>
@@ -20,6 +21,9 @@
 #include <Qt3DRender/QTextureImage>
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -30,8 +34,12 @@
 namespace telar::desktop {
 
 namespace {
-QVector3D toQt(const physics::Vec3& v) { return QVector3D(float(v.x()), float(v.y()), float(v.z())); }
-physics::Vec3 toVec(const QVector3D& v) { return physics::Vec3(v.x(), v.y(), v.z()); }
+QVector3D toQt(const physics::Vec3& v) {
+    return QVector3D(float(v.x()), float(v.y()), float(v.z()));
+}
+physics::Vec3 toVec(const QVector3D& v) {
+    return physics::Vec3(v.x(), v.y(), v.z());
+}
 
 QColor colorOr(const QString& text, const QColor& fallback) {
     const QColor c(text);
@@ -39,10 +47,38 @@ QColor colorOr(const QString& text, const QColor& fallback) {
 }
 
 constexpr float kMaxPitch = 1.55f; // just short of straight up/down: keeps "up" defined
+
+/// Multisampling costs a software rasteriser (Mesa llvmpipe under Xvfb or in a VM) about
+/// as many times its fill rate as there are samples, CPU the simulation thread needs:
+/// 4x on real GPUs, none in software. TELAR_MSAA=<samples> overrides.
+int multisampleCount() {
+    bool set = false;
+    const int forced = qEnvironmentVariableIntValue("TELAR_MSAA", &set);
+    if (set)
+        return std::max(0, forced);
+    static const int samples = [] {
+        QOffscreenSurface surface;
+        surface.create();
+        QOpenGLContext context;
+        if (!context.create() || !context.makeCurrent(&surface))
+            return 0;
+        const auto* text =
+            reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+        const QByteArray renderer = QByteArray(text ? text : "").toLower();
+        context.doneCurrent();
+        const bool software = renderer.contains("llvmpipe") || renderer.contains("softpipe") ||
+                              renderer.contains("swiftshader") || renderer.contains("software");
+        return software ? 0 : 4;
+    }();
+    return samples;
+}
 } // namespace
 
 Viewport::Viewport(QWidget* parent) : QWidget(parent) {
     window_ = new Qt3DExtras::Qt3DWindow();
+    QSurfaceFormat format = window_->format();
+    format.setSamples(multisampleCount());
+    window_->setFormat(format);
     window_->installEventFilter(this);
     container_ = QWidget::createWindowContainer(window_, this);
     container_->setFocusPolicy(Qt::StrongFocus);
@@ -62,6 +98,9 @@ Viewport::Viewport(QWidget* parent) : QWidget(parent) {
 
     root_ = new Qt3DCore::QEntity();
     sky_ = new SkyBackground(root_);
+    auto* frameAction = new Qt3DLogic::QFrameAction(root_);
+    connect(frameAction, &Qt3DLogic::QFrameAction::triggered, this, [this] { ++engineFrames_; });
+    root_->addComponent(frameAction);
 
     // A key light from above front-left and a weak fill from the back, so the side of a
     // cloth turned away from the key light is dim but readable.
@@ -95,11 +134,18 @@ Viewport::~Viewport() {
     window_->removeEventFilter(this);
 }
 
-void Viewport::setFrameSource(std::function<FramePtr()> source) { source_ = std::move(source); }
+void Viewport::setFrameSource(std::function<FramePtr()> source) {
+    source_ = std::move(source);
+}
 
 void Viewport::setAlwaysRender(bool always) {
     window_->renderSettings()->setRenderPolicy(always ? Qt3DRender::QRenderSettings::Always
                                                       : Qt3DRender::QRenderSettings::OnDemand);
+}
+
+void Viewport::setClothsVisible(bool visible) {
+    for (ClothMesh* mesh : cloths_)
+        mesh->setEnabled(visible);
 }
 
 void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
@@ -125,8 +171,6 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         const ClothLook clothLook = k < look.cloths.size() ? look.cloths[k] : ClothLook{};
         auto* mesh = new ClothMesh(scene_->cloths[k], clothLook, content_);
         cloths_.push_back(mesh);
-        const auto images = mesh->findChildren<Qt3DRender::QTextureImage*>();
-        textures_.insert(textures_.end(), images.begin(), images.end());
     }
     for (std::size_t k = 0; k < look.bodies.size(); ++k) {
         auto* entity = new Qt3DCore::QEntity(content_);
@@ -148,6 +192,8 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         bodies_.push_back(transform);
     }
     buildProps(look);
+    const auto textures = content_->findChildren<Qt3DRender::QAbstractTexture*>();
+    textures_.assign(textures.begin(), textures.end());
     if (resetCamera) {
         home_ = look.camera;
         resetView();
@@ -211,13 +257,14 @@ void Viewport::buildProps(const SceneLook& look) {
             texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
             texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
             material->setDiffuse(QVariant::fromValue<Qt3DRender::QAbstractTexture*>(texture));
-            textures_.push_back(image);
         } else {
             material->setDiffuse(c);
         }
         material->setAmbient(c.darker(250));
-        material->setSpecular(QColor(40, 40, 40));
-        material->setShininess(16.0f);
+        // Grounds and boards are matte; poles and balls get a little shine.
+        const bool matte = p.kind == Prop::Kind::Plane || p.kind == Prop::Kind::Box;
+        material->setSpecular(matte ? QColor(0, 0, 0) : QColor(60, 60, 60));
+        material->setShininess(matte ? 1.0f : 24.0f);
         entity->addComponent(material);
         entity->addComponent(transform);
     }
@@ -264,14 +311,16 @@ void Viewport::setCamera(const CameraSpec& c) {
     target_ = toQt(c.target);
     const QVector3D d = toQt(c.position) - target_;
     distance_ = std::max(0.05f, d.length());
-    pitch_ = std::clamp(std::asin(std::clamp(d.y() / distance_, -1.0f, 1.0f)), -kMaxPitch,
-                        kMaxPitch);
+    pitch_ =
+        std::clamp(std::asin(std::clamp(d.y() / distance_, -1.0f, 1.0f)), -kMaxPitch, kMaxPitch);
     yaw_ = std::atan2(d.x(), d.z());
     fov_ = float(std::clamp(c.fovDegrees, 5.0, 150.0));
     applyCamera();
 }
 
-void Viewport::resetView() { setCamera(home_); }
+void Viewport::resetView() {
+    setCamera(home_);
+}
 
 void Viewport::applyCamera() {
     Qt3DRender::QCamera* cam = window_->camera();
@@ -318,10 +367,10 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         } else {
             // Move the target in the view plane so the point under the cursor follows it.
             const float h = float(std::max(1, window_->height()));
-            const float perPixel =
-                2.0f * distance_ * std::tan(fov_ * float(M_PI) / 360.0f) / h;
+            const float perPixel = 2.0f * distance_ * std::tan(fov_ * float(M_PI) / 360.0f) / h;
             const QVector3D forward = (target_ - toQt(camera().position)).normalized();
-            const QVector3D right = QVector3D::crossProduct(forward, QVector3D(0, 1, 0)).normalized();
+            const QVector3D right =
+                QVector3D::crossProduct(forward, QVector3D(0, 1, 0)).normalized();
             const QVector3D up = QVector3D::crossProduct(right, forward).normalized();
             target_ += (-right * float(d.x()) + up * float(d.y())) * perPixel;
         }
@@ -358,13 +407,15 @@ void Viewport::capture(std::function<void(const QImage&)> done) {
 
 bool Viewport::texturesSettled(QStringList* errors) const {
     bool settled = true;
-    for (const Qt3DRender::QTextureImage* image : textures_) {
-        switch (image->status()) {
-        case Qt3DRender::QTextureImage::Ready:
+    for (const Qt3DRender::QAbstractTexture* texture : textures_) {
+        switch (texture->status()) {
+        case Qt3DRender::QAbstractTexture::Ready:
             break;
-        case Qt3DRender::QTextureImage::Error:
+        case Qt3DRender::QAbstractTexture::Error:
             if (errors)
-                errors->append(image->source().toString());
+                for (const auto* image : texture->textureImages())
+                    if (const auto* file = qobject_cast<const Qt3DRender::QTextureImage*>(image))
+                        errors->append(file->source().toString());
             break;
         default:
             settled = false;

@@ -18,7 +18,7 @@ class Qt3DWindow;
 }
 namespace Qt3DRender {
 class QRenderCapture;
-class QTextureImage;
+class QAbstractTexture;
 } // namespace Qt3DRender
 
 namespace telar::desktop {
@@ -54,6 +54,8 @@ public:
     /// Renders continuously (true) or only when something changed (false, the default:
     /// keeps the CPU for the simulation when Mesa renders in software).
     void setAlwaysRender(bool always);
+    /// Shows or hides every cloth (props and bodies stay).
+    void setClothsVisible(bool visible);
     /// Captures the next rendered frame through Qt3DRender::QRenderCapture.
     void capture(std::function<void(const QImage&)> done);
     /// True once every texture has loaded (or failed); failures are listed in *errors.
@@ -62,6 +64,8 @@ public:
     /// New frames uploaded (and so drawn) per second, over the last second.
     double framesPerSecond() const { return fps_; }
     std::uint64_t framesDrawn() const { return framesDrawn_; }
+    /// Frames of Qt 3D's aspect engine (Qt3DLogic::QFrameAction), for comparison.
+    std::uint64_t engineFrames() const { return engineFrames_; }
     const SceneInfoPtr& scene() const { return scene_; }
 
 Q_SIGNALS:
@@ -83,7 +87,7 @@ private:
     Qt3DRender::QRenderCapture* capture_ = nullptr;
     std::vector<ClothMesh*> cloths_;
     std::vector<Qt3DCore::QTransform*> bodies_;
-    std::vector<Qt3DRender::QTextureImage*> textures_;
+    std::vector<Qt3DRender::QAbstractTexture*> textures_;
     SceneInfoPtr scene_;
     FramePtr frame_;
     std::function<FramePtr()> source_;
@@ -100,6 +104,7 @@ private:
     int fpsFrames_ = 0;
     double fps_ = 0.0;
     std::uint64_t framesDrawn_ = 0;
+    std::uint64_t engineFrames_ = 0;
 };
 
 } // namespace telar::desktop
