@@ -171,12 +171,14 @@ int runApplication(int argc, char** argv) {
             std::printf("{\"framesPerSecond\": %.1f, \"engineFramesPerSecond\": %.1f, "
                         "\"stepsPerSecond\": %.1f, "
                         "\"simulatedPerWallSecond\": %.3f, \"particles\": %zu, "
-                        "\"wall\": %.2f, \"healthy\": %s}\n",
+                        "\"wall\": %.2f, \"healthy\": %s, \"frameCostMs\": %.1f, "
+                        "\"behindRealTime\": %s}\n",
                         double(view->framesDrawn() - start->frames) / seconds,
                         double(view->engineFrames() - start->engine) / seconds,
                         double(sim->totalSteps() - start->steps) / seconds,
                         (t - start->time) / seconds, info ? info->particles : std::size_t(0),
-                        seconds, sim->isHealthy() ? "true" : "false");
+                        seconds, sim->isHealthy() ? "true" : "false", view->frameCostMs(),
+                        sim->behindRealTime() ? "true" : "false");
             std::fflush(stdout);
             window.document()->undoStack()->setClean();
             window.close();

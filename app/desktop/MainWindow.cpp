@@ -647,11 +647,19 @@ void MainWindow::onHealthChanged(bool healthy, const QString& message) {
 }
 
 void MainWindow::updateStatus() {
+    // When the simulation is the bottleneck, drawing (in software, on the same cores) may
+    // take at most a tenth of the time: the GUI must not slow the simulation much.
+    viewport_->setRenderDutyCycle(sim_->behindRealTime() ? 0.1 : 1.0);
     const FramePtr frame = sim_->latestFrame();
     const double t = frame ? frame->time : 0.0;
     timeLabel_->setText(tr("t = %1 s").arg(t, 0, 'f', 2));
     fpsLabel_->setText(tr("%1 fps").arg(viewport_->framesPerSecond(), 0, 'f', 0));
     spsLabel_->setText(tr("%1 steps/s").arg(sim_->stepsPerSecond(), 0, 'f', 0));
+    spsLabel_->setStyleSheet(sim_->behindRealTime() ? QStringLiteral("color: #b06000;")
+                                                    : QString());
+    spsLabel_->setToolTip(sim_->behindRealTime()
+                              ? tr("Simulation steps per second — slower than real time")
+                              : tr("Simulation steps per second"));
     const SceneInfoPtr info = sim_->scene();
     particlesLabel_->setText(tr("%n particle(s)", nullptr, info ? int(info->particles) : 0));
 }

@@ -96,5 +96,8 @@ double SimulationController::stepsPerSecond() const {
 std::uint64_t SimulationController::totalSteps() const {
     return worker_->totalSteps();
 }
+bool SimulationController::behindRealTime() const {
+    return worker_->behindRealTime();
+}
 
 } // namespace telar::desktop

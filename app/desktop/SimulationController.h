@@ -40,6 +40,7 @@ public:
     FramePtr latestFrame() const;
     double stepsPerSecond() const;
     std::uint64_t totalSteps() const;
+    bool behindRealTime() const;
     SceneInfoPtr scene() const { return scene_; }
 
 Q_SIGNALS:

@@ -94,6 +94,8 @@ void SimulationWorker::setPlaying(bool playing) {
     } else {
         timer_->stop();
         stepsPerSecond_ = 0.0;
+        behind_ = false;
+        lastBehindNs_ = 0;
         publishFrame();
     }
     Q_EMIT playingChanged(playing_);
@@ -143,7 +145,9 @@ void SimulationWorker::tick() {
     if (target - runner_->time() > kMaxLag) { // slower than real time: stop owing time
         simAnchor_ = runner_->time();
         wallAnchorNs_ = now;
+        lastBehindNs_ = now;
     }
+    behind_ = lastBehindNs_ > 0 && now - lastBehindNs_ < 1'000'000'000;
     if (now - rateWindowNs_ >= 500'000'000) {
         stepsPerSecond_ = double(rateSteps_) * 1e9 / double(now - rateWindowNs_);
         rateSteps_ = 0;

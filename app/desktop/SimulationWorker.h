@@ -49,6 +49,8 @@ public:
     FramePtr latestFrame() const;
     double stepsPerSecond() const { return stepsPerSecond_.load(); }
     std::uint64_t totalSteps() const { return totalSteps_.load(); }
+    /// True while playing slower than real time (the simulation is the bottleneck).
+    bool behindRealTime() const { return behind_.load(); }
 
 Q_SIGNALS:
     /// A new topology or look; fresh = a newly loaded scene (the camera may reset).
@@ -84,6 +86,8 @@ private:
     FramePtr latest_;
     std::atomic<double> stepsPerSecond_{0.0};
     std::atomic<std::uint64_t> totalSteps_{0};
+    std::atomic<bool> behind_{false};
+    qint64 lastBehindNs_ = 0;
 };
 
 } // namespace telar::desktop

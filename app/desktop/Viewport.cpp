@@ -99,7 +99,16 @@ Viewport::Viewport(QWidget* parent) : QWidget(parent) {
     root_ = new Qt3DCore::QEntity();
     sky_ = new SkyBackground(root_);
     auto* frameAction = new Qt3DLogic::QFrameAction(root_);
-    connect(frameAction, &Qt3DLogic::QFrameAction::triggered, this, [this] { ++engineFrames_; });
+    connect(frameAction, &Qt3DLogic::QFrameAction::triggered, this, [this](float dt) {
+        ++engineFrames_;
+        // The engine starts a frame only when the previous one is drawn: right after an
+        // upload, the time since the last frame is what drawing one frame costs.
+        if (uploadedAtMs_ >= 0) {
+            const double cost = double(dt) * 1000.0;
+            frameCostMs_ = frameCostMs_ == 0.0 ? cost : 0.7 * frameCostMs_ + 0.3 * cost;
+            uploadedAtMs_ = -1;
+        }
+    });
     root_->addComponent(frameAction);
 
     // A key light from above front-left and a weak fill from the back, so the side of a
@@ -284,10 +293,15 @@ void Viewport::setFrame(const FramePtr& frame) {
     }
     ++framesDrawn_;
     ++fpsFrames_;
+    uploadClock_.start();
+    uploadedAtMs_ = 0;
 }
 
 void Viewport::pullFrame() {
-    if (source_)
+    // Keep drawing to dutyCycle_ of the time: after a frame that cost c, wait c / duty.
+    const bool throttled = dutyCycle_ < 1.0 && uploadClock_.isValid() &&
+                           double(uploadClock_.elapsed()) < frameCostMs_ / dutyCycle_;
+    if (source_ && !throttled)
         setFrame(source_());
     const qint64 ms = fpsClock_.elapsed();
     if (ms >= 1000) {

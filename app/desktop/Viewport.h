@@ -61,6 +61,13 @@ public:
     /// True once every texture has loaded (or failed); failures are listed in *errors.
     bool texturesSettled(QStringList* errors = nullptr) const;
 
+    /// At most this share of wall time goes to drawing (1 = no limit). When the simulation
+    /// cannot keep real time, the main window lowers it so that software rendering does
+    /// not take the CPU the simulation needs; the frame cost is the engine's frame interval
+    /// right after an upload.
+    void setRenderDutyCycle(double share) { dutyCycle_ = share; }
+    double frameCostMs() const { return frameCostMs_; }
+
     /// New frames uploaded (and so drawn) per second, over the last second.
     double framesPerSecond() const { return fps_; }
     std::uint64_t framesDrawn() const { return framesDrawn_; }
@@ -105,6 +112,10 @@ private:
     double fps_ = 0.0;
     std::uint64_t framesDrawn_ = 0;
     std::uint64_t engineFrames_ = 0;
+    double dutyCycle_ = 1.0;
+    double frameCostMs_ = 0.0;  ///< recent average wall time of one frame
+    qint64 uploadedAtMs_ = -1;  ///< fpsClock time of the last upload, until it is drawn
+    QElapsedTimer uploadClock_; ///< since the last upload
 };
 
 } // namespace telar::desktop
