@@ -37,13 +37,14 @@ ParamSchema StripsScenePlugin::schema() const {
     ParamSchema s;
     // A light fabric ribbon, 15 cm × 75 cm, 12 g (about 0.1 kg/m²).
     ClothParamDefaults cloth;
-    cloth.gridWidth = 4;
-    cloth.gridHeight = 16;
+    cloth.columns = 4;
+    cloth.rows = 16;
     cloth.width = 0.15;
+    cloth.height = 0.75;
     cloth.mass = 0.012;
     cloth.maxWidth = 5.0;
     cloth.structural = {20.0, 0.002};
-    cloth.bend = {0.3, 0.0003};
+    cloth.bend = {1.0, 0.0005};
     cloth.shear = {5.0, 0.0005};
     clothparams::addTo(s, cloth, tr("Strips"), tr("Mass per strip"));
 
@@ -164,11 +165,11 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
                 .arg(kMaxParticles)
                 .toStdString());
     const double poleLength = paramDouble(v, key("poleLength"));
-    const double stripWidth = paramDouble(v, key("clothWidth"));
+    const double stripWidth = paramDouble(v, key("width"));
     const double pitch = poleLength / perPole;
     if (stripWidth > pitch * 1.001)
         throw std::invalid_argument(
-            tr("scene.clothWidth: %1 strips %2 m wide do not fit side by side on a %3 m pole")
+            tr("scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole")
                 .arg(perPole)
                 .arg(stripWidth, 0, 'g', 3)
                 .arg(poleLength, 0, 'g', 3)
@@ -203,7 +204,7 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
                 cb.pins.emplace_back(i, 0);
             int ci = 0;
             try {
-                ci = cb.addTo(w);
+                ci = clothparams::build(v, cb, w);
             } catch (const std::invalid_argument& e) {
                 throw std::invalid_argument(std::string("scene: ") + e.what());
             }
@@ -246,8 +247,8 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
     look.skyTop = paramString(v, key("skyTop"));
     look.skyBottom = paramString(v, key("skyBottom"));
     // From the front left, looking downwind: the poles, the floor and its far edge.
-    look.camera.position = Vec3(-4.6, 3.4, 6.4);
-    look.camera.target = Vec3(0.8, 1.2, 0.0);
+    look.camera.position = Vec3(-4.0, 2.3, 5.6);
+    look.camera.target = Vec3(0.6, 1.5, -0.2);
     look.camera.fovDegrees = 50.0;
 
     // Release order.

@@ -42,9 +42,10 @@ ParamSchema TheatreScenePlugin::schema() const {
     ParamSchema s;
     // Heavy velvet, about 0.4 kg/m²: each half 4.3 m wide at rest, 3.9 m tall.
     ClothParamDefaults cloth;
-    cloth.gridWidth = 25;
-    cloth.gridHeight = 23;
+    cloth.columns = 25;
+    cloth.rows = 23;
     cloth.width = 4.3;
+    cloth.height = 3.95;
     cloth.mass = 6.0;
     cloth.structural = {1000.0, 0.2};
     cloth.bend = {15.0, 0.02};
@@ -127,7 +128,7 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
     physics::ClothBuilder cb;
     clothparams::apply(v, &cb);
     if (cb.width < 5)
-        throw std::invalid_argument("scene.gridWidth: the theatre curtain needs at least 5 "
+        throw std::invalid_argument("scene.columns: the theatre curtain needs at least 5 "
                                     "particles across, one per pin");
     const double rail = paramDouble(v, key("railHeight"));
     const double top = rail - 0.02;
@@ -168,7 +169,7 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
             cb.pins.emplace_back(c, 0);
         int ci = 0;
         try {
-            ci = cb.addTo(w);
+            ci = clothparams::build(v, cb, w);
         } catch (const std::invalid_argument& e) {
             throw std::invalid_argument(std::string("scene: ") + e.what());
         }
