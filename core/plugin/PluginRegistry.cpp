@@ -25,15 +25,24 @@ PluginRegistry::~PluginRegistry() = default;
 
 QStringList PluginRegistry::defaultFolders() {
     QStringList folders;
-#ifdef TELAR_PLUGIN_BUILD_DIR
-    folders << QStringLiteral(TELAR_PLUGIN_BUILD_DIR);
-#endif
+    // An installed binary uses the plugins installed beside it (../lib/telar/plugins);
+    // only a binary without them (one run from the build tree) uses the build tree's
+    // folder. Scanning both would make every installed plugin a duplicate of a build one.
+    QString installed;
 #ifdef TELAR_PLUGIN_INSTALL_REL
     // applicationDirPath() needs an application object (it warns and returns "" without).
     if (QCoreApplication::instance())
-        folders << QDir::cleanPath(QCoreApplication::applicationDirPath() + QStringLiteral("/../") +
-                                   QStringLiteral(TELAR_PLUGIN_INSTALL_REL));
+        installed =
+            QDir::cleanPath(QCoreApplication::applicationDirPath() + QStringLiteral("/../") +
+                            QStringLiteral(TELAR_PLUGIN_INSTALL_REL));
 #endif
+    if (!installed.isEmpty() && QDir(installed).exists()) {
+        folders << installed;
+    } else {
+#ifdef TELAR_PLUGIN_BUILD_DIR
+        folders << QStringLiteral(TELAR_PLUGIN_BUILD_DIR);
+#endif
+    }
     const QString env = qEnvironmentVariable("TELAR_PLUGIN_PATH");
     for (const QString& f : env.split(QLatin1Char(':'), Qt::SkipEmptyParts))
         folders << f;

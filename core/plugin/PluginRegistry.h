@@ -29,8 +29,9 @@ struct PluginFailure {
 
 /// Finds, checks and loads the scene and force plugins.
 ///
-/// Scans, in order: the build tree's plugin folder, the installed folder (relative to
-/// the executable: ../lib/telar/plugins), and each folder of TELAR_PLUGIN_PATH. For every
+/// Scans, in order: the installed folder (relative to the executable: ../lib/telar/plugins)
+/// when it exists, otherwise the build tree's plugin folder; then each folder of
+/// TELAR_PLUGIN_PATH. For every
 /// file it reads metaData() first (IID, apiVersion, id, kind), loads with
 /// QLibrary::ResolveAllSymbolsHint, and keeps a readable failure for anything wrong (not
 /// a plugin, wrong IID or API version, missing symbol, duplicate id), then goes on.

@@ -85,6 +85,7 @@ struct Runner::Impl {
     std::uint64_t steps = 0;
     double wall = 0.0; // s spent stepping
     double stepsPerSecond = 0.0;
+    double secondsPerStep = 0.0; ///< moving average of wall seconds per physics step
     double runMaxStrain = 0.0;
     QStringList warnings;
     mutable std::vector<physics::Vec3> normals; // snapshot scratch
@@ -171,6 +172,7 @@ struct Runner::Impl {
         steps = 0;
         wall = 0.0;
         stepsPerSecond = 0.0;
+        secondsPerStep = 0.0;
         runMaxStrain = 0.0;
         queue.clear();
         actionStates.clear();
@@ -322,9 +324,12 @@ std::optional<physics::HealthIssue> Runner::step() {
     const double secs = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     d_->wall += secs;
     if (secs > 0.0 && done > 0) {
-        const double inst = done / secs;
-        d_->stepsPerSecond =
-            d_->stepsPerSecond == 0.0 ? inst : 0.9 * d_->stepsPerSecond + 0.1 * inst;
+        // Average the time per step, not the rate: a mean of instantaneous rates is
+        // dominated by the fast steps and overstates the rate when the thread is preempted.
+        const double perStep = secs / done;
+        d_->secondsPerStep =
+            d_->secondsPerStep == 0.0 ? perStep : 0.9 * d_->secondsPerStep + 0.1 * perStep;
+        d_->stepsPerSecond = 1.0 / d_->secondsPerStep;
     }
     if (issue_)
         return issue_;
