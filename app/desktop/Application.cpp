@@ -3,6 +3,8 @@
 #include "CommandLine.h"
 #include "Document.h"
 #include "GrabSession.h"
+#include "Language.h"
+#include "RecordingTools.h"
 #include "MainWindow.h"
 #include "SimulationController.h"
 #include "Viewport.h"
@@ -26,22 +28,6 @@ namespace telar::desktop {
 
 namespace {
 void say(const QString& s) { std::fprintf(stderr, "telar: %s\n", qPrintable(s)); }
-
-void installTranslations(QApplication& app) {
-    auto* qt = new QTranslator(&app);
-    if (qt->load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
-                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        app.installTranslator(qt);
-    const QString exe = QCoreApplication::applicationDirPath();
-    auto* own = new QTranslator(&app);
-    for (const QString& dir : {exe + QStringLiteral("/../share/telar/translations"),
-                               exe + QStringLiteral("/../translations")}) {
-        if (own->load(QLocale(), QStringLiteral("telar"), QStringLiteral("_"), dir)) {
-            app.installTranslator(own);
-            break;
-        }
-    }
-}
 
 /// The description the command line asks for, with every --set applied (validated by a
 /// Runner, exactly as telar-cli does). Errors are one line; nullopt means exit 2.
@@ -117,10 +103,14 @@ int runApplication(int argc, char** argv) {
     QIcon icon(QStringLiteral(":/icons/telar-256.png"));
     icon.addFile(QStringLiteral(":/icons/telar.svg"));
     QApplication::setWindowIcon(icon);
-    installTranslations(app);
+    Language::apply(Language::setting()); // embedded :/i18n translations, View ▸ Language
 
     PluginRegistry registry;
     registry.scanDefault();
+    if (!cl.exportRec.isEmpty())
+        return exportRecordingCommand(registry, cl.exportRec, cl.exportFormat, cl.output, cl.size);
+    if (!cl.play.isEmpty() && !cl.grab.isEmpty())
+        return grabRecording(registry, cl.play, cl.at, cl.grab, cl.size);
     const std::optional<SceneDescription> desc = initialDescription(registry, cl);
     if (!desc)
         return 2;
@@ -133,7 +123,12 @@ int runApplication(int argc, char** argv) {
     MainWindow window(registry);
     if (cl.paused || cl.measure > 0.0)
         window.setPlaying(false);
-    if (cl.file.isEmpty())
+    if (!cl.play.isEmpty()) {
+        window.setPlaying(false);
+        window.startWith(*desc);
+        if (!openRecordingAt(window, cl.play, cl.at))
+            return 2;
+    } else if (cl.file.isEmpty())
         window.startWith(*desc);
     else if (!window.openFile(cl.file))
         return 2;

@@ -23,6 +23,10 @@ QString CommandLine::usage() {
               "  --paused          do not start playing\n"
               "  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit\n"
               "  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)\n"
+              "  --play REC        show a recording (.telarrec); with --grab, capture it\n"
+              "  --at SECONDS      with --play: the recording's time to show (default: start)\n"
+              "  --export REC --format png|mp4|obj-pc2 -o OUT\n"
+              "                    export a recording (png: a new folder of frames) and quit\n"
               "exit codes: 0 done, 1 could not render or write, 2 bad input,\n"
               "            3 the simulation became unhealthy\n");
 }
@@ -78,6 +82,31 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
             if (auto e = number(name, value, &c.after))
                 return e;
             c.hasAfter = true;
+        } else if (name == QLatin1String("--play") || name == QLatin1String("--export")) {
+            if (auto e = needValue(i, name, &value))
+                return e;
+            if (value.isEmpty())
+                return tr("%1: empty file name").arg(name);
+            (name == QLatin1String("--play") ? c.play : c.exportRec) = value;
+        } else if (name == QLatin1String("--at")) {
+            if (auto e = needValue(i, name, &value))
+                return e;
+            if (auto e = number(name, value, &c.at))
+                return e;
+            c.hasAt = true;
+        } else if (name == QLatin1String("--format")) {
+            if (auto e = needValue(i, name, &value))
+                return e;
+            if (value != QLatin1String("png") && value != QLatin1String("mp4") &&
+                value != QLatin1String("obj-pc2"))
+                return tr("--format: '%1' is not png, mp4 or obj-pc2").arg(value);
+            c.exportFormat = value;
+        } else if (name == QLatin1String("-o") || name == QLatin1String("--output")) {
+            if (auto e = needValue(i, name, &value))
+                return e;
+            if (value.isEmpty())
+                return tr("%1: empty file name").arg(name);
+            c.output = value;
         } else if (name == QLatin1String("--measure")) {
             if (auto e = needValue(i, name, &value))
                 return e;
@@ -112,6 +141,14 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
     }
     if (!c.file.isEmpty() && !c.scene.isEmpty())
         return tr("give either a FILE or --scene, not both");
+    if (c.hasAt && c.play.isEmpty())
+        return tr("--at only makes sense with --play");
+    if (!c.exportRec.isEmpty() && (c.exportFormat.isEmpty() || c.output.isEmpty()))
+        return tr("--export needs --format png|mp4|obj-pc2 and -o OUT");
+    if (c.exportRec.isEmpty() && (!c.exportFormat.isEmpty() || !c.output.isEmpty()))
+        return tr("--format and -o only make sense with --export");
+    if (!c.play.isEmpty() && (!c.file.isEmpty() || !c.scene.isEmpty()))
+        return tr("give either --play REC or a scene, not both");
     if (c.hasAfter && c.grab.isEmpty())
         return tr("--after only makes sense with --grab");
     if (c.hideCloths && c.grab.isEmpty())

@@ -38,6 +38,8 @@
 
 namespace telar::desktop {
 
+bool showsRecording(const TimelineDock* timeline); // MainWindowTimeline.cpp
+
 namespace {
 constexpr int kMaxRecent = 8;
 const char* kRecentKey = "recentFiles";
@@ -66,7 +68,9 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
 
     createActions();
     createDocks();
+    createTimeline(); // before the menus: its docks go into View
     createMenus();
+    addTimelineMenus();
     createStatusBar();
 
     connect(doc_, &Document::descriptionReplaced, this, [this] {
@@ -509,7 +513,8 @@ void MainWindow::setPlaying(bool playing) {
 }
 
 void MainWindow::onSceneChanged(const SceneInfoPtr& info, bool fresh) {
-    viewport_->setScene(info, fresh);
+    if (!showsRecording(timeline_)) // a recording on show keeps its own scene
+        viewport_->setScene(info, fresh);
     if (fresh && doc_->description().hasCamera) {
         viewport_->setHomeCamera(doc_->description().camera);
         viewport_->resetView();

@@ -21,7 +21,9 @@ namespace telar::desktop {
 class Document;
 class ForceListWidget;
 class ParamForm;
+class DiagnosticsDock;
 class SimulationController;
+class TimelineDock;
 class Viewport;
 
 /// The main window: viewport in the centre, Scene / Forces / Simulation docks, menus,
@@ -61,6 +63,12 @@ public:
     void setPlaying(bool playing);
     QStringList recentFiles() const;
 
+    // --- timeline, exports, diagnostics, language (MainWindowTimeline.cpp) -------------
+    TimelineDock* timeline() const { return timeline_; }
+    DiagnosticsDock* diagnostics() const { return diagnostics_; }
+    /// File ▸ Export Recording for the recording shown (or the last one recorded).
+    void exportRecording();
+
 protected:
     // Hooks (overridden by tests).
     virtual SaveChoice askSaveChanges();
@@ -70,6 +78,7 @@ protected:
     virtual void showMessage(const QString& title, const QString& text);
 
     void closeEvent(QCloseEvent* event) override;
+    void changeEvent(QEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
@@ -92,6 +101,9 @@ private:
     void showAbout();
     void storeCamera();
     void releaseHeldKeys();
+    void createTimeline();
+    void addTimelineMenus();
+    void retranslateUi();
 
     const PluginRegistry& registry_;
     Document* doc_ = nullptr;
@@ -122,6 +134,8 @@ private:
     QSet<QString> held_;
     QStringList actionIds_;
     bool wantPlaying_ = true;
+    TimelineDock* timeline_ = nullptr;
+    DiagnosticsDock* diagnostics_ = nullptr;
 };
 
 } // namespace telar::desktop

@@ -87,6 +87,16 @@ void SimulationController::advanceToBlocking(double t) {
         Qt::BlockingQueuedConnection);
 }
 
+void SimulationController::withRunner(const std::function<void(Runner&)>& fn, bool rebuilt) {
+    QMetaObject::invokeMethod(
+        worker_, [&] { worker_->withRunner(fn, rebuilt); }, Qt::BlockingQueuedConnection);
+}
+
+void SimulationController::setStepHook(std::function<void(const Runner&)> hook) {
+    QMetaObject::invokeMethod(
+        worker_, [&] { worker_->setStepHook(std::move(hook)); }, Qt::BlockingQueuedConnection);
+}
+
 FramePtr SimulationController::latestFrame() const { return worker_->latestFrame(); }
 double SimulationController::stepsPerSecond() const { return worker_->stepsPerSecond(); }
 std::uint64_t SimulationController::totalSteps() const { return worker_->totalSteps(); }

@@ -6,9 +6,12 @@
 #include <QObject>
 #include <QThread>
 
+#include <functional>
+
 namespace telar {
 class PluginRegistry;
-}
+class Runner;
+} // namespace telar
 
 namespace telar::desktop {
 
@@ -33,6 +36,12 @@ public:
     void reset();
     /// Blocks until the simulation has stepped to simulated time t (paused first).
     void advanceToBlocking(double t);
+    // --- timeline (recording, branching) -----------------------------------------------
+    /// Runs fn(runner) on the simulation thread between two steps and waits for it.
+    /// `rebuilt`: the scene was replaced (the viewport gets a new SceneInfo).
+    void withRunner(const std::function<void(Runner&)>& fn, bool rebuilt = false);
+    /// Runs on the simulation thread after every step (recording); empty clears it.
+    void setStepHook(std::function<void(const Runner&)> hook);
 
     bool isPlaying() const { return playing_; }
     bool isHealthy() const { return healthy_; }

@@ -104,6 +104,8 @@ void SimulationWorker::stepOnce() {
     if (runner_->healthy()) {
         runner_->step();
         ++totalSteps_;
+        if (stepHook_)
+            stepHook_(*runner_);
     }
     publishFrame();
     checkHealth();
@@ -125,6 +127,18 @@ void SimulationWorker::advanceTo(double t) {
     checkHealth();
 }
 
+void SimulationWorker::withRunner(const std::function<void(Runner&)>& fn, bool rebuilt) {
+    fn(*runner_);
+    if (rebuilt) {
+        simAnchor_ = runner_->time();
+        wallAnchorNs_ = wall_.nsecsElapsed();
+        publishScene(false);
+    } else {
+        publishFrame();
+    }
+    checkHealth();
+}
+
 void SimulationWorker::tick() {
     if (!playing_)
         return;
@@ -134,6 +148,8 @@ void SimulationWorker::tick() {
     while (runner_->time() < target && runner_->healthy()) {
         runner_->step();
         ++steps;
+        if (stepHook_)
+            stepHook_(*runner_);
         if (wall_.nsecsElapsed() - start > kTickBudgetNs)
             break; // let queued edits and actions in
     }

@@ -8,6 +8,7 @@
 #include <QObject>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 
 class QTimer;
@@ -44,6 +45,11 @@ public:
     void reset();
     /// Deterministic: steps to exactly t (no pacing), then publishes.
     void advanceTo(double t);
+    // --- timeline (recording, branching) -----------------------------------------------
+    /// Runs fn on the runner between two steps; republishes the scene when `rebuilt`.
+    void withRunner(const std::function<void(Runner&)>& fn, bool rebuilt);
+    /// Called after every step taken while playing or stepping (empty: none).
+    void setStepHook(std::function<void(const Runner&)> hook) { stepHook_ = std::move(hook); }
 
     // --- thread-safe ------------------------------------------------------------------
     FramePtr latestFrame() const;
@@ -72,6 +78,7 @@ private:
     bool wasHealthy_ = true;
     SceneLook lastLook_;
     std::uint64_t generation_ = 0;
+    std::function<void(const Runner&)> stepHook_;
 
     QElapsedTimer wall_;
     double simAnchor_ = 0.0;   ///< simulated time at the pacing anchor, s

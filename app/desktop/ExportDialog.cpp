@@ -1,0 +1,144 @@
+#include "ExportDialog.h"
+
+#include "RecordingExport.h"
+
+#include "recording/RecordingReader.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSpinBox>
+
+namespace telar::desktop {
+
+ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& recording,
+                           QWidget* parent)
+    : QDialog(parent), registry_(registry), recording_(recording) {
+    setObjectName(QStringLiteral("exportDialog"));
+    setWindowTitle(tr("Export Recording"));
+    auto* form = new QFormLayout(this);
+    format_ = new QComboBox(this);
+    format_->setObjectName(QStringLiteral("exportFormat"));
+    format_->addItem(tr("OBJ + PC2 point cache (Blender, Maya, 3ds Max)"),
+                     QStringLiteral("obj-pc2"));
+    format_->addItem(tr("PNG image sequence"), QStringLiteral("png"));
+    format_->addItem(tr("MP4 video (ffmpeg)"), QStringLiteral("mp4"));
+    form->addRow(tr("Format:"), format_);
+    auto* row = new QHBoxLayout;
+    output_ = new QLineEdit(this);
+    output_->setObjectName(QStringLiteral("exportOutput"));
+    auto* browse = new QPushButton(tr("Browse…"), this);
+    row->addWidget(output_, 1);
+    row->addWidget(browse);
+    form->addRow(tr("Output:"), row);
+    auto* size = new QHBoxLayout;
+    width_ = new QSpinBox(this);
+    height_ = new QSpinBox(this);
+    for (QSpinBox* s : {width_, height_}) {
+        s->setRange(16, 8192);
+        size->addWidget(s);
+    }
+    width_->setValue(960);
+    height_->setValue(600);
+    form->addRow(tr("Image size:"), size);
+    hint_ = new QLabel(this);
+    hint_->setWordWrap(true);
+    form->addRow(hint_);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    connect(format_, &QComboBox::currentIndexChanged, this, &ExportDialog::updateHint);
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString f = format_->currentData().toString();
+        const QString base = QFileInfo(recording_).completeBaseName();
+        const QString path = f == QLatin1String("mp4")
+                                 ? QFileDialog::getSaveFileName(this, tr("Export Video"),
+                                                                base + QStringLiteral(".mp4"),
+                                                                tr("MP4 video (*.mp4)"))
+                                 : QFileDialog::getExistingDirectory(this, tr("Export to Folder"));
+        if (!path.isEmpty())
+            output_->setText(f == QLatin1String("png")
+                                 ? path + QLatin1Char('/') + base + QStringLiteral("-frames")
+                                 : path);
+    });
+    updateHint();
+}
+
+void ExportDialog::setFormat(const QString& name) {
+    format_->setCurrentIndex(std::max(0, format_->findData(name)));
+}
+
+void ExportDialog::setOutput(const QString& path) {
+    output_->setText(path);
+}
+
+void ExportDialog::updateHint() {
+    const QString f = format_->currentData().toString();
+    const bool images = f != QLatin1String("obj-pc2");
+    width_->setEnabled(images);
+    height_->setEnabled(images);
+    if (f == QLatin1String("obj-pc2"))
+        hint_->setText(tr("One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, "
+                          "into the output folder."));
+    else if (f == QLatin1String("png"))
+        hint_->setText(tr("One PNG per frame into a new folder (created at the end)."));
+    else if (RecordingExport::ffmpeg().isEmpty())
+        hint_->setText(tr("ffmpeg is not installed: MP4 export is not available. Export a "
+                          "PNG sequence instead."));
+    else
+        hint_->setText(tr("H.264 video at the recording's frame rate, encoded by ffmpeg."));
+}
+
+void ExportDialog::accept() {
+    const Exporters::Result r = runExport();
+    if (r.ok) {
+        QDialog::accept();
+    } else if (!r.cancelled) {
+        QMessageBox::warning(this, tr("Export Recording"), r.error);
+    }
+}
+
+Exporters::Result ExportDialog::runExport() {
+    Exporters::Result result;
+    RecordingReader rec;
+    if (!rec.open(recording_)) {
+        result.error = rec.error();
+        return result;
+    }
+    const auto format = RecordingExport::formatFromName(format_->currentData().toString());
+    if (output_->text().trimmed().isEmpty()) {
+        result.error = tr("choose where to export to");
+        return result;
+    }
+    QProgressDialog progress(tr("Exporting %1…").arg(QFileInfo(recording_).fileName()),
+                             tr("Cancel"), 0, 100, this);
+    progress.setObjectName(QStringLiteral("exportProgress"));
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(0);
+    Exporters::Options opts;
+    opts.progress = [&](std::uint64_t done, std::uint64_t total) {
+        progress.setMaximum(int(total));
+        progress.setValue(int(done));
+        QCoreApplication::processEvents();
+        if (cancelAfterFrames >= 0 && done >= std::uint64_t(cancelAfterFrames))
+            progress.cancel();
+        return !progress.wasCanceled();
+    };
+    result = RecordingExport::run(rec, *format, output_->text().trimmed(),
+                                  QSize(width_->value(), height_->value()), registry_, opts);
+    progress.reset();
+    return result;
+}
+
+} // namespace telar::desktop

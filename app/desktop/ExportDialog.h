@@ -1,0 +1,48 @@
+#pragma once
+#include "recording/Exporters.h"
+
+#include <QDialog>
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QSpinBox;
+
+namespace telar {
+class PluginRegistry;
+}
+
+namespace telar::desktop {
+
+/// File ▸ Export Recording: OBJ + PC2, a PNG sequence or an MP4 (when ffmpeg is installed),
+/// run under a QProgressDialog whose Cancel leaves nothing incomplete (RecordingExport).
+class ExportDialog : public QDialog {
+    Q_OBJECT
+public:
+    ExportDialog(const PluginRegistry& registry, const QString& recording,
+                 QWidget* parent = nullptr);
+
+    void setFormat(const QString& name);
+    void setOutput(const QString& path);
+    /// Runs the export (with its progress dialog). Also what OK does.
+    Exporters::Result runExport();
+
+    /// Cancel after this many frames (tests: a cancel half-way). < 0: never.
+    int cancelAfterFrames = -1;
+
+protected:
+    void accept() override;
+
+private:
+    void updateHint();
+
+    const PluginRegistry& registry_;
+    QString recording_;
+    QComboBox* format_ = nullptr;
+    QLineEdit* output_ = nullptr;
+    QSpinBox* width_ = nullptr;
+    QSpinBox* height_ = nullptr;
+    QLabel* hint_ = nullptr;
+};
+
+} // namespace telar::desktop

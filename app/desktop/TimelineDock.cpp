@@ -1,0 +1,356 @@
+#include "TimelineDock.h"
+
+#include "Document.h"
+#include "MainWindow.h"
+#include "PlaybackController.h"
+#include "RecordingScene.h"
+#include "RecordingSession.h"
+#include "SimulationController.h"
+#include "Viewport.h"
+
+#include "recording/RecordingReader.h"
+#include "runner/Runner.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSlider>
+#include <QStyle>
+#include <QTimer>
+#include <QToolButton>
+
+namespace telar::desktop {
+
+namespace {
+constexpr double kRecordFps = 30.0;
+const double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
+
+QString recordingFilter() {
+    return QCoreApplication::translate("TimelineDock",
+                                       "Telar recordings (*.telarrec);;All files (*)");
+}
+} // namespace
+
+TimelineDock::TimelineDock(MainWindow* window)
+    : QDockWidget(window), window_(window),
+      playback_(new PlaybackController(window->document()->registry(), this)),
+      session_(new RecordingSession(window->simulation(), window->document()->registry(), this)) {
+    setObjectName(QStringLiteral("timelineDock"));
+    auto* w = new QWidget(this);
+    auto* row = new QHBoxLayout(w);
+    row->setContentsMargins(4, 2, 4, 2);
+    auto button = [&](const char* name, QStyle::StandardPixmap icon, bool checkable) {
+        auto* b = new QToolButton(w);
+        b->setObjectName(QLatin1String(name));
+        b->setIcon(style()->standardIcon(icon));
+        b->setCheckable(checkable);
+        b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+        row->addWidget(b);
+        return b;
+    };
+    record_ = button("timelineRecord", QStyle::SP_DialogNoButton, true);
+    record_->setStyleSheet(
+        QStringLiteral("QToolButton:checked { color: white; background: #c62828; }"));
+    play_ = button("timelinePlay", QStyle::SP_MediaPlay, true);
+    slider_ = new QSlider(Qt::Horizontal, w);
+    slider_->setObjectName(QStringLiteral("timelineSlider"));
+    slider_->setMinimumWidth(200);
+    row->addWidget(slider_, 1);
+    time_ = new QLabel(w);
+    time_->setObjectName(QStringLiteral("timelineTime"));
+    time_->setMinimumWidth(90);
+    row->addWidget(time_);
+    frame_ = new QLabel(w);
+    frame_->setObjectName(QStringLiteral("timelineFrame"));
+    frame_->setMinimumWidth(110);
+    row->addWidget(frame_);
+    speedLabel_ = new QLabel(w);
+    row->addWidget(speedLabel_);
+    speed_ = new QComboBox(w);
+    speed_->setObjectName(QStringLiteral("timelineSpeed"));
+    for (double s : kSpeeds)
+        speed_->addItem(QStringLiteral("%1×").arg(s), s);
+    speed_->setCurrentIndex(2);
+    row->addWidget(speed_);
+    loop_ = new QCheckBox(w);
+    loop_->setObjectName(QStringLiteral("timelineLoop"));
+    row->addWidget(loop_);
+    resume_ = button("timelineResume", QStyle::SP_MediaSeekForward, false);
+    live_ = button("timelineLive", QStyle::SP_BrowserReload, false);
+    setWidget(w);
+
+    askSavePath = [this] {
+        return QFileDialog::getSaveFileName(
+            this, tr("Save Recording As"), QStringLiteral("recording.telarrec"), recordingFilter());
+    };
+    askOpenPath = [this] {
+        return QFileDialog::getOpenFileName(this, tr("Open Recording"), QString(),
+                                            recordingFilter());
+    };
+    askSaveAfterStop = [this] {
+        return QMessageBox::question(this, tr("Recording Stopped"),
+                                     tr("Save the recording now? (It can also be saved later "
+                                        "with File ▸ Save Recording As.)")) == QMessageBox::Yes;
+    };
+
+    connect(record_, &QToolButton::clicked, this, [this](bool on) {
+        if (on)
+            startRecording();
+        else
+            stopRecording();
+    });
+    connect(play_, &QToolButton::clicked, this, [this](bool on) {
+        if (inPlayback())
+            playback_->setPlaying(on);
+        else
+            window_->setPlaying(on);
+    });
+    connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+        if (inPlayback() && std::uint64_t(v) != playback_->frameIndex())
+            playback_->seekFrame(std::uint64_t(v));
+    });
+    connect(speed_, &QComboBox::currentIndexChanged, this,
+            [this] { playback_->setSpeed(speed_->currentData().toDouble()); });
+    connect(loop_, &QCheckBox::toggled, playback_, &PlaybackController::setLoop);
+    connect(resume_, &QToolButton::clicked, this, [this] { resumeHere(); });
+    connect(live_, &QToolButton::clicked, this, &TimelineDock::goLive);
+    connect(playback_, &PlaybackController::frameChanged, this, &TimelineDock::onFrame);
+    connect(playback_, &PlaybackController::playingChanged, this, &TimelineDock::updateControls);
+    connect(window_->simulation(), &SimulationController::playingChanged, this,
+            &TimelineDock::updateControls);
+    connect(session_, &RecordingSession::recordingChanged, this, &TimelineDock::updateControls);
+    auto* liveTimer = new QTimer(this);
+    connect(liveTimer, &QTimer::timeout, this, [this] {
+        if (!inPlayback())
+            onFrame();
+    });
+    liveTimer->start(100);
+    retranslateUi();
+    updateControls();
+}
+
+TimelineDock::~TimelineDock() {
+    session_->abort();
+}
+
+bool TimelineDock::inPlayback() const {
+    return playback_->isOpen();
+}
+
+void TimelineDock::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QDockWidget::changeEvent(event);
+}
+
+void TimelineDock::retranslateUi() {
+    setWindowTitle(tr("Timeline"));
+    record_->setText(tr("Record"));
+    record_->setToolTip(tr("Record the simulation to a temporary recording; stop to keep it"));
+    play_->setToolTip(tr("Play or pause (the recording when one is shown, else the simulation)"));
+    slider_->setToolTip(tr("Scrub through the recording"));
+    speedLabel_->setText(tr("Speed:"));
+    speed_->setToolTip(tr("Playback speed"));
+    loop_->setText(tr("Loop"));
+    loop_->setToolTip(tr("Start again at the end of the recording"));
+    resume_->setText(tr("Resume Here"));
+    resume_->setToolTip(tr("Resume the simulation from this frame with the current parameters "
+                           "(and record the new run)"));
+    live_->setText(tr("Live"));
+    live_->setToolTip(tr("Back to the live simulation"));
+    updateControls();
+}
+
+void TimelineDock::updateControls() {
+    const bool pb = inPlayback();
+    const bool playing = pb ? playback_->isPlaying() : window_->simulation()->isPlaying();
+    {
+        const QSignalBlocker b1(play_), b2(record_);
+        play_->setChecked(playing);
+        play_->setText(playing ? tr("Pause") : tr("Play"));
+        play_->setIcon(
+            style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+        record_->setChecked(session_->isRecording());
+        record_->setText(session_->isRecording() ? tr("Stop") : tr("Record"));
+    }
+    record_->setEnabled(!pb);
+    slider_->setEnabled(pb);
+    speed_->setEnabled(pb);
+    loop_->setEnabled(pb);
+    resume_->setEnabled(pb);
+    live_->setEnabled(pb);
+    if (pb) {
+        const QSignalBlocker b(slider_);
+        slider_->setRange(0, int(playback_->frameCount()) - 1);
+    }
+    onFrame();
+}
+
+void TimelineDock::onFrame() {
+    if (inPlayback()) {
+        time_->setText(tr("%1 s").arg(playback_->time(), 0, 'f', 2));
+        frame_->setText(
+            tr("frame %1 / %2").arg(playback_->frameIndex() + 1).arg(playback_->frameCount()));
+        const QSignalBlocker b(slider_);
+        slider_->setValue(int(playback_->frameIndex()));
+        return;
+    }
+    const FramePtr f = window_->simulation()->latestFrame();
+    time_->setText(tr("%1 s").arg(f ? f->time : 0.0, 0, 'f', 2));
+    frame_->setText(session_->isRecording() ? tr("● %n frame(s)", nullptr, int(session_->frames()))
+                                            : tr("live"));
+}
+
+bool TimelineDock::startRecording() {
+    if (inPlayback())
+        goLive();
+    QString error;
+    if (!session_->start(kRecordFps, &error)) {
+        Q_EMIT message(tr("Cannot record: %1").arg(error));
+        updateControls();
+        return false;
+    }
+    Q_EMIT message(tr("Recording…"));
+    return true;
+}
+
+bool TimelineDock::stopRecording(bool offerSave) {
+    if (!session_->isRecording())
+        return false;
+    QString error;
+    if (!session_->stop(&error)) {
+        Q_EMIT message(tr("The recording failed: %1").arg(error));
+        return false;
+    }
+    window_->setPlaying(false);
+    if (!openRecording(session_->finishedPath()))
+        return false;
+    Q_EMIT message(tr("Recorded %n frame(s)", nullptr, int(playback_->frameCount())));
+    if (offerSave && askSaveAfterStop && askSaveAfterStop())
+        saveRecordingAs();
+    return true;
+}
+
+bool TimelineDock::openRecording(const QString& givenPath) {
+    const QString path = givenPath.isEmpty() && askOpenPath ? askOpenPath() : givenPath;
+    if (path.isEmpty())
+        return false;
+    if (session_->isRecording())
+        stopRecording(false);
+    const bool wasPlayback = inPlayback();
+    QString error, note;
+    if (!playback_->open(path, &error, &note)) {
+        Q_EMIT message(tr("Cannot open the recording: %1").arg(error));
+        return false;
+    }
+    if (!wasPlayback) {
+        wasPlayingLive_ = window_->simulation()->isPlaying();
+        window_->simulation()->setPlaying(false);
+    }
+    Viewport* view = window_->viewport();
+    view->setScene(playback_->scene(), !wasPlayback);
+    view->setFrameSource([pb = playback_] { return pb->frame(); });
+    view->setFrame(playback_->frame());
+    show();
+    raise();
+    if (!note.isEmpty())
+        Q_EMIT message(note);
+    updateControls();
+    Q_EMIT modeChanged(true);
+    return true;
+}
+
+bool TimelineDock::saveRecordingAs(const QString& givenPath) {
+    if (session_->finishedPath().isEmpty() && !inPlayback()) {
+        Q_EMIT message(tr("There is no recording to save: record one first"));
+        return false;
+    }
+    QString path = givenPath.isEmpty() && askSavePath ? askSavePath() : givenPath;
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".telarrec");
+    QString error;
+    // The recording shown (opened or just recorded); else the last one recorded.
+    bool ok = false;
+    if (inPlayback() && playback_->path() != session_->finishedPath()) {
+        const QString src = playback_->path();
+        const QString part = path + QStringLiteral(".part");
+        QFile::remove(part);
+        ok = QFile::copy(src, part);
+        if (ok) {
+            QFile::remove(path);
+            ok = QFile::rename(part, path);
+        }
+        if (!ok) {
+            QFile::remove(part);
+            error = tr("cannot write '%1'").arg(path);
+        }
+    } else {
+        ok = session_->saveAs(path, &error);
+    }
+    if (!ok) {
+        Q_EMIT message(tr("Cannot save the recording: %1").arg(error));
+        return false;
+    }
+    Q_EMIT message(tr("Saved %1").arg(path));
+    return true;
+}
+
+bool TimelineDock::resumeHere(bool record) {
+    if (!inPlayback())
+        return false;
+    playback_->setPlaying(false);
+    const std::uint64_t k = playback_->frameIndex();
+    const double t = playback_->frame() ? playback_->frame()->time : playback_->time();
+    const SceneDescription current = window_->document()->description();
+    const PluginRegistry& reg = window_->document()->registry();
+    bool ok = false;
+    QString note, error;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    window_->simulation()->withRunner(
+        [&](Runner& r) {
+            ok = branchRunner(r, playback_->reader(), k, current, reg, &note, &error);
+        },
+        true);
+    QApplication::restoreOverrideCursor();
+    if (!ok) {
+        Q_EMIT message(tr("Cannot resume from frame %1: %2").arg(k + 1).arg(error));
+        return false;
+    }
+    wasPlayingLive_ = false;
+    goLive();
+    Q_EMIT message(note.isEmpty()
+                       ? tr("Resumed from frame %1 (t = %2 s)").arg(k + 1).arg(t, 0, 'f', 2)
+                       : note);
+    if (record)
+        startRecording();
+    window_->setPlaying(true);
+    return true;
+}
+
+void TimelineDock::goLive() {
+    if (!inPlayback())
+        return;
+    playback_->close();
+    Viewport* view = window_->viewport();
+    SimulationController* sim = window_->simulation();
+    if (sim->scene())
+        view->setScene(sim->scene(), false);
+    view->setFrameSource([sim] { return sim->latestFrame(); });
+    if (sim->latestFrame())
+        view->setFrame(sim->latestFrame());
+    if (wasPlayingLive_)
+        window_->setPlaying(true);
+    updateControls();
+    Q_EMIT modeChanged(false);
+}
+
+} // namespace telar::desktop
