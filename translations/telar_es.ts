@@ -1,2719 +1,2727 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="es_ES">
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="46"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="46" />
         <source>Structural</source>
-        <translation type="unfinished"></translation>
+        <translation>Estructurales</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="47"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="47" />
         <source>Bend</source>
-        <translation type="unfinished"></translation>
+        <translation>Flexión</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="48"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="48" />
         <source>Shear</source>
-        <translation type="unfinished"></translation>
+        <translation>Cizalla</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="50"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="50" />
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
-        <translation type="unfinished"></translation>
+        <translation>muelles a los cuatro vecinos: estiramiento (semilla §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="52"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="52" />
         <source>springs two particles apart: bending (seed §3.2.2)</source>
-        <translation type="unfinished"></translation>
+        <translation>muelles entre partículas separadas por una: flexión (semilla §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="53"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="53" />
         <source>diagonal springs: trellising (seed §3.2.3)</source>
-        <translation type="unfinished"></translation>
+        <translation>muelles diagonales: cizalla (semilla §3.2.3)</translation>
     </message>
 </context>
 <context>
     <name>Exporters</name>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="46"/>
+        <location filename="../app/desktop/RecordingExport.cpp" line="46" />
         <source>the recording has no scene to show</source>
-        <translation type="unfinished"></translation>
+        <translation>la grabación no tiene escena que mostrar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="63"/>
+        <location filename="../app/desktop/RecordingExport.cpp" line="63" />
         <source>no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se ha dibujado ningún fotograma (Qt 3D necesita una pantalla con OpenGL, p. ej. xvfb-run)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="68"/>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="68" />
+        <source>cannot write '%1'</source>
+        <translation>no se puede escribir «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="106"/>
-        <source>folder &apos;%1&apos; does not exist</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="106" />
+        <source>folder '%1' does not exist</source>
+        <translation>la carpeta «%1» no existe</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="111"/>
-        <source>&apos;%1&apos; is a file, not a folder</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="111" />
+        <source>'%1' is a file, not a folder</source>
+        <translation>«%1» es un archivo, no una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="113"/>
-        <source>folder &apos;%1&apos; is not empty</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="113" />
+        <source>folder '%1' is not empty</source>
+        <translation>la carpeta «%1» no está vacía</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="117"/>
-        <source>cannot create &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="117" />
+        <source>cannot create '%1'</source>
+        <translation>no se puede crear «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="127"/>
-        <location filename="../app/desktop/RecordingExport.cpp" line="179"/>
-        <source>cannot rename &apos;%1&apos; to &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="127" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="179" />
+        <source>cannot rename '%1' to '%2'</source>
+        <translation>no se puede renombrar «%1» a «%2»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="137"/>
+        <location filename="../app/desktop/RecordingExport.cpp" line="137" />
         <source>ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</source>
-        <translation type="unfinished"></translation>
+        <translation>ffmpeg no está instalado: la exportación a MP4 lo necesita (exporte una secuencia PNG)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="140"/>
-        <source>&apos;%1&apos; is a folder, not a file</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="140" />
+        <source>'%1' is a folder, not a file</source>
+        <translation>«%1» es una carpeta, no un archivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="143"/>
+        <location filename="../app/desktop/RecordingExport.cpp" line="143" />
         <source>cannot create a temporary folder: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede crear una carpeta temporal: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="161"/>
+        <location filename="../app/desktop/RecordingExport.cpp" line="161" />
         <source>cannot start ffmpeg (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede iniciar ffmpeg (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="172"/>
+        <location filename="../app/desktop/RecordingExport.cpp" line="172" />
         <source>ffmpeg failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ffmpeg ha fallado: %1</translation>
     </message>
 </context>
 <context>
     <name>Language</name>
     <message>
-        <location filename="../app/desktop/Language.cpp" line="54"/>
+        <location filename="../app/desktop/Language.cpp" line="54" />
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Language.cpp" line="61"/>
+        <location filename="../app/desktop/Language.cpp" line="61" />
         <source>&amp;System</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sistema</translation>
     </message>
 </context>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="48"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="48" />
         <source>Telar scenes (*.telar);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Escenas de Telar (*.telar);;Todos los archivos (*)</translation>
     </message>
 </context>
 <context>
     <name>PluginRegistry</name>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="82"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="82" />
         <source>file does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>el archivo no existe</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="87"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="87" />
         <source>not a Qt plugin (no plugin metadata): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>no es un plugin de Qt (sin metadatos de plugin): %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="98"/>
-        <source>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="98" />
+        <source>wrong interface IID "%1" (expected "%2" or "%3")</source>
+        <translation>IID de interfaz incorrecto "%1" (se esperaba "%2" o "%3")</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="106"/>
-        <source>no &quot;MetaData&quot; object in the plugin metadata</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="106" />
+        <source>no "MetaData" object in the plugin metadata</source>
+        <translation>no hay objeto "MetaData" en los metadatos del plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="120"/>
-        <source>metadata has no &quot;id&quot; string</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="120" />
+        <source>metadata has no "id" string</source>
+        <translation>los metadatos no tienen la cadena "id"</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="122"/>
-        <source>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="122" />
+        <source>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</source>
+        <translation>plugin «%1»: el "kind" de los metadatos es "%2" pero su interfaz es de plugin de %3</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="127"/>
-        <source>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build needs %2)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="127" />
+        <source>plugin '%1': metadata has no numeric "apiVersion" (this build needs %2)</source>
+        <translation>plugin «%1»: los metadatos no tienen un "apiVersion" numérico (esta versión necesita %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="134"/>
-        <source>plugin &apos;%1&apos;: wrong API version %2 (this build needs apiVersion %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="134" />
+        <source>plugin '%1': wrong API version %2 (this build needs apiVersion %3)</source>
+        <translation>plugin «%1»: versión de API %2 incorrecta (esta versión necesita apiVersion %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="140"/>
-        <source>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="140" />
+        <source>duplicate %1 plugin id '%2' (already loaded from %3)</source>
+        <translation>id de plugin de %1 «%2» duplicado (ya cargado desde %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="148"/>
-        <source>plugin &apos;%1&apos;: cannot load: %2</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="148" />
+        <source>plugin '%1': cannot load: %2</source>
+        <translation>plugin «%1»: no se puede cargar: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="152"/>
-        <source>plugin &apos;%1&apos;: no instance: %2</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="152" />
+        <source>plugin '%1': no instance: %2</source>
+        <translation>plugin «%1»: sin instancia: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="168"/>
-        <source>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="168" />
+        <source>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</source>
+        <translation>plugin «%1»: declara %2 pero no lo implementa (¿falta Q_INTERFACES?)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="173"/>
-        <source>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="173" />
+        <source>plugin id mismatch: metadata says '%1' but id() returns '%2'</source>
+        <translation>id de plugin distinto: los metadatos dicen «%1» pero id() devuelve «%2»</translation>
     </message>
 </context>
 <context>
     <name>SimulationSchema</name>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="12"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="12" />
         <source>Explicit Euler</source>
-        <translation type="unfinished"></translation>
+        <translation>Euler explícito</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="14"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="14" />
         <source>Semi-implicit Euler</source>
-        <translation type="unfinished"></translation>
+        <translation>Euler semiimplícito</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="16"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="16" />
         <source>Velocity Verlet</source>
-        <translation type="unfinished"></translation>
+        <translation>Verlet de velocidades</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="18"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="18" />
         <source>Runge–Kutta 4</source>
-        <translation type="unfinished"></translation>
+        <translation>Runge–Kutta 4</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="20"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="20" />
         <source>Implicit Euler (Baraff–Witkin)</source>
-        <translation type="unfinished"></translation>
+        <translation>Euler implícito (Baraff–Witkin)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="22"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="22" />
         <source>XPBD (position based)</source>
-        <translation type="unfinished"></translation>
+        <translation>XPBD (basado en posiciones)</translation>
     </message>
 </context>
 <context>
     <name>TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="36"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="36" />
         <source>Telar recordings (*.telarrec);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabaciones de Telar (*.telarrec);;Todos los archivos (*)</translation>
     </message>
 </context>
 <context>
     <name>std</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="97"/>
-        <source>force.%1: unknown force &quot;%2&quot; (available: %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="97" />
+        <source>force.%1: unknown force "%2" (available: %3)</source>
+        <translation>force.%1: fuerza desconocida "%2" (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="106"/>
+        <location filename="../core/runner/Runner.cpp" line="106" />
         <source>force.%1 (%2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="109"/>
+        <location filename="../core/runner/Runner.cpp" line="109" />
         <source>force.%1 (%2): the plugin failed</source>
-        <translation type="unfinished"></translation>
+        <translation>force.%1 (%2): el plugin ha fallado</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="113"/>
+        <location filename="../core/runner/Runner.cpp" line="113" />
         <source>force.%1 (%2): the plugin created no force</source>
-        <translation type="unfinished"></translation>
+        <translation>force.%1 (%2): el plugin no ha creado ninguna fuerza</translation>
     </message>
 </context>
 <context>
     <name>telar</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="60"/>
+        <location filename="../core/runner/Runner.cpp" line="60" />
         <source>the scene has no forces</source>
-        <translation type="unfinished"></translation>
+        <translation>la escena no tiene fuerzas</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="61"/>
+        <location filename="../core/runner/Runner.cpp" line="61" />
         <source>the scene has %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>la escena tiene %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="400"/>
+        <location filename="../core/runner/Runner.cpp" line="400" />
         <source>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: se esperaba force.&lt;índice&gt;.&lt;clave&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="402"/>
+        <location filename="../core/runner/Runner.cpp" line="402" />
         <source>force.%1: no such force (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>force.%1: no existe esa fuerza (%2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="40"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="40" />
         <source>a list</source>
-        <translation type="unfinished"></translation>
+        <translation>una lista</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="42"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="42" />
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>un objeto</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="63"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="63" />
         <source>%1: unknown key (kept, not used)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: clave desconocida (se conserva, no se usa)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="88"/>
-        <location filename="../core/scene/SceneDescription.cpp" line="95"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="88" />
+        <location filename="../core/scene/SceneDescription.cpp" line="95" />
         <source>none loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>ninguno cargado</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="125"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="125" />
         <source>%1: %2 is not a string (one of %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 no es una cadena (una de %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="129"/>
-        <source>%1: unknown integrator &quot;%2&quot; (one of %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="129" />
+        <source>%1: unknown integrator "%2" (one of %3)</source>
+        <translation>%1: integrador desconocido "%2" (uno de %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="136"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="136" />
         <source>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 no es un número (segundos, &gt; 0 y &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="140"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="140" />
         <source>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 está fuera de rango (segundos, &gt; 0 y &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="148"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="148" />
         <source>%1: %2 is not a whole number (1 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 no es un número entero (de 1 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="153"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="153" />
         <source>%1: %2 is out of range (1 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 está fuera de rango (de 1 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="161"/>
-        <location filename="../core/scene/SceneDescription.cpp" line="173"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="161" />
+        <location filename="../core/scene/SceneDescription.cpp" line="173" />
         <source>%1: %2 is out of range (0 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 está fuera de rango (de 0 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="170"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="170" />
         <source>%1: %2 is not a whole number (0 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 no es un número entero (de 0 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="178"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="178" />
         <source>%1: unknown simulation setting (one of %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ajuste de simulación desconocido (uno de %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="198"/>
-        <source>%1: &quot;%2&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="198" />
+        <source>%1: "%2" is not a number</source>
+        <translation>%1: "%2" no es un número</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="207"/>
-        <source>unknown scene &quot;%1&quot; (available: %2)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="207" />
+        <source>unknown scene "%1" (available: %2)</source>
+        <translation>escena desconocida "%1" (disponibles: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="216"/>
-        <source>scene &quot;%1&quot; needs the force plugin &quot;%2&quot;, which is not loaded (available: %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="216" />
+        <source>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</source>
+        <translation>la escena "%1" necesita el plugin de fuerza "%2", que no está cargado (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="230"/>
-        <source>scene &quot;%1&quot;: its own defaults are invalid: %2</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="230" />
+        <source>scene "%1": its own defaults are invalid: %2</source>
+        <translation>escena "%1": sus propios valores por defecto no son válidos: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="242"/>
-        <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="242" />
+        <source>scene.id: unknown scene "%1" (available: %2)</source>
+        <translation>scene.id: escena desconocida "%1" (disponibles: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="247"/>
-        <source>scene.version: written by scene &quot;%1&quot; %2, loaded is %3: some values may not apply</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="247" />
+        <source>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</source>
+        <translation>scene.version: escrito por la escena "%1" %2, la cargada es %3: puede que algunos valores no se apliquen</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="263"/>
-        <source>%1id: unknown force &quot;%2&quot; (available: %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="263" />
+        <source>%1id: unknown force "%2" (available: %3)</source>
+        <translation>%1id: fuerza desconocida "%2" (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="268"/>
-        <source>%1version: written by force &quot;%2&quot; %3, loaded is %4: some values may not apply</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="268" />
+        <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
+        <translation>%1version: escrito por la fuerza "%2" %3, la cargada es %4: puede que algunos valores no se apliquen</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="285"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="285" />
         <source>camera.position: not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>camera.position: no es finita</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="287"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="287" />
         <source>camera.target: not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>camera.target: no es finito</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="289"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="289" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
-        <translation type="unfinished"></translation>
+        <translation>camera.fov: %1 está fuera de rango (grados, &gt; 1 y &lt; 179)</translation>
     </message>
 </context>
 <context>
     <name>telar::AttractorForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="17" />
         <source>Attractor</source>
-        <translation type="unfinished"></translation>
+        <translation>Atractor</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12"/>
-        <source>A point that pulls (or pushes) particles, the seed&apos;s Atraccion.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12" />
+        <source>A point that pulls (or pushes) particles, the seed's Atraccion.</source>
+        <translation>Un punto que atrae (o repele) las partículas, la Atraccion de la semilla.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="18"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="18" />
         <source>Centre</source>
-        <translation type="unfinished"></translation>
+        <translation>Centro</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="19" />
         <source>The point that attracts the particles.</source>
-        <translation type="unfinished"></translation>
+        <translation>El punto que atrae las partículas.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="20" />
         <source>Strength</source>
-        <translation type="unfinished"></translation>
+        <translation>Intensidad</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22" />
         <source>Pull per kg of particle mass at 1 m from the centre; negative repels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Atracción por kg de masa de partícula a 1 m del centro; negativa repele.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25" />
         <source>Falloff exponent</source>
-        <translation type="unfinished"></translation>
+        <translation>Exponente de caída</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="26"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="26" />
         <source>How the pull weakens with distance r: 1/r^n (2 = inverse square, 0 = the same pull everywhere).</source>
-        <translation type="unfinished"></translation>
+        <translation>Cómo se debilita la atracción con la distancia r: 1/r^n (2 = inversa del cuadrado, 0 = la misma atracción en todas partes).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="31"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="31" />
         <source>Softening</source>
-        <translation type="unfinished"></translation>
+        <translation>Suavizado</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="32"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="32" />
         <source>ε in 1/(r² + ε²)^(n/2): keeps the pull finite near the centre.</source>
-        <translation type="unfinished"></translation>
+        <translation>ε en 1/(r² + ε²)^(n/2): mantiene finita la atracción cerca del centro.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="34"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="34" />
         <source>Maximum radius</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio máximo</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="35"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="35" />
         <source>Particles farther than this feel no pull.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las partículas más lejanas no sienten atracción.</translation>
     </message>
 </context>
 <context>
     <name>telar::ConstantForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="8"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="8" />
         <source>Constant force</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerza constante</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="12"/>
-        <source>The same force on every particle, the seed&apos;s FuerzaExterna (§3.7.2).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="12" />
+        <source>The same force on every particle, the seed's FuerzaExterna (§3.7.2).</source>
+        <translation>La misma fuerza sobre cada partícula, la FuerzaExterna de la semilla (§3.7.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="18"/>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="18" />
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23" />
         <source>Force</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerza</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="20" />
         <source>The force on every particle: N per kg of its mass when per unit mass, else N per particle.</source>
-        <translation type="unfinished"></translation>
+        <translation>La fuerza sobre cada partícula: N por kg de su masa si es por unidad de masa, si no N por partícula.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23" />
         <source>Per unit mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Por unidad de masa</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="24"/>
-        <source>Scale the force by each particle&apos;s mass (an acceleration field), so that the effect does not depend on the grid resolution.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="24" />
+        <source>Scale the force by each particle's mass (an acceleration field), so that the effect does not depend on the grid resolution.</source>
+        <translation>Escala la fuerza con la masa de cada partícula (un campo de aceleración), para que el efecto no dependa de la resolución de la malla.</translation>
     </message>
 </context>
 <context>
     <name>telar::CurtainScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="22"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="22" />
         <source>Curtain and sphere</source>
-        <translation type="unfinished"></translation>
+        <translation>Telón y esfera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="26"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="26" />
         <source>A curtain hangs from its rail and moves in the wind; steer the sphere into it with the arrow keys and Page Up (seed §5.3).</source>
-        <translation type="unfinished"></translation>
+        <translation>Un telón cuelga de su riel y se mueve con el viento; dirige la esfera contra él con las flechas y Re Pág (semilla §5.3).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="41"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="43"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="41" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="43" />
         <source>Curtain</source>
-        <translation type="unfinished"></translation>
+        <translation>Telón</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44" />
         <source>Rail height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del riel</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45" />
         <source>Height of the curtain rail; the curtain hangs from it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del riel del telón; el telón cuelga de él.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="47"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="47" />
         <source>Hooks</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganchos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48"/>
-        <source>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: &quot;fijamos varias de sus partículas superiores&quot;). Between hooks the top edge sags a little.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48" />
+        <source>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: "fijamos varias de sus partículas superiores"). Between hooks the top edge sags a little.</source>
+        <translation>Número de partículas superiores fijadas al riel, repartidas de borde a borde (semilla §5.3: "fijamos varias de sus partículas superiores"). Entre ganchos el borde superior se comba un poco.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="51"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="94"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="51" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="94" />
         <source>Colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52"/>
-        <source>The curtain&apos;s colour, or the tint over its texture.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52" />
+        <source>The curtain's colour, or the tint over its texture.</source>
+        <translation>El color del telón, o el tinte sobre su textura.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53" />
         <source>Texture</source>
-        <translation type="unfinished"></translation>
+        <translation>Textura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54" />
         <source>Images (*.png *.jpg *.jpeg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="55" />
         <source>An image stretched over the curtain; empty for a plain colour.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una imagen extendida sobre el telón; vacío para un color liso.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="58" />
         <source>Sphere</source>
-        <translation type="unfinished"></translation>
+        <translation>Esfera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="59" />
         <source>Radius</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61" />
         <source>Mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63" />
         <source>Air drag</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento con el aire</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65" />
         <source>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento con el medio, f = −c v (semilla §3.5.1: la esfera siente la gravedad y el medio como una partícula). Fija la velocidad máxima: fuerza de empuje / rozamiento.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="69"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="69" />
         <source>Start position</source>
-        <translation type="unfinished"></translation>
+        <translation>Posición inicial</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71" />
         <source>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>Dónde empieza la esfera (el telón cuelga en el plano z = 0, la esfera delante, en z &gt; 0).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73" />
         <source>Push force</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerza de empuje</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="74" />
         <source>Horizontal force while an arrow key is held.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerza horizontal mientras se mantiene pulsada una flecha.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76" />
         <source>Lift force</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerza de elevación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="77" />
         <source>Upward force while Page Up is held; above mass · g the sphere rises.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerza hacia arriba mientras se mantiene Re Pág; por encima de masa · g la esfera sube.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="80" />
         <source>Friction with the cloth</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento con la tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="81" />
         <source>Coulomb coefficient between the sphere and the cloth sliding over it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Coeficiente de Coulomb entre la esfera y la tela que se desliza sobre ella.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="86" />
         <source>Floor</source>
-        <translation type="unfinished"></translation>
+        <translation>Suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="87"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="87" />
         <source>Size</source>
-        <translation type="unfinished"></translation>
+        <translation>Tamaño</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88" />
         <source>Side of the square floor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lado del suelo cuadrado.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90" />
         <source>Friction</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="91"/>
-        <source>Coulomb coefficient of the floor, for the sphere and the curtain&apos;s hem.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="91" />
+        <source>Coulomb coefficient of the floor, for the sphere and the curtain's hem.</source>
+        <translation>Coeficiente de Coulomb del suelo, para la esfera y el bajo del telón.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="102"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="102" />
         <source>Forward</source>
-        <translation type="unfinished"></translation>
+        <translation>Adelante</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="103"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="103" />
         <source>Push the sphere towards the curtain.</source>
-        <translation type="unfinished"></translation>
+        <translation>Empuja la esfera hacia el telón.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104" />
         <source>Back</source>
-        <translation type="unfinished"></translation>
+        <translation>Atrás</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105" />
         <source>Push the sphere away from the curtain.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aleja la esfera del telón.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106" />
         <source>Left</source>
-        <translation type="unfinished"></translation>
+        <translation>Izquierda</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106" />
         <source>Push the sphere left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Empuja la esfera a la izquierda.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107" />
         <source>Right</source>
-        <translation type="unfinished"></translation>
+        <translation>Derecha</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107" />
         <source>Push the sphere right.</source>
-        <translation type="unfinished"></translation>
+        <translation>Empuja la esfera a la derecha.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108" />
         <source>Up</source>
-        <translation type="unfinished"></translation>
+        <translation>Arriba</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109" />
         <source>Lift the sphere against gravity.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eleva la esfera contra la gravedad.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110" />
         <source>Reset sphere</source>
-        <translation type="unfinished"></translation>
+        <translation>Reiniciar esfera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111" />
         <source>Put the sphere back at its start position, at rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>Devuelve la esfera a su posición inicial, en reposo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="161"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="161" />
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
-        <translation type="unfinished"></translation>
+        <translation>scene.railHeight: el telón (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>
 </context>
 <context>
     <name>telar::DragForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="8"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="8" />
         <source>Air drag</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento con el aire</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="12"/>
-        <source>Linear drag against the motion of every particle, the seed&apos;s rozamiento (§3.4).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="12" />
+        <source>Linear drag against the motion of every particle, the seed's rozamiento (§3.4).</source>
+        <translation>Rozamiento lineal contra el movimiento de cada partícula, el rozamiento de la semilla (§3.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19" />
         <source>Coefficient</source>
-        <translation type="unfinished"></translation>
+        <translation>Coeficiente</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19" />
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28" />
         <source>Drag</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="21"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="21" />
         <source>How strongly the medium brakes the cloth: 1/s when mass proportional (dv/dt = -c v), else N·s/m per particle (f = -c v). Near 0: no friction; large: the cloth seems to move in a viscous liquid (seed §3.4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuánto frena el medio a la tela: 1/s si es proporcional a la masa (dv/dt = -c v), si no N·s/m por partícula (f = -c v). Cerca de 0: sin rozamiento; grande: la tela parece moverse en un líquido viscoso (semilla §3.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28" />
         <source>Proportional to mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Proporcional a la masa</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="29"/>
-        <source>Scale the drag by each particle&apos;s mass, so that the braking does not depend on the grid resolution.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="29" />
+        <source>Scale the drag by each particle's mass, so that the braking does not depend on the grid resolution.</source>
+        <translation>Escala el rozamiento con la masa de cada partícula, para que el frenado no dependa de la resolución de la malla.</translation>
     </message>
 </context>
 <context>
     <name>telar::DropScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33" />
         <source>Cloth on spheres</source>
-        <translation type="unfinished"></translation>
+        <translation>Tela sobre esferas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37" />
         <source>A horizontal cloth falls freely onto fixed spheres at different heights and drapes over them (seed §5.2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Una tela horizontal cae libremente sobre esferas fijas a distintas alturas y se posa sobre ellas (semilla §5.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43" />
         <source>Cloth</source>
-        <translation type="unfinished"></translation>
+        <translation>Tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="44"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="44" />
         <source>Columns</source>
-        <translation type="unfinished"></translation>
+        <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="45" />
         <source>Particles along x; the rows follow from the depth so that the cells are square (at most 256 per side).</source>
-        <translation type="unfinished"></translation>
+        <translation>Partículas a lo largo de x; las filas se deducen de la profundidad para que las celdas sean cuadradas (como mucho 256 por lado).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47" />
         <source>Width</source>
-        <translation type="unfinished"></translation>
+        <translation>Anchura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="48" />
         <source>Along x.</source>
-        <translation type="unfinished"></translation>
+        <translation>A lo largo de x.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50" />
         <source>Depth</source>
-        <translation type="unfinished"></translation>
+        <translation>Profundidad</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="51" />
         <source>Along z; rounded to whole cells.</source>
-        <translation type="unfinished"></translation>
+        <translation>A lo largo de z; redondeada a celdas enteras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="53" />
         <source>Mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="54" />
         <source>Mass of the whole cloth (a tablecloth: ~125 g/m²).</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa de toda la tela (un mantel: ~125 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57" />
         <source>Drop height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura de caída</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="58" />
         <source>Height of the flat cloth when it is released.</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura de la tela plana cuando se suelta.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60" />
         <source>Tilt</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclinación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61" />
         <source>Initial tilt of the cloth about the x axis (0 = horizontal, as in the seed).</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclinación inicial de la tela alrededor del eje x (0 = horizontal, como en la semilla).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71" />
         <source>Spheres</source>
-        <translation type="unfinished"></translation>
+        <translation>Esferas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74" />
         <source>Sphere %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="75" />
         <source>Sphere %1 centre</source>
-        <translation type="unfinished"></translation>
+        <translation>Centro de la esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77" />
         <source>Sphere %1 radius</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio de la esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80" />
         <source>Sphere %1 colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color de la esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="83" />
         <source>Sphere friction</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento de las esferas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="84"/>
-        <source>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="84" />
+        <source>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed's frictionless spheres), higher keeps it draped.</source>
+        <translation>Rozamiento de Coulomb de la tela sobre las esferas: 0 deja que la tela resbale (las esferas sin rozamiento de la semilla), más la mantiene posada.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="88"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="88" />
         <source>Floor</source>
-        <translation type="unfinished"></translation>
+        <translation>Suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89" />
         <source>Floor height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92" />
         <source>Floor size</source>
-        <translation type="unfinished"></translation>
+        <translation>Tamaño del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="93"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="93" />
         <source>Side of the square floor; the cloth falls off its edges.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lado del suelo cuadrado; la tela cae por sus bordes.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95" />
         <source>Floor friction</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98" />
         <source>Look</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="99" />
         <source>Cloth texture</source>
-        <translation type="unfinished"></translation>
+        <translation>Textura de la tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100" />
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="101" />
         <source>Cloth tint</source>
-        <translation type="unfinished"></translation>
+        <translation>Tinte de la tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="103"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="103" />
         <source>Floor colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111" />
         <source>Drop again</source>
-        <translation type="unfinished"></translation>
+        <translation>Soltar de nuevo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="114"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="114" />
         <source>Puts the cloth back up, flat and at rest, and lets it fall again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelve a subir la tela, plana y en reposo, y la deja caer otra vez.</translation>
     </message>
 </context>
 <context>
     <name>telar::Exporters</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="141"/>
+        <location filename="../core/recording/Exporters.cpp" line="141" />
         <source>no recording is open</source>
-        <translation type="unfinished"></translation>
+        <translation>no hay ninguna grabación abierta</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="145"/>
+        <location filename="../core/recording/Exporters.cpp" line="145" />
         <source>%1: the recording has no frames to export</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la grabación no tiene fotogramas que exportar</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="149"/>
+        <location filename="../core/recording/Exporters.cpp" line="149" />
         <source>%1: the recording has no cloth to export</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la grabación no tiene tela que exportar</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="153"/>
+        <location filename="../core/recording/Exporters.cpp" line="153" />
         <source>%1: too many frames for a PC2 file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: demasiados fotogramas para un archivo PC2</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="159"/>
+        <location filename="../core/recording/Exporters.cpp" line="159" />
         <source>%1: cannot create the folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="176"/>
-        <location filename="../core/recording/Exporters.cpp" line="206"/>
-        <location filename="../core/recording/Exporters.cpp" line="224"/>
+        <location filename="../core/recording/Exporters.cpp" line="176" />
+        <location filename="../core/recording/Exporters.cpp" line="206" />
+        <location filename="../core/recording/Exporters.cpp" line="224" />
         <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede escribir: %2</translation>
     </message>
 </context>
 <context>
     <name>telar::Exporters::PendingFiles</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="29"/>
-        <location filename="../core/recording/Exporters.cpp" line="39"/>
+        <location filename="../core/recording/Exporters.cpp" line="29" />
+        <location filename="../core/recording/Exporters.cpp" line="39" />
         <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede escribir: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="47"/>
+        <location filename="../core/recording/Exporters.cpp" line="47" />
         <source>%1: cannot move into place</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede mover a su sitio</translation>
     </message>
 </context>
 <context>
     <name>telar::FlagScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="14"/>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="14" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23" />
         <source>Flag</source>
-        <translation type="unfinished"></translation>
+        <translation>Bandera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="18"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="18" />
         <source>A flag on a pole in a gusty wind; hold Space to cut the wind (seed §5.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Una bandera en un mástil con viento racheado; mantén Espacio para cortar el viento (semilla §5.1).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="24"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="24" />
         <source>Columns</source>
-        <translation type="unfinished"></translation>
+        <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25"/>
-        <source>Particles along the flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25" />
+        <source>Particles along the flag's length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
+        <translation>Partículas a lo largo de la bandera; las filas se deducen de la altura para que las celdas sean cuadradas (como mucho 256 por lado).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27" />
         <source>Length</source>
-        <translation type="unfinished"></translation>
+        <translation>Longitud</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="28"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="28" />
         <source>From the pole (hoist) to the free edge (fly).</source>
-        <translation type="unfinished"></translation>
+        <translation>Del mástil (grátil) al borde libre (batiente).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30" />
         <source>Height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="31"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="31" />
         <source>Along the pole; rounded to whole cells.</source>
-        <translation type="unfinished"></translation>
+        <translation>A lo largo del mástil; redondeada a celdas enteras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="33" />
         <source>Mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="35"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="35" />
         <source>Mass of the whole flag (flag fabric weighs about 130 g/m²).</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa de toda la bandera (la tela de bandera pesa unos 130 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="37"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="37" />
         <source>Pinned points</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos fijos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="38" />
         <source>Points of the pole edge tied to the pole, top and bottom included (the seed uses four).</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos del borde del mástil atados a él, incluidos el superior y el inferior (la semilla usa cuatro).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40" />
         <source>Initial angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Ángulo inicial</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="42"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="42" />
         <source>Angle of the still flag about the pole at the start, from the wind direction (a little breaks the symmetry).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ángulo de la bandera quieta alrededor del mástil al empezar, respecto a la dirección del viento (un poco rompe la simetría).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47" />
         <source>Pole</source>
-        <translation type="unfinished"></translation>
+        <translation>Mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48" />
         <source>Pole height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49"/>
-        <source>The flag&apos;s top edge sits just below the pole&apos;s top.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49" />
+        <source>The flag's top edge sits just below the pole's top.</source>
+        <translation>El borde superior de la bandera queda justo debajo de la punta del mástil.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51" />
         <source>Pole radius</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="55" />
         <source>Look</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56" />
         <source>Texture</source>
-        <translation type="unfinished"></translation>
+        <translation>Textura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="57" />
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="58" />
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
-        <translation type="unfinished"></translation>
+        <translation>Imagen de la bandera: borde izquierdo en el mástil, borde superior arriba.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="59" />
         <source>Tint</source>
-        <translation type="unfinished"></translation>
+        <translation>Tinte</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="60" />
         <source>Multiplies the texture (the colour of the flag when there is none).</source>
-        <translation type="unfinished"></translation>
+        <translation>Multiplica la textura (el color de la bandera cuando no hay textura).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="62"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="62" />
         <source>Pole colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64" />
         <source>Ground colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="72" />
         <source>Cut wind</source>
-        <translation type="unfinished"></translation>
+        <translation>Cortar el viento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="75" />
         <source>While held there is no wind and the flag drops; on release the wind comes back at once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mientras se mantiene no hay viento y la bandera cae; al soltar, el viento vuelve enseguida.</translation>
     </message>
 </context>
 <context>
     <name>telar::FlagsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="16"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="16" />
         <source>Row of flags</source>
-        <translation type="unfinished"></translation>
+        <translation>Fila de banderas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20" />
         <source>Five different flags on five poles in a gusty wind, each with its own gusts; W switches the wind (seed §5.1.2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Cinco banderas distintas en cinco mástiles con viento racheado, cada una con sus propias rachas; W activa o desactiva el viento (semilla §5.1.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26"/>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27" />
         <source>Flags</source>
-        <translation type="unfinished"></translation>
+        <translation>Banderas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="28"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="28" />
         <source>How many poles stand in the row.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuántos mástiles hay en la fila.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29" />
         <source>Columns</source>
-        <translation type="unfinished"></translation>
+        <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30"/>
-        <source>Particles along each flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30" />
+        <source>Particles along each flag's length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
+        <translation>Partículas a lo largo de cada bandera; las filas se deducen de la altura para que las celdas sean cuadradas (como mucho 256 por lado).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32" />
         <source>Length</source>
-        <translation type="unfinished"></translation>
+        <translation>Longitud</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33" />
         <source>From the pole (hoist) to the free edge (fly).</source>
-        <translation type="unfinished"></translation>
+        <translation>Del mástil (grátil) al borde libre (batiente).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="35"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="35" />
         <source>Height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36" />
         <source>Along the pole; rounded to whole cells.</source>
-        <translation type="unfinished"></translation>
+        <translation>A lo largo del mástil; redondeada a celdas enteras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="38" />
         <source>Mass of each flag</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa de cada bandera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="39"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="39" />
         <source>Flag fabric weighs about 130 g/m².</source>
-        <translation type="unfinished"></translation>
+        <translation>La tela de bandera pesa unos 130 g/m².</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41" />
         <source>Pinned points</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos fijos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42" />
         <source>Points of each pole edge tied to the pole, top and bottom included.</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos del borde de cada mástil atados a él, incluidos el superior y el inferior.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="43"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="43" />
         <source>Initial angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Ángulo inicial</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45" />
         <source>Angle of the still flags about their poles at the start, from the wind direction.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ángulo de las banderas quietas alrededor de sus mástiles al empezar, respecto a la dirección del viento.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50" />
         <source>Poles</source>
-        <translation type="unfinished"></translation>
+        <translation>Mástiles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="51" />
         <source>Pole height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54" />
         <source>Pole radius</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="57" />
         <source>Pole spacing</source>
-        <translation type="unfinished"></translation>
+        <translation>Separación entre mástiles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="59"/>
-        <source>Distance between neighbouring poles, along the wind; more than a flag&apos;s length keeps the flags apart.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="59" />
+        <source>Distance between neighbouring poles, along the wind; more than a flag's length keeps the flags apart.</source>
+        <translation>Distancia entre mástiles vecinos, a lo largo del viento; más que la longitud de una bandera las mantiene separadas.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63" />
         <source>Wind at start</source>
-        <translation type="unfinished"></translation>
+        <translation>Viento al empezar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63" />
         <source>Wind</source>
-        <translation type="unfinished"></translation>
+        <translation>Viento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64"/>
-        <source>Whether the wind blows from the start; &quot;toggle-wind&quot; (W) switches it. The seed starts calm and lets the user call the wind.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64" />
+        <source>Whether the wind blows from the start; "toggle-wind" (W) switches it. The seed starts calm and lets the user call the wind.</source>
+        <translation>Si el viento sopla desde el principio; "toggle-wind" (W) lo activa o desactiva. La semilla empieza en calma y deja que el usuario llame al viento.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67" />
         <source>Look</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="69"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="69" />
         <source>Flag %1 texture</source>
-        <translation type="unfinished"></translation>
+        <translation>Textura de la bandera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="71" />
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="72" />
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
-        <translation type="unfinished"></translation>
+        <translation>Imagen de la bandera: borde izquierdo en el mástil, borde superior arriba.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="73" />
         <source>Pole colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="75" />
         <source>Ground colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="76" />
         <source>The square the poles stand on.</source>
-        <translation type="unfinished"></translation>
+        <translation>El cuadrado sobre el que están los mástiles.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="83" />
         <source>Wind on/off</source>
-        <translation type="unfinished"></translation>
+        <translation>Viento sí/no</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="86" />
         <source>Switches the wind on all the flags on and off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Activa o desactiva el viento sobre todas las banderas.</translation>
     </message>
 </context>
 <context>
     <name>telar::GravityForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="8" />
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17" />
         <source>Gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>Gravedad</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="12"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="12" />
         <source>Uniform gravitational acceleration, f = m g (seed §2.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Aceleración gravitatoria uniforme, f = m g (semilla §2.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17" />
         <source>Acceleration</source>
-        <translation type="unfinished"></translation>
+        <translation>Aceleración</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="19" />
         <source>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>Aceleración de la gravedad; y hacia arriba (Tierra: 0, -9.81, 0).</translation>
     </message>
 </context>
 <context>
     <name>telar::RecordingCodec</name>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="57"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="57" />
         <source>the META chunk is too short</source>
-        <translation type="unfinished"></translation>
+        <translation>el bloque META es demasiado corto</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="61"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="61" />
         <source>the frame rate %1 is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>la frecuencia de fotogramas %1 no es un número positivo</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="127"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="127" />
         <source>the topology announces %1 cloths, more than its %2 bytes can hold</source>
-        <translation type="unfinished"></translation>
+        <translation>la topología anuncia %1 telas, más de las que caben en sus %2 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="143"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="143" />
         <source>cloth %1: %2 triangles do not fit in the topology chunk</source>
-        <translation type="unfinished"></translation>
+        <translation>tela %1: %2 triángulos no caben en el bloque de topología</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="150"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="150" />
         <source>cloth %1: a triangle refers to a vertex past its %2 vertices</source>
-        <translation type="unfinished"></translation>
+        <translation>tela %1: un triángulo se refiere a un vértice más allá de sus %2 vértices</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="158"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="158" />
         <source>cloth %1: %2 UVs do not fit in the topology chunk</source>
-        <translation type="unfinished"></translation>
+        <translation>tela %1: %2 UV no caben en el bloque de topología</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="171"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="171" />
         <source>the topology announces %1 bodies, more than it can hold</source>
-        <translation type="unfinished"></translation>
+        <translation>la topología anuncia %1 cuerpos, más de los que caben</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="183"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="183" />
         <source>the topology announces %1 props, more than it can hold</source>
-        <translation type="unfinished"></translation>
+        <translation>la topología anuncia %1 objetos de decorado, más de los que caben</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="202"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="202" />
         <source>the topology chunk ends early</source>
-        <translation type="unfinished"></translation>
+        <translation>el bloque de topología termina antes de tiempo</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="208"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="208" />
         <source>one frame would take %1 bytes, more than a chunk can hold</source>
-        <translation type="unfinished"></translation>
+        <translation>un fotograma ocuparía %1 bytes, más de lo que cabe en un bloque</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="229"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="229" />
         <source>%1 actions do not fit in their chunk</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 acciones no caben en su bloque</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="238"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="238" />
         <source>the actions chunk ends early</source>
-        <translation type="unfinished"></translation>
+        <translation>el bloque de acciones termina antes de tiempo</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="248"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="248" />
         <source>the frame has %1 cloths, the recording %2</source>
-        <translation type="unfinished"></translation>
+        <translation>el fotograma tiene %1 telas, la grabación %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="253"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="253" />
         <source>cloth %1 has %2 coordinates in the frame, %3 expected</source>
-        <translation type="unfinished"></translation>
+        <translation>la tela %1 tiene %2 coordenadas en el fotograma, se esperaban %3</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="258"/>
+        <location filename="../core/recording/RecordingCodec.cpp" line="258" />
         <source>the frame has %1 bodies, the recording %2</source>
-        <translation type="unfinished"></translation>
+        <translation>el fotograma tiene %1 cuerpos, la grabación %2</translation>
     </message>
 </context>
 <context>
     <name>telar::RecordingReader</name>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="55"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="55" />
         <source>cannot open: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede abrir: %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="71"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="71" />
         <source>cannot read: not a random-access device open for reading</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede leer: no es un dispositivo de acceso aleatorio abierto para lectura</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="81"/>
-        <location filename="../core/recording/RecordingReader.cpp" line="98"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="81" />
+        <location filename="../core/recording/RecordingReader.cpp" line="98" />
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="122"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="122" />
         <source>not a Telar recording (it does not start with TELARREC)</source>
-        <translation type="unfinished"></translation>
+        <translation>no es una grabación de Telar (no empieza por TELARREC)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="125"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="125" />
         <source>cut off inside the file header (%1 of %2 bytes)</source>
-        <translation type="unfinished"></translation>
+        <translation>cortado dentro de la cabecera del archivo (%1 de %2 bytes)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="128"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="128" />
         <source>the file header is corrupted (checksum mismatch)</source>
-        <translation type="unfinished"></translation>
+        <translation>la cabecera del archivo está dañada (la suma de comprobación no coincide)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="130"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="130" />
         <source>written in big-endian byte order; Telar recordings are little-endian</source>
-        <translation type="unfinished"></translation>
+        <translation>escrito en orden de bytes big-endian; las grabaciones de Telar son little-endian</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="132"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="132" />
         <source>unknown byte-order marker 0x%1</source>
-        <translation type="unfinished"></translation>
+        <translation>marcador de orden de bytes desconocido 0x%1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="136"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="136" />
         <source>recording format version %1.%2 is not supported (this Telar reads %3.x)</source>
-        <translation type="unfinished"></translation>
+        <translation>la versión %1.%2 del formato de grabación no es compatible (este Telar lee la %3.x)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="141"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="141" />
         <source>positions are stored as %1-byte floats; this Telar reads 4-byte floats</source>
-        <translation type="unfinished"></translation>
+        <translation>las posiciones se guardan como flotantes de %1 bytes; este Telar lee flotantes de 4 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="144"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="144" />
         <source>invalid header size %1</source>
-        <translation type="unfinished"></translation>
+        <translation>tamaño de cabecera no válido %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="156"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="156" />
         <source>corrupted at byte %1 (%2): frames from #%3 on are ignored (%4 bytes, about %5 frames)</source>
-        <translation type="unfinished"></translation>
+        <translation>dañado en el byte %1 (%2): se ignoran los fotogramas desde el n.º %3 (%4 bytes, unos %5 fotogramas)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="171"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="171" />
         <source>cut off at byte %1 inside a chunk header: %2 bytes ignored; the frames being written then are lost</source>
-        <translation type="unfinished"></translation>
+        <translation>cortado en el byte %1 dentro de una cabecera de bloque: se ignoran %2 bytes; se pierden los fotogramas que se estaban escribiendo</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="179"/>
-        <location filename="../core/recording/RecordingReader.cpp" line="247"/>
-        <location filename="../core/recording/RecordingReader.cpp" line="279"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="179" />
+        <location filename="../core/recording/RecordingReader.cpp" line="247" />
+        <location filename="../core/recording/RecordingReader.cpp" line="279" />
         <source>read error at byte %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>error de lectura en el byte %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="181"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="181" />
         <source>chunk header checksum mismatch</source>
-        <translation type="unfinished"></translation>
+        <translation>la suma de comprobación de la cabecera del bloque no coincide</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="189"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="189" />
         <source>chunk number %1 where %2 was expected</source>
-        <translation type="unfinished"></translation>
+        <translation>bloque número %1 donde se esperaba el %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="194"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="194" />
         <source>frames at byte %1 come before the topology</source>
-        <translation type="unfinished"></translation>
+        <translation>hay fotogramas en el byte %1 antes de la topología</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="196"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="196" />
         <source>a frame chunk of %1 bytes cannot hold %2 frames of %3 bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>un bloque de fotogramas de %1 bytes no puede contener %2 fotogramas de %3 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="211"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="211" />
         <source>cut off at byte %1: the last frame chunk (byte %2) has %3 of its %4 frames complete; %5 frames lost, %6 bytes ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>cortado en el byte %1: el último bloque de fotogramas (byte %2) tiene completos %3 de sus %4 fotogramas; se pierden %5 fotogramas, se ignoran %6 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="221"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="221" />
         <source>cut off at byte %1 inside the %2 chunk at byte %3: %4 bytes ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>cortado en el byte %1 dentro del bloque %2 del byte %3: se ignoran %4 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="257"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="257" />
         <source>corrupted frame #%1 at byte %2 (in the frame chunk at byte %3): the %1 frames before it are kept, the rest (%4 bytes, about %5 frames) ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>fotograma n.º %1 dañado en el byte %2 (en el bloque de fotogramas del byte %3): se conservan los %1 fotogramas anteriores, el resto (%4 bytes, unos %5 fotogramas) se ignora</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="274"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="274" />
         <source>a %1 chunk of %2 bytes</source>
-        <translation type="unfinished"></translation>
+        <translation>un bloque %1 de %2 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="281"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="281" />
         <source>%1 chunk checksum mismatch</source>
-        <translation type="unfinished"></translation>
+        <translation>la suma de comprobación del bloque %1 no coincide</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="291"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="291" />
         <source>the topology comes before the META chunk</source>
-        <translation type="unfinished"></translation>
+        <translation>la topología aparece antes del bloque META</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="293"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="293" />
         <source>a second topology chunk at byte %1</source>
-        <translation type="unfinished"></translation>
+        <translation>un segundo bloque de topología en el byte %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="308"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="308" />
         <source>%1: %2 bytes after the end of the recording are ignored</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: se ignoran %2 bytes tras el final de la grabación</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="314"/>
-        <source>%1: unknown chunk &apos;%2&apos; at byte %3 skipped (written by a newer Telar?)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/recording/RecordingReader.cpp" line="314" />
+        <source>%1: unknown chunk '%2' at byte %3 skipped (written by a newer Telar?)</source>
+        <translation>%1: se omite el bloque desconocido «%2» en el byte %3 (¿escrito por un Telar más reciente?)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="323"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="323" />
         <source>no META chunk</source>
-        <translation type="unfinished"></translation>
+        <translation>no hay bloque META</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="323"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="323" />
         <source>no topology chunk</source>
-        <translation type="unfinished"></translation>
+        <translation>no hay bloque de topología</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="324"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="324" />
         <source>%1; %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="329"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="329" />
         <source>the recording was not finished (no end marker): its %1 frames are intact, later ones may be missing</source>
-        <translation type="unfinished"></translation>
+        <translation>la grabación no se terminó (sin marca de fin): sus %1 fotogramas están intactos, pueden faltar los posteriores</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="334"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="334" />
         <source>read error: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>error de lectura: %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="358"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="358" />
         <source>%1: no frame %2 (the recording has %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no existe el fotograma %2 (la grabación tiene %3)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="370"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="370" />
         <source>%1: frame %2 at byte %3 cannot be read or changed since the file was opened</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el fotograma %2 del byte %3 no se puede leer o ha cambiado desde que se abrió el archivo</translation>
     </message>
 </context>
 <context>
     <name>telar::RecordingWriter</name>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="44"/>
+        <location filename="../core/recording/RecordingWriter.cpp" line="44" />
         <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede escribir: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="75"/>
-        <location filename="../core/recording/RecordingWriter.cpp" line="100"/>
-        <location filename="../core/recording/RecordingWriter.cpp" line="174"/>
+        <location filename="../core/recording/RecordingWriter.cpp" line="75" />
+        <location filename="../core/recording/RecordingWriter.cpp" line="100" />
+        <location filename="../core/recording/RecordingWriter.cpp" line="174" />
         <source>cannot write the recording: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede escribir la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="111"/>
-        <location filename="../core/recording/RecordingWriter.cpp" line="135"/>
-        <location filename="../core/recording/RecordingWriter.cpp" line="157"/>
+        <location filename="../core/recording/RecordingWriter.cpp" line="111" />
+        <location filename="../core/recording/RecordingWriter.cpp" line="135" />
+        <location filename="../core/recording/RecordingWriter.cpp" line="157" />
         <source>the recording is not open</source>
-        <translation type="unfinished"></translation>
+        <translation>la grabación no está abierta</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="141"/>
+        <location filename="../core/recording/RecordingWriter.cpp" line="141" />
         <source>frame %1 does not fit the recording: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>el fotograma %1 no encaja con la grabación: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="182"/>
+        <location filename="../core/recording/RecordingWriter.cpp" line="182" />
         <source>%1: cannot move the finished recording into place</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede mover la grabación terminada a su sitio</translation>
     </message>
 </context>
 <context>
     <name>telar::RunRecorder</name>
     <message>
-        <location filename="../core/recording/RunRecorder.cpp" line="111"/>
+        <location filename="../core/recording/RunRecorder.cpp" line="111" />
         <source>%1: its scene description cannot be used: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: su descripción de escena no se puede usar: %2</translation>
     </message>
 </context>
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="248"/>
+        <location filename="../core/runner/Runner.cpp" line="248" />
         <source>no scene loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="366"/>
-        <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="366" />
+        <source>unknown action "%1" (scene "%2" has no actions)</source>
+        <translation>acción desconocida "%1" (la escena "%2" no tiene acciones)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="367"/>
-        <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="367" />
+        <source>unknown action "%1" (scene "%2" has: %3)</source>
+        <translation>acción desconocida "%1" (la escena "%2" tiene: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="378"/>
-        <source>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="378" />
+        <source>action "%1": time %2 is not a time &gt;= 0 s</source>
+        <translation>acción "%1": el tiempo %2 no es un tiempo &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="411"/>
-        <location filename="../core/runner/Runner.cpp" line="496"/>
+        <location filename="../core/runner/Runner.cpp" line="411" />
+        <location filename="../core/runner/Runner.cpp" line="496" />
         <source>%1: no scene loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="420"/>
-        <source>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="420" />
+        <source>%1: unknown parameter of scene "%2" (known: %3)</source>
+        <translation>%1: parámetro desconocido de la escena "%2" (conocidos: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="451"/>
+        <location filename="../core/runner/Runner.cpp" line="451" />
         <source>%1: not true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es verdadero ni falso</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="457"/>
-        <source>force.%1: force plugin &quot;%2&quot; is not loaded</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="457" />
+        <source>force.%1: force plugin "%2" is not loaded</source>
+        <translation>force.%1: el plugin de fuerza "%2" no está cargado</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="461"/>
-        <source>%1: unknown parameter of force &quot;%2&quot; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="461" />
+        <source>%1: unknown parameter of force "%2" (known: %3)</source>
+        <translation>%1: parámetro desconocido de la fuerza "%2" (conocidos: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="491"/>
+        <location filename="../core/runner/Runner.cpp" line="491" />
         <source>%1: unknown setting (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ajuste desconocido (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="519"/>
-        <source>%1: &quot;%2&quot; is not true or false</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="519" />
+        <source>%1: "%2" is not true or false</source>
+        <translation>%1: "%2" no es verdadero ni falso</translation>
     </message>
 </context>
 <context>
     <name>telar::Runner::Impl</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="134"/>
-        <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="134" />
+        <source>scene.id: unknown scene "%1" (available: %2)</source>
+        <translation>scene.id: escena desconocida "%1" (disponibles: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="141"/>
-        <source>scene &quot;%1&quot;: %2</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="141" />
+        <source>scene "%1": %2</source>
+        <translation>escena "%1": %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="143"/>
-        <source>scene &quot;%1&quot;: the plugin failed to build it</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="143" />
+        <source>scene "%1": the plugin failed to build it</source>
+        <translation>escena "%1": el plugin no ha podido construirla</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="146"/>
-        <source>scene &quot;%1&quot;: the plugin built no world</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="146" />
+        <source>scene "%1": the plugin built no world</source>
+        <translation>escena "%1": el plugin no ha construido ningún mundo</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="155"/>
-        <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/runner/Runner.cpp" line="155" />
+        <source>simulation.integrator: unknown integrator "%1" (one of %2)</source>
+        <translation>simulation.integrator: integrador desconocido "%1" (uno de %2)</translation>
     </message>
 </context>
 <context>
     <name>telar::SceneFile</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="42"/>
+        <location filename="../core/scene/SceneFile.cpp" line="42" />
         <source>a list</source>
-        <translation type="unfinished"></translation>
+        <translation>una lista</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="44"/>
+        <location filename="../core/scene/SceneFile.cpp" line="44" />
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>un objeto</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="48"/>
+        <location filename="../core/scene/SceneFile.cpp" line="48" />
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>nada</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="55"/>
-        <source>expected &apos;,&apos; or &apos;}&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="55" />
+        <source>expected ',' or '}'</source>
+        <translation>se esperaba ',' o '}'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="57"/>
-        <source>expected &apos;:&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="57" />
+        <source>expected ':'</source>
+        <translation>se esperaba ':'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="59"/>
-        <source>expected &apos;,&apos; or &apos;]&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="59" />
+        <source>expected ',' or ']'</source>
+        <translation>se esperaba ',' o ']'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="61"/>
-        <source>expected &apos;,&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="61" />
+        <source>expected ','</source>
+        <translation>se esperaba ','</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="63"/>
+        <location filename="../core/scene/SceneFile.cpp" line="63" />
         <source>expected a value (number, string, true, false, null, [ or {)</source>
-        <translation type="unfinished"></translation>
+        <translation>se esperaba un valor (número, cadena, true, false, null, [ o {)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="65"/>
+        <location filename="../core/scene/SceneFile.cpp" line="65" />
         <source>unexpected end of file after a number</source>
-        <translation type="unfinished"></translation>
+        <translation>fin de archivo inesperado tras un número</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="67"/>
+        <location filename="../core/scene/SceneFile.cpp" line="67" />
         <source>invalid number</source>
-        <translation type="unfinished"></translation>
+        <translation>número no válido</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="69"/>
+        <location filename="../core/scene/SceneFile.cpp" line="69" />
         <source>invalid escape sequence in a string</source>
-        <translation type="unfinished"></translation>
+        <translation>secuencia de escape no válida en una cadena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="71"/>
+        <location filename="../core/scene/SceneFile.cpp" line="71" />
         <source>invalid UTF-8 in a string</source>
-        <translation type="unfinished"></translation>
+        <translation>UTF-8 no válido en una cadena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="73"/>
+        <location filename="../core/scene/SceneFile.cpp" line="73" />
         <source>unterminated string</source>
-        <translation type="unfinished"></translation>
+        <translation>cadena sin terminar</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="75"/>
+        <location filename="../core/scene/SceneFile.cpp" line="75" />
         <source>expected an object</source>
-        <translation type="unfinished"></translation>
+        <translation>se esperaba un objeto</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="77"/>
+        <location filename="../core/scene/SceneFile.cpp" line="77" />
         <source>nested too deeply</source>
-        <translation type="unfinished"></translation>
+        <translation>anidamiento demasiado profundo</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="79"/>
+        <location filename="../core/scene/SceneFile.cpp" line="79" />
         <source>document too large</source>
-        <translation type="unfinished"></translation>
+        <translation>documento demasiado grande</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="81"/>
+        <location filename="../core/scene/SceneFile.cpp" line="81" />
         <source>unexpected text after the end of the document</source>
-        <translation type="unfinished"></translation>
+        <translation>texto inesperado tras el final del documento</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="386"/>
+        <location filename="../core/scene/SceneFile.cpp" line="386" />
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: archivo demasiado grande (%2 bytes; un archivo de escena tiene como mucho %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="402"/>
+        <location filename="../core/scene/SceneFile.cpp" line="402" />
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es un archivo de escena de Telar (el nivel superior no es un objeto JSON)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="409"/>
-        <source>%1: not a Telar scene file (no &quot;format&quot;: &quot;telar-scene&quot;)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="409" />
+        <source>%1: not a Telar scene file (no "format": "telar-scene")</source>
+        <translation>%1: no es un archivo de escena de Telar (no hay "format": "telar-scene")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="410"/>
-        <source>%1: format: %2 is not &quot;telar-scene&quot;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="410" />
+        <source>%1: format: %2 is not "telar-scene"</source>
+        <translation>%1: format: %2 no es "telar-scene"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="421"/>
+        <location filename="../core/scene/SceneFile.cpp" line="421" />
         <source>%1: app: %2 is not a version string (ignored)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: app: %2 no es una cadena de versión (se ignora)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="432"/>
-        <source>%1: scene.id: unknown scene &quot;%2&quot; (available: %3)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="432" />
+        <source>%1: scene.id: unknown scene "%2" (available: %3)</source>
+        <translation>%1: scene.id: escena desconocida "%2" (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="460"/>
+        <location filename="../core/scene/SceneFile.cpp" line="460" />
         <source>%1: is a folder, not a scene file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: es una carpeta, no un archivo de escena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="464"/>
+        <location filename="../core/scene/SceneFile.cpp" line="464" />
         <source>%1: cannot open: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede abrir: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="468"/>
+        <location filename="../core/scene/SceneFile.cpp" line="468" />
         <source>%1: file too large (%2 bytes)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: archivo demasiado grande (%2 bytes)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="525"/>
-        <location filename="../core/scene/SceneFile.cpp" line="530"/>
-        <location filename="../core/scene/SceneFile.cpp" line="539"/>
+        <location filename="../core/scene/SceneFile.cpp" line="525" />
+        <location filename="../core/scene/SceneFile.cpp" line="530" />
+        <location filename="../core/scene/SceneFile.cpp" line="539" />
         <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede escribir: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="531"/>
+        <location filename="../core/scene/SceneFile.cpp" line="531" />
         <source>short write (disk full or file too large)</source>
-        <translation type="unfinished"></translation>
+        <translation>escritura incompleta (disco lleno o archivo demasiado grande)</translation>
     </message>
 </context>
 <context>
     <name>telar::SceneFile::Reader</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="118"/>
+        <location filename="../core/scene/SceneFile.cpp" line="118" />
         <source>%1: %2: unknown key (kept, not used)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2: clave desconocida (se conserva, no se usa)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="126"/>
+        <location filename="../core/scene/SceneFile.cpp" line="126" />
         <source>missing (expected a string)</source>
-        <translation type="unfinished"></translation>
+        <translation>falta (se esperaba una cadena)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="130"/>
+        <location filename="../core/scene/SceneFile.cpp" line="130" />
         <source>%1 is not a string</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es una cadena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="139"/>
-        <location filename="../core/scene/SceneFile.cpp" line="195"/>
-        <location filename="../core/scene/SceneFile.cpp" line="230"/>
-        <location filename="../core/scene/SceneFile.cpp" line="260"/>
-        <location filename="../core/scene/SceneFile.cpp" line="283"/>
+        <location filename="../core/scene/SceneFile.cpp" line="139" />
+        <location filename="../core/scene/SceneFile.cpp" line="195" />
+        <location filename="../core/scene/SceneFile.cpp" line="230" />
+        <location filename="../core/scene/SceneFile.cpp" line="260" />
+        <location filename="../core/scene/SceneFile.cpp" line="283" />
         <source>%1 is not an object</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es un objeto</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="146"/>
+        <location filename="../core/scene/SceneFile.cpp" line="146" />
         <source>%1 is not a list of 3 numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es una lista de 3 números</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="150"/>
-        <location filename="../core/scene/SceneFile.cpp" line="270"/>
-        <location filename="../core/scene/SceneFile.cpp" line="296"/>
+        <location filename="../core/scene/SceneFile.cpp" line="150" />
+        <location filename="../core/scene/SceneFile.cpp" line="270" />
+        <location filename="../core/scene/SceneFile.cpp" line="296" />
         <source>%1 is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es un número</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="153"/>
+        <location filename="../core/scene/SceneFile.cpp" line="153" />
         <source>not a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>no es un número finito</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="168"/>
-        <source>missing (expected e.g. &quot;%1.%2&quot;)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="168" />
+        <source>missing (expected e.g. "%1.%2")</source>
+        <translation>falta (se esperaba p. ej. "%1.%2")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="170"/>
+        <location filename="../core/scene/SceneFile.cpp" line="170" />
         <source>%1 is not a version</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es una versión</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="174"/>
-        <source>&quot;%1&quot; is not a version like &quot;%2.%3&quot;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="174" />
+        <source>"%1" is not a version like "%2.%3"</source>
+        <translation>"%1" no es una versión como "%2.%3"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="179"/>
+        <location filename="../core/scene/SceneFile.cpp" line="179" />
         <source>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</source>
-        <translation type="unfinished"></translation>
+        <translation>escrito por un Telar más reciente (formato de escena %1; esta versión lee el formato %2.x): actualice Telar para abrirlo</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="185"/>
-        <source>&quot;%1&quot; is not a known scene format version</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="185" />
+        <source>"%1" is not a known scene format version</source>
+        <translation>"%1" no es una versión conocida del formato de escena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="192"/>
-        <source>missing (expected {&quot;id&quot;: ..., &quot;values&quot;: {...}})</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/scene/SceneFile.cpp" line="192" />
+        <source>missing (expected {"id": ..., "values": {...}})</source>
+        <translation>falta (se esperaba {"id": ..., "values": {...}})</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="225"/>
+        <location filename="../core/scene/SceneFile.cpp" line="225" />
         <source>%1 is not a list</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es una lista</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="242"/>
+        <location filename="../core/scene/SceneFile.cpp" line="242" />
         <source>%1 is not true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es verdadero ni falso</translation>
     </message>
 </context>
 <context>
     <name>telar::StripsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="27"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="27" />
         <source>Strips in the wind</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiras al viento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="31"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="31" />
         <source>Strips with icons hang from poles above a white floor with nothing beneath; press R to let the next ones go and watch the wind carry them over the edge (seed §5.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiras con iconos cuelgan de barras sobre un suelo blanco sin nada debajo; pulsa R para soltar las siguientes y mira cómo el viento las lleva más allá del borde (semilla §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48" />
         <source>Strips</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiras</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48" />
         <source>Mass per strip</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa por tira</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="50"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="50" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51" />
         <source>Poles</source>
-        <translation type="unfinished"></translation>
+        <translation>Mástiles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52" />
         <source>Horizontal poles, one behind the other, each a little higher.</source>
-        <translation type="unfinished"></translation>
+        <translation>Barras horizontales, una detrás de otra, cada una un poco más alta.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53" />
         <source>Strips per pole</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiras por barra</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54" />
         <source>Pole length</source>
-        <translation type="unfinished"></translation>
+        <translation>Longitud de la barra</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="56" />
         <source>Height of the front pole</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura de la barra delantera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="59" />
         <source>Rise per pole</source>
-        <translation type="unfinished"></translation>
+        <translation>Subida por barra</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60" />
         <source>Each pole further back hangs this much higher, so that every strip is in view.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cada barra más atrás cuelga así de más alta, para que se vean todas las tiras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="63" />
         <source>Spacing</source>
-        <translation type="unfinished"></translation>
+        <translation>Separación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64" />
         <source>Distance between neighbouring poles, front to back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia entre barras vecinas, de delante hacia atrás.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="66"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="95"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="66" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="95" />
         <source>Colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="69"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="69" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="111" />
         <source>Release</source>
-        <translation type="unfinished"></translation>
+        <translation>Soltar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70" />
         <source>Strips per press</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiras por pulsación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70" />
         <source>strips</source>
-        <translation type="unfinished"></translation>
+        <translation>tiras</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71" />
         <source>How many strips each press of Release lets go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuántas tiras suelta cada pulsación de Soltar.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72" />
         <source>Order</source>
-        <translation type="unfinished"></translation>
+        <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73" />
         <source>Shuffled</source>
-        <translation type="unfinished"></translation>
+        <translation>Al azar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74" />
         <source>Front pole first</source>
-        <translation type="unfinished"></translation>
+        <translation>Primero la barra delantera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75" />
         <source>Left to right</source>
-        <translation type="unfinished"></translation>
+        <translation>De izquierda a derecha</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76" />
         <source>Which strips go first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Qué tiras se sueltan primero.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77" />
         <source>Shuffle seed</source>
-        <translation type="unfinished"></translation>
+        <translation>Semilla del orden</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78" />
         <source>The same seed gives the same shuffled order.</source>
-        <translation type="unfinished"></translation>
+        <translation>La misma semilla da el mismo orden al azar.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="80" />
         <source>Floor</source>
-        <translation type="unfinished"></translation>
+        <translation>Suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81" />
         <source>Width (x)</source>
-        <translation type="unfinished"></translation>
+        <translation>Anchura (x)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82" />
         <source>The floor is a finite rectangle: past its edges there is nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>El suelo es un rectángulo finito: más allá de sus bordes no hay nada.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="84"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="84" />
         <source>Downwind shift</source>
-        <translation type="unfinished"></translation>
+        <translation>Desplazamiento a sotavento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="86"/>
-        <source>x of the floor&apos;s centre: the strips drift downwind (+x) as they fall.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="86" />
+        <source>x of the floor's centre: the strips drift downwind (+x) as they fall.</source>
+        <translation>x del centro del suelo: las tiras derivan a sotavento (+x) al caer.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="88"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="88" />
         <source>Depth (z)</source>
-        <translation type="unfinished"></translation>
+        <translation>Profundidad (z)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="90"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="90" />
         <source>Friction</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91" />
         <source>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Coeficiente de Coulomb: el viento debe vencerlo para arrastrar las tiras (semilla §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="98"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="98" />
         <source>Look</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99" />
         <source>Strip tint</source>
-        <translation type="unfinished"></translation>
+        <translation>Tinte de las tiras</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100"/>
-        <source>Multiplies the strips&apos; icon textures.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100" />
+        <source>Multiplies the strips' icon textures.</source>
+        <translation>Multiplica las texturas de icono de las tiras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101" />
         <source>Sky, top</source>
-        <translation type="unfinished"></translation>
+        <translation>Cielo, arriba</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="103"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="103" />
         <source>Sky, bottom</source>
-        <translation type="unfinished"></translation>
+        <translation>Cielo, abajo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104" />
         <source>The void under the floor.</source>
-        <translation type="unfinished"></translation>
+        <translation>El vacío bajo el suelo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112" />
         <source>Let the next strips go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Suelta las siguientes tiras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113" />
         <source>Release all</source>
-        <translation type="unfinished"></translation>
+        <translation>Soltar todas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114" />
         <source>Let every strip still hanging go.</source>
-        <translation type="unfinished"></translation>
+        <translation>Suelta todas las tiras que aún cuelgan.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="157"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="157" />
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
-        <translation type="unfinished"></translation>
+        <translation>escena: %1 barras × %2 tiras × %3×%4 partículas son %5 partículas, por encima del máximo %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="171"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="171" />
         <source>scene.clothWidth: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
-        <translation type="unfinished"></translation>
+        <translation>scene.clothWidth: %1 tiras de %2 m de ancho no caben una al lado de otra en una barra de %3 m</translation>
     </message>
 </context>
 <context>
     <name>telar::TheatreScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="33" />
         <source>Theatre curtain</source>
-        <translation type="unfinished"></translation>
+        <translation>Telón de teatro</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="37"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="37" />
         <source>A gathered velvet stage curtain in two halves: press O to open it and C to close it (seed §5.4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Un telón de terciopelo fruncido en dos mitades: pulsa O para abrirlo y C para cerrarlo (semilla §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52" />
         <source>Curtain (each half)</source>
-        <translation type="unfinished"></translation>
+        <translation>Telón (cada mitad)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52" />
         <source>Mass of each half</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa de cada mitad</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="54" />
         <source>Stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55" />
         <source>Rail height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del riel</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56" />
         <source>Height of the curtain rail above the stage floor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del riel del telón sobre el suelo del escenario.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="58" />
         <source>Gather when closed</source>
-        <translation type="unfinished"></translation>
+        <translation>Frunce cerrado</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59"/>
-        <source>Pin spacing over the cloth&apos;s rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: &quot;a una distancia menor que la que les correspondería si la tela estuviese estirada&quot;).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59" />
+        <source>Pin spacing over the cloth's rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: "a una distancia menor que la que les correspondería si la tela estuviese estirada").</source>
+        <translation>Separación de los enganches respecto a la separación en reposo de la tela con el telón cerrado: por debajo de 1 la tela cuelga en pliegues (semilla §5.4: "a una distancia menor que la que les correspondería si la tela estuviese estirada").</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="63" />
         <source>Gather when open</source>
-        <translation type="unfinished"></translation>
+        <translation>Frunce abierto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64" />
         <source>Pin spacing over the rest spacing when the curtain is fully open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Separación de los enganches respecto a la de reposo con el telón del todo abierto.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="66"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="66" />
         <source>Pin speed v</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad de enganche v</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67" />
         <source>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad del segundo enganche; los demás se mueven a 0, v, 2v, 4v y 8v desde el borde exterior hacia dentro (semilla §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="71" />
         <source>Centre overlap</source>
-        <translation type="unfinished"></translation>
+        <translation>Solape en el centro</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72" />
         <source>How far each closed half reaches past the centre line; the halves hang one behind the other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuánto pasa cada mitad cerrada más allá de la línea central; las mitades cuelgan una detrás de otra.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="75" />
         <source>Floor friction</source>
-        <translation type="unfinished"></translation>
+        <translation>Rozamiento del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76" />
         <source>Coulomb coefficient of the stage floor for the hem.</source>
-        <translation type="unfinished"></translation>
+        <translation>Coeficiente de Coulomb del suelo del escenario para el bajo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="79"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="79" />
         <source>Look</source>
-        <translation type="unfinished"></translation>
+        <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80" />
         <source>Curtain texture</source>
-        <translation type="unfinished"></translation>
+        <translation>Textura del telón</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="82"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="82" />
         <source>Images (*.png *.jpg *.jpeg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Imágenes (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83" />
         <source>Image over each half; empty for a plain colour.</source>
-        <translation type="unfinished"></translation>
+        <translation>Imagen sobre cada mitad; vacío para un color liso.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84" />
         <source>Curtain colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color del telón</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85" />
         <source>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tinte sobre la textura, o el color cuando no hay textura (p. ej. #8b0a1a).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="88"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="88" />
         <source>Proscenium colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color del proscenio</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="90"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="90" />
         <source>Trim colour</source>
-        <translation type="unfinished"></translation>
+        <translation>Color de los adornos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="98"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="98" />
         <source>Open</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99" />
         <source>Draw both halves apart, towards the wings.</source>
-        <translation type="unfinished"></translation>
+        <translation>Separa las dos mitades hacia los laterales.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100" />
         <source>Close</source>
-        <translation type="unfinished"></translation>
+        <translation>Cerrar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101" />
         <source>Draw both halves together.</source>
-        <translation type="unfinished"></translation>
+        <translation>Junta las dos mitades.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102" />
         <source>Stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Detener</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103" />
         <source>Stop the curtain where it is.</source>
-        <translation type="unfinished"></translation>
+        <translation>Detiene el telón donde está.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="137"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="137" />
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
-        <translation type="unfinished"></translation>
+        <translation>scene.railHeight: cada mitad (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>
 </context>
 <context>
     <name>telar::WindForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="8" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="20" />
         <source>Wind</source>
-        <translation type="unfinished"></translation>
+        <translation>Viento</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12"/>
-        <source>Gusty wind acting through the cloth&apos;s normals, the seed&apos;s FuerzaViento (§3.7.2, §5.1).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12" />
+        <source>Gusty wind acting through the cloth's normals, the seed's FuerzaViento (§3.7.2, §5.1).</source>
+        <translation>Viento racheado que actúa a través de las normales de la tela, la FuerzaViento de la semilla (§3.7.2, §5.1).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="21"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="21" />
         <source>Air</source>
-        <translation type="unfinished"></translation>
+        <translation>Aire</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22"/>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48" />
         <source>Gusts</source>
-        <translation type="unfinished"></translation>
+        <translation>Rachas</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23" />
         <source>Velocity</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="25"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="25" />
         <source>Full wind velocity once ramped up (6 m/s is a moderate breeze).</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad del viento una vez alcanzada (6 m/s es una brisa moderada).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="27"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="27" />
         <source>Ramp-up time</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo de subida</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="29"/>
-        <source>Time for the wind to grow smoothly from calm to full speed (seed §5.1: &quot;un viento gradual&quot;); 0 = at once.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="29" />
+        <source>Time for the wind to grow smoothly from calm to full speed (seed §5.1: "un viento gradual"); 0 = at once.</source>
+        <translation>Tiempo para que el viento crezca suavemente de la calma a toda velocidad (semilla §5.1: "un viento gradual"); 0 = de golpe.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33" />
         <source>Turbulence</source>
-        <translation type="unfinished"></translation>
+        <translation>Turbulencia</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="34"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="34" />
         <source>Relative amplitude of the slow, smooth wobble of wind speed and direction.</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplitud relativa de la oscilación lenta y suave de la velocidad y dirección del viento.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37" />
         <source>Pressure coefficient</source>
-        <translation type="unfinished"></translation>
+        <translation>Coeficiente de presión</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="39"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="39" />
         <source>c_n in f = A c_n |w·n| (w·n) n: about ½ ρ_air C_d (0.6 for air).</source>
-        <translation type="unfinished"></translation>
+        <translation>c_n en f = A c_n |w·n| (w·n) n: aproximadamente ½ ρ_aire C_d (0.6 para el aire).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42" />
         <source>Skin friction coefficient</source>
-        <translation type="unfinished"></translation>
+        <translation>Coeficiente de rozamiento superficial</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="44"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="44" />
         <source>c_t of the friction of the wind sliding along the cloth: pulls a flag taut downwind.</source>
-        <translation type="unfinished"></translation>
+        <translation>c_t del rozamiento del viento que se desliza por la tela: tensa una bandera a sotavento.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49"/>
-        <source>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: &quot;viento racheado&quot;).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49" />
+        <source>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: "viento racheado").</source>
+        <translation>Calmas aleatorias de vez en cuando, distintas para cada tela (semilla §5.1, §5.1.2: "viento racheado").</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="52"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="52" />
         <source>Mean interval</source>
-        <translation type="unfinished"></translation>
+        <translation>Intervalo medio</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="53"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="53" />
         <source>Average time between two lulls.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo medio entre dos calmas.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="56"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="56" />
         <source>Lull duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Duración de la calma</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="57"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="57" />
         <source>Average length of a lull.</source>
-        <translation type="unfinished"></translation>
+        <translation>Duración media de una calma.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="59"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="59" />
         <source>Lull strength</source>
-        <translation type="unfinished"></translation>
+        <translation>Intensidad de la calma</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="60"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="60" />
         <source>Fraction of the wind left at the bottom of a lull (0 = calm).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fracción del viento que queda en lo más hondo de una calma (0 = calma total).</translation>
     </message>
 </context>
 <context>
     <name>telar::cli</name>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="124"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="124" />
         <source>recording: %1 (%2 bytes, format %3.%4, written by Telar %5)
 </source>
-        <translation type="unfinished"></translation>
+        <translation>grabación: %1 (%2 bytes, formato %3.%4, escrita por Telar %5)
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="129"/>
-        <location filename="../app/cli/RecordingCommands.cpp" line="141"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="129" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="141" />
         <source>?</source>
-        <translation type="unfinished"></translation>
+        <translation>?</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="135"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="135" />
         <source>integrator %1, %2 substeps, seed %3, %4 forces; </source>
-        <translation type="unfinished"></translation>
+        <translation>integrador %1, %2 subpasos, semilla %3, %4 fuerzas; </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="140"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="140" />
         <source>scene: %1 (%2description: %3 bytes)
 </source>
-        <translation type="unfinished"></translation>
+        <translation>escena: %1 (%2descripción: %3 bytes)
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="143"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="143" />
         <source>frames: %1 at %2 fps, %3 s (t = %4 to %5 s), %6 bytes each; dt %7 s
 </source>
-        <translation type="unfinished"></translation>
+        <translation>fotogramas: %1 a %2 fps, %3 s (t = %4 a %5 s), %6 bytes cada uno; dt %7 s
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="149"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="149" />
         <source>cloths: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>telas: %1
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="153"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="153" />
         <source>, texture %1</source>
-        <translation type="unfinished"></translation>
+        <translation>, textura %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="155"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="155" />
         <source>  %1: %2x%3 grid, %4 vertices, %5 triangles%6
 </source>
-        <translation type="unfinished"></translation>
+        <translation>  %1: malla de %2x%3, %4 vértices, %5 triángulos%6
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="166"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="166" />
         <source>bodies: %1%2
 </source>
-        <translation type="unfinished"></translation>
+        <translation>cuerpos: %1%2
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="169"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="169" />
         <source>actions: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>acciones: %1
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="172"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="172" />
         <source> (off)</source>
-        <translation type="unfinished"></translation>
+        <translation> (desactivada)</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="173"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="173" />
         <source>damage: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>daños: %1
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="174"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="174" />
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>ninguno</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="178"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="178" />
         <source>warning: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>aviso: %1
+</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="70"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="70" />
         <source> (%1 plugin file(s) failed to load: see telar-cli plugins)</source>
-        <translation type="unfinished"></translation>
+        <translation> (%1 archivo(s) de plugin no se han podido cargar: vea telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="172"/>
-        <source>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="172" />
+        <source>unknown plugin "%1" (scenes: %2; forces: %3)%4</source>
+        <translation>plugin desconocido "%1" (escenas: %2; fuerzas: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="269"/>
-        <source>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="269" />
+        <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
+        <translation>"%1" no es ni un id de escena (disponibles: %2) ni un archivo de escena%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="287"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="287" />
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
-        <translation type="unfinished"></translation>
+        <translation>--action %1: se esperaba T:ID o T:ID:on|off (p. ej. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="290"/>
-        <source>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="290" />
+        <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
+        <translation>--action %1: "%2" no es un tiempo en segundos &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="298"/>
-        <source>--action %1: &quot;%2&quot; is not on or off</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="298" />
+        <source>--action %1: "%2" is not on or off</source>
+        <translation>--action %1: "%2" no es on ni off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="396"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="396" />
         <source>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</source>
-        <translation type="unfinished"></translation>
+        <translation>--set %1: se esperaba CLAVE=VALOR (p. ej. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</translation>
     </message>
 </context>
 <context>
     <name>telar::clothparams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="31"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="31" />
         <source>Grid width</source>
-        <translation type="unfinished"></translation>
+        <translation>Ancho de malla</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="32"/>
-        <location filename="../core/plugin/ClothParams.cpp" line="34"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="32" />
+        <location filename="../core/plugin/ClothParams.cpp" line="34" />
         <source>particles</source>
-        <translation type="unfinished"></translation>
+        <translation>partículas</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="32"/>
-        <source>Particles along the cloth&apos;s width.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/ClothParams.cpp" line="32" />
+        <source>Particles along the cloth's width.</source>
+        <translation>Partículas a lo ancho de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="33" />
         <source>Grid height</source>
-        <translation type="unfinished"></translation>
+        <translation>Alto de malla</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="35"/>
-        <source>Particles along the cloth&apos;s height. Cells are square: the height is width · (grid height − 1) / (grid width − 1).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../core/plugin/ClothParams.cpp" line="35" />
+        <source>Particles along the cloth's height. Cells are square: the height is width · (grid height − 1) / (grid width − 1).</source>
+        <translation>Partículas a lo alto de la tela. Las celdas son cuadradas: la altura es anchura · (alto de malla − 1) / (ancho de malla − 1).</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="37"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="37" />
         <source>Width</source>
-        <translation type="unfinished"></translation>
+        <translation>Anchura</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="38"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="38" />
         <source>Rest width of the cloth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Anchura en reposo de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="40"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="40" />
         <source>Total mass</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa total</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="42"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="42" />
         <source>Mass of the cloth, spread evenly over its particles.</source>
-        <translation type="unfinished"></translation>
+        <translation>Masa de la tela, repartida por igual entre sus partículas.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="44"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="44" />
         <source>Springs</source>
-        <translation type="unfinished"></translation>
+        <translation>Muelles</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="56"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="56" />
         <source>%1 stiffness</source>
-        <translation type="unfinished"></translation>
+        <translation>Rigidez de %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="58"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="58" />
         <source>Hooke constant k of the %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Constante de Hooke k de los muelles: %1.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="60"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="60" />
         <source>%1 damping</source>
-        <translation type="unfinished"></translation>
+        <translation>Amortiguamiento de %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="62"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="62" />
         <source>Damping along the spring axis of the %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Amortiguamiento a lo largo del eje del muelle: %1.</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop</name>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="58"/>
-        <source>Scene plugin &apos;%1&apos; is not installed: showing the look stored in the recording</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingScene.cpp" line="58" />
+        <source>Scene plugin '%1' is not installed: showing the look stored in the recording</source>
+        <translation>El plugin de escena «%1» no está instalado: se muestra el aspecto guardado en la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="68"/>
-        <source>The scene &apos;%1&apos; could not be rebuilt (%2): showing the look stored in the recording</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingScene.cpp" line="68" />
+        <source>The scene '%1' could not be rebuilt (%2): showing the look stored in the recording</source>
+        <translation>No se ha podido reconstruir la escena «%1» (%2): se muestra el aspecto guardado en la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="77"/>
-        <source>The installed &apos;%1&apos; plugin builds a different mesh: showing the look stored in the recording</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingScene.cpp" line="77" />
+        <source>The installed '%1' plugin builds a different mesh: showing the look stored in the recording</source>
+        <translation>El plugin «%1» instalado construye otra malla: se muestra el aspecto guardado en la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="147"/>
+        <location filename="../app/desktop/RecordingScene.cpp" line="147" />
         <source>cannot resume: the scene now has %1 cloth(s), the recording %2</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede continuar: la escena tiene ahora %1 tela(s), la grabación %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="164"/>
+        <location filename="../app/desktop/RecordingScene.cpp" line="164" />
         <source>cannot resume: cloth %1 now has %2 particles, the recording %3 (a mesh-size parameter changed)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede continuar: la tela %1 tiene ahora %2 partículas, la grabación %3 (ha cambiado un parámetro del tamaño de la malla)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="193"/>
+        <location filename="../app/desktop/RecordingScene.cpp" line="193" />
         <source>Resumed with a rebuilt scene: state copied from the frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Continuado con la escena reconstruida: estado copiado del fotograma</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="194"/>
+        <location filename="../app/desktop/RecordingScene.cpp" line="194" />
         <source>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</source>
-        <translation type="unfinished"></translation>
+        <translation>La grabación no se puede volver a simular hasta este fotograma (tuvo cambios en vivo): velocidades estimadas a partir de los fotogramas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="32"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="32" />
         <source>Integrator</source>
-        <translation type="unfinished"></translation>
+        <translation>Integrador</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="32"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="36"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="42"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="44"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="32" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="36" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="44" />
         <source>Solver</source>
-        <translation type="unfinished"></translation>
+        <translation>Resolutor</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="34"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="34" />
         <source>How each step advances positions and velocities (seed §3.7.1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cómo avanza cada paso las posiciones y velocidades (semilla §3.7.1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="36"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="36" />
         <source>Time step</source>
-        <translation type="unfinished"></translation>
+        <translation>Paso de tiempo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="38"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="38" />
         <source>Simulated time per step; scene logic runs once per step</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo simulado por paso; la lógica de la escena se ejecuta una vez por paso</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="42"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
         <source>Substeps</source>
-        <translation type="unfinished"></translation>
+        <translation>Subpasos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="43"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
         <source>Physics steps per time step (h = dt / substeps)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pasos de física por paso de tiempo (h = dt / subpasos)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="44"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="44" />
         <source>Random seed</source>
-        <translation type="unfinished"></translation>
+        <translation>Semilla aleatoria</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="45"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="45" />
         <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
-        <translation type="unfinished"></translation>
+        <translation>Inicializa las partes aleatorias de las fuerzas (rachas); la misma semilla da la misma simulación</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::CommandLine</name>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="15"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="15" />
         <source>usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
              [--set KEY=VALUE]... [--paused] [--measure SECONDS]
   FILE              a .telar scene file to open
@@ -2726,1090 +2734,1098 @@
   --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit
   --hide-cloths     with --grab: leave the cloths out (to measure their coverage)
   --play REC        show a recording (.telarrec); with --grab, capture it
-  --at SECONDS      with --play: the recording&apos;s time to show (default: start)
+  --at SECONDS      with --play: the recording's time to show (default: start)
   --export REC --format png|mp4|obj-pc2 -o OUT
                     export a recording (png: a new folder of frames) and quit
 exit codes: 0 done, 1 could not render or write, 2 bad input,
             3 the simulation became unhealthy
 </source>
-        <translation type="unfinished"></translation>
+        <translation>uso: telar [ARCHIVO] [--scene ID] [--grab PNG [--after SEGUNDOS]] [--size AxA]
+             [--set CLAVE=VALOR]... [--paused] [--measure SEGUNDOS]
+  ARCHIVO           un archivo de escena .telar que abrir
+  --scene ID        empezar una escena nueva de este tipo (por defecto: flag)
+  --grab PNG        simular, guardar una captura de la vista en PNG y salir
+  --after SEGUNDOS  tiempo simulado de la captura (exacto, no de reloj; por defecto 0)
+  --size AxA        tamaño de la vista de la captura / de la ventana, p. ej. 1280x720
+  --set CLAVE=VALOR fijar antes un parámetro, p. ej. --set scene.gridWidth=64
+  --paused          no empezar reproduciendo
+  --measure SEGUNDOS reproducir SEGUNDOS, imprimir las tasas de fotogramas y pasos en JSON, salir
+  --hide-cloths     con --grab: omitir las telas (para medir su cobertura)
+  --play GRAB       mostrar una grabación (.telarrec); con --grab, capturarla
+  --at SEGUNDOS     con --play: el tiempo de la grabación que mostrar (por defecto: el inicio)
+  --export GRAB --format png|mp4|obj-pc2 -o SALIDA
+                    exportar una grabación (png: una carpeta nueva de fotogramas) y salir
+códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrecta,
+            3 la simulación dejó de estar sana
+</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="44"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="44" />
         <source>%1 needs a value</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 necesita un valor</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="52"/>
-        <source>%1: &apos;%2&apos; is not a number of seconds &gt;= 0</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="52" />
+        <source>%1: '%2' is not a number of seconds &gt;= 0</source>
+        <translation>%1: «%2» no es un número de segundos &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="71"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="71" />
         <source>--scene: empty scene id</source>
-        <translation type="unfinished"></translation>
+        <translation>--scene: id de escena vacío</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="77"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="77" />
         <source>--grab: empty file name</source>
-        <translation type="unfinished"></translation>
+        <translation>--grab: nombre de archivo vacío</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="89"/>
-        <location filename="../app/desktop/CommandLine.cpp" line="108"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="89" />
+        <location filename="../app/desktop/CommandLine.cpp" line="108" />
         <source>%1: empty file name</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nombre de archivo vacío</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="102"/>
-        <source>--format: &apos;%1&apos; is not png, mp4 or obj-pc2</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="102" />
+        <source>--format: '%1' is not png, mp4 or obj-pc2</source>
+        <translation>--format: «%1» no es png, mp4 ni obj-pc2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="116"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="116" />
         <source>--measure: needs a duration &gt; 0</source>
-        <translation type="unfinished"></translation>
+        <translation>--measure: necesita una duración &gt; 0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="125"/>
-        <source>--size: &apos;%1&apos; is not WxH with 16..8192 pixels each (e.g. 1280x720)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="125" />
+        <source>--size: '%1' is not WxH with 16..8192 pixels each (e.g. 1280x720)</source>
+        <translation>--size: «%1» no es AxA con 16..8192 píxeles cada uno (p. ej. 1280x720)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="132"/>
-        <source>--set: &apos;%1&apos; is not KEY=VALUE</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="132" />
+        <source>--set: '%1' is not KEY=VALUE</source>
+        <translation>--set: «%1» no es CLAVE=VALOR</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="135"/>
-        <source>unknown option &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="135" />
+        <source>unknown option '%1'</source>
+        <translation>opción desconocida «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="138"/>
-        <source>more than one file given (&apos;%1&apos; and &apos;%2&apos;)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="138" />
+        <source>more than one file given ('%1' and '%2')</source>
+        <translation>se ha dado más de un archivo («%1» y «%2»)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="143"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="143" />
         <source>give either a FILE or --scene, not both</source>
-        <translation type="unfinished"></translation>
+        <translation>indique un ARCHIVO o --scene, no ambos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="145"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="145" />
         <source>--at only makes sense with --play</source>
-        <translation type="unfinished"></translation>
+        <translation>--at solo tiene sentido con --play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="147"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="147" />
         <source>--export needs --format png|mp4|obj-pc2 and -o OUT</source>
-        <translation type="unfinished"></translation>
+        <translation>--export necesita --format png|mp4|obj-pc2 y -o SALIDA</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="149"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="149" />
         <source>--format and -o only make sense with --export</source>
-        <translation type="unfinished"></translation>
+        <translation>--format y -o solo tienen sentido con --export</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="151"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="151" />
         <source>give either --play REC or a scene, not both</source>
-        <translation type="unfinished"></translation>
+        <translation>indique --play GRAB o una escena, no ambos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="153"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="153" />
         <source>--after only makes sense with --grab</source>
-        <translation type="unfinished"></translation>
+        <translation>--after solo tiene sentido con --grab</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="155"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="155" />
         <source>--hide-cloths only makes sense with --grab</source>
-        <translation type="unfinished"></translation>
+        <translation>--hide-cloths solo tiene sentido con --grab</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="157"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="157" />
         <source>--grab and --measure cannot be combined</source>
-        <translation type="unfinished"></translation>
+        <translation>--grab y --measure no se pueden combinar</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::DiagnosticsDock</name>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="80"/>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="80" />
         <source>Diagnostics</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagnóstico</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="81"/>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="81" />
         <source>Kinetic energy (J)</source>
-        <translation type="unfinished"></translation>
+        <translation>Energía cinética (J)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="82"/>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="82" />
         <source>Largest strain</source>
-        <translation type="unfinished"></translation>
+        <translation>Mayor deformación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="83"/>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="83" />
         <source>Steps per second</source>
-        <translation type="unfinished"></translation>
+        <translation>Pasos por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="85"/>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="85" />
         <source>simulated time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>tiempo simulado (s)</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::Document</name>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="52"/>
+        <location filename="../app/desktop/Document.cpp" line="52" />
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="53"/>
+        <location filename="../app/desktop/Document.cpp" line="53" />
         <source>Untitled %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin título %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="174"/>
-        <location filename="../app/desktop/Document.cpp" line="184"/>
+        <location filename="../app/desktop/Document.cpp" line="174" />
+        <location filename="../app/desktop/Document.cpp" line="184" />
         <source>%1: no such parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no existe ese parámetro</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="242"/>
+        <location filename="../app/desktop/Document.cpp" line="242" />
         <source>Enabled</source>
-        <translation type="unfinished"></translation>
+        <translation>Activada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="244"/>
+        <location filename="../app/desktop/Document.cpp" line="244" />
         <source>Change %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiar %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="264"/>
+        <location filename="../app/desktop/Document.cpp" line="264" />
         <source>Add %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Añadir %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="273"/>
+        <location filename="../app/desktop/Document.cpp" line="273" />
         <source>Remove %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Quitar %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="283"/>
+        <location filename="../app/desktop/Document.cpp" line="283" />
         <source>Move %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Mover %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="290"/>
+        <location filename="../app/desktop/Document.cpp" line="290" />
         <source>Store camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar cámara</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::ExportDialog</name>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="27"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="106"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="27" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="106" />
         <source>Export Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="31"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="31" />
         <source>OBJ + PC2 point cache (Blender, Maya, 3ds Max)</source>
-        <translation type="unfinished"></translation>
+        <translation>OBJ + caché de puntos PC2 (Blender, Maya, 3ds Max)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="33"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="33" />
         <source>PNG image sequence</source>
-        <translation type="unfinished"></translation>
+        <translation>Secuencia de imágenes PNG</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="34" />
         <source>MP4 video (ffmpeg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vídeo MP4 (ffmpeg)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="35"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="35" />
         <source>Format:</source>
-        <translation type="unfinished"></translation>
+        <translation>Formato:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="39"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="39" />
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="42"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="42" />
         <source>Output:</source>
-        <translation type="unfinished"></translation>
+        <translation>Salida:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="52"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="52" />
         <source>Image size:</source>
-        <translation type="unfinished"></translation>
+        <translation>Tamaño de imagen:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="57"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="57" />
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="67"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="67" />
         <source>Export Video</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar vídeo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="68"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="68" />
         <source>MP4 video (*.mp4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vídeo MP4 (*.mp4)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="69"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="69" />
         <source>Export to Folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportar a una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="90"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="90" />
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un OBJ (la malla en el fotograma 0) y un PC2 (todos los fotogramas) por tela, en la carpeta de salida.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="93" />
         <source>One PNG per frame into a new folder (created at the end).</source>
-        <translation type="unfinished"></translation>
+        <translation>Un PNG por fotograma en una carpeta nueva (creada al final).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="95"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="95" />
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>ffmpeg no está instalado: la exportación a MP4 no está disponible. Exporte una secuencia PNG.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="98"/>
-        <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/ExportDialog.cpp" line="98" />
+        <source>H.264 video at the recording's frame rate, encoded by ffmpeg.</source>
+        <translation>Vídeo H.264 a la frecuencia de fotogramas de la grabación, codificado con ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="119"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="119" />
         <source>choose where to export to</source>
-        <translation type="unfinished"></translation>
+        <translation>elija dónde exportar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="122"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="122" />
         <source>Exporting %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportando %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="123"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="123" />
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancelar</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::FileEditor</name>
     <message>
-        <location filename="../app/desktop/FileEditor.cpp" line="17"/>
+        <location filename="../app/desktop/FileEditor.cpp" line="17" />
         <source>No file</source>
-        <translation type="unfinished"></translation>
+        <translation>Ningún archivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/FileEditor.cpp" line="19"/>
+        <location filename="../app/desktop/FileEditor.cpp" line="19" />
         <source>…</source>
-        <translation type="unfinished"></translation>
+        <translation>…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/FileEditor.cpp" line="20"/>
+        <location filename="../app/desktop/FileEditor.cpp" line="20" />
         <source>Choose a file</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija un archivo</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::ForceListWidget</name>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="25"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="25" />
         <source>Add</source>
-        <translation type="unfinished"></translation>
+        <translation>Añadir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="29"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="29" />
         <source>Add a force from any loaded force plugin</source>
-        <translation type="unfinished"></translation>
+        <translation>Añade una fuerza de cualquier plugin de fuerza cargado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="42"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="42" />
         <source>No force plugins loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay plugins de fuerza cargados</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="46"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="46" />
         <source>Remove the selected force</source>
-        <translation type="unfinished"></translation>
+        <translation>Quita la fuerza seleccionada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="49"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="49" />
         <source>Move the selected force up (forces are summed; order matters only for display and files)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sube la fuerza seleccionada (las fuerzas se suman; el orden solo importa para la vista y los archivos)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="52"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="52" />
         <source>Move the selected force down</source>
-        <translation type="unfinished"></translation>
+        <translation>Baja la fuerza seleccionada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="63"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="63" />
         <source>Forces acting on the scene; untick one to switch it off</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerzas que actúan sobre la escena; desmarque una para desactivarla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="119"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="119" />
         <source>%1 (not loaded)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (no cargado)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="122"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="122" />
         <source>The plugin of this force is not loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>El plugin de esta fuerza no está cargado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="142"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="142" />
         <source>Add a force with the Add button.</source>
-        <translation type="unfinished"></translation>
+        <translation>Añada una fuerza con el botón Añadir.</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="106"/>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="121"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="106" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="121" />
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pausa</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="106"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="166"/>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="121"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="106" />
+        <location filename="../app/desktop/MainWindow.cpp" line="166" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="121" />
         <source>&amp;Play</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="140"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="140" />
         <source>&amp;Open…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Abrir…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="147"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="147" />
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="150"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="150" />
         <source>Save &amp;As…</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="152"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="152" />
         <source>&amp;Revert</source>
-        <translation type="unfinished"></translation>
+        <translation>Re&amp;vertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="154"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="154" />
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="157"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="157" />
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="161"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="161" />
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="163"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="163" />
         <source>Ctrl+Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="168"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="168" />
         <source>Ctrl+Space</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="170"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="170" />
         <source>Play or pause the simulation (F5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproduce o pausa la simulación (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="172"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="172" />
         <source>S&amp;tep</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Paso</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="174"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="174" />
         <source>Pause and advance by one time step (F6)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pausa y avanza un paso de tiempo (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="179"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="179" />
         <source>&amp;Reset</source>
-        <translation type="unfinished"></translation>
+        <translation>Re&amp;iniciar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="179"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="179" />
         <source>Ctrl+R</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="181"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="181" />
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
-        <translation type="unfinished"></translation>
+        <translation>Reinicia la escena desde el tiempo 0 con los parámetros actuales (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="187" />
         <source>Reset &amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>Restablecer &amp;vista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="188"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="188" />
         <source>Ctrl+0</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="189"/>
-        <source>Back to the scene&apos;s camera (Ctrl+0)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/MainWindow.cpp" line="189" />
+        <source>Back to the scene's camera (Ctrl+0)</source>
+        <translation>Vuelve a la cámara de la escena (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="191"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="191" />
         <source>&amp;Store Camera in Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Guardar la cámara en la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="193"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="193" />
         <source>Save the current view with the scene as its starting camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Guarda la vista actual con la escena como su cámara inicial</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="195"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="195" />
         <source>&amp;Plugins…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="197"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="197" />
         <source>&amp;About Telar</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="202"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="202" />
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="203"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="203" />
         <source>&amp;New from Template</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Nuevo a partir de plantilla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="215"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="215" />
         <source>No scene plugins loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay plugins de escena cargados</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="217"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="217" />
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="226"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="226" />
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="230"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="230" />
         <source>&amp;Simulation</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="235"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="235" />
         <source>S&amp;cene</source>
-        <translation type="unfinished"></translation>
+        <translation>Es&amp;cena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="238"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="238" />
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="245"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="245" />
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="249"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="249" />
         <source>Main</source>
-        <translation type="unfinished"></translation>
+        <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="261" />
         <source>Scene Actions</source>
-        <translation type="unfinished"></translation>
+        <translation>Acciones de la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="268"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="494"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="502"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="268" />
+        <location filename="../app/desktop/MainWindow.cpp" line="494" />
+        <location filename="../app/desktop/MainWindow.cpp" line="502" />
         <source>Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="276"/>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="133"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="276" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="133" />
         <source>Forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="282"/>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="130"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="282" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="130" />
         <source>Simulation</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="322"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="322" />
         <source>Simulated time</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo simulado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="323"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="323" />
         <source>Frames drawn per second</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotogramas dibujados por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="324"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="324" />
         <source>Simulation steps per second</source>
-        <translation type="unfinished"></translation>
+        <translation>Pasos de simulación por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="325"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="325" />
         <source>Particles simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>Partículas simuladas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="337"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="337" />
         <source>New Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Escena nueva</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="349"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="349" />
         <source>Open</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="363"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="363" />
         <source>Save</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="366"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="383"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="366" />
+        <location filename="../app/desktop/MainWindow.cpp" line="383" />
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="378"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="378" />
         <source>Save As</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="392"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="434"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="392" />
+        <location filename="../app/desktop/MainWindow.cpp" line="434" />
         <source>Revert</source>
-        <translation type="unfinished"></translation>
+        <translation>Revertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="414"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="414" />
         <source>Unsaved Changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="415"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="415" />
         <source>%1 has unsaved changes. Save them first?</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 tiene cambios sin guardar. ¿Guardarlos antes?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="423"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="423" />
         <source>Open Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="430"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="430" />
         <source>Save Scene</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="435"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="435" />
         <source>Discard every change since %1 was last saved?</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Descartar todos los cambios desde que se guardó %1 por última vez?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="470"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="470" />
         <source>No recent files</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay archivos recientes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="473"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="473" />
         <source>&amp;Clear List</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Vaciar la lista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="494"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="494" />
         <source>Scene: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Escena: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="587"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="587" />
         <source>This scene has no actions</source>
-        <translation type="unfinished"></translation>
+        <translation>Esta escena no tiene acciones</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="640"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="640" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ Simulación detenida: %1 — cambie un parámetro o reinicie</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="650"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="650" />
         <source>t = %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="651"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="651" />
         <source>%1 fps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="652"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="652" />
         <source>%1 steps/s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 pasos/s</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="654"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="654" />
         <source>%n particle(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <translation><numerusform>%n partícula</numerusform><numerusform>%n partículas</numerusform></translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="658"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="658" />
         <source>%1[*] — Telar</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="698"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="698" />
         <source>About Telar</source>
-        <translation type="unfinished"></translation>
+        <translation>Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="699"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="699" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Crea y simula escenas de tela: banderas, telones, tiras y telas que caen sobre esferas, como sistemas masa-muelle (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Hecho con Qt %2 y Qt 3D.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="44"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="44" />
         <source>Open Rec&amp;ording…</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir gra&amp;bación…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="46"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="46" />
         <source>Ctrl+Shift+O</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+Shift+O</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="48"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="48" />
         <source>Save Recording &amp;As…</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar grabación c&amp;omo…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="51"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="51" />
         <source>&amp;Export Recording…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Exportar grabación…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="54"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="54" />
         <source>&amp;Record</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Grabar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="56"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="56" />
         <source>Ctrl+Shift+R</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+Shift+R</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::ParamEditor</name>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="49"/>
+        <location filename="../app/desktop/ParamEditor.cpp" line="49" />
         <source>Range: %1 to %2%3</source>
-        <translation type="unfinished"></translation>
+        <translation>Rango: de %1 a %2%3</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="52"/>
+        <location filename="../app/desktop/ParamEditor.cpp" line="52" />
         <source>Unit: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Unidad: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="54"/>
+        <location filename="../app/desktop/ParamEditor.cpp" line="54" />
         <source>Applies to the running simulation at once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se aplica en el acto a la simulación en marcha.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="55"/>
+        <location filename="../app/desktop/ParamEditor.cpp" line="55" />
         <source>Changing it restarts the scene.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cambiarlo reinicia la escena.</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::ParamForm</name>
     <message>
-        <location filename="../app/desktop/ParamForm.cpp" line="18"/>
+        <location filename="../app/desktop/ParamForm.cpp" line="18" />
         <source>General</source>
-        <translation type="unfinished"></translation>
+        <translation>General</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamForm.cpp" line="42"/>
+        <location filename="../app/desktop/ParamForm.cpp" line="42" />
         <source>No parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sin parámetros.</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::PlaybackController</name>
     <message>
-        <location filename="../app/desktop/PlaybackController.cpp" line="29"/>
+        <location filename="../app/desktop/PlaybackController.cpp" line="29" />
         <source>%1: the recording has no frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la grabación no tiene fotogramas</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::PluginsDialog</name>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="14"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="14" />
         <source>Plugins</source>
-        <translation type="unfinished"></translation>
+        <translation>Plugins</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
         <source>Plugin</source>
-        <translation type="unfinished"></translation>
+        <translation>Plugin</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
         <source>Id</source>
-        <translation type="unfinished"></translation>
+        <translation>Id</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
         <source>Version</source>
-        <translation type="unfinished"></translation>
+        <translation>Versión</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
         <source>File / reason</source>
-        <translation type="unfinished"></translation>
+        <translation>Archivo / motivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="23"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="23" />
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="32"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="32" />
         <source>Scenes</source>
-        <translation type="unfinished"></translation>
+        <translation>Escenas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="33"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="33" />
         <source>Forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="35"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="35" />
         <source>Failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fallidos (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="48"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="48" />
         <source>Searched: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Buscado en: %1</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::RecordingSession</name>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="29"/>
+        <location filename="../app/desktop/RecordingSession.cpp" line="29" />
         <source>cannot create a temporary folder for the recording: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede crear una carpeta temporal para la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="102"/>
+        <location filename="../app/desktop/RecordingSession.cpp" line="102" />
         <source>there is no finished recording to save</source>
-        <translation type="unfinished"></translation>
+        <translation>no hay ninguna grabación terminada que guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="110"/>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingSession.cpp" line="110" />
+        <source>cannot write '%1'</source>
+        <translation>no se puede escribir «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="116"/>
-        <source>cannot rename &apos;%1&apos; to &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/RecordingSession.cpp" line="116" />
+        <source>cannot rename '%1' to '%2'</source>
+        <translation>no se puede renombrar «%1» a «%2»</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="89"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="89" />
         <source>Save Recording As</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar grabación como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="94"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="94" />
         <source>Open Recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="98"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="98" />
         <source>Recording Stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabación detenida</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="99"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="99" />
         <source>Save the recording now? (It can also be saved later with File ▸ Save Recording As.)</source>
-        <translation type="unfinished"></translation>
+        <translation>¿Guardar la grabación ahora? (También puede guardarse más tarde con Archivo ▸ Guardar grabación como.)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="150"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="150" />
         <source>Timeline</source>
-        <translation type="unfinished"></translation>
+        <translation>Línea de tiempo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="151"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="177"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="151" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="177" />
         <source>Record</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="152"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="152" />
         <source>Record the simulation to a temporary recording; stop to keep it</source>
-        <translation type="unfinished"></translation>
+        <translation>Graba la simulación en una grabación temporal; deténgala para conservarla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="153"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="153" />
         <source>Play or pause (the recording when one is shown, else the simulation)</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproduce o pausa (la grabación cuando se muestra una, si no la simulación)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="154"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="154" />
         <source>Scrub through the recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Recorre la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="155"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="155" />
         <source>Speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="156"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="156" />
         <source>Playback speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="157"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="157" />
         <source>Loop</source>
-        <translation type="unfinished"></translation>
+        <translation>Bucle</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="158"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="158" />
         <source>Start again at the end of the recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelve a empezar al final de la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="159"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="159" />
         <source>Resume Here</source>
-        <translation type="unfinished"></translation>
+        <translation>Continuar desde aquí</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="160"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="160" />
         <source>Resume the simulation from this frame with the current parameters (and record the new run)</source>
-        <translation type="unfinished"></translation>
+        <translation>Continúa la simulación desde este fotograma con los parámetros actuales (y graba la nueva ejecución)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="162"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="162" />
         <source>Live</source>
-        <translation type="unfinished"></translation>
+        <translation>En vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="163"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="163" />
         <source>Back to the live simulation</source>
-        <translation type="unfinished"></translation>
+        <translation>Vuelve a la simulación en vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="173"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="173" />
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pausa</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="173"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="173" />
         <source>Play</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="177"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="177" />
         <source>Stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Detener</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="194"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="203"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="194" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="203" />
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="195"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="195" />
         <source>frame %1 / %2</source>
-        <translation type="unfinished"></translation>
+        <translation>fotograma %1 / %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="205"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="205" />
         <source>● %n frame(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <translation><numerusform>● %n fotograma</numerusform><numerusform>● %n fotogramas</numerusform></translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="206"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="206" />
         <source>live</source>
-        <translation type="unfinished"></translation>
+        <translation>en vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="214"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="214" />
         <source>Cannot record: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede grabar: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="218"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="218" />
         <source>Recording…</source>
-        <translation type="unfinished"></translation>
+        <translation>Grabando…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="227"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="227" />
         <source>The recording failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>La grabación ha fallado: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="233"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="233" />
         <source>Recorded %n frame(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
+        <translation><numerusform>Grabado %n fotograma</numerusform><numerusform>Grabados %n fotogramas</numerusform></translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="248"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="248" />
         <source>Cannot open the recording: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede abrir la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="270"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="270" />
         <source>There is no recording to save: record one first</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay grabación que guardar: grabe una primero</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="292"/>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <location filename="../app/desktop/TimelineDock.cpp" line="292" />
+        <source>cannot write '%1'</source>
+        <translation>no se puede escribir «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="298"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="298" />
         <source>Cannot save the recording: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede guardar la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="301"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="301" />
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="323"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="323" />
         <source>Cannot resume from frame %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>No se puede continuar desde el fotograma %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="328"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="328" />
         <source>Resumed from frame %1 (t = %2 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Continuado desde el fotograma %1 (t = %2 s)</translation>
     </message>
 </context>
 <context>
     <name>telar::scenes</name>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="29"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="29" />
         <source>Springs</source>
-        <translation type="unfinished"></translation>
+        <translation>Muelles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="38"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="38" />
         <source>Structural</source>
-        <translation type="unfinished"></translation>
+        <translation>Estructurales</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="39"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="39" />
         <source>Springs to the four neighbours: resist stretching and compression (seed §2.1, §2.2, §3.2.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Muelles a los cuatro vecinos: resisten el estiramiento y la compresión (semilla §2.1, §2.2, §3.2.1).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="43"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="43" />
         <source>Bend</source>
-        <translation type="unfinished"></translation>
+        <translation>Flexión</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="44"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="44" />
         <source>Springs two particles apart: resist folding; stiffer = stiffer fabric (seed §2.3, §3.2.2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Muelles entre partículas separadas por una: resisten el plegado; más rígidos = tejido más rígido (semilla §2.3, §3.2.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="47"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="47" />
         <source>Shear</source>
-        <translation type="unfinished"></translation>
+        <translation>Cizalla</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="48"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="48" />
         <source>Diagonal springs: resist trellising, the cells turning into rhombi (seed §2.4, §3.2.3).</source>
-        <translation type="unfinished"></translation>
+        <translation>Muelles diagonales: resisten la cizalla, que las celdas se conviertan en rombos (semilla §2.4, §3.2.3).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="55"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="55" />
         <source> stiffness</source>
-        <translation type="unfinished"></translation>
+        <translation> rigidez</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="58"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="58" />
         <source>Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Por muelle: una malla más fina necesita muelles más rígidos para el mismo tejido, y un paso de tiempo menor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="64"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="64" />
         <source> damping</source>
-        <translation type="unfinished"></translation>
+        <translation> amortiguamiento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="66"/>
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="66" />
         <source>Damping along the spring axis: takes out vibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>Amortiguamiento a lo largo del eje del muelle: elimina la vibración.</translation>
     </message>
 </context>
 </TS>

@@ -8,6 +8,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 
 #include <unistd.h>
 
@@ -203,17 +204,56 @@ int runInfo(const std::vector<std::string>& args) {
     return 0;
 }
 
+/// PNG and MP4 need Qt 3D (and so QtGui and a display), which telar-cli does not link:
+/// they run `telar --export` from the same folder, which shares the app's off-screen
+/// renderer (RecordingExport.cpp).
+int runDesktopExport(const std::string& path, const std::string& format, const std::string& out,
+                     const std::string& size) {
+    if (out.empty())
+        throw UsageError("-o OUT is required (png: a new folder; mp4: a file)");
+    const QString telar = QCoreApplication::applicationDirPath() + QStringLiteral("/telar");
+    if (!QFileInfo(telar).isExecutable()) {
+        std::cerr << "telar-cli export: --format " << format << " needs the desktop app 'telar' "
+                  << "next to telar-cli (" << telar.toStdString()
+                  << " is missing): build or install it\n";
+        return 1;
+    }
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
+        std::cerr << "telar-cli export: --format " << format
+                  << " renders with Qt 3D and needs a display (none: DISPLAY is not set); "
+                     "run it under a virtual one, e.g. xvfb-run -a -s \"-screen 0 1280x800x24\" "
+                     "telar-cli export ...\n";
+        return 1;
+    }
+    QStringList args = {QStringLiteral("--export"), QString::fromStdString(path),
+                        QStringLiteral("--format"), QString::fromStdString(format),
+                        QStringLiteral("-o"), QString::fromStdString(out)};
+    if (!size.empty())
+        args << QStringLiteral("--size") << QString::fromStdString(size);
+    QProcess proc;
+    proc.setProcessChannelMode(QProcess::ForwardedChannels);
+    proc.start(telar, args);
+    if (!proc.waitForStarted(10000)) {
+        std::cerr << "telar-cli export: cannot start " << telar.toStdString() << ": "
+                  << proc.errorString().toStdString() << "\n";
+        return 1;
+    }
+    proc.waitForFinished(-1);
+    if (proc.exitStatus() != QProcess::NormalExit) {
+        std::cerr << "telar-cli export: telar stopped abnormally\n";
+        return 1;
+    }
+    return proc.exitCode();
+}
+
 int runExport(const std::vector<std::string>& args) {
-    ArgParser p(expandShort(args), {"format", "output"}, {});
+    ArgParser p(expandShort(args), {"format", "output", "size"}, {});
     const std::string path = onePositional(p, "recording (telar-cli export REC ...)");
     const std::string format = p.string("format", "");
     if (format.empty())
         throw UsageError("--format is required: obj-pc2, png or mp4");
-    if (format == "png" || format == "mp4") {
-        std::cerr << "telar-cli export: --format " << format
-                  << " needs the desktop renderer: not available yet\n";
-        return 2;
-    }
+    if (format == "png" || format == "mp4")
+        return runDesktopExport(path, format, p.string("output", ""), p.string("size", ""));
     if (format != "obj-pc2")
         throw UsageError("unknown --format '" + format + "' (obj-pc2, png or mp4)");
     const std::string out = p.string("output", "");

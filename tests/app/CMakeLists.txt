@@ -10,6 +10,15 @@ gtest_discover_tests(telar_app_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS app
                ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0")
 
+# The timeline, recordings, exports and translations (offscreen: nothing is rendered).
+add_executable(telar_timeline_tests TestMain.cpp TimelineTests.cpp)
+target_link_libraries(telar_timeline_tests PRIVATE telar_desktop GTest::gtest)
+target_compile_definitions(telar_timeline_tests PRIVATE TELAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+telar_target_defaults(telar_timeline_tests)
+gtest_discover_tests(telar_timeline_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS app TIMEOUT 300
+               ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0")
+
 add_executable(telar_viewport_tests TestMain.cpp ViewportTests.cpp)
 target_link_libraries(telar_viewport_tests PRIVATE telar_desktop GTest::gtest)
 telar_target_defaults(telar_viewport_tests)
@@ -50,6 +59,52 @@ if(XVFB_RUN)
             FIXTURES_REQUIRED "grab.${scene}.0.5;grab.${scene}.3;grab.${scene}.empty"
             ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=0")
     endforeach()
+endif()
+
+# Recordings: telar-cli records a flag run; telar shows it at a time (--play --at --grab) and
+# exports PNG/MP4 (telar-cli export runs `telar --export` under the hood).
+if(XVFB_RUN AND TARGET telar-cli)
+    set(rec_dir ${CMAKE_CURRENT_BINARY_DIR}/recordings)
+    file(MAKE_DIRECTORY ${rec_dir})
+    add_test(NAME recording.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${rec_dir}/export-png
+                                          ${rec_dir}/export.mp4)
+    set_tests_properties(recording.clean PROPERTIES LABELS "app;xvfb" FIXTURES_SETUP recclean)
+    add_test(NAME recording.record
+             COMMAND $<TARGET_FILE:telar-cli> run flag --duration 1 --fps 10
+                     --record ${rec_dir}/flag.telarrec)
+    set_tests_properties(recording.record PROPERTIES LABELS "app;xvfb" FIXTURES_SETUP flagrec
+                         FIXTURES_REQUIRED recclean)
+    foreach(t 0.1 0.8)
+        add_test(NAME recording.play.grab.${t}
+                 COMMAND ${XVFB} $<TARGET_FILE:telar> --play ${rec_dir}/flag.telarrec --at ${t}
+                         --grab ${rec_dir}/flag-${t}.png --size 640x400)
+        set_tests_properties(recording.play.grab.${t} PROPERTIES LABELS "app;xvfb" TIMEOUT 180
+            FIXTURES_REQUIRED flagrec FIXTURES_SETUP flaggrab.${t}
+            ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endforeach()
+    add_test(NAME recording.play.capture
+             COMMAND $<TARGET_FILE:telar_capture_check> --scene flag ${rec_dir}/flag-0.1.png
+                     ${rec_dir}/flag-0.8.png)
+    set_tests_properties(recording.play.capture PROPERTIES LABELS "app;xvfb"
+        FIXTURES_REQUIRED "flaggrab.0.1;flaggrab.0.8" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    foreach(fmt png mp4)
+        set(out ${rec_dir}/export-${fmt})
+        if(fmt STREQUAL mp4)
+            set(out ${rec_dir}/export.mp4)
+        endif()
+        add_test(NAME recording.export.${fmt}
+                 COMMAND ${CMAKE_COMMAND} -E env --unset=QT_QPA_PLATFORM
+                         ${XVFB} $<TARGET_FILE:telar-cli> export ${rec_dir}/flag.telarrec
+                         --format ${fmt} -o ${out} --size 320x200)
+        set_tests_properties(recording.export.${fmt} PROPERTIES LABELS "app;xvfb" TIMEOUT 300
+            FIXTURES_REQUIRED flagrec ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endforeach()
+    set_tests_properties(recording.export.png PROPERTIES FIXTURES_SETUP pngexport)
+    add_test(NAME recording.export.png.files
+             COMMAND ${CMAKE_COMMAND} -DDIR=${rec_dir}/export-png -DCOUNT=11
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/CountFiles.cmake)
+    set_tests_properties(recording.export.png.files PROPERTIES LABELS "app;xvfb"
+                         FIXTURES_REQUIRED pngexport)
 endif()
 
 # Bad command lines exit 2 with a one-line message.

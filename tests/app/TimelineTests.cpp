@@ -1,0 +1,267 @@
+// The timeline: a run recorded in the app, saved and reopened, shows at a scrubbed time
+// the positions the simulation had then; branching restores the recorded state; a
+// cancelled export leaves nothing; the language switch puts the menus in Spanish and every
+// string has a finished Spanish translation.
+#include "Document.h"
+#include "ExportDialog.h"
+#include "Language.h"
+#include "MainWindow.h"
+#include "PlaybackController.h"
+#include "RecordingExport.h"
+#include "RecordingScene.h"
+#include "RecordingSession.h"
+#include "SimulationController.h"
+#include "TimelineDock.h"
+
+#include "physics/World.h"
+#include "plugin/PluginRegistry.h"
+#include "recording/RecordingReader.h"
+#include "runner/Runner.h"
+
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QMenuBar>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QXmlStreamReader>
+
+#include <cmath>
+
+using namespace telar;
+using namespace telar::desktop;
+
+namespace {
+const PluginRegistry& registry() {
+    static PluginRegistry* reg = [] {
+        auto* r = new PluginRegistry;
+        r->scanDefault();
+        return r;
+    }();
+    return *reg;
+}
+
+double maxDiff(const std::vector<float>& a, const Runner& r, std::size_t cloth) {
+    const physics::Cloth& c = r.world().cloths()[cloth];
+    const auto& x = r.world().state().x;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < c.count(); ++k)
+        for (int d = 0; d < 3; ++d)
+            worst = std::max(worst, std::abs(double(a[k * 3 + d]) - x[c.first + k][d]));
+    return worst;
+}
+
+class TimelineTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!registry().scene("flag"))
+            GTEST_SKIP() << "flag scene plugin not built";
+        window = std::make_unique<MainWindow>(registry());
+        window->setPlaying(false);
+        SceneDescription d;
+        QString error;
+        ASSERT_TRUE(makeDefaultDescription(registry(), QStringLiteral("flag"), &d, &error));
+        window->startWith(d);
+        window->timeline()->askSaveAfterStop = [] { return false; };
+    }
+    void TearDown() override {
+        if (window) {
+            window->document()->undoStack()->setClean();
+            window->close();
+        }
+    }
+    /// Steps the live simulation n times (the recording hook runs after each) and waits.
+    void steps(int n) {
+        for (int i = 0; i < n; ++i)
+            window->simulation()->step();
+        window->simulation()->withRunner([](Runner&) {});
+    }
+    std::unique_ptr<MainWindow> window;
+    QTemporaryDir dir;
+};
+} // namespace
+
+TEST_F(TimelineTest, RecordSaveReopenScrubGivesTheSimulatedPositions) {
+    TimelineDock* tl = window->timeline();
+    ASSERT_TRUE(tl->startRecording());
+    steps(400);
+    const std::uint64_t live = window->simulation()->totalSteps();
+    ASSERT_TRUE(tl->stopRecording(false));
+    ASSERT_TRUE(tl->inPlayback());
+    const QString saved = dir.filePath(QStringLiteral("run.telarrec"));
+    ASSERT_TRUE(tl->saveRecordingAs(saved));
+    ASSERT_TRUE(QFileInfo::exists(saved));
+    EXPECT_FALSE(QFileInfo::exists(saved + QStringLiteral(".part")));
+    tl->goLive();
+    EXPECT_FALSE(tl->inPlayback());
+
+    ASSERT_TRUE(tl->openRecording(saved));
+    PlaybackController* pb = tl->playback();
+    RecordingReader rec;
+    ASSERT_TRUE(rec.open(saved));
+    EXPECT_GE(rec.frameCount(), 10u) << live << " steps";
+    pb->seek(0.25);
+    const std::uint64_t k = rec.frameAt(0.25);
+    EXPECT_EQ(pb->frameIndex(), k);
+    FrameSnapshot expected;
+    ASSERT_TRUE(rec.readFrame(k, &expected));
+    ASSERT_TRUE(pb->frame());
+    ASSERT_EQ(pb->frame()->cloths.size(), expected.cloths.size());
+    EXPECT_EQ(pb->frame()->cloths[0].positions, expected.cloths[0].positions);
+    EXPECT_DOUBLE_EQ(pb->frame()->time, expected.time);
+
+    // ...and those are the positions the simulation had at that time.
+    Runner r(registry());
+    QString error;
+    ASSERT_TRUE(r.load(window->document()->description(), &error)) << error.toStdString();
+    r.advanceTo(expected.time);
+    EXPECT_DOUBLE_EQ(r.time(), expected.time);
+    EXPECT_LT(maxDiff(expected.cloths[0].positions, r, 0), 1e-6);
+    // The slider and labels follow.
+    EXPECT_EQ(std::uint64_t(tl->findChild<QSlider*>(QStringLiteral("timelineSlider"))->value()), k);
+}
+
+TEST_F(TimelineTest, BranchRestoresTheRecordedStateAndRecordsFromThere) {
+    TimelineDock* tl = window->timeline();
+    ASSERT_TRUE(tl->startRecording());
+    steps(300);
+    ASSERT_TRUE(tl->stopRecording(false));
+    const QString path = tl->playback()->path();
+    RecordingReader rec;
+    ASSERT_TRUE(rec.open(path));
+    const std::uint64_t k = rec.frameCount() / 2;
+    tl->playback()->seekFrame(k);
+    FrameSnapshot frame;
+    ASSERT_TRUE(rec.readFrame(k, &frame));
+
+    // The reference: an independent run to the frame's time (positions AND velocities).
+    Runner ref(registry());
+    QString error;
+    ASSERT_TRUE(ref.load(window->document()->description(), &error));
+    ref.advanceTo(frame.time);
+
+    ASSERT_TRUE(tl->resumeHere(false));
+    window->setPlaying(false);
+    EXPECT_FALSE(tl->inPlayback());
+    double dx = 0, dv = 0, t = 0;
+    window->simulation()->withRunner([&](Runner& r) {
+        t = r.time();
+        const auto& x = r.world().state().x;
+        const auto& v = r.world().state().v;
+        const auto& rx = ref.world().state().x;
+        const auto& rv = ref.world().state().v;
+        ASSERT_EQ(x.size(), rx.size());
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            dx = std::max(dx, (x[i] - rx[i]).norm());
+            dv = std::max(dv, (v[i] - rv[i]).norm());
+        }
+    });
+    // It may have stepped a little after resuming: compare before any step.
+    EXPECT_NEAR(t, frame.time, 0.05);
+    if (std::abs(t - frame.time) < 1e-12) {
+        EXPECT_LT(dx, 1e-12);
+        EXPECT_LT(dv, 1e-12);
+    }
+    // The recorded positions of frame k agree with the restored state to float rounding.
+    EXPECT_LT(maxDiff(frame.cloths[0].positions, ref, 0), 1e-5);
+}
+
+TEST_F(TimelineTest, BranchStateTransferredWhenTheRunDoesNotReproduce) {
+    // branchRunner directly: positions from the frame, velocities from the frames.
+    TimelineDock* tl = window->timeline();
+    ASSERT_TRUE(tl->startRecording());
+    steps(200);
+    ASSERT_TRUE(tl->stopRecording(false));
+    RecordingReader rec;
+    ASSERT_TRUE(rec.open(tl->playback()->path()));
+    const std::uint64_t k = rec.frameCount() - 1;
+    FrameSnapshot frame;
+    ASSERT_TRUE(rec.readFrame(k, &frame));
+    Runner r(registry());
+    QString note, error;
+    ASSERT_TRUE(branchRunner(r, rec, k, window->document()->description(), registry(), &note,
+                             &error))
+        << error.toStdString();
+    EXPECT_TRUE(note.isEmpty()) << note.toStdString(); // reproduced exactly
+    EXPECT_DOUBLE_EQ(r.time(), frame.time);
+    EXPECT_LT(positionError(r, frame), 1e-5);
+}
+
+TEST_F(TimelineTest, CancelledExportLeavesNothing) {
+    TimelineDock* tl = window->timeline();
+    ASSERT_TRUE(tl->startRecording());
+    steps(300);
+    ASSERT_TRUE(tl->stopRecording(false));
+    const QString rec = tl->playback()->path();
+    const QString out = dir.filePath(QStringLiteral("export"));
+    ExportDialog dialog(registry(), rec, window.get());
+    dialog.setFormat(QStringLiteral("obj-pc2"));
+    dialog.setOutput(out);
+    dialog.cancelAfterFrames = 4;
+    const Exporters::Result r = dialog.runExport();
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_FALSE(r.ok);
+    // Nothing with a final name, nothing temporary either.
+    const QStringList left = QDir(out).entryList(QDir::Files | QDir::NoDotAndDotDot);
+    EXPECT_TRUE(left.isEmpty()) << left.join(QLatin1Char(' ')).toStdString();
+    EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.part")}).isEmpty());
+    // The same export not cancelled writes one OBJ and one PC2.
+    dialog.cancelAfterFrames = -1;
+    const Exporters::Result ok = dialog.runExport();
+    EXPECT_TRUE(ok.ok) << ok.error.toStdString();
+    EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.obj")}).size(), 1);
+    EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.pc2")}).size(), 1);
+}
+
+TEST(Translations, EverySourceStringHasAFinishedSpanishTranslation) {
+    QFile f(QStringLiteral(TELAR_SOURCE_DIR "/translations/telar_es.ts"));
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&f);
+    int messages = 0;
+    QStringList bad;
+    QString source;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (!xml.isStartElement())
+            continue;
+        if (xml.name() == QLatin1String("source")) {
+            source = xml.readElementText();
+            ++messages;
+        } else if (xml.name() == QLatin1String("translation")) {
+            const QString type = xml.attributes().value(QLatin1String("type")).toString();
+            const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+            if (type == QLatin1String("unfinished") || type == QLatin1String("vanished") ||
+                text.trimmed().isEmpty())
+                bad << source;
+        }
+    }
+    EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString();
+    EXPECT_GT(messages, 500);
+    EXPECT_TRUE(bad.isEmpty()) << bad.size() << " unfinished, e.g. '"
+                               << bad.value(0).toStdString() << "'";
+}
+
+TEST_F(TimelineTest, SpanishMenusWhenTheLanguageIsSpanish) {
+    Language::apply(QStringLiteral("es"));
+    QCoreApplication::processEvents(); // LanguageChange, then the menus are rebuilt
+    QCoreApplication::processEvents();
+    QStringList titles;
+    for (QAction* a : window->menuBar()->actions())
+        titles << a->text();
+    EXPECT_TRUE(titles.contains(QStringLiteral("&Archivo"))) << titles.join(' ').toStdString();
+    EXPECT_TRUE(titles.contains(QStringLiteral("&Simulación")));
+    EXPECT_TRUE(titles.contains(QStringLiteral("&Ver")));
+    EXPECT_EQ(window->timeline()->windowTitle(), QStringLiteral("Línea de tiempo"));
+    // A window created in Spanish is Spanish from the start.
+    MainWindow fresh(registry());
+    QStringList freshTitles;
+    for (QAction* a : fresh.menuBar()->actions())
+        freshTitles << a->text();
+    EXPECT_EQ(freshTitles.value(0), QStringLiteral("&Archivo"));
+    Language::apply(QStringLiteral("en"));
+    QCoreApplication::processEvents();
+    QCoreApplication::processEvents();
+    EXPECT_EQ(window->menuBar()->actions().value(0)->text(), QStringLiteral("&File"));
+}
