@@ -29,4 +29,8 @@ find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
 if(TELAR_TS_FILES)
     qt_add_translations(telar_desktop TS_FILES ${TELAR_TS_FILES} RESOURCE_PREFIX /i18n
                         LUPDATE_TARGET telar_lupdate LRELEASE_TARGET telar_lrelease)
+    # The sources too: Language.cpp looks strings up by source text when the context
+    # lupdate guessed differs from the one used at run time.
+    qt_add_resources(telar_desktop telar_ts_sources PREFIX /i18n-sources
+                     BASE ${PROJECT_SOURCE_DIR}/translations FILES ${TELAR_TS_FILES})
 endif()

@@ -18,6 +18,8 @@
 #include <QPushButton>
 #include <QSpinBox>
 
+#include <algorithm>
+
 namespace telar::desktop {
 
 ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& recording,

@@ -19,6 +19,8 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include <algorithm>
+
 namespace telar::desktop {
 
 bool showsRecording(const TimelineDock* timeline) {

@@ -6,6 +6,9 @@
 
 #include <QTimer>
 
+#include <algorithm>
+#include <cmath>
+
 namespace telar::desktop {
 
 PlaybackController::PlaybackController(const PluginRegistry& registry, QObject* parent)
@@ -78,7 +81,6 @@ void PlaybackController::seekFrame(std::uint64_t k) {
     if (!isOpen())
         return;
     k = std::min(k, frameCount() - 1);
-    FrameSnapshot f;
     if (k == index_ && frame_) {
         time_ = frame_->time;
         Q_EMIT frameChanged();

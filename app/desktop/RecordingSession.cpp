@@ -89,9 +89,13 @@ bool RecordingSession::stop(QString* error) {
 void RecordingSession::abort() {
     if (!recording_)
         return;
-    sim_->setStepHook({});
     RunRecorder* rec = recorder_.get();
-    sim_->withRunner([&](Runner&) { rec->abort(); });
+    if (sim_) {
+        sim_->setStepHook({});
+        sim_->withRunner([&](Runner&) { rec->abort(); });
+    } else {
+        rec->abort(); // the simulation thread has ended
+    }
     recorder_.reset();
     recording_ = false;
     Q_EMIT recordingChanged(false);

@@ -1,5 +1,6 @@
 #pragma once
 #include <QObject>
+#include <QPointer>
 #include <QString>
 
 #include <atomic>
@@ -43,7 +44,7 @@ Q_SIGNALS:
     void recordingChanged(bool recording);
 
 private:
-    SimulationController* sim_;
+    QPointer<SimulationController> sim_; ///< may go first when the window closes
     const PluginRegistry& registry_;
     std::unique_ptr<QTemporaryDir> dir_;
     std::unique_ptr<RunRecorder> recorder_; ///< touched on the simulation thread only
