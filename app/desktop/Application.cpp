@@ -27,7 +27,9 @@
 namespace telar::desktop {
 
 namespace {
-void say(const QString& s) { std::fprintf(stderr, "telar: %s\n", qPrintable(s)); }
+void say(const QString& s) {
+    std::fprintf(stderr, "telar: %s\n", qPrintable(s));
+}
 
 /// The description the command line asks for, with every --set applied (validated by a
 /// Runner, exactly as telar-cli does). Errors are one line; nullopt means exit 2.

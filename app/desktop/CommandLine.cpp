@@ -8,7 +8,9 @@
 namespace telar::desktop {
 
 namespace {
-QString tr(const char* s) { return QCoreApplication::translate("CommandLine", s); }
+QString tr(const char* s) {
+    return QCoreApplication::translate("CommandLine", s);
+}
 } // namespace
 
 QString CommandLine::usage() {
@@ -45,7 +47,8 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
         *value = args[++i];
         return std::nullopt;
     };
-    auto number = [](const QString& name, const QString& text, double* v) -> std::optional<QString> {
+    auto number = [](const QString& name, const QString& text,
+                     double* v) -> std::optional<QString> {
         bool ok = false;
         *v = text.toDouble(&ok);
         if (!ok || !std::isfinite(*v) || *v < 0.0)
