@@ -4,8 +4,8 @@
 #include "Document.h"
 #include "GrabSession.h"
 #include "Language.h"
-#include "RecordingTools.h"
 #include "MainWindow.h"
+#include "RecordingTools.h"
 #include "SimulationController.h"
 #include "Viewport.h"
 

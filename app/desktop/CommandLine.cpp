@@ -14,23 +14,24 @@ QString tr(const char* s) {
 } // namespace
 
 QString CommandLine::usage() {
-    return tr("usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]\n"
-              "             [--set KEY=VALUE]... [--paused] [--measure SECONDS]\n"
-              "  FILE              a .telar scene file to open\n"
-              "  --scene ID        start a new scene of this type (default: flag)\n"
-              "  --grab PNG        simulate, save a capture of the viewport to PNG and quit\n"
-              "  --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)\n"
-              "  --size WxH        viewport size of the capture / window size, e.g. 1280x720\n"
-              "  --set KEY=VALUE   set a parameter first, e.g. --set scene.gridWidth=64\n"
-              "  --paused          do not start playing\n"
-              "  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit\n"
-              "  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)\n"
-              "  --play REC        show a recording (.telarrec); with --grab, capture it\n"
-              "  --at SECONDS      with --play: the recording's time to show (default: start)\n"
-              "  --export REC --format png|mp4|obj-pc2 -o OUT\n"
-              "                    export a recording (png: a new folder of frames) and quit\n"
-              "exit codes: 0 done, 1 could not render or write, 2 bad input,\n"
-              "            3 the simulation became unhealthy\n");
+    return tr(
+        "usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]\n"
+        "             [--set KEY=VALUE]... [--paused] [--measure SECONDS]\n"
+        "  FILE              a .telar scene file to open\n"
+        "  --scene ID        start a new scene of this type (default: flag)\n"
+        "  --grab PNG        simulate, save a capture of the viewport to PNG and quit\n"
+        "  --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)\n"
+        "  --size WxH        viewport size of the capture / window size, e.g. 1280x720\n"
+        "  --set KEY=VALUE   set a parameter first, e.g. --set scene.gridWidth=64\n"
+        "  --paused          do not start playing\n"
+        "  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit\n"
+        "  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)\n"
+        "  --play REC        show a recording (.telarrec); with --grab, capture it\n"
+        "  --at SECONDS      with --play: the recording's time to show (default: start)\n"
+        "  --export REC --format png|mp4|obj-pc2 -o OUT\n"
+        "                    export a recording (png: a new folder of frames) and quit\n"
+        "exit codes: 0 done, 1 could not render or write, 2 bad input,\n"
+        "            3 the simulation became unhealthy\n");
 }
 
 std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* out) {

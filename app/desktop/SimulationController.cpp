@@ -97,8 +97,14 @@ void SimulationController::setStepHook(std::function<void(const Runner&)> hook) 
         worker_, [&] { worker_->setStepHook(std::move(hook)); }, Qt::BlockingQueuedConnection);
 }
 
-FramePtr SimulationController::latestFrame() const { return worker_->latestFrame(); }
-double SimulationController::stepsPerSecond() const { return worker_->stepsPerSecond(); }
-std::uint64_t SimulationController::totalSteps() const { return worker_->totalSteps(); }
+FramePtr SimulationController::latestFrame() const {
+    return worker_->latestFrame();
+}
+double SimulationController::stepsPerSecond() const {
+    return worker_->stepsPerSecond();
+}
+std::uint64_t SimulationController::totalSteps() const {
+    return worker_->totalSteps();
+}
 
 } // namespace telar::desktop

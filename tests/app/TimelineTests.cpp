@@ -23,7 +23,9 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QMenuBar>
+#include <QSlider>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QXmlStreamReader>
@@ -181,8 +183,8 @@ TEST_F(TimelineTest, BranchStateTransferredWhenTheRunDoesNotReproduce) {
     ASSERT_TRUE(rec.readFrame(k, &frame));
     Runner r(registry());
     QString note, error;
-    ASSERT_TRUE(branchRunner(r, rec, k, window->document()->description(), registry(), &note,
-                             &error))
+    ASSERT_TRUE(
+        branchRunner(r, rec, k, window->document()->description(), registry(), &note, &error))
         << error.toStdString();
     EXPECT_TRUE(note.isEmpty()) << note.toStdString(); // reproduced exactly
     EXPECT_DOUBLE_EQ(r.time(), frame.time);
@@ -239,8 +241,8 @@ TEST(Translations, EverySourceStringHasAFinishedSpanishTranslation) {
     }
     EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString();
     EXPECT_GT(messages, 500);
-    EXPECT_TRUE(bad.isEmpty()) << bad.size() << " unfinished, e.g. '"
-                               << bad.value(0).toStdString() << "'";
+    EXPECT_TRUE(bad.isEmpty()) << bad.size() << " unfinished, e.g. '" << bad.value(0).toStdString()
+                               << "'";
 }
 
 TEST_F(TimelineTest, SpanishMenusWhenTheLanguageIsSpanish) {
