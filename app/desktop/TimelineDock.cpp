@@ -305,7 +305,7 @@ bool TimelineDock::saveRecordingAs(const QString& givenPath) {
     return true;
 }
 
-bool TimelineDock::resumeHere(bool record) {
+bool TimelineDock::resumeHere(bool record, bool play) {
     if (!inPlayback())
         return false;
     playback_->setPlaying(false);
@@ -333,7 +333,7 @@ bool TimelineDock::resumeHere(bool record) {
                        : note);
     if (record)
         startRecording();
-    window_->setPlaying(true);
+    window_->setPlaying(play);
     return true;
 }
 

@@ -37,8 +37,8 @@ public:
     bool openRecording(const QString& path);
     bool saveRecordingAs(const QString& path = QString());
     /// Branch: resume the simulation from the frame shown, with the document's parameters;
-    /// a new recording starts from there when `record`.
-    bool resumeHere(bool record = true);
+    /// a new recording starts from there when `record`; it plays at once when `play`.
+    bool resumeHere(bool record = true, bool play = true);
     /// Back to the live simulation (closes the playback).
     void goLive();
 

@@ -144,8 +144,7 @@ TEST_F(TimelineTest, BranchRestoresTheRecordedStateAndRecordsFromThere) {
     ASSERT_TRUE(ref.load(window->document()->description(), &error));
     ref.advanceTo(frame.time);
 
-    ASSERT_TRUE(tl->resumeHere(false));
-    window->setPlaying(false);
+    ASSERT_TRUE(tl->resumeHere(false, false));
     EXPECT_FALSE(tl->inPlayback());
     double dx = 0, dv = 0, t = 0;
     window->simulation()->withRunner([&](Runner& r) {
@@ -160,12 +159,9 @@ TEST_F(TimelineTest, BranchRestoresTheRecordedStateAndRecordsFromThere) {
             dv = std::max(dv, (v[i] - rv[i]).norm());
         }
     });
-    // It may have stepped a little after resuming: compare before any step.
-    EXPECT_NEAR(t, frame.time, 0.05);
-    if (std::abs(t - frame.time) < 1e-12) {
-        EXPECT_LT(dx, 1e-12);
-        EXPECT_LT(dv, 1e-12);
-    }
+    EXPECT_DOUBLE_EQ(t, frame.time);
+    EXPECT_LT(dx, 1e-12);
+    EXPECT_LT(dv, 1e-12);
     // The recorded positions of frame k agree with the restored state to float rounding.
     EXPECT_LT(maxDiff(frame.cloths[0].positions, ref, 0), 1e-5);
 }
