@@ -36,68 +36,68 @@
 <context>
     <name>Exporters</name>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="46" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="48" />
         <source>the recording has no scene to show</source>
         <translation>la grabación no tiene escena que mostrar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="63" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="65" />
         <source>no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</source>
         <translation>no se ha dibujado ningún fotograma (Qt 3D necesita una pantalla con OpenGL, p. ej. xvfb-run)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="68" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="70" />
         <source>cannot write '%1'</source>
         <translation>no se puede escribir «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="106" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="111" />
         <source>folder '%1' does not exist</source>
         <translation>la carpeta «%1» no existe</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="111" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="116" />
         <source>'%1' is a file, not a folder</source>
         <translation>«%1» es un archivo, no una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="113" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="118" />
         <source>folder '%1' is not empty</source>
         <translation>la carpeta «%1» no está vacía</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="117" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="122" />
         <source>cannot create '%1'</source>
         <translation>no se puede crear «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="127" />
-        <location filename="../app/desktop/RecordingExport.cpp" line="179" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="132" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="183" />
         <source>cannot rename '%1' to '%2'</source>
         <translation>no se puede renombrar «%1» a «%2»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="137" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="142" />
         <source>ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</source>
         <translation>ffmpeg no está instalado: la exportación a MP4 lo necesita (exporte una secuencia PNG)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="140" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="145" />
         <source>'%1' is a folder, not a file</source>
         <translation>«%1» es una carpeta, no un archivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="143" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="148" />
         <source>cannot create a temporary folder: %1</source>
         <translation>no se puede crear una carpeta temporal: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="161" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="165" />
         <source>cannot start ffmpeg (%1)</source>
         <translation>no se puede iniciar ffmpeg (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="172" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="177" />
         <source>ffmpeg failed: %1</source>
         <translation>ffmpeg ha fallado: %1</translation>
     </message>
@@ -105,12 +105,12 @@
 <context>
     <name>Language</name>
     <message>
-        <location filename="../app/desktop/Language.cpp" line="54" />
+        <location filename="../app/desktop/Language.cpp" line="118" />
         <source>&amp;Language</source>
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Language.cpp" line="61" />
+        <location filename="../app/desktop/Language.cpp" line="125" />
         <source>&amp;System</source>
         <translation>&amp;Sistema</translation>
     </message>
@@ -227,7 +227,7 @@
 <context>
     <name>TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="36" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="37" />
         <source>Telar recordings (*.telarrec);;All files (*)</source>
         <translation>Grabaciones de Telar (*.telarrec);;Todos los archivos (*)</translation>
     </message>
@@ -2429,89 +2429,89 @@
 <context>
     <name>telar::cli</name>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="124" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="125" />
         <source>recording: %1 (%2 bytes, format %3.%4, written by Telar %5)
 </source>
         <translation>grabación: %1 (%2 bytes, formato %3.%4, escrita por Telar %5)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="129" />
-        <location filename="../app/cli/RecordingCommands.cpp" line="141" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="130" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="142" />
         <source>?</source>
         <translation>?</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="135" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="136" />
         <source>integrator %1, %2 substeps, seed %3, %4 forces; </source>
         <translation>integrador %1, %2 subpasos, semilla %3, %4 fuerzas; </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="140" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="141" />
         <source>scene: %1 (%2description: %3 bytes)
 </source>
         <translation>escena: %1 (%2descripción: %3 bytes)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="143" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="144" />
         <source>frames: %1 at %2 fps, %3 s (t = %4 to %5 s), %6 bytes each; dt %7 s
 </source>
         <translation>fotogramas: %1 a %2 fps, %3 s (t = %4 a %5 s), %6 bytes cada uno; dt %7 s
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="149" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="150" />
         <source>cloths: %1
 </source>
         <translation>telas: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="153" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="154" />
         <source>, texture %1</source>
         <translation>, textura %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="155" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="156" />
         <source>  %1: %2x%3 grid, %4 vertices, %5 triangles%6
 </source>
         <translation>  %1: malla de %2x%3, %4 vértices, %5 triángulos%6
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="166" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="167" />
         <source>bodies: %1%2
 </source>
         <translation>cuerpos: %1%2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="169" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="170" />
         <source>actions: %1
 </source>
         <translation>acciones: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="172" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="173" />
         <source> (off)</source>
         <translation> (desactivada)</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="173" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="174" />
         <source>damage: %1
 </source>
         <translation>daños: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="174" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="175" />
         <source>none</source>
         <translation>ninguno</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="178" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="179" />
         <source>warning: %1
 </source>
         <translation>aviso: %1
@@ -2630,37 +2630,37 @@
 <context>
     <name>telar::desktop</name>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="58" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="60" />
         <source>Scene plugin '%1' is not installed: showing the look stored in the recording</source>
         <translation>El plugin de escena «%1» no está instalado: se muestra el aspecto guardado en la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="68" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="70" />
         <source>The scene '%1' could not be rebuilt (%2): showing the look stored in the recording</source>
         <translation>No se ha podido reconstruir la escena «%1» (%2): se muestra el aspecto guardado en la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="77" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="78" />
         <source>The installed '%1' plugin builds a different mesh: showing the look stored in the recording</source>
         <translation>El plugin «%1» instalado construye otra malla: se muestra el aspecto guardado en la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="147" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="148" />
         <source>cannot resume: the scene now has %1 cloth(s), the recording %2</source>
         <translation>no se puede continuar: la escena tiene ahora %1 tela(s), la grabación %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="164" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="165" />
         <source>cannot resume: cloth %1 now has %2 particles, the recording %3 (a mesh-size parameter changed)</source>
         <translation>no se puede continuar: la tela %1 tiene ahora %2 partículas, la grabación %3 (ha cambiado un parámetro del tamaño de la malla)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="193" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="194" />
         <source>Resumed with a rebuilt scene: state copied from the frame</source>
         <translation>Continuado con la escena reconstruida: estado copiado del fotograma</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="194" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="195" />
         <source>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</source>
         <translation>La grabación no se puede volver a simular hasta este fotograma (tuvo cambios en vivo): velocidades estimadas a partir de los fotogramas</translation>
     </message>
@@ -2672,8 +2672,8 @@
     <message>
         <location filename="../app/desktop/SimulationSchema.cpp" line="32" />
         <location filename="../app/desktop/SimulationSchema.cpp" line="36" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="40" />
         <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="44" />
         <source>Solver</source>
         <translation>Resolutor</translation>
     </message>
@@ -2688,32 +2688,32 @@
         <translation>Paso de tiempo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="36" />
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="38" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
         <source>Simulated time per step; scene logic runs once per step</source>
         <translation>Tiempo simulado por paso; la lógica de la escena se ejecuta una vez por paso</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="40" />
         <source>Substeps</source>
         <translation>Subpasos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="41" />
         <source>Physics steps per time step (h = dt / substeps)</source>
         <translation>Pasos de física por paso de tiempo (h = dt / subpasos)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="44" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
         <source>Random seed</source>
         <translation>Semilla aleatoria</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="45" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
         <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
         <translation>Inicializa las partes aleatorias de las fuerzas (rachas); la misma semilla da la misma simulación</translation>
     </message>
@@ -2721,7 +2721,7 @@
 <context>
     <name>telar::desktop::CommandLine</name>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="15" />
+        <location filename="../app/desktop/CommandLine.cpp" line="17" />
         <source>usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
              [--set KEY=VALUE]... [--paused] [--measure SECONDS]
   FILE              a .telar scene file to open
@@ -2760,98 +2760,98 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
 </translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="44" />
+        <location filename="../app/desktop/CommandLine.cpp" line="47" />
         <source>%1 needs a value</source>
         <translation>%1 necesita un valor</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="52" />
+        <location filename="../app/desktop/CommandLine.cpp" line="56" />
         <source>%1: '%2' is not a number of seconds &gt;= 0</source>
         <translation>%1: «%2» no es un número de segundos &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="71" />
+        <location filename="../app/desktop/CommandLine.cpp" line="75" />
         <source>--scene: empty scene id</source>
         <translation>--scene: id de escena vacío</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="77" />
+        <location filename="../app/desktop/CommandLine.cpp" line="81" />
         <source>--grab: empty file name</source>
         <translation>--grab: nombre de archivo vacío</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="89" />
-        <location filename="../app/desktop/CommandLine.cpp" line="108" />
+        <location filename="../app/desktop/CommandLine.cpp" line="93" />
+        <location filename="../app/desktop/CommandLine.cpp" line="112" />
         <source>%1: empty file name</source>
         <translation>%1: nombre de archivo vacío</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="102" />
+        <location filename="../app/desktop/CommandLine.cpp" line="106" />
         <source>--format: '%1' is not png, mp4 or obj-pc2</source>
         <translation>--format: «%1» no es png, mp4 ni obj-pc2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="116" />
+        <location filename="../app/desktop/CommandLine.cpp" line="120" />
         <source>--measure: needs a duration &gt; 0</source>
         <translation>--measure: necesita una duración &gt; 0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="125" />
+        <location filename="../app/desktop/CommandLine.cpp" line="129" />
         <source>--size: '%1' is not WxH with 16..8192 pixels each (e.g. 1280x720)</source>
         <translation>--size: «%1» no es AxA con 16..8192 píxeles cada uno (p. ej. 1280x720)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="132" />
+        <location filename="../app/desktop/CommandLine.cpp" line="136" />
         <source>--set: '%1' is not KEY=VALUE</source>
         <translation>--set: «%1» no es CLAVE=VALOR</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="135" />
+        <location filename="../app/desktop/CommandLine.cpp" line="139" />
         <source>unknown option '%1'</source>
         <translation>opción desconocida «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="138" />
+        <location filename="../app/desktop/CommandLine.cpp" line="142" />
         <source>more than one file given ('%1' and '%2')</source>
         <translation>se ha dado más de un archivo («%1» y «%2»)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="143" />
+        <location filename="../app/desktop/CommandLine.cpp" line="147" />
         <source>give either a FILE or --scene, not both</source>
         <translation>indique un ARCHIVO o --scene, no ambos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="145" />
+        <location filename="../app/desktop/CommandLine.cpp" line="149" />
         <source>--at only makes sense with --play</source>
         <translation>--at solo tiene sentido con --play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="147" />
+        <location filename="../app/desktop/CommandLine.cpp" line="151" />
         <source>--export needs --format png|mp4|obj-pc2 and -o OUT</source>
         <translation>--export necesita --format png|mp4|obj-pc2 y -o SALIDA</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="149" />
+        <location filename="../app/desktop/CommandLine.cpp" line="153" />
         <source>--format and -o only make sense with --export</source>
         <translation>--format y -o solo tienen sentido con --export</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="151" />
+        <location filename="../app/desktop/CommandLine.cpp" line="155" />
         <source>give either --play REC or a scene, not both</source>
         <translation>indique --play GRAB o una escena, no ambos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="153" />
+        <location filename="../app/desktop/CommandLine.cpp" line="157" />
         <source>--after only makes sense with --grab</source>
         <translation>--after solo tiene sentido con --grab</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="155" />
+        <location filename="../app/desktop/CommandLine.cpp" line="159" />
         <source>--hide-cloths only makes sense with --grab</source>
         <translation>--hide-cloths solo tiene sentido con --grab</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="157" />
+        <location filename="../app/desktop/CommandLine.cpp" line="161" />
         <source>--grab and --measure cannot be combined</source>
         <translation>--grab y --measure no se pueden combinar</translation>
     </message>
@@ -2859,29 +2859,35 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
 <context>
     <name>telar::desktop::DiagnosticsDock</name>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="80" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="87" />
         <source>Diagnostics</source>
         <translation>Diagnóstico</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="81" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="88" />
         <source>Kinetic energy (J)</source>
         <translation>Energía cinética (J)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="82" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="89" />
         <source>Largest strain</source>
         <translation>Mayor deformación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="83" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="90" />
+        <source>Steps per second (not recorded)</source>
+        <translation>Pasos por segundo (no se graban)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="91" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="101" />
         <source>Steps per second</source>
         <translation>Pasos por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="85" />
-        <source>simulated time (s)</source>
-        <translation>tiempo simulado (s)</translation>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="92" />
+        <source>Plotted against simulated time (s)</source>
+        <translation>Representado frente al tiempo simulado (s)</translation>
     </message>
 </context>
 <context>
@@ -2936,98 +2942,98 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
 <context>
     <name>telar::desktop::ExportDialog</name>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="27" />
-        <location filename="../app/desktop/ExportDialog.cpp" line="106" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="29" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="110" />
         <source>Export Recording</source>
         <translation>Exportar grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="31" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="33" />
         <source>OBJ + PC2 point cache (Blender, Maya, 3ds Max)</source>
         <translation>OBJ + caché de puntos PC2 (Blender, Maya, 3ds Max)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="33" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="35" />
         <source>PNG image sequence</source>
         <translation>Secuencia de imágenes PNG</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="34" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="36" />
         <source>MP4 video (ffmpeg)</source>
         <translation>Vídeo MP4 (ffmpeg)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="35" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="37" />
         <source>Format:</source>
         <translation>Formato:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="39" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="41" />
         <source>Browse…</source>
         <translation>Examinar…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="42" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="44" />
         <source>Output:</source>
         <translation>Salida:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="52" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="54" />
         <source>Image size:</source>
         <translation>Tamaño de imagen:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="57" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="59" />
         <source>Export</source>
         <translation>Exportar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="67" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="68" />
         <source>Export Video</source>
         <translation>Exportar vídeo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="68" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="70" />
         <source>MP4 video (*.mp4)</source>
         <translation>Vídeo MP4 (*.mp4)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="69" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="71" />
         <source>Export to Folder</source>
         <translation>Exportar a una carpeta</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="90" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="94" />
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>Un OBJ (la malla en el fotograma 0) y un PC2 (todos los fotogramas) por tela, en la carpeta de salida.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="93" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="97" />
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>Un PNG por fotograma en una carpeta nueva (creada al final).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="95" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="99" />
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg no está instalado: la exportación a MP4 no está disponible. Exporte una secuencia PNG.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="98" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="102" />
         <source>H.264 video at the recording's frame rate, encoded by ffmpeg.</source>
         <translation>Vídeo H.264 a la frecuencia de fotogramas de la grabación, codificado con ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="119" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="123" />
         <source>choose where to export to</source>
         <translation>elija dónde exportar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="122" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="126" />
         <source>Exporting %1…</source>
         <translation>Exportando %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="123" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="127" />
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
@@ -3078,27 +3084,27 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
         <translation>Sube la fuerza seleccionada (las fuerzas se suman; el orden solo importa para la vista y los archivos)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="52" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="53" />
         <source>Move the selected force down</source>
         <translation>Baja la fuerza seleccionada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="63" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="64" />
         <source>Forces acting on the scene; untick one to switch it off</source>
         <translation>Fuerzas que actúan sobre la escena; desmarque una para desactivarla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="119" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="122" />
         <source>%1 (not loaded)</source>
         <translation>%1 (no cargado)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="122" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="125" />
         <source>The plugin of this force is not loaded</source>
         <translation>El plugin de esta fuerza no está cargado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="142" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="146" />
         <source>Add a force with the Add button.</source>
         <translation>Añada una fuerza con el botón Añadir.</translation>
     </message>
@@ -3106,366 +3112,369 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="106" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="121" />
+        <location filename="../app/desktop/MainWindow.cpp" line="107" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="125" />
         <source>&amp;Pause</source>
         <translation>&amp;Pausa</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="106" />
-        <location filename="../app/desktop/MainWindow.cpp" line="166" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="121" />
+        <location filename="../app/desktop/MainWindow.cpp" line="107" />
+        <location filename="../app/desktop/MainWindow.cpp" line="171" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="125" />
         <source>&amp;Play</source>
         <translation>&amp;Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="140" />
+        <location filename="../app/desktop/MainWindow.cpp" line="145" />
         <source>&amp;Open…</source>
         <translation>&amp;Abrir…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="147" />
+        <location filename="../app/desktop/MainWindow.cpp" line="152" />
         <source>&amp;Save</source>
         <translation>&amp;Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="150" />
+        <location filename="../app/desktop/MainWindow.cpp" line="155" />
         <source>Save &amp;As…</source>
         <translation>Guardar &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="152" />
+        <location filename="../app/desktop/MainWindow.cpp" line="157" />
         <source>&amp;Revert</source>
         <translation>Re&amp;vertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="154" />
+        <location filename="../app/desktop/MainWindow.cpp" line="159" />
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="157" />
+        <location filename="../app/desktop/MainWindow.cpp" line="162" />
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="161" />
+        <location filename="../app/desktop/MainWindow.cpp" line="166" />
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="163" />
+        <location filename="../app/desktop/MainWindow.cpp" line="168" />
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="168" />
+        <location filename="../app/desktop/MainWindow.cpp" line="173" />
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="170" />
+        <location filename="../app/desktop/MainWindow.cpp" line="175" />
         <source>Play or pause the simulation (F5)</source>
         <translation>Reproduce o pausa la simulación (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="172" />
+        <location filename="../app/desktop/MainWindow.cpp" line="177" />
         <source>S&amp;tep</source>
         <translation>&amp;Paso</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="174" />
+        <location filename="../app/desktop/MainWindow.cpp" line="179" />
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pausa y avanza un paso de tiempo (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="179" />
+        <location filename="../app/desktop/MainWindow.cpp" line="184" />
         <source>&amp;Reset</source>
         <translation>Re&amp;iniciar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="179" />
+        <location filename="../app/desktop/MainWindow.cpp" line="184" />
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="181" />
+        <location filename="../app/desktop/MainWindow.cpp" line="186" />
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Reinicia la escena desde el tiempo 0 con los parámetros actuales (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="187" />
+        <location filename="../app/desktop/MainWindow.cpp" line="192" />
         <source>Reset &amp;View</source>
         <translation>Restablecer &amp;vista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="188" />
+        <location filename="../app/desktop/MainWindow.cpp" line="193" />
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="189" />
+        <location filename="../app/desktop/MainWindow.cpp" line="194" />
         <source>Back to the scene's camera (Ctrl+0)</source>
         <translation>Vuelve a la cámara de la escena (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="191" />
+        <location filename="../app/desktop/MainWindow.cpp" line="197" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Guardar la cámara en la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="193" />
+        <location filename="../app/desktop/MainWindow.cpp" line="198" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Guarda la vista actual con la escena como su cámara inicial</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="195" />
+        <location filename="../app/desktop/MainWindow.cpp" line="200" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="197" />
+        <location filename="../app/desktop/MainWindow.cpp" line="202" />
         <source>&amp;About Telar</source>
         <translation>&amp;Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="202" />
+        <location filename="../app/desktop/MainWindow.cpp" line="207" />
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="203" />
+        <location filename="../app/desktop/MainWindow.cpp" line="208" />
         <source>&amp;New from Template</source>
         <translation>&amp;Nuevo a partir de plantilla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="215" />
+        <location filename="../app/desktop/MainWindow.cpp" line="220" />
         <source>No scene plugins loaded</source>
         <translation>No hay plugins de escena cargados</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="217" />
+        <location filename="../app/desktop/MainWindow.cpp" line="222" />
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="226" />
+        <location filename="../app/desktop/MainWindow.cpp" line="231" />
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="230" />
+        <location filename="../app/desktop/MainWindow.cpp" line="235" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="235" />
+        <location filename="../app/desktop/MainWindow.cpp" line="240" />
         <source>S&amp;cene</source>
         <translation>Es&amp;cena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="238" />
+        <location filename="../app/desktop/MainWindow.cpp" line="243" />
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="245" />
+        <location filename="../app/desktop/MainWindow.cpp" line="250" />
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="249" />
+        <location filename="../app/desktop/MainWindow.cpp" line="254" />
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="261" />
+        <location filename="../app/desktop/MainWindow.cpp" line="266" />
         <source>Scene Actions</source>
         <translation>Acciones de la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="268" />
-        <location filename="../app/desktop/MainWindow.cpp" line="494" />
+        <location filename="../app/desktop/MainWindow.cpp" line="273" />
         <location filename="../app/desktop/MainWindow.cpp" line="502" />
+        <location filename="../app/desktop/MainWindow.cpp" line="510" />
         <source>Scene</source>
         <translation>Escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="276" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="133" />
+        <location filename="../app/desktop/MainWindow.cpp" line="281" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="137" />
         <source>Forces</source>
         <translation>Fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="282" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="130" />
+        <location filename="../app/desktop/MainWindow.cpp" line="287" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="134" />
         <source>Simulation</source>
         <translation>Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="322" />
+        <location filename="../app/desktop/MainWindow.cpp" line="327" />
         <source>Simulated time</source>
         <translation>Tiempo simulado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="323" />
+        <location filename="../app/desktop/MainWindow.cpp" line="328" />
         <source>Frames drawn per second</source>
         <translation>Fotogramas dibujados por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="324" />
+        <location filename="../app/desktop/MainWindow.cpp" line="329" />
         <source>Simulation steps per second</source>
         <translation>Pasos de simulación por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="325" />
+        <location filename="../app/desktop/MainWindow.cpp" line="330" />
         <source>Particles simulated</source>
         <translation>Partículas simuladas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="337" />
+        <location filename="../app/desktop/MainWindow.cpp" line="344" />
         <source>New Scene</source>
         <translation>Escena nueva</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="349" />
+        <location filename="../app/desktop/MainWindow.cpp" line="356" />
         <source>Open</source>
         <translation>Abrir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="363" />
+        <location filename="../app/desktop/MainWindow.cpp" line="370" />
         <source>Save</source>
         <translation>Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="366" />
-        <location filename="../app/desktop/MainWindow.cpp" line="383" />
+        <location filename="../app/desktop/MainWindow.cpp" line="373" />
+        <location filename="../app/desktop/MainWindow.cpp" line="390" />
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="378" />
+        <location filename="../app/desktop/MainWindow.cpp" line="385" />
         <source>Save As</source>
         <translation>Guardar como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="392" />
-        <location filename="../app/desktop/MainWindow.cpp" line="434" />
+        <location filename="../app/desktop/MainWindow.cpp" line="399" />
+        <location filename="../app/desktop/MainWindow.cpp" line="442" />
         <source>Revert</source>
         <translation>Revertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="414" />
+        <location filename="../app/desktop/MainWindow.cpp" line="421" />
         <source>Unsaved Changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="415" />
+        <location filename="../app/desktop/MainWindow.cpp" line="422" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 tiene cambios sin guardar. ¿Guardarlos antes?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="423" />
+        <location filename="../app/desktop/MainWindow.cpp" line="430" />
         <source>Open Scene</source>
         <translation>Abrir escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="430" />
+        <location filename="../app/desktop/MainWindow.cpp" line="437" />
         <source>Save Scene</source>
         <translation>Guardar escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="435" />
+        <location filename="../app/desktop/MainWindow.cpp" line="443" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>¿Descartar todos los cambios desde que se guardó %1 por última vez?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="470" />
+        <location filename="../app/desktop/MainWindow.cpp" line="478" />
         <source>No recent files</source>
         <translation>No hay archivos recientes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="473" />
+        <location filename="../app/desktop/MainWindow.cpp" line="481" />
         <source>&amp;Clear List</source>
         <translation>&amp;Vaciar la lista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="494" />
+        <location filename="../app/desktop/MainWindow.cpp" line="502" />
         <source>Scene: %1</source>
         <translation>Escena: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="587" />
+        <location filename="../app/desktop/MainWindow.cpp" line="595" />
         <source>This scene has no actions</source>
         <translation>Esta escena no tiene acciones</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="640" />
+        <location filename="../app/desktop/MainWindow.cpp" line="648" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulación detenida: %1 — cambie un parámetro o reinicie</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="650" />
+        <location filename="../app/desktop/MainWindow.cpp" line="657" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="651" />
+        <location filename="../app/desktop/MainWindow.cpp" line="658" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="652" />
+        <location filename="../app/desktop/MainWindow.cpp" line="659" />
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="654" />
+        <location filename="../app/desktop/MainWindow.cpp" line="661" />
         <source>%n particle(s)</source>
-        <translation><numerusform>%n partícula</numerusform><numerusform>%n partículas</numerusform></translation>
+        <translation>
+            <numerusform>%n partícula</numerusform>
+            <numerusform>%n partículas</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="658" />
+        <location filename="../app/desktop/MainWindow.cpp" line="665" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="698" />
+        <location filename="../app/desktop/MainWindow.cpp" line="707" />
         <source>About Telar</source>
         <translation>Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="699" />
+        <location filename="../app/desktop/MainWindow.cpp" line="708" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Crea y simula escenas de tela: banderas, telones, tiras y telas que caen sobre esferas, como sistemas masa-muelle (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Hecho con Qt %2 y Qt 3D.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="44" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="48" />
         <source>Open Rec&amp;ording…</source>
         <translation>Abrir gra&amp;bación…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="46" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="50" />
         <source>Ctrl+Shift+O</source>
         <translation>Ctrl+Shift+O</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="48" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="52" />
         <source>Save Recording &amp;As…</source>
         <translation>Guardar grabación c&amp;omo…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="51" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="55" />
         <source>&amp;Export Recording…</source>
         <translation>&amp;Exportar grabación…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="54" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="58" />
         <source>&amp;Record</source>
         <translation>&amp;Grabar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="56" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="60" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
@@ -3509,7 +3518,7 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
 <context>
     <name>telar::desktop::PlaybackController</name>
     <message>
-        <location filename="../app/desktop/PlaybackController.cpp" line="29" />
+        <location filename="../app/desktop/PlaybackController.cpp" line="32" />
         <source>%1: the recording has no frames</source>
         <translation>%1: la grabación no tiene fotogramas</translation>
     </message>
@@ -3575,17 +3584,17 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
         <translation>no se puede crear una carpeta temporal para la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="102" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="106" />
         <source>there is no finished recording to save</source>
         <translation>no hay ninguna grabación terminada que guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="110" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="114" />
         <source>cannot write '%1'</source>
         <translation>no se puede escribir «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="116" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="120" />
         <source>cannot rename '%1' to '%2'</source>
         <translation>no se puede renombrar «%1» a «%2»</translation>
     </message>
@@ -3593,179 +3602,185 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
 <context>
     <name>telar::desktop::TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="89" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="92" />
         <source>Save Recording As</source>
         <translation>Guardar grabación como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="94" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="95" />
         <source>Open Recording</source>
         <translation>Abrir grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="98" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="99" />
         <source>Recording Stopped</source>
         <translation>Grabación detenida</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="99" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="100" />
         <source>Save the recording now? (It can also be saved later with File ▸ Save Recording As.)</source>
         <translation>¿Guardar la grabación ahora? (También puede guardarse más tarde con Archivo ▸ Guardar grabación como.)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="150" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="155" />
         <source>Timeline</source>
         <translation>Línea de tiempo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="151" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="177" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="156" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="182" />
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="152" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="157" />
         <source>Record the simulation to a temporary recording; stop to keep it</source>
         <translation>Graba la simulación en una grabación temporal; deténgala para conservarla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="153" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="158" />
         <source>Play or pause (the recording when one is shown, else the simulation)</source>
         <translation>Reproduce o pausa (la grabación cuando se muestra una, si no la simulación)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="154" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="159" />
         <source>Scrub through the recording</source>
         <translation>Recorre la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="155" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="160" />
         <source>Speed:</source>
         <translation>Velocidad:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="156" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="161" />
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="157" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="162" />
         <source>Loop</source>
         <translation>Bucle</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="158" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="163" />
         <source>Start again at the end of the recording</source>
         <translation>Vuelve a empezar al final de la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="159" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="164" />
         <source>Resume Here</source>
         <translation>Continuar desde aquí</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="160" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="165" />
         <source>Resume the simulation from this frame with the current parameters (and record the new run)</source>
         <translation>Continúa la simulación desde este fotograma con los parámetros actuales (y graba la nueva ejecución)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="162" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="167" />
         <source>Live</source>
         <translation>En vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="163" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="168" />
         <source>Back to the live simulation</source>
         <translation>Vuelve a la simulación en vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="173" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="178" />
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="173" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="178" />
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="177" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="182" />
         <source>Stop</source>
         <translation>Detener</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="194" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="203" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="199" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="207" />
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="195" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="201" />
         <source>frame %1 / %2</source>
         <translation>fotograma %1 / %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="205" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="208" />
         <source>● %n frame(s)</source>
-        <translation><numerusform>● %n fotograma</numerusform><numerusform>● %n fotogramas</numerusform></translation>
+        <translation>
+            <numerusform>● %n fotograma</numerusform>
+            <numerusform>● %n fotogramas</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="206" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="209" />
         <source>live</source>
         <translation>en vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="214" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="217" />
         <source>Cannot record: %1</source>
         <translation>No se puede grabar: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="218" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="221" />
         <source>Recording…</source>
         <translation>Grabando…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="227" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="230" />
         <source>The recording failed: %1</source>
         <translation>La grabación ha fallado: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="233" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="236" />
         <source>Recorded %n frame(s)</source>
-        <translation><numerusform>Grabado %n fotograma</numerusform><numerusform>Grabados %n fotogramas</numerusform></translation>
+        <translation>
+            <numerusform>Grabado %n fotograma</numerusform>
+            <numerusform>Grabados %n fotogramas</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="248" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="251" />
         <source>Cannot open the recording: %1</source>
         <translation>No se puede abrir la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="270" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="273" />
         <source>There is no recording to save: record one first</source>
         <translation>No hay grabación que guardar: grabe una primero</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="292" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="295" />
         <source>cannot write '%1'</source>
         <translation>no se puede escribir «%1»</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="298" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="301" />
         <source>Cannot save the recording: %1</source>
         <translation>No se puede guardar la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="301" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="304" />
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="323" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="326" />
         <source>Cannot resume from frame %1: %2</source>
         <translation>No se puede continuar desde el fotograma %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="328" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="332" />
         <source>Resumed from frame %1 (t = %2 s)</source>
         <translation>Continuado desde el fotograma %1 (t = %2 s)</translation>
     </message>

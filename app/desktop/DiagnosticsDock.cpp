@@ -8,6 +8,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QEvent>
+#include <QFont>
 #include <QLineSeries>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -44,8 +45,14 @@ DiagnosticsDock::DiagnosticsDock(SimulationController* sim, PlaybackController* 
         p.chart->addSeries(p.cursor);
         p.x = new QValueAxis(p.chart);
         p.y = new QValueAxis(p.chart);
-        p.x->setLabelFormat(QStringLiteral("%.1f"));
+        p.x->setLabelFormat(QStringLiteral("%.1f s"));
         p.y->setLabelFormat(i == 1 ? QStringLiteral("%.3f") : QStringLiteral("%.3g"));
+        QFont small = p.x->labelsFont();
+        small.setPointSizeF(small.pointSizeF() * 0.8);
+        for (QValueAxis* a : {p.x, p.y}) {
+            a->setLabelsFont(small);
+            a->setTickCount(a == p.x ? 5 : 3);
+        }
         p.chart->addAxis(p.x, Qt::AlignBottom);
         p.chart->addAxis(p.y, Qt::AlignLeft);
         for (QLineSeries* s : {p.series, p.cursor}) {
@@ -80,9 +87,9 @@ void DiagnosticsDock::retranslateUi() {
     setWindowTitle(tr("Diagnostics"));
     plots_[0].chart->setTitle(tr("Kinetic energy (J)"));
     plots_[1].chart->setTitle(tr("Largest strain"));
-    plots_[2].chart->setTitle(tr("Steps per second"));
-    for (Plot& p : plots_)
-        p.x->setTitleText(tr("simulated time (s)"));
+    plots_[2].chart->setTitle(playback_->isOpen() ? tr("Steps per second (not recorded)")
+                                                  : tr("Steps per second"));
+    plots_[0].view->setToolTip(tr("Plotted against simulated time (s)"));
 }
 
 int DiagnosticsDock::pointCount(int series) const {
@@ -90,6 +97,8 @@ int DiagnosticsDock::pointCount(int series) const {
 }
 
 void DiagnosticsDock::clear() {
+    if (!playback_->isOpen())
+        plots_[2].chart->setTitle(tr("Steps per second"));
     for (Plot& p : plots_) {
         p.series->clear();
         p.cursor->clear();
@@ -131,6 +140,7 @@ void DiagnosticsDock::sample() {
 
 void DiagnosticsDock::loadRecording() {
     clear();
+    retranslateUi();
     const RecordingReader& rec = playback_->reader();
     const std::uint64_t n = rec.frameCount();
     const std::uint64_t stride = std::max<std::uint64_t>(1, n / kMaxPoints);

@@ -70,6 +70,7 @@ Exporters::Result renderFrames(const RecordingReader& rec, const QString& dir, Q
             return failed(tr("cannot write '%1'").arg(file));
         r.files << file;
     }
+    keepGoing(opts, rec.frameCount(), total); // the last frame is done (MP4: encoding is next)
     r.ok = true;
     return r;
 }

@@ -2,6 +2,7 @@
 // the positions the simulation had then; branching restores the recorded state; a
 // cancelled export leaves nothing; the language switch puts the menus in Spanish and every
 // string has a finished Spanish translation.
+#include "DiagnosticsDock.h"
 #include "Document.h"
 #include "ExportDialog.h"
 #include "Language.h"
@@ -121,6 +122,16 @@ TEST_F(TimelineTest, RecordSaveReopenScrubGivesTheSimulatedPositions) {
     r.advanceTo(expected.time);
     EXPECT_DOUBLE_EQ(r.time(), expected.time);
     EXPECT_LT(maxDiff(expected.cloths[0].positions, r, 0), 1e-6);
+    // The diagnostics plot the whole recording (kinetic energy, strain), one point a frame.
+    EXPECT_EQ(std::uint64_t(window->diagnostics()->pointCount(0)), rec.frameCount());
+    EXPECT_EQ(std::uint64_t(window->diagnostics()->pointCount(1)), rec.frameCount());
+    if (qEnvironmentVariableIsSet("TELAR_SHOT_DIR")) { // to look at it
+        window->diagnostics()->show();
+        window->diagnostics()->raise();
+        window->resize(1280, 800);
+        window->diagnostics()->grab().save(qEnvironmentVariable("TELAR_SHOT_DIR") +
+                                           QStringLiteral("/diagnostics.png"));
+    }
     // The slider and labels follow.
     EXPECT_EQ(std::uint64_t(tl->findChild<QSlider*>(QStringLiteral("timelineSlider"))->value()), k);
 }
