@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <cmath>
 
 namespace telar::clothparams {
 
@@ -28,18 +29,21 @@ constexpr SpringKeys kSpringKeys[] = {
 
 void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
            const QString& massLabel) {
-    s.addInt(QStringLiteral("gridWidth"), tr("Grid width"), group, d.gridWidth, 2, d.maxGrid,
+    s.addInt(QStringLiteral("columns"), tr("Columns"), group, d.columns, 2, d.maxGrid,
              tr("particles"), tr("Particles along the cloth's width."));
-    s.addInt(QStringLiteral("gridHeight"), tr("Grid height"), group, d.gridHeight, 2, d.maxGrid,
-             tr("particles"),
-             tr("Particles along the cloth's height. Cells are square: the height is "
-                "width · (grid height − 1) / (grid width − 1)."));
-    s.addDouble(QStringLiteral("clothWidth"), tr("Width"), group, d.width, 0.01, d.maxWidth,
+    s.addInt(QStringLiteral("rows"), tr("Rows"), group, d.rows, 2, d.maxGrid, tr("particles"),
+             tr("Particles along the cloth's height."));
+    s.addDouble(QStringLiteral("width"), tr("Width"), group, d.width, 0.01, d.maxWidth,
                 QStringLiteral("m"), tr("Rest width of the cloth."))
         .step = 0.05;
-    s.addDouble(QStringLiteral("clothMass"), massLabel.isEmpty() ? tr("Total mass") : massLabel,
+    s.addDouble(QStringLiteral("height"), tr("Height"), group, d.height, 0.01, d.maxWidth,
+                QStringLiteral("m"),
+                tr("Rest height of the cloth. Cells are best kept near square: width / "
+                   "(columns − 1) ≈ height / (rows − 1)."))
+        .step = 0.05;
+    s.addDouble(QStringLiteral("totalMass"), massLabel.isEmpty() ? tr("Total mass") : massLabel,
                 group, d.mass, 1e-4, 1000.0, QStringLiteral("kg"),
-                tr("Mass of the cloth, spread evenly over its particles."))
+                tr("Mass of the cloth, spread evenly over its particles."), ApplyMode::Live)
         .step = 0.01;
     const QString springs = tr("Springs");
     const physics::SpringParams* defs[] = {&d.structural, &d.bend, &d.shear};
@@ -74,22 +78,57 @@ physics::SpringParams springs(const ParamValues& v, physics::SpringKind kind) {
 }
 
 void apply(const ParamValues& v, physics::ClothBuilder* b) {
-    b->width = paramInt(v, QStringLiteral("gridWidth"));
-    b->height = paramInt(v, QStringLiteral("gridHeight"));
-    b->sizeAlongU(paramDouble(v, QStringLiteral("clothWidth")));
-    b->totalMass = paramDouble(v, QStringLiteral("clothMass"));
+    b->width = paramInt(v, QStringLiteral("columns"));
+    b->height = paramInt(v, QStringLiteral("rows"));
+    b->sizeAlongU(paramDouble(v, QStringLiteral("width")));
+    b->totalMass = paramDouble(v, QStringLiteral("totalMass"));
     b->structural = springs(v, physics::SpringKind::Structural);
     b->bend = springs(v, physics::SpringKind::Bend);
     b->shear = springs(v, physics::SpringKind::Shear);
 }
 
 double height(const ParamValues& v) {
-    const int w = paramInt(v, QStringLiteral("gridWidth"));
-    const int h = paramInt(v, QStringLiteral("gridHeight"));
-    return paramDouble(v, QStringLiteral("clothWidth")) * (h - 1) / std::max(1, w - 1);
+    return paramDouble(v, QStringLiteral("height"));
+}
+
+double spacingAlongV(const ParamValues& v) {
+    return height(v) / std::max(1, paramInt(v, QStringLiteral("rows")) - 1);
+}
+
+int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w) {
+    const std::size_t firstSpring = w.springs().size();
+    const int ci = b.addTo(w);
+    const double sv = spacingAlongV(v);
+    if (std::abs(sv - b.spacing) <= 1e-12 * b.spacing)
+        return ci;
+    // ClothBuilder makes square cells; stretch the rows apart along v and rest every
+    // spring of this cloth at its new flat length.
+    const physics::Cloth& c = w.cloths()[static_cast<std::size_t>(ci)];
+    auto& x = w.state().x;
+    for (int j = 0; j < c.height; ++j)
+        for (int i = 0; i < c.width; ++i)
+            x[c.global(i, j)] = b.origin + (i * b.spacing) * b.u + (j * sv) * b.v;
+    physics::SpringSet& sp = w.springs();
+    for (std::size_t s = firstSpring; s < sp.size(); ++s)
+        sp.setRestLength(s, (x[sp.endB(s)] - x[sp.endA(s)]).norm());
+    return ci;
 }
 
 bool applyLive(physics::World& w, const QString& key, const QVariant& value) {
+    if (key == QLatin1String("totalMass")) {
+        bool ok = false;
+        const double m = value.toDouble(&ok);
+        if (!ok || !(m > 0.0))
+            return false;
+        auto& s = w.state();
+        for (const physics::Cloth& c : w.cloths()) {
+            const double invM = static_cast<double>(c.count()) / m;
+            for (physics::Index k = 0; k < c.count(); ++k)
+                if (s.invMass[c.first + k] != 0.0)
+                    s.invMass[c.first + k] = invM;
+        }
+        return true;
+    }
     for (const SpringKeys& k : kSpringKeys) {
         const bool isK = key == QLatin1String(k.stiffness);
         const bool isC = key == QLatin1String(k.damping);
