@@ -3,32 +3,32 @@
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="46" />
+        <location filename="../core/plugin/ClothParams.cpp" line="50" />
         <source>Structural</source>
         <translation>Structural</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="47" />
+        <location filename="../core/plugin/ClothParams.cpp" line="51" />
         <source>Bend</source>
         <translation>Bend</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="48" />
+        <location filename="../core/plugin/ClothParams.cpp" line="52" />
         <source>Shear</source>
         <translation>Shear</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="50" />
+        <location filename="../core/plugin/ClothParams.cpp" line="54" />
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
         <translation>springs to the four neighbours: stretching (seed §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="52" />
+        <location filename="../core/plugin/ClothParams.cpp" line="56" />
         <source>springs two particles apart: bending (seed §3.2.2)</source>
         <translation>springs two particles apart: bending (seed §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="53" />
+        <location filename="../core/plugin/ClothParams.cpp" line="57" />
         <source>diagonal springs: trellising (seed §3.2.3)</source>
         <translation>diagonal springs: trellising (seed §3.2.3)</translation>
     </message>
@@ -324,78 +324,78 @@
         <translation>%1: %2 is not a whole number (1 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="153" />
+        <location filename="../core/scene/SceneDescription.cpp" line="152" />
         <source>%1: %2 is out of range (1 to %3)</source>
         <translation>%1: %2 is out of range (1 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="161" />
-        <location filename="../core/scene/SceneDescription.cpp" line="173" />
+        <location filename="../core/scene/SceneDescription.cpp" line="160" />
+        <location filename="../core/scene/SceneDescription.cpp" line="172" />
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="170" />
+        <location filename="../core/scene/SceneDescription.cpp" line="169" />
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="178" />
+        <location filename="../core/scene/SceneDescription.cpp" line="177" />
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="198" />
+        <location filename="../core/scene/SceneDescription.cpp" line="197" />
         <source>%1: "%2" is not a number</source>
         <translation>%1: "%2" is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="207" />
+        <location filename="../core/scene/SceneDescription.cpp" line="206" />
         <source>unknown scene "%1" (available: %2)</source>
         <translation>unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="216" />
+        <location filename="../core/scene/SceneDescription.cpp" line="215" />
         <source>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</source>
         <translation>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="230" />
+        <location filename="../core/scene/SceneDescription.cpp" line="229" />
         <source>scene "%1": its own defaults are invalid: %2</source>
         <translation>scene "%1": its own defaults are invalid: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="242" />
+        <location filename="../core/scene/SceneDescription.cpp" line="241" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="247" />
+        <location filename="../core/scene/SceneDescription.cpp" line="246" />
         <source>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</source>
         <translation>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="263" />
+        <location filename="../core/scene/SceneDescription.cpp" line="262" />
         <source>%1id: unknown force "%2" (available: %3)</source>
         <translation>%1id: unknown force "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="268" />
+        <location filename="../core/scene/SceneDescription.cpp" line="267" />
         <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
         <translation>%1version: written by force "%2" %3, loaded is %4: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="285" />
+        <location filename="../core/scene/SceneDescription.cpp" line="284" />
         <source>camera.position: not finite</source>
         <translation>camera.position: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="287" />
+        <location filename="../core/scene/SceneDescription.cpp" line="286" />
         <source>camera.target: not finite</source>
         <translation>camera.target: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="289" />
+        <location filename="../core/scene/SceneDescription.cpp" line="288" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</translation>
     </message>
@@ -511,210 +511,210 @@
         <translation>A curtain hangs from its rail and moves in the wind; steer the sphere into it with the arrow keys and Page Up (seed §5.3).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="41" />
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="43" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="42" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44" />
         <source>Curtain</source>
         <translation>Curtain</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45" />
         <source>Rail height</source>
         <translation>Rail height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="46" />
         <source>Height of the curtain rail; the curtain hangs from it.</source>
         <translation>Height of the curtain rail; the curtain hangs from it.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="47" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48" />
         <source>Hooks</source>
         <translation>Hooks</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="49" />
         <source>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: "fijamos varias de sus partículas superiores"). Between hooks the top edge sags a little.</source>
         <translation>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: "fijamos varias de sus partículas superiores"). Between hooks the top edge sags a little.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="51" />
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83" />
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="94" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="85" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96" />
         <source>Colour</source>
         <translation>Colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53" />
         <source>The curtain's colour, or the tint over its texture.</source>
         <translation>The curtain's colour, or the tint over its texture.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54" />
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="56" />
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Images (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="55" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="57" />
         <source>An image stretched over the curtain; empty for a plain colour.</source>
         <translation>An image stretched over the curtain; empty for a plain colour.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="58" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="60" />
         <source>Sphere</source>
         <translation>Sphere</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="59" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61" />
         <source>Radius</source>
         <translation>Radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63" />
         <source>Mass</source>
         <translation>Mass</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65" />
         <source>Air drag</source>
         <translation>Air drag</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="67" />
         <source>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</source>
         <translation>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="69" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71" />
         <source>Start position</source>
         <translation>Start position</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73" />
         <source>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</source>
         <translation>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="75" />
         <source>Push force</source>
         <translation>Push force</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="74" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76" />
         <source>Horizontal force while an arrow key is held.</source>
         <translation>Horizontal force while an arrow key is held.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="78" />
         <source>Lift force</source>
         <translation>Lift force</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="77" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="79" />
         <source>Upward force while Page Up is held; above mass · g the sphere rises.</source>
         <translation>Upward force while Page Up is held; above mass · g the sphere rises.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="80" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="82" />
         <source>Friction with the cloth</source>
         <translation>Friction with the cloth</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="81" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83" />
         <source>Coulomb coefficient between the sphere and the cloth sliding over it.</source>
         <translation>Coulomb coefficient between the sphere and the cloth sliding over it.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="86" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88" />
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="87" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="89" />
         <source>Size</source>
         <translation>Size</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90" />
         <source>Side of the square floor.</source>
         <translation>Side of the square floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="92" />
         <source>Friction</source>
         <translation>Friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="91" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="93" />
         <source>Coulomb coefficient of the floor, for the sphere and the curtain's hem.</source>
         <translation>Coulomb coefficient of the floor, for the sphere and the curtain's hem.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="102" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104" />
         <source>Forward</source>
         <translation>Forward</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="103" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105" />
         <source>Push the sphere towards the curtain.</source>
         <translation>Push the sphere towards the curtain.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106" />
         <source>Back</source>
         <translation>Back</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107" />
         <source>Push the sphere away from the curtain.</source>
         <translation>Push the sphere away from the curtain.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108" />
         <source>Left</source>
         <translation>Left</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108" />
         <source>Push the sphere left.</source>
         <translation>Push the sphere left.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109" />
         <source>Right</source>
         <translation>Right</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109" />
         <source>Push the sphere right.</source>
         <translation>Push the sphere right.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110" />
         <source>Up</source>
         <translation>Up</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111" />
         <source>Lift the sphere against gravity.</source>
         <translation>Lift the sphere against gravity.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="112" />
         <source>Reset sphere</source>
         <translation>Reset sphere</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="113" />
         <source>Put the sphere back at its start position, at rest.</source>
         <translation>Put the sphere back at its start position, at rest.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="161" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="163" />
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -1289,8 +1289,8 @@
     </message>
     <message>
         <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="86" />
-        <source>Switches the wind on all the flags on and off.</source>
-        <translation>Switches the wind on all the flags on and off.</translation>
+        <source>Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.</source>
+        <translation>Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.</translation>
     </message>
 </context>
 <context>
@@ -1786,59 +1786,59 @@
         <translation>unexpected text after the end of the document</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="386" />
+        <location filename="../core/scene/SceneFile.cpp" line="384" />
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
         <translation>%1: file too large (%2 bytes; a scene file is at most %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="402" />
+        <location filename="../core/scene/SceneFile.cpp" line="398" />
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
         <translation>%1: not a Telar scene file (the top level is not a JSON object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="409" />
+        <location filename="../core/scene/SceneFile.cpp" line="405" />
         <source>%1: not a Telar scene file (no "format": "telar-scene")</source>
         <translation>%1: not a Telar scene file (no "format": "telar-scene")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="410" />
+        <location filename="../core/scene/SceneFile.cpp" line="406" />
         <source>%1: format: %2 is not "telar-scene"</source>
         <translation>%1: format: %2 is not "telar-scene"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="421" />
+        <location filename="../core/scene/SceneFile.cpp" line="417" />
         <source>%1: app: %2 is not a version string (ignored)</source>
         <translation>%1: app: %2 is not a version string (ignored)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="432" />
+        <location filename="../core/scene/SceneFile.cpp" line="428" />
         <source>%1: scene.id: unknown scene "%2" (available: %3)</source>
         <translation>%1: scene.id: unknown scene "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="460" />
+        <location filename="../core/scene/SceneFile.cpp" line="456" />
         <source>%1: is a folder, not a scene file</source>
         <translation>%1: is a folder, not a scene file</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="464" />
+        <location filename="../core/scene/SceneFile.cpp" line="460" />
         <source>%1: cannot open: %2</source>
         <translation>%1: cannot open: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="468" />
+        <location filename="../core/scene/SceneFile.cpp" line="464" />
         <source>%1: file too large (%2 bytes)</source>
         <translation>%1: file too large (%2 bytes)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="525" />
-        <location filename="../core/scene/SceneFile.cpp" line="530" />
-        <location filename="../core/scene/SceneFile.cpp" line="539" />
+        <location filename="../core/scene/SceneFile.cpp" line="521" />
+        <location filename="../core/scene/SceneFile.cpp" line="526" />
+        <location filename="../core/scene/SceneFile.cpp" line="535" />
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="531" />
+        <location filename="../core/scene/SceneFile.cpp" line="527" />
         <source>short write (disk full or file too large)</source>
         <translation>short write (disk full or file too large)</translation>
     </message>
@@ -1862,10 +1862,10 @@
     </message>
     <message>
         <location filename="../core/scene/SceneFile.cpp" line="139" />
-        <location filename="../core/scene/SceneFile.cpp" line="195" />
-        <location filename="../core/scene/SceneFile.cpp" line="230" />
-        <location filename="../core/scene/SceneFile.cpp" line="260" />
-        <location filename="../core/scene/SceneFile.cpp" line="283" />
+        <location filename="../core/scene/SceneFile.cpp" line="193" />
+        <location filename="../core/scene/SceneFile.cpp" line="228" />
+        <location filename="../core/scene/SceneFile.cpp" line="258" />
+        <location filename="../core/scene/SceneFile.cpp" line="281" />
         <source>%1 is not an object</source>
         <translation>%1 is not an object</translation>
     </message>
@@ -1876,8 +1876,8 @@
     </message>
     <message>
         <location filename="../core/scene/SceneFile.cpp" line="150" />
-        <location filename="../core/scene/SceneFile.cpp" line="270" />
-        <location filename="../core/scene/SceneFile.cpp" line="296" />
+        <location filename="../core/scene/SceneFile.cpp" line="268" />
+        <location filename="../core/scene/SceneFile.cpp" line="294" />
         <source>%1 is not a number</source>
         <translation>%1 is not a number</translation>
     </message>
@@ -1902,27 +1902,27 @@
         <translation>"%1" is not a version like "%2.%3"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="179" />
+        <location filename="../core/scene/SceneFile.cpp" line="178" />
         <source>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</source>
         <translation>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="185" />
+        <location filename="../core/scene/SceneFile.cpp" line="183" />
         <source>"%1" is not a known scene format version</source>
         <translation>"%1" is not a known scene format version</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="192" />
+        <location filename="../core/scene/SceneFile.cpp" line="190" />
         <source>missing (expected {"id": ..., "values": {...}})</source>
         <translation>missing (expected {"id": ..., "values": {...}})</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="225" />
+        <location filename="../core/scene/SceneFile.cpp" line="223" />
         <source>%1 is not a list</source>
         <translation>%1 is not a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="242" />
+        <location filename="../core/scene/SceneFile.cpp" line="240" />
         <source>%1 is not true or false</source>
         <translation>%1 is not true or false</translation>
     </message>
@@ -1940,217 +1940,217 @@
         <translation>Strips with icons hang from poles above a white floor with nothing beneath; press R to let the next ones go and watch the wind carry them over the edge (seed §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49" />
         <source>Strips</source>
         <translation>Strips</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49" />
         <source>Mass per strip</source>
         <translation>Mass per strip</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="50" />
         <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52" />
         <source>Poles</source>
         <translation>Poles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53" />
         <source>Horizontal poles, one behind the other, each a little higher.</source>
         <translation>Horizontal poles, one behind the other, each a little higher.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54" />
         <source>Strips per pole</source>
         <translation>Strips per pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="55" />
         <source>Pole length</source>
         <translation>Pole length</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="56" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="57" />
         <source>Height of the front pole</source>
         <translation>Height of the front pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="59" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60" />
         <source>Rise per pole</source>
         <translation>Rise per pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="61" />
         <source>Each pole further back hangs this much higher, so that every strip is in view.</source>
         <translation>Each pole further back hangs this much higher, so that every strip is in view.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="63" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64" />
         <source>Spacing</source>
         <translation>Spacing</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="65" />
         <source>Distance between neighbouring poles, front to back.</source>
         <translation>Distance between neighbouring poles, front to back.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="66" />
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="95" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="67" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="96" />
         <source>Colour</source>
         <translation>Colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="69" />
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="111" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112" />
         <source>Release</source>
         <translation>Release</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71" />
         <source>Strips per press</source>
         <translation>Strips per press</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71" />
         <source>strips</source>
         <translation>strips</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72" />
         <source>How many strips each press of Release lets go.</source>
         <translation>How many strips each press of Release lets go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73" />
         <source>Order</source>
         <translation>Order</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74" />
         <source>Shuffled</source>
         <translation>Shuffled</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75" />
         <source>Front pole first</source>
         <translation>Front pole first</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76" />
         <source>Left to right</source>
         <translation>Left to right</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77" />
         <source>Which strips go first.</source>
         <translation>Which strips go first.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78" />
         <source>Shuffle seed</source>
         <translation>Shuffle seed</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="79" />
         <source>The same seed gives the same shuffled order.</source>
         <translation>The same seed gives the same shuffled order.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="80" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81" />
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82" />
         <source>Width (x)</source>
         <translation>Width (x)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="83" />
         <source>The floor is a finite rectangle: past its edges there is nothing.</source>
         <translation>The floor is a finite rectangle: past its edges there is nothing.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="84" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="85" />
         <source>Downwind shift</source>
         <translation>Downwind shift</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="86" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="87" />
         <source>x of the floor's centre: the strips drift downwind (+x) as they fall.</source>
         <translation>x of the floor's centre: the strips drift downwind (+x) as they fall.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="88" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="89" />
         <source>Depth (z)</source>
         <translation>Depth (z)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="90" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91" />
         <source>Friction</source>
         <translation>Friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="92" />
         <source>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</source>
         <translation>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="98" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99" />
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100" />
         <source>Strip tint</source>
         <translation>Strip tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101" />
         <source>Multiplies the strips' icon textures.</source>
         <translation>Multiplies the strips' icon textures.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="102" />
         <source>Sky, top</source>
         <translation>Sky, top</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="103" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104" />
         <source>Sky, bottom</source>
         <translation>Sky, bottom</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="105" />
         <source>The void under the floor.</source>
         <translation>The void under the floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113" />
         <source>Let the next strips go.</source>
         <translation>Let the next strips go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114" />
         <source>Release all</source>
         <translation>Release all</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="115" />
         <source>Let every strip still hanging go.</source>
         <translation>Let every strip still hanging go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="157" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="158" />
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="171" />
-        <source>scene.clothWidth: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
-        <translation>scene.clothWidth: %1 strips %2 m wide do not fit side by side on a %3 m pole</translation>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="172" />
+        <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
+        <translation>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</translation>
     </message>
 </context>
 <context>
@@ -2166,152 +2166,152 @@
         <translation>A gathered velvet stage curtain in two halves: press O to open it and C to close it (seed §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53" />
         <source>Curtain (each half)</source>
         <translation>Curtain (each half)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53" />
         <source>Mass of each half</source>
         <translation>Mass of each half</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="54" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55" />
         <source>Stage</source>
         <translation>Stage</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56" />
         <source>Rail height</source>
         <translation>Rail height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="57" />
         <source>Height of the curtain rail above the stage floor.</source>
         <translation>Height of the curtain rail above the stage floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="58" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59" />
         <source>Gather when closed</source>
         <translation>Gather when closed</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="60" />
         <source>Pin spacing over the cloth's rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: "a una distancia menor que la que les correspondería si la tela estuviese estirada").</source>
         <translation>Pin spacing over the cloth's rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: "a una distancia menor que la que les correspondería si la tela estuviese estirada").</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="63" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64" />
         <source>Gather when open</source>
         <translation>Gather when open</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="65" />
         <source>Pin spacing over the rest spacing when the curtain is fully open.</source>
         <translation>Pin spacing over the rest spacing when the curtain is fully open.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="66" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67" />
         <source>Pin speed v</source>
         <translation>Pin speed v</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="68" />
         <source>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</source>
         <translation>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72" />
         <source>Centre overlap</source>
         <translation>Centre overlap</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="73" />
         <source>How far each closed half reaches past the centre line; the halves hang one behind the other.</source>
         <translation>How far each closed half reaches past the centre line; the halves hang one behind the other.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="75" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76" />
         <source>Floor friction</source>
         <translation>Floor friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="77" />
         <source>Coulomb coefficient of the stage floor for the hem.</source>
         <translation>Coulomb coefficient of the stage floor for the hem.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="79" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80" />
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="81" />
         <source>Curtain texture</source>
         <translation>Curtain texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="82" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83" />
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Images (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84" />
         <source>Image over each half; empty for a plain colour.</source>
         <translation>Image over each half; empty for a plain colour.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85" />
         <source>Curtain colour</source>
         <translation>Curtain colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="86" />
         <source>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</source>
         <translation>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="88" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="89" />
         <source>Proscenium colour</source>
         <translation>Proscenium colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="90" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="91" />
         <source>Trim colour</source>
         <translation>Trim colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="98" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99" />
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100" />
         <source>Draw both halves apart, towards the wings.</source>
         <translation>Draw both halves apart, towards the wings.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101" />
         <source>Close</source>
         <translation>Close</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102" />
         <source>Draw both halves together.</source>
         <translation>Draw both halves together.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103" />
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="104" />
         <source>Stop the curtain where it is.</source>
         <translation>Stop the curtain where it is.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="137" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="138" />
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -2528,27 +2528,27 @@
         <translation>unknown plugin "%1" (scenes: %2; forces: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="269" />
+        <location filename="../app/cli/SceneCommands.cpp" line="272" />
         <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>"%1" is neither a scene id (available: %2) nor a scene file%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="287" />
+        <location filename="../app/cli/SceneCommands.cpp" line="290" />
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="290" />
+        <location filename="../app/cli/SceneCommands.cpp" line="293" />
         <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
         <translation>--action %1: "%2" is not a time in seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="298" />
+        <location filename="../app/cli/SceneCommands.cpp" line="301" />
         <source>--action %1: "%2" is not on or off</source>
         <translation>--action %1: "%2" is not on or off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="396" />
+        <location filename="../app/cli/SceneCommands.cpp" line="399" />
         <source>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</source>
         <translation>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</translation>
     </message>
@@ -2556,73 +2556,83 @@
 <context>
     <name>telar::clothparams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="31" />
-        <source>Grid width</source>
-        <translation>Grid width</translation>
-    </message>
-    <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="32" />
+        <location filename="../core/plugin/ClothParams.cpp" line="33" />
         <location filename="../core/plugin/ClothParams.cpp" line="34" />
         <source>particles</source>
         <translation>particles</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="32" />
+        <location filename="../core/plugin/ClothParams.cpp" line="33" />
         <source>Particles along the cloth's width.</source>
         <translation>Particles along the cloth's width.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33" />
-        <source>Grid height</source>
-        <translation>Grid height</translation>
+        <location filename="../core/plugin/ClothParams.cpp" line="32" />
+        <source>Columns</source>
+        <translation>Columns</translation>
+    </message>
+    <message>
+        <location filename="../core/plugin/ClothParams.cpp" line="34" />
+        <source>Rows</source>
+        <translation>Rows</translation>
     </message>
     <message>
         <location filename="../core/plugin/ClothParams.cpp" line="35" />
-        <source>Particles along the cloth's height. Cells are square: the height is width · (grid height − 1) / (grid width − 1).</source>
-        <translation>Particles along the cloth's height. Cells are square: the height is width · (grid height − 1) / (grid width − 1).</translation>
+        <source>Particles along the cloth's height.</source>
+        <translation>Particles along the cloth's height.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="37" />
+        <location filename="../core/plugin/ClothParams.cpp" line="36" />
         <source>Width</source>
         <translation>Width</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="38" />
+        <location filename="../core/plugin/ClothParams.cpp" line="37" />
         <source>Rest width of the cloth.</source>
         <translation>Rest width of the cloth.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="40" />
+        <location filename="../core/plugin/ClothParams.cpp" line="39" />
+        <source>Height</source>
+        <translation>Height</translation>
+    </message>
+    <message>
+        <location filename="../core/plugin/ClothParams.cpp" line="41" />
+        <source>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</source>
+        <translation>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</translation>
+    </message>
+    <message>
+        <location filename="../core/plugin/ClothParams.cpp" line="44" />
         <source>Total mass</source>
         <translation>Total mass</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="42" />
+        <location filename="../core/plugin/ClothParams.cpp" line="46" />
         <source>Mass of the cloth, spread evenly over its particles.</source>
         <translation>Mass of the cloth, spread evenly over its particles.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="44" />
+        <location filename="../core/plugin/ClothParams.cpp" line="48" />
         <source>Springs</source>
         <translation>Springs</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="56" />
+        <location filename="../core/plugin/ClothParams.cpp" line="60" />
         <source>%1 stiffness</source>
         <translation>%1 stiffness</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="58" />
+        <location filename="../core/plugin/ClothParams.cpp" line="62" />
         <source>Hooke constant k of the %1.</source>
         <translation>Hooke constant k of the %1.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="60" />
+        <location filename="../core/plugin/ClothParams.cpp" line="64" />
         <source>%1 damping</source>
         <translation>%1 damping</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="62" />
+        <location filename="../core/plugin/ClothParams.cpp" line="66" />
         <source>Damping along the spring axis of the %1.</source>
         <translation>Damping along the spring axis of the %1.</translation>
     </message>
@@ -3320,6 +3330,7 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
     </message>
     <message>
         <location filename="../app/desktop/MainWindow.cpp" line="329" />
+        <location filename="../app/desktop/MainWindow.cpp" line="667" />
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
@@ -3411,22 +3422,27 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="657" />
+        <location filename="../app/desktop/MainWindow.cpp" line="660" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="658" />
+        <location filename="../app/desktop/MainWindow.cpp" line="661" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="659" />
+        <location filename="../app/desktop/MainWindow.cpp" line="662" />
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="666" />
+        <source>Simulation steps per second — slower than real time</source>
+        <translation>Simulation steps per second — slower than real time</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="661" />
+        <location filename="../app/desktop/MainWindow.cpp" line="669" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -3434,17 +3450,17 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="665" />
+        <location filename="../app/desktop/MainWindow.cpp" line="673" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="707" />
+        <location filename="../app/desktop/MainWindow.cpp" line="715" />
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="708" />
+        <location filename="../app/desktop/MainWindow.cpp" line="716" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
