@@ -3841,7 +3841,7 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
     <message>
         <location filename="../plugins/scenes/common/SpringSchema.h" line="55" />
         <source> stiffness</source>
-        <translation> rigidez</translation>
+        <translation>: rigidez</translation>
     </message>
     <message>
         <location filename="../plugins/scenes/common/SpringSchema.h" line="58" />
@@ -3851,7 +3851,7 @@ códigos de salida: 0 hecho, 1 no se pudo dibujar o escribir, 2 entrada incorrec
     <message>
         <location filename="../plugins/scenes/common/SpringSchema.h" line="64" />
         <source> damping</source>
-        <translation> amortiguamiento</translation>
+        <translation>: amortiguamiento</translation>
     </message>
     <message>
         <location filename="../plugins/scenes/common/SpringSchema.h" line="66" />
