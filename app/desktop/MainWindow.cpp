@@ -39,6 +39,7 @@
 namespace telar::desktop {
 
 bool showsRecording(const TimelineDock* timeline); // MainWindowTimeline.cpp
+FramePtr recordingFrame(const TimelineDock* timeline);
 
 namespace {
 constexpr int kMaxRecent = 8;
@@ -655,7 +656,8 @@ void MainWindow::updateStatus() {
     // When the simulation is the bottleneck, drawing (in software, on the same cores) may
     // take at most a tenth of the time: the GUI must not slow the simulation much.
     viewport_->setRenderDutyCycle(sim_->behindRealTime() ? 0.1 : 1.0);
-    const FramePtr frame = sim_->latestFrame();
+    const FramePtr frame =
+        showsRecording(timeline_) ? recordingFrame(timeline_) : sim_->latestFrame();
     const double t = frame ? frame->time : 0.0;
     timeLabel_->setText(tr("t = %1 s").arg(t, 0, 'f', 2));
     fpsLabel_->setText(tr("%1 fps").arg(viewport_->framesPerSecond(), 0, 'f', 0));

@@ -27,6 +27,10 @@ bool showsRecording(const TimelineDock* timeline) {
     return timeline && timeline->inPlayback();
 }
 
+FramePtr recordingFrame(const TimelineDock* timeline) {
+    return timeline->playback()->frame();
+}
+
 void MainWindow::createTimeline() {
     timeline_ = new TimelineDock(this);
     addDockWidget(Qt::BottomDockWidgetArea, timeline_);
