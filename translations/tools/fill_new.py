@@ -1,3 +1,5 @@
+# Fills the translations lupdate added as unfinished: Spanish from NEW (add new strings there),
+# English = the source. Run from the repository root after lupdate (see translations/CMakeLists.txt).
 import sys, xml.etree.ElementTree as E
 NEW = {
  'Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.': 'Apaga el viento sobre todas las banderas, o lo vuelve a encender: entonces crece desde la calma durante su tiempo de subida.',
