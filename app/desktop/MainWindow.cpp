@@ -38,6 +38,9 @@
 
 namespace telar::desktop {
 
+bool showsRecording(const TimelineDock* timeline); // MainWindowTimeline.cpp
+FramePtr recordingFrame(const TimelineDock* timeline);
+
 namespace {
 constexpr int kMaxRecent = 8;
 const char* kRecentKey = "recentFiles";
@@ -66,7 +69,9 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
 
     createActions();
     createDocks();
+    createTimeline(); // before the menus: its docks go into View
     createMenus();
+    addTimelineMenus();
     createStatusBar();
 
     connect(doc_, &Document::descriptionReplaced, this, [this] {
@@ -517,7 +522,8 @@ void MainWindow::setPlaying(bool playing) {
 }
 
 void MainWindow::onSceneChanged(const SceneInfoPtr& info, bool fresh) {
-    viewport_->setScene(info, fresh);
+    if (!showsRecording(timeline_)) // a recording on show keeps its own scene
+        viewport_->setScene(info, fresh);
     if (fresh && doc_->description().hasCamera) {
         viewport_->setHomeCamera(doc_->description().camera);
         viewport_->resetView();
@@ -650,7 +656,8 @@ void MainWindow::updateStatus() {
     // When the simulation is the bottleneck, drawing (in software, on the same cores) may
     // take at most a tenth of the time: the GUI must not slow the simulation much.
     viewport_->setRenderDutyCycle(sim_->behindRealTime() ? 0.1 : 1.0);
-    const FramePtr frame = sim_->latestFrame();
+    const FramePtr frame =
+        showsRecording(timeline_) ? recordingFrame(timeline_) : sim_->latestFrame();
     const double t = frame ? frame->time : 0.0;
     timeLabel_->setText(tr("t = %1 s").arg(t, 0, 'f', 2));
     fpsLabel_->setText(tr("%1 fps").arg(viewport_->framesPerSecond(), 0, 'f', 0));
