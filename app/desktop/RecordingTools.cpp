@@ -65,8 +65,8 @@ int exportRecordingCommand(const PluginRegistry& registry, const QString& path,
         return 130;
     }
     if (!r.ok) {
-        say(r.error);
-        return 1;
+        say(r.error); // a bad output path or a missing tool: bad input for the command
+        return 2;
     }
     std::printf(
         "%s\n",

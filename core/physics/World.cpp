@@ -38,7 +38,8 @@ Collider& World::addCollider(std::unique_ptr<Collider> c) {
 int World::addBody(const Body& b, double clothFriction) {
     bodies_.push_back(b);
     const int index = static_cast<int>(bodies_.size()) - 1;
-    auto sphere = std::make_unique<SphereCollider>(b.x, b.radius, b.v, clothFriction);
+    auto sphere =
+        std::make_unique<SphereCollider>(b.x, b.radius + b.clothMargin, b.v, clothFriction);
     sphere->bodyIndex = index;
     addCollider(std::move(sphere));
     return index;
@@ -101,7 +102,7 @@ void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, dou
                 sc->center =
                     bodyStartX_[sc->bodyIndex] + alpha * (b.x - bodyStartX_[sc->bodyIndex]);
                 sc->velocity = b.v;
-                sc->radius = b.radius;
+                sc->radius = b.radius + b.clothMargin;
             }
     for (const auto& c : colliders_)
         c->apply(s, prevX, h, stats_);
@@ -158,7 +159,7 @@ void World::syncBodyColliders() {
                 const Body& b = bodies_[s->bodyIndex];
                 s->center = b.x;
                 s->velocity = b.v;
-                s->radius = b.radius;
+                s->radius = b.radius + b.clothMargin;
             }
 }
 

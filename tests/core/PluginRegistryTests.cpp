@@ -79,15 +79,16 @@ TEST(PluginRegistry, MissingFolderIsQuietlySkipped) {
     EXPECT_TRUE(reg.scenes().isEmpty());
 }
 
-TEST(PluginRegistry, DefaultFoldersIncludeBuildInstalledAndEnvironment) {
+TEST(PluginRegistry, DefaultFoldersAreBuildTreeThenEnvironmentWhenNotInstalled) {
+    // A test binary runs from the build tree, which has no ../lib/telar/plugins: the
+    // registry uses the build tree's folder (an installed binary uses only its own).
     qputenv("TELAR_PLUGIN_PATH", "/tmp/telar-a:/tmp/telar-b");
     const QStringList f = PluginRegistry::defaultFolders();
     qunsetenv("TELAR_PLUGIN_PATH");
-    ASSERT_GE(f.size(), 4);
-    EXPECT_TRUE(f[0].endsWith("/plugins")) << f[0].toStdString();      // build tree
-    EXPECT_TRUE(f[1].endsWith("telar/plugins")) << f[1].toStdString(); // installed
-    EXPECT_EQ(f[f.size() - 2], "/tmp/telar-a");
-    EXPECT_EQ(f.last(), "/tmp/telar-b");
+    ASSERT_EQ(f.size(), 3);
+    EXPECT_TRUE(f[0].endsWith("/plugins")) << f[0].toStdString(); // build tree
+    EXPECT_EQ(f[1], "/tmp/telar-a");
+    EXPECT_EQ(f[2], "/tmp/telar-b");
 }
 
 TEST(PluginRegistry, FailingFileIsRecorded) {

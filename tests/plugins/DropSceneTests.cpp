@@ -73,7 +73,9 @@ TEST(DropScene, ClothRestsOnTheSpheresWithoutPenetratingThem) {
         int touching = 0;
         double topmost = -1e9;
         for (const auto& x : xs) {
-            const double gap = (x - bodies[k].x).norm() - bodies[k].radius;
+            // the cloth keeps clothMargin from the sphere (its drawn thickness)
+            const double gap =
+                (x - bodies[k].x).norm() - (bodies[k].radius + bodies[k].clothMargin);
             if (gap < 5e-3) {
                 ++touching;
                 topmost = std::max(topmost, x.y());

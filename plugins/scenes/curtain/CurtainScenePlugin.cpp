@@ -187,6 +187,7 @@ SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
     b.drag = paramDouble(v, key("sphereDrag"));
     b.fixed = false;
     b.gravity = true;
+    b.clothMargin = 0.5 * cb.spacing; // keeps the drawn cloth outside the drawn sphere
     b.x = paramVec3(v, key("sphereStart"));
     b.x.y() = std::max(b.x.y(), b.radius); // never start inside the floor
     const int body = w.addBody(b, paramDouble(v, key("sphereFriction")));

@@ -185,10 +185,11 @@ SceneInstance DropScenePlugin::build(const ParamValues& v) const {
         body.x = paramVec3(v, sphereKey(k, "Center"));
         body.radius = paramDouble(v, sphereKey(k, "Radius"));
         body.fixed = true;
+        body.clothMargin = 0.5 * b.spacing; // keeps the drawn cloth outside the drawn sphere
         // A cloth particle starting inside a sphere would be thrown out violently.
         const auto& x = w.state().x;
         for (std::size_t i = 0; i < x.size(); ++i)
-            if ((x[i] - body.x).norm() < body.radius)
+            if ((x[i] - body.x).norm() < body.radius + body.clothMargin)
                 throw std::invalid_argument(
                     QStringLiteral("scene.sphere%1Center: sphere %1 reaches into the cloth's "
                                    "starting position; lower it or raise the drop height")
