@@ -47,6 +47,8 @@ public:
     /// The schema of force plugin `id` (empty if not loaded).
     ParamSchema forceSchema(const QString& id) const;
     ParamSchema sceneSchema() const;
+    /// Forgets the cached schemas, whose labels are translated when built (language switch).
+    void clearSchemaCache() { schemaCache_.clear(); }
     /// Sets without an undo command; emits valueChanged if it changed.
     bool setValue(const QString& path, const QVariant& v, QString* error = nullptr);
     /// Replaces forces/values wholesale (undo of structural edits); emits structureChanged.

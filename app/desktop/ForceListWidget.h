@@ -24,8 +24,10 @@ public:
     ParamForm* form() const { return form_; }
     QListWidget* list() const { return list_; }
 
-private:
+    /// Rebuilds the list and the current force's form (also on a language switch).
     void rebuild();
+
+private:
     void showForm(int index);
     void onValueChanged(const QString& path, const QVariant& value);
     void updateButtons();

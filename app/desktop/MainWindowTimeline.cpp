@@ -4,12 +4,17 @@
 
 #include "DiagnosticsDock.h"
 #include "Document.h"
+#include "ForceListWidget.h"
+#include "ParamForm.h"
+#include "SimulationSchema.h"
+
 #include "ExportDialog.h"
 #include "Language.h"
 #include "PlaybackController.h"
 #include "RecordingSession.h"
 #include "SimulationController.h"
 #include "TimelineDock.h"
+#include <QLayout>
 
 #include <QDockWidget>
 #include <QEvent>
@@ -139,6 +144,27 @@ void MainWindow::retranslateUi() {
     }
     if (auto* d = findChild<QDockWidget*>(QStringLiteral("forcesDock")))
         d->setWindowTitle(tr("Forces"));
+    // The forms: schemas carry translated labels, so they are fetched and built again.
+    doc_->clearSchemaCache();
+    rebuildSceneForm();
+    forces_->rebuild();
+    if (simForm_) {
+        retranslateSimulationSchema();
+        QWidget* parent = simForm_->parentWidget();
+        auto* form = new ParamForm(simulationSchema(), QStringLiteral("simulation."), parent);
+        form->setObjectName(simForm_->objectName());
+        form->setValues(
+            {{QStringLiteral("integrator"), doc_->value(QStringLiteral("simulation.integrator"))},
+             {QStringLiteral("dt"), doc_->value(QStringLiteral("simulation.dt"))},
+             {QStringLiteral("substeps"), doc_->value(QStringLiteral("simulation.substeps"))},
+             {QStringLiteral("seed"), doc_->value(QStringLiteral("simulation.seed"))}});
+        connect(form, &ParamForm::edited, doc_, &Document::editValue);
+        connect(form, &ParamForm::editFinished, doc_, [this] { doc_->endEdit(); });
+        if (parent && parent->layout())
+            delete parent->layout()->replaceWidget(simForm_, form);
+        simForm_->deleteLater();
+        simForm_ = form;
+    }
     actionIds_.clear();
     if (sim_->scene())
         rebuildSceneActions(sim_->scene());

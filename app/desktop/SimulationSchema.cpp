@@ -46,9 +46,19 @@ ParamSchema build() {
 }
 } // namespace
 
-const ParamSchema& simulationSchema() {
-    static const ParamSchema schema = build();
+namespace {
+ParamSchema& schemaStorage() {
+    static ParamSchema schema = build();
     return schema;
+}
+} // namespace
+
+const ParamSchema& simulationSchema() {
+    return schemaStorage();
+}
+
+void retranslateSimulationSchema() {
+    schemaStorage() = build();
 }
 
 } // namespace telar::desktop

@@ -19,6 +19,7 @@
 #include "recording/RecordingReader.h"
 #include "runner/Runner.h"
 
+#include <QGroupBox>
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -253,9 +254,24 @@ TEST(Translations, EverySourceStringHasAFinishedSpanishTranslation) {
 }
 
 TEST_F(TimelineTest, SpanishMenusWhenTheLanguageIsSpanish) {
+    // The forms' group titles and labels, to compare before and after the switch.
+    auto formTexts = [this](const char* name) {
+        QStringList texts;
+        if (auto* form = window->findChild<QWidget*>(QLatin1String(name)))
+            for (QGroupBox* g : form->findChildren<QGroupBox*>())
+                texts << g->title();
+        return texts;
+    };
+    const QStringList sceneEn = formTexts("sceneForm");
     Language::apply(QStringLiteral("es"));
     QCoreApplication::processEvents(); // LanguageChange, then the menus are rebuilt
     QCoreApplication::processEvents();
+    QCoreApplication::processEvents(); // the old forms are deleted
+    const QStringList sceneEs = formTexts("sceneForm");
+    ASSERT_FALSE(sceneEn.isEmpty());
+    EXPECT_EQ(sceneEs.size(), sceneEn.size());
+    EXPECT_NE(sceneEs, sceneEn) << "the scene form is retranslated: "
+                                << sceneEs.join(' ').toStdString();
     QStringList titles;
     for (QAction* a : window->menuBar()->actions())
         titles << a->text();
