@@ -153,7 +153,7 @@ SceneInstance FlagsScenePlugin::build(const ParamValues& v) const {
     // From the front, slightly downwind and above: the whole row in frame.
     const double rowHalf = 0.5 * (n - 1) * spacing + rig.length;
     const double top = rig.topHeight();
-    look.camera.position = physics::Vec3(0.5 * rig.length + 1.0, top - 0.5, 1.5 + 1.3 * rowHalf);
+    look.camera.position = physics::Vec3(0.5 * rig.length + 0.5, top - 0.5, 1.5 + 1.6 * rowHalf);
     look.camera.target = physics::Vec3(0.5 * rig.length, top - 0.7 * rig.height, 0.0);
     look.camera.fovDegrees = 40.0;
 
