@@ -2,10 +2,12 @@
 // A flag on a pole, the model of the seed's §5.1 shared by the flag and flags scenes: a
 // vertical pole standing on the ground and a cloth pinned at a few points along the
 // pole edge, flying downwind (+x).
+#include "params/ParamSchema.h"
 #include "physics/ClothBuilder.h"
 #include "physics/CylinderCollider.h"
 #include "physics/World.h"
 #include "plugin/SceneLook.h"
+#include "plugin/ScenePlugin.h"
 
 #include <cmath>
 #include <cstdio>
@@ -114,6 +116,37 @@ inline void addGround(physics::World& w, SceneLook& look, const QString& color,
     ground.b = physics::Vec3(halfSize, 0, halfSize);
     ground.color = color;
     look.props.push_back(ground);
+}
+
+/// The forces a flag scene starts with: gravity, light mass-proportional drag, and a fresh
+/// breeze (7 m/s) reached over 3 s with a lull every `gustMeanInterval` seconds (§5.1).
+inline QList<ForceRef> flagDefaultForces(double gustMeanInterval) {
+    ForceRef gravity{QStringLiteral("gravity"), {}, true};
+    ForceRef drag{
+        QStringLiteral("drag"),
+        {{QStringLiteral("coefficient"), 0.02}, {QStringLiteral("massProportional"), true}},
+        true};
+    ForceRef wind{QStringLiteral("wind"),
+                  {{QStringLiteral("velocity"), vec3ToVariant(physics::Vec3(7.0, 0.0, 0.0))},
+                   {QStringLiteral("normalCoeff"), 0.6},
+                   {QStringLiteral("tangentCoeff"), 0.02},
+                   {QStringLiteral("rampTime"), 3.0},
+                   {QStringLiteral("turbulence"), 0.2},
+                   {QStringLiteral("gusts"), true},
+                   {QStringLiteral("gustMeanInterval"), gustMeanInterval},
+                   {QStringLiteral("gustDuration"), 1.2},
+                   {QStringLiteral("gustFloor"), 0.15}},
+                  true};
+    return {gravity, drag, wind};
+}
+
+/// RK4 at 1/600 s with 2 substeps keeps the default flags healthy.
+inline SimulationSettings flagDefaultSimulation() {
+    SimulationSettings s;
+    s.integrator = QStringLiteral("rk4");
+    s.dt = 1.0 / 600.0;
+    s.substeps = 2;
+    return s;
 }
 
 } // namespace telar::scenes

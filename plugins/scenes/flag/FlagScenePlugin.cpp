@@ -78,32 +78,12 @@ QList<SceneAction> FlagScenePlugin::actions() const {
 }
 
 QList<ForceRef> FlagScenePlugin::defaultForces() const {
-    ForceRef gravity{QStringLiteral("gravity"), {}, true};
-    ForceRef drag{
-        QStringLiteral("drag"),
-        {{QStringLiteral("coefficient"), 0.02}, {QStringLiteral("massProportional"), true}},
-        true};
-    // A fresh breeze (7 m/s) reached over 3 s, with a lull every ~4 s (seed §5.1).
-    ForceRef wind{QStringLiteral("wind"),
-                  {{QStringLiteral("velocity"), vec3ToVariant(physics::Vec3(7.0, 0.0, 0.0))},
-                   {QStringLiteral("normalCoeff"), 0.6},
-                   {QStringLiteral("tangentCoeff"), 0.02},
-                   {QStringLiteral("rampTime"), 3.0},
-                   {QStringLiteral("turbulence"), 0.2},
-                   {QStringLiteral("gusts"), true},
-                   {QStringLiteral("gustMeanInterval"), 4.0},
-                   {QStringLiteral("gustDuration"), 1.2},
-                   {QStringLiteral("gustFloor"), 0.15}},
-                  true};
-    return {gravity, drag, wind};
+    // A lull every ~4 s (seed §5.1).
+    return scenes::flagDefaultForces(4.0);
 }
 
 SimulationSettings FlagScenePlugin::defaultSimulation() const {
-    SimulationSettings s;
-    s.integrator = QStringLiteral("rk4");
-    s.dt = 1.0 / 600.0;
-    s.substeps = 2;
-    return s;
+    return scenes::flagDefaultSimulation();
 }
 
 SceneInstance FlagScenePlugin::build(const ParamValues& v) const {

@@ -89,32 +89,12 @@ QList<SceneAction> FlagsScenePlugin::actions() const {
 }
 
 QList<ForceRef> FlagsScenePlugin::defaultForces() const {
-    ForceRef gravity{QStringLiteral("gravity"), {}, true};
-    ForceRef drag{
-        QStringLiteral("drag"),
-        {{QStringLiteral("coefficient"), 0.02}, {QStringLiteral("massProportional"), true}},
-        true};
     // Same wind for all; the per-cloth gust schedules make each flag its own (§5.1.2).
-    ForceRef wind{QStringLiteral("wind"),
-                  {{QStringLiteral("velocity"), vec3ToVariant(physics::Vec3(7.0, 0.0, 0.0))},
-                   {QStringLiteral("normalCoeff"), 0.6},
-                   {QStringLiteral("tangentCoeff"), 0.02},
-                   {QStringLiteral("rampTime"), 3.0},
-                   {QStringLiteral("turbulence"), 0.2},
-                   {QStringLiteral("gusts"), true},
-                   {QStringLiteral("gustMeanInterval"), 3.5},
-                   {QStringLiteral("gustDuration"), 1.2},
-                   {QStringLiteral("gustFloor"), 0.15}},
-                  true};
-    return {gravity, drag, wind};
+    return scenes::flagDefaultForces(3.5);
 }
 
 SimulationSettings FlagsScenePlugin::defaultSimulation() const {
-    SimulationSettings s;
-    s.integrator = QStringLiteral("rk4");
-    s.dt = 1.0 / 600.0;
-    s.substeps = 2;
-    return s;
+    return scenes::flagDefaultSimulation();
 }
 
 SceneInstance FlagsScenePlugin::build(const ParamValues& v) const {
