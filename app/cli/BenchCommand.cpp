@@ -72,6 +72,12 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
         r.peakStrain = std::max(r.peakStrain, world->lastMaxStrain());
     }
     const auto t1 = std::chrono::steady_clock::now();
+    if (const char* dump = std::getenv("TELAR_DUMP")) {
+        FILE* fp = std::fopen(dump, "w");
+        for (const Vec3& p : world->state().x)
+            std::fprintf(fp, "%.9g %.9g %.9g\n", p.x(), p.y(), p.z());
+        std::fclose(fp);
+    }
     const double wall = std::chrono::duration<double>(t1 - t0).count();
     const double simulated = static_cast<double>(done) * dt;
     r.steps = done;
@@ -85,7 +91,7 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
     r.maxStrain = world->maxStrain(SpringKind::Structural);
     r.penetration = std::max(penetration, world->maxPenetration());
     r.overshoot = world->collisionStats().maxPenetrationBefore;
-    r.asymmetry = cfg.scenario == "hang" ? bench::mirrorAsymmetry(*world) : 0.0;
+    r.asymmetry = bench::mirrorAsymmetry(*world);
     r.kineticEnergy = world->kineticEnergy();
     return r;
 }
@@ -117,6 +123,7 @@ void print(const BenchResult& r, bool json) {
            << ",\"stiffness\":" << r.config.stiffness << ",\"substeps\":" << r.substeps
            << ",\"iterations\":" << r.config.solver.iterations
            << ",\"long_range\":" << (r.config.solver.longRange ? "true" : "false")
+           << ",\"multilevel\":" << (r.config.solver.multilevel ? "true" : "false")
            << ",\"strain_limit\":" << r.config.strainLimit << ",\"threads\":" << r.threads
            << ",\"repeats\":" << r.repeats << ",\"wall_per_sim_s\":" << r.wallPerSimSecond
            << ",\"particle_steps_per_s\":" << r.particleStepsPerSecond
@@ -227,7 +234,7 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
 int runBench(const std::vector<std::string>& args) {
     ArgParser p(args,
                 {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
-                 "duration", "substeps", "iterations", "long-range", "strain-limit"},
+                 "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit"},
                 {"json", "sweep"});
     if (!p.positional().empty())
         throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
@@ -252,6 +259,10 @@ int runBench(const std::vector<std::string>& args) {
     if (longRange != "on" && longRange != "off")
         throw UsageError("--long-range: expected on or off, got '" + longRange + "'");
     cfg.solver.longRange = longRange == "on";
+    const std::string multilevel = p.string("multilevel", "on");
+    if (multilevel != "on" && multilevel != "off")
+        throw UsageError("--multilevel: expected on or off, got '" + multilevel + "'");
+    cfg.solver.multilevel = multilevel == "on";
     cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
     const int repeat = p.integer("repeat", 1, 1, 1000);
     const int threads = p.integer("threads", 1, 1, 64);

@@ -34,6 +34,32 @@ ClothBuilder clothFor(const BenchConfig& c) {
     b.bend = params(0.05 * c.stiffness, 0.05);
     return b;
 }
+/// Both scenarios are mirror-symmetric about x = 0 (drop also about z = 0), but the
+/// builder's origin + i·spacing rounds differently on the two halves (by ~1e-16 m).
+/// Copying one half onto the other makes the start exactly symmetric, so the asymmetry
+/// measured at the end is the solver's own and not amplified round-off of the set-up.
+void makeMirrorExact(World& w, bool alsoZ) {
+    const Cloth& c = w.cloths().front();
+    auto& x = w.state().x;
+    for (int j = 0; j < c.height; ++j)
+        for (int i = 0; i < c.width / 2; ++i) {
+            const Vec3& a = x[c.global(i, j)];
+            x[c.global(c.width - 1 - i, j)] = Vec3(-a.x(), a.y(), a.z());
+        }
+    if (c.width % 2 == 1)
+        for (int j = 0; j < c.height; ++j)
+            x[c.global(c.width / 2, j)].x() = 0.0;
+    if (!alsoZ)
+        return;
+    for (int j = 0; j < c.height / 2; ++j)
+        for (int i = 0; i < c.width; ++i) {
+            const Vec3& a = x[c.global(i, j)];
+            x[c.global(i, c.height - 1 - j)] = Vec3(a.x(), a.y(), -a.z());
+        }
+    if (c.height % 2 == 1)
+        for (int i = 0; i < c.width; ++i)
+            x[c.global(i, c.height / 2)].z() = 0.0;
+}
 } // namespace
 
 double defaultTimeStep(const BenchConfig& c) {
@@ -78,6 +104,7 @@ std::unique_ptr<World> buildScenario(const BenchConfig& c) {
         w->addCollider(std::move(floor));
     }
     b.addTo(*w);
+    makeMirrorExact(*w, c.scenario == "drop");
     w->addForce(std::make_unique<GravityForce>(Vec3(0, -9.81, 0)));
     auto integ = makeIntegrator(c.integrator, c.solver);
     if (!integ)

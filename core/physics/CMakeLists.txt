@@ -12,6 +12,7 @@ add_library(telar_physics SHARED
     SpringSet.cpp
     StandardForces.cpp
     StrainLimiter.cpp
+    StretchHierarchy.cpp
     World.cpp
     XpbdSolver.cpp
 )

@@ -11,6 +11,7 @@ struct SolverSettings {
     bool longRange = true;    ///< XPBD: long-range attachments to pins (Kim et al. 2012)
     double tolerance = 0.0;   ///< implicit: CG relative residual (0 = 1e-3)
     double tetherSlack = 0.0; ///< XPBD: tethers allow (1 + slack) × rest distance
+    bool multilevel = true;   ///< XPBD: coarse-grid stretch limits (StretchHierarchy)
 };
 
 } // namespace telar::physics

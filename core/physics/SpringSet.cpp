@@ -9,6 +9,7 @@
 namespace telar::physics {
 
 void SpringSet::add(Index a, Index b, double restLength, SpringKind kind, const SpringParams& p) {
+    ++revision_;
     a_.push_back(a);
     b_.push_back(b);
     rest_.push_back(restLength);
@@ -18,6 +19,7 @@ void SpringSet::add(Index a, Index b, double restLength, SpringKind kind, const 
 }
 
 void SpringSet::clear() {
+    ++revision_;
     a_.clear();
     b_.clear();
     rest_.clear();
@@ -112,6 +114,7 @@ void SpringSet::addJacobians(const StateView& s, JacobianBlocks& j) const {
 }
 
 void SpringSet::setParams(SpringKind kind, const SpringParams& p) {
+    ++revision_;
     for (std::size_t k = 0; k < a_.size(); ++k)
         if (kind_[k] == kind) {
             k_[k] = p.stiffness;

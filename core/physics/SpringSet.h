@@ -2,6 +2,7 @@
 #include "ParticleState.h"
 #include "Types.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace telar::physics {
@@ -42,7 +43,13 @@ public:
     Index endA(std::size_t s) const { return a_[s]; }
     Index endB(std::size_t s) const { return b_[s]; }
     double restLength(std::size_t s) const { return rest_[s]; }
-    void setRestLength(std::size_t s, double l) { rest_[s] = l; }
+    void setRestLength(std::size_t s, double l) {
+        rest_[s] = l;
+        ++revision_;
+    }
+    /// Changes with every add(), clear(), setParams() and setRestLength(), so solvers
+    /// that cache per-spring values know when to refresh them.
+    std::uint64_t revision() const { return revision_; }
     double stiffness(std::size_t s) const { return k_[s]; }
     double damping(std::size_t s) const { return c_[s]; }
     SpringKind kind(std::size_t s) const { return kind_[s]; }
@@ -56,6 +63,7 @@ private:
     // as (spring index << 1) | (1 if p is end b).
     std::vector<Index> start_, adj_;
     mutable std::vector<Vec3> scratch_; // per-spring force on end a
+    std::uint64_t revision_ = 0;
 };
 
 } // namespace telar::physics

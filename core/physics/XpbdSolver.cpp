@@ -3,6 +3,10 @@
 #include "Parallel.h"
 #include "SpringSet.h"
 
+#if defined(TELAR_HAVE_OPENMP)
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -22,7 +26,8 @@ constexpr std::size_t kTethersPerParticle = 2; // Tether::pin holds two
 
 XpbdSolver::XpbdSolver(const SolverSettings& s)
     : substeps_(s.substeps > 0 ? s.substeps : 8), iterations_(s.iterations > 0 ? s.iterations : 1),
-      longRange_(s.longRange), tetherSlack_(std::max(0.0, s.tetherSlack)) {}
+      longRange_(s.longRange), multilevel_(s.multilevel),
+      tetherSlack_(std::max(0.0, s.tetherSlack)) {}
 
 bool XpbdSolver::topologyChanged(const ParticleState& s, const SpringSet& springs) const {
     return s.size() != particleCount_ || springs.size() != cons_.size();
@@ -59,9 +64,11 @@ void XpbdSolver::rebuild(const ParticleState& s, const SpringSet& springs,
     cons_.resize(m);
     for (std::size_t k = 0; k < m; ++k) {
         const Index sp = springOf_[k];
-        cons_[k] = Constraint{a[sp], b[sp], springs.restLength(sp), 0.0, 0.0, 0.0};
+        cons_[k] = Constraint{a[sp], b[sp], springs.restLength(sp), 0.0, 0.0};
     }
-    lambda_.assign(m, 0.0);
+    alphaT_.assign(m, 0.0);
+    lambda_.assign(iterations_ > 1 ? m : 0, 0.0);
+    paramsRevision_ = ~std::uint64_t{0}; // forces refreshParams()
     particleCount_ = s.size();
     pinned_.clear(); // forces buildTethers()
 }
@@ -72,6 +79,10 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
     for (std::size_t i = 0; i < n; ++i)
         pinned_[i] = s.invMass[i] == 0.0 ? 1 : 0;
     tethers_.clear();
+    if (multilevel_)
+        hierarchy_.build(cloths, s.invMass, tetherSlack_);
+    else
+        hierarchy_ = {};
     if (!longRange_)
         return;
     for (const Cloth& c : cloths) {
@@ -115,8 +126,15 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
     }
 }
 
+bool XpbdSolver::paramsStale(const SpringSet& springs, const ParticleState& s, double h) const {
+    return h != paramsH_ || springs.revision() != paramsRevision_ ||
+           !std::equal(s.invMass.begin(), s.invMass.end(), paramsInvMass_.begin(),
+                       paramsInvMass_.end());
+}
+
 void XpbdSolver::refreshParams(const SpringSet& springs, const ParticleState& s, double h) {
     const double* w = s.invMass.data();
+    double* alphaT = alphaT_.data();
     const std::size_t n = cons_.size(); // TELAR_PARALLEL_FOR reads the count from `n`
     TELAR_PARALLEL_FOR(n)
     for (std::size_t k = 0; k < n; ++k) {
@@ -125,79 +143,115 @@ void XpbdSolver::refreshParams(const SpringSet& springs, const ParticleState& s,
         Constraint& c = cons_[k];
         c.rest = springs.restLength(sp);
         // α̃ = 1/(k h²); k = 0 is no constraint: an enormous compliance makes Δλ vanish.
-        c.alphaT = stiff > 0.0 ? 1.0 / (stiff * h * h) : 1e300;
+        alphaT[k] = stiff > 0.0 ? 1.0 / (stiff * h * h) : 1e300;
         c.gamma = stiff > 0.0 ? springs.damping(sp) / (stiff * h) : 0.0;
         const double wsum = w[c.a] + w[c.b];
-        c.invDenom = wsum > 0.0 ? 1.0 / ((1.0 + c.gamma) * wsum + c.alphaT) : 0.0;
+        c.invDenom = wsum > 0.0 ? 1.0 / ((1.0 + c.gamma) * wsum + alphaT[k]) : 0.0;
+    }
+    paramsH_ = h;
+    paramsRevision_ = springs.revision();
+    paramsInvMass_.assign(s.invMass.begin(), s.invMass.end());
+}
+
+namespace {
+/// Projects constraints [b, e) of one colour (Macklin 2016 eq. 18 with the damping of
+/// eq. 26): Δλ = (-C - α̃ λ - γ ∇C·(x - xₙ)) / ((1 + γ) ∇C M⁻¹ ∇Cᵀ + α̃), Δx = M⁻¹ ∇Cᵀ Δλ.
+/// First: the substep's first iteration, which starts from λ = 0 (no α̃ λ term);
+/// KeepLambda: λ is stored for later iterations (not needed with a single one). A
+/// template, so that the loop is one tight, inlined body per case.
+template <typename C, bool First, bool KeepLambda>
+inline void sweepRange(const C* cons, std::size_t b, std::size_t e, Vec3* x, const Vec3* xp,
+                       const double* w, const double* alphaT, double* lam) {
+    for (std::size_t k = b; k < e; ++k) {
+        const C& c = cons[k];
+        const double wa = w[c.a], wb = w[c.b];
+        Vec3 d = x[c.b] - x[c.a];
+        const double len = d.norm();
+        if (len <= 1e-12)
+            continue;
+        d *= 1.0 / len; // one division, not three
+        const double damp = c.gamma * d.dot((x[c.b] - xp[c.b]) - (x[c.a] - xp[c.a]));
+        double dl;
+        if constexpr (First) {
+            dl = (c.rest - len - damp) * c.invDenom;
+            if constexpr (KeepLambda)
+                lam[k] = dl;
+        } else {
+            dl = (c.rest - len - alphaT[k] * lam[k] - damp) * c.invDenom;
+            lam[k] += dl;
+        }
+        x[c.a] -= (wa * dl) * d;
+        x[c.b] += (wb * dl) * d;
     }
 }
+} // namespace
 
 void XpbdSolver::project(ParticleState& s) {
     Vec3* x = s.x.data();
     const Vec3* xp = xPrev_.data();
     const double* w = s.invMass.data();
     const Constraint* cons = cons_.data();
+    const double* alphaT = alphaT_.data();
     double* lam = lambda_.data();
     const Tether* teth = tethers_.data();
     const std::size_t nt = tethers_.size();
     const std::size_t colours = colourStart_.empty() ? 0 : colourStart_.size() - 1;
     const Index* cstart = colourStart_.data();
     const int iterations = iterations_;
+    const bool keepLambda = iterations > 1;
 
-    // Macklin 2016 eq. 18 with the damping of eq. 26:
-    // Δλ = (-C - α̃ λ - γ ∇C·(x - xₙ)) / ((1 + γ) ∇C M⁻¹ ∇Cᵀ + α̃), Δx = M⁻¹ ∇Cᵀ Δλ.
-    auto solve = [=](std::size_t k) {
-        const Constraint& c = cons[k];
-        const double wa = w[c.a], wb = w[c.b];
-        Vec3 d = x[c.b] - x[c.a];
-        const double len = d.norm();
-        if (len <= 1e-12)
-            return;
-        d *= 1.0 / len; // one division, not three
-        const double C = len - c.rest;
-        const double damp = c.gamma * d.dot((x[c.b] - xp[c.b]) - (x[c.a] - xp[c.a]));
-        const double dl = (-C - c.alphaT * lam[k] - damp) * c.invDenom;
-        lam[k] += dl;
-        x[c.a] -= (wa * dl) * d;
-        x[c.b] += (wb * dl) * d;
+    auto sweep = [=](std::size_t b, std::size_t e, bool first) {
+        if (first && keepLambda)
+            sweepRange<Constraint, true, true>(cons, b, e, x, xp, w, alphaT, lam);
+        else if (first)
+            sweepRange<Constraint, true, false>(cons, b, e, x, xp, w, alphaT, lam);
+        else
+            sweepRange<Constraint, false, true>(cons, b, e, x, xp, w, alphaT, lam);
     };
     // Kim et al. 2012: the particle is pulled back onto the sphere around its pin.
-    auto tether = [=](std::size_t k) {
-        const Tether& t = teth[k];
-        for (int q = 0; q < 2; ++q) {
-            const Vec3 d = x[t.particle] - x[t.pin[q]];
-            const double len2 = d.squaredNorm();
-            if (len2 > t.maxDistance[q] * t.maxDistance[q])
-                x[t.particle] = x[t.pin[q]] + (t.maxDistance[q] / std::sqrt(len2)) * d;
+    auto tethers = [=](std::size_t b, std::size_t e) {
+        for (std::size_t k = b; k < e; ++k) {
+            const Tether& t = teth[k];
+            for (int q = 0; q < 2; ++q) {
+                const Vec3 d = x[t.particle] - x[t.pin[q]];
+                const double len2 = d.squaredNorm();
+                if (len2 > t.maxDistance[q] * t.maxDistance[q])
+                    x[t.particle] = x[t.pin[q]] + (t.maxDistance[q] / std::sqrt(len2)) * d;
+            }
         }
     };
 
     [[maybe_unused]] const bool parallel =
         threadCount() > 1 && cons_.size() >= kXpbdParallelThreshold;
 #if defined(TELAR_HAVE_OPENMP)
-    // One parallel region per sweep; within it a work-shared loop per colour, whose
-    // implicit barrier orders the colours. A colour's constraints share no particle.
+    // One parallel region per projection. Each thread takes a fixed contiguous share of
+    // every colour (what schedule(static) would give it) and the threads meet at a
+    // barrier between colours. A colour's constraints share no particle, so the shares
+    // commute and the result is the same for any thread count.
 #pragma omp parallel if (parallel) num_threads(threadCount())
     {
+        const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t nth = static_cast<std::size_t>(omp_get_num_threads());
+        auto share = [tid, nth](std::size_t b, std::size_t e) {
+            const std::size_t len = e - b;
+            return std::pair{b + len * tid / nth, b + len * (tid + 1) / nth};
+        };
         for (int it = 0; it < iterations; ++it) {
-#pragma omp for schedule(static)
-            for (std::size_t k = 0; k < nt; ++k)
-                tether(k);
+            const auto [tb, te] = share(0, nt);
+            tethers(tb, te);
+#pragma omp barrier
             for (std::size_t c = 0; c < colours; ++c) {
-                const std::size_t b = cstart[c], e = cstart[c + 1];
-#pragma omp for schedule(static)
-                for (std::size_t k = b; k < e; ++k)
-                    solve(k);
+                const auto [b, e] = share(cstart[c], cstart[c + 1]);
+                sweep(b, e, it == 0);
+#pragma omp barrier
             }
         }
     }
 #else
     for (int it = 0; it < iterations; ++it) {
-        for (std::size_t k = 0; k < nt; ++k)
-            tether(k);
+        tethers(0, nt);
         for (std::size_t c = 0; c < colours; ++c)
-            for (std::size_t k = cstart[c]; k < cstart[c + 1]; ++k)
-                solve(k);
+            sweep(cstart[c], cstart[c + 1], it == 0);
     }
 #endif
 }
@@ -225,7 +279,8 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
         buildTethers(s, cloths);
 
     const double h = dt / substeps_;
-    refreshParams(*springs, s, h);
+    if (paramsStale(*springs, s, h))
+        refreshParams(*springs, s, h);
     xPrev_.resize(n);
     f_.resize(n);
     Vec3* x = s.x.data();
@@ -241,7 +296,8 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
             xp[i] = x[i];
             x[i] += h * v[i];
         }
-        std::fill(lambda_.begin(), lambda_.end(), 0.0);
+        // Coarse stretch limits first, then the local sweep smooths what they leave.
+        hierarchy_.apply(s.x, s.invMass);
         project(s);
         const double invH = 1.0 / h;
         TELAR_PARALLEL_FOR(n)

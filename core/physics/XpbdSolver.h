@@ -1,6 +1,7 @@
 #pragma once
 #include "ConstraintColoring.h"
 #include "Integrator.h"
+#include "StretchHierarchy.h"
 
 #include <cstdint>
 #include <vector>
@@ -38,11 +39,12 @@ public:
     int iterations() const { return iterations_; }
 
 private:
-    /// One distance constraint in colour order; 40 bytes.
+    /// One distance constraint in colour order; 32 bytes, so that a sweep streams as
+    /// little memory as it can. α̃ lives apart (alphaT_): with one iteration per substep
+    /// λ starts and stays at 0 and the α̃ λ term vanishes, so the sweep never reads it.
     struct Constraint {
         Index a, b;
         double rest;     ///< L0, m
-        double alphaT;   ///< α̃ = α / h² = 1 / (k h²), for the current substep
         double gamma;    ///< γ = α β / h = c / (k h)
         double invDenom; ///< 1 / ((1 + γ)(w_a + w_b) + α̃), 0 when both ends are pinned
     };
@@ -59,20 +61,29 @@ private:
     bool topologyChanged(const ParticleState& s, const SpringSet& springs) const;
     void buildTethers(const ParticleState& s, std::span<const Cloth> cloths);
     void refreshParams(const SpringSet& springs, const ParticleState& s, double h);
+    /// true when h, the springs or the masses changed since the last refreshParams().
+    bool paramsStale(const SpringSet& springs, const ParticleState& s, double h) const;
     void project(ParticleState& s);
 
     int substeps_;
     int iterations_;
     bool longRange_;
+    bool multilevel_;
     double tetherSlack_;
 
     std::vector<Constraint> cons_;   // in colour order
     std::vector<Index> springOf_;    // spring index of cons_[k]
     std::vector<Index> colourStart_; // colour c is cons_[colourStart_[c] .. [c+1])
-    std::vector<double> lambda_;     // per constraint, reset each substep
+    std::vector<double> alphaT_;     // per constraint: α̃ = α / h² = 1 / (k h²)
+    std::vector<double> lambda_;     // per constraint, reset each substep (iterations > 1)
     std::vector<Tether> tethers_;
+    StretchHierarchy hierarchy_;
     std::vector<std::uint8_t> pinned_; // pin pattern the tethers were built for
     std::size_t particleCount_ = 0;
+    // What the cached constraint parameters were computed for.
+    double paramsH_ = 0.0;
+    std::uint64_t paramsRevision_ = ~std::uint64_t{0};
+    std::vector<double> paramsInvMass_;
     std::vector<Vec3> xPrev_, f_;
 };
 
