@@ -72,12 +72,6 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
         r.peakStrain = std::max(r.peakStrain, world->lastMaxStrain());
     }
     const auto t1 = std::chrono::steady_clock::now();
-    if (const char* dump = std::getenv("TELAR_DUMP")) {
-        FILE* fp = std::fopen(dump, "w");
-        for (const Vec3& p : world->state().x)
-            std::fprintf(fp, "%.9g %.9g %.9g\n", p.x(), p.y(), p.z());
-        std::fclose(fp);
-    }
     const double wall = std::chrono::duration<double>(t1 - t0).count();
     const double simulated = static_cast<double>(done) * dt;
     r.steps = done;
