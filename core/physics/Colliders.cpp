@@ -1,4 +1,5 @@
 #include "Collider.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,15 @@ void SphereCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double
     const double target = radius + skin;
     const double target2 = target * target;
     const std::size_t n = s.size();
+    // Each particle is handled on its own: the loop runs in parallel, and max and + are
+    // exact in any order, so the figures do not depend on the thread count either.
+    double before = stats.maxPenetrationBefore, after = stats.maxPenetrationAfter;
+    std::size_t contacts = 0;
+    [[maybe_unused]] const bool parallel = threadCount() > 1 && n >= kParallelThreshold;
+#if defined(TELAR_HAVE_OPENMP)
+#pragma omp parallel for schedule(static) reduction(max : before, after) reduction(+ : contacts) \
+    if (parallel) num_threads(threadCount())
+#endif
     for (std::size_t i = 0; i < n; ++i) {
         if (s.invMass[i] == 0.0)
             continue;
@@ -20,8 +30,8 @@ void SphereCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double
         if (dist2 >= target2)
             continue;
         const double dist = std::sqrt(dist2);
-        stats.maxPenetrationBefore = std::max(stats.maxPenetrationBefore, radius - dist);
-        ++stats.contacts;
+        before = std::max(before, radius - dist);
+        ++contacts;
         Vec3 nrm;
         if (dist > 1e-12) {
             nrm = d / dist;
@@ -48,9 +58,11 @@ void SphereCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double
         }
         // Steps 5–6: onto the surface along the ray from the centre.
         s.x[i] = center + target * nrm;
-        stats.maxPenetrationAfter =
-            std::max(stats.maxPenetrationAfter, radius - (s.x[i] - center).norm());
+        after = std::max(after, radius - (s.x[i] - center).norm());
     }
+    stats.maxPenetrationBefore = before;
+    stats.maxPenetrationAfter = after;
+    stats.contacts += contacts;
 }
 
 double SphereCollider::penetration(const Vec3& p) const {
@@ -92,21 +104,31 @@ void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double 
     // start of the step to be caught: one that dropped past an edge is never lifted.
     constexpr double kCatchTolerance = 1e-3;
     const std::size_t n = s.size();
+    double before = stats.maxPenetrationBefore, after = stats.maxPenetrationAfter;
+    std::size_t contacts = 0;
+    [[maybe_unused]] const bool parallel = threadCount() > 1 && n >= kParallelThreshold;
+#if defined(TELAR_HAVE_OPENMP)
+#pragma omp parallel for schedule(static) reduction(max : before, after) reduction(+ : contacts) \
+    if (parallel) num_threads(threadCount())
+#endif
     for (std::size_t i = 0; i < n; ++i) {
         if (s.invMass[i] == 0.0)
             continue;
         Vec3& x = s.x[i];
         if (x.y() - top > 1e-9 || !contains(x) || prevX[i].y() < y - kCatchTolerance)
             continue;
-        ++stats.contacts;
+        ++contacts;
         if (x.y() < top) {
-            stats.maxPenetrationBefore = std::max(stats.maxPenetrationBefore, y - x.y());
+            before = std::max(before, y - x.y());
             x.y() = top;
         }
         // RK4 and Verlet moved x with a velocity that friction then changes: half its Δv.
         contact(x, s.v[i], prevX[i], friction, dt, 0.5);
-        stats.maxPenetrationAfter = std::max(stats.maxPenetrationAfter, y - x.y());
+        after = std::max(after, y - x.y());
     }
+    stats.maxPenetrationBefore = before;
+    stats.maxPenetrationAfter = after;
+    stats.contacts += contacts;
 }
 
 double FloorCollider::penetration(const Vec3& p) const {
