@@ -2,6 +2,7 @@
 // many particles, never touch a cloth that is not stretched, keep pins and mirror symmetry,
 // and keep an unpinned cloth dropped on a sphere from tearing at a few substeps.
 #include "BenchScenario.h"
+#include "physics/Parallel.h"
 #include "physics/StretchHierarchy.h"
 #include "physics/World.h"
 
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace {
@@ -190,6 +192,29 @@ TEST(StretchHierarchy, KeepsADroppedClothWholeAtTwoSubsteps) {
     EXPECT_GT(without.peakStrain, 3.0 * with.peakStrain);
     EXPECT_LT(with.penetration, 1e-3);
     EXPECT_EQ(with.asymmetry, 0.0);
+}
+
+TEST(StretchHierarchy, DropThroughImpactIsBitIdenticalWithOneAndTwoThreads) {
+    // 0.6 s: the cloth hits the sphere at 0.38 s, so contacts, the coarse levels and
+    // their parallel prolongation (96×96 = 9216 particles) all take part.
+    std::vector<Vec3> results[2];
+    for (int t = 0; t < 2; ++t) {
+        telar::physics::setThreadCount(t + 1);
+        telar::bench::BenchConfig c;
+        c.scenario = "drop";
+        c.grid = 96;
+        c.integrator = "xpbd";
+        c.solver.substeps = 2;
+        auto w = telar::bench::buildScenario(c);
+        for (int i = 0; i < 36; ++i)
+            ASSERT_FALSE(w->step(1.0 / 60.0)) << "step " << i;
+        EXPECT_GT(w->collisionStats().contacts, 1000u);
+        results[t] = w->state().x;
+    }
+    telar::physics::setThreadCount(1);
+    ASSERT_EQ(results[0].size(), results[1].size());
+    EXPECT_EQ(0,
+              std::memcmp(results[0].data(), results[1].data(), results[0].size() * sizeof(Vec3)));
 }
 
 } // namespace
