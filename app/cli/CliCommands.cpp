@@ -22,8 +22,8 @@ std::string extraUsage() {
     return "  plugins [--json]\n"
            "  schema ID [--json]\n"
            "  new SCENE_ID -o FILE\n"
-           "  run SCENE_ID|FILE [--duration S] [--fps F] [--record REC] [--set KEY=VALUE]...\n"
-           "          [--action T:ID[:on|off]]... [--json]\n"
+           "  run SCENE_ID|FILE [--duration S] [--fps F] [--record REC] [--threads T]\n"
+           "          [--set KEY=VALUE]... [--action T:ID[:on|off]]... [--json]\n"
            "  info REC\n"
            "  export REC --format obj-pc2|png|mp4 -o OUT\n"
            "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy\n";

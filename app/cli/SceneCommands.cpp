@@ -1,6 +1,7 @@
 // plugins, schema, new, run: the scene side of telar-cli.
 #include "ArgParser.h"
 
+#include "physics/Parallel.h"
 #include "plugin/PluginRegistry.h"
 #include "recording/RunRecorder.h"
 #include "runner/RunScene.h"
@@ -369,10 +370,13 @@ void printSummaryText(const QString& scene, const Runner& r, const RunSummary& s
 } // namespace
 
 int runRun(const std::vector<std::string>& args) {
-    ArgParser p(args, {"duration", "fps", "record", "set", "action"}, {"json"}, {"set", "action"});
+    ArgParser p(args, {"duration", "fps", "record", "set", "action", "threads"}, {"json"},
+                {"set", "action"});
     if (p.positional().size() != 1)
         throw UsageError("expected one scene id or file: telar-cli run SCENE_ID|FILE [options]");
     const double duration = p.number("duration", 5.0, 0.0, 3600.0, true);
+    // Results do not depend on it (every parallel loop is deterministic), only the speed.
+    physics::setThreadCount(p.integer("threads", 1, 1, 64));
     const double fps = p.number("fps", 30.0, 0.0, 1000.0, true);
     const std::string recordPath = p.string("record", "");
     if (p.value("record") && recordPath.empty())
