@@ -118,7 +118,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="48" />
+        <location filename="../app/desktop/MainWindow.cpp" line="51" />
         <source>Telar scenes (*.telar);;All files (*)</source>
         <translation>Telar scenes (*.telar);;All files (*)</translation>
     </message>
@@ -126,67 +126,67 @@
 <context>
     <name>PluginRegistry</name>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="82" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="91" />
         <source>file does not exist</source>
         <translation>file does not exist</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="87" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="96" />
         <source>not a Qt plugin (no plugin metadata): %1</source>
         <translation>not a Qt plugin (no plugin metadata): %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="98" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="107" />
         <source>wrong interface IID "%1" (expected "%2" or "%3")</source>
         <translation>wrong interface IID "%1" (expected "%2" or "%3")</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="106" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="115" />
         <source>no "MetaData" object in the plugin metadata</source>
         <translation>no "MetaData" object in the plugin metadata</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="120" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="129" />
         <source>metadata has no "id" string</source>
         <translation>metadata has no "id" string</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="122" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="131" />
         <source>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</source>
         <translation>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="127" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="136" />
         <source>plugin '%1': metadata has no numeric "apiVersion" (this build needs %2)</source>
         <translation>plugin '%1': metadata has no numeric "apiVersion" (this build needs %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="134" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="143" />
         <source>plugin '%1': wrong API version %2 (this build needs apiVersion %3)</source>
         <translation>plugin '%1': wrong API version %2 (this build needs apiVersion %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="140" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="149" />
         <source>duplicate %1 plugin id '%2' (already loaded from %3)</source>
         <translation>duplicate %1 plugin id '%2' (already loaded from %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="148" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="157" />
         <source>plugin '%1': cannot load: %2</source>
         <translation>plugin '%1': cannot load: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="152" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="161" />
         <source>plugin '%1': no instance: %2</source>
         <translation>plugin '%1': no instance: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="168" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="177" />
         <source>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</source>
         <translation>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="173" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="182" />
         <source>plugin id mismatch: metadata says '%1' but id() returns '%2'</source>
         <translation>plugin id mismatch: metadata says '%1' but id() returns '%2'</translation>
     </message>
@@ -194,32 +194,32 @@
 <context>
     <name>SimulationSchema</name>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="12" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="13" />
         <source>Explicit Euler</source>
         <translation>Explicit Euler</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="14" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="15" />
         <source>Semi-implicit Euler</source>
         <translation>Semi-implicit Euler</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="16" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="17" />
         <source>Velocity Verlet</source>
         <translation>Velocity Verlet</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="18" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="19" />
         <source>Runge–Kutta 4</source>
         <translation>Runge–Kutta 4</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="20" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="21" />
         <source>Implicit Euler (Baraff–Witkin)</source>
         <translation>Implicit Euler (Baraff–Witkin)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="22" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="23" />
         <source>XPBD (position based)</source>
         <translation>XPBD (position based)</translation>
     </message>
@@ -235,22 +235,22 @@
 <context>
     <name>std</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="97" />
+        <location filename="../core/runner/Runner.cpp" line="98" />
         <source>force.%1: unknown force "%2" (available: %3)</source>
         <translation>force.%1: unknown force "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="106" />
+        <location filename="../core/runner/Runner.cpp" line="107" />
         <source>force.%1 (%2): %3</source>
         <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="109" />
+        <location filename="../core/runner/Runner.cpp" line="110" />
         <source>force.%1 (%2): the plugin failed</source>
         <translation>force.%1 (%2): the plugin failed</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="113" />
+        <location filename="../core/runner/Runner.cpp" line="114" />
         <source>force.%1 (%2): the plugin created no force</source>
         <translation>force.%1 (%2): the plugin created no force</translation>
     </message>
@@ -268,12 +268,12 @@
         <translation>the scene has %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="400" />
+        <location filename="../core/runner/Runner.cpp" line="412" />
         <source>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</source>
         <translation>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="402" />
+        <location filename="../core/runner/Runner.cpp" line="414" />
         <source>force.%1: no such force (%2)</source>
         <translation>force.%1: no such force (%2)</translation>
     </message>
@@ -293,109 +293,129 @@
         <translation>%1: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="88" />
-        <location filename="../core/scene/SceneDescription.cpp" line="95" />
+        <location filename="../core/scene/SceneDescription.cpp" line="71" />
+        <source>%1: %2 is not a whole number (%3 to %4)</source>
+        <translation>%1: %2 is not a whole number (%3 to %4)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="74" />
+        <source>%1: %2 is out of range (%3 to %4)</source>
+        <translation>%1: %2 is out of range (%3 to %4)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="101" />
+        <location filename="../core/scene/SceneDescription.cpp" line="108" />
         <source>none loaded</source>
         <translation>none loaded</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="125" />
+        <location filename="../core/scene/SceneDescription.cpp" line="194" />
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 is not a string (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="129" />
+        <location filename="../core/scene/SceneDescription.cpp" line="198" />
         <source>%1: unknown integrator "%2" (one of %3)</source>
         <translation>%1: unknown integrator "%2" (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="136" />
+        <location filename="../core/scene/SceneDescription.cpp" line="205" />
         <source>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="140" />
+        <location filename="../core/scene/SceneDescription.cpp" line="209" />
         <source>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="148" />
-        <source>%1: %2 is not a whole number (1 to %3)</source>
-        <translation>%1: %2 is not a whole number (1 to %3)</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="222" />
+        <source>%1: %2 is not true or false</source>
+        <translation>%1: %2 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="152" />
-        <source>%1: %2 is out of range (1 to %3)</source>
-        <translation>%1: %2 is out of range (1 to %3)</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="228" />
+        <source>%1: %2 is not a number (0 = off, up to %3)</source>
+        <translation>%1: %2 is not a number (0 = off, up to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="160" />
-        <location filename="../core/scene/SceneDescription.cpp" line="172" />
+        <location filename="../core/scene/SceneDescription.cpp" line="232" />
+        <source>%1: %2 is out of range (0 = off, up to %3)</source>
+        <translation>%1: %2 is out of range (0 = off, up to %3)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="241" />
+        <location filename="../core/scene/SceneDescription.cpp" line="253" />
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="169" />
+        <location filename="../core/scene/SceneDescription.cpp" line="250" />
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="177" />
+        <location filename="../core/scene/SceneDescription.cpp" line="258" />
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="197" />
+        <location filename="../core/scene/SceneDescription.cpp" line="280" />
+        <source>%1: "%2" is not true or false</source>
+        <translation>%1: "%2" is not true or false</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="285" />
         <source>%1: "%2" is not a number</source>
         <translation>%1: "%2" is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="206" />
+        <location filename="../core/scene/SceneDescription.cpp" line="294" />
         <source>unknown scene "%1" (available: %2)</source>
         <translation>unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="215" />
+        <location filename="../core/scene/SceneDescription.cpp" line="303" />
         <source>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</source>
         <translation>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="229" />
+        <location filename="../core/scene/SceneDescription.cpp" line="317" />
         <source>scene "%1": its own defaults are invalid: %2</source>
         <translation>scene "%1": its own defaults are invalid: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="241" />
+        <location filename="../core/scene/SceneDescription.cpp" line="329" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="246" />
+        <location filename="../core/scene/SceneDescription.cpp" line="334" />
         <source>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</source>
         <translation>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="262" />
+        <location filename="../core/scene/SceneDescription.cpp" line="350" />
         <source>%1id: unknown force "%2" (available: %3)</source>
         <translation>%1id: unknown force "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="267" />
+        <location filename="../core/scene/SceneDescription.cpp" line="355" />
         <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
         <translation>%1version: written by force "%2" %3, loaded is %4: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="284" />
+        <location filename="../core/scene/SceneDescription.cpp" line="372" />
         <source>camera.position: not finite</source>
         <translation>camera.position: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="286" />
+        <location filename="../core/scene/SceneDescription.cpp" line="374" />
         <source>camera.target: not finite</source>
         <translation>camera.target: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="288" />
+        <location filename="../core/scene/SceneDescription.cpp" line="376" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</translation>
     </message>
@@ -1614,58 +1634,58 @@
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="248" />
+        <location filename="../core/runner/Runner.cpp" line="256" />
         <source>no scene loaded</source>
         <translation>no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="366" />
+        <location filename="../core/runner/Runner.cpp" line="377" />
         <source>unknown action "%1" (scene "%2" has no actions)</source>
         <translation>unknown action "%1" (scene "%2" has no actions)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="367" />
+        <location filename="../core/runner/Runner.cpp" line="378" />
         <source>unknown action "%1" (scene "%2" has: %3)</source>
         <translation>unknown action "%1" (scene "%2" has: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="378" />
+        <location filename="../core/runner/Runner.cpp" line="389" />
         <source>action "%1": time %2 is not a time &gt;= 0 s</source>
         <translation>action "%1": time %2 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="411" />
-        <location filename="../core/runner/Runner.cpp" line="496" />
+        <location filename="../core/runner/Runner.cpp" line="423" />
+        <location filename="../core/runner/Runner.cpp" line="513" />
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="420" />
+        <location filename="../core/runner/Runner.cpp" line="432" />
         <source>%1: unknown parameter of scene "%2" (known: %3)</source>
         <translation>%1: unknown parameter of scene "%2" (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="451" />
+        <location filename="../core/runner/Runner.cpp" line="463" />
         <source>%1: not true or false</source>
         <translation>%1: not true or false</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="457" />
+        <location filename="../core/runner/Runner.cpp" line="469" />
         <source>force.%1: force plugin "%2" is not loaded</source>
         <translation>force.%1: force plugin "%2" is not loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="461" />
+        <location filename="../core/runner/Runner.cpp" line="473" />
         <source>%1: unknown parameter of force "%2" (known: %3)</source>
         <translation>%1: unknown parameter of force "%2" (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="491" />
+        <location filename="../core/runner/Runner.cpp" line="508" />
         <source>%1: unknown setting (%2)</source>
         <translation>%1: unknown setting (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="519" />
+        <location filename="../core/runner/Runner.cpp" line="536" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" is not true or false</translation>
     </message>
@@ -1673,27 +1693,27 @@
 <context>
     <name>telar::Runner::Impl</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="134" />
+        <location filename="../core/runner/Runner.cpp" line="140" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="141" />
+        <location filename="../core/runner/Runner.cpp" line="147" />
         <source>scene "%1": %2</source>
         <translation>scene "%1": %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="143" />
+        <location filename="../core/runner/Runner.cpp" line="149" />
         <source>scene "%1": the plugin failed to build it</source>
         <translation>scene "%1": the plugin failed to build it</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="146" />
+        <location filename="../core/runner/Runner.cpp" line="152" />
         <source>scene "%1": the plugin built no world</source>
         <translation>scene "%1": the plugin built no world</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="155" />
+        <location filename="../core/runner/Runner.cpp" line="161" />
         <source>simulation.integrator: unknown integrator "%1" (one of %2)</source>
         <translation>simulation.integrator: unknown integrator "%1" (one of %2)</translation>
     </message>
@@ -1786,59 +1806,59 @@
         <translation>unexpected text after the end of the document</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="384" />
+        <location filename="../core/scene/SceneFile.cpp" line="385" />
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
         <translation>%1: file too large (%2 bytes; a scene file is at most %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="398" />
+        <location filename="../core/scene/SceneFile.cpp" line="399" />
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
         <translation>%1: not a Telar scene file (the top level is not a JSON object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="405" />
+        <location filename="../core/scene/SceneFile.cpp" line="406" />
         <source>%1: not a Telar scene file (no "format": "telar-scene")</source>
         <translation>%1: not a Telar scene file (no "format": "telar-scene")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="406" />
+        <location filename="../core/scene/SceneFile.cpp" line="407" />
         <source>%1: format: %2 is not "telar-scene"</source>
         <translation>%1: format: %2 is not "telar-scene"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="417" />
+        <location filename="../core/scene/SceneFile.cpp" line="418" />
         <source>%1: app: %2 is not a version string (ignored)</source>
         <translation>%1: app: %2 is not a version string (ignored)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="428" />
+        <location filename="../core/scene/SceneFile.cpp" line="429" />
         <source>%1: scene.id: unknown scene "%2" (available: %3)</source>
         <translation>%1: scene.id: unknown scene "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="456" />
+        <location filename="../core/scene/SceneFile.cpp" line="457" />
         <source>%1: is a folder, not a scene file</source>
         <translation>%1: is a folder, not a scene file</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="460" />
+        <location filename="../core/scene/SceneFile.cpp" line="461" />
         <source>%1: cannot open: %2</source>
         <translation>%1: cannot open: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="464" />
+        <location filename="../core/scene/SceneFile.cpp" line="465" />
         <source>%1: file too large (%2 bytes)</source>
         <translation>%1: file too large (%2 bytes)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="521" />
-        <location filename="../core/scene/SceneFile.cpp" line="526" />
-        <location filename="../core/scene/SceneFile.cpp" line="535" />
+        <location filename="../core/scene/SceneFile.cpp" line="525" />
+        <location filename="../core/scene/SceneFile.cpp" line="530" />
+        <location filename="../core/scene/SceneFile.cpp" line="539" />
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="527" />
+        <location filename="../core/scene/SceneFile.cpp" line="531" />
         <source>short write (disk full or file too large)</source>
         <translation>short write (disk full or file too large)</translation>
     </message>
@@ -1865,7 +1885,7 @@
         <location filename="../core/scene/SceneFile.cpp" line="193" />
         <location filename="../core/scene/SceneFile.cpp" line="228" />
         <location filename="../core/scene/SceneFile.cpp" line="258" />
-        <location filename="../core/scene/SceneFile.cpp" line="281" />
+        <location filename="../core/scene/SceneFile.cpp" line="282" />
         <source>%1 is not an object</source>
         <translation>%1 is not an object</translation>
     </message>
@@ -1876,8 +1896,8 @@
     </message>
     <message>
         <location filename="../core/scene/SceneFile.cpp" line="150" />
-        <location filename="../core/scene/SceneFile.cpp" line="268" />
-        <location filename="../core/scene/SceneFile.cpp" line="294" />
+        <location filename="../core/scene/SceneFile.cpp" line="269" />
+        <location filename="../core/scene/SceneFile.cpp" line="295" />
         <source>%1 is not a number</source>
         <translation>%1 is not a number</translation>
     </message>
@@ -2523,32 +2543,32 @@
         <translation> (%1 plugin file(s) failed to load: see telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="172" />
+        <location filename="../app/cli/SceneCommands.cpp" line="175" />
         <source>unknown plugin "%1" (scenes: %2; forces: %3)%4</source>
         <translation>unknown plugin "%1" (scenes: %2; forces: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="272" />
+        <location filename="../app/cli/SceneCommands.cpp" line="278" />
         <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>"%1" is neither a scene id (available: %2) nor a scene file%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="290" />
+        <location filename="../app/cli/SceneCommands.cpp" line="296" />
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="293" />
+        <location filename="../app/cli/SceneCommands.cpp" line="299" />
         <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
         <translation>--action %1: "%2" is not a time in seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="301" />
+        <location filename="../app/cli/SceneCommands.cpp" line="307" />
         <source>--action %1: "%2" is not on or off</source>
         <translation>--action %1: "%2" is not on or off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="399" />
+        <location filename="../app/cli/SceneCommands.cpp" line="405" />
         <source>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</source>
         <translation>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</translation>
     </message>
@@ -2675,57 +2695,101 @@
         <translation>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="32" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="33" />
         <source>Integrator</source>
         <translation>Integrator</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="32" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="36" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="40" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="33" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="41" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="48" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="53" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="58" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="63" />
         <source>Solver</source>
         <translation>Solver</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="34" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="35" />
         <source>How each step advances positions and velocities (seed §3.7.1)</source>
         <translation>How each step advances positions and velocities (seed §3.7.1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="36" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
         <source>Time step</source>
         <translation>Time step</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="36" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="38" />
         <source>Simulated time per step; scene logic runs once per step</source>
         <translation>Simulated time per step; scene logic runs once per step</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="40" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="41" />
         <source>Substeps</source>
         <translation>Substeps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="41" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
         <source>Physics steps per time step (h = dt / substeps)</source>
         <translation>Physics steps per time step (h = dt / substeps)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
         <source>Random seed</source>
         <translation>Random seed</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="44" />
         <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
         <translation>Seeds the random parts of forces (gusts); the same seed gives the same run</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="48" />
+        <source>Solver substeps</source>
+        <translation>Solver substeps</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="50" />
+        <source>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</source>
+        <translation>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="53" />
+        <source>Solver iterations</source>
+        <translation>Solver iterations</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="55" />
+        <source>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</source>
+        <translation>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="58" />
+        <source>Long-range attachments</source>
+        <translation>Long-range attachments</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="59" />
+        <source>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</source>
+        <translation>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="63" />
+        <source>Strain limit</source>
+        <translation>Strain limit</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="65" />
+        <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
+        <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
     </message>
 </context>
 <context>
@@ -2913,38 +2977,38 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         <translation>Untitled %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="174" />
-        <location filename="../app/desktop/Document.cpp" line="184" />
+        <location filename="../app/desktop/Document.cpp" line="168" />
+        <location filename="../app/desktop/Document.cpp" line="178" />
         <source>%1: no such parameter</source>
         <translation>%1: no such parameter</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="242" />
+        <location filename="../app/desktop/Document.cpp" line="234" />
         <source>Enabled</source>
         <translation>Enabled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="244" />
+        <location filename="../app/desktop/Document.cpp" line="236" />
         <source>Change %1</source>
         <translation>Change %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="264" />
+        <location filename="../app/desktop/Document.cpp" line="256" />
         <source>Add %1</source>
         <translation>Add %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="273" />
+        <location filename="../app/desktop/Document.cpp" line="265" />
         <source>Remove %1</source>
         <translation>Remove %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="283" />
+        <location filename="../app/desktop/Document.cpp" line="275" />
         <source>Move %1</source>
         <translation>Move %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="290" />
+        <location filename="../app/desktop/Document.cpp" line="282" />
         <source>Store camera</source>
         <translation>Store camera</translation>
     </message>
@@ -3122,327 +3186,327 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="107" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="125" />
+        <location filename="../app/desktop/MainWindow.cpp" line="110" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="134" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="107" />
-        <location filename="../app/desktop/MainWindow.cpp" line="171" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="125" />
+        <location filename="../app/desktop/MainWindow.cpp" line="110" />
+        <location filename="../app/desktop/MainWindow.cpp" line="174" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="134" />
         <source>&amp;Play</source>
         <translation>&amp;Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="145" />
+        <location filename="../app/desktop/MainWindow.cpp" line="148" />
         <source>&amp;Open…</source>
         <translation>&amp;Open…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="152" />
+        <location filename="../app/desktop/MainWindow.cpp" line="155" />
         <source>&amp;Save</source>
         <translation>&amp;Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="155" />
+        <location filename="../app/desktop/MainWindow.cpp" line="158" />
         <source>Save &amp;As…</source>
         <translation>Save &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="157" />
+        <location filename="../app/desktop/MainWindow.cpp" line="160" />
         <source>&amp;Revert</source>
         <translation>&amp;Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="159" />
+        <location filename="../app/desktop/MainWindow.cpp" line="162" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="162" />
+        <location filename="../app/desktop/MainWindow.cpp" line="165" />
         <source>&amp;Undo</source>
         <translation>&amp;Undo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="166" />
+        <location filename="../app/desktop/MainWindow.cpp" line="169" />
         <source>&amp;Redo</source>
         <translation>&amp;Redo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="168" />
+        <location filename="../app/desktop/MainWindow.cpp" line="171" />
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="173" />
+        <location filename="../app/desktop/MainWindow.cpp" line="176" />
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="175" />
+        <location filename="../app/desktop/MainWindow.cpp" line="178" />
         <source>Play or pause the simulation (F5)</source>
         <translation>Play or pause the simulation (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="177" />
+        <location filename="../app/desktop/MainWindow.cpp" line="180" />
         <source>S&amp;tep</source>
         <translation>S&amp;tep</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="179" />
+        <location filename="../app/desktop/MainWindow.cpp" line="182" />
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pause and advance by one time step (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="184" />
+        <location filename="../app/desktop/MainWindow.cpp" line="187" />
         <source>&amp;Reset</source>
         <translation>&amp;Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="184" />
+        <location filename="../app/desktop/MainWindow.cpp" line="187" />
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="186" />
+        <location filename="../app/desktop/MainWindow.cpp" line="189" />
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Restart the scene from time 0 with the current parameters (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="192" />
+        <location filename="../app/desktop/MainWindow.cpp" line="195" />
         <source>Reset &amp;View</source>
         <translation>Reset &amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="193" />
+        <location filename="../app/desktop/MainWindow.cpp" line="196" />
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="194" />
+        <location filename="../app/desktop/MainWindow.cpp" line="197" />
         <source>Back to the scene's camera (Ctrl+0)</source>
         <translation>Back to the scene's camera (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="197" />
+        <location filename="../app/desktop/MainWindow.cpp" line="200" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Store Camera in Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="198" />
+        <location filename="../app/desktop/MainWindow.cpp" line="201" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Save the current view with the scene as its starting camera</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="200" />
+        <location filename="../app/desktop/MainWindow.cpp" line="203" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="202" />
+        <location filename="../app/desktop/MainWindow.cpp" line="205" />
         <source>&amp;About Telar</source>
         <translation>&amp;About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="207" />
+        <location filename="../app/desktop/MainWindow.cpp" line="210" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="208" />
+        <location filename="../app/desktop/MainWindow.cpp" line="211" />
         <source>&amp;New from Template</source>
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="220" />
+        <location filename="../app/desktop/MainWindow.cpp" line="223" />
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="222" />
+        <location filename="../app/desktop/MainWindow.cpp" line="225" />
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="231" />
+        <location filename="../app/desktop/MainWindow.cpp" line="234" />
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="235" />
+        <location filename="../app/desktop/MainWindow.cpp" line="238" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="240" />
+        <location filename="../app/desktop/MainWindow.cpp" line="243" />
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="243" />
+        <location filename="../app/desktop/MainWindow.cpp" line="246" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="250" />
+        <location filename="../app/desktop/MainWindow.cpp" line="253" />
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="254" />
+        <location filename="../app/desktop/MainWindow.cpp" line="257" />
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="266" />
+        <location filename="../app/desktop/MainWindow.cpp" line="269" />
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="273" />
-        <location filename="../app/desktop/MainWindow.cpp" line="502" />
-        <location filename="../app/desktop/MainWindow.cpp" line="510" />
+        <location filename="../app/desktop/MainWindow.cpp" line="276" />
+        <location filename="../app/desktop/MainWindow.cpp" line="506" />
+        <location filename="../app/desktop/MainWindow.cpp" line="514" />
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="281" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="137" />
+        <location filename="../app/desktop/MainWindow.cpp" line="284" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="146" />
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="287" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="134" />
+        <location filename="../app/desktop/MainWindow.cpp" line="290" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="143" />
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="327" />
+        <location filename="../app/desktop/MainWindow.cpp" line="331" />
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="328" />
+        <location filename="../app/desktop/MainWindow.cpp" line="332" />
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="329" />
-        <location filename="../app/desktop/MainWindow.cpp" line="667" />
+        <location filename="../app/desktop/MainWindow.cpp" line="333" />
+        <location filename="../app/desktop/MainWindow.cpp" line="672" />
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="330" />
+        <location filename="../app/desktop/MainWindow.cpp" line="334" />
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="344" />
+        <location filename="../app/desktop/MainWindow.cpp" line="348" />
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="356" />
+        <location filename="../app/desktop/MainWindow.cpp" line="360" />
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="370" />
+        <location filename="../app/desktop/MainWindow.cpp" line="374" />
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="373" />
-        <location filename="../app/desktop/MainWindow.cpp" line="390" />
+        <location filename="../app/desktop/MainWindow.cpp" line="377" />
+        <location filename="../app/desktop/MainWindow.cpp" line="394" />
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="385" />
+        <location filename="../app/desktop/MainWindow.cpp" line="389" />
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="399" />
-        <location filename="../app/desktop/MainWindow.cpp" line="442" />
+        <location filename="../app/desktop/MainWindow.cpp" line="403" />
+        <location filename="../app/desktop/MainWindow.cpp" line="446" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="421" />
+        <location filename="../app/desktop/MainWindow.cpp" line="425" />
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="422" />
+        <location filename="../app/desktop/MainWindow.cpp" line="426" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="430" />
+        <location filename="../app/desktop/MainWindow.cpp" line="434" />
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="437" />
+        <location filename="../app/desktop/MainWindow.cpp" line="441" />
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="443" />
+        <location filename="../app/desktop/MainWindow.cpp" line="447" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="478" />
+        <location filename="../app/desktop/MainWindow.cpp" line="482" />
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="481" />
+        <location filename="../app/desktop/MainWindow.cpp" line="485" />
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="502" />
+        <location filename="../app/desktop/MainWindow.cpp" line="506" />
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="595" />
+        <location filename="../app/desktop/MainWindow.cpp" line="599" />
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="648" />
+        <location filename="../app/desktop/MainWindow.cpp" line="652" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="660" />
+        <location filename="../app/desktop/MainWindow.cpp" line="665" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="661" />
+        <location filename="../app/desktop/MainWindow.cpp" line="666" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="662" />
+        <location filename="../app/desktop/MainWindow.cpp" line="667" />
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="666" />
+        <location filename="../app/desktop/MainWindow.cpp" line="671" />
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="669" />
+        <location filename="../app/desktop/MainWindow.cpp" line="674" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -3450,47 +3514,47 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="673" />
+        <location filename="../app/desktop/MainWindow.cpp" line="678" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="715" />
+        <location filename="../app/desktop/MainWindow.cpp" line="736" />
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="716" />
+        <location filename="../app/desktop/MainWindow.cpp" line="737" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="48" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="57" />
         <source>Open Rec&amp;ording…</source>
         <translation>Open Rec&amp;ording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="50" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="59" />
         <source>Ctrl+Shift+O</source>
         <translation>Ctrl+Shift+O</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="52" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="61" />
         <source>Save Recording &amp;As…</source>
         <translation>Save Recording &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="55" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="64" />
         <source>&amp;Export Recording…</source>
         <translation>&amp;Export Recording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="58" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="67" />
         <source>&amp;Record</source>
         <translation>&amp;Record</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="60" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="69" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>

@@ -80,10 +80,13 @@ QJsonObject infoJson(const PluginInfo& i) {
 }
 
 QJsonObject simulationJson(const SimulationSettings& s) {
-    return QJsonObject{{QStringLiteral("integrator"), s.integrator},
-                       {QStringLiteral("dt"), s.dt},
-                       {QStringLiteral("substeps"), s.substeps},
-                       {QStringLiteral("seed"), static_cast<qint64>(s.seed)}};
+    QJsonObject o;
+    for (const QString& k : simulationKeys()) {
+        const QVariant v = simulationValue(s, k);
+        o[k] = v.typeId() == QMetaType::ULongLong ? QJsonValue(static_cast<qint64>(v.toULongLong()))
+                                                  : QJsonValue::fromVariant(v);
+    }
+    return o;
 }
 
 void printSchemaText(const ParamSchema& schema) {
@@ -224,7 +227,10 @@ int runSchema(const std::vector<std::string>& args) {
         }
         const SimulationSettings s = sp->defaultSimulation();
         std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt " << fmt(s.dt)
-                  << " s, substeps " << s.substeps << ", seed " << s.seed << "\n";
+                  << " s, substeps " << s.substeps << ", seed " << s.seed << ", solverSubsteps "
+                  << s.solverSubsteps << ", solverIterations " << s.solverIterations
+                  << ", longRange " << (s.longRange ? "true" : "false") << ", strainLimit "
+                  << fmt(s.strainLimit) << "\n";
     }
     return 0;
 }

@@ -149,15 +149,9 @@ QVariant Document::value(const QString& path) const {
         return desc_.values.value(p.key);
     if (p.root == QLatin1String("simulation")) {
         const SimulationSettings& s = desc_.simulation;
-        if (p.key == QLatin1String("integrator"))
-            return s.integrator;
-        if (p.key == QLatin1String("dt"))
-            return s.dt;
-        if (p.key == QLatin1String("substeps"))
-            return s.substeps;
         if (p.key == QLatin1String("seed"))
-            return int(s.seed);
-        return {};
+            return int(s.seed); // the dock's seed is an int spin box
+        return simulationValue(s, p.key);
     }
     if (p.index >= desc_.forces.size())
         return {};
@@ -197,15 +191,13 @@ bool Document::setValue(const QString& path, const QVariant& v, QString* error) 
     if (p.root == QLatin1String("scene")) {
         desc_.values[p.key] = canonical;
     } else if (p.root == QLatin1String("simulation")) {
-        SimulationSettings& s = desc_.simulation;
-        if (p.key == QLatin1String("integrator"))
-            s.integrator = canonical.toString();
-        else if (p.key == QLatin1String("dt"))
-            s.dt = canonical.toDouble();
-        else if (p.key == QLatin1String("substeps"))
-            s.substeps = canonical.toInt();
-        else if (p.key == QLatin1String("seed"))
-            s.seed = canonical.toULongLong();
+        // The schema's ranges lie within the file's, so this only fails on a schema bug.
+        QString e;
+        if (!setSimulationValue(&desc_.simulation, p.key, canonical, &e)) {
+            if (error)
+                *error = e;
+            return false;
+        }
     } else {
         ForceInstance& f = desc_.forces[p.index];
         if (p.key == QLatin1String("enabled"))

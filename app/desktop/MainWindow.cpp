@@ -2,6 +2,7 @@
 
 #include "Document.h"
 #include "ForceListWidget.h"
+#include "ParamEditor.h"
 #include "ParamForm.h"
 #include "PluginsDialog.h"
 #include "SimulationController.h"
@@ -9,6 +10,7 @@
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
+#include "scene/SceneDescription.h"
 
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -76,11 +78,8 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
 
     connect(doc_, &Document::descriptionReplaced, this, [this] {
         rebuildSceneForm();
-        simForm_->setValues(
-            {{QStringLiteral("integrator"), doc_->value(QStringLiteral("simulation.integrator"))},
-             {QStringLiteral("dt"), doc_->value(QStringLiteral("simulation.dt"))},
-             {QStringLiteral("substeps"), doc_->value(QStringLiteral("simulation.substeps"))},
-             {QStringLiteral("seed"), doc_->value(QStringLiteral("simulation.seed"))}});
+        simForm_->setValues(simulationFormValues());
+        updateSolverKnobs();
         loadSimulation();
         updateTitle();
     });
@@ -88,8 +87,11 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
         sim_->setValue(path, v);
         if (path.startsWith(QLatin1String("scene.")) && sceneForm_)
             sceneForm_->setValue(path.mid(6), v);
-        else if (path.startsWith(QLatin1String("simulation.")))
+        else if (path.startsWith(QLatin1String("simulation."))) {
             simForm_->setValue(path.mid(11), v);
+            if (path == QLatin1String("simulation.integrator"))
+                updateSolverKnobs();
+        }
     });
     connect(doc_, &Document::structureChanged, this, [this] {
         sim_->applyDescription(doc_->description());
@@ -304,6 +306,7 @@ void MainWindow::createDocks() {
     connect(simForm_, &ParamForm::edited, doc_, &Document::editValue);
     connect(simForm_, &ParamForm::editFinished, doc_, [this] { doc_->endEdit(); });
     simLayout->addWidget(simForm_, 1);
+    updateSolverKnobs();
     simDock->setWidget(simWidget);
     addDockWidget(Qt::RightDockWidgetArea, simDock);
     splitDockWidget(forceDock, simDock, Qt::Vertical);
@@ -676,6 +679,22 @@ void MainWindow::updateTitle() {
     setWindowModified(doc_->isModified());
     setWindowFilePath(doc_->filePath());
     action(QStringLiteral("actionRevert"))->setEnabled(!doc_->isEmpty());
+}
+
+ParamValues MainWindow::simulationFormValues() const {
+    ParamValues v;
+    for (const QString& k : simulationKeys())
+        v.insert(k, doc_->value(QStringLiteral("simulation.") + k));
+    return v;
+}
+
+void MainWindow::updateSolverKnobs() {
+    if (!simForm_)
+        return;
+    const QString integrator = doc_->value(QStringLiteral("simulation.integrator")).toString();
+    for (const QString& k : simForm_->keys())
+        if (QWidget* e = simForm_->editor(k))
+            e->setEnabled(simulationKeyApplies(k, integrator));
 }
 
 void MainWindow::storeCamera() {

@@ -104,6 +104,10 @@ private:
     void createTimeline();
     void addTimelineMenus();
     void retranslateUi();
+    /// The Simulation dock's values, one per simulationKeys() entry.
+    ParamValues simulationFormValues() const;
+    /// Enables the solver knobs the chosen integrator uses (simulationKeyApplies).
+    void updateSolverKnobs();
 
     const PluginRegistry& registry_;
     Document* doc_ = nullptr;

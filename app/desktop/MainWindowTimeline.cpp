@@ -153,17 +153,14 @@ void MainWindow::retranslateUi() {
         QWidget* parent = simForm_->parentWidget();
         auto* form = new ParamForm(simulationSchema(), QStringLiteral("simulation."), parent);
         form->setObjectName(simForm_->objectName());
-        form->setValues(
-            {{QStringLiteral("integrator"), doc_->value(QStringLiteral("simulation.integrator"))},
-             {QStringLiteral("dt"), doc_->value(QStringLiteral("simulation.dt"))},
-             {QStringLiteral("substeps"), doc_->value(QStringLiteral("simulation.substeps"))},
-             {QStringLiteral("seed"), doc_->value(QStringLiteral("simulation.seed"))}});
+        form->setValues(simulationFormValues());
         connect(form, &ParamForm::edited, doc_, &Document::editValue);
         connect(form, &ParamForm::editFinished, doc_, [this] { doc_->endEdit(); });
         if (parent && parent->layout())
             delete parent->layout()->replaceWidget(simForm_, form);
         simForm_->deleteLater();
         simForm_ = form;
+        updateSolverKnobs();
     }
     actionIds_.clear();
     if (sim_->scene())

@@ -1,6 +1,7 @@
 #include "SimulationSchema.h"
 
 #include "physics/Integrator.h"
+#include "scene/SceneDescription.h"
 
 #include <QCoreApplication>
 
@@ -42,6 +43,29 @@ ParamSchema build() {
     s.addInt(QStringLiteral("seed"), tr("Random seed"), tr("Solver"), 1, 0, 2147483647, {},
              tr("Seeds the random parts of forces (gusts); the same seed gives the same run"),
              ApplyMode::Rebuild);
+    // The solver knobs (docs/solvers.md); the dock disables the ones the chosen integrator
+    // does not use, and the tooltips name the integrators that do.
+    s.addInt(QStringLiteral("solverSubsteps"), tr("Solver substeps"), tr("Solver"), 8, 1,
+             kMaxSolverSubsteps, {},
+             tr("XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make "
+                "the cloth stiffer and the step slower"),
+             ApplyMode::Live);
+    s.addInt(QStringLiteral("solverIterations"), tr("Solver iterations"), tr("Solver"), 0, 0,
+             kMaxSolverIterations, {},
+             tr("XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most "
+                "conjugate-gradient iterations per step (0 = 200)"),
+             ApplyMode::Live);
+    s.addBool(QStringLiteral("longRange"), tr("Long-range attachments"), tr("Solver"), true,
+              tr("XPBD only: each particle stays within reach of the pins, so a hanging cloth "
+                 "does not stretch under its weight (Kim et al. 2012)"),
+              ApplyMode::Live);
+    ParamSpec& limit = s.addDouble(
+        QStringLiteral("strainLimit"), tr("Strain limit"), tr("Solver"), 0.0, 0.0, kMaxStrainLimit,
+        {},
+        tr("Every integrator: after each step, structural springs are shortened to at most "
+           "(1 + limit) × their rest length (Provot 1995); 0 = off"),
+        ApplyMode::Live);
+    limit.step = 0.01;
     return s;
 }
 } // namespace

@@ -18,6 +18,12 @@ struct SimulationSettings {
     double dt = 1.0 / 600.0;                    ///< s, one controller/recording step
     int substeps = 1;                           ///< physics steps per dt (h = dt / substeps)
     quint64 seed = 1;                           ///< random seed for forces (gusts)
+    // Solver knobs (physics::SolverSettings, World::setStrainLimit). The defaults are the
+    // solvers' own defaults, so a scene file without them runs as before.
+    int solverSubsteps = 8;   ///< xpbd: substeps per physics step (Macklin et al. 2019)
+    int solverIterations = 0; ///< xpbd: sweeps per substep; implicit: CG cap (0 = default)
+    bool longRange = true;    ///< xpbd: long-range attachments to pins (Kim et al. 2012)
+    double strainLimit = 0.0; ///< every integrator: Provot 1995 limit (0 = off, 0.1 = 110 %)
     bool operator==(const SimulationSettings&) const = default;
 };
 

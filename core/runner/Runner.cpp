@@ -129,6 +129,11 @@ struct Runner::Impl {
         return true;
     }
 
+    /// The scene's integrator with its knobs (solverSubsteps, solverIterations, longRange).
+    static std::unique_ptr<physics::Integrator> makeIntegrator(const SimulationSettings& s) {
+        return physics::makeIntegrator(s.integrator.toStdString(), solverSettings(s));
+    }
+
     bool build(const SceneDescription& d, Built* out, QString* error) const {
         const ScenePlugin* sp = reg.scene(d.sceneId);
         if (!sp)
@@ -151,12 +156,13 @@ struct Runner::Impl {
             return false;
         for (auto& f : forces)
             inst.world->addForce(std::move(f));
-        auto integ = physics::makeIntegrator(d.simulation.integrator.toStdString());
+        auto integ = makeIntegrator(d.simulation);
         if (!integ)
             return setErr(error, tr("simulation.integrator: unknown integrator \"%1\" (one of %2)")
                                      .arg(d.simulation.integrator,
                                           knownIntegrators().join(QStringLiteral(", "))));
         inst.world->setIntegrator(std::move(integ));
+        inst.world->setStrainLimit(d.simulation.strainLimit);
         inst.world->finalize();
         out->world = std::move(inst.world);
         out->look = std::move(inst.look);
@@ -391,7 +397,8 @@ bool Runner::scheduleAction(double t, const QString& id, bool on, QString* error
 namespace {
 const QString kPathHelp =
     QStringLiteral("use scene.<key>, force.<index>.<key>, force.<index>.enabled or "
-                   "simulation.integrator|dt|substeps|seed");
+                   "simulation.integrator|dt|substeps|seed|solverSubsteps|solverIterations|"
+                   "longRange|strainLimit");
 
 /// Splits "force.<i>.<key>" into index and key; false + message if malformed.
 bool splitForcePath(const QString& path, const SceneDescription& d, int* index, QString* key,
@@ -484,8 +491,13 @@ bool Runner::setValue(const QString& path, const QVariant& value, QString* error
             return false;
         SceneDescription nd = desc_;
         nd.simulation = s;
-        if (key == QLatin1String("integrator")) {
-            w.setIntegrator(physics::makeIntegrator(s.integrator.toStdString()));
+        if (key == QLatin1String("integrator") || key == QLatin1String("solverSubsteps") ||
+            key == QLatin1String("solverIterations") || key == QLatin1String("longRange")) {
+            // A knob is fixed when the solver is made: make it again (it keeps no state that
+            // the next step needs; World holds positions and velocities).
+            w.setIntegrator(Impl::makeIntegrator(s));
+        } else if (key == QLatin1String("strainLimit")) {
+            w.setStrainLimit(s.strainLimit);
         } else if (key == QLatin1String("seed")) {
             if (!d_->replaceForces(desc_, nd, error))
                 return false;
@@ -537,13 +549,7 @@ bool Runner::setValueText(const QString& path, const QString& text, QString* err
         SimulationSettings s = desc_.simulation;
         if (!parseSimulationValue(&s, key, text, error))
             return false;
-        if (key == QLatin1String("integrator"))
-            return setValue(path, s.integrator, error);
-        if (key == QLatin1String("dt"))
-            return setValue(path, s.dt, error);
-        if (key == QLatin1String("substeps"))
-            return setValue(path, s.substeps, error);
-        return setValue(path, static_cast<qulonglong>(s.seed), error);
+        return setValue(path, simulationValue(s, key), error);
     }
     return setValue(path, text, error);
 }
@@ -587,8 +593,13 @@ bool Runner::applyDescription(const SceneDescription& d, QString* error) {
     if (nd.forces != desc_.forces || nd.simulation.seed != desc_.simulation.seed)
         if (!d_->replaceForces(desc_, nd, error))
             return false;
-    if (nd.simulation.integrator != desc_.simulation.integrator)
-        d_->b.world->setIntegrator(physics::makeIntegrator(nd.simulation.integrator.toStdString()));
+    const SimulationSettings& ns = nd.simulation;
+    const SimulationSettings& os = desc_.simulation;
+    if (ns.integrator != os.integrator || ns.solverSubsteps != os.solverSubsteps ||
+        ns.solverIterations != os.solverIterations || ns.longRange != os.longRange)
+        d_->b.world->setIntegrator(Impl::makeIntegrator(ns));
+    if (ns.strainLimit != os.strainLimit)
+        d_->b.world->setStrainLimit(ns.strainLimit);
     desc_ = nd;
     d_->warnings = warnings;
     return true;

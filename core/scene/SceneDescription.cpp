@@ -64,6 +64,19 @@ void keepUnknown(SceneDescription* d, const ParamValues& values, const ParamSche
     }
 }
 
+/// A whole number in [lo, hi] (the substeps and iteration counts).
+bool wholeNumber(const QVariant& v, const QString& name, int lo, int hi, int* out, QString* error) {
+    const double d = v.toDouble();
+    if (!isNumber(v) || !std::isfinite(d) || std::floor(d) != d)
+        return setErr(error, tr("%1: %2 is not a whole number (%3 to %4)")
+                                 .arg(name, describe(v), QString::number(lo), QString::number(hi)));
+    if (d < lo || d > hi)
+        return setErr(error, tr("%1: %2 is out of range (%3 to %4)")
+                                 .arg(name, num(d), QString::number(lo), QString::number(hi)));
+    *out = static_cast<int>(d);
+    return true;
+}
+
 int majorOf(const QString& version) {
     bool ok = false;
     const int m = version.section(QLatin1Char('.'), 0, 0).toInt(&ok);
@@ -96,8 +109,58 @@ QString availableForces(const PluginRegistry& reg) {
 }
 
 QStringList simulationKeys() {
-    return {QStringLiteral("integrator"), QStringLiteral("dt"), QStringLiteral("substeps"),
-            QStringLiteral("seed")};
+    return {QStringLiteral("integrator"),     QStringLiteral("dt"),
+            QStringLiteral("substeps"),       QStringLiteral("seed"),
+            QStringLiteral("solverSubsteps"), QStringLiteral("solverIterations"),
+            QStringLiteral("longRange"),      QStringLiteral("strainLimit")};
+}
+
+QVariant simulationValue(const SimulationSettings& s, const QString& key) {
+    if (key == QLatin1String("integrator"))
+        return s.integrator;
+    if (key == QLatin1String("dt"))
+        return s.dt;
+    if (key == QLatin1String("substeps"))
+        return s.substeps;
+    if (key == QLatin1String("seed"))
+        return static_cast<qulonglong>(s.seed);
+    if (key == QLatin1String("solverSubsteps"))
+        return s.solverSubsteps;
+    if (key == QLatin1String("solverIterations"))
+        return s.solverIterations;
+    if (key == QLatin1String("longRange"))
+        return s.longRange;
+    if (key == QLatin1String("strainLimit"))
+        return s.strainLimit;
+    return {};
+}
+
+QVariantMap simulationValues(const SimulationSettings& s) {
+    QVariantMap m;
+    for (const QString& k : simulationKeys())
+        m.insert(k, simulationValue(s, k));
+    return m;
+}
+
+QStringList simulationKeyIntegrators(const QString& key) {
+    if (key == QLatin1String("solverSubsteps") || key == QLatin1String("longRange"))
+        return {QStringLiteral("xpbd")};
+    if (key == QLatin1String("solverIterations"))
+        return {QStringLiteral("xpbd"), QStringLiteral("implicit")};
+    return {};
+}
+
+bool simulationKeyApplies(const QString& key, const QString& integrator) {
+    const QStringList ids = simulationKeyIntegrators(key);
+    return ids.isEmpty() || ids.contains(integrator);
+}
+
+physics::SolverSettings solverSettings(const SimulationSettings& s) {
+    physics::SolverSettings p;
+    p.substeps = s.solverSubsteps;
+    p.iterations = s.solverIterations;
+    p.longRange = s.longRange;
+    return p;
 }
 
 QStringList knownIntegrators() {
@@ -113,7 +176,13 @@ bool validateSimulation(const SimulationSettings& s, QString* error, const QStri
            setSimulationValue(&tmp, QStringLiteral("dt"), s.dt, error, prefix) &&
            setSimulationValue(&tmp, QStringLiteral("substeps"), s.substeps, error, prefix) &&
            setSimulationValue(&tmp, QStringLiteral("seed"), static_cast<qulonglong>(s.seed), error,
-                              prefix);
+                              prefix) &&
+           setSimulationValue(&tmp, QStringLiteral("solverSubsteps"), s.solverSubsteps, error,
+                              prefix) &&
+           setSimulationValue(&tmp, QStringLiteral("solverIterations"), s.solverIterations, error,
+                              prefix) &&
+           setSimulationValue(&tmp, QStringLiteral("longRange"), s.longRange, error, prefix) &&
+           setSimulationValue(&tmp, QStringLiteral("strainLimit"), s.strainLimit, error, prefix);
 }
 
 bool setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
@@ -142,15 +211,27 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
         s->dt = dt;
         return true;
     }
-    if (key == QLatin1String("substeps")) {
-        const double d = v.toDouble();
-        if (!isNumber(v) || !std::isfinite(d) || std::floor(d) != d)
-            return setErr(error, tr("%1: %2 is not a whole number (1 to %3)")
-                                     .arg(name, describe(v), QString::number(kMaxSubsteps)));
-        if (d < 1 || d > kMaxSubsteps)
-            return setErr(
-                error, tr("%1: %2 is out of range (1 to %3)").arg(name, num(d)).arg(kMaxSubsteps));
-        s->substeps = static_cast<int>(d);
+    if (key == QLatin1String("substeps"))
+        return wholeNumber(v, name, 1, kMaxSubsteps, &s->substeps, error);
+    if (key == QLatin1String("solverSubsteps"))
+        return wholeNumber(v, name, 1, kMaxSolverSubsteps, &s->solverSubsteps, error);
+    if (key == QLatin1String("solverIterations"))
+        return wholeNumber(v, name, 0, kMaxSolverIterations, &s->solverIterations, error);
+    if (key == QLatin1String("longRange")) {
+        if (v.typeId() != QMetaType::Bool)
+            return setErr(error, tr("%1: %2 is not true or false").arg(name, describe(v)));
+        s->longRange = v.toBool();
+        return true;
+    }
+    if (key == QLatin1String("strainLimit")) {
+        if (!isNumber(v))
+            return setErr(error, tr("%1: %2 is not a number (0 = off, up to %3)")
+                                     .arg(name, describe(v), num(kMaxStrainLimit)));
+        const double l = v.toDouble();
+        if (!std::isfinite(l) || l < 0.0 || l > kMaxStrainLimit)
+            return setErr(error, tr("%1: %2 is out of range (0 = off, up to %3)")
+                                     .arg(name, num(l), num(kMaxStrainLimit)));
+        s->strainLimit = l;
         return true;
     }
     if (key == QLatin1String("seed")) {
@@ -191,6 +272,13 @@ bool parseSimulationValue(SimulationSettings* s, const QString& key, const QStri
     }
     if (!simulationKeys().contains(key))
         return setSimulationValue(s, key, t, error, prefix);
+    if (key == QLatin1String("longRange")) {
+        if (t == QLatin1String("true") || t == QLatin1String("on") || t == QLatin1String("1"))
+            return setSimulationValue(s, key, true, error, prefix);
+        if (t == QLatin1String("false") || t == QLatin1String("off") || t == QLatin1String("0"))
+            return setSimulationValue(s, key, false, error, prefix);
+        return setErr(error, tr("%1: \"%2\" is not true or false").arg(prefix + key, text));
+    }
     bool ok = false;
     const double d = t.toDouble(&ok);
     if (!ok)

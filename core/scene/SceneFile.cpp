@@ -264,7 +264,8 @@ struct Reader {
                 continue;
             }
             QVariant v = it.value().toVariant();
-            if (it.value().isString() && it.key() != QLatin1String("integrator"))
+            if (it.value().isString() && it.key() != QLatin1String("integrator") &&
+                it.key() != QLatin1String("longRange"))
                 return fail(path, tr("%1 is not a number").arg(jsonType(it.value())));
             QString e;
             if (!setSimulationValue(&d->simulation, it.key(), v, &e))
@@ -492,11 +493,14 @@ QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
                         {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
     }
     root[QStringLiteral("forces")] = forces;
-    root[QStringLiteral("simulation")] =
-        QJsonObject{{QStringLiteral("integrator"), d.simulation.integrator},
-                    {QStringLiteral("dt"), d.simulation.dt},
-                    {QStringLiteral("substeps"), d.simulation.substeps},
-                    {QStringLiteral("seed"), static_cast<qint64>(d.simulation.seed)}};
+    QJsonObject sim;
+    for (const QString& k : simulationKeys()) {
+        const QVariant v = simulationValue(d.simulation, k);
+        sim[k] = v.typeId() == QMetaType::ULongLong
+                     ? QJsonValue(static_cast<qint64>(v.toULongLong()))
+                     : QJsonValue::fromVariant(v);
+    }
+    root[QStringLiteral("simulation")] = sim;
     if (d.hasCamera)
         root[QStringLiteral("camera")] =
             QJsonObject{{QStringLiteral("position"), vec3Json(d.camera.position)},

@@ -128,6 +128,28 @@ TEST_F(DocumentTest, SimulationSettingsAreValuesToo) {
     EXPECT_TRUE(doc.description().simulation == before);
 }
 
+TEST_F(DocumentTest, SolverKnobsAreUndoableValues) {
+    const SimulationSettings before = doc.description().simulation;
+    doc.editValue("simulation.integrator", QStringLiteral("xpbd"));
+    doc.editValue("simulation.solverSubsteps", 3);
+    doc.editValue("simulation.solverIterations", 2);
+    doc.editValue("simulation.longRange", false);
+    doc.editValue("simulation.strainLimit", 0.1);
+    const SimulationSettings& s = doc.description().simulation;
+    EXPECT_EQ(s.solverSubsteps, 3);
+    EXPECT_EQ(s.solverIterations, 2);
+    EXPECT_FALSE(s.longRange);
+    EXPECT_DOUBLE_EQ(s.strainLimit, 0.1);
+    EXPECT_EQ(doc.value("simulation.solverSubsteps").toInt(), 3);
+    EXPECT_EQ(doc.value("simulation.longRange").toBool(), false);
+    QString e;
+    EXPECT_FALSE(doc.setValue("simulation.solverSubsteps", 0, &e));
+    EXPECT_TRUE(e.contains("simulation.solverSubsteps")) << e.toStdString();
+    while (doc.undoStack()->canUndo())
+        doc.undoStack()->undo();
+    EXPECT_TRUE(doc.description().simulation == before);
+}
+
 TEST(SetValueCommand, HasOneIdPerPath) {
     EXPECT_EQ(SetValueCommand::idForPath("scene.a"), SetValueCommand::idForPath("scene.a"));
     EXPECT_NE(SetValueCommand::idForPath("scene.a"), SetValueCommand::idForPath("scene.b"));

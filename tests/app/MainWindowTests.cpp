@@ -5,6 +5,7 @@
 #include "DoubleEditor.h"
 #include "ForceListWidget.h"
 #include "MainWindow.h"
+#include "ParamEditor.h"
 #include "ParamForm.h"
 
 #include "plugin/PluginRegistry.h"
@@ -96,6 +97,32 @@ TEST_F(MainWindowTest, AFormEditChangesTheDocumentAndUndoRestoresIt) {
     EXPECT_FALSE(window->isWindowModified());
     window->action("actionRedo")->trigger();
     EXPECT_NEAR(editor->spinBox()->value(), target, 1e-9);
+}
+
+TEST_F(MainWindowTest, SimulationDockEnablesTheKnobsOfTheChosenIntegrator) {
+    ParamForm* form = window->simulationForm();
+    ASSERT_TRUE(form);
+    for (const char* k : {"solverSubsteps", "solverIterations", "longRange", "strainLimit"})
+        ASSERT_TRUE(form->editor(k)) << k;
+    Document* doc = window->document();
+    doc->editValue("simulation.integrator", QStringLiteral("xpbd"));
+    EXPECT_TRUE(form->editor("solverSubsteps")->isEnabled());
+    EXPECT_TRUE(form->editor("longRange")->isEnabled());
+    EXPECT_TRUE(form->editor("solverIterations")->isEnabled());
+    doc->editValue("simulation.integrator", QStringLiteral("implicit"));
+    EXPECT_FALSE(form->editor("solverSubsteps")->isEnabled());
+    EXPECT_FALSE(form->editor("longRange")->isEnabled());
+    EXPECT_TRUE(form->editor("solverIterations")->isEnabled());
+    doc->editValue("simulation.integrator", QStringLiteral("rk4"));
+    EXPECT_FALSE(form->editor("solverIterations")->isEnabled());
+    EXPECT_TRUE(form->editor("strainLimit")->isEnabled());
+    EXPECT_TRUE(form->editor("dt")->isEnabled());
+    doc->editValue("simulation.solverSubsteps", 4);
+    ParamEditor* sub = form->editor("solverSubsteps");
+    EXPECT_EQ(sub->value().toInt(), 4) << "the form follows the document";
+    EXPECT_TRUE(ParamEditor::tooltipFor(sub->spec()).contains("XPBD"));
+    EXPECT_TRUE(
+        ParamEditor::tooltipFor(form->editor("solverIterations")->spec()).contains("implicit"));
 }
 
 TEST_F(MainWindowTest, SaveAndReopenThroughTheActionsKeepsEveryValue) {

@@ -220,3 +220,48 @@ TEST(RunRecording, EveryBuiltSceneResimulatesToTheSameBytes) {
         EXPECT_TRUE(again == original) << again.size() << " vs " << original.size() << " bytes";
     }
 }
+
+// A recording stores the scene description, solver knobs included: an xpbd run with
+// non-default knobs re-simulates to the same bytes, and differs from the default knobs.
+TEST(RunRecording, XpbdKnobsAreRecordedAndResimulated) {
+    auto record = [](const SceneDescription& d) {
+        Runner runner(testRegistry());
+        QString e;
+        EXPECT_TRUE(runner.load(d, &e)) << e.toStdString();
+        EXPECT_TRUE(runner.scheduleAction(0.2, "release", true, &e));
+        QByteArray bytes;
+        QBuffer buf(&bytes);
+        buf.open(QIODevice::WriteOnly);
+        RunRecorder rec;
+        EXPECT_TRUE(rec.start(runner, testRegistry(), &buf, 20.0, &e)) << e.toStdString();
+        runScene(runner, 0.4, [&](const Runner& r) { EXPECT_TRUE(rec.afterStep(r)); });
+        EXPECT_TRUE(rec.finish(runner, &e)) << e.toStdString();
+        return bytes;
+    };
+    SceneDescription d = testScene();
+    d.simulation.integrator = QStringLiteral("xpbd");
+    const QByteArray defaultKnobs = record(d);
+    d.simulation.solverSubsteps = 3;
+    d.simulation.solverIterations = 2;
+    d.simulation.longRange = false;
+    d.simulation.strainLimit = 0.05;
+    const QByteArray original = record(d);
+    EXPECT_NE(original, defaultKnobs);
+
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(original, "xpbd.telarrec")) << r.error().toStdString();
+    const QJsonObject sim =
+        QJsonDocument::fromJson(r.info().sceneDescription).object()["simulation"].toObject();
+    EXPECT_EQ(sim["integrator"].toString(), "xpbd");
+    EXPECT_EQ(sim["solverSubsteps"].toInt(), 3);
+    EXPECT_EQ(sim["solverIterations"].toInt(), 2);
+    EXPECT_EQ(sim["longRange"], QJsonValue(false));
+    EXPECT_EQ(sim["strainLimit"].toDouble(), 0.05);
+    QByteArray again;
+    QBuffer buf(&again);
+    buf.open(QIODevice::WriteOnly);
+    QString e;
+    ASSERT_TRUE(RunRecorder::resimulate(r, testRegistry(), &buf, &e)) << e.toStdString();
+    EXPECT_EQ(again.size(), original.size());
+    EXPECT_TRUE(again == original);
+}

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 using namespace telar;
 using telar::test::testRegistry;
@@ -410,4 +411,90 @@ TEST(Runner, NothingLoadedIsHarmless) {
     EXPECT_FALSE(r.reset(&e));
     EXPECT_EQ(r.snapshot().cloths.size(), 0u);
     EXPECT_EQ(r.summary().particles, 0u);
+}
+
+namespace {
+/// The largest strain of the test cloth (16 × 16, top row pinned, 1 s) under xpbd with
+/// `solverSubsteps` substeps per physics step and no long-range attachments.
+double xpbdMaxStrain(int solverSubsteps) {
+    SceneDescription d = defaults();
+    d.values["width"] = 16;
+    d.values["height"] = 16;
+    d.simulation.integrator = QStringLiteral("xpbd");
+    d.simulation.dt = 1.0 / 60.0;
+    d.simulation.substeps = 1;
+    d.simulation.solverSubsteps = solverSubsteps;
+    d.simulation.longRange = false;
+    Loaded l(d);
+    l.runner.advanceTo(1.0);
+    EXPECT_TRUE(l.runner.healthy());
+    return l.runner.summary().maxStrain;
+}
+} // namespace
+
+TEST(Runner, XpbdUsesTheScenesSolverSubsteps) {
+    // XPBD's stiffness grows with the substep count (Macklin et al. 2019): one substep per
+    // frame lets the hanging cloth stretch far more than sixteen.
+    const double one = xpbdMaxStrain(1), sixteen = xpbdMaxStrain(16);
+    std::cout << "xpbd max strain: 1 substep " << one << ", 16 substeps " << sixteen << "\n";
+    EXPECT_GT(one, 2.0 * sixteen);
+    EXPECT_GT(one, 0.05);
+    EXPECT_LT(sixteen, 0.05);
+}
+
+TEST(Runner, SolverKnobsApplyLiveAndOnLoad) {
+    SceneDescription d = defaults();
+    d.simulation.integrator = QStringLiteral("xpbd");
+    d.simulation.strainLimit = 0.2;
+    Loaded l(d);
+    Runner& r = l.runner;
+    EXPECT_EQ(r.world().integrator().id(), "xpbd");
+    EXPECT_EQ(r.world().strainLimit(), 0.2);
+    r.advanceTo(0.05);
+    const auto* before = &r.world().integrator();
+    QString e;
+    ASSERT_TRUE(r.setValueText("simulation.solverSubsteps", "3", &e)) << str(e);
+    EXPECT_NEAR(r.time(), 0.05, 1e-9); // live: same world, a new solver
+    EXPECT_EQ(r.description().simulation.solverSubsteps, 3);
+    EXPECT_NE(&r.world().integrator(), before);
+    ASSERT_TRUE(r.setValueText("simulation.longRange", "false", &e)) << str(e);
+    EXPECT_FALSE(r.description().simulation.longRange);
+    ASSERT_TRUE(r.setValueText("simulation.solverIterations", "2", &e)) << str(e);
+    EXPECT_EQ(r.description().simulation.solverIterations, 2);
+    ASSERT_TRUE(r.setValueText("simulation.strainLimit", "0", &e)) << str(e);
+    EXPECT_EQ(r.world().strainLimit(), 0.0);
+    EXPECT_NEAR(r.time(), 0.05, 1e-9);
+    EXPECT_FALSE(r.setValueText("simulation.solverSubsteps", "0", &e));
+    EXPECT_EQ(e, "simulation.solverSubsteps: 0 is out of range (1 to 1000)");
+    EXPECT_FALSE(r.setValueText("simulation.strainLimit", "2", &e));
+    EXPECT_EQ(e, "simulation.strainLimit: 2 is out of range (0 = off, up to 1)");
+    EXPECT_FALSE(r.setValueText("simulation.longRange", "perhaps", &e));
+    EXPECT_EQ(e, "simulation.longRange: \"perhaps\" is not true or false");
+    // applyDescription makes the solver again when a knob differs, without a rebuild.
+    SceneDescription nd = r.description();
+    nd.simulation.solverSubsteps = 5;
+    nd.simulation.strainLimit = 0.3;
+    ASSERT_TRUE(r.applyDescription(nd, &e)) << str(e);
+    EXPECT_NEAR(r.time(), 0.05, 1e-9);
+    EXPECT_EQ(r.world().strainLimit(), 0.3);
+    EXPECT_EQ(r.description().simulation.solverSubsteps, 5);
+}
+
+TEST(Runner, SolverKnobsChangeTheRun) {
+    // Same scene, same xpbd: the live-edited knob gives the same run as loading with it.
+    SceneDescription d = defaults();
+    d.simulation.integrator = QStringLiteral("xpbd");
+    Loaded a(d);
+    QString e;
+    ASSERT_TRUE(a.runner.setValueText("simulation.solverSubsteps", "2", &e)) << str(e);
+    d.simulation.solverSubsteps = 2;
+    Loaded b(d);
+    SceneDescription d8 = defaults();
+    d8.simulation.integrator = QStringLiteral("xpbd");
+    Loaded c(d8);
+    a.runner.advanceTo(0.3);
+    b.runner.advanceTo(0.3);
+    c.runner.advanceTo(0.3);
+    EXPECT_TRUE(a.runner.world().state().x == b.runner.world().state().x);
+    EXPECT_FALSE(a.runner.world().state().x == c.runner.world().state().x);
 }

@@ -129,7 +129,7 @@ TEST(SceneFile, WritesTheDocumentedLayout) {
     const QJsonObject o =
         QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
     EXPECT_EQ(o["format"].toString(), "telar-scene");
-    EXPECT_EQ(o["version"].toString(), "1.0");
+    EXPECT_EQ(o["version"].toString(), "1.1");
     EXPECT_FALSE(o["app"].toString().isEmpty());
     EXPECT_EQ(o["scene"]["id"].toString(), "test-cloth");
     EXPECT_EQ(o["scene"]["version"].toString(), "1.2.0");
@@ -470,4 +470,96 @@ TEST(SceneFile, MutatedInputsNeverCrash) {
     }
     EXPECT_GT(ok, 0);
     EXPECT_GT(bad, 0);
+}
+
+// --- the solver knobs (format 1.1) ------------------------------------------------------
+
+TEST(SceneFile, SolverKnobsRoundTrip) {
+    SceneDescription d = defaults();
+    d.simulation.integrator = QStringLiteral("xpbd");
+    d.simulation.solverSubsteps = 3;
+    d.simulation.solverIterations = 5;
+    d.simulation.longRange = false;
+    d.simulation.strainLimit = 0.125;
+    const QByteArray bytes = SceneFile::serialize(d, testRegistry());
+    const QJsonObject sim = QJsonDocument::fromJson(bytes).object()["simulation"].toObject();
+    EXPECT_EQ(sim["solverSubsteps"].toInt(), 3);
+    EXPECT_EQ(sim["solverIterations"].toInt(), 5);
+    EXPECT_EQ(sim["longRange"], QJsonValue(false));
+    EXPECT_EQ(sim["strainLimit"].toDouble(), 0.125);
+    const auto r = parse(bytes);
+    ASSERT_TRUE(r.ok) << msg(r);
+    EXPECT_TRUE(r.warnings.isEmpty()) << r.warnings.join('\n').toStdString();
+    EXPECT_TRUE(r.description == d);
+    EXPECT_EQ(r.description.simulation.solverSubsteps, 3);
+    EXPECT_EQ(r.description.simulation.solverIterations, 5);
+    EXPECT_FALSE(r.description.simulation.longRange);
+    EXPECT_EQ(r.description.simulation.strainLimit, 0.125);
+    EXPECT_EQ(SceneFile::serialize(r.description, testRegistry()), bytes);
+}
+
+TEST(SceneFile, SolverKnobsOutOfRangeNameTheKey) {
+    auto r = parse(withValue({"simulation", "solverSubsteps"}, 0));
+    ASSERT_FALSE(r.ok);
+    EXPECT_EQ(r.error, "flag.telar: simulation.solverSubsteps: 0 is out of range (1 to 1000)");
+    r = parse(withValue({"simulation", "solverSubsteps"}, 2.5));
+    EXPECT_EQ(r.error,
+              "flag.telar: simulation.solverSubsteps: 2.5 is not a whole number (1 to 1000)");
+    r = parse(withValue({"simulation", "solverIterations"}, -1));
+    EXPECT_EQ(r.error, "flag.telar: simulation.solverIterations: -1 is out of range (0 to 10000)");
+    r = parse(withValue({"simulation", "strainLimit"}, 1.5));
+    EXPECT_EQ(r.error,
+              "flag.telar: simulation.strainLimit: 1.5 is out of range (0 = off, up to 1)");
+    r = parse(withValue({"simulation", "strainLimit"}, "0.1"));
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.error.contains("simulation.strainLimit")) << msg(r);
+    r = parse(withValue({"simulation", "longRange"}, 1));
+    EXPECT_EQ(r.error, "flag.telar: simulation.longRange: 1 is not true or false");
+    r = parse(withValue({"simulation", "longRange"}, "yes"));
+    EXPECT_EQ(r.error, "flag.telar: simulation.longRange: \"yes\" is not true or false");
+}
+
+TEST(SceneFile, OldFileWithoutSolverKnobsLoadsWithDefaults) {
+    // A format 1.0 file, as Telar wrote it before the knobs existed.
+    const auto r = parse(minimal(", \"simulation\": {\"integrator\": \"xpbd\", \"dt\": 0.01, "
+                                 "\"substeps\": 2, \"seed\": 7}"));
+    ASSERT_TRUE(r.ok) << msg(r);
+    EXPECT_TRUE(r.warnings.isEmpty()) << r.warnings.join('\n').toStdString();
+    const SimulationSettings& s = r.description.simulation;
+    EXPECT_EQ(s.integrator, "xpbd");
+    EXPECT_EQ(s.substeps, 2);
+    EXPECT_EQ(s.seed, 7u);
+    const SimulationSettings def;
+    EXPECT_EQ(s.solverSubsteps, 8);
+    EXPECT_EQ(s.solverSubsteps, def.solverSubsteps);
+    EXPECT_EQ(s.solverIterations, 0);
+    EXPECT_TRUE(s.longRange);
+    EXPECT_EQ(s.strainLimit, 0.0);
+    // The defaults are the solvers' own defaults (SolverSettings{} = 8 substeps, 1 sweep,
+    // long range on), so an old xpbd scene runs exactly as before.
+    const physics::SolverSettings p = solverSettings(s);
+    EXPECT_EQ(p.substeps, 8);
+    EXPECT_EQ(p.iterations, 0);
+    EXPECT_TRUE(p.longRange);
+}
+
+TEST(SceneFile, SolverKnobsFromCommandLineText) {
+    SimulationSettings s;
+    QString e;
+    ASSERT_TRUE(parseSimulationValue(&s, "solverSubsteps", "16", &e)) << e.toStdString();
+    ASSERT_TRUE(parseSimulationValue(&s, "solverIterations", "4", &e)) << e.toStdString();
+    ASSERT_TRUE(parseSimulationValue(&s, "longRange", "off", &e)) << e.toStdString();
+    ASSERT_TRUE(parseSimulationValue(&s, "strainLimit", "0.1", &e)) << e.toStdString();
+    EXPECT_EQ(s.solverSubsteps, 16);
+    EXPECT_EQ(s.solverIterations, 4);
+    EXPECT_FALSE(s.longRange);
+    EXPECT_EQ(s.strainLimit, 0.1);
+    EXPECT_FALSE(parseSimulationValue(&s, "longRange", "maybe", &e));
+    EXPECT_EQ(e, "simulation.longRange: \"maybe\" is not true or false");
+    EXPECT_FALSE(parseSimulationValue(&s, "solverSubsteps", "1001", &e));
+    EXPECT_EQ(e, "simulation.solverSubsteps: 1001 is out of range (1 to 1000)");
+    EXPECT_TRUE(simulationKeyApplies("solverSubsteps", "xpbd"));
+    EXPECT_FALSE(simulationKeyApplies("solverSubsteps", "rk4"));
+    EXPECT_TRUE(simulationKeyApplies("solverIterations", "implicit"));
+    EXPECT_TRUE(simulationKeyApplies("strainLimit", "euler"));
 }

@@ -2,16 +2,20 @@
 # English = the source. Run from the repository root after lupdate (see translations/CMakeLists.txt).
 import sys, xml.etree.ElementTree as E
 NEW = {
- 'Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.': 'Apaga el viento sobre todas las banderas, o lo vuelve a encender: entonces crece desde la calma durante su tiempo de subida.',
- 'scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole': 'scene.width: %1 tiras de %2 m de ancho no caben una al lado de otra en una barra de %3 m',
- 'Columns': 'Columnas',
- 'Rows': 'Filas',
- "Particles along the cloth's height.": 'Partículas a lo alto de la tela.',
- 'Height': 'Altura',
- 'Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).': 'Altura en reposo de la tela. Conviene que las celdas sean casi cuadradas: anchura / (columnas − 1) ≈ altura / (filas − 1).',
- 'Simulation steps per second — slower than real time': 'Pasos de simulación por segundo — más lento que el tiempo real',
- 'Steps per second (not recorded)': 'Pasos por segundo (no se graban)',
- 'Plotted against simulated time (s)': 'Representado frente al tiempo simulado (s)',
+ '%1: %2 is not a whole number (%3 to %4)': '%1: %2 no es un número entero (de %3 a %4)',
+ '%1: %2 is out of range (%3 to %4)': '%1: %2 está fuera de rango (de %3 a %4)',
+ '%1: %2 is not true or false': '%1: %2 no es verdadero ni falso',
+ '%1: %2 is not a number (0 = off, up to %3)': '%1: %2 no es un número (0 = desactivado, hasta %3)',
+ '%1: %2 is out of range (0 = off, up to %3)': '%1: %2 está fuera de rango (0 = desactivado, hasta %3)',
+ '%1: "%2" is not true or false': '%1: "%2" no es verdadero ni falso',
+ 'Solver substeps': 'Subpasos del resolutor',
+ 'XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower': 'Solo XPBD: subpasos por paso de física (Macklin et al. 2019); con más subpasos la tela es más rígida y el paso más lento',
+ 'Solver iterations': 'Iteraciones del resolutor',
+ 'XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)': 'XPBD: pasadas de restricciones por subpaso (0 = 1); Euler implícito: máximo de iteraciones de gradiente conjugado por paso (0 = 200)',
+ 'Long-range attachments': 'Anclajes de largo alcance',
+ 'XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)': 'Solo XPBD: cada partícula se mantiene al alcance de los puntos fijos, de modo que una tela colgada no se estira por su peso (Kim et al. 2012)',
+ 'Strain limit': 'Límite de deformación',
+ 'Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off': 'Todos los integradores: tras cada paso, los muelles estructurales se acortan hasta como mucho (1 + límite) × su longitud en reposo (Provot 1995); 0 = desactivado',
 }
 for path, lang in (('translations/telar_es.ts','es'),('translations/telar_en.ts','en')):
     t=E.parse(path)
