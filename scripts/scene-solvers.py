@@ -9,7 +9,8 @@ of the median run (largest strain, lowest/highest point, the cloths' centroids a
 deepest penetration, health).
 
 usage: scripts/scene-solvers.py [--scenes flag,drop] [--duration 10] [--repeat 3]
-                                [--xpbd 2,4,8] [--cli build/bin/telar-cli]
+                                [--solvers rk4,xpbd,implicit] [--xpbd 2,4,8] [--dt 0.0166667]
+                                [--long-range on|off] [--cli build/bin/telar-cli]
 """
 import argparse
 import json
@@ -20,12 +21,17 @@ import sys
 SCENES = ["flag", "flags", "drop", "curtain", "theatre", "strips"]
 
 
-def configs(xpbd_substeps):
-    yield "rk4 (scene default)", {}
-    for n in xpbd_substeps:
-        yield f"xpbd {n}", {"integrator": "xpbd", "dt": 1.0 / 60.0, "substeps": 1,
-                            "solverSubsteps": n}
-    yield "implicit", {"integrator": "implicit", "dt": 1.0 / 60.0, "substeps": 1}
+def configs(solvers, xpbd_substeps, dt, long_range):
+    if "rk4" in solvers:
+        yield "rk4 (scene default)", {}
+    if "xpbd" in solvers:
+        for n in xpbd_substeps:
+            c = {"integrator": "xpbd", "dt": dt, "substeps": 1, "solverSubsteps": n}
+            if long_range == "off":
+                c["longRange"] = "off"
+            yield f"xpbd {n}" + (" no long range" if long_range == "off" else ""), c
+    if "implicit" in solvers:
+        yield "implicit", {"integrator": "implicit", "dt": dt, "substeps": 1}
 
 
 def run(cli, scene, duration, settings):
@@ -45,10 +51,14 @@ def main():
     ap.add_argument("--duration", type=float, default=10.0)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--xpbd", default="2,4,8")
+    ap.add_argument("--solvers", default="rk4,xpbd,implicit")
+    ap.add_argument("--dt", type=float, default=1.0 / 60.0, help="xpbd and implicit dt")
+    ap.add_argument("--long-range", default="on", choices=["on", "off"])
     ap.add_argument("--cli", default="build/bin/telar-cli")
     a = ap.parse_args()
     for scene in a.scenes.split(","):
-        for name, settings in configs([int(n) for n in a.xpbd.split(",")]):
+        for name, settings in configs(a.solvers.split(","), [int(n) for n in a.xpbd.split(",")],
+                                      a.dt, a.long_range):
             runs = sorted((run(a.cli, scene, a.duration, settings) for _ in range(a.repeat)),
                           key=lambda r: r["wall"])
             med = runs[len(runs) // 2]

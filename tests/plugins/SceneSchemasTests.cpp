@@ -50,11 +50,18 @@ TEST(SceneSchemas, LookMatchesTheWorldAndTheCameraSeesTheCloth) {
     }
 }
 
-TEST(SceneSchemas, DefaultSimulationIsRk4WithSubsteps) {
-    for (const char* id : kScenes) {
+TEST(SceneSchemas, DefaultSimulationIsXpbdWithSmallSubsteps) {
+    // XPBD is the fastest solver that keeps these scenes' look (docs/solvers.md, "Default
+    // solver per scene"); its stiffness comes from small substeps: 1/480 s for the flags,
+    // 1/1920 s for the drop, whose cloth slides off the spheres at 1/960 s.
+    const double maxSubstep[] = {1.0 / 480.0, 1.0 / 480.0, 1.0 / 1920.0};
+    for (int i = 0; i < 3; ++i) {
+        const char* id = kScenes[i];
         const SimulationSettings s = test::plugins().scene(QLatin1String(id))->defaultSimulation();
-        EXPECT_EQ(s.integrator, QStringLiteral("rk4")) << id;
-        EXPECT_LE(s.dt / s.substeps, 1.0 / 1000.0) << id;
+        EXPECT_EQ(s.integrator, QStringLiteral("xpbd")) << id;
+        EXPECT_TRUE(s.longRange) << id;
+        EXPECT_LE(s.dt / s.substeps / s.solverSubsteps, maxSubstep[i] + 1e-12) << id;
+        EXPECT_LE(s.dt, 1.0 / 60.0 + 1e-12) << id;
     }
 }
 

@@ -140,12 +140,15 @@ inline QList<ForceRef> flagDefaultForces(double gustMeanInterval) {
     return {gravity, drag, wind};
 }
 
-/// RK4 at 1/600 s with 2 substeps keeps the default flags healthy.
+/// XPBD at 1/60 s with 8 substeps: the flag flies as with RK4 at 1/600 s × 2 substeps
+/// (largest strain 9 % against 7 %, the same free-edge position) in a fifth of the time
+/// (docs/solvers.md, "Default solver per scene").
 inline SimulationSettings flagDefaultSimulation() {
     SimulationSettings s;
-    s.integrator = QStringLiteral("rk4");
-    s.dt = 1.0 / 600.0;
-    s.substeps = 2;
+    s.integrator = QStringLiteral("xpbd");
+    s.dt = 1.0 / 60.0;
+    s.substeps = 1;
+    s.solverSubsteps = 8;
     return s;
 }
 

@@ -131,10 +131,13 @@ QList<ForceRef> CurtainScenePlugin::defaultForces() const {
 }
 
 SimulationSettings CurtainScenePlugin::defaultSimulation() const {
+    // Implicit Euler at 1/60 s hangs within a millimetre of RK4 at 1/1200 s in an eighth of
+    // the time; XPBD is faster still but hangs 3 cm shorter (its long-range attachments) or
+    // 10 cm longer without them (docs/solvers.md, "Default solver per scene").
     SimulationSettings s;
-    s.integrator = QStringLiteral("rk4");
-    s.dt = 1.0 / 600.0;
-    s.substeps = 2;
+    s.integrator = QStringLiteral("implicit");
+    s.dt = 1.0 / 60.0;
+    s.substeps = 1;
     return s;
 }
 

@@ -135,10 +135,14 @@ QList<ForceRef> DropScenePlugin::defaultForces() const {
 }
 
 SimulationSettings DropScenePlugin::defaultSimulation() const {
+    // XPBD with substeps of 1/1920 s rests on the spheres as RK4 at 1/1200 s does, in half
+    // the time; with 1/960 s substeps the cloth slides off the spheres to the floor
+    // (docs/solvers.md, "Default solver per scene").
     SimulationSettings s;
-    s.integrator = QStringLiteral("rk4");
-    s.dt = 1.0 / 600.0;
-    s.substeps = 2;
+    s.integrator = QStringLiteral("xpbd");
+    s.dt = 1.0 / 240.0;
+    s.substeps = 1;
+    s.solverSubsteps = 8;
     return s;
 }
 

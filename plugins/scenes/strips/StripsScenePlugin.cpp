@@ -136,9 +136,11 @@ QList<ForceRef> StripsScenePlugin::defaultForces() const {
 }
 
 SimulationSettings StripsScenePlugin::defaultSimulation() const {
+    // Implicit Euler at 1/60 s hangs within 2 mm of RK4 at 1/600 s in a quarter of the time
+    // (docs/solvers.md, "Default solver per scene").
     SimulationSettings s;
-    s.integrator = QStringLiteral("rk4");
-    s.dt = 1.0 / 600.0;
+    s.integrator = QStringLiteral("implicit");
+    s.dt = 1.0 / 60.0;
     s.substeps = 1;
     return s;
 }

@@ -113,6 +113,10 @@ QList<ForceRef> TheatreScenePlugin::defaultForces() const {
 }
 
 SimulationSettings TheatreScenePlugin::defaultSimulation() const {
+    // RK4 stays: implicit Euler ends in the same hang (5.8 times faster at 1/60 s, 2.3 at
+    // 1/150 s), but its hem overlaps 12-17 cm more after the first second (TheatreTests' gap
+    // check), and at 1/60 s Stop lets the pins run one 2 cm step; XPBD hangs 5 cm shorter
+    // (docs/solvers.md, "Default solver per scene").
     SimulationSettings s;
     s.integrator = QStringLiteral("rk4");
     s.dt = 1.0 / 600.0;
