@@ -9,7 +9,8 @@ of the median run (largest strain, lowest/highest point, the cloths' centroids a
 deepest penetration, health).
 
 usage: scripts/scene-solvers.py [--scenes flag,drop] [--duration 10] [--repeat 3]
-                                [--solvers rk4,xpbd,implicit] [--xpbd 2,4,8] [--dt 0.0166667]
+                                [--solvers default,rk4,xpbd,implicit] [--xpbd 2,4,8]
+                                [--dt 0.0166667]
                                 [--long-range on|off] [--cli build/bin/telar-cli]
 """
 import argparse
@@ -19,11 +20,17 @@ import subprocess
 import sys
 
 SCENES = ["flag", "flags", "drop", "curtain", "theatre", "strips"]
+# The scenes' RK4 settings before the defaults were chosen by this script: dt 1/600 s with
+# this many substeps.
+RK4_SUBSTEPS = {"flag": 2, "flags": 2, "drop": 2, "curtain": 2, "theatre": 1, "strips": 1}
 
 
-def configs(solvers, xpbd_substeps, dt, long_range):
+def configs(scene, solvers, xpbd_substeps, dt, long_range):
+    if "default" in solvers:
+        yield "scene default", {}
     if "rk4" in solvers:
-        yield "rk4 (scene default)", {}
+        yield "rk4", {"integrator": "rk4", "dt": 1.0 / 600.0,
+                      "substeps": RK4_SUBSTEPS.get(scene, 1)}
     if "xpbd" in solvers:
         for n in xpbd_substeps:
             c = {"integrator": "xpbd", "dt": dt, "substeps": 1, "solverSubsteps": n}
@@ -51,14 +58,14 @@ def main():
     ap.add_argument("--duration", type=float, default=10.0)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--xpbd", default="2,4,8")
-    ap.add_argument("--solvers", default="rk4,xpbd,implicit")
+    ap.add_argument("--solvers", default="default,rk4,xpbd,implicit")
     ap.add_argument("--dt", type=float, default=1.0 / 60.0, help="xpbd and implicit dt")
     ap.add_argument("--long-range", default="on", choices=["on", "off"])
     ap.add_argument("--cli", default="build/bin/telar-cli")
     a = ap.parse_args()
     for scene in a.scenes.split(","):
-        for name, settings in configs(a.solvers.split(","), [int(n) for n in a.xpbd.split(",")],
-                                      a.dt, a.long_range):
+        for name, settings in configs(scene, a.solvers.split(","),
+                                      [int(n) for n in a.xpbd.split(",")], a.dt, a.long_range):
             runs = sorted((run(a.cli, scene, a.duration, settings) for _ in range(a.repeat)),
                           key=lambda r: r["wall"])
             med = runs[len(runs) // 2]

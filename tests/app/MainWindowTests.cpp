@@ -9,6 +9,7 @@
 #include "ParamForm.h"
 
 #include "plugin/PluginRegistry.h"
+#include "scene/SceneDescription.h"
 
 #include <gtest/gtest.h>
 
@@ -102,6 +103,7 @@ TEST_F(MainWindowTest, AFormEditChangesTheDocumentAndUndoRestoresIt) {
 TEST_F(MainWindowTest, SimulationDockEnablesTheKnobsOfTheChosenIntegrator) {
     ParamForm* form = window->simulationForm();
     ASSERT_TRUE(form);
+    EXPECT_EQ(form->keys(), simulationKeys()) << "the dock shows every setting, in file order";
     for (const char* k : {"solverSubsteps", "solverIterations", "longRange", "strainLimit"})
         ASSERT_TRUE(form->editor(k)) << k;
     Document* doc = window->document();
