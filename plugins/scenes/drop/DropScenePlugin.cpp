@@ -135,8 +135,8 @@ QList<ForceRef> DropScenePlugin::defaultForces() const {
 }
 
 SimulationSettings DropScenePlugin::defaultSimulation() const {
-    // XPBD with substeps of 1/1920 s rests on the spheres as RK4 at 1/1200 s does, in half
-    // the time; with 1/960 s substeps the cloth slides off the spheres to the floor
+    // XPBD with substeps of 1/1920 s rests on the spheres as RK4 at 1/1200 s does, 1.5 times
+    // faster; with 1/960 s substeps the cloth slides off the spheres to the floor
     // (docs/solvers.md, "Default solver per scene").
     SimulationSettings s;
     s.integrator = QStringLiteral("xpbd");
