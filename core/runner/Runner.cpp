@@ -493,8 +493,10 @@ bool Runner::setValue(const QString& path, const QVariant& value, QString* error
         nd.simulation = s;
         if (key == QLatin1String("integrator") || key == QLatin1String("solverSubsteps") ||
             key == QLatin1String("solverIterations") || key == QLatin1String("longRange")) {
-            // A knob is fixed when the solver is made: make it again (it keeps no state that
-            // the next step needs; World holds positions and velocities).
+            // A knob is fixed when the solver is made: make it again. World holds positions
+            // and velocities; a solver only keeps caches it rebuilds (XPBD's colouring, the
+            // implicit solver's warm start), so a live edit runs like a load with the knob
+            // (Runner.SolverKnobsChangeTheRun).
             w.setIntegrator(Impl::makeIntegrator(s));
         } else if (key == QLatin1String("strainLimit")) {
             w.setStrainLimit(s.strainLimit);
