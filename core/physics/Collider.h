@@ -1,4 +1,5 @@
 #pragma once
+#include "Contact.h"
 #include "ParticleState.h"
 
 #include <string>
@@ -23,6 +24,12 @@ public:
                        CollisionStats& stats) = 0;
     /// How deep particle position p is inside the obstacle (<= 0 outside).
     virtual double penetration(const Vec3& p) const = 0;
+    /// Appends the free particles of s (positions at the start of a step of length h) that
+    /// may touch the obstacle during the step: gap < margin + 2 h · approach speed. For
+    /// integrators that constrain contacts inside their solve; the default reports none
+    /// (the obstacle then acts only through apply()).
+    virtual void contacts(const ParticleState& /*s*/, double /*h*/, double /*margin*/,
+                          std::vector<Contact>& /*out*/) const {}
 };
 
 /// A sphere that cloth cannot enter, following the seed's §3.5.2:
@@ -40,6 +47,8 @@ public:
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;
+    void contacts(const ParticleState& s, double h, double margin,
+                  std::vector<Contact>& out) const override;
 
     Vec3 center;
     double radius;
@@ -59,6 +68,10 @@ public:
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;
+    /// Only particles inside the rectangle and at or above the surface (within the catch
+    /// tolerance of apply()) at the start of the step: the same 'caught from above' rule.
+    void contacts(const ParticleState& s, double h, double margin,
+                  std::vector<Contact>& out) const override;
     bool contains(const Vec3& p) const {
         return p.x() >= xMin && p.x() <= xMax && p.z() >= zMin && p.z() <= zMax;
     }

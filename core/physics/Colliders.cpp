@@ -5,6 +5,18 @@
 
 namespace telar::physics {
 
+namespace {
+/// A particle must have been at or above the floor (within this tolerance) at the start of
+/// the step to be caught: one that dropped past an edge is never lifted.
+constexpr double kCatchTolerance = 1e-3;
+
+/// Whether a particle at gap `gap` approaching at `approach` m/s may reach the surface
+/// within a step of length h (twice the ballistic reach, plus the caller's margin).
+bool inBand(double gap, double approach, double h, double margin) {
+    return gap < margin + 2.0 * h * std::max(0.0, approach);
+}
+} // namespace
+
 // --- SphereCollider ---------------------------------------------------------------------
 
 void SphereCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double /*dt*/,
@@ -57,6 +69,25 @@ double SphereCollider::penetration(const Vec3& p) const {
     return radius - (p - center).norm();
 }
 
+void SphereCollider::contacts(const ParticleState& s, double h, double margin,
+                              std::vector<Contact>& out) const {
+    const double target = radius + skin;
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.invMass[i] == 0.0)
+            continue;
+        const Vec3 d = s.x[i] - center;
+        const double dist = d.norm();
+        if (dist <= 1e-12)
+            continue; // no normal: apply() handles it after the step
+        const Vec3 nrm = d / dist;
+        const double gap = dist - target;
+        if (!inBand(gap, -(s.v[i] - velocity).dot(nrm), h, margin))
+            continue;
+        out.push_back({static_cast<Index>(i), nrm, gap, velocity, friction});
+    }
+}
+
 // --- FloorCollider ----------------------------------------------------------------------
 
 void FloorCollider::contact(Vec3& x, Vec3& v, const Vec3& start, double mu, double dt,
@@ -88,9 +119,6 @@ void FloorCollider::contact(Vec3& x, Vec3& v, const Vec3& start, double mu, doub
 void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                           CollisionStats& stats) {
     const double top = y + skin;
-    // A particle must have been at or above the surface (within this tolerance) at the
-    // start of the step to be caught: one that dropped past an edge is never lifted.
-    constexpr double kCatchTolerance = 1e-3;
     const std::size_t n = s.size();
     for (std::size_t i = 0; i < n; ++i) {
         if (s.invMass[i] == 0.0)
@@ -106,6 +134,23 @@ void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double 
         // RK4 and Verlet moved x with a velocity that friction then changes: half its Δv.
         contact(x, s.v[i], prevX[i], friction, dt, 0.5);
         stats.maxPenetrationAfter = std::max(stats.maxPenetrationAfter, y - x.y());
+    }
+}
+
+void FloorCollider::contacts(const ParticleState& s, double h, double margin,
+                             std::vector<Contact>& out) const {
+    const double top = y + skin;
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.invMass[i] == 0.0)
+            continue;
+        const Vec3& x = s.x[i];
+        if (!contains(x) || x.y() < y - kCatchTolerance)
+            continue;
+        const double gap = x.y() - top;
+        if (!inBand(gap, -s.v[i].y(), h, margin))
+            continue;
+        out.push_back({static_cast<Index>(i), Vec3::UnitY(), gap, Vec3::Zero(), friction});
     }
 }
 

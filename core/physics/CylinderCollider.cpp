@@ -57,6 +57,27 @@ void CylinderCollider::apply(ParticleState& st, std::span<const Vec3> prevX, dou
     }
 }
 
+void CylinderCollider::contacts(const ParticleState& st, double h, double margin,
+                                std::vector<Contact>& out) const {
+    const double target = radius + skin;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+        if (st.invMass[i] == 0.0)
+            continue;
+        double t;
+        Vec3 radial;
+        if (!project(st.x[i], &t, &radial))
+            continue;
+        const double dist = radial.norm();
+        if (dist <= 1e-12)
+            continue; // on the axis: apply() handles it after the step
+        const Vec3 nrm = radial / dist;
+        const double gap = dist - target;
+        if (gap >= margin + 2.0 * h * std::max(0.0, -st.v[i].dot(nrm)))
+            continue;
+        out.push_back({static_cast<Index>(i), nrm, gap, Vec3::Zero(), friction});
+    }
+}
+
 double CylinderCollider::penetration(const Vec3& p) const {
     double t;
     Vec3 radial;

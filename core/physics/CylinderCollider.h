@@ -16,6 +16,9 @@ public:
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;
+    /// Particles between the caps near the mantle (radial normal; the caps do not collide).
+    void contacts(const ParticleState& s, double h, double margin,
+                  std::vector<Contact>& out) const override;
 
     const Vec3& endA() const { return a_; }
     const Vec3& endB() const { return b_; }

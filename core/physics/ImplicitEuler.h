@@ -10,8 +10,15 @@ namespace telar::physics {
 /// §5: one linearised Newton step per time step,
 ///   (M - h ∂f/∂v - h² ∂f/∂x) Δv = h (f₀ + h ∂f/∂x v₀),   v₁ = v₀ + Δv,  x₁ = x₀ + h v₁,
 /// solved by their modified preconditioned conjugate gradient (§5.3) with a 3×3
-/// block-Jacobi preconditioner. Pinned particles are constrained with the filter S of
-/// §5.1 (S = 0, Δv = 0: they keep their prescribed velocity); colliders run after the step.
+/// block-Jacobi preconditioner. Constraints use the filter S of §5.1: pinned particles
+/// have S = 0, Δv = 0 (they keep their prescribed velocity); a particle in contact with an
+/// obstacle (DynamicSystem::contacts()) has S = I − n nᵀ and a prescribed normal Δv (the
+/// z of §5.1) that puts it on the surface at the end of the step. The contact set is
+/// chosen as in §5.2: a free particle that would end inside is constrained, a constrained
+/// one whose constraint impulse pulls it towards the obstacle is released, and the system
+/// is solved again (warm started) until nothing changes, at most kContactPasses times.
+/// Coulomb friction then acts on the tangential velocity with the constraint's normal
+/// impulse; colliders still run after the step (they find the contacts already resolved).
 ///
 /// The matrix is a compact block-CSR built once per topology from the spring adjacency:
 /// a diagonal block per particle and one symmetric block per spring, shared by its two
@@ -25,19 +32,39 @@ public:
     std::string id() const override { return "implicit"; }
     void step(ParticleState& s, double t, double h, DynamicSystem& sys) override;
 
-    /// CG iterations of the last step (for diagnostics).
+    /// CG iterations of the last step, summed over its contact passes (for diagnostics).
     int lastIterations() const { return lastIterations_; }
+    /// Particles constrained by contacts at the end of the last step, and its solve passes.
+    std::size_t lastContacts() const { return lastContacts_; }
+    int lastPasses() const { return lastPasses_; }
+    /// Substeps the last step was cut into by step-size control (1 = none).
+    int lastSubsteps() const { return lastSubsteps_; }
 
 private:
+    void substep(ParticleState& s, double t, double h, DynamicSystem& sys, const SpringSet& springs,
+                 int depth);
+    void stepOnce(ParticleState& s, double t, double h, DynamicSystem& sys);
     void rebuild(std::size_t n, const SpringSet& springs);
     void assemble(const ParticleState& s, double h, const SpringSet& springs);
     void assembleDiagonal(const double* invMass);
     void multiply(const std::vector<Vec3>& in, std::vector<Vec3>& out) const;
     double dot(const std::vector<Vec3>& a, const std::vector<Vec3>& b) const;
+    /// Row p of A x without the filter.
+    Vec3 row(std::size_t p, const std::vector<Vec3>& x) const;
+    /// S a on the contact rows (multiply() already zeroes pinned rows).
+    void filterContacts(std::vector<Vec3>& a) const;
+    /// Modified PCG from the current dv_ (which must already satisfy the constraints).
+    int solve(double floor2);
+    /// Picks the contacts of this step and their first active set.
+    void gatherContacts(const ParticleState& s, double h, DynamicSystem& sys);
 
     int maxIterations_;
     double tolerance_;
     int lastIterations_ = 0;
+    std::size_t lastContacts_ = 0;
+    int lastPasses_ = 0;
+    int lastSubsteps_ = 0;
+    std::vector<std::vector<Vec3>> savedX_, savedV_; ///< per halving depth
 
     // Topology: row p's off-diagonal entries are rowStart_[p] .. rowStart_[p+1] of
     // col_ (neighbour) and spr_ (spring whose block sits there).
@@ -51,6 +78,13 @@ private:
     std::vector<Vec3> kv_;      ///< per spring: ∂f_a/∂x_b (v_b - v_a)
     std::vector<Block3> extra_; ///< off-diagonal blocks of other forces (A entries)
     std::vector<std::uint8_t> free_; ///< 1 = free, 0 = pinned (S = 0)
+    // Contacts: candidates of this step (ascending particle order), one per particle.
+    std::vector<Contact> found_;
+    std::vector<int> contactOf_;        ///< per particle: index into found_, or -1
+    std::vector<Index> cand_;           ///< candidate particles, ascending
+    std::vector<std::uint8_t> active_;  ///< per particle: constrained now (S = I − n nᵀ)
+    std::vector<std::uint8_t> touched_; ///< per particle: constrained at the end of last step
+    std::vector<Index> activeList_;     ///< active particles, ascending
     JacobianBlocks ext_;
     std::vector<Vec3> f_, b_, dv_, r_, c_, q_, z_;
     mutable std::vector<double> partial_;

@@ -1,5 +1,6 @@
 #pragma once
 #include "Cloth.h"
+#include "Contact.h"
 #include "ParticleState.h"
 #include "SolverSettings.h"
 
@@ -37,6 +38,13 @@ public:
     /// step; prevX are the positions at the start of the substep of length h.
     virtual void collide(ParticleState& /*s*/, std::span<const Vec3> /*prevX*/, double /*h*/,
                          double /*alpha*/) {}
+    /// Contacts to constrain inside an implicit solve (Baraff & Witkin 1998, §5.1): every
+    /// free particle of s (the start of a step of length h) that may reach an obstacle
+    /// within the step — gap < margin + 2 h · approach speed. Replaces `out`.
+    virtual void contacts(const ParticleState& /*s*/, double /*h*/, double /*margin*/,
+                          std::vector<Contact>& out) {
+        out.clear();
+    }
 };
 
 /// Advances a ParticleState by one step h. Implementations keep their scratch buffers.

@@ -108,6 +108,21 @@ void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, dou
         c->apply(s, prevX, h, stats_);
 }
 
+void World::contacts(const ParticleState& s, double h, double margin, std::vector<Contact>& out) {
+    out.clear();
+    // Body spheres are still where the last step left them (synced after it): the start
+    // of this step, which is what the contacts are measured from.
+    for (const auto& c : colliders_) {
+        const std::size_t first = out.size();
+        c->contacts(s, h, margin, out);
+        // A body sphere moves with the body's new velocity over this step.
+        if (const auto* sc = dynamic_cast<const SphereCollider*>(c.get()))
+            if (sc->bodyIndex >= 0 && sc->bodyIndex < static_cast<int>(bodies_.size()))
+                for (std::size_t k = first; k < out.size(); ++k)
+                    out[k].velocity = bodies_[sc->bodyIndex].v;
+    }
+}
+
 void World::acceleration(const StateView& s, std::span<Vec3> a) {
     forces(s, a);
     const std::size_t n = s.x.size();

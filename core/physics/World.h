@@ -97,6 +97,8 @@ public:
     void externalJacobians(const StateView& s, JacobianBlocks& j) override;
     std::span<const Cloth> clothTopology() const override { return cloths_; }
     void collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) override;
+    void contacts(const ParticleState& s, double h, double margin,
+                  std::vector<Contact>& out) override;
 
 private:
     void stepBodies(double dt);
