@@ -14,7 +14,7 @@ constexpr std::size_t kChunk = 512;
 /// Absolute CG floor: a mass-weighted RMS velocity error of this much is good enough, m/s.
 constexpr double kVelocityTolerance = 1e-4;
 /// At most this many solves per step while the contact set changes (§5.2).
-constexpr int kContactPasses = 10;
+constexpr int kContactPasses = 4;
 /// A free particle ending deeper than this inside an obstacle becomes constrained, m
 /// (shallower is left to the colliders after the step, not worth another solve).
 constexpr double kActivateDepth = 2e-5;
