@@ -188,7 +188,7 @@ void ImplicitEuler::step(ParticleState& s, double t, double h, DynamicSystem& sy
 
 void ImplicitEuler::substep(ParticleState& s, double t, double h, DynamicSystem& sys,
                             const SpringSet& springs, int depth) {
-    // Step-size control (Baraff & Witkin 1998, §5.4 — they halve the step when a step
+    // Step-size control, in the spirit of Baraff & Witkin's (they cut the step when one
     // stretches the cloth too much): one linearised step cannot follow a large rotation —
     // a spring at rest length has no transverse stiffness, so a particle passing a
     // neighbour that a contact stopped stretches it without resistance. A step that raises
@@ -203,7 +203,10 @@ void ImplicitEuler::substep(ParticleState& s, double t, double h, DynamicSystem&
         before = springs.maxStrain(s.x, SpringKind::Structural);
     }
     stepOnce(s, t, h, sys);
-    if (canSplit && springs.maxStrain(s.x, SpringKind::Structural) > before + kStrainJump) {
+    // Only steps with contacts: elsewhere (a hanging cloth let go) the strain rises smoothly
+    // and a split step would just cost more.
+    if (canSplit && !cand_.empty() &&
+        springs.maxStrain(s.x, SpringKind::Structural) > before + kStrainJump) {
         s.x = savedX_[depth];
         s.v = savedV_[depth];
         substep(s, t, 0.5 * h, sys, springs, depth + 1);

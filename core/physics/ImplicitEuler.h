@@ -19,6 +19,9 @@ namespace telar::physics {
 /// is solved again (warm started) until nothing changes, at most kContactPasses times.
 /// Coulomb friction then acts on the tangential velocity with the constraint's normal
 /// impulse; colliders still run after the step (they find the contacts already resolved).
+/// Step-size control: a step with contacts that raises the largest structural strain by more than 5
+/// % (an impact: one linearised step cannot follow the cloth folding round an obstacle) is redone
+/// as two half steps, at most 3 times deep (8 substeps).
 ///
 /// The matrix is a compact block-CSR built once per topology from the spring adjacency:
 /// a diagonal block per particle and one symmetric block per spring, shared by its two
