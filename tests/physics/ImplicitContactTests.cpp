@@ -5,6 +5,7 @@
 #include "BenchScenario.h"
 #include "TestSupport.h"
 #include "physics/Collider.h"
+#include "physics/CylinderCollider.h"
 #include "physics/ImplicitEuler.h"
 #include "physics/Parallel.h"
 #include "physics/StandardForces.h"
@@ -161,6 +162,23 @@ TEST(ImplicitContact, SlidingParticleFeelsTheFloorsCoulombFriction) {
         ASSERT_FALSE(f.w->step(1.0 / 30.0));
     EXPECT_LT(f.w->state().v[0].norm(), 1e-9);
     EXPECT_NEAR(f.w->state().x[0].x() - 0.1, 0.408, 0.05);
+}
+
+TEST(ImplicitContact, ParticleOnAHorizontalCylinderDoesNotSink) {
+    // On top of a horizontal pole (axis along x, r = 0.05 m): the radial contact holds it.
+    auto w = test::particles({Vec3(0.5, 0.05 + 1e-4, 0)}, {0.01}, "implicit");
+    w->addForce(std::make_unique<GravityForce>(Vec3(0, -9.81, 0)));
+    w->addCollider(std::make_unique<CylinderCollider>(Vec3(0, 0, 0), Vec3(1, 0, 0), 0.05, 0.5));
+    w->finalize();
+    double deepestBefore = 0.0;
+    for (int i = 0; i < 60; ++i) {
+        w->resetCollisionStats();
+        ASSERT_FALSE(w->step(1.0 / 30.0));
+        deepestBefore = std::max(deepestBefore, w->collisionStats().maxPenetrationBefore);
+    }
+    EXPECT_LT(deepestBefore, 1e-3);
+    EXPECT_NEAR(w->state().x[0].y(), 0.05 + 1e-4, 1e-6);
+    EXPECT_LT(w->state().v[0].norm(), 1e-9);
 }
 
 TEST(ImplicitContact, ContactsAreBitIdenticalWithOneAndTwoThreads) {
