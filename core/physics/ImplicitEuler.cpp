@@ -183,7 +183,15 @@ void ImplicitEuler::step(ParticleState& s, double t, double h, DynamicSystem& sy
         lastSubsteps_ = 1;
         return;
     }
-    substep(s, t, h, sys, *springs, 0);
+    // Start as finely as the last step ended, less one level: an impact lasts a few steps,
+    // and retrying the full step each time it would be split again costs a wasted solve.
+    deepest_ = 0;
+    const int d0 = std::min(startDepth_, kMaxHalvings);
+    const int parts = 1 << d0;
+    const double hs = h / parts;
+    for (int k = 0; k < parts; ++k)
+        substep(s, t + k * hs, hs, sys, *springs, d0);
+    startDepth_ = std::max(0, deepest_ - 1);
 }
 
 void ImplicitEuler::substep(ParticleState& s, double t, double h, DynamicSystem& sys,
@@ -214,6 +222,7 @@ void ImplicitEuler::substep(ParticleState& s, double t, double h, DynamicSystem&
         return;
     }
     ++lastSubsteps_;
+    deepest_ = std::max(deepest_, depth);
 }
 
 void ImplicitEuler::stepOnce(ParticleState& s, double t, double h, DynamicSystem& sys) {

@@ -67,6 +67,8 @@ private:
     std::size_t lastContacts_ = 0;
     int lastPasses_ = 0;
     int lastSubsteps_ = 0;
+    int startDepth_ = 0; ///< halvings this step starts with (the last step's deepest − 1)
+    int deepest_ = 0;    ///< deepest halving accepted in this step
     std::vector<std::vector<Vec3>> savedX_, savedV_; ///< per halving depth
 
     // Topology: row p's off-diagonal entries are rowStart_[p] .. rowStart_[p+1] of
