@@ -85,7 +85,7 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
     r.maxStrain = world->maxStrain(SpringKind::Structural);
     r.penetration = std::max(penetration, world->maxPenetration());
     r.overshoot = world->collisionStats().maxPenetrationBefore;
-    r.asymmetry = bench::mirrorAsymmetry(*world); // both scenes are mirror symmetric in x
+    r.asymmetry = bench::mirrorAsymmetry(*world);
     r.kineticEnergy = world->kineticEnergy();
     return r;
 }
