@@ -434,12 +434,13 @@ double xpbdMaxStrain(int solverSubsteps) {
 
 TEST(Runner, XpbdUsesTheScenesSolverSubsteps) {
     // XPBD's stiffness grows with the substep count (Macklin et al. 2019): one substep per
-    // frame lets the hanging cloth stretch far more than sixteen.
+    // frame lets the hanging cloth stretch far more than sixteen (measured 0.025 against
+    // 0.0005 with the multilevel stretch limits on).
     const double one = xpbdMaxStrain(1), sixteen = xpbdMaxStrain(16);
     std::cout << "xpbd max strain: 1 substep " << one << ", 16 substeps " << sixteen << "\n";
-    EXPECT_GT(one, 2.0 * sixteen);
-    EXPECT_GT(one, 0.05);
-    EXPECT_LT(sixteen, 0.05);
+    EXPECT_GT(one, 10.0 * sixteen);
+    EXPECT_GT(one, 0.01);
+    EXPECT_LT(sixteen, 0.005);
 }
 
 TEST(Runner, SolverKnobsApplyLiveAndOnLoad) {
