@@ -13,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 #include <sys/resource.h>
+#include <thread>
 
 namespace telar::cli {
 
@@ -172,6 +173,14 @@ BenchResult runRepeated(const BenchConfig& cfg, double dt, int repeat, int threa
     return out;
 }
 
+/// XPBD substeps per frame when --substeps is not given.
+constexpr int kBenchXpbdSubsteps = 2;
+
+int defaultThreads() {
+    const unsigned hw = std::thread::hardware_concurrency();
+    return static_cast<int>(std::clamp(hw, 1u, 64u));
+}
+
 /// Rows predicted to take longer than this (all repeats) are skipped in a sweep, s.
 constexpr double kSweepBudgetSeconds = 60.0;
 
@@ -247,7 +256,11 @@ int runBench(const std::vector<std::string>& args) {
     }
     cfg.stiffness = p.number("stiffness", cfg.stiffness, 0.0, 1e9, true);
     cfg.duration = p.number("duration", 2.0, 0.0, 1e6, true);
-    cfg.solver.substeps = p.integer("substeps", 0, 0, 10000);
+    // XPBD in the bench: 2 substeps per 60 Hz frame unless told otherwise, the setting that
+    // meets issue 7's stretch and strain bounds at N <= 128 (docs/solvers.md); scenes
+    // keep the solver's own default of 8.
+    cfg.solver.substeps =
+        p.integer("substeps", cfg.integrator == "xpbd" ? kBenchXpbdSubsteps : 0, 0, 10000);
     cfg.solver.iterations = p.integer("iterations", 0, 0, 100000);
     const std::string longRange = p.string("long-range", "on");
     if (longRange != "on" && longRange != "off")
@@ -259,7 +272,10 @@ int runBench(const std::vector<std::string>& args) {
     cfg.solver.multilevel = multilevel == "on";
     cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
     const int repeat = p.integer("repeat", 1, 1, 1000);
-    const int threads = p.integer("threads", 1, 1, 64);
+    // Both cores by default: every parallel loop is deterministic, so the figures other
+    // than the times do not depend on it (on a machine busy with other work, --threads 1
+    // avoids waiting at the solvers' barriers).
+    const int threads = p.integer("threads", defaultThreads(), 1, 64);
     const bool json = p.flag("json");
     setThreadCount(threads);
     if (p.flag("sweep"))

@@ -15,7 +15,7 @@ void usage(std::ostream& os) {
           "  bench   [--scenario hang|drop] [--grid N] [--integrator ID] [--dt S]\n"
           "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
           "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
-          "          [--strain-limit L]\n"
+          "          [--strain-limit L]   (threads: all cores by default; xpbd: 2 substeps)\n"
           "          [--sweep]   (N = 32..256, every solver: wall s per simulated s vs stretch)\n"
        << telar::cli::extraUsage();
 }
