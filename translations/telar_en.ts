@@ -309,113 +309,113 @@
         <translation>none loaded</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="194" />
+        <location filename="../core/scene/SceneDescription.cpp" line="200" />
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 is not a string (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="198" />
+        <location filename="../core/scene/SceneDescription.cpp" line="204" />
         <source>%1: unknown integrator "%2" (one of %3)</source>
         <translation>%1: unknown integrator "%2" (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="205" />
+        <location filename="../core/scene/SceneDescription.cpp" line="211" />
         <source>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="209" />
+        <location filename="../core/scene/SceneDescription.cpp" line="215" />
         <source>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="222" />
+        <location filename="../core/scene/SceneDescription.cpp" line="228" />
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="228" />
+        <location filename="../core/scene/SceneDescription.cpp" line="234" />
         <source>%1: %2 is not a number (0 = off, up to %3)</source>
         <translation>%1: %2 is not a number (0 = off, up to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="232" />
+        <location filename="../core/scene/SceneDescription.cpp" line="238" />
         <source>%1: %2 is out of range (0 = off, up to %3)</source>
         <translation>%1: %2 is out of range (0 = off, up to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="241" />
-        <location filename="../core/scene/SceneDescription.cpp" line="253" />
+        <location filename="../core/scene/SceneDescription.cpp" line="247" />
+        <location filename="../core/scene/SceneDescription.cpp" line="259" />
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="250" />
+        <location filename="../core/scene/SceneDescription.cpp" line="256" />
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="258" />
+        <location filename="../core/scene/SceneDescription.cpp" line="264" />
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="280" />
+        <location filename="../core/scene/SceneDescription.cpp" line="286" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="285" />
+        <location filename="../core/scene/SceneDescription.cpp" line="291" />
         <source>%1: "%2" is not a number</source>
         <translation>%1: "%2" is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="294" />
+        <location filename="../core/scene/SceneDescription.cpp" line="300" />
         <source>unknown scene "%1" (available: %2)</source>
         <translation>unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="303" />
+        <location filename="../core/scene/SceneDescription.cpp" line="309" />
         <source>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</source>
         <translation>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="317" />
+        <location filename="../core/scene/SceneDescription.cpp" line="323" />
         <source>scene "%1": its own defaults are invalid: %2</source>
         <translation>scene "%1": its own defaults are invalid: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="329" />
+        <location filename="../core/scene/SceneDescription.cpp" line="335" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="334" />
+        <location filename="../core/scene/SceneDescription.cpp" line="340" />
         <source>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</source>
         <translation>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="350" />
+        <location filename="../core/scene/SceneDescription.cpp" line="356" />
         <source>%1id: unknown force "%2" (available: %3)</source>
         <translation>%1id: unknown force "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="355" />
+        <location filename="../core/scene/SceneDescription.cpp" line="361" />
         <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
         <translation>%1version: written by force "%2" %3, loaded is %4: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="372" />
+        <location filename="../core/scene/SceneDescription.cpp" line="378" />
         <source>camera.position: not finite</source>
         <translation>camera.position: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="374" />
+        <location filename="../core/scene/SceneDescription.cpp" line="380" />
         <source>camera.target: not finite</source>
         <translation>camera.target: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="376" />
+        <location filename="../core/scene/SceneDescription.cpp" line="382" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</translation>
     </message>
@@ -734,7 +734,7 @@
         <translation>Put the sphere back at its start position, at rest.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="163" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="166" />
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -1655,7 +1655,7 @@
     </message>
     <message>
         <location filename="../core/runner/Runner.cpp" line="423" />
-        <location filename="../core/runner/Runner.cpp" line="513" />
+        <location filename="../core/runner/Runner.cpp" line="516" />
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
     </message>
@@ -1680,12 +1680,12 @@
         <translation>%1: unknown parameter of force "%2" (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="508" />
+        <location filename="../core/runner/Runner.cpp" line="511" />
         <source>%1: unknown setting (%2)</source>
         <translation>%1: unknown setting (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="536" />
+        <location filename="../core/runner/Runner.cpp" line="539" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" is not true or false</translation>
     </message>
@@ -2163,12 +2163,12 @@
         <translation>Let every strip still hanging go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="158" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160" />
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="172" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="174" />
         <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
         <translation>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</translation>
     </message>
@@ -2331,7 +2331,7 @@
         <translation>Stop the curtain where it is.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="138" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="142" />
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -2538,37 +2538,37 @@
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="70" />
+        <location filename="../app/cli/SceneCommands.cpp" line="71" />
         <source> (%1 plugin file(s) failed to load: see telar-cli plugins)</source>
         <translation> (%1 plugin file(s) failed to load: see telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="175" />
+        <location filename="../app/cli/SceneCommands.cpp" line="176" />
         <source>unknown plugin "%1" (scenes: %2; forces: %3)%4</source>
         <translation>unknown plugin "%1" (scenes: %2; forces: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="278" />
+        <location filename="../app/cli/SceneCommands.cpp" line="280" />
         <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>"%1" is neither a scene id (available: %2) nor a scene file%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="296" />
+        <location filename="../app/cli/SceneCommands.cpp" line="298" />
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="299" />
+        <location filename="../app/cli/SceneCommands.cpp" line="301" />
         <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
         <translation>--action %1: "%2" is not a time in seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="307" />
+        <location filename="../app/cli/SceneCommands.cpp" line="309" />
         <source>--action %1: "%2" is not on or off</source>
         <translation>--action %1: "%2" is not on or off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="405" />
+        <location filename="../app/cli/SceneCommands.cpp" line="410" />
         <source>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</source>
         <translation>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</translation>
     </message>
@@ -2707,7 +2707,8 @@
         <location filename="../app/desktop/SimulationSchema.cpp" line="48" />
         <location filename="../app/desktop/SimulationSchema.cpp" line="53" />
         <location filename="../app/desktop/SimulationSchema.cpp" line="58" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="63" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="62" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="67" />
         <source>Solver</source>
         <translation>Solver</translation>
     </message>
@@ -2782,12 +2783,22 @@
         <translation>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</translation>
     </message>
     <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="62" />
+        <source>Coarse stretch limits</source>
+        <translation>Coarse stretch limits</translation>
+    </message>
+    <message>
         <location filename="../app/desktop/SimulationSchema.cpp" line="63" />
+        <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
+        <translation>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="67" />
         <source>Strain limit</source>
         <translation>Strain limit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="65" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="69" />
         <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
         <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
     </message>

@@ -309,113 +309,113 @@
         <translation>ninguno cargado</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="194" />
+        <location filename="../core/scene/SceneDescription.cpp" line="200" />
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 no es una cadena (una de %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="198" />
+        <location filename="../core/scene/SceneDescription.cpp" line="204" />
         <source>%1: unknown integrator "%2" (one of %3)</source>
         <translation>%1: integrador desconocido "%2" (uno de %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="205" />
+        <location filename="../core/scene/SceneDescription.cpp" line="211" />
         <source>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 no es un número (segundos, &gt; 0 y &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="209" />
+        <location filename="../core/scene/SceneDescription.cpp" line="215" />
         <source>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 está fuera de rango (segundos, &gt; 0 y &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="222" />
+        <location filename="../core/scene/SceneDescription.cpp" line="228" />
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 no es verdadero ni falso</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="228" />
+        <location filename="../core/scene/SceneDescription.cpp" line="234" />
         <source>%1: %2 is not a number (0 = off, up to %3)</source>
         <translation>%1: %2 no es un número (0 = desactivado, hasta %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="232" />
+        <location filename="../core/scene/SceneDescription.cpp" line="238" />
         <source>%1: %2 is out of range (0 = off, up to %3)</source>
         <translation>%1: %2 está fuera de rango (0 = desactivado, hasta %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="241" />
-        <location filename="../core/scene/SceneDescription.cpp" line="253" />
+        <location filename="../core/scene/SceneDescription.cpp" line="247" />
+        <location filename="../core/scene/SceneDescription.cpp" line="259" />
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 está fuera de rango (de 0 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="250" />
+        <location filename="../core/scene/SceneDescription.cpp" line="256" />
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 no es un número entero (de 0 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="258" />
+        <location filename="../core/scene/SceneDescription.cpp" line="264" />
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: ajuste de simulación desconocido (uno de %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="280" />
+        <location filename="../core/scene/SceneDescription.cpp" line="286" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" no es verdadero ni falso</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="285" />
+        <location filename="../core/scene/SceneDescription.cpp" line="291" />
         <source>%1: "%2" is not a number</source>
         <translation>%1: "%2" no es un número</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="294" />
+        <location filename="../core/scene/SceneDescription.cpp" line="300" />
         <source>unknown scene "%1" (available: %2)</source>
         <translation>escena desconocida "%1" (disponibles: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="303" />
+        <location filename="../core/scene/SceneDescription.cpp" line="309" />
         <source>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</source>
         <translation>la escena "%1" necesita el plugin de fuerza "%2", que no está cargado (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="317" />
+        <location filename="../core/scene/SceneDescription.cpp" line="323" />
         <source>scene "%1": its own defaults are invalid: %2</source>
         <translation>escena "%1": sus propios valores por defecto no son válidos: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="329" />
+        <location filename="../core/scene/SceneDescription.cpp" line="335" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: escena desconocida "%1" (disponibles: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="334" />
+        <location filename="../core/scene/SceneDescription.cpp" line="340" />
         <source>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</source>
         <translation>scene.version: escrito por la escena "%1" %2, la cargada es %3: puede que algunos valores no se apliquen</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="350" />
+        <location filename="../core/scene/SceneDescription.cpp" line="356" />
         <source>%1id: unknown force "%2" (available: %3)</source>
         <translation>%1id: fuerza desconocida "%2" (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="355" />
+        <location filename="../core/scene/SceneDescription.cpp" line="361" />
         <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
         <translation>%1version: escrito por la fuerza "%2" %3, la cargada es %4: puede que algunos valores no se apliquen</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="372" />
+        <location filename="../core/scene/SceneDescription.cpp" line="378" />
         <source>camera.position: not finite</source>
         <translation>camera.position: no es finita</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="374" />
+        <location filename="../core/scene/SceneDescription.cpp" line="380" />
         <source>camera.target: not finite</source>
         <translation>camera.target: no es finito</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="376" />
+        <location filename="../core/scene/SceneDescription.cpp" line="382" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 está fuera de rango (grados, &gt; 1 y &lt; 179)</translation>
     </message>
@@ -734,7 +734,7 @@
         <translation>Devuelve la esfera a su posición inicial, en reposo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="163" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="166" />
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: el telón (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>
@@ -1655,7 +1655,7 @@
     </message>
     <message>
         <location filename="../core/runner/Runner.cpp" line="423" />
-        <location filename="../core/runner/Runner.cpp" line="513" />
+        <location filename="../core/runner/Runner.cpp" line="516" />
         <source>%1: no scene loaded</source>
         <translation>%1: no hay ninguna escena cargada</translation>
     </message>
@@ -1680,12 +1680,12 @@
         <translation>%1: parámetro desconocido de la fuerza "%2" (conocidos: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="508" />
+        <location filename="../core/runner/Runner.cpp" line="511" />
         <source>%1: unknown setting (%2)</source>
         <translation>%1: ajuste desconocido (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="536" />
+        <location filename="../core/runner/Runner.cpp" line="539" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" no es verdadero ni falso</translation>
     </message>
@@ -2163,12 +2163,12 @@
         <translation>Suelta todas las tiras que aún cuelgan.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="158" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160" />
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>escena: %1 barras × %2 tiras × %3×%4 partículas son %5 partículas, por encima del máximo %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="172" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="174" />
         <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
         <translation>scene.width: %1 tiras de %2 m de ancho no caben una al lado de otra en una barra de %3 m</translation>
     </message>
@@ -2331,7 +2331,7 @@
         <translation>Detiene el telón donde está.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="138" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="142" />
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: cada mitad (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>
@@ -2538,37 +2538,37 @@
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="70" />
+        <location filename="../app/cli/SceneCommands.cpp" line="71" />
         <source> (%1 plugin file(s) failed to load: see telar-cli plugins)</source>
         <translation> (%1 archivo(s) de plugin no se han podido cargar: vea telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="175" />
+        <location filename="../app/cli/SceneCommands.cpp" line="176" />
         <source>unknown plugin "%1" (scenes: %2; forces: %3)%4</source>
         <translation>plugin desconocido "%1" (escenas: %2; fuerzas: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="278" />
+        <location filename="../app/cli/SceneCommands.cpp" line="280" />
         <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>"%1" no es ni un id de escena (disponibles: %2) ni un archivo de escena%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="296" />
+        <location filename="../app/cli/SceneCommands.cpp" line="298" />
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: se esperaba T:ID o T:ID:on|off (p. ej. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="299" />
+        <location filename="../app/cli/SceneCommands.cpp" line="301" />
         <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
         <translation>--action %1: "%2" no es un tiempo en segundos &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="307" />
+        <location filename="../app/cli/SceneCommands.cpp" line="309" />
         <source>--action %1: "%2" is not on or off</source>
         <translation>--action %1: "%2" no es on ni off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="405" />
+        <location filename="../app/cli/SceneCommands.cpp" line="410" />
         <source>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</source>
         <translation>--set %1: se esperaba CLAVE=VALOR (p. ej. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</translation>
     </message>
@@ -2707,7 +2707,8 @@
         <location filename="../app/desktop/SimulationSchema.cpp" line="48" />
         <location filename="../app/desktop/SimulationSchema.cpp" line="53" />
         <location filename="../app/desktop/SimulationSchema.cpp" line="58" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="63" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="62" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="67" />
         <source>Solver</source>
         <translation>Resolutor</translation>
     </message>
@@ -2782,12 +2783,22 @@
         <translation>Solo XPBD: cada partícula se mantiene al alcance de los puntos fijos, de modo que una tela colgada no se estira por su peso (Kim et al. 2012)</translation>
     </message>
     <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="62" />
+        <source>Coarse stretch limits</source>
+        <translation>Límites de estiramiento a gran escala</translation>
+    </message>
+    <message>
         <location filename="../app/desktop/SimulationSchema.cpp" line="63" />
+        <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
+        <translation>Solo XPBD: una tela sin puntos fijos tampoco puede estirarse a lo largo de grandes distancias, de modo que no se rasga donde cae sobre un obstáculo (docs/solvers.md)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="67" />
         <source>Strain limit</source>
         <translation>Límite de deformación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="65" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="69" />
         <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
         <translation>Todos los integradores: tras cada paso, los muelles estructurales se acortan hasta como mucho (1 + límite) × su longitud en reposo (Provot 1995); 0 = desactivado</translation>
     </message>

@@ -230,8 +230,9 @@ int runSchema(const std::vector<std::string>& args) {
         std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt " << fmt(s.dt)
                   << " s, substeps " << s.substeps << ", seed " << s.seed << ", solverSubsteps "
                   << s.solverSubsteps << ", solverIterations " << s.solverIterations
-                  << ", longRange " << (s.longRange ? "true" : "false") << ", strainLimit "
-                  << fmt(s.strainLimit) << "\n";
+                  << ", longRange " << (s.longRange ? "true" : "false") << ", multilevel "
+                  << (s.multilevel ? "true" : "false") << ", strainLimit " << fmt(s.strainLimit)
+                  << "\n";
     }
     return 0;
 }

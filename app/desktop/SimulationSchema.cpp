@@ -59,6 +59,10 @@ ParamSchema build() {
               tr("XPBD only: each particle stays within reach of the pins, so a hanging cloth "
                  "does not stretch under its weight (Kim et al. 2012)"),
               ApplyMode::Live);
+    s.addBool(QStringLiteral("multilevel"), tr("Coarse stretch limits"), tr("Solver"), true,
+              tr("XPBD only: a cloth without pins may not stretch over long distances either, "
+                 "so it does not tear where it lands on an obstacle (docs/solvers.md)"),
+              ApplyMode::Live);
     ParamSpec& limit = s.addDouble(
         QStringLiteral("strainLimit"), tr("Strain limit"), tr("Solver"), 0.0, 0.0, kMaxStrainLimit,
         {},

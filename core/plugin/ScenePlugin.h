@@ -23,6 +23,7 @@ struct SimulationSettings {
     int solverSubsteps = 8;   ///< xpbd: substeps per physics step (Macklin et al. 2019)
     int solverIterations = 0; ///< xpbd: sweeps per substep; implicit: CG cap (0 = default)
     bool longRange = true;    ///< xpbd: long-range attachments to pins (Kim et al. 2012)
+    bool multilevel = true;   ///< xpbd: coarse-grid stretch limits for unpinned cloth
     double strainLimit = 0.0; ///< every integrator: Provot 1995 limit (0 = off, 0.1 = 110 %)
     bool operator==(const SimulationSettings&) const = default;
 };

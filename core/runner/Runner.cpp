@@ -398,7 +398,7 @@ namespace {
 const QString kPathHelp =
     QStringLiteral("use scene.<key>, force.<index>.<key>, force.<index>.enabled or "
                    "simulation.integrator|dt|substeps|seed|solverSubsteps|solverIterations|"
-                   "longRange|strainLimit");
+                   "longRange|multilevel|strainLimit");
 
 /// Splits "force.<i>.<key>" into index and key; false + message if malformed.
 bool splitForcePath(const QString& path, const SceneDescription& d, int* index, QString* key,
@@ -492,7 +492,8 @@ bool Runner::setValue(const QString& path, const QVariant& value, QString* error
         SceneDescription nd = desc_;
         nd.simulation = s;
         if (key == QLatin1String("integrator") || key == QLatin1String("solverSubsteps") ||
-            key == QLatin1String("solverIterations") || key == QLatin1String("longRange")) {
+            key == QLatin1String("solverIterations") || key == QLatin1String("longRange") ||
+            key == QLatin1String("multilevel")) {
             // A knob is fixed when the solver is made: make it again. World holds positions
             // and velocities; a solver only keeps caches it rebuilds (XPBD's colouring, the
             // implicit solver's warm start), so a live edit runs like a load with the knob
@@ -598,7 +599,8 @@ bool Runner::applyDescription(const SceneDescription& d, QString* error) {
     const SimulationSettings& ns = nd.simulation;
     const SimulationSettings& os = desc_.simulation;
     if (ns.integrator != os.integrator || ns.solverSubsteps != os.solverSubsteps ||
-        ns.solverIterations != os.solverIterations || ns.longRange != os.longRange)
+        ns.solverIterations != os.solverIterations || ns.longRange != os.longRange ||
+        ns.multilevel != os.multilevel)
         d_->b.world->setIntegrator(Impl::makeIntegrator(ns));
     if (ns.strainLimit != os.strainLimit)
         d_->b.world->setStrainLimit(ns.strainLimit);

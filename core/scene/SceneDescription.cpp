@@ -112,7 +112,8 @@ QStringList simulationKeys() {
     return {QStringLiteral("integrator"),     QStringLiteral("dt"),
             QStringLiteral("substeps"),       QStringLiteral("seed"),
             QStringLiteral("solverSubsteps"), QStringLiteral("solverIterations"),
-            QStringLiteral("longRange"),      QStringLiteral("strainLimit")};
+            QStringLiteral("longRange"),      QStringLiteral("multilevel"),
+            QStringLiteral("strainLimit")};
 }
 
 QVariant simulationValue(const SimulationSettings& s, const QString& key) {
@@ -130,6 +131,8 @@ QVariant simulationValue(const SimulationSettings& s, const QString& key) {
         return s.solverIterations;
     if (key == QLatin1String("longRange"))
         return s.longRange;
+    if (key == QLatin1String("multilevel"))
+        return s.multilevel;
     if (key == QLatin1String("strainLimit"))
         return s.strainLimit;
     return {};
@@ -143,7 +146,8 @@ QVariantMap simulationValues(const SimulationSettings& s) {
 }
 
 QStringList simulationKeyIntegrators(const QString& key) {
-    if (key == QLatin1String("solverSubsteps") || key == QLatin1String("longRange"))
+    if (key == QLatin1String("solverSubsteps") || key == QLatin1String("longRange") ||
+        key == QLatin1String("multilevel"))
         return {QStringLiteral("xpbd")};
     if (key == QLatin1String("solverIterations"))
         return {QStringLiteral("xpbd"), QStringLiteral("implicit")};
@@ -160,6 +164,7 @@ physics::SolverSettings solverSettings(const SimulationSettings& s) {
     p.substeps = s.solverSubsteps;
     p.iterations = s.solverIterations;
     p.longRange = s.longRange;
+    p.multilevel = s.multilevel;
     return p;
 }
 
@@ -182,6 +187,7 @@ bool validateSimulation(const SimulationSettings& s, QString* error, const QStri
            setSimulationValue(&tmp, QStringLiteral("solverIterations"), s.solverIterations, error,
                               prefix) &&
            setSimulationValue(&tmp, QStringLiteral("longRange"), s.longRange, error, prefix) &&
+           setSimulationValue(&tmp, QStringLiteral("multilevel"), s.multilevel, error, prefix) &&
            setSimulationValue(&tmp, QStringLiteral("strainLimit"), s.strainLimit, error, prefix);
 }
 
@@ -217,10 +223,10 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
         return wholeNumber(v, name, 1, kMaxSolverSubsteps, &s->solverSubsteps, error);
     if (key == QLatin1String("solverIterations"))
         return wholeNumber(v, name, 0, kMaxSolverIterations, &s->solverIterations, error);
-    if (key == QLatin1String("longRange")) {
+    if (key == QLatin1String("longRange") || key == QLatin1String("multilevel")) {
         if (v.typeId() != QMetaType::Bool)
             return setErr(error, tr("%1: %2 is not true or false").arg(name, describe(v)));
-        s->longRange = v.toBool();
+        (key == QLatin1String("longRange") ? s->longRange : s->multilevel) = v.toBool();
         return true;
     }
     if (key == QLatin1String("strainLimit")) {
@@ -272,7 +278,7 @@ bool parseSimulationValue(SimulationSettings* s, const QString& key, const QStri
     }
     if (!simulationKeys().contains(key))
         return setSimulationValue(s, key, t, error, prefix);
-    if (key == QLatin1String("longRange")) {
+    if (key == QLatin1String("longRange") || key == QLatin1String("multilevel")) {
         if (t == QLatin1String("true") || t == QLatin1String("on") || t == QLatin1String("1"))
             return setSimulationValue(s, key, true, error, prefix);
         if (t == QLatin1String("false") || t == QLatin1String("off") || t == QLatin1String("0"))

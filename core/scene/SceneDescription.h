@@ -48,7 +48,7 @@ bool validateDescription(const PluginRegistry& reg, SceneDescription* d, QString
 
 // --- simulation settings (shared by the file reader, the runner and the CLI) -------------
 /// "integrator", "dt", "substeps", "seed", "solverSubsteps", "solverIterations", "longRange",
-/// "strainLimit" (the order of the scene file and the Simulation dock).
+/// "multilevel", "strainLimit" (the order of the scene file and the Simulation dock).
 QStringList simulationKeys();
 /// The value of one setting as the scene file writes it (QString, double, int, bool); an
 /// invalid QVariant for an unknown key.

@@ -265,7 +265,7 @@ struct Reader {
             }
             QVariant v = it.value().toVariant();
             if (it.value().isString() && it.key() != QLatin1String("integrator") &&
-                it.key() != QLatin1String("longRange"))
+                it.key() != QLatin1String("longRange") && it.key() != QLatin1String("multilevel"))
                 return fail(path, tr("%1 is not a number").arg(jsonType(it.value())));
             QString e;
             if (!setSimulationValue(&d->simulation, it.key(), v, &e))

@@ -10,7 +10,7 @@ namespace telar {
 /// The .telar scene file: JSON with "format": "telar-scene", "version" (major.minor),
 /// "app" (writing app version), "scene" {id, version, values}, "forces" [{id, version,
 /// enabled, values}], "simulation" {integrator, dt, substeps, seed, solverSubsteps,
-/// solverIterations, longRange, strainLimit}, "camera".
+/// solverIterations, longRange, multilevel, strainLimit}, "camera".
 /// Format history: 1.0 first; 1.1 adds the solver knobs to "simulation" (a 1.0 file has
 /// none: they take their defaults; a 1.0 reader keeps them as unknown keys).
 namespace SceneFile {

@@ -104,16 +104,19 @@ TEST_F(MainWindowTest, SimulationDockEnablesTheKnobsOfTheChosenIntegrator) {
     ParamForm* form = window->simulationForm();
     ASSERT_TRUE(form);
     EXPECT_EQ(form->keys(), simulationKeys()) << "the dock shows every setting, in file order";
-    for (const char* k : {"solverSubsteps", "solverIterations", "longRange", "strainLimit"})
+    for (const char* k :
+         {"solverSubsteps", "solverIterations", "longRange", "multilevel", "strainLimit"})
         ASSERT_TRUE(form->editor(k)) << k;
     Document* doc = window->document();
     doc->editValue("simulation.integrator", QStringLiteral("xpbd"));
     EXPECT_TRUE(form->editor("solverSubsteps")->isEnabled());
     EXPECT_TRUE(form->editor("longRange")->isEnabled());
+    EXPECT_TRUE(form->editor("multilevel")->isEnabled());
     EXPECT_TRUE(form->editor("solverIterations")->isEnabled());
     doc->editValue("simulation.integrator", QStringLiteral("implicit"));
     EXPECT_FALSE(form->editor("solverSubsteps")->isEnabled());
     EXPECT_FALSE(form->editor("longRange")->isEnabled());
+    EXPECT_FALSE(form->editor("multilevel")->isEnabled());
     EXPECT_TRUE(form->editor("solverIterations")->isEnabled());
     doc->editValue("simulation.integrator", QStringLiteral("rk4"));
     EXPECT_FALSE(form->editor("solverIterations")->isEnabled());

@@ -416,7 +416,7 @@ TEST(Runner, NothingLoadedIsHarmless) {
 namespace {
 /// The largest strain of the test cloth (16 × 16, top row pinned, 1 s) under xpbd with
 /// `solverSubsteps` substeps per physics step and no long-range attachments.
-double xpbdMaxStrain(int solverSubsteps) {
+double xpbdMaxStrain(int solverSubsteps, bool multilevel = true) {
     SceneDescription d = defaults();
     d.values["width"] = 16;
     d.values["height"] = 16;
@@ -425,6 +425,7 @@ double xpbdMaxStrain(int solverSubsteps) {
     d.simulation.substeps = 1;
     d.simulation.solverSubsteps = solverSubsteps;
     d.simulation.longRange = false;
+    d.simulation.multilevel = multilevel;
     Loaded l(d);
     l.runner.advanceTo(1.0);
     EXPECT_TRUE(l.runner.healthy());
@@ -441,6 +442,14 @@ TEST(Runner, XpbdUsesTheScenesSolverSubsteps) {
     EXPECT_GT(one, 10.0 * sixteen);
     EXPECT_GT(one, 0.01);
     EXPECT_LT(sixteen, 0.005);
+}
+
+TEST(Runner, XpbdUsesTheScenesMultilevelKnob) {
+    // Without long-range attachments the coarse stretch limits serve the pinned cloth too:
+    // switched off, one substep per frame leaves it stretched several times more.
+    const double on = xpbdMaxStrain(1, true), off = xpbdMaxStrain(1, false);
+    std::cout << "xpbd max strain, 1 substep: multilevel on " << on << ", off " << off << "\n";
+    EXPECT_GT(off, 2.0 * on);
 }
 
 TEST(Runner, SolverKnobsApplyLiveAndOnLoad) {

@@ -480,12 +480,14 @@ TEST(SceneFile, SolverKnobsRoundTrip) {
     d.simulation.solverSubsteps = 3;
     d.simulation.solverIterations = 5;
     d.simulation.longRange = false;
+    d.simulation.multilevel = false;
     d.simulation.strainLimit = 0.125;
     const QByteArray bytes = SceneFile::serialize(d, testRegistry());
     const QJsonObject sim = QJsonDocument::fromJson(bytes).object()["simulation"].toObject();
     EXPECT_EQ(sim["solverSubsteps"].toInt(), 3);
     EXPECT_EQ(sim["solverIterations"].toInt(), 5);
     EXPECT_EQ(sim["longRange"], QJsonValue(false));
+    EXPECT_EQ(sim["multilevel"], QJsonValue(false));
     EXPECT_EQ(sim["strainLimit"].toDouble(), 0.125);
     const auto r = parse(bytes);
     ASSERT_TRUE(r.ok) << msg(r);
@@ -494,6 +496,7 @@ TEST(SceneFile, SolverKnobsRoundTrip) {
     EXPECT_EQ(r.description.simulation.solverSubsteps, 3);
     EXPECT_EQ(r.description.simulation.solverIterations, 5);
     EXPECT_FALSE(r.description.simulation.longRange);
+    EXPECT_FALSE(r.description.simulation.multilevel);
     EXPECT_EQ(r.description.simulation.strainLimit, 0.125);
     EXPECT_EQ(SceneFile::serialize(r.description, testRegistry()), bytes);
 }

@@ -2,6 +2,8 @@
 # English = the source. Run from the repository root after lupdate (see translations/CMakeLists.txt).
 import sys, xml.etree.ElementTree as E
 NEW = {
+ 'Coarse stretch limits': 'Límites de estiramiento a gran escala',
+ 'XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)': 'Solo XPBD: una tela sin puntos fijos tampoco puede estirarse a lo largo de grandes distancias, de modo que no se rasga donde cae sobre un obstáculo (docs/solvers.md)',
  '%1: %2 is not a whole number (%3 to %4)': '%1: %2 no es un número entero (de %3 a %4)',
  '%1: %2 is out of range (%3 to %4)': '%1: %2 está fuera de rango (de %3 a %4)',
  '%1: %2 is not true or false': '%1: %2 no es verdadero ni falso',
