@@ -57,7 +57,7 @@ void keepUnknown(SceneDescription* d, const ParamValues& values, const ParamSche
     for (auto it = values.begin(); it != values.end(); ++it) {
         if (schema.find(it.key()))
             continue;
-        const QString p = path + it.key();
+        const QString p = path + jsonPathKey(it.key());
         d->unknown.insert(p, it.value());
         if (warnings)
             warnings->append(tr("%1: unknown key (kept, not used)").arg(p));
@@ -84,6 +84,18 @@ int majorOf(const QString& version) {
 }
 
 } // namespace
+
+QString jsonPathKey(const QString& key) {
+    QString out;
+    out.reserve(key.size());
+    for (const QChar c : key) {
+        if (c == QLatin1Char('\\') || c == QLatin1Char('.') || c == QLatin1Char('[') ||
+            c == QLatin1Char(']'))
+            out += QLatin1Char('\\');
+        out += c;
+    }
+    return out;
+}
 
 bool SceneDescription::operator==(const SceneDescription& o) const {
     auto camEq = [](const CameraSpec& a, const CameraSpec& b) {

@@ -86,4 +86,9 @@ bool parseSimulationValue(SimulationSettings* s, const QString& key, const QStri
 QString availableScenes(const PluginRegistry& reg);
 QString availableForces(const PluginRegistry& reg);
 
+/// One key as a segment of the dotted JSON paths that name unknown keys
+/// ("forces[1].values.foo"): '\\', '.', '[' and ']' are escaped with a backslash, so that
+/// a key such as "a.b" or "x[2]" round-trips through SceneDescription::unknown.
+QString jsonPathKey(const QString& key);
+
 } // namespace telar

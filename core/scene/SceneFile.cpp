@@ -200,7 +200,7 @@ struct Reader {
         for (auto it = s.begin(); it != s.end(); ++it)
             if (it.key() != QLatin1String("id") && it.key() != QLatin1String("version") &&
                 it.key() != QLatin1String("values"))
-                unknownKey(QStringLiteral("scene.") + it.key(), it.value());
+                unknownKey(QStringLiteral("scene.") + jsonPathKey(it.key()), it.value());
         return true;
     }
 
@@ -243,7 +243,7 @@ struct Reader {
             for (auto it = o.begin(); it != o.end(); ++it)
                 if (it.key() != QLatin1String("id") && it.key() != QLatin1String("version") &&
                     it.key() != QLatin1String("values") && it.key() != QLatin1String("enabled"))
-                    unknownKey(path + QLatin1Char('.') + it.key(), it.value());
+                    unknownKey(path + QLatin1Char('.') + jsonPathKey(it.key()), it.value());
             d->forces << f;
         }
         return true;
@@ -260,7 +260,7 @@ struct Reader {
         for (auto it = s.begin(); it != s.end(); ++it) {
             const QString path = QStringLiteral("simulation.") + it.key();
             if (!simulationKeys().contains(it.key())) {
-                unknownKey(path, it.value());
+                unknownKey(QStringLiteral("simulation.") + jsonPathKey(it.key()), it.value());
                 continue;
             }
             QVariant v = it.value().toVariant();
@@ -295,7 +295,7 @@ struct Reader {
                     return fail(path, tr("%1 is not a number").arg(jsonType(it.value())));
                 d->camera.fovDegrees = it.value().toDouble();
             } else {
-                unknownKey(path, it.value());
+                unknownKey(QStringLiteral("camera.") + jsonPathKey(it.key()), it.value());
             }
         }
         return true;
@@ -306,11 +306,46 @@ QJsonArray vec3Json(const physics::Vec3& v) {
     return QJsonArray{v.x(), v.y(), v.z()};
 }
 
-/// Puts value at a dotted JSON path ("forces[1].values.foo") unless something is there
-/// already (known keys win over kept unknown ones). Paths that no longer resolve are dropped.
-void insertAt(QJsonObject& root, const QStringList& parts, int k, const QJsonValue& value);
+/// One segment of a dotted JSON path: a key (unescaped, see jsonPathKey) and, for
+/// "key[3]", the array index.
+struct PathPart {
+    QString key;
+    int index = -1;
+};
 
-void insertInValue(QJsonValue& slot, const QStringList& parts, int k, const QJsonValue& value) {
+/// Splits "forces[1].values.a\\.b" into {forces, 1}, {values}, {a.b}: dots and brackets
+/// separate only when they are not escaped.
+QList<PathPart> splitPath(const QString& path) {
+    QList<PathPart> parts;
+    PathPart cur;
+    for (qsizetype i = 0; i < path.size(); ++i) {
+        const QChar c = path[i];
+        if (c == QLatin1Char('\\') && i + 1 < path.size()) {
+            cur.key += path[++i];
+        } else if (c == QLatin1Char('.')) {
+            parts << cur;
+            cur = {};
+        } else if (c == QLatin1Char('[')) {
+            const qsizetype close = path.indexOf(QLatin1Char(']'), i);
+            bool ok = false;
+            const int index = close > i ? path.mid(i + 1, close - i - 1).toInt(&ok) : -1;
+            if (!ok || index < 0)
+                return {}; // not a path this reader wrote: drop the value
+            cur.index = index;
+            i = close;
+        } else {
+            cur.key += c;
+        }
+    }
+    parts << cur;
+    return parts;
+}
+
+/// Puts value at a JSON path unless something is there already (known keys win over kept
+/// unknown ones). Paths that no longer resolve are dropped.
+void insertAt(QJsonObject& root, const QList<PathPart>& parts, int k, const QJsonValue& value);
+
+void insertInValue(QJsonValue& slot, const QList<PathPart>& parts, int k, const QJsonValue& value) {
     if (!slot.isObject() && !slot.isUndefined() && !slot.isNull())
         return;
     QJsonObject o = slot.toObject();
@@ -318,19 +353,11 @@ void insertInValue(QJsonValue& slot, const QStringList& parts, int k, const QJso
     slot = o;
 }
 
-void insertAt(QJsonObject& obj, const QStringList& parts, int k, const QJsonValue& value) {
+void insertAt(QJsonObject& obj, const QList<PathPart>& parts, int k, const QJsonValue& value) {
     if (k >= parts.size())
         return;
-    QString key = parts[k];
-    int index = -1;
-    if (const int b = key.indexOf(QLatin1Char('[')); b > 0 && key.endsWith(QLatin1Char(']'))) {
-        bool ok = false;
-        index = key.mid(b + 1, key.size() - b - 2).toInt(&ok);
-        if (!ok)
-            index = -1;
-        else
-            key = key.left(b);
-    }
+    const QString& key = parts[k].key;
+    const int index = parts[k].index;
     const bool last = k == parts.size() - 1;
     if (index >= 0) {
         QJsonValue av = obj.value(key);
@@ -422,7 +449,7 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
                                       QStringLiteral("camera")};
     for (auto it = root.begin(); it != root.end(); ++it)
         if (!known.contains(it.key()))
-            rd.unknownKey(it.key(), it.value());
+            rd.unknownKey(jsonPathKey(it.key()), it.value());
 
     const ScenePlugin* sp = reg.scene(r.description.sceneId);
     if (!sp) {
@@ -507,7 +534,7 @@ QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
                         {QStringLiteral("target"), vec3Json(d.camera.target)},
                         {QStringLiteral("fov"), d.camera.fovDegrees}};
     for (auto it = d.unknown.begin(); it != d.unknown.end(); ++it)
-        insertAt(root, it.key().split(QLatin1Char('.')), 0, QJsonValue::fromVariant(it.value()));
+        insertAt(root, splitPath(it.key()), 0, QJsonValue::fromVariant(it.value()));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

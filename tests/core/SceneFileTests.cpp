@@ -301,6 +301,39 @@ TEST(SceneFile, FutureVersionIsRefused) {
     EXPECT_TRUE(r.error.contains("version")) << msg(r);
 }
 
+TEST(SceneFile, UnknownKeysWithDotsAndBracketsRoundTripExactly) {
+    // Found by the fuzzer: a key "camera....tra" was kept as a dotted path and written back
+    // as nested objects. Key names are escaped in the paths, so they come back unchanged.
+    QJsonObject o =
+        QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
+    o["a.b"] = 1;
+    o["x[2]"] = 2;
+    o["back\\slash."] = 3;
+    o[""] = 4;
+    QJsonObject scene = o["scene"].toObject();
+    QJsonObject values = scene["values"].toObject();
+    values["v.1"] = 5;
+    scene["values"] = values;
+    o["scene"] = scene;
+    QJsonObject sim = o["simulation"].toObject();
+    sim["s]"] = 6;
+    o["simulation"] = sim;
+    const auto r = parse(QJsonDocument(o).toJson());
+    ASSERT_TRUE(r.ok) << msg(r);
+    EXPECT_EQ(r.warnings.size(), 6) << r.warnings.join("\n").toStdString();
+    EXPECT_TRUE(r.description.unknown.contains("a\\.b"));
+    EXPECT_TRUE(r.description.unknown.contains("scene.values.v\\.1"));
+    const QJsonObject back =
+        QJsonDocument::fromJson(SceneFile::serialize(r.description, testRegistry())).object();
+    EXPECT_EQ(back["a.b"], QJsonValue(1));
+    EXPECT_EQ(back["x[2]"], QJsonValue(2));
+    EXPECT_EQ(back["back\\slash."], QJsonValue(3));
+    EXPECT_EQ(back[""], QJsonValue(4));
+    EXPECT_EQ(back["scene"].toObject()["values"].toObject()["v.1"], QJsonValue(5));
+    EXPECT_EQ(back["simulation"].toObject()["s]"], QJsonValue(6));
+    EXPECT_FALSE(back.contains("a"));
+}
+
 TEST(SceneFile, UnknownKeysAreKeptAndWarned) {
     QJsonObject o =
         QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
