@@ -53,7 +53,6 @@ void cellsOf(const std::vector<int>& nodes, int n, std::vector<int>& cell, std::
 
 void StretchHierarchy::build(std::span<const Cloth> cloths, std::span<const double> invMass,
                              double slack) {
-    (void)invMass;
     levels_.clear();
     for (int stride = kLevelRatio;; stride *= kLevelRatio) {
         Level lv;

@@ -32,7 +32,7 @@ namespace telar::physics {
 /// the cloth's mirrors, and the prolongation writes each particle once.
 class StretchHierarchy {
 public:
-    /// Builds the levels for the cloths; particles with inverse mass 0 stay put.
+    /// Builds the levels for the cloths of a state of invMass.size() particles.
     void build(std::span<const Cloth> cloths, std::span<const double> invMass, double slack);
     /// Projects every level onto x (coarsest first). Pinned particles never move.
     void apply(std::span<Vec3> x, std::span<const double> invMass) const;

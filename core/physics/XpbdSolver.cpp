@@ -136,9 +136,12 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
     }
 }
 
-bool XpbdSolver::paramsStale(const SpringSet& springs, const ParticleState& s, double h) const {
-    return h != paramsH_ || springs.revision() != paramsRevision_ ||
-           !std::equal(s.invMass.begin(), s.invMass.end(), paramsInvMass_.begin(),
+bool XpbdSolver::springsChanged(const SpringSet& springs) const {
+    return &springs != paramsSprings_ || springs.revision() != paramsRevision_;
+}
+
+bool XpbdSolver::massesChanged(const ParticleState& s) const {
+    return !std::equal(s.invMass.begin(), s.invMass.end(), paramsInvMass_.begin(),
                        paramsInvMass_.end());
 }
 
@@ -159,6 +162,7 @@ void XpbdSolver::refreshParams(const SpringSet& springs, const ParticleState& s,
         c.invDenom = wsum > 0.0 ? 1.0 / ((1.0 + c.gamma) * wsum + alphaT[k]) : 0.0;
     }
     paramsH_ = h;
+    paramsSprings_ = &springs;
     paramsRevision_ = springs.revision();
     paramsInvMass_.assign(s.invMass.begin(), s.invMass.end());
 }
@@ -274,22 +278,26 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
     const std::span<const Cloth> cloths = sys.clothTopology();
     if (topologyChanged(s, *springs))
         rebuild(s, *springs, cloths);
-    // Rebuild the colouring if the springs were replaced by others of the same count.
-    for (std::size_t k = 0; k < cons_.size(); ++k)
-        if (cons_[k].a != springs->endA(springOf_[k]) ||
-            cons_[k].b != springs->endB(springOf_[k])) {
-            rebuild(s, *springs, cloths);
-            break;
-        }
+    // Changes are detected once per step from the spring set's revision and the masses;
+    // only then are the constraints' ends and the pins compared one by one.
+    const bool springsNew = springsChanged(*springs);
+    if (springsNew) // springs replaced by others of the same count: colour them again
+        for (std::size_t k = 0; k < cons_.size(); ++k)
+            if (cons_[k].a != springs->endA(springOf_[k]) ||
+                cons_[k].b != springs->endB(springOf_[k])) {
+                rebuild(s, *springs, cloths);
+                break;
+            }
     const std::size_t n = s.size();
+    const bool massesNew = massesChanged(s);
     bool pinsChanged = pinned_.size() != n;
-    for (std::size_t i = 0; i < n && !pinsChanged; ++i)
+    for (std::size_t i = 0; i < n && !pinsChanged && massesNew; ++i)
         pinsChanged = pinned_[i] != (s.invMass[i] == 0.0 ? 1 : 0);
     if (pinsChanged)
         buildTethers(s, cloths);
 
     const double h = dt / substeps_;
-    if (paramsStale(*springs, s, h))
+    if (h != paramsH_ || springsNew || massesNew || springsChanged(*springs))
         refreshParams(*springs, s, h);
     xPrev_.resize(n);
     f_.resize(n);

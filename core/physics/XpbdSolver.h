@@ -61,8 +61,10 @@ private:
     bool topologyChanged(const ParticleState& s, const SpringSet& springs) const;
     void buildTethers(const ParticleState& s, std::span<const Cloth> cloths);
     void refreshParams(const SpringSet& springs, const ParticleState& s, double h);
-    /// true when h, the springs or the masses changed since the last refreshParams().
-    bool paramsStale(const SpringSet& springs, const ParticleState& s, double h) const;
+    /// The springs (another set, or SpringSet::revision()) / the inverse masses differ
+    /// from those of the last refreshParams().
+    bool springsChanged(const SpringSet& springs) const;
+    bool massesChanged(const ParticleState& s) const;
     void project(ParticleState& s);
 
     int substeps_;
@@ -82,6 +84,7 @@ private:
     std::size_t particleCount_ = 0;
     // What the cached constraint parameters were computed for.
     double paramsH_ = 0.0;
+    const SpringSet* paramsSprings_ = nullptr;
     std::uint64_t paramsRevision_ = ~std::uint64_t{0};
     std::vector<double> paramsInvMass_;
     std::vector<Vec3> xPrev_, f_;

@@ -51,20 +51,6 @@ double lowestY(const World& w) {
     return y;
 }
 
-double mirrorAsymmetry(const World& w) {
-    const Cloth& c = w.cloths().front();
-    const auto& x = w.state().x;
-    double worst = 0.0;
-    for (int j = 0; j < c.height; ++j)
-        for (int i = 0; i < c.width / 2; ++i) {
-            const Vec3& a = x[c.global(i, j)];
-            const Vec3& b = x[c.global(c.width - 1 - i, j)];
-            worst = std::max(
-                {worst, std::abs(a.x() + b.x()), std::abs(a.y() - b.y()), std::abs(a.z() - b.z())});
-        }
-    return worst;
-}
-
 class EverySolver : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EverySolver, HangingClothSettlesBelowPinsSymmetrically) {
@@ -76,7 +62,7 @@ TEST_P(EverySolver, HangingClothSettlesBelowPinsSymmetrically) {
     const double low = lowestY(*w);
     EXPECT_LT(low, -0.9) << "the lowest point hangs about a cloth length below the pins";
     EXPECT_GT(low, -1.2) << "the cloth is stretched beyond reason";
-    EXPECT_LT(mirrorAsymmetry(*w), 1e-4);
+    EXPECT_LT(telar::bench::mirrorAsymmetry(*w), 1e-4);
 }
 
 TEST_P(EverySolver, DroppedClothRestsOnSphereWithoutEnteringIt) {
