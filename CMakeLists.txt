@@ -33,15 +33,22 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TelarHelpers)
 
-# Where plugins land in the build tree; the registry scans it.
-set(TELAR_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-
 include(GNUInstallDirs)
-set(TELAR_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/telar/plugins)
-# Installed binaries find telar_core/telar_physics relative to themselves, wherever the prefix is.
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# Private libraries (no stable ABI: telar_core, telar_physics) and the plugins live in
+# lib/telar/, not in the linker's search path.
+set(TELAR_LIB_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/telar)
+set(TELAR_PLUGIN_INSTALL_DIR ${TELAR_LIB_INSTALL_DIR}/plugins)
+# The build tree mirrors the installed layout (bin/, lib/telar/, lib/telar/plugins/), so a
+# binary carries the same $ORIGIN-relative RUNPATH in both and nothing is rewritten at
+# install time. (CMake's in-place rewrite pads the build RUNPATH with empty entries, which
+# make the loader search the current directory: a library dropped beside a scene file
+# would run before main. tests/RunpathCheck.sh guards this.)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${TELAR_LIB_INSTALL_DIR})
+set(TELAR_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/${TELAR_PLUGIN_INSTALL_DIR})
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
+file(RELATIVE_PATH TELAR_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${TELAR_LIB_INSTALL_DIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${TELAR_BIN_TO_LIB}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(TELAR_USE_OPENMP)
@@ -80,4 +87,7 @@ if(TELAR_BUILD_TESTS)
 endif()
 if(TELAR_BUILD_FUZZERS AND NOT TELAR_PHYSICS_ONLY)
     add_subdirectory(tests/fuzz)
+endif()
+if(NOT TELAR_PHYSICS_ONLY)
+    include(TelarPackaging)
 endif()

@@ -15,6 +15,7 @@ else()
     target_link_libraries(telar-cli PRIVATE telar_bench telar_core)
 endif()
 telar_target_defaults(telar-cli)
+target_compile_definitions(telar-cli PRIVATE TELAR_VERSION_STRING="${PROJECT_VERSION}")
 install(TARGETS telar-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(NOT TELAR_PHYSICS_ONLY AND TELAR_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/desktop/CMakeLists.txt)

@@ -1,3 +1,11 @@
+# telar_rpath_to_libs(<target> <folder>): a target built into <folder> outside the
+# installed layout (test and fuzz plugins) finds telar_core through an $ORIGIN-relative
+# RUNPATH to the build's library folder.
+function(telar_rpath_to_libs target folder)
+    file(RELATIVE_PATH rel ${folder} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+    set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/${rel}")
+endfunction()
+
 # Shared compile settings for every Telar target.
 function(telar_target_defaults target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
@@ -17,7 +25,7 @@ function(telar_add_plugin target)
     set_target_properties(${target} PROPERTIES
         LIBRARY_OUTPUT_DIRECTORY ${TELAR_PLUGIN_BUILD_DIR}/${P_KIND}s
         AUTOMOC ON
-        INSTALL_RPATH "$ORIGIN/../../..")
+        INSTALL_RPATH "$ORIGIN/../..") # lib/telar/plugins/<kind>s -> lib/telar
     if(P_RESOURCES)
         if(NOT P_RESOURCE_PREFIX)
             set(P_RESOURCE_PREFIX /${P_KIND}s/${target})

@@ -13,7 +13,7 @@ file(GLOB TELAR_CORE_HEADERS CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/recording/*.h)
 add_library(telar_core SHARED ${TELAR_CORE_SOURCES} ${TELAR_CORE_HEADERS})
-set_target_properties(telar_core PROPERTIES AUTOMOC ON)
+set_target_properties(telar_core PROPERTIES AUTOMOC ON INSTALL_RPATH "$ORIGIN") # telar_physics
 target_include_directories(telar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(telar_core PUBLIC telar_physics Qt6::Core)
 target_compile_definitions(telar_core PRIVATE
@@ -22,4 +22,4 @@ target_compile_definitions(telar_core PRIVATE
     TELAR_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(telar_core PUBLIC QT_NO_KEYWORDS)
 telar_target_defaults(telar_core)
-install(TARGETS telar_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS telar_core LIBRARY DESTINATION ${TELAR_LIB_INSTALL_DIR})

@@ -1,6 +1,6 @@
 add_subdirectory(physics)
 if(NOT TELAR_PHYSICS_ONLY)
-    foreach(dir core plugins app)
+    foreach(dir core plugins app cli)
         if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
             add_subdirectory(${dir})
         endif()

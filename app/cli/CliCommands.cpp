@@ -18,37 +18,87 @@ int runRun(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 
+namespace {
+struct Command {
+    const char* name;
+    int (*run)(const std::vector<std::string>&);
+    const char* usage;  ///< its usage lines, each starting with two spaces and the name
+    const char* detail; ///< what it does and what each option means, for COMMAND --help
+};
+
+const Command kCommands[] = {
+    {"plugins", runPlugins, "  plugins [--json]\n",
+     "Lists the scene and force plugins found, and every plugin that failed to load with\n"
+     "its reason.\n"
+     "  --json            one JSON object\n"},
+    {"schema", runSchema, "  schema ID [--json]\n",
+     "The parameters of a scene or force plugin: key, type, default, range, unit. The keys\n"
+     "are those of `run --set` (scene.KEY, force.N.KEY, simulation.KEY).\n"
+     "  --json            one JSON object\n"},
+    {"new", runNew, "  new SCENE_ID -o FILE\n",
+     "Writes a new scene file with the defaults of a scene type.\n"
+     "  -o FILE           the .telar file to write (an existing file is replaced whole)\n"},
+    {"run", runRun,
+     "  run SCENE_ID|FILE [--duration S] [--fps F] [--record REC] [--threads T]\n"
+     "          [--set KEY=VALUE]... [--action T:ID[:on|off]]... [--json]\n",
+     "Simulates a scene type (with its defaults) or a scene file and prints a summary.\n"
+     "  --duration S      simulated seconds (default: the scene's)\n"
+     "  --set KEY=VALUE   set a parameter first (repeatable), e.g. scene.columns=40,\n"
+     "                    force.0.velocity=[6,0,0], simulation.integrator=xpbd;\n"
+     "                    `telar-cli schema SCENE_ID` lists the keys\n"
+     "  --action T:ID[:on|off]\n"
+     "                    play a scene action at simulated time T (repeatable)\n"
+     "  --record REC      record the run to a .telarrec file\n"
+     "  --fps F           frames per second of the recording\n"
+     "  --threads T       worker threads (results do not depend on it)\n"
+     "  --json            print the summary as one JSON object\n"},
+    {"info", runInfo, "  info REC\n",
+     "Describes a recording: its scene, frames, duration and checksums.\n"},
+    {"export", runExport, "  export REC --format obj-pc2|png|mp4 -o OUT\n",
+     "Exports a recording.\n"
+     "  --format obj-pc2  an OBJ mesh and a PC2 point cache beside it (Blender, Maya)\n"
+     "  --format png      a new folder OUT of numbered PNG frames\n"
+     "  --format mp4      an H.264 video (needs ffmpeg)\n"
+     "  -o OUT            the file or folder to write\n"},
+};
+
+const Command* findCommand(const std::string& cmd) {
+    for (const Command& c : kCommands)
+        if (cmd == c.name)
+            return &c;
+    return nullptr;
+}
+} // namespace
+
 std::string extraUsage() {
-    return "  plugins [--json]\n"
-           "  schema ID [--json]\n"
-           "  new SCENE_ID -o FILE\n"
-           "  run SCENE_ID|FILE [--duration S] [--fps F] [--record REC] [--threads T]\n"
-           "          [--set KEY=VALUE]... [--action T:ID[:on|off]]... [--json]\n"
-           "  info REC\n"
-           "  export REC --format obj-pc2|png|mp4 -o OUT\n"
-           "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy\n";
+    std::string out;
+    for (const Command& c : kCommands)
+        out += c.usage;
+    return out;
+}
+
+std::string extraCommandUsage(const std::string& cmd) {
+    const Command* c = findCommand(cmd);
+    return c ? std::string(c->usage) + c->detail : std::string();
+}
+
+bool hasExtraCommand(const std::string& cmd) {
+    return findCommand(cmd) != nullptr;
+}
+
+std::string exitCodesUsage() {
+    return "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy,\n"
+           "            4 a file could not be read or written (the system's reason is given),\n"
+           "            130 interrupted\n";
 }
 
 std::optional<int> runExtraCommand(const std::string& cmd, int argc, char** argv,
                                    const std::vector<std::string>& args) {
-    using Fn = int (*)(const std::vector<std::string>&);
-    Fn fn = nullptr;
-    if (cmd == "plugins")
-        fn = runPlugins;
-    else if (cmd == "schema")
-        fn = runSchema;
-    else if (cmd == "new")
-        fn = runNew;
-    else if (cmd == "run")
-        fn = runRun;
-    else if (cmd == "info")
-        fn = runInfo;
-    else if (cmd == "export")
-        fn = runExport;
-    if (!fn)
+    const Command* c = findCommand(cmd);
+    if (!c)
         return std::nullopt;
     QCoreApplication app(argc, argv); // plugin loading and file access need an application
-    return fn(args);
+    return c->run(args);
 }
 
 } // namespace telar::cli

@@ -1,34 +1,95 @@
-// telar-cli: the headless front end. Subcommands dispatch to their own files.
+// telar-cli: the headless front end. Subcommands dispatch to their own files; every command
+// answers -h/--help with its own usage on stdout (exit 0).
 #include "ArgParser.h"
 #include "BenchCommand.h"
 #include "CliCommands.h"
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace {
+const char* const kBenchUsage =
+    "  bench   [--scenario hang|drop] [--grid N] [--integrator ID] [--dt S]\n"
+    "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
+    "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
+    "          [--strain-limit L]   (threads: all cores by default; xpbd: 2 substeps)\n"
+    "          [--sweep]   (N = 32..256, every solver: wall s per simulated s vs stretch)\n";
+const char* const kBenchDetail =
+    "Runs a fixed scenario on a 1 m x 1 m, 1 kg cloth of N x N particles and prints one\n"
+    "line of figures (wall s per simulated s, stretch, strain, penetration, symmetry).\n"
+    "  --scenario        hang (from two top corners) or drop (on a sphere above a floor)\n"
+    "  --grid N          particles per side (default 32)\n"
+    "  --integrator ID   euler, symplectic, verlet, rk4 (default), implicit, xpbd\n"
+    "  --dt S            time step (default: a fraction of the stability limit; 1/60 s\n"
+    "                    for implicit and xpbd)\n"
+    "  --stiffness K     structural stiffness in N/m (default 2000)\n"
+    "  --duration S      simulated seconds (default 2)\n"
+    "  --repeat R        wall times are medians over R runs\n"
+    "  --threads T       worker threads (default: every core)\n"
+    "  --json            one JSON object instead of a line\n";
+
 void usage(std::ostream& os) {
-    os << "usage: telar-cli COMMAND [OPTIONS]\n"
+    os << "usage: telar-cli COMMAND [OPTIONS]     (telar-cli COMMAND --help: one command)\n"
+          "       telar-cli --help | --version\n"
           "commands:\n"
-          "  bench   [--scenario hang|drop] [--grid N] [--integrator ID] [--dt S]\n"
-          "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
-          "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
-          "          [--strain-limit L]   (threads: all cores by default; xpbd: 2 substeps)\n"
-          "          [--sweep]   (N = 32..256, every solver: wall s per simulated s vs stretch)\n"
-       << telar::cli::extraUsage();
+       << kBenchUsage << telar::cli::extraUsage() << telar::cli::exitCodesUsage();
+}
+
+/// The usage of one command, or empty when this build does not know it here (a command
+/// that prints its own help, or an unknown one).
+std::string commandUsage(const std::string& cmd) {
+    const std::string lines = cmd == "bench" ? std::string(kBenchUsage) + kBenchDetail
+                                             : telar::cli::extraCommandUsage(cmd);
+    if (lines.empty())
+        return {};
+    return "usage: telar-cli" + lines.substr(1) + telar::cli::exitCodesUsage();
+}
+
+bool wantsHelp(const std::vector<std::string>& args) {
+    return std::any_of(args.begin(), args.end(),
+                       [](const std::string& a) { return a == "-h" || a == "--help"; });
 }
 } // namespace
 
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-        usage(args.empty() ? std::cerr : std::cout);
-        return args.empty() ? 2 : 0;
+    if (args.empty()) {
+        usage(std::cerr);
+        return 2;
+    }
+    if (args[0] == "--help" || args[0] == "-h" || (args[0] == "help" && args.size() == 1)) {
+        usage(std::cout);
+        return 0;
+    }
+    if (args[0] == "--version") {
+        std::cout << "telar-cli " << TELAR_VERSION_STRING << "\n";
+        return 0;
+    }
+    if (args[0] == "help") { // telar-cli help COMMAND
+        const std::string text = commandUsage(args[1]);
+        if (text.empty() && !telar::cli::hasExtraCommand(args[1])) {
+            std::cerr << "telar-cli help: unknown command '" << args[1] << "'\n";
+            usage(std::cerr);
+            return 2;
+        }
+        if (!text.empty()) {
+            std::cout << text;
+            return 0;
+        }
+        args = {args[1], "--help"}; // a command that prints its own help
     }
     const std::string cmd = args[0];
     args.erase(args.begin());
+    if (wantsHelp(args)) {
+        const std::string text = commandUsage(cmd);
+        if (!text.empty()) {
+            std::cout << text;
+            return 0;
+        }
+    }
     try {
         if (cmd == "bench")
             return telar::cli::runBench(args);

@@ -92,6 +92,14 @@ int runApplication(int argc, char** argv) {
         return 0;
     }
 
+    // Without a display Qt would abort (exit 134) with a message about plugins; say what
+    // is missing instead.
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        say(QStringLiteral("no display to open the window on (DISPLAY is not set): run it under "
+                           "xvfb-run -a, or use telar-cli for headless runs"));
+        return 2;
+    }
     // Qt 3D's RHI renderer (the Qt 6 default) returns captures upside down and ignores
     // QTextureImage materials on Mesa in Qt 6.4; the OpenGL renderer draws them right.
     if (!qEnvironmentVariableIsSet("QT3D_RENDERER"))

@@ -17,12 +17,14 @@ QString CommandLine::usage() {
     return tr(
         "usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]\n"
         "             [--set KEY=VALUE]... [--paused] [--measure SECONDS]\n"
-        "  FILE              a .telar scene file to open\n"
+        "       telar --help | --version\n"
+        "  FILE              a .telar scene file to open, or a .telarrec recording to play\n"
         "  --scene ID        start a new scene of this type (default: flag)\n"
         "  --grab PNG        simulate, save a capture of the viewport to PNG and quit\n"
         "  --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)\n"
         "  --size WxH        viewport size of the capture / window size, e.g. 1280x720\n"
-        "  --set KEY=VALUE   set a parameter first, e.g. --set scene.gridWidth=64\n"
+        "  --set KEY=VALUE   set a parameter first, e.g. --set scene.columns=40\n"
+        "                    (telar-cli schema SCENE_ID lists the keys)\n"
         "  --paused          do not start playing\n"
         "  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit\n"
         "  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)\n"
@@ -30,8 +32,8 @@ QString CommandLine::usage() {
         "  --at SECONDS      with --play: the recording's time to show (default: start)\n"
         "  --export REC --format png|mp4|obj-pc2 -o OUT\n"
         "                    export a recording (png: a new folder of frames) and quit\n"
-        "exit codes: 0 done, 1 could not render or write, 2 bad input,\n"
-        "            3 the simulation became unhealthy\n");
+        "exit codes: 0 done, 2 bad input (or no display to open the window on),\n"
+        "            3 the simulation became unhealthy, 4 could not render or write a file\n");
 }
 
 std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* out) {
@@ -142,6 +144,11 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
                 return tr("more than one file given ('%1' and '%2')").arg(c.file, a);
             c.file = a;
         }
+    }
+    // A recording given as FILE (a file manager opening a .telarrec) is played.
+    if (c.play.isEmpty() && c.file.endsWith(QLatin1String(".telarrec"), Qt::CaseInsensitive)) {
+        c.play = c.file;
+        c.file.clear();
     }
     if (!c.file.isEmpty() && !c.scene.isEmpty())
         return tr("give either a FILE or --scene, not both");

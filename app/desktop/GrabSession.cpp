@@ -97,11 +97,11 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
                            "display, e.g. xvfb-run; platform: %2)")
                 .arg(kTimeoutMs / 1000)
                 .arg(QGuiApplication::platformName()));
-        return 1;
+        return 4;
     }
     if (!image->convertToFormat(QImage::Format_RGB32).save(pngPath, "PNG")) {
         say(QStringLiteral("could not write '%1'").arg(pngPath));
-        return 1;
+        return 4;
     }
     return code;
 }

@@ -109,18 +109,18 @@ int grabRecording(const PluginRegistry& registry, const QString& path, double at
     QString error;
     if (!rec.readFrame(rec.frameAt(rec.firstTime() + at), frame.get(), &error)) {
         say(error);
-        return 1;
+        return 2;
     }
     const QImage img = renderer.render(frame, 60000);
     if (img.isNull()) {
         say(QStringLiteral("no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. "
                            "xvfb-run; platform: %1)")
                 .arg(QGuiApplication::platformName()));
-        return 1;
+        return 4;
     }
     if (!img.save(png, "PNG")) {
         say(QStringLiteral("could not write '%1'").arg(png));
-        return 1;
+        return 4;
     }
     return 0;
 }

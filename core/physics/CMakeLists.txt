@@ -18,10 +18,11 @@ add_library(telar_physics SHARED
 )
 target_include_directories(telar_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(telar_physics PUBLIC Eigen3::Eigen)
-set_target_properties(telar_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(telar_physics PROPERTIES POSITION_INDEPENDENT_CODE ON
+    INSTALL_RPATH "") # needs only system libraries: no RUNPATH at all
 telar_target_defaults(telar_physics)
 if(OpenMP_CXX_FOUND)
     target_link_libraries(telar_physics PUBLIC OpenMP::OpenMP_CXX)
     target_compile_definitions(telar_physics PUBLIC TELAR_HAVE_OPENMP)
 endif()
-install(TARGETS telar_physics LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS telar_physics LIBRARY DESTINATION ${TELAR_LIB_INSTALL_DIR})

@@ -12,6 +12,7 @@ function(telar_add_test_plugin target)
     target_link_libraries(${target} PRIVATE telar_core)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/broken)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${P_DIR} AUTOMOC ON)
+    telar_rpath_to_libs(${target} ${P_DIR})
     telar_target_defaults(${target})
     set(TELAR_TEST_PLUGIN_TARGETS ${TELAR_TEST_PLUGIN_TARGETS} ${target} PARENT_SCOPE)
 endfunction()
@@ -42,7 +43,8 @@ telar_add_test_plugin(broken_dup_b DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME DupFo
 telar_add_test_plugin(broken_id_mismatch DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME IdMismatchPlugin
     SOURCES broken/IdMismatch.cpp)
 add_library(broken_not_a_plugin SHARED broken/NotAPlugin.cpp)
-set_target_properties(broken_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TELAR_TEST_BROKEN_DIR})
+set_target_properties(broken_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TELAR_TEST_BROKEN_DIR}
+                      INSTALL_RPATH "")
 # A text file named like a library, and a file that is not a library at all (ignored).
 file(MAKE_DIRECTORY ${TELAR_TEST_BROKEN_DIR})
 file(WRITE ${TELAR_TEST_BROKEN_DIR}/text_named.so "this is not a shared library\n")

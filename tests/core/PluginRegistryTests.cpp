@@ -80,8 +80,8 @@ TEST(PluginRegistry, MissingFolderIsQuietlySkipped) {
 }
 
 TEST(PluginRegistry, DefaultFoldersAreBuildTreeThenEnvironmentWhenNotInstalled) {
-    // A test binary runs from the build tree, which has no ../lib/telar/plugins: the
-    // registry uses the build tree's folder (an installed binary uses only its own).
+    // A test binary runs from the build tree, whose layout mirrors the installed one: its
+    // ../lib/telar/plugins is the build's plugin folder, and the environment's come after.
     qputenv("TELAR_PLUGIN_PATH", "/tmp/telar-a:/tmp/telar-b");
     const QStringList f = PluginRegistry::defaultFolders();
     qunsetenv("TELAR_PLUGIN_PATH");

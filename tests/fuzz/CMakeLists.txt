@@ -19,6 +19,7 @@ foreach(p Cloth Push Wind)
     target_link_libraries(${target} PRIVATE telar_core)
     set_target_properties(${target} PROPERTIES
         LIBRARY_OUTPUT_DIRECTORY ${TELAR_FUZZ_PLUGIN_DIR}/${kind} AUTOMOC ON)
+    telar_rpath_to_libs(${target} ${TELAR_FUZZ_PLUGIN_DIR}/${kind})
     list(APPEND fuzz_plugins ${target})
 endforeach()
 

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# check-package.sh DEB: installs the Debian package with apt on this (fresh) machine and
+# checks what it gives: the two programs, the plugins they find, the desktop file, icon,
+# MIME types and man pages, a headless run and a capture of the window under Xvfb; then
+# removes it and checks that it is gone. Run as root; CI runs it in a fresh root.
+set -euo pipefail
+deb=$(realpath "$1")
+fail() {
+    echo "check-package: $*" >&2
+    exit 1
+}
+export DEBIAN_FRONTEND=noninteractive
+echo "check-package: $(basename "$deb"), $(du -h "$deb" | cut -f1)"
+echo "check-package: Depends: $(dpkg-deb -f "$deb" Depends)"
+echo "check-package: Recommends: $(dpkg-deb -f "$deb" Recommends)"
+apt-get update -q >/dev/null
+apt-get install -y -q "$deb" xvfb xauth >/tmp/check-package-apt.log 2>&1 ||
+    { tail -20 /tmp/check-package-apt.log >&2; fail "apt-get install failed"; }
+
+for f in /usr/bin/telar /usr/bin/telar-cli; do
+    [ -x "$f" ] || fail "$f is missing"
+done
+for f in /usr/share/applications/org.telar.Telar.desktop \
+    /usr/share/icons/hicolor/scalable/apps/telar.svg \
+    /usr/share/icons/hicolor/256x256/apps/telar.png \
+    /usr/share/mime/packages/org.telar.Telar.xml \
+    /usr/share/man/man1/telar.1.gz /usr/share/man/man1/telar-cli.1.gz; do
+    [ -s "$f" ] || fail "$f is missing"
+done
+# shared-mime-info (a Recommends) compiles the types through its dpkg trigger.
+if command -v update-mime-database >/dev/null; then
+    for t in x-telar-scene x-telar-recording; do
+        [ -f /usr/share/mime/application/$t.xml ] || fail "MIME type application/$t not registered"
+    done
+fi
+grep -q '^MimeType=application/x-telar-scene;application/x-telar-recording;' \
+    /usr/share/applications/org.telar.Telar.desktop || fail "desktop file lacks the MIME types"
+
+telar-cli --version
+telar --version
+plugins=$(telar-cli plugins --json)
+echo "$plugins" | head -c 2000
+echo
+scenes=$(grep -o '"kind": *"scene"' <<<"$plugins" | wc -l)
+forces=$(grep -o '"kind": *"force"' <<<"$plugins" | wc -l)
+echo "check-package: telar-cli plugins lists $scenes scenes and $forces forces"
+[ $((scenes + forces)) -eq 11 ] || fail "expected 11 plugins (6 scenes, 5 forces)"
+if grep -q '"failures": *\[ *{' <<<"$plugins"; then fail "a plugin failed to load"; fi
+
+cd /tmp
+telar-cli run flag --duration 1 --json >/tmp/check-package-run.json
+grep -q '"healthy": *true' /tmp/check-package-run.json || fail "telar-cli run flag: $(cat /tmp/check-package-run.json)"
+rm -f /tmp/check-package-flag.png
+xvfb-run -a -s "-screen 0 1280x800x24" telar --scene flag --grab /tmp/check-package-flag.png \
+    --after 1
+size=$(stat -c %s /tmp/check-package-flag.png)
+[ "$size" -gt 20000 ] || fail "the capture is only $size bytes"
+head -c 8 /tmp/check-package-flag.png | grep -q PNG || fail "the capture is not a PNG"
+echo "check-package: capture of the installed app: $size bytes"
+
+apt-get remove -y -q telar >/dev/null
+for f in /usr/bin/telar /usr/bin/telar-cli /usr/lib/telar; do
+    [ ! -e "$f" ] || fail "$f is still there after apt-get remove"
+done
+echo "check-package: installed, ran and removed cleanly"
