@@ -73,6 +73,10 @@ create() {
         grep -lE 'Check-Valid-Until|Check-Date|Proxy' /etc/apt/apt.conf.d/* 2>/dev/null |
             while read -r f; do cp "$f" "$dir/etc/apt/apt.conf.d/"; done
     fi
+    # Packages installed in the root must not start their services there (munge, slurm):
+    # a daemon left running would outlive the root and keep its mounts busy.
+    printf '#!/bin/sh\nexit 101\n' >"$dir/usr/sbin/policy-rc.d"
+    chmod 0755 "$dir/usr/sbin/policy-rc.d"
 }
 
 run() {
