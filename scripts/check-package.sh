@@ -38,14 +38,14 @@ grep -q '^MimeType=application/x-telar-scene;application/x-telar-recording;' \
 
 telar-cli --version
 telar --version
-plugins=$(telar-cli plugins --json)
-echo "$plugins" | head -c 2000
-echo
-scenes=$(grep -o '"kind": *"scene"' <<<"$plugins" | wc -l)
-forces=$(grep -o '"kind": *"force"' <<<"$plugins" | wc -l)
-echo "check-package: telar-cli plugins lists $scenes scenes and $forces forces"
-[ $((scenes + forces)) -eq 11 ] || fail "expected 11 plugins (6 scenes, 5 forces)"
-if grep -q '"failures": *\[ *{' <<<"$plugins"; then fail "a plugin failed to load"; fi
+plugins=$(telar-cli plugins)
+echo "$plugins"
+scenes=$(sed -n 's/^scenes (\([0-9]*\)):$/\1/p' <<<"$plugins")
+forces=$(sed -n 's/^forces (\([0-9]*\)):$/\1/p' <<<"$plugins")
+echo "check-package: telar-cli plugins lists ${scenes:-0} scenes and ${forces:-0} forces"
+[ "${scenes:-0}" -eq 6 ] && [ "${forces:-0}" -eq 5 ] || fail "expected 11 plugins (6 scenes, 5 forces)"
+! grep -q '^failures (' <<<"$plugins" || fail "a plugin failed to load"
+grep -q "/usr/lib/telar/plugins/scenes/" <<<"$plugins" || fail "the plugins are not the installed ones"
 
 cd /tmp
 telar-cli run flag --duration 1 --json >/tmp/check-package-run.json
