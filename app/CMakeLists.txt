@@ -4,6 +4,25 @@ target_include_directories(telar_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(telar_bench PUBLIC telar_physics)
 telar_target_defaults(telar_bench)
 
+if(NOT TELAR_PHYSICS_ONLY)
+    # sweep and fit (SweepCommand.cpp): specs, run folders, the local and Slurm executors,
+    # the fit search; --plot draws with Qt Charts when it is installed.
+    add_library(telar_sweep STATIC cli/SweepSpec.cpp cli/SweepRuns.cpp cli/SweepLocal.cpp
+                                   cli/SweepSlurm.cpp cli/FitSearch.cpp cli/SweepCommand.cpp)
+    target_include_directories(telar_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+    target_link_libraries(telar_sweep PUBLIC telar_core telar_bench)
+    find_package(Qt6 6.4 QUIET COMPONENTS Widgets Charts)
+    if(Qt6Charts_FOUND AND Qt6Widgets_FOUND)
+        target_sources(telar_sweep PRIVATE cli/SweepPlot.cpp)
+        target_link_libraries(telar_sweep PRIVATE Qt6::Widgets Qt6::Charts)
+        target_compile_definitions(telar_sweep PRIVATE TELAR_SWEEP_PLOT=1)
+    else()
+        message(STATUS "Qt Charts not found: telar-cli sweep --plot is left out")
+        target_sources(telar_sweep PRIVATE cli/SweepPlotNone.cpp)
+    endif()
+    telar_target_defaults(telar_sweep)
+endif()
+
 if(TELAR_PHYSICS_ONLY)
     add_executable(telar-cli cli/main.cpp cli/CliCommandsNone.cpp)
     target_link_libraries(telar-cli PRIVATE telar_bench)
@@ -12,7 +31,7 @@ else()
     # RecordingCommands.cpp (info, export).
     add_executable(telar-cli cli/main.cpp cli/CliCommands.cpp cli/SceneCommands.cpp
                              cli/RecordingCommands.cpp)
-    target_link_libraries(telar-cli PRIVATE telar_bench telar_core)
+    target_link_libraries(telar-cli PRIVATE telar_bench telar_core telar_sweep)
 endif()
 telar_target_defaults(telar-cli)
 install(TARGETS telar-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,6 +2,7 @@
 #include "CliCommands.h"
 
 #include "ArgParser.h"
+#include "SweepCommand.h"
 
 #include <QCoreApplication>
 
@@ -25,12 +26,14 @@ std::string extraUsage() {
            "  run SCENE_ID|FILE [--duration S] [--fps F] [--record REC] [--threads T]\n"
            "          [--set KEY=VALUE]... [--action T:ID[:on|off]]... [--json]\n"
            "  info REC\n"
-           "  export REC --format obj-pc2|png|mp4 -o OUT\n"
-           "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy\n";
+           "  export REC --format obj-pc2|png|mp4 -o OUT\n" +
+           sweepUsage() + "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy\n";
 }
 
 std::optional<int> runExtraCommand(const std::string& cmd, int argc, char** argv,
                                    const std::vector<std::string>& args) {
+    if (cmd == "sweep" || cmd == "fit") // they make their own application (--plot)
+        return runSweepFamily(cmd, argc, argv, args);
     using Fn = int (*)(const std::vector<std::string>&);
     Fn fn = nullptr;
     if (cmd == "plugins")

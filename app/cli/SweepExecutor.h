@@ -1,0 +1,72 @@
+#pragma once
+// Executors of a sweep's runs: a process pool on this machine, or a Slurm job array.
+// Either one only runs the jobs; what each run leaves in its folder (SweepRuns.h) is the
+// result, so that a second call can resume.
+#include "SweepRuns.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <chrono>
+#include <vector>
+
+namespace telar::cli {
+
+/// Progress on stderr: a bar redrawn in place on a terminal, one line per finished run
+/// otherwise (a log file, CI).
+class SweepProgress {
+public:
+    SweepProgress(int total, int alreadyDone, bool terminal);
+    void finished(const RunJob& job, int exitCode, double wallSeconds);
+    /// Runs in flight (the bar shows them; Slurm reports pending ones apart).
+    void setActive(int running, int pending);
+    /// Redraws the bar (the elapsed time and estimate move).
+    void tick();
+    /// Ends the bar's line.
+    void done();
+    int failed() const { return failed_; }
+
+private:
+    void draw();
+    int total_, done_, failed_ = 0, running_ = 0, pending_ = 0, finishedHere_ = 0;
+    bool terminal_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+struct LocalOptions {
+    int jobs = 1;    ///< processes at a time
+    QString program; ///< telar-cli
+};
+
+/// Runs the jobs `jobs` at a time; every job ends with status.json in its folder.
+void runLocal(const std::vector<RunJob>& jobs, const LocalOptions& o, SweepProgress& progress);
+
+struct SlurmOptions {
+    QString program;     ///< telar-cli, at the same path on every node
+    QString partition;   ///< --partition (empty: the cluster's default)
+    QString timeLimit;   ///< --time, e.g. "10:00" (empty: the partition's default)
+    int cpusPerTask = 1; ///< --cpus-per-task (and each run's --threads)
+    QStringList extra;   ///< further sbatch arguments, as given
+    double pollSeconds = 0.5;
+};
+
+/// Failure of the scheduler itself (sbatch refused, squeue missing): the message says why.
+struct SchedulerError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Writes DIR/slurm/task.sh (one array task = one run; the task id is the run index),
+/// submits it with sbatch --array over the jobs, follows it with squeue until no task is
+/// left and then asks scontrol how the tasks that left no status ended. Returns the
+/// scheduler's word per run index for those ("CANCELLED, exit code 0:15").
+std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vector<RunJob>& jobs,
+                                              const SlurmOptions& o, SweepProgress& progress);
+
+/// Refuses (SchedulerError) when a job submitted by an earlier call on DIR is still queued
+/// or running: submitting its runs again would run them twice.
+void checkNoEarlierJob(const QString& dir);
+
+/// "0-3,7,9-12" for sbatch --array.
+QString arrayRanges(std::vector<int> indices);
+
+} // namespace telar::cli
