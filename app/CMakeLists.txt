@@ -8,17 +8,19 @@ if(NOT TELAR_PHYSICS_ONLY)
     # sweep and fit (SweepCommand.cpp): specs, run folders, the local and Slurm executors,
     # the fit search; --plot draws with Qt Charts when it is installed.
     add_library(telar_sweep STATIC cli/SweepSpec.cpp cli/SweepRuns.cpp cli/SweepLocal.cpp
-                                   cli/SweepSlurm.cpp cli/FitSearch.cpp cli/SweepCommand.cpp)
+                                   cli/SweepSlurm.cpp cli/FitSearch.cpp cli/SweepCommand.cpp
+                                   cli/SweepPlotOptions.cpp)
     target_include_directories(telar_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
     target_link_libraries(telar_sweep PUBLIC telar_core telar_bench)
+    # The drawing is a helper process (SweepPlot.h): telar-cli loads no GUI library.
     find_package(Qt6 6.4 QUIET COMPONENTS Widgets Charts)
     if(Qt6Charts_FOUND AND Qt6Widgets_FOUND)
-        target_sources(telar_sweep PRIVATE cli/SweepPlot.cpp)
-        target_link_libraries(telar_sweep PRIVATE Qt6::Widgets Qt6::Charts)
-        target_compile_definitions(telar_sweep PRIVATE TELAR_SWEEP_PLOT=1)
+        add_executable(telar-sweep-plot cli/SweepPlotMain.cpp cli/SweepPlot.cpp)
+        target_link_libraries(telar-sweep-plot PRIVATE telar_sweep Qt6::Widgets Qt6::Charts)
+        telar_target_defaults(telar-sweep-plot)
+        install(TARGETS telar-sweep-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     else()
         message(STATUS "Qt Charts not found: telar-cli sweep --plot is left out")
-        target_sources(telar_sweep PRIVATE cli/SweepPlotNone.cpp)
     endif()
     telar_target_defaults(telar_sweep)
 endif()

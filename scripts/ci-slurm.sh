@@ -136,13 +136,15 @@ fi
 # --- the check ---------------------------------------------------------------------------
 W=$T/work
 cat > "$W/spec.json" <<'SPEC'
-{"scene": "flag", "duration": 1,
+{"scene": "flag", "duration": 2,
  "vary": {"force.2.velocity": [[2,0,0],[4,0,0],[6,0,0],[8,0,0]], "scene.columns": [8, 12]}}
 SPEC
 out=$W/sweep
 
-# 1. A sweep with one task cancelled while it waits: the others finish, the report names it.
-say "sweep of 8 runs, cancelling task 7"
+# 1. A sweep of 8 runs: the telar-cli of the first task seen running is killed (SIGKILL: its
+#    task script records exit code 137) and task 7 is cancelled while it waits (it leaves no
+#    status at all). The others finish; the report names both.
+say "sweep of 8 runs: killing one task's telar-cli, cancelling task 7"
 "$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 \
     > "$W/first.out" 2> "$W/first.err" &
 sweep_pid=$!
@@ -150,40 +152,57 @@ for _ in $(seq 200); do [ -s "$out/slurm/jobs" ] && break; sleep 0.05; done
 [ -s "$out/slurm/jobs" ] || { kill "$sweep_pid"; die "no job id in $out/slurm/jobs"; }
 job=$(head -n1 "$out/slurm/jobs")
 scancel "${job}_7"
+killed=
+for _ in $(seq 400); do
+    read -r jid idx < <(squeue -h -r -j "$job" -t RUNNING -o '%A %K' | head -n1) || true
+    if [ -n "${jid:-}" ]; then
+        for p in $(scontrol listpids "$jid" telarnode 2>/dev/null | awk 'NR > 1 { print $1 }'); do
+            if tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | grep -q 'telar-cli run'; then
+                kill -9 "$p" && killed=$idx && break 2
+            fi
+        done
+    fi
+    sleep 0.05
+done
+[ -n "$killed" ] || { kill "$sweep_pid"; die "found no running telar-cli to kill"; }
+killed_folder=$(printf 'runs/%03d' "$killed")
+say "killed the telar-cli of task ${job}_$killed ($killed_folder)"
 code=0
 wait "$sweep_pid" || code=$?
 cat "$W/first.err" >&2
-[ "$code" = 5 ] || die "expected exit code 5 (a run failed), got $code"
-grep -q "FAILED runs/007 (force.2.velocity=8,0,0 scene.columns=12)" "$W/first.err" ||
-    die "the report does not name runs/007"
-grep -q "CANCELLED" "$W/first.err" || die "the report does not say the task was cancelled"
+[ "$code" = 5 ] || die "expected exit code 5 (runs failed), got $code"
+grep -q "FAILED $killed_folder (.*): exit code 137" "$W/first.err" ||
+    die "the report does not give $killed_folder with exit code 137"
+grep -q "FAILED runs/007 (force.2.velocity=8,0,0 scene.columns=12): no status" "$W/first.err" ||
+    die "the report does not name the cancelled runs/007"
 n_done=$(grep -c ',done,' "$out/results.csv" || true)
-[ "$n_done" = 7 ] || die "expected 7 done runs in results.csv, found $n_done"
+[ "$n_done" = 6 ] || die "expected 6 done runs in results.csv, found $n_done"
 grep -q '^7,.*,missing,' "$out/results.csv" || die "run 7 is not listed as missing"
+grep -q "^$killed,.*,failed,137," "$out/results.csv" || die "run $killed is not listed as failed"
 
-# 2. The resume runs only run 7.
+# 2. The resume runs only those two.
 say "resume"
 "$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 \
     > "$W/second.out" 2> "$W/second.err" || die "the resume failed: $(cat "$W/second.err")"
 cat "$W/second.err" >&2
-grep -q "7 already done, 1 to run on Slurm" "$W/second.err" || die "the resume did not run 1 run"
-grep -q "(1 tasks)" "$W/second.err" || die "the resume did not submit one task"
+grep -q "6 already done, 2 to run on Slurm" "$W/second.err" || die "the resume did not run 2 runs"
+grep -q "(2 tasks)" "$W/second.err" || die "the resume did not submit two tasks"
 n_done=$(grep -c ',done,' "$out/results.csv" || true)
 [ "$n_done" = 8 ] || die "expected 8 done runs after the resume, found $n_done"
 
 # 3. Stable order: rows by index whatever the order of completion.
-cut -d, -f1 "$out/results.csv" | tail -n +2 | tr '\n' ' ' | grep -q '^0 1 2 3 4 5 6 7 $' ||
+[ "$(cut -d, -f1 "$out/results.csv" | tail -n +2 | tr '\n' ' ')" = "0 1 2 3 4 5 6 7 " ] ||
     die "results.csv rows are not in index order"
 
-# 4. A run that fails inside its task (telar-cli exits 2): exit code and last log line.
-echo '{"scene": "flag", "duration": 0.5, "vary": {"scene.columns": [8, 9]}}' > "$W/bad.json"
-"$TELAR_CLI" sweep "$W/bad.json" -o "$W/bad" --executor slurm >/dev/null 2>&1 || true
-rm "$W/bad/runs/001/scene.telar" # the run's own file gone: its telar-cli run fails
-code=0
-"$TELAR_CLI" sweep "$W/bad.json" -o "$W/bad" --executor slurm > /dev/null 2> "$W/bad.err" || code=$?
-cat "$W/bad.err" >&2
-# (prepareRuns rewrites the scene file, so this run succeeds: the resume repairs it.)
-[ "$code" = 0 ] || die "the resume after a lost scene file failed with $code"
+# 4. The fit on the cluster: the wind speed that lifts the flag's centroid to 2.3 m.
+echo '{"scene": "flag", "duration": 4}' > "$W/fit.json"
+"$TELAR_CLI" fit "$W/fit.json" -o "$W/fit" --executor slurm --key force.2.velocity \
+    --format '{},0,0' --from 2 --to 10 --quantity cloths.0.centroid.1 --target 2.3 \
+    --tolerance 0.01 --runs 4 --rounds 4 > "$W/fit.out" 2> "$W/fit.err" ||
+    die "fit on Slurm failed: $(cat "$W/fit.err" "$W/fit.out")"
+cat "$W/fit.out" >&2
+grep -q "^fit: force.2.velocity = .* gives cloths.0.centroid.1 = " "$W/fit.out" ||
+    die "fit printed no answer: $(cat "$W/fit.out")"
 
 # 5. An impossible request is refused at once (EnforcePartLimits=ALL), not left pending.
 code=0

@@ -14,9 +14,6 @@
 #include "runner/Runner.h"
 #include "scene/SceneFile.h"
 
-#ifdef TELAR_SWEEP_PLOT
-#include <QApplication>
-#endif
 #include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -27,7 +24,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <memory>
 #include <unistd.h>
 
 namespace telar::cli {
@@ -268,12 +264,10 @@ SweepOutcome executeSweep(const PluginRegistry& reg, SweepSpec spec, const QStri
                   << "): ";
         if (r.exitCode >= 0)
             std::cerr << "exit code " << r.exitCode;
-        else if (r.state == RunRecord::State::Missing && r.reason.isEmpty())
-            std::cerr << "no status (killed, or not run)";
+        else if (r.state == RunRecord::State::Failed)
+            std::cerr << "killed by a signal";
         else
-            std::cerr << (r.exitCode == -1 && r.state == RunRecord::State::Failed
-                              ? "killed by a signal"
-                              : "no status");
+            std::cerr << "no status (killed before it could write one, or never run)";
         if (!r.reason.isEmpty())
             std::cerr << "; " << r.reason.toStdString();
         std::cerr << "; last log line: "
@@ -325,7 +319,7 @@ int sweepCommand(const std::vector<std::string>& args) {
         std::cout << ", " << out.failed << " failed";
     std::cout << "; results in " << dir.toStdString() << "/results.csv and results.json\n";
     if (!plot.isEmpty()) {
-        plotSweep(out.records, spec, po);
+        runPlotHelper(dir, po);
         std::cout << "sweep: plot in " << plot.toStdString() << "\n";
     }
     return out.failed ? kExitRunsFailed : 0;
@@ -488,13 +482,6 @@ int fitCommand(const std::vector<std::string>& args) {
     return code;
 }
 
-bool wantsPlot(const std::vector<std::string>& args) {
-    for (const std::string& a : args)
-        if (a == "--plot" || a.rfind("--plot=", 0) == 0)
-            return true;
-    return false;
-}
-
 } // namespace
 
 std::string sweepUsage() {
@@ -511,17 +498,7 @@ int runSweepFamily(const std::string& cmd, int argc, char** argv,
             fitHelp(std::cout);
         return 0;
     }
-    // Qt Charts draws through a QGraphicsScene, which needs a QApplication; the off-screen
-    // platform gives it one without a display. Without --plot no GUI is touched at all.
-    std::unique_ptr<QCoreApplication> app;
-#ifdef TELAR_SWEEP_PLOT
-    if (cmd == "sweep" && wantsPlot(args)) {
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-        app = std::make_unique<QApplication>(argc, argv);
-    }
-#endif
-    if (!app)
-        app = std::make_unique<QCoreApplication>(argc, argv);
+    QCoreApplication app(argc, argv);
     try {
         return cmd == "sweep" ? sweepCommand(args) : fitCommand(args);
     } catch (const SpecError& e) {

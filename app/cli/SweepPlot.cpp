@@ -1,9 +1,12 @@
 #include "SweepPlot.h"
+#include "SweepPlotAxis.h"
 
 #include <QChart>
+#include <QFile>
 #include <QGraphicsScene>
 #include <QImage>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -18,70 +21,7 @@
 
 namespace telar::cli {
 
-namespace {
-
-QStringList axisKeys(const SweepSpec& spec) {
-    QStringList keys;
-    for (const SweepAxis& a : spec.axes)
-        keys << a.key;
-    return keys;
-}
-
-/// A number for the x axis: a number as is, a vector by its length.
-std::optional<double> xValue(const QJsonValue& v) {
-    if (v.isDouble())
-        return v.toDouble();
-    if (v.isString()) { // "6,0,0" (fit --format): the numbers of the text
-        QJsonArray a;
-        for (const QString& part : v.toString().split(QLatin1Char(','))) {
-            bool ok = false;
-            const double d = part.trimmed().toDouble(&ok);
-            if (!ok)
-                return std::nullopt;
-            a.append(d);
-        }
-        return xValue(a);
-    }
-    if (v.isArray()) {
-        double s = 0;
-        for (const QJsonValue& e : v.toArray())
-            s += e.toDouble() * e.toDouble();
-        return std::sqrt(s);
-    }
-    return std::nullopt;
-}
-
-} // namespace
-
-void checkPlotOptions(const SweepSpec& spec, PlotOptions* o) {
-    const QStringList keys = axisKeys(spec);
-    if (keys.isEmpty())
-        throw SpecError("--plot: the spec varies nothing (no \"vary\")");
-    if (o->xKey.isEmpty())
-        o->xKey = keys[0];
-    if (o->seriesKey.isEmpty() && keys.size() > 1)
-        o->seriesKey = keys[0] == o->xKey ? keys[1] : keys[0];
-    for (const auto& [opt, k] : {std::pair{"--plot-x", o->xKey}, {"--plot-series", o->seriesKey}})
-        if (!k.isEmpty() && !keys.contains(k))
-            throw SpecError(QStringLiteral("%1: \"%2\" is not a varied key (varied: %3)")
-                                .arg(QLatin1String(opt), k, keys.join(QStringLiteral(", ")))
-                                .toStdString());
-    if (o->xKey == o->seriesKey)
-        throw SpecError("--plot-series: must differ from the x key");
-    for (const SweepAxis& a : spec.axes)
-        if (a.key == o->xKey)
-            for (const QJsonValue& v : a.values)
-                if (!xValue(v))
-                    throw SpecError(QStringLiteral("--plot-x %1: the value \"%2\" is not a number "
-                                                   "or a vector")
-                                        .arg(a.key, valueText(v))
-                                        .toStdString());
-    if (!o->png.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
-        throw SpecError(("--plot " + o->png + ": the file name must end in .png").toStdString());
-}
-
-void plotSweep(const std::vector<RunRecord>& runs, const SweepSpec& spec, const PlotOptions& o) {
-    Q_UNUSED(spec);
+void plotSweep(const std::vector<RunRecord>& runs, const PlotOptions& o) {
     // Series in the order their value first appears (the grid order), points by x.
     std::vector<std::pair<QString, std::map<double, double>>> lines;
     int plotted = 0;
@@ -95,7 +35,7 @@ void plotSweep(const std::vector<RunRecord>& runs, const SweepSpec& spec, const 
         QString series;
         for (const auto& [k, v] : r.values) {
             if (k == o.xKey)
-                x = xValue(v);
+                x = plotXValue(v);
             if (k == o.seriesKey)
                 series = k + QStringLiteral(" = ") + valueText(v);
         }
@@ -185,6 +125,27 @@ void plotSweep(const std::vector<RunRecord>& runs, const SweepSpec& spec, const 
     scene.removeItem(&chart);
     if (!image.save(o.png, "PNG"))
         throw IoError(("--plot " + o.png + ": cannot write the image").toStdString());
+}
+
+std::vector<RunRecord> readResults(const QString& resultsJson) {
+    QFile f(resultsJson);
+    if (!f.open(QIODevice::ReadOnly))
+        throw IoError((resultsJson + QStringLiteral(": ") + f.errorString()).toStdString());
+    std::vector<RunRecord> out;
+    for (const QJsonValue& v : QJsonDocument::fromJson(f.readAll())["runs"].toArray()) {
+        const QJsonObject o = v.toObject();
+        RunRecord r;
+        r.index = o["index"].toInt();
+        r.name = o["name"].toString();
+        r.state = o["state"].toString() == QLatin1String("done") ? RunRecord::State::Done
+                                                                 : RunRecord::State::Failed;
+        const QJsonObject values = o["values"].toObject();
+        for (auto it = values.begin(); it != values.end(); ++it)
+            r.values.emplace_back(it.key(), it.value());
+        r.summary = o["summary"].toObject();
+        out.push_back(std::move(r));
+    }
+    return out;
 }
 
 } // namespace telar::cli

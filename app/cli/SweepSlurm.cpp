@@ -56,7 +56,7 @@ QString jobsFile(const QString& dir) {
 
 /// The task script. Every task runs the same `telar-cli run` line as the local executor,
 /// with the arguments of its run.json, and writes the same status.json.
-QByteArray taskScript(const QString& dir, const std::vector<RunJob>& jobs, const SlurmOptions& o) {
+QByteArray taskScript(const std::vector<RunJob>& jobs, const SlurmOptions& o) {
     QString s = QStringLiteral(
         "#!/bin/bash\n"
         "# Written by telar-cli sweep: array task N is the run in the folder of index N.\n"
@@ -87,7 +87,6 @@ QByteArray taskScript(const QString& dir, const std::vector<RunJob>& jobs, const
              "mv -f status.json.part status.json\n"
              "exit \"$code\"\n")
              .arg(shellQuote(o.program));
-    Q_UNUSED(dir);
     return s.toUtf8();
 }
 
@@ -164,15 +163,14 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     if (!QDir().mkpath(slurmDir))
         throw IoError((slurmDir + QStringLiteral(": cannot create the folder")).toStdString());
     const QString script = slurmDir + QStringLiteral("/task.sh");
-    writeFile(script, taskScript(dir, jobs, o));
+    writeFile(script, taskScript(jobs, o));
     QFile::setPermissions(script, QFile::permissions(script) | QFile::ExeOwner);
 
     std::vector<int> indices;
     for (const RunJob& j : jobs)
         indices.push_back(j.index);
-    // The scheduler's own log of a task goes beside the run's log (%a: the array task id).
-    const int count = static_cast<int>(jobs.back().folder.size());
-    Q_UNUSED(count);
+    // The scheduler's own log of a task (%a: the array task id); copied beside the run's log
+    // when the task left no status of its own.
     QStringList args{QStringLiteral("--parsable"),
                      QStringLiteral("--job-name=telar-sweep"),
                      QStringLiteral("--array=") + arrayRanges(indices),
@@ -273,7 +271,7 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     for (const RunJob& j : jobs) {
         if (reported.count(j.index))
             continue;
-        QString why = QStringLiteral("left no status");
+        QString why = QStringLiteral("Slurm has no record of it");
         auto it = records.find(j.index);
         if (it != records.end()) {
             auto get = [&](const char* k) {
@@ -288,9 +286,9 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
             if (!reason.isEmpty() && reason != QLatin1String("None"))
                 why += QStringLiteral(" (%1)").arg(reason);
         } else {
-            why += QStringLiteral(" (Slurm task %1_%2 is no longer known to scontrol)")
-                       .arg(jobId)
-                       .arg(j.index);
+            why = QStringLiteral("Slurm no longer knows task %1_%2 (cancelled before it started?)")
+                      .arg(jobId)
+                      .arg(j.index);
         }
         // The scheduler's log of the task, for the report's last line.
         QFile::copy(slurmDir + QStringLiteral("/task-%1.out").arg(j.index),

@@ -285,6 +285,9 @@ TEST(Sweep, BadSpecIsRefusedBeforeAnyRun) {
     const Result badJ = cli({"sweep", write(d, "ok.json", kGrid), "-o", out, "-j", "0"});
     EXPECT_EQ(badJ.code, 2);
     EXPECT_TRUE(badJ.err.contains("--jobs")) << badJ.err.toStdString();
+    const Result io = cli({"sweep", write(d, "ok.json", kGrid), "-o", "/dev/null/out"});
+    EXPECT_EQ(io.code, 4) << io.err.toStdString();
+    EXPECT_TRUE(io.err.contains("/dev/null/out")) << io.err.toStdString();
     const Result slurmJ = cli({"sweep", write(d, "ok.json", kGrid), "-o", out, "--partition", "x"});
     EXPECT_EQ(slurmJ.code, 2);
     EXPECT_TRUE(slurmJ.err.contains("--executor slurm")) << slurmJ.err.toStdString();
