@@ -136,7 +136,7 @@ fi
 # --- the check ---------------------------------------------------------------------------
 W=$T/work
 cat > "$W/spec.json" <<'SPEC'
-{"scene": "flag", "duration": 2,
+{"scene": "flag", "duration": 10,
  "vary": {"force.2.velocity": [[2,0,0],[4,0,0],[6,0,0],[8,0,0]], "scene.columns": [8, 12]}}
 SPEC
 out=$W/sweep
@@ -157,11 +157,13 @@ for _ in $(seq 400); do
     read -r jid idx < <(squeue -h -r -j "$job" -t RUNNING -o '%A %K' | head -n1) || true
     if [ -n "${jid:-}" ]; then
         for p in $(scontrol listpids "$jid" telarnode 2>/dev/null | awk 'NR > 1 { print $1 }'); do
-            if tr '\0' ' ' < "/proc/$p/cmdline" 2>/dev/null | grep -q 'telar-cli run'; then
-                kill -9 "$p" && killed=$idx && break 2
-            fi
+            cmd=$( (tr "\\0" " " < "/proc/$p/cmdline") 2>/dev/null) || continue
+            case "$cmd" in
+            *"telar-cli run "*) kill -9 "$p" 2>/dev/null && killed=$idx && break 2 ;;
+            esac
         done
     fi
+    kill -0 "$sweep_pid" 2>/dev/null || break
     sleep 0.05
 done
 [ -n "$killed" ] || { kill "$sweep_pid"; die "found no running telar-cli to kill"; }
