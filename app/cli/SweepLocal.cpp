@@ -36,8 +36,9 @@ void SweepProgress::finished(const RunJob& job, int exitCode, double wallSeconds
     if (!terminal_) {
         std::cerr << "sweep: [" << done_ << "/" << total_ << "] " << job.folder.toStdString() << " "
                   << (exitCode == 0 ? "done" : "FAILED")
-                  << (exitCode == 0 ? std::string()
-                                    : " (exit code " + std::to_string(exitCode) + ")")
+                  << (exitCode == 0  ? std::string()
+                      : exitCode < 0 ? std::string(" (no status)")
+                                     : " (exit code " + std::to_string(exitCode) + ")")
                   << " in " << QString::number(wallSeconds, 'f', 2).toStdString() << " s  "
                   << job.name.toStdString() << "\n";
         return;
