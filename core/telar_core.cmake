@@ -1,12 +1,14 @@
 # telar_core: document, plugin host, runner, recording, files. QtCore only (no QtGui).
 find_package(Qt6 REQUIRED COMPONENTS Core)
 file(GLOB TELAR_CORE_SOURCES CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/params/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/recording/*.cpp)
 file(GLOB TELAR_CORE_HEADERS CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/io/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/params/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.h

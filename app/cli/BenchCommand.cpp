@@ -50,6 +50,9 @@ double peakRssMiB() {
     return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
+/// The most dt steps one bench run may take (hours at the largest grids).
+constexpr double kMaxBenchSteps = 1e8;
+
 BenchResult runOnce(const BenchConfig& cfg, double dt) {
     BenchResult r;
     r.config = cfg;
@@ -282,6 +285,15 @@ int runBench(const std::vector<std::string>& args) {
         return runSweep(cfg, repeat, threads, json);
 
     const double dt = p.number("dt", bench::defaultTimeStep(cfg), 0.0, 10.0, true);
+    // Bounded work, and no overflow: 2 s at dt 1e-300 is 2e300 steps, not 0.
+    const double steps = std::ceil(cfg.duration / dt - 1e-9);
+    if (!(steps <= kMaxBenchSteps)) {
+        std::ostringstream why;
+        why << "--dt " << dt << " with --duration " << cfg.duration << " would take " << steps
+            << " steps; the bench takes at most " << kMaxBenchSteps
+            << " (raise --dt or shorten --duration)";
+        throw UsageError(why.str());
+    }
     const BenchResult out = runRepeated(cfg, dt, repeat, threads);
     print(out, json);
     return out.healthy ? 0 : 3;

@@ -26,7 +26,9 @@ std::string extraUsage() {
            "          [--set KEY=VALUE]... [--action T:ID[:on|off]]... [--json]\n"
            "  info REC\n"
            "  export REC --format obj-pc2|png|mp4 -o OUT\n"
-           "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy\n";
+           "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy,\n"
+           "            4 I/O failure (a file cannot be read or written; the OS reason is given),\n"
+           "            130 interrupted\n";
 }
 
 std::optional<int> runExtraCommand(const std::string& cmd, int argc, char** argv,

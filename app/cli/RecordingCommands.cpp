@@ -1,5 +1,8 @@
 // telar-cli info REC [--json] and telar-cli export REC --format obj-pc2|png|mp4 -o OUT.
 #include "ArgParser.h"
+#include "ExitCodes.h"
+#include "io/PrintableText.h"
+#include "io/SafeFile.h"
 #include "recording/Exporters.h"
 #include "recording/RecordingReader.h"
 
@@ -120,26 +123,29 @@ QJsonObject infoJson(const RecordingReader& r) {
 }
 
 void printInfo(const RecordingReader& r) {
+    // Every text below comes from the file: printable() shows its control characters as
+    // escapes instead of sending them to the terminal.
+    const auto P = [](const QString& s) { return printable(s); };
     const RecordingInfo& info = r.info();
     QString s;
     s += tr("recording: %1 (%2 bytes, format %3.%4, written by Telar %5)\n")
-             .arg(r.name())
+             .arg(P(r.name()))
              .arg(r.fileSize())
              .arg(r.versionMajor())
              .arg(r.versionMinor())
-             .arg(info.appVersion.isEmpty() ? tr("?") : info.appVersion);
+             .arg(info.appVersion.isEmpty() ? tr("?") : P(info.appVersion));
     // The description is the .telar JSON: show what decides the run at a glance.
     const QJsonObject desc = QJsonDocument::fromJson(info.sceneDescription).object();
     const QJsonObject sim = desc.value("simulation").toObject();
     QString settings;
     if (!sim.isEmpty())
         settings = tr("integrator %1, %2 substeps, seed %3, %4 forces; ")
-                       .arg(sim.value("integrator").toString())
+                       .arg(P(sim.value("integrator").toString()))
                        .arg(sim.value("substeps").toInt())
-                       .arg(sim.value("seed").toVariant().toString())
+                       .arg(P(sim.value("seed").toVariant().toString()))
                        .arg(desc.value("forces").toArray().size());
     s += tr("scene: %1 (%2description: %3 bytes)\n")
-             .arg(info.sceneId.isEmpty() ? tr("?") : info.sceneId, settings)
+             .arg(info.sceneId.isEmpty() ? tr("?") : P(info.sceneId), settings)
              .arg(info.sceneDescription.size());
     s += tr("frames: %1 at %2 fps, %3 s (t = %4 to %5 s), %6 bytes each; dt %7 s\n")
              .arg(r.frameCount())
@@ -151,10 +157,10 @@ void printInfo(const RecordingReader& r) {
     for (std::size_t i = 0; i < info.cloths.size(); ++i) {
         const auto& c = info.cloths[i];
         const QString look = i < info.look.cloths.size() && !info.look.cloths[i].texture.isEmpty()
-                                 ? tr(", texture %1").arg(info.look.cloths[i].texture)
+                                 ? tr(", texture %1").arg(P(info.look.cloths[i].texture))
                                  : QString();
         s += tr("  %1: %2x%3 grid, %4 vertices, %5 triangles%6\n")
-                 .arg(c.name)
+                 .arg(P(c.name))
                  .arg(c.width)
                  .arg(c.height)
                  .arg(c.vertexCount)
@@ -163,20 +169,20 @@ void printInfo(const RecordingReader& r) {
     }
     QStringList bodies;
     for (const auto& b : info.bodies)
-        bodies << b.name;
+        bodies << P(b.name);
     s += tr("bodies: %1%2\n")
              .arg(info.bodies.size())
              .arg(bodies.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(bodies.join(", ")));
     s += tr("actions: %1\n").arg(r.actions().size());
     for (const RecordedAction& a : r.actions())
         s += QStringLiteral("  %1 s  %2%3\n")
-                 .arg(seconds(a.time), a.id, a.on ? QString() : tr(" (off)"));
+                 .arg(seconds(a.time), P(a.id), a.on ? QString() : tr(" (off)"));
     s += tr("damage: %1\n")
              .arg(r.damage().kind == RecordingReader::Damage::Kind::None ? tr("none")
-                                                                         : r.damage().message);
+                                                                         : P(r.damage().message));
     for (const QString& w : r.warnings())
         if (w != r.damage().message)
-            s += tr("warning: %1\n").arg(w);
+            s += tr("warning: %1\n").arg(P(w));
     std::cout << s.toStdString();
 }
 
@@ -193,15 +199,15 @@ int runInfo(const std::vector<std::string>& args) {
     const std::string path = onePositional(p, "recording (telar-cli info REC)");
     RecordingReader r;
     if (!r.open(QString::fromStdString(path))) {
-        std::cerr << "telar-cli info: " << r.error().toStdString() << "\n";
-        return 2;
+        std::cerr << "telar-cli info: " << printable(r.error()).toStdString() << "\n";
+        return r.ioError() ? kExitIo : kExitBadInput;
     }
     if (p.flag("json"))
         std::cout << QJsonDocument(infoJson(r)).toJson(QJsonDocument::Compact).toStdString()
                   << "\n";
     else
         printInfo(r);
-    return 0;
+    return kExitOk;
 }
 
 /// PNG and MP4 need Qt 3D (and so QtGui and a display), which telar-cli does not link:
@@ -215,15 +221,16 @@ int runDesktopExport(const std::string& path, const std::string& format, const s
     if (!QFileInfo(telar).isExecutable()) {
         std::cerr << "telar-cli export: --format " << format << " needs the desktop app 'telar' "
                   << "next to telar-cli (" << telar.toStdString()
-                  << " is missing): build or install it\n";
-        return 1;
+                  << ": " << SafeFile::whyNotRegular(telar).toStdString()
+                  << "): build or install it\n";
+        return kExitIo;
     }
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
         std::cerr << "telar-cli export: --format " << format
                   << " renders with Qt 3D and needs a display (none: DISPLAY is not set); "
                      "run it under a virtual one, e.g. xvfb-run -a -s \"-screen 0 1280x800x24\" "
                      "telar-cli export ...\n";
-        return 1;
+        return kExitBadInput;
     }
     QStringList args = {QStringLiteral("--export"), QString::fromStdString(path),
                         QStringLiteral("--format"), QString::fromStdString(format),
@@ -236,14 +243,21 @@ int runDesktopExport(const std::string& path, const std::string& format, const s
     if (!proc.waitForStarted(10000)) {
         std::cerr << "telar-cli export: cannot start " << telar.toStdString() << ": "
                   << proc.errorString().toStdString() << "\n";
-        return 1;
+        return kExitIo;
     }
     proc.waitForFinished(-1);
     if (proc.exitStatus() != QProcess::NormalExit) {
-        std::cerr << "telar-cli export: telar stopped abnormally\n";
-        return 1;
+        std::cerr << "telar-cli export: " << telar.toStdString()
+                  << " stopped abnormally (it crashed or was killed); nothing was exported\n";
+        return kExitIo;
     }
-    return proc.exitCode();
+    // telar --export uses the same exit codes; anything else is reported as an I/O failure
+    // so that telar-cli only ever returns documented codes.
+    const int code = proc.exitCode();
+    return code == kExitOk || code == kExitBadInput || code == kExitIo ||
+                   code == kExitInterrupted
+               ? code
+               : kExitIo;
 }
 
 int runExport(const std::vector<std::string>& args) {
@@ -261,16 +275,16 @@ int runExport(const std::vector<std::string>& args) {
         throw UsageError("-o OUT (the output folder) is required");
     if (QFileInfo(QString::fromStdString(out)).isFile()) {
         std::cerr << "telar-cli export: " << out << ": is a file, not a folder\n";
-        return 2;
+        return kExitBadInput;
     }
 
     RecordingReader r;
     if (!r.open(QString::fromStdString(path))) {
-        std::cerr << "telar-cli export: " << r.error().toStdString() << "\n";
-        return 2;
+        std::cerr << "telar-cli export: " << printable(r.error()).toStdString() << "\n";
+        return r.ioError() ? kExitIo : kExitBadInput;
     }
     for (const QString& w : r.warnings())
-        std::cerr << "telar-cli export: warning: " << w.toStdString() << "\n";
+        std::cerr << "telar-cli export: warning: " << printable(w).toStdString() << "\n";
 
     const bool tty = isatty(STDERR_FILENO) != 0;
     int lastTenth = -1, lastPercent = -1;
@@ -308,11 +322,11 @@ int runExport(const std::vector<std::string>& args) {
         if (tty)
             std::fputc('\n', stderr);
         std::cerr << "telar-cli export: interrupted; no files were written\n";
-        return 130;
+        return kExitInterrupted;
     }
     if (!res.ok) {
-        std::cerr << "telar-cli export: " << res.error.toStdString() << "\n";
-        return 2;
+        std::cerr << "telar-cli export: " << printable(res.error).toStdString() << "\n";
+        return res.ioError ? kExitIo : kExitBadInput;
     }
     std::cout << "wrote " << res.files.size() << " files to " << out << " (" << r.frameCount()
               << " frames, " << r.info().cloths.size() << " cloths at " << r.info().fps

@@ -1,6 +1,9 @@
 // plugins, schema, new, run: the scene side of telar-cli.
 #include "ArgParser.h"
+#include "ExitCodes.h"
 
+#include "io/PrintableText.h"
+#include "io/SafeFile.h"
 #include "physics/Parallel.h"
 #include "plugin/PluginRegistry.h"
 #include "recording/RunRecorder.h"
@@ -14,6 +17,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -251,14 +256,49 @@ int runNew(const std::vector<std::string>& args) {
     QString e;
     if (!makeDefaultDescription(reg, id, &d, &e))
         usageError(e + failureHint(reg));
+    if (const QString bad = SafeFile::checkDestination(out); !bad.isEmpty())
+        usageError(bad);
     if (!SceneFile::write(out, d, reg, &e))
-        usageError(e);
+        throw IoError(e.toStdString());
     std::cout << "wrote " << out.toStdString() << " (scene " << id.toStdString() << ", "
               << d.forces.size() << " forces)\n";
     return 0;
 }
 
 namespace {
+
+/// A progress line on a terminal (stderr), redrawn at most twice a second once a run has
+/// taken more than a second; nothing when stderr is not a terminal (logs, pipes).
+class RunProgress {
+public:
+    RunProgress(double start, double duration)
+        : start_(start), duration_(duration), tty_(isatty(STDERR_FILENO) != 0) {
+        clock_.start();
+    }
+    void update(double t) {
+        if (!tty_ || clock_.elapsed() < 1000 || clock_.elapsed() - lastMs_ < 500)
+            return;
+        lastMs_ = clock_.elapsed();
+        const double done = duration_ > 0 ? (t - start_) / duration_ : 1.0;
+        const double wall = double(lastMs_) * 1e-3;
+        const double left = done > 0 ? wall * (1.0 - done) / done : 0.0;
+        std::fprintf(stderr, "\rrunning: %.3f of %.3f s simulated (%d%%), about %.0f s left   ",
+                     t - start_, duration_, int(done * 100.0), left);
+        std::fflush(stderr);
+        shown_ = true;
+    }
+    void done() {
+        if (shown_)
+            std::fputc('\n', stderr);
+    }
+
+private:
+    double start_, duration_;
+    bool tty_;
+    bool shown_ = false;
+    QElapsedTimer clock_;
+    qint64 lastMs_ = 0;
+};
 
 /// A scene id or a .telar file.
 SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStringList* warnings) {
@@ -268,6 +308,8 @@ SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStri
     // A scene id wins over a file of the same name in the current folder.
     if (looksLikeFile || (fi.exists() && !reg.scene(what))) {
         const SceneFile::ReadResult r = SceneFile::read(what, reg);
+        if (!r.ok && r.ioError)
+            throw IoError(r.error.toStdString());
         if (!r.ok)
             usageError(r.error +
                        (r.error.contains(QLatin1String("unknown")) ? failureHint(reg) : QString()));
@@ -309,6 +351,46 @@ PlannedAction parseAction(const std::string& text) {
             usageError(tr("--action %1: \"%2\" is not on or off").arg(t, parts[2]));
     }
     return a;
+}
+
+/// Applies every --set. A value may only be valid together with another one (a larger
+/// grid with a smaller spacing...): values refused are retried after the others, so their
+/// order on the command line does not matter; what is still refused names its --set.
+void applySettings(const PluginRegistry& reg, const SceneDescription& d, Runner& runner,
+                   const std::vector<std::string>& settings) {
+    struct Pending {
+        QString given, key, value;
+    };
+    std::vector<Pending> pending;
+    for (const std::string& kv : settings) {
+        const QString s = QString::fromStdString(kv);
+        const int eq = s.indexOf(QLatin1Char('='));
+        if (eq <= 0)
+            usageError(tr("--set %1: expected KEY=VALUE (e.g. scene.columns=32, "
+                          "force.0.velocity=[8,0,0], simulation.dt=0.001; telar-cli schema "
+                          "ID lists a scene's keys)")
+                           .arg(s));
+        QString key = s.left(eq).trimmed();
+        // A bare scene parameter name is accepted as scene.<key>.
+        if (!key.contains(QLatin1Char('.')) && reg.scene(d.sceneId)->schema().find(key))
+            key = QStringLiteral("scene.") + key;
+        pending.push_back({s, key, s.mid(eq + 1)});
+    }
+    while (!pending.empty()) {
+        std::vector<Pending> refused;
+        QString firstError;
+        for (const Pending& v : pending) {
+            QString e;
+            if (!runner.setValueText(v.key, v.value, &e)) {
+                if (refused.empty())
+                    firstError = tr("--set %1: %2").arg(v.given, e);
+                refused.push_back(v);
+            }
+        }
+        if (refused.size() == pending.size())
+            usageError(firstError);
+        pending = std::move(refused);
+    }
 }
 
 QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary& s, double wall,
@@ -403,20 +485,7 @@ int runRun(const std::vector<std::string>& args) {
                                                   [&](const QString& x) { return x.endsWith(w); }))
             warnings << w;
 
-    for (const std::string& kv : p.values("set")) {
-        const QString s = QString::fromStdString(kv);
-        const int eq = s.indexOf(QLatin1Char('='));
-        if (eq <= 0)
-            usageError(tr("--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, "
-                          "force.0.strength=2, simulation.dt=0.001)")
-                           .arg(s));
-        QString key = s.left(eq).trimmed();
-        // A bare scene parameter name is accepted as scene.<key>.
-        if (!key.contains(QLatin1Char('.')) && reg.scene(d.sceneId)->schema().find(key))
-            key = QStringLiteral("scene.") + key;
-        if (!runner.setValueText(key, s.mid(eq + 1), &e))
-            usageError(QStringLiteral("--set ") + e);
-    }
+    applySettings(reg, d, runner, p.values("set"));
 
     // Actions in time order; a toggle without :on|off flips the state it had before.
     std::vector<PlannedAction> planned;
@@ -425,8 +494,16 @@ int runRun(const std::vector<std::string>& args) {
     std::stable_sort(
         planned.begin(), planned.end(),
         [](const PlannedAction& a, const PlannedAction& b) { return a.time < b.time; });
+    const double endTime = runner.time() + duration;
     std::map<QString, bool> toggles;
     for (const PlannedAction& a : planned) {
+        if (a.time > endTime + 1e-9)
+            usageError(tr("--action %1: at %2 s, after the end of the run (--duration %3 s "
+                          "ends at %4 s); it would never happen")
+                           .arg(a.text)
+                           .arg(a.time)
+                           .arg(duration)
+                           .arg(endTime));
         bool on = a.on.value_or(true);
         for (const SceneAction& sa : runner.actions())
             if (sa.id == a.id && sa.kind == SceneAction::Kind::Toggle && !a.on)
@@ -437,25 +514,50 @@ int runRun(const std::vector<std::string>& args) {
     }
 
     for (const QString& w : warnings)
-        std::cerr << "telar-cli run: warning: " << w.toStdString() << "\n";
+        std::cerr << "telar-cli run: warning: " << printable(w).toStdString() << "\n";
+
+    // Bounded work: a tiny dt would otherwise run for days without a word.
+    if (const QString bad = runLengthProblem(runner.description().simulation, duration);
+        !bad.isEmpty())
+        usageError(bad);
+    // One frame per step at most: an --fps above 1/dt would label the file wrongly.
+    const double recordFps = RunRecorder::recordableFps(fps, runner.description().simulation.dt);
+    if (!recordPath.empty() && recordFps < fps)
+        std::cerr << "telar-cli run: warning: --fps " << fps << " is above one frame per step "
+                  << "(1/dt = " << fmt(recordFps) << " fps): recording at " << fmt(recordFps)
+                  << " fps\n";
 
     // The loop is runScene(): a recorder adds its per-step callback there.
     QElapsedTimer timer;
     timer.start();
     RunRecorder recorder;
     if (!recordPath.empty() &&
-        !recorder.start(runner, reg, QString::fromStdString(recordPath), fps, &e)) {
-        std::cerr << "telar-cli run: --record " << e.toStdString() << "\n";
-        return 2;
+        !recorder.start(runner, reg, QString::fromStdString(recordPath), recordFps, &e)) {
+        std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
+        return recorder.ioError() ? kExitIo : kExitBadInput;
     }
-    const auto issue = runScene(runner, duration, [&](const Runner& r) {
-        if (!recordPath.empty())
-            recorder.afterStep(r);
+    RunProgress progress(runner.time(), duration);
+    bool recordFailed = false;
+    const auto issue = runSceneWhile(runner, duration, [&](const Runner& r) {
+        progress.update(r.time());
+        // Stop at the first failed write: the rest of the run could not be kept.
+        if (!recordPath.empty() && !recorder.afterStep(r)) {
+            recordFailed = true;
+            return false;
+        }
+        return true;
     });
+    progress.done();
+    if (recordFailed) {
+        std::cerr << "telar-cli run: --record stopped at t = " << fmt(runner.time())
+                  << " s: " << printable(recorder.error()).toStdString() << "\n";
+        recorder.abort();
+        return recorder.ioError() ? kExitIo : kExitBadInput;
+    }
     // An unhealthy run still keeps the frames recorded up to the last healthy step.
     if (!recordPath.empty() && !recorder.finish(runner, &e)) {
-        std::cerr << "telar-cli run: --record " << e.toStdString() << "\n";
-        return 2;
+        std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
+        return recorder.ioError() ? kExitIo : kExitBadInput;
     }
     const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     const RunSummary s = runner.summary();
@@ -466,22 +568,22 @@ int runRun(const std::vector<std::string>& args) {
             o[QStringLiteral("recording")] =
                 QJsonObject{{QStringLiteral("file"), QString::fromStdString(recordPath)},
                             {QStringLiteral("frames"), double(recorder.writer().frameCount())},
-                            {QStringLiteral("fps"), fps},
+                            {QStringLiteral("fps"), recordFps},
                             {QStringLiteral("bytes"),
                              double(QFileInfo(QString::fromStdString(recordPath)).size())}};
         printJson(o);
     } else {
         printSummaryText(scene, runner, s, wall);
         if (!recordPath.empty())
-            std::cout << "recorded " << recorder.writer().frameCount() << " frames at " << fps
+            std::cout << "recorded " << recorder.writer().frameCount() << " frames at " << recordFps
                       << " fps to " << recordPath << " ("
                       << QFileInfo(QString::fromStdString(recordPath)).size() << " bytes)\n";
     }
     if (issue) {
         std::cerr << "telar-cli run: " << issue->message() << "\n";
-        return 3;
+        return kExitUnhealthy;
     }
-    return 0;
+    return kExitOk;
 }
 
 } // namespace telar::cli

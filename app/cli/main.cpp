@@ -2,7 +2,9 @@
 #include "ArgParser.h"
 #include "BenchCommand.h"
 #include "CliCommands.h"
+#include "ExitCodes.h"
 
+#include <new>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -39,9 +41,18 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const telar::cli::UsageError& e) {
         std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
-        return 2;
+        return telar::cli::kExitBadInput;
+    } catch (const telar::cli::IoError& e) {
+        std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
+        return telar::cli::kExitIo;
+    } catch (const std::bad_alloc&) {
+        // Not "std::bad_alloc": say what ran out.
+        std::cerr << "telar-cli " << cmd
+                  << ": out of memory: the input asks for more memory than this machine has "
+                     "(a smaller grid, a shorter run or fewer frames would fit)\n";
+        return telar::cli::kExitBadInput;
     } catch (const std::exception& e) {
         std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
-        return 2;
+        return telar::cli::kExitBadInput;
     }
 }

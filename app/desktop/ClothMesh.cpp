@@ -8,7 +8,10 @@
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QTextureImage>
 
+#include "io/SafeFile.h"
+
 #include <QColor>
+#include <QFileInfo>
 #include <QUrl>
 
 #include <cstring>
@@ -17,6 +20,7 @@ namespace telar::desktop {
 
 namespace {
 constexpr int kFloatsPerVertex = 6; // position xyz, normal xyz
+constexpr qint64 kMaxTextureBytes = 256 << 20;
 }
 
 QUrl ClothMesh::textureUrl(const QString& path) {
@@ -25,6 +29,20 @@ QUrl ClothMesh::textureUrl(const QString& path) {
     if (path.startsWith(QLatin1String("qrc:")) || path.startsWith(QLatin1String("file:")))
         return QUrl(path);
     return QUrl::fromLocalFile(path);
+}
+
+QString ClothMesh::textureProblem(const QString& path) {
+    if (path.startsWith(QLatin1String(":/")) || path.startsWith(QLatin1String("qrc:")))
+        return {};
+    const QString local =
+        path.startsWith(QLatin1String("file:")) ? QUrl(path).toLocalFile() : path;
+    if (const QString why = SafeFile::whyNotRegular(local); !why.isEmpty())
+        return why;
+    if (QFileInfo(local).size() > kMaxTextureBytes)
+        return QStringLiteral("file too large (%1 bytes; at most %2)")
+            .arg(QFileInfo(local).size())
+            .arg(kMaxTextureBytes);
+    return {};
 }
 
 ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DCore::QNode* parent)

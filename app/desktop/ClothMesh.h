@@ -29,6 +29,9 @@ public:
 
     /// "qrc:/..." for a Qt resource path (":/..."), a file URL for a path.
     static QUrl textureUrl(const QString& path);
+    /// Empty if the texture at `path` may be loaded; else why not (not a regular file, too
+    /// large). Resources (":/...") are always fine.
+    static QString textureProblem(const QString& path);
 
 private:
     std::size_t count_ = 0;

@@ -1,5 +1,6 @@
 #include "GrabSession.h"
 
+#include "OffscreenRenderer.h"
 #include "SceneInfo.h"
 #include "Viewport.h"
 
@@ -97,11 +98,12 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
                            "display, e.g. xvfb-run; platform: %2)")
                 .arg(kTimeoutMs / 1000)
                 .arg(QGuiApplication::platformName()));
-        return 1;
+        return 2;
     }
-    if (!image->convertToFormat(QImage::Format_RGB32).save(pngPath, "PNG")) {
-        say(QStringLiteral("could not write '%1'").arg(pngPath));
-        return 1;
+    if (const QString bad = savePng(image->convertToFormat(QImage::Format_RGB32), pngPath);
+        !bad.isEmpty()) {
+        say(bad);
+        return 4; // I/O failure (README "Exit codes")
     }
     return code;
 }

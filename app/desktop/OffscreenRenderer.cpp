@@ -2,6 +2,8 @@
 
 #include "Viewport.h"
 
+#include "io/SafeFile.h"
+
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -21,6 +23,25 @@ OffscreenRenderer::OffscreenRenderer(SceneInfoPtr scene, QSize size)
 }
 
 OffscreenRenderer::~OffscreenRenderer() = default;
+
+QString savePng(const QImage& image, const QString& path) {
+    QString why;
+    SafeFile::Temporary t = SafeFile::createTemporary(path, &why);
+    if (!t)
+        return why;
+    if (!image.save(t.file.get(), "PNG")) {
+        why = SafeFile::writeError(*t.file, path);
+        t.discard();
+        return why;
+    }
+    t.file->close();
+    if (!SafeFile::replace(t.path, path, &why)) {
+        t.discard();
+        return why;
+    }
+    t.file.reset();
+    return {};
+}
 
 QStringList OffscreenRenderer::settle(int timeoutMs) {
     QElapsedTimer clock;

@@ -10,6 +10,10 @@ namespace telar::desktop {
 
 class Viewport;
 
+/// Saves `image` as a PNG at `path` through a fresh temporary renamed into place (never
+/// through a planted link). Empty when done, else "PATH: cannot write: REASON".
+QString savePng(const QImage& image, const QString& path);
+
 /// Renders frames of a scene into images through a Viewport of its own (a top-level
 /// window: Qt 3D needs a real, OpenGL-capable display such as Xvfb; the offscreen QPA
 /// platform cannot render it). Used by --grab of recordings, the PNG/MP4 exports and

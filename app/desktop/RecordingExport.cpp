@@ -4,6 +4,7 @@
 #include "RecordingScene.h"
 #include "Viewport.h"
 
+#include "io/SafeFile.h"
 #include "recording/RecordingReader.h"
 
 #include <QCoreApplication>
@@ -66,8 +67,12 @@ Exporters::Result renderFrames(const RecordingReader& rec, const QString& dir, Q
                              "e.g. xvfb-run)"));
         const QString file =
             QDir(dir).filePath(QStringLiteral("frame_%1.png").arg(k, 5, 10, QLatin1Char('0')));
-        if (!img.save(file, "PNG"))
-            return failed(tr("cannot write '%1'").arg(file));
+        QFile f(file);
+        if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered) || !img.save(&f, "PNG")) {
+            Exporters::Result bad = failed(SafeFile::writeError(f, file));
+            bad.ioError = true;
+            return bad;
+        }
         r.files << file;
     }
     keepGoing(opts, rec.frameCount(), total); // the last frame is done (MP4: encoding is next)
@@ -116,10 +121,15 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
             return failed(tr("'%1' is a file, not a folder").arg(out));
         if (target.isDir() && !QDir(out).isEmpty())
             return failed(tr("folder '%1' is not empty").arg(out));
-        const QString part = target.absoluteFilePath() + QStringLiteral(".part");
-        QDir(part).removeRecursively();
-        if (!QDir().mkpath(part))
-            return failed(tr("cannot create '%1'").arg(part));
+        // A fresh folder of our own: an existing OUT.part (someone else's) is never touched,
+        // and only this folder is removed on failure.
+        QString why;
+        const QString part = SafeFile::createTemporaryFolder(target.absoluteFilePath(), &why);
+        if (part.isEmpty()) {
+            Exporters::Result r = failed(why);
+            r.ioError = true;
+            return r;
+        }
         Exporters::Result r = renderFrames(rec, part, size, registry, opts, frames);
         if (!r.ok) {
             QDir(part).removeRecursively();
@@ -149,8 +159,17 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
     Exporters::Result r = renderFrames(rec, tmp.path(), size, registry, opts, frames + 1);
     if (!r.ok)
         return r;
-    const QString part = target.absoluteFilePath() + QStringLiteral(".part");
-    QFile::remove(part);
+    // A fresh, exclusively created name for ffmpeg to fill: never a planted link, never a
+    // file of someone else's.
+    QString why;
+    SafeFile::Temporary temp = SafeFile::createTemporary(target.absoluteFilePath(), &why);
+    if (!temp) {
+        Exporters::Result r = failed(why);
+        r.ioError = true;
+        return r;
+    }
+    temp.file->close();
+    const QString part = temp.path;
     QProcess p;
     p.setProcessChannelMode(QProcess::MergedChannels);
     const double fps = rec.info().fps > 0.0 ? rec.info().fps : 30.0;
@@ -177,10 +196,11 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
             tr("ffmpeg failed: %1")
                 .arg(QString::fromLocal8Bit(p.readAll()).trimmed().section(QLatin1Char('\n'), -1)));
     }
-    QFile::remove(target.absoluteFilePath());
-    if (!QFile::rename(part, target.absoluteFilePath())) {
+    if (!SafeFile::replace(part, target.absoluteFilePath(), &why)) {
         QFile::remove(part);
-        return failed(tr("cannot rename '%1' to '%2'").arg(part, out));
+        Exporters::Result r = failed(why);
+        r.ioError = true;
+        return r;
     }
     keepGoing(opts, frames + 1, frames + 1);
     Exporters::Result done;

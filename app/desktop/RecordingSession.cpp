@@ -2,6 +2,7 @@
 
 #include "SimulationController.h"
 
+#include "io/SafeFile.h"
 #include "recording/RunRecorder.h"
 #include "runner/Runner.h"
 
@@ -68,7 +69,7 @@ bool RecordingSession::stop(QString* error) {
     bool ok = false;
     QString message;
     RunRecorder* rec = recorder_.get();
-    const QString path = rec->writer().temporaryPath();
+    const QString path = rec->writer().path();
     sim_->withRunner([&](Runner& r) { ok = !failed_ && rec->finish(r, &message); });
     if (failed_)
         message = rec->error();
@@ -79,10 +80,7 @@ bool RecordingSession::stop(QString* error) {
         *error = message;
         return false;
     }
-    QString done = path;
-    if (done.endsWith(QLatin1String(".part")))
-        done.chop(5);
-    finished_ = done;
+    finished_ = path;
     return true;
 }
 
@@ -108,19 +106,9 @@ bool RecordingSession::saveAs(const QString& path, QString* error) const {
     }
     if (QDir::cleanPath(path) == QDir::cleanPath(finished_))
         return true;
-    const QString part = path + QStringLiteral(".part");
-    QFile::remove(part);
-    if (!QFile::copy(finished_, part)) {
-        *error = tr("cannot write '%1'").arg(part);
-        return false;
-    }
-    QFile::remove(path);
-    if (!QFile::rename(part, path)) {
-        QFile::remove(part);
-        *error = tr("cannot rename '%1' to '%2'").arg(part, path);
-        return false;
-    }
-    return true;
+    // Through a fresh temporary, renamed into place: never through a planted link, and a
+    // failure leaves `path` as it was.
+    return SafeFile::copy(finished_, path, error);
 }
 
 } // namespace telar::desktop

@@ -8,6 +8,8 @@
 #include "TimelineDock.h"
 #include "Viewport.h"
 
+#include "io/PrintableText.h"
+#include "io/SafeFile.h"
 #include "recording/RecordingReader.h"
 
 #include <QDir>
@@ -24,6 +26,7 @@ namespace {
 void say(const QString& s) {
     std::fprintf(stderr, "telar: %s\n", qPrintable(s));
 }
+constexpr int kExitIo = 4; // an OS reason (README "Exit codes")
 std::atomic<bool> interrupted{false};
 void onSignal(int) {
     interrupted = true;
@@ -34,11 +37,11 @@ int exportRecordingCommand(const PluginRegistry& registry, const QString& path,
                            const QString& formatName, const QString& out, QSize size) {
     RecordingReader rec;
     if (!rec.open(path)) {
-        say(rec.error());
-        return 2;
+        say(printable(rec.error()));
+        return rec.ioError() ? kExitIo : 2;
     }
     for (const QString& w : rec.warnings())
-        say(QStringLiteral("warning: %1").arg(w));
+        say(QStringLiteral("warning: %1").arg(printable(w)));
     const auto format = RecordingExport::formatFromName(formatName);
     if (!format) {
         say(QStringLiteral("--format: '%1' is not png, mp4 or obj-pc2").arg(formatName));
@@ -65,8 +68,10 @@ int exportRecordingCommand(const PluginRegistry& registry, const QString& path,
         return 130;
     }
     if (!r.ok) {
-        say(r.error); // a bad output path or a missing tool: bad input for the command
-        return 2;
+        // A file that cannot be written is an I/O failure; a bad output path or a missing
+        // tool is bad input for the command.
+        say(printable(r.error));
+        return r.ioError ? kExitIo : 2;
     }
     std::printf(
         "%s\n",
@@ -83,8 +88,8 @@ int grabRecording(const PluginRegistry& registry, const QString& path, double at
     }
     RecordingReader rec;
     if (!rec.open(path)) {
-        say(rec.error());
-        return 2;
+        say(printable(rec.error()));
+        return rec.ioError() ? kExitIo : 2;
     }
     if (rec.frameCount() == 0) {
         say(QStringLiteral("%1: the recording has no frames").arg(rec.name()));
@@ -109,18 +114,18 @@ int grabRecording(const PluginRegistry& registry, const QString& path, double at
     QString error;
     if (!rec.readFrame(rec.frameAt(rec.firstTime() + at), frame.get(), &error)) {
         say(error);
-        return 1;
+        return kExitIo; // it was read when the file was opened: the bytes changed since
     }
     const QImage img = renderer.render(frame, 60000);
     if (img.isNull()) {
         say(QStringLiteral("no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. "
                            "xvfb-run; platform: %1)")
                 .arg(QGuiApplication::platformName()));
-        return 1;
+        return 2;
     }
-    if (!img.save(png, "PNG")) {
-        say(QStringLiteral("could not write '%1'").arg(png));
-        return 1;
+    if (const QString bad = savePng(img, png); !bad.isEmpty()) {
+        say(bad);
+        return kExitIo;
     }
     return 0;
 }

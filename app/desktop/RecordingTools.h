@@ -12,7 +12,8 @@ namespace telar::desktop {
 
 class MainWindow;
 
-/// Exit code: 0 done, 1 could not render/write, 2 bad input, 130 interrupted.
+/// Exit code: 0 done, 2 bad input (or nothing could be rendered), 4 a file could not be
+/// read or written (the OS reason is said), 130 interrupted.
 int exportRecordingCommand(const PluginRegistry& registry, const QString& rec,
                            const QString& format, const QString& out, QSize size);
 /// Captures the recording at time `at` into png. Exit code as GrabSession.

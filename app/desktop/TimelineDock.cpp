@@ -8,6 +8,7 @@
 #include "SimulationController.h"
 #include "Viewport.h"
 
+#include "io/SafeFile.h"
 #include "recording/RecordingReader.h"
 #include "runner/Runner.h"
 
@@ -282,18 +283,7 @@ bool TimelineDock::saveRecordingAs(const QString& givenPath) {
     // The recording shown (opened or just recorded); else the last one recorded.
     bool ok = false;
     if (inPlayback() && playback_->path() != session_->finishedPath()) {
-        const QString src = playback_->path();
-        const QString part = path + QStringLiteral(".part");
-        QFile::remove(part);
-        ok = QFile::copy(src, part);
-        if (ok) {
-            QFile::remove(path);
-            ok = QFile::rename(part, path);
-        }
-        if (!ok) {
-            QFile::remove(part);
-            error = tr("cannot write '%1'").arg(path);
-        }
+        ok = SafeFile::copy(playback_->path(), path, &error);
     } else {
         ok = session_->saveAs(path, &error);
     }

@@ -165,6 +165,7 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     cloths_.clear();
     bodies_.clear();
     textures_.clear();
+    refusedTextures_.clear();
     if (!scene_)
         return;
     content_ = new Qt3DCore::QEntity(root_);
@@ -177,7 +178,8 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
                          (top.blueF() + bottom.blueF()) / 2));
 
     for (std::size_t k = 0; k < scene_->cloths.size(); ++k) {
-        const ClothLook clothLook = k < look.cloths.size() ? look.cloths[k] : ClothLook{};
+        ClothLook clothLook = k < look.cloths.size() ? look.cloths[k] : ClothLook{};
+        checkTexture(&clothLook.texture);
         auto* mesh = new ClothMesh(scene_->cloths[k], clothLook, content_);
         cloths_.push_back(mesh);
     }
@@ -257,10 +259,12 @@ void Viewport::buildProps(const SceneLook& look) {
         }
         auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(entity);
         const QColor c = colorOr(p.color, QColor(128, 128, 128));
-        if (!p.texture.isEmpty()) {
+        QString propTexture = p.texture;
+        checkTexture(&propTexture);
+        if (!propTexture.isEmpty()) {
             auto* texture = new Qt3DRender::QTexture2D(material);
             auto* image = new Qt3DRender::QTextureImage(texture);
-            image->setSource(ClothMesh::textureUrl(p.texture));
+            image->setSource(ClothMesh::textureUrl(propTexture));
             image->setMirrored(false);
             texture->addTextureImage(image);
             texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
@@ -419,8 +423,20 @@ void Viewport::capture(std::function<void(const QImage&)> done) {
             });
 }
 
+void Viewport::checkTexture(QString* path) {
+    if (path->isEmpty())
+        return;
+    if (const QString why = ClothMesh::textureProblem(*path); !why.isEmpty()) {
+        // Drawn in its colour instead: Qt 3D would block on a FIFO or read a device forever.
+        refusedTextures_ << QStringLiteral("%1 (%2)").arg(*path, why);
+        path->clear();
+    }
+}
+
 bool Viewport::texturesSettled(QStringList* errors) const {
     bool settled = true;
+    if (errors)
+        *errors << refusedTextures_;
     for (const Qt3DRender::QAbstractTexture* texture : textures_) {
         switch (texture->status()) {
         case Qt3DRender::QAbstractTexture::Ready:

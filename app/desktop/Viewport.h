@@ -60,6 +60,8 @@ public:
     void capture(std::function<void(const QImage&)> done);
     /// True once every texture has loaded (or failed); failures are listed in *errors.
     bool texturesSettled(QStringList* errors = nullptr) const;
+    /// Textures refused before loading ("path (why)"), also listed by texturesSettled().
+    const QStringList& refusedTextures() const { return refusedTextures_; }
 
     /// At most this share of wall time goes to drawing (1 = no limit). When the simulation
     /// cannot keep real time, the main window lowers it so that software rendering does
@@ -94,7 +96,10 @@ private:
     Qt3DRender::QRenderCapture* capture_ = nullptr;
     std::vector<ClothMesh*> cloths_;
     std::vector<Qt3DCore::QTransform*> bodies_;
+    /// Clears *path (after noting why) if it names a texture that must not be loaded.
+    void checkTexture(QString* path);
     std::vector<Qt3DRender::QAbstractTexture*> textures_;
+    QStringList refusedTextures_; ///< "path (why)" of textures not loaded (not regular files)
     SceneInfoPtr scene_;
     FramePtr frame_;
     std::function<FramePtr()> source_;

@@ -2,6 +2,8 @@
 
 #include "LittleEndianWriter.h"
 #include "RecordingReader.h"
+#include "io/PrintableText.h"
+#include "io/SafeFile.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -19,48 +21,39 @@ QString tr(const char* s) {
     return QCoreApplication::translate("Exporters", s);
 }
 
-/// Output files under a temporary name, renamed on commit() and removed otherwise.
+/// Output files under fresh temporary names (created exclusively, SafeFile), renamed on
+/// commit() and removed otherwise. Only the temporaries created here are ever removed.
 class PendingFiles {
 public:
     ~PendingFiles() { discard(); }
     QFile* add(const QString& finalPath, QString* error) {
-        auto f = std::make_unique<QFile>(finalPath + QStringLiteral(".part"));
-        if (!f->open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-            *error = tr("%1: cannot write: %2").arg(f->fileName(), f->errorString());
+        SafeFile::Temporary t = SafeFile::createTemporary(finalPath, error);
+        if (!t)
             return nullptr;
-        }
         finals_ << finalPath;
-        files_.push_back(std::move(f));
-        return files_.back().get();
+        files_.push_back(std::move(t));
+        return files_.back().file.get();
     }
     bool commit(QString* error) {
-        for (auto& f : files_) {
-            if (!f->flush()) {
-                *error = tr("%1: cannot write: %2").arg(f->fileName(), f->errorString());
+        for (auto& t : files_)
+            t.file->close(); // unbuffered: every write has already reached the OS
+        for (std::size_t i = 0; i < files_.size(); ++i) {
+            if (!SafeFile::replace(files_[i].path, finals_[qsizetype(i)], error))
                 return false;
-            }
-            f->close();
+            files_[i].file.reset(); // in place now: not a temporary to remove any more
         }
-        for (std::size_t i = 0; i < files_.size(); ++i)
-            if (std::rename(QFile::encodeName(files_[i]->fileName()).constData(),
-                            QFile::encodeName(finals_[qsizetype(i)]).constData()) != 0) {
-                *error = tr("%1: cannot move into place").arg(finals_[qsizetype(i)]);
-                return false;
-            }
         files_.clear();
         return true;
     }
     void discard() {
-        for (auto& f : files_) {
-            f->close();
-            f->remove();
-        }
+        for (auto& t : files_)
+            t.discard();
         files_.clear();
     }
     QStringList finals() const { return finals_; }
 
 private:
-    std::vector<std::unique_ptr<QFile>> files_;
+    std::vector<SafeFile::Temporary> files_;
     QStringList finals_;
 };
 
@@ -75,17 +68,21 @@ QByteArray objText(const RecordingInfo& info, int ci, const FrameSnapshot& f0) {
     const RecordingInfo::Cloth& c = info.cloths[std::size_t(ci)];
     QByteArray o;
     o.reserve(qsizetype(c.vertexCount) * 64 + qsizetype(c.triangles.size()) * 32);
-    o += "# Telar " + info.appVersion.toUtf8() + " export: scene '" + info.sceneId.toUtf8() +
-         "', cloth '" + c.name.toUtf8() + "', frame 0\n";
+    // Names come from the file: printable() keeps a newline in one from starting an OBJ line.
+    o += "# Telar " + printable(info.appVersion).toUtf8() + " export: scene '" +
+         printable(info.sceneId).toUtf8() + "', cloth '" + printable(c.name).toUtf8() +
+         "', frame 0\n";
     o += "# " + QByteArray::number(c.vertexCount) +
          " vertices in recording order; animate "
          "with the .pc2 point cache beside it. Units: metres, y up.\n";
     const ClothLook look =
         std::size_t(ci) < info.look.cloths.size() ? info.look.cloths[std::size_t(ci)] : ClothLook{};
     if (!look.texture.isEmpty())
-        o += "# texture: " + look.texture.toUtf8() + "\n";
-    QByteArray objName = c.name.toUtf8();
-    objName.replace(' ', '_');
+        o += "# texture: " + printable(look.texture).toUtf8() + "\n";
+    QByteArray objName = printable(c.name).toUtf8();
+    for (char& ch : objName)
+        if (ch == ' ' || ch == '\t')
+            ch = '_';
     o += "o " + (objName.isEmpty() ? QByteArray("cloth") + QByteArray::number(ci) : objName) + "\n";
     const std::vector<float>& p = f0.cloths[std::size_t(ci)].positions;
     for (std::uint32_t v = 0; v < c.vertexCount; ++v)
@@ -157,6 +154,7 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
     const bool created = !dir.exists();
     if (created && !QDir().mkpath(outDir)) {
         r.error = tr("%1: cannot create the folder").arg(outDir);
+        r.ioError = true;
         return r;
     }
     auto removeCreatedDir = [&] {
@@ -172,8 +170,9 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
         const QString base = dir.filePath(clothFileName(info.cloths[ci].name, int(ci), &taken));
         QFile* f = pending.add(base + QStringLiteral(".pc2"), &r.error);
         if (!f || f->write(pc2Header(info.cloths[ci].vertexCount, frames)) != 32) {
+            r.ioError = true;
             if (f)
-                r.error = tr("%1: cannot write: %2").arg(f->fileName(), f->errorString());
+                r.error = SafeFile::writeError(*f, base + QStringLiteral(".pc2"));
             pending.discard();
             removeCreatedDir();
             return r;
@@ -201,9 +200,9 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                 QFile* obj = pending.add(objPath, &r.error);
                 const QByteArray text = obj ? objText(info, int(ci), frame) : QByteArray();
                 if (!obj || obj->write(text) != text.size()) {
+                    r.ioError = true;
                     if (obj)
-                        r.error =
-                            tr("%1: cannot write: %2").arg(obj->fileName(), obj->errorString());
+                        r.error = SafeFile::writeError(*obj, objPath);
                     pending.discard();
                     removeCreatedDir();
                     return r;
@@ -220,8 +219,8 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                 for (float x : p)
                     w.f32(x);
             if (pc2[ci]->write(buf) != buf.size()) {
-                r.error =
-                    tr("%1: cannot write: %2").arg(pc2[ci]->fileName(), pc2[ci]->errorString());
+                r.ioError = true;
+                r.error = SafeFile::writeError(*pc2[ci], pending.finals()[qsizetype(ci)]);
                 pending.discard();
                 removeCreatedDir();
                 return r;
@@ -232,6 +231,7 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
         opts.progress(frames, frames);
     const QStringList finals = pending.finals();
     if (!pending.commit(&r.error)) {
+        r.ioError = true;
         pending.discard();
         return r;
     }

@@ -8,8 +8,9 @@
 //   i32 samples, then f32 x,y,z per point per sample; all little-endian.
 // Coordinates are Telar's: metres, y up.
 //
-// Files are written under temporary names and renamed into place only when every file is
-// complete: a cancelled or failed export leaves nothing behind.
+// Files are written under fresh temporary names (created exclusively, never through a
+// planted link) and renamed into place only when every file is complete: a cancelled or
+// failed export leaves nothing behind. Names written into the OBJ text are sanitised.
 #include <QString>
 #include <QStringList>
 
@@ -34,6 +35,7 @@ struct Result {
     bool ok = false;
     bool cancelled = false;
     QString error;     ///< one line when !ok and !cancelled
+    bool ioError = false; ///< the failure was the OS's (a file could not be written or read)
     QStringList files; ///< written files (when ok)
 };
 

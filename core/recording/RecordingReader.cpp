@@ -4,6 +4,7 @@
 #include "LittleEndianReader.h"
 #include "RecordingCodec.h"
 #include "RecordingFormat.h"
+#include "io/SafeFile.h"
 
 #include <QBuffer>
 #include <QCoreApplication>
@@ -11,6 +12,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <limits>
 #include <cstring>
 
 namespace telar {
@@ -24,7 +26,6 @@ QString tagName(const RecordingFormat::Tag& t) {
         s += (c >= 0x20 && c < 0x7f) ? QChar(c) : QChar('?');
     return s.trimmed();
 }
-constexpr std::int64_t kCrcBlock = 4 << 20; // bytes read at a time to check a frame chunk
 } // namespace
 
 RecordingReader::RecordingReader() = default;
@@ -43,16 +44,22 @@ void RecordingReader::close() {
     versionMajor_ = versionMinor_ = 0;
     firstTime_ = lastTime_ = 0.0;
     finished_ = false;
+    ioError_ = false;
+    lostFrames_.clear();
 }
 
 bool RecordingReader::open(const QString& path) {
-    auto file = std::make_unique<QFile>(path);
     const QString name = QFileInfo(path).fileName();
-    // Unbuffered: frames and CRC blocks are read in large pieces, QFile's buffer only copies.
-    if (!file->open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
+    // Regular files only: a FIFO would block the reader forever and a device has no size.
+    QString why;
+    bool io = false;
+    std::unique_ptr<QFile> file = SafeFile::openForReading(path, &why, &io);
+    if (!file) {
         close();
         name_ = name;
-        return fatal(tr("cannot open: %1").arg(file->errorString()));
+        error_ = why;
+        ioError_ = io;
+        return false;
     }
     return openDevice(std::move(file), name);
 }
@@ -82,6 +89,11 @@ bool RecordingReader::fatal(const QString& why) {
     return false;
 }
 
+bool RecordingReader::ioFatal(const QString& why) {
+    ioError_ = true;
+    return fatal(why);
+}
+
 bool RecordingReader::readAt(std::int64_t offset, char* dst, std::int64_t n) const {
     if (offset < 0 || n < 0 || offset > size_ || n > size_ - offset)
         return false;
@@ -97,20 +109,6 @@ void RecordingReader::setDamage(Damage::Kind kind, std::int64_t offset, std::uin
     damage_.framesLostEstimated = estimated;
     damage_.message = tr("%1: %2").arg(name_, what);
     warnings_.prepend(damage_.message);
-}
-
-std::uint32_t RecordingReader::scanFrames(std::int64_t offset, std::int64_t available,
-                                          std::uint32_t maxCount) const {
-    const auto fs = std::int64_t(info_.frameSize());
-    QByteArray buf(qsizetype(fs), Qt::Uninitialized);
-    std::uint32_t kept = 0;
-    while (kept < maxCount && std::int64_t(kept + 1) * fs <= available) {
-        if (!readAt(offset + std::int64_t(kept) * fs, buf.data(), fs) ||
-            !RecordingCodec::frameIntact(info_, buf.constData()))
-            break;
-        ++kept;
-    }
-    return kept;
 }
 
 bool RecordingReader::walk() {
@@ -162,6 +160,86 @@ bool RecordingReader::walk() {
                       .arg(lost));
     };
 
+    // Frames are checked one by one (each has its own CRC) and must move forward in time:
+    // a damaged or out-of-order frame is dropped and reported, the frames after it kept.
+    std::uint64_t written = 0; // frames the file announces so far, kept or not
+    std::uint64_t dropped = 0, backwards = 0;
+    double lastKept = -std::numeric_limits<double>::infinity();
+    QStringList lostRanges;
+    auto noteLost = [&](std::uint64_t first, std::uint64_t count, const QString& why) {
+        if (count == 0)
+            return;
+        dropped += count;
+        lostRanges << (count == 1 ? tr("#%1 (%2)").arg(first).arg(why)
+                                  : tr("#%1-#%2 (%3)").arg(first).arg(first + count - 1).arg(why));
+    };
+    // Scans `count` frames at `at` (within `available` bytes); returns how many were read.
+    auto scanChunk = [&](std::int64_t at, std::int64_t available, std::uint32_t count,
+                         std::uint32_t* crcOut, bool* readFailed) -> std::uint32_t {
+        const auto frameSize = std::int64_t(info_.frameSize());
+        QByteArray buf(qsizetype(frameSize), Qt::Uninitialized);
+        std::uint32_t crc = 0, i = 0;
+        bool adjacent = false; // the previous frame of this chunk was kept
+        std::uint64_t badFrom = 0, badCount = 0;
+        QString badWhy;
+        auto flushBad = [&] {
+            noteLost(badFrom, badCount, badWhy);
+            badCount = 0;
+        };
+        for (; i < count && std::int64_t(i + 1) * frameSize <= available; ++i) {
+            const std::int64_t off = at + std::int64_t(i) * frameSize;
+            if (!readAt(off, buf.data(), frameSize)) {
+                *readFailed = true;
+                break;
+            }
+            crc = Crc32::update(crc, buf.constData(), std::size_t(frameSize));
+            QString why;
+            double t = 0;
+            if (!RecordingCodec::frameIntact(info_, buf.constData())) {
+                why = tr("checksum mismatch");
+            } else {
+                LittleEndianReader r(buf.constData(), 8);
+                t = r.f64();
+                if (!(t > lastKept)) {
+                    why = tr("time %1 s does not follow %2 s").arg(t).arg(lastKept);
+                    ++backwards;
+                }
+            }
+            const std::uint64_t ordinal = written + i;
+            if (!why.isEmpty()) {
+                if (badCount > 0 && (why != badWhy || badFrom + badCount != ordinal))
+                    flushBad();
+                if (badCount == 0) {
+                    badFrom = ordinal;
+                    badWhy = why;
+                }
+                ++badCount;
+                if (damage_.kind == Damage::Kind::None)
+                    setDamage(Damage::Kind::Corrupted, off, 0, false,
+                              tr("corrupted at byte %1: frame #%2 (in the frame chunk at byte "
+                                 "%3): %4")
+                                  .arg(off)
+                                  .arg(ordinal)
+                                  .arg(at - kChunkHeaderSize)
+                                  .arg(why));
+                adjacent = false;
+                continue;
+            }
+            flushBad();
+            if (adjacent)
+                ++chunks_.back().count;
+            else
+                chunks_.push_back({off, 1, frameCount_});
+            adjacent = true;
+            ++frameCount_;
+            lastKept = t;
+        }
+        flushBad();
+        if (crcOut)
+            *crcOut = crc;
+        return i;
+    };
+
     while (true) {
         const std::int64_t remaining = size_ - pos;
         if (remaining == 0)
@@ -176,17 +254,47 @@ bool RecordingReader::walk() {
         }
         char chb[kChunkHeaderSize];
         if (!readAt(pos, chb, kChunkHeaderSize))
-            return fatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+            return ioFatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
         if (!chunkHeaderIntact(chb)) {
-            corrupted(pos, tr("chunk header checksum mismatch"));
-            break;
+            // Its length cannot be trusted: look for the next intact chunk header.
+            const std::int64_t next = haveTopo ? findChunkHeader(pos + 1, expectedSeq) : -1;
+            if (next < 0) {
+                corrupted(pos, tr("chunk header checksum mismatch"));
+                break;
+            }
+            const std::uint64_t lost =
+                std::uint64_t(next - pos) / std::max<std::uint64_t>(1, info_.frameSize());
+            if (damage_.kind == Damage::Kind::None)
+                setDamage(Damage::Kind::Corrupted, pos, 0, true,
+                          tr("corrupted at byte %1 (chunk header checksum mismatch): %2 bytes "
+                             "up to the next chunk at byte %3 skipped")
+                              .arg(pos)
+                              .arg(next - pos)
+                              .arg(next));
+            else
+                warnings_ << tr("%1: corrupted chunk header at byte %2: %3 bytes skipped")
+                                 .arg(name_)
+                                 .arg(pos)
+                                 .arg(next - pos);
+            if (lost > 0) {
+                noteLost(written, lost, tr("in a damaged chunk, about"));
+                written += lost;
+                damage_.framesLostEstimated = true;
+            }
+            char nb[kChunkHeaderSize];
+            readAt(next, nb, kChunkHeaderSize);
+            expectedSeq = decodeChunkHeader(nb).sequence;
+            pos = next;
+            continue;
         }
         const ChunkHeader c = decodeChunkHeader(chb);
         const std::int64_t payloadPos = pos + kChunkHeaderSize;
         const std::int64_t available = remaining - kChunkHeaderSize;
         if (c.sequence != expectedSeq) {
-            corrupted(pos,
-                      tr("chunk number %1 where %2 was expected").arg(c.sequence).arg(expectedSeq));
+            corrupted(pos, tr("chunk number %1 where %2 was expected (duplicated, reordered "
+                              "or spliced chunks)")
+                               .arg(c.sequence)
+                               .arg(expectedSeq));
             break;
         }
         const bool isFrames = c.tag == kTagFrames;
@@ -201,21 +309,29 @@ bool RecordingReader::walk() {
         }
         if (std::int64_t(c.length) > available) {
             if (isFrames) {
-                const std::uint32_t kept = scanFrames(payloadPos, available, c.count);
-                if (kept > 0)
-                    chunks_.push_back({payloadPos, kept, frameCount_});
-                frameCount_ += kept;
+                bool readFailed = false;
+                const std::uint64_t before = frameCount_;
+                const std::uint32_t scanned =
+                    scanChunk(payloadPos, available, c.count, nullptr, &readFailed);
+                if (readFailed)
+                    return ioFatal(
+                        tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+                const std::uint64_t kept = frameCount_ - before;
+                written += scanned;
                 const std::int64_t used =
-                    payloadPos + std::int64_t(kept) * std::int64_t(info_.frameSize());
-                setDamage(Damage::Kind::Truncated, used, c.count - kept, false,
+                    payloadPos + std::int64_t(scanned) * std::int64_t(info_.frameSize());
+                const Damage earlier = damage_;
+                setDamage(Damage::Kind::Truncated, used, c.count - scanned, false,
                           tr("cut off at byte %1: the last frame chunk (byte %2) has %3 of its "
                              "%4 frames complete; %5 frames lost, %6 bytes ignored")
                               .arg(size_)
                               .arg(pos)
                               .arg(kept)
                               .arg(c.count)
-                              .arg(c.count - kept)
+                              .arg(c.count - scanned)
                               .arg(size_ - used));
+                if (earlier.kind == Damage::Kind::Corrupted) // the first damage is the one kept
+                    damage_ = earlier;
             } else {
                 setDamage(Damage::Kind::Truncated, pos, 0, true,
                           tr("cut off at byte %1 inside the %2 chunk at byte %3: %4 bytes "
@@ -229,44 +345,14 @@ bool RecordingReader::walk() {
         }
         ++expectedSeq;
         if (isFrames) {
-            // Check the chunk's CRC block by block: memory stays bounded for any chunk size.
             std::uint32_t crc = 0;
-            QByteArray block;
-            bool readOk = true;
-            for (std::int64_t done = 0; done < std::int64_t(c.length);) {
-                const std::int64_t n = std::min<std::int64_t>(kCrcBlock, c.length - done);
-                block.resize(qsizetype(n));
-                if (!readAt(payloadPos + done, block.data(), n)) {
-                    readOk = false;
-                    break;
-                }
-                crc = Crc32::update(crc, block.constData(), std::size_t(n));
-                done += n;
-            }
-            if (!readOk)
-                return fatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
-            if (crc != c.payloadCrc) {
-                const std::uint32_t kept = scanFrames(payloadPos, c.length, c.count);
-                if (kept > 0)
-                    chunks_.push_back({payloadPos, kept, frameCount_});
-                frameCount_ += kept;
-                const std::int64_t bad =
-                    payloadPos + std::int64_t(kept) * std::int64_t(info_.frameSize());
-                const std::uint64_t lost = framesAfter(bad);
-                setDamage(Damage::Kind::Corrupted, bad, lost, true,
-                          tr("corrupted frame #%1 at byte %2 (in the frame chunk at byte %3): "
-                             "the %1 frames before it are kept, the rest (%4 bytes, about %5 "
-                             "frames) ignored")
-                              .arg(frameCount_)
-                              .arg(bad)
-                              .arg(pos)
-                              .arg(size_ - bad)
-                              .arg(lost));
-                break;
-            }
-            if (c.count > 0)
-                chunks_.push_back({payloadPos, c.count, frameCount_});
-            frameCount_ += c.count;
+            bool readFailed = false;
+            scanChunk(payloadPos, c.length, c.count, &crc, &readFailed);
+            if (readFailed)
+                return ioFatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+            written += c.count;
+            if (crc != c.payloadCrc && damage_.kind == Damage::Kind::None)
+                corrupted(pos, tr("frame chunk checksum mismatch"));
             pos = payloadPos + c.length;
             continue;
         }
@@ -276,10 +362,35 @@ bool RecordingReader::walk() {
         }
         QByteArray payload(qsizetype(c.length), Qt::Uninitialized);
         if (!readAt(payloadPos, payload.data(), c.length))
-            return fatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+            return ioFatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
         if (Crc32::of(payload.constData(), payload.size()) != c.payloadCrc) {
-            corrupted(pos, tr("%1 chunk checksum mismatch").arg(tagName(c.tag)));
-            break;
+            if (c.tag == kTagMeta || c.tag == kTagTopology || !haveTopo) {
+                corrupted(pos, tr("%1 chunk checksum mismatch").arg(tagName(c.tag)));
+                break;
+            }
+            // The header is sound, so its length is: skip only this chunk.
+            const QString what =
+                c.tag == kTagScene ? tr("the scene description is lost")
+                : c.tag == kTagActions
+                    ? tr("%1 recorded actions are lost").arg(c.count)
+                    : tr("skipped");
+            if (damage_.kind == Damage::Kind::None)
+                setDamage(Damage::Kind::Corrupted, pos, 0, false,
+                          tr("corrupted at byte %1 (%2 chunk checksum mismatch): %3; the frames "
+                             "after it are kept")
+                              .arg(pos)
+                              .arg(tagName(c.tag), what));
+            else
+                warnings_ << tr("%1: corrupted %2 chunk at byte %3: %4")
+                                 .arg(name_, tagName(c.tag))
+                                 .arg(pos)
+                                 .arg(what);
+            if (c.tag == kTagEnd) {
+                pos = payloadPos + c.length;
+                break;
+            }
+            pos = payloadPos + c.length;
+            continue;
         }
         QString why;
         if (c.tag == kTagMeta) {
@@ -318,6 +429,22 @@ bool RecordingReader::walk() {
         }
         pos = payloadPos + c.length;
     }
+    if (dropped > 0) {
+        damage_.framesLost += dropped;
+        lostFrames_ = lostRanges;
+        const QString list = lostRanges.mid(0, 8).join(QStringLiteral(", ")) +
+                             (lostRanges.size() > 8 ? tr(", ...") : QString());
+        warnings_ << tr("%1: %2 of %3 frames lost: %4; the %5 others are kept")
+                         .arg(name_)
+                         .arg(dropped)
+                         .arg(written)
+                         .arg(list)
+                         .arg(frameCount_);
+    }
+    if (backwards > 0)
+        warnings_ << tr("%1: %2 frames out of time order (duplicated or reordered) dropped")
+                         .arg(name_)
+                         .arg(backwards);
 
     if (!haveMeta || !haveTopo) {
         const QString missing = !haveMeta ? tr("no META chunk") : tr("no topology chunk");
@@ -331,8 +458,26 @@ bool RecordingReader::walk() {
                       .arg(frameCount_));
     if (frameCount_ > 0 &&
         (!readFrameTime(0, &firstTime_) || !readFrameTime(frameCount_ - 1, &lastTime_)))
-        return fatal(tr("read error: %1").arg(device_->errorString()));
+        return ioFatal(tr("read error: %1").arg(device_->errorString()));
     return true;
+}
+
+std::int64_t RecordingReader::findChunkHeader(std::int64_t from, std::uint32_t minSequence) const {
+    using namespace RecordingFormat;
+    constexpr std::int64_t kBlock = 1 << 20;
+    QByteArray buf;
+    for (std::int64_t at = from; at + kChunkHeaderSize <= size_;) {
+        const std::int64_t n = std::min<std::int64_t>(kBlock + kChunkHeaderSize, size_ - at);
+        buf.resize(qsizetype(n));
+        if (!readAt(at, buf.data(), n))
+            return -1;
+        for (std::int64_t i = 0; i + kChunkHeaderSize <= n; ++i)
+            if (chunkHeaderIntact(buf.constData() + i) &&
+                decodeChunkHeader(buf.constData() + i).sequence >= minSequence)
+                return at + i;
+        at += n - kChunkHeaderSize + 1;
+    }
+    return -1;
 }
 
 bool RecordingReader::readFrameTime(std::uint64_t k, double* t) const {

@@ -6,7 +6,11 @@
 // and topology are sound:
 //  - a file cut off (a crash or a full disk while recording) keeps every complete frame,
 //    and damage() says at which byte it ends and how many frames/bytes were lost;
-//  - a corrupted chunk is reported with its byte offset; the frames before it are kept;
+//  - a corrupted frame is reported with its byte offset and dropped, the frames after it
+//    kept (each frame has its own CRC); a corrupted chunk whose header is intact is skipped
+//    (its length can be trusted); after a corrupted chunk header the reader looks for the
+//    next intact one; frames whose time does not move forward (duplicated, reordered) are
+//    dropped and reported; lostFrames() lists what was dropped;
 //  - a file without its END chunk (cut exactly between chunks) is reported as unfinished.
 // Fatal problems (not a recording, wrong magic, newer major version, other byte order or
 // float size, damaged header or topology) make open() return false with error() set.
@@ -60,11 +64,17 @@ public:
 
     bool isOpen() const { return device_ != nullptr; }
     QString error() const { return error_; }
+    /// True when open() failed for an OS reason (permissions, a read error), not because
+    /// of what the file holds.
+    bool ioError() const { return ioError_; }
     /// The name used in messages (file name).
     QString name() const { return name_; }
     const Damage& damage() const { return damage_; }
     /// Damage and other remarks (trailing bytes, unknown chunks), one line each.
     QStringList warnings() const { return warnings_; }
+    /// The frames dropped while reading, as written ordinals with the reason:
+    /// "#4 (checksum mismatch)", "#7-#9 (time 0.2 s does not follow 0.3 s)".
+    const QStringList& lostFrames() const { return lostFrames_; }
 
     std::uint16_t versionMajor() const { return versionMajor_; }
     std::uint16_t versionMinor() const { return versionMinor_; }
@@ -93,18 +103,19 @@ private:
         std::uint64_t firstFrame;
     };
     bool fatal(const QString& why);
+    bool ioFatal(const QString& why);
     bool readAt(std::int64_t offset, char* dst, std::int64_t n) const;
     bool walk();
-    /// Frames at `offset` (at most `maxCount`, within `available` bytes) whose CRC holds.
-    std::uint32_t scanFrames(std::int64_t offset, std::int64_t available,
-                             std::uint32_t maxCount) const;
+    /// Offset of the first intact chunk header at or after `from` with a sequence number
+    /// of at least `minSequence`, or -1.
+    std::int64_t findChunkHeader(std::int64_t from, std::uint32_t minSequence) const;
     bool readFrameTime(std::uint64_t k, double* t) const;
     void setDamage(Damage::Kind kind, std::int64_t offset, std::uint64_t framesLost, bool estimated,
                    const QString& what);
 
     std::unique_ptr<QIODevice> device_;
     QString name_, error_;
-    QStringList warnings_;
+    QStringList warnings_, lostFrames_;
     Damage damage_;
     RecordingInfo info_;
     std::vector<RecordedAction> actions_;
@@ -114,6 +125,7 @@ private:
     std::uint16_t versionMajor_ = 0, versionMinor_ = 0;
     double firstTime_ = 0.0, lastTime_ = 0.0;
     bool finished_ = false;
+    bool ioError_ = false;
 };
 
 } // namespace telar

@@ -4,11 +4,11 @@
 #include "LittleEndianWriter.h"
 #include "RecordingCodec.h"
 #include "RecordingFormat.h"
+#include "io/SafeFile.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
 
-#include <cstdio>
 
 namespace telar {
 namespace {
@@ -24,7 +24,7 @@ RecordingWriter::~RecordingWriter() {
 }
 
 QString RecordingWriter::temporaryPath() const {
-    return path_.isEmpty() ? QString() : path_ + QStringLiteral(".part");
+    return temp_.path;
 }
 
 bool RecordingWriter::fail(const QString& why, QString* error) {
@@ -37,21 +37,29 @@ bool RecordingWriter::fail(const QString& why, QString* error) {
 
 bool RecordingWriter::open(const QString& path, const RecordingInfo& info, QString* error) {
     abort();
-    path_ = path;
-    file_ = std::make_unique<QFile>(temporaryPath());
-    if (!file_->open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-        const QString why =
-            tr("%1: cannot write: %2").arg(QFileInfo(path).fileName(), file_->errorString());
-        file_.reset();
-        path_.clear();
+    ioError_ = false;
+    // Refuse a folder, a device or a missing folder now, not after the whole run.
+    bool io = false;
+    if (const QString bad = SafeFile::checkDestination(path, &io); !bad.isEmpty()) {
+        ioError_ = io;
+        return fail(bad, error);
+    }
+    // A fresh, exclusively created temporary: never a planted symbolic link, never the
+    // .part of an earlier (killed) run, which keeps its frames.
+    QString why;
+    temp_ = SafeFile::createTemporary(path, &why);
+    if (!temp_) {
+        ioError_ = true;
         return fail(why, error);
     }
-    device_ = file_.get();
+    path_ = path;
+    device_ = temp_.file.get();
     return start(info, error);
 }
 
 bool RecordingWriter::open(QIODevice* device, const RecordingInfo& info, QString* error) {
     abort();
+    ioError_ = false;
     device_ = device;
     return start(info, error);
 }
@@ -72,7 +80,7 @@ bool RecordingWriter::start(const RecordingInfo& info, QString* error) {
             1, 0x7FFFFFFFull / std::max<std::uint64_t>(1, info_.frameSize())));
     const QByteArray header = RecordingFormat::encodeHeader(RecordingFormat::makeHeader());
     if (device_->write(header) != header.size()) {
-        const QString why = tr("cannot write the recording: %1").arg(device_->errorString());
+        const QString why = writeFailure();
         abort();
         return fail(why, error);
     }
@@ -96,12 +104,10 @@ bool RecordingWriter::writeChunk(const std::array<char, 4>& tag, std::uint32_t c
     h.sequence = sequence_++;
     h.payloadCrc = Crc32::of(payload.constData(), std::size_t(payload.size()));
     const QByteArray hb = RecordingFormat::encodeChunkHeader(h);
+    // The file is unbuffered: each chunk reaches the OS at once (a crash of the app loses at
+    // most the chunk being filled) and a failed write (full disk) is seen here, at once.
     if (device_->write(hb) != hb.size() || device_->write(payload) != payload.size())
-        return fail(tr("cannot write the recording: %1").arg(device_->errorString()), error);
-    // Hand each chunk to the OS at once: a crash of the app then loses at most the chunk
-    // being filled.
-    if (file_)
-        file_->flush();
+        return fail(writeFailure(), error);
     written_ += std::uint64_t(hb.size() + payload.size());
     return true;
 }
@@ -169,34 +175,35 @@ bool RecordingWriter::finish(QString* error) {
         abort();
         return false;
     }
-    if (file_) {
-        if (!file_->flush()) {
-            const QString why = tr("cannot write the recording: %1").arg(file_->errorString());
-            abort();
-            return fail(why, error);
-        }
-        file_->close();
+    if (temp_) {
+        temp_.file->close();
+        QString why;
         // rename(2) replaces an existing file atomically; QFile::rename would refuse.
-        if (std::rename(QFile::encodeName(temporaryPath()).constData(),
-                        QFile::encodeName(path_).constData()) != 0) {
-            const QString why = tr("%1: cannot move the finished recording into place")
-                                    .arg(QFileInfo(path_).fileName());
+        if (!SafeFile::replace(temp_.path, path_, &why)) {
+            ioError_ = true;
             abort();
             return fail(why, error);
         }
-        file_.reset();
+        temp_.file.reset();
+        temp_.path.clear();
     }
     device_ = nullptr;
     path_.clear();
     return true;
 }
 
+QString RecordingWriter::writeFailure() {
+    ioError_ = true;
+    const QString where =
+        path_.isEmpty() ? tr("the recording") : QFileInfo(path_).fileName();
+    const QFileDevice* f = qobject_cast<const QFileDevice*>(device_);
+    if (f && f->error() == QFileDevice::NoError)
+        return tr("%1: cannot write: short write (disk full or file too large)").arg(where);
+    return tr("%1: cannot write: %2").arg(where, device_->errorString());
+}
+
 void RecordingWriter::abort() {
-    if (file_) {
-        file_->close();
-        file_->remove();
-        file_.reset();
-    }
+    temp_.discard(); // only the temporary this writer created
     device_ = nullptr;
     path_.clear();
     pendingFrames_.clear();

@@ -4,11 +4,14 @@
 // memory stays at one chunk whatever the length of the run, and a crash leaves a file
 // whose complete chunks are all readable.
 //
-// The file is written under a temporary name (`<path>.part`) and renamed to `path` by
-// finish(), so a file with the final name is always a finished recording. The bytes
+// The file is written under a fresh temporary name (`<path>.XXXXXX.part`, created
+// exclusively: never through a planted symbolic link, never over the .part of an earlier
+// run) and renamed to `path` by finish(), so a file with the final name is always a
+// finished recording. A killed run's .part stays, readable as an unfinished recording. The bytes
 // depend only on the info, frames and actions given (no timestamps, no host-dependent
 // layout): the same run records to the same bytes.
 #include "RecordingInfo.h"
+#include "io/SafeFile.h"
 #include "runner/FrameSnapshot.h"
 
 #include <QByteArray>
@@ -53,6 +56,11 @@ public:
     std::uint64_t bytesWritten() const { return written_; }
     /// The temporary file being written (empty for device output).
     QString temporaryPath() const;
+    /// The final path given to open() (empty for device output or once finished).
+    QString path() const { return path_; }
+    /// True when the last failure was the OS's (a write failed: full disk, no permission),
+    /// not a frame that does not fit.
+    bool ioError() const { return ioError_; }
 
 private:
     bool start(const RecordingInfo& info, QString* error);
@@ -60,9 +68,10 @@ private:
                     QString* error);
     bool flushFrames(QString* error);
     bool fail(const QString& why, QString* error);
+    QString writeFailure();
 
     RecordingInfo info_;
-    std::unique_ptr<QFile> file_;
+    SafeFile::Temporary temp_;
     QIODevice* device_ = nullptr;
     QString path_;
     QByteArray pendingFrames_;
@@ -72,6 +81,7 @@ private:
     std::uint32_t sequence_ = 0;
     double lastTime_ = 0.0;
     QString failure_;
+    bool ioError_ = false;
 };
 
 } // namespace telar

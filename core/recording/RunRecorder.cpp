@@ -32,8 +32,16 @@ RecordingInfo RunRecorder::infoFor(const Runner& runner, const PluginRegistry& r
     return info;
 }
 
+double RunRecorder::recordableFps(double fps, double dt) {
+    if (!(dt > 0.0) || !(fps > 0.0))
+        return fps;
+    // A relative tolerance: 1 / (1/60) need not give back exactly 60.
+    return fps * dt > 1.0 + 1e-9 ? 1.0 / dt : fps;
+}
+
 bool RunRecorder::start(const Runner& runner, const PluginRegistry& reg, const QString& path,
                         double fps, QString* error) {
+    fps = recordableFps(fps, runner.description().simulation.dt);
     fps_ = fps;
     if (!writer_.open(path, infoFor(runner, reg, fps), error))
         return false;
@@ -42,6 +50,7 @@ bool RunRecorder::start(const Runner& runner, const PluginRegistry& reg, const Q
 
 bool RunRecorder::start(const Runner& runner, const PluginRegistry& reg, QIODevice* device,
                         double fps, QString* error) {
+    fps = recordableFps(fps, runner.description().simulation.dt);
     fps_ = fps;
     if (!writer_.open(device, infoFor(runner, reg, fps), error))
         return false;

@@ -24,7 +24,12 @@ public:
     /// The recording's header for the runner's current scene (topology, look, description).
     static RecordingInfo infoFor(const Runner& runner, const PluginRegistry& reg, double fps);
 
-    /// Starts recording into `path` and writes the current state as frame 0.
+    /// The frame rate a recording can have: at most one frame per dt step, so `fps` above
+    /// 1/dt gives 1/dt (the file's label then matches its frames).
+    static double recordableFps(double fps, double dt);
+
+    /// Starts recording into `path` and writes the current state as frame 0. An fps above
+    /// 1/dt records at 1/dt (recordableFps; writer().info().fps says which).
     bool start(const Runner& runner, const PluginRegistry& reg, const QString& path, double fps,
                QString* error);
     /// Same into a caller-owned device.
@@ -37,6 +42,8 @@ public:
     void abort() { writer_.abort(); }
 
     QString error() const { return error_; }
+    /// True when recording failed for an OS reason (a write failed, the file cannot be made).
+    bool ioError() const { return writer_.ioError(); }
     const RecordingWriter& writer() const { return writer_; }
 
     /// Re-runs a recording from its own scene description and actions and records the

@@ -692,6 +692,16 @@ RunSummary Runner::summary() const {
 
 std::optional<physics::HealthIssue> runScene(Runner& runner, double duration,
                                              const std::function<void(const Runner&)>& perStep) {
+    return runSceneWhile(runner, duration, [&](const Runner& r) {
+        if (perStep)
+            perStep(r);
+        return true;
+    });
+}
+
+std::optional<physics::HealthIssue>
+runSceneWhile(Runner& runner, double duration,
+              const std::function<bool(const Runner&)>& perStep) {
     if (runner.description().sceneId.isEmpty() || !std::isfinite(duration))
         return runner.issue();
     const double end = runner.time() + duration;
@@ -699,10 +709,27 @@ std::optional<physics::HealthIssue> runScene(Runner& runner, double duration,
     while (runner.healthy() && runner.time() < end - eps) {
         if (auto bad = runner.step())
             return bad;
-        if (perStep)
-            perStep(runner);
+        if (perStep && !perStep(runner))
+            break;
     }
     return runner.issue();
+}
+
+QString runLengthProblem(const SimulationSettings& s, double duration) {
+    if (!(duration >= 0.0))
+        return tr("--duration %1: not a duration").arg(duration);
+    const double steps = std::ceil(duration / s.dt - 1e-9);
+    const double physicsSteps = steps * std::max(1, s.substeps);
+    if (std::isfinite(physicsSteps) && physicsSteps <= kMaxRunPhysicsSteps)
+        return {};
+    return tr("simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run "
+              "may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten "
+              "--duration)")
+        .arg(s.dt, 0, 'g', 6)
+        .arg(s.substeps)
+        .arg(duration, 0, 'g', 6)
+        .arg(physicsSteps, 0, 'g', 3)
+        .arg(kMaxRunPhysicsSteps, 0, 'g', 3);
 }
 
 } // namespace telar

@@ -1,5 +1,6 @@
 #include "SceneFile.h"
 
+#include "io/SafeFile.h"
 #include "plugin/PluginRegistry.h"
 
 #include <QCoreApplication>
@@ -479,20 +480,12 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
 ReadResult read(const QString& path, const PluginRegistry& reg) {
     ReadResult r;
     const QString name = QFileInfo(path).fileName().isEmpty() ? path : QFileInfo(path).fileName();
-    QFile f(path);
-    if (QFileInfo(path).isDir()) {
-        r.error = tr("%1: is a folder, not a scene file").arg(path);
+    // Regular files only, and never more than the limit + 1 bytes: a FIFO would block and
+    // /dev/zero would never end (its size is 0).
+    QByteArray bytes;
+    if (!SafeFile::readAll(path, kMaxFileBytes, &bytes, &r.error, &r.ioError))
         return r;
-    }
-    if (!f.open(QIODevice::ReadOnly)) {
-        r.error = tr("%1: cannot open: %2").arg(path, f.errorString());
-        return r;
-    }
-    if (f.size() > kMaxFileBytes) {
-        r.error = tr("%1: file too large (%2 bytes)").arg(name).arg(f.size());
-        return r;
-    }
-    return parse(f.readAll(), name, reg);
+    return parse(bytes, name, reg);
 }
 
 QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {

@@ -23,6 +23,7 @@ struct ReadResult {
     SceneDescription description;
     QString error; ///< "flag.telar:12:7: expected ','" or "flag.telar: forces[1].strength: ..."
     QStringList warnings; ///< unknown keys etc.
+    bool ioError = false; ///< the file could not be read for an OS reason (not its content)
 };
 
 /// Parses and validates. `name` is used in messages (usually the file name).

@@ -1,11 +1,12 @@
 # cmake -DDIR=folder -DCOUNT=n -P CountFiles.cmake: DIR holds exactly COUNT PNG files and no
-# leftover temporary folder (DIR.part) exists.
+# leftover temporary folder (DIR.XXXXXX.part, or DIR.part from older builds) exists.
 file(GLOB pngs "${DIR}/*.png")
 list(LENGTH pngs n)
 if(NOT n EQUAL COUNT)
     message(FATAL_ERROR "${DIR}: ${n} PNG files, expected ${COUNT}")
 endif()
-if(EXISTS "${DIR}.part")
-    message(FATAL_ERROR "${DIR}.part was left behind")
+file(GLOB parts "${DIR}.part" "${DIR}.*.part")
+if(parts)
+    message(FATAL_ERROR "${parts} was left behind")
 endif()
 message(STATUS "${DIR}: ${n} PNG files")

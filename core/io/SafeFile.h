@@ -1,0 +1,78 @@
+#pragma once
+// Reading and writing files without trusting what is at the path.
+//
+// Readers accept regular files only: a FIFO would block forever, a device (/dev/zero)
+// has no size and never ends. They open without blocking (O_NONBLOCK, so opening a FIFO
+// returns at once), check fstat() on the descriptor they will read (not the path, which
+// can change in between) and read at most `limit + 1` bytes, whatever the file claims.
+//
+// Writers never write through a name they did not create: a temporary is created next to
+// the destination under a fresh unique name (O_CREAT | O_EXCL, which also refuses a
+// symbolic link planted at that name) and renamed over the destination when complete.
+// A temporary left by a killed run keeps its own name and is never reused or truncated.
+//
+// Every message names the path and, for a failed system call, the OS reason
+// ("No space left on device").
+#include <QByteArray>
+#include <QString>
+
+#include <memory>
+#include <utility>
+
+class QFile;
+
+namespace telar::SafeFile {
+
+/// The OS's text for errno value `errnum` ("No space left on device").
+QString osReason(int errnum);
+
+/// What kind of file `mode` (st_mode) is, for messages: "a folder", "a FIFO", "a device"...
+QString kindName(unsigned mode);
+
+/// Empty if `path` names a regular file (after following symbolic links); else why not,
+/// e.g. "not a regular file (a FIFO)" or "cannot open: No such file or directory".
+QString whyNotRegular(const QString& path);
+
+/// Opens a regular file for reading; nullptr (with *error "PATH: why") for anything else.
+/// *ioError is set when the reason is the OS's (permissions, missing file), not the
+/// kind of file.
+std::unique_ptr<QFile> openForReading(const QString& path, QString* error,
+                                      bool* ioError = nullptr);
+
+/// Reads a whole regular file of at most `limit` bytes (reading no more than limit + 1).
+/// False with *error naming the path and the reason.
+bool readAll(const QString& path, qint64 limit, QByteArray* out, QString* error,
+             bool* ioError = nullptr);
+
+/// Empty if a file can be written at `path`: its folder exists and is writable and `path`
+/// is not a folder or a special file. Else why not (checked before a long run starts).
+QString checkDestination(const QString& path, bool* ioError = nullptr);
+
+/// A temporary file being written: `file` is open for unbuffered writing (it was opened
+/// from a descriptor, so its fileName() is empty: `path` is its name).
+struct Temporary {
+    std::unique_ptr<QFile> file;
+    QString path;
+    explicit operator bool() const { return file != nullptr; }
+    /// Closes and unlinks the temporary (only the file this process created).
+    void discard();
+};
+
+/// A new file `<path>.XXXXXX.part` (unique, created exclusively, mode 0666 & ~umask),
+/// open for unbuffered writing. Empty with *error when it cannot be created.
+Temporary createTemporary(const QString& path, QString* error);
+
+/// A new empty folder `<path>.XXXXXX.part` created exclusively; empty with *error if not.
+QString createTemporaryFolder(const QString& path, QString* error);
+
+/// rename(2) `from` over `to`; false with *error "TO: cannot move into place: reason".
+bool replace(const QString& from, const QString& to, QString* error);
+
+/// Copies `from` (a regular file) to `to` through a temporary, replacing `to` atomically.
+bool copy(const QString& from, const QString& to, QString* error, bool* ioError = nullptr);
+
+/// "PATH: cannot write: REASON" for a QFile whose write failed (the OS reason when there
+/// is one, else "short write (disk full or file too large)").
+QString writeError(const QFile& f, const QString& path);
+
+} // namespace telar::SafeFile

@@ -1,0 +1,508 @@
+// Issue 16: hostile paths, lost frames, bounded work, honest labels, write errors that say
+// why, and names that cannot inject lines. Each test names the behaviour it checks.
+#include "RecordingTestData.h"
+#include "TestSupport.h"
+
+#include "io/PrintableText.h"
+#include "io/SafeFile.h"
+#include "recording/Crc32.h"
+#include "recording/Exporters.h"
+#include "recording/RecordingFormat.h"
+#include "recording/RecordingReader.h"
+#include "recording/RecordingWriter.h"
+#include "recording/RunRecorder.h"
+#include "runner/RunScene.h"
+#include "runner/Runner.h"
+#include "scene/SceneFile.h"
+
+#include <QBuffer>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QTemporaryDir>
+#include <QtEndian>
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstring>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+using namespace telar;
+using test::sampleFrame;
+using test::sampleInfo;
+using test::sampleRecording;
+using test::testRegistry;
+
+namespace {
+
+struct CliResult {
+    int code = -1;
+    QByteArray out, err;
+    qint64 ms = 0;
+};
+
+/// Runs telar-cli with the test plugins; `fileSizeLimit` > 0 sets RLIMIT_FSIZE in the child
+/// (with SIGXFSZ ignored, so a write past it fails with EFBIG as on a full disk).
+CliResult cli(const QStringList& args, rlim_t fileSizeLimit = 0) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("TELAR_PLUGIN_PATH", TELAR_TEST_PLUGIN_DIR);
+    p.setProcessEnvironment(env);
+    if (fileSizeLimit > 0)
+        p.setChildProcessModifier([fileSizeLimit] {
+            std::signal(SIGXFSZ, SIG_IGN);
+            struct rlimit rl = {fileSizeLimit, fileSizeLimit};
+            setrlimit(RLIMIT_FSIZE, &rl);
+        });
+    QElapsedTimer clock;
+    clock.start();
+    p.start(TELAR_CLI_PATH, args);
+    CliResult r;
+    if (!p.waitForFinished(60000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.ms = clock.elapsed();
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QString makeFifo(const QTemporaryDir& dir, const char* name) {
+    const QString path = dir.filePath(name);
+    EXPECT_EQ(mkfifo(QFile::encodeName(path).constData(), 0600), 0);
+    return path;
+}
+
+QByteArray fileBytes(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void putU32(QByteArray& b, qsizetype at, std::uint32_t v) {
+    const std::uint32_t le = qToLittleEndian(v);
+    std::memcpy(b.data() + at, &le, 4);
+}
+
+struct ChunkAt {
+    qsizetype pos;
+    RecordingFormat::ChunkHeader h;
+};
+
+std::vector<ChunkAt> chunksOf(const QByteArray& b) {
+    std::vector<ChunkAt> out;
+    qsizetype pos = RecordingFormat::kFileHeaderSize;
+    while (pos + RecordingFormat::kChunkHeaderSize <= b.size()) {
+        const auto h = RecordingFormat::decodeChunkHeader(b.constData() + pos);
+        out.push_back({pos, h});
+        pos += RecordingFormat::kChunkHeaderSize + qsizetype(h.length);
+    }
+    return out;
+}
+
+const ChunkAt& firstChunk(const std::vector<ChunkAt>& chunks, const RecordingFormat::Tag& tag,
+                          int nth = 0) {
+    for (const ChunkAt& c : chunks)
+        if (c.h.tag == tag && nth-- == 0)
+            return c;
+    throw std::runtime_error("no such chunk");
+}
+
+} // namespace
+
+// --- 2. devices and FIFOs -------------------------------------------------------------
+
+TEST(HostilePaths, SceneFileRefusesAFifoWithoutBlocking) {
+    QTemporaryDir dir;
+    const QString fifo = makeFifo(dir, "scene.telar");
+    QElapsedTimer clock;
+    clock.start();
+    const SceneFile::ReadResult r = SceneFile::read(fifo, testRegistry());
+    EXPECT_LT(clock.elapsed(), 5000);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.error.contains(fifo)) << r.error.toStdString();
+    EXPECT_TRUE(r.error.contains("FIFO")) << r.error.toStdString();
+}
+
+TEST(HostilePaths, SceneFileRefusesALinkToDevZero) {
+    QTemporaryDir dir;
+    const QString link = dir.filePath("zero.telar");
+    ASSERT_EQ(symlink("/dev/zero", QFile::encodeName(link).constData()), 0);
+    const SceneFile::ReadResult r = SceneFile::read(link, testRegistry());
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.error.contains("not a regular file")) << r.error.toStdString();
+    EXPECT_TRUE(r.error.contains("character device")) << r.error.toStdString();
+}
+
+TEST(HostilePaths, RecordingReaderRefusesAFifoAndADevice) {
+    QTemporaryDir dir;
+    const QString fifo = makeFifo(dir, "rec.telarrec");
+    RecordingReader r;
+    EXPECT_FALSE(r.open(fifo));
+    EXPECT_TRUE(r.error().contains("FIFO")) << r.error().toStdString();
+    EXPECT_FALSE(r.open("/dev/zero"));
+    EXPECT_TRUE(r.error().contains("not a regular file")) << r.error().toStdString();
+}
+
+TEST(HostilePaths, ReadAllStopsAtTheLimitPlusOneByte) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("big.telar");
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(QByteArray(1000, 'x'));
+    f.close();
+    QByteArray got;
+    QString error;
+    EXPECT_TRUE(SafeFile::readAll(path, 1000, &got, &error)) << error.toStdString();
+    EXPECT_EQ(got.size(), 1000);
+    EXPECT_FALSE(SafeFile::readAll(path, 999, &got, &error));
+    EXPECT_TRUE(error.contains("too large")) << error.toStdString();
+    EXPECT_TRUE(error.contains(path)) << error.toStdString();
+}
+
+TEST(HostilePaths, CliRunOnAFifoOrDevZeroFailsAtOnceWithBadInput) {
+    QTemporaryDir dir;
+    const QString fifo = makeFifo(dir, "scene.telar");
+    const CliResult a = cli({"run", fifo});
+    EXPECT_EQ(a.code, 2) << a.err.toStdString();
+    EXPECT_TRUE(a.err.contains("FIFO")) << a.err.toStdString();
+    const QString link = dir.filePath("zero.telar");
+    ASSERT_EQ(symlink("/dev/zero", QFile::encodeName(link).constData()), 0);
+    const CliResult b = cli({"run", link});
+    EXPECT_EQ(b.code, 2) << b.err.toStdString();
+    EXPECT_FALSE(b.err.contains("bad_alloc")) << b.err.toStdString();
+    EXPECT_TRUE(b.err.contains("not a regular file")) << b.err.toStdString();
+}
+
+// --- 3. unbounded work --------------------------------------------------------------------
+
+TEST(BoundedWork, TinyDtIsRefusedNamingTheValue) {
+    SimulationSettings s;
+    s.dt = 1e-12;
+    s.substeps = 1;
+    const QString why = runLengthProblem(s, 2.0);
+    EXPECT_TRUE(why.contains("1e-12")) << why.toStdString();
+    s.dt = 0.01;
+    EXPECT_TRUE(runLengthProblem(s, 2.0).isEmpty());
+    const CliResult r = cli({"run", "test-cloth", "--set", "simulation.dt=1e-12"});
+    EXPECT_EQ(r.code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("simulation.dt=1e-12")) << r.err.toStdString();
+    EXPECT_LT(r.ms, 30000);
+}
+
+TEST(BoundedWork, BenchRefusesADtWhoseStepCountOverflows) {
+    const CliResult r = cli({"bench", "--grid", "4", "--dt", "1e-300"});
+    EXPECT_EQ(r.code, 2) << r.out.toStdString() << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("--dt 1e-300")) << r.err.toStdString();
+}
+
+// --- 4. temporary files ---------------------------------------------------------------------
+
+TEST(Temporaries, APlantedPartLinkIsNotFollowed) {
+    QTemporaryDir dir;
+    const QString victim = dir.filePath("victim");
+    {
+        QFile v(victim);
+        ASSERT_TRUE(v.open(QIODevice::WriteOnly));
+        v.write("precious");
+    }
+    const QString out = dir.filePath("out.telarrec");
+    ASSERT_EQ(symlink(QFile::encodeName(victim).constData(),
+                      QFile::encodeName(out + ".part").constData()),
+              0);
+    RecordingWriter w;
+    QString error;
+    ASSERT_TRUE(w.open(out, sampleInfo(), &error)) << error.toStdString();
+    EXPECT_NE(w.temporaryPath(), out + ".part");
+    for (int k = 0; k < 6; ++k)
+        ASSERT_TRUE(w.addFrame(sampleFrame(sampleInfo(), k)));
+    ASSERT_TRUE(w.finish(&error)) << error.toStdString();
+    EXPECT_EQ(fileBytes(victim), QByteArray("precious"));
+    RecordingReader r;
+    ASSERT_TRUE(r.open(out)) << r.error().toStdString();
+    EXPECT_EQ(r.frameCount(), 6u);
+}
+
+TEST(Temporaries, AKilledRunsPartSurvivesTheNextRun) {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("out.telarrec");
+    // What a killed run leaves (its only copy of its frames): an unfinished recording.
+    const QByteArray killed = sampleRecording(8).left(600);
+    {
+        QFile part(out + ".part");
+        ASSERT_TRUE(part.open(QIODevice::WriteOnly));
+        part.write(killed);
+    }
+    RecordingWriter w;
+    QString error;
+    ASSERT_TRUE(w.open(out, sampleInfo(), &error)) << error.toStdString();
+    ASSERT_TRUE(w.addFrame(sampleFrame(sampleInfo(), 0)));
+    EXPECT_EQ(fileBytes(out + ".part"), killed); // not truncated while the new run goes
+    ASSERT_TRUE(w.finish(&error));
+    EXPECT_EQ(fileBytes(out + ".part"), killed);
+    // A second run killed mid-way leaves its own .part, which reads as unfinished.
+    auto* w2 = new RecordingWriter;
+    ASSERT_TRUE(w2->open(out, sampleInfo(), &error));
+    ASSERT_TRUE(w2->addFrame(sampleFrame(sampleInfo(), 0)));
+    const QString temp = w2->temporaryPath();
+    EXPECT_TRUE(QFile::exists(temp));
+    EXPECT_TRUE(temp.endsWith(".part"));
+    w2->abort(); // removes only its own temporary
+    delete w2;
+    EXPECT_FALSE(QFile::exists(temp));
+    EXPECT_EQ(fileBytes(out + ".part"), killed);
+}
+
+TEST(Temporaries, ObjExportDoesNotWriteThroughPlantedLinks) {
+    QTemporaryDir dir;
+    const QString victim = dir.filePath("victim");
+    {
+        QFile v(victim);
+        ASSERT_TRUE(v.open(QIODevice::WriteOnly));
+        v.write("precious");
+    }
+    const QString out = dir.filePath("export");
+    ASSERT_TRUE(QDir().mkpath(out));
+    ASSERT_EQ(symlink(QFile::encodeName(victim).constData(),
+                      QFile::encodeName(out + "/flag.pc2.part").constData()),
+              0);
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(sampleRecording(5)));
+    const Exporters::Result res = Exporters::exportObjPc2(r, out);
+    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    EXPECT_EQ(fileBytes(victim), QByteArray("precious"));
+    EXPECT_TRUE(QFileInfo(out + "/flag.pc2").isFile());
+    EXPECT_FALSE(QFileInfo(out + "/flag.pc2").isSymLink());
+}
+
+// --- 5. one damaged byte ----------------------------------------------------------------------
+
+TEST(DamagedRecording, AFlipInTheSceneChunkKeepsEveryFrame) {
+    QByteArray bytes = sampleRecording(12, 4);
+    const auto chunks = chunksOf(bytes);
+    const ChunkAt& scen = firstChunk(chunks, RecordingFormat::kTagScene);
+    bytes[scen.pos + RecordingFormat::kChunkHeaderSize + 3] ^= 0x20;
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(bytes, "bad.telarrec")) << r.error().toStdString();
+    EXPECT_EQ(r.frameCount(), 12u);
+    EXPECT_EQ(r.damage().kind, RecordingReader::Damage::Kind::Corrupted);
+    EXPECT_TRUE(r.damage().message.contains("scene description")) << r.damage().message.toStdString();
+    EXPECT_TRUE(r.info().sceneDescription.isEmpty());
+}
+
+TEST(DamagedRecording, AFlipInFrameKLosesOnlyFrameK) {
+    const QByteArray good = sampleRecording(12, 4);
+    const auto chunks = chunksOf(good);
+    const qsizetype fs = qsizetype(sampleInfo().frameSize());
+    for (int k : {0, 5, 11}) {
+        QByteArray bytes = good;
+        const ChunkAt& frms = firstChunk(chunks, RecordingFormat::kTagFrames, k / 4);
+        bytes[frms.pos + RecordingFormat::kChunkHeaderSize + (k % 4) * fs + 30] ^= 0x01;
+        RecordingReader r;
+        ASSERT_TRUE(r.openBytes(bytes, "bad.telarrec")) << r.error().toStdString();
+        EXPECT_EQ(r.frameCount(), 11u) << "flip in frame " << k;
+        EXPECT_EQ(r.damage().framesLost, 1u);
+        ASSERT_EQ(r.lostFrames().size(), 1);
+        EXPECT_TRUE(r.lostFrames()[0].startsWith(QStringLiteral("#%1 ").arg(k)))
+            << r.lostFrames()[0].toStdString();
+        // The frames kept are the others, in order.
+        std::uint64_t want = 0;
+        for (std::uint64_t i = 0; i < r.frameCount(); ++i, ++want) {
+            if (want == std::uint64_t(k))
+                ++want;
+            FrameSnapshot f;
+            ASSERT_TRUE(r.readFrame(i, &f));
+            EXPECT_EQ(f.step, sampleFrame(sampleInfo(), want).step);
+        }
+    }
+}
+
+TEST(DamagedRecording, AFlipInAChunkHeaderLosesOnlyThatChunk) {
+    QByteArray bytes = sampleRecording(12, 4);
+    const auto chunks = chunksOf(bytes);
+    const ChunkAt& second = firstChunk(chunks, RecordingFormat::kTagFrames, 1);
+    bytes[second.pos + 5] ^= 0x40; // inside its length field
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(bytes, "bad.telarrec")) << r.error().toStdString();
+    EXPECT_EQ(r.frameCount(), 8u); // frames 0-3 and 8-11
+    EXPECT_EQ(r.damage().kind, RecordingReader::Damage::Kind::Corrupted);
+    FrameSnapshot f;
+    ASSERT_TRUE(r.readFrame(4, &f));
+    EXPECT_EQ(f.step, sampleFrame(sampleInfo(), 8).step);
+}
+
+TEST(DamagedRecording, DuplicatedOrReorderedFramesAreDroppedAndReported) {
+    QByteArray bytes = sampleRecording(12, 4);
+    const auto chunks = chunksOf(bytes);
+    const qsizetype fs = qsizetype(sampleInfo().frameSize());
+    // Frame 5 overwritten by a copy of frame 4 (with its sound CRC), then the chunk's CRC
+    // made right again: every checksum holds, only the times tell.
+    const ChunkAt& c = firstChunk(chunks, RecordingFormat::kTagFrames, 1);
+    const qsizetype payload = c.pos + RecordingFormat::kChunkHeaderSize;
+    bytes.replace(payload + fs, fs, bytes.mid(payload, fs));
+    putU32(bytes, c.pos + 16, Crc32::of(bytes.constData() + payload, std::size_t(c.h.length)));
+    putU32(bytes, c.pos + 20, Crc32::of(bytes.constData() + c.pos, 20));
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(bytes, "dup.telarrec")) << r.error().toStdString();
+    EXPECT_EQ(r.frameCount(), 11u);
+    bool said = false;
+    for (const QString& w : r.warnings())
+        said = said || w.contains("out of time order");
+    EXPECT_TRUE(said) << r.warnings().join('\n').toStdString();
+    double last = -1;
+    for (std::uint64_t k = 0; k < r.frameCount(); ++k) {
+        FrameSnapshot f;
+        ASSERT_TRUE(r.readFrame(k, &f));
+        EXPECT_GT(f.time, last);
+        last = f.time;
+    }
+}
+
+// --- 6. labels --------------------------------------------------------------------------------
+
+TEST(Labels, FpsAboveOneFramePerStepIsClampedTo1OverDt) {
+    EXPECT_DOUBLE_EQ(RunRecorder::recordableFps(1000.0, 0.01), 100.0);
+    EXPECT_DOUBLE_EQ(RunRecorder::recordableFps(30.0, 0.01), 30.0);
+    EXPECT_DOUBLE_EQ(RunRecorder::recordableFps(60.0, 1.0 / 60.0), 60.0);
+    QTemporaryDir dir;
+    const QString rec = dir.filePath("fast.telarrec");
+    const CliResult r = cli({"run", "test-cloth", "--duration", "1", "--fps", "1000", "--record",
+                             rec});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("--fps 1000")) << r.err.toStdString();
+    RecordingReader reader;
+    ASSERT_TRUE(reader.open(rec)) << reader.error().toStdString();
+    // test-cloth runs at dt 0.005: 200 frames per second, and the label says so.
+    EXPECT_DOUBLE_EQ(reader.info().fps, 200.0);
+    EXPECT_NEAR(double(reader.frameCount() - 1) / reader.info().fps, reader.duration(), 1e-6);
+}
+
+// --- 8. write errors ---------------------------------------------------------------------------
+
+TEST(WriteErrors, AFullDeviceGivesTheOsReasonAtTheFirstWrite) {
+    QFile full("/dev/full");
+    ASSERT_TRUE(full.open(QIODevice::WriteOnly | QIODevice::Unbuffered));
+    RecordingWriter w;
+    QString error;
+    EXPECT_FALSE(w.open(&full, sampleInfo(), &error));
+    EXPECT_TRUE(error.contains(SafeFile::osReason(ENOSPC))) << error.toStdString();
+    EXPECT_TRUE(w.ioError());
+}
+
+TEST(WriteErrors, RecordingToAFolderIsRefusedBeforeTheRun) {
+    QTemporaryDir dir;
+    const CliResult r = cli({"run", "test-cloth", "--duration", "600", "--record", dir.path()});
+    EXPECT_EQ(r.code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("is a folder")) << r.err.toStdString();
+    EXPECT_LT(r.ms, 20000); // not after 600 simulated seconds
+}
+
+TEST(WriteErrors, AFailedWriteStopsTheRunWithTheOsReasonAndExitCode4) {
+    QTemporaryDir dir;
+    const QString rec = dir.filePath("big.telarrec");
+    // 64 KiB: the header and the first chunks fit, the run's later frames do not.
+    const CliResult r =
+        cli({"run", "test-cloth", "--duration", "600", "--fps", "200", "--record", rec}, 65536);
+    EXPECT_EQ(r.code, 4) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(SafeFile::osReason(EFBIG).toUtf8())) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("stopped at t =")) << r.err.toStdString();
+    EXPECT_LT(r.ms, 30000); // stopped at the first failed write, not after 600 s
+    EXPECT_FALSE(QFile::exists(rec));
+    EXPECT_TRUE(QDir(dir.path()).entryList({"*.part"}).isEmpty());
+}
+
+// --- 9. injection ---------------------------------------------------------------------------
+
+TEST(Injection, ANewlineInAClothNameCannotStartAnObjLine) {
+    RecordingInfo info = sampleInfo();
+    info.cloths[0].name = "flag\nmtllib /etc/passwd";
+    info.sceneId = "flag\r\nusemtl x";
+    QBuffer buf;
+    buf.open(QIODevice::WriteOnly);
+    RecordingWriter w;
+    QString error;
+    ASSERT_TRUE(w.open(&buf, info, &error));
+    for (int k = 0; k < 3; ++k)
+        ASSERT_TRUE(w.addFrame(sampleFrame(info, k)));
+    ASSERT_TRUE(w.finish(&error));
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(buf.data()));
+    QTemporaryDir dir;
+    const Exporters::Result res = Exporters::exportObjPc2(r, dir.filePath("out"));
+    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    for (const QString& f : res.files) {
+        if (!f.endsWith(".obj"))
+            continue;
+        for (const QByteArray& line : fileBytes(f).split('\n')) {
+            EXPECT_FALSE(line.startsWith("mtllib")) << line.toStdString();
+            EXPECT_FALSE(line.startsWith("usemtl")) << line.toStdString();
+            EXPECT_FALSE(line.contains('\r'));
+        }
+    }
+}
+
+TEST(Injection, PrintableShowsControlCharactersAsEscapes) {
+    EXPECT_EQ(printable("a\nb"), QString("a\\x0ab"));
+    EXPECT_EQ(printable("\x1b[2J"), QString("\\x1b[2J"));
+    EXPECT_EQ(printable(QString::fromUtf8("año")), QString::fromUtf8("año"));
+    EXPECT_TRUE(isPrintable("plain name"));
+}
+
+TEST(Injection, InfoPrintsNoEscapeSequencesFromTheFile) {
+    RecordingInfo info = sampleInfo();
+    info.cloths[0].name = "\x1b]0;owned\x07\x1b[2J";
+    info.bodies[0].name = "ball\nfake: line";
+    QTemporaryDir dir;
+    const QString path = dir.filePath("esc.telarrec");
+    RecordingWriter w;
+    QString error;
+    ASSERT_TRUE(w.open(path, info, &error)) << error.toStdString();
+    ASSERT_TRUE(w.addFrame(sampleFrame(info, 0)));
+    ASSERT_TRUE(w.finish(&error));
+    const CliResult r = cli({"info", path});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_FALSE(r.out.contains('\x1b')) << r.out.toStdString();
+    EXPECT_FALSE(r.out.contains('\x07'));
+    EXPECT_FALSE(r.out.contains("\nfake: line"));
+    EXPECT_TRUE(r.out.contains("\\x1b")) << r.out.toStdString();
+}
+
+// --- 10. messages ----------------------------------------------------------------------------
+
+TEST(Messages, AnActionAfterTheEndIsRefused) {
+    const CliResult r = cli({"run", "test-cloth", "--duration", "1", "--action", "5:release"});
+    EXPECT_EQ(r.code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("--action 5:release")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("after the end")) << r.err.toStdString();
+}
+
+TEST(Messages, AFailedSetNamesTheSetAsGiven) {
+    const CliResult r =
+        cli({"run", "test-cloth", "--set", "width=8", "--set", "height=abc", "--duration", "0.1"});
+    EXPECT_EQ(r.code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("--set height=abc")) << r.err.toStdString();
+}
+
+// --- exit codes (issue 11) ----------------------------------------------------------------------
+
+TEST(ExitCodes, NewToAnUnwritableFileIsAnIoFailure) {
+    // /proc/self is a folder nobody may create files in, root included.
+    const CliResult r = cli({"new", "test-cloth", "-o", "/proc/self/x.telar"});
+    EXPECT_EQ(r.code, 4) << r.err.toStdString();
+    EXPECT_EQ(QString::fromUtf8(r.err).trimmed().count('\n'), 0) << r.err.toStdString();
+}
+
+TEST(ExitCodes, UsageListsExitCode4) {
+    const CliResult r = cli({"--help"});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(r.out.contains("4 I/O failure")) << r.out.toStdString();
+}
