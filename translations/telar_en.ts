@@ -122,6 +122,16 @@
         <source>Telar scenes (*.telar);;All files (*)</source>
         <translation>Telar scenes (*.telar);;All files (*)</translation>
     </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="1" />
+        <source>⚠ stretched %1 % (warning above %2 %)</source>
+        <translation>⚠ stretched %1 % (warning above %2 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="1" />
+        <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
+        <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
+    </message>
 </context>
 <context>
     <name>PluginRegistry</name>
@@ -222,6 +232,31 @@
         <location filename="../app/desktop/SimulationSchema.cpp" line="23" />
         <source>XPBD (position based)</source>
         <translation>XPBD (position based)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Strain warning</source>
+        <translation>Strain warning</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Health</source>
+        <translation>Health</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording's info warn that the cloth is over-stretched; the simulation goes on</source>
+        <translation>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording's info warn that the cloth is over-stretched; the simulation goes on</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Unhealthy strain</source>
+        <translation>Unhealthy strain</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
+        <translation>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</translation>
     </message>
 </context>
 <context>

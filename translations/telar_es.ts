@@ -122,6 +122,16 @@
         <source>Telar scenes (*.telar);;All files (*)</source>
         <translation>Escenas de Telar (*.telar);;Todos los archivos (*)</translation>
     </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="1" />
+        <source>⚠ stretched %1 % (warning above %2 %)</source>
+        <translation>⚠ estirada %1 % (aviso por encima del %2 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="1" />
+        <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
+        <translation>La deformación máxima de los muelles supera simulation.warnStrain: ninguna tela real se estira tanto</translation>
+    </message>
 </context>
 <context>
     <name>PluginRegistry</name>
@@ -222,6 +232,31 @@
         <location filename="../app/desktop/SimulationSchema.cpp" line="23" />
         <source>XPBD (position based)</source>
         <translation>XPBD (basado en posiciones)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Strain warning</source>
+        <translation>Aviso de deformación</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Health</source>
+        <translation>Salud</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording's info warn that the cloth is over-stretched; the simulation goes on</source>
+        <translation>Por encima de esta deformación máxima de los muelles (0,5 = estirada al 150 %) la barra de estado, el resumen de la ejecución y la información de la grabación avisan de que la tela está demasiado estirada; la simulación continúa</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>Unhealthy strain</source>
+        <translation>Deformación no sana</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
+        <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
+        <translation>Con esta deformación máxima de los muelles (9 = diez veces la longitud en reposo) la simulación se detiene por no sana</translation>
     </message>
 </context>
 <context>

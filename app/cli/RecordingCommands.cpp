@@ -3,6 +3,7 @@
 #include "ExitCodes.h"
 #include "io/PrintableText.h"
 #include "io/SafeFile.h"
+#include "plugin/ScenePlugin.h"
 #include "recording/Exporters.h"
 #include "recording/RecordingReader.h"
 
@@ -63,6 +64,17 @@ QString seconds(double s) {
     return QString::number(s, 'f', 3);
 }
 
+/// The strain warning level the recording was made with (its scene description's
+/// simulation.warnStrain; the default for recordings made before it existed).
+double warnStrainOf(const RecordingInfo& info) {
+    const QJsonValue v = QJsonDocument::fromJson(info.sceneDescription)
+                             .object()
+                             .value("simulation")
+                             .toObject()
+                             .value("warnStrain");
+    return v.isDouble() && v.toDouble() > 0 ? v.toDouble() : SimulationSettings().warnStrain;
+}
+
 QJsonObject infoJson(const RecordingReader& r) {
     const RecordingInfo& info = r.info();
     QJsonObject o;
@@ -115,6 +127,10 @@ QJsonObject infoJson(const RecordingReader& r) {
                                   {"message", d.message}};
     }
     o["warnings"] = QJsonArray::fromStringList(r.warnings());
+    const double strain = r.maxRecordedStrain(), warn = warnStrainOf(info);
+    o["maxStrain"] = strain;
+    o["warnStrain"] = warn;
+    o["strainWarning"] = strain > warn;
     // The scene it came from, when the description is JSON (it is for Telar's own files).
     const QJsonDocument scene = QJsonDocument::fromJson(info.sceneDescription);
     if (scene.isObject())
@@ -153,6 +169,13 @@ void printInfo(const RecordingReader& r) {
              .arg(seconds(r.duration()), seconds(r.firstTime()), seconds(r.lastTime()))
              .arg(info.frameSize())
              .arg(info.dt);
+    const double strain = r.maxRecordedStrain(), warn = warnStrainOf(info);
+    s += tr("largest strain: %1 %%2\n")
+             .arg(strain * 100.0, 0, 'f', 1)
+             .arg(strain > warn ? tr("  WARNING: above the warning level of %1 % "
+                                     "(simulation.warnStrain)")
+                                      .arg(warn * 100.0, 0, 'f', 0)
+                                : QString());
     s += tr("cloths: %1\n").arg(info.cloths.size());
     for (std::size_t i = 0; i < info.cloths.size(); ++i) {
         const auto& c = info.cloths[i];
@@ -220,9 +243,8 @@ int runDesktopExport(const std::string& path, const std::string& format, const s
     const QString telar = QCoreApplication::applicationDirPath() + QStringLiteral("/telar");
     if (!QFileInfo(telar).isExecutable()) {
         std::cerr << "telar-cli export: --format " << format << " needs the desktop app 'telar' "
-                  << "next to telar-cli (" << telar.toStdString()
-                  << ": " << SafeFile::whyNotRegular(telar).toStdString()
-                  << "): build or install it\n";
+                  << "next to telar-cli (" << telar.toStdString() << ": "
+                  << SafeFile::whyNotRegular(telar).toStdString() << "): build or install it\n";
         return kExitIo;
     }
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
@@ -234,7 +256,7 @@ int runDesktopExport(const std::string& path, const std::string& format, const s
     }
     QStringList args = {QStringLiteral("--export"), QString::fromStdString(path),
                         QStringLiteral("--format"), QString::fromStdString(format),
-                        QStringLiteral("-o"), QString::fromStdString(out)};
+                        QStringLiteral("-o"),       QString::fromStdString(out)};
     if (!size.empty())
         args << QStringLiteral("--size") << QString::fromStdString(size);
     QProcess proc;
@@ -254,8 +276,7 @@ int runDesktopExport(const std::string& path, const std::string& format, const s
     // telar --export uses the same exit codes; anything else is reported as an I/O failure
     // so that telar-cli only ever returns documented codes.
     const int code = proc.exitCode();
-    return code == kExitOk || code == kExitBadInput || code == kExitIo ||
-                   code == kExitInterrupted
+    return code == kExitOk || code == kExitBadInput || code == kExitIo || code == kExitInterrupted
                ? code
                : kExitIo;
 }

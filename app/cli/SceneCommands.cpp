@@ -256,8 +256,12 @@ int runNew(const std::vector<std::string>& args) {
     QString e;
     if (!makeDefaultDescription(reg, id, &d, &e))
         usageError(e + failureHint(reg));
-    if (const QString bad = SafeFile::checkDestination(out); !bad.isEmpty())
+    bool io = false;
+    if (const QString bad = SafeFile::checkDestination(out, &io); !bad.isEmpty()) {
+        if (io)
+            throw IoError(bad.toStdString());
         usageError(bad);
+    }
     if (!SceneFile::write(out, d, reg, &e))
         throw IoError(e.toStdString());
     std::cout << "wrote " << out.toStdString() << " (scene " << id.toStdString() << ", "
@@ -367,8 +371,8 @@ void applySettings(const PluginRegistry& reg, const SceneDescription& d, Runner&
         const int eq = s.indexOf(QLatin1Char('='));
         if (eq <= 0)
             usageError(tr("--set %1: expected KEY=VALUE (e.g. scene.columns=32, "
-                          "force.0.velocity=[8,0,0], simulation.dt=0.001; telar-cli schema "
-                          "ID lists a scene's keys)")
+                          "simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag's wind; "
+                          "telar-cli schema SCENE lists a scene's keys and forces)")
                            .arg(s));
         QString key = s.left(eq).trimmed();
         // A bare scene parameter name is accepted as scene.<key>.
@@ -420,6 +424,8 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
                   {QStringLiteral("lowestY"), s.lowestY},
                   {QStringLiteral("highestY"), s.highestY},
                   {QStringLiteral("maxStrain"), s.maxStrain},
+                  {QStringLiteral("warnStrain"), s.warnStrain},
+                  {QStringLiteral("strainWarning"), s.strainWarning},
                   {QStringLiteral("kineticEnergy"), s.kineticEnergy},
                   {QStringLiteral("maxPenetration"), s.maxPenetration},
                   {QStringLiteral("healthy"), s.healthy},
@@ -443,7 +449,11 @@ void printSummaryText(const QString& scene, const Runner& r, const RunSummary& s
               << " (physics steps per wall second)\n"
               << "lowest y             " << fmt(s.lowestY) << " m\n"
               << "highest y            " << fmt(s.highestY) << " m\n"
-              << "largest strain       " << fmt(s.maxStrain, 4) << "\n"
+              << "largest strain       " << fmt(s.maxStrain, 4)
+              << (s.strainWarning ? "  WARNING: above the warning level " + fmt(s.warnStrain, 4) +
+                                        " (simulation.warnStrain); real cloth tears long before"
+                                  : std::string())
+              << "\n"
               << "kinetic energy       " << fmt(s.kineticEnergy, 4) << " J\n"
               << "deepest penetration  " << fmt(s.maxPenetration, 4) << " m\n"
               << "healthy              " << (s.healthy ? "yes" : "no") << "\n";
@@ -562,6 +572,14 @@ int runRun(const std::vector<std::string>& args) {
     const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     const RunSummary s = runner.summary();
     const QString scene = d.sceneId;
+    if (s.strainWarning) {
+        const QString w = tr("the cloth stretched to %1 % strain, above the warning level of %2 % "
+                             "(simulation.warnStrain): the result is not a believable cloth")
+                              .arg(s.maxStrain * 100.0, 0, 'f', 0)
+                              .arg(s.warnStrain * 100.0, 0, 'f', 0);
+        warnings << w;
+        std::cerr << "telar-cli run: warning: " << w.toStdString() << "\n";
+    }
     if (p.flag("json")) {
         QJsonObject o = summaryJson(scene, runner, s, wall, warnings);
         if (!recordPath.empty())

@@ -4,9 +4,9 @@
 #include "CliCommands.h"
 #include "ExitCodes.h"
 
-#include <new>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 

@@ -21,7 +21,7 @@ namespace telar::desktop {
 namespace {
 constexpr int kFloatsPerVertex = 6; // position xyz, normal xyz
 constexpr qint64 kMaxTextureBytes = 256 << 20;
-}
+} // namespace
 
 QUrl ClothMesh::textureUrl(const QString& path) {
     if (path.startsWith(QLatin1String(":/")))
@@ -34,8 +34,7 @@ QUrl ClothMesh::textureUrl(const QString& path) {
 QString ClothMesh::textureProblem(const QString& path) {
     if (path.startsWith(QLatin1String(":/")) || path.startsWith(QLatin1String("qrc:")))
         return {};
-    const QString local =
-        path.startsWith(QLatin1String("file:")) ? QUrl(path).toLocalFile() : path;
+    const QString local = path.startsWith(QLatin1String("file:")) ? QUrl(path).toLocalFile() : path;
     if (const QString why = SafeFile::whyNotRegular(local); !why.isEmpty())
         return why;
     if (QFileInfo(local).size() > kMaxTextureBytes)

@@ -22,7 +22,7 @@ QString CommandLine::usage() {
         "  --grab PNG        simulate, save a capture of the viewport to PNG and quit\n"
         "  --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)\n"
         "  --size WxH        viewport size of the capture / window size, e.g. 1280x720\n"
-        "  --set KEY=VALUE   set a parameter first, e.g. --set scene.gridWidth=64\n"
+        "  --set KEY=VALUE   set a parameter first, e.g. --set scene.columns=64\n"
         "  --paused          do not start playing\n"
         "  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit\n"
         "  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)\n"

@@ -328,6 +328,12 @@ void MainWindow::createStatusBar() {
         "QLabel { color: white; background: #b71c1c; padding: 1px 6px; border-radius: 3px; }"));
     warningLabel_->setVisible(false);
     statusBar()->addWidget(warningLabel_, 1);
+    strainLabel_ = new QLabel(this);
+    strainLabel_->setObjectName(QStringLiteral("strainWarning"));
+    strainLabel_->setStyleSheet(QStringLiteral(
+        "QLabel { color: black; background: #ffb300; padding: 1px 6px; border-radius: 3px; }"));
+    strainLabel_->setVisible(false);
+    statusBar()->addWidget(strainLabel_);
     timeLabel_ = label(QStringLiteral("timeLabel"), tr("Simulated time"));
     fpsLabel_ = label(QStringLiteral("fpsLabel"), tr("Frames drawn per second"));
     spsLabel_ = label(QStringLiteral("spsLabel"), tr("Simulation steps per second"));
@@ -662,6 +668,17 @@ void MainWindow::updateStatus() {
     const FramePtr frame =
         showsRecording(timeline_) ? recordingFrame(timeline_) : sim_->latestFrame();
     const double t = frame ? frame->time : 0.0;
+    // Over-stretched but still running: cloth tears long before the unhealthy level.
+    const double warn = doc_->value(QStringLiteral("simulation.warnStrain")).toDouble();
+    const bool stretched = frame && warn > 0.0 && frame->maxStrain > warn;
+    strainLabel_->setVisible(stretched);
+    if (stretched) {
+        strainLabel_->setText(tr("⚠ stretched %1 % (warning above %2 %)")
+                                  .arg(frame->maxStrain * 100.0, 0, 'f', 0)
+                                  .arg(warn * 100.0, 0, 'f', 0));
+        strainLabel_->setToolTip(tr("The largest spring strain is above simulation.warnStrain: "
+                                    "no real cloth stretches this far"));
+    }
     timeLabel_->setText(tr("t = %1 s").arg(t, 0, 'f', 2));
     fpsLabel_->setText(tr("%1 fps").arg(viewport_->framesPerSecond(), 0, 'f', 0));
     spsLabel_->setText(tr("%1 steps/s").arg(sim_->stepsPerSecond(), 0, 'f', 0));

@@ -129,6 +129,7 @@ private:
     QLabel* spsLabel_ = nullptr;
     QLabel* particlesLabel_ = nullptr;
     QLabel* warningLabel_ = nullptr;
+    QLabel* strainLabel_ = nullptr; ///< shown while the strain is above simulation.warnStrain
 
     struct HoldKey {
         QKeySequence key;

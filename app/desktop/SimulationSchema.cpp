@@ -70,6 +70,21 @@ ParamSchema build() {
            "(1 + limit) × their rest length (Provot 1995); 0 = off"),
         ApplyMode::Live);
     limit.step = 0.01;
+    ParamSpec& warn = s.addDouble(
+        QStringLiteral("warnStrain"), tr("Strain warning"), tr("Health"), 0.5, kMinHealthStrain,
+        kMaxHealthStrain, {},
+        tr("Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run "
+           "summary and the recording's info warn that the cloth is over-stretched; the "
+           "simulation goes on"),
+        ApplyMode::Live);
+    warn.step = 0.05;
+    ParamSpec& bad = s.addDouble(
+        QStringLiteral("unhealthyStrain"), tr("Unhealthy strain"), tr("Health"), 9.0,
+        kMinHealthStrain, kMaxHealthStrain, {},
+        tr("At this largest spring strain (9 = ten times the rest length) the simulation stops "
+           "as unhealthy"),
+        ApplyMode::Live);
+    bad.step = 0.5;
     return s;
 }
 } // namespace

@@ -46,10 +46,9 @@ int openRegular(const QString& path, QString* why, bool* ioError, struct stat* s
     }
     if (!S_ISREG(st->st_mode)) {
         ::close(fd);
-        *why = S_ISDIR(st->st_mode)
-                   ? tr("is a folder, not a file")
-                   : tr("not a regular file (%1); only regular files are read")
-                         .arg(kindName(unsigned(st->st_mode)));
+        *why = S_ISDIR(st->st_mode) ? tr("is a folder, not a file")
+                                    : tr("not a regular file (%1); only regular files are read")
+                                          .arg(kindName(unsigned(st->st_mode)));
         setIo(ioError, false);
         return -1;
     }
@@ -90,7 +89,7 @@ QString kindName(unsigned mode) {
 }
 
 QString whyNotRegular(const QString& path) {
-    struct stat st{};
+    struct stat st {};
     if (::stat(QFile::encodeName(path).constData(), &st) != 0)
         return tr("cannot open: %1").arg(osReason(errno));
     if (S_ISREG(st.st_mode))
@@ -103,7 +102,7 @@ QString whyNotRegular(const QString& path) {
 
 std::unique_ptr<QFile> openForReading(const QString& path, QString* error, bool* ioError) {
     QString why;
-    struct stat st{};
+    struct stat st {};
     setIo(ioError, false);
     const int fd = openRegular(path, &why, ioError, &st);
     if (fd < 0) {
@@ -123,7 +122,7 @@ std::unique_ptr<QFile> openForReading(const QString& path, QString* error, bool*
 
 bool readAll(const QString& path, qint64 limit, QByteArray* out, QString* error, bool* ioError) {
     QString why;
-    struct stat st{};
+    struct stat st {};
     setIo(ioError, false);
     const int fd = openRegular(path, &why, ioError, &st);
     if (fd < 0) {
@@ -174,7 +173,7 @@ QString checkDestination(const QString& path, bool* ioError) {
     if (path.isEmpty())
         return tr("no file name given");
     const QByteArray native = QFile::encodeName(path);
-    struct stat st{};
+    struct stat st {};
     if (::stat(native.constData(), &st) == 0) {
         if (S_ISDIR(st.st_mode))
             return tr("%1: is a folder; give a file name").arg(path);
@@ -183,7 +182,7 @@ QString checkDestination(const QString& path, bool* ioError) {
                 .arg(path, kindName(unsigned(st.st_mode)));
     }
     const QString dir = QFileInfo(path).absolutePath();
-    struct stat ds{};
+    struct stat ds {};
     if (::stat(QFile::encodeName(dir).constData(), &ds) != 0) {
         const int e = errno;
         setIo(ioError, e != ENOENT && e != ENOTDIR);

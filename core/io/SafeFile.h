@@ -36,8 +36,7 @@ QString whyNotRegular(const QString& path);
 /// Opens a regular file for reading; nullptr (with *error "PATH: why") for anything else.
 /// *ioError is set when the reason is the OS's (permissions, missing file), not the
 /// kind of file.
-std::unique_ptr<QFile> openForReading(const QString& path, QString* error,
-                                      bool* ioError = nullptr);
+std::unique_ptr<QFile> openForReading(const QString& path, QString* error, bool* ioError = nullptr);
 
 /// Reads a whole regular file of at most `limit` bytes (reading no more than limit + 1).
 /// False with *error naming the path and the reason.

@@ -306,8 +306,13 @@ std::optional<QString> ParamSchema::parse(const QString& key, const QString& tex
             return QStringLiteral("%1%2: \"%3\" is not true or false").arg(prefix, key, text);
         break;
     case ParamType::Vec3: {
+        // "x,y,z", "x y z" or, as the scene file writes vectors, "[x, y, z]".
+        QString inner = t;
+        if ((inner.startsWith(QLatin1Char('[')) && inner.endsWith(QLatin1Char(']'))) ||
+            (inner.startsWith(QLatin1Char('(')) && inner.endsWith(QLatin1Char(')'))))
+            inner = inner.mid(1, inner.size() - 2);
         const QStringList parts =
-            t.split(QRegularExpression(QStringLiteral("[,\\s]+")), Qt::SkipEmptyParts);
+            inner.split(QRegularExpression(QStringLiteral("[,\\s]+")), Qt::SkipEmptyParts);
         QVariantList l;
         for (const QString& p : parts) {
             bool ok = false;

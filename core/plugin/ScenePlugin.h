@@ -25,6 +25,11 @@ struct SimulationSettings {
     bool longRange = true;    ///< xpbd: long-range attachments to pins (Kim et al. 2012)
     bool multilevel = true;   ///< xpbd: coarse-grid stretch limits for unpinned cloth
     double strainLimit = 0.0; ///< every integrator: Provot 1995 limit (0 = off, 0.1 = 110 %)
+    // Health levels of the largest structural strain (|d| - L0) / L0. Cloth tears long before
+    // the unhealthy level: above warnStrain a run is reported as over-stretched (summary,
+    // JSON, status bar, `info`) but goes on; at unhealthyStrain it stops as unhealthy.
+    double warnStrain = 0.5;      ///< a warning above 50 % stretch
+    double unhealthyStrain = 9.0; ///< stops the run (10x the rest length)
     bool operator==(const SimulationSettings&) const = default;
 };
 

@@ -34,9 +34,9 @@ struct Options {
 struct Result {
     bool ok = false;
     bool cancelled = false;
-    QString error;     ///< one line when !ok and !cancelled
+    QString error;        ///< one line when !ok and !cancelled
     bool ioError = false; ///< the failure was the OS's (a file could not be written or read)
-    QStringList files; ///< written files (when ok)
+    QStringList files;    ///< written files (when ok)
 };
 
 /// File name (without extension) for cloth `index` named `name`: safe characters only,

@@ -122,7 +122,14 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
     info->cloths.clear();
     info->bodies.clear();
     info->look = SceneLook{};
+    // A count read past the end is 0: say that the chunk ended, not that 0 is too many.
+    auto endedEarly = [&](const QString& what) {
+        *error = tr("the topology chunk (%1 bytes) ends before %2").arg(payload.size()).arg(what);
+        return false;
+    };
     const std::uint32_t clothCount = r.u32();
+    if (r.failed())
+        return endedEarly(tr("its cloth count"));
     if (!r.canHold(clothCount, kMinClothBytes)) {
         *error = tr("the topology announces %1 cloths, more than its %2 bytes can hold")
                      .arg(clothCount)
@@ -138,6 +145,8 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
         c.height = r.u32();
         c.vertexCount = r.u32();
         const std::uint32_t triCount = r.u32();
+        if (r.failed())
+            return endedEarly(tr("the triangle count of cloth %1").arg(ci));
         if (!r.canHold(triCount, 12)) {
             *error =
                 tr("cloth %1: %2 triangles do not fit in the topology chunk").arg(ci).arg(triCount);
@@ -167,6 +176,8 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
         look.doubleSided = r.u8() != 0;
     }
     const std::uint32_t bodyCount = r.u32();
+    if (r.failed())
+        return endedEarly(tr("its body count"));
     if (!r.canHold(bodyCount, kMinBodyBytes)) {
         *error = tr("the topology announces %1 bodies, more than it can hold").arg(bodyCount);
         return false;
@@ -179,6 +190,8 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
         info->look.bodies[bi].texture = r.string();
     }
     const std::uint32_t propCount = r.u32();
+    if (r.failed())
+        return endedEarly(tr("its prop count"));
     if (!r.canHold(propCount, kMinPropBytes)) {
         *error = tr("the topology announces %1 props, more than it can hold").arg(propCount);
         return false;

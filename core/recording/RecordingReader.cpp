@@ -12,8 +12,9 @@
 #include <QFileInfo>
 
 #include <algorithm>
-#include <limits>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace telar {
 namespace {
@@ -349,7 +350,8 @@ bool RecordingReader::walk() {
             bool readFailed = false;
             scanChunk(payloadPos, c.length, c.count, &crc, &readFailed);
             if (readFailed)
-                return ioFatal(tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
+                return ioFatal(
+                    tr("read error at byte %1: %2").arg(pos).arg(device_->errorString()));
             written += c.count;
             if (crc != c.payloadCrc && damage_.kind == Damage::Kind::None)
                 corrupted(pos, tr("frame chunk checksum mismatch"));
@@ -369,11 +371,10 @@ bool RecordingReader::walk() {
                 break;
             }
             // The header is sound, so its length is: skip only this chunk.
-            const QString what =
-                c.tag == kTagScene ? tr("the scene description is lost")
-                : c.tag == kTagActions
-                    ? tr("%1 recorded actions are lost").arg(c.count)
-                    : tr("skipped");
+            const QString what = c.tag == kTagScene ? tr("the scene description is lost")
+                                 : c.tag == kTagActions
+                                     ? tr("%1 recorded actions are lost").arg(c.count)
+                                     : tr("skipped");
             if (damage_.kind == Damage::Kind::None)
                 setDamage(Damage::Kind::Corrupted, pos, 0, false,
                           tr("corrupted at byte %1 (%2 chunk checksum mismatch): %3; the frames "
@@ -521,6 +522,22 @@ bool RecordingReader::readFrame(std::uint64_t k, FrameSnapshot* out, QString* er
     }
     RecordingCodec::decodeFrame(info_, buf.constData(), out, normals);
     return true;
+}
+
+double RecordingReader::maxRecordedStrain() const {
+    float worst = 0.0f;
+    const auto fs = std::int64_t(info_.frameSize());
+    for (const FrameChunk& c : chunks_)
+        for (std::uint32_t i = 0; i < c.count; ++i) {
+            char b[4];
+            if (!readAt(c.offset + std::int64_t(i) * fs + 20, b, 4))
+                return double(worst);
+            LittleEndianReader r(b, 4);
+            const float s = r.f32();
+            if (std::isfinite(s))
+                worst = std::max(worst, s);
+        }
+    return double(worst);
 }
 
 std::uint64_t RecordingReader::frameAt(double t) const {

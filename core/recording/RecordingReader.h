@@ -93,6 +93,9 @@ public:
     /// False (with *error) if k is out of range or the bytes changed since open().
     bool readFrame(std::uint64_t k, FrameSnapshot* out, QString* error = nullptr,
                    bool normals = true) const;
+    /// The largest structural strain stored in the frames (each frame records its own), or
+    /// 0 without frames. Reads 4 bytes per frame.
+    double maxRecordedStrain() const;
     /// Index of the last frame whose time is <= t (0 if t is before the first).
     std::uint64_t frameAt(double t) const;
 

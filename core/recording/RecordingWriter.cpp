@@ -9,7 +9,6 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
-
 namespace telar {
 namespace {
 QString tr(const char* s) {
@@ -194,8 +193,7 @@ bool RecordingWriter::finish(QString* error) {
 
 QString RecordingWriter::writeFailure() {
     ioError_ = true;
-    const QString where =
-        path_.isEmpty() ? tr("the recording") : QFileInfo(path_).fileName();
+    const QString where = path_.isEmpty() ? tr("the recording") : QFileInfo(path_).fileName();
     const QFileDevice* f = qobject_cast<const QFileDevice*>(device_);
     if (f && f->error() == QFileDevice::NoError)
         return tr("%1: cannot write: short write (disk full or file too large)").arg(where);

@@ -163,6 +163,7 @@ struct Runner::Impl {
                                           knownIntegrators().join(QStringLiteral(", "))));
         inst.world->setIntegrator(std::move(integ));
         inst.world->setStrainLimit(d.simulation.strainLimit);
+        inst.world->healthLimits().maxStretchRatio = 1.0 + d.simulation.unhealthyStrain;
         inst.world->finalize();
         out->world = std::move(inst.world);
         out->look = std::move(inst.look);
@@ -501,6 +502,8 @@ bool Runner::setValue(const QString& path, const QVariant& value, QString* error
             w.setIntegrator(Impl::makeIntegrator(s));
         } else if (key == QLatin1String("strainLimit")) {
             w.setStrainLimit(s.strainLimit);
+        } else if (key == QLatin1String("unhealthyStrain")) {
+            w.healthLimits().maxStretchRatio = 1.0 + s.unhealthyStrain;
         } else if (key == QLatin1String("seed")) {
             if (!d_->replaceForces(desc_, nd, error))
                 return false;
@@ -604,6 +607,7 @@ bool Runner::applyDescription(const SceneDescription& d, QString* error) {
         d_->b.world->setIntegrator(Impl::makeIntegrator(ns));
     if (ns.strainLimit != os.strainLimit)
         d_->b.world->setStrainLimit(ns.strainLimit);
+    d_->b.world->healthLimits().maxStretchRatio = 1.0 + ns.unhealthyStrain;
     desc_ = nd;
     d_->warnings = warnings;
     return true;
@@ -661,6 +665,8 @@ RunSummary Runner::summary() const {
     r.lowestY = x.empty() ? 0.0 : lo;
     r.highestY = x.empty() ? 0.0 : hi;
     r.maxStrain = std::max(d_->runMaxStrain, w.maxStrain());
+    r.warnStrain = desc_.simulation.warnStrain;
+    r.strainWarning = r.maxStrain > r.warnStrain;
     r.kineticEnergy = w.kineticEnergy();
     r.maxPenetration = std::max(w.collisionStats().maxPenetrationAfter, w.maxPenetration());
     r.healthy = !issue_.has_value();
@@ -700,8 +706,7 @@ std::optional<physics::HealthIssue> runScene(Runner& runner, double duration,
 }
 
 std::optional<physics::HealthIssue>
-runSceneWhile(Runner& runner, double duration,
-              const std::function<bool(const Runner&)>& perStep) {
+runSceneWhile(Runner& runner, double duration, const std::function<bool(const Runner&)>& perStep) {
     if (runner.description().sceneId.isEmpty() || !std::isfinite(duration))
         return runner.issue();
     const double end = runner.time() + duration;

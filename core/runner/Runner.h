@@ -23,6 +23,9 @@ struct RunSummary {
            maxPenetration = 0.0;
     bool healthy = true;
     QString issue;
+    /// The run's largest strain went above simulation.warnStrain (a warning; it goes on).
+    bool strainWarning = false;
+    double warnStrain = 0.0; ///< the warning level used
     struct ClothSummary {
         QString name;
         physics::Vec3 centroid, boxMin, boxMax;

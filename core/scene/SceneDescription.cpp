@@ -125,7 +125,8 @@ QStringList simulationKeys() {
             QStringLiteral("substeps"),       QStringLiteral("seed"),
             QStringLiteral("solverSubsteps"), QStringLiteral("solverIterations"),
             QStringLiteral("longRange"),      QStringLiteral("multilevel"),
-            QStringLiteral("strainLimit")};
+            QStringLiteral("strainLimit"),    QStringLiteral("warnStrain"),
+            QStringLiteral("unhealthyStrain")};
 }
 
 QVariant simulationValue(const SimulationSettings& s, const QString& key) {
@@ -147,6 +148,10 @@ QVariant simulationValue(const SimulationSettings& s, const QString& key) {
         return s.multilevel;
     if (key == QLatin1String("strainLimit"))
         return s.strainLimit;
+    if (key == QLatin1String("warnStrain"))
+        return s.warnStrain;
+    if (key == QLatin1String("unhealthyStrain"))
+        return s.unhealthyStrain;
     return {};
 }
 
@@ -200,7 +205,10 @@ bool validateSimulation(const SimulationSettings& s, QString* error, const QStri
                               prefix) &&
            setSimulationValue(&tmp, QStringLiteral("longRange"), s.longRange, error, prefix) &&
            setSimulationValue(&tmp, QStringLiteral("multilevel"), s.multilevel, error, prefix) &&
-           setSimulationValue(&tmp, QStringLiteral("strainLimit"), s.strainLimit, error, prefix);
+           setSimulationValue(&tmp, QStringLiteral("strainLimit"), s.strainLimit, error, prefix) &&
+           setSimulationValue(&tmp, QStringLiteral("warnStrain"), s.warnStrain, error, prefix) &&
+           setSimulationValue(&tmp, QStringLiteral("unhealthyStrain"), s.unhealthyStrain, error,
+                              prefix);
 }
 
 bool setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
@@ -250,6 +258,19 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
             return setErr(error, tr("%1: %2 is out of range (0 = off, up to %3)")
                                      .arg(name, num(l), num(kMaxStrainLimit)));
         s->strainLimit = l;
+        return true;
+    }
+    if (key == QLatin1String("warnStrain") || key == QLatin1String("unhealthyStrain")) {
+        if (!isNumber(v))
+            return setErr(
+                error, tr("%1: %2 is not a number (a strain, %3 to %4)")
+                           .arg(name, describe(v), num(kMinHealthStrain), num(kMaxHealthStrain)));
+        const double l = v.toDouble();
+        if (!std::isfinite(l) || l < kMinHealthStrain || l > kMaxHealthStrain)
+            return setErr(error,
+                          tr("%1: %2 is out of range (a strain, %3 to %4)")
+                              .arg(name, num(l), num(kMinHealthStrain), num(kMaxHealthStrain)));
+        (key == QLatin1String("warnStrain") ? s->warnStrain : s->unhealthyStrain) = l;
         return true;
     }
     if (key == QLatin1String("seed")) {

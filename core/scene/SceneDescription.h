@@ -73,6 +73,9 @@ inline constexpr double kMaxSeed = 9007199254740992.0;
 inline constexpr int kMaxSolverSubsteps = 1000;
 inline constexpr int kMaxSolverIterations = 10000;
 inline constexpr double kMaxStrainLimit = 1.0;
+/// warnStrain and unhealthyStrain in [kMinHealthStrain, kMaxHealthStrain].
+inline constexpr double kMinHealthStrain = 1e-6;
+inline constexpr double kMaxHealthStrain = 1000.0;
 /// Checks every setting; the message names "<prefix><key>" and the allowed values.
 bool validateSimulation(const SimulationSettings& s, QString* error,
                         const QString& prefix = QStringLiteral("simulation."));

@@ -11,8 +11,10 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 #include <QSaveFile>
+#include <QSet>
 
 #include <cmath>
+#include <vector>
 
 #ifndef TELAR_VERSION
 #define TELAR_VERSION "0.0.0"
@@ -407,6 +409,53 @@ ReadResult parse(const QByteArray& bytes, const QString& name, const PluginRegis
 
 namespace {
 
+/// The first key that appears twice in one JSON object of `bytes` (a document that
+/// QJsonDocument accepted), with its byte offset; QJsonDocument silently keeps the last one,
+/// so an appended "scene" object would swap the scene.
+bool findDuplicateKey(const QByteArray& bytes, qsizetype* offset, QString* key) {
+    struct Level {
+        bool object;
+        bool expectKey;
+        QSet<QString> keys;
+    };
+    std::vector<Level> stack;
+    for (qsizetype i = 0; i < bytes.size(); ++i) {
+        const char ch = bytes[i];
+        if (ch == '{' || ch == '[') {
+            stack.push_back({ch == '{', ch == '{', {}});
+        } else if (ch == '}' || ch == ']') {
+            if (!stack.empty())
+                stack.pop_back();
+        } else if (ch == ',') {
+            if (!stack.empty() && stack.back().object)
+                stack.back().expectKey = true;
+        } else if (ch == '"') {
+            const qsizetype start = i;
+            bool escaped = false;
+            for (++i; i < bytes.size(); ++i) {
+                if (bytes[i] == '\\')
+                    escaped = true, ++i;
+                else if (bytes[i] == '"')
+                    break;
+            }
+            if (stack.empty() || !stack.back().object || !stack.back().expectKey)
+                continue;
+            stack.back().expectKey = false;
+            const QByteArray raw = bytes.mid(start, i - start + 1);
+            const QString k =
+                escaped ? QJsonDocument::fromJson("[" + raw + "]").array().at(0).toString()
+                        : QString::fromUtf8(raw.mid(1, raw.size() - 2));
+            if (stack.back().keys.contains(k)) {
+                *offset = start;
+                *key = k;
+                return true;
+            }
+            stack.back().keys.insert(k);
+        }
+    }
+    return false;
+}
+
 ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
     ReadResult r;
     if (bytes.size() > kMaxFileBytes) {
@@ -425,6 +474,15 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     }
     if (!doc.isObject()) {
         r.error = tr("%1: not a Telar scene file (the top level is not a JSON object)").arg(name);
+        return r;
+    }
+    qsizetype dupAt = 0;
+    QString dupKey;
+    if (findDuplicateKey(bytes, &dupAt, &dupKey)) {
+        int line = 1, col = 1;
+        lineColumn(bytes, dupAt, &line, &col);
+        r.error = tr("%1:%2:%3: duplicate key \"%4\" (each key may appear once in an object)")
+                      .arg(name, QString::number(line), QString::number(col), dupKey.left(80));
         return r;
     }
     const QJsonObject root = doc.object();

@@ -2,6 +2,7 @@
 // the positions the simulation had then; branching restores the recorded state; a
 // cancelled export leaves nothing; the language switch puts the menus in Spanish and every
 // string has a finished Spanish translation.
+#include "ClothMesh.h"
 #include "DiagnosticsDock.h"
 #include "Document.h"
 #include "ExportDialog.h"
@@ -33,6 +34,7 @@
 #include <QXmlStreamReader>
 
 #include <cmath>
+#include <sys/stat.h>
 
 using namespace telar;
 using namespace telar::desktop;
@@ -289,4 +291,20 @@ TEST_F(TimelineTest, SpanishMenusWhenTheLanguageIsSpanish) {
     QCoreApplication::processEvents();
     QCoreApplication::processEvents();
     EXPECT_EQ(window->menuBar()->actions().value(0)->text(), QStringLiteral("&File"));
+}
+
+TEST(HostileTextures, AFifoOrADeviceIsNotLoadedAsATexture) {
+    QTemporaryDir dir;
+    const QString fifo = dir.filePath("cloth.png");
+    ASSERT_EQ(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    EXPECT_TRUE(ClothMesh::textureProblem(fifo).contains("FIFO"))
+        << ClothMesh::textureProblem(fifo).toStdString();
+    EXPECT_TRUE(ClothMesh::textureProblem("file:///dev/zero").contains("not a regular file"));
+    EXPECT_TRUE(ClothMesh::textureProblem(QStringLiteral(":/scenes/flag/flag.png")).isEmpty());
+    const QString png = dir.filePath("real.png");
+    QFile f(png);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("not really a png, but a regular file");
+    f.close();
+    EXPECT_TRUE(ClothMesh::textureProblem(png).isEmpty());
 }

@@ -273,9 +273,10 @@ TEST(Recording, CutInsideAFrameChunkSaysWhatWasLost) {
     EXPECT_TRUE(d.message.startsWith("cut.telarrec: cut off")) << d.message.toStdString();
 }
 
-TEST(Recording, FlippedByteIsReportedAndEarlierFramesKept) {
+TEST(Recording, FlippedByteIsReportedAndOtherFramesKept) {
     const QByteArray bytes = sampleRecording(10, 4);
     const Layout l = layoutOf(bytes);
+    std::uint64_t oneLost = 0;
     for (qsizetype at = 0; at < bytes.size(); ++at) {
         QByteArray bad = bytes;
         bad[at] = char(bad[at] ^ 0x10);
@@ -291,13 +292,21 @@ TEST(Recording, FlippedByteIsReportedAndEarlierFramesKept) {
         EXPECT_LE(r.damage().offset, at);
         EXPECT_TRUE(r.damage().message.contains("corrupted")) << r.damage().message.toStdString();
         EXPECT_TRUE(r.damage().message.contains(QString::number(r.damage().offset)));
-        ASSERT_EQ(r.frameCount(), framesEndingBy(l, at)) << "flip at " << at;
+        // Every frame before the damage is kept, and what is kept is sound and in order.
+        ASSERT_GE(r.frameCount(), framesEndingBy(l, at)) << "flip at " << at;
+        std::int64_t previous = -1;
         for (std::uint64_t k = 0; k < r.frameCount(); ++k) {
             FrameSnapshot f;
             ASSERT_TRUE(r.readFrame(k, &f));
-            expectFrame(f, sampleFrame(sampleInfo(), k));
+            const auto index = std::int64_t(f.step / 20);
+            EXPECT_GT(index, previous) << "flip at " << at;
+            previous = index;
+            expectFrame(f, sampleFrame(sampleInfo(), std::uint64_t(index)));
         }
+        oneLost += r.frameCount() == 9 ? 1 : 0;
     }
+    // A flip inside a frame loses that frame only: 10 frames of frameSize bytes each.
+    EXPECT_GE(oneLost, 10 * (sampleInfo().frameSize() - 4));
 }
 
 TEST(Recording, ForeignFilesAreRefusedWithAReason) {

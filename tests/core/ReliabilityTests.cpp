@@ -5,8 +5,10 @@
 
 #include "io/PrintableText.h"
 #include "io/SafeFile.h"
+#include "params/ParamSchema.h"
 #include "recording/Crc32.h"
 #include "recording/Exporters.h"
+#include "recording/RecordingCodec.h"
 #include "recording/RecordingFormat.h"
 #include "recording/RecordingReader.h"
 #include "recording/RecordingWriter.h"
@@ -295,7 +297,8 @@ TEST(DamagedRecording, AFlipInTheSceneChunkKeepsEveryFrame) {
     ASSERT_TRUE(r.openBytes(bytes, "bad.telarrec")) << r.error().toStdString();
     EXPECT_EQ(r.frameCount(), 12u);
     EXPECT_EQ(r.damage().kind, RecordingReader::Damage::Kind::Corrupted);
-    EXPECT_TRUE(r.damage().message.contains("scene description")) << r.damage().message.toStdString();
+    EXPECT_TRUE(r.damage().message.contains("scene description"))
+        << r.damage().message.toStdString();
     EXPECT_TRUE(r.info().sceneDescription.isEmpty());
 }
 
@@ -375,8 +378,8 @@ TEST(Labels, FpsAboveOneFramePerStepIsClampedTo1OverDt) {
     EXPECT_DOUBLE_EQ(RunRecorder::recordableFps(60.0, 1.0 / 60.0), 60.0);
     QTemporaryDir dir;
     const QString rec = dir.filePath("fast.telarrec");
-    const CliResult r = cli({"run", "test-cloth", "--duration", "1", "--fps", "1000", "--record",
-                             rec});
+    const CliResult r =
+        cli({"run", "test-cloth", "--duration", "1", "--fps", "1000", "--record", rec});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("--fps 1000")) << r.err.toStdString();
     RecordingReader reader;
@@ -505,4 +508,132 @@ TEST(ExitCodes, UsageListsExitCode4) {
     const CliResult r = cli({"--help"});
     EXPECT_EQ(r.code, 0);
     EXPECT_TRUE(r.out.contains("4 I/O failure")) << r.out.toStdString();
+}
+
+TEST(Injection, DuplicateJsonKeysAreRefusedWithTheirLocation) {
+    const QByteArray bytes = "{\"format\": \"telar-scene\", \"version\": 1,\n"
+                             " \"scene\": {\"id\": \"test-cloth\"},\n"
+                             " \"scene\": {\"id\": \"test-cloth\", \"values\": {\"width\": 9}}}";
+    const SceneFile::ReadResult r = SceneFile::parse(bytes, "dup.telar", testRegistry());
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.error.startsWith("dup.telar:3:2: duplicate key \"scene\""))
+        << r.error.toStdString();
+    // Nested objects too, and an escaped spelling of the same key.
+    const QByteArray nested = "{\"format\": \"telar-scene\", \"version\": 1, \"scene\": "
+                              "{\"id\": \"test-cloth\", \"\\u0069d\": \"x\"}}";
+    const SceneFile::ReadResult n = SceneFile::parse(nested, "n.telar", testRegistry());
+    EXPECT_FALSE(n.ok);
+    EXPECT_TRUE(n.error.contains("duplicate key \"id\"")) << n.error.toStdString();
+}
+
+// --- 7. honest health --------------------------------------------------------------------------
+
+namespace {
+RunSummary runTestCloth(const QStringList& sets, double duration, bool* healthy) {
+    SceneDescription d;
+    QString e;
+    EXPECT_TRUE(makeDefaultDescription(testRegistry(), "test-cloth", &d, &e)) << e.toStdString();
+    Runner runner(testRegistry());
+    EXPECT_TRUE(runner.load(d, &e)) << e.toStdString();
+    for (const QString& s : sets)
+        EXPECT_TRUE(runner.setValueText(s.section('=', 0, 0), s.section('=', 1), &e))
+            << e.toStdString();
+    const auto issue = runScene(runner, duration);
+    *healthy = !issue.has_value();
+    return runner.summary();
+}
+} // namespace
+
+TEST(Health, StrainAboveTheWarningLevelIsReportedButTheRunGoesOn) {
+    bool healthy = false;
+    const RunSummary calm = runTestCloth({}, 0.5, &healthy);
+    EXPECT_TRUE(healthy);
+    EXPECT_FALSE(calm.strainWarning) << calm.maxStrain;
+    EXPECT_DOUBLE_EQ(calm.warnStrain, 0.5);
+    ASSERT_GT(calm.maxStrain, 0.0);
+    // The same run with a warning level below what it reaches.
+    const QString low = QStringLiteral("simulation.warnStrain=%1").arg(calm.maxStrain / 2);
+    const RunSummary warned = runTestCloth({low}, 0.5, &healthy);
+    EXPECT_TRUE(healthy);
+    EXPECT_TRUE(warned.strainWarning);
+    EXPECT_EQ(warned.steps, calm.steps);
+}
+
+TEST(Health, TheUnhealthyLevelIsConfigurable) {
+    bool healthy = true;
+    const RunSummary calm = runTestCloth({}, 0.5, &healthy);
+    ASSERT_TRUE(healthy);
+    const QString low =
+        QStringLiteral("simulation.unhealthyStrain=%1").arg(std::max(0.01, calm.maxStrain / 2));
+    const RunSummary stopped = runTestCloth({low}, 0.5, &healthy);
+    EXPECT_FALSE(healthy);
+    EXPECT_LT(stopped.steps, calm.steps);
+}
+
+TEST(Health, CliSummaryJsonAndInfoCarryTheWarning) {
+    QTemporaryDir dir;
+    const QString rec = dir.filePath("warn.telarrec");
+    const CliResult r = cli({"run", "test-cloth", "--duration", "0.5", "--set",
+                             "simulation.warnStrain=0.000001", "--record", rec, "--json"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    EXPECT_TRUE(o["strainWarning"].toBool()) << r.out.toStdString();
+    EXPECT_DOUBLE_EQ(o["warnStrain"].toDouble(), 1e-6);
+    EXPECT_TRUE(r.err.contains("warning level")) << r.err.toStdString();
+    const CliResult info = cli({"info", rec, "--json"});
+    ASSERT_EQ(info.code, 0) << info.err.toStdString();
+    const QJsonObject io = QJsonDocument::fromJson(info.out).object();
+    EXPECT_TRUE(io["strainWarning"].toBool()) << info.out.toStdString();
+    EXPECT_GT(io["maxStrain"].toDouble(), 1e-6);
+    const CliResult text = cli({"info", rec});
+    EXPECT_TRUE(text.out.contains("WARNING: above the warning level")) << text.out.toStdString();
+}
+
+TEST(Messages, AVectorIsAcceptedAsTheFileFormatWritesIt) {
+    ParamSchema s;
+    s.addVec3("velocity", "Velocity", "Wind", physics::Vec3(0, 0, 0), -100, 100);
+    for (const char* text : {"[60,0,0]", "[60, 0, 0]", "60,0,0", "60 0 0"}) {
+        QVariant v;
+        const auto e = s.parse("velocity", text, &v, "force.2.");
+        EXPECT_FALSE(e.has_value()) << text << ": " << e.value_or("").toStdString();
+        EXPECT_EQ(paramVec3({{"velocity", v}}, "velocity"), physics::Vec3(60, 0, 0)) << text;
+    }
+}
+
+TEST(Messages, ATruncatedTopologySaysItEndedEarly) {
+    QString error;
+    QByteArray topo = RecordingCodec::encodeTopology(sampleInfo());
+    // Cut just before the body count.
+    topo.truncate(topo.size() - 2);
+    for (qsizetype cut : {qsizetype(0), qsizetype(2), topo.size()}) {
+        RecordingInfo meta = sampleInfo();
+        EXPECT_FALSE(RecordingCodec::decodeTopology(topo.left(cut), &meta, &error));
+        EXPECT_FALSE(error.contains("announces 0")) << error.toStdString();
+        EXPECT_TRUE(error.contains("ends before") || error.contains("do not fit") ||
+                    error.contains("more than"))
+            << error.toStdString();
+    }
+    RecordingInfo meta = sampleInfo();
+    EXPECT_FALSE(RecordingCodec::decodeTopology(QByteArray(2, '\0'), &meta, &error));
+    EXPECT_TRUE(error.contains("ends before its cloth count")) << error.toStdString();
+}
+
+TEST(Temporaries, ATemporaryFolderNeverTakesAnExistingPartFolder) {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("frames");
+    // Someone else's OUT.part with a file in it (PNG export used to delete it).
+    ASSERT_TRUE(QDir().mkpath(out + ".part"));
+    {
+        QFile keep(out + ".part/keep.txt");
+        ASSERT_TRUE(keep.open(QIODevice::WriteOnly));
+        keep.write("mine");
+    }
+    QString error;
+    const QString a = SafeFile::createTemporaryFolder(out, &error);
+    const QString b = SafeFile::createTemporaryFolder(out, &error);
+    ASSERT_FALSE(a.isEmpty()) << error.toStdString();
+    EXPECT_NE(a, out + ".part");
+    EXPECT_NE(a, b);
+    EXPECT_TRUE(QDir(a).isEmpty());
+    EXPECT_EQ(fileBytes(out + ".part/keep.txt"), QByteArray("mine"));
 }

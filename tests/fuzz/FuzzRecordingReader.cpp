@@ -17,9 +17,9 @@
 #include <QtEndian>
 
 #include <algorithm>
-#include <vector>
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 using namespace telar;
 namespace F = telar::RecordingFormat;
@@ -120,8 +120,7 @@ void exercise(const QByteArray& bytes) {
 
 } // namespace
 
-extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size,
-                                        std::size_t maxSize);
+extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, std::size_t maxSize);
 
 extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t size,
                                                std::size_t maxSize, unsigned seed) {
@@ -150,17 +149,16 @@ extern "C" std::size_t LLVMFuzzerCustomMutator(std::uint8_t* data, std::size_t s
             const qsizetype room =
                 std::max<qsizetype>(p.size(), qsizetype(maxSize) - (b.size() - p.size()));
             p.resize(std::max<qsizetype>(room, 1));
-            const std::size_t n =
-                LLVMFuzzerMutate(reinterpret_cast<std::uint8_t*>(p.data()), std::size_t(c.length),
-                                 std::size_t(p.size()));
+            const std::size_t n = LLVMFuzzerMutate(reinterpret_cast<std::uint8_t*>(p.data()),
+                                                   std::size_t(c.length), std::size_t(p.size()));
             p.resize(qsizetype(n));
             putU32(b, c.pos + 4, std::uint32_t(p.size()));
             b.replace(c.payload, c.length, p);
             break;
         }
         case 2: { // mutate the header's fields (tag, length, count, sequence)
-            const std::size_t n = LLVMFuzzerMutate(reinterpret_cast<std::uint8_t*>(b.data()) + c.pos,
-                                                   16, 16);
+            const std::size_t n =
+                LLVMFuzzerMutate(reinterpret_cast<std::uint8_t*>(b.data()) + c.pos, 16, 16);
             (void)n;
             break;
         }
