@@ -3,7 +3,9 @@
 # each for FUZZ_SECONDS (default 60) from the seed corpus in tests/fuzz/corpus/. Fails on
 # any crash, sanitizer report or leak; the input that caused it is kept in
 # $FUZZ_BUILD_DIR/artifacts/ (turn it into a regression test in tests/core, see
-# tests/core/FuzzRegressionTests.cpp).
+# tests/core/FuzzRegressionTests.cpp). The recording target mutates structure-aware (a
+# custom mutator edits chunks and frames and recomputes every CRC; see
+# tests/fuzz/FuzzRecordingReader.cpp), so most inputs get past the checksums.
 #
 #   scripts/fuzz.sh                 # build + run both targets, 60 s each
 #   FUZZ_SECONDS=10 scripts/fuzz.sh

@@ -507,9 +507,10 @@ int runRun(const std::vector<std::string>& args) {
     const double endTime = runner.time() + duration;
     std::map<QString, bool> toggles;
     for (const PlannedAction& a : planned) {
-        if (a.time > endTime + 1e-9)
-            usageError(tr("--action %1: at %2 s, after the end of the run (--duration %3 s "
-                          "ends at %4 s); it would never happen")
+        // The last step starts one dt before the end: an action at the end never fires.
+        if (a.time >= endTime - 1e-9)
+            usageError(tr("--action %1: at %2 s, at or after the end of the run (--duration %3 "
+                          "s ends at %4 s); it would never happen")
                            .arg(a.text)
                            .arg(a.time)
                            .arg(duration)
@@ -575,8 +576,8 @@ int runRun(const std::vector<std::string>& args) {
     if (s.strainWarning) {
         const QString w = tr("the cloth stretched to %1 % strain, above the warning level of %2 % "
                              "(simulation.warnStrain): the result is not a believable cloth")
-                              .arg(s.maxStrain * 100.0, 0, 'f', 0)
-                              .arg(s.warnStrain * 100.0, 0, 'f', 0);
+                              .arg(s.maxStrain * 100.0, 0, 'g', 3)
+                              .arg(s.warnStrain * 100.0, 0, 'g', 3);
         warnings << w;
         std::cerr << "telar-cli run: warning: " << w.toStdString() << "\n";
     }

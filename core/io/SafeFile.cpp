@@ -276,7 +276,7 @@ bool copy(const QString& from, const QString& to, QString* error, bool* ioError)
                 return fail(tr("%1: cannot read: %2").arg(from, in->errorString()));
             break;
         }
-        if (out.file->write(buf) != buf.size())
+        if (!writeAll(*out.file, buf))
             return fail(writeError(*out.file, to));
     }
     out.file->close();
@@ -286,6 +286,17 @@ bool copy(const QString& from, const QString& to, QString* error, bool* ioError)
     }
     out.file.reset();
     setIo(ioError, false);
+    return true;
+}
+
+bool writeAll(QIODevice& device, const char* data, qint64 n) {
+    qint64 done = 0;
+    while (done < n) {
+        const qint64 w = device.write(data + done, n - done);
+        if (w <= 0)
+            return false;
+        done += w;
+    }
     return true;
 }
 

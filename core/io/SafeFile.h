@@ -20,6 +20,7 @@
 #include <utility>
 
 class QFile;
+class QIODevice;
 
 namespace telar::SafeFile {
 
@@ -69,6 +70,13 @@ bool replace(const QString& from, const QString& to, QString* error);
 
 /// Copies `from` (a regular file) to `to` through a temporary, replacing `to` atomically.
 bool copy(const QString& from, const QString& to, QString* error, bool* ioError = nullptr);
+
+/// Writes all `n` bytes. A short write (the file-size limit or a full disk reached part-way)
+/// is followed by a write of the rest, which fails with the OS reason in errorString().
+bool writeAll(QIODevice& device, const char* data, qint64 n);
+inline bool writeAll(QIODevice& device, const QByteArray& bytes) {
+    return writeAll(device, bytes.constData(), bytes.size());
+}
 
 /// "PATH: cannot write: REASON" for a QFile whose write failed (the OS reason when there
 /// is one, else "short write (disk full or file too large)").

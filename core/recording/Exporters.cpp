@@ -169,7 +169,7 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
     for (std::size_t ci = 0; ci < info.cloths.size(); ++ci) {
         const QString base = dir.filePath(clothFileName(info.cloths[ci].name, int(ci), &taken));
         QFile* f = pending.add(base + QStringLiteral(".pc2"), &r.error);
-        if (!f || f->write(pc2Header(info.cloths[ci].vertexCount, frames)) != 32) {
+        if (!f || !SafeFile::writeAll(*f, pc2Header(info.cloths[ci].vertexCount, frames))) {
             r.ioError = true;
             if (f)
                 r.error = SafeFile::writeError(*f, base + QStringLiteral(".pc2"));
@@ -199,7 +199,7 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                 const QString objPath = pending.finals()[qsizetype(ci)].chopped(4) + ".obj";
                 QFile* obj = pending.add(objPath, &r.error);
                 const QByteArray text = obj ? objText(info, int(ci), frame) : QByteArray();
-                if (!obj || obj->write(text) != text.size()) {
+                if (!obj || !SafeFile::writeAll(*obj, text)) {
                     r.ioError = true;
                     if (obj)
                         r.error = SafeFile::writeError(*obj, objPath);
@@ -218,7 +218,7 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
             else
                 for (float x : p)
                     w.f32(x);
-            if (pc2[ci]->write(buf) != buf.size()) {
+            if (!SafeFile::writeAll(*pc2[ci], buf)) {
                 r.ioError = true;
                 r.error = SafeFile::writeError(*pc2[ci], pending.finals()[qsizetype(ci)]);
                 pending.discard();

@@ -78,7 +78,7 @@ bool RecordingWriter::start(const RecordingInfo& info, QString* error) {
         info_.framesPerChunk = std::uint32_t(std::max<std::uint64_t>(
             1, 0x7FFFFFFFull / std::max<std::uint64_t>(1, info_.frameSize())));
     const QByteArray header = RecordingFormat::encodeHeader(RecordingFormat::makeHeader());
-    if (device_->write(header) != header.size()) {
+    if (!SafeFile::writeAll(*device_, header)) {
         const QString why = writeFailure();
         abort();
         return fail(why, error);
@@ -105,7 +105,7 @@ bool RecordingWriter::writeChunk(const std::array<char, 4>& tag, std::uint32_t c
     const QByteArray hb = RecordingFormat::encodeChunkHeader(h);
     // The file is unbuffered: each chunk reaches the OS at once (a crash of the app loses at
     // most the chunk being filled) and a failed write (full disk) is seen here, at once.
-    if (device_->write(hb) != hb.size() || device_->write(payload) != payload.size())
+    if (!SafeFile::writeAll(*device_, hb) || !SafeFile::writeAll(*device_, payload))
         return fail(writeFailure(), error);
     written_ += std::uint64_t(hb.size() + payload.size());
     return true;
@@ -179,7 +179,11 @@ bool RecordingWriter::finish(QString* error) {
         QString why;
         // rename(2) replaces an existing file atomically; QFile::rename would refuse.
         if (!SafeFile::replace(temp_.path, path_, &why)) {
+            // The recording is complete: keep it under its temporary name rather than lose it.
+            why = tr("%1; the finished recording is kept as %2").arg(why, temp_.path);
             ioError_ = true;
+            temp_.file.reset();
+            temp_.path.clear();
             abort();
             return fail(why, error);
         }

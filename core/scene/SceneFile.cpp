@@ -603,7 +603,7 @@ bool write(const QString& path, const SceneDescription& d, const PluginRegistry&
             *error = tr("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
-    if (f.write(bytes) != bytes.size()) {
+    if (!SafeFile::writeAll(f, bytes)) {
         if (error)
             *error = tr("%1: cannot write: %2")
                          .arg(path, f.error() == QFileDevice::NoError ? tr("short write (disk full "

@@ -485,7 +485,7 @@ TEST(Messages, AnActionAfterTheEndIsRefused) {
     const CliResult r = cli({"run", "test-cloth", "--duration", "1", "--action", "5:release"});
     EXPECT_EQ(r.code, 2) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("--action 5:release")) << r.err.toStdString();
-    EXPECT_TRUE(r.err.contains("after the end")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("after the end of the run")) << r.err.toStdString();
 }
 
 TEST(Messages, AFailedSetNamesTheSetAsGiven) {
@@ -609,9 +609,7 @@ TEST(Messages, ATruncatedTopologySaysItEndedEarly) {
         RecordingInfo meta = sampleInfo();
         EXPECT_FALSE(RecordingCodec::decodeTopology(topo.left(cut), &meta, &error));
         EXPECT_FALSE(error.contains("announces 0")) << error.toStdString();
-        EXPECT_TRUE(error.contains("ends before") || error.contains("do not fit") ||
-                    error.contains("more than"))
-            << error.toStdString();
+        EXPECT_TRUE(error.contains("ends")) << error.toStdString();
     }
     RecordingInfo meta = sampleInfo();
     EXPECT_FALSE(RecordingCodec::decodeTopology(QByteArray(2, '\0'), &meta, &error));
