@@ -98,7 +98,7 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
                            "display, e.g. xvfb-run; platform: %2)")
                 .arg(kTimeoutMs / 1000)
                 .arg(QGuiApplication::platformName()));
-        return 2;
+        return 4;
     }
     if (const QString bad = savePng(image->convertToFormat(QImage::Format_RGB32), pngPath);
         !bad.isEmpty()) {

@@ -114,14 +114,14 @@ int grabRecording(const PluginRegistry& registry, const QString& path, double at
     QString error;
     if (!rec.readFrame(rec.frameAt(rec.firstTime() + at), frame.get(), &error)) {
         say(error);
-        return kExitIo; // it was read when the file was opened: the bytes changed since
+        return 2;
     }
     const QImage img = renderer.render(frame, 60000);
     if (img.isNull()) {
         say(QStringLiteral("no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. "
                            "xvfb-run; platform: %1)")
                 .arg(QGuiApplication::platformName()));
-        return 2;
+        return kExitIo;
     }
     if (const QString bad = savePng(img, png); !bad.isEmpty()) {
         say(bad);
