@@ -164,9 +164,9 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
     QString why;
     SafeFile::Temporary temp = SafeFile::createTemporary(target.absoluteFilePath(), &why);
     if (!temp) {
-        Exporters::Result r = failed(why);
-        r.ioError = true;
-        return r;
+        Exporters::Result refused = failed(why);
+        refused.ioError = true;
+        return refused;
     }
     temp.file->close();
     const QString part = temp.path;
@@ -180,8 +180,10 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
              QStringLiteral("scale=trunc(iw/2)*2:trunc(ih/2)*2"), QStringLiteral("-c:v"),
              QStringLiteral("libx264"), QStringLiteral("-pix_fmt"), QStringLiteral("yuv420p"),
              QStringLiteral("-f"), QStringLiteral("mp4"), part});
-    if (!p.waitForStarted(10000))
+    if (!p.waitForStarted(10000)) {
+        QFile::remove(part);
         return failed(tr("cannot start ffmpeg (%1)").arg(encoder));
+    }
     while (!p.waitForFinished(100)) {
         if (!keepGoing(opts, frames, frames + 1)) {
             p.kill();
@@ -198,9 +200,9 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
     }
     if (!SafeFile::replace(part, target.absoluteFilePath(), &why)) {
         QFile::remove(part);
-        Exporters::Result r = failed(why);
-        r.ioError = true;
-        return r;
+        Exporters::Result notMoved = failed(why);
+        notMoved.ioError = true;
+        return notMoved;
     }
     keepGoing(opts, frames + 1, frames + 1);
     Exporters::Result done;

@@ -6,7 +6,9 @@
 #include <QFileInfo>
 #include <QRandomGenerator>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -28,11 +30,12 @@ void setIo(bool* ioError, bool v) {
 /// Returns the descriptor (blocking again) or -1 with *why.
 int openRegular(const QString& path, QString* why, bool* ioError, struct stat* st) {
     const QByteArray native = QFile::encodeName(path);
-    const int fd = ::open(native.constData(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    const int fd = ::open(native.constData(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
         const int e = errno;
         *why = tr("cannot open: %1").arg(osReason(e));
-        setIo(ioError, e != EISDIR);
+        // A path that names nothing is bad input, like a wrong option; the rest is the OS's.
+        setIo(ioError, e != EISDIR && e != ENOENT && e != ENOTDIR);
         if (e == EISDIR)
             *why = tr("is a folder, not a file");
         return -1;

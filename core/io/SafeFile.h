@@ -14,12 +14,12 @@
 // Every message names the path and, for a failed system call, the OS reason
 // ("No space left on device").
 #include <QByteArray>
+#include <QFile>
 #include <QString>
 
 #include <memory>
 #include <utility>
 
-class QFile;
 class QIODevice;
 
 namespace telar::SafeFile {

@@ -99,7 +99,7 @@ TEST_F(TimelineTest, RecordSaveReopenScrubGivesTheSimulatedPositions) {
     const QString saved = dir.filePath(QStringLiteral("run.telarrec"));
     ASSERT_TRUE(tl->saveRecordingAs(saved));
     ASSERT_TRUE(QFileInfo::exists(saved));
-    EXPECT_FALSE(QFileInfo::exists(saved + QStringLiteral(".part")));
+    EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.part")}).isEmpty());
     tl->goLive();
     EXPECT_FALSE(tl->inPlayback());
 

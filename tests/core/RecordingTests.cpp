@@ -7,6 +7,7 @@
 #include "recording/RecordingWriter.h"
 
 #include <QBuffer>
+#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 
@@ -192,7 +193,7 @@ TEST(Recording, FileAppearsOnlyWhenFinished) {
         ASSERT_TRUE(w.finish(&error)) << error.toStdString();
     }
     EXPECT_TRUE(QFile::exists(path));
-    EXPECT_FALSE(QFile::exists(path + ".part"));
+    EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.part")}).isEmpty());
     RecordingReader r;
     ASSERT_TRUE(r.open(path));
     EXPECT_EQ(r.frameCount(), 9u);
@@ -203,7 +204,7 @@ TEST(Recording, FileAppearsOnlyWhenFinished) {
         // destroyed without finish(): nothing left
     }
     EXPECT_FALSE(QFile::exists(dir.filePath("gone.telarrec")));
-    EXPECT_FALSE(QFile::exists(dir.filePath("gone.telarrec.part")));
+    EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.part")}).isEmpty());
 }
 
 TEST(Recording, CutAtEveryChunkBoundaryKeepsTheCompleteChunks) {

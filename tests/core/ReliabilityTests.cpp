@@ -507,7 +507,7 @@ TEST(ExitCodes, NewToAnUnwritableFileIsAnIoFailure) {
 TEST(ExitCodes, UsageListsExitCode4) {
     const CliResult r = cli({"--help"});
     EXPECT_EQ(r.code, 0);
-    EXPECT_TRUE(r.out.contains("4 I/O failure")) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains("4 a file could not be read or written")) << r.out.toStdString();
 }
 
 TEST(Injection, DuplicateJsonKeysAreRefusedWithTheirLocation) {

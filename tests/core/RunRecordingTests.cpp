@@ -121,7 +121,7 @@ TEST(RunRecording, CliRecordsInfosAndExports) {
                          "--action", "0.25:release"});
     ASSERT_EQ(run.code, 0) << run.err.toStdString();
     EXPECT_TRUE(run.out.contains("recorded 11 frames")) << run.out.toStdString();
-    EXPECT_FALSE(QFile::exists(rec + ".part"));
+    EXPECT_TRUE(QDir(tmp.path()).entryList({QStringLiteral("*.part")}).isEmpty());
 
     CliRun info = runCli({"info", rec, "--json"});
     ASSERT_EQ(info.code, 0) << info.err.toStdString();
