@@ -45,7 +45,7 @@ const Command kCommands[] = {
      "  --duration S      simulated seconds (default: the scene's)\n"
      "  --set KEY=VALUE   set a parameter first (repeatable), e.g. scene.columns=40,\n"
      "                    force.2.velocity=[6,0,0] (the flag's wind),\n"
-      "                    simulation.integrator=xpbd;\n"
+     "                    simulation.integrator=xpbd;\n"
      "                    `telar-cli schema SCENE_ID` lists the keys\n"
      "  --action T:ID[:on|off]\n"
      "                    play a scene action at simulated time T (repeatable)\n"

@@ -599,7 +599,8 @@ int runRun(const std::vector<std::string>& args) {
                       << QFileInfo(QString::fromStdString(recordPath)).size() << " bytes)\n";
     }
     if (issue) {
-        std::cerr << "telar-cli run: " << issue->message() << "\n";
+        std::cerr << "telar-cli run: "
+                  << printable(QString::fromStdString(issue->message())).toStdString() << "\n";
         return kExitUnhealthy;
     }
     return kExitOk;

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <new>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -56,6 +57,33 @@ bool wantsHelp(const std::vector<std::string>& args) {
 }
 } // namespace
 
+namespace {
+/// An error line as it may be shown on a terminal: what() can quote a scene file's keys or
+/// values, so control characters (C0, DEL, and C1 as UTF-8) become visible \xNN escapes.
+std::string printableLine(std::string_view text) {
+    std::string out;
+    static const char kHex[] = "0123456789abcdef";
+    auto escape = [&](unsigned char c) {
+        out += "\\x";
+        out += kHex[c >> 4];
+        out += kHex[c & 15];
+    };
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x20 || c == 0x7f) {
+            escape(c);
+        } else if (c == 0xc2 && i + 1 < text.size() &&
+                   static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+                   static_cast<unsigned char>(text[i + 1]) <= 0x9f) {
+            escape(static_cast<unsigned char>(text[++i]));
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out;
+}
+} // namespace
+
 int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty()) {
@@ -97,23 +125,23 @@ int main(int argc, char** argv) {
             return telar::cli::runBench(args);
         if (auto code = telar::cli::runExtraCommand(cmd, argc, argv, args))
             return *code;
-        std::cerr << "telar-cli: unknown command '" << cmd << "'\n";
+        std::cerr << "telar-cli: unknown command '" << printableLine(cmd) << "'\n";
         usage(std::cerr);
         return 2;
     } catch (const telar::cli::UsageError& e) {
-        std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
+        std::cerr << "telar-cli " << printableLine(cmd) << ": " << printableLine(e.what()) << "\n";
         return telar::cli::kExitBadInput;
     } catch (const telar::cli::IoError& e) {
-        std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
+        std::cerr << "telar-cli " << printableLine(cmd) << ": " << printableLine(e.what()) << "\n";
         return telar::cli::kExitIo;
     } catch (const std::bad_alloc&) {
         // Not "std::bad_alloc": say what ran out.
-        std::cerr << "telar-cli " << cmd
+        std::cerr << "telar-cli " << printableLine(cmd)
                   << ": out of memory: the input asks for more memory than this machine has "
                      "(a smaller grid, a shorter run or fewer frames would fit)\n";
         return telar::cli::kExitBadInput;
     } catch (const std::exception& e) {
-        std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
+        std::cerr << "telar-cli " << printableLine(cmd) << ": " << printableLine(e.what()) << "\n";
         return telar::cli::kExitBadInput;
     }
 }

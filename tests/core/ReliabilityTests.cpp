@@ -479,6 +479,23 @@ TEST(Injection, InfoPrintsNoEscapeSequencesFromTheFile) {
     EXPECT_TRUE(r.out.contains("\\x1b")) << r.out.toStdString();
 }
 
+TEST(Injection, ErrorsQuotingTheSceneFileSendNoEscapeSequences) {
+    // The duplicate key's name, quoted by the error, carries ESC and a newline.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("esc.telar");
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("{\"format\": \"telar-scene\", \"version\": 1, \"scene\": {\"id\": \"test-cloth\",\n"
+            " \"\\u001b[2Jx\\nfake\": 1, \"\\u001b[2Jx\\nfake\": 2}}");
+    f.close();
+    const CliResult r = cli({"run", path, "--duration", "0.1"});
+    EXPECT_EQ(r.code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("duplicate key")) << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains('\x1b')) << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains("\nfake"));
+    EXPECT_TRUE(r.err.contains("\\x1b")) << r.err.toStdString();
+}
+
 // --- 10. messages ----------------------------------------------------------------------------
 
 TEST(Messages, AnActionAfterTheEndIsRefused) {
