@@ -24,6 +24,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 namespace telar::cli {
@@ -34,13 +35,6 @@ const char* kSpecText =
     "          {\"scene\": ID|FILE, \"duration\": S, \"vary\": {KEY: [values] |\n"
     "          {\"from\": A, \"to\": B, \"steps\": N}}, \"set\": {KEY: value},\n"
     "          \"actions\": [\"T:ID[:on|off]\"], \"collect\": {\"recording\": true, \"fps\": F}}\n";
-
-const char* kSweepUsage =
-    "  sweep SPEC.json -o DIR [--executor local|slurm] [-j N]\n"
-    "          [--partition P] [--time LIMIT] [--cpus-per-task C] [--sbatch-arg ARG]...\n"
-    "          [--plot PNG --plot-y QUANTITY [--plot-x KEY] [--plot-series KEY]]\n"
-    "  fit SPEC.json -o DIR --key KEY --from A --to B --quantity QUANTITY --target T\n"
-    "          [--format TEXT] [--tolerance REL] [--runs N] [--rounds R] [executor options]\n";
 
 const char* kSweepExits =
     "exit codes: 0 done, 2 bad input, 4 I/O failure, 5 some runs failed (the others'\n"
@@ -91,13 +85,6 @@ void fitHelp(std::ostream& os) {
           "  executor options as for sweep: --executor, -j, --partition, --time,\n"
           "  --cpus-per-task, --sbatch-arg\n"
        << kSweepExits;
-}
-
-bool wantsHelp(const std::vector<std::string>& args) {
-    for (const std::string& a : args)
-        if (a == "-h" || a == "--help")
-            return true;
-    return false;
 }
 
 std::vector<std::string> expandShort(std::vector<std::string> args) {
@@ -484,33 +471,39 @@ int fitCommand(const std::vector<std::string>& args) {
 
 } // namespace
 
-std::string sweepUsage() {
-    return std::string(kSweepUsage) + "          SPEC.json (sweep, fit):\n" + kSpecText +
-           "          sweep, fit exit codes: 5 some runs failed, 6 fit found no answer\n";
-}
-
-int runSweepFamily(const std::string& cmd, int argc, char** argv,
-                   const std::vector<std::string>& args) {
-    if (wantsHelp(args)) {
-        if (cmd == "sweep")
-            sweepHelp(std::cout);
-        else
-            fitHelp(std::cout);
-        return 0;
-    }
-    QCoreApplication app(argc, argv);
+namespace {
+template <class F>
+int reportingBadInput(const char* cmd, F&& f) {
     try {
-        return cmd == "sweep" ? sweepCommand(args) : fitCommand(args);
+        return f();
     } catch (const SpecError& e) {
         std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
-        return 2;
+        return kExitBadInput;
     } catch (const SchedulerError& e) {
         std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
-        return 2;
-    } catch (const IoError& e) {
-        std::cerr << "telar-cli " << cmd << ": " << e.what() << "\n";
-        return 4;
+        return kExitBadInput;
     }
+}
+} // namespace
+
+int runSweep(const std::vector<std::string>& args) {
+    return reportingBadInput("sweep", [&] { return sweepCommand(args); });
+}
+
+int runFit(const std::vector<std::string>& args) {
+    return reportingBadInput("fit", [&] { return fitCommand(args); });
+}
+
+std::string sweepHelpText() {
+    std::ostringstream os;
+    sweepHelp(os);
+    return os.str();
+}
+
+std::string fitHelpText() {
+    std::ostringstream os;
+    fitHelp(os);
+    return os.str();
 }
 
 } // namespace telar::cli

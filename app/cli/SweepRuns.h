@@ -1,6 +1,7 @@
 #pragma once
 // The sweep folder DIR: one folder per run (runs/NNN: scene.telar, run.json, summary.json,
 // log.txt, status.json) and results.csv / results.json, one row per run in index order.
+#include "ExitCodes.h"
 #include "SweepSpec.h"
 
 #include <QJsonObject>
@@ -12,11 +13,6 @@
 #include <vector>
 
 namespace telar::cli {
-
-/// A file or folder that could not be written or read (exit code 4).
-struct IoError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 /// A run to be executed: `telar-cli ARGS` in `dir`, its stdout to summary.json and its
 /// stderr to log.txt, its exit code and wall time to status.json.
