@@ -2,6 +2,7 @@
 #include "CliCommands.h"
 
 #include "ArgParser.h"
+#include "SweepCommand.h"
 
 #include <QCoreApplication>
 
@@ -24,6 +25,7 @@ struct Command {
     int (*run)(const std::vector<std::string>&);
     const char* usage;  ///< its usage lines, each starting with two spaces and the name
     const char* detail; ///< what it does and what each option means, for COMMAND --help
+    std::string (*help)() = nullptr; ///< when set, the whole COMMAND --help text instead
 };
 
 const Command kCommands[] = {
@@ -44,7 +46,8 @@ const Command kCommands[] = {
      "Simulates a scene type (with its defaults) or a scene file and prints a summary.\n"
      "  --duration S      simulated seconds (default: the scene's)\n"
      "  --set KEY=VALUE   set a parameter first (repeatable), e.g. scene.columns=40,\n"
-     "                    force.0.velocity=[6,0,0], simulation.integrator=xpbd;\n"
+     "                    force.2.velocity=[6,0,0] (the flag's wind),\n"
+     "                    simulation.integrator=xpbd;\n"
      "                    `telar-cli schema SCENE_ID` lists the keys\n"
      "  --action T:ID[:on|off]\n"
      "                    play a scene action at simulated time T (repeatable)\n"
@@ -60,6 +63,15 @@ const Command kCommands[] = {
      "  --format png      a new folder OUT of numbered PNG frames\n"
      "  --format mp4      an H.264 video (needs ffmpeg)\n"
      "  -o OUT            the file or folder to write\n"},
+    {"sweep", runSweep,
+     "  sweep SPEC.json -o DIR [--executor local|slurm] [-j N]\n"
+     "          [--partition P] [--time LIMIT] [--cpus-per-task C] [--sbatch-arg ARG]...\n"
+     "          [--plot PNG --plot-y QUANTITY [--plot-x KEY] [--plot-series KEY]]\n",
+     "", sweepHelpText},
+    {"fit", runFit,
+     "  fit SPEC.json -o DIR --key KEY --from A --to B --quantity QUANTITY --target T\n"
+     "          [--format TEXT] [--tolerance REL] [--runs N] [--rounds R] [executor options]\n",
+     "", fitHelpText},
 };
 
 const Command* findCommand(const std::string& cmd) {
@@ -79,7 +91,9 @@ std::string extraUsage() {
 
 std::string extraCommandUsage(const std::string& cmd) {
     const Command* c = findCommand(cmd);
-    return c ? std::string(c->usage) + c->detail : std::string();
+    if (!c)
+        return std::string();
+    return c->help ? c->help() : std::string(c->usage) + c->detail;
 }
 
 bool hasExtraCommand(const std::string& cmd) {
@@ -89,6 +103,7 @@ bool hasExtraCommand(const std::string& cmd) {
 std::string exitCodesUsage() {
     return "exit codes: 0 done, 2 bad input, 3 the simulation became unhealthy,\n"
            "            4 a file could not be read or written (the system's reason is given),\n"
+           "            5 some runs of a sweep or fit failed, 6 fit found no answer,\n"
            "            130 interrupted\n";
 }
 

@@ -1,7 +1,7 @@
 # Command-line manners and what the build leaves on disk: every command answers -h/--help
 # and --version on stdout with exit 0, and no binary of the build or the install searches
 # the current directory for libraries.
-set(help_commands bench plugins schema new run info export)
+set(help_commands bench plugins schema new run info export sweep fit)
 foreach(cmd ${help_commands})
     foreach(flag -h --help)
         add_test(NAME cli.help.${cmd}${flag}
