@@ -8,7 +8,7 @@ telar_install_deps
 telar_build
 # Under a virtual X server when there is one, for the app's viewport tests.
 if command -v xvfb-run >/dev/null; then
-    xvfb-run -a ctest --test-dir build --output-on-failure
+    xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build -j"$TELAR_JOBS" --output-on-failure
 else
-    ctest --test-dir build --output-on-failure
+    ctest --test-dir build -j"$TELAR_JOBS" --output-on-failure
 fi
