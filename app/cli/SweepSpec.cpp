@@ -190,7 +190,24 @@ SweepSpec parseSweepSpec(const QJsonObject& o, const QString& file) {
             if (!arr[i].isString())
                 fail(file, QStringLiteral("actions[%1]").arg(i),
                      QStringLiteral("expected \"T:ID[:on|off]\", found %1").arg(jsonType(arr[i])));
-            s.actions << arr[i].toString();
+            // The form of `run --action`, checked here so a bad one fails before any run.
+            const QString text = arr[i].toString();
+            const QStringList parts = text.split(QLatin1Char(':'));
+            bool timeOk = false;
+            const double t = parts.value(0).toDouble(&timeOk);
+            const QString where = QStringLiteral("actions[%1] = \"%2\"").arg(i).arg(text);
+            if (parts.size() < 2 || parts.size() > 3 || parts[1].isEmpty())
+                fail(file, where, QStringLiteral("expected an --action T:ID[:on|off]"));
+            if (!timeOk || !(t >= 0) || !std::isfinite(t))
+                fail(file, where,
+                     QStringLiteral("\"%1\" is not a time in seconds >= 0 (--action T:ID[:on|off])")
+                         .arg(parts[0]));
+            if (parts.size() == 3 && parts[2] != QLatin1String("on") &&
+                parts[2] != QLatin1String("off"))
+                fail(file, where,
+                     QStringLiteral("\"%1\" is not on or off (--action T:ID[:on|off])")
+                         .arg(parts[2]));
+            s.actions << text;
         }
     }
     if (o.contains(QStringLiteral("set"))) {

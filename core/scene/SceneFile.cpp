@@ -1,5 +1,6 @@
 #include "SceneFile.h"
 
+#include "io/PrintableText.h"
 #include "io/SafeFile.h"
 #include "plugin/PluginRegistry.h"
 
@@ -388,11 +389,8 @@ void insertAt(QJsonObject& obj, const QList<PathPart>& parts, int k, const QJson
 }
 
 /// Messages are one line: control characters from keys or values are shown escaped.
-QString oneLine(QString s) {
-    for (QChar& c : s)
-        if (c.unicode() < 0x20 || c.unicode() == 0x7f)
-            c = QLatin1Char('?');
-    return s;
+QString oneLine(const QString& s) {
+    return printable(s); // "\x1b", like every other message that quotes a file
 }
 
 ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg);

@@ -242,7 +242,7 @@ TEST(Sweep, FailedRunIsReportedByNameAndTheOthersFinish) {
     const QString out = d.filePath("out");
     const Result r = cli({"sweep", spec, "-o", out, "-j", "2"});
     EXPECT_EQ(r.code, 5) << r.err.toStdString();
-    EXPECT_TRUE(r.err.contains("FAILED runs/001 (force.0.acceleration=0,-10000000,0): exit code 3"))
+    EXPECT_TRUE(r.err.contains("FAILED runs/001 (force.0.acceleration=0,-1e+07,0): exit code 3"))
         << r.err.toStdString();
     // The last line of its log: run's message about where it became unhealthy.
     EXPECT_TRUE(r.err.contains("last log line: telar-cli run:")) << r.err.toStdString();
