@@ -4,6 +4,7 @@
 #include "SceneInfo.h"
 #include "Viewport.h"
 
+#include "runner/RunScene.h"
 #include "runner/Runner.h"
 
 #include <QDir>
@@ -38,6 +39,12 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
     QString error;
     if (!runner.load(desc_, &error)) {
         say(error);
+        return 2;
+    }
+    // Bounded work, like telar-cli run: a tiny dt must not mean hours without a word.
+    if (const QString bad = runLengthProblem(runner.description().simulation, after);
+        !bad.isEmpty()) {
+        say(QStringLiteral("--after %1: %2").arg(after).arg(bad));
         return 2;
     }
     // Exactly to `after` in simulated time: the same picture on any machine.

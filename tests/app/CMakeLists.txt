@@ -114,11 +114,14 @@ set(bad_args_3 --grab)
 set(bad_args_4 --bogus)
 set(bad_args_5 --scene no-such-scene --grab bad.png)
 set(bad_args_6 no-such-file.telar --grab bad.png)
-foreach(i RANGE 1 6)
+# Bounded work: 1e11 physics steps are refused at once, not run (the TIMEOUT catches a run).
+set(bad_args_7 --scene flag --set simulation.dt=1e-9 --grab bad.png --after 100)
+set(bad_match_7 "--after 100: .* physics steps")
+foreach(i RANGE 1 7)
     string(REPLACE ";" " " label "${bad_args_${i}}")
     add_test(NAME "telar.badargs.${label}"
              COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:telar>;${bad_args_${i}}"
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
-    set_tests_properties("telar.badargs.${label}" PROPERTIES LABELS app
+                     "-DMATCH=${bad_match_${i}}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
+    set_tests_properties("telar.badargs.${label}" PROPERTIES LABELS app TIMEOUT 60
                          ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()

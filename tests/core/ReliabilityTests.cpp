@@ -21,6 +21,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -169,6 +170,18 @@ TEST(HostilePaths, ReadAllStopsAtTheLimitPlusOneByte) {
     EXPECT_FALSE(SafeFile::readAll(path, 999, &got, &error));
     EXPECT_TRUE(error.contains("too large")) << error.toStdString();
     EXPECT_TRUE(error.contains(path)) << error.toStdString();
+}
+
+TEST(HostilePaths, ReadAllDoesNotTrustTheSizeTheFileClaims) {
+    // /proc files claim size 0 and hold more: the limit holds on the bytes actually read.
+    const QString path = QStringLiteral("/proc/self/maps");
+    ASSERT_EQ(QFileInfo(path).size(), 0);
+    QByteArray got;
+    QString error;
+    EXPECT_FALSE(SafeFile::readAll(path, 16, &got, &error));
+    EXPECT_TRUE(error.contains("too large")) << error.toStdString();
+    EXPECT_TRUE(SafeFile::readAll(path, 1 << 24, &got, &error)) << error.toStdString();
+    EXPECT_GT(got.size(), 16);
 }
 
 TEST(HostilePaths, CliRunOnAFifoOrDevZeroFailsAtOnceWithBadInput) {
@@ -574,6 +587,20 @@ TEST(Health, StrainAboveTheWarningLevelIsReportedButTheRunGoesOn) {
     EXPECT_TRUE(healthy);
     EXPECT_TRUE(warned.strainWarning);
     EXPECT_EQ(warned.steps, calm.steps);
+}
+
+TEST(Health, RealScenesInA60MetrePerSecondWindAreReportedOverStretched) {
+    // The case: strips and curtain at 60 m/s stretch far beyond any cloth (measured
+    // 696 % and 234 %) yet stay "healthy"; the warning says so, the exit code stays 0.
+    for (const char* scene : {"strips", "curtain"}) {
+        const CliResult r =
+            cli({"run", scene, "--duration", "6", "--set", "force.2.velocity=[60,0,0]", "--json"});
+        ASSERT_EQ(r.code, 0) << scene << ": " << r.err.toStdString();
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        EXPECT_TRUE(o.value("strainWarning").toBool()) << scene << ": " << r.out.toStdString();
+        EXPECT_GT(o.value("maxStrain").toDouble(), 1.0) << scene;
+        EXPECT_TRUE(r.err.contains("above the warning level")) << r.err.toStdString();
+    }
 }
 
 TEST(Health, TheUnhealthyLevelIsConfigurable) {
