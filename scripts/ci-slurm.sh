@@ -145,7 +145,7 @@ out=$W/sweep
 #    task script records exit code 137) and task 7 is cancelled while it waits (it leaves no
 #    status at all). The others finish; the report names both.
 say "sweep of 8 runs: killing one task's telar-cli, cancelling task 7"
-"$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 \
+"$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 --runs-per-task 1 \
     > "$W/first.out" 2> "$W/first.err" &
 sweep_pid=$!
 for _ in $(seq 200); do [ -s "$out/slurm/jobs" ] && break; sleep 0.05; done
@@ -184,11 +184,11 @@ grep -q "^$killed,.*,failed,137," "$out/results.csv" || die "run $killed is not 
 
 # 2. The resume runs only those two.
 say "resume"
-"$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 \
+"$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 --runs-per-task 1 \
     > "$W/second.out" 2> "$W/second.err" || die "the resume failed: $(cat "$W/second.err")"
 cat "$W/second.err" >&2
 grep -q "6 already done, 2 to run on Slurm" "$W/second.err" || die "the resume did not run 2 runs"
-grep -q "(2 tasks)" "$W/second.err" || die "the resume did not submit two tasks"
+grep -q "(2 tasks, 1 run per task)" "$W/second.err" || die "the resume did not submit two tasks"
 n_done=$(grep -c ',done,' "$out/results.csv" || true)
 [ "$n_done" = 8 ] || die "expected 8 done runs after the resume, found $n_done"
 
@@ -212,5 +212,14 @@ timeout 20 "$TELAR_CLI" sweep "$W/spec.json" -o "$W/impossible" --executor slurm
     --cpus-per-task 64 > /dev/null 2> "$W/impossible.err" || code=$?
 [ "$code" = 2 ] || die "an impossible request should exit 2, got $code: $(cat "$W/impossible.err")"
 grep -q "sbatch refused" "$W/impossible.err" || die "no sbatch refusal: $(cat "$W/impossible.err")"
+
+# 6. Short runs grouped by default (Slurm recycles a CPU about once a second): 8 runs on 2
+#    CPUs are 4 tasks of 2 runs, every run with its own folder and status.
+"$TELAR_CLI" sweep "$W/spec.json" -o "$W/grouped" --executor slurm --time 5 \
+    > "$W/grouped.out" 2> "$W/grouped.err" || die "grouped sweep failed: $(cat "$W/grouped.err")"
+grep -q "(4 tasks, 2 runs per task)" "$W/grouped.err" ||
+    die "8 runs on 2 CPUs were not grouped 2 per task: $(cat "$W/grouped.err")"
+n_done=$(grep -c ',done,' "$W/grouped/results.csv" || true)
+[ "$n_done" = 8 ] || die "expected 8 done runs in the grouped sweep, found $n_done"
 
 say "all checks passed"

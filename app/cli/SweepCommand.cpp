@@ -56,6 +56,10 @@ void sweepHelp(std::ostream& os) {
           "  --time LIMIT            slurm: sbatch --time, per task (e.g. 10:00)\n"
           "  --cpus-per-task C       slurm: sbatch --cpus-per-task (default: the spec's threads)\n"
           "  --sbatch-arg ARG        slurm: one more sbatch argument (repeatable)\n"
+          "  --runs-per-task K       slurm: runs one array task does one after the other\n"
+          "                          (default: enough for about two tasks per CPU of the\n"
+          "                          partition, as sinfo counts them; Slurm starts tasks at\n"
+          "                          about one per CPU per second, so short runs are grouped)\n"
           "  --plot PNG              draw QUANTITY against KEY, one line per value of the\n"
           "                          series key (default: the first and second varied keys)\n"
           "  --plot-y QUANTITY       a number of the run summary: highestY, cloths.0.centroid.1\n"
@@ -83,7 +87,7 @@ void fitHelp(std::ostream& os) {
           "  --rounds R         rounds at most (default 5)\n"
           "  --json             print DIR/fit.json\n"
           "  executor options as for sweep: --executor, -j, --partition, --time,\n"
-          "  --cpus-per-task, --sbatch-arg\n"
+          "  --cpus-per-task, --sbatch-arg, --runs-per-task\n"
        << kSweepExits;
 }
 
@@ -105,8 +109,9 @@ std::vector<std::string> expandShort(std::vector<std::string> args) {
     return args;
 }
 
-const std::vector<std::string> kExecutorOptions = {
-    "executor", "jobs", "partition", "time", "cpus-per-task", "sbatch-arg", "output"};
+const std::vector<std::string> kExecutorOptions = {"executor", "jobs",          "partition",
+                                                   "time",     "cpus-per-task", "sbatch-arg",
+                                                   "output",   "runs-per-task"};
 
 QString q(const std::string& s) {
     return QString::fromStdString(s);
@@ -132,10 +137,11 @@ Executor parseExecutor(const ArgParser& p) {
     e.cluster.timeLimit = q(p.string("time", ""));
     e.cpusGiven = p.value("cpus-per-task").has_value();
     e.cluster.cpusPerTask = p.integer("cpus-per-task", 1, 1, 1024);
+    e.cluster.runsPerTask = p.integer("runs-per-task", 0, 0, 1000000);
     for (const std::string& a : p.values("sbatch-arg"))
         e.cluster.extra << q(a);
     if (!e.slurm) {
-        for (const char* o : {"partition", "time", "cpus-per-task", "sbatch-arg"})
+        for (const char* o : {"partition", "time", "cpus-per-task", "sbatch-arg", "runs-per-task"})
             if (p.value(o))
                 throw UsageError(std::string("--") + o + " is an option of --executor slurm");
     } else if (p.value("jobs")) {
@@ -472,8 +478,7 @@ int fitCommand(const std::vector<std::string>& args) {
 } // namespace
 
 namespace {
-template <class F>
-int reportingBadInput(const char* cmd, F&& f) {
+template <class F> int reportingBadInput(const char* cmd, F&& f) {
     try {
         return f();
     } catch (const SpecError& e) {

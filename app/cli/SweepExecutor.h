@@ -47,6 +47,10 @@ struct SlurmOptions {
     QString timeLimit;   ///< --time, e.g. "10:00" (empty: the partition's default)
     int cpusPerTask = 1; ///< --cpus-per-task (and each run's --threads)
     QStringList extra;   ///< further sbatch arguments, as given
+    /// Runs per array task, done one after the other (0: about two tasks per CPU of the
+    /// partition). Slurm recycles a CPU about once a second, so one task per short run
+    /// would spend most of the sweep waiting for the scheduler.
+    int runsPerTask = 0;
     double pollSeconds = 0.5;
 };
 
@@ -55,7 +59,7 @@ struct SchedulerError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// Writes DIR/slurm/task.sh (one array task = one run; the task id is the run index),
+/// Writes DIR/slurm/task.sh (array task T does the runs of group T, one after the other),
 /// submits it with sbatch --array over the jobs, follows it with squeue until no task is
 /// left and then asks scontrol how the tasks that left no status ended. Returns the
 /// scheduler's word per run index for those ("CANCELLED, exit code 0:15").
@@ -68,5 +72,9 @@ void checkNoEarlierJob(const QString& dir);
 
 /// "0-3,7,9-12" for sbatch --array.
 QString arrayRanges(std::vector<int> indices);
+
+/// Runs per array task for `runs` runs on a partition of `cpus` CPUs (0: unknown) with
+/// `cpusPerTask` each: about two tasks per task slot, at least 1.
+int autoRunsPerTask(int runs, int cpus, int cpusPerTask);
 
 } // namespace telar::cli

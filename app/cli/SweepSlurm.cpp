@@ -54,40 +54,67 @@ QString jobsFile(const QString& dir) {
     return QDir(dir).absoluteFilePath(QStringLiteral("slurm/jobs"));
 }
 
-/// The task script. Every task runs the same `telar-cli run` line as the local executor,
-/// with the arguments of its run.json, and writes the same status.json.
-QByteArray taskScript(const std::vector<RunJob>& jobs, const SlurmOptions& o) {
-    QString s = QStringLiteral(
-        "#!/bin/bash\n"
-        "# Written by telar-cli sweep: array task N is the run in the folder of index N.\n"
-        "set -u\n"
-        "case \"${SLURM_ARRAY_TASK_ID:-}\" in\n");
-    for (const RunJob& j : jobs) {
-        QStringList args;
-        for (const QString& a : j.args)
-            args << shellQuote(a);
-        s += QStringLiteral("%1) run=%2; args=(%3) ;;\n")
-                 .arg(j.index)
-                 .arg(shellQuote(j.dir), args.join(QLatin1Char(' ')));
+/// The task script. Array task T does the runs of group T one after the other; each runs
+/// the same `telar-cli run` line as the local executor, with the arguments of its run.json,
+/// and writes the same status.json. The task fails when one of its runs failed.
+QByteArray taskScript(const std::vector<std::vector<const RunJob*>>& groups,
+                      const SlurmOptions& o) {
+    QString s =
+        QStringLiteral(
+            "#!/bin/bash\n"
+            "# Written by telar-cli sweep: array task T does the runs of group T.\n"
+            "set -u\n"
+            "rc=0\n"
+            "run_one() {\n"
+            "    local run=$1 start end ms code\n"
+            "    shift\n"
+            "    cd \"$run\" || return 4\n"
+            "    start=$(date +%s%N)\n"
+            "    %1 \"$@\" > summary.json.part 2> log.txt\n"
+            "    code=$?\n"
+            "    end=$(date +%s%N)\n"
+            "    ms=$(( (end - start) / 1000000 ))\n"
+            "    if [ -s summary.json.part ]; then mv -f summary.json.part summary.json; "
+            "else rm -f summary.json.part; fi\n"
+            "    printf '{\"exitCode\":%d,\"wallSeconds\":%d.%03d,\"host\":\"%s\"}\\n' "
+            "\"$code\" $(( ms / 1000 )) $(( ms % 1000 )) \"$(hostname)\" > status.json.part\n"
+            "    mv -f status.json.part status.json\n"
+            "    return \"$code\"\n"
+            "}\n"
+            "case \"${SLURM_ARRAY_TASK_ID:-}\" in\n")
+            .arg(shellQuote(o.program));
+    for (std::size_t t = 0; t < groups.size(); ++t) {
+        s += QStringLiteral("%1)\n").arg(t);
+        for (const RunJob* j : groups[t]) {
+            QStringList args;
+            for (const QString& a : j->args)
+                args << shellQuote(a);
+            s += QStringLiteral("    run_one %1 %2 || rc=$?\n")
+                     .arg(shellQuote(j->dir), args.join(QLatin1Char(' ')));
+        }
+        s += QStringLiteral("    ;;\n");
     }
     s += QStringLiteral(
-             "*) echo \"telar-cli sweep: no run for array task '${SLURM_ARRAY_TASK_ID:-}'\" >&2; "
-             "exit 2 ;;\n"
-             "esac\n"
-             "cd \"$run\" || exit 4\n"
-             "start=$(date +%s%N)\n"
-             "%1 \"${args[@]}\" > summary.json.part 2> log.txt\n"
-             "code=$?\n"
-             "end=$(date +%s%N)\n"
-             "ms=$(( (end - start) / 1000000 ))\n"
-             "if [ -s summary.json.part ]; then mv -f summary.json.part summary.json; "
-             "else rm -f summary.json.part; fi\n"
-             "printf '{\"exitCode\":%d,\"wallSeconds\":%d.%03d,\"host\":\"%s\"}\\n' "
-             "\"$code\" $(( ms / 1000 )) $(( ms % 1000 )) \"$(hostname)\" > status.json.part\n"
-             "mv -f status.json.part status.json\n"
-             "exit \"$code\"\n")
-             .arg(shellQuote(o.program));
+        "*) echo \"telar-cli sweep: no runs for array task '${SLURM_ARRAY_TASK_ID:-}'\" >&2; "
+        "exit 2 ;;\n"
+        "esac\n"
+        "exit \"$rc\"\n");
     return s.toUtf8();
+}
+
+/// CPUs of the partition (or of the default one), as sinfo counts them; 0 when unknown.
+int partitionCpus(const QString& partition) {
+    QStringList args{QStringLiteral("-h"), QStringLiteral("-o"), QStringLiteral("%C")};
+    if (!partition.isEmpty())
+        args << QStringLiteral("-p") << partition;
+    const Output o = command(QStringLiteral("sinfo"), args, 10000);
+    if (!o.started || o.code != 0)
+        return 0;
+    int total = 0;
+    // "allocated/idle/other/total", one line per partition
+    for (const QString& line : o.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+        total += line.trimmed().section(QLatin1Char('/'), 3, 3).toInt();
+    return total;
 }
 
 /// scontrol show job ID: one record per array task, "Key=Value" words.
@@ -128,6 +155,13 @@ QString arrayRanges(std::vector<int> indices) {
     return parts.join(QLatin1Char(','));
 }
 
+int autoRunsPerTask(int runs, int cpus, int cpusPerTask) {
+    if (runs <= 0 || cpus <= 0)
+        return 1;
+    const int slots = std::max(1, cpus / std::max(1, cpusPerTask));
+    return std::max(1, (runs + 2 * slots - 1) / (2 * slots));
+}
+
 void checkNoEarlierJob(const QString& dir) {
     QFile f(jobsFile(dir));
     if (!f.open(QIODevice::ReadOnly))
@@ -162,13 +196,25 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     const QString slurmDir = QDir(dir).absoluteFilePath(QStringLiteral("slurm"));
     if (!QDir().mkpath(slurmDir))
         throw IoError((slurmDir + QStringLiteral(": cannot create the folder")).toStdString());
+    const int perTask =
+        o.runsPerTask > 0
+            ? o.runsPerTask
+            : autoRunsPerTask(int(jobs.size()), partitionCpus(o.partition), o.cpusPerTask);
+    std::vector<std::vector<const RunJob*>> groups;
+    std::map<int, int> taskOf; // run index -> array task id
+    for (const RunJob& j : jobs) {
+        if (groups.empty() || int(groups.back().size()) >= perTask)
+            groups.emplace_back();
+        groups.back().push_back(&j);
+        taskOf[j.index] = int(groups.size()) - 1;
+    }
     const QString script = slurmDir + QStringLiteral("/task.sh");
-    writeFile(script, taskScript(jobs, o));
+    writeFile(script, taskScript(groups, o));
     QFile::setPermissions(script, QFile::permissions(script) | QFile::ExeOwner);
 
     std::vector<int> indices;
-    for (const RunJob& j : jobs)
-        indices.push_back(j.index);
+    for (std::size_t t = 0; t < groups.size(); ++t)
+        indices.push_back(int(t));
     // The scheduler's own log of a task (%a: the array task id); copied beside the run's log
     // when the task left no status of its own.
     QStringList args{QStringLiteral("--parsable"),
@@ -197,8 +243,9 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
         if (!f.open(QIODevice::Append) || f.write((jobId + QLatin1Char('\n')).toUtf8()) < 0)
             throw IoError((f.fileName() + QStringLiteral(": ") + f.errorString()).toStdString());
     }
-    std::cerr << "sweep: submitted job array " << jobId.toStdString() << " (" << jobs.size()
-              << " tasks)\n";
+    std::cerr << "sweep: submitted job array " << jobId.toStdString() << " (" << groups.size()
+              << (groups.size() == 1 ? " task" : " tasks") << ", " << perTask
+              << (perTask == 1 ? " run" : " runs") << " per task)\n";
 
     // Follow: squeue lists the tasks still queued or running; status.json files say which
     // have ended. polling squeue answers within pollSeconds (sbatch --wait backs off to 32 s).
@@ -271,8 +318,9 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     for (const RunJob& j : jobs) {
         if (reported.count(j.index))
             continue;
+        const int task = taskOf[j.index];
         QString why = QStringLiteral("Slurm has no record of it");
-        auto it = records.find(j.index);
+        auto it = records.find(task);
         if (it != records.end()) {
             auto get = [&](const char* k) {
                 auto f = it->second.find(QLatin1String(k));
@@ -280,7 +328,7 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
             };
             why = QStringLiteral("Slurm task %1_%2 ended %3, exit code %4")
                       .arg(jobId)
-                      .arg(j.index)
+                      .arg(task)
                       .arg(get("JobState"), get("ExitCode"));
             const QString reason = get("Reason");
             if (!reason.isEmpty() && reason != QLatin1String("None"))
@@ -288,10 +336,10 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
         } else {
             why = QStringLiteral("Slurm no longer knows task %1_%2 (cancelled before it started?)")
                       .arg(jobId)
-                      .arg(j.index);
+                      .arg(task);
         }
         // The scheduler's log of the task, for the report's last line.
-        QFile::copy(slurmDir + QStringLiteral("/task-%1.out").arg(j.index),
+        QFile::copy(slurmDir + QStringLiteral("/task-%1.out").arg(task),
                     j.dir + QStringLiteral("/slurm.out"));
         verdicts.emplace_back(j.index, why);
         progress.finished(j, -1, 0.0);
