@@ -47,6 +47,9 @@ TELAR_JOBS=${TELAR_JOBS:-2}
 # to the checkout, so a clone elsewhere (CI, a fresh root) reuses the same cache.
 telar_build() {
     export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
+    # The compiler by its content, not its file date: the same gcc installed at another
+    # time (a fresh root sharing this cache) is the same compiler.
+    export CCACHE_COMPILERCHECK=${CCACHE_COMPILERCHECK:-content}
     cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
     cmake --build build -j"$TELAR_JOBS"
 }
