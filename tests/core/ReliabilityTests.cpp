@@ -511,6 +511,22 @@ TEST(Injection, ErrorsQuotingTheSceneFileSendNoEscapeSequences) {
 
 // --- 10. messages ----------------------------------------------------------------------------
 
+TEST(Messages, RunningOutOfMemorySaysSoInASentence) {
+    // A 1024 x 1024 cloth in 300 MB of address space: std::bad_alloc deep in the solver.
+    QProcess p;
+    p.setChildProcessModifier([] {
+        struct rlimit rl = {300u << 20, 300u << 20};
+        setrlimit(RLIMIT_AS, &rl);
+    });
+    p.start(TELAR_CLI_PATH, {"bench", "--grid", "1024", "--duration", "0.01", "--threads", "1"});
+    ASSERT_TRUE(p.waitForFinished(60000));
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    EXPECT_EQ(p.exitStatus(), QProcess::NormalExit) << err.toStdString();
+    EXPECT_EQ(p.exitCode(), 2) << err.toStdString();
+    EXPECT_TRUE(err.contains("out of memory")) << err.toStdString();
+    EXPECT_FALSE(err.contains("bad_alloc")) << err.toStdString();
+}
+
 TEST(Messages, AnActionAfterTheEndIsRefused) {
     const CliResult r = cli({"run", "test-cloth", "--duration", "1", "--action", "5:release"});
     EXPECT_EQ(r.code, 2) << r.err.toStdString();
