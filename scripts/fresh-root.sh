@@ -4,8 +4,9 @@
 #   scripts/fresh-root.sh create DIR        debootstrap --variant=minbase bookworm into DIR,
 #                                           from the mirror this machine's apt uses
 #   scripts/fresh-root.sh run DIR CMD...    run CMD inside DIR through chroot, with /proc,
-#                                           /sys, /dev, /dev/pts and a tmpfs /dev/shm
-#                                           mounted, all unmounted again however CMD ends
+#                                           /sys (and the host's cgroup tree), /dev, /dev/pts
+#                                           and a tmpfs /dev/shm mounted, all unmounted
+#                                           again however CMD ends
 #   scripts/fresh-root.sh remove DIR        unmount anything left and delete DIR
 #
 # `run` starts CMD with a clean environment (HOME=/root, a standard PATH, CI passed on).
@@ -37,7 +38,7 @@ MOUNTED=()
 unmount_all() {
     local i
     for ((i = ${#MOUNTED[@]} - 1; i >= 0; i--)); do
-        umount "${MOUNTED[i]}" 2>/dev/null || umount -l "${MOUNTED[i]}" 2>/dev/null || true
+        umount -R "${MOUNTED[i]}" 2>/dev/null || umount -R -l "${MOUNTED[i]}" 2>/dev/null || true
     done
     MOUNTED=()
 }
@@ -87,6 +88,12 @@ run() {
     trap 'exit 130' INT TERM
     mount_in "$dir/proc" -t proc proc
     mount_in "$dir/sys" -t sysfs sysfs
+    # The host's cgroup tree (Slurm's slurmd needs it, scripts/ci-slurm.sh), as a slave:
+    # nothing done to it in the root reaches the host.
+    if mountpoint -q /sys/fs/cgroup; then
+        mount_in "$dir/sys/fs/cgroup" --rbind /sys/fs/cgroup
+        mount --make-rslave "$dir/sys/fs/cgroup"
+    fi
     mount_in "$dir/dev" --bind /dev
     mount_in "$dir/dev/pts" --bind /dev/pts
     mount_in "$dir/dev/shm" -t tmpfs -o mode=1777,nosuid,nodev tmpfs
@@ -108,7 +115,7 @@ remove() {
     local dir=$1 m left
     [ -e "$dir" ] || return 0
     for m in $(mounts_under "$(realpath "$dir")"); do
-        umount "$m" 2>/dev/null || umount -l "$m" 2>/dev/null || true
+        umount -R "$m" 2>/dev/null || umount -R -l "$m" 2>/dev/null || true
     done
     left=$(mounts_under "$(realpath "$dir")")
     # Never delete through a mount that is still there (it could be the host's /dev).
