@@ -34,7 +34,7 @@ class DocumentTest : public ::testing::Test {
 protected:
     void SetUp() override {
         if (!registry().scene("flag"))
-            GTEST_SKIP() << "flag scene plugin not built";
+            FAIL() << "the flag scene plugin is missing from the build";
         QString error;
         ASSERT_TRUE(doc.newScene("flag", &error)) << error.toStdString();
         schema = doc.sceneSchema();

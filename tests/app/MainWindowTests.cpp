@@ -66,7 +66,7 @@ class MainWindowTest : public ::testing::Test {
 protected:
     void SetUp() override {
         if (!registry().scene("flag"))
-            GTEST_SKIP() << "flag scene plugin not built";
+            FAIL() << "the flag scene plugin is missing from the build";
         window = std::make_unique<TestWindow>(registry());
         window->setPlaying(false);
         ASSERT_TRUE(window->newFromTemplate("flag"));

@@ -119,7 +119,7 @@ TEST(ParamForm, BuildsForEveryLoadedPluginSchema) {
     PluginRegistry reg;
     reg.scanDefault();
     if (reg.scenes().isEmpty() && reg.forces().isEmpty())
-        GTEST_SKIP() << "no plugins built";
+        FAIL() << "no plugins found: the build's plugins are missing";
     for (const PluginInfo& info : reg.scenes()) {
         const ParamSchema schema = reg.scene(info.id)->schema();
         ParamForm form(schema, "scene.");

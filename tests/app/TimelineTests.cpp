@@ -63,7 +63,7 @@ class TimelineTest : public ::testing::Test {
 protected:
     void SetUp() override {
         if (!registry().scene("flag"))
-            GTEST_SKIP() << "flag scene plugin not built";
+            FAIL() << "the flag scene plugin is missing from the build";
         window = std::make_unique<MainWindow>(registry());
         window->setPlaying(false);
         SceneDescription d;

@@ -29,15 +29,21 @@ const PluginRegistry& realRegistry() {
 TEST(RealPlugins, AllLoad) {
     const PluginRegistry& reg = realRegistry();
     if (reg.scenes().isEmpty() && reg.failures().isEmpty())
-        GTEST_SKIP() << "no plugins built in " << buildFolder().toStdString();
+        FAIL() << "no plugins in " << buildFolder().toStdString();
     for (const PluginFailure& f : reg.failures())
         ADD_FAILURE() << f.file.toStdString() << ": " << f.reason.toStdString();
+    // Every plugin the project ships: a missing one fails here, it is not skipped.
+    for (const char* id : {"flag", "flags", "drop", "curtain", "theatre", "strips"})
+        EXPECT_NE(reg.scene(QString::fromLatin1(id)), nullptr) << "scene plugin " << id;
+    for (const char* id : {"gravity", "drag", "wind", "constant", "attractor"})
+        EXPECT_NE(reg.info(QStringLiteral("force"), QString::fromLatin1(id)), nullptr)
+            << "force plugin " << id;
 }
 
 TEST(RealPlugins, EverySceneRoundTripsAndRuns) {
     const PluginRegistry& reg = realRegistry();
     if (reg.scenes().isEmpty())
-        GTEST_SKIP() << "no scene plugins built in " << buildFolder().toStdString();
+        FAIL() << "no scene plugins in " << buildFolder().toStdString();
     for (const PluginInfo& info : reg.scenes()) {
         SCOPED_TRACE(info.id.toStdString());
         SceneDescription d;

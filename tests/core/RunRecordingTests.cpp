@@ -195,7 +195,7 @@ TEST(RunRecording, EveryBuiltSceneResimulatesToTheSameBytes) {
     PluginRegistry reg;
     reg.scanFolder(QStringLiteral(TELAR_PLUGIN_BUILD_DIR));
     if (reg.scenes().isEmpty())
-        GTEST_SKIP() << "no scene plugins built in " << TELAR_PLUGIN_BUILD_DIR;
+        FAIL() << "no scene plugins in " << TELAR_PLUGIN_BUILD_DIR;
     for (const PluginInfo& s : reg.scenes()) {
         SCOPED_TRACE(s.id.toStdString());
         SceneDescription d;

@@ -150,6 +150,7 @@ TEST(Determinism, SameHangRunTwiceIsBitIdentical) {
 }
 
 TEST(Determinism, ThreadCountDoesNotChangeResults) {
+    TELAR_SKIP_WITHOUT_THREADS();
     const int grid = 80; // 6400 particles > kParallelThreshold: the loops really go parallel
     static_assert(80 * 80 > kParallelThreshold);
     setThreadCount(1);

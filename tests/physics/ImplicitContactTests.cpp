@@ -182,6 +182,7 @@ TEST(ImplicitContact, ParticleOnAHorizontalCylinderDoesNotSink) {
 }
 
 TEST(ImplicitContact, ContactsAreBitIdenticalWithOneAndTwoThreads) {
+    TELAR_SKIP_WITHOUT_THREADS();
     std::vector<Vec3> results[2];
     for (int t = 0; t < 2; ++t) {
         setThreadCount(t + 1);

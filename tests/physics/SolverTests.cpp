@@ -2,6 +2,7 @@
 // (Macklin et al. 2016/2019) with long-range attachments (Kim et al. 2012), and Provot
 // strain limiting, on the two bench scenarios. No timing assertions here.
 #include "BenchScenario.h"
+#include "TestSupport.h"
 #include "physics/Parallel.h"
 #include "physics/XpbdSolver.h"
 
@@ -154,6 +155,7 @@ void expectThreadCountIndependent(BenchConfig c, int steps, double dt) {
 }
 
 TEST(Determinism, XpbdIsBitIdenticalWithOneAndTwoThreads) {
+    TELAR_SKIP_WITHOUT_THREADS();
     for (const char* scenario : {"hang", "drop"}) {
         BenchConfig c = config(scenario, 96, "xpbd"); // 9216 particles, 54k constraints
         c.solver.substeps = 4;
@@ -162,11 +164,13 @@ TEST(Determinism, XpbdIsBitIdenticalWithOneAndTwoThreads) {
 }
 
 TEST(Determinism, ImplicitIsBitIdenticalWithOneAndTwoThreads) {
+    TELAR_SKIP_WITHOUT_THREADS();
     const BenchConfig c = config("drop", 96, "implicit");
     expectThreadCountIndependent(c, 8, telar::bench::defaultTimeStep(c));
 }
 
 TEST(Determinism, StrainLimitingIsBitIdenticalWithOneAndTwoThreads) {
+    TELAR_SKIP_WITHOUT_THREADS();
     BenchConfig c = config("hang", 96, "symplectic");
     c.stiffness = 50.0;
     c.strainLimit = 0.1;

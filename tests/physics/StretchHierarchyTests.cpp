@@ -2,6 +2,7 @@
 // many particles, never touch a cloth that is not stretched, keep pins and mirror symmetry,
 // and keep an unpinned cloth dropped on a sphere from tearing at a few substeps.
 #include "BenchScenario.h"
+#include "TestSupport.h"
 #include "physics/Parallel.h"
 #include "physics/StretchHierarchy.h"
 #include "physics/World.h"
@@ -195,6 +196,7 @@ TEST(StretchHierarchy, KeepsADroppedClothWholeAtTwoSubsteps) {
 }
 
 TEST(StretchHierarchy, DropThroughImpactIsBitIdenticalWithOneAndTwoThreads) {
+    TELAR_SKIP_WITHOUT_THREADS();
     // 0.6 s: the cloth hits the sphere at 0.38 s, so contacts, the coarse levels and
     // their parallel prolongation (96×96 = 9216 particles) all take part.
     std::vector<Vec3> results[2];

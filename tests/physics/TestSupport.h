@@ -9,6 +9,14 @@
 #include <string>
 #include <vector>
 
+/// In a test that compares one thread with two: without OpenMP there is only one, and the
+/// comparison would pass without comparing anything, so the test reports a skip instead.
+#if defined(TELAR_HAVE_OPENMP)
+#define TELAR_SKIP_WITHOUT_THREADS() (void)0
+#else
+#define TELAR_SKIP_WITHOUT_THREADS() GTEST_SKIP() << "built without OpenMP: one thread only"
+#endif
+
 namespace telar::physics::test {
 
 /// A world with `masses.size()` free particles at `positions` (no forces yet), using the
