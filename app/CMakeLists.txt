@@ -18,7 +18,11 @@ if(NOT TELAR_PHYSICS_ONLY)
         add_executable(telar-sweep-plot cli/SweepPlotMain.cpp cli/SweepPlot.cpp)
         target_link_libraries(telar-sweep-plot PRIVATE telar_sweep Qt6::Widgets Qt6::Charts)
         telar_target_defaults(telar-sweep-plot)
-        install(TARGETS telar-sweep-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+        # A private helper of telar-cli, beside the private libraries (not a command of
+        # its own in bin/): bin/../lib/telar/telar-sweep-plot in the build and the install.
+        set_target_properties(telar-sweep-plot PROPERTIES
+            RUNTIME_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY} INSTALL_RPATH "$ORIGIN")
+        install(TARGETS telar-sweep-plot RUNTIME DESTINATION ${TELAR_LIB_INSTALL_DIR})
     else()
         message(STATUS "Qt Charts not found: telar-cli sweep --plot is left out")
     endif()

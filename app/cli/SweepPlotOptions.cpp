@@ -15,9 +15,11 @@ namespace telar::cli {
 
 namespace {
 
+/// The drawing helper: a private program beside the private libraries, the same path
+/// relative to telar-cli in the build tree and in the install (bin/../lib/telar/).
 QString helperPath() {
     return QDir(QCoreApplication::applicationDirPath())
-        .absoluteFilePath(QStringLiteral("telar-sweep-plot"));
+        .absoluteFilePath(QStringLiteral("../lib/telar/telar-sweep-plot"));
 }
 
 QStringList axisKeys(const SweepSpec& spec) {
