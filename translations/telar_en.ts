@@ -1,6 +1,25 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>Application</name>
+    <message>
+        <location filename="../app/desktop/Application.cpp" line="100" />
+        <source>Cannot open '%1':
+%2
+
+An empty scene is open instead.</source>
+        <translation>Cannot open '%1':
+%2
+
+An empty scene is open instead.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/Application.cpp" line="176" />
+        <source>Open</source>
+        <translation>Open</translation>
+    </message>
+</context>
+<context>
     <name>ClothParams</name>
     <message>
         <location filename="../core/plugin/ClothParams.cpp" line="50" />
@@ -41,63 +60,63 @@
         <translation>the recording has no scene to show</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="65" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="67" />
         <source>no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</source>
         <translation>no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="70" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="72" />
         <source>cannot write '%1'</source>
         <translation>cannot write '%1'</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="111" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="113" />
         <source>folder '%1' does not exist</source>
         <translation>folder '%1' does not exist</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="116" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="118" />
         <source>'%1' is a file, not a folder</source>
         <translation>'%1' is a file, not a folder</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="118" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="120" />
         <source>folder '%1' is not empty</source>
         <translation>folder '%1' is not empty</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="122" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="124" />
         <source>cannot create '%1'</source>
         <translation>cannot create '%1'</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="132" />
-        <location filename="../app/desktop/RecordingExport.cpp" line="183" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="134" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="185" />
         <source>cannot rename '%1' to '%2'</source>
         <translation>cannot rename '%1' to '%2'</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="142" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="144" />
         <source>ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</source>
         <translation>ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="145" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="147" />
         <source>'%1' is a folder, not a file</source>
         <translation>'%1' is a folder, not a file</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="148" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="150" />
         <source>cannot create a temporary folder: %1</source>
         <translation>cannot create a temporary folder: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="165" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="167" />
         <source>cannot start ffmpeg (%1)</source>
         <translation>cannot start ffmpeg (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="177" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="179" />
         <source>ffmpeg failed: %1</source>
         <translation>ffmpeg failed: %1</translation>
     </message>
@@ -118,7 +137,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="51" />
+        <location filename="../app/desktop/MainWindow.cpp" line="54" />
         <source>Telar scenes (*.telar);;All files (*)</source>
         <translation>Telar scenes (*.telar);;All files (*)</translation>
     </message>
@@ -227,7 +246,7 @@
 <context>
     <name>TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="37" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="42" />
         <source>Telar recordings (*.telarrec);;All files (*)</source>
         <translation>Telar recordings (*.telarrec);;All files (*)</translation>
     </message>
@@ -268,12 +287,12 @@
         <translation>the scene has %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="412" />
+        <location filename="../core/runner/Runner.cpp" line="415" />
         <source>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</source>
         <translation>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="414" />
+        <location filename="../core/runner/Runner.cpp" line="417" />
         <source>force.%1: no such force (%2)</source>
         <translation>force.%1: no such force (%2)</translation>
     </message>
@@ -303,119 +322,119 @@
         <translation>%1: %2 is out of range (%3 to %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="101" />
-        <location filename="../core/scene/SceneDescription.cpp" line="108" />
+        <location filename="../core/scene/SceneDescription.cpp" line="113" />
+        <location filename="../core/scene/SceneDescription.cpp" line="120" />
         <source>none loaded</source>
         <translation>none loaded</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="200" />
+        <location filename="../core/scene/SceneDescription.cpp" line="212" />
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 is not a string (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="204" />
+        <location filename="../core/scene/SceneDescription.cpp" line="216" />
         <source>%1: unknown integrator "%2" (one of %3)</source>
         <translation>%1: unknown integrator "%2" (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="211" />
+        <location filename="../core/scene/SceneDescription.cpp" line="223" />
         <source>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="215" />
+        <location filename="../core/scene/SceneDescription.cpp" line="227" />
         <source>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="228" />
+        <location filename="../core/scene/SceneDescription.cpp" line="240" />
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="234" />
+        <location filename="../core/scene/SceneDescription.cpp" line="246" />
         <source>%1: %2 is not a number (0 = off, up to %3)</source>
         <translation>%1: %2 is not a number (0 = off, up to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="238" />
+        <location filename="../core/scene/SceneDescription.cpp" line="250" />
         <source>%1: %2 is out of range (0 = off, up to %3)</source>
         <translation>%1: %2 is out of range (0 = off, up to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="247" />
         <location filename="../core/scene/SceneDescription.cpp" line="259" />
+        <location filename="../core/scene/SceneDescription.cpp" line="271" />
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="256" />
+        <location filename="../core/scene/SceneDescription.cpp" line="268" />
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="264" />
+        <location filename="../core/scene/SceneDescription.cpp" line="276" />
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="286" />
+        <location filename="../core/scene/SceneDescription.cpp" line="298" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="291" />
+        <location filename="../core/scene/SceneDescription.cpp" line="303" />
         <source>%1: "%2" is not a number</source>
         <translation>%1: "%2" is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="300" />
+        <location filename="../core/scene/SceneDescription.cpp" line="312" />
         <source>unknown scene "%1" (available: %2)</source>
         <translation>unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="309" />
+        <location filename="../core/scene/SceneDescription.cpp" line="321" />
         <source>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</source>
         <translation>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="323" />
+        <location filename="../core/scene/SceneDescription.cpp" line="335" />
         <source>scene "%1": its own defaults are invalid: %2</source>
         <translation>scene "%1": its own defaults are invalid: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="335" />
+        <location filename="../core/scene/SceneDescription.cpp" line="347" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="340" />
+        <location filename="../core/scene/SceneDescription.cpp" line="352" />
         <source>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</source>
         <translation>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="356" />
+        <location filename="../core/scene/SceneDescription.cpp" line="368" />
         <source>%1id: unknown force "%2" (available: %3)</source>
         <translation>%1id: unknown force "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="361" />
+        <location filename="../core/scene/SceneDescription.cpp" line="373" />
         <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
         <translation>%1version: written by force "%2" %3, loaded is %4: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="378" />
+        <location filename="../core/scene/SceneDescription.cpp" line="390" />
         <source>camera.position: not finite</source>
         <translation>camera.position: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="380" />
+        <location filename="../core/scene/SceneDescription.cpp" line="392" />
         <source>camera.target: not finite</source>
         <translation>camera.target: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="382" />
+        <location filename="../core/scene/SceneDescription.cpp" line="394" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</translation>
     </message>
@@ -954,36 +973,42 @@
 <context>
     <name>telar::Exporters</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="141" />
+        <location filename="../core/recording/Exporters.cpp" line="179" />
         <source>no recording is open</source>
         <translation>no recording is open</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="145" />
+        <location filename="../core/recording/Exporters.cpp" line="183" />
         <source>%1: the recording has no frames to export</source>
         <translation>%1: the recording has no frames to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="149" />
+        <location filename="../core/recording/Exporters.cpp" line="187" />
         <source>%1: the recording has no cloth to export</source>
         <translation>%1: the recording has no cloth to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="153" />
+        <location filename="../core/recording/Exporters.cpp" line="191" />
         <source>%1: too many frames for a PC2 file</source>
         <translation>%1: too many frames for a PC2 file</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="159" />
+        <location filename="../core/recording/Exporters.cpp" line="197" />
         <source>%1: cannot create the folder</source>
         <translation>%1: cannot create the folder</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="176" />
-        <location filename="../core/recording/Exporters.cpp" line="206" />
-        <location filename="../core/recording/Exporters.cpp" line="224" />
+        <location filename="../core/recording/Exporters.cpp" line="214" />
+        <location filename="../core/recording/Exporters.cpp" line="271" />
+        <location filename="../core/recording/Exporters.cpp" line="281" />
+        <location filename="../core/recording/Exporters.cpp" line="299" />
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="254" />
+        <source>%1: cannot copy the texture '%2'</source>
+        <translation>%1: cannot copy the texture '%2'</translation>
     </message>
 </context>
 <context>
@@ -1639,53 +1664,53 @@
         <translation>no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="377" />
+        <location filename="../core/runner/Runner.cpp" line="380" />
         <source>unknown action "%1" (scene "%2" has no actions)</source>
         <translation>unknown action "%1" (scene "%2" has no actions)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="378" />
+        <location filename="../core/runner/Runner.cpp" line="381" />
         <source>unknown action "%1" (scene "%2" has: %3)</source>
         <translation>unknown action "%1" (scene "%2" has: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="389" />
+        <location filename="../core/runner/Runner.cpp" line="392" />
         <source>action "%1": time %2 is not a time &gt;= 0 s</source>
         <translation>action "%1": time %2 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="423" />
-        <location filename="../core/runner/Runner.cpp" line="516" />
+        <location filename="../core/runner/Runner.cpp" line="426" />
+        <location filename="../core/runner/Runner.cpp" line="519" />
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="432" />
+        <location filename="../core/runner/Runner.cpp" line="435" />
         <source>%1: unknown parameter of scene "%2" (known: %3)</source>
         <translation>%1: unknown parameter of scene "%2" (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="463" />
+        <location filename="../core/runner/Runner.cpp" line="466" />
         <source>%1: not true or false</source>
         <translation>%1: not true or false</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="469" />
+        <location filename="../core/runner/Runner.cpp" line="472" />
         <source>force.%1: force plugin "%2" is not loaded</source>
         <translation>force.%1: force plugin "%2" is not loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="473" />
+        <location filename="../core/runner/Runner.cpp" line="476" />
         <source>%1: unknown parameter of force "%2" (known: %3)</source>
         <translation>%1: unknown parameter of force "%2" (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="511" />
+        <location filename="../core/runner/Runner.cpp" line="514" />
         <source>%1: unknown setting (%2)</source>
         <translation>%1: unknown setting (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="539" />
+        <location filename="../core/runner/Runner.cpp" line="542" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" is not true or false</translation>
     </message>
@@ -1806,59 +1831,59 @@
         <translation>unexpected text after the end of the document</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="385" />
+        <location filename="../core/scene/SceneFile.cpp" line="412" />
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
         <translation>%1: file too large (%2 bytes; a scene file is at most %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="399" />
+        <location filename="../core/scene/SceneFile.cpp" line="426" />
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
         <translation>%1: not a Telar scene file (the top level is not a JSON object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="406" />
+        <location filename="../core/scene/SceneFile.cpp" line="433" />
         <source>%1: not a Telar scene file (no "format": "telar-scene")</source>
         <translation>%1: not a Telar scene file (no "format": "telar-scene")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="407" />
+        <location filename="../core/scene/SceneFile.cpp" line="434" />
         <source>%1: format: %2 is not "telar-scene"</source>
         <translation>%1: format: %2 is not "telar-scene"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="418" />
+        <location filename="../core/scene/SceneFile.cpp" line="445" />
         <source>%1: app: %2 is not a version string (ignored)</source>
         <translation>%1: app: %2 is not a version string (ignored)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="429" />
+        <location filename="../core/scene/SceneFile.cpp" line="456" />
         <source>%1: scene.id: unknown scene "%2" (available: %3)</source>
         <translation>%1: scene.id: unknown scene "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="457" />
+        <location filename="../core/scene/SceneFile.cpp" line="484" />
         <source>%1: is a folder, not a scene file</source>
         <translation>%1: is a folder, not a scene file</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="461" />
+        <location filename="../core/scene/SceneFile.cpp" line="488" />
         <source>%1: cannot open: %2</source>
         <translation>%1: cannot open: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="465" />
+        <location filename="../core/scene/SceneFile.cpp" line="492" />
         <source>%1: file too large (%2 bytes)</source>
         <translation>%1: file too large (%2 bytes)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="525" />
-        <location filename="../core/scene/SceneFile.cpp" line="530" />
-        <location filename="../core/scene/SceneFile.cpp" line="539" />
+        <location filename="../core/scene/SceneFile.cpp" line="552" />
+        <location filename="../core/scene/SceneFile.cpp" line="557" />
+        <location filename="../core/scene/SceneFile.cpp" line="566" />
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="531" />
+        <location filename="../core/scene/SceneFile.cpp" line="558" />
         <source>short write (disk full or file too large)</source>
         <translation>short write (disk full or file too large)</translation>
     </message>
@@ -2675,22 +2700,22 @@
         <translation>The installed '%1' plugin builds a different mesh: showing the look stored in the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="148" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="165" />
         <source>cannot resume: the scene now has %1 cloth(s), the recording %2</source>
         <translation>cannot resume: the scene now has %1 cloth(s), the recording %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="165" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="182" />
         <source>cannot resume: cloth %1 now has %2 particles, the recording %3 (a mesh-size parameter changed)</source>
         <translation>cannot resume: cloth %1 now has %2 particles, the recording %3 (a mesh-size parameter changed)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="194" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="211" />
         <source>Resumed with a rebuilt scene: state copied from the frame</source>
         <translation>Resumed with a rebuilt scene: state copied from the frame</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="195" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="212" />
         <source>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</source>
         <translation>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</translation>
     </message>
@@ -2801,6 +2826,49 @@
         <location filename="../app/desktop/SimulationSchema.cpp" line="69" />
         <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
         <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="36" />
+        <source>texture '%1' does not exist</source>
+        <translation>texture '%1' does not exist</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="38" />
+        <source>texture '%1' is not a regular file</source>
+        <translation>texture '%1' is not a regular file</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="40" />
+        <source>texture '%1' cannot be read (permissions)</source>
+        <translation>texture '%1' cannot be read (permissions)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="42" />
+        <source>texture '%1' is too large (%2 MB; at most %3 MB)</source>
+        <translation>texture '%1' is too large (%2 MB; at most %3 MB)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="48" />
+        <source>texture '%1' is not an image Qt can read (%2)</source>
+        <translation>texture '%1' is not an image Qt can read (%2)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="51" />
+        <source>texture '%1' is %2×%3 pixels; at most %4 a side</source>
+        <translation>texture '%1' is %2×%3 pixels; at most %4 a side</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="57" />
+        <source>texture '%1' has no pixels</source>
+        <translation>texture '%1' has no pixels</translation>
+    </message>
+</context>
+<context>
+    <name>telar::desktop::ClothMesh</name>
+    <message>
+        <location filename="../app/desktop/ClothMesh.cpp" line="131" />
+        <source>texture '%1' could not be decoded</source>
+        <translation>texture '%1' could not be decoded</translation>
     </message>
 </context>
 <context>
@@ -2983,43 +3051,43 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         <translation>Untitled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="53" />
+        <location filename="../app/desktop/Document.cpp" line="55" />
         <source>Untitled %1</source>
         <translation>Untitled %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="168" />
-        <location filename="../app/desktop/Document.cpp" line="178" />
+        <location filename="../app/desktop/Document.cpp" line="170" />
+        <location filename="../app/desktop/Document.cpp" line="180" />
         <source>%1: no such parameter</source>
         <translation>%1: no such parameter</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="234" />
+        <location filename="../app/desktop/Document.cpp" line="236" />
         <source>Enabled</source>
         <translation>Enabled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="236" />
+        <location filename="../app/desktop/Document.cpp" line="238" />
         <source>Change %1</source>
         <translation>Change %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="256" />
+        <location filename="../app/desktop/Document.cpp" line="258" />
         <source>Add %1</source>
         <translation>Add %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="265" />
+        <location filename="../app/desktop/Document.cpp" line="267" />
         <source>Remove %1</source>
         <translation>Remove %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="275" />
+        <location filename="../app/desktop/Document.cpp" line="277" />
         <source>Move %1</source>
         <translation>Move %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="282" />
+        <location filename="../app/desktop/Document.cpp" line="284" />
         <source>Store camera</source>
         <translation>Store camera</translation>
     </message>
@@ -3027,98 +3095,109 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::ExportDialog</name>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="29" />
-        <location filename="../app/desktop/ExportDialog.cpp" line="110" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="34" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="92" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="150" />
         <source>Export Recording</source>
         <translation>Export Recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="33" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="38" />
         <source>OBJ + PC2 point cache (Blender, Maya, 3ds Max)</source>
         <translation>OBJ + PC2 point cache (Blender, Maya, 3ds Max)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="35" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="40" />
         <source>PNG image sequence</source>
         <translation>PNG image sequence</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="36" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="41" />
         <source>MP4 video (ffmpeg)</source>
         <translation>MP4 video (ffmpeg)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="37" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="42" />
         <source>Format:</source>
         <translation>Format:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="41" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="46" />
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="44" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="49" />
         <source>Output:</source>
         <translation>Output:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="54" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="59" />
         <source>Image size:</source>
         <translation>Image size:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="59" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="64" />
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="68" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="73" />
         <source>Export Video</source>
         <translation>Export Video</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="70" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="75" />
         <source>MP4 video (*.mp4)</source>
         <translation>MP4 video (*.mp4)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="71" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="76" />
         <source>Export to Folder</source>
         <translation>Export to Folder</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../app/desktop/ExportDialog.cpp" line="93" />
+        <source>Exported %1: %n file(s) in %2.</source>
+        <translation><numerusform>Exported %1: %n file(s) in %2.</numerusform><numerusform>Exported %1: %n file(s) in %2.</numerusform></translation>
+    </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="94" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="96" />
+        <source>Open Folder</source>
+        <translation>Open Folder</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ExportDialog.cpp" line="129" />
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="97" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="132" />
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>One PNG per frame into a new folder (created at the end).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="99" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="134" />
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="102" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="137" />
         <source>H.264 video at the recording's frame rate, encoded by ffmpeg.</source>
         <translation>H.264 video at the recording's frame rate, encoded by ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="123" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="163" />
         <source>choose where to export to</source>
         <translation>choose where to export to</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="126" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="166" />
         <source>Exporting %1…</source>
         <translation>Exporting %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="127" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="167" />
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>
@@ -3144,52 +3223,52 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::ForceListWidget</name>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="25" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="116" />
         <source>Add</source>
         <translation>Add</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="29" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="117" />
         <source>Add a force from any loaded force plugin</source>
         <translation>Add a force from any loaded force plugin</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="42" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="41" />
         <source>No force plugins loaded</source>
         <translation>No force plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="46" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="118" />
         <source>Remove the selected force</source>
         <translation>Remove the selected force</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="49" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="119" />
         <source>Move the selected force up (forces are summed; order matters only for display and files)</source>
         <translation>Move the selected force up (forces are summed; order matters only for display and files)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="53" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="121" />
         <source>Move the selected force down</source>
         <translation>Move the selected force down</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="64" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="122" />
         <source>Forces acting on the scene; untick one to switch it off</source>
         <translation>Forces acting on the scene; untick one to switch it off</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="122" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="144" />
         <source>%1 (not loaded)</source>
         <translation>%1 (not loaded)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="125" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="147" />
         <source>The plugin of this force is not loaded</source>
         <translation>The plugin of this force is not loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="146" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="168" />
         <source>Add a force with the Add button.</source>
         <translation>Add a force with the Add button.</translation>
     </message>
@@ -3197,327 +3276,352 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="110" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="134" />
+        <location filename="../app/desktop/MainWindow.cpp" line="123" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="137" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="110" />
-        <location filename="../app/desktop/MainWindow.cpp" line="174" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="134" />
+        <location filename="../app/desktop/MainWindow.cpp" line="123" />
+        <location filename="../app/desktop/MainWindow.cpp" line="187" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="137" />
         <source>&amp;Play</source>
         <translation>&amp;Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="148" />
+        <location filename="../app/desktop/MainWindow.cpp" line="161" />
         <source>&amp;Open…</source>
         <translation>&amp;Open…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="155" />
+        <location filename="../app/desktop/MainWindow.cpp" line="168" />
         <source>&amp;Save</source>
         <translation>&amp;Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="158" />
+        <location filename="../app/desktop/MainWindow.cpp" line="171" />
         <source>Save &amp;As…</source>
         <translation>Save &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="160" />
+        <location filename="../app/desktop/MainWindow.cpp" line="173" />
         <source>&amp;Revert</source>
         <translation>&amp;Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="162" />
+        <location filename="../app/desktop/MainWindow.cpp" line="175" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="165" />
+        <location filename="../app/desktop/MainWindow.cpp" line="178" />
         <source>&amp;Undo</source>
         <translation>&amp;Undo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="169" />
+        <location filename="../app/desktop/MainWindow.cpp" line="182" />
         <source>&amp;Redo</source>
         <translation>&amp;Redo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="171" />
+        <location filename="../app/desktop/MainWindow.cpp" line="184" />
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="176" />
+        <location filename="../app/desktop/MainWindow.cpp" line="189" />
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="178" />
+        <location filename="../app/desktop/MainWindow.cpp" line="191" />
         <source>Play or pause the simulation (F5)</source>
         <translation>Play or pause the simulation (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="180" />
+        <location filename="../app/desktop/MainWindow.cpp" line="193" />
         <source>S&amp;tep</source>
         <translation>S&amp;tep</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="182" />
+        <location filename="../app/desktop/MainWindow.cpp" line="195" />
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pause and advance by one time step (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="187" />
+        <location filename="../app/desktop/MainWindow.cpp" line="200" />
         <source>&amp;Reset</source>
         <translation>&amp;Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="187" />
+        <location filename="../app/desktop/MainWindow.cpp" line="200" />
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="189" />
+        <location filename="../app/desktop/MainWindow.cpp" line="202" />
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Restart the scene from time 0 with the current parameters (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="195" />
+        <location filename="../app/desktop/MainWindow.cpp" line="208" />
         <source>Reset &amp;View</source>
         <translation>Reset &amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="196" />
+        <location filename="../app/desktop/MainWindow.cpp" line="209" />
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="197" />
+        <location filename="../app/desktop/MainWindow.cpp" line="210" />
         <source>Back to the scene's camera (Ctrl+0)</source>
         <translation>Back to the scene's camera (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="200" />
+        <location filename="../app/desktop/MainWindow.cpp" line="213" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Store Camera in Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="201" />
+        <location filename="../app/desktop/MainWindow.cpp" line="214" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Save the current view with the scene as its starting camera</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="203" />
+        <location filename="../app/desktop/MainWindow.cpp" line="216" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="205" />
+        <location filename="../app/desktop/MainWindow.cpp" line="218" />
         <source>&amp;About Telar</source>
         <translation>&amp;About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="210" />
+        <location filename="../app/desktop/MainWindow.cpp" line="223" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="211" />
+        <location filename="../app/desktop/MainWindow.cpp" line="224" />
         <source>&amp;New from Template</source>
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="223" />
+        <location filename="../app/desktop/MainWindow.cpp" line="243" />
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="225" />
+        <location filename="../app/desktop/MainWindow.cpp" line="245" />
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="234" />
+        <location filename="../app/desktop/MainWindow.cpp" line="254" />
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="238" />
+        <location filename="../app/desktop/MainWindow.cpp" line="258" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="243" />
+        <location filename="../app/desktop/MainWindow.cpp" line="263" />
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="246" />
+        <location filename="../app/desktop/MainWindow.cpp" line="266" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="253" />
+        <location filename="../app/desktop/MainWindow.cpp" line="273" />
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="257" />
+        <location filename="../app/desktop/MainWindow.cpp" line="277" />
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="269" />
+        <location filename="../app/desktop/MainWindow.cpp" line="284" />
+        <source>Start a new scene of any type</source>
+        <translation>Start a new scene of any type</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="299" />
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="276" />
-        <location filename="../app/desktop/MainWindow.cpp" line="506" />
-        <location filename="../app/desktop/MainWindow.cpp" line="514" />
+        <location filename="../app/desktop/MainWindow.cpp" line="306" />
+        <location filename="../app/desktop/MainWindow.cpp" line="547" />
+        <location filename="../app/desktop/MainWindow.cpp" line="565" />
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="284" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="146" />
+        <location filename="../app/desktop/MainWindow.cpp" line="316" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="151" />
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="290" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="143" />
+        <location filename="../app/desktop/MainWindow.cpp" line="322" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="148" />
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="331" />
+        <location filename="../app/desktop/MainWindow.cpp" line="371" />
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="332" />
+        <location filename="../app/desktop/MainWindow.cpp" line="372" />
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="333" />
-        <location filename="../app/desktop/MainWindow.cpp" line="672" />
+        <location filename="../app/desktop/MainWindow.cpp" line="373" />
+        <location filename="../app/desktop/MainWindow.cpp" line="783" />
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="334" />
+        <location filename="../app/desktop/MainWindow.cpp" line="374" />
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="348" />
+        <location filename="../app/desktop/MainWindow.cpp" line="282" />
+        <location filename="../app/desktop/MainWindow.cpp" line="388" />
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="360" />
+        <location filename="../app/desktop/MainWindow.cpp" line="400" />
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="374" />
+        <location filename="../app/desktop/MainWindow.cpp" line="414" />
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="377" />
-        <location filename="../app/desktop/MainWindow.cpp" line="394" />
+        <location filename="../app/desktop/MainWindow.cpp" line="417" />
+        <location filename="../app/desktop/MainWindow.cpp" line="434" />
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="389" />
+        <location filename="../app/desktop/MainWindow.cpp" line="429" />
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="403" />
-        <location filename="../app/desktop/MainWindow.cpp" line="446" />
+        <location filename="../app/desktop/MainWindow.cpp" line="443" />
+        <location filename="../app/desktop/MainWindow.cpp" line="486" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="425" />
+        <location filename="../app/desktop/MainWindow.cpp" line="465" />
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="426" />
+        <location filename="../app/desktop/MainWindow.cpp" line="466" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="434" />
+        <location filename="../app/desktop/MainWindow.cpp" line="474" />
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="441" />
+        <location filename="../app/desktop/MainWindow.cpp" line="481" />
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="447" />
+        <location filename="../app/desktop/MainWindow.cpp" line="487" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="482" />
+        <location filename="../app/desktop/MainWindow.cpp" line="522" />
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="485" />
+        <location filename="../app/desktop/MainWindow.cpp" line="525" />
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="506" />
+        <location filename="../app/desktop/MainWindow.cpp" line="547" />
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="599" />
+        <location filename="../app/desktop/MainWindow.cpp" line="589" />
+        <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
+        <translation>%1. It is drawn in its plain colour until the texture is fixed.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="600" />
+        <source>Texture</source>
+        <translation>Texture</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="601" />
+        <source>%1.
+
+The surface is drawn in its plain colour until the texture is fixed.</source>
+        <translation>%1.
+
+The surface is drawn in its plain colour until the texture is fixed.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="679" />
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="652" />
+        <location filename="../app/desktop/MainWindow.cpp" line="766" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="665" />
+        <location filename="../app/desktop/MainWindow.cpp" line="776" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="666" />
+        <location filename="../app/desktop/MainWindow.cpp" line="777" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="667" />
+        <location filename="../app/desktop/MainWindow.cpp" line="778" />
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="671" />
+        <location filename="../app/desktop/MainWindow.cpp" line="782" />
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="674" />
+        <location filename="../app/desktop/MainWindow.cpp" line="785" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -3525,49 +3629,54 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="678" />
+        <location filename="../app/desktop/MainWindow.cpp" line="789" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="736" />
+        <location filename="../app/desktop/MainWindow.cpp" line="862" />
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="737" />
+        <location filename="../app/desktop/MainWindow.cpp" line="863" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="57" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="58" />
         <source>Open Rec&amp;ording…</source>
         <translation>Open Rec&amp;ording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="59" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="60" />
         <source>Ctrl+Shift+O</source>
         <translation>Ctrl+Shift+O</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="61" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="62" />
         <source>Save Recording &amp;As…</source>
         <translation>Save Recording &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="64" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="65" />
         <source>&amp;Export Recording…</source>
         <translation>&amp;Export Recording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="67" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="68" />
         <source>&amp;Record</source>
         <translation>&amp;Record</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="69" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="70" />
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="102" />
+        <source>Recording %1</source>
+        <translation>Recording %1</translation>
     </message>
 </context>
 <context>
@@ -3601,7 +3710,7 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         <translation>General</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamForm.cpp" line="42" />
+        <location filename="../app/desktop/ParamForm.cpp" line="44" />
         <source>No parameters.</source>
         <translation>No parameters.</translation>
     </message>
@@ -3670,22 +3779,22 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::RecordingSession</name>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="29" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="31" />
         <source>cannot create a temporary folder for the recording: %1</source>
         <translation>cannot create a temporary folder for the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="106" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="134" />
         <source>there is no finished recording to save</source>
         <translation>there is no finished recording to save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="114" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="149" />
         <source>cannot write '%1'</source>
         <translation>cannot write '%1'</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="120" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="155" />
         <source>cannot rename '%1' to '%2'</source>
         <translation>cannot rename '%1' to '%2'</translation>
     </message>
@@ -3693,119 +3802,145 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="92" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="101" />
         <source>Save Recording As</source>
         <translation>Save Recording As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="95" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="104" />
         <source>Open Recording</source>
         <translation>Open Recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="99" />
-        <source>Recording Stopped</source>
-        <translation>Recording Stopped</translation>
+        <location filename="../app/desktop/TimelineDock.cpp" line="109" />
+        <source>Unsaved Recordings</source>
+        <translation>Unsaved Recordings</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/desktop/TimelineDock.cpp" line="110" />
+        <source>%n recording(s) of this session were never saved and will be lost. Close anyway?</source>
+        <translation><numerusform>%n recording(s) of this session were never saved and will be lost. Close anyway?</numerusform><numerusform>%n recording(s) of this session were never saved and will be lost. Close anyway?</numerusform></translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="100" />
-        <source>Save the recording now? (It can also be saved later with File ▸ Save Recording As.)</source>
-        <translation>Save the recording now? (It can also be saved later with File ▸ Save Recording As.)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="155" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="173" />
         <source>Timeline</source>
         <translation>Timeline</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="156" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="182" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="174" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="230" />
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="157" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="175" />
         <source>Record the simulation to a temporary recording; stop to keep it</source>
         <translation>Record the simulation to a temporary recording; stop to keep it</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="158" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="176" />
         <source>Play or pause (the recording when one is shown, else the simulation)</source>
         <translation>Play or pause (the recording when one is shown, else the simulation)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="159" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="177" />
         <source>Scrub through the recording</source>
         <translation>Scrub through the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="160" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="178" />
         <source>Speed:</source>
         <translation>Speed:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="161" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="179" />
         <source>Playback speed</source>
         <translation>Playback speed</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="162" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="180" />
         <source>Loop</source>
         <translation>Loop</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="163" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="181" />
         <source>Start again at the end of the recording</source>
         <translation>Start again at the end of the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="164" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="182" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="395" />
         <source>Resume Here</source>
         <translation>Resume Here</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="165" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="183" />
         <source>Resume the simulation from this frame with the current parameters (and record the new run)</source>
         <translation>Resume the simulation from this frame with the current parameters (and record the new run)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="167" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="185" />
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="168" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="186" />
         <source>Back to the live simulation</source>
         <translation>Back to the live simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="178" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="187" />
+        <source>The recordings of this session: choose one to show it</source>
+        <translation>The recordings of this session: choose one to show it</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TimelineDock.cpp" line="198" />
+        <source>Recording %1</source>
+        <translation>Recording %1</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TimelineDock.cpp" line="199" />
+        <source>Recording %1 (from %2 at %3 s)</source>
+        <translation>Recording %1 (from %2 at %3 s)</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/desktop/TimelineDock.cpp" line="203" />
+        <source>%n frame(s)</source>
+        <translation><numerusform>%n frame(s)</numerusform><numerusform>%n frame(s)</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TimelineDock.cpp" line="205" />
+        <source>not saved</source>
+        <translation>not saved</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TimelineDock.cpp" line="226" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="178" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="226" />
         <source>Play</source>
         <translation>Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="182" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="230" />
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="199" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="207" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="248" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="256" />
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="201" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="250" />
         <source>frame %1 / %2</source>
         <translation>frame %1 / %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="208" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="257" />
         <source>● %n frame(s)</source>
         <translation>
             <numerusform>● %n frame</numerusform>
@@ -3813,65 +3948,74 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="209" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="258" />
         <source>live</source>
         <translation>live</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="217" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="266" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="445" />
         <source>Cannot record: %1</source>
         <translation>Cannot record: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="221" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="270" />
         <source>Recording…</source>
         <translation>Recording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="230" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="279" />
         <source>The recording failed: %1</source>
         <translation>The recording failed: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="236" />
-        <source>Recorded %n frame(s)</source>
-        <translation>
-            <numerusform>Recorded %n frame</numerusform>
-            <numerusform>Recorded %n frames</numerusform>
-        </translation>
+        <location filename="../app/desktop/TimelineDock.cpp" line="287" />
+        <source>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</source>
+        <translation><numerusform>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</numerusform><numerusform>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</numerusform></translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="251" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="301" />
         <source>Cannot open the recording: %1</source>
         <translation>Cannot open the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="273" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="324" />
         <source>There is no recording to save: record one first</source>
         <translation>There is no recording to save: record one first</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="295" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="348" />
         <source>cannot write '%1'</source>
         <translation>cannot write '%1'</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="301" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="354" />
         <source>Cannot save the recording: %1</source>
         <translation>Cannot save the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="304" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="358" />
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="326" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="376" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="430" />
         <source>Cannot resume from frame %1: %2</source>
         <translation>Cannot resume from frame %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="332" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="390" />
+        <source>Re-simulating the recording up to frame %1 (t = %2 s)…</source>
+        <translation>Re-simulating the recording up to frame %1 (t = %2 s)…</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TimelineDock.cpp" line="435" />
+        <source>recording %1 is kept</source>
+        <translation>recording %1 is kept</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TimelineDock.cpp" line="437" />
         <source>Resumed from frame %1 (t = %2 s)</source>
         <translation>Resumed from frame %1 (t = %2 s)</translation>
     </message>

@@ -418,7 +418,8 @@ int runRun(const std::vector<std::string>& args) {
             usageError(QStringLiteral("--set ") + e);
     }
 
-    // Actions in time order; a toggle without :on|off flips the state it had before.
+    // Actions in time order; a toggle without :on|off flips the state it had before (at
+    // first the scene's own, e.g. the flags' wind as the scene starts).
     std::vector<PlannedAction> planned;
     for (const std::string& a : p.values("action"))
         planned.push_back(parseAction(a));
@@ -428,6 +429,8 @@ int runRun(const std::vector<std::string>& args) {
     std::map<QString, bool> toggles;
     for (const PlannedAction& a : planned) {
         bool on = a.on.value_or(true);
+        if (!toggles.count(a.id))
+            toggles[a.id] = runner.actionState(a.id);
         for (const SceneAction& sa : runner.actions())
             if (sa.id == a.id && sa.kind == SceneAction::Kind::Toggle && !a.on)
                 on = !toggles[a.id];

@@ -33,13 +33,15 @@ void say(const QString& s) {
 
 /// The description the command line asks for, with every --set applied (validated by a
 /// Runner, exactly as telar-cli does). Errors are one line; nullopt means exit 2.
-std::optional<SceneDescription> initialDescription(const PluginRegistry& reg,
-                                                   const CommandLine& cl) {
+std::optional<SceneDescription> initialDescription(const PluginRegistry& reg, const CommandLine& cl,
+                                                   QString* fileError = nullptr) {
     SceneDescription d;
     if (!cl.file.isEmpty()) {
         SceneFile::ReadResult r = SceneFile::read(cl.file, reg);
         if (!r.ok) {
             say(r.error);
+            if (fileError)
+                *fileError = r.error;
             return std::nullopt;
         }
         for (const QString& w : r.warnings)
@@ -72,6 +74,34 @@ std::optional<SceneDescription> initialDescription(const PluginRegistry& reg,
     return d;
 }
 } // namespace
+
+StartPlan planStart(const PluginRegistry& reg, const CommandLine& cl) {
+    StartPlan plan;
+    QString fileError;
+    plan.description = initialDescription(reg, cl, &fileError);
+    if (plan.description)
+        return plan;
+    const bool batch = !cl.grab.isEmpty() || !cl.exportRec.isEmpty() || cl.measure > 0.0;
+    if (fileError.isEmpty() || batch) {
+        plan.exitCode = 2;
+        return plan;
+    }
+    // The window opens on an empty scene of the default type and says what went wrong.
+    SceneDescription d;
+    QString error;
+    if (!makeDefaultDescription(reg, QStringLiteral("flag"), &d, &error) &&
+        (reg.scenes().isEmpty() ||
+         !makeDefaultDescription(reg, reg.scenes().first().id, &d, &error))) {
+        plan.exitCode = 2;
+        return plan;
+    }
+    plan.description = d;
+    plan.problem =
+        QCoreApplication::translate("Application", "Cannot open '%1':\n%2\n\nAn empty scene is "
+                                                   "open instead.")
+            .arg(cl.file, fileError);
+    return plan;
+}
 
 int runApplication(int argc, char** argv) {
     QStringList args;
@@ -113,9 +143,10 @@ int runApplication(int argc, char** argv) {
         return exportRecordingCommand(registry, cl.exportRec, cl.exportFormat, cl.output, cl.size);
     if (!cl.play.isEmpty() && !cl.grab.isEmpty())
         return grabRecording(registry, cl.play, cl.at, cl.grab, cl.size);
-    const std::optional<SceneDescription> desc = initialDescription(registry, cl);
-    if (!desc)
-        return 2;
+    const StartPlan plan = planStart(registry, cl);
+    if (plan.exitCode != 0)
+        return plan.exitCode;
+    const std::optional<SceneDescription>& desc = plan.description;
 
     if (!cl.grab.isEmpty()) {
         GrabSession grab(registry, *desc);
@@ -130,13 +161,19 @@ int runApplication(int argc, char** argv) {
         window.startWith(*desc);
         if (!openRecordingAt(window, cl.play, cl.at))
             return 2;
-    } else if (cl.file.isEmpty())
+    } else if (cl.file.isEmpty() || !plan.problem.isEmpty())
         window.startWith(*desc);
     else if (!window.openFile(cl.file))
         return 2;
-    if (cl.size.isValid())
+    if (cl.size.isValid()) {
         window.resize(cl.size);
+        window.sizeDocksForWindow();
+    }
     window.show();
+    if (!plan.problem.isEmpty())
+        QTimer::singleShot(0, &window, [&window, text = plan.problem] {
+            window.reportProblem(QCoreApplication::translate("Application", "Open"), text);
+        });
 
     if (cl.measure > 0.0) {
         // Figures for the performance report: play for `measure` wall seconds after a

@@ -1,5 +1,7 @@
 #include "ClothMesh.h"
 
+#include "TextureCheck.h"
+
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QGeometry>
@@ -19,14 +21,6 @@ namespace {
 constexpr int kFloatsPerVertex = 6; // position xyz, normal xyz
 }
 
-QUrl ClothMesh::textureUrl(const QString& path) {
-    if (path.startsWith(QLatin1String(":/")))
-        return QUrl(QStringLiteral("qrc") + path);
-    if (path.startsWith(QLatin1String("qrc:")) || path.startsWith(QLatin1String("file:")))
-        return QUrl(path);
-    return QUrl::fromLocalFile(path);
-}
-
 ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DCore::QNode* parent)
     : Qt3DCore::QEntity(parent), count_(topology.count()), doubleSided_(look.doubleSided) {
     using Qt3DCore::QAttribute;
@@ -36,9 +30,7 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
     auto* geometry = new Qt3DCore::QGeometry(this);
 
     vertices_ = new Qt3DCore::QBuffer(geometry);
-    scratch_.resize(qsizetype(vertexCount * kFloatsPerVertex * sizeof(float)));
-    scratch_.fill(0);
-    vertices_->setData(scratch_);
+    vertices_->setData(QByteArray(qsizetype(vertexCount * kFloatsPerVertex * sizeof(float)), 0));
 
     auto* position = new QAttribute(geometry);
     position->setName(QAttribute::defaultPositionAttributeName());
@@ -112,12 +104,14 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
     renderer->setVertexCount(static_cast<int>(triangles * copies * 3));
     addComponent(renderer);
 
-    auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(this);
-    const QColor tint(look.color);
-    material->setSpecular(QColor(14, 14, 14)); // cloth is matte: a faint sheen only
-    material->setShininess(6.0f);
-    if (!look.texture.isEmpty()) {
-        auto* texture = new Qt3DRender::QTexture2D(material);
+    material_ = new Qt3DExtras::QDiffuseSpecularMaterial(this);
+    tint_ = QColor(look.color).isValid() ? QColor(look.color) : QColor(208, 208, 208);
+    material_->setSpecular(QColor(14, 14, 14)); // cloth is matte: a faint sheen only
+    material_->setShininess(6.0f);
+    if (!look.texture.isEmpty())
+        textureProblem_ = telar::desktop::textureProblem(look.texture);
+    if (!look.texture.isEmpty() && textureProblem_.isEmpty()) {
+        auto* texture = new Qt3DRender::QTexture2D(material_);
         auto* image = new Qt3DRender::QTextureImage(texture);
         image->setSource(textureUrl(look.texture));
         // UV v grows down the cloth (row j = 0 at the top), like image rows: no flip.
@@ -127,21 +121,37 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
         texture->setMinificationFilter(Qt3DRender::QAbstractTexture::LinearMipMapLinear);
         texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
         texture->setMaximumAnisotropy(8.0f);
-        material->setDiffuse(QVariant::fromValue<Qt3DRender::QAbstractTexture*>(texture));
-        material->setAmbient(QColor(90, 90, 90));
+        material_->setDiffuse(QVariant::fromValue<Qt3DRender::QAbstractTexture*>(texture));
+        material_->setAmbient(QColor(90, 90, 90));
+        const QString source = look.texture;
+        connect(texture, &Qt3DRender::QAbstractTexture::statusChanged, this,
+                [this, source](Qt3DRender::QAbstractTexture::Status status) {
+                    if (status != Qt3DRender::QAbstractTexture::Error || !textureProblem_.isEmpty())
+                        return;
+                    textureProblem_ = tr("texture '%1' could not be decoded").arg(source);
+                    useColor();
+                    Q_EMIT textureFailed(textureProblem_);
+                });
     } else {
-        material->setDiffuse(tint.isValid() ? tint : QColor(208, 208, 208));
-        material->setAmbient((tint.isValid() ? tint : QColor(208, 208, 208)).darker(300));
+        useColor();
     }
-    addComponent(material);
+    addComponent(material_);
+}
+
+void ClothMesh::useColor() {
+    material_->setDiffuse(tint_);
+    material_->setAmbient(tint_.darker(300));
 }
 
 void ClothMesh::setFrame(const FrameSnapshot::ClothFrame& frame) {
     if (frame.positions.size() != count_ * 3 || frame.normals.size() != count_ * 3)
         return;
     const std::size_t copies = doubleSided_ ? 2 : 1;
-    scratch_.resize(qsizetype(count_ * copies * kFloatsPerVertex * sizeof(float)));
-    auto* out = reinterpret_cast<float*>(scratch_.data());
+    // A new array every frame, filled completely before Qt 3D sees it and never written
+    // again: the renderer may still be drawing from the previous one on its own thread.
+    QByteArray bytes(qsizetype(count_ * copies * kFloatsPerVertex * sizeof(float)),
+                     Qt::Uninitialized);
+    auto* out = reinterpret_cast<float*>(bytes.data());
     const float* p = frame.positions.data();
     const float* n = frame.normals.data();
     float* back = out + count_ * kFloatsPerVertex;
@@ -163,7 +173,7 @@ void ClothMesh::setFrame(const FrameSnapshot::ClothFrame& frame) {
             b[5] = -v[5];
         }
     }
-    vertices_->setData(scratch_);
+    vertices_->setData(bytes);
 }
 
 } // namespace telar::desktop

@@ -3,10 +3,15 @@
 
 #include <Qt3DCore/QEntity>
 
+#include <QColor>
+
 namespace Qt3DCore {
 class QBuffer;
 class QAttribute;
 } // namespace Qt3DCore
+namespace Qt3DExtras {
+class QDiffuseSpecularMaterial;
+}
 
 namespace telar::desktop {
 
@@ -26,15 +31,23 @@ public:
     /// another size (a rebuild in flight).
     void setFrame(const FrameSnapshot::ClothFrame& frame);
     std::size_t particleCount() const { return count_; }
+    /// Why the look's texture is not drawn (textureProblem(), or Qt 3D failed to load it);
+    /// empty when it is, or when there is none. The cloth is then drawn in its tint.
+    QString textureProblem() const { return textureProblem_; }
 
-    /// "qrc:/..." for a Qt resource path (":/..."), a file URL for a path.
-    static QUrl textureUrl(const QString& path);
+Q_SIGNALS:
+    /// Qt 3D could not load a texture that passed textureProblem() (a corrupt image).
+    void textureFailed(const QString& problem);
 
 private:
+    void useColor();
+
     std::size_t count_ = 0;
+    QString textureProblem_;
+    QColor tint_;
+    Qt3DExtras::QDiffuseSpecularMaterial* material_ = nullptr;
     bool doubleSided_ = true;
     Qt3DCore::QBuffer* vertices_ = nullptr;
-    QByteArray scratch_;
 };
 
 } // namespace telar::desktop

@@ -50,7 +50,9 @@ QString Document::displayName() const {
         return QFileInfo(path_).fileName();
     if (desc_.sceneId.isEmpty())
         return tr("Untitled");
-    return tr("Untitled %1").arg(desc_.sceneId);
+    // The scene type's name in the current language ("Sin título: bandera"), not its id.
+    const ScenePlugin* p = registry_.scene(desc_.sceneId);
+    return tr("Untitled %1").arg(p && !p->name().isEmpty() ? p->name() : desc_.sceneId);
 }
 
 void Document::adopt(const SceneDescription& d, const QString& path) {

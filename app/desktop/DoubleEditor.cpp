@@ -5,6 +5,7 @@
 #include <QSignalBlocker>
 #include <QSlider>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,12 +33,17 @@ DoubleEditor::DoubleEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor
     spin_->setKeyboardTracking(false); // typing "0.25" is one edit, not four
     spin_->setAccelerated(true);
     spin_->setToolTip(toolTip());
-    spin_->setMinimumWidth(110);
+    // Wide enough for the widest value with its unit ("400.0 N/m"): never clipped. The
+    // slider beside it is what gives way in a narrow dock.
+    // (Unbounded ends are measured as ±10000: a width for ±1e12 would not fit any dock.)
+    spin_->setRange(std::max(lo, -10000.0), std::min(hi, 10000.0));
+    spin_->setMinimumWidth(spin_->sizeHint().width());
+    spin_->setRange(lo, hi);
     if (spec.hasRange()) {
         slider_ = new QSlider(Qt::Horizontal, this);
         slider_->setRange(0, kSliderSteps);
         slider_->setToolTip(toolTip());
-        slider_->setMinimumWidth(80);
+        slider_->setMinimumWidth(40);
         // Dragging a rebuild parameter would restart the scene at every pixel: apply on release.
         slider_->setTracking(spec.apply == ApplyMode::Live);
         layout->addWidget(slider_, 1);

@@ -6,7 +6,9 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDesktopServices>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -16,7 +18,9 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
+#include <QUrl>
 
 #include <algorithm>
 
@@ -24,7 +28,8 @@ namespace telar::desktop {
 
 ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& recording,
                            QWidget* parent)
-    : QDialog(parent), registry_(registry), recording_(recording) {
+    : QDialog(parent), registry_(registry), recording_(recording),
+      recordingName_(QFileInfo(recording).completeBaseName()) {
     setObjectName(QStringLiteral("exportDialog"));
     setWindowTitle(tr("Export Recording"));
     auto* form = new QFormLayout(this);
@@ -75,6 +80,37 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
                                  : path);
     });
     updateHint();
+    // The format and the folder of the last export (QSettings), the size too.
+    QSettings settings;
+    setFormat(
+        settings.value(QStringLiteral("export/format"), QStringLiteral("obj-pc2")).toString());
+    width_->setValue(settings.value(QStringLiteral("export/width"), 960).toInt());
+    height_->setValue(settings.value(QStringLiteral("export/height"), 600).toInt());
+    const QString last = settings.value(QStringLiteral("export/output")).toString();
+    if (!last.isEmpty())
+        output_->setText(last);
+    onFinished = [this](const Exporters::Result& r, const QString& folder) {
+        QMessageBox box(QMessageBox::Information, tr("Export Recording"),
+                        tr("Exported %1: %n file(s) in %2.", nullptr, int(r.files.size()))
+                            .arg(recordingName_, QDir::toNativeSeparators(folder)),
+                        QMessageBox::Close, this);
+        QPushButton* open = box.addButton(tr("Open Folder"), QMessageBox::ActionRole);
+        box.exec();
+        if (box.clickedButton() == open)
+            QDesktopServices::openUrl(QUrl::fromLocalFile(folder));
+    };
+}
+
+QString ExportDialog::format() const {
+    return format_->currentData().toString();
+}
+
+QString ExportDialog::output() const {
+    return output_->text().trimmed();
+}
+
+void ExportDialog::setRecordingName(const QString& name) {
+    recordingName_ = name;
 }
 
 void ExportDialog::setFormat(const QString& name) {
@@ -105,7 +141,12 @@ void ExportDialog::updateHint() {
 void ExportDialog::accept() {
     const Exporters::Result r = runExport();
     if (r.ok) {
+        const QString out = output();
+        const QString folder = format() == QLatin1String("mp4") ? QFileInfo(out).absolutePath()
+                                                                : QFileInfo(out).absoluteFilePath();
         QDialog::accept();
+        if (onFinished)
+            onFinished(r, folder);
     } else if (!r.cancelled) {
         QMessageBox::warning(this, tr("Export Recording"), r.error);
     }
@@ -123,8 +164,7 @@ Exporters::Result ExportDialog::runExport() {
         result.error = tr("choose where to export to");
         return result;
     }
-    QProgressDialog progress(tr("Exporting %1…").arg(QFileInfo(recording_).fileName()),
-                             tr("Cancel"), 0, 100, this);
+    QProgressDialog progress(tr("Exporting %1…").arg(recordingName_), tr("Cancel"), 0, 100, this);
     progress.setObjectName(QStringLiteral("exportProgress"));
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(0);
@@ -140,6 +180,13 @@ Exporters::Result ExportDialog::runExport() {
     result = RecordingExport::run(rec, *format, output_->text().trimmed(),
                                   QSize(width_->value(), height_->value()), registry_, opts);
     progress.reset();
+    if (result.ok) {
+        QSettings settings;
+        settings.setValue(QStringLiteral("export/format"), format_->currentData().toString());
+        settings.setValue(QStringLiteral("export/output"), output_->text().trimmed());
+        settings.setValue(QStringLiteral("export/width"), width_->value());
+        settings.setValue(QStringLiteral("export/height"), height_->value());
+    }
     return result;
 }
 

@@ -3,6 +3,8 @@
 
 #include <QDialog>
 
+#include <functional>
+
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -24,6 +26,14 @@ public:
 
     void setFormat(const QString& name);
     void setOutput(const QString& path);
+    QString format() const;
+    QString output() const;
+    /// What the progress dialog and the messages call the recording ("Recording 2"); the
+    /// file's name by default.
+    void setRecordingName(const QString& name);
+    /// After a successful export from the dialog: says where the files are and offers to
+    /// open the folder (tests replace it).
+    std::function<void(const Exporters::Result&, const QString& folder)> onFinished;
     /// Runs the export (with its progress dialog). Also what OK does.
     Exporters::Result runExport();
 
@@ -38,6 +48,7 @@ private:
 
     const PluginRegistry& registry_;
     QString recording_;
+    QString recordingName_;
     QComboBox* format_ = nullptr;
     QLineEdit* output_ = nullptr;
     QSpinBox* width_ = nullptr;

@@ -3,8 +3,10 @@
 #include "Document.h"
 #include "ParamForm.h"
 
+#include "plugin/ForcePlugin.h"
 #include "plugin/PluginRegistry.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -22,15 +24,12 @@ ForceListWidget::ForceListWidget(Document* doc, QWidget* parent) : QWidget(paren
     layout->setContentsMargins(2, 2, 2, 2);
     auto* buttons = new QHBoxLayout;
     add_ = new QToolButton(this);
-    add_->setText(tr("Add"));
     add_->setIcon(style()->standardIcon(QStyle::SP_FileDialogNewFolder));
     add_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     add_->setPopupMode(QToolButton::InstantPopup);
-    add_->setToolTip(tr("Add a force from any loaded force plugin"));
     auto* menu = new QMenu(add_);
     for (const PluginInfo& info : doc_->registry().forces()) {
-        QAction* a = menu->addAction(info.name.isEmpty() ? info.id : info.name);
-        a->setToolTip(info.description);
+        QAction* a = menu->addAction(info.id);
         a->setData(info.id);
         a->setObjectName(QStringLiteral("addForce:") + info.id);
         connect(a, &QAction::triggered, this, [this, id = info.id] {
@@ -43,14 +42,10 @@ ForceListWidget::ForceListWidget(Document* doc, QWidget* parent) : QWidget(paren
     add_->setMenu(menu);
     remove_ = new QToolButton(this);
     remove_->setIcon(style()->standardIcon(QStyle::SP_TrashIcon));
-    remove_->setToolTip(tr("Remove the selected force"));
     up_ = new QToolButton(this);
     up_->setArrowType(Qt::UpArrow);
-    up_->setToolTip(tr("Move the selected force up (forces are summed; order matters only for "
-                       "display and files)"));
     down_ = new QToolButton(this);
     down_->setArrowType(Qt::DownArrow);
-    down_->setToolTip(tr("Move the selected force down"));
     buttons->addWidget(add_);
     buttons->addStretch(1);
     buttons->addWidget(up_);
@@ -61,7 +56,6 @@ ForceListWidget::ForceListWidget(Document* doc, QWidget* parent) : QWidget(paren
     auto* splitter = new QSplitter(Qt::Vertical, this);
     list_ = new QListWidget(splitter);
     list_->setObjectName(QStringLiteral("forceList"));
-    list_->setToolTip(tr("Forces acting on the scene; untick one to switch it off"));
     scroll_ = new QScrollArea(splitter);
     scroll_->setWidgetResizable(true);
     scroll_->setFrameShape(QFrame::NoFrame);
@@ -99,6 +93,7 @@ ForceListWidget::ForceListWidget(Document* doc, QWidget* parent) : QWidget(paren
     connect(doc_, &Document::structureChanged, this, &ForceListWidget::rebuild);
     connect(doc_, &Document::descriptionReplaced, this, &ForceListWidget::rebuild);
     connect(doc_, &Document::valueChanged, this, &ForceListWidget::onValueChanged);
+    retranslateUi();
     rebuild();
 }
 
@@ -109,6 +104,33 @@ int ForceListWidget::currentIndex() const {
 void ForceListWidget::setCurrentIndex(int index) {
     list_->setCurrentRow(index);
     showForm(index);
+}
+
+void ForceListWidget::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange)
+        retranslateUi();
+    QWidget::changeEvent(event);
+}
+
+void ForceListWidget::retranslateUi() {
+    add_->setText(tr("Add"));
+    add_->setToolTip(tr("Add a force from any loaded force plugin"));
+    remove_->setToolTip(tr("Remove the selected force"));
+    up_->setToolTip(tr("Move the selected force up (forces are summed; order matters only for "
+                       "display and files)"));
+    down_->setToolTip(tr("Move the selected force down"));
+    list_->setToolTip(tr("Forces acting on the scene; untick one to switch it off"));
+    if (QMenu* menu = add_->menu())
+        for (QAction* a : menu->actions()) {
+            const QString id = a->data().toString();
+            if (id.isEmpty())
+                continue;
+            // The plugin's name is translated; its metadata's is not.
+            if (const ForcePlugin* p = doc_->registry().force(id)) {
+                a->setText(p->name().isEmpty() ? id : p->name());
+                a->setToolTip(p->description());
+            }
+        }
 }
 
 void ForceListWidget::rebuild() {

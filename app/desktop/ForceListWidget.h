@@ -27,7 +27,12 @@ public:
     /// Rebuilds the list and the current force's form (also on a language switch).
     void rebuild();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    /// Texts of the buttons and of the Add menu, in the current language.
+    void retranslateUi();
     void showForm(int index);
     void onValueChanged(const QString& path, const QVariant& value);
     void updateButtons();

@@ -59,6 +59,12 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
         view.setHomeCamera(runner.description().camera);
         view.resetView();
     }
+    // A texture that cannot be drawn is bad input: say which and why, draw nothing.
+    if (!view.textureProblems().isEmpty()) {
+        for (const QString& problem : view.textureProblems())
+            say(problem);
+        return 2;
+    }
     view.setFrame(std::make_shared<FrameSnapshot>(runner.snapshot()));
     view.setClothsVisible(!hideCloths);
     view.show();

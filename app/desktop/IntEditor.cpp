@@ -5,6 +5,7 @@
 #include <QSlider>
 #include <QSpinBox>
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 
@@ -25,13 +26,18 @@ IntEditor::IntEditor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spec,
     spin_->setKeyboardTracking(false);
     spin_->setAccelerated(true);
     spin_->setToolTip(toolTip());
-    spin_->setMinimumWidth(90);
+    // Wide enough for the widest value with its unit ("400.0 N/m"): never clipped. The
+    // slider beside it is what gives way in a narrow dock.
+    // (Unbounded ends are measured as ±10000: a width for ±1e12 would not fit any dock.)
+    spin_->setRange(std::max(lo, -10000), std::min(hi, 10000));
+    spin_->setMinimumWidth(spin_->sizeHint().width());
+    spin_->setRange(lo, hi);
     // A slider helps for small ranges (grid sizes); for a seed it would be useless.
     if (spec.hasRange() && double(hi) - double(lo) <= 10000.0) {
         slider_ = new QSlider(Qt::Horizontal, this);
         slider_->setRange(lo, hi);
         slider_->setToolTip(toolTip());
-        slider_->setMinimumWidth(80);
+        slider_->setMinimumWidth(40);
         // Dragging a rebuild parameter would restart the scene at every pixel: apply on release.
         slider_->setTracking(spec.apply == ApplyMode::Live);
         layout->addWidget(slider_, 1);

@@ -7,6 +7,7 @@
 #include "PluginsDialog.h"
 #include "SimulationController.h"
 #include "SimulationSchema.h"
+#include "TimelineDock.h"
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
@@ -38,6 +39,8 @@
 #include <QVBoxLayout>
 #include <QWindow>
 
+#include <algorithm>
+
 namespace telar::desktop {
 
 bool showsRecording(const TimelineDock* timeline); // MainWindowTimeline.cpp
@@ -49,6 +52,15 @@ const char* kRecentKey = "recentFiles";
 
 QString fileFilter() {
     return QCoreApplication::translate("MainWindow", "Telar scenes (*.telar);;All files (*)");
+}
+
+/// Undo or redo, as the platform spells them (and Ctrl+Y).
+bool isUndoRedoKey(const QKeySequence& key) {
+    for (const auto which : {QKeySequence::Undo, QKeySequence::Redo})
+        for (const QKeySequence& k : QKeySequence::keyBindings(which))
+            if (k == key)
+                return true;
+    return key == QKeySequence(Qt::CTRL | Qt::Key_Y);
 }
 
 /// Keys typed into a text field belong to it, not to the scene.
@@ -103,6 +115,7 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     connect(doc_, &Document::modifiedChanged, this, &QWidget::setWindowModified);
     connect(doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
 
+    connect(viewport_, &Viewport::texturesFailed, this, &MainWindow::onTexturesFailed);
     connect(sim_, &SimulationController::sceneChanged, this, &MainWindow::onSceneChanged);
     connect(sim_, &SimulationController::playingChanged, this, [this](bool playing) {
         const QSignalBlocker block(playAction_);
@@ -211,10 +224,17 @@ void MainWindow::createMenus() {
     newMenu_ = file->addMenu(style()->standardIcon(QStyle::SP_FileIcon), tr("&New from Template"));
     newMenu_->setObjectName(QStringLiteral("menuNew"));
     for (const PluginInfo& info : registry_.scenes()) {
-        QAction* a = newMenu_->addAction(info.name.isEmpty() ? info.id : info.name);
+        // The plugin's own name and description are translated; the metadata's are not.
+        const ScenePlugin* plugin = registry_.scene(info.id);
+        const QString name = plugin && !plugin->name().isEmpty() ? plugin->name()
+                             : info.name.isEmpty()               ? info.id
+                                                                 : info.name;
+        const QString about =
+            plugin && !plugin->description().isEmpty() ? plugin->description() : info.description;
+        QAction* a = newMenu_->addAction(name);
         a->setObjectName(QStringLiteral("newScene:") + info.id);
-        a->setToolTip(info.description);
-        a->setStatusTip(info.description);
+        a->setToolTip(about);
+        a->setStatusTip(about);
         if (info.id == QLatin1String("flag"))
             a->setShortcut(QKeySequence::New);
         connect(a, &QAction::triggered, this, [this, id = info.id] { newFromTemplate(id); });
@@ -256,6 +276,16 @@ void MainWindow::createMenus() {
 
     mainToolBar_ = addToolBar(tr("Main"));
     mainToolBar_->setObjectName(QStringLiteral("mainToolBar"));
+    // Every scene type one click away (not only under File ▸ New from Template).
+    auto* newButton = new QToolButton(mainToolBar_);
+    newButton->setObjectName(QStringLiteral("newSceneButton"));
+    newButton->setText(tr("New Scene"));
+    newButton->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
+    newButton->setToolTip(tr("Start a new scene of any type"));
+    newButton->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    newButton->setPopupMode(QToolButton::InstantPopup);
+    newButton->setMenu(newMenu_);
+    mainToolBar_->addWidget(newButton);
     mainToolBar_->addAction(action(QStringLiteral("actionOpen")));
     mainToolBar_->addAction(action(QStringLiteral("actionSave")));
     mainToolBar_->addSeparator();
@@ -278,6 +308,8 @@ void MainWindow::createDocks() {
     sceneScroll_ = new QScrollArea(sceneDock);
     sceneScroll_->setWidgetResizable(true);
     sceneScroll_->setFrameShape(QFrame::NoFrame);
+    // Never a horizontal scroll bar: the dock is kept at least as wide as its form.
+    sceneScroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     sceneDock->setWidget(sceneScroll_);
     addDockWidget(Qt::LeftDockWidgetArea, sceneDock);
 
@@ -307,7 +339,15 @@ void MainWindow::createDocks() {
     connect(simForm_, &ParamForm::editFinished, doc_, [this] { doc_->endEdit(); });
     simLayout->addWidget(simForm_, 1);
     updateSolverKnobs();
-    simDock->setWidget(simWidget);
+    // Scrolls when the window is short, instead of pushing the docks over the Timeline.
+    auto* simScroll = new QScrollArea(simDock);
+    simScroll->setObjectName(QStringLiteral("simulationScroll"));
+    simScroll->setWidgetResizable(true);
+    simScroll->setFrameShape(QFrame::NoFrame);
+    simScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    simScroll->setWidget(simWidget);
+    simDock->setWidget(simScroll);
+    fitDockToForm(simScroll);
     addDockWidget(Qt::RightDockWidgetArea, simDock);
     splitDockWidget(forceDock, simDock, Qt::Vertical);
     resizeDocks({sceneDock, forceDock}, {360, 340}, Qt::Horizontal);
@@ -501,10 +541,21 @@ void MainWindow::rebuildSceneForm() {
     if (QWidget* old = sceneScroll_->takeWidget())
         old->deleteLater();
     sceneScroll_->setWidget(sceneForm_);
+    fitDockToForm(sceneScroll_);
     if (auto* dock = findChild<QDockWidget*>(QStringLiteral("sceneDock"))) {
         const ScenePlugin* p = registry_.scene(d.sceneId);
         dock->setWindowTitle(p ? tr("Scene: %1").arg(p->name()) : tr("Scene"));
     }
+}
+
+void MainWindow::fitDockToForm(QScrollArea* scroll) {
+    // The form's narrowest layout (long labels above their editors) plus a vertical scroll
+    // bar: no editor is ever clipped and no horizontal scroll bar appears.
+    if (!scroll || !scroll->widget())
+        return;
+    scroll->widget()->ensurePolished();
+    const int bar = scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, scroll);
+    scroll->setMinimumWidth(scroll->widget()->minimumSizeHint().width() + bar + 2);
 }
 
 void MainWindow::loadSimulation() {
@@ -525,8 +576,11 @@ void MainWindow::setPlaying(bool playing) {
 }
 
 void MainWindow::onSceneChanged(const SceneInfoPtr& info, bool fresh) {
-    if (!showsRecording(timeline_)) // a recording on show keeps its own scene
+    if (!showsRecording(timeline_)) { // a recording on show keeps its own scene
         viewport_->setScene(info, fresh);
+        if (viewport_->textureProblems().isEmpty())
+            toldTextureProblems_.clear(); // fixed: a new problem later is said again
+    }
     if (fresh && doc_->description().hasCamera) {
         viewport_->setHomeCamera(doc_->description().camera);
         viewport_->resetView();
@@ -534,12 +588,31 @@ void MainWindow::onSceneChanged(const SceneInfoPtr& info, bool fresh) {
     rebuildSceneActions(info);
 }
 
+void MainWindow::onTexturesFailed(const QStringList& problems) {
+    const QString text = tr("%1. It is drawn in its plain colour until the texture is fixed.")
+                             .arg(problems.join(QStringLiteral("; ")));
+    statusBar()->showMessage(text, 15000);
+    // Asked once per problem: a rebuild for another edit does not ask again.
+    QStringList fresh;
+    for (const QString& p : problems)
+        if (!toldTextureProblems_.contains(p))
+            fresh << p;
+    if (fresh.isEmpty())
+        return;
+    toldTextureProblems_ += fresh;
+    showMessage(tr("Texture"),
+                tr("%1.\n\nThe surface is drawn in its plain colour until the texture is fixed.")
+                    .arg(fresh.join(QStringLiteral(";\n"))));
+}
+
 void MainWindow::rebuildSceneActions(const SceneInfoPtr& info) {
     QStringList ids;
     for (const SceneAction& a : info->actions)
         ids << a.id + QLatin1Char('/') + a.defaultKey + QLatin1Char('/') + actionKindName(a.kind);
-    if (ids == actionIds_)
-        return; // a rebuild of the same scene: keep toggles as they are
+    if (ids == actionIds_) { // a rebuild of the same scene: the check marks follow its state
+        syncToggleChecks(info);
+        return;
+    }
     actionIds_ = ids;
     releaseHeldKeys();
     for (QAction* old : sceneMenu_->actions())
@@ -547,7 +620,17 @@ void MainWindow::rebuildSceneActions(const SceneInfoPtr& info) {
     sceneMenu_->clear();
     sceneToolBar_->clear();
     holdKeys_.clear();
-    for (const SceneAction& sa : info->actions) {
+    // Labels in the current language: the plugin's actions, asked now (the SceneInfo's were
+    // translated when the scene was built).
+    QHash<QString, SceneAction> current;
+    if (const ScenePlugin* plugin = registry_.scene(info->sceneId))
+        for (const SceneAction& a : plugin->actions())
+            current.insert(a.id, a);
+    for (SceneAction sa : info->actions) {
+        if (const auto it = current.constFind(sa.id); it != current.cend()) {
+            sa.label = it->label;
+            sa.tooltip = it->tooltip;
+        }
         auto* a = new QAction(sa.label, this);
         a->setObjectName(QStringLiteral("sceneAction:") + sa.id);
         const QKeySequence key(sa.defaultKey);
@@ -598,6 +681,15 @@ void MainWindow::rebuildSceneActions(const SceneInfoPtr& info) {
     if (info->actions.isEmpty())
         sceneMenu_->addAction(tr("This scene has no actions"))->setEnabled(false);
     sceneToolBar_->setVisible(!info->actions.isEmpty());
+    syncToggleChecks(info);
+}
+
+void MainWindow::syncToggleChecks(const SceneInfoPtr& info) {
+    for (auto it = info->toggles.cbegin(); it != info->toggles.cend(); ++it)
+        if (QAction* a = action(QStringLiteral("sceneAction:") + it.key())) {
+            const QSignalBlocker block(a); // mirrors the scene: nothing to send
+            a->setChecked(it.value());
+        }
 }
 
 void MainWindow::releaseHeldKeys() {
@@ -608,6 +700,8 @@ void MainWindow::releaseHeldKeys() {
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     const QEvent::Type type = event->type();
+    if (type == QEvent::ShortcutOverride && handleEditorUndo(watched, event))
+        return true;
     if (type == QEvent::ApplicationDeactivate) {
         releaseHeldKeys(); // a key released in another window must not stay held here
         return false;
@@ -646,6 +740,29 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     return false;
 }
 
+bool MainWindow::handleEditorUndo(QObject* watched, QEvent* event) {
+    // A spin box or line edit in a dock claims Ctrl+Z for its own text (after Enter it has
+    // nothing left to undo, so the key did nothing). In the docks undo is the document's:
+    // a value typed and not yet entered is entered first, so Ctrl+Z takes it back.
+    auto* e = static_cast<QKeyEvent*>(event);
+    if (!isUndoRedoKey(QKeySequence(e->keyCombination())))
+        return false;
+    auto* widget = qobject_cast<QWidget*>(watched);
+    if (!widget || widget->window() != this)
+        return false;
+    bool inDock = false;
+    for (QWidget* w = widget; w && !inDock; w = w->parentWidget())
+        inDock = qobject_cast<QDockWidget*>(w) != nullptr;
+    if (!inDock)
+        return false;
+    if (auto* edit = qobject_cast<QLineEdit*>(widget); edit && edit->isModified())
+        return false; // typing under way in a text field: its own undo first
+    if (auto* spin = qobject_cast<QAbstractSpinBox*>(widget))
+        spin->interpretText();
+    e->ignore(); // not claimed: the window's Undo/Redo shortcut runs
+    return true;
+}
+
 void MainWindow::onHealthChanged(bool healthy, const QString& message) {
     warningLabel_->setVisible(!healthy);
     warningLabel_->setText(
@@ -656,9 +773,6 @@ void MainWindow::onHealthChanged(bool healthy, const QString& message) {
 }
 
 void MainWindow::updateStatus() {
-    // When the simulation is the bottleneck, drawing (in software, on the same cores) may
-    // take at most a tenth of the time: the GUI must not slow the simulation much.
-    viewport_->setRenderDutyCycle(sim_->behindRealTime() ? 0.1 : 1.0);
     const FramePtr frame =
         showsRecording(timeline_) ? recordingFrame(timeline_) : sim_->latestFrame();
     const double t = frame ? frame->time : 0.0;
@@ -707,7 +821,22 @@ void MainWindow::readSettings() {
     QSettings s;
     if (!restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray()))
         resize(1280, 800);
-    restoreState(s.value(QStringLiteral("windowState")).toByteArray());
+    if (!restoreState(s.value(QStringLiteral("windowState")).toByteArray()))
+        sizeDocksForWindow();
+}
+
+void MainWindow::sizeDocksForWindow() {
+    // Side docks take about a quarter of the width each (the viewport keeps the rest), and
+    // the Simulation dock half of the right column.
+    auto* sceneDock = findChild<QDockWidget*>(QStringLiteral("sceneDock"));
+    auto* forceDock = findChild<QDockWidget*>(QStringLiteral("forcesDock"));
+    auto* simDock = findChild<QDockWidget*>(QStringLiteral("simulationDock"));
+    if (!sceneDock || !forceDock || !simDock)
+        return;
+    const int side = std::clamp(width() / 4, 220, 380);
+    resizeDocks({sceneDock, forceDock}, {side, side}, Qt::Horizontal);
+    const int column = std::max(200, height() - 260);
+    resizeDocks({forceDock, simDock}, {column / 2, column / 2}, Qt::Vertical);
 }
 
 void MainWindow::writeSettings() {
@@ -717,7 +846,7 @@ void MainWindow::writeSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (!maybeSave()) {
+    if (!maybeSave() || !timeline_->maybeDiscardRecordings()) {
         event->ignore();
         return;
     }

@@ -62,6 +62,11 @@ public:
 
     void setPlaying(bool playing);
     QStringList recentFiles() const;
+    /// Dock sizes for the window's size (when no layout was saved, or after --size).
+    void sizeDocksForWindow();
+    /// Tells the user about a problem in a dialog (showMessage): e.g. the FILE telar was
+    /// started with could not be opened.
+    void reportProblem(const QString& title, const QString& text) { showMessage(title, text); }
 
     // --- timeline, exports, diagnostics, language (MainWindowTimeline.cpp) -------------
     TimelineDock* timeline() const { return timeline_; }
@@ -88,6 +93,7 @@ private:
     void createStatusBar();
     void rebuildSceneForm();
     void rebuildSceneActions(const SceneInfoPtr& info);
+    void syncToggleChecks(const SceneInfoPtr& info);
     void updateTitle();
     void updateStatus();
     void updateRecentMenu();
@@ -95,7 +101,11 @@ private:
     void loadSimulation();
     void onSceneChanged(const SceneInfoPtr& info, bool fresh);
     void onHealthChanged(bool healthy, const QString& message);
+    void onTexturesFailed(const QStringList& problems);
+    /// Ctrl+Z / Ctrl+Shift+Z in an editor of a dock go to the document (eventFilter).
+    bool handleEditorUndo(QObject* watched, QEvent* event);
     void readSettings();
+    void fitDockToForm(QScrollArea* scroll);
     void writeSettings();
     void showPlugins();
     void showAbout();
@@ -138,6 +148,7 @@ private:
     QSet<QString> held_;
     QStringList actionIds_;
     bool wantPlaying_ = true;
+    QStringList toldTextureProblems_; ///< texture problems already shown in a dialog
     TimelineDock* timeline_ = nullptr;
     DiagnosticsDock* diagnostics_ = nullptr;
 };

@@ -20,6 +20,7 @@
 #include <QEvent>
 #include <QMenuBar>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
@@ -97,6 +98,8 @@ void MainWindow::exportRecording() {
         path = timeline_->playback()->path();
     }
     ExportDialog dialog(registry_, path, this);
+    if (const RecordingSession::Recording* r = timeline_->recorder()->recording(path))
+        dialog.setRecordingName(tr("Recording %1").arg(r->number));
     dialog.exec();
 }
 
@@ -132,6 +135,8 @@ void MainWindow::retranslateUi() {
         const QSignalBlocker block(playAction_);
         playAction_->setChecked(playing);
         playAction_->setText(playing ? tr("&Pause") : tr("&Play"));
+        playAction_->setIcon(
+            style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     }
     onHealthChanged(healthy, sim_->healthMessage());
     if (auto* simDock = findChild<QDockWidget*>(QStringLiteral("simulationDock"))) {

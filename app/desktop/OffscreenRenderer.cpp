@@ -13,6 +13,12 @@ namespace telar::desktop {
 
 OffscreenRenderer::OffscreenRenderer(SceneInfoPtr scene, QSize size)
     : view_(std::make_unique<Viewport>()) {
+    // Qt 3D renders only into a shown window. Keep it out of the user's way during an
+    // export from the app: a tool window below the others, never activated or focused,
+    // transparent to the mouse.
+    view_->setWindowFlags(Qt::Tool | Qt::WindowStaysOnBottomHint | Qt::WindowDoesNotAcceptFocus |
+                          Qt::WindowTransparentForInput | Qt::FramelessWindowHint);
+    view_->setAttribute(Qt::WA_ShowWithoutActivating);
     view_->setWindowTitle(QStringLiteral("telar"));
     view_->resize(size.isValid() ? size : QSize(960, 600));
     view_->setAlwaysRender(true);

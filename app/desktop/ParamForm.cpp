@@ -23,6 +23,8 @@ ParamForm::ParamForm(const ParamSchema& schema, const QString& prefix, QWidget* 
             form = new QFormLayout(box);
             form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
             form->setLabelAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            // A long label (Spanish ones are) goes above its editor rather than squeezing it.
+            form->setRowWrapPolicy(QFormLayout::WrapLongRows);
             layout->addWidget(box);
         }
         ParamEditor* editor = ParamEditor::create(spec, this);

@@ -46,6 +46,8 @@ Exporters::Result renderFrames(const RecordingReader& rec, const QString& dir, Q
     OffscreenRenderer renderer(sceneInfoOfRecording(rec, registry, &note), size);
     if (!renderer.viewport()->scene())
         return failed(tr("the recording has no scene to show"));
+    if (!renderer.viewport()->textureProblems().isEmpty())
+        return failed(renderer.viewport()->textureProblems().join(QStringLiteral("; ")));
     // The camera stored with the scene, as the window and --grab show it.
     if (const auto desc = descriptionOfRecording(rec, registry, nullptr); desc && desc->hasCamera) {
         renderer.viewport()->setHomeCamera(desc->camera);

@@ -101,9 +101,26 @@ double positionError(const Runner& runner, const FrameSnapshot& frame) {
     return worst;
 }
 
+namespace {
+/// runner.advanceTo(t) in slices, reporting the share of [from, to] done as `from + share`.
+/// The same steps as one advanceTo(t): each slice stops at the first step past its end.
+void advanceReporting(Runner& runner, double t, double from, double to,
+                      const std::function<void(double)>& progress) {
+    constexpr int kSlices = 100;
+    const double t0 = runner.time();
+    for (int i = 1; i <= kSlices && runner.healthy(); ++i) {
+        runner.advanceTo(i == kSlices ? t : t0 + (t - t0) * i / kSlices);
+        if (progress)
+            progress(from + (to - from) * i / kSlices);
+    }
+}
+} // namespace
+
 bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
                   const SceneDescription& current, const PluginRegistry& reg, QString* note,
-                  QString* error) {
+                  QString* error, const std::function<void(double)>& progress) {
+    if (progress)
+        progress(0.0);
     FrameSnapshot frame;
     if (!rec.readFrame(k, &frame, error, false))
         return false;
@@ -117,7 +134,7 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
     for (const RecordedAction& a : rec.actions())
         if (a.time < frame.time - 1e-12)
             rerun.scheduleAction(a.time, a.id, a.on);
-    rerun.advanceTo(frame.time);
+    advanceReporting(rerun, frame.time, 0.0, 0.5, progress);
     // Positions are stored as float: a reproduced frame agrees to float rounding.
     const bool reproduced = rerun.healthy() && positionError(rerun, frame) < 1e-5;
 
@@ -127,7 +144,7 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
         for (const RecordedAction& a : rec.actions())
             if (a.time < frame.time - 1e-12)
                 runner.scheduleAction(a.time, a.id, a.on);
-        runner.advanceTo(frame.time);
+        advanceReporting(runner, frame.time, 0.5, 1.0, progress);
         const double t = runner.time();
         if (!runner.applyDescription(current, error))
             return false;

@@ -7,6 +7,7 @@
 
 #include <QString>
 
+#include <functional>
 #include <optional>
 
 namespace telar {
@@ -39,9 +40,12 @@ std::optional<SceneDescription> descriptionOfRecording(const RecordingReader& re
 /// rebuild, the state is transferred instead: positions from the frame, velocities from the
 /// finite difference with the previous frame, the controller state by saveState/restoreState
 /// of the re-run; *note says so. False + *error if the topology differs.
+///
+/// `progress` (may be empty) is called now and then with the share done, 0 to 1, on the
+/// thread that runs this.
 bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
                   const SceneDescription& current, const PluginRegistry& reg, QString* note,
-                  QString* error);
+                  QString* error, const std::function<void(double)>& progress = {});
 
 /// Largest |difference| between the runner's cloth positions and frame k of rec.
 double positionError(const Runner& runner, const FrameSnapshot& frame);

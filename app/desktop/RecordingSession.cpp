@@ -20,9 +20,11 @@ RecordingSession::~RecordingSession() {
         abort();
 }
 
-bool RecordingSession::start(double fps, QString* error) {
+bool RecordingSession::start(double fps, QString* error, int parent, double branchAt) {
     if (recording_)
         return true;
+    parent_ = parent;
+    branchAt_ = branchAt;
     if (!dir_) {
         dir_ = std::make_unique<QTemporaryDir>(QDir::tempPath() + QStringLiteral("/telar-XXXXXX"));
         if (!dir_->isValid()) {
@@ -83,7 +85,28 @@ bool RecordingSession::stop(QString* error) {
     if (done.endsWith(QLatin1String(".part")))
         done.chop(5);
     finished_ = done;
+    Recording r;
+    r.path = done;
+    r.number = serial_;
+    r.parent = parent_;
+    r.branchAt = branchAt_;
+    r.frames = frames_.load();
+    finishedList_.append(r);
     return true;
+}
+
+const RecordingSession::Recording* RecordingSession::recording(const QString& path) const {
+    for (const Recording& r : finishedList_)
+        if (QDir::cleanPath(r.path) == QDir::cleanPath(path))
+            return &r;
+    return nullptr;
+}
+
+int RecordingSession::unsavedCount() const {
+    int n = 0;
+    for (const Recording& r : finishedList_)
+        n += r.saved ? 0 : 1;
+    return n;
 }
 
 void RecordingSession::abort() {
@@ -101,16 +124,28 @@ void RecordingSession::abort() {
     Q_EMIT recordingChanged(false);
 }
 
-bool RecordingSession::saveAs(const QString& path, QString* error) const {
-    if (finished_.isEmpty()) {
+bool RecordingSession::saveAs(const QString& path, QString* error) {
+    return saveAs(finished_, path, error);
+}
+
+bool RecordingSession::saveAs(const QString& fromPath, const QString& path, QString* error) {
+    const QString from = fromPath.isEmpty() ? finished_ : fromPath;
+    if (from.isEmpty()) {
         *error = tr("there is no finished recording to save");
         return false;
     }
-    if (QDir::cleanPath(path) == QDir::cleanPath(finished_))
+    auto markSaved = [&] {
+        for (Recording& r : finishedList_)
+            if (QDir::cleanPath(r.path) == QDir::cleanPath(from))
+                r.saved = true;
+    };
+    if (QDir::cleanPath(path) == QDir::cleanPath(from)) {
+        markSaved();
         return true;
+    }
     const QString part = path + QStringLiteral(".part");
     QFile::remove(part);
-    if (!QFile::copy(finished_, part)) {
+    if (!QFile::copy(from, part)) {
         *error = tr("cannot write '%1'").arg(part);
         return false;
     }
@@ -120,6 +155,7 @@ bool RecordingSession::saveAs(const QString& path, QString* error) const {
         *error = tr("cannot rename '%1' to '%2'").arg(part, path);
         return false;
     }
+    markSaved();
     return true;
 }
 

@@ -99,6 +99,11 @@ int grabRecording(const PluginRegistry& registry, const QString& path, double at
     OffscreenRenderer renderer(sceneInfoOfRecording(rec, registry, &note), size);
     if (!note.isEmpty())
         say(note);
+    if (!renderer.viewport()->textureProblems().isEmpty()) {
+        for (const QString& problem : renderer.viewport()->textureProblems())
+            say(problem);
+        return 2;
+    }
     if (const auto desc = descriptionOfRecording(rec, registry, nullptr); desc && desc->hasCamera) {
         renderer.viewport()->setHomeCamera(desc->camera);
         renderer.viewport()->resetView();

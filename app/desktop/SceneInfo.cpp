@@ -36,6 +36,9 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
 std::shared_ptr<SceneInfo> SceneInfo::fromRunner(const Runner& r) {
     auto info = fromWorld(r.world(), r.look(), r.actions());
     info->sceneId = r.description().sceneId;
+    for (const SceneAction& a : r.actions())
+        if (a.kind == SceneAction::Kind::Toggle)
+            info->toggles.insert(a.id, r.actionState(a.id));
     return info;
 }
 

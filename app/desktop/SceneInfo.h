@@ -5,6 +5,7 @@
 #include "plugin/SceneLook.h"
 #include "runner/FrameSnapshot.h"
 
+#include <QHash>
 #include <QList>
 #include <QMetaType>
 #include <QString>
@@ -39,6 +40,8 @@ struct SceneInfo {
     std::vector<ClothTopology> cloths;
     SceneLook look;
     QList<SceneAction> actions;
+    /// The state of every Toggle action when this was published (Runner::actionState).
+    QHash<QString, bool> toggles;
     std::size_t particles = 0;
     std::uint64_t generation = 0; ///< increases with every rebuild
 

@@ -2,7 +2,29 @@
 
 #include "SimulationWorker.h"
 
+#ifdef Q_OS_LINUX
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace telar::desktop {
+
+namespace {
+/// The simulation thread yields to the GUI and render threads when the cores are busy
+/// (software rendering, other programs): the window must keep drawing and answering
+/// however costly the physics is. The simulation then runs slower than real time, which
+/// the status bar reports. On Linux a thread has its own nice value; QThread's priorities
+/// do nothing there for ordinary threads.
+void lowerCurrentThreadPriority() {
+#ifdef Q_OS_LINUX
+    constexpr int kNice = 5; // about a third of the CPU share of a default thread
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kNice);
+#else
+    QThread::currentThread()->setPriority(QThread::LowPriority);
+#endif
+}
+} // namespace
 
 SimulationController::SimulationController(const PluginRegistry& registry, QObject* parent)
     : QObject(parent) {
@@ -27,6 +49,8 @@ SimulationController::SimulationController(const PluginRegistry& registry, QObje
             });
     connect(worker_, &SimulationWorker::errorOccurred, this, &SimulationController::errorOccurred);
     thread_.start();
+    QMetaObject::invokeMethod(
+        worker_, [] { lowerCurrentThreadPriority(); }, Qt::QueuedConnection);
 }
 
 SimulationController::~SimulationController() {
@@ -90,6 +114,18 @@ void SimulationController::advanceToBlocking(double t) {
 void SimulationController::withRunner(const std::function<void(Runner&)>& fn, bool rebuilt) {
     QMetaObject::invokeMethod(
         worker_, [&] { worker_->withRunner(fn, rebuilt); }, Qt::BlockingQueuedConnection);
+}
+
+void SimulationController::withRunnerAsync(std::function<void(Runner&)> fn, bool rebuilt,
+                                           std::function<void()> done) {
+    QMetaObject::invokeMethod(
+        worker_,
+        [this, fn = std::move(fn), rebuilt, done = std::move(done)]() mutable {
+            worker_->withRunner(fn, rebuilt);
+            // Queued after the worker's own signals (sceneChanged): done() sees the new scene.
+            QMetaObject::invokeMethod(this, std::move(done), Qt::QueuedConnection);
+        },
+        Qt::QueuedConnection);
 }
 
 void SimulationController::setStepHook(std::function<void(const Runner&)> hook) {

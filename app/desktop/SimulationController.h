@@ -40,6 +40,10 @@ public:
     /// Runs fn(runner) on the simulation thread between two steps and waits for it.
     /// `rebuilt`: the scene was replaced (the viewport gets a new SceneInfo).
     void withRunner(const std::function<void(Runner&)>& fn, bool rebuilt = false);
+    /// The same without waiting: fn runs on the simulation thread, then done() on this
+    /// (the GUI) thread. For long work (branching re-simulates a recording) during which
+    /// the window must keep answering and show progress.
+    void withRunnerAsync(std::function<void(Runner&)> fn, bool rebuilt, std::function<void()> done);
     /// Runs on the simulation thread after every step (recording); empty clears it.
     void setStepHook(std::function<void(const Runner&)> hook);
 

@@ -15,6 +15,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QEvent>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -22,10 +23,14 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSlider>
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
+
+#include <atomic>
+#include <memory>
 
 namespace telar::desktop {
 
@@ -85,6 +90,10 @@ TimelineDock::TimelineDock(MainWindow* window)
     row->addWidget(loop_);
     resume_ = button("timelineResume", QStyle::SP_MediaSeekForward, false);
     live_ = button("timelineLive", QStyle::SP_BrowserReload, false);
+    recordings_ = new QComboBox(w);
+    recordings_->setObjectName(QStringLiteral("timelineRecordings"));
+    recordings_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    row->addWidget(recordings_);
     setWidget(w);
 
     askSavePath = [this] {
@@ -95,10 +104,14 @@ TimelineDock::TimelineDock(MainWindow* window)
         return QFileDialog::getOpenFileName(this, tr("Open Recording"), QString(),
                                             recordingFilter());
     };
-    askSaveAfterStop = [this] {
-        return QMessageBox::question(this, tr("Recording Stopped"),
-                                     tr("Save the recording now? (It can also be saved later "
-                                        "with File ▸ Save Recording As.)")) == QMessageBox::Yes;
+    askDiscardRecordings = [this](int unsaved) {
+        return QMessageBox::question(
+                   this, tr("Unsaved Recordings"),
+                   tr("%n recording(s) of this session were never saved and will be lost. "
+                      "Close anyway?",
+                      nullptr, unsaved),
+                   QMessageBox::Discard | QMessageBox::Cancel,
+                   QMessageBox::Cancel) == QMessageBox::Discard;
     };
 
     connect(record_, &QToolButton::clicked, this, [this](bool on) {
@@ -122,6 +135,11 @@ TimelineDock::TimelineDock(MainWindow* window)
     connect(loop_, &QCheckBox::toggled, playback_, &PlaybackController::setLoop);
     connect(resume_, &QToolButton::clicked, this, [this] { resumeHere(); });
     connect(live_, &QToolButton::clicked, this, &TimelineDock::goLive);
+    connect(recordings_, &QComboBox::activated, this, [this](int index) {
+        const QString path = recordings_->itemData(index).toString();
+        if (!path.isEmpty() && path != playback_->path())
+            openRecording(path);
+    });
     connect(playback_, &PlaybackController::frameChanged, this, &TimelineDock::onFrame);
     connect(playback_, &PlaybackController::playingChanged, this, &TimelineDock::updateControls);
     connect(window_->simulation(), &SimulationController::playingChanged, this,
@@ -166,7 +184,36 @@ void TimelineDock::retranslateUi() {
                            "(and record the new run)"));
     live_->setText(tr("Live"));
     live_->setToolTip(tr("Back to the live simulation"));
+    recordings_->setToolTip(tr("The recordings of this session: choose one to show it"));
+    updateRecordingList();
     updateControls();
+}
+
+void TimelineDock::updateRecordingList() {
+    const QSignalBlocker block(recordings_);
+    recordings_->clear();
+    const auto& list = session_->recordings();
+    for (const RecordingSession::Recording& r : list) {
+        QString text = r.parent == 0 ? tr("Recording %1").arg(r.number)
+                                     : tr("Recording %1 (from %2 at %3 s)")
+                                           .arg(r.number)
+                                           .arg(r.parent)
+                                           .arg(r.branchAt, 0, 'f', 2);
+        text += QStringLiteral(" · ") + tr("%n frame(s)", nullptr, int(r.frames));
+        if (!r.saved)
+            text += QStringLiteral(" · ") + tr("not saved");
+        recordings_->addItem(text, r.path);
+    }
+    recordings_->setVisible(!list.isEmpty());
+    const int shown = recordings_->findData(playback_->path());
+    recordings_->setCurrentIndex(shown >= 0 ? shown : recordings_->count() - 1);
+}
+
+bool TimelineDock::maybeDiscardRecordings() {
+    if (session_->isRecording())
+        stopRecording(); // a recording under way counts as one to keep or drop
+    const int unsaved = session_->unsavedCount();
+    return unsaved == 0 || !askDiscardRecordings || askDiscardRecordings(unsaved);
 }
 
 void TimelineDock::updateControls() {
@@ -181,12 +228,13 @@ void TimelineDock::updateControls() {
         record_->setChecked(session_->isRecording());
         record_->setText(session_->isRecording() ? tr("Stop") : tr("Record"));
     }
-    record_->setEnabled(!pb);
-    slider_->setEnabled(pb);
+    record_->setEnabled(!pb && !branching_);
+    slider_->setEnabled(pb && !branching_);
     speed_->setEnabled(pb);
     loop_->setEnabled(pb);
-    resume_->setEnabled(pb);
-    live_->setEnabled(pb);
+    resume_->setEnabled(pb && !branching_);
+    live_->setEnabled(pb && !branching_);
+    recordings_->setEnabled(!branching_ && !session_->isRecording());
     if (pb) {
         const QSignalBlocker b(slider_);
         slider_->setRange(0, int(playback_->frameCount()) - 1);
@@ -222,7 +270,7 @@ bool TimelineDock::startRecording() {
     return true;
 }
 
-bool TimelineDock::stopRecording(bool offerSave) {
+bool TimelineDock::stopRecording() {
     if (!session_->isRecording())
         return false;
     QString error;
@@ -231,11 +279,12 @@ bool TimelineDock::stopRecording(bool offerSave) {
         return false;
     }
     window_->setPlaying(false);
+    updateRecordingList();
     if (!openRecording(session_->finishedPath()))
         return false;
-    Q_EMIT message(tr("Recorded %n frame(s)", nullptr, int(playback_->frameCount())));
-    if (offerSave && askSaveAfterStop && askSaveAfterStop())
-        saveRecordingAs();
+    // No question here: the recording stays in the session's list until the window closes.
+    Q_EMIT message(tr("Recorded %n frame(s) — File ▸ Save Recording As… keeps it", nullptr,
+                      int(playback_->frameCount())));
     return true;
 }
 
@@ -244,7 +293,7 @@ bool TimelineDock::openRecording(const QString& givenPath) {
     if (path.isEmpty())
         return false;
     if (session_->isRecording())
-        stopRecording(false);
+        stopRecording();
     const bool wasPlayback = inPlayback();
     QString error, note;
     if (!playback_->open(path, &error, &note)) {
@@ -263,6 +312,7 @@ bool TimelineDock::openRecording(const QString& givenPath) {
     raise();
     if (!note.isEmpty())
         Q_EMIT message(note);
+    updateRecordingList();
     updateControls();
     Q_EMIT modeChanged(true);
     return true;
@@ -281,7 +331,9 @@ bool TimelineDock::saveRecordingAs(const QString& givenPath) {
     QString error;
     // The recording shown (opened or just recorded); else the last one recorded.
     bool ok = false;
-    if (inPlayback() && playback_->path() != session_->finishedPath()) {
+    if (inPlayback() && session_->recording(playback_->path())) {
+        ok = session_->saveAs(playback_->path(), path, &error);
+    } else if (inPlayback() && playback_->path() != session_->finishedPath()) {
         const QString src = playback_->path();
         const QString part = path + QStringLiteral(".part");
         QFile::remove(part);
@@ -301,39 +353,95 @@ bool TimelineDock::saveRecordingAs(const QString& givenPath) {
         Q_EMIT message(tr("Cannot save the recording: %1").arg(error));
         return false;
     }
+    updateRecordingList();
     Q_EMIT message(tr("Saved %1").arg(path));
     return true;
 }
 
 bool TimelineDock::resumeHere(bool record, bool play) {
-    if (!inPlayback())
-        return false;
+    if (!inPlayback() || branching_)
+        return false; // a second click while a branch re-simulates does nothing
     playback_->setPlaying(false);
     const std::uint64_t k = playback_->frameIndex();
     const double t = playback_->frame() ? playback_->frame()->time : playback_->time();
+    const QString parentPath = playback_->path();
+    const RecordingSession::Recording* parentRec = session_->recording(parentPath);
+    const int parent = parentRec ? parentRec->number : 0;
+    // The branch reads its own copy of the recording on the simulation thread; the
+    // playback's reader stays the GUI thread's.
+    auto reader = std::make_shared<RecordingReader>();
+    if (!reader->open(parentPath)) {
+        Q_EMIT message(tr("Cannot resume from frame %1: %2").arg(k + 1).arg(reader->error()));
+        return false;
+    }
     const SceneDescription current = window_->document()->description();
     const PluginRegistry& reg = window_->document()->registry();
-    bool ok = false;
-    QString note, error;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    window_->simulation()->withRunner(
-        [&](Runner& r) {
-            ok = branchRunner(r, playback_->reader(), k, current, reg, &note, &error);
+
+    branching_ = true;
+    updateControls();
+    struct Outcome {
+        std::atomic<double> progress{0.0};
+        bool ok = false;
+        QString note, error;
+    };
+    auto outcome = std::make_shared<Outcome>();
+    QProgressDialog dialog(
+        tr("Re-simulating the recording up to frame %1 (t = %2 s)…").arg(k + 1).arg(t, 0, 'f', 2),
+        QString(), 0, 1000, window_);
+    dialog.setObjectName(QStringLiteral("timelineBranchProgress"));
+    dialog.setWindowTitle(tr("Resume Here"));
+    dialog.setWindowModality(Qt::WindowModal); // the rest of the window waits, and answers
+    dialog.setCancelButton(nullptr);
+    dialog.setMinimumDuration(300);
+    dialog.setAutoClose(false);
+    dialog.setAutoReset(false);
+    dialog.setValue(0);
+    QEventLoop loop;
+    bool finished = false;
+    window_->simulation()->withRunnerAsync(
+        [outcome, reader, k, current, &reg](Runner& r) {
+            outcome->ok = branchRunner(r, *reader, k, current, reg, &outcome->note, &outcome->error,
+                                       [outcome](double f) { outcome->progress = f; });
         },
-        true);
-    QApplication::restoreOverrideCursor();
-    if (!ok) {
-        Q_EMIT message(tr("Cannot resume from frame %1: %2").arg(k + 1).arg(error));
+        true,
+        [&finished, &loop] {
+            finished = true;
+            loop.quit();
+        });
+    QTimer ticker;
+    connect(&ticker, &QTimer::timeout, &dialog, [&] {
+        const double f = outcome->progress.load();
+        dialog.setValue(int(f * 1000));
+        if (onBranchProgress)
+            onBranchProgress(f);
+    });
+    ticker.start(50);
+    if (!finished)
+        loop.exec();
+    ticker.stop();
+    dialog.close();
+    branching_ = false;
+    if (!outcome->ok) {
+        updateControls();
+        Q_EMIT message(tr("Cannot resume from frame %1: %2").arg(k + 1).arg(outcome->error));
         return false;
     }
     wasPlayingLive_ = false;
     goLive();
-    Q_EMIT message(note.isEmpty()
+    const QString from = parent > 0 ? tr("recording %1 is kept").arg(parent) : QString();
+    QString text = outcome->note.isEmpty()
                        ? tr("Resumed from frame %1 (t = %2 s)").arg(k + 1).arg(t, 0, 'f', 2)
-                       : note);
-    if (record)
-        startRecording();
+                       : outcome->note;
+    if (!from.isEmpty())
+        text += QStringLiteral("; ") + from;
+    Q_EMIT message(text);
+    if (record) {
+        QString recError;
+        if (!session_->start(kRecordFps, &recError, parent, t))
+            Q_EMIT message(tr("Cannot record: %1").arg(recError));
+    }
     window_->setPlaying(play);
+    updateControls();
     return true;
 }
 

@@ -32,20 +32,30 @@ public:
     bool inPlayback() const;
 
     bool startRecording();
-    /// Stops, opens the recording for playback, and (when offerSave) offers to save it.
-    bool stopRecording(bool offerSave = true);
+    /// Stops and opens the recording for playback; nothing modal: the status bar says how
+    /// to keep it, and closing the window asks about recordings never saved.
+    bool stopRecording();
     bool openRecording(const QString& path);
     bool saveRecordingAs(const QString& path = QString());
     /// Branch: resume the simulation from the frame shown, with the document's parameters;
-    /// a new recording starts from there when `record`; it plays at once when `play`.
+    /// a new recording starts from there when `record` (the recording branched from is
+    /// kept, as its parent); it plays at once when `play`. The re-simulation runs on the
+    /// simulation thread with a progress dialog while the window keeps answering; a second
+    /// call while one runs is refused (false).
     bool resumeHere(bool record = true, bool play = true);
+    bool isBranching() const { return branching_; }
     /// Back to the live simulation (closes the playback).
     void goLive();
 
     /// Asked for paths (tests replace them).
     std::function<QString()> askSavePath;
     std::function<QString()> askOpenPath;
-    std::function<bool()> askSaveAfterStop;
+    /// Closing with recordings never saved: true = drop them (the default asks).
+    std::function<bool(int unsaved)> askDiscardRecordings;
+    /// True when the window may close: no unsaved recording, or the user lets them go.
+    bool maybeDiscardRecordings();
+    /// Called while a branch re-simulates (tests); the share done, 0 to 1.
+    std::function<void(double)> onBranchProgress;
 
 Q_SIGNALS:
     void message(const QString& text);
@@ -58,6 +68,7 @@ private:
     void retranslateUi();
     void updateControls();
     void onFrame();
+    void updateRecordingList();
 
     MainWindow* window_;
     PlaybackController* playback_;
@@ -72,7 +83,9 @@ private:
     QLabel* speedLabel_ = nullptr;
     QComboBox* speed_ = nullptr;
     QCheckBox* loop_ = nullptr;
+    QComboBox* recordings_ = nullptr;
     bool wasPlayingLive_ = false;
+    bool branching_ = false;
 };
 
 } // namespace telar::desktop

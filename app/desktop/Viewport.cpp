@@ -2,6 +2,7 @@
 
 #include "ClothMesh.h"
 #include "SkyBackground.h"
+#include "TextureCheck.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
@@ -165,6 +166,7 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     cloths_.clear();
     bodies_.clear();
     textures_.clear();
+    textureProblems_.clear();
     if (!scene_)
         return;
     content_ = new Qt3DCore::QEntity(root_);
@@ -180,6 +182,12 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         const ClothLook clothLook = k < look.cloths.size() ? look.cloths[k] : ClothLook{};
         auto* mesh = new ClothMesh(scene_->cloths[k], clothLook, content_);
         cloths_.push_back(mesh);
+        if (!mesh->textureProblem().isEmpty())
+            textureProblems_.append(mesh->textureProblem());
+        connect(mesh, &ClothMesh::textureFailed, this, [this](const QString& problem) {
+            textureProblems_.append(problem);
+            Q_EMIT texturesFailed({problem});
+        });
     }
     for (std::size_t k = 0; k < look.bodies.size(); ++k) {
         auto* entity = new Qt3DCore::QEntity(content_);
@@ -203,8 +211,13 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     buildProps(look);
     const auto textures = content_->findChildren<Qt3DRender::QAbstractTexture*>();
     textures_.assign(textures.begin(), textures.end());
+    textureProblems_.removeDuplicates();
+    if (!textureProblems_.isEmpty())
+        Q_EMIT texturesFailed(textureProblems_);
     if (resetCamera) {
         home_ = look.camera;
+        fitHome_ = true;
+        fitOnNextFrame_ = true;
         resetView();
     }
 }
@@ -257,10 +270,13 @@ void Viewport::buildProps(const SceneLook& look) {
         }
         auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(entity);
         const QColor c = colorOr(p.color, QColor(128, 128, 128));
-        if (!p.texture.isEmpty()) {
+        const QString problem = p.texture.isEmpty() ? QString() : textureProblem(p.texture);
+        if (!problem.isEmpty())
+            textureProblems_.append(problem);
+        if (!p.texture.isEmpty() && problem.isEmpty()) {
             auto* texture = new Qt3DRender::QTexture2D(material);
             auto* image = new Qt3DRender::QTextureImage(texture);
-            image->setSource(ClothMesh::textureUrl(p.texture));
+            image->setSource(textureUrl(p.texture));
             image->setMirrored(false);
             texture->addTextureImage(image);
             texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
@@ -283,6 +299,11 @@ void Viewport::setFrame(const FramePtr& frame) {
     if (!frame || frame == frame_)
         return;
     frame_ = frame;
+    if (fitOnNextFrame_) { // the cloths' places are known now
+        fitOnNextFrame_ = false;
+        if (atHome_)
+            resetView();
+    }
     const std::size_t n = std::min(cloths_.size(), frame->cloths.size());
     for (std::size_t k = 0; k < n; ++k)
         cloths_[k]->setFrame(frame->cloths[k]);
@@ -293,15 +314,11 @@ void Viewport::setFrame(const FramePtr& frame) {
     }
     ++framesDrawn_;
     ++fpsFrames_;
-    uploadClock_.start();
     uploadedAtMs_ = 0;
 }
 
 void Viewport::pullFrame() {
-    // Keep drawing to dutyCycle_ of the time: after a frame that cost c, wait c / duty.
-    const bool throttled = dutyCycle_ < 1.0 && uploadClock_.isValid() &&
-                           double(uploadClock_.elapsed()) < frameCostMs_ / dutyCycle_;
-    if (source_ && !throttled)
+    if (source_)
         setFrame(source_());
     const qint64 ms = fpsClock_.elapsed();
     if (ms >= 1000) {
@@ -322,6 +339,7 @@ CameraSpec Viewport::camera() const {
 }
 
 void Viewport::setCamera(const CameraSpec& c) {
+    atHome_ = false; // resetView() sets it again
     target_ = toQt(c.target);
     const QVector3D d = toQt(c.position) - target_;
     distance_ = std::max(0.05f, d.length());
@@ -333,7 +351,68 @@ void Viewport::setCamera(const CameraSpec& c) {
 }
 
 void Viewport::resetView() {
-    setCamera(home_);
+    const QSize s = window_->size();
+    const double aspect = s.height() > 0 && s.width() > 0 ? double(s.width()) / s.height() : 1.6;
+    setCamera(fitHome_ ? framed(home_, aspect) : home_);
+    atHome_ = true;
+}
+
+CameraSpec Viewport::framed(const CameraSpec& c, double aspect) const {
+    // For a point q (relative to the target) seen from target + dir * d, looking at the
+    // target: it is in view when |q·right| <= tanH (d - q·dir) and |q·up| <= tanV (d - q·dir),
+    // so d >= q·dir + max(|q·right| / tanH, |q·up| / tanV). The farthest of those, with a
+    // margin, unless the scene's own distance is already enough.
+    const physics::Vec3 toCamera = c.position - c.target;
+    const double home = toCamera.norm();
+    if (home < 1e-9 || aspect <= 0.0)
+        return c;
+    const physics::Vec3 dir = toCamera / home;
+    physics::Vec3 right = physics::Vec3(0, 1, 0).cross(dir);
+    if (right.norm() < 1e-9)
+        right = physics::Vec3(1, 0, 0);
+    right.normalize();
+    const physics::Vec3 up = dir.cross(right).normalized();
+    constexpr double kMargin = 0.92; // of the half-width and half-height
+    const double tanV = std::tan(c.fovDegrees * M_PI / 360.0) * kMargin;
+    const double tanH = tanV * aspect;
+    double need = 0.0;
+    auto include = [&](const physics::Vec3& p) {
+        const physics::Vec3 q = p - c.target;
+        need = std::max(
+            need, q.dot(dir) + std::max(std::abs(q.dot(right)) / tanH, std::abs(q.dot(up)) / tanV));
+    };
+    if (frame_)
+        for (const auto& cloth : frame_->cloths)
+            for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3)
+                include(physics::Vec3(cloth.positions[k], cloth.positions[k + 1],
+                                      cloth.positions[k + 2]));
+    if (scene_)
+        for (const Prop& p : scene_->look.props) {
+            switch (p.kind) {
+            case Prop::Kind::Cylinder:
+                include(p.a);
+                include(p.b);
+                break;
+            case Prop::Kind::Box:
+                for (int corner = 0; corner < 8; ++corner)
+                    include(p.a + physics::Vec3((corner & 1) ? p.b.x() : -p.b.x(),
+                                                (corner & 2) ? p.b.y() : -p.b.y(),
+                                                (corner & 4) ? p.b.z() : -p.b.z()));
+                break;
+            case Prop::Kind::Sphere:
+                for (const physics::Vec3& d : {right, up})
+                    for (double sign : {-1.0, 1.0})
+                        include(p.a + sign * p.radius * d);
+                break;
+            case Prop::Kind::Plane: // the ground runs to the horizon: never framed
+                break;
+            }
+        }
+    if (need <= home)
+        return c;
+    CameraSpec out = c;
+    out.position = c.target + dir * need;
+    return out;
 }
 
 void Viewport::applyCamera() {
@@ -357,6 +436,8 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         const QSize s = window_->size();
         if (s.height() > 0)
             window_->camera()->setAspectRatio(float(s.width()) / float(s.height()));
+        if (atHome_ && fitHome_) // the view's shape changed: frame the content again
+            resetView();
         break;
     }
     case QEvent::MouseButtonPress: {
@@ -375,6 +456,7 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         const QPoint p = e->position().toPoint();
         const QPoint d = p - lastMouse_;
         lastMouse_ = p;
+        atHome_ = false;
         if (drag_ == Drag::Orbit) {
             yaw_ -= float(d.x()) * 0.008f;
             pitch_ = std::clamp(pitch_ + float(d.y()) * 0.008f, -kMaxPitch, kMaxPitch);
@@ -401,6 +483,7 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         auto* e = static_cast<QWheelEvent*>(event);
         const float steps = float(e->angleDelta().y()) / 120.0f;
         distance_ = std::clamp(distance_ * std::pow(0.88f, steps), 0.05f, 500.0f);
+        atHome_ = false;
         applyCamera();
         return true;
     }

@@ -3,6 +3,7 @@
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QStringList>
 #include <QVector3D>
 #include <QWidget>
 
@@ -31,7 +32,9 @@ class SkyBackground;
 /// right or middle drag — or Shift+left — pans, the wheel zooms).
 ///
 /// It never touches the simulation: it pulls the newest FrameSnapshot from a frame source
-/// at display rate and uploads it only when it is new.
+/// at display rate and uploads it only when it is new. How often it draws depends on the
+/// display and the renderer only, never on how fast the simulation steps: a slow scene
+/// shows fewer different frames, not fewer drawn ones.
 class Viewport : public QWidget {
     Q_OBJECT
 public:
@@ -47,9 +50,19 @@ public:
 
     CameraSpec camera() const;
     void setCamera(const CameraSpec& c);
-    /// Back to the scene's camera (SceneLook::camera or the description's camera).
+    /// Back to the scene's camera (SceneLook::camera or the description's camera). The
+    /// scene's own camera is moved back along its line of sight until every cloth and prop
+    /// (but the ground) is in view at the viewport's current shape, and again when the
+    /// viewport is resized while the view has not been moved; a camera stored in the
+    /// description (setHomeCamera) is used as it is.
     void resetView();
-    void setHomeCamera(const CameraSpec& c) { home_ = c; }
+    void setHomeCamera(const CameraSpec& c) {
+        home_ = c;
+        fitHome_ = false;
+    }
+    /// The camera `c` moved back along its line of sight until the scene's content (the
+    /// frame shown, the props) fits the view at aspect ratio `aspect` (width / height).
+    CameraSpec framed(const CameraSpec& c, double aspect) const;
 
     /// Renders continuously (true) or only when something changed (false, the default:
     /// keeps the CPU for the simulation when Mesa renders in software).
@@ -60,12 +73,11 @@ public:
     void capture(std::function<void(const QImage&)> done);
     /// True once every texture has loaded (or failed); failures are listed in *errors.
     bool texturesSettled(QStringList* errors = nullptr) const;
+    /// Textures of the scene shown that are not drawn, one line each (textureProblem());
+    /// their surfaces are drawn in their plain colour.
+    QStringList textureProblems() const { return textureProblems_; }
 
-    /// At most this share of wall time goes to drawing (1 = no limit). When the simulation
-    /// cannot keep real time, the main window lowers it so that software rendering does
-    /// not take the CPU the simulation needs; the frame cost is the engine's frame interval
-    /// right after an upload.
-    void setRenderDutyCycle(double share) { dutyCycle_ = share; }
+    /// The engine's frame interval right after an upload: what one frame costs to draw.
     double frameCostMs() const { return frameCostMs_; }
 
     /// New frames uploaded (and so drawn) per second, over the last second.
@@ -77,6 +89,8 @@ public:
 
 Q_SIGNALS:
     void cameraChanged();
+    /// After setScene() (or later, when Qt 3D fails to decode one): textures not drawn.
+    void texturesFailed(const QStringList& problems);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -95,6 +109,7 @@ private:
     std::vector<ClothMesh*> cloths_;
     std::vector<Qt3DCore::QTransform*> bodies_;
     std::vector<Qt3DRender::QAbstractTexture*> textures_;
+    QStringList textureProblems_;
     SceneInfoPtr scene_;
     FramePtr frame_;
     std::function<FramePtr()> source_;
@@ -103,6 +118,9 @@ private:
     QVector3D target_{0, 0.5f, 0};
     float distance_ = 4.0f, yaw_ = 0.0f, pitch_ = 0.3f, fov_ = 45.0f;
     CameraSpec home_;
+    bool fitHome_ = false;        ///< home_ is the scene's camera: frame the content with it
+    bool atHome_ = false;         ///< the view is home_ (not moved since): refit on resize
+    bool fitOnNextFrame_ = false; ///< setScene() reset the camera before any frame
     QPoint lastMouse_;
     enum class Drag { None, Orbit, Pan } drag_ = Drag::None;
 
@@ -112,10 +130,8 @@ private:
     double fps_ = 0.0;
     std::uint64_t framesDrawn_ = 0;
     std::uint64_t engineFrames_ = 0;
-    double dutyCycle_ = 1.0;
-    double frameCostMs_ = 0.0;  ///< recent average wall time of one frame
-    qint64 uploadedAtMs_ = -1;  ///< fpsClock time of the last upload, until it is drawn
-    QElapsedTimer uploadClock_; ///< since the last upload
+    double frameCostMs_ = 0.0; ///< recent average wall time of one frame
+    qint64 uploadedAtMs_ = -1; ///< fpsClock time of the last upload, until it is drawn
 };
 
 } // namespace telar::desktop

@@ -9,6 +9,7 @@
 #include <QtPlugin>
 
 #include <memory>
+#include <optional>
 
 namespace telar {
 
@@ -52,6 +53,10 @@ public:
     virtual bool applyLive(physics::World& /*w*/, const QString& /*key*/, const QVariant& /*v*/) {
         return false;
     }
+    /// The current state of Toggle action `id` (the wind on or off), so that a check mark or
+    /// a flip without an explicit state starts from what the scene does; nullopt when the
+    /// controller does not know the action.
+    virtual std::optional<bool> toggleState(const QString& /*id*/) const { return std::nullopt; }
     /// Controller state for branching from a recorded frame (plain values only).
     virtual QVariantMap saveState() const { return {}; }
     virtual void restoreState(physics::World& /*w*/, const QVariantMap& /*s*/) {}

@@ -71,7 +71,44 @@ QByteArray number(float v) {
     return QByteArray(buf);
 }
 
-QByteArray objText(const RecordingInfo& info, int ci, const FrameSnapshot& f0) {
+/// The cloth's texture beside the OBJ: "<base>_texture.<ext>" (empty when it has none, or
+/// when it is not a regular readable file: the material then keeps its colour only).
+QString textureCopyName(const ClothLook& look, const QString& base) {
+    if (look.texture.isEmpty())
+        return {};
+    QString path = look.texture;
+    if (path.startsWith(QLatin1String("qrc:")))
+        path.remove(0, 3);
+    const QFileInfo src(path);
+    if (!src.isFile() || !src.isReadable() || src.size() > 64ll * 1024 * 1024)
+        return {};
+    const QString ext = src.suffix().isEmpty() ? QStringLiteral("png") : src.suffix().toLower();
+    return QFileInfo(base).fileName() + QStringLiteral("_texture.") + ext;
+}
+
+QByteArray colourText(const QString& name) {
+    // "#rrggbb" → "r g b" in 0..1; white otherwise (QtCore only: no QColor here).
+    bool ok = name.size() == 7 && name.startsWith(QLatin1Char('#'));
+    const uint rgb = ok ? name.mid(1).toUInt(&ok, 16) : 0;
+    if (!ok)
+        return "1 1 1";
+    return number(float((rgb >> 16) & 0xff) / 255.0f) + ' ' +
+           number(float((rgb >> 8) & 0xff) / 255.0f) + ' ' + number(float(rgb & 0xff) / 255.0f);
+}
+
+/// A material per cloth (Wavefront MTL): its texture as map_Kd when it has one.
+QByteArray mtlText(const QByteArray& material, const ClothLook& look, const QString& texture) {
+    QByteArray m = "# Telar material\nnewmtl " + material + "\n";
+    m += "Ka 0.2 0.2 0.2\nKd " +
+         (texture.isEmpty() ? colourText(look.color) : QByteArray("1 1 1")) +
+         "\nKs 0.05 0.05 0.05\nNs 6\nd 1\nillum 2\n";
+    if (!texture.isEmpty())
+        m += "map_Kd " + texture.toUtf8() + "\n";
+    return m;
+}
+
+QByteArray objText(const RecordingInfo& info, int ci, const FrameSnapshot& f0,
+                   const QString& mtlFile) {
     const RecordingInfo::Cloth& c = info.cloths[std::size_t(ci)];
     QByteArray o;
     o.reserve(qsizetype(c.vertexCount) * 64 + qsizetype(c.triangles.size()) * 32);
@@ -82,17 +119,19 @@ QByteArray objText(const RecordingInfo& info, int ci, const FrameSnapshot& f0) {
          "with the .pc2 point cache beside it. Units: metres, y up.\n";
     const ClothLook look =
         std::size_t(ci) < info.look.cloths.size() ? info.look.cloths[std::size_t(ci)] : ClothLook{};
-    if (!look.texture.isEmpty())
-        o += "# texture: " + look.texture.toUtf8() + "\n";
     QByteArray objName = c.name.toUtf8();
     objName.replace(' ', '_');
-    o += "o " + (objName.isEmpty() ? QByteArray("cloth") + QByteArray::number(ci) : objName) + "\n";
+    if (objName.isEmpty())
+        objName = QByteArray("cloth") + QByteArray::number(ci);
+    o += "mtllib " + mtlFile.toUtf8() + "\n";
+    o += "o " + objName + "\n";
     const std::vector<float>& p = f0.cloths[std::size_t(ci)].positions;
     for (std::uint32_t v = 0; v < c.vertexCount; ++v)
         o += "v " + number(p[3 * v]) + ' ' + number(p[3 * v + 1]) + ' ' + number(p[3 * v + 2]) +
              '\n';
     for (const auto& uv : c.uvs)
         o += "vt " + number(uv[0]) + ' ' + number(uv[1]) + '\n';
+    o += "usemtl " + objName + "\n";
     o += "s 1\n";
     for (const auto& t : c.triangles) {
         o += 'f';
@@ -197,9 +236,46 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
         }
         if (k == 0) {
             for (std::size_t ci = 0; ci < info.cloths.size(); ++ci) {
-                const QString objPath = pending.finals()[qsizetype(ci)].chopped(4) + ".obj";
+                const QString base = pending.finals()[qsizetype(ci)].chopped(4);
+                const QString objPath = base + ".obj";
+                const ClothLook look =
+                    ci < info.look.cloths.size() ? info.look.cloths[ci] : ClothLook{};
+                // The material and the texture beside the OBJ, so Blender finds them.
+                const QString texture = textureCopyName(look, base);
+                if (!texture.isEmpty()) {
+                    QString src = look.texture;
+                    if (src.startsWith(QLatin1String("qrc:")))
+                        src.remove(0, 3);
+                    QFile in(src);
+                    QFile* copy = pending.add(dir.filePath(texture), &r.error);
+                    const QByteArray bytes =
+                        in.open(QIODevice::ReadOnly) ? in.readAll() : QByteArray();
+                    if (!copy || bytes.isEmpty() || copy->write(bytes) != bytes.size()) {
+                        if (copy)
+                            r.error = tr("%1: cannot copy the texture '%2'")
+                                          .arg(copy->fileName(), look.texture);
+                        pending.discard();
+                        removeCreatedDir();
+                        return r;
+                    }
+                }
+                QByteArray material = info.cloths[ci].name.toUtf8();
+                material.replace(' ', '_');
+                if (material.isEmpty())
+                    material = QByteArray("cloth") + QByteArray::number(int(ci));
+                const QString mtlName = QFileInfo(base).fileName() + QStringLiteral(".mtl");
+                QFile* mtl = pending.add(dir.filePath(mtlName), &r.error);
+                const QByteArray mtlBytes = mtlText(material, look, texture);
+                if (!mtl || mtl->write(mtlBytes) != mtlBytes.size()) {
+                    if (mtl)
+                        r.error =
+                            tr("%1: cannot write: %2").arg(mtl->fileName(), mtl->errorString());
+                    pending.discard();
+                    removeCreatedDir();
+                    return r;
+                }
                 QFile* obj = pending.add(objPath, &r.error);
-                const QByteArray text = obj ? objText(info, int(ci), frame) : QByteArray();
+                const QByteArray text = obj ? objText(info, int(ci), frame, mtlName) : QByteArray();
                 if (!obj || obj->write(text) != text.size()) {
                     if (obj)
                         r.error =

@@ -279,6 +279,9 @@ SceneController* Runner::controller() {
     return d_->b.controller.get();
 }
 bool Runner::actionState(const QString& id) const {
+    if (const SceneController* c = d_->b.controller.get())
+        if (const std::optional<bool> state = c->toggleState(id))
+            return *state;
     auto it = d_->actionStates.find(id);
     return it != d_->actionStates.end() && it->second;
 }

@@ -87,7 +87,9 @@ public:
     // --- additions (core branch) ---------------------------------------------------
     /// The scene plugin's controller (may be null), e.g. to save/restore its state.
     SceneController* controller();
-    /// The last state sent for action `id` (false before any): lets a caller flip a Toggle.
+    /// The state of action `id`: what the scene's controller reports for a Toggle
+    /// (SceneController::toggleState), else the last state sent (false before any). Lets a
+    /// caller flip a Toggle and a check mark mirror the scene.
     bool actionState(const QString& id) const;
     /// dt steps taken since the last load/rebuild.
     std::uint64_t steps() const;

@@ -23,6 +23,14 @@ add_executable(telar_viewport_tests TestMain.cpp ViewportTests.cpp)
 target_link_libraries(telar_viewport_tests PRIVATE telar_desktop GTest::gtest)
 telar_target_defaults(telar_viewport_tests)
 
+# The real window under Xvfb, driven with QTest (issue 17): textures, toggles, undo from
+# the docks, startup errors, layout and language, exports; and the soak test, which plays
+# every scene for TELAR_SOAK_SECONDS (15 s each by default; set it to minutes by hand).
+add_executable(telar_window_tests TestMain.cpp WindowTests.cpp SoakTests.cpp)
+target_link_libraries(telar_window_tests PRIVATE telar_desktop GTest::gtest Qt6::Test)
+target_compile_definitions(telar_window_tests PRIVATE TELAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+telar_target_defaults(telar_window_tests)
+
 # Checks a capture: the fraction of pixels off the sky gradient, and that two captures differ.
 add_executable(telar_capture_check CaptureCheck.cpp)
 target_link_libraries(telar_capture_check PRIVATE telar_core Qt6::Gui)
@@ -33,6 +41,21 @@ if(XVFB_RUN)
     set(XVFB ${XVFB_RUN} -a -s "-screen 0 1280x800x24")
     add_test(NAME viewport.handbuilt COMMAND ${XVFB} $<TARGET_FILE:telar_viewport_tests>)
     set_tests_properties(viewport.handbuilt PROPERTIES LABELS "app;xvfb" TIMEOUT 120
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    add_test(NAME window.tests COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
+                                       --gtest_filter=-EveryScene/SoakTest.*)
+    set_tests_properties(window.tests PROPERTIES LABELS "app;xvfb" TIMEOUT 300
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    add_test(NAME window.soak COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
+                                      --gtest_filter=EveryScene/SoakTest.*)
+    set_tests_properties(window.soak PROPERTIES LABELS "app;xvfb;soak" TIMEOUT 600
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    # A texture that cannot be drawn is bad input for a batch capture: exit 2, one line.
+    add_test(NAME telar.grab.badtexture
+             COMMAND ${CMAKE_COMMAND} -DEXPECTED=2
+                     "-DCOMMAND=${XVFB_RUN};-a;$<TARGET_FILE:telar>;--scene;flag;--set;scene.texture=/nonexistent/flag.png;--grab;${CMAKE_CURRENT_BINARY_DIR}/badtexture.png;--after;0.1"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
+    set_tests_properties(telar.grab.badtexture PROPERTIES LABELS "app;xvfb" TIMEOUT 120
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     set(capture_dir ${CMAKE_CURRENT_BINARY_DIR}/captures)
     file(MAKE_DIRECTORY ${capture_dir})

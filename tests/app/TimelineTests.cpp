@@ -19,8 +19,15 @@
 #include "recording/RecordingReader.h"
 #include "runner/Runner.h"
 
+#include <QComboBox>
 #include <QGroupBox>
 #include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QThread>
+#include <QTimer>
 
 #include <QCoreApplication>
 #include <QDir>
@@ -68,7 +75,7 @@ protected:
         QString error;
         ASSERT_TRUE(makeDefaultDescription(registry(), QStringLiteral("flag"), &d, &error));
         window->startWith(d);
-        window->timeline()->askSaveAfterStop = [] { return false; };
+        window->timeline()->askDiscardRecordings = [](int) { return true; };
     }
     void TearDown() override {
         if (window) {
@@ -92,7 +99,7 @@ TEST_F(TimelineTest, RecordSaveReopenScrubGivesTheSimulatedPositions) {
     ASSERT_TRUE(tl->startRecording());
     steps(400);
     const std::uint64_t live = window->simulation()->totalSteps();
-    ASSERT_TRUE(tl->stopRecording(false));
+    ASSERT_TRUE(tl->stopRecording());
     ASSERT_TRUE(tl->inPlayback());
     const QString saved = dir.filePath(QStringLiteral("run.telarrec"));
     ASSERT_TRUE(tl->saveRecordingAs(saved));
@@ -141,7 +148,7 @@ TEST_F(TimelineTest, BranchRestoresTheRecordedStateAndRecordsFromThere) {
     TimelineDock* tl = window->timeline();
     ASSERT_TRUE(tl->startRecording());
     steps(300);
-    ASSERT_TRUE(tl->stopRecording(false));
+    ASSERT_TRUE(tl->stopRecording());
     const QString path = tl->playback()->path();
     RecordingReader rec;
     ASSERT_TRUE(rec.open(path));
@@ -178,12 +185,101 @@ TEST_F(TimelineTest, BranchRestoresTheRecordedStateAndRecordsFromThere) {
     EXPECT_LT(maxDiff(frame.cloths[0].positions, ref, 0), 1e-5);
 }
 
+TEST_F(TimelineTest, ResumeHereKeepsTheRecordingAndAnswersWhileItReSimulates) {
+    TimelineDock* tl = window->timeline();
+    ASSERT_TRUE(tl->startRecording());
+    steps(900);
+    ASSERT_TRUE(tl->stopRecording());
+    const QString original = tl->playback()->path();
+    const std::uint64_t originalFrames = tl->playback()->frameCount();
+    ASSERT_GT(originalFrames, 10u);
+    tl->playback()->seekFrame(originalFrames - 2);
+
+    // While the branch re-simulates, the GUI thread runs timers, and a second click does
+    // nothing.
+    int ticks = 0, secondClicks = 0, secondAccepted = 0;
+    QTimer timer;
+    QObject::connect(&timer, &QTimer::timeout, [&] {
+        ++ticks;
+        if (tl->isBranching()) {
+            ++secondClicks;
+            secondAccepted += tl->resumeHere() ? 1 : 0;
+        }
+    });
+    timer.start(1);
+    ASSERT_TRUE(tl->resumeHere(true, false));
+    timer.stop();
+    EXPECT_GT(ticks, 0) << "the window answered during the re-simulation";
+    EXPECT_GT(secondClicks, 0);
+    EXPECT_EQ(secondAccepted, 0) << "repeated clicks are ignored";
+    EXPECT_FALSE(tl->inPlayback());
+    ASSERT_TRUE(tl->recorder()->isRecording());
+    steps(60);
+    ASSERT_TRUE(tl->stopRecording());
+
+    // The recording branched from is still there, listed as the new one's parent.
+    EXPECT_TRUE(QFileInfo::exists(original));
+    const auto& list = tl->recorder()->recordings();
+    ASSERT_EQ(list.size(), 2);
+    EXPECT_EQ(list[0].path, original);
+    EXPECT_EQ(list[0].frames, originalFrames);
+    EXPECT_EQ(list[1].parent, list[0].number);
+    EXPECT_NE(list[1].path, original);
+    auto* combo = tl->findChild<QComboBox*>(QStringLiteral("timelineRecordings"));
+    ASSERT_NE(combo, nullptr);
+    ASSERT_EQ(combo->count(), 2);
+    EXPECT_TRUE(combo->itemText(1).contains(QStringLiteral("from 1")))
+        << combo->itemText(1).toStdString();
+    // Choosing it in the list shows it again, whole.
+    const int first = combo->findData(original);
+    ASSERT_GE(first, 0);
+    combo->setCurrentIndex(first);
+    Q_EMIT combo->activated(first);
+    EXPECT_EQ(tl->playback()->path(), original);
+    EXPECT_EQ(tl->playback()->frameCount(), originalFrames);
+}
+
+TEST_F(TimelineTest, StopAsksNothingAndClosingAsksAboutUnsavedRecordings) {
+    TimelineDock* tl = window->timeline();
+    int modals = 0;
+    QTimer watch; // any modal dialog opened by Stop would block here: count and close it
+    QObject::connect(&watch, &QTimer::timeout, [&] {
+        if (QWidget* m = QApplication::activeModalWidget()) {
+            ++modals;
+            m->close();
+        }
+    });
+    watch.start(20);
+    ASSERT_TRUE(tl->startRecording());
+    steps(200);
+    QTimer::singleShot(0, [] {}); // let the watch run inside any nested loop
+    ASSERT_TRUE(tl->stopRecording());
+    QCoreApplication::processEvents();
+    EXPECT_EQ(modals, 0) << "no question after Stop";
+    EXPECT_TRUE(tl->inPlayback());
+
+    int asked = 0, unsavedAsked = 0;
+    tl->askDiscardRecordings = [&](int unsaved) {
+        ++asked;
+        unsavedAsked = unsaved;
+        return false; // keep the window
+    };
+    EXPECT_FALSE(window->close());
+    EXPECT_EQ(asked, 1);
+    EXPECT_EQ(unsavedAsked, 1);
+    ASSERT_TRUE(tl->saveRecordingAs(dir.filePath(QStringLiteral("kept.telarrec"))));
+    EXPECT_EQ(tl->recorder()->unsavedCount(), 0);
+    EXPECT_TRUE(window->close());
+    EXPECT_EQ(asked, 1) << "nothing left to ask about";
+    watch.stop();
+}
+
 TEST_F(TimelineTest, BranchStateTransferredWhenTheRunDoesNotReproduce) {
     // branchRunner directly: positions from the frame, velocities from the frames.
     TimelineDock* tl = window->timeline();
     ASSERT_TRUE(tl->startRecording());
     steps(200);
-    ASSERT_TRUE(tl->stopRecording(false));
+    ASSERT_TRUE(tl->stopRecording());
     RecordingReader rec;
     ASSERT_TRUE(rec.open(tl->playback()->path()));
     const std::uint64_t k = rec.frameCount() - 1;
@@ -203,7 +299,7 @@ TEST_F(TimelineTest, CancelledExportLeavesNothing) {
     TimelineDock* tl = window->timeline();
     ASSERT_TRUE(tl->startRecording());
     steps(300);
-    ASSERT_TRUE(tl->stopRecording(false));
+    ASSERT_TRUE(tl->stopRecording());
     const QString rec = tl->playback()->path();
     const QString out = dir.filePath(QStringLiteral("export"));
     ExportDialog dialog(registry(), rec, window.get());
@@ -223,6 +319,75 @@ TEST_F(TimelineTest, CancelledExportLeavesNothing) {
     EXPECT_TRUE(ok.ok) << ok.error.toStdString();
     EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.obj")}).size(), 1);
     EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.pc2")}).size(), 1);
+}
+
+TEST_F(TimelineTest, ExportSaysWhereItWentRemembersItsChoicesAndWritesAMaterial) {
+    TimelineDock* tl = window->timeline();
+    ASSERT_TRUE(tl->startRecording());
+    steps(120);
+    ASSERT_TRUE(tl->stopRecording());
+    const QString rec = tl->playback()->path();
+    const QString out = dir.filePath(QStringLiteral("blender"));
+    QString finishedFolder;
+    int finished = 0;
+    {
+        ExportDialog dialog(registry(), rec, window.get());
+        dialog.setRecordingName(QStringLiteral("Recording 1"));
+        dialog.setFormat(QStringLiteral("obj-pc2"));
+        dialog.setOutput(out);
+        dialog.onFinished = [&](const Exporters::Result& r, const QString& folder) {
+            ++finished;
+            finishedFolder = folder;
+            EXPECT_TRUE(r.ok);
+        };
+        dialog.accept();
+    }
+    EXPECT_EQ(finished, 1) << "the end of the export is said";
+    EXPECT_EQ(QDir(finishedFolder), QDir(out));
+    // Blender finds the material and the texture beside the OBJ, not a Qt resource path.
+    const QStringList objs = QDir(out).entryList({QStringLiteral("*.obj")});
+    ASSERT_EQ(objs.size(), 1);
+    QFile obj(QDir(out).filePath(objs[0]));
+    ASSERT_TRUE(obj.open(QIODevice::ReadOnly));
+    const QByteArray text = obj.readAll();
+    EXPECT_FALSE(text.contains(":/")) << "no internal resource path";
+    EXPECT_TRUE(text.contains("mtllib "));
+    EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.mtl")}).size(), 1);
+    const QStringList textures = QDir(out).entryList({QStringLiteral("*_texture.*")});
+    ASSERT_EQ(textures.size(), 1);
+    EXPECT_FALSE(QImage(QDir(out).filePath(textures[0])).isNull()) << "a real image";
+    // The next export starts from the same format and place.
+    ExportDialog again(registry(), rec, window.get());
+    EXPECT_EQ(again.format(), QStringLiteral("obj-pc2"));
+    EXPECT_EQ(again.output(), out);
+}
+
+TEST_F(TimelineTest, RecordedFramesCarrySimulatedTimeWhileTheWindowStalls) {
+    // A guard for the "372 frames from 7.5 s" report: frames are due by simulated time, and
+    // the simulation never runs ahead of the wall clock, so a stalled GUI thread adds no
+    // frames. (What made those recordings long was the frozen window taking the Stop click
+    // late; that freeze is fixed in the viewport, see SoakTest.)
+    TimelineDock* tl = window->timeline();
+    window->setPlaying(true);
+    QElapsedTimer wall;
+    wall.start();
+    ASSERT_TRUE(tl->startRecording());
+    QThread::msleep(400); // the GUI thread stalls; the simulation thread runs on
+    while (wall.elapsed() < 1000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    ASSERT_TRUE(tl->stopRecording());
+    const double seconds = double(wall.elapsed()) / 1000.0;
+    RecordingReader rec;
+    ASSERT_TRUE(rec.open(tl->playback()->path()));
+    ASSERT_GE(rec.frameCount(), 2u);
+    FrameSnapshot first, frame;
+    ASSERT_TRUE(rec.readFrame(0, &first));
+    const double dt = window->document()->description().simulation.dt;
+    for (std::uint64_t k = 0; k < rec.frameCount(); ++k) {
+        ASSERT_TRUE(rec.readFrame(k, &frame));
+        EXPECT_NEAR(frame.time - first.time, double(k) / 30.0, dt + 1e-9) << "frame " << k;
+    }
+    EXPECT_LE(frame.time - first.time, seconds + 0.05) << "no more simulated time than wall time";
 }
 
 TEST(Translations, EverySourceStringHasAFinishedSpanishTranslation) {

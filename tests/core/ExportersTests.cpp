@@ -3,6 +3,9 @@
 #include "recording/Exporters.h"
 #include "recording/LittleEndianReader.h"
 #include "recording/RecordingReader.h"
+#include "recording/RecordingWriter.h"
+
+#include <QBuffer>
 
 #include <QDir>
 #include <QFile>
@@ -40,8 +43,10 @@ TEST(Exporters, ObjAndPc2HaveTheDocumentedLayout) {
     EXPECT_EQ(lastDone, 10u);
     EXPECT_EQ(calls, 11u);
     QStringList names = QDir(out).entryList(QDir::Files, QDir::Name);
-    EXPECT_EQ(names, QStringList({"flag.obj", "flag.pc2", "small_one.obj", "small_one.pc2"}));
-    EXPECT_EQ(res.files.size(), 4);
+    // The sample's texture is a resource this test does not have: a material without it.
+    EXPECT_EQ(names, QStringList({"flag.mtl", "flag.obj", "flag.pc2", "small_one.mtl",
+                                  "small_one.obj", "small_one.pc2"}));
+    EXPECT_EQ(res.files.size(), 6);
 
     const RecordingInfo info = test::sampleInfo();
     const QByteArray pc2 = readAll(out + "/flag.pc2");
@@ -88,6 +93,46 @@ TEST(Exporters, ObjAndPc2HaveTheDocumentedLayout) {
     EXPECT_EQ(v, 12);
     EXPECT_EQ(vt, 12);
     EXPECT_EQ(faces, 12);
+}
+
+TEST(Exporters, ObjHasAMaterialAndItsTextureBesideIt) {
+    QTemporaryDir tmp;
+    const QByteArray png = "\x89PNG\r\n\x1a\n-not-decoded-by-the-exporter";
+    const QString texture = tmp.filePath("print.png");
+    {
+        QFile f(texture);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(png);
+    }
+    RecordingInfo info = test::sampleInfo();
+    info.look.cloths[0].texture = texture;
+    QByteArray bytes;
+    {
+        QBuffer buf(&bytes);
+        buf.open(QIODevice::WriteOnly);
+        RecordingWriter w;
+        QString error;
+        ASSERT_TRUE(w.open(&buf, info, &error)) << error.toStdString();
+        for (std::uint64_t k = 0; k < 3; ++k)
+            ASSERT_TRUE(w.addFrame(test::sampleFrame(info, k), &error));
+        ASSERT_TRUE(w.finish(&error));
+    }
+    RecordingReader rec;
+    ASSERT_TRUE(rec.openBytes(bytes));
+    const QString out = tmp.filePath("out");
+    const auto res = Exporters::exportObjPc2(rec, out);
+    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    // The texture travels with the OBJ, and nothing points at a path of this machine.
+    EXPECT_EQ(readAll(out + "/flag_texture.png"), png);
+    const QByteArray obj = readAll(out + "/flag.obj");
+    EXPECT_TRUE(obj.contains("mtllib flag.mtl\n"));
+    EXPECT_TRUE(obj.contains("usemtl flag\n"));
+    EXPECT_FALSE(obj.contains(texture.toUtf8()));
+    const QByteArray mtl = readAll(out + "/flag.mtl");
+    EXPECT_TRUE(mtl.contains("newmtl flag\n"));
+    EXPECT_TRUE(mtl.contains("map_Kd flag_texture.png\n")) << mtl.toStdString();
+    // The untextured cloth gets its colour (#ff0000).
+    EXPECT_TRUE(readAll(out + "/small_one.mtl").contains("Kd 1 0 0\n"));
 }
 
 TEST(Exporters, CancelledExportLeavesNothing) {

@@ -38,7 +38,7 @@ TEST(FlagsScene, FiveFlagsOnFivePolesWithDistinctTextures) {
 }
 
 TEST(FlagsScene, EveryFlagHasItsOwnWindHistory) {
-    SceneRun r(QStringLiteral("flags"));
+    SceneRun r(QStringLiteral("flags"), {{QStringLiteral("windAtStart"), true}});
     auto* wind = r.findForce<physics::WindForce>();
     ASSERT_NE(wind, nullptr);
     // Gust schedules: over a minute, any two flags are in different states (one in a lull,
@@ -83,7 +83,8 @@ double downwind(SceneRun& r, int c, double t0, double t1) {
 } // namespace
 
 TEST(FlagsScene, ToggleWindSwitchesTheWindOffAndOn) {
-    SceneRun r(QStringLiteral("flags"), {{QStringLiteral("flagCount"), 2}});
+    SceneRun r(QStringLiteral("flags"),
+               {{QStringLiteral("flagCount"), 2}, {QStringLiteral("windAtStart"), true}});
     const double flying = downwind(r, 0, 5.0, 7.0);
     r.action(QStringLiteral("toggle-wind"), false);
     const double calm = downwind(r, 0, 9.0, 10.0);
@@ -95,6 +96,28 @@ TEST(FlagsScene, ToggleWindSwitchesTheWindOffAndOn) {
     EXPECT_GT(flying, 1.0);
     EXPECT_LT(calm, 0.6);
     EXPECT_GT(again, 0.9);
+}
+
+TEST(FlagsScene, StartsCalmAndTheToggleStateIsTheWinds) {
+    // The study starts the flags calm; a key calls the wind (seed §5.1.2).
+    SceneRun calm(QStringLiteral("flags"), {{QStringLiteral("flagCount"), 1}});
+    ASSERT_TRUE(calm.step());
+    EXPECT_FALSE(calm.findForce<physics::WindForce>()->isActive());
+    EXPECT_FALSE(calm.runner().actionState(QStringLiteral("toggle-wind")));
+    calm.action(QStringLiteral("toggle-wind"), true);
+    ASSERT_TRUE(calm.step());
+    EXPECT_TRUE(calm.findForce<physics::WindForce>()->isActive());
+    EXPECT_TRUE(calm.runner().actionState(QStringLiteral("toggle-wind")));
+    // With the wind at start, the toggle's state says so before any press: the first flip
+    // (telar-cli --action T:toggle-wind, the first W) switches it off.
+    SceneRun windy(QStringLiteral("flags"),
+                   {{QStringLiteral("flagCount"), 1}, {QStringLiteral("windAtStart"), true}});
+    EXPECT_TRUE(windy.runner().actionState(QStringLiteral("toggle-wind")));
+    ASSERT_TRUE(
+        windy.runner().scheduleAction(0.05, QStringLiteral("toggle-wind"),
+                                      !windy.runner().actionState(QStringLiteral("toggle-wind"))));
+    ASSERT_TRUE(windy.advanceTo(0.1));
+    EXPECT_FALSE(windy.findForce<physics::WindForce>()->isActive());
 }
 
 TEST(FlagsScene, WindAtStartOffKeepsTheFlagsHanging) {

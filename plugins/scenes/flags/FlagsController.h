@@ -30,6 +30,11 @@ public:
         apply(w);
     }
     bool windOn() const { return on_; }
+    std::optional<bool> toggleState(const QString& id) const override {
+        if (id == QLatin1String("toggle-wind"))
+            return on_;
+        return std::nullopt;
+    }
 
 private:
     void apply(physics::World& w) const {

@@ -60,7 +60,7 @@ ParamSchema FlagsScenePlugin::schema() const {
                    "length keeps the flags apart."))
         .step = 0.1;
 
-    s.addBool(QStringLiteral("windAtStart"), tr("Wind at start"), tr("Wind"), true,
+    s.addBool(QStringLiteral("windAtStart"), tr("Wind at start"), tr("Wind"), false,
               tr("Whether the wind blows from the start; \"toggle-wind\" (W) switches it. The "
                  "seed starts calm and lets the user call the wind."));
 

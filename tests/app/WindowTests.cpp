@@ -1,0 +1,479 @@
+// The real window under Xvfb, driven as a user drives it (QTest keys and clicks): a bad
+// texture is said and the cloth drawn plain; a toggle's check mark is the scene's state;
+// Ctrl+Z works from an editor of a dock; a broken FILE opens an empty scene with a message.
+#include "Application.h"
+#include "CommandLine.h"
+#include "Document.h"
+#include "DoubleEditor.h"
+#include "Language.h"
+#include "MainWindow.h"
+#include "ParamForm.h"
+#include "SimulationController.h"
+#include "TextureCheck.h"
+#include "Viewport.h"
+
+#include "plugin/PluginRegistry.h"
+#include "runner/Runner.h"
+#include "scene/SceneDescription.h"
+
+#include <gtest/gtest.h>
+
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QImage>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QMenu>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QStyle>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVector3D>
+
+#include <optional>
+
+#include <sys/stat.h>
+
+using namespace telar;
+using namespace telar::desktop;
+
+namespace {
+const PluginRegistry& registry() {
+    static PluginRegistry* reg = [] {
+        auto* r = new PluginRegistry;
+        r->scanDefault();
+        return r;
+    }();
+    return *reg;
+}
+
+/// The window with its questions answered by the test (nothing modal opens).
+class TestWindow : public MainWindow {
+public:
+    using MainWindow::MainWindow;
+    QStringList messages;
+
+protected:
+    SaveChoice askSaveChanges() override { return SaveChoice::Discard; }
+    void showMessage(const QString& title, const QString& text) override {
+        messages << title + QStringLiteral(": ") + text;
+    }
+};
+
+void waitMs(int ms) {
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < ms)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+/// Waits for the textures, then keeps the second capture (the first can predate uploads).
+std::optional<QImage> grab(Viewport* view, int timeoutMs = 20000) {
+    std::optional<QImage> result;
+    QElapsedTimer clock;
+    clock.start();
+    while (!view->texturesSettled() && clock.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    int captures = 0;
+    bool pending = false;
+    while (!result && clock.elapsed() < timeoutMs) {
+        if (!pending) {
+            pending = true;
+            view->capture([&](const QImage& img) {
+                pending = false;
+                if (++captures >= 2)
+                    result = img;
+            });
+        }
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    return result;
+}
+
+/// Share of pixels that are far from every sky colour (the sky is a vertical gradient:
+/// compare each pixel with the two corners of its column... of its row band).
+double nonSkyShare(const QImage& image) {
+    const QImage img = image.convertToFormat(QImage::Format_RGB32);
+    long long off = 0;
+    for (int y = 0; y < img.height(); ++y) {
+        const QColor sky = img.pixelColor(0, y); // the left edge shows sky at every height
+        for (int x = 0; x < img.width(); ++x) {
+            const QColor c = img.pixelColor(x, y);
+            const int d = std::abs(c.red() - sky.red()) + std::abs(c.green() - sky.green()) +
+                          std::abs(c.blue() - sky.blue());
+            off += d > 60;
+        }
+    }
+    return double(off) / double(img.width() * img.height());
+}
+
+class WindowTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!registry().scene(QStringLiteral("flag")))
+            GTEST_SKIP() << "scene plugins not built";
+        window = std::make_unique<TestWindow>(registry());
+        window->setPlaying(false);
+        window->resize(1280, 800);
+    }
+    void TearDown() override {
+        if (window) {
+            window->document()->undoStack()->setClean();
+            window->close();
+        }
+    }
+    void open(const char* scene) {
+        ASSERT_TRUE(window->newFromTemplate(QString::fromLatin1(scene)));
+        window->show();
+        window->activateWindow();
+        QApplication::setActiveWindow(window.get());
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+        waitMs(100);
+    }
+    std::unique_ptr<TestWindow> window;
+};
+} // namespace
+
+// --- 3: textures --------------------------------------------------------------------------
+
+TEST(TextureCheck, RefusesMissingSpecialAndNonImageFiles) {
+    QTemporaryDir dir;
+    EXPECT_TRUE(textureProblem(QStringLiteral(":/scenes/flag/flag.png")).isEmpty())
+        << textureProblem(QStringLiteral(":/scenes/flag/flag.png")).toStdString();
+    EXPECT_TRUE(textureProblem(QStringLiteral("qrc:/scenes/flag/flag.png")).isEmpty());
+    EXPECT_TRUE(
+        textureProblem(dir.filePath(QStringLiteral("none.png"))).contains("does not exist"));
+    EXPECT_TRUE(textureProblem(dir.path()).contains("not a regular file"));
+    const QString fifo = dir.filePath(QStringLiteral("pipe.png"));
+    ASSERT_EQ(mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
+    EXPECT_TRUE(textureProblem(fifo).contains("not a regular file")) << "and it does not block";
+    QFile text(dir.filePath(QStringLiteral("notes.png")));
+    ASSERT_TRUE(text.open(QIODevice::WriteOnly));
+    text.write("not an image at all\n");
+    text.close();
+    EXPECT_TRUE(textureProblem(text.fileName()).contains("not an image"));
+    EXPECT_TRUE(
+        textureProblem(QUrl::fromLocalFile(text.fileName()).toString()).contains("not an image"));
+}
+
+TEST_F(WindowTest, AMissingTextureIsSaidAndTheClothDrawnInItsColour) {
+    open("flag");
+    const std::optional<QImage> before = grab(window->viewport());
+    ASSERT_TRUE(before);
+    const double textured = nonSkyShare(*before);
+    QTemporaryDir dir;
+    const QString missing = dir.filePath(QStringLiteral("gone.png"));
+    // Look ▸ Texture = a missing file, as typed into the Scene dock.
+    window->document()->editValue(QStringLiteral("scene.texture"), missing);
+    QElapsedTimer clock;
+    clock.start();
+    while (window->viewport()->textureProblems().isEmpty() && clock.elapsed() < 10000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    ASSERT_EQ(window->viewport()->textureProblems().size(), 1);
+    EXPECT_TRUE(window->viewport()->textureProblems()[0].contains(missing));
+    ASSERT_EQ(window->messages.size(), 1) << "one clear message";
+    EXPECT_TRUE(window->messages[0].contains(missing)) << window->messages[0].toStdString();
+    const std::optional<QImage> after = grab(window->viewport());
+    ASSERT_TRUE(after);
+    if (qEnvironmentVariableIsSet("TELAR_SHOT_DIR"))
+        after->save(qEnvironmentVariable("TELAR_SHOT_DIR") +
+                    QStringLiteral("/texture-missing.png"));
+    // The cloth is still there, untextured: about as much of the picture as before.
+    const double plain = nonSkyShare(*after);
+    std::printf("non-sky share: textured %.3f, missing texture %.3f\n", textured, plain);
+    EXPECT_GT(plain, 0.5 * textured);
+    // Another edit rebuilds the scene: not asked again.
+    window->document()->editValue(QStringLiteral("scene.texture"), missing + QStringLiteral("x"));
+    waitMs(300);
+    window->document()->undoStack()->undo();
+    waitMs(300);
+    EXPECT_LE(window->messages.size(), 2);
+}
+
+// --- 4: toggles mirror the scene -------------------------------------------------------------
+
+TEST_F(WindowTest, FlagsStartCalmAndTheWindCheckMarkIsTheWind) {
+    open("flags");
+    QAction* wind = window->action(QStringLiteral("sceneAction:toggle-wind"));
+    ASSERT_NE(wind, nullptr);
+    ASSERT_TRUE(wind->isCheckable());
+    auto windState = [this] {
+        bool on = false;
+        window->simulation()->withRunner(
+            [&](Runner& r) { on = r.actionState(QStringLiteral("toggle-wind")); });
+        return on;
+    };
+    EXPECT_FALSE(windState()) << "the flags start calm";
+    EXPECT_FALSE(wind->isChecked());
+    QTest::keyClick(window.get(), Qt::Key_W); // the key calls the wind
+    waitMs(50);
+    window->simulation()->step();
+    EXPECT_TRUE(wind->isChecked());
+    EXPECT_TRUE(windState());
+    QTest::keyClick(window.get(), Qt::Key_W);
+    waitMs(50);
+    window->simulation()->step();
+    EXPECT_FALSE(wind->isChecked());
+    EXPECT_FALSE(windState());
+    // Wind at start: the check mark says so before any key, and the first W stops it.
+    window->document()->editValue(QStringLiteral("scene.windAtStart"), true);
+    waitMs(300);
+    EXPECT_TRUE(windState());
+    EXPECT_TRUE(wind->isChecked());
+    QTest::keyClick(window.get(), Qt::Key_W);
+    waitMs(50);
+    window->simulation()->step();
+    EXPECT_FALSE(windState());
+    EXPECT_FALSE(wind->isChecked());
+}
+
+// --- 5: undo from the docks ------------------------------------------------------------------
+
+TEST_F(WindowTest, CtrlZAfterTypingAValueAndEnterUndoesIt) {
+    open("flag");
+    DoubleEditor* editor = nullptr;
+    for (const QString& key : window->sceneForm()->keys())
+        if (auto* e = qobject_cast<DoubleEditor*>(window->sceneForm()->editor(key));
+            e && e->spec().hasRange() && e->isEnabled()) {
+            editor = e;
+            break;
+        }
+    ASSERT_NE(editor, nullptr);
+    const QString path = QStringLiteral("scene.") + editor->spec().key;
+    const double before = window->document()->value(path).toDouble();
+    const double typed = (before + editor->spec().maximum) / 2;
+    QDoubleSpinBox* spin = editor->spinBox();
+    spin->setFocus(Qt::MouseFocusReason);
+    waitMs(50);
+    ASSERT_TRUE(spin->hasFocus());
+    QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(spin, QString::number(typed, 'f', spin->decimals()));
+    QTest::keyClick(spin, Qt::Key_Return);
+    const double entered = window->document()->value(path).toDouble();
+    ASSERT_NEAR(entered, spin->value(), 1e-9);
+    ASSERT_GT(std::abs(entered - before), 1e-9) << "the typed value was entered";
+    const int index = window->document()->undoStack()->index();
+    QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(window->document()->undoStack()->index(), index - 1) << "Ctrl+Z reached the document";
+    EXPECT_NEAR(window->document()->value(path).toDouble(), before, 1e-9);
+    EXPECT_NEAR(spin->value(), before, 1e-9) << "the editor follows";
+    QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    EXPECT_NEAR(window->document()->value(path).toDouble(), entered, 1e-9) << "and redo";
+}
+
+// --- 6: a broken FILE ------------------------------------------------------------------------
+
+TEST(StartPlan, ABrokenFileOpensAnEmptySceneWithAMessageExceptForBatchUses) {
+    if (!registry().scene(QStringLiteral("flag")))
+        GTEST_SKIP() << "scene plugins not built";
+    QTemporaryDir dir;
+    QFile broken(dir.filePath(QStringLiteral("broken.telar")));
+    ASSERT_TRUE(broken.open(QIODevice::WriteOnly));
+    broken.write("{ \"format\": \"telar-scene\", \"version\": ");
+    broken.close();
+    CommandLine cl;
+    cl.file = broken.fileName();
+    const StartPlan plan = planStart(registry(), cl);
+    EXPECT_EQ(plan.exitCode, 0) << "the window opens";
+    ASSERT_TRUE(plan.description);
+    EXPECT_FALSE(plan.description->sceneId.isEmpty());
+    EXPECT_TRUE(plan.problem.contains(broken.fileName())) << plan.problem.toStdString();
+    cl.file = dir.filePath(QStringLiteral("missing.telar"));
+    EXPECT_TRUE(planStart(registry(), cl).problem.contains(QStringLiteral("missing.telar")));
+    // Batch uses keep exit 2 and the stderr line.
+    cl.grab = dir.filePath(QStringLiteral("out.png"));
+    EXPECT_EQ(planStart(registry(), cl).exitCode, 2);
+    // An unknown --scene is a typing error on a command line: exit 2 as before.
+    CommandLine unknown;
+    unknown.scene = QStringLiteral("no-such-scene");
+    EXPECT_EQ(planStart(registry(), unknown).exitCode, 2);
+}
+
+TEST_F(WindowTest, TheStartupProblemIsShownInTheWindow) {
+    open("flag");
+    window->reportProblem(QStringLiteral("Open"), QStringLiteral("Cannot open 'x.telar'"));
+    ASSERT_EQ(window->messages.size(), 1);
+    EXPECT_TRUE(window->messages[0].contains(QStringLiteral("x.telar")));
+}
+
+// --- 9: finding things -----------------------------------------------------------------------
+
+TEST_F(WindowTest, EverySceneTypeIsOneClickAwayOnTheToolbar) {
+    open("flag");
+    auto* button = window->findChild<QToolButton*>(QStringLiteral("newSceneButton"));
+    ASSERT_NE(button, nullptr);
+    EXPECT_TRUE(button->isVisible());
+    ASSERT_NE(button->menu(), nullptr);
+    QStringList ids;
+    for (QAction* a : button->menu()->actions())
+        ids << a->objectName();
+    for (const PluginInfo& info : registry().scenes())
+        EXPECT_TRUE(ids.contains(QStringLiteral("newScene:") + info.id)) << info.id.toStdString();
+    button->menu()->actions().value(ids.indexOf(QStringLiteral("newScene:drop")))->trigger();
+    EXPECT_EQ(window->document()->description().sceneId, QStringLiteral("drop"));
+}
+
+namespace {
+/// Where world point p lands in normalised device coordinates (-1..1) for camera c at
+/// aspect ratio `aspect`; z < 0 means behind the camera.
+QVector3D project(const CameraSpec& c, double aspect, const physics::Vec3& p) {
+    const physics::Vec3 forward = (c.target - c.position).normalized();
+    const physics::Vec3 right = forward.cross(physics::Vec3(0, 1, 0)).normalized();
+    const physics::Vec3 up = right.cross(forward);
+    const physics::Vec3 q = p - c.position;
+    const double z = q.dot(forward);
+    const double t = std::tan(c.fovDegrees * M_PI / 360.0);
+    return QVector3D(float(q.dot(right) / (z * t * aspect)), float(q.dot(up) / (z * t)), float(z));
+}
+} // namespace
+
+TEST_F(WindowTest, TheSceneCameraShowsEveryClothAndPole) {
+    for (const char* id : {"flags", "theatre", "strips", "flag", "drop", "curtain"}) {
+        if (!registry().scene(QString::fromLatin1(id)))
+            continue;
+        open(id);
+        window->simulation()->step();
+        waitMs(300);
+        Viewport* view = window->viewport();
+        const FramePtr frame = window->simulation()->latestFrame();
+        ASSERT_TRUE(frame);
+        const QWidget* surface = view->findChild<QWidget*>();
+        ASSERT_NE(surface, nullptr);
+        const double aspect = double(surface->width()) / std::max(1, surface->height());
+        const CameraSpec cam = view->camera();
+        int outside = 0, total = 0;
+        auto check = [&](const physics::Vec3& p) {
+            const QVector3D ndc = project(cam, aspect, p);
+            ++total;
+            outside += ndc.z() <= 0 || std::abs(ndc.x()) > 1.0f || std::abs(ndc.y()) > 1.0f;
+        };
+        for (const auto& cloth : frame->cloths)
+            for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3)
+                check(physics::Vec3(cloth.positions[k], cloth.positions[k + 1],
+                                    cloth.positions[k + 2]));
+        for (const Prop& p : view->scene()->look.props)
+            if (p.kind == Prop::Kind::Cylinder) { // the poles
+                check(p.a);
+                check(p.b);
+            }
+        EXPECT_EQ(outside, 0) << id << ": " << outside << " of " << total
+                              << " points out of view at aspect " << aspect;
+        if (qEnvironmentVariableIsSet("TELAR_SHOT_DIR"))
+            if (const auto img = grab(view))
+                img->save(qEnvironmentVariable("TELAR_SHOT_DIR") + QStringLiteral("/camera-") +
+                          QString::fromLatin1(id) + QStringLiteral(".png"));
+    }
+}
+
+// --- 7: layout and language ------------------------------------------------------------------
+
+namespace {
+/// Every value shown in a spin box of `root` fits the box (no "25 pa" for "25 pasos").
+QStringList clippedValues(QWidget* root) {
+    QStringList bad;
+    for (QAbstractSpinBox* spin : root->findChildren<QAbstractSpinBox*>()) {
+        if (!spin->isVisibleTo(root))
+            continue;
+        auto* edit = spin->findChild<QLineEdit*>();
+        if (!edit)
+            continue;
+        const int need = edit->fontMetrics().horizontalAdvance(edit->text());
+        if (need > edit->width() - 4)
+            bad << QStringLiteral("%1 ('%2': %3 px in %4)")
+                       .arg(spin->objectName(), edit->text())
+                       .arg(need)
+                       .arg(edit->width());
+    }
+    return bad;
+}
+
+/// Pairs of docks (and the viewport) that overlap on screen.
+QStringList overlaps(QMainWindow* w) {
+    QList<QWidget*> parts{w->centralWidget()};
+    for (QDockWidget* d : w->findChildren<QDockWidget*>())
+        if (d->isVisible() && !d->isFloating()) // a tab behind another is not visible
+            parts << d;
+    QStringList bad;
+    for (int i = 0; i < parts.size(); ++i)
+        for (int j = i + 1; j < parts.size(); ++j) {
+            const QRect a(parts[i]->mapTo(w, QPoint(0, 0)), parts[i]->size());
+            const QRect b(parts[j]->mapTo(w, QPoint(0, 0)), parts[j]->size());
+            const QRect both = a.intersected(b);
+            if (both.width() > 1 && both.height() > 1)
+                bad << parts[i]->objectName() + QStringLiteral(" / ") + parts[j]->objectName();
+        }
+    return bad;
+}
+} // namespace
+
+TEST_F(WindowTest, At1024x700InBothLanguagesNothingIsClippedOrOverlaps) {
+    for (const char* lang : {"en", "es"}) {
+        Language::apply(QString::fromLatin1(lang));
+        for (int i = 0; i < 3; ++i)
+            QCoreApplication::processEvents();
+        for (const char* id : {"flag", "flags", "drop", "curtain", "theatre", "strips"}) {
+            if (!registry().scene(QString::fromLatin1(id)))
+                continue;
+            open(id);
+            window->resize(1024, 700);
+            window->sizeDocksForWindow();
+            waitMs(200);
+            const std::string where = std::string(lang) + " " + id;
+            auto* sceneScroll = window->sceneForm()->parentWidget()
+                                    ? qobject_cast<QScrollArea*>(
+                                          window->sceneForm()->parentWidget()->parentWidget())
+                                    : nullptr;
+            ASSERT_NE(sceneScroll, nullptr) << where;
+            EXPECT_FALSE(sceneScroll->horizontalScrollBar()->isVisible())
+                << where << ": the Scene dock scrolls sideways";
+            const QStringList clipped = clippedValues(window.get());
+            EXPECT_TRUE(clipped.isEmpty()) << where << ": " << clipped.join("; ").toStdString();
+            const QStringList over = overlaps(window.get());
+            EXPECT_TRUE(over.isEmpty()) << where << ": " << over.join("; ").toStdString();
+            EXPECT_GE(window->viewport()->width(), 380) << where << ": the viewport is squeezed";
+            if (qEnvironmentVariableIsSet("TELAR_SHOT_DIR") && std::string(id) == "curtain")
+                window->grab().save(qEnvironmentVariable("TELAR_SHOT_DIR") +
+                                    QStringLiteral("/layout-1024x700-%1.png").arg(lang));
+        }
+    }
+    // Spanish everywhere after the switch: Add, the templates, the title, the actions.
+    Language::apply(QStringLiteral("es"));
+    for (int i = 0; i < 3; ++i)
+        QCoreApplication::processEvents();
+    open("flags");
+    for (int i = 0; i < 3; ++i)
+        QCoreApplication::processEvents();
+    QStringList toolButtons;
+    for (QToolButton* b : window->findChildren<QToolButton*>())
+        toolButtons << b->text();
+    EXPECT_TRUE(toolButtons.contains(QStringLiteral("Añadir")))
+        << toolButtons.join(' ').toStdString();
+    EXPECT_FALSE(window->windowTitle().contains(QStringLiteral("flags")))
+        << window->windowTitle().toStdString();
+    QAction* wind = window->action(QStringLiteral("sceneAction:toggle-wind"));
+    ASSERT_NE(wind, nullptr);
+    EXPECT_NE(wind->text(), QStringLiteral("Wind on/off")) << "the action is in Spanish";
+    QAction* flagTemplate = window->action(QStringLiteral("newScene:flag"));
+    ASSERT_NE(flagTemplate, nullptr);
+    EXPECT_NE(flagTemplate->text(), QStringLiteral("Flag"));
+    // The Play/Pause button keeps the icon of its state through the switch.
+    window->setPlaying(true);
+    waitMs(200);
+    Language::apply(QStringLiteral("en"));
+    for (int i = 0; i < 3; ++i)
+        QCoreApplication::processEvents();
+    QAction* play = window->action(QStringLiteral("actionPlay"));
+    ASSERT_NE(play, nullptr);
+    EXPECT_TRUE(play->isChecked());
+    EXPECT_EQ(play->icon().pixmap(16).toImage(),
+              window->style()->standardIcon(QStyle::SP_MediaPause).pixmap(16).toImage());
+    window->setPlaying(false);
+}
