@@ -19,7 +19,7 @@ namespace telar::desktop {
 
 namespace {
 constexpr int kFloatsPerVertex = 6; // position xyz, normal xyz
-}
+} // namespace
 
 ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DCore::QNode* parent)
     : Qt3DCore::QEntity(parent), count_(topology.count()), doubleSided_(look.doubleSided) {

@@ -2,6 +2,7 @@
 
 #include "SimulationController.h"
 
+#include "io/SafeFile.h"
 #include "recording/RunRecorder.h"
 #include "runner/Runner.h"
 
@@ -70,7 +71,7 @@ bool RecordingSession::stop(QString* error) {
     bool ok = false;
     QString message;
     RunRecorder* rec = recorder_.get();
-    const QString path = rec->writer().temporaryPath();
+    const QString path = rec->writer().path();
     sim_->withRunner([&](Runner& r) { ok = !failed_ && rec->finish(r, &message); });
     if (failed_)
         message = rec->error();
@@ -81,12 +82,9 @@ bool RecordingSession::stop(QString* error) {
         *error = message;
         return false;
     }
-    QString done = path;
-    if (done.endsWith(QLatin1String(".part")))
-        done.chop(5);
-    finished_ = done;
+    finished_ = path; // the writer renamed its temporary to it
     Recording r;
-    r.path = done;
+    r.path = path;
     r.number = serial_;
     r.parent = parent_;
     r.branchAt = branchAt_;
@@ -143,18 +141,10 @@ bool RecordingSession::saveAs(const QString& fromPath, const QString& path, QStr
         markSaved();
         return true;
     }
-    const QString part = path + QStringLiteral(".part");
-    QFile::remove(part);
-    if (!QFile::copy(from, part)) {
-        *error = tr("cannot write '%1'").arg(part);
+    // Through a fresh temporary, renamed into place: never through a planted link, and a
+    // failure leaves `path` as it was.
+    if (!SafeFile::copy(from, path, error))
         return false;
-    }
-    QFile::remove(path);
-    if (!QFile::rename(part, path)) {
-        QFile::remove(part);
-        *error = tr("cannot rename '%1' to '%2'").arg(part, path);
-        return false;
-    }
     markSaved();
     return true;
 }

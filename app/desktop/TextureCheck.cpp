@@ -1,5 +1,7 @@
 #include "TextureCheck.h"
 
+#include "io/SafeFile.h"
+
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QImageReader>
@@ -34,6 +36,11 @@ QString textureProblem(const QString& path) {
     const QFileInfo info(file);
     if (!info.exists())
         return tr("texture '%1' does not exist").arg(path);
+    // Resources are Qt's own; for a file, a FIFO would block the loader and a device
+    // (/dev/zero) never ends: only regular files (after links) are loaded.
+    if (!file.startsWith(QLatin1Char(':')))
+        if (const QString why = SafeFile::whyNotRegular(file); !why.isEmpty())
+            return tr("texture '%1': %2").arg(path, why);
     if (!info.isFile())
         return tr("texture '%1' is not a regular file").arg(path);
     if (!info.isReadable())

@@ -1,5 +1,6 @@
 #include "SceneFile.h"
 
+#include "io/SafeFile.h"
 #include "plugin/PluginRegistry.h"
 
 #include <QCoreApplication>
@@ -10,8 +11,10 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 #include <QSaveFile>
+#include <QSet>
 
 #include <cmath>
+#include <vector>
 
 #ifndef TELAR_VERSION
 #define TELAR_VERSION "0.0.0"
@@ -406,6 +409,53 @@ ReadResult parse(const QByteArray& bytes, const QString& name, const PluginRegis
 
 namespace {
 
+/// The first key that appears twice in one JSON object of `bytes` (a document that
+/// QJsonDocument accepted), with its byte offset; QJsonDocument silently keeps the last one,
+/// so an appended "scene" object would swap the scene.
+bool findDuplicateKey(const QByteArray& bytes, qsizetype* offset, QString* key) {
+    struct Level {
+        bool object;
+        bool expectKey;
+        QSet<QString> keys;
+    };
+    std::vector<Level> stack;
+    for (qsizetype i = 0; i < bytes.size(); ++i) {
+        const char ch = bytes[i];
+        if (ch == '{' || ch == '[') {
+            stack.push_back({ch == '{', ch == '{', {}});
+        } else if (ch == '}' || ch == ']') {
+            if (!stack.empty())
+                stack.pop_back();
+        } else if (ch == ',') {
+            if (!stack.empty() && stack.back().object)
+                stack.back().expectKey = true;
+        } else if (ch == '"') {
+            const qsizetype start = i;
+            bool escaped = false;
+            for (++i; i < bytes.size(); ++i) {
+                if (bytes[i] == '\\')
+                    escaped = true, ++i;
+                else if (bytes[i] == '"')
+                    break;
+            }
+            if (stack.empty() || !stack.back().object || !stack.back().expectKey)
+                continue;
+            stack.back().expectKey = false;
+            const QByteArray raw = bytes.mid(start, i - start + 1);
+            const QString k =
+                escaped ? QJsonDocument::fromJson("[" + raw + "]").array().at(0).toString()
+                        : QString::fromUtf8(raw.mid(1, raw.size() - 2));
+            if (stack.back().keys.contains(k)) {
+                *offset = start;
+                *key = k;
+                return true;
+            }
+            stack.back().keys.insert(k);
+        }
+    }
+    return false;
+}
+
 ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
     ReadResult r;
     if (bytes.size() > kMaxFileBytes) {
@@ -424,6 +474,15 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
     }
     if (!doc.isObject()) {
         r.error = tr("%1: not a Telar scene file (the top level is not a JSON object)").arg(name);
+        return r;
+    }
+    qsizetype dupAt = 0;
+    QString dupKey;
+    if (findDuplicateKey(bytes, &dupAt, &dupKey)) {
+        int line = 1, col = 1;
+        lineColumn(bytes, dupAt, &line, &col);
+        r.error = tr("%1:%2:%3: duplicate key \"%4\" (each key may appear once in an object)")
+                      .arg(name, QString::number(line), QString::number(col), dupKey.left(80));
         return r;
     }
     const QJsonObject root = doc.object();
@@ -479,20 +538,12 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
 ReadResult read(const QString& path, const PluginRegistry& reg) {
     ReadResult r;
     const QString name = QFileInfo(path).fileName().isEmpty() ? path : QFileInfo(path).fileName();
-    QFile f(path);
-    if (QFileInfo(path).isDir()) {
-        r.error = tr("%1: is a folder, not a scene file").arg(path);
+    // Regular files only, and never more than the limit + 1 bytes: a FIFO would block and
+    // /dev/zero would never end (its size is 0).
+    QByteArray bytes;
+    if (!SafeFile::readAll(path, kMaxFileBytes, &bytes, &r.error, &r.ioError))
         return r;
-    }
-    if (!f.open(QIODevice::ReadOnly)) {
-        r.error = tr("%1: cannot open: %2").arg(path, f.errorString());
-        return r;
-    }
-    if (f.size() > kMaxFileBytes) {
-        r.error = tr("%1: file too large (%2 bytes)").arg(name).arg(f.size());
-        return r;
-    }
-    return parse(f.readAll(), name, reg);
+    return parse(bytes, name, reg);
 }
 
 QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
@@ -552,7 +603,7 @@ bool write(const QString& path, const SceneDescription& d, const PluginRegistry&
             *error = tr("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
-    if (f.write(bytes) != bytes.size()) {
+    if (!SafeFile::writeAll(f, bytes)) {
         if (error)
             *error = tr("%1: cannot write: %2")
                          .arg(path, f.error() == QFileDevice::NoError ? tr("short write (disk full "
