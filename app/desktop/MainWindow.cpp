@@ -115,7 +115,10 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     connect(doc_, &Document::modifiedChanged, this, &QWidget::setWindowModified);
     connect(doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
 
-    connect(viewport_, &Viewport::texturesFailed, this, &MainWindow::onTexturesFailed);
+    // Queued: the dialog it may open must not run inside Viewport::setScene, which a
+    // nested event (another rebuild) could re-enter while the dialog waits.
+    connect(viewport_, &Viewport::texturesFailed, this, &MainWindow::onTexturesFailed,
+            Qt::QueuedConnection);
     connect(sim_, &SimulationController::sceneChanged, this, &MainWindow::onSceneChanged);
     connect(sim_, &SimulationController::playingChanged, this, [this](bool playing) {
         const QSignalBlocker block(playAction_);

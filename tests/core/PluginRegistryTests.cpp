@@ -100,7 +100,7 @@ TEST(PluginRegistry, FailingFileIsRecorded) {
 
 TEST_F(BrokenPlugins, WrongIidIsRefused) {
     EXPECT_TRUE(reasonMentions(reg, "broken_wrong_iid",
-                               {"IID", "org.example.NotTelar/1", "org.telar.ScenePlugin/1"}));
+                               {"IID", "org.example.NotTelar/1", TELAR_SCENE_PLUGIN_IID}));
     EXPECT_EQ(reg.info("scene", "test-wrong-iid"), nullptr);
 }
 
