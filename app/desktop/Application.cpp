@@ -10,6 +10,7 @@
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
+#include "recording/RecordingReader.h"
 #include "runner/Runner.h"
 #include "scene/SceneFile.h"
 
@@ -29,6 +30,13 @@ namespace telar::desktop {
 namespace {
 void say(const QString& s) {
     std::fprintf(stderr, "telar: %s\n", qPrintable(s));
+}
+
+/// What the window says when FILE cannot be opened.
+QString cannotOpen(const QString& file, const QString& why) {
+    return QCoreApplication::translate("Application", "Cannot open '%1':\n%2\n\nAn empty scene is "
+                                                      "open instead.")
+        .arg(file, why);
 }
 
 /// The description the command line asks for, with every --set applied (validated by a
@@ -79,9 +87,21 @@ StartPlan planStart(const PluginRegistry& reg, const CommandLine& cl) {
     StartPlan plan;
     QString fileError;
     plan.description = initialDescription(reg, cl, &fileError);
-    if (plan.description)
-        return plan;
     const bool batch = !cl.grab.isEmpty() || !cl.exportRec.isEmpty() || cl.measure > 0.0;
+    if (plan.description) {
+        plan.play = cl.play;
+        // A recording opened from a file manager that cannot be read: like a broken .telar,
+        // the window says so and opens the empty scene.
+        if (cl.playGivenAsFile && !batch) {
+            RecordingReader reader;
+            if (!reader.open(cl.play)) {
+                say(reader.error());
+                plan.problem = cannotOpen(cl.play, reader.error());
+                plan.play.clear();
+            }
+        }
+        return plan;
+    }
     if (fileError.isEmpty() || batch) {
         plan.exitCode = 2;
         return plan;
@@ -96,10 +116,7 @@ StartPlan planStart(const PluginRegistry& reg, const CommandLine& cl) {
         return plan;
     }
     plan.description = d;
-    plan.problem =
-        QCoreApplication::translate("Application", "Cannot open '%1':\n%2\n\nAn empty scene is "
-                                                   "open instead.")
-            .arg(cl.file, fileError);
+    plan.problem = cannotOpen(cl.file, fileError);
     return plan;
 }
 
@@ -164,11 +181,16 @@ int runApplication(int argc, char** argv) {
     MainWindow window(registry);
     if (cl.paused || cl.measure > 0.0)
         window.setPlaying(false);
-    if (!cl.play.isEmpty()) {
+    QString problem = plan.problem;
+    if (!plan.play.isEmpty()) {
         window.setPlaying(false);
         window.startWith(*desc);
-        if (!openRecordingAt(window, cl.play, cl.at))
-            return 2;
+        QString why;
+        if (!openRecordingAt(window, plan.play, cl.at, &why)) {
+            if (!cl.playGivenAsFile || cl.measure > 0.0)
+                return 2;
+            problem = cannotOpen(plan.play, why);
+        }
     } else if (cl.file.isEmpty() || !plan.problem.isEmpty())
         window.startWith(*desc);
     else if (!window.openFile(cl.file))
@@ -178,8 +200,8 @@ int runApplication(int argc, char** argv) {
         window.sizeDocksForWindow();
     }
     window.show();
-    if (!plan.problem.isEmpty())
-        QTimer::singleShot(0, &window, [&window, text = plan.problem] {
+    if (!problem.isEmpty())
+        QTimer::singleShot(0, &window, [&window, text = problem] {
             window.reportProblem(QCoreApplication::translate("Application", "Open"), text);
         });
 

@@ -19,6 +19,8 @@ struct StartPlan {
     /// A FILE that cannot be opened: the window opens an empty scene and shows this in a
     /// dialog (started from a file manager, there is no terminal to read stderr in).
     QString problem;
+    /// The recording to show (--play REC, or a .telarrec FILE that could be read).
+    QString play;
     int exitCode = 0; ///< != 0: quit at once (bad input of a batch use: --grab)
 };
 /// Reads FILE or builds --scene, applies --set; every problem also goes to stderr as one

@@ -148,6 +148,7 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
     // A recording given as FILE (a file manager opening a .telarrec) is played.
     if (c.play.isEmpty() && c.file.endsWith(QLatin1String(".telarrec"), Qt::CaseInsensitive)) {
         c.play = c.file;
+        c.playGivenAsFile = true;
         c.file.clear();
     }
     if (!c.file.isEmpty() && !c.scene.isEmpty())

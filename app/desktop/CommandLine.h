@@ -21,8 +21,9 @@ struct CommandLine {
     bool hideCloths = false; ///< --grab without the cloths (tests measure the cloth's coverage)
     double measure = 0.0;    ///< > 0: play that many wall seconds, print figures, quit
     // recordings (timeline branch)
-    QString play;    ///< --play REC: show a recording (with --grab: capture it)
-    double at = 0.0; ///< --at SECONDS: the recording's time to show
+    QString play;                 ///< --play REC: show a recording (with --grab: capture it)
+    bool playGivenAsFile = false; ///< `play` came as FILE (a file manager opening it)
+    double at = 0.0;              ///< --at SECONDS: the recording's time to show
     bool hasAt = false;
     QString exportRec;    ///< --export REC: export and quit
     QString exportFormat; ///< --format png|mp4|obj-pc2

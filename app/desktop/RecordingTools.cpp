@@ -135,11 +135,15 @@ int grabRecording(const PluginRegistry& registry, const QString& path, double at
     return 0;
 }
 
-bool openRecordingAt(MainWindow& window, const QString& rec, double at) {
+bool openRecordingAt(MainWindow& window, const QString& rec, double at, QString* error) {
     TimelineDock* timeline = window.timeline();
     if (!timeline->openRecording(rec)) {
         RecordingReader r;
-        say(r.open(rec) ? QStringLiteral("%1: cannot be shown").arg(rec) : r.error());
+        const QString why =
+            r.open(rec) ? QStringLiteral("%1: cannot be shown").arg(rec) : r.error();
+        say(why);
+        if (error)
+            *error = why;
         return false;
     }
     timeline->playback()->seek(timeline->playback()->startTime() + at);

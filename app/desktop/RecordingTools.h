@@ -19,7 +19,8 @@ int exportRecordingCommand(const PluginRegistry& registry, const QString& rec,
 /// Captures the recording at time `at` into png. Exit code as GrabSession.
 int grabRecording(const PluginRegistry& registry, const QString& rec, double at, const QString& png,
                   QSize size);
-/// Shows the recording in the window's timeline at time `at` (paused).
-bool openRecordingAt(MainWindow& window, const QString& rec, double at);
+/// Shows the recording in the window's timeline at time `at` (paused). When it cannot,
+/// says why on stderr (and in `error`, when given) and returns false.
+bool openRecordingAt(MainWindow& window, const QString& rec, double at, QString* error = nullptr);
 
 } // namespace telar::desktop

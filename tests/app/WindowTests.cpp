@@ -297,6 +297,30 @@ TEST(StartPlan, ABrokenFileOpensAnEmptySceneWithAMessageExceptForBatchUses) {
     EXPECT_EQ(planStart(registry(), unknown).exitCode, 2);
 }
 
+TEST(StartPlan, ABrokenRecordingGivenAsFileOpensAnEmptySceneWithAMessage) {
+    if (!registry().scene(QStringLiteral("flag")))
+        GTEST_SKIP() << "scene plugins not built";
+    QTemporaryDir dir;
+    QFile broken(dir.filePath(QStringLiteral("broken.telarrec")));
+    ASSERT_TRUE(broken.open(QIODevice::WriteOnly));
+    broken.write("not a recording at all");
+    broken.close();
+    CommandLine cl;
+    ASSERT_FALSE(CommandLine::parse({broken.fileName()}, &cl));
+    ASSERT_EQ(cl.play, broken.fileName()) << "a .telarrec FILE is played";
+    const StartPlan plan = planStart(registry(), cl);
+    EXPECT_EQ(plan.exitCode, 0) << "the window opens";
+    ASSERT_TRUE(plan.description);
+    EXPECT_FALSE(plan.description->sceneId.isEmpty()) << "on an empty scene";
+    EXPECT_TRUE(plan.play.isEmpty()) << "the broken recording is not shown";
+    EXPECT_TRUE(plan.problem.contains(broken.fileName())) << plan.problem.toStdString();
+    // --play REC is an option typed on a command line: it is shown (and fails) as before.
+    CommandLine typed;
+    ASSERT_FALSE(CommandLine::parse({QStringLiteral("--play"), broken.fileName()}, &typed));
+    EXPECT_EQ(planStart(registry(), typed).play, broken.fileName());
+    EXPECT_TRUE(planStart(registry(), typed).problem.isEmpty());
+}
+
 TEST_F(WindowTest, TheStartupProblemIsShownInTheWindow) {
     open("flag");
     window->reportProblem(QStringLiteral("Open"), QStringLiteral("Cannot open 'x.telar'"));
