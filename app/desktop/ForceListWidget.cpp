@@ -177,6 +177,7 @@ void ForceListWidget::showForm(int index) {
     connect(form_, &ParamForm::edited, doc_, &Document::editValue);
     connect(form_, &ParamForm::editFinished, doc_, [this] { doc_->endEdit(); });
     scroll_->setWidget(form_);
+    fitScrollAreaToWidget(scroll_); // a wider form (another force, Spanish) widens the dock
 }
 
 void ForceListWidget::onValueChanged(const QString& path, const QVariant& value) {

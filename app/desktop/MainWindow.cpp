@@ -560,11 +560,7 @@ void MainWindow::rebuildSceneForm() {
 void MainWindow::fitDockToForm(QScrollArea* scroll) {
     // The form's narrowest layout (long labels above their editors) plus a vertical scroll
     // bar: no editor is ever clipped and no horizontal scroll bar appears.
-    if (!scroll || !scroll->widget())
-        return;
-    scroll->widget()->ensurePolished();
-    const int bar = scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, scroll);
-    scroll->setMinimumWidth(scroll->widget()->minimumSizeHint().width() + bar + 2);
+    fitScrollAreaToWidget(scroll);
 }
 
 void MainWindow::loadSimulation() {

@@ -19,6 +19,7 @@
 #include <QDockWidget>
 #include <QEvent>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTimer>
@@ -166,6 +167,9 @@ void MainWindow::retranslateUi() {
         simForm_->deleteLater();
         simForm_ = form;
         updateSolverKnobs();
+        // Spanish rows are wider: the dock grows to the new form (the Scene dock's form is
+        // refitted by rebuildSceneForm, the Forces dock's when its form is rebuilt).
+        fitDockToForm(findChild<QScrollArea*>(QStringLiteral("simulationScroll")));
     }
     actionIds_.clear();
     if (sim_->scene())

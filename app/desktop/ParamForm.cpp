@@ -5,6 +5,8 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QScrollArea>
+#include <QStyle>
 #include <QVBoxLayout>
 
 namespace telar::desktop {
@@ -57,6 +59,14 @@ void ParamForm::setValues(const ParamValues& values) {
 void ParamForm::setValue(const QString& key, const QVariant& v) {
     if (ParamEditor* e = editors_.value(key))
         e->setValue(v);
+}
+
+void fitScrollAreaToWidget(QScrollArea* scroll) {
+    if (!scroll || !scroll->widget())
+        return;
+    scroll->widget()->ensurePolished();
+    const int bar = scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, scroll);
+    scroll->setMinimumWidth(scroll->widget()->minimumSizeHint().width() + bar + 2);
 }
 
 } // namespace telar::desktop

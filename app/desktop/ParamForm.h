@@ -4,6 +4,8 @@
 #include <QHash>
 #include <QWidget>
 
+class QScrollArea;
+
 namespace telar::desktop {
 
 class ParamEditor;
@@ -31,5 +33,10 @@ private:
     QHash<QString, ParamEditor*> editors_;
     QStringList order_;
 };
+
+/// Keeps `scroll` at least as wide as its widget's narrowest layout plus a vertical scroll
+/// bar: no editor is ever clipped and no horizontal scroll bar appears. Call it again
+/// whenever the widget changes (a new form, a language switch).
+void fitScrollAreaToWidget(QScrollArea* scroll);
 
 } // namespace telar::desktop

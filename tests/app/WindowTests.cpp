@@ -8,6 +8,7 @@
 #include "Language.h"
 #include "MainWindow.h"
 #include "ParamForm.h"
+#include "PluginsDialog.h"
 #include "SimulationController.h"
 #include "TextureCheck.h"
 #include "Viewport.h"
@@ -35,6 +36,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
+#include <QTreeWidget>
 #include <QUndoStack>
 #include <QVector3D>
 
@@ -436,6 +438,26 @@ QStringList overlaps(QMainWindow* w) {
         }
     return bad;
 }
+/// Forms of the docks narrower than their scroll area's visible width (rows cut off).
+QStringList cutForms(QMainWindow* w) {
+    QStringList bad;
+    for (QDockWidget* d : w->findChildren<QDockWidget*>()) {
+        if (!d->isVisible())
+            continue;
+        for (QScrollArea* scroll : d->findChildren<QScrollArea*>()) {
+            if (!scroll->isVisibleTo(w) || !scroll->widget())
+                continue;
+            const int need = scroll->widget()->minimumSizeHint().width();
+            if (need > scroll->viewport()->width())
+                bad << QStringLiteral("%1: form needs %2 px, shows %3")
+                           .arg(d->objectName())
+                           .arg(need)
+                           .arg(scroll->viewport()->width());
+        }
+    }
+    return bad;
+}
+
 } // namespace
 
 TEST_F(WindowTest, At1024x700InBothLanguagesNothingIsClippedOrOverlaps) {
@@ -500,4 +522,54 @@ TEST_F(WindowTest, At1024x700InBothLanguagesNothingIsClippedOrOverlaps) {
     EXPECT_EQ(play->icon().pixmap(16).toImage(),
               window->style()->standardIcon(QStyle::SP_MediaPause).pixmap(16).toImage());
     window->setPlaying(false);
+}
+
+TEST_F(WindowTest, SwitchingToSpanishAfterLoadingInEnglishRefitsTheDocksAndTranslates) {
+    if (!registry().scene(QStringLiteral("flags")))
+        GTEST_SKIP() << "flags scene plugin not built";
+    Language::apply(QStringLiteral("en"));
+    for (int i = 0; i < 3; ++i)
+        QCoreApplication::processEvents();
+    open("flags"); // loaded in English, then the language changes under it
+    window->resize(1024, 700);
+    window->sizeDocksForWindow();
+    waitMs(200);
+    QAction* wind = window->action(QStringLiteral("sceneAction:toggle-wind"));
+    ASSERT_NE(wind, nullptr);
+    const QString english = wind->text();
+    EXPECT_TRUE(cutForms(window.get()).isEmpty())
+        << cutForms(window.get()).join("; ").toStdString();
+
+    Language::apply(QStringLiteral("es"));
+    waitMs(300); // the window rebuilds its menus and forms once the event is handled
+    const QStringList clipped = clippedValues(window.get());
+    EXPECT_TRUE(clipped.isEmpty()) << clipped.join("; ").toStdString();
+    const QStringList cut = cutForms(window.get());
+    EXPECT_TRUE(cut.isEmpty()) << "the docks were refitted: " << cut.join("; ").toStdString();
+    const QStringList over = overlaps(window.get());
+    EXPECT_TRUE(over.isEmpty()) << over.join("; ").toStdString();
+    wind = window->action(QStringLiteral("sceneAction:toggle-wind"));
+    ASSERT_NE(wind, nullptr);
+    EXPECT_NE(wind->text(), english) << "the scene's action names follow the switch";
+    QStringList toolButtons;
+    for (QToolButton* b : window->findChildren<QToolButton*>())
+        toolButtons << b->text();
+    EXPECT_TRUE(toolButtons.contains(QStringLiteral("Añadir")))
+        << toolButtons.join(' ').toStdString();
+
+    // The Plugins dialog names the plugins in Spanish too (not the English metadata).
+    PluginsDialog dialog(registry(), window.get());
+    auto* tree = dialog.findChild<QTreeWidget*>(QStringLiteral("pluginTree"));
+    ASSERT_NE(tree, nullptr);
+    const QList<QTreeWidgetItem*> rows =
+        tree->findItems(QStringLiteral("flags"), Qt::MatchExactly | Qt::MatchRecursive, 1);
+    ASSERT_EQ(rows.size(), 1);
+    EXPECT_EQ(rows[0]->text(0), registry().scene(QStringLiteral("flags"))->name());
+    QString metadataName;
+    for (const PluginInfo& info : registry().scenes())
+        if (info.id == QLatin1String("flags"))
+            metadataName = info.name;
+    EXPECT_NE(rows[0]->text(0), metadataName) << "the metadata's name is English";
+    Language::apply(QStringLiteral("en"));
+    waitMs(100);
 }
