@@ -68,7 +68,7 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
     connect(format_, &QComboBox::currentIndexChanged, this, &ExportDialog::updateHint);
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString f = format_->currentData().toString();
-        const QString base = QFileInfo(recording_).completeBaseName();
+        const QString base = suggestedBaseName();
         const QString path = f == QLatin1String("mp4")
                                  ? QFileDialog::getSaveFileName(this, tr("Export Video"),
                                                                 base + QStringLiteral(".mp4"),
@@ -76,7 +76,7 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
                                  : QFileDialog::getExistingDirectory(this, tr("Export to Folder"));
         if (!path.isEmpty())
             output_->setText(f == QLatin1String("png")
-                                 ? path + QLatin1Char('/') + base + QStringLiteral("-frames")
+                                 ? path + QLatin1Char('/') + tr("%1 frames").arg(base)
                                  : path);
     });
     updateHint();
@@ -111,6 +111,15 @@ QString ExportDialog::output() const {
 
 void ExportDialog::setRecordingName(const QString& name) {
     recordingName_ = name;
+}
+
+QString ExportDialog::suggestedBaseName() const {
+    QString base = recordingName_.trimmed();
+    for (QChar& c : base)
+        if (c == QLatin1Char('/') || c == QLatin1Char('\\') || c == QLatin1Char(':') ||
+            !c.isPrint())
+            c = QLatin1Char('-');
+    return base.isEmpty() || base.startsWith(QLatin1Char('.')) ? tr("recording") : base;
 }
 
 void ExportDialog::setFormat(const QString& name) {

@@ -31,6 +31,9 @@ public:
     /// What the progress dialog and the messages call the recording ("Recording 2"); the
     /// file's name by default.
     void setRecordingName(const QString& name);
+    /// The file name Browse… suggests, without extension: the recording's display name
+    /// ("Recording 2"), never the internal file's ("recording-8").
+    QString suggestedBaseName() const;
     /// After a successful export from the dialog: says where the files are and offers to
     /// open the folder (tests replace it).
     std::function<void(const Exporters::Result&, const QString& folder)> onFinished;

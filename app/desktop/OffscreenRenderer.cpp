@@ -7,6 +7,8 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QGuiApplication>
+#include <QScreen>
 
 #include <memory>
 #include <optional>
@@ -15,14 +17,21 @@ namespace telar::desktop {
 
 OffscreenRenderer::OffscreenRenderer(SceneInfoPtr scene, QSize size)
     : view_(std::make_unique<Viewport>()) {
-    // Qt 3D renders only into a shown window. Keep it out of the user's way during an
-    // export from the app: a tool window below the others, never activated or focused,
-    // transparent to the mouse.
-    view_->setWindowFlags(Qt::Tool | Qt::WindowStaysOnBottomHint | Qt::WindowDoesNotAcceptFocus |
-                          Qt::WindowTransparentForInput | Qt::FramelessWindowHint);
+    // Qt 3D renders only into a shown window. Keep it out of the user's sight during an
+    // export from the app: placed beyond the left edge of every screen, unmanaged (a
+    // window manager would pull a managed window back on screen), never activated or
+    // focused, transparent to the mouse, and below the others should it ever be seen.
+    view_->setWindowFlags(Qt::Tool | Qt::X11BypassWindowManagerHint | Qt::WindowStaysOnBottomHint |
+                          Qt::WindowDoesNotAcceptFocus | Qt::WindowTransparentForInput |
+                          Qt::FramelessWindowHint);
     view_->setAttribute(Qt::WA_ShowWithoutActivating);
     view_->setWindowTitle(QStringLiteral("telar"));
-    view_->resize(size.isValid() ? size : QSize(960, 600));
+    const QSize windowSize = size.isValid() ? size : QSize(960, 600);
+    view_->resize(windowSize);
+    QRect desktop;
+    for (const QScreen* screen : QGuiApplication::screens())
+        desktop |= screen->geometry();
+    view_->move(desktop.left() - windowSize.width() - 64, desktop.top());
     view_->setAlwaysRender(true);
     view_->setScene(std::move(scene), true);
     view_->show();

@@ -3,7 +3,6 @@
 // cancelled export leaves nothing; the language switch puts the menus in Spanish and every
 // string has a finished Spanish translation.
 #include "ClothMesh.h"
-#include "TextureCheck.h"
 #include "DiagnosticsDock.h"
 #include "Document.h"
 #include "ExportDialog.h"
@@ -14,6 +13,7 @@
 #include "RecordingScene.h"
 #include "RecordingSession.h"
 #include "SimulationController.h"
+#include "TextureCheck.h"
 #include "TimelineDock.h"
 
 #include "physics/World.h"
@@ -336,6 +336,8 @@ TEST_F(TimelineTest, ExportSaysWhereItWentRemembersItsChoicesAndWritesAMaterial)
     {
         ExportDialog dialog(registry(), rec, window.get());
         dialog.setRecordingName(QStringLiteral("Recording 1"));
+        // Browse… suggests the name the user knows, not the internal file's.
+        EXPECT_EQ(dialog.suggestedBaseName(), QStringLiteral("Recording 1"));
         dialog.setFormat(QStringLiteral("obj-pc2"));
         dialog.setOutput(out);
         dialog.onFinished = [&](const Exporters::Result& r, const QString& folder) {
@@ -463,8 +465,7 @@ TEST(HostileTextures, AFifoOrADeviceIsNotLoadedAsATexture) {
     QTemporaryDir dir;
     const QString fifo = dir.filePath("cloth.png");
     ASSERT_EQ(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
-    EXPECT_TRUE(textureProblem(fifo).contains("FIFO"))
-        << textureProblem(fifo).toStdString();
+    EXPECT_TRUE(textureProblem(fifo).contains("FIFO")) << textureProblem(fifo).toStdString();
     EXPECT_TRUE(textureProblem("file:///dev/zero").contains("not a regular file"));
     EXPECT_TRUE(textureProblem(QStringLiteral(":/scenes/flag/flag.png")).isEmpty());
     const QString png = dir.filePath("real.png");

@@ -7,6 +7,7 @@
 #include "DoubleEditor.h"
 #include "Language.h"
 #include "MainWindow.h"
+#include "OffscreenRenderer.h"
 #include "ParamForm.h"
 #include "PluginsDialog.h"
 #include "SimulationController.h"
@@ -26,10 +27,12 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGuiApplication>
 #include <QImage>
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStyle>
@@ -328,6 +331,31 @@ TEST_F(WindowTest, TheStartupProblemIsShownInTheWindow) {
     window->reportProblem(QStringLiteral("Open"), QStringLiteral("Cannot open 'x.telar'"));
     ASSERT_EQ(window->messages.size(), 1);
     EXPECT_TRUE(window->messages[0].contains(QStringLiteral("x.telar")));
+}
+
+// --- 8: exports ------------------------------------------------------------------------------
+
+TEST_F(WindowTest, TheExportRendererDrawsOffEveryScreen) {
+    open("flag");
+    window->simulation()->step();
+    waitMs(200);
+    const FramePtr frame = window->simulation()->latestFrame();
+    ASSERT_TRUE(frame);
+    OffscreenRenderer renderer(window->simulation()->scene(), QSize(320, 200));
+    ASSERT_TRUE(renderer.settle(20000).isEmpty());
+    const QImage image = renderer.render(frame, 20000);
+    ASSERT_FALSE(image.isNull()) << "it still renders";
+    EXPECT_EQ(image.size(), QSize(320, 200));
+    EXPECT_GT(nonSkyShare(image), 0.01) << "the cloth is in the picture";
+    // No bare render window pops up over the app: it is on no screen and never active.
+    const QWidget* top = renderer.viewport()->window();
+    ASSERT_TRUE(top->isVisible());
+    const QRect where = top->frameGeometry();
+    for (const QScreen* screen : QGuiApplication::screens())
+        EXPECT_FALSE(screen->geometry().intersects(where))
+            << "on screen at " << where.x() << "," << where.y();
+    EXPECT_NE(QApplication::activeWindow(), top);
+    EXPECT_TRUE(top->windowFlags().testFlag(Qt::WindowDoesNotAcceptFocus));
 }
 
 // --- 9: finding things -----------------------------------------------------------------------
