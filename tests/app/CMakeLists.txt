@@ -25,7 +25,8 @@ telar_target_defaults(telar_viewport_tests)
 
 # The real window under Xvfb, driven with QTest (issue 17): textures, toggles, undo from
 # the docks, startup errors, layout and language, exports; and the soak test, which plays
-# every scene for TELAR_SOAK_SECONDS (15 s each by default; set it to minutes by hand).
+# every scene for TELAR_SOAK_SECONDS (15 s each by default; set it to minutes by hand), and
+# the drop scene's long runs (DropSoak).
 add_executable(telar_window_tests TestMain.cpp WindowTests.cpp SoakTests.cpp)
 target_link_libraries(telar_window_tests PRIVATE telar_desktop GTest::gtest Qt6::Test)
 target_compile_definitions(telar_window_tests PRIVATE TELAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -43,13 +44,23 @@ if(XVFB_RUN)
     set_tests_properties(viewport.handbuilt PROPERTIES LABELS "app;xvfb" TIMEOUT 120
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     add_test(NAME window.tests COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
-                                       --gtest_filter=-EveryScene/SoakTest.*)
+                                       --gtest_filter=-EveryScene/SoakTest.*:DropSoak.*)
     set_tests_properties(window.tests PROPERTIES LABELS "app;xvfb" TIMEOUT 300
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     add_test(NAME window.soak COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
                                       --gtest_filter=EveryScene/SoakTest.*)
     set_tests_properties(window.soak PROPERTIES LABELS "app;xvfb;soak" TIMEOUT 600
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    # Issue 17 point 1: the drop scene past t = 72 s (or 110 s of wall time), with no keys
+    # and with one R; alone with ctest -L soak-drop. TELAR_SOAK_DROP_WALL and
+    # TELAR_SOAK_DROP_SIMULATED run it longer (raise TIMEOUT with ctest --timeout).
+    foreach(variant NoKeys OneR)
+        add_test(NAME window.soak.drop.${variant} COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
+                                                          --gtest_filter=DropSoak.${variant})
+        set_tests_properties(window.soak.drop.${variant} PROPERTIES
+            LABELS "app;xvfb;soak;soak-drop" TIMEOUT 150
+            ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endforeach()
     # A texture that cannot be drawn is bad input for a batch capture: exit 2, one line.
     add_test(NAME telar.grab.badtexture
              COMMAND ${CMAKE_COMMAND} -DEXPECTED=2
