@@ -1,20 +1,21 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
     <name>Application</name>
     <message>
-        <location filename="../app/desktop/Application.cpp" line="100" />
-        <source>Cannot open '%1':
+        <location filename="../app/desktop/Application.cpp" line="37"/>
+        <source>Cannot open &apos;%1&apos;:
 %2
 
 An empty scene is open instead.</source>
-        <translation>Cannot open '%1':
+        <translation>Cannot open &apos;%1&apos;:
 %2
 
 An empty scene is open instead.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Application.cpp" line="176" />
+        <location filename="../app/desktop/Application.cpp" line="205"/>
         <source>Open</source>
         <translation>Open</translation>
     </message>
@@ -22,32 +23,32 @@ An empty scene is open instead.</translation>
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="50" />
+        <location filename="../core/plugin/ClothParams.cpp" line="50"/>
         <source>Structural</source>
         <translation>Structural</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="51" />
+        <location filename="../core/plugin/ClothParams.cpp" line="51"/>
         <source>Bend</source>
         <translation>Bend</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="52" />
+        <location filename="../core/plugin/ClothParams.cpp" line="52"/>
         <source>Shear</source>
         <translation>Shear</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="54" />
+        <location filename="../core/plugin/ClothParams.cpp" line="54"/>
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
         <translation>springs to the four neighbours: stretching (seed §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="56" />
+        <location filename="../core/plugin/ClothParams.cpp" line="56"/>
         <source>springs two particles apart: bending (seed §3.2.2)</source>
         <translation>springs two particles apart: bending (seed §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="57" />
+        <location filename="../core/plugin/ClothParams.cpp" line="57"/>
         <source>diagonal springs: trellising (seed §3.2.3)</source>
         <translation>diagonal springs: trellising (seed §3.2.3)</translation>
     </message>
@@ -55,68 +56,57 @@ An empty scene is open instead.</translation>
 <context>
     <name>Exporters</name>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="48" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="49"/>
         <source>the recording has no scene to show</source>
         <translation>the recording has no scene to show</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="67" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="68"/>
         <source>no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</source>
         <translation>no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="72" />
-        <source>cannot write '%1'</source>
-        <translation>cannot write '%1'</translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="118"/>
+        <source>folder &apos;%1&apos; does not exist</source>
+        <translation>folder &apos;%1&apos; does not exist</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="113" />
-        <source>folder '%1' does not exist</source>
-        <translation>folder '%1' does not exist</translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="123"/>
+        <source>&apos;%1&apos; is a file, not a folder</source>
+        <translation>&apos;%1&apos; is a file, not a folder</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="118" />
-        <source>'%1' is a file, not a folder</source>
-        <translation>'%1' is a file, not a folder</translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="125"/>
+        <source>folder &apos;%1&apos; is not empty</source>
+        <translation>folder &apos;%1&apos; is not empty</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="120" />
-        <source>folder '%1' is not empty</source>
-        <translation>folder '%1' is not empty</translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="144"/>
+        <source>cannot rename &apos;%1&apos; to &apos;%2&apos;</source>
+        <translation>cannot rename &apos;%1&apos; to &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="124" />
-        <source>cannot create '%1'</source>
-        <translation>cannot create '%1'</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="134" />
-        <location filename="../app/desktop/RecordingExport.cpp" line="185" />
-        <source>cannot rename '%1' to '%2'</source>
-        <translation>cannot rename '%1' to '%2'</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="144" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="154"/>
         <source>ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</source>
         <translation>ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="147" />
-        <source>'%1' is a folder, not a file</source>
-        <translation>'%1' is a folder, not a file</translation>
+        <location filename="../app/desktop/RecordingExport.cpp" line="157"/>
+        <source>&apos;%1&apos; is a folder, not a file</source>
+        <translation>&apos;%1&apos; is a folder, not a file</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="150" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="160"/>
         <source>cannot create a temporary folder: %1</source>
         <translation>cannot create a temporary folder: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="167" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="187"/>
         <source>cannot start ffmpeg (%1)</source>
         <translation>cannot start ffmpeg (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingExport.cpp" line="179" />
+        <location filename="../app/desktop/RecordingExport.cpp" line="200"/>
         <source>ffmpeg failed: %1</source>
         <translation>ffmpeg failed: %1</translation>
     </message>
@@ -124,12 +114,12 @@ An empty scene is open instead.</translation>
 <context>
     <name>Language</name>
     <message>
-        <location filename="../app/desktop/Language.cpp" line="118" />
+        <location filename="../app/desktop/Language.cpp" line="118"/>
         <source>&amp;Language</source>
         <translation>&amp;Language</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Language.cpp" line="125" />
+        <location filename="../app/desktop/Language.cpp" line="125"/>
         <source>&amp;System</source>
         <translation>&amp;System</translation>
     </message>
@@ -137,151 +127,116 @@ An empty scene is open instead.</translation>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="54" />
+        <location filename="../app/desktop/MainWindow.cpp" line="54"/>
         <source>Telar scenes (*.telar);;All files (*)</source>
         <translation>Telar scenes (*.telar);;All files (*)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1" />
-        <source>⚠ stretched %1 % (warning above %2 %)</source>
-        <translation>⚠ stretched %1 % (warning above %2 %)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1" />
-        <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
-        <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
     </message>
 </context>
 <context>
     <name>PluginRegistry</name>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="91" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="91"/>
         <source>file does not exist</source>
         <translation>file does not exist</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="96" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="96"/>
         <source>not a Qt plugin (no plugin metadata): %1</source>
         <translation>not a Qt plugin (no plugin metadata): %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="107" />
-        <source>wrong interface IID "%1" (expected "%2" or "%3")</source>
-        <translation>wrong interface IID "%1" (expected "%2" or "%3")</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="107"/>
+        <source>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</source>
+        <translation>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="115" />
-        <source>no "MetaData" object in the plugin metadata</source>
-        <translation>no "MetaData" object in the plugin metadata</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="115"/>
+        <source>no &quot;MetaData&quot; object in the plugin metadata</source>
+        <translation>no &quot;MetaData&quot; object in the plugin metadata</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="129" />
-        <source>metadata has no "id" string</source>
-        <translation>metadata has no "id" string</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="129"/>
+        <source>metadata has no &quot;id&quot; string</source>
+        <translation>metadata has no &quot;id&quot; string</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="131" />
-        <source>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</source>
-        <translation>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="131"/>
+        <source>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</source>
+        <translation>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="136" />
-        <source>plugin '%1': metadata has no numeric "apiVersion" (this build needs %2)</source>
-        <translation>plugin '%1': metadata has no numeric "apiVersion" (this build needs %2)</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="136"/>
+        <source>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build needs %2)</source>
+        <translation>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build needs %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="143" />
-        <source>plugin '%1': wrong API version %2 (this build needs apiVersion %3)</source>
-        <translation>plugin '%1': wrong API version %2 (this build needs apiVersion %3)</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="143"/>
+        <source>plugin &apos;%1&apos;: wrong API version %2 (this build needs apiVersion %3)</source>
+        <translation>plugin &apos;%1&apos;: wrong API version %2 (this build needs apiVersion %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="149" />
-        <source>duplicate %1 plugin id '%2' (already loaded from %3)</source>
-        <translation>duplicate %1 plugin id '%2' (already loaded from %3)</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="149"/>
+        <source>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</source>
+        <translation>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="157" />
-        <source>plugin '%1': cannot load: %2</source>
-        <translation>plugin '%1': cannot load: %2</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="157"/>
+        <source>plugin &apos;%1&apos;: cannot load: %2</source>
+        <translation>plugin &apos;%1&apos;: cannot load: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="161" />
-        <source>plugin '%1': no instance: %2</source>
-        <translation>plugin '%1': no instance: %2</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="161"/>
+        <source>plugin &apos;%1&apos;: no instance: %2</source>
+        <translation>plugin &apos;%1&apos;: no instance: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="177" />
-        <source>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</source>
-        <translation>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="177"/>
+        <source>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</source>
+        <translation>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="182" />
-        <source>plugin id mismatch: metadata says '%1' but id() returns '%2'</source>
-        <translation>plugin id mismatch: metadata says '%1' but id() returns '%2'</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="182"/>
+        <source>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</source>
+        <translation>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</translation>
     </message>
 </context>
 <context>
     <name>SimulationSchema</name>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="13" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="13"/>
         <source>Explicit Euler</source>
         <translation>Explicit Euler</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="15" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="15"/>
         <source>Semi-implicit Euler</source>
         <translation>Semi-implicit Euler</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="17" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="17"/>
         <source>Velocity Verlet</source>
         <translation>Velocity Verlet</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="19" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="19"/>
         <source>Runge–Kutta 4</source>
         <translation>Runge–Kutta 4</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="21" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="21"/>
         <source>Implicit Euler (Baraff–Witkin)</source>
         <translation>Implicit Euler (Baraff–Witkin)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="23" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="23"/>
         <source>XPBD (position based)</source>
         <translation>XPBD (position based)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
-        <source>Strain warning</source>
-        <translation>Strain warning</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
-        <source>Health</source>
-        <translation>Health</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
-        <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording's info warn that the cloth is over-stretched; the simulation goes on</source>
-        <translation>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording's info warn that the cloth is over-stretched; the simulation goes on</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
-        <source>Unhealthy strain</source>
-        <translation>Unhealthy strain</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="1" />
-        <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
-        <translation>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</translation>
     </message>
 </context>
 <context>
     <name>TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="42" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="43"/>
         <source>Telar recordings (*.telarrec);;All files (*)</source>
         <translation>Telar recordings (*.telarrec);;All files (*)</translation>
     </message>
@@ -289,22 +244,22 @@ An empty scene is open instead.</translation>
 <context>
     <name>std</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="98" />
-        <source>force.%1: unknown force "%2" (available: %3)</source>
-        <translation>force.%1: unknown force "%2" (available: %3)</translation>
+        <location filename="../core/runner/Runner.cpp" line="98"/>
+        <source>force.%1: unknown force &quot;%2&quot; (available: %3)</source>
+        <translation>force.%1: unknown force &quot;%2&quot; (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="107" />
+        <location filename="../core/runner/Runner.cpp" line="107"/>
         <source>force.%1 (%2): %3</source>
         <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="110" />
+        <location filename="../core/runner/Runner.cpp" line="110"/>
         <source>force.%1 (%2): the plugin failed</source>
         <translation>force.%1 (%2): the plugin failed</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="114" />
+        <location filename="../core/runner/Runner.cpp" line="114"/>
         <source>force.%1 (%2): the plugin created no force</source>
         <translation>force.%1 (%2): the plugin created no force</translation>
     </message>
@@ -312,164 +267,184 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="60" />
+        <location filename="../core/runner/Runner.cpp" line="60"/>
         <source>the scene has no forces</source>
         <translation>the scene has no forces</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="61" />
+        <location filename="../core/runner/Runner.cpp" line="61"/>
         <source>the scene has %1: %2</source>
         <translation>the scene has %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="415" />
+        <location filename="../core/runner/Runner.cpp" line="416"/>
         <source>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</source>
         <translation>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="417" />
+        <location filename="../core/runner/Runner.cpp" line="418"/>
         <source>force.%1: no such force (%2)</source>
         <translation>force.%1: no such force (%2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="40" />
+        <location filename="../core/runner/Runner.cpp" line="728"/>
+        <source>--duration %1: not a duration</source>
+        <translation>--duration %1: not a duration</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/Runner.cpp" line="733"/>
+        <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
+        <translation>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="40"/>
         <source>a list</source>
         <translation>a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="42" />
+        <location filename="../core/scene/SceneDescription.cpp" line="42"/>
         <source>an object</source>
         <translation>an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="63" />
+        <location filename="../core/scene/SceneDescription.cpp" line="63"/>
         <source>%1: unknown key (kept, not used)</source>
         <translation>%1: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="71" />
+        <location filename="../core/scene/SceneDescription.cpp" line="71"/>
         <source>%1: %2 is not a whole number (%3 to %4)</source>
         <translation>%1: %2 is not a whole number (%3 to %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="74" />
+        <location filename="../core/scene/SceneDescription.cpp" line="74"/>
         <source>%1: %2 is out of range (%3 to %4)</source>
         <translation>%1: %2 is out of range (%3 to %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="113" />
-        <location filename="../core/scene/SceneDescription.cpp" line="120" />
+        <location filename="../core/scene/SceneDescription.cpp" line="113"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="120"/>
         <source>none loaded</source>
         <translation>none loaded</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="212" />
+        <location filename="../core/scene/SceneDescription.cpp" line="220"/>
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 is not a string (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="216" />
-        <source>%1: unknown integrator "%2" (one of %3)</source>
-        <translation>%1: unknown integrator "%2" (one of %3)</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="224"/>
+        <source>%1: unknown integrator &quot;%2&quot; (one of %3)</source>
+        <translation>%1: unknown integrator &quot;%2&quot; (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="223" />
+        <location filename="../core/scene/SceneDescription.cpp" line="231"/>
         <source>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="227" />
+        <location filename="../core/scene/SceneDescription.cpp" line="235"/>
         <source>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</source>
         <translation>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="240" />
+        <location filename="../core/scene/SceneDescription.cpp" line="248"/>
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="246" />
+        <location filename="../core/scene/SceneDescription.cpp" line="254"/>
         <source>%1: %2 is not a number (0 = off, up to %3)</source>
         <translation>%1: %2 is not a number (0 = off, up to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="250" />
+        <location filename="../core/scene/SceneDescription.cpp" line="258"/>
         <source>%1: %2 is out of range (0 = off, up to %3)</source>
         <translation>%1: %2 is out of range (0 = off, up to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="259" />
-        <location filename="../core/scene/SceneDescription.cpp" line="271" />
+        <location filename="../core/scene/SceneDescription.cpp" line="266"/>
+        <source>%1: %2 is not a number (a strain, %3 to %4)</source>
+        <translation>%1: %2 is not a number (a strain, %3 to %4)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="271"/>
+        <source>%1: %2 is out of range (a strain, %3 to %4)</source>
+        <translation>%1: %2 is out of range (a strain, %3 to %4)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="280"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="292"/>
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="268" />
+        <location filename="../core/scene/SceneDescription.cpp" line="289"/>
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="276" />
+        <location filename="../core/scene/SceneDescription.cpp" line="297"/>
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="298" />
-        <source>%1: "%2" is not true or false</source>
-        <translation>%1: "%2" is not true or false</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="319"/>
+        <source>%1: &quot;%2&quot; is not true or false</source>
+        <translation>%1: &quot;%2&quot; is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="303" />
-        <source>%1: "%2" is not a number</source>
-        <translation>%1: "%2" is not a number</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="324"/>
+        <source>%1: &quot;%2&quot; is not a number</source>
+        <translation>%1: &quot;%2&quot; is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="312" />
-        <source>unknown scene "%1" (available: %2)</source>
-        <translation>unknown scene "%1" (available: %2)</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="333"/>
+        <source>unknown scene &quot;%1&quot; (available: %2)</source>
+        <translation>unknown scene &quot;%1&quot; (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="321" />
-        <source>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</source>
-        <translation>scene "%1" needs the force plugin "%2", which is not loaded (available: %3)</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="342"/>
+        <source>scene &quot;%1&quot; needs the force plugin &quot;%2&quot;, which is not loaded (available: %3)</source>
+        <translation>scene &quot;%1&quot; needs the force plugin &quot;%2&quot;, which is not loaded (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="335" />
-        <source>scene "%1": its own defaults are invalid: %2</source>
-        <translation>scene "%1": its own defaults are invalid: %2</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="356"/>
+        <source>scene &quot;%1&quot;: its own defaults are invalid: %2</source>
+        <translation>scene &quot;%1&quot;: its own defaults are invalid: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="347" />
-        <source>scene.id: unknown scene "%1" (available: %2)</source>
-        <translation>scene.id: unknown scene "%1" (available: %2)</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="368"/>
+        <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
+        <translation>scene.id: unknown scene &quot;%1&quot; (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="352" />
-        <source>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</source>
-        <translation>scene.version: written by scene "%1" %2, loaded is %3: some values may not apply</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="373"/>
+        <source>scene.version: written by scene &quot;%1&quot; %2, loaded is %3: some values may not apply</source>
+        <translation>scene.version: written by scene &quot;%1&quot; %2, loaded is %3: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="368" />
-        <source>%1id: unknown force "%2" (available: %3)</source>
-        <translation>%1id: unknown force "%2" (available: %3)</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="389"/>
+        <source>%1id: unknown force &quot;%2&quot; (available: %3)</source>
+        <translation>%1id: unknown force &quot;%2&quot; (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="373" />
-        <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
-        <translation>%1version: written by force "%2" %3, loaded is %4: some values may not apply</translation>
+        <location filename="../core/scene/SceneDescription.cpp" line="394"/>
+        <source>%1version: written by force &quot;%2&quot; %3, loaded is %4: some values may not apply</source>
+        <translation>%1version: written by force &quot;%2&quot; %3, loaded is %4: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="390" />
+        <location filename="../core/scene/SceneDescription.cpp" line="411"/>
         <source>camera.position: not finite</source>
         <translation>camera.position: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="392" />
+        <location filename="../core/scene/SceneDescription.cpp" line="413"/>
         <source>camera.target: not finite</source>
         <translation>camera.target: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="394" />
+        <location filename="../core/scene/SceneDescription.cpp" line="415"/>
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</translation>
     </message>
@@ -477,63 +452,63 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::AttractorForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8" />
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="17" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="17"/>
         <source>Attractor</source>
         <translation>Attractor</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12" />
-        <source>A point that pulls (or pushes) particles, the seed's Atraccion.</source>
-        <translation>A point that pulls (or pushes) particles, the seed's Atraccion.</translation>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12"/>
+        <source>A point that pulls (or pushes) particles, the seed&apos;s Atraccion.</source>
+        <translation>A point that pulls (or pushes) particles, the seed&apos;s Atraccion.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="18" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="18"/>
         <source>Centre</source>
         <translation>Centre</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="19" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="19"/>
         <source>The point that attracts the particles.</source>
         <translation>The point that attracts the particles.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="20" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="20"/>
         <source>Strength</source>
         <translation>Strength</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22"/>
         <source>Pull per kg of particle mass at 1 m from the centre; negative repels.</source>
         <translation>Pull per kg of particle mass at 1 m from the centre; negative repels.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25"/>
         <source>Falloff exponent</source>
         <translation>Falloff exponent</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="26" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="26"/>
         <source>How the pull weakens with distance r: 1/r^n (2 = inverse square, 0 = the same pull everywhere).</source>
         <translation>How the pull weakens with distance r: 1/r^n (2 = inverse square, 0 = the same pull everywhere).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="31" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="31"/>
         <source>Softening</source>
         <translation>Softening</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="32" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="32"/>
         <source>ε in 1/(r² + ε²)^(n/2): keeps the pull finite near the centre.</source>
         <translation>ε in 1/(r² + ε²)^(n/2): keeps the pull finite near the centre.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="34" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="34"/>
         <source>Maximum radius</source>
         <translation>Maximum radius</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="35" />
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="35"/>
         <source>Particles farther than this feel no pull.</source>
         <translation>Particles farther than this feel no pull.</translation>
     </message>
@@ -541,254 +516,254 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::ConstantForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="8" />
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="8"/>
         <source>Constant force</source>
         <translation>Constant force</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="12" />
-        <source>The same force on every particle, the seed's FuerzaExterna (§3.7.2).</source>
-        <translation>The same force on every particle, the seed's FuerzaExterna (§3.7.2).</translation>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="12"/>
+        <source>The same force on every particle, the seed&apos;s FuerzaExterna (§3.7.2).</source>
+        <translation>The same force on every particle, the seed&apos;s FuerzaExterna (§3.7.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="18" />
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23" />
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="18"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
         <source>Force</source>
         <translation>Force</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="20" />
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="20"/>
         <source>The force on every particle: N per kg of its mass when per unit mass, else N per particle.</source>
         <translation>The force on every particle: N per kg of its mass when per unit mass, else N per particle.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23" />
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
         <source>Per unit mass</source>
         <translation>Per unit mass</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="24" />
-        <source>Scale the force by each particle's mass (an acceleration field), so that the effect does not depend on the grid resolution.</source>
-        <translation>Scale the force by each particle's mass (an acceleration field), so that the effect does not depend on the grid resolution.</translation>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="24"/>
+        <source>Scale the force by each particle&apos;s mass (an acceleration field), so that the effect does not depend on the grid resolution.</source>
+        <translation>Scale the force by each particle&apos;s mass (an acceleration field), so that the effect does not depend on the grid resolution.</translation>
     </message>
 </context>
 <context>
     <name>telar::CurtainScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="22" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="22"/>
         <source>Curtain and sphere</source>
         <translation>Curtain and sphere</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="26" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="26"/>
         <source>A curtain hangs from its rail and moves in the wind; steer the sphere into it with the arrow keys and Page Up (seed §5.3).</source>
         <translation>A curtain hangs from its rail and moves in the wind; steer the sphere into it with the arrow keys and Page Up (seed §5.3).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="42" />
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="42"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44"/>
         <source>Curtain</source>
         <translation>Curtain</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45"/>
         <source>Rail height</source>
         <translation>Rail height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="46" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="46"/>
         <source>Height of the curtain rail; the curtain hangs from it.</source>
         <translation>Height of the curtain rail; the curtain hangs from it.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48"/>
         <source>Hooks</source>
         <translation>Hooks</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="49" />
-        <source>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: "fijamos varias de sus partículas superiores"). Between hooks the top edge sags a little.</source>
-        <translation>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: "fijamos varias de sus partículas superiores"). Between hooks the top edge sags a little.</translation>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="49"/>
+        <source>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: &quot;fijamos varias de sus partículas superiores&quot;). Between hooks the top edge sags a little.</source>
+        <translation>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: &quot;fijamos varias de sus partículas superiores&quot;). Between hooks the top edge sags a little.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52" />
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="85" />
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96"/>
         <source>Colour</source>
         <translation>Colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53" />
-        <source>The curtain's colour, or the tint over its texture.</source>
-        <translation>The curtain's colour, or the tint over its texture.</translation>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53"/>
+        <source>The curtain&apos;s colour, or the tint over its texture.</source>
+        <translation>The curtain&apos;s colour, or the tint over its texture.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54"/>
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="56" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="56"/>
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Images (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="57" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="57"/>
         <source>An image stretched over the curtain; empty for a plain colour.</source>
         <translation>An image stretched over the curtain; empty for a plain colour.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="60" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="60"/>
         <source>Sphere</source>
         <translation>Sphere</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61"/>
         <source>Radius</source>
         <translation>Radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63"/>
         <source>Mass</source>
         <translation>Mass</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65"/>
         <source>Air drag</source>
         <translation>Air drag</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="67" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="67"/>
         <source>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</source>
         <translation>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71"/>
         <source>Start position</source>
         <translation>Start position</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73"/>
         <source>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</source>
         <translation>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="75" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="75"/>
         <source>Push force</source>
         <translation>Push force</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76"/>
         <source>Horizontal force while an arrow key is held.</source>
         <translation>Horizontal force while an arrow key is held.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="78" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="78"/>
         <source>Lift force</source>
         <translation>Lift force</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="79" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="79"/>
         <source>Upward force while Page Up is held; above mass · g the sphere rises.</source>
         <translation>Upward force while Page Up is held; above mass · g the sphere rises.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="82" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="82"/>
         <source>Friction with the cloth</source>
         <translation>Friction with the cloth</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83"/>
         <source>Coulomb coefficient between the sphere and the cloth sliding over it.</source>
         <translation>Coulomb coefficient between the sphere and the cloth sliding over it.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88"/>
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="89" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="89"/>
         <source>Size</source>
         <translation>Size</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90"/>
         <source>Side of the square floor.</source>
         <translation>Side of the square floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="92" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="92"/>
         <source>Friction</source>
         <translation>Friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="93" />
-        <source>Coulomb coefficient of the floor, for the sphere and the curtain's hem.</source>
-        <translation>Coulomb coefficient of the floor, for the sphere and the curtain's hem.</translation>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="93"/>
+        <source>Coulomb coefficient of the floor, for the sphere and the curtain&apos;s hem.</source>
+        <translation>Coulomb coefficient of the floor, for the sphere and the curtain&apos;s hem.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104"/>
         <source>Forward</source>
         <translation>Forward</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105"/>
         <source>Push the sphere towards the curtain.</source>
         <translation>Push the sphere towards the curtain.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106"/>
         <source>Back</source>
         <translation>Back</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107"/>
         <source>Push the sphere away from the curtain.</source>
         <translation>Push the sphere away from the curtain.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108"/>
         <source>Left</source>
         <translation>Left</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108"/>
         <source>Push the sphere left.</source>
         <translation>Push the sphere left.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109"/>
         <source>Right</source>
         <translation>Right</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109"/>
         <source>Push the sphere right.</source>
         <translation>Push the sphere right.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110"/>
         <source>Up</source>
         <translation>Up</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111"/>
         <source>Lift the sphere against gravity.</source>
         <translation>Lift the sphere against gravity.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="112" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="112"/>
         <source>Reset sphere</source>
         <translation>Reset sphere</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="113" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="113"/>
         <source>Put the sphere back at its start position, at rest.</source>
         <translation>Put the sphere back at its start position, at rest.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="166" />
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="166"/>
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -796,211 +771,211 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::DragForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="8" />
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="8"/>
         <source>Air drag</source>
         <translation>Air drag</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="12" />
-        <source>Linear drag against the motion of every particle, the seed's rozamiento (§3.4).</source>
-        <translation>Linear drag against the motion of every particle, the seed's rozamiento (§3.4).</translation>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="12"/>
+        <source>Linear drag against the motion of every particle, the seed&apos;s rozamiento (§3.4).</source>
+        <translation>Linear drag against the motion of every particle, the seed&apos;s rozamiento (§3.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19" />
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
         <source>Coefficient</source>
         <translation>Coefficient</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19" />
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28" />
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
         <source>Drag</source>
         <translation>Drag</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="21" />
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="21"/>
         <source>How strongly the medium brakes the cloth: 1/s when mass proportional (dv/dt = -c v), else N·s/m per particle (f = -c v). Near 0: no friction; large: the cloth seems to move in a viscous liquid (seed §3.4).</source>
         <translation>How strongly the medium brakes the cloth: 1/s when mass proportional (dv/dt = -c v), else N·s/m per particle (f = -c v). Near 0: no friction; large: the cloth seems to move in a viscous liquid (seed §3.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28" />
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
         <source>Proportional to mass</source>
         <translation>Proportional to mass</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="29" />
-        <source>Scale the drag by each particle's mass, so that the braking does not depend on the grid resolution.</source>
-        <translation>Scale the drag by each particle's mass, so that the braking does not depend on the grid resolution.</translation>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="29"/>
+        <source>Scale the drag by each particle&apos;s mass, so that the braking does not depend on the grid resolution.</source>
+        <translation>Scale the drag by each particle&apos;s mass, so that the braking does not depend on the grid resolution.</translation>
     </message>
 </context>
 <context>
     <name>telar::DropScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33"/>
         <source>Cloth on spheres</source>
         <translation>Cloth on spheres</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37"/>
         <source>A horizontal cloth falls freely onto fixed spheres at different heights and drapes over them (seed §5.2).</source>
         <translation>A horizontal cloth falls freely onto fixed spheres at different heights and drapes over them (seed §5.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43"/>
         <source>Cloth</source>
         <translation>Cloth</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="44" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="44"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="45" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="45"/>
         <source>Particles along x; the rows follow from the depth so that the cells are square (at most 256 per side).</source>
         <translation>Particles along x; the rows follow from the depth so that the cells are square (at most 256 per side).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47"/>
         <source>Width</source>
         <translation>Width</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="48"/>
         <source>Along x.</source>
         <translation>Along x.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50"/>
         <source>Depth</source>
         <translation>Depth</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="51" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="51"/>
         <source>Along z; rounded to whole cells.</source>
         <translation>Along z; rounded to whole cells.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="53" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="53"/>
         <source>Mass</source>
         <translation>Mass</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="54" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="54"/>
         <source>Mass of the whole cloth (a tablecloth: ~125 g/m²).</source>
         <translation>Mass of the whole cloth (a tablecloth: ~125 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57"/>
         <source>Drop height</source>
         <translation>Drop height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="58" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="58"/>
         <source>Height of the flat cloth when it is released.</source>
         <translation>Height of the flat cloth when it is released.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60"/>
         <source>Tilt</source>
         <translation>Tilt</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61"/>
         <source>Initial tilt of the cloth about the x axis (0 = horizontal, as in the seed).</source>
         <translation>Initial tilt of the cloth about the x axis (0 = horizontal, as in the seed).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71"/>
         <source>Spheres</source>
         <translation>Spheres</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
         <source>Sphere %1</source>
         <translation>Sphere %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="75" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="75"/>
         <source>Sphere %1 centre</source>
         <translation>Sphere %1 centre</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77"/>
         <source>Sphere %1 radius</source>
         <translation>Sphere %1 radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80"/>
         <source>Sphere %1 colour</source>
         <translation>Sphere %1 colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="83" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="83"/>
         <source>Sphere friction</source>
         <translation>Sphere friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="84" />
-        <source>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed's frictionless spheres), higher keeps it draped.</source>
-        <translation>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed's frictionless spheres), higher keeps it draped.</translation>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="84"/>
+        <source>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</source>
+        <translation>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="88" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="88"/>
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
         <source>Floor height</source>
         <translation>Floor height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92"/>
         <source>Floor size</source>
         <translation>Floor size</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="93" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="93"/>
         <source>Side of the square floor; the cloth falls off its edges.</source>
         <translation>Side of the square floor; the cloth falls off its edges.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95"/>
         <source>Floor friction</source>
         <translation>Floor friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="99" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="99"/>
         <source>Cloth texture</source>
         <translation>Cloth texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Images (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="101" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="101"/>
         <source>Cloth tint</source>
         <translation>Cloth tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="103" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="103"/>
         <source>Floor colour</source>
         <translation>Floor colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111"/>
         <source>Drop again</source>
         <translation>Drop again</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="114" />
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="114"/>
         <source>Puts the cloth back up, flat and at rest, and lets it fall again.</source>
         <translation>Puts the cloth back up, flat and at rest, and lets it fall again.</translation>
     </message>
@@ -1008,198 +983,176 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Exporters</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="179" />
+        <location filename="../core/recording/Exporters.cpp" line="177"/>
         <source>no recording is open</source>
         <translation>no recording is open</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="183" />
+        <location filename="../core/recording/Exporters.cpp" line="181"/>
         <source>%1: the recording has no frames to export</source>
         <translation>%1: the recording has no frames to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="187" />
+        <location filename="../core/recording/Exporters.cpp" line="185"/>
         <source>%1: the recording has no cloth to export</source>
         <translation>%1: the recording has no cloth to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="191" />
+        <location filename="../core/recording/Exporters.cpp" line="189"/>
         <source>%1: too many frames for a PC2 file</source>
         <translation>%1: too many frames for a PC2 file</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="197" />
+        <location filename="../core/recording/Exporters.cpp" line="195"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: cannot create the folder</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="214" />
-        <location filename="../core/recording/Exporters.cpp" line="271" />
-        <location filename="../core/recording/Exporters.cpp" line="281" />
-        <location filename="../core/recording/Exporters.cpp" line="299" />
-        <source>%1: cannot write: %2</source>
-        <translation>%1: cannot write: %2</translation>
-    </message>
-    <message>
-        <location filename="../core/recording/Exporters.cpp" line="254" />
-        <source>%1: cannot copy the texture '%2'</source>
-        <translation>%1: cannot copy the texture '%2'</translation>
-    </message>
-</context>
-<context>
-    <name>telar::Exporters::PendingFiles</name>
-    <message>
-        <location filename="../core/recording/Exporters.cpp" line="29" />
-        <location filename="../core/recording/Exporters.cpp" line="39" />
-        <source>%1: cannot write: %2</source>
-        <translation>%1: cannot write: %2</translation>
-    </message>
-    <message>
-        <location filename="../core/recording/Exporters.cpp" line="47" />
-        <source>%1: cannot move into place</source>
-        <translation>%1: cannot move into place</translation>
+        <location filename="../core/recording/Exporters.cpp" line="254"/>
+        <source>%1: cannot copy the texture &apos;%2&apos;</source>
+        <translation>%1: cannot copy the texture &apos;%2&apos;</translation>
     </message>
 </context>
 <context>
     <name>telar::FlagScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="14" />
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="14"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23"/>
         <source>Flag</source>
         <translation>Flag</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="18" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="18"/>
         <source>A flag on a pole in a gusty wind; hold Space to cut the wind (seed §5.1).</source>
         <translation>A flag on a pole in a gusty wind; hold Space to cut the wind (seed §5.1).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="24" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="24"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25" />
-        <source>Particles along the flag's length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
-        <translation>Particles along the flag's length; the rows follow from the height so that the cells are square (at most 256 per side).</translation>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25"/>
+        <source>Particles along the flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
+        <translation>Particles along the flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27"/>
         <source>Length</source>
         <translation>Length</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="28" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="28"/>
         <source>From the pole (hoist) to the free edge (fly).</source>
         <translation>From the pole (hoist) to the free edge (fly).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30"/>
         <source>Height</source>
         <translation>Height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="31" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="31"/>
         <source>Along the pole; rounded to whole cells.</source>
         <translation>Along the pole; rounded to whole cells.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="33" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="33"/>
         <source>Mass</source>
         <translation>Mass</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="35" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="35"/>
         <source>Mass of the whole flag (flag fabric weighs about 130 g/m²).</source>
         <translation>Mass of the whole flag (flag fabric weighs about 130 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="37" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="37"/>
         <source>Pinned points</source>
         <translation>Pinned points</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="38" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="38"/>
         <source>Points of the pole edge tied to the pole, top and bottom included (the seed uses four).</source>
         <translation>Points of the pole edge tied to the pole, top and bottom included (the seed uses four).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40"/>
         <source>Initial angle</source>
         <translation>Initial angle</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="42" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="42"/>
         <source>Angle of the still flag about the pole at the start, from the wind direction (a little breaks the symmetry).</source>
         <translation>Angle of the still flag about the pole at the start, from the wind direction (a little breaks the symmetry).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47"/>
         <source>Pole</source>
         <translation>Pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48"/>
         <source>Pole height</source>
         <translation>Pole height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49" />
-        <source>The flag's top edge sits just below the pole's top.</source>
-        <translation>The flag's top edge sits just below the pole's top.</translation>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49"/>
+        <source>The flag&apos;s top edge sits just below the pole&apos;s top.</source>
+        <translation>The flag&apos;s top edge sits just below the pole&apos;s top.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51"/>
         <source>Pole radius</source>
         <translation>Pole radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="55" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="55"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56"/>
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="57" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="57"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Images (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="58" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="58"/>
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
         <translation>Image on the flag: left edge at the pole, top edge at the top.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="59" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="59"/>
         <source>Tint</source>
         <translation>Tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="60" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="60"/>
         <source>Multiplies the texture (the colour of the flag when there is none).</source>
         <translation>Multiplies the texture (the colour of the flag when there is none).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="62" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="62"/>
         <source>Pole colour</source>
         <translation>Pole colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64"/>
         <source>Ground colour</source>
         <translation>Ground colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="72" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="72"/>
         <source>Cut wind</source>
         <translation>Cut wind</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="75" />
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="75"/>
         <source>While held there is no wind and the flag drops; on release the wind comes back at once.</source>
         <translation>While held there is no wind and the flag drops; on release the wind comes back at once.</translation>
     </message>
@@ -1207,168 +1160,168 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::FlagsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="16" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="16"/>
         <source>Row of flags</source>
         <translation>Row of flags</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20"/>
         <source>Five different flags on five poles in a gusty wind, each with its own gusts; W switches the wind (seed §5.1.2).</source>
         <translation>Five different flags on five poles in a gusty wind, each with its own gusts; W switches the wind (seed §5.1.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26" />
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27"/>
         <source>Flags</source>
         <translation>Flags</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="28" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="28"/>
         <source>How many poles stand in the row.</source>
         <translation>How many poles stand in the row.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30" />
-        <source>Particles along each flag's length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
-        <translation>Particles along each flag's length; the rows follow from the height so that the cells are square (at most 256 per side).</translation>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30"/>
+        <source>Particles along each flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
+        <translation>Particles along each flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32"/>
         <source>Length</source>
         <translation>Length</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33"/>
         <source>From the pole (hoist) to the free edge (fly).</source>
         <translation>From the pole (hoist) to the free edge (fly).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="35" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="35"/>
         <source>Height</source>
         <translation>Height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36"/>
         <source>Along the pole; rounded to whole cells.</source>
         <translation>Along the pole; rounded to whole cells.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="38" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="38"/>
         <source>Mass of each flag</source>
         <translation>Mass of each flag</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="39" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="39"/>
         <source>Flag fabric weighs about 130 g/m².</source>
         <translation>Flag fabric weighs about 130 g/m².</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41"/>
         <source>Pinned points</source>
         <translation>Pinned points</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42"/>
         <source>Points of each pole edge tied to the pole, top and bottom included.</source>
         <translation>Points of each pole edge tied to the pole, top and bottom included.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="43" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="43"/>
         <source>Initial angle</source>
         <translation>Initial angle</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45"/>
         <source>Angle of the still flags about their poles at the start, from the wind direction.</source>
         <translation>Angle of the still flags about their poles at the start, from the wind direction.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50"/>
         <source>Poles</source>
         <translation>Poles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="51" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="51"/>
         <source>Pole height</source>
         <translation>Pole height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
         <source>Pole radius</source>
         <translation>Pole radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="57" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="57"/>
         <source>Pole spacing</source>
         <translation>Pole spacing</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="59" />
-        <source>Distance between neighbouring poles, along the wind; more than a flag's length keeps the flags apart.</source>
-        <translation>Distance between neighbouring poles, along the wind; more than a flag's length keeps the flags apart.</translation>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="59"/>
+        <source>Distance between neighbouring poles, along the wind; more than a flag&apos;s length keeps the flags apart.</source>
+        <translation>Distance between neighbouring poles, along the wind; more than a flag&apos;s length keeps the flags apart.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
         <source>Wind at start</source>
         <translation>Wind at start</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
         <source>Wind</source>
         <translation>Wind</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64" />
-        <source>Whether the wind blows from the start; "toggle-wind" (W) switches it. The seed starts calm and lets the user call the wind.</source>
-        <translation>Whether the wind blows from the start; "toggle-wind" (W) switches it. The seed starts calm and lets the user call the wind.</translation>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64"/>
+        <source>Whether the wind blows from the start; &quot;toggle-wind&quot; (W) switches it. The seed starts calm and lets the user call the wind.</source>
+        <translation>Whether the wind blows from the start; &quot;toggle-wind&quot; (W) switches it. The seed starts calm and lets the user call the wind.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="69" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="69"/>
         <source>Flag %1 texture</source>
         <translation>Flag %1 texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="71"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Images (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="72" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="72"/>
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
         <translation>Image on the flag: left edge at the pole, top edge at the top.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="73" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="73"/>
         <source>Pole colour</source>
         <translation>Pole colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="75" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="75"/>
         <source>Ground colour</source>
         <translation>Ground colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="76" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="76"/>
         <source>The square the poles stand on.</source>
         <translation>The square the poles stand on.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="83" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="83"/>
         <source>Wind on/off</source>
         <translation>Wind on/off</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="86" />
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="86"/>
         <source>Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.</source>
         <translation>Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.</translation>
     </message>
@@ -1376,23 +1329,23 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::GravityForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="8" />
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17" />
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="8"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
         <source>Gravity</source>
         <translation>Gravity</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="12" />
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="12"/>
         <source>Uniform gravitational acceleration, f = m g (seed §2.5).</source>
         <translation>Uniform gravitational acceleration, f = m g (seed §2.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17" />
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
         <source>Acceleration</source>
         <translation>Acceleration</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="19" />
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="19"/>
         <source>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</source>
         <translation>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</translation>
     </message>
@@ -1400,77 +1353,102 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::RecordingCodec</name>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="57" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="57"/>
         <source>the META chunk is too short</source>
         <translation>the META chunk is too short</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="61" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="61"/>
         <source>the frame rate %1 is not a positive number</source>
         <translation>the frame rate %1 is not a positive number</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="127" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="127"/>
+        <source>the topology chunk (%1 bytes) ends before %2</source>
+        <translation>the topology chunk (%1 bytes) ends before %2</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingCodec.cpp" line="132"/>
+        <source>its cloth count</source>
+        <translation>its cloth count</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingCodec.cpp" line="134"/>
         <source>the topology announces %1 cloths, more than its %2 bytes can hold</source>
         <translation>the topology announces %1 cloths, more than its %2 bytes can hold</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="143" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="149"/>
+        <source>the triangle count of cloth %1</source>
+        <translation>the triangle count of cloth %1</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingCodec.cpp" line="152"/>
         <source>cloth %1: %2 triangles do not fit in the topology chunk</source>
         <translation>cloth %1: %2 triangles do not fit in the topology chunk</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="150" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="159"/>
         <source>cloth %1: a triangle refers to a vertex past its %2 vertices</source>
         <translation>cloth %1: a triangle refers to a vertex past its %2 vertices</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="158" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="167"/>
         <source>cloth %1: %2 UVs do not fit in the topology chunk</source>
         <translation>cloth %1: %2 UVs do not fit in the topology chunk</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="171" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="180"/>
+        <source>its body count</source>
+        <translation>its body count</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingCodec.cpp" line="182"/>
         <source>the topology announces %1 bodies, more than it can hold</source>
         <translation>the topology announces %1 bodies, more than it can hold</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="183" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="194"/>
+        <source>its prop count</source>
+        <translation>its prop count</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingCodec.cpp" line="196"/>
         <source>the topology announces %1 props, more than it can hold</source>
         <translation>the topology announces %1 props, more than it can hold</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="202" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="215"/>
         <source>the topology chunk ends early</source>
         <translation>the topology chunk ends early</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="208" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="221"/>
         <source>one frame would take %1 bytes, more than a chunk can hold</source>
         <translation>one frame would take %1 bytes, more than a chunk can hold</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="229" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="242"/>
         <source>%1 actions do not fit in their chunk</source>
         <translation>%1 actions do not fit in their chunk</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="238" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="251"/>
         <source>the actions chunk ends early</source>
         <translation>the actions chunk ends early</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="248" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="261"/>
         <source>the frame has %1 cloths, the recording %2</source>
         <translation>the frame has %1 cloths, the recording %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="253" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="266"/>
         <source>cloth %1 has %2 coordinates in the frame, %3 expected</source>
         <translation>cloth %1 has %2 coordinates in the frame, %3 expected</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingCodec.cpp" line="258" />
+        <location filename="../core/recording/RecordingCodec.cpp" line="271"/>
         <source>the frame has %1 bodies, the recording %2</source>
         <translation>the frame has %1 bodies, the recording %2</translation>
     </message>
@@ -1478,175 +1456,251 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::RecordingReader</name>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="55" />
-        <source>cannot open: %1</source>
-        <translation>cannot open: %1</translation>
-    </message>
-    <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="71" />
+        <location filename="../core/recording/RecordingReader.cpp" line="79"/>
         <source>cannot read: not a random-access device open for reading</source>
         <translation>cannot read: not a random-access device open for reading</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="81" />
-        <location filename="../core/recording/RecordingReader.cpp" line="98" />
+        <location filename="../core/recording/RecordingReader.cpp" line="89"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="111"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="122" />
+        <location filename="../core/recording/RecordingReader.cpp" line="121"/>
         <source>not a Telar recording (it does not start with TELARREC)</source>
         <translation>not a Telar recording (it does not start with TELARREC)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="125" />
+        <location filename="../core/recording/RecordingReader.cpp" line="124"/>
         <source>cut off inside the file header (%1 of %2 bytes)</source>
         <translation>cut off inside the file header (%1 of %2 bytes)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="128" />
+        <location filename="../core/recording/RecordingReader.cpp" line="127"/>
         <source>the file header is corrupted (checksum mismatch)</source>
         <translation>the file header is corrupted (checksum mismatch)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="130" />
+        <location filename="../core/recording/RecordingReader.cpp" line="129"/>
         <source>written in big-endian byte order; Telar recordings are little-endian</source>
         <translation>written in big-endian byte order; Telar recordings are little-endian</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="132" />
+        <location filename="../core/recording/RecordingReader.cpp" line="131"/>
         <source>unknown byte-order marker 0x%1</source>
         <translation>unknown byte-order marker 0x%1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="136" />
+        <location filename="../core/recording/RecordingReader.cpp" line="135"/>
         <source>recording format version %1.%2 is not supported (this Telar reads %3.x)</source>
         <translation>recording format version %1.%2 is not supported (this Telar reads %3.x)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="141" />
+        <location filename="../core/recording/RecordingReader.cpp" line="140"/>
         <source>positions are stored as %1-byte floats; this Telar reads 4-byte floats</source>
         <translation>positions are stored as %1-byte floats; this Telar reads 4-byte floats</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="144" />
+        <location filename="../core/recording/RecordingReader.cpp" line="143"/>
         <source>invalid header size %1</source>
         <translation>invalid header size %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="156" />
+        <location filename="../core/recording/RecordingReader.cpp" line="155"/>
         <source>corrupted at byte %1 (%2): frames from #%3 on are ignored (%4 bytes, about %5 frames)</source>
         <translation>corrupted at byte %1 (%2): frames from #%3 on are ignored (%4 bytes, about %5 frames)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="171" />
+        <location filename="../core/recording/RecordingReader.cpp" line="174"/>
+        <source>#%1 (%2)</source>
+        <translation>#%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="175"/>
+        <source>#%1-#%2 (%3)</source>
+        <translation>#%1-#%2 (%3)</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="200"/>
+        <source>checksum mismatch</source>
+        <translation>checksum mismatch</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="205"/>
+        <source>time %1 s does not follow %2 s</source>
+        <translation>time %1 s does not follow %2 s</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="220"/>
+        <source>corrupted at byte %1: frame #%2 (in the frame chunk at byte %3): %4</source>
+        <translation>corrupted at byte %1: frame #%2 (in the frame chunk at byte %3): %4</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="250"/>
         <source>cut off at byte %1 inside a chunk header: %2 bytes ignored; the frames being written then are lost</source>
         <translation>cut off at byte %1 inside a chunk header: %2 bytes ignored; the frames being written then are lost</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="179" />
-        <location filename="../core/recording/RecordingReader.cpp" line="247" />
-        <location filename="../core/recording/RecordingReader.cpp" line="279" />
+        <location filename="../core/recording/RecordingReader.cpp" line="258"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="319"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="354"/>
+        <location filename="../core/recording/RecordingReader.cpp" line="367"/>
         <source>read error at byte %1: %2</source>
         <translation>read error at byte %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="181" />
+        <location filename="../core/recording/RecordingReader.cpp" line="263"/>
         <source>chunk header checksum mismatch</source>
         <translation>chunk header checksum mismatch</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="189" />
-        <source>chunk number %1 where %2 was expected</source>
-        <translation>chunk number %1 where %2 was expected</translation>
+        <location filename="../core/recording/RecordingReader.cpp" line="270"/>
+        <source>corrupted at byte %1 (chunk header checksum mismatch): %2 bytes up to the next chunk at byte %3 skipped</source>
+        <translation>corrupted at byte %1 (chunk header checksum mismatch): %2 bytes up to the next chunk at byte %3 skipped</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="194" />
+        <location filename="../core/recording/RecordingReader.cpp" line="276"/>
+        <source>%1: corrupted chunk header at byte %2: %3 bytes skipped</source>
+        <translation>%1: corrupted chunk header at byte %2: %3 bytes skipped</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="281"/>
+        <source>in a damaged chunk, about</source>
+        <translation>in a damaged chunk, about</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="295"/>
+        <source>chunk number %1 where %2 was expected (duplicated, reordered or spliced chunks)</source>
+        <translation>chunk number %1 where %2 was expected (duplicated, reordered or spliced chunks)</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="357"/>
+        <source>frame chunk checksum mismatch</source>
+        <translation>frame chunk checksum mismatch</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="303"/>
         <source>frames at byte %1 come before the topology</source>
         <translation>frames at byte %1 come before the topology</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="196" />
+        <location filename="../core/recording/RecordingReader.cpp" line="305"/>
         <source>a frame chunk of %1 bytes cannot hold %2 frames of %3 bytes</source>
         <translation>a frame chunk of %1 bytes cannot hold %2 frames of %3 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="211" />
+        <location filename="../core/recording/RecordingReader.cpp" line="326"/>
         <source>cut off at byte %1: the last frame chunk (byte %2) has %3 of its %4 frames complete; %5 frames lost, %6 bytes ignored</source>
         <translation>cut off at byte %1: the last frame chunk (byte %2) has %3 of its %4 frames complete; %5 frames lost, %6 bytes ignored</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="221" />
+        <location filename="../core/recording/RecordingReader.cpp" line="338"/>
         <source>cut off at byte %1 inside the %2 chunk at byte %3: %4 bytes ignored</source>
         <translation>cut off at byte %1 inside the %2 chunk at byte %3: %4 bytes ignored</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="257" />
-        <source>corrupted frame #%1 at byte %2 (in the frame chunk at byte %3): the %1 frames before it are kept, the rest (%4 bytes, about %5 frames) ignored</source>
-        <translation>corrupted frame #%1 at byte %2 (in the frame chunk at byte %3): the %1 frames before it are kept, the rest (%4 bytes, about %5 frames) ignored</translation>
-    </message>
-    <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="274" />
+        <location filename="../core/recording/RecordingReader.cpp" line="362"/>
         <source>a %1 chunk of %2 bytes</source>
         <translation>a %1 chunk of %2 bytes</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="281" />
+        <location filename="../core/recording/RecordingReader.cpp" line="370"/>
         <source>%1 chunk checksum mismatch</source>
         <translation>%1 chunk checksum mismatch</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="291" />
+        <location filename="../core/recording/RecordingReader.cpp" line="374"/>
+        <source>the scene description is lost</source>
+        <translation>the scene description is lost</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="376"/>
+        <source>%1 recorded actions are lost</source>
+        <translation>%1 recorded actions are lost</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="377"/>
+        <source>skipped</source>
+        <translation>skipped</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="380"/>
+        <source>corrupted at byte %1 (%2 chunk checksum mismatch): %3; the frames after it are kept</source>
+        <translation>corrupted at byte %1 (%2 chunk checksum mismatch): %3; the frames after it are kept</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="385"/>
+        <source>%1: corrupted %2 chunk at byte %3: %4</source>
+        <translation>%1: corrupted %2 chunk at byte %3: %4</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="403"/>
         <source>the topology comes before the META chunk</source>
         <translation>the topology comes before the META chunk</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="293" />
+        <location filename="../core/recording/RecordingReader.cpp" line="405"/>
         <source>a second topology chunk at byte %1</source>
         <translation>a second topology chunk at byte %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="308" />
+        <location filename="../core/recording/RecordingReader.cpp" line="420"/>
         <source>%1: %2 bytes after the end of the recording are ignored</source>
         <translation>%1: %2 bytes after the end of the recording are ignored</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="314" />
-        <source>%1: unknown chunk '%2' at byte %3 skipped (written by a newer Telar?)</source>
-        <translation>%1: unknown chunk '%2' at byte %3 skipped (written by a newer Telar?)</translation>
+        <location filename="../core/recording/RecordingReader.cpp" line="426"/>
+        <source>%1: unknown chunk &apos;%2&apos; at byte %3 skipped (written by a newer Telar?)</source>
+        <translation>%1: unknown chunk &apos;%2&apos; at byte %3 skipped (written by a newer Telar?)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="323" />
+        <location filename="../core/recording/RecordingReader.cpp" line="437"/>
+        <source>, ...</source>
+        <translation>, ...</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="438"/>
+        <source>%1: %2 of %3 frames lost: %4; the %5 others are kept</source>
+        <translation>%1: %2 of %3 frames lost: %4; the %5 others are kept</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="446"/>
+        <source>%1: %2 frames out of time order (duplicated or reordered) dropped</source>
+        <translation>%1: %2 frames out of time order (duplicated or reordered) dropped</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingReader.cpp" line="451"/>
         <source>no META chunk</source>
         <translation>no META chunk</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="323" />
+        <location filename="../core/recording/RecordingReader.cpp" line="451"/>
         <source>no topology chunk</source>
         <translation>no topology chunk</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="324" />
+        <location filename="../core/recording/RecordingReader.cpp" line="452"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="329" />
+        <location filename="../core/recording/RecordingReader.cpp" line="457"/>
         <source>the recording was not finished (no end marker): its %1 frames are intact, later ones may be missing</source>
         <translation>the recording was not finished (no end marker): its %1 frames are intact, later ones may be missing</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="334" />
+        <location filename="../core/recording/RecordingReader.cpp" line="462"/>
         <source>read error: %1</source>
         <translation>read error: %1</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="358" />
+        <location filename="../core/recording/RecordingReader.cpp" line="504"/>
         <source>%1: no frame %2 (the recording has %3)</source>
         <translation>%1: no frame %2 (the recording has %3)</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingReader.cpp" line="370" />
+        <location filename="../core/recording/RecordingReader.cpp" line="516"/>
         <source>%1: frame %2 at byte %3 cannot be read or changed since the file was opened</source>
         <translation>%1: frame %2 at byte %3 cannot be read or changed since the file was opened</translation>
     </message>
@@ -1654,39 +1708,42 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::RecordingWriter</name>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="44" />
+        <location filename="../core/recording/RecordingWriter.cpp" line="204"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="75" />
-        <location filename="../core/recording/RecordingWriter.cpp" line="100" />
-        <location filename="../core/recording/RecordingWriter.cpp" line="174" />
-        <source>cannot write the recording: %1</source>
-        <translation>cannot write the recording: %1</translation>
-    </message>
-    <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="111" />
-        <location filename="../core/recording/RecordingWriter.cpp" line="135" />
-        <location filename="../core/recording/RecordingWriter.cpp" line="157" />
+        <location filename="../core/recording/RecordingWriter.cpp" line="116"/>
+        <location filename="../core/recording/RecordingWriter.cpp" line="140"/>
+        <location filename="../core/recording/RecordingWriter.cpp" line="162"/>
         <source>the recording is not open</source>
         <translation>the recording is not open</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="141" />
+        <location filename="../core/recording/RecordingWriter.cpp" line="146"/>
         <source>frame %1 does not fit the recording: %2</source>
         <translation>frame %1 does not fit the recording: %2</translation>
     </message>
     <message>
-        <location filename="../core/recording/RecordingWriter.cpp" line="182" />
-        <source>%1: cannot move the finished recording into place</source>
-        <translation>%1: cannot move the finished recording into place</translation>
+        <location filename="../core/recording/RecordingWriter.cpp" line="183"/>
+        <source>%1; the finished recording is kept as %2</source>
+        <translation>%1; the finished recording is kept as %2</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingWriter.cpp" line="200"/>
+        <source>the recording</source>
+        <translation>the recording</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/RecordingWriter.cpp" line="203"/>
+        <source>%1: cannot write: short write (disk full or file too large)</source>
+        <translation>%1: cannot write: short write (disk full or file too large)</translation>
     </message>
 </context>
 <context>
     <name>telar::RunRecorder</name>
     <message>
-        <location filename="../core/recording/RunRecorder.cpp" line="111" />
+        <location filename="../core/recording/RunRecorder.cpp" line="120"/>
         <source>%1: its scene description cannot be used: %2</source>
         <translation>%1: its scene description cannot be used: %2</translation>
     </message>
@@ -1694,231 +1751,362 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="256" />
+        <location filename="../core/runner/Runner.cpp" line="257"/>
         <source>no scene loaded</source>
         <translation>no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="380" />
-        <source>unknown action "%1" (scene "%2" has no actions)</source>
-        <translation>unknown action "%1" (scene "%2" has no actions)</translation>
+        <location filename="../core/runner/Runner.cpp" line="381"/>
+        <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</source>
+        <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="381" />
-        <source>unknown action "%1" (scene "%2" has: %3)</source>
-        <translation>unknown action "%1" (scene "%2" has: %3)</translation>
+        <location filename="../core/runner/Runner.cpp" line="382"/>
+        <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</source>
+        <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="392" />
-        <source>action "%1": time %2 is not a time &gt;= 0 s</source>
-        <translation>action "%1": time %2 is not a time &gt;= 0 s</translation>
+        <location filename="../core/runner/Runner.cpp" line="393"/>
+        <source>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</source>
+        <translation>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="426" />
-        <location filename="../core/runner/Runner.cpp" line="519" />
+        <location filename="../core/runner/Runner.cpp" line="427"/>
+        <location filename="../core/runner/Runner.cpp" line="522"/>
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="435" />
-        <source>%1: unknown parameter of scene "%2" (known: %3)</source>
-        <translation>%1: unknown parameter of scene "%2" (known: %3)</translation>
+        <location filename="../core/runner/Runner.cpp" line="436"/>
+        <source>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</source>
+        <translation>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="466" />
+        <location filename="../core/runner/Runner.cpp" line="467"/>
         <source>%1: not true or false</source>
         <translation>%1: not true or false</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="472" />
-        <source>force.%1: force plugin "%2" is not loaded</source>
-        <translation>force.%1: force plugin "%2" is not loaded</translation>
+        <location filename="../core/runner/Runner.cpp" line="473"/>
+        <source>force.%1: force plugin &quot;%2&quot; is not loaded</source>
+        <translation>force.%1: force plugin &quot;%2&quot; is not loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="476" />
-        <source>%1: unknown parameter of force "%2" (known: %3)</source>
-        <translation>%1: unknown parameter of force "%2" (known: %3)</translation>
+        <location filename="../core/runner/Runner.cpp" line="477"/>
+        <source>%1: unknown parameter of force &quot;%2&quot; (known: %3)</source>
+        <translation>%1: unknown parameter of force &quot;%2&quot; (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="514" />
+        <location filename="../core/runner/Runner.cpp" line="517"/>
         <source>%1: unknown setting (%2)</source>
         <translation>%1: unknown setting (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="542" />
-        <source>%1: "%2" is not true or false</source>
-        <translation>%1: "%2" is not true or false</translation>
+        <location filename="../core/runner/Runner.cpp" line="545"/>
+        <source>%1: &quot;%2&quot; is not true or false</source>
+        <translation>%1: &quot;%2&quot; is not true or false</translation>
     </message>
 </context>
 <context>
     <name>telar::Runner::Impl</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="140" />
-        <source>scene.id: unknown scene "%1" (available: %2)</source>
-        <translation>scene.id: unknown scene "%1" (available: %2)</translation>
+        <location filename="../core/runner/Runner.cpp" line="140"/>
+        <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
+        <translation>scene.id: unknown scene &quot;%1&quot; (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="147" />
-        <source>scene "%1": %2</source>
-        <translation>scene "%1": %2</translation>
+        <location filename="../core/runner/Runner.cpp" line="147"/>
+        <source>scene &quot;%1&quot;: %2</source>
+        <translation>scene &quot;%1&quot;: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="149" />
-        <source>scene "%1": the plugin failed to build it</source>
-        <translation>scene "%1": the plugin failed to build it</translation>
+        <location filename="../core/runner/Runner.cpp" line="149"/>
+        <source>scene &quot;%1&quot;: the plugin failed to build it</source>
+        <translation>scene &quot;%1&quot;: the plugin failed to build it</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="152" />
-        <source>scene "%1": the plugin built no world</source>
-        <translation>scene "%1": the plugin built no world</translation>
+        <location filename="../core/runner/Runner.cpp" line="152"/>
+        <source>scene &quot;%1&quot;: the plugin built no world</source>
+        <translation>scene &quot;%1&quot;: the plugin built no world</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="161" />
-        <source>simulation.integrator: unknown integrator "%1" (one of %2)</source>
-        <translation>simulation.integrator: unknown integrator "%1" (one of %2)</translation>
+        <location filename="../core/runner/Runner.cpp" line="161"/>
+        <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
+        <translation>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</translation>
+    </message>
+</context>
+<context>
+    <name>telar::SafeFile</name>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="36"/>
+        <location filename="../core/io/SafeFile.cpp" line="97"/>
+        <location filename="../core/io/SafeFile.cpp" line="119"/>
+        <source>cannot open: %1</source>
+        <translation>cannot open: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="40"/>
+        <location filename="../core/io/SafeFile.cpp" line="52"/>
+        <location filename="../core/io/SafeFile.cpp" line="101"/>
+        <source>is a folder, not a file</source>
+        <translation>is a folder, not a file</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="46"/>
+        <source>cannot read: %1</source>
+        <translation>cannot read: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="53"/>
+        <location filename="../core/io/SafeFile.cpp" line="102"/>
+        <source>not a regular file (%1); only regular files are read</source>
+        <translation>not a regular file (%1); only regular files are read</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="80"/>
+        <source>a folder</source>
+        <translation>a folder</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="82"/>
+        <source>a FIFO</source>
+        <translation>a FIFO</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="84"/>
+        <source>a character device</source>
+        <translation>a character device</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="86"/>
+        <source>a block device</source>
+        <translation>a block device</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="88"/>
+        <source>a socket</source>
+        <translation>a socket</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="90"/>
+        <source>a symbolic link</source>
+        <translation>a symbolic link</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="91"/>
+        <source>a regular file</source>
+        <translation>a regular file</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="137"/>
+        <source>%1: file too large (%2%3 bytes; at most %4 are read)</source>
+        <translation>%1: file too large (%2%3 bytes; at most %4 are read)</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="138"/>
+        <source>more than </source>
+        <translation>more than </translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="158"/>
+        <location filename="../core/io/SafeFile.cpp" line="279"/>
+        <source>%1: cannot read: %2</source>
+        <translation>%1: cannot read: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="177"/>
+        <source>no file name given</source>
+        <translation>no file name given</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="182"/>
+        <source>%1: is a folder; give a file name</source>
+        <translation>%1: is a folder; give a file name</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="184"/>
+        <source>%1: is %2, not a regular file; give another file name</source>
+        <translation>%1: is %2, not a regular file; give another file name</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="192"/>
+        <source>%1: folder %2 cannot be used: %3</source>
+        <translation>%1: folder %2 cannot be used: %3</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="195"/>
+        <source>%1: %2 is not a folder</source>
+        <translation>%1: %2 is not a folder</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="199"/>
+        <source>%1: cannot write in folder %2: %3</source>
+        <translation>%1: cannot write in folder %2: %3</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="222"/>
+        <location filename="../core/io/SafeFile.cpp" line="228"/>
+        <location filename="../core/io/SafeFile.cpp" line="307"/>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: cannot write: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="235"/>
+        <source>%1: cannot write: no free temporary name</source>
+        <translation>%1: cannot write: no free temporary name</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="245"/>
+        <source>%1: cannot create a folder: %2</source>
+        <translation>%1: cannot create a folder: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="249"/>
+        <source>%1: cannot create a folder: no free temporary name</source>
+        <translation>%1: cannot create a folder: no free temporary name</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="255"/>
+        <source>%1: cannot move into place: %2</source>
+        <translation>%1: cannot move into place: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/io/SafeFile.cpp" line="309"/>
+        <source>short write (disk full or file too large)</source>
+        <translation>short write (disk full or file too large)</translation>
     </message>
 </context>
 <context>
     <name>telar::SceneFile</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="42" />
+        <location filename="../core/scene/SceneFile.cpp" line="45"/>
         <source>a list</source>
         <translation>a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="44" />
+        <location filename="../core/scene/SceneFile.cpp" line="47"/>
         <source>an object</source>
         <translation>an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="48" />
+        <location filename="../core/scene/SceneFile.cpp" line="51"/>
         <source>nothing</source>
         <translation>nothing</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="55" />
-        <source>expected ',' or '}'</source>
-        <translation>expected ',' or '}'</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="58"/>
+        <source>expected &apos;,&apos; or &apos;}&apos;</source>
+        <translation>expected &apos;,&apos; or &apos;}&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="57" />
-        <source>expected ':'</source>
-        <translation>expected ':'</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="60"/>
+        <source>expected &apos;:&apos;</source>
+        <translation>expected &apos;:&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="59" />
-        <source>expected ',' or ']'</source>
-        <translation>expected ',' or ']'</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="62"/>
+        <source>expected &apos;,&apos; or &apos;]&apos;</source>
+        <translation>expected &apos;,&apos; or &apos;]&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="61" />
-        <source>expected ','</source>
-        <translation>expected ','</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="64"/>
+        <source>expected &apos;,&apos;</source>
+        <translation>expected &apos;,&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="63" />
+        <location filename="../core/scene/SceneFile.cpp" line="66"/>
         <source>expected a value (number, string, true, false, null, [ or {)</source>
         <translation>expected a value (number, string, true, false, null, [ or {)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="65" />
+        <location filename="../core/scene/SceneFile.cpp" line="68"/>
         <source>unexpected end of file after a number</source>
         <translation>unexpected end of file after a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="67" />
+        <location filename="../core/scene/SceneFile.cpp" line="70"/>
         <source>invalid number</source>
         <translation>invalid number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="69" />
+        <location filename="../core/scene/SceneFile.cpp" line="72"/>
         <source>invalid escape sequence in a string</source>
         <translation>invalid escape sequence in a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="71" />
+        <location filename="../core/scene/SceneFile.cpp" line="74"/>
         <source>invalid UTF-8 in a string</source>
         <translation>invalid UTF-8 in a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="73" />
+        <location filename="../core/scene/SceneFile.cpp" line="76"/>
         <source>unterminated string</source>
         <translation>unterminated string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="75" />
+        <location filename="../core/scene/SceneFile.cpp" line="78"/>
         <source>expected an object</source>
         <translation>expected an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="77" />
+        <location filename="../core/scene/SceneFile.cpp" line="80"/>
         <source>nested too deeply</source>
         <translation>nested too deeply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="79" />
+        <location filename="../core/scene/SceneFile.cpp" line="82"/>
         <source>document too large</source>
         <translation>document too large</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="81" />
+        <location filename="../core/scene/SceneFile.cpp" line="84"/>
         <source>unexpected text after the end of the document</source>
         <translation>unexpected text after the end of the document</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="412" />
+        <location filename="../core/scene/SceneFile.cpp" line="462"/>
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
         <translation>%1: file too large (%2 bytes; a scene file is at most %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="426" />
+        <location filename="../core/scene/SceneFile.cpp" line="476"/>
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
         <translation>%1: not a Telar scene file (the top level is not a JSON object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="433" />
-        <source>%1: not a Telar scene file (no "format": "telar-scene")</source>
-        <translation>%1: not a Telar scene file (no "format": "telar-scene")</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="484"/>
+        <source>%1:%2:%3: duplicate key &quot;%4&quot; (each key may appear once in an object)</source>
+        <translation>%1:%2:%3: duplicate key &quot;%4&quot; (each key may appear once in an object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="434" />
-        <source>%1: format: %2 is not "telar-scene"</source>
-        <translation>%1: format: %2 is not "telar-scene"</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="492"/>
+        <source>%1: not a Telar scene file (no &quot;format&quot;: &quot;telar-scene&quot;)</source>
+        <translation>%1: not a Telar scene file (no &quot;format&quot;: &quot;telar-scene&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="445" />
+        <location filename="../core/scene/SceneFile.cpp" line="493"/>
+        <source>%1: format: %2 is not &quot;telar-scene&quot;</source>
+        <translation>%1: format: %2 is not &quot;telar-scene&quot;</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="504"/>
         <source>%1: app: %2 is not a version string (ignored)</source>
         <translation>%1: app: %2 is not a version string (ignored)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="456" />
-        <source>%1: scene.id: unknown scene "%2" (available: %3)</source>
-        <translation>%1: scene.id: unknown scene "%2" (available: %3)</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="515"/>
+        <source>%1: scene.id: unknown scene &quot;%2&quot; (available: %3)</source>
+        <translation>%1: scene.id: unknown scene &quot;%2&quot; (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="484" />
-        <source>%1: is a folder, not a scene file</source>
-        <translation>%1: is a folder, not a scene file</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneFile.cpp" line="488" />
-        <source>%1: cannot open: %2</source>
-        <translation>%1: cannot open: %2</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneFile.cpp" line="492" />
-        <source>%1: file too large (%2 bytes)</source>
-        <translation>%1: file too large (%2 bytes)</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneFile.cpp" line="552" />
-        <location filename="../core/scene/SceneFile.cpp" line="557" />
-        <location filename="../core/scene/SceneFile.cpp" line="566" />
+        <location filename="../core/scene/SceneFile.cpp" line="603"/>
+        <location filename="../core/scene/SceneFile.cpp" line="608"/>
+        <location filename="../core/scene/SceneFile.cpp" line="617"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="558" />
+        <location filename="../core/scene/SceneFile.cpp" line="609"/>
         <source>short write (disk full or file too large)</source>
         <translation>short write (disk full or file too large)</translation>
     </message>
@@ -1926,83 +2114,83 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::SceneFile::Reader</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="118" />
+        <location filename="../core/scene/SceneFile.cpp" line="121"/>
         <source>%1: %2: unknown key (kept, not used)</source>
         <translation>%1: %2: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="126" />
+        <location filename="../core/scene/SceneFile.cpp" line="129"/>
         <source>missing (expected a string)</source>
         <translation>missing (expected a string)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="130" />
+        <location filename="../core/scene/SceneFile.cpp" line="133"/>
         <source>%1 is not a string</source>
         <translation>%1 is not a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="139" />
-        <location filename="../core/scene/SceneFile.cpp" line="193" />
-        <location filename="../core/scene/SceneFile.cpp" line="228" />
-        <location filename="../core/scene/SceneFile.cpp" line="258" />
-        <location filename="../core/scene/SceneFile.cpp" line="282" />
+        <location filename="../core/scene/SceneFile.cpp" line="142"/>
+        <location filename="../core/scene/SceneFile.cpp" line="196"/>
+        <location filename="../core/scene/SceneFile.cpp" line="231"/>
+        <location filename="../core/scene/SceneFile.cpp" line="261"/>
+        <location filename="../core/scene/SceneFile.cpp" line="285"/>
         <source>%1 is not an object</source>
         <translation>%1 is not an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="146" />
+        <location filename="../core/scene/SceneFile.cpp" line="149"/>
         <source>%1 is not a list of 3 numbers</source>
         <translation>%1 is not a list of 3 numbers</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="150" />
-        <location filename="../core/scene/SceneFile.cpp" line="269" />
-        <location filename="../core/scene/SceneFile.cpp" line="295" />
+        <location filename="../core/scene/SceneFile.cpp" line="153"/>
+        <location filename="../core/scene/SceneFile.cpp" line="272"/>
+        <location filename="../core/scene/SceneFile.cpp" line="298"/>
         <source>%1 is not a number</source>
         <translation>%1 is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="153" />
+        <location filename="../core/scene/SceneFile.cpp" line="156"/>
         <source>not a finite number</source>
         <translation>not a finite number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="168" />
-        <source>missing (expected e.g. "%1.%2")</source>
-        <translation>missing (expected e.g. "%1.%2")</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="171"/>
+        <source>missing (expected e.g. &quot;%1.%2&quot;)</source>
+        <translation>missing (expected e.g. &quot;%1.%2&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="170" />
+        <location filename="../core/scene/SceneFile.cpp" line="173"/>
         <source>%1 is not a version</source>
         <translation>%1 is not a version</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="174" />
-        <source>"%1" is not a version like "%2.%3"</source>
-        <translation>"%1" is not a version like "%2.%3"</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="177"/>
+        <source>&quot;%1&quot; is not a version like &quot;%2.%3&quot;</source>
+        <translation>&quot;%1&quot; is not a version like &quot;%2.%3&quot;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="178" />
+        <location filename="../core/scene/SceneFile.cpp" line="181"/>
         <source>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</source>
         <translation>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="183" />
-        <source>"%1" is not a known scene format version</source>
-        <translation>"%1" is not a known scene format version</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="186"/>
+        <source>&quot;%1&quot; is not a known scene format version</source>
+        <translation>&quot;%1&quot; is not a known scene format version</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="190" />
-        <source>missing (expected {"id": ..., "values": {...}})</source>
-        <translation>missing (expected {"id": ..., "values": {...}})</translation>
+        <location filename="../core/scene/SceneFile.cpp" line="193"/>
+        <source>missing (expected {&quot;id&quot;: ..., &quot;values&quot;: {...}})</source>
+        <translation>missing (expected {&quot;id&quot;: ..., &quot;values&quot;: {...}})</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="223" />
+        <location filename="../core/scene/SceneFile.cpp" line="226"/>
         <source>%1 is not a list</source>
         <translation>%1 is not a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="240" />
+        <location filename="../core/scene/SceneFile.cpp" line="243"/>
         <source>%1 is not true or false</source>
         <translation>%1 is not true or false</translation>
     </message>
@@ -2010,225 +2198,225 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::StripsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="27" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="27"/>
         <source>Strips in the wind</source>
         <translation>Strips in the wind</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="31" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="31"/>
         <source>Strips with icons hang from poles above a white floor with nothing beneath; press R to let the next ones go and watch the wind carry them over the edge (seed §5.5).</source>
         <translation>Strips with icons hang from poles above a white floor with nothing beneath; press R to let the next ones go and watch the wind carry them over the edge (seed §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49"/>
         <source>Strips</source>
         <translation>Strips</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49"/>
         <source>Mass per strip</source>
         <translation>Mass per strip</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51" />
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52"/>
         <source>Poles</source>
         <translation>Poles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53"/>
         <source>Horizontal poles, one behind the other, each a little higher.</source>
         <translation>Horizontal poles, one behind the other, each a little higher.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54"/>
         <source>Strips per pole</source>
         <translation>Strips per pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="55" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="55"/>
         <source>Pole length</source>
         <translation>Pole length</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="57" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="57"/>
         <source>Height of the front pole</source>
         <translation>Height of the front pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60"/>
         <source>Rise per pole</source>
         <translation>Rise per pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="61" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="61"/>
         <source>Each pole further back hangs this much higher, so that every strip is in view.</source>
         <translation>Each pole further back hangs this much higher, so that every strip is in view.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64"/>
         <source>Spacing</source>
         <translation>Spacing</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="65" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="65"/>
         <source>Distance between neighbouring poles, front to back.</source>
         <translation>Distance between neighbouring poles, front to back.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="67" />
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="96" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="96"/>
         <source>Colour</source>
         <translation>Colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70" />
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112"/>
         <source>Release</source>
         <translation>Release</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71"/>
         <source>Strips per press</source>
         <translation>Strips per press</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71"/>
         <source>strips</source>
         <translation>strips</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72"/>
         <source>How many strips each press of Release lets go.</source>
         <translation>How many strips each press of Release lets go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73"/>
         <source>Order</source>
         <translation>Order</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74"/>
         <source>Shuffled</source>
         <translation>Shuffled</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75"/>
         <source>Front pole first</source>
         <translation>Front pole first</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76"/>
         <source>Left to right</source>
         <translation>Left to right</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77"/>
         <source>Which strips go first.</source>
         <translation>Which strips go first.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78"/>
         <source>Shuffle seed</source>
         <translation>Shuffle seed</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="79" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="79"/>
         <source>The same seed gives the same shuffled order.</source>
         <translation>The same seed gives the same shuffled order.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81"/>
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82"/>
         <source>Width (x)</source>
         <translation>Width (x)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="83" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="83"/>
         <source>The floor is a finite rectangle: past its edges there is nothing.</source>
         <translation>The floor is a finite rectangle: past its edges there is nothing.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="85" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="85"/>
         <source>Downwind shift</source>
         <translation>Downwind shift</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="87" />
-        <source>x of the floor's centre: the strips drift downwind (+x) as they fall.</source>
-        <translation>x of the floor's centre: the strips drift downwind (+x) as they fall.</translation>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="87"/>
+        <source>x of the floor&apos;s centre: the strips drift downwind (+x) as they fall.</source>
+        <translation>x of the floor&apos;s centre: the strips drift downwind (+x) as they fall.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="89" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="89"/>
         <source>Depth (z)</source>
         <translation>Depth (z)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91"/>
         <source>Friction</source>
         <translation>Friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="92" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="92"/>
         <source>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</source>
         <translation>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100"/>
         <source>Strip tint</source>
         <translation>Strip tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101" />
-        <source>Multiplies the strips' icon textures.</source>
-        <translation>Multiplies the strips' icon textures.</translation>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101"/>
+        <source>Multiplies the strips&apos; icon textures.</source>
+        <translation>Multiplies the strips&apos; icon textures.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="102" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="102"/>
         <source>Sky, top</source>
         <translation>Sky, top</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104"/>
         <source>Sky, bottom</source>
         <translation>Sky, bottom</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="105" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="105"/>
         <source>The void under the floor.</source>
         <translation>The void under the floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113"/>
         <source>Let the next strips go.</source>
         <translation>Let the next strips go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114"/>
         <source>Release all</source>
         <translation>Release all</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="115" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="115"/>
         <source>Let every strip still hanging go.</source>
         <translation>Let every strip still hanging go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160"/>
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="174" />
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="174"/>
         <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
         <translation>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</translation>
     </message>
@@ -2236,162 +2424,162 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::TheatreScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="33" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="33"/>
         <source>Theatre curtain</source>
         <translation>Theatre curtain</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="37" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="37"/>
         <source>A gathered velvet stage curtain in two halves: press O to open it and C to close it (seed §5.4).</source>
         <translation>A gathered velvet stage curtain in two halves: press O to open it and C to close it (seed §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
         <source>Curtain (each half)</source>
         <translation>Curtain (each half)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
         <source>Mass of each half</source>
         <translation>Mass of each half</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55"/>
         <source>Stage</source>
         <translation>Stage</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56"/>
         <source>Rail height</source>
         <translation>Rail height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="57" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="57"/>
         <source>Height of the curtain rail above the stage floor.</source>
         <translation>Height of the curtain rail above the stage floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59"/>
         <source>Gather when closed</source>
         <translation>Gather when closed</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="60" />
-        <source>Pin spacing over the cloth's rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: "a una distancia menor que la que les correspondería si la tela estuviese estirada").</source>
-        <translation>Pin spacing over the cloth's rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: "a una distancia menor que la que les correspondería si la tela estuviese estirada").</translation>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="60"/>
+        <source>Pin spacing over the cloth&apos;s rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: &quot;a una distancia menor que la que les correspondería si la tela estuviese estirada&quot;).</source>
+        <translation>Pin spacing over the cloth&apos;s rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: &quot;a una distancia menor que la que les correspondería si la tela estuviese estirada&quot;).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64"/>
         <source>Gather when open</source>
         <translation>Gather when open</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="65" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="65"/>
         <source>Pin spacing over the rest spacing when the curtain is fully open.</source>
         <translation>Pin spacing over the rest spacing when the curtain is fully open.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67"/>
         <source>Pin speed v</source>
         <translation>Pin speed v</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="68" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="68"/>
         <source>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</source>
         <translation>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72"/>
         <source>Centre overlap</source>
         <translation>Centre overlap</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="73" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="73"/>
         <source>How far each closed half reaches past the centre line; the halves hang one behind the other.</source>
         <translation>How far each closed half reaches past the centre line; the halves hang one behind the other.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76"/>
         <source>Floor friction</source>
         <translation>Floor friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="77" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="77"/>
         <source>Coulomb coefficient of the stage floor for the hem.</source>
         <translation>Coulomb coefficient of the stage floor for the hem.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="81" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="81"/>
         <source>Curtain texture</source>
         <translation>Curtain texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83"/>
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Images (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84"/>
         <source>Image over each half; empty for a plain colour.</source>
         <translation>Image over each half; empty for a plain colour.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85"/>
         <source>Curtain colour</source>
         <translation>Curtain colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="86" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="86"/>
         <source>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</source>
         <translation>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="89" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="89"/>
         <source>Proscenium colour</source>
         <translation>Proscenium colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="91" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="91"/>
         <source>Trim colour</source>
         <translation>Trim colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99"/>
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100"/>
         <source>Draw both halves apart, towards the wings.</source>
         <translation>Draw both halves apart, towards the wings.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101"/>
         <source>Close</source>
         <translation>Close</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102"/>
         <source>Draw both halves together.</source>
         <translation>Draw both halves together.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="104" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="104"/>
         <source>Stop the curtain where it is.</source>
         <translation>Stop the curtain where it is.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="142" />
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="142"/>
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -2399,109 +2587,109 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::WindForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="8" />
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="20" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="8"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="20"/>
         <source>Wind</source>
         <translation>Wind</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12" />
-        <source>Gusty wind acting through the cloth's normals, the seed's FuerzaViento (§3.7.2, §5.1).</source>
-        <translation>Gusty wind acting through the cloth's normals, the seed's FuerzaViento (§3.7.2, §5.1).</translation>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12"/>
+        <source>Gusty wind acting through the cloth&apos;s normals, the seed&apos;s FuerzaViento (§3.7.2, §5.1).</source>
+        <translation>Gusty wind acting through the cloth&apos;s normals, the seed&apos;s FuerzaViento (§3.7.2, §5.1).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="21" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="21"/>
         <source>Air</source>
         <translation>Air</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22" />
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48"/>
         <source>Gusts</source>
         <translation>Gusts</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23"/>
         <source>Velocity</source>
         <translation>Velocity</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="25" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="25"/>
         <source>Full wind velocity once ramped up (6 m/s is a moderate breeze).</source>
         <translation>Full wind velocity once ramped up (6 m/s is a moderate breeze).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="27" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="27"/>
         <source>Ramp-up time</source>
         <translation>Ramp-up time</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="29" />
-        <source>Time for the wind to grow smoothly from calm to full speed (seed §5.1: "un viento gradual"); 0 = at once.</source>
-        <translation>Time for the wind to grow smoothly from calm to full speed (seed §5.1: "un viento gradual"); 0 = at once.</translation>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="29"/>
+        <source>Time for the wind to grow smoothly from calm to full speed (seed §5.1: &quot;un viento gradual&quot;); 0 = at once.</source>
+        <translation>Time for the wind to grow smoothly from calm to full speed (seed §5.1: &quot;un viento gradual&quot;); 0 = at once.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33"/>
         <source>Turbulence</source>
         <translation>Turbulence</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="34" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="34"/>
         <source>Relative amplitude of the slow, smooth wobble of wind speed and direction.</source>
         <translation>Relative amplitude of the slow, smooth wobble of wind speed and direction.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37"/>
         <source>Pressure coefficient</source>
         <translation>Pressure coefficient</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="39" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="39"/>
         <source>c_n in f = A c_n |w·n| (w·n) n: about ½ ρ_air C_d (0.6 for air).</source>
         <translation>c_n in f = A c_n |w·n| (w·n) n: about ½ ρ_air C_d (0.6 for air).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42"/>
         <source>Skin friction coefficient</source>
         <translation>Skin friction coefficient</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="44" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="44"/>
         <source>c_t of the friction of the wind sliding along the cloth: pulls a flag taut downwind.</source>
         <translation>c_t of the friction of the wind sliding along the cloth: pulls a flag taut downwind.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49" />
-        <source>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: "viento racheado").</source>
-        <translation>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: "viento racheado").</translation>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49"/>
+        <source>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: &quot;viento racheado&quot;).</source>
+        <translation>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: &quot;viento racheado&quot;).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="52" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="52"/>
         <source>Mean interval</source>
         <translation>Mean interval</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="53" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="53"/>
         <source>Average time between two lulls.</source>
         <translation>Average time between two lulls.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="56" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="56"/>
         <source>Lull duration</source>
         <translation>Lull duration</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="57" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="57"/>
         <source>Average length of a lull.</source>
         <translation>Average length of a lull.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="59" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="59"/>
         <source>Lull strength</source>
         <translation>Lull strength</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="60" />
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="60"/>
         <source>Fraction of the wind left at the bottom of a lull (0 = calm).</source>
         <translation>Fraction of the wind left at the bottom of a lull (0 = calm).</translation>
     </message>
@@ -2509,210 +2697,237 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::cli</name>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="125" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="147"/>
         <source>recording: %1 (%2 bytes, format %3.%4, written by Telar %5)
 </source>
         <translation>recording: %1 (%2 bytes, format %3.%4, written by Telar %5)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="130" />
-        <location filename="../app/cli/RecordingCommands.cpp" line="142" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="152"/>
+        <location filename="../app/cli/RecordingCommands.cpp" line="164"/>
         <source>?</source>
         <translation>?</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="136" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="158"/>
         <source>integrator %1, %2 substeps, seed %3, %4 forces; </source>
         <translation>integrator %1, %2 substeps, seed %3, %4 forces; </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="141" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="163"/>
         <source>scene: %1 (%2description: %3 bytes)
 </source>
         <translation>scene: %1 (%2description: %3 bytes)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="144" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="166"/>
         <source>frames: %1 at %2 fps, %3 s (t = %4 to %5 s), %6 bytes each; dt %7 s
 </source>
         <translation>frames: %1 at %2 fps, %3 s (t = %4 to %5 s), %6 bytes each; dt %7 s
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="150" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="173"/>
+        <source>largest strain: %1 %%2
+</source>
+        <translation>largest strain: %1 %%2
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/RecordingCommands.cpp" line="175"/>
+        <source>  WARNING: above the warning level of %1 % (simulation.warnStrain)</source>
+        <translation>  WARNING: above the warning level of %1 % (simulation.warnStrain)</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/RecordingCommands.cpp" line="179"/>
         <source>cloths: %1
 </source>
         <translation>cloths: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="154" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="183"/>
         <source>, texture %1</source>
         <translation>, texture %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="156" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="185"/>
         <source>  %1: %2x%3 grid, %4 vertices, %5 triangles%6
 </source>
         <translation>  %1: %2x%3 grid, %4 vertices, %5 triangles%6
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="167" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="196"/>
         <source>bodies: %1%2
 </source>
         <translation>bodies: %1%2
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="170" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="199"/>
         <source>actions: %1
 </source>
         <translation>actions: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="173" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="202"/>
         <source> (off)</source>
         <translation> (off)</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="174" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="203"/>
         <source>damage: %1
 </source>
         <translation>damage: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="175" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="204"/>
         <source>none</source>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../app/cli/RecordingCommands.cpp" line="179" />
+        <location filename="../app/cli/RecordingCommands.cpp" line="208"/>
         <source>warning: %1
 </source>
         <translation>warning: %1
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="71" />
+        <location filename="../app/cli/SceneCommands.cpp" line="76"/>
         <source> (%1 plugin file(s) failed to load: see telar-cli plugins)</source>
         <translation> (%1 plugin file(s) failed to load: see telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="176" />
-        <source>unknown plugin "%1" (scenes: %2; forces: %3)%4</source>
-        <translation>unknown plugin "%1" (scenes: %2; forces: %3)%4</translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="181"/>
+        <source>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</source>
+        <translation>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="280" />
-        <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
-        <translation>"%1" is neither a scene id (available: %2) nor a scene file%3</translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="326"/>
+        <source>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</source>
+        <translation>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="298" />
+        <location filename="../app/cli/SceneCommands.cpp" line="344"/>
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="301" />
-        <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
-        <translation>--action %1: "%2" is not a time in seconds &gt;= 0</translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="347"/>
+        <source>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</source>
+        <translation>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="309" />
-        <source>--action %1: "%2" is not on or off</source>
-        <translation>--action %1: "%2" is not on or off</translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="355"/>
+        <source>--action %1: &quot;%2&quot; is not on or off</source>
+        <translation>--action %1: &quot;%2&quot; is not on or off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="410" />
-        <source>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</source>
-        <translation>--set %1: expected KEY=VALUE (e.g. scene.gridWidth=32, force.0.strength=2, simulation.dt=0.001)</translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="373"/>
+        <source>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag&apos;s wind; telar-cli schema SCENE lists a scene&apos;s keys and forces)</source>
+        <translation>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag&apos;s wind; telar-cli schema SCENE lists a scene&apos;s keys and forces)</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/SceneCommands.cpp" line="390"/>
+        <source>--set %1: %2</source>
+        <translation>--set %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/SceneCommands.cpp" line="513"/>
+        <source>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</source>
+        <translation>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/SceneCommands.cpp" line="580"/>
+        <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
+        <translation>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</translation>
     </message>
 </context>
 <context>
     <name>telar::clothparams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33" />
-        <location filename="../core/plugin/ClothParams.cpp" line="34" />
+        <location filename="../core/plugin/ClothParams.cpp" line="33"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="34"/>
         <source>particles</source>
         <translation>particles</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33" />
-        <source>Particles along the cloth's width.</source>
-        <translation>Particles along the cloth's width.</translation>
+        <location filename="../core/plugin/ClothParams.cpp" line="33"/>
+        <source>Particles along the cloth&apos;s width.</source>
+        <translation>Particles along the cloth&apos;s width.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="32" />
+        <location filename="../core/plugin/ClothParams.cpp" line="32"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="34" />
+        <location filename="../core/plugin/ClothParams.cpp" line="34"/>
         <source>Rows</source>
         <translation>Rows</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="35" />
-        <source>Particles along the cloth's height.</source>
-        <translation>Particles along the cloth's height.</translation>
+        <location filename="../core/plugin/ClothParams.cpp" line="35"/>
+        <source>Particles along the cloth&apos;s height.</source>
+        <translation>Particles along the cloth&apos;s height.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="36" />
+        <location filename="../core/plugin/ClothParams.cpp" line="36"/>
         <source>Width</source>
         <translation>Width</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="37" />
+        <location filename="../core/plugin/ClothParams.cpp" line="37"/>
         <source>Rest width of the cloth.</source>
         <translation>Rest width of the cloth.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="39" />
+        <location filename="../core/plugin/ClothParams.cpp" line="39"/>
         <source>Height</source>
         <translation>Height</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="41" />
+        <location filename="../core/plugin/ClothParams.cpp" line="41"/>
         <source>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</source>
         <translation>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="44" />
+        <location filename="../core/plugin/ClothParams.cpp" line="44"/>
         <source>Total mass</source>
         <translation>Total mass</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="46" />
+        <location filename="../core/plugin/ClothParams.cpp" line="46"/>
         <source>Mass of the cloth, spread evenly over its particles.</source>
         <translation>Mass of the cloth, spread evenly over its particles.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="48" />
+        <location filename="../core/plugin/ClothParams.cpp" line="48"/>
         <source>Springs</source>
         <translation>Springs</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="60" />
+        <location filename="../core/plugin/ClothParams.cpp" line="60"/>
         <source>%1 stiffness</source>
         <translation>%1 stiffness</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="62" />
+        <location filename="../core/plugin/ClothParams.cpp" line="62"/>
         <source>Hooke constant k of the %1.</source>
         <translation>Hooke constant k of the %1.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="64" />
+        <location filename="../core/plugin/ClothParams.cpp" line="64"/>
         <source>%1 damping</source>
         <translation>%1 damping</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="66" />
+        <location filename="../core/plugin/ClothParams.cpp" line="66"/>
         <source>Damping along the spring axis of the %1.</source>
         <translation>Damping along the spring axis of the %1.</translation>
     </message>
@@ -2720,326 +2935,361 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::desktop</name>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="60" />
-        <source>Scene plugin '%1' is not installed: showing the look stored in the recording</source>
-        <translation>Scene plugin '%1' is not installed: showing the look stored in the recording</translation>
+        <location filename="../app/desktop/RecordingScene.cpp" line="60"/>
+        <source>Scene plugin &apos;%1&apos; is not installed: showing the look stored in the recording</source>
+        <translation>Scene plugin &apos;%1&apos; is not installed: showing the look stored in the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="70" />
-        <source>The scene '%1' could not be rebuilt (%2): showing the look stored in the recording</source>
-        <translation>The scene '%1' could not be rebuilt (%2): showing the look stored in the recording</translation>
+        <location filename="../app/desktop/RecordingScene.cpp" line="70"/>
+        <source>The scene &apos;%1&apos; could not be rebuilt (%2): showing the look stored in the recording</source>
+        <translation>The scene &apos;%1&apos; could not be rebuilt (%2): showing the look stored in the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="78" />
-        <source>The installed '%1' plugin builds a different mesh: showing the look stored in the recording</source>
-        <translation>The installed '%1' plugin builds a different mesh: showing the look stored in the recording</translation>
+        <location filename="../app/desktop/RecordingScene.cpp" line="78"/>
+        <source>The installed &apos;%1&apos; plugin builds a different mesh: showing the look stored in the recording</source>
+        <translation>The installed &apos;%1&apos; plugin builds a different mesh: showing the look stored in the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="165" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="165"/>
         <source>cannot resume: the scene now has %1 cloth(s), the recording %2</source>
         <translation>cannot resume: the scene now has %1 cloth(s), the recording %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="182" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="182"/>
         <source>cannot resume: cloth %1 now has %2 particles, the recording %3 (a mesh-size parameter changed)</source>
         <translation>cannot resume: cloth %1 now has %2 particles, the recording %3 (a mesh-size parameter changed)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="211" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="211"/>
         <source>Resumed with a rebuilt scene: state copied from the frame</source>
         <translation>Resumed with a rebuilt scene: state copied from the frame</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingScene.cpp" line="212" />
+        <location filename="../app/desktop/RecordingScene.cpp" line="212"/>
         <source>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</source>
         <translation>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="33" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="33"/>
         <source>Integrator</source>
         <translation>Integrator</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="33" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="41" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="48" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="53" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="58" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="62" />
-        <location filename="../app/desktop/SimulationSchema.cpp" line="67" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="33"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="41"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="43"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="48"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="53"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="58"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="62"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="67"/>
         <source>Solver</source>
         <translation>Solver</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="35" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="35"/>
         <source>How each step advances positions and velocities (seed §3.7.1)</source>
         <translation>How each step advances positions and velocities (seed §3.7.1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37"/>
         <source>Time step</source>
         <translation>Time step</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="37"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="38" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="38"/>
         <source>Simulated time per step; scene logic runs once per step</source>
         <translation>Simulated time per step; scene logic runs once per step</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="41" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="41"/>
         <source>Substeps</source>
         <translation>Substeps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="42" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="42"/>
         <source>Physics steps per time step (h = dt / substeps)</source>
         <translation>Physics steps per time step (h = dt / substeps)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="43" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="43"/>
         <source>Random seed</source>
         <translation>Random seed</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="44" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="44"/>
         <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
         <translation>Seeds the random parts of forces (gusts); the same seed gives the same run</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="48" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="48"/>
         <source>Solver substeps</source>
         <translation>Solver substeps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="50" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="50"/>
         <source>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</source>
         <translation>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="53" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="53"/>
         <source>Solver iterations</source>
         <translation>Solver iterations</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="55" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="55"/>
         <source>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</source>
         <translation>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="58" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="58"/>
         <source>Long-range attachments</source>
         <translation>Long-range attachments</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="59" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="59"/>
         <source>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</source>
         <translation>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="62" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="62"/>
         <source>Coarse stretch limits</source>
         <translation>Coarse stretch limits</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="63" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="63"/>
         <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
         <translation>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="67" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="67"/>
         <source>Strain limit</source>
         <translation>Strain limit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="69" />
+        <location filename="../app/desktop/SimulationSchema.cpp" line="69"/>
         <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
         <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TextureCheck.cpp" line="36" />
-        <source>texture '%1' does not exist</source>
-        <translation>texture '%1' does not exist</translation>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="74"/>
+        <source>Strain warning</source>
+        <translation>Strain warning</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TextureCheck.cpp" line="38" />
-        <source>texture '%1' is not a regular file</source>
-        <translation>texture '%1' is not a regular file</translation>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="74"/>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="82"/>
+        <source>Health</source>
+        <translation>Health</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TextureCheck.cpp" line="40" />
-        <source>texture '%1' cannot be read (permissions)</source>
-        <translation>texture '%1' cannot be read (permissions)</translation>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="76"/>
+        <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</source>
+        <translation>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TextureCheck.cpp" line="42" />
-        <source>texture '%1' is too large (%2 MB; at most %3 MB)</source>
-        <translation>texture '%1' is too large (%2 MB; at most %3 MB)</translation>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="82"/>
+        <source>Unhealthy strain</source>
+        <translation>Unhealthy strain</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TextureCheck.cpp" line="48" />
-        <source>texture '%1' is not an image Qt can read (%2)</source>
-        <translation>texture '%1' is not an image Qt can read (%2)</translation>
+        <location filename="../app/desktop/SimulationSchema.cpp" line="84"/>
+        <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
+        <translation>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TextureCheck.cpp" line="51" />
-        <source>texture '%1' is %2×%3 pixels; at most %4 a side</source>
-        <translation>texture '%1' is %2×%3 pixels; at most %4 a side</translation>
+        <location filename="../app/desktop/TextureCheck.cpp" line="38"/>
+        <source>texture &apos;%1&apos; does not exist</source>
+        <translation>texture &apos;%1&apos; does not exist</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TextureCheck.cpp" line="57" />
-        <source>texture '%1' has no pixels</source>
-        <translation>texture '%1' has no pixels</translation>
+        <location filename="../app/desktop/TextureCheck.cpp" line="43"/>
+        <source>texture &apos;%1&apos;: %2</source>
+        <translation>texture &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="45"/>
+        <source>texture &apos;%1&apos; is not a regular file</source>
+        <translation>texture &apos;%1&apos; is not a regular file</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="47"/>
+        <source>texture &apos;%1&apos; cannot be read (permissions)</source>
+        <translation>texture &apos;%1&apos; cannot be read (permissions)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="49"/>
+        <source>texture &apos;%1&apos; is too large (%2 MB; at most %3 MB)</source>
+        <translation>texture &apos;%1&apos; is too large (%2 MB; at most %3 MB)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="55"/>
+        <source>texture &apos;%1&apos; is not an image Qt can read (%2)</source>
+        <translation>texture &apos;%1&apos; is not an image Qt can read (%2)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="58"/>
+        <source>texture &apos;%1&apos; is %2×%3 pixels; at most %4 a side</source>
+        <translation>texture &apos;%1&apos; is %2×%3 pixels; at most %4 a side</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/TextureCheck.cpp" line="64"/>
+        <source>texture &apos;%1&apos; has no pixels</source>
+        <translation>texture &apos;%1&apos; has no pixels</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::ClothMesh</name>
     <message>
-        <location filename="../app/desktop/ClothMesh.cpp" line="131" />
-        <source>texture '%1' could not be decoded</source>
-        <translation>texture '%1' could not be decoded</translation>
+        <location filename="../app/desktop/ClothMesh.cpp" line="131"/>
+        <source>texture &apos;%1&apos; could not be decoded</source>
+        <translation>texture &apos;%1&apos; could not be decoded</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::CommandLine</name>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="17" />
+        <location filename="../app/desktop/CommandLine.cpp" line="17"/>
         <source>usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
              [--set KEY=VALUE]... [--paused] [--measure SECONDS]
-  FILE              a .telar scene file to open
+       telar --help | --version
+  FILE              a .telar scene file to open, or a .telarrec recording to play
   --scene ID        start a new scene of this type (default: flag)
   --grab PNG        simulate, save a capture of the viewport to PNG and quit
   --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)
   --size WxH        viewport size of the capture / window size, e.g. 1280x720
-  --set KEY=VALUE   set a parameter first, e.g. --set scene.gridWidth=64
+  --set KEY=VALUE   set a parameter first, e.g. --set scene.columns=40
+                    (telar-cli schema SCENE_ID lists the keys)
   --paused          do not start playing
   --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit
   --hide-cloths     with --grab: leave the cloths out (to measure their coverage)
   --play REC        show a recording (.telarrec); with --grab, capture it
-  --at SECONDS      with --play: the recording's time to show (default: start)
+  --at SECONDS      with --play: the recording&apos;s time to show (default: start)
   --export REC --format png|mp4|obj-pc2 -o OUT
                     export a recording (png: a new folder of frames) and quit
-exit codes: 0 done, 1 could not render or write, 2 bad input,
-            3 the simulation became unhealthy
+exit codes: 0 done, 2 bad input (or no display to open the window on),
+            3 the simulation became unhealthy, 4 could not render or write a file
 </source>
         <translation>usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
              [--set KEY=VALUE]... [--paused] [--measure SECONDS]
-  FILE              a .telar scene file to open
+       telar --help | --version
+  FILE              a .telar scene file to open, or a .telarrec recording to play
   --scene ID        start a new scene of this type (default: flag)
   --grab PNG        simulate, save a capture of the viewport to PNG and quit
   --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)
   --size WxH        viewport size of the capture / window size, e.g. 1280x720
-  --set KEY=VALUE   set a parameter first, e.g. --set scene.gridWidth=64
+  --set KEY=VALUE   set a parameter first, e.g. --set scene.columns=40
+                    (telar-cli schema SCENE_ID lists the keys)
   --paused          do not start playing
   --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit
   --hide-cloths     with --grab: leave the cloths out (to measure their coverage)
   --play REC        show a recording (.telarrec); with --grab, capture it
-  --at SECONDS      with --play: the recording's time to show (default: start)
+  --at SECONDS      with --play: the recording&apos;s time to show (default: start)
   --export REC --format png|mp4|obj-pc2 -o OUT
                     export a recording (png: a new folder of frames) and quit
-exit codes: 0 done, 1 could not render or write, 2 bad input,
-            3 the simulation became unhealthy
+exit codes: 0 done, 2 bad input (or no display to open the window on),
+            3 the simulation became unhealthy, 4 could not render or write a file
 </translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="47" />
+        <location filename="../app/desktop/CommandLine.cpp" line="49"/>
         <source>%1 needs a value</source>
         <translation>%1 needs a value</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="56" />
-        <source>%1: '%2' is not a number of seconds &gt;= 0</source>
-        <translation>%1: '%2' is not a number of seconds &gt;= 0</translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="58"/>
+        <source>%1: &apos;%2&apos; is not a number of seconds &gt;= 0</source>
+        <translation>%1: &apos;%2&apos; is not a number of seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="75" />
+        <location filename="../app/desktop/CommandLine.cpp" line="77"/>
         <source>--scene: empty scene id</source>
         <translation>--scene: empty scene id</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="81" />
+        <location filename="../app/desktop/CommandLine.cpp" line="83"/>
         <source>--grab: empty file name</source>
         <translation>--grab: empty file name</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="93" />
-        <location filename="../app/desktop/CommandLine.cpp" line="112" />
+        <location filename="../app/desktop/CommandLine.cpp" line="95"/>
+        <location filename="../app/desktop/CommandLine.cpp" line="114"/>
         <source>%1: empty file name</source>
         <translation>%1: empty file name</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="106" />
-        <source>--format: '%1' is not png, mp4 or obj-pc2</source>
-        <translation>--format: '%1' is not png, mp4 or obj-pc2</translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="108"/>
+        <source>--format: &apos;%1&apos; is not png, mp4 or obj-pc2</source>
+        <translation>--format: &apos;%1&apos; is not png, mp4 or obj-pc2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="120" />
+        <location filename="../app/desktop/CommandLine.cpp" line="122"/>
         <source>--measure: needs a duration &gt; 0</source>
         <translation>--measure: needs a duration &gt; 0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="129" />
-        <source>--size: '%1' is not WxH with 16..8192 pixels each (e.g. 1280x720)</source>
-        <translation>--size: '%1' is not WxH with 16..8192 pixels each (e.g. 1280x720)</translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="131"/>
+        <source>--size: &apos;%1&apos; is not WxH with 16..8192 pixels each (e.g. 1280x720)</source>
+        <translation>--size: &apos;%1&apos; is not WxH with 16..8192 pixels each (e.g. 1280x720)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="136" />
-        <source>--set: '%1' is not KEY=VALUE</source>
-        <translation>--set: '%1' is not KEY=VALUE</translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="138"/>
+        <source>--set: &apos;%1&apos; is not KEY=VALUE</source>
+        <translation>--set: &apos;%1&apos; is not KEY=VALUE</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="139" />
-        <source>unknown option '%1'</source>
-        <translation>unknown option '%1'</translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="141"/>
+        <source>unknown option &apos;%1&apos;</source>
+        <translation>unknown option &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="142" />
-        <source>more than one file given ('%1' and '%2')</source>
-        <translation>more than one file given ('%1' and '%2')</translation>
+        <location filename="../app/desktop/CommandLine.cpp" line="144"/>
+        <source>more than one file given (&apos;%1&apos; and &apos;%2&apos;)</source>
+        <translation>more than one file given (&apos;%1&apos; and &apos;%2&apos;)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="147" />
+        <location filename="../app/desktop/CommandLine.cpp" line="155"/>
         <source>give either a FILE or --scene, not both</source>
         <translation>give either a FILE or --scene, not both</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="149" />
+        <location filename="../app/desktop/CommandLine.cpp" line="157"/>
         <source>--at only makes sense with --play</source>
         <translation>--at only makes sense with --play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="151" />
+        <location filename="../app/desktop/CommandLine.cpp" line="159"/>
         <source>--export needs --format png|mp4|obj-pc2 and -o OUT</source>
         <translation>--export needs --format png|mp4|obj-pc2 and -o OUT</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="153" />
+        <location filename="../app/desktop/CommandLine.cpp" line="161"/>
         <source>--format and -o only make sense with --export</source>
         <translation>--format and -o only make sense with --export</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="155" />
+        <location filename="../app/desktop/CommandLine.cpp" line="163"/>
         <source>give either --play REC or a scene, not both</source>
         <translation>give either --play REC or a scene, not both</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="157" />
+        <location filename="../app/desktop/CommandLine.cpp" line="165"/>
         <source>--after only makes sense with --grab</source>
         <translation>--after only makes sense with --grab</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="159" />
+        <location filename="../app/desktop/CommandLine.cpp" line="167"/>
         <source>--hide-cloths only makes sense with --grab</source>
         <translation>--hide-cloths only makes sense with --grab</translation>
     </message>
     <message>
-        <location filename="../app/desktop/CommandLine.cpp" line="161" />
+        <location filename="../app/desktop/CommandLine.cpp" line="169"/>
         <source>--grab and --measure cannot be combined</source>
         <translation>--grab and --measure cannot be combined</translation>
     </message>
@@ -3047,33 +3297,33 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::DiagnosticsDock</name>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="87" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="87"/>
         <source>Diagnostics</source>
         <translation>Diagnostics</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="88" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="88"/>
         <source>Kinetic energy (J)</source>
         <translation>Kinetic energy (J)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="89" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="89"/>
         <source>Largest strain</source>
         <translation>Largest strain</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="90" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="90"/>
         <source>Steps per second (not recorded)</source>
         <translation>Steps per second (not recorded)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="91" />
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="101" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="91"/>
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="101"/>
         <source>Steps per second</source>
         <translation>Steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/DiagnosticsDock.cpp" line="92" />
+        <location filename="../app/desktop/DiagnosticsDock.cpp" line="92"/>
         <source>Plotted against simulated time (s)</source>
         <translation>Plotted against simulated time (s)</translation>
     </message>
@@ -3081,48 +3331,48 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::Document</name>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="52" />
+        <location filename="../app/desktop/Document.cpp" line="52"/>
         <source>Untitled</source>
         <translation>Untitled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="55" />
+        <location filename="../app/desktop/Document.cpp" line="55"/>
         <source>Untitled %1</source>
         <translation>Untitled %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="170" />
-        <location filename="../app/desktop/Document.cpp" line="180" />
+        <location filename="../app/desktop/Document.cpp" line="170"/>
+        <location filename="../app/desktop/Document.cpp" line="180"/>
         <source>%1: no such parameter</source>
         <translation>%1: no such parameter</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="236" />
+        <location filename="../app/desktop/Document.cpp" line="236"/>
         <source>Enabled</source>
         <translation>Enabled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="238" />
+        <location filename="../app/desktop/Document.cpp" line="238"/>
         <source>Change %1</source>
         <translation>Change %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="258" />
+        <location filename="../app/desktop/Document.cpp" line="258"/>
         <source>Add %1</source>
         <translation>Add %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="267" />
+        <location filename="../app/desktop/Document.cpp" line="267"/>
         <source>Remove %1</source>
         <translation>Remove %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="277" />
+        <location filename="../app/desktop/Document.cpp" line="277"/>
         <source>Move %1</source>
         <translation>Move %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="284" />
+        <location filename="../app/desktop/Document.cpp" line="284"/>
         <source>Store camera</source>
         <translation>Store camera</translation>
     </message>
@@ -3130,109 +3380,122 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::ExportDialog</name>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="34" />
-        <location filename="../app/desktop/ExportDialog.cpp" line="92" />
-        <location filename="../app/desktop/ExportDialog.cpp" line="150" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="160"/>
         <source>Export Recording</source>
         <translation>Export Recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="38" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="38"/>
         <source>OBJ + PC2 point cache (Blender, Maya, 3ds Max)</source>
         <translation>OBJ + PC2 point cache (Blender, Maya, 3ds Max)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="40" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="40"/>
         <source>PNG image sequence</source>
         <translation>PNG image sequence</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="41" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="41"/>
         <source>MP4 video (ffmpeg)</source>
         <translation>MP4 video (ffmpeg)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="42" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="42"/>
         <source>Format:</source>
         <translation>Format:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="46" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="46"/>
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="49" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="49"/>
         <source>Output:</source>
         <translation>Output:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="59" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="59"/>
         <source>Image size:</source>
         <translation>Image size:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="64" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="64"/>
         <source>Export</source>
         <translation>Export</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="73" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="73"/>
         <source>Export Video</source>
         <translation>Export Video</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="75" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="75"/>
         <source>MP4 video (*.mp4)</source>
         <translation>MP4 video (*.mp4)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="76" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="76"/>
         <source>Export to Folder</source>
         <translation>Export to Folder</translation>
     </message>
+    <message>
+        <location filename="../app/desktop/ExportDialog.cpp" line="79"/>
+        <source>%1 frames</source>
+        <translation>%1 frames</translation>
+    </message>
     <message numerus="yes">
-        <location filename="../app/desktop/ExportDialog.cpp" line="93" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
         <source>Exported %1: %n file(s) in %2.</source>
-        <translation><numerusform>Exported %1: %n file(s) in %2.</numerusform><numerusform>Exported %1: %n file(s) in %2.</numerusform></translation>
+        <translation>
+            <numerusform>Exported %1: %n file(s) in %2.</numerusform>
+            <numerusform>Exported %1: %n file(s) in %2.</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="96" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="97"/>
         <source>Open Folder</source>
         <translation>Open Folder</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="129" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="122"/>
+        <source>recording</source>
+        <translation>recording</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ExportDialog.cpp" line="139"/>
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="132" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="142"/>
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>One PNG per frame into a new folder (created at the end).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="134" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="144"/>
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="137" />
-        <source>H.264 video at the recording's frame rate, encoded by ffmpeg.</source>
-        <translation>H.264 video at the recording's frame rate, encoded by ffmpeg.</translation>
+        <location filename="../app/desktop/ExportDialog.cpp" line="147"/>
+        <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
+        <translation>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="163" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="173"/>
         <source>choose where to export to</source>
         <translation>choose where to export to</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="166" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
         <source>Exporting %1…</source>
         <translation>Exporting %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="167" />
+        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>
@@ -3240,17 +3503,17 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::FileEditor</name>
     <message>
-        <location filename="../app/desktop/FileEditor.cpp" line="17" />
+        <location filename="../app/desktop/FileEditor.cpp" line="17"/>
         <source>No file</source>
         <translation>No file</translation>
     </message>
     <message>
-        <location filename="../app/desktop/FileEditor.cpp" line="19" />
+        <location filename="../app/desktop/FileEditor.cpp" line="19"/>
         <source>…</source>
         <translation>…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/FileEditor.cpp" line="20" />
+        <location filename="../app/desktop/FileEditor.cpp" line="20"/>
         <source>Choose a file</source>
         <translation>Choose a file</translation>
     </message>
@@ -3258,52 +3521,52 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::ForceListWidget</name>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="116" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="116"/>
         <source>Add</source>
         <translation>Add</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="117" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="117"/>
         <source>Add a force from any loaded force plugin</source>
         <translation>Add a force from any loaded force plugin</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="41" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="41"/>
         <source>No force plugins loaded</source>
         <translation>No force plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="118" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="118"/>
         <source>Remove the selected force</source>
         <translation>Remove the selected force</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="119" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="119"/>
         <source>Move the selected force up (forces are summed; order matters only for display and files)</source>
         <translation>Move the selected force up (forces are summed; order matters only for display and files)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="121" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="121"/>
         <source>Move the selected force down</source>
         <translation>Move the selected force down</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="122" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="122"/>
         <source>Forces acting on the scene; untick one to switch it off</source>
         <translation>Forces acting on the scene; untick one to switch it off</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="144" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="144"/>
         <source>%1 (not loaded)</source>
         <translation>%1 (not loaded)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="147" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="147"/>
         <source>The plugin of this force is not loaded</source>
         <translation>The plugin of this force is not loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="168" />
+        <location filename="../app/desktop/ForceListWidget.cpp" line="168"/>
         <source>Add a force with the Add button.</source>
         <translation>Add a force with the Add button.</translation>
     </message>
@@ -3311,313 +3574,313 @@ exit codes: 0 done, 1 could not render or write, 2 bad input,
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="123" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="137" />
+        <location filename="../app/desktop/MainWindow.cpp" line="126"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="138"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="123" />
-        <location filename="../app/desktop/MainWindow.cpp" line="187" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="137" />
+        <location filename="../app/desktop/MainWindow.cpp" line="126"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="190"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="138"/>
         <source>&amp;Play</source>
         <translation>&amp;Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="161" />
+        <location filename="../app/desktop/MainWindow.cpp" line="164"/>
         <source>&amp;Open…</source>
         <translation>&amp;Open…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="168" />
+        <location filename="../app/desktop/MainWindow.cpp" line="171"/>
         <source>&amp;Save</source>
         <translation>&amp;Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="171" />
+        <location filename="../app/desktop/MainWindow.cpp" line="174"/>
         <source>Save &amp;As…</source>
         <translation>Save &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="173" />
+        <location filename="../app/desktop/MainWindow.cpp" line="176"/>
         <source>&amp;Revert</source>
         <translation>&amp;Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="175" />
+        <location filename="../app/desktop/MainWindow.cpp" line="178"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="178" />
+        <location filename="../app/desktop/MainWindow.cpp" line="181"/>
         <source>&amp;Undo</source>
         <translation>&amp;Undo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="182" />
+        <location filename="../app/desktop/MainWindow.cpp" line="185"/>
         <source>&amp;Redo</source>
         <translation>&amp;Redo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="184" />
+        <location filename="../app/desktop/MainWindow.cpp" line="187"/>
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="189" />
+        <location filename="../app/desktop/MainWindow.cpp" line="192"/>
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="191" />
+        <location filename="../app/desktop/MainWindow.cpp" line="194"/>
         <source>Play or pause the simulation (F5)</source>
         <translation>Play or pause the simulation (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="193" />
+        <location filename="../app/desktop/MainWindow.cpp" line="196"/>
         <source>S&amp;tep</source>
         <translation>S&amp;tep</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="195" />
+        <location filename="../app/desktop/MainWindow.cpp" line="198"/>
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pause and advance by one time step (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="200" />
+        <location filename="../app/desktop/MainWindow.cpp" line="203"/>
         <source>&amp;Reset</source>
         <translation>&amp;Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="200" />
+        <location filename="../app/desktop/MainWindow.cpp" line="203"/>
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="202" />
+        <location filename="../app/desktop/MainWindow.cpp" line="205"/>
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Restart the scene from time 0 with the current parameters (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="208" />
+        <location filename="../app/desktop/MainWindow.cpp" line="211"/>
         <source>Reset &amp;View</source>
         <translation>Reset &amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="209" />
+        <location filename="../app/desktop/MainWindow.cpp" line="212"/>
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="210" />
-        <source>Back to the scene's camera (Ctrl+0)</source>
-        <translation>Back to the scene's camera (Ctrl+0)</translation>
+        <location filename="../app/desktop/MainWindow.cpp" line="213"/>
+        <source>Back to the scene&apos;s camera (Ctrl+0)</source>
+        <translation>Back to the scene&apos;s camera (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="213" />
+        <location filename="../app/desktop/MainWindow.cpp" line="216"/>
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Store Camera in Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="214" />
+        <location filename="../app/desktop/MainWindow.cpp" line="217"/>
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Save the current view with the scene as its starting camera</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="216" />
+        <location filename="../app/desktop/MainWindow.cpp" line="219"/>
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="218" />
+        <location filename="../app/desktop/MainWindow.cpp" line="221"/>
         <source>&amp;About Telar</source>
         <translation>&amp;About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="223" />
+        <location filename="../app/desktop/MainWindow.cpp" line="226"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="224" />
+        <location filename="../app/desktop/MainWindow.cpp" line="227"/>
         <source>&amp;New from Template</source>
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="243" />
+        <location filename="../app/desktop/MainWindow.cpp" line="246"/>
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="245" />
+        <location filename="../app/desktop/MainWindow.cpp" line="248"/>
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="254" />
+        <location filename="../app/desktop/MainWindow.cpp" line="257"/>
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="258" />
+        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="263" />
+        <location filename="../app/desktop/MainWindow.cpp" line="266"/>
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="266" />
+        <location filename="../app/desktop/MainWindow.cpp" line="269"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="273" />
+        <location filename="../app/desktop/MainWindow.cpp" line="276"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="277" />
+        <location filename="../app/desktop/MainWindow.cpp" line="280"/>
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="284" />
+        <location filename="../app/desktop/MainWindow.cpp" line="287"/>
         <source>Start a new scene of any type</source>
         <translation>Start a new scene of any type</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="299" />
+        <location filename="../app/desktop/MainWindow.cpp" line="302"/>
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="306" />
-        <location filename="../app/desktop/MainWindow.cpp" line="547" />
-        <location filename="../app/desktop/MainWindow.cpp" line="565" />
+        <location filename="../app/desktop/MainWindow.cpp" line="309"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="556"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="570"/>
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="316" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="151" />
+        <location filename="../app/desktop/MainWindow.cpp" line="319"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="152"/>
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="322" />
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="148" />
+        <location filename="../app/desktop/MainWindow.cpp" line="325"/>
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="149"/>
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="371" />
+        <location filename="../app/desktop/MainWindow.cpp" line="380"/>
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="372" />
+        <location filename="../app/desktop/MainWindow.cpp" line="381"/>
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="373" />
-        <location filename="../app/desktop/MainWindow.cpp" line="783" />
+        <location filename="../app/desktop/MainWindow.cpp" line="382"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="802"/>
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="374" />
+        <location filename="../app/desktop/MainWindow.cpp" line="383"/>
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="282" />
-        <location filename="../app/desktop/MainWindow.cpp" line="388" />
+        <location filename="../app/desktop/MainWindow.cpp" line="285"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="397"/>
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="400" />
+        <location filename="../app/desktop/MainWindow.cpp" line="409"/>
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="414" />
+        <location filename="../app/desktop/MainWindow.cpp" line="423"/>
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="417" />
-        <location filename="../app/desktop/MainWindow.cpp" line="434" />
+        <location filename="../app/desktop/MainWindow.cpp" line="426"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="443"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="429" />
+        <location filename="../app/desktop/MainWindow.cpp" line="438"/>
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="443" />
-        <location filename="../app/desktop/MainWindow.cpp" line="486" />
+        <location filename="../app/desktop/MainWindow.cpp" line="452"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="495"/>
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="465" />
+        <location filename="../app/desktop/MainWindow.cpp" line="474"/>
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="466" />
+        <location filename="../app/desktop/MainWindow.cpp" line="475"/>
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="474" />
+        <location filename="../app/desktop/MainWindow.cpp" line="483"/>
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="481" />
+        <location filename="../app/desktop/MainWindow.cpp" line="490"/>
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="487" />
+        <location filename="../app/desktop/MainWindow.cpp" line="496"/>
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="522" />
+        <location filename="../app/desktop/MainWindow.cpp" line="531"/>
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="525" />
+        <location filename="../app/desktop/MainWindow.cpp" line="534"/>
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="547" />
+        <location filename="../app/desktop/MainWindow.cpp" line="556"/>
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="589" />
+        <location filename="../app/desktop/MainWindow.cpp" line="597"/>
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. It is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="600" />
+        <location filename="../app/desktop/MainWindow.cpp" line="608"/>
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="601" />
+        <location filename="../app/desktop/MainWindow.cpp" line="609"/>
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -3626,37 +3889,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 The surface is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="679" />
+        <location filename="../app/desktop/MainWindow.cpp" line="687"/>
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="766" />
+        <location filename="../app/desktop/MainWindow.cpp" line="774"/>
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="776" />
+        <location filename="../app/desktop/MainWindow.cpp" line="789"/>
+        <source>⚠ stretched %1 % (warning above %2 %)</source>
+        <translation>⚠ stretched %1 % (warning above %2 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="792"/>
+        <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
+        <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="795"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="777" />
+        <location filename="../app/desktop/MainWindow.cpp" line="796"/>
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="778" />
+        <location filename="../app/desktop/MainWindow.cpp" line="797"/>
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="782" />
+        <location filename="../app/desktop/MainWindow.cpp" line="801"/>
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="785" />
+        <location filename="../app/desktop/MainWindow.cpp" line="804"/>
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -3664,52 +3937,52 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="789" />
+        <location filename="../app/desktop/MainWindow.cpp" line="808"/>
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="862" />
+        <location filename="../app/desktop/MainWindow.cpp" line="881"/>
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="863" />
+        <location filename="../app/desktop/MainWindow.cpp" line="882"/>
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="58" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="59"/>
         <source>Open Rec&amp;ording…</source>
         <translation>Open Rec&amp;ording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="60" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="61"/>
         <source>Ctrl+Shift+O</source>
         <translation>Ctrl+Shift+O</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="62" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="63"/>
         <source>Save Recording &amp;As…</source>
         <translation>Save Recording &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="65" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="66"/>
         <source>&amp;Export Recording…</source>
         <translation>&amp;Export Recording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="68" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="69"/>
         <source>&amp;Record</source>
         <translation>&amp;Record</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="70" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="71"/>
         <source>Ctrl+Shift+R</source>
         <translation>Ctrl+Shift+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindowTimeline.cpp" line="102" />
+        <location filename="../app/desktop/MainWindowTimeline.cpp" line="103"/>
         <source>Recording %1</source>
         <translation>Recording %1</translation>
     </message>
@@ -3717,22 +3990,22 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::ParamEditor</name>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="49" />
+        <location filename="../app/desktop/ParamEditor.cpp" line="49"/>
         <source>Range: %1 to %2%3</source>
         <translation>Range: %1 to %2%3</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="52" />
+        <location filename="../app/desktop/ParamEditor.cpp" line="52"/>
         <source>Unit: %1</source>
         <translation>Unit: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="54" />
+        <location filename="../app/desktop/ParamEditor.cpp" line="54"/>
         <source>Applies to the running simulation at once.</source>
         <translation>Applies to the running simulation at once.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="55" />
+        <location filename="../app/desktop/ParamEditor.cpp" line="55"/>
         <source>Changing it restarts the scene.</source>
         <translation>Changing it restarts the scene.</translation>
     </message>
@@ -3740,12 +4013,12 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::ParamForm</name>
     <message>
-        <location filename="../app/desktop/ParamForm.cpp" line="18" />
+        <location filename="../app/desktop/ParamForm.cpp" line="20"/>
         <source>General</source>
         <translation>General</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamForm.cpp" line="44" />
+        <location filename="../app/desktop/ParamForm.cpp" line="46"/>
         <source>No parameters.</source>
         <translation>No parameters.</translation>
     </message>
@@ -3753,7 +4026,7 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::PlaybackController</name>
     <message>
-        <location filename="../app/desktop/PlaybackController.cpp" line="32" />
+        <location filename="../app/desktop/PlaybackController.cpp" line="32"/>
         <source>%1: the recording has no frames</source>
         <translation>%1: the recording has no frames</translation>
     </message>
@@ -3761,52 +4034,52 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::PluginsDialog</name>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="14" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="16"/>
         <source>Plugins</source>
         <translation>Plugins</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="21"/>
         <source>Plugin</source>
         <translation>Plugin</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="21"/>
         <source>Id</source>
         <translation>Id</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="21"/>
         <source>Version</source>
         <translation>Version</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="19" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="21"/>
         <source>File / reason</source>
         <translation>File / reason</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="23" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="27"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="32" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="44"/>
         <source>Scenes</source>
         <translation>Scenes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="33" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="46"/>
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="35" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="49"/>
         <source>Failed (%1)</source>
         <translation>Failed (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="48" />
+        <location filename="../app/desktop/PluginsDialog.cpp" line="62"/>
         <source>Searched: %1</source>
         <translation>Searched: %1</translation>
     </message>
@@ -3814,168 +4087,164 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::RecordingSession</name>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="31" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="32"/>
         <source>cannot create a temporary folder for the recording: %1</source>
         <translation>cannot create a temporary folder for the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="134" />
+        <location filename="../app/desktop/RecordingSession.cpp" line="132"/>
         <source>there is no finished recording to save</source>
         <translation>there is no finished recording to save</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="149" />
-        <source>cannot write '%1'</source>
-        <translation>cannot write '%1'</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="155" />
-        <source>cannot rename '%1' to '%2'</source>
-        <translation>cannot rename '%1' to '%2'</translation>
     </message>
 </context>
 <context>
     <name>telar::desktop::TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="101" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="102"/>
         <source>Save Recording As</source>
         <translation>Save Recording As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="104" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="105"/>
         <source>Open Recording</source>
         <translation>Open Recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="109" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="110"/>
         <source>Unsaved Recordings</source>
         <translation>Unsaved Recordings</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="110" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="111"/>
         <source>%n recording(s) of this session were never saved and will be lost. Close anyway?</source>
-        <translation><numerusform>%n recording(s) of this session were never saved and will be lost. Close anyway?</numerusform><numerusform>%n recording(s) of this session were never saved and will be lost. Close anyway?</numerusform></translation>
+        <translation>
+            <numerusform>%n recording(s) of this session were never saved and will be lost. Close anyway?</numerusform>
+            <numerusform>%n recording(s) of this session were never saved and will be lost. Close anyway?</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="173" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="174"/>
         <source>Timeline</source>
         <translation>Timeline</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="174" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="230" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="175"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="230"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="175" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="176"/>
         <source>Record the simulation to a temporary recording; stop to keep it</source>
         <translation>Record the simulation to a temporary recording; stop to keep it</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="176" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="177"/>
         <source>Play or pause (the recording when one is shown, else the simulation)</source>
         <translation>Play or pause (the recording when one is shown, else the simulation)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="177" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="178"/>
         <source>Scrub through the recording</source>
         <translation>Scrub through the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="178" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="179"/>
         <source>Speed:</source>
         <translation>Speed:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="179" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="180"/>
         <source>Playback speed</source>
         <translation>Playback speed</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="180" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="181"/>
         <source>Loop</source>
         <translation>Loop</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="181" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="182"/>
         <source>Start again at the end of the recording</source>
         <translation>Start again at the end of the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="182" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="395" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="183"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="382"/>
         <source>Resume Here</source>
         <translation>Resume Here</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="183" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="184"/>
         <source>Resume the simulation from this frame with the current parameters (and record the new run)</source>
         <translation>Resume the simulation from this frame with the current parameters (and record the new run)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="185" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="186"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="186" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="187"/>
         <source>Back to the live simulation</source>
         <translation>Back to the live simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="187" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="188"/>
         <source>The recordings of this session: choose one to show it</source>
         <translation>The recordings of this session: choose one to show it</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="198" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="198"/>
         <source>Recording %1</source>
         <translation>Recording %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="199" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="199"/>
         <source>Recording %1 (from %2 at %3 s)</source>
         <translation>Recording %1 (from %2 at %3 s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="203" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="203"/>
         <source>%n frame(s)</source>
-        <translation><numerusform>%n frame(s)</numerusform><numerusform>%n frame(s)</numerusform></translation>
+        <translation>
+            <numerusform>%n frame(s)</numerusform>
+            <numerusform>%n frame(s)</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="205" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="205"/>
         <source>not saved</source>
         <translation>not saved</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="226" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="226"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="226" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="226"/>
         <source>Play</source>
         <translation>Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="230" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="230"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="248" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="256" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="248"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="256"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="250" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="250"/>
         <source>frame %1 / %2</source>
         <translation>frame %1 / %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="257" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="257"/>
         <source>● %n frame(s)</source>
         <translation>
             <numerusform>● %n frame</numerusform>
@@ -3983,74 +4252,72 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="258" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="258"/>
         <source>live</source>
         <translation>live</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="266" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="445" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="266"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="431"/>
         <source>Cannot record: %1</source>
         <translation>Cannot record: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="270" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="270"/>
         <source>Recording…</source>
         <translation>Recording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="279" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="279"/>
         <source>The recording failed: %1</source>
         <translation>The recording failed: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="287" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="287"/>
         <source>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</source>
-        <translation><numerusform>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</numerusform><numerusform>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</numerusform></translation>
+        <translation>
+            <numerusform>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</numerusform>
+            <numerusform>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="301" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="301"/>
         <source>Cannot open the recording: %1</source>
         <translation>Cannot open the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="324" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="324"/>
         <source>There is no recording to save: record one first</source>
         <translation>There is no recording to save: record one first</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="348" />
-        <source>cannot write '%1'</source>
-        <translation>cannot write '%1'</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="354" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="343"/>
         <source>Cannot save the recording: %1</source>
         <translation>Cannot save the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="358" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="347"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="376" />
-        <location filename="../app/desktop/TimelineDock.cpp" line="430" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="364"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="416"/>
         <source>Cannot resume from frame %1: %2</source>
         <translation>Cannot resume from frame %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="390" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="379"/>
         <source>Re-simulating the recording up to frame %1 (t = %2 s)…</source>
         <translation>Re-simulating the recording up to frame %1 (t = %2 s)…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="435" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="421"/>
         <source>recording %1 is kept</source>
         <translation>recording %1 is kept</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="437" />
+        <location filename="../app/desktop/TimelineDock.cpp" line="423"/>
         <source>Resumed from frame %1 (t = %2 s)</source>
         <translation>Resumed from frame %1 (t = %2 s)</translation>
     </message>
@@ -4058,57 +4325,57 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::scenes</name>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="29" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="29"/>
         <source>Springs</source>
         <translation>Springs</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="38" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="38"/>
         <source>Structural</source>
         <translation>Structural</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="39" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="39"/>
         <source>Springs to the four neighbours: resist stretching and compression (seed §2.1, §2.2, §3.2.1).</source>
         <translation>Springs to the four neighbours: resist stretching and compression (seed §2.1, §2.2, §3.2.1).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="43" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="43"/>
         <source>Bend</source>
         <translation>Bend</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="44" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="44"/>
         <source>Springs two particles apart: resist folding; stiffer = stiffer fabric (seed §2.3, §3.2.2).</source>
         <translation>Springs two particles apart: resist folding; stiffer = stiffer fabric (seed §2.3, §3.2.2).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="47" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="47"/>
         <source>Shear</source>
         <translation>Shear</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="48" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="48"/>
         <source>Diagonal springs: resist trellising, the cells turning into rhombi (seed §2.4, §3.2.3).</source>
         <translation>Diagonal springs: resist trellising, the cells turning into rhombi (seed §2.4, §3.2.3).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="55" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="55"/>
         <source> stiffness</source>
         <translation> stiffness</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="58" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="58"/>
         <source>Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
         <translation>Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="64" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="64"/>
         <source> damping</source>
         <translation> damping</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="66" />
+        <location filename="../plugins/scenes/common/SpringSchema.h" line="66"/>
         <source>Damping along the spring axis: takes out vibration.</source>
         <translation>Damping along the spring axis: takes out vibration.</translation>
     </message>
