@@ -43,7 +43,7 @@ public:
     /// Cancel after this many frames (tests: a cancel half-way). < 0: never.
     int cancelAfterFrames = -1;
 
-protected:
+    /// Export (OK): on success closes and calls onFinished, else says why and stays open.
     void accept() override;
 
 private:

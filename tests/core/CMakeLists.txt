@@ -53,7 +53,8 @@ file(WRITE ${TELAR_TEST_BROKEN_DIR}/README.txt "not a plugin, not a .so: the reg
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Tests.cpp)
 add_executable(telar_core_tests ${CORE_TEST_SOURCES} TestMain.cpp TestSupport.h
     RecordingTestData.h RecordingTestData.cpp)
-target_link_libraries(telar_core_tests PRIVATE telar_core telar_sweep GTest::gtest)
+find_package(Qt6 REQUIRED COMPONENTS Gui) # SweepTests reads the --plot PNG
+target_link_libraries(telar_core_tests PRIVATE telar_core telar_sweep Qt6::Gui GTest::gtest)
 target_compile_definitions(telar_core_tests PRIVATE
     TELAR_TEST_PLUGIN_DIR="${TELAR_TEST_PLUGIN_DIR}"
     TELAR_TEST_BROKEN_DIR="${TELAR_TEST_BROKEN_DIR}"
