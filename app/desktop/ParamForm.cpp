@@ -2,6 +2,7 @@
 
 #include "ParamEditor.h"
 
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -61,12 +62,51 @@ void ParamForm::setValue(const QString& key, const QVariant& v) {
         e->setValue(v);
 }
 
-void fitScrollAreaToWidget(QScrollArea* scroll) {
-    if (!scroll || !scroll->widget())
+namespace {
+void applyFormWidth(QScrollArea* scroll) {
+    if (!scroll->widget())
         return;
     scroll->widget()->ensurePolished();
     const int bar = scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, scroll);
     scroll->setMinimumWidth(scroll->widget()->minimumSizeHint().width() + bar + 2);
+}
+
+/// Refits its scroll area whenever the widget inside asks for a new layout: a form's
+/// narrowest width is only known once its editors are polished and shown (and it changes
+/// when rows are shown or hidden, or the language changes).
+class FormWidthKeeper : public QObject {
+public:
+    explicit FormWidthKeeper(QScrollArea* scroll) : QObject(scroll), scroll_(scroll) {
+        setObjectName(QLatin1String(kName));
+    }
+    static constexpr const char* kName = "formWidthKeeper";
+    void watch() {
+        if (QWidget* w = scroll_->widget())
+            w->installEventFilter(this); // once: installing again only moves it first
+    }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() == QEvent::LayoutRequest && watched == scroll_->widget())
+            applyFormWidth(scroll_);
+        return false;
+    }
+
+private:
+    QScrollArea* scroll_;
+};
+} // namespace
+
+void fitScrollAreaToWidget(QScrollArea* scroll) {
+    if (!scroll)
+        return;
+    // (No Q_OBJECT, so found by name: a qobject_cast would match any child.)
+    auto* keeper = static_cast<FormWidthKeeper*>(scroll->findChild<QObject*>(
+        QLatin1String(FormWidthKeeper::kName), Qt::FindDirectChildrenOnly));
+    if (!keeper)
+        keeper = new FormWidthKeeper(scroll);
+    keeper->watch();
+    applyFormWidth(scroll);
 }
 
 } // namespace telar::desktop

@@ -1,15 +1,18 @@
 #include "Vec3Editor.h"
 
 #include <QDoubleSpinBox>
-#include <QHBoxLayout>
 #include <QSignalBlocker>
+#include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace telar::desktop {
 
 Vec3Editor::Vec3Editor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spec, parent) {
-    auto* layout = new QHBoxLayout(this);
+    // x, y and z one above the other: each box gets the whole field's width, so values
+    // with their unit ("y -9.810 m/s²") are never clipped, even in a narrow dock.
+    auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
     const char* axes[] = {"x ", "y ", "z "};
@@ -24,7 +27,11 @@ Vec3Editor::Vec3Editor(const ParamSpec& spec, QWidget* parent) : ParamEditor(spe
             spin->setSuffix(QLatin1Char(' ') + spec.unit);
         spin->setKeyboardTracking(false);
         spin->setToolTip(toolTip());
-        spin->setMinimumWidth(70);
+        // As wide as the widest value (unbounded ends measured as ±10000, as DoubleEditor).
+        spin->setRange(std::max(spin->minimum(), -10000.0), std::min(spin->maximum(), 10000.0));
+        spin->setMinimumWidth(spin->sizeHint().width());
+        spin->setRange(std::isfinite(spec.minimum) ? spec.minimum : -1e9,
+                       std::isfinite(spec.maximum) ? spec.maximum : 1e9);
         spin->setObjectName(spec.key + QLatin1Char('.') + QLatin1Char("xyz"[a]));
         layout->addWidget(spin, 1);
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this] { Q_EMIT edited(value()); });

@@ -248,11 +248,23 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                     QFile* copy = pending.add(dir.filePath(texture), &r.error);
                     QByteArray bytes;
                     QString readError;
-                    SafeFile::readAll(src, 64ll * 1024 * 1024, &bytes, &readError);
+                    constexpr qint64 kMaxTexture = 64ll * 1024 * 1024;
+                    if (src.startsWith(QLatin1Char(':'))) { // a Qt resource: Qt's own bytes
+                        QFile resource(src);
+                        if (resource.open(QIODevice::ReadOnly) && resource.size() <= kMaxTexture)
+                            bytes = resource.readAll();
+                        else
+                            readError = tr("%1: not an embedded resource").arg(src);
+                    } else {
+                        SafeFile::readAll(src, kMaxTexture, &bytes, &readError);
+                    }
                     if (!copy || bytes.isEmpty() || !SafeFile::writeAll(*copy, bytes)) {
                         if (copy)
-                            r.error = tr("%1: cannot copy the texture '%2'")
-                                          .arg(copy->fileName(), look.texture);
+                            r.error =
+                                tr("%1: cannot copy the texture '%2'%3")
+                                    .arg(dir.filePath(texture), look.texture,
+                                         readError.isEmpty() ? QString()
+                                                             : QStringLiteral(": ") + readError);
                         pending.discard();
                         removeCreatedDir();
                         return r;

@@ -462,6 +462,9 @@ TEST_F(TimelineTest, SpanishMenusWhenTheLanguageIsSpanish) {
 }
 
 TEST(HostileTextures, AFifoOrADeviceIsNotLoadedAsATexture) {
+    // The flag's texture is a resource of its plugin: loaded with the plugins.
+    if (!registry().scene(QStringLiteral("flag")))
+        GTEST_SKIP() << "flag scene plugin not built";
     QTemporaryDir dir;
     const QString fifo = dir.filePath("cloth.png");
     ASSERT_EQ(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);

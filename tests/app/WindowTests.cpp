@@ -150,13 +150,17 @@ protected:
 // --- 3: textures --------------------------------------------------------------------------
 
 TEST(TextureCheck, RefusesMissingSpecialAndNonImageFiles) {
+    // The flag's texture is a resource of its plugin: loaded with the plugins.
+    if (!registry().scene(QStringLiteral("flag")))
+        GTEST_SKIP() << "flag scene plugin not built";
     QTemporaryDir dir;
     EXPECT_TRUE(textureProblem(QStringLiteral(":/scenes/flag/flag.png")).isEmpty())
         << textureProblem(QStringLiteral(":/scenes/flag/flag.png")).toStdString();
     EXPECT_TRUE(textureProblem(QStringLiteral("qrc:/scenes/flag/flag.png")).isEmpty());
     EXPECT_TRUE(
         textureProblem(dir.filePath(QStringLiteral("none.png"))).contains("does not exist"));
-    EXPECT_TRUE(textureProblem(dir.path()).contains("not a regular file"));
+    EXPECT_TRUE(textureProblem(dir.path()).contains("is a folder"))
+        << textureProblem(dir.path()).toStdString();
     const QString fifo = dir.filePath(QStringLiteral("pipe.png"));
     ASSERT_EQ(mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
     EXPECT_TRUE(textureProblem(fifo).contains("not a regular file")) << "and it does not block";

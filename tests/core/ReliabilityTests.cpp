@@ -458,11 +458,23 @@ TEST(Injection, ANewlineInAClothNameCannotStartAnObjLine) {
     for (const QString& f : res.files) {
         if (!f.endsWith(".obj"))
             continue;
+        // The exporter's own material lines (one of each, naming the .mtl beside the OBJ)
+        // and no other: the names cannot start a line of their own.
+        int mtllib = 0, usemtl = 0;
         for (const QByteArray& line : fileBytes(f).split('\n')) {
-            EXPECT_FALSE(line.startsWith("mtllib")) << line.toStdString();
-            EXPECT_FALSE(line.startsWith("usemtl")) << line.toStdString();
+            if (line.startsWith("mtllib")) {
+                ++mtllib;
+                const QByteArray target = line.mid(7);
+                EXPECT_FALSE(target.contains('/')) << line.toStdString();
+                EXPECT_TRUE(
+                    res.files.contains(QFileInfo(f).dir().filePath(QString::fromUtf8(target))))
+                    << "mtllib names the exported .mtl: " << line.toStdString();
+            }
+            usemtl += line.startsWith("usemtl");
             EXPECT_FALSE(line.contains('\r'));
         }
+        EXPECT_LE(mtllib, 1) << f.toStdString();
+        EXPECT_LE(usemtl, 1) << f.toStdString();
     }
 }
 

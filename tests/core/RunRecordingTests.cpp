@@ -141,7 +141,9 @@ TEST(RunRecording, CliRecordsInfosAndExports) {
     const QString out = tmp.filePath("export");
     CliRun ex = runCli({"export", rec, "--format", "obj-pc2", "-o", out});
     ASSERT_EQ(ex.code, 0) << ex.err.toStdString();
-    EXPECT_EQ(QDir(out).entryList(QDir::Files), QStringList({"cloth.obj", "cloth.pc2"}));
+    // The OBJ's material beside it (an untextured test cloth: no texture to copy).
+    EXPECT_EQ(QDir(out).entryList(QDir::Files),
+              QStringList({"cloth.mtl", "cloth.obj", "cloth.pc2"}));
     EXPECT_EQ(QFileInfo(out + "/cloth.pc2").size(), 32 + 11 * 30 * 12);
 
     // mp4 goes through the desktop renderer; an existing folder as its output is refused.
