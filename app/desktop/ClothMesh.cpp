@@ -10,7 +10,11 @@
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QTextureImage>
 
+#include <QByteArray>
 #include <QColor>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QUrl>
 
 #include <cstring>
@@ -20,6 +24,37 @@ namespace telar::desktop {
 namespace {
 constexpr int kFloatsPerVertex = 6; // position xyz, normal xyz
 } // namespace
+
+bool ClothMesh::softwareRasterizer() {
+    // Asked once, of a context of the same kind as Qt 3D's (GUI thread).
+    static const bool software = [] {
+        if (qEnvironmentVariableIntValue("LIBGL_ALWAYS_SOFTWARE") != 0)
+            return true;
+        QOpenGLContext context;
+        if (!context.create())
+            return false;
+        QOffscreenSurface surface;
+        surface.setFormat(context.format());
+        surface.create();
+        if (!context.makeCurrent(&surface))
+            return false;
+        const auto* name =
+            reinterpret_cast<const char*>(context.functions()->glGetString(GL_RENDERER));
+        const QByteArray renderer = QByteArray(name ? name : "").toLower();
+        context.doneCurrent();
+        return renderer.contains("llvmpipe") || renderer.contains("softpipe") ||
+               renderer.contains("swrast") || renderer.contains("software");
+    }();
+    return software;
+}
+
+float ClothMesh::textureAnisotropy() {
+    // Anisotropic filtering is nearly free on a GPU, but Mesa's llvmpipe does it per
+    // fragment in software: a textured cloth seen at a grazing angle (draped, or lying on
+    // the floor) then costs seconds a frame, and Qt 3D draws on the GUI thread, so the
+    // whole window froze (issue 17 point 1, docs/viewport-pacing.md).
+    return softwareRasterizer() ? 1.0f : 8.0f;
+}
 
 ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DCore::QNode* parent)
     : Qt3DCore::QEntity(parent), count_(topology.count()), doubleSided_(look.doubleSided) {
@@ -120,7 +155,7 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
         texture->setGenerateMipMaps(true);
         texture->setMinificationFilter(Qt3DRender::QAbstractTexture::LinearMipMapLinear);
         texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
-        texture->setMaximumAnisotropy(8.0f);
+        texture->setMaximumAnisotropy(ClothMesh::textureAnisotropy());
         material_->setDiffuse(QVariant::fromValue<Qt3DRender::QAbstractTexture*>(texture));
         material_->setAmbient(QColor(90, 90, 90));
         const QString source = look.texture;

@@ -34,6 +34,10 @@ public:
     /// Why the look's texture is not drawn (textureProblem(), or Qt 3D failed to load it);
     /// empty when it is, or when there is none. The cloth is then drawn in its tint.
     QString textureProblem() const { return textureProblem_; }
+    /// Whether OpenGL draws in software (Mesa llvmpipe, softpipe): asked once.
+    static bool softwareRasterizer();
+    /// The textures' anisotropic filtering: 8 on a GPU, 1 (none) in software.
+    static float textureAnisotropy();
 
 Q_SIGNALS:
     /// Qt 3D could not load a texture that passed textureProblem() (a corrupt image).

@@ -9,6 +9,7 @@
 //   t ≈ 72 s) or TELAR_SOAK_DROP_WALL wall seconds (default 110), whichever comes first
 //   (ctest window.soak.drop.*, label soak-drop; set both higher to run for minutes).
 //
+// TELAR_SOAK_GDB=1 prints every thread's stack (gdb) when the GUI thread is stuck for 4 s.
 // Thresholds have margin for a loaded 2-core machine and can be set from the environment:
 // TELAR_SOAK_MAX_LATENCY_MS (1500; 2500 for the drop runs), TELAR_SOAK_MIN_FPS (8; 4 for
 // the drop runs: engine frames per second).
@@ -39,6 +40,8 @@
 #include <cstdlib>
 #include <functional>
 #include <memory>
+
+#include <unistd.h>
 
 using namespace telar;
 using namespace telar::desktop;
@@ -79,8 +82,20 @@ protected:
             const qint64 sent = clock.elapsed();
             QMetaObject::invokeMethod(
                 gui_, [answered] { *answered = true; }, Qt::QueuedConnection);
+            bool dumped = false;
             while (!*answered && !stop_) {
                 QThread::msleep(2);
+                if (!dumped && clock.elapsed() - sent > 4000 &&
+                    qEnvironmentVariableIsSet("TELAR_SOAK_GDB")) {
+                    dumped = true; // where is the GUI thread stuck? (needs gdb and ptrace)
+                    std::fprintf(stderr, "soak: the GUI thread is stuck; its stacks:\n");
+                    std::fflush(stderr);
+                    const QByteArray command =
+                        QByteArrayLiteral("gdb -p ") + QByteArray::number(getpid()) +
+                        QByteArrayLiteral(" -batch -ex 'thread apply all bt 30' 1>&2");
+                    if (std::system(command.constData()) != 0)
+                        std::fprintf(stderr, "soak: gdb failed\n");
+                }
                 if (clock.elapsed() - sent > abortAfterMs_) {
                     std::fprintf(stderr, "soak: the GUI thread has not answered for %lld ms\n",
                                  static_cast<long long>(clock.elapsed() - sent));
