@@ -1008,9 +1008,14 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>%1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="254"/>
-        <source>%1: cannot copy the texture &apos;%2&apos;</source>
-        <translation>%1: no se puede copiar la textura &apos;%2&apos;</translation>
+        <location filename="../core/recording/Exporters.cpp" line="257"/>
+        <source>%1: not an embedded resource</source>
+        <translation>%1: no es un recurso integrado</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="264"/>
+        <source>%1: cannot copy the texture &apos;%2&apos;%3</source>
+        <translation>%1: no se puede copiar la textura &apos;%2&apos;%3</translation>
     </message>
 </context>
 <context>
@@ -1979,134 +1984,134 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::SceneFile</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="45"/>
+        <location filename="../core/scene/SceneFile.cpp" line="46"/>
         <source>a list</source>
         <translation>una lista</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="47"/>
+        <location filename="../core/scene/SceneFile.cpp" line="48"/>
         <source>an object</source>
         <translation>un objeto</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="51"/>
+        <location filename="../core/scene/SceneFile.cpp" line="52"/>
         <source>nothing</source>
         <translation>nada</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="58"/>
+        <location filename="../core/scene/SceneFile.cpp" line="59"/>
         <source>expected &apos;,&apos; or &apos;}&apos;</source>
         <translation>se esperaba &apos;,&apos; o &apos;}&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="60"/>
+        <location filename="../core/scene/SceneFile.cpp" line="61"/>
         <source>expected &apos;:&apos;</source>
         <translation>se esperaba &apos;:&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="62"/>
+        <location filename="../core/scene/SceneFile.cpp" line="63"/>
         <source>expected &apos;,&apos; or &apos;]&apos;</source>
         <translation>se esperaba &apos;,&apos; o &apos;]&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="64"/>
+        <location filename="../core/scene/SceneFile.cpp" line="65"/>
         <source>expected &apos;,&apos;</source>
         <translation>se esperaba &apos;,&apos;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="66"/>
+        <location filename="../core/scene/SceneFile.cpp" line="67"/>
         <source>expected a value (number, string, true, false, null, [ or {)</source>
         <translation>se esperaba un valor (número, cadena, true, false, null, [ o {)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="68"/>
+        <location filename="../core/scene/SceneFile.cpp" line="69"/>
         <source>unexpected end of file after a number</source>
         <translation>fin de archivo inesperado tras un número</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="70"/>
+        <location filename="../core/scene/SceneFile.cpp" line="71"/>
         <source>invalid number</source>
         <translation>número no válido</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="72"/>
+        <location filename="../core/scene/SceneFile.cpp" line="73"/>
         <source>invalid escape sequence in a string</source>
         <translation>secuencia de escape no válida en una cadena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="74"/>
+        <location filename="../core/scene/SceneFile.cpp" line="75"/>
         <source>invalid UTF-8 in a string</source>
         <translation>UTF-8 no válido en una cadena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="76"/>
+        <location filename="../core/scene/SceneFile.cpp" line="77"/>
         <source>unterminated string</source>
         <translation>cadena sin terminar</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="78"/>
+        <location filename="../core/scene/SceneFile.cpp" line="79"/>
         <source>expected an object</source>
         <translation>se esperaba un objeto</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="80"/>
+        <location filename="../core/scene/SceneFile.cpp" line="81"/>
         <source>nested too deeply</source>
         <translation>anidamiento demasiado profundo</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="82"/>
+        <location filename="../core/scene/SceneFile.cpp" line="83"/>
         <source>document too large</source>
         <translation>documento demasiado grande</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="84"/>
+        <location filename="../core/scene/SceneFile.cpp" line="85"/>
         <source>unexpected text after the end of the document</source>
         <translation>texto inesperado tras el final del documento</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="462"/>
+        <location filename="../core/scene/SceneFile.cpp" line="460"/>
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
         <translation>%1: archivo demasiado grande (%2 bytes; un archivo de escena tiene como mucho %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="476"/>
+        <location filename="../core/scene/SceneFile.cpp" line="474"/>
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
         <translation>%1: no es un archivo de escena de Telar (el nivel superior no es un objeto JSON)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="484"/>
+        <location filename="../core/scene/SceneFile.cpp" line="482"/>
         <source>%1:%2:%3: duplicate key &quot;%4&quot; (each key may appear once in an object)</source>
         <translation>%1:%2:%3: clave «%4» repetida (cada clave puede aparecer una sola vez en un objeto)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="492"/>
+        <location filename="../core/scene/SceneFile.cpp" line="490"/>
         <source>%1: not a Telar scene file (no &quot;format&quot;: &quot;telar-scene&quot;)</source>
         <translation>%1: no es un archivo de escena de Telar (no hay &quot;format&quot;: &quot;telar-scene&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="493"/>
+        <location filename="../core/scene/SceneFile.cpp" line="491"/>
         <source>%1: format: %2 is not &quot;telar-scene&quot;</source>
         <translation>%1: format: %2 no es &quot;telar-scene&quot;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="504"/>
+        <location filename="../core/scene/SceneFile.cpp" line="502"/>
         <source>%1: app: %2 is not a version string (ignored)</source>
         <translation>%1: app: %2 no es una cadena de versión (se ignora)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="515"/>
+        <location filename="../core/scene/SceneFile.cpp" line="513"/>
         <source>%1: scene.id: unknown scene &quot;%2&quot; (available: %3)</source>
         <translation>%1: scene.id: escena desconocida &quot;%2&quot; (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="603"/>
-        <location filename="../core/scene/SceneFile.cpp" line="608"/>
-        <location filename="../core/scene/SceneFile.cpp" line="617"/>
+        <location filename="../core/scene/SceneFile.cpp" line="601"/>
+        <location filename="../core/scene/SceneFile.cpp" line="606"/>
+        <location filename="../core/scene/SceneFile.cpp" line="615"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: no se puede escribir: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="609"/>
+        <location filename="../core/scene/SceneFile.cpp" line="607"/>
         <source>short write (disk full or file too large)</source>
         <translation>escritura incompleta (disco lleno o archivo demasiado grande)</translation>
     </message>
@@ -2114,83 +2119,83 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::SceneFile::Reader</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="121"/>
+        <location filename="../core/scene/SceneFile.cpp" line="122"/>
         <source>%1: %2: unknown key (kept, not used)</source>
         <translation>%1: %2: clave desconocida (se conserva, no se usa)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="129"/>
+        <location filename="../core/scene/SceneFile.cpp" line="130"/>
         <source>missing (expected a string)</source>
         <translation>falta (se esperaba una cadena)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="133"/>
+        <location filename="../core/scene/SceneFile.cpp" line="134"/>
         <source>%1 is not a string</source>
         <translation>%1 no es una cadena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="142"/>
-        <location filename="../core/scene/SceneFile.cpp" line="196"/>
-        <location filename="../core/scene/SceneFile.cpp" line="231"/>
-        <location filename="../core/scene/SceneFile.cpp" line="261"/>
-        <location filename="../core/scene/SceneFile.cpp" line="285"/>
+        <location filename="../core/scene/SceneFile.cpp" line="143"/>
+        <location filename="../core/scene/SceneFile.cpp" line="197"/>
+        <location filename="../core/scene/SceneFile.cpp" line="232"/>
+        <location filename="../core/scene/SceneFile.cpp" line="262"/>
+        <location filename="../core/scene/SceneFile.cpp" line="286"/>
         <source>%1 is not an object</source>
         <translation>%1 no es un objeto</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="149"/>
+        <location filename="../core/scene/SceneFile.cpp" line="150"/>
         <source>%1 is not a list of 3 numbers</source>
         <translation>%1 no es una lista de 3 números</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="153"/>
-        <location filename="../core/scene/SceneFile.cpp" line="272"/>
-        <location filename="../core/scene/SceneFile.cpp" line="298"/>
+        <location filename="../core/scene/SceneFile.cpp" line="154"/>
+        <location filename="../core/scene/SceneFile.cpp" line="273"/>
+        <location filename="../core/scene/SceneFile.cpp" line="299"/>
         <source>%1 is not a number</source>
         <translation>%1 no es un número</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="156"/>
+        <location filename="../core/scene/SceneFile.cpp" line="157"/>
         <source>not a finite number</source>
         <translation>no es un número finito</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="171"/>
+        <location filename="../core/scene/SceneFile.cpp" line="172"/>
         <source>missing (expected e.g. &quot;%1.%2&quot;)</source>
         <translation>falta (se esperaba p. ej. &quot;%1.%2&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="173"/>
+        <location filename="../core/scene/SceneFile.cpp" line="174"/>
         <source>%1 is not a version</source>
         <translation>%1 no es una versión</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="177"/>
+        <location filename="../core/scene/SceneFile.cpp" line="178"/>
         <source>&quot;%1&quot; is not a version like &quot;%2.%3&quot;</source>
         <translation>&quot;%1&quot; no es una versión como &quot;%2.%3&quot;</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="181"/>
+        <location filename="../core/scene/SceneFile.cpp" line="182"/>
         <source>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</source>
         <translation>escrito por un Telar más reciente (formato de escena %1; esta versión lee el formato %2.x): actualice Telar para abrirlo</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="186"/>
+        <location filename="../core/scene/SceneFile.cpp" line="187"/>
         <source>&quot;%1&quot; is not a known scene format version</source>
         <translation>&quot;%1&quot; no es una versión conocida del formato de escena</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="193"/>
+        <location filename="../core/scene/SceneFile.cpp" line="194"/>
         <source>missing (expected {&quot;id&quot;: ..., &quot;values&quot;: {...}})</source>
         <translation>falta (se esperaba {&quot;id&quot;: ..., &quot;values&quot;: {...}})</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="226"/>
+        <location filename="../core/scene/SceneFile.cpp" line="227"/>
         <source>%1 is not a list</source>
         <translation>%1 no es una lista</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="243"/>
+        <location filename="../core/scene/SceneFile.cpp" line="244"/>
         <source>%1 is not true or false</source>
         <translation>%1 no es verdadero ni falso</translation>
     </message>
@@ -3147,7 +3152,7 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::desktop::ClothMesh</name>
     <message>
-        <location filename="../app/desktop/ClothMesh.cpp" line="131"/>
+        <location filename="../app/desktop/ClothMesh.cpp" line="166"/>
         <source>texture &apos;%1&apos; could not be decoded</source>
         <translation>la textura &apos;%1&apos; no se pudo descodificar</translation>
     </message>
@@ -4013,12 +4018,12 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
 <context>
     <name>telar::desktop::ParamForm</name>
     <message>
-        <location filename="../app/desktop/ParamForm.cpp" line="20"/>
+        <location filename="../app/desktop/ParamForm.cpp" line="21"/>
         <source>General</source>
         <translation>General</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamForm.cpp" line="46"/>
+        <location filename="../app/desktop/ParamForm.cpp" line="47"/>
         <source>No parameters.</source>
         <translation>Sin parámetros.</translation>
     </message>
