@@ -88,7 +88,7 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
     height_->setValue(settings.value(QStringLiteral("export/height"), 600).toInt());
     const QString last = settings.value(QStringLiteral("export/output")).toString();
     if (!last.isEmpty())
-        output_->setText(last);
+        output_->setText(format() == QLatin1String("png") ? freshFolderName(last) : last);
     onFinished = [this](const Exporters::Result& r, const QString& folder) {
         QMessageBox box(QMessageBox::Information, tr("Export Recording"),
                         tr("Exported %1: %n file(s) in %2.", nullptr, int(r.files.size()))
@@ -111,6 +111,29 @@ QString ExportDialog::output() const {
 
 void ExportDialog::setRecordingName(const QString& name) {
     recordingName_ = name;
+}
+
+QString ExportDialog::freshFolderName(const QString& path) {
+    // A PNG export needs a new (or empty) folder: the last one has its frames in it, so the
+    // next export suggests "NAME 2", "NAME 3"... beside it.
+    const QDir dir(path);
+    if (!dir.exists() || dir.isEmpty())
+        return path;
+    QString stem = path;
+    while (stem.endsWith(QLatin1Char('/')))
+        stem.chop(1);
+    const qsizetype space = stem.lastIndexOf(QLatin1Char(' '));
+    bool numbered = false;
+    if (space > 0)
+        stem.mid(space + 1).toInt(&numbered);
+    if (numbered)
+        stem.truncate(space);
+    for (int n = 2; n < 10000; ++n) {
+        const QString candidate = QStringLiteral("%1 %2").arg(stem).arg(n);
+        if (!QFileInfo::exists(candidate))
+            return candidate;
+    }
+    return path;
 }
 
 QString ExportDialog::suggestedBaseName() const {

@@ -34,6 +34,8 @@ public:
     /// The file name Browse… suggests, without extension: the recording's display name
     /// ("Recording 2"), never the internal file's ("recording-8").
     QString suggestedBaseName() const;
+    /// `path` when it is a new or empty folder, else a new "PATH 2" ("PATH 3"...) beside it.
+    static QString freshFolderName(const QString& path);
     /// After a successful export from the dialog: says where the files are and offers to
     /// open the folder (tests replace it).
     std::function<void(const Exporters::Result&, const QString& folder)> onFinished;

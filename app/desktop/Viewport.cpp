@@ -263,7 +263,11 @@ void Viewport::buildProps(const SceneLook& look) {
             auto* mesh = new Qt3DExtras::QPlaneMesh(entity); // in xz, facing +y
             mesh->setWidth(float(std::max(1e-3, 2 * p.b.x())));
             mesh->setHeight(float(std::max(1e-3, 2 * p.b.z())));
-            transform->setTranslation(toQt(p.a));
+            // Drawn a few millimetres below its collision plane: a cloth lying on the
+            // floor is in that plane, and the two would fight over the depth (the floor
+            // showing through as "scraps" of cloth).
+            constexpr float kBelowCloth = 0.004f;
+            transform->setTranslation(toQt(p.a) - QVector3D(0.0f, kBelowCloth, 0.0f));
             entity->addComponent(mesh);
             break;
         }

@@ -365,6 +365,19 @@ TEST_F(TimelineTest, ExportSaysWhereItWentRemembersItsChoicesAndWritesAMaterial)
     ExportDialog again(registry(), rec, window.get());
     EXPECT_EQ(again.format(), QStringLiteral("obj-pc2"));
     EXPECT_EQ(again.output(), out);
+    // A PNG sequence needs a new folder: the last one (with its frames) is not suggested.
+    const QString frames = dir.filePath(QStringLiteral("Recording 1 frames"));
+    EXPECT_EQ(ExportDialog::freshFolderName(frames), frames) << "a new folder as it is";
+    ASSERT_TRUE(QDir().mkpath(frames));
+    EXPECT_EQ(ExportDialog::freshFolderName(frames), frames) << "an empty one too";
+    QFile frame(QDir(frames).filePath(QStringLiteral("frame_00000.png")));
+    ASSERT_TRUE(frame.open(QIODevice::WriteOnly));
+    frame.close();
+    EXPECT_EQ(ExportDialog::freshFolderName(frames), frames + QStringLiteral(" 2"));
+    ASSERT_TRUE(QDir().mkpath(frames + QStringLiteral(" 2")));
+    ASSERT_TRUE(QFile::copy(frame.fileName(), frames + QStringLiteral(" 2/frame_00000.png")));
+    EXPECT_EQ(ExportDialog::freshFolderName(frames + QStringLiteral(" 2")),
+              frames + QStringLiteral(" 3"));
 }
 
 TEST_F(TimelineTest, RecordedFramesCarrySimulatedTimeWhileTheWindowStalls) {

@@ -112,6 +112,30 @@ TEST(Cli, NewWritesAReadableSceneFile) {
     EXPECT_EQ(read.description.forces.size(), 2);
 }
 
+TEST(Cli, TheFlagsStartCalmAndToggleWindCallsTheWind) {
+    // Issue 17 point 4: the five flags start calm (hanging), so the first toggle turns the
+    // wind on and they fly out: their centres rise.
+    const Result calm = cli({"run", "flags", "--duration", "4", "--json"});
+    if (calm.code != 0 && calm.err.contains("flags"))
+        GTEST_SKIP() << "flags scene plugin not found: " << calm.err.toStdString();
+    ASSERT_EQ(calm.code, 0) << calm.err.toStdString();
+    const Result windy =
+        cli({"run", "flags", "--duration", "4", "--json", "--action", "0.1:toggle-wind"});
+    ASSERT_EQ(windy.code, 0) << windy.err.toStdString();
+    auto meanHeight = [](const QJsonObject& o) {
+        const QJsonArray cloths = o["cloths"].toArray();
+        double sum = 0;
+        for (const QJsonValue& c : cloths)
+            sum += c["centroid"][1].toDouble();
+        return cloths.isEmpty() ? 0.0 : sum / double(cloths.size());
+    };
+    const double hanging = meanHeight(calm.json());
+    const double flying = meanHeight(windy.json());
+    EXPECT_EQ(calm.json()["cloths"].toArray().size(), 5);
+    EXPECT_GT(flying, hanging + 0.1)
+        << "calm: centres at " << hanging << " m, with the wind " << flying << " m";
+}
+
 TEST(Cli, RunPrintsTheSummary) {
     const Result r = cli({"run", "test-cloth", "--duration", "0.5", "--json", "--action",
                           "0.2:release", "--set", "scene.width=8", "--set", "simulation.dt=0.01"});
