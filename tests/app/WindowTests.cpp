@@ -278,6 +278,29 @@ TEST_F(WindowTest, CtrlZAfterTypingAValueAndEnterUndoesIt) {
     EXPECT_NEAR(window->document()->value(path).toDouble(), entered, 1e-9) << "and redo";
 }
 
+TEST_F(WindowTest, CtrlZAfterTypingIntoAnAxisOfTheForcesDockUndoesIt) {
+    open("flag");
+    // The gravity force (the first, selected in the Forces dock): its y axis.
+    auto* spin = window->findChild<QDoubleSpinBox*>(QStringLiteral("acceleration.y"));
+    ASSERT_NE(spin, nullptr);
+    const QString path = QStringLiteral("force.0.acceleration");
+    const QVariantList before = window->document()->value(path).toList();
+    ASSERT_EQ(before.size(), 3);
+    spin->setFocus(Qt::MouseFocusReason);
+    waitMs(50);
+    ASSERT_TRUE(spin->hasFocus());
+    QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(spin, QStringLiteral("-5"));
+    QTest::keyClick(spin, Qt::Key_Return);
+    ASSERT_NEAR(window->document()->value(path).toList().value(1).toDouble(), -5.0, 1e-9)
+        << "the typed value was entered";
+    QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_NEAR(window->document()->value(path).toList().value(1).toDouble(),
+                before.value(1).toDouble(), 1e-9)
+        << "Ctrl+Z reached the document";
+    EXPECT_NEAR(spin->value(), before.value(1).toDouble(), 1e-9) << "the editor follows";
+}
+
 // --- 6: a broken FILE ------------------------------------------------------------------------
 
 TEST(StartPlan, ABrokenFileOpensAnEmptySceneWithAMessageExceptForBatchUses) {
