@@ -3387,7 +3387,7 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
     <message>
         <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
         <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="160"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="183"/>
         <source>Export Recording</source>
         <translation>Export Recording</translation>
     </message>
@@ -3465,42 +3465,42 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>Open Folder</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="122"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="145"/>
         <source>recording</source>
         <translation>recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="139"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="162"/>
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="142"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="165"/>
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>One PNG per frame into a new folder (created at the end).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="144"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="167"/>
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="147"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="170"/>
         <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
         <translation>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="173"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="196"/>
         <source>choose where to export to</source>
         <translation>choose where to export to</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
         <source>Exporting %1…</source>
         <translation>Exporting %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>

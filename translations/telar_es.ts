@@ -3387,7 +3387,7 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
     <message>
         <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
         <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="160"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="183"/>
         <source>Export Recording</source>
         <translation>Exportar grabación</translation>
     </message>
@@ -3465,42 +3465,42 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>Abrir carpeta</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="122"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="145"/>
         <source>recording</source>
         <translation>grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="139"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="162"/>
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>Un OBJ (la malla en el fotograma 0) y un PC2 (todos los fotogramas) por tela, en la carpeta de salida.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="142"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="165"/>
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>Un PNG por fotograma en una carpeta nueva (creada al final).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="144"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="167"/>
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg no está instalado: la exportación a MP4 no está disponible. Exporte una secuencia PNG.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="147"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="170"/>
         <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
         <translation>Vídeo H.264 a la frecuencia de fotogramas de la grabación, codificado con ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="173"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="196"/>
         <source>choose where to export to</source>
         <translation>elija dónde exportar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
         <source>Exporting %1…</source>
         <translation>Exportando %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
