@@ -184,7 +184,9 @@ TEST_F(WindowTest, AMissingTextureIsSaidAndTheClothDrawnInItsColour) {
     window->document()->editValue(QStringLiteral("scene.texture"), missing);
     QElapsedTimer clock;
     clock.start();
-    while (window->viewport()->textureProblems().isEmpty() && clock.elapsed() < 10000)
+    // The message comes through a queued connection, after the viewport knows.
+    while ((window->viewport()->textureProblems().isEmpty() || window->messages.isEmpty()) &&
+           clock.elapsed() < 10000)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     ASSERT_EQ(window->viewport()->textureProblems().size(), 1);
     EXPECT_TRUE(window->viewport()->textureProblems()[0].contains(missing));
