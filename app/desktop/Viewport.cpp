@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace telar::desktop {
 
@@ -377,7 +378,7 @@ CameraSpec Viewport::framed(const CameraSpec& c, double aspect) const {
     right.normalize();
     const physics::Vec3 up = dir.cross(right).normalized();
     constexpr double kMargin = 0.92; // of the half-width and half-height
-    const double tanV = std::tan(c.fovDegrees * M_PI / 360.0) * kMargin;
+    const double tanV = std::tan(c.fovDegrees * std::numbers::pi / 360.0) * kMargin;
     const double tanH = tanV * aspect;
     double need = 0.0;
     auto include = [&](const physics::Vec3& p) {
@@ -467,7 +468,8 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         } else {
             // Move the target in the view plane so the point under the cursor follows it.
             const float h = float(std::max(1, window_->height()));
-            const float perPixel = 2.0f * distance_ * std::tan(fov_ * float(M_PI) / 360.0f) / h;
+            const float perPixel =
+                2.0f * distance_ * std::tan(fov_ * std::numbers::pi_v<float> / 360.0f) / h;
             const QVector3D forward = (target_ - toQt(camera().position)).normalized();
             const QVector3D right =
                 QVector3D::crossProduct(forward, QVector3D(0, 1, 0)).normalized();

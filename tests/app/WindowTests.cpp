@@ -43,6 +43,8 @@
 #include <QUndoStack>
 #include <QVector3D>
 
+#include <cmath>
+#include <numbers>
 #include <optional>
 
 #include <sys/stat.h>
@@ -413,7 +415,7 @@ QVector3D project(const CameraSpec& c, double aspect, const physics::Vec3& p) {
     const physics::Vec3 up = right.cross(forward);
     const physics::Vec3 q = p - c.position;
     const double z = q.dot(forward);
-    const double t = std::tan(c.fovDegrees * M_PI / 360.0);
+    const double t = std::tan(c.fovDegrees * std::numbers::pi / 360.0);
     return QVector3D(float(q.dot(right) / (z * t * aspect)), float(q.dot(up) / (z * t)), float(z));
 }
 } // namespace
