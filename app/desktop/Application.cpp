@@ -10,6 +10,7 @@
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
+#include "recording/RecordingReader.h"
 #include "runner/Runner.h"
 #include "scene/SceneFile.h"
 
@@ -31,15 +32,24 @@ void say(const QString& s) {
     std::fprintf(stderr, "telar: %s\n", qPrintable(s));
 }
 
+/// What the window says when FILE cannot be opened.
+QString cannotOpen(const QString& file, const QString& why) {
+    return QCoreApplication::translate("Application", "Cannot open '%1':\n%2\n\nAn empty scene is "
+                                                      "open instead.")
+        .arg(file, why);
+}
+
 /// The description the command line asks for, with every --set applied (validated by a
 /// Runner, exactly as telar-cli does). Errors are one line; nullopt means exit 2.
-std::optional<SceneDescription> initialDescription(const PluginRegistry& reg,
-                                                   const CommandLine& cl) {
+std::optional<SceneDescription> initialDescription(const PluginRegistry& reg, const CommandLine& cl,
+                                                   QString* fileError = nullptr) {
     SceneDescription d;
     if (!cl.file.isEmpty()) {
         SceneFile::ReadResult r = SceneFile::read(cl.file, reg);
         if (!r.ok) {
             say(r.error);
+            if (fileError)
+                *fileError = r.error;
             return std::nullopt;
         }
         for (const QString& w : r.warnings)
@@ -72,6 +82,43 @@ std::optional<SceneDescription> initialDescription(const PluginRegistry& reg,
     return d;
 }
 } // namespace
+
+StartPlan planStart(const PluginRegistry& reg, const CommandLine& cl) {
+    StartPlan plan;
+    QString fileError;
+    plan.description = initialDescription(reg, cl, &fileError);
+    const bool batch = !cl.grab.isEmpty() || !cl.exportRec.isEmpty() || cl.measure > 0.0;
+    if (plan.description) {
+        plan.play = cl.play;
+        // A recording opened from a file manager that cannot be read: like a broken .telar,
+        // the window says so and opens the empty scene.
+        if (cl.playGivenAsFile && !batch) {
+            RecordingReader reader;
+            if (!reader.open(cl.play)) {
+                say(reader.error());
+                plan.problem = cannotOpen(cl.play, reader.error());
+                plan.play.clear();
+            }
+        }
+        return plan;
+    }
+    if (fileError.isEmpty() || batch) {
+        plan.exitCode = 2;
+        return plan;
+    }
+    // The window opens on an empty scene of the default type and says what went wrong.
+    SceneDescription d;
+    QString error;
+    if (!makeDefaultDescription(reg, QStringLiteral("flag"), &d, &error) &&
+        (reg.scenes().isEmpty() ||
+         !makeDefaultDescription(reg, reg.scenes().first().id, &d, &error))) {
+        plan.exitCode = 2;
+        return plan;
+    }
+    plan.description = d;
+    plan.problem = cannotOpen(cl.file, fileError);
+    return plan;
+}
 
 int runApplication(int argc, char** argv) {
     QStringList args;
@@ -121,9 +168,10 @@ int runApplication(int argc, char** argv) {
         return exportRecordingCommand(registry, cl.exportRec, cl.exportFormat, cl.output, cl.size);
     if (!cl.play.isEmpty() && !cl.grab.isEmpty())
         return grabRecording(registry, cl.play, cl.at, cl.grab, cl.size);
-    const std::optional<SceneDescription> desc = initialDescription(registry, cl);
-    if (!desc)
-        return 2;
+    const StartPlan plan = planStart(registry, cl);
+    if (plan.exitCode != 0)
+        return plan.exitCode;
+    const std::optional<SceneDescription>& desc = plan.description;
 
     if (!cl.grab.isEmpty()) {
         GrabSession grab(registry, *desc);
@@ -133,18 +181,29 @@ int runApplication(int argc, char** argv) {
     MainWindow window(registry);
     if (cl.paused || cl.measure > 0.0)
         window.setPlaying(false);
-    if (!cl.play.isEmpty()) {
+    QString problem = plan.problem;
+    if (!plan.play.isEmpty()) {
         window.setPlaying(false);
         window.startWith(*desc);
-        if (!openRecordingAt(window, cl.play, cl.at))
-            return 2;
-    } else if (cl.file.isEmpty())
+        QString why;
+        if (!openRecordingAt(window, plan.play, cl.at, &why)) {
+            if (!cl.playGivenAsFile || cl.measure > 0.0)
+                return 2;
+            problem = cannotOpen(plan.play, why);
+        }
+    } else if (cl.file.isEmpty() || !plan.problem.isEmpty())
         window.startWith(*desc);
     else if (!window.openFile(cl.file))
         return 2;
-    if (cl.size.isValid())
+    if (cl.size.isValid()) {
         window.resize(cl.size);
+        window.sizeDocksForWindow();
+    }
     window.show();
+    if (!problem.isEmpty())
+        QTimer::singleShot(0, &window, [&window, text = problem] {
+            window.reportProblem(QCoreApplication::translate("Application", "Open"), text);
+        });
 
     if (cl.measure > 0.0) {
         // Figures for the performance report: play for `measure` wall seconds after a

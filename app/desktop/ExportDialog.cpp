@@ -6,7 +6,9 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDesktopServices>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -16,7 +18,9 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
+#include <QUrl>
 
 #include <algorithm>
 
@@ -24,7 +28,8 @@ namespace telar::desktop {
 
 ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& recording,
                            QWidget* parent)
-    : QDialog(parent), registry_(registry), recording_(recording) {
+    : QDialog(parent), registry_(registry), recording_(recording),
+      recordingName_(QFileInfo(recording).completeBaseName()) {
     setObjectName(QStringLiteral("exportDialog"));
     setWindowTitle(tr("Export Recording"));
     auto* form = new QFormLayout(this);
@@ -63,7 +68,7 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
     connect(format_, &QComboBox::currentIndexChanged, this, &ExportDialog::updateHint);
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString f = format_->currentData().toString();
-        const QString base = QFileInfo(recording_).completeBaseName();
+        const QString base = suggestedBaseName();
         const QString path = f == QLatin1String("mp4")
                                  ? QFileDialog::getSaveFileName(this, tr("Export Video"),
                                                                 base + QStringLiteral(".mp4"),
@@ -71,10 +76,73 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
                                  : QFileDialog::getExistingDirectory(this, tr("Export to Folder"));
         if (!path.isEmpty())
             output_->setText(f == QLatin1String("png")
-                                 ? path + QLatin1Char('/') + base + QStringLiteral("-frames")
+                                 ? path + QLatin1Char('/') + tr("%1 frames").arg(base)
                                  : path);
     });
     updateHint();
+    // The format and the folder of the last export (QSettings), the size too.
+    QSettings settings;
+    setFormat(
+        settings.value(QStringLiteral("export/format"), QStringLiteral("obj-pc2")).toString());
+    width_->setValue(settings.value(QStringLiteral("export/width"), 960).toInt());
+    height_->setValue(settings.value(QStringLiteral("export/height"), 600).toInt());
+    const QString last = settings.value(QStringLiteral("export/output")).toString();
+    if (!last.isEmpty())
+        output_->setText(format() == QLatin1String("png") ? freshFolderName(last) : last);
+    onFinished = [this](const Exporters::Result& r, const QString& folder) {
+        QMessageBox box(QMessageBox::Information, tr("Export Recording"),
+                        tr("Exported %1: %n file(s) in %2.", nullptr, int(r.files.size()))
+                            .arg(recordingName_, QDir::toNativeSeparators(folder)),
+                        QMessageBox::Close, this);
+        QPushButton* open = box.addButton(tr("Open Folder"), QMessageBox::ActionRole);
+        box.exec();
+        if (box.clickedButton() == open)
+            QDesktopServices::openUrl(QUrl::fromLocalFile(folder));
+    };
+}
+
+QString ExportDialog::format() const {
+    return format_->currentData().toString();
+}
+
+QString ExportDialog::output() const {
+    return output_->text().trimmed();
+}
+
+void ExportDialog::setRecordingName(const QString& name) {
+    recordingName_ = name;
+}
+
+QString ExportDialog::freshFolderName(const QString& path) {
+    // A PNG export needs a new (or empty) folder: the last one has its frames in it, so the
+    // next export suggests "NAME 2", "NAME 3"... beside it.
+    const QDir dir(path);
+    if (!dir.exists() || dir.isEmpty())
+        return path;
+    QString stem = path;
+    while (stem.endsWith(QLatin1Char('/')))
+        stem.chop(1);
+    const qsizetype space = stem.lastIndexOf(QLatin1Char(' '));
+    bool numbered = false;
+    if (space > 0)
+        stem.mid(space + 1).toInt(&numbered);
+    if (numbered)
+        stem.truncate(space);
+    for (int n = 2; n < 10000; ++n) {
+        const QString candidate = QStringLiteral("%1 %2").arg(stem).arg(n);
+        if (!QFileInfo::exists(candidate))
+            return candidate;
+    }
+    return path;
+}
+
+QString ExportDialog::suggestedBaseName() const {
+    QString base = recordingName_.trimmed();
+    for (QChar& c : base)
+        if (c == QLatin1Char('/') || c == QLatin1Char('\\') || c == QLatin1Char(':') ||
+            !c.isPrint())
+            c = QLatin1Char('-');
+    return base.isEmpty() || base.startsWith(QLatin1Char('.')) ? tr("recording") : base;
 }
 
 void ExportDialog::setFormat(const QString& name) {
@@ -105,7 +173,12 @@ void ExportDialog::updateHint() {
 void ExportDialog::accept() {
     const Exporters::Result r = runExport();
     if (r.ok) {
+        const QString out = output();
+        const QString folder = format() == QLatin1String("mp4") ? QFileInfo(out).absolutePath()
+                                                                : QFileInfo(out).absoluteFilePath();
         QDialog::accept();
+        if (onFinished)
+            onFinished(r, folder);
     } else if (!r.cancelled) {
         QMessageBox::warning(this, tr("Export Recording"), r.error);
     }
@@ -123,8 +196,7 @@ Exporters::Result ExportDialog::runExport() {
         result.error = tr("choose where to export to");
         return result;
     }
-    QProgressDialog progress(tr("Exporting %1…").arg(QFileInfo(recording_).fileName()),
-                             tr("Cancel"), 0, 100, this);
+    QProgressDialog progress(tr("Exporting %1…").arg(recordingName_), tr("Cancel"), 0, 100, this);
     progress.setObjectName(QStringLiteral("exportProgress"));
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(0);
@@ -140,6 +212,13 @@ Exporters::Result ExportDialog::runExport() {
     result = RecordingExport::run(rec, *format, output_->text().trimmed(),
                                   QSize(width_->value(), height_->value()), registry_, opts);
     progress.reset();
+    if (result.ok) {
+        QSettings settings;
+        settings.setValue(QStringLiteral("export/format"), format_->currentData().toString());
+        settings.setValue(QStringLiteral("export/output"), output_->text().trimmed());
+        settings.setValue(QStringLiteral("export/width"), width_->value());
+        settings.setValue(QStringLiteral("export/height"), height_->value());
+    }
     return result;
 }
 

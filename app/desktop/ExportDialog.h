@@ -3,6 +3,8 @@
 
 #include <QDialog>
 
+#include <functional>
+
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -24,13 +26,26 @@ public:
 
     void setFormat(const QString& name);
     void setOutput(const QString& path);
+    QString format() const;
+    QString output() const;
+    /// What the progress dialog and the messages call the recording ("Recording 2"); the
+    /// file's name by default.
+    void setRecordingName(const QString& name);
+    /// The file name Browse… suggests, without extension: the recording's display name
+    /// ("Recording 2"), never the internal file's ("recording-8").
+    QString suggestedBaseName() const;
+    /// `path` when it is a new or empty folder, else a new "PATH 2" ("PATH 3"...) beside it.
+    static QString freshFolderName(const QString& path);
+    /// After a successful export from the dialog: says where the files are and offers to
+    /// open the folder (tests replace it).
+    std::function<void(const Exporters::Result&, const QString& folder)> onFinished;
     /// Runs the export (with its progress dialog). Also what OK does.
     Exporters::Result runExport();
 
     /// Cancel after this many frames (tests: a cancel half-way). < 0: never.
     int cancelAfterFrames = -1;
 
-protected:
+    /// Export (OK): on success closes and calls onFinished, else says why and stays open.
     void accept() override;
 
 private:
@@ -38,6 +53,7 @@ private:
 
     const PluginRegistry& registry_;
     QString recording_;
+    QString recordingName_;
     QComboBox* format_ = nullptr;
     QLineEdit* output_ = nullptr;
     QSpinBox* width_ = nullptr;

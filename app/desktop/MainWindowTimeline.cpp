@@ -19,7 +19,9 @@
 #include <QDockWidget>
 #include <QEvent>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
@@ -97,6 +99,8 @@ void MainWindow::exportRecording() {
         path = timeline_->playback()->path();
     }
     ExportDialog dialog(registry_, path, this);
+    if (const RecordingSession::Recording* r = timeline_->recorder()->recording(path))
+        dialog.setRecordingName(tr("Recording %1").arg(r->number));
     dialog.exec();
 }
 
@@ -132,6 +136,8 @@ void MainWindow::retranslateUi() {
         const QSignalBlocker block(playAction_);
         playAction_->setChecked(playing);
         playAction_->setText(playing ? tr("&Pause") : tr("&Play"));
+        playAction_->setIcon(
+            style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     }
     onHealthChanged(healthy, sim_->healthMessage());
     if (auto* simDock = findChild<QDockWidget*>(QStringLiteral("simulationDock"))) {
@@ -161,6 +167,9 @@ void MainWindow::retranslateUi() {
         simForm_->deleteLater();
         simForm_ = form;
         updateSolverKnobs();
+        // Spanish rows are wider: the dock grows to the new form (the Scene dock's form is
+        // refitted by rebuildSceneForm, the Forces dock's when its form is rebuilt).
+        fitDockToForm(findChild<QScrollArea*>(QStringLiteral("simulationScroll")));
     }
     actionIds_.clear();
     if (sim_->scene())

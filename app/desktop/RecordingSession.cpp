@@ -21,9 +21,11 @@ RecordingSession::~RecordingSession() {
         abort();
 }
 
-bool RecordingSession::start(double fps, QString* error) {
+bool RecordingSession::start(double fps, QString* error, int parent, double branchAt) {
     if (recording_)
         return true;
+    parent_ = parent;
+    branchAt_ = branchAt;
     if (!dir_) {
         dir_ = std::make_unique<QTemporaryDir>(QDir::tempPath() + QStringLiteral("/telar-XXXXXX"));
         if (!dir_->isValid()) {
@@ -80,8 +82,29 @@ bool RecordingSession::stop(QString* error) {
         *error = message;
         return false;
     }
-    finished_ = path;
+    finished_ = path; // the writer renamed its temporary to it
+    Recording r;
+    r.path = path;
+    r.number = serial_;
+    r.parent = parent_;
+    r.branchAt = branchAt_;
+    r.frames = frames_.load();
+    finishedList_.append(r);
     return true;
+}
+
+const RecordingSession::Recording* RecordingSession::recording(const QString& path) const {
+    for (const Recording& r : finishedList_)
+        if (QDir::cleanPath(r.path) == QDir::cleanPath(path))
+            return &r;
+    return nullptr;
+}
+
+int RecordingSession::unsavedCount() const {
+    int n = 0;
+    for (const Recording& r : finishedList_)
+        n += r.saved ? 0 : 1;
+    return n;
 }
 
 void RecordingSession::abort() {
@@ -99,16 +122,31 @@ void RecordingSession::abort() {
     Q_EMIT recordingChanged(false);
 }
 
-bool RecordingSession::saveAs(const QString& path, QString* error) const {
-    if (finished_.isEmpty()) {
+bool RecordingSession::saveAs(const QString& path, QString* error) {
+    return saveAs(finished_, path, error);
+}
+
+bool RecordingSession::saveAs(const QString& fromPath, const QString& path, QString* error) {
+    const QString from = fromPath.isEmpty() ? finished_ : fromPath;
+    if (from.isEmpty()) {
         *error = tr("there is no finished recording to save");
         return false;
     }
-    if (QDir::cleanPath(path) == QDir::cleanPath(finished_))
+    auto markSaved = [&] {
+        for (Recording& r : finishedList_)
+            if (QDir::cleanPath(r.path) == QDir::cleanPath(from))
+                r.saved = true;
+    };
+    if (QDir::cleanPath(path) == QDir::cleanPath(from)) {
+        markSaved();
         return true;
+    }
     // Through a fresh temporary, renamed into place: never through a planted link, and a
     // failure leaves `path` as it was.
-    return SafeFile::copy(finished_, path, error);
+    if (!SafeFile::copy(from, path, error))
+        return false;
+    markSaved();
+    return true;
 }
 
 } // namespace telar::desktop
