@@ -37,6 +37,7 @@ struct BenchResult {
     double overshoot = 0;     ///< deepest penetration found before projection, m
     double asymmetry = 0;     ///< hang: largest left/right mirror difference, m
     double kineticEnergy = 0; ///< J at the end
+    double peakSpeed = 0;     ///< fastest particle after any step, m/s
     bool healthy = true;
     std::string issue;
     int threads = 1;
@@ -60,7 +61,7 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
         r.substeps = x->substeps();
     r.springs = world->springs().size();
     const auto steps = static_cast<std::size_t>(std::ceil(cfg.duration / dt - 1e-9));
-    double penetration = 0;
+    double penetration = 0, peakSpeed2 = 0;
     const auto t0 = std::chrono::steady_clock::now();
     std::size_t done = 0;
     for (; done < steps; ++done) {
@@ -71,7 +72,10 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
         }
         penetration = std::max(penetration, world->collisionStats().maxPenetrationAfter);
         r.peakStrain = std::max(r.peakStrain, world->lastMaxStrain());
+        for (const Vec3& v : world->state().v)
+            peakSpeed2 = std::max(peakSpeed2, v.squaredNorm());
     }
+    r.peakSpeed = std::sqrt(peakSpeed2);
     const auto t1 = std::chrono::steady_clock::now();
     const double wall = std::chrono::duration<double>(t1 - t0).count();
     const double simulated = static_cast<double>(done) * dt;
@@ -119,6 +123,8 @@ void print(const BenchResult& r, bool json) {
            << ",\"iterations\":" << r.config.solver.iterations
            << ",\"long_range\":" << (r.config.solver.longRange ? "true" : "false")
            << ",\"multilevel\":" << (r.config.solver.multilevel ? "true" : "false")
+           << ",\"stretch_limit\":" << r.config.solver.stretchLimit
+           << ",\"inner_contacts\":" << (r.config.solver.innerContacts ? "true" : "false")
            << ",\"strain_limit\":" << r.config.strainLimit << ",\"threads\":" << r.threads
            << ",\"repeats\":" << r.repeats << ",\"wall_per_sim_s\":" << r.wallPerSimSecond
            << ",\"particle_steps_per_s\":" << r.particleStepsPerSecond
@@ -126,7 +132,7 @@ void print(const BenchResult& r, bool json) {
            << ",\"stretch\":" << r.stretch << ",\"max_strain\":" << r.maxStrain
            << ",\"peak_strain\":" << r.peakStrain << ",\"penetration\":" << r.penetration
            << ",\"overshoot\":" << r.overshoot << ",\"asymmetry\":" << r.asymmetry
-           << ",\"kinetic_energy\":" << r.kineticEnergy
+           << ",\"kinetic_energy\":" << r.kineticEnergy << ",\"peak_speed\":" << r.peakSpeed
            << ",\"healthy\":" << (r.healthy ? "true" : "false");
         if (!r.healthy)
             os << ",\"issue\":\"" << jsonEscape(r.issue) << "\"";
@@ -145,7 +151,8 @@ void print(const BenchResult& r, bool json) {
            << " lowest_y=" << r.lowestY << " stretch=" << r.stretch << " max_strain=" << r.maxStrain
            << " peak_strain=" << r.peakStrain << " penetration=" << r.penetration
            << " overshoot=" << r.overshoot << " asymmetry=" << r.asymmetry
-           << " KE=" << r.kineticEnergy << " healthy=" << (r.healthy ? "yes" : "no");
+           << " KE=" << r.kineticEnergy << " peak_speed=" << r.peakSpeed
+           << " healthy=" << (r.healthy ? "yes" : "no");
         if (!r.healthy)
             os << " (" << r.issue << ")";
     }
@@ -184,7 +191,7 @@ int defaultThreads() {
 /// Rows predicted to take longer than this (all repeats) are skipped in a sweep, s.
 constexpr double kSweepBudgetSeconds = 60.0;
 
-/// The sweep: for N = 32..256, both scenarios, every solver at settings that keep it
+/// The sweep: for N = 64, 128, 256, every scenario, every solver at settings that keep it
 /// healthy (explicit ones at their default step, implicit at 1/60 s, XPBD at 1/60 s with
 /// 2..16 substeps): wall time per simulated second against stretch, the Pareto front.
 int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
@@ -196,8 +203,8 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
                                            {"xpbd", 2},       {"xpbd", 4}, {"xpbd", 8},
                                            {"xpbd", 16}};
     bool allHealthy = true;
-    for (int grid : {32, 64, 128, 256})
-        for (const char* scenario : {"hang", "drop"})
+    for (int grid : {64, 128, 256})
+        for (const char* scenario : {"swing", "drop", "hang"})
             for (const Variant& var : variants) {
                 BenchConfig cfg = base;
                 cfg.grid = grid;
@@ -237,14 +244,15 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
 int runBench(const std::vector<std::string>& args) {
     ArgParser p(args,
                 {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
-                 "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit"},
+                 "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit",
+                 "inner-contacts", "stretch-limit"},
                 {"json", "sweep"});
     if (!p.positional().empty())
         throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
     BenchConfig cfg;
     cfg.scenario = p.string("scenario", "hang");
-    if (cfg.scenario != "hang" && cfg.scenario != "drop")
-        throw UsageError("--scenario: unknown '" + cfg.scenario + "' (allowed: hang, drop)");
+    if (!bench::isScenario(cfg.scenario))
+        throw UsageError("--scenario: unknown '" + cfg.scenario + "' (allowed: hang, drop, swing)");
     cfg.grid = p.integer("grid", 32, 2, kMaxGridSide);
     cfg.integrator = p.string("integrator", "rk4");
     if (!makeIntegrator(cfg.integrator)) {
@@ -270,6 +278,11 @@ int runBench(const std::vector<std::string>& args) {
     if (multilevel != "on" && multilevel != "off")
         throw UsageError("--multilevel: expected on or off, got '" + multilevel + "'");
     cfg.solver.multilevel = multilevel == "on";
+    const std::string inner = p.string("inner-contacts", "on");
+    if (inner != "on" && inner != "off")
+        throw UsageError("--inner-contacts: expected on or off, got '" + inner + "'");
+    cfg.solver.innerContacts = inner == "on";
+    cfg.solver.stretchLimit = p.number("stretch-limit", SolverSettings{}.stretchLimit, 0.0, 10.0);
     cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
     const int repeat = p.integer("repeat", 1, 1, 1000);
     // Both cores by default: every parallel loop is deterministic, so the figures other

@@ -80,15 +80,24 @@ double defaultTimeStep(const BenchConfig& c) {
     return factor * limit;
 }
 
+bool isScenario(const std::string& name) {
+    return name == "hang" || name == "drop" || name == "swing";
+}
+
 std::unique_ptr<World> buildScenario(const BenchConfig& c) {
-    if (c.scenario != "hang" && c.scenario != "drop")
-        throw std::invalid_argument("--scenario: unknown '" + c.scenario + "' (hang, drop)");
+    if (!isScenario(c.scenario))
+        throw std::invalid_argument("--scenario: unknown '" + c.scenario + "' (hang, drop, swing)");
     auto w = std::make_unique<World>();
     ClothBuilder b = clothFor(c);
     if (c.scenario == "hang") {
         b.origin = Vec3(-0.5, 0.0, 0.0);
         b.u = Vec3(1, 0, 0);
         b.v = Vec3(0, -1, 0);
+        b.pins = {{0, 0}, {c.grid - 1, 0}};
+    } else if (c.scenario == "swing") {
+        b.origin = Vec3(-0.5, 0.0, -0.5);
+        b.u = Vec3(1, 0, 0);
+        b.v = Vec3(0, 0, 1);
         b.pins = {{0, 0}, {c.grid - 1, 0}};
     } else {
         b.origin = Vec3(-0.5, 1.0, -0.5);

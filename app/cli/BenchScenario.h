@@ -1,5 +1,5 @@
 #pragma once
-// The two fixed benchmark scenarios of `telar-cli bench`, built straight on telar_physics.
+// The three fixed benchmark scenarios of `telar-cli bench`, built straight on telar_physics.
 #include "physics/World.h"
 
 #include <memory>
@@ -8,7 +8,7 @@
 namespace telar::bench {
 
 struct BenchConfig {
-    std::string scenario = "hang"; ///< "hang" or "drop"
+    std::string scenario = "hang"; ///< "hang", "drop" or "swing"
     int grid = 32;                 ///< N: N×N particles
     std::string integrator = "rk4";
     double dt = 0.0;                ///< s; 0 = the scenario's default for (N, K, integrator)
@@ -21,7 +21,13 @@ struct BenchConfig {
 /// Builds the world of a scenario: a 1 m × 1 m, 1 kg cloth of N×N particles.
 /// hang: vertical in the x-y plane, top edge at y = 0, pinned at its two top corners.
 /// drop: horizontal at y = 1, falling onto a fixed sphere (r = 0.3 at the origin) and a
-/// floor at y = -0.5. Gravity 9.81 m/s² in both.
+/// floor at y = -0.5.
+/// swing: horizontal at y = 0 (x, z in [-0.5, 0.5]), pinned at its two corners x = ±0.5,
+/// z = -0.5, released to fall and swing through the vertical; no collider (Provot 1995's
+/// test of super-elastic stretch near the pins). Gravity 9.81 m/s² in all three.
+/// Whether `name` is one of the scenarios above.
+bool isScenario(const std::string& name);
+
 std::unique_ptr<physics::World> buildScenario(const BenchConfig& c);
 
 /// The default time step. Explicit integrators: a fraction of the explicit stability

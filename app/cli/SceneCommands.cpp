@@ -338,6 +338,7 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
                   {QStringLiteral("lowestY"), s.lowestY},
                   {QStringLiteral("highestY"), s.highestY},
                   {QStringLiteral("maxStrain"), s.maxStrain},
+                  {QStringLiteral("peakStrain"), s.peakStrain},
                   {QStringLiteral("kineticEnergy"), s.kineticEnergy},
                   {QStringLiteral("maxPenetration"), s.maxPenetration},
                   {QStringLiteral("healthy"), s.healthy},
@@ -362,6 +363,7 @@ void printSummaryText(const QString& scene, const Runner& r, const RunSummary& s
               << "lowest y             " << fmt(s.lowestY) << " m\n"
               << "highest y            " << fmt(s.highestY) << " m\n"
               << "largest strain       " << fmt(s.maxStrain, 4) << "\n"
+              << "peak strain          " << fmt(s.peakStrain, 4) << " (after any physics step)\n"
               << "kinetic energy       " << fmt(s.kineticEnergy, 4) << " J\n"
               << "deepest penetration  " << fmt(s.maxPenetration, 4) << " m\n"
               << "healthy              " << (s.healthy ? "yes" : "no") << "\n";

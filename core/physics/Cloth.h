@@ -13,15 +13,28 @@ namespace telar::physics {
 struct Cloth {
     std::string name;
     Index first = 0;
-    int width = 0;                               ///< particles along u
-    int height = 0;                              ///< particles along v
-    double spacing = 0.0;                        ///< rest distance of neighbours, m
+    int width = 0;        ///< particles along u
+    int height = 0;       ///< particles along v
+    double spacing = 0.0; ///< rest distance of neighbours along u, m
+    /// Rest (material) shape, per particle by local index, m, in the cloth's own frame:
+    /// a rigid motion of the rest shape changes no distance, so only differences matter.
+    /// Every rest length and long-range distance a solver needs is taken from it (as
+    /// Jolt's SoftBodySharedSettings does), never from grid indices × spacing, which is
+    /// wrong for cells that are not square. Empty: the flat grid of square cells of side
+    /// `spacing` (restPosition() falls back to it).
+    std::vector<Vec3> rest;
     std::vector<std::array<Index, 3>> triangles; ///< local indices, two per grid cell
     std::vector<std::array<float, 2>> uvs;       ///< per particle, u in [0,1] along i, v along j
 
     Index count() const { return static_cast<Index>(width * height); }
     Index local(int i, int j) const { return static_cast<Index>(j * width + i); }
     Index global(int i, int j) const { return first + local(i, j); }
+    /// Rest position of particle (i, j), m (see `rest`).
+    Vec3 restPosition(int i, int j) const {
+        if (!rest.empty())
+            return rest[local(i, j)];
+        return Vec3((i - 0.5 * (width - 1)) * spacing, (j - 0.5 * (height - 1)) * spacing, 0.0);
+    }
 };
 
 } // namespace telar::physics

@@ -19,6 +19,8 @@ void ClothBuilder::validate() const {
         fail("grid side above the maximum " + std::to_string(kMaxGridSide));
     if (!(spacing > 0.0) || !std::isfinite(spacing))
         fail("spacing must be > 0");
+    if (!(spacingV >= 0.0) || !std::isfinite(spacingV))
+        fail("spacing along v must be ≥ 0 (0: the spacing along u)");
     if (!(totalMass > 0.0) || !std::isfinite(totalMass))
         fail("total mass must be > 0");
     if (!(std::abs(u.norm() - 1.0) < 1e-6) || !(std::abs(v.norm() - 1.0) < 1e-6))
@@ -42,11 +44,17 @@ int ClothBuilder::addTo(World& w) const {
     c.first = w.addParticles(n);
     ParticleState& s = w.state();
     const double invM = static_cast<double>(n) / totalMass;
+    const double sv = spacingAlongV();
     c.uvs.resize(n);
+    c.rest.resize(n);
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
             const Index g = c.global(i, j);
-            s.x[g] = origin + (i * spacing) * u + (j * spacing) * v;
+            s.x[g] = origin + (i * spacing) * u + (j * sv) * v;
+            // Centred in the cloth's own frame: (i - (W-1)/2) is exact and changes sign
+            // under the mirror i -> W-1-i, so mirrored distances are bit-for-bit equal.
+            c.rest[c.local(i, j)] =
+                Vec3((i - 0.5 * (width - 1)) * spacing, (j - 0.5 * (height - 1)) * sv, 0.0);
             s.v[g].setZero();
             s.invMass[g] = invM;
             c.uvs[c.local(i, j)] = {static_cast<float>(i) / (width - 1),
@@ -71,21 +79,34 @@ int ClothBuilder::addTo(World& w) const {
         }
 
     SpringSet& sp = w.springs();
+    // Every rest length is the distance of the spring's ends in the rest shape. Square
+    // cells take the closed forms of those distances, which are what earlier versions
+    // used, so that their results stay the same to the last bit.
+    const bool square = sv == spacing;
     const double diag = std::sqrt(2.0) * spacing;
+    auto restLength = [&](int i0, int j0, int i1, int j1, double squareLength) {
+        return square ? squareLength : (c.rest[c.local(i1, j1)] - c.rest[c.local(i0, j0)]).norm();
+    };
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
             const Index p = c.global(i, j);
             if (i + 1 < width)
-                sp.add(p, c.global(i + 1, j), spacing, SpringKind::Structural, structural);
+                sp.add(p, c.global(i + 1, j), restLength(i, j, i + 1, j, spacing),
+                       SpringKind::Structural, structural);
             if (j + 1 < height)
-                sp.add(p, c.global(i, j + 1), spacing, SpringKind::Structural, structural);
+                sp.add(p, c.global(i, j + 1), restLength(i, j, i, j + 1, spacing),
+                       SpringKind::Structural, structural);
             if (i + 2 < width)
-                sp.add(p, c.global(i + 2, j), 2.0 * spacing, SpringKind::Bend, bend);
+                sp.add(p, c.global(i + 2, j), restLength(i, j, i + 2, j, 2.0 * spacing),
+                       SpringKind::Bend, bend);
             if (j + 2 < height)
-                sp.add(p, c.global(i, j + 2), 2.0 * spacing, SpringKind::Bend, bend);
+                sp.add(p, c.global(i, j + 2), restLength(i, j, i, j + 2, 2.0 * spacing),
+                       SpringKind::Bend, bend);
             if (i + 1 < width && j + 1 < height) {
-                sp.add(p, c.global(i + 1, j + 1), diag, SpringKind::Shear, shear);
-                sp.add(c.global(i + 1, j), c.global(i, j + 1), diag, SpringKind::Shear, shear);
+                sp.add(p, c.global(i + 1, j + 1), restLength(i, j, i + 1, j + 1, diag),
+                       SpringKind::Shear, shear);
+                sp.add(c.global(i + 1, j), c.global(i, j + 1), restLength(i + 1, j, i, j + 1, diag),
+                       SpringKind::Shear, shear);
             }
         }
     return w.addCloth(std::move(c));

@@ -11,15 +11,17 @@ namespace telar::physics {
 class World;
 
 /// Describes a W×H grid of particles, its springs and pins, and adds it to a World.
-/// The grid spans origin + i·spacing·u + j·spacing·v for i < width, j < height (u, v unit
-/// vectors). Springs follow the seed's §3.7.2: structural to the 4-neighbours (rest =
-/// spacing), bend two apart along rows and columns (rest = 2·spacing), shear along both
-/// diagonals (rest = √2·spacing).
+/// The grid spans origin + i·spacing·u + j·spacingAlongV()·v for i < width, j < height
+/// (u, v unit vectors); that flat grid is the cloth's rest shape (Cloth::rest). Springs
+/// follow the seed's §3.7.2: structural to the 4-neighbours, bend two apart along rows
+/// and columns, shear along both diagonals, each resting at its ends' distance in the
+/// rest shape (spacing, 2·spacing and √2·spacing for square cells).
 struct ClothBuilder {
     std::string name = "cloth";
     int width = 16;              ///< particles along u (≥ 2)
     int height = 16;             ///< particles along v (≥ 2)
-    double spacing = 1.0 / 15.0; ///< m
+    double spacing = 1.0 / 15.0; ///< rest distance of neighbours along u, m
+    double spacingV = 0.0;       ///< rest distance of neighbours along v, m; 0 = spacing
     Vec3 origin = Vec3::Zero();  ///< particle (0, 0), m
     Vec3 u = Vec3(1, 0, 0);      ///< column direction (unit)
     Vec3 v = Vec3(0, -1, 0);     ///< row direction (unit)
@@ -34,6 +36,8 @@ struct ClothBuilder {
         spacing = size / (width - 1);
         return *this;
     }
+    /// Rest distance of neighbours along v, m.
+    double spacingAlongV() const { return spacingV > 0.0 ? spacingV : spacing; }
     /// Throws std::invalid_argument naming the bad field.
     void validate() const;
     /// Adds the cloth to w and returns its index.

@@ -2,6 +2,7 @@
 #include "Contact.h"
 #include "ParticleState.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,15 @@ public:
     /// (the obstacle then acts only through apply()).
     virtual void contacts(const ParticleState& /*s*/, double /*h*/, double /*margin*/,
                           std::vector<Contact>& /*out*/) const {}
+    /// Position-level contact inside a substep of length h, for position-based solvers
+    /// (DynamicSystem::projectContacts): free particles of x inside the obstacle go onto
+    /// its surface; friction acts on the tangential motion since prevX (Macklin et al.
+    /// 2014, "Unified Particle Physics", §6.1). Velocities are not touched. The default
+    /// does nothing (the obstacle then acts only through apply()).
+    /// `touched` (one byte per particle, or empty) gets 1 for every particle moved.
+    virtual void project(std::span<Vec3> /*x*/, std::span<const Vec3> /*prevX*/,
+                         std::span<const double> /*invMass*/, double /*h*/,
+                         std::span<std::uint8_t> /*touched*/) const {}
 };
 
 /// A sphere that cloth cannot enter, following the seed's §3.5.2:
@@ -49,6 +59,8 @@ public:
     double penetration(const Vec3& p) const override;
     void contacts(const ParticleState& s, double h, double margin,
                   std::vector<Contact>& out) const override;
+    void project(std::span<Vec3> x, std::span<const Vec3> prevX, std::span<const double> invMass,
+                 double h, std::span<std::uint8_t> touched) const override;
 
     Vec3 center;
     double radius;

@@ -100,6 +100,43 @@ void SphereCollider::contacts(const ParticleState& s, double h, double margin,
     }
 }
 
+void SphereCollider::project(std::span<Vec3> x, std::span<const Vec3> prevX,
+                             std::span<const double> invMass, double h,
+                             std::span<std::uint8_t> touched) const {
+    const double target = radius + skin;
+    const double target2 = target * target;
+    const std::size_t n = x.size();
+    const Vec3 surfaceMotion = h * velocity;
+    [[maybe_unused]] const bool parallel = threadCount() > 1 && n >= kParallelThreshold;
+#if defined(TELAR_HAVE_OPENMP)
+#pragma omp parallel for schedule(static) if (parallel) num_threads(threadCount())
+#endif
+    for (std::size_t i = 0; i < n; ++i) {
+        if (invMass[i] == 0.0)
+            continue;
+        const Vec3 d = x[i] - center;
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= target2 || dist2 <= 1e-24)
+            continue; // outside; or at the very centre, which apply() resolves
+        const double dist = std::sqrt(dist2);
+        const Vec3 nrm = d / dist;
+        Vec3 p = center + target * nrm;
+        if (friction > 0.0) {
+            // Tangential motion relative to the surface over the substep; static friction
+            // holds it while it is within μ × the depth pushed out, else it is shortened.
+            const Vec3 rel = (p - prevX[i]) - surfaceMotion;
+            const Vec3 t = rel - rel.dot(nrm) * nrm;
+            const double tl = t.norm();
+            const double hold = friction * (target - dist);
+            if (tl > 0.0)
+                p -= (tl <= hold ? 1.0 : hold / tl) * t;
+        }
+        x[i] = p;
+        if (!touched.empty())
+            touched[i] = 1;
+    }
+}
+
 // --- FloorCollider ----------------------------------------------------------------------
 
 void FloorCollider::contact(Vec3& x, Vec3& v, const Vec3& start, double mu, double dt,

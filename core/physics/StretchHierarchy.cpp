@@ -90,11 +90,13 @@ void StretchHierarchy::build(std::span<const Cloth> cloths, std::span<const doub
                 const int ny = static_cast<int>(py.size());
                 if (std::max(ax, bx) >= cc.nx || std::max(ay, by) >= ny)
                     return;
-                const double di = px[bx] - px[ax], dj = py[by] - py[ay];
                 la.push_back(lv.node[cc.base + ay * cc.nx + ax]);
                 lb.push_back(lv.node[cc.base + by * cc.nx + bx]);
-                rest.push_back((1.0 + slack) * (1.0 + kRoundOff) * std::sqrt(di * di + dj * dj) *
-                               c.spacing);
+                // The nodes' distance in the rest shape (Cloth::rest), not grid distance
+                // × spacing, which is wrong for cells that are not square.
+                const double d =
+                    (c.restPosition(px[bx], py[by]) - c.restPosition(px[ax], py[ay])).norm();
+                rest.push_back((1.0 + slack) * (1.0 + kRoundOff) * d);
             };
             for (int ky = 0; ky < static_cast<int>(py.size()); ++ky)
                 for (int kx = 0; kx < cc.nx; ++kx) {

@@ -20,7 +20,7 @@ namespace telar::physics {
 /// What: level ℓ picks nodes every s_ℓ = 4^ℓ particles along u and v (placed mirror-
 /// symmetrically, ends included), and links neighbouring nodes along rows, columns and
 /// both diagonals by unilateral distance constraints |x_a - x_b| <= (1 + slack)·D_ab,
-/// D_ab their distance in the flat rest grid. A chord is never longer than the cloth
+/// D_ab their distance in the rest shape (Cloth::rest). A chord is never longer than the cloth
 /// between its ends, so a violated coarse constraint always means real stretch; a cloth
 /// that folds, drapes or compresses is never touched. The coarse node positions are
 /// projected by a few Gauss-Seidel sweeps, and each node's correction is spread to the

@@ -91,7 +91,7 @@ void World::externalJacobians(const StateView& s, JacobianBlocks& j) {
             force->addJacobians(s, ctx, j);
 }
 
-void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) {
+void World::placeBodyColliders(double alpha) {
     // Bodies were stepped before the particles: place their spheres where they are at
     // this fraction of the step.
     for (const auto& c : colliders_)
@@ -104,8 +104,20 @@ void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, dou
                 sc->velocity = b.v;
                 sc->radius = b.radius + b.clothMargin;
             }
+}
+
+void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) {
+    placeBodyColliders(alpha);
     for (const auto& c : colliders_)
         c->apply(s, prevX, h, stats_);
+}
+
+void World::projectContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
+                            std::span<const double> invMass, double h, double alpha,
+                            std::span<std::uint8_t> touched) {
+    placeBodyColliders(alpha);
+    for (const auto& c : colliders_)
+        c->project(x, prevX, invMass, h, touched);
 }
 
 void World::contacts(const ParticleState& s, double h, double margin, std::vector<Contact>& out) {

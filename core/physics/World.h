@@ -97,6 +97,9 @@ public:
     void externalJacobians(const StateView& s, JacobianBlocks& j) override;
     std::span<const Cloth> clothTopology() const override { return cloths_; }
     void collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) override;
+    void projectContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
+                         std::span<const double> invMass, double h, double alpha,
+                         std::span<std::uint8_t> touched) override;
     void contacts(const ParticleState& s, double h, double margin,
                   std::vector<Contact>& out) override;
 
@@ -104,6 +107,8 @@ private:
     void stepBodies(double dt);
     std::optional<HealthIssue> checkHealth(double& strain) const;
     void syncBodyColliders();
+    /// Places the body spheres where their bodies are at fraction alpha of this step.
+    void placeBodyColliders(double alpha);
 
     ParticleState state_;
     SpringSet springs_;

@@ -22,12 +22,16 @@ constexpr std::size_t kXpbdParallelThreshold = 8192;
 /// particles either side of the line halfway between two pins are pulled towards
 /// different pins, which tears the cloth apart along that line.
 constexpr std::size_t kTethersPerParticle = 2; // Tether::pin holds two
+/// Most sweeps of the hard stretch limit per substep; they stop early at the first that
+/// shortens nothing, so they cost one sweep of the structural constraints except at an
+/// impact (drop N = 128: peak strain 44 % with 1, 25 % with 4, 21 % with 16).
+constexpr int kStretchSweeps = 4;
 } // namespace
 
 XpbdSolver::XpbdSolver(const SolverSettings& s)
     : substeps_(s.substeps > 0 ? s.substeps : 8), iterations_(s.iterations > 0 ? s.iterations : 1),
-      longRange_(s.longRange), multilevel_(s.multilevel),
-      tetherSlack_(std::max(0.0, s.tetherSlack)) {}
+      longRange_(s.longRange), multilevel_(s.multilevel), innerContacts_(s.innerContacts),
+      tetherSlack_(std::max(0.0, s.tetherSlack)), stretchLimit_(std::max(0.0, s.stretchLimit)) {}
 
 bool XpbdSolver::topologyChanged(const ParticleState& s, const SpringSet& springs) const {
     return s.size() != particleCount_ || springs.size() != cons_.size();
@@ -47,6 +51,8 @@ void XpbdSolver::rebuild(const ParticleState& s, const SpringSet& springs,
     springOf_.clear();
     colourStart_.assign(1, 0);
     for (SpringKind kind : {SpringKind::Bend, SpringKind::Shear, SpringKind::Structural}) {
+        if (kind == SpringKind::Structural)
+            firstStructuralColour_ = colourStart_.size() - 1;
         std::vector<Index> fa, fb, which;
         for (std::size_t k = 0; k < m; ++k)
             if (springs.kind(k) == kind) {
@@ -79,20 +85,14 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
     for (std::size_t i = 0; i < n; ++i)
         pinned_[i] = s.invMass[i] == 0.0 ? 1 : 0;
     tethers_.clear();
-    // The coarse stretch limits serve cloths without pins. A pinned cloth has long-range
-    // attachments, which already bound every particle's distance to its pins, so the
-    // coarse levels would add about a quarter to the cost of a substep for no gain
-    // (hang N = 128: max strain 1.2 % either way). Without attachments they serve all.
-    std::vector<Cloth> limited;
-    if (multilevel_)
-        for (const Cloth& c : cloths) {
-            bool hasPin = false;
-            for (Index p = c.first; p < c.first + c.count() && !hasPin; ++p)
-                hasPin = pinned_[p] != 0;
-            if (!hasPin || !longRange_)
-                limited.push_back(c);
-        }
-    hierarchy_.build(limited, s.invMass, tetherSlack_);
+    // The coarse stretch limits serve every cloth, pinned ones too (issue 13). Long-range
+    // attachments bound each particle's distance to its pins but not the distances
+    // between particles: a cloth that swings down from two corners becomes a fan of
+    // independent pendulums of different lengths and periods, which shear apart along v
+    // (swing N = 128, 2 substeps: peak strain 206 % with attachments alone, 27 % with
+    // the coarse levels as well; a hanging cloth gains nothing and pays about a quarter
+    // of a substep).
+    hierarchy_.build(multilevel_ ? cloths : std::span<const Cloth>{}, s.invMass, tetherSlack_);
     if (!longRange_)
         return;
     for (const Cloth& c : cloths) {
@@ -103,33 +103,36 @@ void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> clo
                     pins.emplace_back(i, j);
         if (pins.empty())
             continue;
-        // The rest cloth is the flat grid, so its geodesic distances are the Euclidean
-        // distances of grid coordinates.
+        // Distances are taken in the rest shape (Cloth::rest), never as grid distance ×
+        // spacing, which is short along v when cells are taller than wide. For a flat rest
+        // shape the Euclidean distance is the geodesic one; for a curved one it would be a
+        // lower bound, and so a tether too short: such a cloth would need path lengths.
+        std::vector<Vec3> pinRest;
+        pinRest.reserve(pins.size());
+        for (const auto& [pi, pj] : pins)
+            pinRest.push_back(c.restPosition(pi, pj));
         for (int j = 0; j < c.height; ++j)
             for (int i = 0; i < c.width; ++i) {
                 const Index p = c.global(i, j);
                 if (pinned_[p])
                     continue;
+                const Vec3 r = c.restPosition(i, j);
                 // The nearest kTethersPerParticle pins, nearest first (ties by index).
-                std::array<std::pair<long, std::size_t>, kTethersPerParticle> best;
-                best.fill({std::numeric_limits<long>::max(), 0});
+                std::array<std::pair<double, std::size_t>, kTethersPerParticle> best;
+                best.fill({std::numeric_limits<double>::infinity(), 0});
                 for (std::size_t q = 0; q < pins.size(); ++q) {
-                    const auto [pi, pj] = pins[q];
-                    const long d2 =
-                        static_cast<long>(pi - i) * (pi - i) + static_cast<long>(pj - j) * (pj - j);
-                    std::pair<long, std::size_t> cand{d2, q};
+                    std::pair<double, std::size_t> cand{(pinRest[q] - r).squaredNorm(), q};
                     for (auto& slot : best)
                         if (cand < slot)
                             std::swap(cand, slot);
                 }
-                if (best[1].first == std::numeric_limits<long>::max())
+                if (best[1].first == std::numeric_limits<double>::infinity())
                     best[1] = best[0];
                 Tether t{p, {}, {}};
                 for (std::size_t q = 0; q < kTethersPerParticle; ++q) {
                     const auto [pi, pj] = pins[best[q].second];
                     t.pin[q] = c.global(pi, pj);
-                    t.maxDistance[q] = std::sqrt(static_cast<double>(best[q].first)) * c.spacing *
-                                       (1.0 + tetherSlack_);
+                    t.maxDistance[q] = std::sqrt(best[q].first) * (1.0 + tetherSlack_);
                 }
                 tethers_.push_back(t);
             }
@@ -270,6 +273,73 @@ void XpbdSolver::project(ParticleState& s) {
 #endif
 }
 
+void XpbdSolver::limitStretch(ParticleState& s) {
+    Vec3* x = s.x.data();
+    const double* w = s.invMass.data();
+    const Constraint* cons = cons_.data();
+    const Index* cstart = colourStart_.data();
+    const std::size_t colours = colourStart_.empty() ? 0 : colourStart_.size() - 1;
+    const std::size_t first = firstStructuralColour_;
+    const double ratio = 1.0 + stretchLimit_;
+    // Returns how many constraints it shortened.
+    auto sweep = [=](std::size_t b, std::size_t e) {
+        std::size_t fixes = 0;
+        for (std::size_t k = b; k < e; ++k) {
+            const Constraint& c = cons[k];
+            const double wa = w[c.a], wb = w[c.b];
+            const Vec3 d = x[c.b] - x[c.a];
+            const double len2 = d.squaredNorm();
+            const double maxLen = ratio * c.rest;
+            if (len2 <= maxLen * maxLen || wa + wb <= 0.0)
+                continue;
+            const double len = std::sqrt(len2);
+            const Vec3 corr = ((len - maxLen) / (len * (wa + wb))) * d;
+            x[c.a] += wa * corr;
+            x[c.b] -= wb * corr;
+            ++fixes;
+        }
+        return fixes;
+    };
+    [[maybe_unused]] const bool parallel =
+        threadCount() > 1 && cons_.size() >= kXpbdParallelThreshold;
+#if defined(TELAR_HAVE_OPENMP)
+    // The sweeps stop after one that shortened nothing. The count is an integer sum over
+    // the threads' shares, the same for any thread count, so every thread takes the same
+    // decision and the result does not depend on the thread count.
+    constexpr int kMaxThreads = 64;
+    std::array<std::size_t, kMaxThreads> counts{};
+#pragma omp parallel if (parallel) num_threads(std::min(threadCount(), kMaxThreads))
+    {
+        const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t nth = static_cast<std::size_t>(omp_get_num_threads());
+        for (int it = 0; it < kStretchSweeps; ++it) {
+            std::size_t mine = 0;
+            for (std::size_t c = first; c < colours; ++c) {
+                const std::size_t b = cstart[c], len = cstart[c + 1] - b;
+                mine += sweep(b + len * tid / nth, b + len * (tid + 1) / nth);
+#pragma omp barrier
+            }
+            counts[tid] = mine;
+#pragma omp barrier
+            std::size_t total = 0;
+            for (std::size_t q = 0; q < nth; ++q)
+                total += counts[q];
+#pragma omp barrier
+            if (total == 0)
+                break;
+        }
+    }
+#else
+    for (int it = 0; it < kStretchSweeps; ++it) {
+        std::size_t total = 0;
+        for (std::size_t c = first; c < colours; ++c)
+            total += sweep(cstart[c], cstart[c + 1]);
+        if (total == 0)
+            break;
+    }
+#endif
+}
+
 void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys) {
     const SpringSet* springs = sys.springSet();
     static const SpringSet kNoSprings;
@@ -314,15 +384,26 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
             xp[i] = x[i];
             x[i] += h * v[i];
         }
+        // Contacts first, so that the constraints answer them within this substep.
+        const double alpha = static_cast<double>(sub + 1) / substeps_;
+        if (innerContacts_)
+            sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha, {});
         // Coarse stretch limits first, then the local sweep smooths what they leave.
         hierarchy_.apply(s.x, s.invMass);
         project(s);
+        // The hard limits last but for the contacts, which win: a substep never ends
+        // inside an obstacle (before, the springs pulled the drop's cloth up to 35 mm
+        // into the sphere at impact, which the colliders then pushed out).
+        if (stretchLimit_ > 0.0)
+            limitStretch(s);
+        if (innerContacts_)
+            sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha, {});
         const double invH = 1.0 / h;
         TELAR_PARALLEL_FOR(n)
         for (std::size_t i = 0; i < n; ++i)
             if (w[i] > 0.0)
                 v[i] = invH * (x[i] - xp[i]);
-        sys.collide(s, xPrev_, h, static_cast<double>(sub + 1) / substeps_);
+        sys.collide(s, xPrev_, h, alpha);
     }
 }
 

@@ -25,7 +25,19 @@ namespace telar::physics {
 /// nearest pin than their distance in the rest cloth (a unilateral, hard constraint),
 /// which removes the rubbery stretch of a hanging cloth at no iteration cost.
 ///
-/// Collisions run per substep through DynamicSystem::collide(). Constraints are
+/// Coarse stretch limits (StretchHierarchy) on every cloth before the sweep, and after it
+/// a hard, unilateral limit on the structural springs, |x_b - x_a| <= (1 + limit) L0
+/// (Provot 1995, "Deformation constraints in a mass-spring model to describe rigid cloth
+/// behavior", inside each substep): up to kStretchSweeps Gauss-Seidel sweeps that stop
+/// at the first which shortens nothing. The spring model itself is not stiffer than its
+/// k: near a point pin its converged strain grows with N (implicit Euler, swing: 8.7 %
+/// at N = 32, 17 % at N = 64), so a strain goal needs the limit.
+///
+/// Contacts are position constraints of every substep: after the prediction the
+/// particles inside an obstacle are put onto its surface (DynamicSystem::projectContacts)
+/// before the springs are projected, so the springs answer the contact in the same
+/// substep; after the velocity update DynamicSystem::collide() fixes what the springs
+/// pushed back in (and keeps the collision figures). Constraints are
 /// projected colour by colour (ConstraintColoring); a colour's constraints share no
 /// particle and run in parallel, so results are bit-identical for any thread count.
 class XpbdSolver final : public Integrator {
@@ -66,18 +78,24 @@ private:
     bool springsChanged(const SpringSet& springs) const;
     bool massesChanged(const ParticleState& s) const;
     void project(ParticleState& s);
+    /// One unilateral sweep over the structural constraints: |x_b - x_a| <= (1 + limit) L0
+    /// (Provot 1995's strain limit, inside the substep).
+    void limitStretch(ParticleState& s);
 
     int substeps_;
     int iterations_;
     bool longRange_;
     bool multilevel_;
+    bool innerContacts_;
     double tetherSlack_;
+    double stretchLimit_;
 
-    std::vector<Constraint> cons_;   // in colour order
-    std::vector<Index> springOf_;    // spring index of cons_[k]
-    std::vector<Index> colourStart_; // colour c is cons_[colourStart_[c] .. [c+1])
-    std::vector<double> alphaT_;     // per constraint: α̃ = α / h² = 1 / (k h²)
-    std::vector<double> lambda_;     // per constraint, reset each substep (iterations > 1)
+    std::vector<Constraint> cons_;          // in colour order
+    std::vector<Index> springOf_;           // spring index of cons_[k]
+    std::vector<Index> colourStart_;        // colour c is cons_[colourStart_[c] .. [c+1])
+    std::size_t firstStructuralColour_ = 0; // the structural family's colours come last
+    std::vector<double> alphaT_;            // per constraint: α̃ = α / h² = 1 / (k h²)
+    std::vector<double> lambda_;            // per constraint, reset each substep (iterations > 1)
     std::vector<Tether> tethers_;
     StretchHierarchy hierarchy_;
     std::vector<std::uint8_t> pinned_; // pin pattern the tethers were built for

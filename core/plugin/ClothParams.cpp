@@ -96,22 +96,11 @@ double spacingAlongV(const ParamValues& v) {
 }
 
 int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w) {
-    const std::size_t firstSpring = w.springs().size();
-    const int ci = b.addTo(w);
+    physics::ClothBuilder rect = b;
     const double sv = spacingAlongV(v);
-    if (std::abs(sv - b.spacing) <= 1e-12 * b.spacing)
-        return ci;
-    // ClothBuilder makes square cells; stretch the rows apart along v and rest every
-    // spring of this cloth at its new flat length.
-    const physics::Cloth& c = w.cloths()[static_cast<std::size_t>(ci)];
-    auto& x = w.state().x;
-    for (int j = 0; j < c.height; ++j)
-        for (int i = 0; i < c.width; ++i)
-            x[c.global(i, j)] = b.origin + (i * b.spacing) * b.u + (j * sv) * b.v;
-    physics::SpringSet& sp = w.springs();
-    for (std::size_t s = firstSpring; s < sp.size(); ++s)
-        sp.setRestLength(s, (x[sp.endB(s)] - x[sp.endA(s)]).norm());
-    return ci;
+    // Square cells (to round-off) keep the builder's square grid.
+    rect.spacingV = std::abs(sv - b.spacing) <= 1e-12 * b.spacing ? 0.0 : sv;
+    return rect.addTo(w);
 }
 
 bool applyLive(physics::World& w, const QString& key, const QVariant& value) {

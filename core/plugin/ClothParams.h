@@ -36,10 +36,10 @@ void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
 /// validated values.
 void apply(const ParamValues& v, physics::ClothBuilder* b);
 
-/// Adds b to w as a cloth width × height metres: b.addTo(w), then, when the
-/// cells are not square, stretches the rows to the height and gives the cloth's springs
-/// the rest lengths of that flat grid. Returns the cloth index; throws
-/// std::invalid_argument like ClothBuilder::addTo.
+/// Adds b to w as a cloth width × height metres: b.addTo(w) with the spacing along v
+/// that gives the height (cells taller or wider than square when it differs from the
+/// spacing along u); rest lengths and the solvers' rest distances follow that grid. Returns the
+/// cloth index; throws std::invalid_argument like ClothBuilder::addTo.
 int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w);
 
 /// The spring parameters of one family from validated values.

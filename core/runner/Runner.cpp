@@ -87,6 +87,7 @@ struct Runner::Impl {
     double stepsPerSecond = 0.0;
     double secondsPerStep = 0.0; ///< moving average of wall seconds per physics step
     double runMaxStrain = 0.0;
+    double runPeakStrain = 0.0; ///< largest structural strain after any physics step
     QStringList warnings;
     mutable std::vector<physics::Vec3> normals; // snapshot scratch
 
@@ -180,6 +181,7 @@ struct Runner::Impl {
         stepsPerSecond = 0.0;
         secondsPerStep = 0.0;
         runMaxStrain = 0.0;
+        runPeakStrain = 0.0;
         queue.clear();
         actionStates.clear();
         for (Scheduled& s : schedule)
@@ -322,11 +324,14 @@ std::optional<physics::HealthIssue> Runner::step() {
         c->update(w, t, dt);
     const double h = dt / n;
     int done = 0;
-    for (; done < n; ++done)
+    for (; done < n; ++done) {
         if (auto bad = w.step(h)) {
             issue_ = bad;
             break;
         }
+        // The health check measured it: free, and it sees the peaks between dt steps.
+        d_->runPeakStrain = std::max(d_->runPeakStrain, w.lastMaxStrain());
+    }
     const double secs = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     d_->wall += secs;
     if (secs > 0.0 && done > 0) {
@@ -661,6 +666,7 @@ RunSummary Runner::summary() const {
     r.lowestY = x.empty() ? 0.0 : lo;
     r.highestY = x.empty() ? 0.0 : hi;
     r.maxStrain = std::max(d_->runMaxStrain, w.maxStrain());
+    r.peakStrain = std::max(d_->runPeakStrain, r.maxStrain);
     r.kineticEnergy = w.kineticEnergy();
     r.maxPenetration = std::max(w.collisionStats().maxPenetrationAfter, w.maxPenetration());
     r.healthy = !issue_.has_value();

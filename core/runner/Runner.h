@@ -13,13 +13,14 @@ class PluginRegistry;
 
 /// Summary figures of a run (telar-cli run, tests). steps counts dt steps (each is
 /// `substeps` physics steps); wall is the seconds spent inside step(); maxStrain is the
-/// largest structural strain seen after any dt since the last (re)build; maxPenetration the
+/// largest structural strain seen after any dt since the last (re)build, peakStrain the
+/// largest after any physics step (substeps included); maxPenetration the
 /// deepest collider penetration left over the run (or now); lowestY/highestY are now.
 struct RunSummary {
     std::size_t particles = 0;
     std::uint64_t steps = 0;
     double simulated = 0.0, wall = 0.0;
-    double lowestY = 0.0, highestY = 0.0, maxStrain = 0.0, kineticEnergy = 0.0,
+    double lowestY = 0.0, highestY = 0.0, maxStrain = 0.0, peakStrain = 0.0, kineticEnergy = 0.0,
            maxPenetration = 0.0;
     bool healthy = true;
     QString issue;
