@@ -181,7 +181,7 @@ BenchResult runRepeated(const BenchConfig& cfg, double dt, int repeat, int threa
 }
 
 /// XPBD substeps per frame when --substeps is not given.
-constexpr int kBenchXpbdSubsteps = 2;
+constexpr int kBenchXpbdSubsteps = 3;
 
 int defaultThreads() {
     const unsigned hw = std::thread::hardware_concurrency();
@@ -193,15 +193,15 @@ constexpr double kSweepBudgetSeconds = 60.0;
 
 /// The sweep: for N = 64, 128, 256, every scenario, every solver at settings that keep it
 /// healthy (explicit ones at their default step, implicit at 1/60 s, XPBD at 1/60 s with
-/// 2..16 substeps): wall time per simulated second against stretch, the Pareto front.
+/// 2..16 substeps): wall time per simulated second against strain, the Pareto front.
 int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
     struct Variant {
         std::string integrator;
         int substeps;
     };
     const std::vector<Variant> variants = {{"symplectic", 0}, {"rk4", 0},  {"implicit", 0},
-                                           {"xpbd", 2},       {"xpbd", 4}, {"xpbd", 8},
-                                           {"xpbd", 16}};
+                                           {"xpbd", 2},       {"xpbd", 3}, {"xpbd", 4},
+                                           {"xpbd", 8},       {"xpbd", 16}};
     bool allHealthy = true;
     for (int grid : {64, 128, 256})
         for (const char* scenario : {"swing", "drop", "hang"})
@@ -237,6 +237,62 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
                 print(r, json);
             }
     return allHealthy ? 0 : 3;
+}
+
+} // namespace
+
+int runBench(const std::vector<std::string>& args) {
+    ArgParser p(args,
+                {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
+                 "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit",
+                 "inner-contacts", "stretch-limit"},
+                {"json", "sweep"});
+    if (!p.positional().empty())
+        throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
+    BenchConfig cfg;
+    cfg.scenario = p.string("scenario", "hang");
+    if (!bench::isScenario(cfg.scenario))
+        throw UsageError("--scenario: unknown '" + cfg.scenario + "' (allowed: hang, drop, swing)");
+    cfg.grid = p.integer("grid", 32, 2, kMaxGridSide);
+    cfg.integrator = p.string("integrator", "rk4");
+    if (!makeIntegrator(cfg.integrator)) {
+        std::string allowed;
+        for (const char* id : integratorIds())
+            allowed += (allowed.empty() ? "" : ", ") + std::string(id);
+        throw UsageError("--integrator: unknown '" + cfg.integrator + "' (allowed: " + allowed +
+                         ")");
+    }
+    cfg.stiffness = p.number("stiffness", cfg.stiffness, 0.0, 1e9, true);
+    cfg.duration = p.number("duration", 2.0, 0.0, 1e6, true);
+    // XPBD in the bench: 3 substeps per 60 Hz frame unless told otherwise, the cheapest
+    // setting that keeps the swing's peak strain under 10 % at N = 128 and 256 (issue 13,
+    // docs/solvers.md; 2 were enough for hang and drop in issue 7); scenes keep the
+    // solver's own default of 8.
+    cfg.solver.substeps = var.substeps;
+    const double dt = bench::defaultTimeStep(cfg);
+    // Predict from a short probe run of a few steps (with a 20 % margin).
+    BenchConfig probe = cfg;
+    probe.duration = std::min(cfg.duration, 12.0 * dt);
+    const BenchResult pr = runOnce(probe, dt);
+    const double predicted = 1.2 * pr.wallPerSimSecond * cfg.duration * repeat;
+    if (predicted > kSweepBudgetSeconds) {
+        std::ostringstream os;
+        if (json)
+            os << "{\"scenario\":\"" << scenario << "\",\"grid\":" << grid << ",\"integrator\":\""
+               << var.integrator << "\",\"substeps\":" << var.substeps << ",\"dt\":" << dt
+               << ",\"skipped\":true,\"predicted_wall_s\":" << predicted << "}";
+        else
+            os << scenario << " N=" << grid << " " << var.integrator
+               << (var.substeps ? " substeps=" + std::to_string(var.substeps) : "") << " dt=" << dt
+               << " skipped (predicted " << predicted << " s > " << kSweepBudgetSeconds << " s)";
+        std::cout << os.str() << std::endl;
+        continue;
+    }
+    const BenchResult r = runRepeated(cfg, dt, repeat, threads);
+    allHealthy = allHealthy && r.healthy;
+    print(r, json);
+}
+return allHealthy ? 0 : 3;
 }
 
 } // namespace

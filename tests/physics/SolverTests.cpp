@@ -154,10 +154,12 @@ void expectThreadCountIndependent(BenchConfig c, int steps, double dt) {
 }
 
 TEST(Determinism, XpbdIsBitIdenticalWithOneAndTwoThreads) {
-    for (const char* scenario : {"hang", "drop"}) {
+    for (const char* scenario : {"hang", "drop", "swing"}) {
         BenchConfig c = config(scenario, 96, "xpbd"); // 9216 particles, 54k constraints
         c.solver.substeps = 4;
-        expectThreadCountIndependent(c, 10, telar::bench::defaultTimeStep(c));
+        // swing: 0.5 s, until the hard stretch limit and its early exit act.
+        const int steps = std::string(scenario) == "swing" ? 30 : 10;
+        expectThreadCountIndependent(c, steps, telar::bench::defaultTimeStep(c));
     }
 }
 
