@@ -2,7 +2,6 @@
 #include "Contact.h"
 #include "ParticleState.h"
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,10 +35,8 @@ public:
     /// its surface; friction acts on the tangential motion since prevX (Macklin et al.
     /// 2014, "Unified Particle Physics", §6.1). Velocities are not touched. The default
     /// does nothing (the obstacle then acts only through apply()).
-    /// `touched` (one byte per particle, or empty) gets 1 for every particle moved.
     virtual void project(std::span<Vec3> /*x*/, std::span<const Vec3> /*prevX*/,
-                         std::span<const double> /*invMass*/, double /*h*/,
-                         std::span<std::uint8_t> /*touched*/) const {}
+                         std::span<const double> /*invMass*/, double /*h*/) const {}
 };
 
 /// A sphere that cloth cannot enter, following the seed's §3.5.2:
@@ -60,7 +57,7 @@ public:
     void contacts(const ParticleState& s, double h, double margin,
                   std::vector<Contact>& out) const override;
     void project(std::span<Vec3> x, std::span<const Vec3> prevX, std::span<const double> invMass,
-                 double h, std::span<std::uint8_t> touched) const override;
+                 double h) const override;
 
     Vec3 center;
     double radius;

@@ -101,8 +101,7 @@ void SphereCollider::contacts(const ParticleState& s, double h, double margin,
 }
 
 void SphereCollider::project(std::span<Vec3> x, std::span<const Vec3> prevX,
-                             std::span<const double> invMass, double h,
-                             std::span<std::uint8_t> touched) const {
+                             std::span<const double> invMass, double h) const {
     const double target = radius + skin;
     const double target2 = target * target;
     const std::size_t n = x.size();
@@ -132,8 +131,6 @@ void SphereCollider::project(std::span<Vec3> x, std::span<const Vec3> prevX,
                 p -= (tl <= hold ? 1.0 : hold / tl) * t;
         }
         x[i] = p;
-        if (!touched.empty())
-            touched[i] = 1;
     }
 }
 

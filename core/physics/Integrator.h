@@ -3,7 +3,6 @@
 #include "Contact.h"
 #include "ParticleState.h"
 #include "SolverSettings.h"
-#include <cstdint>
 
 #include <memory>
 #include <span>
@@ -44,10 +43,9 @@ public:
     /// step) onto its surface, with position-level friction against prevX, the positions
     /// at the start of the substep. Velocities are not touched (a position-based solver
     /// derives them) and no collision figures are kept: collide() still follows.
-    /// `touched` (one byte per particle, or empty) gets 1 for every particle moved.
     virtual void projectContacts(std::span<Vec3> /*x*/, std::span<const Vec3> /*prevX*/,
                                  std::span<const double> /*invMass*/, double /*h*/,
-                                 double /*alpha*/, std::span<std::uint8_t> /*touched*/) {}
+                                 double /*alpha*/) {}
     /// Contacts to constrain inside an implicit solve (Baraff & Witkin 1998, §5.1): every
     /// free particle of s (the start of a step of length h) that may reach an obstacle
     /// within the step — gap < margin + 2 h · approach speed. Replaces `out`.

@@ -113,11 +113,10 @@ void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, dou
 }
 
 void World::projectContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
-                            std::span<const double> invMass, double h, double alpha,
-                            std::span<std::uint8_t> touched) {
+                            std::span<const double> invMass, double h, double alpha) {
     placeBodyColliders(alpha);
     for (const auto& c : colliders_)
-        c->project(x, prevX, invMass, h, touched);
+        c->project(x, prevX, invMass, h);
 }
 
 void World::contacts(const ParticleState& s, double h, double margin, std::vector<Contact>& out) {

@@ -98,8 +98,7 @@ public:
     std::span<const Cloth> clothTopology() const override { return cloths_; }
     void collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) override;
     void projectContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
-                         std::span<const double> invMass, double h, double alpha,
-                         std::span<std::uint8_t> touched) override;
+                         std::span<const double> invMass, double h, double alpha) override;
     void contacts(const ParticleState& s, double h, double margin,
                   std::vector<Contact>& out) override;
 

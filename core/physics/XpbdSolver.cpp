@@ -387,7 +387,7 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
         // Contacts first, so that the constraints answer them within this substep.
         const double alpha = static_cast<double>(sub + 1) / substeps_;
         if (innerContacts_)
-            sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha, {});
+            sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
         // Coarse stretch limits first, then the local sweep smooths what they leave.
         hierarchy_.apply(s.x, s.invMass);
         project(s);
@@ -397,7 +397,7 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
         if (stretchLimit_ > 0.0)
             limitStretch(s);
         if (innerContacts_)
-            sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha, {});
+            sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
         const double invH = 1.0 / h;
         TELAR_PARALLEL_FOR(n)
         for (std::size_t i = 0; i < n; ++i)
