@@ -51,6 +51,9 @@ double peakRssMiB() {
     return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
+/// The most dt steps one bench run may take (hours at the largest grids).
+constexpr double kMaxBenchSteps = 1e8;
+
 BenchResult runOnce(const BenchConfig& cfg, double dt) {
     BenchResult r;
     r.config = cfg;
@@ -264,65 +267,9 @@ int runBench(const std::vector<std::string>& args) {
     }
     cfg.stiffness = p.number("stiffness", cfg.stiffness, 0.0, 1e9, true);
     cfg.duration = p.number("duration", 2.0, 0.0, 1e6, true);
-    // XPBD in the bench: 3 substeps per 60 Hz frame unless told otherwise, the cheapest
-    // setting that keeps the swing's peak strain under 10 % at N = 128 and 256 (issue 13,
-    // docs/solvers.md; 2 were enough for hang and drop in issue 7); scenes keep the
-    // solver's own default of 8.
-    cfg.solver.substeps = var.substeps;
-    const double dt = bench::defaultTimeStep(cfg);
-    // Predict from a short probe run of a few steps (with a 20 % margin).
-    BenchConfig probe = cfg;
-    probe.duration = std::min(cfg.duration, 12.0 * dt);
-    const BenchResult pr = runOnce(probe, dt);
-    const double predicted = 1.2 * pr.wallPerSimSecond * cfg.duration * repeat;
-    if (predicted > kSweepBudgetSeconds) {
-        std::ostringstream os;
-        if (json)
-            os << "{\"scenario\":\"" << scenario << "\",\"grid\":" << grid << ",\"integrator\":\""
-               << var.integrator << "\",\"substeps\":" << var.substeps << ",\"dt\":" << dt
-               << ",\"skipped\":true,\"predicted_wall_s\":" << predicted << "}";
-        else
-            os << scenario << " N=" << grid << " " << var.integrator
-               << (var.substeps ? " substeps=" + std::to_string(var.substeps) : "") << " dt=" << dt
-               << " skipped (predicted " << predicted << " s > " << kSweepBudgetSeconds << " s)";
-        std::cout << os.str() << std::endl;
-        continue;
-    }
-    const BenchResult r = runRepeated(cfg, dt, repeat, threads);
-    allHealthy = allHealthy && r.healthy;
-    print(r, json);
-}
-return allHealthy ? 0 : 3;
-}
-
-} // namespace
-
-int runBench(const std::vector<std::string>& args) {
-    ArgParser p(args,
-                {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
-                 "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit",
-                 "inner-contacts", "stretch-limit"},
-                {"json", "sweep"});
-    if (!p.positional().empty())
-        throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
-    BenchConfig cfg;
-    cfg.scenario = p.string("scenario", "hang");
-    if (!bench::isScenario(cfg.scenario))
-        throw UsageError("--scenario: unknown '" + cfg.scenario + "' (allowed: hang, drop, swing)");
-    cfg.grid = p.integer("grid", 32, 2, kMaxGridSide);
-    cfg.integrator = p.string("integrator", "rk4");
-    if (!makeIntegrator(cfg.integrator)) {
-        std::string allowed;
-        for (const char* id : integratorIds())
-            allowed += (allowed.empty() ? "" : ", ") + std::string(id);
-        throw UsageError("--integrator: unknown '" + cfg.integrator + "' (allowed: " + allowed +
-                         ")");
-    }
-    cfg.stiffness = p.number("stiffness", cfg.stiffness, 0.0, 1e9, true);
-    cfg.duration = p.number("duration", 2.0, 0.0, 1e6, true);
-    // XPBD in the bench: 2 substeps per 60 Hz frame unless told otherwise, the setting that
-    // meets issue 7's stretch and strain bounds at N <= 128 (docs/solvers.md); scenes
-    // keep the solver's own default of 8.
+    // XPBD in the bench: kBenchXpbdSubsteps (3) per 60 Hz frame unless told otherwise, the
+    // cheapest setting that keeps the swing's peak strain under 10 % at N = 128 and 256
+    // (issue 13, docs/solvers.md); scenes keep the solver's own default of 8.
     cfg.solver.substeps =
         p.integer("substeps", cfg.integrator == "xpbd" ? kBenchXpbdSubsteps : 0, 0, 10000);
     cfg.solver.iterations = p.integer("iterations", 0, 0, 100000);
@@ -351,6 +298,15 @@ int runBench(const std::vector<std::string>& args) {
         return runSweep(cfg, repeat, threads, json);
 
     const double dt = p.number("dt", bench::defaultTimeStep(cfg), 0.0, 10.0, true);
+    // Bounded work, and no overflow: 2 s at dt 1e-300 is 2e300 steps, not 0.
+    const double steps = std::ceil(cfg.duration / dt - 1e-9);
+    if (!(steps <= kMaxBenchSteps)) {
+        std::ostringstream why;
+        why << "--dt " << dt << " with --duration " << cfg.duration << " would take " << steps
+            << " steps; the bench takes at most " << kMaxBenchSteps
+            << " (raise --dt or shorten --duration)";
+        throw UsageError(why.str());
+    }
     const BenchResult out = runRepeated(cfg, dt, repeat, threads);
     print(out, json);
     return out.healthy ? 0 : 3;
