@@ -15,23 +15,33 @@
 
 namespace {
 const char* const kBenchUsage =
-    "  bench   [--scenario hang|drop] [--grid N] [--integrator ID] [--dt S]\n"
+    "  bench   [--scenario hang|drop|swing] [--grid N] [--integrator ID] [--dt S]\n"
     "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
     "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
-    "          [--strain-limit L]   (threads: all cores by default; xpbd: 2 substeps)\n"
-    "          [--sweep]   (N = 32..256, every solver: wall s per simulated s vs stretch)\n";
+    "          [--inner-contacts on|off] [--stretch-limit L] [--strain-limit L]\n"
+    "          [--sweep]   (N = 64..256: wall s per simulated s against strain)\n";
 const char* const kBenchDetail =
     "Runs a fixed scenario on a 1 m x 1 m, 1 kg cloth of N x N particles and prints one\n"
-    "line of figures (wall s per simulated s, stretch, strain, penetration, symmetry).\n"
-    "  --scenario        hang (from two top corners) or drop (on a sphere above a floor)\n"
+    "line of figures (wall s per simulated s, strain at the end and peak strain, overshoot\n"
+    "into the sphere, penetration, peak particle speed, symmetry).\n"
+    "  --scenario        hang (from two top corners), drop (on a sphere above a floor) or\n"
+    "                    swing (horizontal, pinned at two corners, falls and swings)\n"
     "  --grid N          particles per side (default 32)\n"
     "  --integrator ID   euler, symplectic, verlet, rk4 (default), implicit, xpbd\n"
     "  --dt S            time step (default: a fraction of the stability limit; 1/60 s\n"
     "                    for implicit and xpbd)\n"
     "  --stiffness K     structural stiffness in N/m (default 2000)\n"
     "  --duration S      simulated seconds (default 2)\n"
+    "  --substeps S      xpbd substeps per step (default 3)\n"
+    "  --iterations I    solver iterations per substep (default: the solver's)\n"
+    "  --long-range, --multilevel, --inner-contacts on|off\n"
+    "                    xpbd: long-range attachments, coarse levels, contacts inside\n"
+    "                    the substeps (default on)\n"
+    "  --stretch-limit L xpbd: hard limit on a spring's stretch, as a fraction (0 = off)\n"
+    "  --strain-limit L  explicit integrators: strain limiting (0 = off, default)\n"
     "  --repeat R        wall times are medians over R runs\n"
     "  --threads T       worker threads (default: every core)\n"
+    "  --sweep           every scenario, N and solver within a time budget\n"
     "  --json            one JSON object instead of a line\n";
 
 void usage(std::ostream& os) {
