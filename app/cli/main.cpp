@@ -38,7 +38,7 @@ const char* const kBenchDetail =
     "                    xpbd: long-range attachments, coarse levels, contacts inside\n"
     "                    the substeps (default on)\n"
     "  --stretch-limit L xpbd: hard limit on a spring's stretch, as a fraction (0 = off)\n"
-    "  --strain-limit L  explicit integrators: strain limiting (0 = off, default)\n"
+    "  --strain-limit L  Provot strain limit after each step, as a fraction (0 = off)\n"
     "  --repeat R        wall times are medians over R runs\n"
     "  --threads T       worker threads (default: every core)\n"
     "  --sweep           every scenario, N and solver within a time budget\n"
