@@ -73,11 +73,11 @@ const GoldenCase kCases[] = {
     {"hang", "verlet", 400, 0x54be227af142e7b1},
     {"hang", "rk4", 400, 0xe22f8120172a398b},
     {"hang", "implicit", 60, 0xecbd2178445ef90a},
-    {"hang", "xpbd", 60, 0x77e999b23f3f92d9},
+    {"hang", "xpbd", 60, 0x132eb91b1901652d},
     {"drop", "symplectic", 4000, 0x9829fd056bc085f4},
     {"drop", "rk4", 4000, 0x3e4ad28da0ad13f5},
     {"drop", "implicit", 40, 0xdcfe155e6032f1f1},
-    {"drop", "xpbd", 40, 0x1400696965551c9d},
+    {"drop", "xpbd", 40, 0x3ba9136f2c75a05d},
 };
 
 } // namespace

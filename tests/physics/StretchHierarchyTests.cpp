@@ -210,7 +210,12 @@ TEST(StretchHierarchy, DropThroughImpactIsBitIdenticalWithOneAndTwoThreads) {
         auto w = telar::bench::buildScenario(c);
         for (int i = 0; i < 36; ++i)
             ASSERT_FALSE(w->step(1.0 / 60.0)) << "step " << i;
-        EXPECT_GT(w->collisionStats().contacts, 1000u);
+        // On the sphere (r = 0.3 m at the origin): the contacts are projected inside the
+        // substeps, so the colliders after the step find none to count; count them here.
+        std::size_t touching = 0;
+        for (const Vec3& p : w->state().x)
+            touching += p.norm() < 0.3 + 0.01 ? 1 : 0;
+        EXPECT_GT(touching, 1000u);
         results[t] = w->state().x;
     }
     telar::physics::setThreadCount(1);
