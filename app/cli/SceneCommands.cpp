@@ -424,6 +424,7 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
                   {QStringLiteral("lowestY"), s.lowestY},
                   {QStringLiteral("highestY"), s.highestY},
                   {QStringLiteral("maxStrain"), s.maxStrain},
+                  {QStringLiteral("peakStrain"), s.peakStrain},
                   {QStringLiteral("warnStrain"), s.warnStrain},
                   {QStringLiteral("strainWarning"), s.strainWarning},
                   {QStringLiteral("kineticEnergy"), s.kineticEnergy},
@@ -449,6 +450,7 @@ void printSummaryText(const QString& scene, const Runner& r, const RunSummary& s
               << " (physics steps per wall second)\n"
               << "lowest y             " << fmt(s.lowestY) << " m\n"
               << "highest y            " << fmt(s.highestY) << " m\n"
+              << "peak strain          " << fmt(s.peakStrain, 4) << " (after any physics step)\n"
               << "largest strain       " << fmt(s.maxStrain, 4)
               << (s.strainWarning ? "  WARNING: above the warning level " + fmt(s.warnStrain, 4) +
                                         " (simulation.warnStrain); real cloth tears long before"
