@@ -214,11 +214,11 @@ timeout 20 "$TELAR_CLI" sweep "$W/spec.json" -o "$W/impossible" --executor slurm
 grep -q "sbatch refused" "$W/impossible.err" || die "no sbatch refusal: $(cat "$W/impossible.err")"
 
 # 6. Short runs grouped by default (Slurm recycles a CPU about once a second): 8 runs on 2
-#    CPUs are 4 tasks of 2 runs, every run with its own folder and status.
+#    CPUs are 2 tasks of 4 runs, every run with its own folder and status.
 "$TELAR_CLI" sweep "$W/spec.json" -o "$W/grouped" --executor slurm --time 5 \
     > "$W/grouped.out" 2> "$W/grouped.err" || die "grouped sweep failed: $(cat "$W/grouped.err")"
-grep -q "(4 tasks, 2 runs per task)" "$W/grouped.err" ||
-    die "8 runs on 2 CPUs were not grouped 2 per task: $(cat "$W/grouped.err")"
+grep -q "(2 tasks, 4 runs per task)" "$W/grouped.err" ||
+    die "8 runs on 2 CPUs were not grouped 4 per task: $(cat "$W/grouped.err")"
 n_done=$(grep -c ',done,' "$W/grouped/results.csv" || true)
 [ "$n_done" = 8 ] || die "expected 8 done runs in the grouped sweep, found $n_done"
 

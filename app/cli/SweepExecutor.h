@@ -47,7 +47,7 @@ struct SlurmOptions {
     QString timeLimit;   ///< --time, e.g. "10:00" (empty: the partition's default)
     int cpusPerTask = 1; ///< --cpus-per-task (and each run's --threads)
     QStringList extra;   ///< further sbatch arguments, as given
-    /// Runs per array task, done one after the other (0: about two tasks per CPU of the
+    /// Runs per array task, done one after the other (0: one task per CPU slot of the
     /// partition). Slurm recycles a CPU about once a second, so one task per short run
     /// would spend most of the sweep waiting for the scheduler.
     int runsPerTask = 0;
@@ -74,7 +74,8 @@ void checkNoEarlierJob(const QString& dir);
 QString arrayRanges(std::vector<int> indices);
 
 /// Runs per array task for `runs` runs on a partition of `cpus` CPUs (0: unknown) with
-/// `cpusPerTask` each: about two tasks per task slot, at least 1.
+/// `cpusPerTask` each: one task per task slot (a second wave would wait for the
+/// scheduler's next pass), at least 1 run per task.
 int autoRunsPerTask(int runs, int cpus, int cpusPerTask);
 
 } // namespace telar::cli

@@ -159,7 +159,7 @@ int autoRunsPerTask(int runs, int cpus, int cpusPerTask) {
     if (runs <= 0 || cpus <= 0)
         return 1;
     const int slots = std::max(1, cpus / std::max(1, cpusPerTask));
-    return std::max(1, (runs + 2 * slots - 1) / (2 * slots));
+    return std::max(1, (runs + slots - 1) / slots);
 }
 
 void checkNoEarlierJob(const QString& dir) {

@@ -127,13 +127,13 @@ TEST(SweepSlurm, ArrayRangesCompressRuns) {
     EXPECT_EQ(arrayRanges({5}), "5");
 }
 
-TEST(Sweep, ShortRunsAreGroupedAboutTwoSlurmTasksPerCpu) {
-    // Slurm recycles a CPU about once a second: 64 flag runs of 0.1 s on 2 CPUs as 64 tasks
-    // took 32 s, as 4 tasks of 16 runs 6.5 s (the runs themselves: 3.7 s).
-    EXPECT_EQ(autoRunsPerTask(64, 2, 1), 16);
-    EXPECT_EQ(autoRunsPerTask(8, 2, 1), 2);
-    EXPECT_EQ(autoRunsPerTask(9, 2, 1), 3);   // 3 tasks of 3, not 4 of 2 and one of 1
-    EXPECT_EQ(autoRunsPerTask(64, 8, 4), 16); // 2 task slots of 4 CPUs
+TEST(Sweep, ShortRunsAreGroupedOneSlurmTaskPerCpu) {
+    // Slurm recycles a CPU about once a second: 64 flag runs of 0.15 s on 2 CPUs as 64
+    // tasks took 32 s, as 4 tasks of 16 runs 8.0 s, as 2 of 32 runs see the issue note.
+    EXPECT_EQ(autoRunsPerTask(64, 2, 1), 32);
+    EXPECT_EQ(autoRunsPerTask(8, 2, 1), 4);
+    EXPECT_EQ(autoRunsPerTask(9, 2, 1), 5);   // 2 tasks: 5 and 4
+    EXPECT_EQ(autoRunsPerTask(64, 8, 4), 32); // 2 task slots of 4 CPUs
     EXPECT_EQ(autoRunsPerTask(3, 100, 1), 1); // more CPUs than runs: one run a task
     EXPECT_EQ(autoRunsPerTask(64, 0, 1), 1);  // sinfo said nothing: one run a task
 }
