@@ -53,10 +53,18 @@ grep -q '"healthy": *true' /tmp/check-package-run.json || fail "telar-cli run fl
 rm -f /tmp/check-package-flag.png
 xvfb-run -a -s "-screen 0 1280x800x24" telar --scene flag --grab /tmp/check-package-flag.png \
     --after 1
-size=$(stat -c %s /tmp/check-package-flag.png)
-[ "$size" -gt 20000 ] || fail "the capture is only $size bytes"
 head -c 8 /tmp/check-package-flag.png | grep -q PNG || fail "the capture is not a PNG"
-echo "check-package: capture of the installed app: $size bytes"
+# The PNG's IHDR: width and height, big-endian, at bytes 16..23 (the default 960x600).
+dims=$(od -An -tu1 -j16 -N8 /tmp/check-package-flag.png | awk '{print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8}')
+[ "$dims" = 960x600 ] || fail "the capture is $dims, not 960x600"
+size=$(stat -c %s /tmp/check-package-flag.png)
+[ "$size" -gt 8000 ] || fail "the capture is only $size bytes (a blank picture?)"
+# The cloth was drawn: the same capture without the cloths is a different picture.
+xvfb-run -a -s "-screen 0 1280x800x24" telar --scene flag --grab /tmp/check-package-bare.png \
+    --after 1 --hide-cloths
+! cmp -s /tmp/check-package-flag.png /tmp/check-package-bare.png ||
+    fail "the capture with the flag equals the one without it: the cloth was not drawn"
+echo "check-package: capture of the installed app: $dims, $size bytes, the flag drawn"
 
 apt-get remove -y -q telar >/dev/null
 for f in /usr/bin/telar /usr/bin/telar-cli /usr/lib/telar; do
