@@ -13,7 +13,8 @@ file(GLOB TELAR_CORE_HEADERS CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.h
-    ${CMAKE_CURRENT_SOURCE_DIR}/recording/*.h)
+    ${CMAKE_CURRENT_SOURCE_DIR}/recording/*.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/util/*.h)
 add_library(telar_core SHARED ${TELAR_CORE_SOURCES} ${TELAR_CORE_HEADERS})
 set_target_properties(telar_core PROPERTIES AUTOMOC ON INSTALL_RPATH "$ORIGIN") # telar_physics
 target_include_directories(telar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -23,32 +23,32 @@ An empty scene is open instead.</translation>
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="50"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="54"/>
         <source>Structural</source>
         <translation>Structural</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="51"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="55"/>
         <source>Bend</source>
         <translation>Bend</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="52"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="56"/>
         <source>Shear</source>
         <translation>Shear</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="54"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="58"/>
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
         <translation>springs to the four neighbours: stretching (seed §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="56"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="60"/>
         <source>springs two particles apart: bending (seed §3.2.2)</source>
         <translation>springs two particles apart: bending (seed §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="57"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="61"/>
         <source>diagonal springs: trellising (seed §3.2.3)</source>
         <translation>diagonal springs: trellising (seed §3.2.3)</translation>
     </message>
@@ -127,7 +127,7 @@ An empty scene is open instead.</translation>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="54"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="55"/>
         <source>Telar scenes (*.telar);;All files (*)</source>
         <translation>Telar scenes (*.telar);;All files (*)</translation>
     </message>
@@ -203,34 +203,159 @@ An empty scene is open instead.</translation>
 <context>
     <name>SimulationSchema</name>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="13"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="104"/>
         <source>Explicit Euler</source>
         <translation>Explicit Euler</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="15"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="106"/>
         <source>Semi-implicit Euler</source>
         <translation>Semi-implicit Euler</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="17"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="108"/>
         <source>Velocity Verlet</source>
         <translation>Velocity Verlet</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="19"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="110"/>
         <source>Runge–Kutta 4</source>
         <translation>Runge–Kutta 4</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="21"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="112"/>
         <source>Implicit Euler (Baraff–Witkin)</source>
         <translation>Implicit Euler (Baraff–Witkin)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="23"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="114"/>
         <source>XPBD (position based)</source>
         <translation>XPBD (position based)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="120"/>
+        <source>Solver</source>
+        <translation>Solver</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="121"/>
+        <source>Health</source>
+        <translation>Health</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="125"/>
+        <source>Integrator</source>
+        <translation>Integrator</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="126"/>
+        <source>How each step advances positions and velocities (seed §3.7.1)</source>
+        <translation>How each step advances positions and velocities (seed §3.7.1)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="129"/>
+        <source>Time step</source>
+        <translation>Time step</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="130"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="131"/>
+        <source>Simulated time per step; scene logic runs once per step</source>
+        <translation>Simulated time per step; scene logic runs once per step</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="136"/>
+        <source>Substeps</source>
+        <translation>Substeps</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="137"/>
+        <source>Physics steps per time step (h = dt / substeps)</source>
+        <translation>Physics steps per time step (h = dt / substeps)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="140"/>
+        <source>Random seed</source>
+        <translation>Random seed</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="141"/>
+        <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
+        <translation>Seeds the random parts of forces (gusts); the same seed gives the same run</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="147"/>
+        <source>Solver substeps</source>
+        <translation>Solver substeps</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="148"/>
+        <source>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</source>
+        <translation>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="152"/>
+        <source>Solver iterations</source>
+        <translation>Solver iterations</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="153"/>
+        <source>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</source>
+        <translation>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="158"/>
+        <source>Long-range attachments</source>
+        <translation>Long-range attachments</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="159"/>
+        <source>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</source>
+        <translation>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="164"/>
+        <source>Coarse stretch limits</source>
+        <translation>Coarse stretch limits</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="165"/>
+        <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
+        <translation>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="171"/>
+        <source>Strain limit</source>
+        <translation>Strain limit</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="172"/>
+        <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
+        <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="179"/>
+        <source>Strain warning</source>
+        <translation>Strain warning</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="180"/>
+        <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</source>
+        <translation>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="188"/>
+        <source>Unhealthy strain</source>
+        <translation>Unhealthy strain</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="189"/>
+        <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
+        <translation>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</translation>
     </message>
 </context>
 <context>
@@ -242,209 +367,213 @@ An empty scene is open instead.</translation>
     </message>
 </context>
 <context>
-    <name>std</name>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="98"/>
-        <source>force.%1: unknown force &quot;%2&quot; (available: %3)</source>
-        <translation>force.%1: unknown force &quot;%2&quot; (available: %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="107"/>
-        <source>force.%1 (%2): %3</source>
-        <translation>force.%1 (%2): %3</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="110"/>
-        <source>force.%1 (%2): the plugin failed</source>
-        <translation>force.%1 (%2): the plugin failed</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="114"/>
-        <source>force.%1 (%2): the plugin created no force</source>
-        <translation>force.%1 (%2): the plugin created no force</translation>
-    </message>
-</context>
-<context>
     <name>telar</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="60"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="38"/>
         <source>the scene has no forces</source>
         <translation>the scene has no forces</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="61"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="39"/>
         <source>the scene has %1: %2</source>
         <translation>the scene has %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="416"/>
+        <location filename="../core/runner/Runner.cpp" line="52"/>
         <source>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</source>
         <translation>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="418"/>
+        <location filename="../core/runner/EditPlan.cpp" line="31"/>
+        <source>%1: scene &quot;%2&quot; is not loaded</source>
+        <translation>%1: scene &quot;%2&quot; is not loaded</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/EditPlan.cpp" line="35"/>
+        <source>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</source>
+        <translation>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/EditPlan.cpp" line="54"/>
         <source>force.%1: no such force (%2)</source>
         <translation>force.%1: no such force (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="728"/>
+        <location filename="../core/runner/EditPlan.cpp" line="59"/>
+        <source>%1: not true or false</source>
+        <translation>%1: not true or false</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/EditPlan.cpp" line="65"/>
+        <source>force.%1: force plugin &quot;%2&quot; is not loaded</source>
+        <translation>force.%1: force plugin &quot;%2&quot; is not loaded</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/EditPlan.cpp" line="69"/>
+        <source>%1: unknown parameter of force &quot;%2&quot; (known: %3)</source>
+        <translation>%1: unknown parameter of force &quot;%2&quot; (known: %3)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/EditPlan.cpp" line="99"/>
+        <location filename="../core/runner/EditPlan.cpp" line="119"/>
+        <source>%1: no scene loaded</source>
+        <translation>%1: no scene loaded</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/Runner.cpp" line="397"/>
         <source>--duration %1: not a duration</source>
         <translation>--duration %1: not a duration</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="733"/>
+        <location filename="../core/runner/Runner.cpp" line="402"/>
         <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
         <translation>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="40"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="28"/>
         <source>a list</source>
         <translation>a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="42"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="30"/>
         <source>an object</source>
         <translation>an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="63"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="94"/>
+        <source>%1: %2 is not a number (%3)</source>
+        <translation>%1: %2 is not a number (%3)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="97"/>
+        <source>%1: %2 is out of range (%3)</source>
+        <translation>%1: %2 is out of range (%3)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="325"/>
+        <source>seconds, %1 to %2</source>
+        <translation>seconds, %1 to %2</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="340"/>
+        <source>0 = off, up to %1</source>
+        <translation>0 = off, up to %1</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="343"/>
+        <source>a strain, %1 to %2</source>
+        <translation>a strain, %1 to %2</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="37"/>
         <source>%1: unknown key (kept, not used)</source>
         <translation>%1: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="71"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="83"/>
         <source>%1: %2 is not a whole number (%3 to %4)</source>
         <translation>%1: %2 is not a whole number (%3 to %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="74"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="85"/>
         <source>%1: %2 is out of range (%3 to %4)</source>
         <translation>%1: %2 is out of range (%3 to %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="113"/>
-        <location filename="../core/scene/SceneDescription.cpp" line="120"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="74"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="81"/>
         <source>none loaded</source>
         <translation>none loaded</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="220"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="315"/>
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 is not a string (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="224"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="319"/>
         <source>%1: unknown integrator &quot;%2&quot; (one of %3)</source>
         <translation>%1: unknown integrator &quot;%2&quot; (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="231"/>
-        <source>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</source>
-        <translation>%1: %2 is not a number (seconds, &gt; 0 and &lt;= %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="235"/>
-        <source>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</source>
-        <translation>%1: %2 is out of range (seconds, &gt; 0 and &lt;= %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="248"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="335"/>
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="254"/>
-        <source>%1: %2 is not a number (0 = off, up to %3)</source>
-        <translation>%1: %2 is not a number (0 = off, up to %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="258"/>
-        <source>%1: %2 is out of range (0 = off, up to %3)</source>
-        <translation>%1: %2 is out of range (0 = off, up to %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="266"/>
-        <source>%1: %2 is not a number (a strain, %3 to %4)</source>
-        <translation>%1: %2 is not a number (a strain, %3 to %4)</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="271"/>
-        <source>%1: %2 is out of range (a strain, %3 to %4)</source>
-        <translation>%1: %2 is out of range (a strain, %3 to %4)</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="280"/>
-        <location filename="../core/scene/SceneDescription.cpp" line="292"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="353"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="362"/>
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="289"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="360"/>
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="297"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="310"/>
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="319"/>
+        <location filename="../core/runner/EditPlan.cpp" line="141"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="385"/>
         <source>%1: &quot;%2&quot; is not true or false</source>
         <translation>%1: &quot;%2&quot; is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="324"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="390"/>
         <source>%1: &quot;%2&quot; is not a number</source>
         <translation>%1: &quot;%2&quot; is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="333"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="89"/>
         <source>unknown scene &quot;%1&quot; (available: %2)</source>
         <translation>unknown scene &quot;%1&quot; (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="342"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="98"/>
         <source>scene &quot;%1&quot; needs the force plugin &quot;%2&quot;, which is not loaded (available: %3)</source>
         <translation>scene &quot;%1&quot; needs the force plugin &quot;%2&quot;, which is not loaded (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="356"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="112"/>
         <source>scene &quot;%1&quot;: its own defaults are invalid: %2</source>
         <translation>scene &quot;%1&quot;: its own defaults are invalid: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="368"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="124"/>
         <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
         <translation>scene.id: unknown scene &quot;%1&quot; (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="373"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="129"/>
         <source>scene.version: written by scene &quot;%1&quot; %2, loaded is %3: some values may not apply</source>
         <translation>scene.version: written by scene &quot;%1&quot; %2, loaded is %3: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="389"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="145"/>
         <source>%1id: unknown force &quot;%2&quot; (available: %3)</source>
         <translation>%1id: unknown force &quot;%2&quot; (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="394"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="150"/>
         <source>%1version: written by force &quot;%2&quot; %3, loaded is %4: some values may not apply</source>
         <translation>%1version: written by force &quot;%2&quot; %3, loaded is %4: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="411"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="167"/>
         <source>camera.position: not finite</source>
         <translation>camera.position: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="413"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="169"/>
         <source>camera.target: not finite</source>
         <translation>camera.target: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="415"/>
+        <location filename="../core/scene/SceneDescription.cpp" line="171"/>
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</translation>
     </message>
@@ -885,97 +1014,97 @@ An empty scene is open instead.</translation>
         <translation>Initial tilt of the cloth about the x axis (0 = horizontal, as in the seed).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="68"/>
         <source>Spheres</source>
         <translation>Spheres</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71"/>
         <source>Sphere %1</source>
         <translation>Sphere %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="72"/>
         <source>Sphere %1 centre</source>
         <translation>Sphere %1 centre</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
         <source>Sphere %1 radius</source>
         <translation>Sphere %1 radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77"/>
         <source>Sphere %1 colour</source>
         <translation>Sphere %1 colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80"/>
         <source>Sphere friction</source>
         <translation>Sphere friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="84"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="81"/>
         <source>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</source>
         <translation>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="88"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="85"/>
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="86"/>
         <source>Floor height</source>
         <translation>Floor height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
         <source>Floor size</source>
         <translation>Floor size</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="93"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="90"/>
         <source>Side of the square floor; the cloth falls off its edges.</source>
         <translation>Side of the square floor; the cloth falls off its edges.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92"/>
         <source>Floor friction</source>
         <translation>Floor friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="96"/>
         <source>Cloth texture</source>
         <translation>Cloth texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="97"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Images (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98"/>
         <source>Cloth tint</source>
         <translation>Cloth tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="103"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
         <source>Floor colour</source>
         <translation>Floor colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="108"/>
         <source>Drop again</source>
         <translation>Drop again</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="114"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111"/>
         <source>Puts the cloth back up, flat and at rest, and lets it fall again.</source>
         <translation>Puts the cloth back up, flat and at rest, and lets it fall again.</translation>
     </message>
@@ -1353,6 +1482,24 @@ An empty scene is open instead.</translation>
         <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="19"/>
         <source>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</source>
         <translation>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</translation>
+    </message>
+</context>
+<context>
+    <name>telar::ParamPath</name>
+    <message>
+        <location filename="../core/params/ParamPath.cpp" line="14"/>
+        <source>use scene.&lt;key&gt;, force.&lt;index&gt;.&lt;key&gt;, force.&lt;index&gt;.enabled or simulation.&lt;key&gt;</source>
+        <translation>use scene.&lt;key&gt;, force.&lt;index&gt;.&lt;key&gt;, force.&lt;index&gt;.enabled or simulation.&lt;key&gt;</translation>
+    </message>
+    <message>
+        <location filename="../core/params/ParamPath.cpp" line="33"/>
+        <source>%1: expected force.&lt;index&gt;.&lt;key&gt;</source>
+        <translation>%1: expected force.&lt;index&gt;.&lt;key&gt;</translation>
+    </message>
+    <message>
+        <location filename="../core/params/ParamPath.cpp" line="36"/>
+        <source>%1: unknown setting (%2)</source>
+        <translation>%1: unknown setting (%2)</translation>
     </message>
 </context>
 <context>
@@ -1756,88 +1903,30 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="257"/>
+        <location filename="../core/runner/Runner.cpp" line="124"/>
         <source>no scene loaded</source>
         <translation>no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="381"/>
+        <location filename="../core/runner/Runner.cpp" line="239"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</source>
         <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="382"/>
+        <location filename="../core/runner/Runner.cpp" line="241"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</source>
         <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="393"/>
+        <location filename="../core/runner/Runner.cpp" line="252"/>
         <source>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</source>
         <translation>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="427"/>
-        <location filename="../core/runner/Runner.cpp" line="522"/>
+        <location filename="../core/runner/Runner.cpp" line="303"/>
+        <location filename="../core/runner/Runner.cpp" line="312"/>
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="436"/>
-        <source>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</source>
-        <translation>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="467"/>
-        <source>%1: not true or false</source>
-        <translation>%1: not true or false</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="473"/>
-        <source>force.%1: force plugin &quot;%2&quot; is not loaded</source>
-        <translation>force.%1: force plugin &quot;%2&quot; is not loaded</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="477"/>
-        <source>%1: unknown parameter of force &quot;%2&quot; (known: %3)</source>
-        <translation>%1: unknown parameter of force &quot;%2&quot; (known: %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="517"/>
-        <source>%1: unknown setting (%2)</source>
-        <translation>%1: unknown setting (%2)</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="545"/>
-        <source>%1: &quot;%2&quot; is not true or false</source>
-        <translation>%1: &quot;%2&quot; is not true or false</translation>
-    </message>
-</context>
-<context>
-    <name>telar::Runner::Impl</name>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="140"/>
-        <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
-        <translation>scene.id: unknown scene &quot;%1&quot; (available: %2)</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="147"/>
-        <source>scene &quot;%1&quot;: %2</source>
-        <translation>scene &quot;%1&quot;: %2</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="149"/>
-        <source>scene &quot;%1&quot;: the plugin failed to build it</source>
-        <translation>scene &quot;%1&quot;: the plugin failed to build it</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="152"/>
-        <source>scene &quot;%1&quot;: the plugin built no world</source>
-        <translation>scene &quot;%1&quot;: the plugin built no world</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/Runner.cpp" line="161"/>
-        <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
-        <translation>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</translation>
     </message>
 </context>
 <context>
@@ -1979,6 +2068,54 @@ An empty scene is open instead.</translation>
         <location filename="../core/io/SafeFile.cpp" line="309"/>
         <source>short write (disk full or file too large)</source>
         <translation>short write (disk full or file too large)</translation>
+    </message>
+</context>
+<context>
+    <name>telar::SceneAssembly</name>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="49"/>
+        <source>force.%1: unknown force &quot;%2&quot; (available: %3)</source>
+        <translation>force.%1: unknown force &quot;%2&quot; (available: %3)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="58"/>
+        <source>force.%1 (%2): %3</source>
+        <translation>force.%1 (%2): %3</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="61"/>
+        <source>force.%1 (%2): the plugin failed</source>
+        <translation>force.%1 (%2): the plugin failed</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="65"/>
+        <source>force.%1 (%2): the plugin created no force</source>
+        <translation>force.%1 (%2): the plugin created no force</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="96"/>
+        <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
+        <translation>scene.id: unknown scene &quot;%1&quot; (available: %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="102"/>
+        <source>scene &quot;%1&quot;: %2</source>
+        <translation>scene &quot;%1&quot;: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="104"/>
+        <source>scene &quot;%1&quot;: the plugin failed to build it</source>
+        <translation>scene &quot;%1&quot;: the plugin failed to build it</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="107"/>
+        <source>scene &quot;%1&quot;: the plugin built no world</source>
+        <translation>scene &quot;%1&quot;: the plugin built no world</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="122"/>
+        <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
+        <translation>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</translation>
     </message>
 </context>
 <context>
@@ -2808,47 +2945,47 @@ An empty scene is open instead.</translation>
         <translation> (%1 plugin file(s) failed to load: see telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="181"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="192"/>
         <source>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</source>
         <translation>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="326"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="334"/>
         <source>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="344"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="352"/>
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="347"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="355"/>
         <source>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</source>
         <translation>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="355"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="363"/>
         <source>--action %1: &quot;%2&quot; is not on or off</source>
         <translation>--action %1: &quot;%2&quot; is not on or off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="373"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="381"/>
         <source>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag&apos;s wind; telar-cli schema SCENE lists a scene&apos;s keys and forces)</source>
         <translation>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag&apos;s wind; telar-cli schema SCENE lists a scene&apos;s keys and forces)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="390"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="398"/>
         <source>--set %1: %2</source>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="513"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="523"/>
         <source>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</source>
         <translation>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="580"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="590"/>
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</translation>
     </message>
@@ -2912,29 +3049,29 @@ An empty scene is open instead.</translation>
         <translation>Mass of the cloth, spread evenly over its particles.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="48"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="52"/>
         <source>Springs</source>
         <translation>Springs</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="60"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="65"/>
         <source>%1 stiffness</source>
         <translation>%1 stiffness</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="62"/>
-        <source>Hooke constant k of the %1.</source>
-        <translation>Hooke constant k of the %1.</translation>
+        <location filename="../core/plugin/ClothParams.cpp" line="67"/>
+        <source>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
+        <translation>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="64"/>
+        <location filename="../core/plugin/ClothParams.cpp" line="76"/>
+        <source>Damping along the spring axis of the %1: takes out vibration.</source>
+        <translation>Damping along the spring axis of the %1: takes out vibration.</translation>
+    </message>
+    <message>
+        <location filename="../core/plugin/ClothParams.cpp" line="74"/>
         <source>%1 damping</source>
         <translation>%1 damping</translation>
-    </message>
-    <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="66"/>
-        <source>Damping along the spring axis of the %1.</source>
-        <translation>Damping along the spring axis of the %1.</translation>
     </message>
 </context>
 <context>
@@ -2973,140 +3110,6 @@ An empty scene is open instead.</translation>
         <location filename="../app/desktop/RecordingScene.cpp" line="212"/>
         <source>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</source>
         <translation>The recording does not re-run to this frame (it had live edits): velocities estimated from the frames</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="33"/>
-        <source>Integrator</source>
-        <translation>Integrator</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="33"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="41"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="43"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="48"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="53"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="58"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="62"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="67"/>
-        <source>Solver</source>
-        <translation>Solver</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="35"/>
-        <source>How each step advances positions and velocities (seed §3.7.1)</source>
-        <translation>How each step advances positions and velocities (seed §3.7.1)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37"/>
-        <source>Time step</source>
-        <translation>Time step</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="37"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="38"/>
-        <source>Simulated time per step; scene logic runs once per step</source>
-        <translation>Simulated time per step; scene logic runs once per step</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="41"/>
-        <source>Substeps</source>
-        <translation>Substeps</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="42"/>
-        <source>Physics steps per time step (h = dt / substeps)</source>
-        <translation>Physics steps per time step (h = dt / substeps)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="43"/>
-        <source>Random seed</source>
-        <translation>Random seed</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="44"/>
-        <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
-        <translation>Seeds the random parts of forces (gusts); the same seed gives the same run</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="48"/>
-        <source>Solver substeps</source>
-        <translation>Solver substeps</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="50"/>
-        <source>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</source>
-        <translation>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="53"/>
-        <source>Solver iterations</source>
-        <translation>Solver iterations</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="55"/>
-        <source>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</source>
-        <translation>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="58"/>
-        <source>Long-range attachments</source>
-        <translation>Long-range attachments</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="59"/>
-        <source>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</source>
-        <translation>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="62"/>
-        <source>Coarse stretch limits</source>
-        <translation>Coarse stretch limits</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="63"/>
-        <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
-        <translation>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="67"/>
-        <source>Strain limit</source>
-        <translation>Strain limit</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="69"/>
-        <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
-        <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="74"/>
-        <source>Strain warning</source>
-        <translation>Strain warning</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="74"/>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="82"/>
-        <source>Health</source>
-        <translation>Health</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="76"/>
-        <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</source>
-        <translation>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="82"/>
-        <source>Unhealthy strain</source>
-        <translation>Unhealthy strain</translation>
-    </message>
-    <message>
-        <location filename="../app/desktop/SimulationSchema.cpp" line="84"/>
-        <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
-        <translation>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</translation>
     </message>
     <message>
         <location filename="../app/desktop/TextureCheck.cpp" line="38"/>
@@ -3336,48 +3339,48 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
 <context>
     <name>telar::desktop::Document</name>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="52"/>
+        <location filename="../app/desktop/Document.cpp" line="25"/>
         <source>Untitled</source>
         <translation>Untitled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="55"/>
+        <location filename="../app/desktop/Document.cpp" line="28"/>
         <source>Untitled %1</source>
         <translation>Untitled %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="170"/>
-        <location filename="../app/desktop/Document.cpp" line="180"/>
+        <location filename="../app/desktop/Document.cpp" line="148"/>
+        <location filename="../app/desktop/Document.cpp" line="158"/>
         <source>%1: no such parameter</source>
         <translation>%1: no such parameter</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="236"/>
+        <location filename="../app/desktop/Document.cpp" line="220"/>
         <source>Enabled</source>
         <translation>Enabled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="238"/>
+        <location filename="../app/desktop/Document.cpp" line="222"/>
         <source>Change %1</source>
         <translation>Change %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="258"/>
+        <location filename="../app/desktop/Document.cpp" line="242"/>
         <source>Add %1</source>
         <translation>Add %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="267"/>
+        <location filename="../app/desktop/Document.cpp" line="251"/>
         <source>Remove %1</source>
         <translation>Remove %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="277"/>
+        <location filename="../app/desktop/Document.cpp" line="261"/>
         <source>Move %1</source>
         <translation>Move %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="284"/>
+        <location filename="../app/desktop/Document.cpp" line="268"/>
         <source>Store camera</source>
         <translation>Store camera</translation>
     </message>
@@ -3579,313 +3582,313 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="126"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="130"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="126"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="190"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="130"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="194"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138"/>
         <source>&amp;Play</source>
         <translation>&amp;Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="164"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="168"/>
         <source>&amp;Open…</source>
         <translation>&amp;Open…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="171"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="175"/>
         <source>&amp;Save</source>
         <translation>&amp;Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="174"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="178"/>
         <source>Save &amp;As…</source>
         <translation>Save &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="176"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="180"/>
         <source>&amp;Revert</source>
         <translation>&amp;Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="178"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="182"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="181"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="185"/>
         <source>&amp;Undo</source>
         <translation>&amp;Undo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="189"/>
         <source>&amp;Redo</source>
         <translation>&amp;Redo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="191"/>
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="192"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="196"/>
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="194"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="198"/>
         <source>Play or pause the simulation (F5)</source>
         <translation>Play or pause the simulation (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="196"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="200"/>
         <source>S&amp;tep</source>
         <translation>S&amp;tep</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="198"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="202"/>
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pause and advance by one time step (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="203"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="207"/>
         <source>&amp;Reset</source>
         <translation>&amp;Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="203"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="207"/>
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="205"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="209"/>
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Restart the scene from time 0 with the current parameters (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="211"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="215"/>
         <source>Reset &amp;View</source>
         <translation>Reset &amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="212"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="216"/>
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="213"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="217"/>
         <source>Back to the scene&apos;s camera (Ctrl+0)</source>
         <translation>Back to the scene&apos;s camera (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="216"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="220"/>
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Store Camera in Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="217"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="221"/>
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Save the current view with the scene as its starting camera</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="219"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="223"/>
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="221"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="225"/>
         <source>&amp;About Telar</source>
         <translation>&amp;About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="226"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="230"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="227"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="231"/>
         <source>&amp;New from Template</source>
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="246"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="250"/>
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="248"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="252"/>
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="257"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="265"/>
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="266"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="270"/>
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="269"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="273"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="276"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="280"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="280"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="284"/>
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="287"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="291"/>
         <source>Start a new scene of any type</source>
         <translation>Start a new scene of any type</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="302"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="306"/>
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="309"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="556"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="570"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="313"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="560"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="574"/>
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="319"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="323"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152"/>
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="325"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="329"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149"/>
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="380"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="384"/>
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="381"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="385"/>
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="382"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="802"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="386"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="806"/>
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="383"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="387"/>
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="285"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="397"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="289"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="401"/>
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="409"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="413"/>
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="423"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="427"/>
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="426"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="443"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="430"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="447"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="438"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="442"/>
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="452"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="495"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="456"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="499"/>
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="474"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="478"/>
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="475"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="479"/>
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="483"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="487"/>
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="490"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="494"/>
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="496"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="500"/>
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="531"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="535"/>
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="534"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="538"/>
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="556"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="560"/>
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="597"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="601"/>
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. It is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="608"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="612"/>
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="609"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="613"/>
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -3894,47 +3897,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 The surface is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="687"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="691"/>
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="774"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="778"/>
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="789"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="793"/>
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ stretched %1 % (warning above %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="792"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="796"/>
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="795"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="799"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="796"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="800"/>
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="797"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="801"/>
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="801"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="805"/>
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="804"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="808"/>
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -3942,17 +3945,17 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="808"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="812"/>
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="881"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="885"/>
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="882"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="886"/>
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4005,12 +4008,22 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         <translation>Unit: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="54"/>
+        <location filename="../app/desktop/ParamEditor.cpp" line="56"/>
         <source>Applies to the running simulation at once.</source>
         <translation>Applies to the running simulation at once.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ParamEditor.cpp" line="55"/>
+        <location filename="../app/desktop/ParamEditor.cpp" line="59"/>
+        <source>Applies at once: the forces are made again, the cloth keeps its motion.</source>
+        <translation>Applies at once: the forces are made again, the cloth keeps its motion.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ParamEditor.cpp" line="62"/>
+        <source>Applies at once: the solver is made again, the cloth keeps its motion.</source>
+        <translation>Applies at once: the solver is made again, the cloth keeps its motion.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ParamEditor.cpp" line="65"/>
         <source>Changing it restarts the scene.</source>
         <translation>Changing it restarts the scene.</translation>
     </message>
@@ -4325,64 +4338,6 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         <location filename="../app/desktop/TimelineDock.cpp" line="423"/>
         <source>Resumed from frame %1 (t = %2 s)</source>
         <translation>Resumed from frame %1 (t = %2 s)</translation>
-    </message>
-</context>
-<context>
-    <name>telar::scenes</name>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="29"/>
-        <source>Springs</source>
-        <translation>Springs</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="38"/>
-        <source>Structural</source>
-        <translation>Structural</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="39"/>
-        <source>Springs to the four neighbours: resist stretching and compression (seed §2.1, §2.2, §3.2.1).</source>
-        <translation>Springs to the four neighbours: resist stretching and compression (seed §2.1, §2.2, §3.2.1).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="43"/>
-        <source>Bend</source>
-        <translation>Bend</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="44"/>
-        <source>Springs two particles apart: resist folding; stiffer = stiffer fabric (seed §2.3, §3.2.2).</source>
-        <translation>Springs two particles apart: resist folding; stiffer = stiffer fabric (seed §2.3, §3.2.2).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="47"/>
-        <source>Shear</source>
-        <translation>Shear</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="48"/>
-        <source>Diagonal springs: resist trellising, the cells turning into rhombi (seed §2.4, §3.2.3).</source>
-        <translation>Diagonal springs: resist trellising, the cells turning into rhombi (seed §2.4, §3.2.3).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="55"/>
-        <source> stiffness</source>
-        <translation> stiffness</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="58"/>
-        <source>Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
-        <translation>Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="64"/>
-        <source> damping</source>
-        <translation> damping</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/common/SpringSchema.h" line="66"/>
-        <source>Damping along the spring axis: takes out vibration.</source>
-        <translation>Damping along the spring axis: takes out vibration.</translation>
     </message>
 </context>
 </TS>

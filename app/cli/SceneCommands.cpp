@@ -95,6 +95,17 @@ QJsonObject simulationJson(const SimulationSettings& s) {
     return o;
 }
 
+/// The simulation settings' schema with a scene's own defaults.
+ParamSchema sceneSimulationSchema(const SimulationSettings& defaults) {
+    const ParamSchema all = makeSimulationSchema();
+    ParamSchema out;
+    for (ParamSpec spec : all.specs()) {
+        spec.defaultValue = simulationValue(defaults, spec.key);
+        out.add(spec);
+    }
+    return out;
+}
+
 void printSchemaText(const ParamSchema& schema) {
     for (const ParamSpec& s : schema.specs()) {
         std::string line = "  " + s.key.toStdString() + "  " + paramTypeName(s.type).toStdString();
@@ -114,7 +125,7 @@ void printSchemaText(const ParamSchema& schema) {
                 ids << it.id;
             line += "  one of " + ids.join(QStringLiteral(", ")).toStdString();
         }
-        line += s.apply == ApplyMode::Live ? "  (live)" : "  (rebuild)";
+        line += "  (" + applyModeName(s.apply).toStdString() + ")";
         if (!s.label.isEmpty())
             line += "  — " + s.label.toStdString();
         std::cout << line << "\n";
@@ -203,6 +214,8 @@ int runSchema(const std::vector<std::string>& args) {
             o[QStringLiteral("actions")] = actions;
             o[QStringLiteral("defaultForces")] = forces;
             o[QStringLiteral("simulation")] = simulationJson(sp->defaultSimulation());
+            o[QStringLiteral("simulationSettings")] =
+                sceneSimulationSchema(sp->defaultSimulation()).toJson().value("parameters");
         }
         printJson(o);
         return 0;
@@ -231,13 +244,8 @@ int runSchema(const std::vector<std::string>& args) {
                                  .toStdString();
             std::cout << "\n";
         }
-        const SimulationSettings s = sp->defaultSimulation();
-        std::cout << "simulation: integrator " << s.integrator.toStdString() << ", dt " << fmt(s.dt)
-                  << " s, substeps " << s.substeps << ", seed " << s.seed << ", solverSubsteps "
-                  << s.solverSubsteps << ", solverIterations " << s.solverIterations
-                  << ", longRange " << (s.longRange ? "true" : "false") << ", multilevel "
-                  << (s.multilevel ? "true" : "false") << ", strainLimit " << fmt(s.strainLimit)
-                  << "\n";
+        std::cout << "simulation settings (simulation.<key>, defaults of this scene):\n";
+        printSchemaText(sceneSimulationSchema(sp->defaultSimulation()));
     }
     return 0;
 }

@@ -4,40 +4,13 @@
 #include "SetValueCommand.h"
 #include "SimulationSchema.h"
 
+#include "params/ParamPath.h"
 #include "plugin/PluginRegistry.h"
 #include "scene/SceneFile.h"
 
 #include <QFileInfo>
 
 namespace telar::desktop {
-
-namespace {
-/// Splits "force.3.strength" into ("force", 3, "strength"); index -1 for other roots.
-struct ParsedPath {
-    QString root;
-    int index = -1;
-    QString key;
-    bool ok = false;
-};
-
-ParsedPath parsePath(const QString& path) {
-    ParsedPath p;
-    const QStringList parts = path.split(QLatin1Char('.'));
-    if (parts.size() == 2 &&
-        (parts[0] == QLatin1String("scene") || parts[0] == QLatin1String("simulation"))) {
-        p.root = parts[0];
-        p.key = parts[1];
-        p.ok = !p.key.isEmpty();
-    } else if (parts.size() == 3 && parts[0] == QLatin1String("force")) {
-        bool isNumber = false;
-        p.index = parts[1].toInt(&isNumber);
-        p.root = parts[0];
-        p.key = parts[2];
-        p.ok = isNumber && p.index >= 0 && !p.key.isEmpty();
-    }
-    return p;
-}
-} // namespace
 
 Document::Document(const PluginRegistry& registry, QObject* parent)
     : QObject(parent), registry_(registry) {
@@ -127,51 +100,56 @@ ParamSchema Document::forceSchema(const QString& id) const {
 }
 
 const ParamSpec* Document::spec(const QString& path) const {
-    const ParsedPath p = parsePath(path);
-    if (!p.ok)
+    const Result<ParamPath> p = ParamPath::parse(path);
+    if (!p)
         return nullptr;
-    if (p.root == QLatin1String("simulation"))
-        return simulationSchema().find(p.key);
-    if (p.root == QLatin1String("scene")) {
+    switch (p->root()) {
+    case ParamPath::Root::Simulation:
+        return simulationSchema().find(p->key());
+    case ParamPath::Root::Scene:
         sceneSchema(); // fills the cache
-        return schemaCache_[QStringLiteral("scene:") + desc_.sceneId].find(p.key);
+        return schemaCache_[QStringLiteral("scene:") + desc_.sceneId].find(p->key());
+    case ParamPath::Root::Force:
+        break;
     }
-    if (p.index >= desc_.forces.size())
+    if (p->forceIndex() >= desc_.forces.size())
         return nullptr;
-    const QString& id = desc_.forces[p.index].id;
+    const QString& id = desc_.forces[p->forceIndex()].id;
     forceSchema(id);
-    return schemaCache_[QStringLiteral("force:") + id].find(p.key);
+    return schemaCache_[QStringLiteral("force:") + id].find(p->key());
 }
 
 QVariant Document::value(const QString& path) const {
-    const ParsedPath p = parsePath(path);
-    if (!p.ok)
+    const Result<ParamPath> p = ParamPath::parse(path);
+    if (!p)
         return {};
-    if (p.root == QLatin1String("scene"))
-        return desc_.values.value(p.key);
-    if (p.root == QLatin1String("simulation")) {
-        const SimulationSettings& s = desc_.simulation;
-        if (p.key == QLatin1String("seed"))
-            return int(s.seed); // the dock's seed is an int spin box
-        return simulationValue(s, p.key);
+    switch (p->root()) {
+    case ParamPath::Root::Scene:
+        return desc_.values.value(p->key());
+    case ParamPath::Root::Simulation:
+        if (p->key() == QLatin1String("seed")) // the schema's seed is a whole double (2^53)
+            return static_cast<double>(desc_.simulation.seed);
+        return simulationValue(desc_.simulation, p->key());
+    case ParamPath::Root::Force:
+        break;
     }
-    if (p.index >= desc_.forces.size())
+    if (p->forceIndex() >= desc_.forces.size())
         return {};
-    const ForceInstance& f = desc_.forces[p.index];
-    if (p.key == QLatin1String("enabled"))
+    const ForceInstance& f = desc_.forces[p->forceIndex()];
+    if (p->isForceSwitch())
         return f.enabled;
-    return f.values.value(p.key);
+    return f.values.value(p->key());
 }
 
 bool Document::setValue(const QString& path, const QVariant& v, QString* error) {
-    const ParsedPath p = parsePath(path);
-    if (!p.ok || (p.root == QLatin1String("force") && p.index >= desc_.forces.size())) {
+    const Result<ParamPath> p = ParamPath::parse(path);
+    if (!p || (p->root() == ParamPath::Root::Force && p->forceIndex() >= desc_.forces.size())) {
         if (error)
             *error = tr("%1: no such parameter").arg(path);
         return false;
     }
     QVariant canonical = v;
-    if (p.root == QLatin1String("force") && p.key == QLatin1String("enabled")) {
+    if (p->isForceSwitch()) {
         canonical = v.toBool();
     } else {
         const ParamSpec* s = spec(path);
@@ -182,7 +160,7 @@ bool Document::setValue(const QString& path, const QVariant& v, QString* error) 
         }
         ParamSchema one;
         one.add(*s);
-        if (auto e = one.validate(s->key, v, &canonical, p.root + QLatin1Char('.'))) {
+        if (auto e = one.validate(s->key, v, &canonical, p->prefix())) {
             if (error)
                 *error = *e;
             return false;
@@ -190,22 +168,28 @@ bool Document::setValue(const QString& path, const QVariant& v, QString* error) 
     }
     if (value(path) == canonical)
         return true;
-    if (p.root == QLatin1String("scene")) {
-        desc_.values[p.key] = canonical;
-    } else if (p.root == QLatin1String("simulation")) {
-        // The schema's ranges lie within the file's, so this only fails on a schema bug.
+    switch (p->root()) {
+    case ParamPath::Root::Scene:
+        desc_.values[p->key()] = canonical;
+        break;
+    case ParamPath::Root::Simulation: {
+        // The dock's schema is core's simulation schema, so this only fails on a bug.
         QString e;
-        if (!setSimulationValue(&desc_.simulation, p.key, canonical, &e)) {
+        if (!setSimulationValue(&desc_.simulation, p->key(), canonical, &e)) {
             if (error)
                 *error = e;
             return false;
         }
-    } else {
-        ForceInstance& f = desc_.forces[p.index];
-        if (p.key == QLatin1String("enabled"))
+        break;
+    }
+    case ParamPath::Root::Force: {
+        ForceInstance& f = desc_.forces[p->forceIndex()];
+        if (p->isForceSwitch())
             f.enabled = canonical.toBool();
         else
-            f.values[p.key] = canonical;
+            f.values[p->key()] = canonical;
+        break;
+    }
     }
     Q_EMIT valueChanged(path, canonical);
     return true;

@@ -10,6 +10,7 @@
 #include "TimelineDock.h"
 #include "Viewport.h"
 
+#include "params/ParamPath.h"
 #include "plugin/PluginRegistry.h"
 #include "scene/SceneDescription.h"
 
@@ -97,11 +98,14 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     });
     connect(doc_, &Document::valueChanged, this, [this](const QString& path, const QVariant& v) {
         sim_->setValue(path, v);
-        if (path.startsWith(QLatin1String("scene.")) && sceneForm_)
-            sceneForm_->setValue(path.mid(6), v);
-        else if (path.startsWith(QLatin1String("simulation."))) {
-            simForm_->setValue(path.mid(11), v);
-            if (path == QLatin1String("simulation.integrator"))
+        const Result<ParamPath> p = ParamPath::parse(path);
+        if (!p)
+            return;
+        if (p->root() == ParamPath::Root::Scene && sceneForm_)
+            sceneForm_->setValue(p->key(), v);
+        else if (p->root() == ParamPath::Root::Simulation) {
+            simForm_->setValue(p->key(), v);
+            if (p->key() == QLatin1String("integrator"))
                 updateSolverKnobs();
         }
     });

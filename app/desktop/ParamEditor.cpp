@@ -51,8 +51,20 @@ QString ParamEditor::tooltipFor(const ParamSpec& spec) {
     } else if (!spec.unit.isEmpty()) {
         lines << tr("Unit: %1").arg(spec.unit);
     }
-    lines << (spec.apply == ApplyMode::Live ? tr("Applies to the running simulation at once.")
-                                            : tr("Changing it restarts the scene."));
+    switch (spec.apply) {
+    case ApplyMode::Live:
+        lines << tr("Applies to the running simulation at once.");
+        break;
+    case ApplyMode::Forces:
+        lines << tr("Applies at once: the forces are made again, the cloth keeps its motion.");
+        break;
+    case ApplyMode::Solver:
+        lines << tr("Applies at once: the solver is made again, the cloth keeps its motion.");
+        break;
+    case ApplyMode::Rebuild:
+        lines << tr("Changing it restarts the scene.");
+        break;
+    }
     lines << QStringLiteral("<small><tt>%1</tt></small>").arg(spec.key.toHtmlEscaped());
     return QStringLiteral("<p>") + lines.join(QStringLiteral("<br>")) + QStringLiteral("</p>");
 }

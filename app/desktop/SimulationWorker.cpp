@@ -34,28 +34,16 @@ bool SimulationWorker::load(const SceneDescription& d, QString* error) {
     return true;
 }
 
-bool SimulationWorker::isRebuildPath(const QString& path) const {
-    const SceneDescription& d = runner_->description();
-    const QStringList parts = path.split(QLatin1Char('.'));
-    if (parts.size() == 2 && parts[0] == QLatin1String("scene")) {
-        if (const ScenePlugin* p = registry_.scene(d.sceneId)) {
-            const ParamSchema schema = p->schema();
-            const ParamSpec* spec = schema.find(parts[1]);
-            return spec && spec->apply == ApplyMode::Rebuild;
-        }
-    }
-    return false;
-}
-
 void SimulationWorker::setValue(const QString& path, const QVariant& value) {
-    const double before = runner_->time();
-    QString error;
-    if (!runner_->setValue(path, value, &error)) {
-        Q_EMIT errorOccurred(error);
+    const Result<ParamPath> p = ParamPath::parse(path);
+    const Result<EditEffect> r =
+        p ? runner_->edit(*p, value) : Result<EditEffect>::failure(p.error());
+    if (!r) {
+        Q_EMIT errorOccurred(r.error());
         return;
     }
-    const bool rebuilt = runner_->time() < before || isRebuildPath(path);
-    if (rebuilt || !sameLook(lastLook_, runner_->look()))
+    // A rebuilt scene may have other cloths and bodies: the viewport takes it whole.
+    if (*r == EditEffect::SceneRebuilt || !sameLook(lastLook_, runner_->look()))
         publishScene(false);
     else
         publishFrame();

@@ -71,7 +71,6 @@ private:
     void publishFrame();
     void publishScene(bool fresh);
     void checkHealth();
-    bool isRebuildPath(const QString& path) const;
 
     const PluginRegistry& registry_;
     std::unique_ptr<Runner> runner_;

@@ -29,20 +29,6 @@ QString describe(const QVariant& v) {
     return v.toString();
 }
 
-bool isNumber(const QVariant& v) {
-    switch (v.typeId()) {
-    case QMetaType::Double:
-    case QMetaType::Float:
-    case QMetaType::Int:
-    case QMetaType::UInt:
-    case QMetaType::LongLong:
-    case QMetaType::ULongLong:
-        return true;
-    default:
-        return false;
-    }
-}
-
 std::optional<QString> checkRange(const ParamSpec& s, double d, const QString& name) {
     if (!std::isfinite(d))
         return QStringLiteral("%1: %2 is not a finite number").arg(name, num(d));
@@ -201,16 +187,18 @@ std::optional<QString> ParamSchema::validate(const QString& key, const QVariant&
         return QStringLiteral("%1: unknown parameter").arg(name);
     switch (s->type) {
     case ParamType::Double: {
-        if (!isNumber(value))
+        if (!isNumberValue(value))
             return QStringLiteral("%1: %2 is not a number").arg(name, describe(value));
         const double d = value.toDouble();
+        if (s->integral && (!std::isfinite(d) || std::floor(d) != d))
+            return QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value));
         if (auto e = checkRange(*s, d, name))
             return e;
         *out = d;
         return std::nullopt;
     }
     case ParamType::Int: {
-        if (!isNumber(value))
+        if (!isNumberValue(value))
             return QStringLiteral("%1: %2 is not a number").arg(name, describe(value));
         const double d = value.toDouble();
         if (!std::isfinite(d) || std::floor(d) != d)
@@ -247,7 +235,7 @@ std::optional<QString> ParamSchema::validate(const QString& key, const QVariant&
             return QStringLiteral("%1: %2 is not a list of 3 numbers").arg(name, describe(value));
         QVariantList canon;
         for (int i = 0; i < 3; ++i) {
-            if (!isNumber(l[i]))
+            if (!isNumberValue(l[i]))
                 return QStringLiteral("%1[%2]: %3 is not a number")
                     .arg(name)
                     .arg(i)
@@ -379,11 +367,40 @@ QJsonObject ParamSchema::toJson() const {
         }
         if (s.type == ParamType::File && !s.fileFilter.isEmpty())
             o[QStringLiteral("filter")] = s.fileFilter;
-        o[QStringLiteral("apply")] =
-            s.apply == ApplyMode::Live ? QStringLiteral("live") : QStringLiteral("rebuild");
+        if (s.integral)
+            o[QStringLiteral("integral")] = true;
+        o[QStringLiteral("apply")] = applyModeName(s.apply);
         params.append(o);
     }
     return QJsonObject{{QStringLiteral("parameters"), params}};
+}
+
+bool isNumberValue(const QVariant& v) {
+    switch (v.typeId()) {
+    case QMetaType::Double:
+    case QMetaType::Float:
+    case QMetaType::Int:
+    case QMetaType::UInt:
+    case QMetaType::LongLong:
+    case QMetaType::ULongLong:
+        return true;
+    default:
+        return false;
+    }
+}
+
+QString applyModeName(ApplyMode m) {
+    switch (m) {
+    case ApplyMode::Live:
+        return QStringLiteral("live");
+    case ApplyMode::Forces:
+        return QStringLiteral("forces");
+    case ApplyMode::Solver:
+        return QStringLiteral("solver");
+    case ApplyMode::Rebuild:
+        break;
+    }
+    return QStringLiteral("rebuild");
 }
 
 double paramDouble(const ParamValues& v, const QString& key) {

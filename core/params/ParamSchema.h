@@ -79,6 +79,9 @@ QString paramString(const ParamValues& v, const QString& key);
 physics::Vec3 paramVec3(const ParamValues& v, const QString& key);
 QVariant vec3ToVariant(const physics::Vec3& v);
 physics::Vec3 variantToVec3(const QVariant& v);
+/// Whether v holds a number (as JSON and the command line give them: double, int, ...), not a
+/// string or a bool.
+bool isNumberValue(const QVariant& v);
 /// Parses "#rrggbb" into r, g, b in [0, 1]; false if malformed.
 bool parseColor(const QString& text, double rgb[3]);
 

@@ -13,8 +13,15 @@ namespace telar {
 ///   Vec3 → QVariantList of 3 doubles, Color → QString "#rrggbb", String/File → QString.
 enum class ParamType { Double, Int, Bool, Enum, Vec3, Color, String, File };
 
-/// Live: applied to the running simulation at once. Rebuild: the scene is rebuilt.
-enum class ApplyMode { Live, Rebuild };
+/// What an edit of a parameter needs, from the cheapest to the dearest. Live: applied to the
+/// running simulation at once. Forces: the force objects are made again (same place, same
+/// state of the scene). Solver: the integrator is made again (positions and velocities kept).
+/// Rebuild: the scene is rebuilt from its description (time back to 0). The values are part of
+/// the plugin interface (a plugin built before Forces and Solver existed still means Rebuild).
+enum class ApplyMode { Live = 0, Rebuild = 1, Forces = 2, Solver = 3 };
+
+/// "live", "forces", "solver", "rebuild" (schema JSON, `telar-cli schema`).
+QString applyModeName(ApplyMode m);
 
 struct EnumItem {
     QString id;    ///< stored value
@@ -31,7 +38,9 @@ struct ParamSpec {
     double maximum = std::numeric_limits<double>::infinity();
     double step = 0.0; ///< spin-box step (0 = editor's choice)
     int decimals = 3;  ///< Double/Vec3 display precision
-    QString unit;      ///< "m", "N/m", "s"...
+    /// Double only: the value must be a whole number (a seed up to 2^53, beyond an int).
+    bool integral = false;
+    QString unit; ///< "m", "N/m", "s"...
     QString tooltip;
     QList<EnumItem> enumItems; ///< Enum only
     QString fileFilter;        ///< File only, e.g. "Images (*.png *.jpg)"

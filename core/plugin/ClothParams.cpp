@@ -45,7 +45,11 @@ void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
                 group, d.mass, 1e-4, 1000.0, QStringLiteral("kg"),
                 tr("Mass of the cloth, spread evenly over its particles."), ApplyMode::Live)
         .step = 0.01;
-    const QString springs = tr("Springs");
+    addSprings(s, {d.structural, d.bend, d.shear});
+}
+
+void addSprings(ParamSchema& s, const SpringDefaults& d) {
+    const QString group = tr("Springs");
     const physics::SpringParams* defs[] = {&d.structural, &d.bend, &d.shear};
     const char* names[] = {QT_TRANSLATE_NOOP("ClothParams", "Structural"),
                            QT_TRANSLATE_NOOP("ClothParams", "Bend"),
@@ -57,15 +61,22 @@ void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
         QT_TRANSLATE_NOOP("ClothParams", "diagonal springs: trellising (seed §3.2.3)")};
     for (int k = 0; k < 3; ++k) {
         const QString name = tr(names[k]);
-        s.addDouble(QString::fromLatin1(kSpringKeys[k].stiffness), tr("%1 stiffness").arg(name),
-                    springs, defs[k]->stiffness, 0.0, 1e6, QStringLiteral("N/m"),
-                    tr("Hooke constant k of the %1.").arg(tr(tips[k])), ApplyMode::Live)
-            .step = 1.0;
-        s.addDouble(QString::fromLatin1(kSpringKeys[k].damping), tr("%1 damping").arg(name),
-                    springs, defs[k]->damping, 0.0, 1e3, QStringLiteral("N·s/m"),
-                    tr("Damping along the spring axis of the %1.").arg(tr(tips[k])),
-                    ApplyMode::Live)
-            .step = 0.01;
+        ParamSpec& stiff = s.addDouble(
+            QString::fromLatin1(kSpringKeys[k].stiffness), tr("%1 stiffness").arg(name), group,
+            defs[k]->stiffness, 0.0, 1e6, QStringLiteral("N/m"),
+            tr("Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for "
+               "the same fabric, and a smaller time step.")
+                .arg(tr(tips[k])),
+            ApplyMode::Live);
+        stiff.step = 10.0;
+        stiff.decimals = 2;
+        ParamSpec& damp = s.addDouble(
+            QString::fromLatin1(kSpringKeys[k].damping), tr("%1 damping").arg(name), group,
+            defs[k]->damping, 0.0, 1e3, QStringLiteral("N·s/m"),
+            tr("Damping along the spring axis of the %1: takes out vibration.").arg(tr(tips[k])),
+            ApplyMode::Live);
+        damp.step = 0.005;
+        damp.decimals = 4;
     }
 }
 

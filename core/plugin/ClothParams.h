@@ -24,8 +24,16 @@ struct ClothParamDefaults {
 
 namespace clothparams {
 
-/// Adds columns, rows, width, height, totalMass and {structural,bend,shear}{Stiffness,
-/// Damping} to s (the key names plugins/scenes/common/SpringSchema.h uses too). Mass,
+/// Default values of the three spring families (stiffness N/m, damping N·s/m).
+struct SpringDefaults {
+    physics::SpringParams structural, bend, shear;
+};
+
+/// Adds {structural,bend,shear}{Stiffness,Damping} to s, all Live, in the "Springs" group:
+/// the same labels, ranges and steps in every scene.
+void addSprings(ParamSchema& s, const SpringDefaults& d);
+
+/// Adds columns, rows, width, height, totalMass and the springs (addSprings) to s. Mass,
 /// stiffness and damping are live; the rest rebuilds. Size and resolution are
 /// independent: a coarser grid is the same cloth.
 /// `massLabel` names what the mass is (e.g. "Mass per strip").

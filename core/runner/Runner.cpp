@@ -1,8 +1,7 @@
 #include "Runner.h"
 
+#include "ActionSchedule.h"
 #include "RunScene.h"
-#include "physics/Normals.h"
-#include "physics/Random.h"
 #include "plugin/PluginRegistry.h"
 
 #include <QCoreApplication>
@@ -10,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 
 namespace telar {
@@ -27,213 +25,82 @@ bool setErr(QString* error, const QString& msg) {
     return false;
 }
 
-/// A force's own seed: the simulation seed mixed with its index, so that two wind
-/// instances in one scene gust independently while the same file always gusts the same.
-quint64 mixSeed(quint64 seed, int index) {
-    physics::SplitMix64 r(seed ^ (0xD1B54A32D192ED03ull * static_cast<quint64>(index + 1)));
-    return r.next();
-}
-
 /// Tolerance when comparing simulated times (sums of dt drift by a few ulps).
 double timeEps(double dt) {
     return 1e-9 + dt * 1e-6;
 }
 
-struct Built {
-    std::unique_ptr<physics::World> world;
-    SceneLook look;
-    std::unique_ptr<SceneController> controller;
-    std::size_t baseForces = 0; ///< forces the scene itself put in the world
-};
-
-struct Scheduled {
-    double time;
-    QString id;
-    bool on;
-    bool fired = false;
-};
-
-QString forceList(const SceneDescription& d) {
-    QStringList parts;
-    for (int i = 0; i < d.forces.size(); ++i)
-        parts << QStringLiteral("%1 %2").arg(i).arg(d.forces[i].id);
-    return parts.isEmpty() ? tr("the scene has no forces")
-                           : tr("the scene has %1: %2")
-                                 .arg(d.forces.size())
-                                 .arg(parts.join(QStringLiteral(", ")));
+const SceneAction* findAction(const QList<SceneAction>& actions, const QString& id) {
+    for (const SceneAction& a : actions)
+        if (a.id == id)
+            return &a;
+    return nullptr;
 }
 
-QString keyList(const ParamSchema& s, const QStringList& extra = {}) {
-    QStringList keys = extra;
-    for (const ParamSpec& p : s.specs())
-        keys << p.key;
-    return keys.join(QStringLiteral(", "));
+QString actionList(const QList<SceneAction>& actions) {
+    QStringList ids;
+    for (const SceneAction& a : actions)
+        ids << a.id;
+    return ids.join(QStringLiteral(", "));
+}
+
+/// The text path as a ParamPath; a malformed force path names the scene's forces.
+Result<ParamPath> parsePath(const QString& path, const SceneDescription& d) {
+    Result<ParamPath> p = ParamPath::parse(path);
+    if (!p && path.startsWith(QLatin1String("force.")))
+        return Result<ParamPath>::failure(
+            tr("%1: expected force.<index>.<key> (%2)").arg(path, forceListText(d)));
+    return p;
 }
 
 } // namespace
 
 struct Runner::Impl {
-    explicit Impl(const PluginRegistry& r) : reg(r) {
-        b.world = std::make_unique<physics::World>();
+    explicit Impl(const PluginRegistry& r) : reg(r), assembly(r) {
+        scene.world = std::make_unique<physics::World>();
     }
 
     const PluginRegistry& reg;
-    Built b;
-    std::vector<Scheduled> schedule; // sorted by time
-    std::vector<std::pair<QString, bool>> queue;
+    SceneAssembly assembly;
+    BuiltScene scene;
+    SceneDescription desc;
+    QList<SceneAction> actions;
+    std::optional<physics::HealthIssue> issue;
+    std::vector<ActionEvent> log;
+    ActionSchedule schedule;
     std::map<QString, bool> actionStates;
-    std::uint64_t steps = 0;
-    double wall = 0.0; // s spent stepping
-    double stepsPerSecond = 0.0;
+    RunCounters counters;
     double secondsPerStep = 0.0; ///< moving average of wall seconds per physics step
-    double runMaxStrain = 0.0;
-    double runPeakStrain = 0.0; ///< largest structural strain after any physics step
     QStringList warnings;
     mutable std::vector<physics::Vec3> normals; // snapshot scratch
-
-    std::unique_ptr<physics::Force> createForce(const SceneDescription& d, int i,
-                                                QString* error) const {
-        const ForceInstance& f = d.forces[i];
-        const ForcePlugin* fp = reg.force(f.id);
-        if (!fp) {
-            setErr(error, tr("force.%1: unknown force \"%2\" (available: %3)")
-                              .arg(i)
-                              .arg(f.id, availableForces(reg)));
-            return nullptr;
-        }
-        std::unique_ptr<physics::Force> force;
-        try {
-            force = fp->create(f.values, mixSeed(d.simulation.seed, i));
-        } catch (const std::exception& e) {
-            setErr(error, tr("force.%1 (%2): %3").arg(i).arg(f.id, QString::fromUtf8(e.what())));
-            return nullptr;
-        } catch (...) {
-            setErr(error, tr("force.%1 (%2): the plugin failed").arg(i).arg(f.id));
-            return nullptr;
-        }
-        if (!force)
-            setErr(error, tr("force.%1 (%2): the plugin created no force").arg(i).arg(f.id));
-        return force;
-    }
-
-    /// Creates every enabled force of d, in order.
-    bool createForces(const SceneDescription& d, std::vector<std::unique_ptr<physics::Force>>* out,
-                      QString* error) const {
-        for (int i = 0; i < d.forces.size(); ++i) {
-            if (!d.forces[i].enabled)
-                continue;
-            auto f = createForce(d, i, error);
-            if (!f)
-                return false;
-            out->push_back(std::move(f));
-        }
-        return true;
-    }
-
-    /// The scene's integrator with its knobs (solverSubsteps, solverIterations, longRange).
-    static std::unique_ptr<physics::Integrator> makeIntegrator(const SimulationSettings& s) {
-        return physics::makeIntegrator(s.integrator.toStdString(), solverSettings(s));
-    }
-
-    bool build(const SceneDescription& d, Built* out, QString* error) const {
-        const ScenePlugin* sp = reg.scene(d.sceneId);
-        if (!sp)
-            return setErr(error, tr("scene.id: unknown scene \"%1\" (available: %2)")
-                                     .arg(d.sceneId, availableScenes(reg)));
-        SceneInstance inst;
-        try {
-            inst = sp->build(d.values);
-        } catch (const std::exception& e) {
-            return setErr(error,
-                          tr("scene \"%1\": %2").arg(d.sceneId, QString::fromUtf8(e.what())));
-        } catch (...) {
-            return setErr(error, tr("scene \"%1\": the plugin failed to build it").arg(d.sceneId));
-        }
-        if (!inst.world)
-            return setErr(error, tr("scene \"%1\": the plugin built no world").arg(d.sceneId));
-        out->baseForces = inst.world->forces().size();
-        std::vector<std::unique_ptr<physics::Force>> forces;
-        if (!createForces(d, &forces, error))
-            return false;
-        for (auto& f : forces)
-            inst.world->addForce(std::move(f));
-        auto integ = makeIntegrator(d.simulation);
-        if (!integ)
-            return setErr(error, tr("simulation.integrator: unknown integrator \"%1\" (one of %2)")
-                                     .arg(d.simulation.integrator,
-                                          knownIntegrators().join(QStringLiteral(", "))));
-        inst.world->setIntegrator(std::move(integ));
-        inst.world->setStrainLimit(d.simulation.strainLimit);
-        inst.world->healthLimits().maxStretchRatio = 1.0 + d.simulation.unhealthyStrain;
-        inst.world->finalize();
-        out->world = std::move(inst.world);
-        out->look = std::move(inst.look);
-        out->controller = std::move(inst.controller);
-        return true;
-    }
-
-    void install(Built&& nb) {
-        // The controller may point into the world: drop it first.
-        b.controller.reset();
-        b.world.reset();
-        b = std::move(nb);
-        steps = 0;
-        wall = 0.0;
-        stepsPerSecond = 0.0;
-        secondsPerStep = 0.0;
-        runMaxStrain = 0.0;
-        runPeakStrain = 0.0;
-        queue.clear();
-        actionStates.clear();
-        for (Scheduled& s : schedule)
-            s.fired = false;
-    }
-
-    int slotOf(const SceneDescription& d, int index) const {
-        if (index < 0 || index >= d.forces.size() || !d.forces[index].enabled)
-            return -1;
-        int slot = static_cast<int>(b.baseForces);
-        for (int j = 0; j < index; ++j)
-            if (d.forces[j].enabled)
-                ++slot;
-        return slot;
-    }
-
-    /// Replaces all description forces in the world by fresh ones made from nd.
-    bool replaceForces(const SceneDescription& old, const SceneDescription& nd, QString* error) {
-        std::vector<std::unique_ptr<physics::Force>> fresh;
-        if (!createForces(nd, &fresh, error))
-            return false;
-        auto& list = b.world->forces();
-        int oldCount = 0;
-        for (const ForceInstance& f : old.forces)
-            oldCount += f.enabled ? 1 : 0;
-        const auto first = list.begin() + static_cast<std::ptrdiff_t>(b.baseForces);
-        // Keep the on/off state a controller gave to a force that is still the same one.
-        int k = 0;
-        for (int i = 0; i < nd.forces.size(); ++i) {
-            if (!nd.forces[i].enabled)
-                continue;
-            const int os = slotOf(old, i);
-            if (os >= 0 && i < old.forces.size() && old.forces[i].id == nd.forces[i].id &&
-                static_cast<std::size_t>(os) < list.size())
-                fresh[k]->setActive(list[os]->isActive());
-            ++k;
-        }
-        list.erase(first, first + std::min<std::ptrdiff_t>(oldCount, list.end() - first));
-        list.insert(list.begin() + static_cast<std::ptrdiff_t>(b.baseForces),
-                    std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
-        return true;
-    }
 };
 
 Runner::Runner(const PluginRegistry& registry) : d_(std::make_unique<Impl>(registry)) {}
 
 Runner::~Runner() {
-    if (d_) {
-        d_->b.controller.reset();
-        d_->b.world.reset();
-    }
+    if (d_)
+        d_->scene.clear();
+}
+
+void Runner::install(BuiltScene&& b) {
+    // The controller may point into the world: drop it first.
+    d_->scene.clear();
+    d_->scene = std::move(b);
+    d_->counters = RunCounters{};
+    d_->secondsPerStep = 0.0;
+    d_->actionStates.clear();
+    d_->schedule.rearm();
+    d_->issue.reset();
+    d_->log.clear();
+}
+
+Result<EditEffect> Runner::rebuild(const SceneDescription& next) {
+    Result<BuiltScene> b = d_->assembly.build(next);
+    if (!b)
+        return Result<EditEffect>::failure(b.error());
+    install(std::move(b.value()));
+    d_->desc = next;
+    return EditEffect::SceneRebuilt;
 }
 
 bool Runner::load(const SceneDescription& d, QString* error) {
@@ -241,86 +108,88 @@ bool Runner::load(const SceneDescription& d, QString* error) {
     QStringList warnings;
     if (!validateDescription(d_->reg, &v, error, &warnings))
         return false;
-    Built nb;
-    if (!d_->build(v, &nb, error))
-        return false;
+    Result<BuiltScene> b = d_->assembly.build(v);
+    if (!b)
+        return b.into(error);
     d_->schedule.clear();
-    d_->install(std::move(nb));
-    desc_ = v;
-    actions_ = d_->reg.scene(v.sceneId)->actions();
-    issue_.reset();
-    log_.clear();
+    install(std::move(b.value()));
+    d_->desc = v;
+    d_->actions = d_->reg.scene(v.sceneId)->actions();
     d_->warnings = warnings;
     return true;
 }
 
 bool Runner::reset(QString* error) {
-    if (desc_.sceneId.isEmpty())
+    if (d_->desc.sceneId.isEmpty())
         return setErr(error, tr("no scene loaded"));
-    Built nb;
-    if (!d_->build(desc_, &nb, error))
-        return false;
-    d_->install(std::move(nb));
-    issue_.reset();
-    log_.clear();
-    return true;
+    return rebuild(d_->desc).into(error);
 }
 
+const SceneDescription& Runner::description() const {
+    return d_->desc;
+}
 physics::World& Runner::world() {
-    return *d_->b.world;
+    return *d_->scene.world;
 }
 const physics::World& Runner::world() const {
-    return *d_->b.world;
+    return *d_->scene.world;
 }
 const SceneLook& Runner::look() const {
-    return d_->b.look;
+    return d_->scene.look;
+}
+const QList<SceneAction>& Runner::actions() const {
+    return d_->actions;
 }
 double Runner::time() const {
-    return d_->b.world->time();
+    return d_->scene.world->time();
+}
+bool Runner::healthy() const {
+    return !d_->issue.has_value();
+}
+const std::optional<physics::HealthIssue>& Runner::issue() const {
+    return d_->issue;
+}
+const std::vector<Runner::ActionEvent>& Runner::actionLog() const {
+    return d_->log;
 }
 SceneController* Runner::controller() {
-    return d_->b.controller.get();
+    return d_->scene.controller.get();
 }
 bool Runner::actionState(const QString& id) const {
-    if (const SceneController* c = d_->b.controller.get())
+    if (const SceneController* c = d_->scene.controller.get())
         if (const std::optional<bool> state = c->toggleState(id))
             return *state;
     auto it = d_->actionStates.find(id);
     return it != d_->actionStates.end() && it->second;
 }
 std::uint64_t Runner::steps() const {
-    return d_->steps;
+    return d_->counters.steps;
 }
 const QStringList& Runner::warnings() const {
     return d_->warnings;
 }
 int Runner::worldForceSlot(int index) const {
-    return d_->slotOf(desc_, index);
+    return SceneAssembly::forceSlot(d_->scene, d_->desc, index);
 }
 
 std::optional<physics::HealthIssue> Runner::step() {
-    if (issue_)
-        return issue_;
-    if (desc_.sceneId.isEmpty())
+    Impl& d = *d_;
+    if (d.issue)
+        return d.issue;
+    if (d.desc.sceneId.isEmpty())
         return std::nullopt;
-    physics::World& w = *d_->b.world;
-    SceneController* c = d_->b.controller.get();
+    physics::World& w = *d.scene.world;
+    SceneController* c = d.scene.controller.get();
     const double t = w.time();
-    const double dt = desc_.simulation.dt;
-    const int n = std::max(1, desc_.simulation.substeps);
+    const double dt = d.desc.simulation.dt;
+    const int n = std::max(1, d.desc.simulation.substeps);
 
-    for (Scheduled& s : d_->schedule)
-        if (!s.fired && s.time <= t + timeEps(dt)) {
-            s.fired = true;
-            d_->queue.emplace_back(s.id, s.on);
-        }
-    for (const auto& [id, on] : d_->queue) {
+    for (const ActionSchedule::Action& a : d.schedule.take(t, timeEps(dt))) {
         if (c)
-            c->action(w, id, on);
-        d_->actionStates[id] = on;
-        log_.push_back(ActionEvent{t, id, on});
+            c->action(w, a.id, a.on);
+        d.actionStates[a.id] = a.on;
+        d.log.push_back(ActionEvent{t, a.id, a.on});
     }
-    d_->queue.clear();
 
     QElapsedTimer timer;
     timer.start();
@@ -330,379 +199,173 @@ std::optional<physics::HealthIssue> Runner::step() {
     int done = 0;
     for (; done < n; ++done) {
         if (auto bad = w.step(h)) {
-            issue_ = bad;
+            d.issue = bad;
             break;
         }
         // The health check measured it: free, and it sees the peaks between dt steps.
-        d_->runPeakStrain = std::max(d_->runPeakStrain, w.lastMaxStrain());
+        d.counters.peakStrain = std::max(d.counters.peakStrain, w.lastMaxStrain());
     }
     const double secs = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
-    d_->wall += secs;
+    d.counters.wall += secs;
     if (secs > 0.0 && done > 0) {
         // Average the time per step, not the rate: a mean of instantaneous rates is
         // dominated by the fast steps and overstates the rate when the thread is preempted.
         const double perStep = secs / done;
-        d_->secondsPerStep =
-            d_->secondsPerStep == 0.0 ? perStep : 0.9 * d_->secondsPerStep + 0.1 * perStep;
-        d_->stepsPerSecond = 1.0 / d_->secondsPerStep;
+        d.secondsPerStep =
+            d.secondsPerStep == 0.0 ? perStep : 0.9 * d.secondsPerStep + 0.1 * perStep;
+        d.counters.stepsPerSecond = 1.0 / d.secondsPerStep;
     }
-    if (issue_)
-        return issue_;
-    ++d_->steps;
-    d_->runMaxStrain = std::max(d_->runMaxStrain, w.maxStrain());
+    if (d.issue)
+        return d.issue;
+    ++d.counters.steps;
+    d.counters.maxStrain = std::max(d.counters.maxStrain, w.maxStrain());
     return std::nullopt;
 }
 
 std::optional<physics::HealthIssue> Runner::advanceTo(double t) {
-    if (desc_.sceneId.isEmpty() || !std::isfinite(t))
-        return issue_;
-    const double eps = timeEps(desc_.simulation.dt);
-    while (!issue_ && time() < t - eps)
+    if (d_->desc.sceneId.isEmpty() || !std::isfinite(t))
+        return d_->issue;
+    const double eps = timeEps(d_->desc.simulation.dt);
+    while (!d_->issue && time() < t - eps)
         if (auto bad = step())
             return bad;
-    return issue_;
+    return d_->issue;
 }
-
-namespace {
-const SceneAction* findAction(const QList<SceneAction>& actions, const QString& id) {
-    for (const SceneAction& a : actions)
-        if (a.id == id)
-            return &a;
-    return nullptr;
-}
-QString actionList(const QList<SceneAction>& actions) {
-    QStringList ids;
-    for (const SceneAction& a : actions)
-        ids << a.id;
-    return ids.join(QStringLiteral(", "));
-}
-} // namespace
 
 bool Runner::action(const QString& id, bool on, QString* error) {
-    if (!findAction(actions_, id))
-        return setErr(
-            error,
-            actions_.isEmpty()
-                ? tr("unknown action \"%1\" (scene \"%2\" has no actions)").arg(id, desc_.sceneId)
-                : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
-                      .arg(id, desc_.sceneId, actionList(actions_)));
-    d_->queue.emplace_back(id, on);
+    const QList<SceneAction>& actions = d_->actions;
+    if (!findAction(actions, id))
+        return setErr(error, actions.isEmpty()
+                                 ? tr("unknown action \"%1\" (scene \"%2\" has no actions)")
+                                       .arg(id, d_->desc.sceneId)
+                                 : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
+                                       .arg(id, d_->desc.sceneId, actionList(actions)));
+    d_->schedule.now(id, on);
     return true;
 }
 
 bool Runner::scheduleAction(double t, const QString& id, bool on, QString* error) {
-    if (!findAction(actions_, id))
+    if (!findAction(d_->actions, id))
         return action(id, on, error); // same message
     if (!std::isfinite(t) || t < 0.0)
         return setErr(
             error, tr("action \"%1\": time %2 is not a time >= 0 s").arg(id, QString::number(t)));
-    auto& s = d_->schedule;
-    auto pos = std::upper_bound(s.begin(), s.end(), t,
-                                [](double v, const Scheduled& e) { return v < e.time; });
-    s.insert(pos, Scheduled{t, id, on});
+    d_->schedule.at(t, id, on);
     return true;
 }
 
-namespace {
-const QString kPathHelp =
-    QStringLiteral("use scene.<key>, force.<index>.<key>, force.<index>.enabled or "
-                   "simulation.integrator|dt|substeps|seed|solverSubsteps|solverIterations|"
-                   "longRange|multilevel|strainLimit");
-
-/// Splits "force.<i>.<key>" into index and key; false + message if malformed.
-bool splitForcePath(const QString& path, const SceneDescription& d, int* index, QString* key,
-                    QString* error) {
-    const QString rest = path.mid(6);
-    const int dot = rest.indexOf(QLatin1Char('.'));
-    const QString idx = dot < 0 ? rest : rest.left(dot);
-    bool ok = false;
-    const int i = idx.toInt(&ok);
-    if (!ok || dot < 0 || rest.mid(dot + 1).isEmpty())
-        return setErr(error, tr("%1: expected force.<index>.<key> (%2)").arg(path, forceList(d)));
-    if (i < 0 || i >= d.forces.size())
-        return setErr(error, tr("force.%1: no such force (%2)").arg(idx, forceList(d)));
-    *index = i;
-    *key = rest.mid(dot + 1);
-    return true;
+Result<EditEffect> Runner::edit(const ParamPath& path, const QVariant& value) {
+    return carryOut(planEdit(d_->reg, d_->desc, path, value));
 }
-} // namespace
+
+Result<EditEffect> Runner::editText(const ParamPath& path, const QString& text) {
+    return carryOut(planEditText(d_->reg, d_->desc, path, text));
+}
+
+Result<EditEffect> Runner::carryOut(const Result<EditPlan>& planned) {
+    using R = Result<EditEffect>;
+    if (!planned)
+        return R::failure(planned.error());
+    const EditPlan& plan = *planned;
+    physics::World& w = *d_->scene.world;
+    SceneController* c = d_->scene.controller.get();
+    QString error;
+    switch (plan.effect) {
+    case EditEffect::Live:
+        if (!plan.liveSceneKey.isEmpty()) {
+            if (!c ||
+                !c->applyLive(w, plan.liveSceneKey, plan.next.values.value(plan.liveSceneKey)))
+                return rebuild(plan.next); // the controller cannot take it live
+            break;
+        }
+        SceneAssembly::applyWorldSettings(w, plan.next.simulation);
+        break;
+    case EditEffect::ForcesReplaced:
+        if (!d_->assembly.replaceForces(d_->scene, d_->desc, plan.next, &error))
+            return R::failure(error);
+        break;
+    case EditEffect::SolverRebuilt:
+        // A knob is fixed when the solver is made: make it again. World holds positions
+        // and velocities; a solver only keeps caches it rebuilds (XPBD's colouring, the
+        // implicit solver's warm start), so a live edit runs like a load with the knob
+        // (Runner.SolverKnobsChangeTheRun).
+        w.setIntegrator(SceneAssembly::makeIntegrator(plan.next.simulation));
+        break;
+    case EditEffect::SceneRebuilt:
+        return rebuild(plan.next);
+    }
+    d_->desc = plan.next;
+    return plan.effect;
+}
 
 bool Runner::setValue(const QString& path, const QVariant& value, QString* error) {
-    if (desc_.sceneId.isEmpty())
+    if (d_->desc.sceneId.isEmpty())
         return setErr(error, tr("%1: no scene loaded").arg(path));
-    const PluginRegistry& reg = d_->reg;
-    physics::World& w = *d_->b.world;
-
-    if (path.startsWith(QLatin1String("scene."))) {
-        const QString key = path.mid(6);
-        const ParamSchema schema = reg.scene(desc_.sceneId)->schema();
-        const ParamSpec* spec = schema.find(key);
-        if (!spec)
-            return setErr(error, tr("%1: unknown parameter of scene \"%2\" (known: %3)")
-                                     .arg(path, desc_.sceneId, keyList(schema)));
-        QVariant canon;
-        if (auto e = schema.validate(key, value, &canon, QStringLiteral("scene.")))
-            return setErr(error, *e);
-        if (spec->apply == ApplyMode::Live && d_->b.controller &&
-            d_->b.controller->applyLive(w, key, canon)) {
-            desc_.values.insert(key, canon);
-            return true;
-        }
-        SceneDescription nd = desc_;
-        nd.values.insert(key, canon);
-        Built nb;
-        if (!d_->build(nd, &nb, error))
-            return false;
-        d_->install(std::move(nb));
-        desc_ = nd;
-        issue_.reset();
-        log_.clear();
-        return true;
-    }
-
-    if (path.startsWith(QLatin1String("force."))) {
-        int i = 0;
-        QString key;
-        if (!splitForcePath(path, desc_, &i, &key, error))
-            return false;
-        SceneDescription nd = desc_;
-        ForceInstance& f = nd.forces[i];
-        if (key == QLatin1String("enabled")) {
-            if (value.typeId() != QMetaType::Bool)
-                return setErr(error, tr("%1: not true or false").arg(path));
-            f.enabled = value.toBool();
-        } else {
-            const ForcePlugin* fp = reg.force(f.id);
-            if (!fp)
-                return setErr(error,
-                              tr("force.%1: force plugin \"%2\" is not loaded").arg(i).arg(f.id));
-            const ParamSchema schema = fp->schema();
-            if (!schema.find(key))
-                return setErr(error,
-                              tr("%1: unknown parameter of force \"%2\" (known: %3)")
-                                  .arg(path, f.id, keyList(schema, {QStringLiteral("enabled")})));
-            QVariant canon;
-            if (auto e = schema.validate(key, value, &canon, QStringLiteral("force.%1.").arg(i)))
-                return setErr(error, *e);
-            f.values.insert(key, canon);
-        }
-        // Live or not, a force is cheap: a fresh one replaces it at the same place.
-        if (!d_->replaceForces(desc_, nd, error))
-            return false;
-        desc_ = nd;
-        return true;
-    }
-
-    if (path.startsWith(QLatin1String("simulation."))) {
-        const QString key = path.mid(11);
-        SimulationSettings s = desc_.simulation;
-        if (!setSimulationValue(&s, key, value, error))
-            return false;
-        SceneDescription nd = desc_;
-        nd.simulation = s;
-        if (key == QLatin1String("integrator") || key == QLatin1String("solverSubsteps") ||
-            key == QLatin1String("solverIterations") || key == QLatin1String("longRange") ||
-            key == QLatin1String("multilevel")) {
-            // A knob is fixed when the solver is made: make it again. World holds positions
-            // and velocities; a solver only keeps caches it rebuilds (XPBD's colouring, the
-            // implicit solver's warm start), so a live edit runs like a load with the knob
-            // (Runner.SolverKnobsChangeTheRun).
-            w.setIntegrator(Impl::makeIntegrator(s));
-        } else if (key == QLatin1String("strainLimit")) {
-            w.setStrainLimit(s.strainLimit);
-        } else if (key == QLatin1String("unhealthyStrain")) {
-            w.healthLimits().maxStretchRatio = 1.0 + s.unhealthyStrain;
-        } else if (key == QLatin1String("seed")) {
-            if (!d_->replaceForces(desc_, nd, error))
-                return false;
-        }
-        desc_ = nd;
-        return true;
-    }
-    return setErr(error, tr("%1: unknown setting (%2)").arg(path, kPathHelp));
+    const Result<ParamPath> p = parsePath(path, d_->desc);
+    if (!p)
+        return p.into(error);
+    return edit(*p, value).into(error);
 }
 
 bool Runner::setValueText(const QString& path, const QString& text, QString* error) {
-    if (desc_.sceneId.isEmpty())
+    if (d_->desc.sceneId.isEmpty())
         return setErr(error, tr("%1: no scene loaded").arg(path));
-    const PluginRegistry& reg = d_->reg;
-    if (path.startsWith(QLatin1String("scene."))) {
-        const QString key = path.mid(6);
-        const ParamSchema schema = reg.scene(desc_.sceneId)->schema();
-        if (!schema.find(key))
-            return setValue(path, text, error); // names the known keys
-        QVariant v;
-        if (auto e = schema.parse(key, text, &v, QStringLiteral("scene.")))
-            return setErr(error, *e);
-        return setValue(path, v, error);
+    const Result<ParamPath> p = parsePath(path, d_->desc);
+    if (!p)
+        return p.into(error);
+    return editText(*p, text).into(error);
+}
+
+Result<EditEffect> Runner::apply(const SceneDescription& d) {
+    using R = Result<EditEffect>;
+    SceneDescription nd = d;
+    QStringList warnings;
+    QString error;
+    if (!validateDescription(d_->reg, &nd, &error, &warnings))
+        return R::failure(error);
+    if (d_->desc.sceneId.isEmpty() || nd.sceneId != d_->desc.sceneId) {
+        if (!load(nd, &error))
+            return R::failure(error);
+        return EditEffect::SceneRebuilt;
     }
-    if (path.startsWith(QLatin1String("force."))) {
-        int i = 0;
-        QString key;
-        if (!splitForcePath(path, desc_, &i, &key, error))
-            return false;
-        if (key == QLatin1String("enabled")) {
-            const QString t = text.trimmed();
-            if (t == QLatin1String("true") || t == QLatin1String("on") || t == QLatin1String("1"))
-                return setValue(path, true, error);
-            if (t == QLatin1String("false") || t == QLatin1String("off") || t == QLatin1String("0"))
-                return setValue(path, false, error);
-            return setErr(error, tr("%1: \"%2\" is not true or false").arg(path, text));
-        }
-        const ForcePlugin* fp = reg.force(desc_.forces[i].id);
-        const ParamSchema schema = fp ? fp->schema() : ParamSchema();
-        if (!schema.find(key))
-            return setValue(path, text, error);
-        QVariant v;
-        if (auto e = schema.parse(key, text, &v, QStringLiteral("force.%1.").arg(i)))
-            return setErr(error, *e);
-        return setValue(path, v, error);
+    DescriptionChange change = planDescriptionChange(d_->reg, d_->desc, nd);
+    SceneController* c = d_->scene.controller.get();
+    if (!change.rebuild && !change.liveScene.isEmpty()) {
+        if (!c)
+            change.rebuild = true;
+        else
+            for (const QString& k : change.liveScene)
+                if (!c->applyLive(*d_->scene.world, k, nd.values.value(k))) {
+                    change.rebuild = true;
+                    break;
+                }
     }
-    if (path.startsWith(QLatin1String("simulation."))) {
-        const QString key = path.mid(11);
-        SimulationSettings s = desc_.simulation;
-        if (!parseSimulationValue(&s, key, text, error))
-            return false;
-        return setValue(path, simulationValue(s, key), error);
+    if (change.rebuild) {
+        const R r = rebuild(nd);
+        if (r)
+            d_->warnings = warnings;
+        return r;
     }
-    return setValue(path, text, error);
+    if (change.forces && !d_->assembly.replaceForces(d_->scene, d_->desc, nd, &error))
+        return R::failure(error);
+    if (change.solver)
+        d_->scene.world->setIntegrator(SceneAssembly::makeIntegrator(nd.simulation));
+    SceneAssembly::applyWorldSettings(*d_->scene.world, nd.simulation);
+    d_->desc = nd;
+    d_->warnings = warnings;
+    return change.effect();
 }
 
 bool Runner::applyDescription(const SceneDescription& d, QString* error) {
-    SceneDescription nd = d;
-    QStringList warnings;
-    if (!validateDescription(d_->reg, &nd, error, &warnings))
-        return false;
-    if (desc_.sceneId.isEmpty() || nd.sceneId != desc_.sceneId)
-        return load(nd, error);
-
-    const ParamSchema schema = d_->reg.scene(nd.sceneId)->schema();
-    bool rebuild = false;
-    QStringList live;
-    for (const ParamSpec& s : schema.specs()) {
-        if (nd.values.value(s.key) == desc_.values.value(s.key))
-            continue;
-        if (s.apply == ApplyMode::Live && d_->b.controller)
-            live << s.key;
-        else
-            rebuild = true;
-    }
-    if (!rebuild)
-        for (const QString& k : live)
-            if (!d_->b.controller->applyLive(*d_->b.world, k, nd.values.value(k))) {
-                rebuild = true;
-                break;
-            }
-    if (rebuild) {
-        Built nb;
-        if (!d_->build(nd, &nb, error))
-            return false;
-        d_->install(std::move(nb));
-        desc_ = nd;
-        issue_.reset();
-        log_.clear();
-        d_->warnings = warnings;
-        return true;
-    }
-    if (nd.forces != desc_.forces || nd.simulation.seed != desc_.simulation.seed)
-        if (!d_->replaceForces(desc_, nd, error))
-            return false;
-    const SimulationSettings& ns = nd.simulation;
-    const SimulationSettings& os = desc_.simulation;
-    if (ns.integrator != os.integrator || ns.solverSubsteps != os.solverSubsteps ||
-        ns.solverIterations != os.solverIterations || ns.longRange != os.longRange ||
-        ns.multilevel != os.multilevel)
-        d_->b.world->setIntegrator(Impl::makeIntegrator(ns));
-    if (ns.strainLimit != os.strainLimit)
-        d_->b.world->setStrainLimit(ns.strainLimit);
-    d_->b.world->healthLimits().maxStretchRatio = 1.0 + ns.unhealthyStrain;
-    desc_ = nd;
-    d_->warnings = warnings;
-    return true;
+    return apply(d).into(error);
 }
 
 FrameSnapshot Runner::snapshot() const {
-    const physics::World& w = *d_->b.world;
-    FrameSnapshot s;
-    s.time = w.time();
-    s.step = d_->steps;
-    const auto& x = w.state().x;
-    for (const physics::Cloth& c : w.cloths()) {
-        FrameSnapshot::ClothFrame f;
-        const std::size_t n = c.count();
-        f.positions.resize(3 * n);
-        f.normals.resize(3 * n);
-        d_->normals.assign(n, physics::Vec3::Zero());
-        if (c.first + n <= x.size()) {
-            physics::computeNormals(c, x, d_->normals);
-            for (std::size_t k = 0; k < n; ++k) {
-                const physics::Vec3& p = x[c.first + k];
-                const physics::Vec3& nn = d_->normals[k];
-                for (int a = 0; a < 3; ++a) {
-                    f.positions[3 * k + a] = static_cast<float>(p[a]);
-                    f.normals[3 * k + a] = static_cast<float>(nn[a]);
-                }
-            }
-        }
-        s.cloths.push_back(std::move(f));
-    }
-    for (const physics::Body& b : w.bodies())
-        s.bodies.push_back(FrameSnapshot::BodyFrame{b.x, b.radius});
-    s.kineticEnergy = w.kineticEnergy();
-    s.maxStrain = w.maxStrain();
-    s.stepsPerSecond = d_->stepsPerSecond;
-    s.healthy = !issue_.has_value();
-    if (issue_)
-        s.issue = QString::fromStdString(issue_->message());
-    return s;
+    return takeSnapshot(*d_->scene.world, d_->counters, d_->issue, d_->normals);
 }
 
 RunSummary Runner::summary() const {
-    const physics::World& w = *d_->b.world;
-    RunSummary r;
-    const auto& x = w.state().x;
-    r.particles = x.size();
-    r.steps = d_->steps;
-    r.simulated = w.time();
-    r.wall = d_->wall;
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const physics::Vec3& p : x) {
-        lo = std::min(lo, p.y());
-        hi = std::max(hi, p.y());
-    }
-    r.lowestY = x.empty() ? 0.0 : lo;
-    r.highestY = x.empty() ? 0.0 : hi;
-    r.maxStrain = std::max(d_->runMaxStrain, w.maxStrain());
-    r.peakStrain = std::max(d_->runPeakStrain, r.maxStrain);
-    r.warnStrain = desc_.simulation.warnStrain;
-    r.strainWarning = r.maxStrain > r.warnStrain;
-    r.kineticEnergy = w.kineticEnergy();
-    r.maxPenetration = std::max(w.collisionStats().maxPenetrationAfter, w.maxPenetration());
-    r.healthy = !issue_.has_value();
-    if (issue_)
-        r.issue = QString::fromStdString(issue_->message());
-    for (const physics::Cloth& c : w.cloths()) {
-        RunSummary::ClothSummary cs;
-        cs.name = QString::fromStdString(c.name);
-        cs.centroid = physics::Vec3::Zero();
-        cs.boxMin = physics::Vec3::Constant(std::numeric_limits<double>::infinity());
-        cs.boxMax = -cs.boxMin;
-        const std::size_t n = c.count();
-        for (std::size_t k = 0; k < n && c.first + k < x.size(); ++k) {
-            const physics::Vec3& p = x[c.first + k];
-            cs.centroid += p;
-            cs.boxMin = cs.boxMin.cwiseMin(p);
-            cs.boxMax = cs.boxMax.cwiseMax(p);
-        }
-        if (n > 0)
-            cs.centroid /= static_cast<double>(n);
-        else
-            cs.boxMin = cs.boxMax = physics::Vec3::Zero();
-        r.cloths.push_back(cs);
-    }
-    for (const physics::Body& b : w.bodies())
-        r.bodies.push_back(b.x);
-    return r;
+    return summarize(*d_->scene.world, d_->counters, d_->issue, d_->desc.simulation.warnStrain);
 }
 
 std::optional<physics::HealthIssue> runScene(Runner& runner, double duration,

@@ -1,5 +1,9 @@
 #pragma once
+#include "EditPlan.h"
 #include "FrameSnapshot.h"
+#include "RunSummary.h"
+#include "SceneAssembly.h"
+#include "params/ParamPath.h"
 #include "scene/SceneDescription.h"
 
 #include <QString>
@@ -11,33 +15,14 @@ namespace telar {
 
 class PluginRegistry;
 
-/// Summary figures of a run (telar-cli run, tests). steps counts dt steps (each is
-/// `substeps` physics steps); wall is the seconds spent inside step(); maxStrain is the
-/// largest structural strain seen after any dt since the last (re)build, peakStrain the
-/// largest after any physics step (substeps included); maxPenetration the
-/// deepest collider penetration left over the run (or now); lowestY/highestY are now.
-struct RunSummary {
-    std::size_t particles = 0;
-    std::uint64_t steps = 0;
-    double simulated = 0.0, wall = 0.0;
-    double lowestY = 0.0, highestY = 0.0, maxStrain = 0.0, peakStrain = 0.0, kineticEnergy = 0.0,
-           maxPenetration = 0.0;
-    bool healthy = true;
-    QString issue;
-    /// The run's largest strain went above simulation.warnStrain (a warning; it goes on).
-    bool strainWarning = false;
-    double warnStrain = 0.0; ///< the warning level used
-    struct ClothSummary {
-        QString name;
-        physics::Vec3 centroid, boxMin, boxMax;
-    };
-    std::vector<ClothSummary> cloths;
-    std::vector<physics::Vec3> bodies;
-};
-
 /// Builds a physics World from a SceneDescription through the plugins, steps it (calling
 /// the scene's controller before every step), and applies actions and live edits between
 /// steps. Not thread-safe: the app drives it from its simulation thread.
+///
+/// The runner steps and keeps the state; its other jobs are parts of their own, each tested
+/// alone: SceneAssembly builds (plugins → world, forces, solver), EditPlan routes edits (what
+/// an edit changes and needs), ActionSchedule schedules actions, RunSummary takes snapshots and
+/// summaries.
 class Runner {
 public:
     explicit Runner(const PluginRegistry& registry);
@@ -47,12 +32,12 @@ public:
     bool load(const SceneDescription& d, QString* error);
     /// Rebuilds from the current description (time back to 0).
     bool reset(QString* error);
-    const SceneDescription& description() const { return desc_; }
+    const SceneDescription& description() const;
 
     physics::World& world();
     const physics::World& world() const;
     const SceneLook& look() const;
-    const QList<SceneAction>& actions() const { return actions_; }
+    const QList<SceneAction>& actions() const;
     double time() const;
 
     /// One dt (= `substeps` physics steps). Returns the issue if the world became unhealthy
@@ -60,21 +45,25 @@ public:
     std::optional<physics::HealthIssue> step();
     /// Steps until time() >= t (the scheduled actions fire at their times).
     std::optional<physics::HealthIssue> advanceTo(double t);
-    bool healthy() const { return !issue_.has_value(); }
-    const std::optional<physics::HealthIssue>& issue() const { return issue_; }
+    bool healthy() const;
+    const std::optional<physics::HealthIssue>& issue() const;
 
     /// Queues an action applied before the next step. Unknown id → false + *error.
     bool action(const QString& id, bool on, QString* error = nullptr);
     /// Schedules an action at simulated time t (telar-cli --action T:ID[:on|off]).
     bool scheduleAction(double t, const QString& id, bool on, QString* error = nullptr);
 
-    /// Sets "scene.<key>", "force.<index>.<key>", "force.<index>.enabled" or
-    /// "simulation.<key>". Live parameters apply at once, rebuild ones rebuild the scene.
-    /// Returns false + *error (naming the key and allowed values) if invalid.
-    bool setValue(const QString& path, const QVariant& value, QString* error);
-    /// Same from text (command line).
-    bool setValueText(const QString& path, const QString& text, QString* error);
+    /// Sets one value. What it needs follows the parameter's apply mode (live, forces,
+    /// solver, rebuild) and the result says what was done; a failure names the key and the
+    /// allowed values, and leaves the scene as it was.
+    Result<EditEffect> edit(const ParamPath& path, const QVariant& value);
+    /// Same from text (command line: "0.5", "on", "[1,2,3]", "rk4").
+    Result<EditEffect> editText(const ParamPath& path, const QString& text);
     /// Replaces the whole description (undo/redo): live where possible, else rebuild.
+    Result<EditEffect> apply(const SceneDescription& d);
+    /// edit(), editText() and apply() on the bool + message convention, with the path as text.
+    bool setValue(const QString& path, const QVariant& value, QString* error);
+    bool setValueText(const QString& path, const QString& text, QString* error);
     bool applyDescription(const SceneDescription& d, QString* error);
 
     FrameSnapshot snapshot() const;
@@ -86,9 +75,8 @@ public:
         QString id;
         bool on;
     };
-    const std::vector<ActionEvent>& actionLog() const { return log_; }
+    const std::vector<ActionEvent>& actionLog() const;
 
-    // --- additions (core branch) ---------------------------------------------------
     /// The scene plugin's controller (may be null), e.g. to save/restore its state.
     SceneController* controller();
     /// The state of action `id`: what the scene's controller reports for a Toggle
@@ -103,12 +91,15 @@ public:
     int worldForceSlot(int index) const;
 
 private:
+    /// Carries out a planned edit (EditPlan): live, new forces, new solver or a rebuild.
+    Result<EditEffect> carryOut(const Result<EditPlan>& plan);
+    /// Installs a freshly built scene (time back to 0).
+    void install(BuiltScene&& b);
+    /// Builds next and installs it; on failure the old scene stays.
+    Result<EditEffect> rebuild(const SceneDescription& next);
+
     struct Impl;
     std::unique_ptr<Impl> d_;
-    SceneDescription desc_;
-    QList<SceneAction> actions_;
-    std::optional<physics::HealthIssue> issue_;
-    std::vector<ActionEvent> log_;
 };
 
 } // namespace telar

@@ -2,6 +2,7 @@
 #include "physics/SolverSettings.h"
 #include "plugin/SceneLook.h"
 #include "plugin/ScenePlugin.h"
+#include "scene/SimulationSchema.h"
 
 #include <QString>
 #include <QStringList>
@@ -46,45 +47,6 @@ bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
 bool validateDescription(const PluginRegistry& reg, SceneDescription* d, QString* error,
                          QStringList* warnings = nullptr);
 
-// --- simulation settings (shared by the file reader, the runner and the CLI) -------------
-/// "integrator", "dt", "substeps", "seed", "solverSubsteps", "solverIterations", "longRange",
-/// "multilevel", "strainLimit" (the order of the scene file and the Simulation dock).
-QStringList simulationKeys();
-/// The value of one setting as the scene file writes it (QString, double, int, bool); an
-/// invalid QVariant for an unknown key.
-QVariant simulationValue(const SimulationSettings& s, const QString& key);
-/// All settings, key → simulationValue().
-QVariantMap simulationValues(const SimulationSettings& s);
-/// The integrator ids that use a setting; empty when every integrator uses it (dt, seed...).
-QStringList simulationKeyIntegrators(const QString& key);
-/// Whether `key` changes anything for `integrator`.
-bool simulationKeyApplies(const QString& key, const QString& integrator);
-/// The knobs makeIntegrator() takes, from the settings.
-physics::SolverSettings solverSettings(const SimulationSettings& s);
-/// The integrator ids physics::makeIntegrator() knows.
-QStringList knownIntegrators();
-/// Limits of the settings: dt in (0, kMaxDt], substeps 1..kMaxSubsteps, 0 <= seed <= kMaxSeed
-/// (2^53, so that a seed survives a JSON number).
-inline constexpr double kMaxDt = 0.1;
-inline constexpr int kMaxSubsteps = 1000;
-inline constexpr double kMaxSeed = 9007199254740992.0;
-/// solverSubsteps 1..kMaxSolverSubsteps, solverIterations 0..kMaxSolverIterations,
-/// strainLimit 0..kMaxStrainLimit.
-inline constexpr int kMaxSolverSubsteps = 1000;
-inline constexpr int kMaxSolverIterations = 10000;
-inline constexpr double kMaxStrainLimit = 1.0;
-/// warnStrain and unhealthyStrain in [kMinHealthStrain, kMaxHealthStrain].
-inline constexpr double kMinHealthStrain = 1e-6;
-inline constexpr double kMaxHealthStrain = 1000.0;
-/// Checks every setting; the message names "<prefix><key>" and the allowed values.
-bool validateSimulation(const SimulationSettings& s, QString* error,
-                        const QString& prefix = QStringLiteral("simulation."));
-/// Validates and sets one setting from a JSON-like value (string, number).
-bool setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
-                        QString* error, const QString& prefix = QStringLiteral("simulation."));
-/// Same from command-line text ("rk4", "0.001", "4").
-bool parseSimulationValue(SimulationSettings* s, const QString& key, const QString& text,
-                          QString* error, const QString& prefix = QStringLiteral("simulation."));
 /// "a, b, c" of the loaded scene / force plugin ids, for "available: ..." messages.
 QString availableScenes(const PluginRegistry& reg);
 QString availableForces(const PluginRegistry& reg);

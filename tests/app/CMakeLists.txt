@@ -148,9 +148,9 @@ set(bad_args_3 --grab)
 set(bad_args_4 --bogus)
 set(bad_args_5 --scene no-such-scene --grab bad.png)
 set(bad_args_6 no-such-file.telar --grab bad.png)
-# Bounded work: 1e11 physics steps are refused at once, not run (the TIMEOUT catches a run).
-set(bad_args_7 --scene flag --set simulation.dt=1e-9 --grab bad.png --after 100)
-set(bad_match_7 "--after 100: .* physics steps")
+# Bounded work: 1e9 physics steps are refused at once, not run (the TIMEOUT catches a run).
+set(bad_args_7 --scene flag --set simulation.dt=1e-6 --grab bad.png --after 1000)
+set(bad_match_7 "--after 1000: .* physics steps")
 foreach(i RANGE 1 7)
     string(REPLACE ";" " " label "${bad_args_${i}}")
     add_test(NAME "telar.badargs.${label}"

@@ -10,19 +10,11 @@
 
 using namespace telar;
 
+using telar::test::realRegistry;
+
 namespace {
-/// The build tree's plugin folder: the first of the default folders.
 const QString& buildFolder() {
-    static const QString f = PluginRegistry::defaultFolders().value(0);
-    return f;
-}
-const PluginRegistry& realRegistry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry;
-        r->scanFolder(buildFolder());
-        return r;
-    }();
-    return *reg;
+    return telar::test::realPluginFolder();
 }
 } // namespace
 

@@ -13,6 +13,7 @@
 #include <iostream>
 
 using namespace telar;
+using telar::test::str;
 using telar::test::testRegistry;
 
 namespace {
@@ -34,10 +35,6 @@ struct Loaded {
 
 QVariantList events(Runner& r) {
     return r.controller()->saveState().value("events").toList();
-}
-
-std::string str(const QString& s) {
-    return s.toStdString();
 }
 
 } // namespace
@@ -166,7 +163,7 @@ TEST(Runner, SetValueValidationMessages) {
     EXPECT_FALSE(r.setValueText("force.1.enabled", "maybe", &e));
     EXPECT_TRUE(e.contains("true or false")) << str(e);
     EXPECT_FALSE(r.setValueText("simulation.dt", "0", &e));
-    EXPECT_EQ(e, "simulation.dt: 0 is out of range (seconds, > 0 and <= 0.1)");
+    EXPECT_EQ(e, "simulation.dt: 0 is out of range (seconds, 1e-06 to 0.1)");
     EXPECT_FALSE(r.setValueText("simulation.dt", "fast", &e));
     EXPECT_TRUE(e.contains("simulation.dt")) << str(e);
     EXPECT_FALSE(r.setValueText("simulation.substeps", "0", &e));

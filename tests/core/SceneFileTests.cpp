@@ -265,12 +265,14 @@ TEST(SceneFile, HugeGridIsRefusedBeforeBuilding) {
 }
 
 TEST(SceneFile, DtMustBePositiveAndSmall) {
-    for (double dt : {0.0, -0.001, 0.5}) {
+    for (double dt : {0.0, -0.001, 0.5, 1e-7}) {
         const auto r = parse(withValue({"simulation", "dt"}, dt));
         ASSERT_FALSE(r.ok) << dt;
         EXPECT_TRUE(r.error.contains("simulation.dt")) << msg(r);
-        EXPECT_TRUE(r.error.contains("> 0 and <= 0.1")) << msg(r);
+        EXPECT_TRUE(r.error.contains("(seconds, 1e-06 to 0.1)")) << msg(r);
     }
+    for (double dt : {1e-6, 0.1})
+        EXPECT_TRUE(parse(withValue({"simulation", "dt"}, dt)).ok) << dt;
     auto r = parse(withValue({"simulation", "substeps"}, 0));
     EXPECT_TRUE(r.error.contains("simulation.substeps: 0 is out of range (1 to 1000)")) << msg(r);
     r = parse(withValue({"simulation", "seed"}, -1));

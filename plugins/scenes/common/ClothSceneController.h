@@ -9,24 +9,18 @@ namespace telar::scenes {
 
 class ClothSceneController : public SceneController {
 public:
-    /// massKey: the scene key holding each cloth's mass in kg ("" = mass not live).
+    /// massKey: "totalMass" when each cloth's mass in kg is live, "" when it is not.
     ClothSceneController(ParamValues values, QString massKey)
         : values_(std::move(values)), massKey_(std::move(massKey)) {}
 
     bool applyLive(physics::World& w, const QString& key, const QVariant& v) override {
-        physics::SpringKind kind;
-        if (springKindOfKey(key, &kind)) {
-            values_[key] = v;
-            w.springs().setParams(kind, springParams(values_, kind));
-            return true;
-        }
-        if (!massKey_.isEmpty() && key == massKey_) {
-            values_[key] = v;
-            for (int c = 0; c < static_cast<int>(w.cloths().size()); ++c)
-                setClothMass(w, c, v.toDouble());
-            return true;
-        }
-        return false;
+        // The spring keys and the cloths' mass ("totalMass") are core's (clothparams).
+        if (key != massKey_ && key == QLatin1String("totalMass"))
+            return false;
+        if (!clothparams::applyLive(w, key, v))
+            return false;
+        values_[key] = v;
+        return true;
     }
 
 protected:

@@ -62,11 +62,8 @@ ParamSchema DropScenePlugin::schema() const {
                    "seed)."))
         .step = 5.0;
     // Soft bending so that the cloth folds into draping curtains between the spheres.
-    scenes::SpringDefaults springs;
-    springs.structural = {600.0, 0.08};
-    springs.bend = {6.0, 0.002};
-    springs.shear = {200.0, 0.03};
-    scenes::addSpringParams(s, springs);
+    // (values found by trial, not measured)
+    clothparams::addSprings(s, {{600.0, 0.08}, {6.0, 0.002}, {200.0, 0.03}});
 
     const QString spheres = tr("Spheres");
     for (int k = 0; k < kSpheres; ++k) {
@@ -166,9 +163,9 @@ SceneInstance DropScenePlugin::build(const ParamValues& v) const {
                 .arg(b.height)
                 .toStdString());
     b.totalMass = paramDouble(v, QStringLiteral("totalMass"));
-    b.structural = scenes::springParams(v, physics::SpringKind::Structural);
-    b.bend = scenes::springParams(v, physics::SpringKind::Bend);
-    b.shear = scenes::springParams(v, physics::SpringKind::Shear);
+    b.structural = clothparams::springs(v, physics::SpringKind::Structural);
+    b.bend = clothparams::springs(v, physics::SpringKind::Bend);
+    b.shear = clothparams::springs(v, physics::SpringKind::Shear);
     const double tilt = paramDouble(v, QStringLiteral("tilt")) * std::acos(-1.0) / 180.0;
     const double h = paramDouble(v, QStringLiteral("dropHeight"));
     const double depth = (b.height - 1) * b.spacing;

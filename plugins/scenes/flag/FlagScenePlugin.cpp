@@ -42,7 +42,7 @@ ParamSchema FlagScenePlugin::schema() const {
                 tr("Angle of the still flag about the pole at the start, from the wind "
                    "direction (a little breaks the symmetry)."))
         .step = 5.0;
-    scenes::addSpringParams(s, scenes::SpringDefaults{});
+    clothparams::addSprings(s, scenes::flagSprings());
 
     const QString pole = tr("Pole");
     s.addDouble(QStringLiteral("poleHeight"), tr("Pole height"), pole, 3.0, 0.5, 30.0,
@@ -99,9 +99,9 @@ SceneInstance FlagScenePlugin::build(const ParamValues& v) const {
     rig.mass = paramDouble(v, QStringLiteral("totalMass"));
     rig.pins = paramInt(v, QStringLiteral("pins"));
     rig.yawDegrees = paramDouble(v, QStringLiteral("initialAngle"));
-    rig.structural = scenes::springParams(v, physics::SpringKind::Structural);
-    rig.bend = scenes::springParams(v, physics::SpringKind::Bend);
-    rig.shear = scenes::springParams(v, physics::SpringKind::Shear);
+    rig.structural = clothparams::springs(v, physics::SpringKind::Structural);
+    rig.bend = clothparams::springs(v, physics::SpringKind::Bend);
+    rig.shear = clothparams::springs(v, physics::SpringKind::Shear);
     rig.poleHeight = paramDouble(v, QStringLiteral("poleHeight"));
     rig.poleRadius = paramDouble(v, QStringLiteral("poleRadius"));
     rig.poleColor = paramString(v, QStringLiteral("poleColor"));

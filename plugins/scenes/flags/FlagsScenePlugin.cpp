@@ -45,7 +45,7 @@ ParamSchema FlagsScenePlugin::schema() const {
                 tr("Angle of the still flags about their poles at the start, from the wind "
                    "direction."))
         .step = 5.0;
-    scenes::addSpringParams(s, scenes::SpringDefaults{});
+    clothparams::addSprings(s, scenes::flagSprings());
 
     const QString poles = tr("Poles");
     s.addDouble(QStringLiteral("poleHeight"), tr("Pole height"), poles, 3.2, 0.5, 30.0,
@@ -111,9 +111,9 @@ SceneInstance FlagsScenePlugin::build(const ParamValues& v) const {
     rig.mass = paramDouble(v, QStringLiteral("totalMass"));
     rig.pins = paramInt(v, QStringLiteral("pins"));
     rig.yawDegrees = paramDouble(v, QStringLiteral("initialAngle"));
-    rig.structural = scenes::springParams(v, physics::SpringKind::Structural);
-    rig.bend = scenes::springParams(v, physics::SpringKind::Bend);
-    rig.shear = scenes::springParams(v, physics::SpringKind::Shear);
+    rig.structural = clothparams::springs(v, physics::SpringKind::Structural);
+    rig.bend = clothparams::springs(v, physics::SpringKind::Bend);
+    rig.shear = clothparams::springs(v, physics::SpringKind::Shear);
     rig.poleHeight = paramDouble(v, QStringLiteral("poleHeight"));
     rig.poleRadius = paramDouble(v, QStringLiteral("poleRadius"));
     rig.poleColor = paramString(v, QStringLiteral("poleColor"));

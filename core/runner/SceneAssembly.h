@@ -1,0 +1,59 @@
+#pragma once
+// Scene building, the runner's first part: a description made into a world through the
+// plugins (the scene's cloths and bodies, the description's forces, the integrator and its
+// knobs), and the force objects made again when they are edited.
+#include "plugin/ScenePlugin.h"
+#include "scene/SceneDescription.h"
+#include "util/Result.h"
+
+#include <memory>
+
+namespace telar {
+
+class PluginRegistry;
+
+/// A world made from a description, with what came with it.
+struct BuiltScene {
+    std::unique_ptr<physics::World> world;
+    SceneLook look;
+    std::unique_ptr<SceneController> controller; ///< may be null; may point into world
+    std::size_t baseForces = 0; ///< forces the scene itself put in the world, before the
+                                ///< description's own
+    /// Drops the controller before the world it may point into.
+    void clear() {
+        controller.reset();
+        world.reset();
+    }
+};
+
+class SceneAssembly {
+public:
+    explicit SceneAssembly(const PluginRegistry& registry) : reg_(registry) {}
+
+    /// Builds d (validated). A plugin's exception becomes a message naming the scene or force.
+    Result<BuiltScene> build(const SceneDescription& d) const;
+    /// Replaces the description forces in s (made from `old`) by fresh ones made from nd, at
+    /// the same place; a force that is still the same one keeps the on/off state its
+    /// controller gave it. On failure s is unchanged.
+    bool replaceForces(BuiltScene& s, const SceneDescription& old, const SceneDescription& nd,
+                       QString* error) const;
+    /// The world force slot of description force `index`; -1 when disabled or out of range.
+    static int forceSlot(const BuiltScene& s, const SceneDescription& d, int index);
+    /// The integrator the settings name, with its knobs; null for an unknown id.
+    static std::unique_ptr<physics::Integrator> makeIntegrator(const SimulationSettings& s);
+    /// Sets the world's settings that are not the solver (strain limit, unhealthy level).
+    static void applyWorldSettings(physics::World& w, const SimulationSettings& s);
+
+private:
+    std::unique_ptr<physics::Force> createForce(const SceneDescription& d, int i,
+                                                QString* error) const;
+    bool createForces(const SceneDescription& d, std::vector<std::unique_ptr<physics::Force>>* out,
+                      QString* error) const;
+
+    const PluginRegistry& reg_;
+};
+
+/// "the scene has 2: 0 gravity, 1 wind" (messages about force paths).
+QString forceListText(const SceneDescription& d);
+
+} // namespace telar
