@@ -51,7 +51,7 @@ file(WRITE ${TELAR_TEST_BROKEN_DIR}/text_named.so "this is not a shared library\
 file(WRITE ${TELAR_TEST_BROKEN_DIR}/README.txt "not a plugin, not a .so: the registry ignores it\n")
 
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Tests.cpp)
-add_executable(telar_core_tests ${CORE_TEST_SOURCES} TestMain.cpp TestSupport.h
+add_executable(telar_core_tests ${CORE_TEST_SOURCES} TestMain.cpp TestSupport.h CliSupport.h
     RecordingTestData.h RecordingTestData.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Gui) # SweepTests reads the --plot PNG
 target_link_libraries(telar_core_tests PRIVATE telar_core telar_sweep Qt6::Gui GTest::gtest)

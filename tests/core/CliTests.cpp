@@ -1,5 +1,6 @@
 // telar-cli plugins / schema / new / run against the test plugins: output and exit codes
 // (0 done, 2 bad input with one line naming it, 3 unhealthy).
+#include "CliSupport.h"
 #include "TestSupport.h"
 
 #include "scene/SceneFile.h"
@@ -17,28 +18,10 @@ using telar::test::testRegistry;
 
 namespace {
 
-struct Result {
-    int code = -1;
-    QByteArray out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Result = telar::test::CliRun;
 
 Result cli(const QStringList& args) {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("TELAR_PLUGIN_PATH", TELAR_TEST_PLUGIN_DIR);
-    p.setProcessEnvironment(env);
-    p.start(TELAR_CLI_PATH, args);
-    Result r;
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return telar::test::runCli(args);
 }
 
 /// Exit 2 with exactly one line on stderr that mentions every word.

@@ -1,5 +1,6 @@
 // Issue 16: hostile paths, lost frames, bounded work, honest labels, write errors that say
 // why, and names that cannot inject lines. Each test names the behaviour it checks.
+#include "CliSupport.h"
 #include "RecordingTestData.h"
 #include "TestSupport.h"
 
@@ -45,39 +46,20 @@ using test::testRegistry;
 
 namespace {
 
-struct CliResult {
-    int code = -1;
-    QByteArray out, err;
-    qint64 ms = 0;
-};
+using CliResult = test::CliRun;
 
 /// Runs telar-cli with the test plugins; `fileSizeLimit` > 0 sets RLIMIT_FSIZE in the child
 /// (with SIGXFSZ ignored, so a write past it fails with EFBIG as on a full disk).
 CliResult cli(const QStringList& args, rlim_t fileSizeLimit = 0) {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("TELAR_PLUGIN_PATH", TELAR_TEST_PLUGIN_DIR);
-    p.setProcessEnvironment(env);
+    test::CliOptions o;
+    o.timeoutMs = 60000;
     if (fileSizeLimit > 0)
-        p.setChildProcessModifier([fileSizeLimit] {
+        o.childSetup = [fileSizeLimit] {
             std::signal(SIGXFSZ, SIG_IGN);
             struct rlimit rl = {fileSizeLimit, fileSizeLimit};
             setrlimit(RLIMIT_FSIZE, &rl);
-        });
-    QElapsedTimer clock;
-    clock.start();
-    p.start(TELAR_CLI_PATH, args);
-    CliResult r;
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.ms = clock.elapsed();
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+        };
+    return test::runCli(args, o);
 }
 
 QString makeFifo(const QTemporaryDir& dir, const char* name) {
