@@ -108,14 +108,19 @@ ParamSchema sceneSimulationSchema(const SimulationSettings& defaults) {
 
 void printSchemaText(const ParamSchema& schema) {
     for (const ParamSpec& s : schema.specs()) {
-        std::string line = "  " + s.key.toStdString() + "  " + paramTypeName(s.type).toStdString();
+        // A whole-number double (the seed, up to 2^53) reads as an integer with all its digits.
+        const std::string type = s.integral ? "integer" : paramTypeName(s.type).toStdString();
+        std::string line = "  " + s.key.toStdString() + "  " + type;
         QString def = QJsonDocument(QJsonArray{QJsonValue::fromVariant(s.defaultValue)})
                           .toJson(QJsonDocument::Compact);
         def = def.mid(1, def.size() - 2);
         line += "  default " + def.toStdString();
         if (s.type == ParamType::Double || s.type == ParamType::Int || s.type == ParamType::Vec3) {
+            const auto bound = [&](double v) {
+                return s.integral ? QString::number(v, 'f', 0).toStdString() : fmt(v);
+            };
             if (s.hasRange())
-                line += "  range " + fmt(s.minimum) + " to " + fmt(s.maximum);
+                line += "  range " + bound(s.minimum) + " to " + bound(s.maximum);
         }
         if (!s.unit.isEmpty())
             line += "  " + s.unit.toStdString();
