@@ -2945,47 +2945,47 @@ An empty scene is open instead.</translation>
         <translation> (%1 plugin file(s) failed to load: see telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="192"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="197"/>
         <source>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</source>
         <translation>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="334"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="339"/>
         <source>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="352"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="357"/>
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="355"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="360"/>
         <source>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</source>
         <translation>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="363"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="368"/>
         <source>--action %1: &quot;%2&quot; is not on or off</source>
         <translation>--action %1: &quot;%2&quot; is not on or off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="381"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="386"/>
         <source>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag&apos;s wind; telar-cli schema SCENE lists a scene&apos;s keys and forces)</source>
         <translation>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag&apos;s wind; telar-cli schema SCENE lists a scene&apos;s keys and forces)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="398"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="403"/>
         <source>--set %1: %2</source>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="523"/>
-        <source>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</source>
-        <translation>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="532"/>
+        <source>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</source>
+        <translation>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="590"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="602"/>
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</translation>
     </message>

@@ -2945,47 +2945,47 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation> (%1 archivo(s) de plugin no se han podido cargar: vea telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="192"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="197"/>
         <source>unknown plugin &quot;%1&quot; (scenes: %2; forces: %3)%4</source>
         <translation>plugin desconocido &quot;%1&quot; (escenas: %2; fuerzas: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="334"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="339"/>
         <source>&quot;%1&quot; is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>&quot;%1&quot; no es ni un id de escena (disponibles: %2) ni un archivo de escena%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="352"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="357"/>
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: se esperaba T:ID o T:ID:on|off (p. ej. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="355"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="360"/>
         <source>--action %1: &quot;%2&quot; is not a time in seconds &gt;= 0</source>
         <translation>--action %1: &quot;%2&quot; no es un tiempo en segundos &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="363"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="368"/>
         <source>--action %1: &quot;%2&quot; is not on or off</source>
         <translation>--action %1: &quot;%2&quot; no es on ni off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="381"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="386"/>
         <source>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag&apos;s wind; telar-cli schema SCENE lists a scene&apos;s keys and forces)</source>
         <translation>--set %1: se esperaba CLAVE=VALOR (p. ej. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] para el viento de la bandera; telar-cli schema ESCENA lista las claves y fuerzas de una escena)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="398"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="403"/>
         <source>--set %1: %2</source>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="523"/>
-        <source>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</source>
-        <translation>--action %1: a los %2 s, en el final de la ejecución o después (--duration %3 s termina a los %4 s); no ocurriría nunca</translation>
+        <location filename="../app/cli/SceneCommands.cpp" line="532"/>
+        <source>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</source>
+        <translation>--action %1: a los %2 s, después de que empiece el último paso de la ejecución (%3 s: --duration %4 s termina a los %5 s, en pasos de simulation.dt = %6 s); nunca ocurriría</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="590"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="602"/>
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>la tela se estiró hasta una deformación del %1 %, por encima del nivel de aviso del %2 % (simulation.warnStrain): el resultado no es una tela creíble</translation>
     </message>

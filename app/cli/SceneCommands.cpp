@@ -521,16 +521,23 @@ int runRun(const std::vector<std::string>& args) {
         planned.begin(), planned.end(),
         [](const PlannedAction& a, const PlannedAction& b) { return a.time < b.time; });
     const double endTime = runner.time() + duration;
+    // An action fires before the first step that starts at or after its time; the last step
+    // starts one dt before the end, so an action after that start never happens.
+    const double dt = runner.description().simulation.dt;
+    const double steps = std::max(1.0, std::ceil(duration / dt - 1e-9));
+    const double lastStart = runner.time() + (steps - 1.0) * dt;
     std::map<QString, bool> toggles;
     for (const PlannedAction& a : planned) {
-        // The last step starts one dt before the end: an action at the end never fires.
-        if (a.time >= endTime - 1e-9)
-            usageError(tr("--action %1: at %2 s, at or after the end of the run (--duration %3 "
-                          "s ends at %4 s); it would never happen")
+        if (a.time > lastStart + 1e-9 + dt * 1e-6)
+            usageError(tr("--action %1: at %2 s, after the last step of the run starts (%3 s: "
+                          "--duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it "
+                          "would never happen")
                            .arg(a.text)
                            .arg(a.time)
+                           .arg(lastStart, 0, 'g', 10)
                            .arg(duration)
-                           .arg(endTime));
+                           .arg(endTime)
+                           .arg(dt, 0, 'g', 6));
         bool on = a.on.value_or(true);
         if (!toggles.count(a.id))
             toggles[a.id] = runner.actionState(a.id);

@@ -525,7 +525,19 @@ TEST(Messages, AnActionAfterTheEndIsRefused) {
     const CliResult r = cli({"run", "test-cloth", "--duration", "1", "--action", "5:release"});
     EXPECT_EQ(r.code, 2) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("--action 5:release")) << r.err.toStdString();
-    EXPECT_TRUE(r.err.contains("after the end of the run")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("after the last step of the run starts")) << r.err.toStdString();
+}
+
+// test-cloth steps dt = 0.005 s: a 1 s run's last step starts at 0.995 s. An action between
+// that start and the end would never fire; it used to be accepted and dropped silently.
+TEST(Messages, AnActionInsideTheLastStepIsRefusedNotDropped) {
+    CliResult r = cli({"run", "test-cloth", "--duration", "1", "--action", "0.997:release"});
+    EXPECT_EQ(r.code, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("--action 0.997:release: at 0.997 s, after the last step of the "
+                               "run starts (0.995 s"))
+        << r.err.toStdString();
+    r = cli({"run", "test-cloth", "--duration", "1", "--action", "0.995:release"});
+    EXPECT_EQ(r.code, 0) << "the last step's own start still fires: " << r.err.toStdString();
 }
 
 TEST(Messages, AFailedSetNamesTheSetAsGiven) {
