@@ -135,67 +135,77 @@ An empty scene is open instead.</translation>
 <context>
     <name>PluginRegistry</name>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="91"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="92"/>
         <source>file does not exist</source>
         <translation>file does not exist</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="96"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="97"/>
         <source>not a Qt plugin (no plugin metadata): %1</source>
         <translation>not a Qt plugin (no plugin metadata): %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="107"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="108"/>
         <source>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</source>
         <translation>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="115"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="116"/>
         <source>no &quot;MetaData&quot; object in the plugin metadata</source>
         <translation>no &quot;MetaData&quot; object in the plugin metadata</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="129"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="130"/>
         <source>metadata has no &quot;id&quot; string</source>
         <translation>metadata has no &quot;id&quot; string</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="131"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="132"/>
         <source>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</source>
         <translation>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="136"/>
-        <source>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build needs %2)</source>
-        <translation>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build needs %2)</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="141"/>
+        <source>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build loads %2)</source>
+        <translation>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build loads %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="143"/>
-        <source>plugin &apos;%1&apos;: wrong API version %2 (this build needs apiVersion %3)</source>
-        <translation>plugin &apos;%1&apos;: wrong API version %2 (this build needs apiVersion %3)</translation>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="148"/>
+        <source>plugin &apos;%1&apos;: wrong API version %2 (this build loads apiVersion %3%4)</source>
+        <translation>plugin &apos;%1&apos;: wrong API version %2 (this build loads apiVersion %3%4)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="149"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="153"/>
+        <source>; the plugin needs a newer Telar</source>
+        <translation>; the plugin needs a newer Telar</translation>
+    </message>
+    <message>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="155"/>
+        <source>; rebuild the plugin against this SDK</source>
+        <translation>; rebuild the plugin against this SDK</translation>
+    </message>
+    <message>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="158"/>
         <source>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</source>
         <translation>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="157"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="166"/>
         <source>plugin &apos;%1&apos;: cannot load: %2</source>
         <translation>plugin &apos;%1&apos;: cannot load: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="161"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="170"/>
         <source>plugin &apos;%1&apos;: no instance: %2</source>
         <translation>plugin &apos;%1&apos;: no instance: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="177"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="186"/>
         <source>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</source>
         <translation>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="182"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="191"/>
         <source>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</source>
         <translation>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</translation>
     </message>

@@ -5,7 +5,12 @@
 #define TELAR_FORCE_PLUGIN_IID "org.telar.ForcePlugin/1"
 
 namespace telar {
-/// The plugin API version a plugin's metadata must declare as "apiVersion".
+/// The plugin API a plugin was built against, declared in its metadata as "apiVersion". The
+/// host loads plugins from kPluginCompatVersion to kPluginApiVersion (Qt Creator's
+/// version/compatVersion): a change that breaks older plugins raises both, an addition that
+/// older plugins do not see raises only the first.
 /// 2: ScenePlugin::toggleState() (a new virtual, so plugins built for 1 are refused).
-inline constexpr int kPluginApiVersion = 2;
+/// 3: ApplyMode::Forces and ApplyMode::Solver (Live and Rebuild keep their values).
+inline constexpr int kPluginApiVersion = 3;
+inline constexpr int kPluginCompatVersion = 2;
 } // namespace telar

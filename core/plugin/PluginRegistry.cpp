@@ -8,6 +8,7 @@
 #include <QtGlobal>
 
 #include <algorithm>
+#include <cmath>
 
 namespace telar {
 
@@ -132,19 +133,27 @@ bool PluginRegistry::loadFile(const QString& file) {
                                                 "plugin '%1': metadata \"kind\" is \"%2\" but its "
                                                 "interface is a %3 plugin")
                         .arg(info.id, info.kind, expectedKind));
+    const QString supported =
+        kPluginCompatVersion == kPluginApiVersion
+            ? QString::number(kPluginApiVersion)
+            : QStringLiteral("%1 to %2").arg(kPluginCompatVersion).arg(kPluginApiVersion);
     if (!api.isDouble())
         return fail(QCoreApplication::translate("PluginRegistry",
                                                 "plugin '%1': metadata has no numeric "
-                                                "\"apiVersion\" (this build needs %2)")
-                        .arg(info.id)
-                        .arg(kPluginApiVersion));
+                                                "\"apiVersion\" (this build loads %2)")
+                        .arg(info.id, supported));
     info.apiVersion = api.toInt();
-    if (api.toDouble() != kPluginApiVersion)
+    const double v = api.toDouble();
+    if (v != std::floor(v) || v < kPluginCompatVersion || v > kPluginApiVersion)
         return fail(QCoreApplication::translate("PluginRegistry",
                                                 "plugin '%1': wrong API version %2 (this build "
-                                                "needs apiVersion %3)")
-                        .arg(info.id, QString::number(api.toDouble()))
-                        .arg(kPluginApiVersion));
+                                                "loads apiVersion %3%4)")
+                        .arg(info.id, QString::number(v), supported,
+                             v > kPluginApiVersion
+                                 ? QCoreApplication::translate("PluginRegistry",
+                                                               "; the plugin needs a newer Telar")
+                                 : QCoreApplication::translate(
+                                       "PluginRegistry", "; rebuild the plugin against this SDK")));
     if (const PluginInfo* other = this->info(info.kind, info.id))
         return fail(QCoreApplication::translate("PluginRegistry",
                                                 "duplicate %1 plugin id '%2' (already loaded "

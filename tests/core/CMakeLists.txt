@@ -30,6 +30,8 @@ telar_add_test_plugin(broken_wrong_iid DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME W
     SOURCES broken/WrongIid.cpp)
 telar_add_test_plugin(broken_wrong_api DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME WrongApiPlugin
     SOURCES broken/WrongApi.cpp)
+telar_add_test_plugin(broken_old_api DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME OldApiPlugin
+    SOURCES broken/OldApi.cpp)
 telar_add_test_plugin(broken_kind_mismatch DIR ${TELAR_TEST_BROKEN_DIR}
     CLASS_NAME KindMismatchPlugin SOURCES broken/KindMismatch.cpp)
 telar_add_test_plugin(broken_missing_symbol DIR ${TELAR_TEST_BROKEN_DIR}

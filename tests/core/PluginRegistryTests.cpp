@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 using namespace telar;
+using telar::test::testRegistry;
 
 namespace {
 
@@ -105,8 +106,26 @@ TEST_F(BrokenPlugins, WrongIidIsRefused) {
 }
 
 TEST_F(BrokenPlugins, WrongApiVersionIsRefused) {
-    EXPECT_TRUE(reasonMentions(reg, "broken_wrong_api", {"API version", "99", "test-wrong-api"}));
+    // Newer than this build: the plugin needs a newer Telar.
+    EXPECT_TRUE(reasonMentions(reg, "broken_wrong_api",
+                               {"API version", "99", "test-wrong-api", "2 to 3", "newer Telar"}));
     EXPECT_EQ(reg.scene("test-wrong-api"), nullptr);
+    // Older than the compatible range: it must be rebuilt.
+    EXPECT_TRUE(reasonMentions(reg, "broken_old_api",
+                               {"API version 1", "test-old-api", "2 to 3", "rebuild"}));
+    EXPECT_EQ(reg.scene("test-old-api"), nullptr);
+}
+
+// A plugin built against an older API inside the compatible range still loads (test-push
+// declares apiVersion 2, the compatible version; this build is 3).
+TEST(PluginApi, APluginOfTheCompatibleOlderApiLoads) {
+    EXPECT_EQ(kPluginCompatVersion, 2);
+    EXPECT_EQ(kPluginApiVersion, 3);
+    const PluginInfo* push = testRegistry().info("force", "test-push");
+    ASSERT_NE(push, nullptr);
+    EXPECT_EQ(push->apiVersion, 2);
+    EXPECT_NE(testRegistry().force("test-push"), nullptr);
+    EXPECT_EQ(testRegistry().info("force", "test-wind")->apiVersion, 3);
 }
 
 TEST_F(BrokenPlugins, KindNotMatchingTheInterfaceIsRefused) {
@@ -140,8 +159,8 @@ TEST_F(BrokenPlugins, NonPluginLibraryAndTextFileAreRefused) {
 
 TEST_F(BrokenPlugins, NonLibraryFilesAreIgnoredAndEveryOtherFileIsAccountedFor) {
     EXPECT_EQ(failureFor(reg, "README.txt"), nullptr);
-    // 8 broken files + the duplicate that loaded: scanning went on past every failure.
-    EXPECT_EQ(reg.failures().size(), 8);
+    // 9 broken files + the duplicate that loaded: scanning went on past every failure.
+    EXPECT_EQ(reg.failures().size(), 9);
     EXPECT_EQ(reg.forces().size(), 1);
     for (const PluginFailure& f : reg.failures()) {
         EXPECT_FALSE(f.reason.isEmpty()) << f.file.toStdString();
@@ -155,5 +174,5 @@ TEST(PluginRegistry, GoodAndBrokenTogether) {
     reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
     EXPECT_EQ(reg.scenes().size(), 1);
     EXPECT_EQ(reg.forces().size(), 3);
-    EXPECT_EQ(reg.failures().size(), 8);
+    EXPECT_EQ(reg.failures().size(), 9);
 }
