@@ -86,6 +86,27 @@ TEST(CurtainScene, SteeredSphereHitsAndDentsTheCurtain) {
     EXPECT_LT(pushed.world().maxPenetration(), 0.01);
 }
 
+// Issue 13: at its defaults (the full-size curtain, its own solver) the steered sphere pushed
+// into the curtain stretches it by at most 10 % (5.2 % under XPBD). Under implicit Euler at
+// 1/60 s, the default before, the same run peaked at 56 %, and RK4 runs four times slower.
+TEST(CurtainScene, TheSphereHittingTheCurtainStretchesItLessThanTenPercent) {
+    SceneRun h(QStringLiteral("curtain"));
+    ASSERT_TRUE(h.advanceTo(1.0));
+    h.action(QStringLiteral("forward"), true);
+    ASSERT_TRUE(h.advanceTo(3.0));
+    h.action(QStringLiteral("forward"), false);
+    h.action(QStringLiteral("up"), true);
+    ASSERT_TRUE(h.advanceTo(5.0));
+    h.action(QStringLiteral("up"), false);
+    ASSERT_TRUE(h.advanceTo(8.0));
+    const telar::RunSummary r = h.runner().summary();
+    std::printf("curtain (%s): peak strain %.3f, penetration %.4f m\n",
+                h.simulation().integrator.toUtf8().constData(), r.peakStrain, r.maxPenetration);
+    EXPECT_TRUE(r.healthy);
+    EXPECT_LE(r.peakStrain, 0.10);
+    EXPECT_LT(r.maxPenetration, 0.01);
+}
+
 TEST(CurtainScene, UpLiftsTheSphereAndItFallsBackToTheFloor) {
     SceneRun h(QStringLiteral("curtain"), smallCurtain());
     ASSERT_TRUE(h.advanceTo(0.5));

@@ -39,11 +39,15 @@ TEST(StageScenes, SchemasAreCompleteAndLabelled) {
         for (const ForceRef& f : p->defaultForces())
             EXPECT_NE(test::plugins().force(f.id), nullptr) << id << " uses " << f.id.toStdString();
         // The fastest solver with the RK4 look (docs/solvers.md, "Default solver per scene"):
-        // implicit Euler at 1/60 s for the curtain and the strips; the theatre keeps RK4.
+        // XPBD at 1/60 s for the curtain (stiff when the sphere hits, issue 13), implicit
+        // Euler at 1/60 s for the strips; the theatre keeps RK4.
         const SimulationSettings sim = p->defaultSimulation();
         if (QLatin1String(id) == QLatin1String("theatre")) {
             EXPECT_EQ(sim.integrator, QStringLiteral("rk4")) << id;
             EXPECT_LE(sim.dt / sim.substeps, 1.0 / 600.0 + 1e-12) << id;
+        } else if (QLatin1String(id) == QLatin1String("curtain")) {
+            EXPECT_EQ(sim.integrator, QStringLiteral("xpbd")) << id;
+            EXPECT_LE(sim.dt / sim.substeps, 1.0 / 60.0 + 1e-12) << id;
         } else {
             EXPECT_EQ(sim.integrator, QStringLiteral("implicit")) << id;
             EXPECT_LE(sim.dt / sim.substeps, 1.0 / 60.0 + 1e-12) << id;
