@@ -349,6 +349,8 @@ int runExport(const std::vector<std::string>& args) {
         std::cerr << "telar-cli export: " << printable(res.error).toStdString() << "\n";
         return res.ioError ? kExitIo : kExitBadInput;
     }
+    for (const QString& w : res.warnings)
+        std::cerr << "telar-cli export: warning: " << printable(w).toStdString() << "\n";
     std::cout << "wrote " << res.files.size() << " files to " << out << " (" << r.frameCount()
               << " frames, " << r.info().cloths.size() << " cloths at " << r.info().fps
               << " fps)\n";

@@ -90,15 +90,21 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
     if (!last.isEmpty())
         output_->setText(format() == QLatin1String("png") ? freshFolderName(last) : last);
     onFinished = [this](const Exporters::Result& r, const QString& folder) {
-        QMessageBox box(QMessageBox::Information, tr("Export Recording"),
-                        tr("Exported %1: %n file(s) in %2.", nullptr, int(r.files.size()))
-                            .arg(recordingName_, QDir::toNativeSeparators(folder)),
-                        QMessageBox::Close, this);
+        QMessageBox box(r.warnings.isEmpty() ? QMessageBox::Information : QMessageBox::Warning,
+                        tr("Export Recording"), finishedText(r, folder), QMessageBox::Close, this);
         QPushButton* open = box.addButton(tr("Open Folder"), QMessageBox::ActionRole);
         box.exec();
         if (box.clickedButton() == open)
             QDesktopServices::openUrl(QUrl::fromLocalFile(folder));
     };
+}
+
+QString ExportDialog::finishedText(const Exporters::Result& r, const QString& folder) const {
+    QString text = tr("Exported %1: %n file(s) in %2.", nullptr, int(r.files.size()))
+                       .arg(recordingName_, QDir::toNativeSeparators(folder));
+    for (const QString& w : r.warnings)
+        text += QStringLiteral("\n\n") + tr("Warning: %1.").arg(w);
+    return text;
 }
 
 QString ExportDialog::format() const {

@@ -39,6 +39,9 @@ public:
     /// After a successful export from the dialog: says where the files are and offers to
     /// open the folder (tests replace it).
     std::function<void(const Exporters::Result&, const QString& folder)> onFinished;
+    /// The text onFinished shows: the files, the folder, then a line per warning (a texture
+    /// the OBJ export could not copy).
+    QString finishedText(const Exporters::Result& r, const QString& folder) const;
     /// Runs the export (with its progress dialog). Also what OK does.
     Exporters::Result runExport();
 

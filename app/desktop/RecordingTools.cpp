@@ -73,6 +73,8 @@ int exportRecordingCommand(const PluginRegistry& registry, const QString& path,
         say(printable(r.error));
         return r.ioError ? kExitIo : 2;
     }
+    for (const QString& w : r.warnings)
+        say(QStringLiteral("warning: %1").arg(printable(w)));
     std::printf(
         "%s\n",
         qPrintable(QStringLiteral("exported %1 file(s) to %2").arg(r.files.size()).arg(out)));

@@ -9,6 +9,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QUrl>
 
 #include <cstdio>
 #include <memory>
@@ -64,16 +65,38 @@ QByteArray number(float v) {
     return QByteArray(buf);
 }
 
-/// The cloth's texture beside the OBJ: "<base>_texture.<ext>" (empty when it has none, or
-/// when it is not a regular readable file: the material then keeps its colour only).
-QString textureCopyName(const ClothLook& look, const QString& base) {
+constexpr qint64 kMaxTexture = 64ll * 1024 * 1024;
+
+/// The file a look's texture names: a Qt resource (":/..."; "qrc:/..." too), a file: URL,
+/// or a path.
+QString textureSource(const QString& texture) {
+    if (texture.startsWith(QLatin1String("qrc:")))
+        return texture.mid(3);
+    if (texture.startsWith(QLatin1String("file:")))
+        return QUrl(texture).toLocalFile();
+    return texture;
+}
+
+/// The cloth's texture beside the OBJ: "<base>_texture.<ext>". Empty when it has none, or
+/// when it cannot be copied: then *problem says why (the material keeps its colour only,
+/// and the export says so).
+QString textureCopyName(const ClothLook& look, const QString& base, QString* problem) {
+    problem->clear();
     if (look.texture.isEmpty())
         return {};
-    QString path = look.texture;
-    if (path.startsWith(QLatin1String("qrc:")))
-        path.remove(0, 3);
+    const QString path = textureSource(look.texture);
     const QFileInfo src(path);
-    if (!src.isFile() || !src.isReadable() || src.size() > 64ll * 1024 * 1024)
+    if (path.startsWith(QLatin1Char(':'))) {
+        if (!src.isFile())
+            *problem = tr("not a resource of this program");
+    } else if (const QString why = SafeFile::whyNotRegular(path); !why.isEmpty()) {
+        *problem = why;
+    } else if (!src.isReadable()) {
+        *problem = tr("cannot be read");
+    }
+    if (problem->isEmpty() && src.size() > kMaxTexture)
+        *problem = tr("too large (%1 bytes; at most %2)").arg(src.size()).arg(kMaxTexture);
+    if (!problem->isEmpty())
         return {};
     const QString ext = src.suffix().isEmpty() ? QStringLiteral("png") : src.suffix().toLower();
     return QFileInfo(base).fileName() + QStringLiteral("_texture.") + ext;
@@ -89,9 +112,15 @@ QByteArray colourText(const QString& name) {
            number(float((rgb >> 8) & 0xff) / 255.0f) + ' ' + number(float(rgb & 0xff) / 255.0f);
 }
 
-/// A material per cloth (Wavefront MTL): its texture as map_Kd when it has one.
-QByteArray mtlText(const QByteArray& material, const ClothLook& look, const QString& texture) {
-    QByteArray m = "# Telar material\nnewmtl " + material + "\n";
+/// A material per cloth (Wavefront MTL): its texture as map_Kd when it has one; a texture
+/// that could not be copied is named in a comment (`missing`: why).
+QByteArray mtlText(const QByteArray& material, const ClothLook& look, const QString& texture,
+                   const QString& missing) {
+    QByteArray m = "# Telar material\n";
+    if (!missing.isEmpty())
+        m += "# texture '" + printable(QFileInfo(textureSource(look.texture)).fileName()).toUtf8() +
+             "' not exported: " + printable(missing).toUtf8() + "\n";
+    m += "newmtl " + material + "\n";
     m += "Ka 0.2 0.2 0.2\nKd " +
          (texture.isEmpty() ? colourText(look.color) : QByteArray("1 1 1")) +
          "\nKs 0.05 0.05 0.05\nNs 6\nd 1\nillum 2\n";
@@ -240,15 +269,18 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                 const ClothLook look =
                     ci < info.look.cloths.size() ? info.look.cloths[ci] : ClothLook{};
                 // The material and the texture beside the OBJ, so Blender finds them.
-                const QString texture = textureCopyName(look, base);
+                QString missing;
+                const QString texture = textureCopyName(look, base, &missing);
+                if (!missing.isEmpty())
+                    r.warnings << tr("%1: the texture '%2' was not exported (%3); the material "
+                                     "has the cloth's colour only")
+                                      .arg(QFileInfo(base).fileName() + QStringLiteral(".mtl"),
+                                           printable(look.texture), missing);
                 if (!texture.isEmpty()) {
-                    QString src = look.texture;
-                    if (src.startsWith(QLatin1String("qrc:")))
-                        src.remove(0, 3);
+                    const QString src = textureSource(look.texture);
                     QFile* copy = pending.add(dir.filePath(texture), &r.error);
                     QByteArray bytes;
                     QString readError;
-                    constexpr qint64 kMaxTexture = 64ll * 1024 * 1024;
                     if (src.startsWith(QLatin1Char(':'))) { // a Qt resource: Qt's own bytes
                         QFile resource(src);
                         if (resource.open(QIODevice::ReadOnly) && resource.size() <= kMaxTexture)
@@ -278,7 +310,7 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                     material = QByteArray("cloth") + QByteArray::number(int(ci));
                 const QString mtlName = QFileInfo(base).fileName() + QStringLiteral(".mtl");
                 QFile* mtl = pending.add(dir.filePath(mtlName), &r.error);
-                const QByteArray mtlBytes = mtlText(material, look, texture);
+                const QByteArray mtlBytes = mtlText(material, look, texture, missing);
                 if (!mtl || !SafeFile::writeAll(*mtl, mtlBytes)) {
                     r.ioError = mtl != nullptr;
                     if (mtl)

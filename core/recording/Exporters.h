@@ -37,6 +37,9 @@ struct Result {
     QString error;        ///< one line when !ok and !cancelled
     bool ioError = false; ///< the failure was the OS's (a file could not be written or read)
     QStringList files;    ///< written files (when ok)
+    /// One line each: what an export that succeeded left out (a cloth's texture that could
+    /// not be copied beside the OBJ: its material has the colour only). Shown to the user.
+    QStringList warnings;
 };
 
 /// File name (without extension) for cloth `index` named `name`: safe characters only,

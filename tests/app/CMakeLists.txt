@@ -32,6 +32,15 @@ target_link_libraries(telar_window_tests PRIVATE telar_desktop GTest::gtest Qt6:
 target_compile_definitions(telar_window_tests PRIVATE TELAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 telar_target_defaults(telar_window_tests)
 
+# Issue 17 from outside (the real telar started with a broken FILE, the window driven with
+# QTest): only what the window offered before the fix too, so that each test can be shown
+# failing on the code before it.
+add_executable(telar_newuser_tests TestMain.cpp NewUserTests.cpp)
+target_link_libraries(telar_newuser_tests PRIVATE telar_desktop GTest::gtest Qt6::Test)
+target_compile_definitions(telar_newuser_tests PRIVATE TELAR_BINARY="$<TARGET_FILE:telar>")
+add_dependencies(telar_newuser_tests telar)
+telar_target_defaults(telar_newuser_tests)
+
 # Checks a capture: the fraction of pixels off the sky gradient, and that two captures differ.
 add_executable(telar_capture_check CaptureCheck.cpp)
 target_link_libraries(telar_capture_check PRIVATE telar_core Qt6::Gui)
@@ -46,6 +55,9 @@ if(XVFB_RUN)
     add_test(NAME window.tests COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
                                        --gtest_filter=-EveryScene/SoakTest.*:DropSoak.*)
     set_tests_properties(window.tests PROPERTIES LABELS "app;xvfb" TIMEOUT 300
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    add_test(NAME window.newuser COMMAND ${XVFB} $<TARGET_FILE:telar_newuser_tests>)
+    set_tests_properties(window.newuser PROPERTIES LABELS "app;xvfb" TIMEOUT 300
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     add_test(NAME window.soak COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
                                       --gtest_filter=EveryScene/SoakTest.*)

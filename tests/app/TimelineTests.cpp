@@ -19,6 +19,7 @@
 #include "physics/World.h"
 #include "plugin/PluginRegistry.h"
 #include "recording/RecordingReader.h"
+#include "recording/RunRecorder.h"
 #include "runner/Runner.h"
 
 #include <QComboBox>
@@ -380,11 +381,61 @@ TEST_F(TimelineTest, ExportSaysWhereItWentRemembersItsChoicesAndWritesAMaterial)
               frames + QStringLiteral(" 3"));
 }
 
+TEST_F(TimelineTest, TheExportDialogSaysWhenTheTextureCouldNotGoWithTheObj) {
+    // Issue 17 point 8: a recording whose texture is missing by export time (the file was
+    // moved) exports its geometry, and the end of the export says what was left out.
+    const QString texture = dir.filePath(QStringLiteral("print.png"));
+    QImage print(16, 16, QImage::Format_RGB32);
+    print.fill(Qt::blue);
+    ASSERT_TRUE(print.save(texture));
+    SceneDescription d;
+    QString error;
+    ASSERT_TRUE(makeDefaultDescription(registry(), QStringLiteral("flag"), &d, &error));
+    d.values.insert(QStringLiteral("texture"), texture);
+    Runner runner(registry());
+    ASSERT_TRUE(runner.load(d, &error)) << error.toStdString();
+    const QString rec = dir.filePath(QStringLiteral("moved.telarrec"));
+    RunRecorder recorder;
+    ASSERT_TRUE(recorder.start(runner, registry(), rec, 30.0, &error)) << error.toStdString();
+    for (int i = 0; i < 20; ++i) {
+        runner.step();
+        ASSERT_TRUE(recorder.afterStep(runner));
+    }
+    ASSERT_TRUE(recorder.finish(runner, &error)) << error.toStdString();
+    ASSERT_TRUE(QFile::remove(texture)); // moved away after recording
+
+    const QString out = dir.filePath(QStringLiteral("blender"));
+    int finished = 0;
+    QString text;
+    {
+        ExportDialog dialog(registry(), rec, window.get());
+        dialog.setRecordingName(QStringLiteral("Recording 1"));
+        dialog.setFormat(QStringLiteral("obj-pc2"));
+        dialog.setOutput(out);
+        dialog.onFinished = [&](const Exporters::Result& r, const QString& folder) {
+            ++finished;
+            EXPECT_TRUE(r.ok);
+            ASSERT_EQ(r.warnings.size(), 1) << r.warnings.join('\n').toStdString();
+            EXPECT_TRUE(r.warnings[0].contains(texture)) << r.warnings[0].toStdString();
+            text = dialog.finishedText(r, folder);
+        };
+        dialog.accept();
+    }
+    ASSERT_EQ(finished, 1) << "the export succeeded (the geometry does not need the texture)";
+    EXPECT_TRUE(text.contains(QStringLiteral("Warning: "))) << text.toStdString();
+    EXPECT_TRUE(text.contains(texture)) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("not exported"))) << text.toStdString();
+    EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.obj")}).size(), 1);
+    EXPECT_TRUE(QDir(out).entryList({QStringLiteral("*_texture.*")}).isEmpty());
+}
+
 TEST_F(TimelineTest, RecordedFramesCarrySimulatedTimeWhileTheWindowStalls) {
     // A guard for the "372 frames from 7.5 s" report: frames are due by simulated time, and
     // the simulation never runs ahead of the wall clock, so a stalled GUI thread adds no
-    // frames. (What made those recordings long was the frozen window taking the Stop click
-    // late; that freeze is fixed in the viewport, see SoakTest.)
+    // frames. The recorder was already right before issue 17 (this passes there too): what
+    // made those recordings long was the frozen window taking the Stop click late. The test
+    // that fails before the fix records in the real window between two clicks:
+    // ARecordingMadeInTheWindowHoldsTheSimulatedTimeBetweenRecordAndStop (NewUserTests).
     TimelineDock* tl = window->timeline();
     window->setPlaying(true);
     QElapsedTimer wall;

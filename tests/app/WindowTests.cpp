@@ -15,6 +15,7 @@
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
+#include "plugin/ScenePlugin.h"
 #include "runner/Runner.h"
 #include "scene/SceneDescription.h"
 
@@ -357,12 +358,9 @@ TEST(StartPlan, ABrokenRecordingGivenAsFileOpensAnEmptySceneWithAMessage) {
     EXPECT_TRUE(planStart(registry(), typed).problem.isEmpty());
 }
 
-TEST_F(WindowTest, TheStartupProblemIsShownInTheWindow) {
-    open("flag");
-    window->reportProblem(QStringLiteral("Open"), QStringLiteral("Cannot open 'x.telar'"));
-    ASSERT_EQ(window->messages.size(), 1);
-    EXPECT_TRUE(window->messages[0].contains(QStringLiteral("x.telar")));
-}
+// That the window shows the problem (a dialog titled Open, the window running on an empty
+// scene) is tested on the real binary, started as a file manager starts it:
+// StartedFromAFileManager.ABrokenFileOpensTheWindowAndSaysWhyInADialog (NewUserTests.cpp).
 
 // --- 8: exports ------------------------------------------------------------------------------
 
@@ -563,11 +561,20 @@ TEST_F(WindowTest, At1024x700InBothLanguagesNothingIsClippedOrOverlaps) {
         << toolButtons.join(' ').toStdString();
     EXPECT_FALSE(window->windowTitle().contains(QStringLiteral("flags")))
         << window->windowTitle().toStdString();
+    // Loaded in Spanish: the scene's actions are in Spanish (that they follow a switch made
+    // after loading is SceneActionNamesFollowALanguageSwitchMadeAfterLoading, NewUserTests).
     QAction* wind = window->action(QStringLiteral("sceneAction:toggle-wind"));
     ASSERT_NE(wind, nullptr);
-    EXPECT_NE(wind->text(), QStringLiteral("Wind on/off")) << "the action is in Spanish";
+    QString windLabel;
+    for (const SceneAction& a : registry().scene(QStringLiteral("flags"))->actions())
+        if (a.id == QLatin1String("toggle-wind"))
+            windLabel = a.label;
+    EXPECT_EQ(wind->text().section(QLatin1Char('\t'), 0, 0).toStdString(), windLabel.toStdString());
+    EXPECT_NE(windLabel.toStdString(), "Wind on/off") << "the plugin's label is in Spanish";
     QAction* flagTemplate = window->action(QStringLiteral("newScene:flag"));
     ASSERT_NE(flagTemplate, nullptr);
+    EXPECT_EQ(flagTemplate->text().toStdString(),
+              registry().scene(QStringLiteral("flag"))->name().toStdString());
     EXPECT_NE(flagTemplate->text(), QStringLiteral("Flag"));
     // The Play/Pause button keeps the icon of its state through the switch.
     window->setPlaying(true);

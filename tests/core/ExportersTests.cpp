@@ -10,6 +10,7 @@
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
+#include <QUrl>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +48,11 @@ TEST(Exporters, ObjAndPc2HaveTheDocumentedLayout) {
     EXPECT_EQ(names, QStringList({"flag.mtl", "flag.obj", "flag.pc2", "small_one.mtl",
                                   "small_one.obj", "small_one.pc2"}));
     EXPECT_EQ(res.files.size(), 6);
+    // ... and the export says so (issue 17 point 8: never silently dropped).
+    ASSERT_EQ(res.warnings.size(), 1) << res.warnings.join('\n').toStdString();
+    EXPECT_TRUE(res.warnings[0].contains(":/scenes/flag/spain.png"))
+        << res.warnings[0].toStdString();
+    EXPECT_TRUE(res.warnings[0].contains("flag.mtl")) << res.warnings[0].toStdString();
 
     const RecordingInfo info = test::sampleInfo();
     const QByteArray pc2 = readAll(out + "/flag.pc2");
@@ -133,6 +139,68 @@ TEST(Exporters, ObjHasAMaterialAndItsTextureBesideIt) {
     EXPECT_TRUE(mtl.contains("map_Kd flag_texture.png\n")) << mtl.toStdString();
     // The untextured cloth gets its colour (#ff0000).
     EXPECT_TRUE(readAll(out + "/small_one.mtl").contains("Kd 1 0 0\n"));
+}
+
+namespace {
+/// A 3-frame recording whose cloth 0 has `texture` as its texture.
+QByteArray recordingWithTexture(const QString& texture) {
+    RecordingInfo info = test::sampleInfo();
+    info.look.cloths[0].texture = texture;
+    QByteArray bytes;
+    QBuffer buf(&bytes);
+    buf.open(QIODevice::WriteOnly);
+    RecordingWriter w;
+    QString error;
+    if (!w.open(&buf, info, &error))
+        return {};
+    for (std::uint64_t k = 0; k < 3; ++k)
+        if (!w.addFrame(test::sampleFrame(info, k), &error))
+            return {};
+    return w.finish(&error) ? bytes : QByteArray();
+}
+} // namespace
+
+TEST(Exporters, ATextureThatCannotBeCopiedIsReportedAndNamedInTheMaterial) {
+    // Issue 17 point 8: a missing, unreadable or non-file texture is not silently dropped
+    // from the .mtl: the result carries a warning line per cloth and the .mtl says why.
+    QTemporaryDir tmp;
+    const QString missing = tmp.filePath("gone/print.png");
+    const QString folder = tmp.filePath("a-folder.png");
+    ASSERT_TRUE(QDir().mkpath(folder));
+    for (const QString& texture : {missing, QUrl::fromLocalFile(missing).toString(), folder}) {
+        SCOPED_TRACE(texture.toStdString());
+        RecordingReader rec;
+        ASSERT_TRUE(rec.openBytes(recordingWithTexture(texture)));
+        const QString out = tmp.filePath("out");
+        QDir(out).removeRecursively();
+        const auto res = Exporters::exportObjPc2(rec, out);
+        ASSERT_TRUE(res.ok) << res.error.toStdString() << " (the geometry is still exported)";
+        ASSERT_EQ(res.warnings.size(), 1) << res.warnings.join('\n').toStdString();
+        const QString w = res.warnings[0];
+        EXPECT_TRUE(w.contains(texture)) << w.toStdString();
+        EXPECT_TRUE(w.contains("flag.mtl")) << w.toStdString();
+        EXPECT_TRUE(w.contains(texture == folder ? "folder" : "No such file"))
+            << "says why: " << w.toStdString();
+        EXPECT_TRUE(QDir(out).entryList({QStringLiteral("*_texture.*")}).isEmpty());
+        const QByteArray mtl = readAll(out + "/flag.mtl");
+        EXPECT_TRUE(mtl.contains("# texture 'print.png' not exported: ") ||
+                    mtl.contains("# texture 'a-folder.png' not exported: "))
+            << mtl.toStdString();
+        EXPECT_FALSE(mtl.contains("map_Kd")) << mtl.toStdString();
+        EXPECT_FALSE(mtl.contains(tmp.path().toUtf8())) << "no path of this machine";
+        EXPECT_TRUE(mtl.contains("newmtl flag\n"));
+    }
+    // A texture that is there gives no warning.
+    QFile ok(tmp.filePath("print.png"));
+    ASSERT_TRUE(ok.open(QIODevice::WriteOnly));
+    ok.write("\x89PNG\r\n\x1a\n");
+    ok.close();
+    RecordingReader rec;
+    ASSERT_TRUE(rec.openBytes(recordingWithTexture(ok.fileName())));
+    const auto res = Exporters::exportObjPc2(rec, tmp.filePath("fine"));
+    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    EXPECT_TRUE(res.warnings.isEmpty()) << res.warnings.join('\n').toStdString();
+    EXPECT_TRUE(readAll(tmp.filePath("fine/flag.mtl")).contains("map_Kd flag_texture.png\n"));
 }
 
 TEST(Exporters, CancelledExportLeavesNothing) {
