@@ -244,22 +244,22 @@ An empty scene is open instead.</translation>
 <context>
     <name>std</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="98"/>
+        <location filename="../core/runner/Runner.cpp" line="99"/>
         <source>force.%1: unknown force &quot;%2&quot; (available: %3)</source>
         <translation>force.%1: unknown force &quot;%2&quot; (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="107"/>
+        <location filename="../core/runner/Runner.cpp" line="108"/>
         <source>force.%1 (%2): %3</source>
         <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="110"/>
+        <location filename="../core/runner/Runner.cpp" line="111"/>
         <source>force.%1 (%2): the plugin failed</source>
         <translation>force.%1 (%2): the plugin failed</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="114"/>
+        <location filename="../core/runner/Runner.cpp" line="115"/>
         <source>force.%1 (%2): the plugin created no force</source>
         <translation>force.%1 (%2): the plugin created no force</translation>
     </message>
@@ -277,22 +277,22 @@ An empty scene is open instead.</translation>
         <translation>the scene has %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="416"/>
+        <location filename="../core/runner/Runner.cpp" line="421"/>
         <source>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</source>
         <translation>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="418"/>
+        <location filename="../core/runner/Runner.cpp" line="423"/>
         <source>force.%1: no such force (%2)</source>
         <translation>force.%1: no such force (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="728"/>
+        <location filename="../core/runner/Runner.cpp" line="734"/>
         <source>--duration %1: not a duration</source>
         <translation>--duration %1: not a duration</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="733"/>
+        <location filename="../core/runner/Runner.cpp" line="739"/>
         <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
         <translation>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</translation>
     </message>
@@ -983,37 +983,57 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Exporters</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="177"/>
+        <location filename="../core/recording/Exporters.cpp" line="91"/>
+        <source>not a resource of this program</source>
+        <translation>not a resource of this program</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="95"/>
+        <source>cannot be read</source>
+        <translation>cannot be read</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="98"/>
+        <source>too large (%1 bytes; at most %2)</source>
+        <translation>too large (%1 bytes; at most %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="206"/>
         <source>no recording is open</source>
         <translation>no recording is open</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="181"/>
+        <location filename="../core/recording/Exporters.cpp" line="210"/>
         <source>%1: the recording has no frames to export</source>
         <translation>%1: the recording has no frames to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="185"/>
+        <location filename="../core/recording/Exporters.cpp" line="214"/>
         <source>%1: the recording has no cloth to export</source>
         <translation>%1: the recording has no cloth to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="189"/>
+        <location filename="../core/recording/Exporters.cpp" line="218"/>
         <source>%1: too many frames for a PC2 file</source>
         <translation>%1: too many frames for a PC2 file</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="195"/>
+        <location filename="../core/recording/Exporters.cpp" line="224"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: cannot create the folder</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="257"/>
+        <location filename="../core/recording/Exporters.cpp" line="275"/>
+        <source>%1: the texture &apos;%2&apos; was not exported (%3); the material has the cloth&apos;s colour only</source>
+        <translation>%1: the texture &apos;%2&apos; was not exported (%3); the material has the cloth&apos;s colour only</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="289"/>
         <source>%1: not an embedded resource</source>
         <translation>%1: not an embedded resource</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="264"/>
+        <location filename="../core/recording/Exporters.cpp" line="296"/>
         <source>%1: cannot copy the texture &apos;%2&apos;%3</source>
         <translation>%1: cannot copy the texture &apos;%2&apos;%3</translation>
     </message>
@@ -1756,58 +1776,58 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="257"/>
+        <location filename="../core/runner/Runner.cpp" line="259"/>
         <source>no scene loaded</source>
         <translation>no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="381"/>
+        <location filename="../core/runner/Runner.cpp" line="386"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</source>
         <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="382"/>
+        <location filename="../core/runner/Runner.cpp" line="387"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</source>
         <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="393"/>
+        <location filename="../core/runner/Runner.cpp" line="398"/>
         <source>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</source>
         <translation>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="427"/>
-        <location filename="../core/runner/Runner.cpp" line="522"/>
+        <location filename="../core/runner/Runner.cpp" line="432"/>
+        <location filename="../core/runner/Runner.cpp" line="527"/>
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="436"/>
+        <location filename="../core/runner/Runner.cpp" line="441"/>
         <source>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</source>
         <translation>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="467"/>
+        <location filename="../core/runner/Runner.cpp" line="472"/>
         <source>%1: not true or false</source>
         <translation>%1: not true or false</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="473"/>
+        <location filename="../core/runner/Runner.cpp" line="478"/>
         <source>force.%1: force plugin &quot;%2&quot; is not loaded</source>
         <translation>force.%1: force plugin &quot;%2&quot; is not loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="477"/>
+        <location filename="../core/runner/Runner.cpp" line="482"/>
         <source>%1: unknown parameter of force &quot;%2&quot; (known: %3)</source>
         <translation>%1: unknown parameter of force &quot;%2&quot; (known: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="517"/>
+        <location filename="../core/runner/Runner.cpp" line="522"/>
         <source>%1: unknown setting (%2)</source>
         <translation>%1: unknown setting (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="545"/>
+        <location filename="../core/runner/Runner.cpp" line="550"/>
         <source>%1: &quot;%2&quot; is not true or false</source>
         <translation>%1: &quot;%2&quot; is not true or false</translation>
     </message>
@@ -1815,27 +1835,27 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Runner::Impl</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="140"/>
+        <location filename="../core/runner/Runner.cpp" line="141"/>
         <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
         <translation>scene.id: unknown scene &quot;%1&quot; (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="147"/>
+        <location filename="../core/runner/Runner.cpp" line="148"/>
         <source>scene &quot;%1&quot;: %2</source>
         <translation>scene &quot;%1&quot;: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="149"/>
+        <location filename="../core/runner/Runner.cpp" line="150"/>
         <source>scene &quot;%1&quot;: the plugin failed to build it</source>
         <translation>scene &quot;%1&quot;: the plugin failed to build it</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="152"/>
+        <location filename="../core/runner/Runner.cpp" line="153"/>
         <source>scene &quot;%1&quot;: the plugin built no world</source>
         <translation>scene &quot;%1&quot;: the plugin built no world</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="161"/>
+        <location filename="../core/runner/Runner.cpp" line="162"/>
         <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
         <translation>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</translation>
     </message>
@@ -2843,12 +2863,12 @@ An empty scene is open instead.</translation>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="513"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="515"/>
         <source>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</source>
         <translation>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="580"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="582"/>
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</translation>
     </message>
@@ -3386,8 +3406,8 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
     <name>telar::desktop::ExportDialog</name>
     <message>
         <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="183"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="189"/>
         <source>Export Recording</source>
         <translation>Export Recording</translation>
     </message>
@@ -3452,7 +3472,7 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>%1 frames</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="103"/>
         <source>Exported %1: %n file(s) in %2.</source>
         <translation>
             <numerusform>Exported %1: %n file(s) in %2.</numerusform>
@@ -3460,47 +3480,52 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="97"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="95"/>
         <source>Open Folder</source>
         <translation>Open Folder</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="145"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="106"/>
+        <source>Warning: %1.</source>
+        <translation>Warning: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ExportDialog.cpp" line="151"/>
         <source>recording</source>
         <translation>recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="162"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="168"/>
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="165"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="171"/>
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>One PNG per frame into a new folder (created at the end).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="167"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="173"/>
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="170"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
         <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
         <translation>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="196"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="202"/>
         <source>choose where to export to</source>
         <translation>choose where to export to</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Exporting %1…</source>
         <translation>Exporting %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>

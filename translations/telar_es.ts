@@ -244,22 +244,22 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>std</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="98"/>
+        <location filename="../core/runner/Runner.cpp" line="99"/>
         <source>force.%1: unknown force &quot;%2&quot; (available: %3)</source>
         <translation>force.%1: fuerza desconocida &quot;%2&quot; (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="107"/>
+        <location filename="../core/runner/Runner.cpp" line="108"/>
         <source>force.%1 (%2): %3</source>
         <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="110"/>
+        <location filename="../core/runner/Runner.cpp" line="111"/>
         <source>force.%1 (%2): the plugin failed</source>
         <translation>force.%1 (%2): el plugin ha fallado</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="114"/>
+        <location filename="../core/runner/Runner.cpp" line="115"/>
         <source>force.%1 (%2): the plugin created no force</source>
         <translation>force.%1 (%2): el plugin no ha creado ninguna fuerza</translation>
     </message>
@@ -277,22 +277,22 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>la escena tiene %1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="416"/>
+        <location filename="../core/runner/Runner.cpp" line="421"/>
         <source>%1: expected force.&lt;index&gt;.&lt;key&gt; (%2)</source>
         <translation>%1: se esperaba force.&lt;índice&gt;.&lt;clave&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="418"/>
+        <location filename="../core/runner/Runner.cpp" line="423"/>
         <source>force.%1: no such force (%2)</source>
         <translation>force.%1: no existe esa fuerza (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="728"/>
+        <location filename="../core/runner/Runner.cpp" line="734"/>
         <source>--duration %1: not a duration</source>
         <translation>--duration %1: no es una duración</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="733"/>
+        <location filename="../core/runner/Runner.cpp" line="739"/>
         <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
         <translation>simulation.dt=%1 s con %2 subpasos durante %3 s costaría %4 pasos de física; una ejecución puede dar como mucho %5 (suba simulation.dt, baje simulation.substeps o acorte --duration)</translation>
     </message>
@@ -983,37 +983,57 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::Exporters</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="177"/>
+        <location filename="../core/recording/Exporters.cpp" line="91"/>
+        <source>not a resource of this program</source>
+        <translation>no es un recurso de este programa</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="95"/>
+        <source>cannot be read</source>
+        <translation>no se puede leer</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="98"/>
+        <source>too large (%1 bytes; at most %2)</source>
+        <translation>demasiado grande (%1 bytes; como mucho %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="206"/>
         <source>no recording is open</source>
         <translation>no hay ninguna grabación abierta</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="181"/>
+        <location filename="../core/recording/Exporters.cpp" line="210"/>
         <source>%1: the recording has no frames to export</source>
         <translation>%1: la grabación no tiene fotogramas que exportar</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="185"/>
+        <location filename="../core/recording/Exporters.cpp" line="214"/>
         <source>%1: the recording has no cloth to export</source>
         <translation>%1: la grabación no tiene tela que exportar</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="189"/>
+        <location filename="../core/recording/Exporters.cpp" line="218"/>
         <source>%1: too many frames for a PC2 file</source>
         <translation>%1: demasiados fotogramas para un archivo PC2</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="195"/>
+        <location filename="../core/recording/Exporters.cpp" line="224"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="257"/>
+        <location filename="../core/recording/Exporters.cpp" line="275"/>
+        <source>%1: the texture &apos;%2&apos; was not exported (%3); the material has the cloth&apos;s colour only</source>
+        <translation>%1: la textura «%2» no se ha exportado (%3); el material solo tiene el color de la tela</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="289"/>
         <source>%1: not an embedded resource</source>
         <translation>%1: no es un recurso integrado</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="264"/>
+        <location filename="../core/recording/Exporters.cpp" line="296"/>
         <source>%1: cannot copy the texture &apos;%2&apos;%3</source>
         <translation>%1: no se puede copiar la textura &apos;%2&apos;%3</translation>
     </message>
@@ -1756,58 +1776,58 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="257"/>
+        <location filename="../core/runner/Runner.cpp" line="259"/>
         <source>no scene loaded</source>
         <translation>no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="381"/>
+        <location filename="../core/runner/Runner.cpp" line="386"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</source>
         <translation>acción desconocida &quot;%1&quot; (la escena &quot;%2&quot; no tiene acciones)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="382"/>
+        <location filename="../core/runner/Runner.cpp" line="387"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</source>
         <translation>acción desconocida &quot;%1&quot; (la escena &quot;%2&quot; tiene: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="393"/>
+        <location filename="../core/runner/Runner.cpp" line="398"/>
         <source>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</source>
         <translation>acción &quot;%1&quot;: el tiempo %2 no es un tiempo &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="427"/>
-        <location filename="../core/runner/Runner.cpp" line="522"/>
+        <location filename="../core/runner/Runner.cpp" line="432"/>
+        <location filename="../core/runner/Runner.cpp" line="527"/>
         <source>%1: no scene loaded</source>
         <translation>%1: no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="436"/>
+        <location filename="../core/runner/Runner.cpp" line="441"/>
         <source>%1: unknown parameter of scene &quot;%2&quot; (known: %3)</source>
         <translation>%1: parámetro desconocido de la escena &quot;%2&quot; (conocidos: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="467"/>
+        <location filename="../core/runner/Runner.cpp" line="472"/>
         <source>%1: not true or false</source>
         <translation>%1: no es verdadero ni falso</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="473"/>
+        <location filename="../core/runner/Runner.cpp" line="478"/>
         <source>force.%1: force plugin &quot;%2&quot; is not loaded</source>
         <translation>force.%1: el plugin de fuerza &quot;%2&quot; no está cargado</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="477"/>
+        <location filename="../core/runner/Runner.cpp" line="482"/>
         <source>%1: unknown parameter of force &quot;%2&quot; (known: %3)</source>
         <translation>%1: parámetro desconocido de la fuerza &quot;%2&quot; (conocidos: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="517"/>
+        <location filename="../core/runner/Runner.cpp" line="522"/>
         <source>%1: unknown setting (%2)</source>
         <translation>%1: ajuste desconocido (%2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="545"/>
+        <location filename="../core/runner/Runner.cpp" line="550"/>
         <source>%1: &quot;%2&quot; is not true or false</source>
         <translation>%1: &quot;%2&quot; no es verdadero ni falso</translation>
     </message>
@@ -1815,27 +1835,27 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::Runner::Impl</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="140"/>
+        <location filename="../core/runner/Runner.cpp" line="141"/>
         <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
         <translation>scene.id: escena desconocida &quot;%1&quot; (disponibles: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="147"/>
+        <location filename="../core/runner/Runner.cpp" line="148"/>
         <source>scene &quot;%1&quot;: %2</source>
         <translation>escena &quot;%1&quot;: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="149"/>
+        <location filename="../core/runner/Runner.cpp" line="150"/>
         <source>scene &quot;%1&quot;: the plugin failed to build it</source>
         <translation>escena &quot;%1&quot;: el plugin no ha podido construirla</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="152"/>
+        <location filename="../core/runner/Runner.cpp" line="153"/>
         <source>scene &quot;%1&quot;: the plugin built no world</source>
         <translation>escena &quot;%1&quot;: el plugin no ha construido ningún mundo</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="161"/>
+        <location filename="../core/runner/Runner.cpp" line="162"/>
         <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
         <translation>simulation.integrator: integrador desconocido &quot;%1&quot; (uno de %2)</translation>
     </message>
@@ -2843,12 +2863,12 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="513"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="515"/>
         <source>--action %1: at %2 s, at or after the end of the run (--duration %3 s ends at %4 s); it would never happen</source>
         <translation>--action %1: a los %2 s, en el final de la ejecución o después (--duration %3 s termina a los %4 s); no ocurriría nunca</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="580"/>
+        <location filename="../app/cli/SceneCommands.cpp" line="582"/>
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>la tela se estiró hasta una deformación del %1 %, por encima del nivel de aviso del %2 % (simulation.warnStrain): el resultado no es una tela creíble</translation>
     </message>
@@ -3386,8 +3406,8 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
     <name>telar::desktop::ExportDialog</name>
     <message>
         <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="183"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="189"/>
         <source>Export Recording</source>
         <translation>Exportar grabación</translation>
     </message>
@@ -3452,7 +3472,7 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>%1 fotogramas</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="103"/>
         <source>Exported %1: %n file(s) in %2.</source>
         <translation>
             <numerusform>Exportada %1: %n archivo en %2.</numerusform>
@@ -3460,47 +3480,52 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="97"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="95"/>
         <source>Open Folder</source>
         <translation>Abrir carpeta</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="145"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="106"/>
+        <source>Warning: %1.</source>
+        <translation>Aviso: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ExportDialog.cpp" line="151"/>
         <source>recording</source>
         <translation>grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="162"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="168"/>
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>Un OBJ (la malla en el fotograma 0) y un PC2 (todos los fotogramas) por tela, en la carpeta de salida.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="165"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="171"/>
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>Un PNG por fotograma en una carpeta nueva (creada al final).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="167"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="173"/>
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg no está instalado: la exportación a MP4 no está disponible. Exporte una secuencia PNG.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="170"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
         <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
         <translation>Vídeo H.264 a la frecuencia de fotogramas de la grabación, codificado con ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="196"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="202"/>
         <source>choose where to export to</source>
         <translation>elija dónde exportar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Exporting %1…</source>
         <translation>Exportando %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
