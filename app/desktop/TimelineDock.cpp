@@ -12,6 +12,7 @@
 #include "recording/RecordingReader.h"
 #include "runner/Runner.h"
 
+#include <QAbstractItemView>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -68,7 +69,8 @@ TimelineDock::TimelineDock(MainWindow* window)
     play_ = button("timelinePlay", QStyle::SP_MediaPlay, true);
     slider_ = new QSlider(Qt::Horizontal, w);
     slider_->setObjectName(QStringLiteral("timelineSlider"));
-    slider_->setMinimumWidth(200);
+    // The slider is what gives way in a narrow window (the row fits 1024 px in Spanish).
+    slider_->setMinimumWidth(120);
     row->addWidget(slider_, 1);
     time_ = new QLabel(w);
     time_->setObjectName(QStringLiteral("timelineTime"));
@@ -93,7 +95,10 @@ TimelineDock::TimelineDock(MainWindow* window)
     live_ = button("timelineLive", QStyle::SP_BrowserReload, false);
     recordings_ = new QComboBox(w);
     recordings_->setObjectName(QStringLiteral("timelineRecordings"));
-    recordings_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    // Its items are long ("Recording 2 (from 1 at 3.50 s) · 181 frames · not saved"): the
+    // list opens wide, the box stays narrow.
+    recordings_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    recordings_->setMinimumContentsLength(12);
     row->addWidget(recordings_);
     setWidget(w);
 
@@ -206,6 +211,8 @@ void TimelineDock::updateRecordingList() {
         recordings_->addItem(text, r.path);
     }
     recordings_->setVisible(!list.isEmpty());
+    // The box is narrow; its list is as wide as its longest item.
+    recordings_->view()->setMinimumWidth(recordings_->view()->sizeHintForColumn(0) + 24);
     const int shown = recordings_->findData(playback_->path());
     recordings_->setCurrentIndex(shown >= 0 ? shown : recordings_->count() - 1);
 }

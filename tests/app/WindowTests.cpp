@@ -542,6 +542,10 @@ TEST_F(WindowTest, At1024x700InBothLanguagesNothingIsClippedOrOverlaps) {
             const QStringList over = overlaps(window.get());
             EXPECT_TRUE(over.isEmpty()) << where << ": " << over.join("; ").toStdString();
             EXPECT_GE(window->viewport()->width(), 380) << where << ": the viewport is squeezed";
+            EXPECT_EQ(window->width(), 1024)
+                << where << ": the window does not fit 1024 px (it needs "
+                << window->minimumSizeHint().width() << " px)";
+
             if (qEnvironmentVariableIsSet("TELAR_SHOT_DIR") && std::string(id) == "curtain")
                 window->grab().save(qEnvironmentVariable("TELAR_SHOT_DIR") +
                                     QStringLiteral("/layout-1024x700-%1.png").arg(lang));
