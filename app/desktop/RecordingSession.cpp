@@ -42,23 +42,30 @@ bool RecordingSession::start(double fps, QString* error, int parent, double bran
     frames_ = 0;
     failed_ = false;
     RunRecorder* rec = recorder_.get();
-    sim_->withRunner([&](Runner& r) {
-        ok = rec->start(r, registry_, path, fps, &message);
-        if (ok)
-            frames_ = rec->writer().frameCount();
-    });
-    if (!ok) {
-        recorder_.reset();
-        *error = message;
-        return false;
-    }
+    // The hook goes in first, disarmed, and is armed on the simulation thread by the call
+    // that writes frame 0: no step runs between the two unrecorded (a tick in between
+    // would skip the frames due meanwhile and put every later frame off its 1/fps slot).
+    armed_ = false;
     sim_->setStepHook([this, rec](const Runner& r) {
-        if (failed_)
+        if (!armed_ || failed_)
             return;
         if (!rec->afterStep(r))
             failed_ = true;
         frames_ = rec->writer().frameCount();
     });
+    sim_->withRunner([&](Runner& r) {
+        ok = rec->start(r, registry_, path, fps, &message);
+        if (ok) {
+            frames_ = rec->writer().frameCount();
+            armed_ = true;
+        }
+    });
+    if (!ok) {
+        sim_->setStepHook({});
+        recorder_.reset();
+        *error = message;
+        return false;
+    }
     recording_ = true;
     Q_EMIT recordingChanged(true);
     return true;

@@ -73,6 +73,7 @@ private:
     std::unique_ptr<RunRecorder> recorder_; ///< touched on the simulation thread only
     std::atomic<std::uint64_t> frames_{0};
     std::atomic<bool> failed_{false};
+    std::atomic<bool> armed_{false}; ///< the step hook records (set with frame 0)
     bool recording_ = false;
     int serial_ = 0;
     int parent_ = 0;
