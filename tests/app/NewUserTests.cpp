@@ -24,6 +24,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
@@ -338,57 +339,77 @@ TEST_F(NewUserTest, ARecordingMadeInTheWindowHoldsTheSimulatedTimeBetweenRecordA
         cam.target = centre + along * (0.3 * extent);
         window->viewport()->setCamera(cam);
     };
-    const double heights[] = {0.05, 0.04, 0.06, 0.05, 0.03, 0.05, 0.07, 0.05};
-    look(heights[0]);
-    waitMs(300);
+    // The docks closed (View menu): the view takes the whole window, as a user looking closer
+    // may have it. The Timeline stays, its Record button is what the test clicks.
+    for (QDockWidget* d : window->findChildren<QDockWidget*>())
+        if (d != window->timeline())
+            d->hide();
+    const double heights[] = {0.05, 0.04, 0.06, 0.05, 0.03, 0.05, 0.07, 0.05,
+                              0.04, 0.06, 0.03, 0.05, 0.07, 0.04, 0.05, 0.06};
+    // Two recordings, the cloth seen from either side.
+    for (const double side : {1.0, -1.0}) {
+        SCOPED_TRACE(side > 0 ? "front" : "back");
+        if (window->timeline()->inPlayback()) {
+            window->timeline()->goLive();
+            window->setPlaying(true);
+            waitMs(500);
+        }
+        look(side * heights[0]);
+        waitMs(300);
 
-    constexpr int kWallMs = 6000;
-    QElapsedTimer wall;
-    qint64 worstGap = 0;
-    record->click();
-    wall.start();
-    ASSERT_TRUE(window->timeline()->recorder()->isRecording());
-    qint64 last = 0;
-    int view = 0;
-    while (wall.elapsed() < kWallMs) {
-        if (wall.elapsed() / 750 > view && view + 1 < int(std::size(heights)))
-            look(heights[++view]); // orbiting a little, as a user looking closer does
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-        worstGap = std::max(worstGap, wall.elapsed() - last);
-        last = wall.elapsed();
+        constexpr int kWallMs = 8000;
+        QElapsedTimer wall;
+        qint64 worstGap = 0;
+        double waitSquares = 0.0; // a click at a random moment waits sum(gap^2) / (2 * total)
+        record->click();
+        wall.start();
+        ASSERT_TRUE(window->timeline()->recorder()->isRecording());
+        qint64 last = 0;
+        int view = 0;
+        while (wall.elapsed() < kWallMs) {
+            if (wall.elapsed() / 500 > view && view + 1 < int(std::size(heights)))
+                look(side * heights[++view]); // orbiting a little, as a user looking closer does
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+            const qint64 gap = wall.elapsed() - last;
+            worstGap = std::max(worstGap, gap);
+            waitSquares += double(gap) * double(gap);
+            last = wall.elapsed();
+        }
+        const qint64 stopAt = wall.elapsed(); // when the window let the Stop click in
+        const double meanWait = waitSquares / (2.0 * double(stopAt));
+        record->click();
+        waitMs(200);
+        ASSERT_FALSE(window->timeline()->recorder()->isRecording());
+        ASSERT_TRUE(window->timeline()->inPlayback());
+
+        RecordingReader rec;
+        ASSERT_TRUE(rec.open(window->timeline()->playback()->path()));
+        ASSERT_GE(rec.frameCount(), 2u);
+        const double fps = rec.info().fps;
+        FrameSnapshot first, frame;
+        ASSERT_TRUE(rec.readFrame(0, &first));
+        const double dt = window->document()->description().simulation.dt;
+        int offGrid = 0;
+        for (std::uint64_t k = 0; k < rec.frameCount(); ++k) {
+            ASSERT_TRUE(rec.readFrame(k, &frame));
+            offGrid += std::abs(frame.time - first.time - double(k) / fps) > dt + 1e-9;
+        }
+        const double simulated = frame.time - first.time;
+        std::printf("recorded %llu frames = %.2f s of simulated time at %.0f fps between clicks "
+                    "%.2f s apart; the window's longest stall %lld ms, a click waited %.0f ms "
+                    "on average\n",
+                    static_cast<unsigned long long>(rec.frameCount()), simulated, fps,
+                    double(stopAt) / 1000.0, static_cast<long long>(worstGap), meanWait);
+        EXPECT_EQ(offGrid, 0) << "frames carry simulated time, one per 1/fps";
+        EXPECT_EQ(rec.frameCount(), std::uint64_t(std::floor(simulated * fps + 1e-6)) + 1);
+        EXPECT_LE(simulated, double(stopAt) / 1000.0 + 0.1) << "no more simulated than wall time";
+        EXPECT_LE(worstGap, 400) << "the window stalled " << worstGap
+                                 << " ms while recording: a Stop click in that time is taken as "
+                                    "late, and the recording holds that much more than the time "
+                                    "recorded ("
+                                 << rec.frameCount() << " frames here, " << simulated
+                                 << " s, between clicks " << double(stopAt) / 1000.0 << " s apart)";
+        EXPECT_GE(simulated, kWallMs / 1000.0 * 0.8) << "the scene runs at about real time";
     }
-    const qint64 stopAt = wall.elapsed(); // when the window let the Stop click in
-    record->click();
-    waitMs(200);
     answer.stop();
-    ASSERT_FALSE(window->timeline()->recorder()->isRecording());
-    ASSERT_TRUE(window->timeline()->inPlayback());
-
-    RecordingReader rec;
-    ASSERT_TRUE(rec.open(window->timeline()->playback()->path()));
-    ASSERT_GE(rec.frameCount(), 2u);
-    const double fps = rec.info().fps;
-    FrameSnapshot first, frame;
-    ASSERT_TRUE(rec.readFrame(0, &first));
-    const double dt = window->document()->description().simulation.dt;
-    int offGrid = 0;
-    for (std::uint64_t k = 0; k < rec.frameCount(); ++k) {
-        ASSERT_TRUE(rec.readFrame(k, &frame));
-        offGrid += std::abs(frame.time - first.time - double(k) / fps) > dt + 1e-9;
-    }
-    const double simulated = frame.time - first.time;
-    std::printf("recorded %llu frames = %.2f s of simulated time at %.0f fps between clicks "
-                "%.2f s apart; the window's longest stall %lld ms\n",
-                static_cast<unsigned long long>(rec.frameCount()), simulated, fps,
-                double(stopAt) / 1000.0, static_cast<long long>(worstGap));
-    EXPECT_EQ(offGrid, 0) << "frames carry simulated time, one per 1/fps";
-    EXPECT_EQ(rec.frameCount(), std::uint64_t(std::floor(simulated * fps + 1e-6)) + 1);
-    EXPECT_LE(simulated, double(stopAt) / 1000.0 + 0.1) << "no more simulated than wall time";
-    EXPECT_LE(worstGap, 500) << "the window stalled " << worstGap
-                             << " ms while recording: a Stop click in that time is taken as "
-                                "late, and the recording holds that much more than the time "
-                                "recorded ("
-                             << rec.frameCount() << " frames here, " << simulated
-                             << " s, between clicks " << double(stopAt) / 1000.0 << " s apart)";
-    EXPECT_GE(simulated, kWallMs / 1000.0 * 0.8) << "the scene runs at about real time";
 }
