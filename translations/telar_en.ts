@@ -371,7 +371,7 @@ An empty scene is open instead.</translation>
 <context>
     <name>TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="43"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="44"/>
         <source>Telar recordings (*.telarrec);;All files (*)</source>
         <translation>Telar recordings (*.telarrec);;All files (*)</translation>
     </message>
@@ -902,7 +902,7 @@ An empty scene is open instead.</translation>
         <translation>Put the sphere back at its start position, at rest.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="166"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="168"/>
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -1122,37 +1122,57 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Exporters</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="177"/>
+        <location filename="../core/recording/Exporters.cpp" line="91"/>
+        <source>not a resource of this program</source>
+        <translation>not a resource of this program</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="95"/>
+        <source>cannot be read</source>
+        <translation>cannot be read</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="98"/>
+        <source>too large (%1 bytes; at most %2)</source>
+        <translation>too large (%1 bytes; at most %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="206"/>
         <source>no recording is open</source>
         <translation>no recording is open</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="181"/>
+        <location filename="../core/recording/Exporters.cpp" line="210"/>
         <source>%1: the recording has no frames to export</source>
         <translation>%1: the recording has no frames to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="185"/>
+        <location filename="../core/recording/Exporters.cpp" line="214"/>
         <source>%1: the recording has no cloth to export</source>
         <translation>%1: the recording has no cloth to export</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="189"/>
+        <location filename="../core/recording/Exporters.cpp" line="218"/>
         <source>%1: too many frames for a PC2 file</source>
         <translation>%1: too many frames for a PC2 file</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="195"/>
+        <location filename="../core/recording/Exporters.cpp" line="224"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: cannot create the folder</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="257"/>
+        <location filename="../core/recording/Exporters.cpp" line="275"/>
+        <source>%1: the texture &apos;%2&apos; was not exported (%3); the material has the cloth&apos;s colour only</source>
+        <translation>%1: the texture &apos;%2&apos; was not exported (%3); the material has the cloth&apos;s colour only</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="289"/>
         <source>%1: not an embedded resource</source>
         <translation>%1: not an embedded resource</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="264"/>
+        <location filename="../core/recording/Exporters.cpp" line="296"/>
         <source>%1: cannot copy the texture &apos;%2&apos;%3</source>
         <translation>%1: cannot copy the texture &apos;%2&apos;%3</translation>
     </message>
@@ -3399,8 +3419,8 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
     <name>telar::desktop::ExportDialog</name>
     <message>
         <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="183"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="189"/>
         <source>Export Recording</source>
         <translation>Export Recording</translation>
     </message>
@@ -3465,7 +3485,7 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>%1 frames</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="103"/>
         <source>Exported %1: %n file(s) in %2.</source>
         <translation>
             <numerusform>Exported %1: %n file(s) in %2.</numerusform>
@@ -3473,47 +3493,52 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="97"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="95"/>
         <source>Open Folder</source>
         <translation>Open Folder</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="145"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="106"/>
+        <source>Warning: %1.</source>
+        <translation>Warning: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ExportDialog.cpp" line="151"/>
         <source>recording</source>
         <translation>recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="162"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="168"/>
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="165"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="171"/>
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>One PNG per frame into a new folder (created at the end).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="167"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="173"/>
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="170"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
         <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
         <translation>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="196"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="202"/>
         <source>choose where to export to</source>
         <translation>choose where to export to</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Exporting %1…</source>
         <translation>Exporting %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>
@@ -4120,7 +4145,7 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         <translation>cannot create a temporary folder for the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="132"/>
+        <location filename="../app/desktop/RecordingSession.cpp" line="139"/>
         <source>there is no finished recording to save</source>
         <translation>there is no finished recording to save</translation>
     </message>
@@ -4128,22 +4153,22 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="102"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="107"/>
         <source>Save Recording As</source>
         <translation>Save Recording As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="105"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="110"/>
         <source>Open Recording</source>
         <translation>Open Recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="110"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="115"/>
         <source>Unsaved Recordings</source>
         <translation>Unsaved Recordings</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="111"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="116"/>
         <source>%n recording(s) of this session were never saved and will be lost. Close anyway?</source>
         <translation>
             <numerusform>%n recording(s) of this session were never saved and will be lost. Close anyway?</numerusform>
@@ -4151,89 +4176,89 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="174"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="179"/>
         <source>Timeline</source>
         <translation>Timeline</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="175"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="230"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="180"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="237"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="176"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="181"/>
         <source>Record the simulation to a temporary recording; stop to keep it</source>
         <translation>Record the simulation to a temporary recording; stop to keep it</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="177"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="182"/>
         <source>Play or pause (the recording when one is shown, else the simulation)</source>
         <translation>Play or pause (the recording when one is shown, else the simulation)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="178"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="183"/>
         <source>Scrub through the recording</source>
         <translation>Scrub through the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="179"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="184"/>
         <source>Speed:</source>
         <translation>Speed:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="180"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="185"/>
         <source>Playback speed</source>
         <translation>Playback speed</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="181"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="186"/>
         <source>Loop</source>
         <translation>Loop</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="182"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="187"/>
         <source>Start again at the end of the recording</source>
         <translation>Start again at the end of the recording</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="183"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="382"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="188"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="389"/>
         <source>Resume Here</source>
         <translation>Resume Here</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="184"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="189"/>
         <source>Resume the simulation from this frame with the current parameters (and record the new run)</source>
         <translation>Resume the simulation from this frame with the current parameters (and record the new run)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="186"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="191"/>
         <source>Live</source>
         <translation>Live</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="187"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="192"/>
         <source>Back to the live simulation</source>
         <translation>Back to the live simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="188"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="193"/>
         <source>The recordings of this session: choose one to show it</source>
         <translation>The recordings of this session: choose one to show it</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="198"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="203"/>
         <source>Recording %1</source>
         <translation>Recording %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="199"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="204"/>
         <source>Recording %1 (from %2 at %3 s)</source>
         <translation>Recording %1 (from %2 at %3 s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="203"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="208"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n frame(s)</numerusform>
@@ -4241,38 +4266,38 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="205"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="210"/>
         <source>not saved</source>
         <translation>not saved</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="226"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="233"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="226"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="233"/>
         <source>Play</source>
         <translation>Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="230"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="237"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="248"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="256"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="255"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="263"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="250"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="257"/>
         <source>frame %1 / %2</source>
         <translation>frame %1 / %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="257"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="264"/>
         <source>● %n frame(s)</source>
         <translation>
             <numerusform>● %n frame</numerusform>
@@ -4280,28 +4305,28 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="258"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="265"/>
         <source>live</source>
         <translation>live</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="266"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="431"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="273"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="438"/>
         <source>Cannot record: %1</source>
         <translation>Cannot record: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="270"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="277"/>
         <source>Recording…</source>
         <translation>Recording…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="279"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="286"/>
         <source>The recording failed: %1</source>
         <translation>The recording failed: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="287"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="294"/>
         <source>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</source>
         <translation>
             <numerusform>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</numerusform>
@@ -4309,43 +4334,43 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="301"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="308"/>
         <source>Cannot open the recording: %1</source>
         <translation>Cannot open the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="324"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="331"/>
         <source>There is no recording to save: record one first</source>
         <translation>There is no recording to save: record one first</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="343"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="350"/>
         <source>Cannot save the recording: %1</source>
         <translation>Cannot save the recording: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="347"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="354"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="364"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="416"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="371"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="423"/>
         <source>Cannot resume from frame %1: %2</source>
         <translation>Cannot resume from frame %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="379"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="386"/>
         <source>Re-simulating the recording up to frame %1 (t = %2 s)…</source>
         <translation>Re-simulating the recording up to frame %1 (t = %2 s)…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="421"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="428"/>
         <source>recording %1 is kept</source>
         <translation>recording %1 is kept</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="423"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="430"/>
         <source>Resumed from frame %1 (t = %2 s)</source>
         <translation>Resumed from frame %1 (t = %2 s)</translation>
     </message>

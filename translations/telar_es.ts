@@ -371,7 +371,7 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="43"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="44"/>
         <source>Telar recordings (*.telarrec);;All files (*)</source>
         <translation>Grabaciones de Telar (*.telarrec);;Todos los archivos (*)</translation>
     </message>
@@ -902,7 +902,7 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>Devuelve la esfera a su posición inicial, en reposo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="166"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="168"/>
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: el telón (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>
@@ -1122,37 +1122,57 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::Exporters</name>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="177"/>
+        <location filename="../core/recording/Exporters.cpp" line="91"/>
+        <source>not a resource of this program</source>
+        <translation>no es un recurso de este programa</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="95"/>
+        <source>cannot be read</source>
+        <translation>no se puede leer</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="98"/>
+        <source>too large (%1 bytes; at most %2)</source>
+        <translation>demasiado grande (%1 bytes; como mucho %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="206"/>
         <source>no recording is open</source>
         <translation>no hay ninguna grabación abierta</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="181"/>
+        <location filename="../core/recording/Exporters.cpp" line="210"/>
         <source>%1: the recording has no frames to export</source>
         <translation>%1: la grabación no tiene fotogramas que exportar</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="185"/>
+        <location filename="../core/recording/Exporters.cpp" line="214"/>
         <source>%1: the recording has no cloth to export</source>
         <translation>%1: la grabación no tiene tela que exportar</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="189"/>
+        <location filename="../core/recording/Exporters.cpp" line="218"/>
         <source>%1: too many frames for a PC2 file</source>
         <translation>%1: demasiados fotogramas para un archivo PC2</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="195"/>
+        <location filename="../core/recording/Exporters.cpp" line="224"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="257"/>
+        <location filename="../core/recording/Exporters.cpp" line="275"/>
+        <source>%1: the texture &apos;%2&apos; was not exported (%3); the material has the cloth&apos;s colour only</source>
+        <translation>%1: la textura «%2» no se ha exportado (%3); el material solo tiene el color de la tela</translation>
+    </message>
+    <message>
+        <location filename="../core/recording/Exporters.cpp" line="289"/>
         <source>%1: not an embedded resource</source>
         <translation>%1: no es un recurso integrado</translation>
     </message>
     <message>
-        <location filename="../core/recording/Exporters.cpp" line="264"/>
+        <location filename="../core/recording/Exporters.cpp" line="296"/>
         <source>%1: cannot copy the texture &apos;%2&apos;%3</source>
         <translation>%1: no se puede copiar la textura &apos;%2&apos;%3</translation>
     </message>
@@ -3399,8 +3419,8 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
     <name>telar::desktop::ExportDialog</name>
     <message>
         <location filename="../app/desktop/ExportDialog.cpp" line="34"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="93"/>
-        <location filename="../app/desktop/ExportDialog.cpp" line="183"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="189"/>
         <source>Export Recording</source>
         <translation>Exportar grabación</translation>
     </message>
@@ -3465,7 +3485,7 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>%1 fotogramas</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/ExportDialog.cpp" line="94"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="103"/>
         <source>Exported %1: %n file(s) in %2.</source>
         <translation>
             <numerusform>Exportada %1: %n archivo en %2.</numerusform>
@@ -3473,47 +3493,52 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="97"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="95"/>
         <source>Open Folder</source>
         <translation>Abrir carpeta</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="145"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="106"/>
+        <source>Warning: %1.</source>
+        <translation>Aviso: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ExportDialog.cpp" line="151"/>
         <source>recording</source>
         <translation>grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="162"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="168"/>
         <source>One OBJ (the mesh at frame 0) and one PC2 (every frame) per cloth, into the output folder.</source>
         <translation>Un OBJ (la malla en el fotograma 0) y un PC2 (todos los fotogramas) por tela, en la carpeta de salida.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="165"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="171"/>
         <source>One PNG per frame into a new folder (created at the end).</source>
         <translation>Un PNG por fotograma en una carpeta nueva (creada al final).</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="167"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="173"/>
         <source>ffmpeg is not installed: MP4 export is not available. Export a PNG sequence instead.</source>
         <translation>ffmpeg no está instalado: la exportación a MP4 no está disponible. Exporte una secuencia PNG.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="170"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="176"/>
         <source>H.264 video at the recording&apos;s frame rate, encoded by ffmpeg.</source>
         <translation>Vídeo H.264 a la frecuencia de fotogramas de la grabación, codificado con ffmpeg.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="196"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="202"/>
         <source>choose where to export to</source>
         <translation>elija dónde exportar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Exporting %1…</source>
         <translation>Exportando %1…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ExportDialog.cpp" line="199"/>
+        <location filename="../app/desktop/ExportDialog.cpp" line="205"/>
         <source>Cancel</source>
         <translation>Cancelar</translation>
     </message>
@@ -4120,7 +4145,7 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         <translation>no se puede crear una carpeta temporal para la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/RecordingSession.cpp" line="132"/>
+        <location filename="../app/desktop/RecordingSession.cpp" line="139"/>
         <source>there is no finished recording to save</source>
         <translation>no hay ninguna grabación terminada que guardar</translation>
     </message>
@@ -4128,22 +4153,22 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
 <context>
     <name>telar::desktop::TimelineDock</name>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="102"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="107"/>
         <source>Save Recording As</source>
         <translation>Guardar grabación como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="105"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="110"/>
         <source>Open Recording</source>
         <translation>Abrir grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="110"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="115"/>
         <source>Unsaved Recordings</source>
         <translation>Grabaciones sin guardar</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="111"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="116"/>
         <source>%n recording(s) of this session were never saved and will be lost. Close anyway?</source>
         <translation>
             <numerusform>%n grabación de esta sesión no se ha guardado y se perderá. ¿Cerrar de todos modos?</numerusform>
@@ -4151,89 +4176,89 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="174"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="179"/>
         <source>Timeline</source>
         <translation>Línea de tiempo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="175"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="230"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="180"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="237"/>
         <source>Record</source>
         <translation>Grabar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="176"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="181"/>
         <source>Record the simulation to a temporary recording; stop to keep it</source>
         <translation>Graba la simulación en una grabación temporal; deténgala para conservarla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="177"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="182"/>
         <source>Play or pause (the recording when one is shown, else the simulation)</source>
         <translation>Reproduce o pausa (la grabación cuando se muestra una, si no la simulación)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="178"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="183"/>
         <source>Scrub through the recording</source>
         <translation>Recorre la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="179"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="184"/>
         <source>Speed:</source>
         <translation>Velocidad:</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="180"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="185"/>
         <source>Playback speed</source>
         <translation>Velocidad de reproducción</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="181"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="186"/>
         <source>Loop</source>
         <translation>Bucle</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="182"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="187"/>
         <source>Start again at the end of the recording</source>
         <translation>Vuelve a empezar al final de la grabación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="183"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="382"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="188"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="389"/>
         <source>Resume Here</source>
         <translation>Continuar desde aquí</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="184"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="189"/>
         <source>Resume the simulation from this frame with the current parameters (and record the new run)</source>
         <translation>Continúa la simulación desde este fotograma con los parámetros actuales (y graba la nueva ejecución)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="186"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="191"/>
         <source>Live</source>
         <translation>En vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="187"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="192"/>
         <source>Back to the live simulation</source>
         <translation>Vuelve a la simulación en vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="188"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="193"/>
         <source>The recordings of this session: choose one to show it</source>
         <translation>Las grabaciones de esta sesión: elija una para mostrarla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="198"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="203"/>
         <source>Recording %1</source>
         <translation>Grabación %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="199"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="204"/>
         <source>Recording %1 (from %2 at %3 s)</source>
         <translation>Grabación %1 (desde la %2 en %3 s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="203"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="208"/>
         <source>%n frame(s)</source>
         <translation>
             <numerusform>%n fotograma</numerusform>
@@ -4241,38 +4266,38 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="205"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="210"/>
         <source>not saved</source>
         <translation>sin guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="226"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="233"/>
         <source>Pause</source>
         <translation>Pausa</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="226"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="233"/>
         <source>Play</source>
         <translation>Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="230"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="237"/>
         <source>Stop</source>
         <translation>Detener</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="248"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="256"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="255"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="263"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="250"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="257"/>
         <source>frame %1 / %2</source>
         <translation>fotograma %1 / %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="257"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="264"/>
         <source>● %n frame(s)</source>
         <translation>
             <numerusform>● %n fotograma</numerusform>
@@ -4280,28 +4305,28 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="258"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="265"/>
         <source>live</source>
         <translation>en vivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="266"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="431"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="273"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="438"/>
         <source>Cannot record: %1</source>
         <translation>No se puede grabar: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="270"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="277"/>
         <source>Recording…</source>
         <translation>Grabando…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="279"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="286"/>
         <source>The recording failed: %1</source>
         <translation>La grabación ha fallado: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/TimelineDock.cpp" line="287"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="294"/>
         <source>Recorded %n frame(s) — File ▸ Save Recording As… keeps it</source>
         <translation>
             <numerusform>Grabado %n fotograma — Archivo ▸ Guardar grabación como… la conserva</numerusform>
@@ -4309,43 +4334,43 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="301"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="308"/>
         <source>Cannot open the recording: %1</source>
         <translation>No se puede abrir la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="324"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="331"/>
         <source>There is no recording to save: record one first</source>
         <translation>No hay grabación que guardar: grabe una primero</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="343"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="350"/>
         <source>Cannot save the recording: %1</source>
         <translation>No se puede guardar la grabación: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="347"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="354"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="364"/>
-        <location filename="../app/desktop/TimelineDock.cpp" line="416"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="371"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="423"/>
         <source>Cannot resume from frame %1: %2</source>
         <translation>No se puede continuar desde el fotograma %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="379"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="386"/>
         <source>Re-simulating the recording up to frame %1 (t = %2 s)…</source>
         <translation>Volviendo a simular la grabación hasta el fotograma %1 (t = %2 s)…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="421"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="428"/>
         <source>recording %1 is kept</source>
         <translation>se conserva la grabación %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/TimelineDock.cpp" line="423"/>
+        <location filename="../app/desktop/TimelineDock.cpp" line="430"/>
         <source>Resumed from frame %1 (t = %2 s)</source>
         <translation>Continuado desde el fotograma %1 (t = %2 s)</translation>
     </message>
