@@ -1,8 +1,8 @@
 #!/bin/bash
 # telar-cli sweep against a real Slurm scheduler: a private single-node cluster (munged,
 # slurmctld, slurmd, all as root, all state under one mktemp folder, detached, stopped by
-# their PIDs on exit whatever happens), a small sweep on it, one task cancelled to check the
-# failure report and the resume.
+# their PIDs on exit whatever happens), a small sweep on it, one run killed and one task
+# cancelled to check the failure report and the resume.
 #
 #   scripts/ci-slurm.sh                 the CI check (run as root after the build in build/)
 #   scripts/ci-slurm.sh --run CMD...    start the cluster, run CMD with SLURM_CONF set, stop
@@ -141,23 +141,25 @@ cat > "$W/spec.json" <<'SPEC'
 SPEC
 out=$W/sweep
 
-# 1. A sweep of 8 runs: the telar-cli of the first task seen running is killed (SIGKILL: its
-#    task script records exit code 137) and task 7 is cancelled while it waits (it leaves no
-#    status at all). The others finish; the report names both.
-say "sweep of 8 runs: killing one task's telar-cli, cancelling task 7"
-"$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 --runs-per-task 1 \
+# 1. A sweep of 8 runs by 2 array tasks, each taking the next run left: the telar-cli of
+#    the first task seen running is killed (SIGKILL: the task script records exit code 137
+#    and the task goes on with the next run), then the other task is cancelled while it
+#    does a run (that run leaves no status; its claim names the task). The surviving task
+#    does every other run; the report names both.
+say "sweep of 8 runs: killing one task's telar-cli, cancelling the other task"
+"$TELAR_CLI" sweep "$W/spec.json" -o "$out" --executor slurm --time 5 --runs-per-task 4 \
     > "$W/first.out" 2> "$W/first.err" &
 sweep_pid=$!
 for _ in $(seq 200); do [ -s "$out/slurm/jobs" ] && break; sleep 0.05; done
 [ -s "$out/slurm/jobs" ] || { kill "$sweep_pid"; die "no job id in $out/slurm/jobs"; }
 job=$(head -n1 "$out/slurm/jobs")
-scancel "${job}_7"
 killed=
 for _ in $(seq 400); do
     read -r jid idx < <(squeue -h -r -j "$job" -t RUNNING -o '%A %K' | head -n1) || true
     if [ -n "${jid:-}" ]; then
         for p in $(scontrol listpids "$jid" telarnode 2>/dev/null | awk 'NR > 1 { print $1 }'); do
             cmd=$( (tr "\\0" " " < "/proc/$p/cmdline") 2>/dev/null) || continue
+            dir=$(readlink "/proc/$p/cwd" 2>/dev/null) || continue # its run folder
             case "$cmd" in
             *"telar-cli run "*) kill -9 "$p" 2>/dev/null && killed=$idx && break 2 ;;
             esac
@@ -167,20 +169,38 @@ for _ in $(seq 400); do
     sleep 0.05
 done
 [ -n "$killed" ] || { kill "$sweep_pid"; die "found no running telar-cli to kill"; }
-killed_folder=$(printf 'runs/%03d' "$killed")
+killed_folder=runs/${dir##*/runs/}
 say "killed the telar-cli of task ${job}_$killed ($killed_folder)"
+other=$((1 - killed))
+# The other task, once it is doing a run whose status is not written yet.
+cancelled=
+for _ in $(seq 400); do
+    for c in "$out/slurm/claims-$job"/*; do
+        [ "$(cat "$c" 2>/dev/null)" = "${job}_$other" ] || continue
+        n=${c##*/}
+        f=$(printf 'runs/%03d' "$n")
+        [ -e "$out/$f/status.json" ] && continue
+        scancel "${job}_$other" && cancelled=$f && break 2
+    done
+    kill -0 "$sweep_pid" 2>/dev/null || break
+    sleep 0.05
+done
+[ -n "$cancelled" ] || { kill "$sweep_pid"; die "task ${job}_$other did no run to cancel"; }
+say "cancelled task ${job}_$other while it did $cancelled"
 code=0
 wait "$sweep_pid" || code=$?
 cat "$W/first.err" >&2
 [ "$code" = 5 ] || die "expected exit code 5 (runs failed), got $code"
 grep -q "FAILED $killed_folder (.*): exit code 137" "$W/first.err" ||
     die "the report does not give $killed_folder with exit code 137"
-grep -q "FAILED runs/007 (force.2.velocity=8,0,0 scene.columns=12): no status" "$W/first.err" ||
-    die "the report does not name the cancelled runs/007"
+grep -q "FAILED $cancelled (.*): no status.*Slurm task ${job}_$other ended CANCELLED" \
+    "$W/first.err" || die "the report does not name the cancelled $cancelled and its task"
 n_done=$(grep -c ',done,' "$out/results.csv" || true)
 [ "$n_done" = 6 ] || die "expected 6 done runs in results.csv, found $n_done"
-grep -q '^7,.*,missing,' "$out/results.csv" || die "run 7 is not listed as missing"
-grep -q "^$killed,.*,failed,137," "$out/results.csv" || die "run $killed is not listed as failed"
+grep -q "^$((10#${cancelled#runs/})),.*,missing," "$out/results.csv" ||
+    die "$cancelled is not listed as missing"
+grep -q "^$((10#${killed_folder#runs/})),.*,failed,137," "$out/results.csv" ||
+    die "$killed_folder is not listed as failed"
 
 # 2. The resume runs only those two.
 say "resume"
@@ -188,7 +208,7 @@ say "resume"
     > "$W/second.out" 2> "$W/second.err" || die "the resume failed: $(cat "$W/second.err")"
 cat "$W/second.err" >&2
 grep -q "6 already done, 2 to run on Slurm" "$W/second.err" || die "the resume did not run 2 runs"
-grep -q "(2 tasks, 1 run per task)" "$W/second.err" || die "the resume did not submit two tasks"
+grep -q "(2 tasks for 2 runs" "$W/second.err" || die "the resume did not submit two tasks"
 n_done=$(grep -c ',done,' "$out/results.csv" || true)
 [ "$n_done" = 8 ] || die "expected 8 done runs after the resume, found $n_done"
 
@@ -213,12 +233,12 @@ timeout 20 "$TELAR_CLI" sweep "$W/spec.json" -o "$W/impossible" --executor slurm
 [ "$code" = 2 ] || die "an impossible request should exit 2, got $code: $(cat "$W/impossible.err")"
 grep -q "sbatch refused" "$W/impossible.err" || die "no sbatch refusal: $(cat "$W/impossible.err")"
 
-# 6. Short runs grouped by default (Slurm recycles a CPU about once a second): 8 runs on 2
-#    CPUs are 2 tasks of 4 runs, every run with its own folder and status.
+# 6. Short runs share tasks by default (Slurm recycles a CPU about once a second): 8 runs on
+#    2 CPUs are 2 tasks taking the runs in turn, every run with its own folder and status.
 "$TELAR_CLI" sweep "$W/spec.json" -o "$W/grouped" --executor slurm --time 5 \
     > "$W/grouped.out" 2> "$W/grouped.err" || die "grouped sweep failed: $(cat "$W/grouped.err")"
-grep -q "(2 tasks, 4 runs per task)" "$W/grouped.err" ||
-    die "8 runs on 2 CPUs were not grouped 4 per task: $(cat "$W/grouped.err")"
+grep -q "(2 tasks for 8 runs" "$W/grouped.err" ||
+    die "8 runs on 2 CPUs were not given to 2 tasks: $(cat "$W/grouped.err")"
 n_done=$(grep -c ',done,' "$W/grouped/results.csv" || true)
 [ "$n_done" = 8 ] || die "expected 8 done runs in the grouped sweep, found $n_done"
 

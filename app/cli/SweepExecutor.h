@@ -47,11 +47,13 @@ struct SlurmOptions {
     QString timeLimit;   ///< --time, e.g. "10:00" (empty: the partition's default)
     int cpusPerTask = 1; ///< --cpus-per-task (and each run's --threads)
     QStringList extra;   ///< further sbatch arguments, as given
-    /// Runs per array task, done one after the other (0: one task per CPU slot of the
-    /// partition). Slurm recycles a CPU about once a second, so one task per short run
-    /// would spend most of the sweep waiting for the scheduler.
+    /// Runs per array task on average: the array has ceil(runs / K) tasks, each of which
+    /// takes the next run no task has claimed until none is left (0: one task per CPU slot
+    /// of the partition). Slurm recycles a CPU about once a second, so one task per short
+    /// run would spend most of the sweep waiting for the scheduler.
     int runsPerTask = 0;
-    double pollSeconds = 0.5;
+    double pollSeconds = 0.5;    ///< squeue: which tasks are still queued or running
+    double statusSeconds = 0.05; ///< the runs' status.json files: which runs have ended
 };
 
 /// Failure of the scheduler itself (sbatch refused, squeue missing): the message says why.
@@ -59,12 +61,22 @@ struct SchedulerError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// Writes DIR/slurm/task.sh (array task T does the runs of group T, one after the other),
-/// submits it with sbatch --array over the jobs, follows it with squeue until no task is
-/// left and then asks scontrol how the tasks that left no status ended. Returns the
-/// scheduler's word per run index for those ("CANCELLED, exit code 0:15").
+/// Writes DIR/slurm/task.sh (every array task claims the next run no task has taken, does
+/// it, and goes on until none is left), submits it with sbatch --array, follows the runs'
+/// status files and the tasks with squeue until every run has ended or no task is left, and
+/// then asks scontrol how the tasks ended. Returns the scheduler's word per run index for the
+/// runs that left no status ("Slurm task 12_1 ended CANCELLED, exit code 0:15 while doing
+/// it", or "no task took it: ...").
 std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vector<RunJob>& jobs,
                                               const SlurmOptions& o, SweepProgress& progress);
+
+/// The array task script for `jobs`: each task (SLURM_ARRAY_JOB_ID, SLURM_ARRAY_TASK_ID)
+/// claims run N by creating the file SLURMDIR/claims-JOB/N (O_EXCL) with its own id
+/// ("JOB_TASK") in it, runs `PROGRAM ARGS` in the run's folder (stdout to summary.json,
+/// stderr to log.txt) and writes its status.json in one write; runs another task claimed
+/// are skipped. The script exits with the last failed run's exit code (0: all succeeded).
+QByteArray slurmTaskScript(const QString& slurmDir, const std::vector<RunJob>& jobs,
+                           const QString& program);
 
 /// Refuses (SchedulerError) when a job submitted by an earlier call on DIR is still queued
 /// or running: submitting its runs again would run them twice.

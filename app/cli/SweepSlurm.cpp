@@ -1,4 +1,4 @@
-// The Slurm executor: one job array per call, one task per run.
+// The Slurm executor: one job array per call; its tasks claim the runs one by one.
 #include "SweepExecutor.h"
 
 #include <QDir>
@@ -7,6 +7,8 @@
 #include <QProcess>
 #include <QRegularExpression>
 #include <QThread>
+
+#include <chrono>
 
 #include <algorithm>
 #include <iostream>
@@ -54,53 +56,66 @@ QString jobsFile(const QString& dir) {
     return QDir(dir).absoluteFilePath(QStringLiteral("slurm/jobs"));
 }
 
-/// The task script. Array task T does the runs of group T one after the other; each runs
-/// the same `telar-cli run` line as the local executor, with the arguments of its run.json,
-/// and writes the same status.json. The task fails when one of its runs failed.
-QByteArray taskScript(const std::vector<std::vector<const RunJob*>>& groups,
-                      const SlurmOptions& o) {
-    QString s =
-        QStringLiteral(
-            "#!/bin/bash\n"
-            "# Written by telar-cli sweep: array task T does the runs of group T.\n"
-            "set -u\n"
-            "rc=0\n"
-            "run_one() {\n"
-            "    local run=$1 start end ms code\n"
-            "    shift\n"
-            "    cd \"$run\" || return 4\n"
-            "    start=$(date +%s%N)\n"
-            "    %1 \"$@\" > summary.json.part 2> log.txt\n"
-            "    code=$?\n"
-            "    end=$(date +%s%N)\n"
-            "    ms=$(( (end - start) / 1000000 ))\n"
-            "    if [ -s summary.json.part ]; then mv -f summary.json.part summary.json; "
-            "else rm -f summary.json.part; fi\n"
-            "    printf '{\"exitCode\":%d,\"wallSeconds\":%d.%03d,\"host\":\"%s\"}\\n' "
-            "\"$code\" $(( ms / 1000 )) $(( ms % 1000 )) \"$(hostname)\" > status.json.part\n"
-            "    mv -f status.json.part status.json\n"
-            "    return \"$code\"\n"
-            "}\n"
-            "case \"${SLURM_ARRAY_TASK_ID:-}\" in\n")
-            .arg(shellQuote(o.program));
-    for (std::size_t t = 0; t < groups.size(); ++t) {
-        s += QStringLiteral("%1)\n").arg(t);
-        for (const RunJob* j : groups[t]) {
-            QStringList args;
-            for (const QString& a : j->args)
-                args << shellQuote(a);
-            s += QStringLiteral("    run_one %1 %2 || rc=$?\n")
-                     .arg(shellQuote(j->dir), args.join(QLatin1Char(' ')));
-        }
-        s += QStringLiteral("    ;;\n");
+/// The claims of job JOB: the file claims-JOB/N holds the id of the task that took run N.
+QString claimsDir(const QString& slurmDir, const QString& jobId) {
+    return slurmDir + QStringLiteral("/claims-") + jobId;
+}
+
+} // namespace
+
+QByteArray slurmTaskScript(const QString& slurmDir, const std::vector<RunJob>& jobs,
+                           const QString& program) {
+    // Between two runs the script starts no process but the run's own (on a loaded node a
+    // process costs milliseconds): the claim is a noclobber (O_EXCL) redirection, the clock
+    // is $EPOCHREALTIME, the status one printf.
+    QString s = QStringLiteral(
+                    "#!/bin/bash\n"
+                    "# Written by telar-cli sweep. Every array task of the job takes the next run\n"
+                    "# no task has claimed (the claim file is created with O_EXCL, on a shared\n"
+                    "# folder too, and names its task), does it, and goes on until none is left:\n"
+                    "# the scheduler starts the tasks once, and a slow run holds up only its own\n"
+                    "# task.\n"
+                    "set -u -C\n"
+                    "job=${SLURM_ARRAY_JOB_ID:-${SLURM_JOB_ID:-0}}\n"
+                    "task=${job}_${SLURM_ARRAY_TASK_ID:-0}\n"
+                    "claims=%1/claims-$job\n"
+                    "[ -d \"$claims\" ] || mkdir -p \"$claims\" || exit 4\n"
+                    "rc=0\n"
+                    "# t: microseconds since the epoch.\n"
+                    "now() { if [ -n \"${EPOCHREALTIME:-}\" ]; then t=${EPOCHREALTIME//[!0-9]/}; "
+                    "else t=$(date +%s%N); t=${t%???}; fi; }\n"
+                    "run_one() {\n"
+                    "    local run=$1 start ms code\n"
+                    "    shift\n"
+                    "    cd \"$run\" || return 4\n"
+                    "    now; start=$t\n"
+                    "    %2 \"$@\" >| summary.json 2>| log.txt\n"
+                    "    code=$?\n"
+                    "    now; ms=$(( (t - start) / 1000 ))\n"
+                    "    [ -s summary.json ] || rm -f summary.json\n"
+                    "    printf '{\"exitCode\":%d,\"wallSeconds\":%d.%03d,\"host\":\"%s\"}\\n' "
+                    "\"$code\" $(( ms / 1000 )) $(( ms % 1000 )) \"${HOSTNAME:-}\" >| status.json\n"
+                    "    return \"$code\"\n"
+                    "}\n"
+                    "# claim N DIR ARGS...: run N, unless another task has claimed it.\n"
+                    "claim() {\n"
+                    "    { echo \"$task\" > \"$claims/$1\"; } 2>/dev/null || return 0\n"
+                    "    shift\n"
+                    "    run_one \"$@\" || rc=$?\n"
+                    "}\n")
+                    .arg(shellQuote(slurmDir), shellQuote(program));
+    for (const RunJob& j : jobs) {
+        QStringList args;
+        for (const QString& a : j.args)
+            args << shellQuote(a);
+        s += QStringLiteral("claim %1 %2 %3\n")
+                 .arg(QString::number(j.index), shellQuote(j.dir), args.join(QLatin1Char(' ')));
     }
-    s += QStringLiteral(
-        "*) echo \"telar-cli sweep: no runs for array task '${SLURM_ARRAY_TASK_ID:-}'\" >&2; "
-        "exit 2 ;;\n"
-        "esac\n"
-        "exit \"$rc\"\n");
+    s += QStringLiteral("exit \"$rc\"\n");
     return s.toUtf8();
 }
+
+namespace {
 
 /// CPUs of the partition (or of the default one), as sinfo counts them; 0 when unknown.
 int partitionCpus(const QString& partition) {
@@ -196,30 +211,29 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     const QString slurmDir = QDir(dir).absoluteFilePath(QStringLiteral("slurm"));
     if (!QDir().mkpath(slurmDir))
         throw IoError((slurmDir + QStringLiteral(": cannot create the folder")).toStdString());
-    const int perTask =
-        o.runsPerTask > 0
-            ? o.runsPerTask
-            : autoRunsPerTask(int(jobs.size()), partitionCpus(o.partition), o.cpusPerTask);
-    std::vector<std::vector<const RunJob*>> groups;
-    std::map<int, int> taskOf; // run index -> array task id
-    for (const RunJob& j : jobs) {
-        if (groups.empty() || int(groups.back().size()) >= perTask)
-            groups.emplace_back();
-        groups.back().push_back(&j);
-        taskOf[j.index] = int(groups.size()) - 1;
-    }
+    const int runs = int(jobs.size());
+    const int perTask = o.runsPerTask > 0
+                            ? o.runsPerTask
+                            : autoRunsPerTask(runs, partitionCpus(o.partition), o.cpusPerTask);
+    const int tasks = (runs + perTask - 1) / perTask;
+    // The claims of earlier jobs (none is still running: checkNoEarlierJob) say nothing now.
+    for (const QFileInfo& fi : QDir(slurmDir).entryInfoList({QStringLiteral("claims-*")},
+                                                            QDir::Dirs | QDir::NoDotAndDotDot))
+        QDir(fi.absoluteFilePath()).removeRecursively();
     const QString script = slurmDir + QStringLiteral("/task.sh");
-    writeFile(script, taskScript(groups, o));
+    writeFile(script, slurmTaskScript(slurmDir, jobs, o.program));
     QFile::setPermissions(script, QFile::permissions(script) | QFile::ExeOwner);
 
-    std::vector<int> indices;
-    for (std::size_t t = 0; t < groups.size(); ++t)
-        indices.push_back(int(t));
     // The scheduler's own log of a task (%a: the array task id); copied beside the run's log
     // when the task left no status of its own.
     QStringList args{QStringLiteral("--parsable"),
                      QStringLiteral("--job-name=telar-sweep"),
-                     QStringLiteral("--array=") + arrayRanges(indices),
+                     QStringLiteral("--array=") + arrayRanges([&] {
+                         std::vector<int> ids(std::size_t(tasks), 0);
+                         for (int t = 0; t < tasks; ++t)
+                             ids[std::size_t(t)] = t;
+                         return ids;
+                     }()),
                      QStringLiteral("--output=") + slurmDir + QStringLiteral("/task-%a.out"),
                      QStringLiteral("--chdir=") + QDir(dir).absolutePath(),
                      QStringLiteral("--cpus-per-task=") + QString::number(o.cpusPerTask)};
@@ -243,65 +257,98 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
         if (!f.open(QIODevice::Append) || f.write((jobId + QLatin1Char('\n')).toUtf8()) < 0)
             throw IoError((f.fileName() + QStringLiteral(": ") + f.errorString()).toStdString());
     }
-    std::cerr << "sweep: submitted job array " << jobId.toStdString() << " (" << groups.size()
-              << (groups.size() == 1 ? " task" : " tasks") << ", " << perTask
-              << (perTask == 1 ? " run" : " runs") << " per task)\n";
+    std::cerr << "sweep: submitted job array " << jobId.toStdString() << " (" << tasks
+              << (tasks == 1 ? " task" : " tasks") << " for " << runs
+              << (runs == 1 ? " run" : " runs") << ", each task takes the next run left)\n";
 
-    // Follow: squeue lists the tasks still queued or running; status.json files say which
-    // have ended. polling squeue answers within pollSeconds (sbatch --wait backs off to 32 s).
+    // Follow: the status.json files say which runs have ended (read every statusMs, so the
+    // sweep ends as soon as its last run does); squeue, asked every pollSeconds, lists the
+    // tasks still queued or running (sbatch --wait would back off to 32 s).
     std::set<int> reported;
+    static const QRegularExpression codeRe(QStringLiteral("\"exitCode\":(-?\\d+)"));
+    static const QRegularExpression wallRe(QStringLiteral("\"wallSeconds\":([0-9.]+)"));
     auto reportFinished = [&] {
         for (const RunJob& j : jobs) {
             if (reported.count(j.index))
                 continue;
-            const QString st = j.dir + QStringLiteral("/status.json");
-            if (!QFileInfo::exists(st))
-                continue;
-            QFile f(st);
+            QFile f(j.dir + QStringLiteral("/status.json"));
             if (!f.open(QIODevice::ReadOnly))
                 continue;
-            const QByteArray b = f.readAll();
-            const QRegularExpressionMatch mc =
-                QRegularExpression(QStringLiteral("\"exitCode\":(-?\\d+)"))
-                    .match(QString::fromUtf8(b));
-            const QRegularExpressionMatch mw =
-                QRegularExpression(QStringLiteral("\"wallSeconds\":([0-9.]+)"))
-                    .match(QString::fromUtf8(b));
+            const QString b = QString::fromUtf8(f.readAll());
+            const QRegularExpressionMatch mc = codeRe.match(b);
+            const QRegularExpressionMatch mw = wallRe.match(b);
+            // The task writes it with one write(): until then it is empty.
+            if (!mc.hasMatch() || !b.contains(QLatin1Char('}')))
+                continue;
             reported.insert(j.index);
-            progress.finished(j, mc.hasMatch() ? mc.captured(1).toInt() : -1,
+            progress.finished(j, mc.captured(1).toInt(),
                               mw.hasMatch() ? mw.captured(1).toDouble() : 0.0);
         }
     };
-    int missedPolls = 0;
-    for (;;) {
+    auto activeTasks = [&](bool* gone) {
         const Output q = command(QStringLiteral("squeue"),
                                  {QStringLiteral("-h"), QStringLiteral("-r"), QStringLiteral("-j"),
                                   jobId, QStringLiteral("-o"), QStringLiteral("%T")});
-        reportFinished();
+        *gone = false;
         if (!q.started)
             throw SchedulerError("squeue not found on PATH");
         if (q.code != 0) {
-            // "Invalid job id": the controller has already forgotten the job. A controller
-            // that does not answer is given a minute before the sweep gives up on it.
-            if (q.err.contains(QLatin1String("Invalid job id")))
-                break;
-            if (++missedPolls * o.pollSeconds > 60)
-                throw SchedulerError(("squeue fails: " + q.err).toStdString());
-        } else {
-            missedPolls = 0;
-            int running = 0, pending = 0;
-            for (const QString& line : q.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
-                if (line.trimmed() == QLatin1String("PENDING"))
-                    ++pending;
-                else
-                    ++running;
-            }
-            progress.setActive(running, pending);
-            if (running + pending == 0)
-                break;
+            // "Invalid job id": the controller has already forgotten the job.
+            *gone = q.err.contains(QLatin1String("Invalid job id"));
+            return q.err.isEmpty() ? QStringLiteral("exit code %1").arg(q.code) : q.err;
         }
-        progress.tick();
-        QThread::usleep(static_cast<unsigned long>(o.pollSeconds * 1e6));
+        int running = 0, pending = 0;
+        for (const QString& line : q.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
+            if (line.trimmed() == QLatin1String("PENDING"))
+                ++pending;
+            else
+                ++running;
+        }
+        progress.setActive(running, pending);
+        *gone = running + pending == 0;
+        return QString();
+    };
+    const auto pollPeriod = std::chrono::duration<double>(o.pollSeconds);
+    auto lastPoll = std::chrono::steady_clock::now() - pollPeriod;
+    auto failingSince = std::chrono::steady_clock::time_point{};
+    bool failing = false;
+    for (;;) {
+        reportFinished();
+        // Every run has its status: the tasks find nothing left to claim and end.
+        if (reported.size() == jobs.size())
+            break;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastPoll >= pollPeriod) {
+            lastPoll = now;
+            bool gone = false;
+            const QString err = activeTasks(&gone);
+            if (gone)
+                break;
+            // A controller that does not answer is given a minute before the sweep gives up.
+            if (!err.isEmpty()) {
+                if (!failing)
+                    failingSince = now;
+                failing = true;
+                if (now - failingSince > std::chrono::seconds(60))
+                    throw SchedulerError(("squeue fails: " + err).toStdString());
+            } else {
+                failing = false;
+            }
+            progress.tick();
+        }
+        QThread::usleep(static_cast<unsigned long>(o.statusSeconds * 1e6));
+    }
+    if (reported.size() == jobs.size()) {
+        // The tasks end a moment after the last status: wait for them (briefly) so that a
+        // second call does not find this job still running.
+        for (int i = 0; i < 40; ++i) {
+            bool gone = false;
+            if (!activeTasks(&gone).isEmpty() || gone)
+                break;
+            QThread::usleep(50000);
+        }
+        progress.setActive(0, 0);
+        return verdicts;
     }
     // A task that ends writes status.json before it exits: give the shared folder a moment.
     for (int i = 0; i < 20 && reported.size() < jobs.size(); ++i) {
@@ -312,35 +359,50 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     progress.setActive(0, 0);
     if (reported.size() == jobs.size())
         return verdicts;
-    // The tasks that left no status: cancelled, timed out, node failure, killed before the
-    // script could write it. The controller remembers how they ended (MinJobAge).
+    // The runs that left no status: their task was cancelled, timed out, lost its node, was
+    // killed before the script could write it; or no task was left to take them. The
+    // controller remembers how the tasks ended (MinJobAge).
     const auto records = taskRecords(jobId);
+    auto field = [](const std::map<QString, QString>& rec, const char* k) {
+        auto f = rec.find(QLatin1String(k));
+        return f == rec.end() ? QString() : f->second;
+    };
+    auto ended = [&](int task) {
+        auto it = records.find(task);
+        if (it == records.end())
+            return QStringLiteral("Slurm no longer knows task %1_%2 (cancelled before it started?)")
+                .arg(jobId)
+                .arg(task);
+        QString why = QStringLiteral("Slurm task %1_%2 ended %3, exit code %4")
+                          .arg(jobId)
+                          .arg(task)
+                          .arg(field(it->second, "JobState"), field(it->second, "ExitCode"));
+        const QString reason = field(it->second, "Reason");
+        if (!reason.isEmpty() && reason != QLatin1String("None"))
+            why += QStringLiteral(" (%1)").arg(reason);
+        return why;
+    };
+    const QString claims = claimsDir(slurmDir, jobId);
     for (const RunJob& j : jobs) {
         if (reported.count(j.index))
             continue;
-        const int task = taskOf[j.index];
-        QString why = QStringLiteral("Slurm has no record of it");
-        auto it = records.find(task);
-        if (it != records.end()) {
-            auto get = [&](const char* k) {
-                auto f = it->second.find(QLatin1String(k));
-                return f == it->second.end() ? QString() : f->second;
-            };
-            why = QStringLiteral("Slurm task %1_%2 ended %3, exit code %4")
-                      .arg(jobId)
-                      .arg(task)
-                      .arg(get("JobState"), get("ExitCode"));
-            const QString reason = get("Reason");
-            if (!reason.isEmpty() && reason != QLatin1String("None"))
-                why += QStringLiteral(" (%1)").arg(reason);
+        QFile c(claims + QStringLiteral("/%1").arg(j.index));
+        const QString claimant =
+            c.open(QIODevice::ReadOnly) ? QString::fromUtf8(c.readAll()).trimmed() : QString();
+        bool ok = false;
+        const int task = claimant.section(QLatin1Char('_'), 1, 1).toInt(&ok);
+        QString why;
+        if (ok) {
+            why = ended(task) + QStringLiteral(" while doing it");
+            // The scheduler's log of the task, for the report's last line.
+            QFile::copy(slurmDir + QStringLiteral("/task-%1.out").arg(task),
+                        j.dir + QStringLiteral("/slurm.out"));
         } else {
-            why = QStringLiteral("Slurm no longer knows task %1_%2 (cancelled before it started?)")
-                      .arg(jobId)
-                      .arg(task);
+            QStringList how;
+            for (int t = 0; t < tasks; ++t)
+                how << ended(t);
+            why = QStringLiteral("no task took it: ") + how.join(QStringLiteral("; "));
         }
-        // The scheduler's log of the task, for the report's last line.
-        QFile::copy(slurmDir + QStringLiteral("/task-%1.out").arg(task),
-                    j.dir + QStringLiteral("/slurm.out"));
         verdicts.emplace_back(j.index, why);
         progress.finished(j, -1, 0.0);
     }
