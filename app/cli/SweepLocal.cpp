@@ -119,9 +119,9 @@ void runLocal(const std::vector<RunJob>& jobs, const LocalOptions& o, SweepProgr
                 p, &QProcess::errorOccurred, &loop, [&, p, job](QProcess::ProcessError e) {
                     if (e != QProcess::FailedToStart)
                         return;
-                    writeFile(job.dir + QStringLiteral("/log.txt"),
-                              ("cannot start " + o.program + ": " + p->errorString()).toUtf8() +
-                                  '\n');
+                    writeRunFile(job.dir + QStringLiteral("/log.txt"),
+                                 ("cannot start " + o.program + ": " + p->errorString()).toUtf8() +
+                                     '\n');
                     finishRun(job, 127, 0.0);
                     progress.finished(job, 127, 0.0);
                     --running;

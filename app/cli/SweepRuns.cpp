@@ -1,5 +1,6 @@
 #include "SweepRuns.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -9,6 +10,9 @@
 #include <QSaveFile>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <optional>
 
 namespace telar::cli {
@@ -85,6 +89,22 @@ void writeFile(const QString& path, const QByteArray& bytes) {
         throw IoError((path + QStringLiteral(": ") + f.errorString()).toStdString());
 }
 
+void writeRunFile(const QString& path, const QByteArray& bytes) {
+    const QString tmp = path + QStringLiteral(".part-%1").arg(QCoreApplication::applicationPid());
+    QFile f(tmp);
+    const bool ok = f.open(QIODevice::WriteOnly | QIODevice::Truncate) &&
+                    f.write(bytes) == bytes.size() && f.flush();
+    const QString why = f.errorString();
+    f.close();
+    // rename(2) replaces the old file at once (QFile::rename refuses an existing target).
+    if (!ok ||
+        std::rename(QFile::encodeName(tmp).constData(), QFile::encodeName(path).constData()) != 0) {
+        const QString err = ok ? QString::fromLocal8Bit(std::strerror(errno)) : why;
+        QFile::remove(tmp);
+        throw IoError((path + QStringLiteral(": ") + err).toStdString());
+    }
+}
+
 QString runFolder(int index, int count) {
     const int width = std::max(3, static_cast<int>(QString::number(std::max(count - 1, 0)).size()));
     return QStringLiteral("runs/%1").arg(index, width, 10, QLatin1Char('0'));
@@ -134,8 +154,8 @@ std::vector<RunJob> prepareRuns(const QString& dir, const SweepSpec& spec,
         for (const char* f : {"status.json", "summary.json", "summary.json.part", "log.txt",
                               "run.telarrec", "slurm.out"})
             QFile::remove(job.dir + QLatin1Char('/') + QLatin1String(f));
-        writeFile(scenePath, scenes[p.index]);
-        writeFile(runPath, runBytes);
+        writeRunFile(scenePath, scenes[p.index]);
+        writeRunFile(runPath, runBytes);
         todo.push_back(std::move(job));
     }
     return todo;
@@ -149,11 +169,11 @@ void finishRun(const RunJob& job, int exitCode, double wallSeconds) {
         QFile::rename(part, summary);
     else
         QFile::remove(part);
-    writeFile(job.dir + QStringLiteral("/status.json"),
-              QJsonDocument(QJsonObject{{QStringLiteral("exitCode"), exitCode},
-                                        {QStringLiteral("wallSeconds"), wallSeconds}})
-                      .toJson(QJsonDocument::Compact) +
-                  '\n');
+    writeRunFile(job.dir + QStringLiteral("/status.json"),
+                 QJsonDocument(QJsonObject{{QStringLiteral("exitCode"), exitCode},
+                                           {QStringLiteral("wallSeconds"), wallSeconds}})
+                         .toJson(QJsonDocument::Compact) +
+                     '\n');
 }
 
 std::vector<RunRecord> collectRuns(const QString& dir, const std::vector<RunPoint>& points) {

@@ -65,7 +65,12 @@ std::optional<double> quantity(const RunRecord& r, const QString& name);
 /// The numbers of a summary, flattened to dotted paths, in a stable order.
 std::vector<std::pair<QString, QJsonValue>> flatten(const QJsonObject& summary);
 
-/// Writes `bytes` atomically (IoError on failure).
+/// Writes `bytes` atomically (IoError on failure), synced to disk.
 void writeFile(const QString& path, const QByteArray& bytes);
+/// Writes `bytes` atomically (a temporary file renamed over `path`; IoError on failure)
+/// without waiting for the disk: for a run folder's files, which a crash at worst leaves
+/// to be written again by the next call (an fsync costs milliseconds, and a sweep writes
+/// three files per run).
+void writeRunFile(const QString& path, const QByteArray& bytes);
 
 } // namespace telar::cli

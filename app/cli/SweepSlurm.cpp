@@ -267,10 +267,16 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     std::set<int> reported;
     static const QRegularExpression codeRe(QStringLiteral("\"exitCode\":(-?\\d+)"));
     static const QRegularExpression wallRe(QStringLiteral("\"wallSeconds\":([0-9.]+)"));
-    auto reportFinished = [&] {
+    // The tasks take the runs in order, so the next statuses to come are those of the first
+    // runs not reported yet: a quick look reads `window` of them, a full one all.
+    const std::size_t window = std::size_t(2 * tasks + 16);
+    auto reportFinished = [&](bool full) {
+        std::size_t looked = 0;
         for (const RunJob& j : jobs) {
             if (reported.count(j.index))
                 continue;
+            if (!full && ++looked > window)
+                break;
             QFile f(j.dir + QStringLiteral("/status.json"));
             if (!f.open(QIODevice::ReadOnly))
                 continue;
@@ -313,7 +319,8 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     auto failingSince = std::chrono::steady_clock::time_point{};
     bool failing = false;
     for (;;) {
-        reportFinished();
+        const bool full = std::chrono::steady_clock::now() - lastPoll >= pollPeriod;
+        reportFinished(full);
         // Every run has its status: the tasks find nothing left to claim and end.
         if (reported.size() == jobs.size())
             break;
@@ -352,7 +359,7 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     }
     // A task that ends writes status.json before it exits: give the shared folder a moment.
     for (int i = 0; i < 20 && reported.size() < jobs.size(); ++i) {
-        reportFinished();
+        reportFinished(true);
         if (reported.size() < jobs.size())
             QThread::usleep(100000);
     }

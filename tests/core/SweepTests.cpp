@@ -14,6 +14,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -29,10 +30,12 @@ struct Result {
     QString out, err;
 };
 
-Result cli(const QStringList& args) {
+Result cli(const QStringList& args, const QStringList& extraEnv = {}) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("TELAR_PLUGIN_PATH", TELAR_TEST_PLUGIN_DIR);
+    for (const QString& kv : extraEnv)
+        env.insert(kv.section('=', 0, 0), kv.section('=', 1));
     p.setProcessEnvironment(env);
     p.start(TELAR_CLI_PATH, args);
     Result r;
@@ -129,13 +132,208 @@ TEST(SweepSlurm, ArrayRangesCompressRuns) {
 
 TEST(Sweep, ShortRunsAreGroupedOneSlurmTaskPerCpu) {
     // Slurm recycles a CPU about once a second: 64 flag runs of 0.15 s on 2 CPUs as 64
-    // tasks took 32 s, as 4 tasks of 16 runs 8.0 s, as 2 of 32 runs see the issue note.
+    // tasks took 32 s, as 4 tasks of 16 runs 8.0 s; 2 tasks take the 64 runs in turn.
     EXPECT_EQ(autoRunsPerTask(64, 2, 1), 32);
     EXPECT_EQ(autoRunsPerTask(8, 2, 1), 4);
     EXPECT_EQ(autoRunsPerTask(9, 2, 1), 5);   // 2 tasks: 5 and 4
     EXPECT_EQ(autoRunsPerTask(64, 8, 4), 32); // 2 task slots of 4 CPUs
     EXPECT_EQ(autoRunsPerTask(3, 100, 1), 1); // more CPUs than runs: one run a task
     EXPECT_EQ(autoRunsPerTask(64, 0, 1), 1);  // sinfo said nothing: one run a task
+}
+
+namespace {
+
+QString readText(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString("(none)");
+}
+
+void writeExecutable(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(text);
+    f.close();
+    f.setPermissions(f.permissions() | QFile::ExeOwner);
+}
+
+} // namespace
+
+TEST(SweepSlurm, TaskScriptTasksTakeEachRunOnceAndSkipClaimedOnes) {
+    QTemporaryDir d;
+    const QString slurm = d.filePath("slurm");
+    ASSERT_TRUE(QDir().mkpath(slurm + "/claims-7"));
+    // Run 3 was claimed by a task of the job that is not here: nobody may run it.
+    writeExecutable(slurm + "/claims-7/3", "7_9\n");
+    std::vector<RunJob> jobs;
+    for (int i = 0; i < 6; ++i) {
+        RunJob j;
+        j.index = i;
+        j.folder = QString("runs/%1").arg(i);
+        j.dir = d.filePath(j.folder);
+        ASSERT_TRUE(QDir().mkpath(j.dir));
+        // Each run counts its starts in ran.txt; run 4 fails with exit code 3 and prints
+        // no summary; the others print one. The sleep makes the two tasks meet.
+        j.args = {"-c", i == 4 ? "echo x >> ran.txt; echo 'it broke' >&2; exit 3"
+                               : "echo x >> ran.txt; sleep 0.05; echo '{\"run\": " +
+                                     QString::number(i) + "}'"};
+        jobs.push_back(j);
+    }
+    writeExecutable(slurm + "/task.sh", slurmTaskScript(slurm, jobs, "/bin/sh"));
+    QProcess tasks[2];
+    for (int t = 0; t < 2; ++t) {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("SLURM_ARRAY_JOB_ID", "7");
+        env.insert("SLURM_ARRAY_TASK_ID", QString::number(t));
+        tasks[t].setProcessEnvironment(env);
+        tasks[t].start("/bin/bash", {slurm + "/task.sh"});
+    }
+    int codes = 0;
+    for (QProcess& p : tasks) {
+        ASSERT_TRUE(p.waitForFinished(60000));
+        codes += p.exitCode();
+    }
+    EXPECT_EQ(codes, 3); // the task that did run 4 exits with its code, the other with 0
+    for (int i = 0; i < 6; ++i) {
+        const QString dir = jobs[std::size_t(i)].dir;
+        if (i == 3) {
+            EXPECT_FALSE(QFileInfo::exists(dir + "/ran.txt"));
+            EXPECT_FALSE(QFileInfo::exists(dir + "/status.json"));
+            continue;
+        }
+        EXPECT_EQ(readText(dir + "/ran.txt"), "x\n") << "run " << i;
+        const QString task = readText(slurm + QString("/claims-7/%1").arg(i)).trimmed();
+        EXPECT_TRUE(task == "7_0" || task == "7_1") << "run " << i << ": " << task.toStdString();
+        const QJsonObject st = json(dir + "/status.json");
+        EXPECT_EQ(st["exitCode"].toInt(-1), i == 4 ? 3 : 0) << "run " << i;
+        EXPECT_GT(st["wallSeconds"].toDouble(), i == 4 ? -1.0 : 0.04) << "run " << i;
+        if (i == 4) {
+            EXPECT_FALSE(QFileInfo::exists(dir + "/summary.json"));
+            EXPECT_EQ(readText(dir + "/log.txt"), "it broke\n");
+        } else {
+            EXPECT_EQ(json(dir + "/summary.json")["run"].toInt(-1), i);
+        }
+    }
+}
+
+namespace {
+
+// A stand-in for Slurm's commands: sbatch starts the array's tasks here at once, in the
+// background (FAKE_SLURM_CANCEL: it cancels them all instead; FAKE_SLURM_DIE: each task
+// kills itself with SIGKILL as its first run ends, before the status); squeue, scontrol
+// and sinfo answer from the state folder FAKE_SLURM (a 2-CPU partition).
+void writeFakeSlurm(const QString& bin) {
+    ASSERT_TRUE(QDir().mkpath(bin));
+    writeExecutable(bin + "/sbatch", R"SH(#!/bin/bash
+set -u
+n=$(( $(cat "$FAKE_SLURM/next" 2>/dev/null || echo 40) + 1 )); echo "$n" > "$FAKE_SLURM/next"
+array= out= script=
+for a in "$@"; do
+    case $a in --array=*) array=${a#--array=} ;; --output=*) out=${a#--output=} ;; --*) ;;
+    *) script=$a ;; esac
+done
+mkdir -p "$FAKE_SLURM/$n"
+last=${array##*-}
+echo "$last" > "$FAKE_SLURM/$n/last"
+if [ -n "${FAKE_SLURM_DIE:-}" ]; then
+    sed 's/^    code=\$?$/    kill -9 $$/' "$script" > "$FAKE_SLURM/$n/task.sh"
+    grep -q 'kill -9' "$FAKE_SLURM/$n/task.sh" || { echo "no run_one to break" >&2; exit 1; }
+    script=$FAKE_SLURM/$n/task.sh
+fi
+for t in $(seq 0 "$last"); do
+    if [ -n "${FAKE_SLURM_CANCEL:-}" ]; then echo "CANCELLED 0:15" > "$FAKE_SLURM/$n/$t"; continue; fi
+    (
+        SLURM_ARRAY_JOB_ID=$n SLURM_ARRAY_TASK_ID=$t bash "$script" > "${out//%a/$t}" 2>&1
+        c=$?
+        if [ "$c" = 0 ]; then s=COMPLETED; else s=FAILED; fi
+        echo "$s $c:0" > "$FAKE_SLURM/$n/$t"
+    ) < /dev/null > /dev/null 2>&1 &
+done
+echo "$n"
+)SH");
+    writeExecutable(bin + "/squeue", R"SH(#!/bin/bash
+jobs= fmt=
+while [ $# -gt 0 ]; do
+    case $1 in -j) jobs=$2; shift ;; -o) fmt=$2; shift ;; esac
+    shift
+done
+for j in ${jobs//,/ }; do
+    [ -f "$FAKE_SLURM/$j/last" ] || { echo "slurm_load_jobs error: Invalid job id specified" >&2; exit 1; }
+    for t in $(seq 0 "$(cat "$FAKE_SLURM/$j/last")"); do
+        [ -f "$FAKE_SLURM/$j/$t" ] && continue
+        if [ "$fmt" = %F ]; then echo "$j"; break; else echo RUNNING; fi
+    done
+done
+)SH");
+    writeExecutable(bin + "/scontrol", R"SH(#!/bin/bash
+j=$3
+for t in $(seq 0 "$(cat "$FAKE_SLURM/$j/last")"); do
+    read -r s c < "$FAKE_SLURM/$j/$t"
+    printf 'JobId=%s ArrayJobId=%s ArrayTaskId=%s JobName=telar-sweep\n   JobState=%s Reason=None ExitCode=%s\n\n' "$((j + t + 1))" "$j" "$t" "$s" "$c"
+done
+)SH");
+    writeExecutable(bin + "/sinfo", "#!/bin/bash\necho 0/2/0/2\n");
+}
+
+} // namespace
+
+TEST(Sweep, SlurmTasksThatDieLeaveTheirRunsToTheResume) {
+    QTemporaryDir d;
+    writeFakeSlurm(d.filePath("bin"));
+    const QString state = d.filePath("state");
+    ASSERT_TRUE(QDir().mkpath(state));
+    const QString spec = write(d, "grid.json", kGrid);
+    const QString out = d.filePath("out");
+    const QStringList env{"PATH=" + d.filePath("bin") + ":" + qEnvironmentVariable("PATH"),
+                          "FAKE_SLURM=" + state};
+    const QStringList args{"sweep", spec, "-o", out, "--executor", "slurm"};
+
+    // One task: it takes run 0 and dies doing it; nothing is left to take runs 1 to 3.
+    const Result died =
+        cli(args + QStringList{"--runs-per-task", "4"}, env + QStringList{"FAKE_SLURM_DIE=1"});
+    EXPECT_EQ(died.code, 5) << died.err.toStdString();
+    EXPECT_TRUE(died.err.contains("(1 task for 4 runs")) << died.err.toStdString();
+    EXPECT_TRUE(died.err.contains(
+        QRegularExpression("FAILED runs/000 \\(.*\\): no status .*; Slurm task 41_0 ended FAILED, "
+                           "exit code 137:0 while doing it")))
+        << died.err.toStdString();
+    for (const char* run : {"001", "002", "003"})
+        EXPECT_TRUE(died.err.contains(QRegularExpression(
+            QString("FAILED runs/%1 \\(.*\\): no status .*; no task took it: Slurm task 41_0 "
+                    "ended FAILED")
+                .arg(run))))
+            << died.err.toStdString();
+    EXPECT_EQ(readText(state + "/41/task.sh").count("kill -9"), 1);
+    const QStringList rows = lines(out + "/results.csv");
+    ASSERT_EQ(rows.size(), 5);
+    for (int i = 1; i <= 4; ++i)
+        EXPECT_TRUE(rows[i].contains(",missing,")) << rows[i].toStdString();
+
+    // Every task cancelled before it started: the runs are still missing, named so.
+    const Result cancelled = cli(args, env + QStringList{"FAKE_SLURM_CANCEL=1"});
+    EXPECT_EQ(cancelled.code, 5) << cancelled.err.toStdString();
+    EXPECT_TRUE(cancelled.err.contains("(2 tasks for 4 runs")) << cancelled.err.toStdString();
+    EXPECT_TRUE(cancelled.err.contains(
+        "no task took it: Slurm task 42_0 ended CANCELLED, exit code 0:15; Slurm task 42_1 "
+        "ended CANCELLED"))
+        << cancelled.err.toStdString();
+
+    // The resume: two tasks share the four runs, each run done once by one of them.
+    const Result resumed = cli(args, env);
+    ASSERT_EQ(resumed.code, 0) << resumed.err.toStdString();
+    EXPECT_TRUE(resumed.err.contains("4 to run on Slurm")) << resumed.err.toStdString();
+    for (int i = 0; i < 4; ++i) {
+        const QString task = readText(out + QString("/slurm/claims-43/%1").arg(i)).trimmed();
+        EXPECT_TRUE(task == "43_0" || task == "43_1") << task.toStdString();
+    }
+    EXPECT_EQ(QDir(out + "/slurm").entryList({"claims-*"}, QDir::Dirs).size(), 1);
+    const QStringList done = lines(out + "/results.csv");
+    ASSERT_EQ(done.size(), 5);
+    for (int i = 1; i <= 4; ++i)
+        EXPECT_TRUE(done[i].contains(",done,0,")) << done[i].toStdString();
+    const Result again = cli(args, env);
+    EXPECT_EQ(again.code, 0) << again.err.toStdString();
+    EXPECT_TRUE(again.err.contains("4 already done")) << again.err.toStdString();
+    EXPECT_FALSE(again.err.contains("submitted")) << again.err.toStdString();
 }
 
 TEST(FitSearch, FirstRoundSpansTheBracketLaterRoundsItsInside) {
