@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <set>
 
 namespace telar::cli {
@@ -224,16 +225,13 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     writeFile(script, slurmTaskScript(slurmDir, jobs, o.program));
     QFile::setPermissions(script, QFile::permissions(script) | QFile::ExeOwner);
 
+    std::vector<int> taskIds(std::size_t(tasks), 0);
+    std::iota(taskIds.begin(), taskIds.end(), 0);
     // The scheduler's own log of a task (%a: the array task id); copied beside the run's log
     // when the task left no status of its own.
     QStringList args{QStringLiteral("--parsable"),
                      QStringLiteral("--job-name=telar-sweep"),
-                     QStringLiteral("--array=") + arrayRanges([&] {
-                         std::vector<int> ids(std::size_t(tasks), 0);
-                         for (int t = 0; t < tasks; ++t)
-                             ids[std::size_t(t)] = t;
-                         return ids;
-                     }()),
+                     QStringLiteral("--array=") + arrayRanges(taskIds),
                      QStringLiteral("--output=") + slurmDir + QStringLiteral("/task-%a.out"),
                      QStringLiteral("--chdir=") + QDir(dir).absolutePath(),
                      QStringLiteral("--cpus-per-task=") + QString::number(o.cpusPerTask)};
@@ -291,6 +289,7 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
                               mw.hasMatch() ? mw.captured(1).toDouble() : 0.0);
         }
     };
+    int pendingTasks = 0;
     auto activeTasks = [&](bool* gone) {
         const Output q = command(QStringLiteral("squeue"),
                                  {QStringLiteral("-h"), QStringLiteral("-r"), QStringLiteral("-j"),
@@ -311,6 +310,7 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
                 ++running;
         }
         progress.setActive(running, pending);
+        pendingTasks = pending;
         *gone = running + pending == 0;
         return QString();
     };
@@ -347,11 +347,14 @@ std::vector<std::pair<int, QString>> runSlurm(const QString& dir, const std::vec
     }
     if (reported.size() == jobs.size()) {
         // The tasks end a moment after the last status: wait for them (briefly) so that a
-        // second call does not find this job still running.
+        // second call does not find this job still running. Tasks still queued would only
+        // find nothing left to claim: they are cancelled.
         for (int i = 0; i < 40; ++i) {
             bool gone = false;
             if (!activeTasks(&gone).isEmpty() || gone)
                 break;
+            if (pendingTasks > 0)
+                command(QStringLiteral("scancel"), {QStringLiteral("--state=PENDING"), jobId});
             QThread::usleep(50000);
         }
         progress.setActive(0, 0);
