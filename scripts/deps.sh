@@ -18,6 +18,8 @@ TELAR_PACKAGES=(
     clang-14 libclang-rt-14-dev
     # the viewport and its captures without a screen: X server, Mesa's llvmpipe, a font
     xvfb xauth libgl1-mesa-dri fonts-dejavu-core
+    # xwininfo: the tests see the windows of a telar process they started
+    x11-utils
     # exports (MP4) and image checks
     ffmpeg imagemagick
 )

@@ -1,4 +1,5 @@
 // Document + undo: edits change the description and undo restores it; merging.
+#include "AppTestSupport.h"
 #include "Document.h"
 #include "SetValueCommand.h"
 
@@ -12,14 +13,7 @@ using namespace telar;
 using namespace telar::desktop;
 
 namespace {
-const PluginRegistry& registry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry;
-        r->scanDefault();
-        return r;
-    }();
-    return *reg;
-}
+using telar::test::registry;
 
 /// The first Double scene parameter with a range, for edits that must validate.
 const ParamSpec* firstRangedDouble(const ParamSchema& s) {
@@ -33,8 +27,7 @@ const ParamSpec* firstRangedDouble(const ParamSchema& s) {
 class DocumentTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!registry().scene("flag"))
-            FAIL() << "the flag scene plugin is missing from the build";
+        TELAR_REQUIRE_SCENES("flag");
         QString error;
         ASSERT_TRUE(doc.newScene("flag", &error)) << error.toStdString();
         schema = doc.sceneSchema();

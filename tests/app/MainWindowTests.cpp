@@ -1,6 +1,7 @@
 // The main window through its UI actions: edits and undo reach the document, save and
 // reopen keep every value, a dirty document asks before it is dropped. The questions are
 // answered by overriding the window's hooks: nothing modal ever opens.
+#include "AppTestSupport.h"
 #include "Document.h"
 #include "DoubleEditor.h"
 #include "ForceListWidget.h"
@@ -23,14 +24,7 @@ using namespace telar;
 using namespace telar::desktop;
 
 namespace {
-const PluginRegistry& registry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry;
-        r->scanDefault();
-        return r;
-    }();
-    return *reg;
-}
+using telar::test::registry;
 
 class TestWindow : public MainWindow {
 public:
@@ -65,8 +59,7 @@ DoubleEditor* firstRangedDoubleEditor(ParamForm* form) {
 class MainWindowTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!registry().scene("flag"))
-            FAIL() << "the flag scene plugin is missing from the build";
+        TELAR_REQUIRE_SCENES("flag");
         window = std::make_unique<TestWindow>(registry());
         window->setPlaying(false);
         ASSERT_TRUE(window->newFromTemplate("flag"));

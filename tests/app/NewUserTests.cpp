@@ -3,6 +3,7 @@
 // tests use only what the window offered before the fix too (MainWindow, its actions and
 // docks, the Timeline's buttons), so they build against the code before the fix as well,
 // and each fails there (see the note of issue 17 for the failure messages).
+#include "AppTestSupport.h"
 #include "Document.h"
 #include "Language.h"
 #include "MainWindow.h"
@@ -46,14 +47,7 @@ using namespace telar;
 using namespace telar::desktop;
 
 namespace {
-const PluginRegistry& registry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry;
-        r->scanDefault();
-        return r;
-    }();
-    return *reg;
-}
+using telar::test::registry;
 
 /// The window with its questions answered by the test (no modal dialog of its own).
 class TestWindow : public MainWindow {
@@ -68,18 +62,12 @@ protected:
     }
 };
 
-void waitMs(int ms) {
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < ms)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-}
+using telar::test::waitMs;
 
 class NewUserTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!registry().scene(QStringLiteral("flag")) || !registry().scene(QStringLiteral("flags")))
-            GTEST_SKIP() << "scene plugins not built";
+        TELAR_REQUIRE_SCENES("flag", "flags");
         Language::apply(QStringLiteral("en"));
         waitMs(50);
         window = std::make_unique<TestWindow>(registry());
@@ -194,10 +182,12 @@ TEST(StartedFromAFileManager, ABrokenFileOpensTheWindowAndSaysWhyInADialog) {
     // with a broken FILE must keep running, with a window and a dialog naming the file.
     const QString telar = QStringLiteral(TELAR_BINARY);
     ASSERT_TRUE(QFileInfo(telar).isExecutable()) << telar.toStdString();
+    // scripts/deps.sh installs x11-utils and ctest runs this under xvfb-run: without either the
+    // test cannot see the window, and says so as a failure rather than a silent skip.
     if (QStandardPaths::findExecutable(QStringLiteral("xwininfo")).isEmpty())
-        GTEST_SKIP() << "xwininfo (x11-utils) is needed to see the other process's windows";
+        FAIL() << "xwininfo (x11-utils) is needed to see the other process's windows";
     if (qEnvironmentVariableIsEmpty("DISPLAY"))
-        GTEST_SKIP() << "needs an X display (run under xvfb-run)";
+        FAIL() << "needs an X display (run under xvfb-run)";
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("broken.telar"));
     {

@@ -13,6 +13,7 @@
 // Thresholds have margin for a loaded 2-core machine and can be set from the environment:
 // TELAR_SOAK_MAX_LATENCY_MS (1500; 2500 for the drop runs), TELAR_SOAK_MIN_FPS (8; 4 for
 // the drop runs: engine frames per second).
+#include "AppTestSupport.h"
 #include "Document.h"
 #include "MainWindow.h"
 #include "SimulationController.h"
@@ -47,14 +48,7 @@ using namespace telar;
 using namespace telar::desktop;
 
 namespace {
-const PluginRegistry& registry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry;
-        r->scanDefault();
-        return r;
-    }();
-    return *reg;
-}
+using telar::test::registry;
 
 double envSeconds(const char* name, double fallback) {
     bool ok = false;
@@ -246,8 +240,7 @@ class SoakTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SoakTest, WindowKeepsAnsweringAndDrawing) {
     const QString id = QString::fromLatin1(GetParam());
-    if (!registry().scene(id))
-        GTEST_SKIP() << "scene plugin not built: " << GetParam();
+    TELAR_REQUIRE_SCENES(GetParam());
     const double maxLatencyMs = envSeconds("TELAR_SOAK_MAX_LATENCY_MS", 1500.0);
 
     MainWindow window(registry());
@@ -279,8 +272,7 @@ INSTANTIATE_TEST_SUITE_P(EveryScene, SoakTest,
 namespace {
 /// The drop scene as the issue ran it: played for a long time, no keys or one R.
 void dropSoak(const char* what, bool pressR) {
-    if (!registry().scene(QStringLiteral("drop")))
-        GTEST_SKIP() << "drop scene plugin not built";
+    TELAR_REQUIRE_SCENES("drop");
     const double maxLatencyMs = envSeconds("TELAR_SOAK_MAX_LATENCY_MS", 2500.0);
     MainWindow window(registry());
     window.resize(1280, 800);

@@ -2,6 +2,7 @@
 // the positions the simulation had then; branching restores the recorded state; a
 // cancelled export leaves nothing; the language switch puts the menus in Spanish and every
 // string has a finished Spanish translation.
+#include "AppTestSupport.h"
 #include "ClothMesh.h"
 #include "DiagnosticsDock.h"
 #include "Document.h"
@@ -49,14 +50,7 @@ using namespace telar;
 using namespace telar::desktop;
 
 namespace {
-const PluginRegistry& registry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry;
-        r->scanDefault();
-        return r;
-    }();
-    return *reg;
-}
+using telar::test::registry;
 
 double maxDiff(const std::vector<float>& a, const Runner& r, std::size_t cloth) {
     const physics::Cloth& c = r.world().cloths()[cloth];
@@ -71,8 +65,7 @@ double maxDiff(const std::vector<float>& a, const Runner& r, std::size_t cloth) 
 class TimelineTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!registry().scene("flag"))
-            FAIL() << "the flag scene plugin is missing from the build";
+        TELAR_REQUIRE_SCENES("flag");
         window = std::make_unique<MainWindow>(registry());
         window->setPlaying(false);
         SceneDescription d;
@@ -527,8 +520,7 @@ TEST_F(TimelineTest, SpanishMenusWhenTheLanguageIsSpanish) {
 
 TEST(HostileTextures, AFifoOrADeviceIsNotLoadedAsATexture) {
     // The flag's texture is a resource of its plugin: loaded with the plugins.
-    if (!registry().scene(QStringLiteral("flag")))
-        GTEST_SKIP() << "flag scene plugin not built";
+    TELAR_REQUIRE_SCENES("flag");
     QTemporaryDir dir;
     const QString fifo = dir.filePath("cloth.png");
     ASSERT_EQ(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);

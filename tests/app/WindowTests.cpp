@@ -1,6 +1,7 @@
 // The real window under Xvfb, driven as a user drives it (QTest keys and clicks): a bad
 // texture is said and the cloth drawn plain; a toggle's check mark is the scene's state;
 // Ctrl+Z works from an editor of a dock; a broken FILE opens an empty scene with a message.
+#include "AppTestSupport.h"
 #include "Application.h"
 #include "CommandLine.h"
 #include "Document.h"
@@ -54,14 +55,7 @@ using namespace telar;
 using namespace telar::desktop;
 
 namespace {
-const PluginRegistry& registry() {
-    static PluginRegistry* reg = [] {
-        auto* r = new PluginRegistry;
-        r->scanDefault();
-        return r;
-    }();
-    return *reg;
-}
+using telar::test::registry;
 
 /// The window with its questions answered by the test (nothing modal opens).
 class TestWindow : public MainWindow {
@@ -76,12 +70,7 @@ protected:
     }
 };
 
-void waitMs(int ms) {
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < ms)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-}
+using telar::test::waitMs;
 
 /// Waits for the textures, then keeps the second capture (the first can predate uploads).
 std::optional<QImage> grab(Viewport* view, int timeoutMs = 20000) {
@@ -126,8 +115,7 @@ double nonSkyShare(const QImage& image) {
 class WindowTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!registry().scene(QStringLiteral("flag")))
-            GTEST_SKIP() << "scene plugins not built";
+        TELAR_REQUIRE_SCENES("flag");
         window = std::make_unique<TestWindow>(registry());
         window->setPlaying(false);
         window->resize(1280, 800);
@@ -154,8 +142,7 @@ protected:
 
 TEST(TextureCheck, RefusesMissingSpecialAndNonImageFiles) {
     // The flag's texture is a resource of its plugin: loaded with the plugins.
-    if (!registry().scene(QStringLiteral("flag")))
-        GTEST_SKIP() << "flag scene plugin not built";
+    TELAR_REQUIRE_SCENES("flag");
     QTemporaryDir dir;
     EXPECT_TRUE(textureProblem(QStringLiteral(":/scenes/flag/flag.png")).isEmpty())
         << textureProblem(QStringLiteral(":/scenes/flag/flag.png")).toStdString();
@@ -309,8 +296,7 @@ TEST_F(WindowTest, CtrlZAfterTypingIntoAnAxisOfTheForcesDockUndoesIt) {
 // --- 6: a broken FILE ------------------------------------------------------------------------
 
 TEST(StartPlan, ABrokenFileOpensAnEmptySceneWithAMessageExceptForBatchUses) {
-    if (!registry().scene(QStringLiteral("flag")))
-        GTEST_SKIP() << "scene plugins not built";
+    TELAR_REQUIRE_SCENES("flag");
     QTemporaryDir dir;
     QFile broken(dir.filePath(QStringLiteral("broken.telar")));
     ASSERT_TRUE(broken.open(QIODevice::WriteOnly));
@@ -335,8 +321,7 @@ TEST(StartPlan, ABrokenFileOpensAnEmptySceneWithAMessageExceptForBatchUses) {
 }
 
 TEST(StartPlan, ABrokenRecordingGivenAsFileOpensAnEmptySceneWithAMessage) {
-    if (!registry().scene(QStringLiteral("flag")))
-        GTEST_SKIP() << "scene plugins not built";
+    TELAR_REQUIRE_SCENES("flag");
     QTemporaryDir dir;
     QFile broken(dir.filePath(QStringLiteral("broken.telarrec")));
     ASSERT_TRUE(broken.open(QIODevice::WriteOnly));
@@ -595,8 +580,7 @@ TEST_F(WindowTest, At1024x700InBothLanguagesNothingIsClippedOrOverlaps) {
 }
 
 TEST_F(WindowTest, SwitchingToSpanishAfterLoadingInEnglishRefitsTheDocksAndTranslates) {
-    if (!registry().scene(QStringLiteral("flags")))
-        GTEST_SKIP() << "flags scene plugin not built";
+    TELAR_REQUIRE_SCENES("flags");
     Language::apply(QStringLiteral("en"));
     for (int i = 0; i < 3; ++i)
         QCoreApplication::processEvents();

@@ -612,17 +612,27 @@ TEST(Health, StrainAboveTheWarningLevelIsReportedButTheRunGoesOn) {
 }
 
 TEST(Health, RealScenesInA60MetrePerSecondWindAreReportedOverStretched) {
-    // The issue's case: strips and curtain at 60 m/s stretch far beyond any cloth (measured
-    // 696 % and 234 %) yet stay "healthy"; the warning says so, the exit code stays 0.
+    // The issue's case: strips and curtain at 60 m/s under implicit Euler stretch far beyond
+    // any cloth (measured 696 % and 234 %) yet stay "healthy"; the warning says so, the exit
+    // code stays 0. (The curtain's own default is XPBD now, which holds it: below.)
     for (const char* scene : {"strips", "curtain"}) {
         const CliResult r =
-            cli({"run", scene, "--duration", "6", "--set", "force.2.velocity=[60,0,0]", "--json"});
+            cli({"run", scene, "--duration", "6", "--set", "force.2.velocity=[60,0,0]", "--set",
+                 "simulation.integrator=implicit", "--json"});
         ASSERT_EQ(r.code, 0) << scene << ": " << r.err.toStdString();
         const QJsonObject o = QJsonDocument::fromJson(r.out).object();
         EXPECT_TRUE(o.value("strainWarning").toBool()) << scene << ": " << r.out.toStdString();
         EXPECT_GT(o.value("maxStrain").toDouble(), 1.0) << scene;
         EXPECT_TRUE(r.err.contains("above the warning level")) << r.err.toStdString();
     }
+    // The curtain at its defaults (XPBD, issue 13) in the same gale stays a believable cloth.
+    const CliResult r =
+        cli({"run", "curtain", "--duration", "6", "--set", "force.2.velocity=[60,0,0]", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    EXPECT_FALSE(o.value("strainWarning").toBool()) << r.out.toStdString();
+    EXPECT_LT(o.value("maxStrain").toDouble(), 0.5);
+    EXPECT_FALSE(r.err.contains("above the warning level")) << r.err.toStdString();
 }
 
 TEST(Health, TheUnhealthyLevelIsConfigurable) {
