@@ -140,15 +140,17 @@ inline QList<ForceRef> flagDefaultForces(double gustMeanInterval) {
     return {gravity, drag, wind};
 }
 
-/// XPBD at 1/60 s with 8 substeps: the flag flies as with RK4 at 1/600 s × 2 substeps
-/// (largest strain 9 % against 7 %, the same free-edge position) in a fifth of the time
-/// (docs/solvers.md, "Default solver per scene").
+/// XPBD at 1/60 s with 24 substeps: the flag flies as with RK4 at 1/600 s × 2 substeps
+/// (docs/solvers.md, "Default solver per scene"). 8 substeps flew the same in calm gusts
+/// (6 % peak strain over 10 s) but stretched 23 % when the wind came back after a cut
+/// (RK4: 14 %); 24 hold it to 6 % through the cut (issue 13: at most 10 % over 10 s with the
+/// scene's actions), at 0.1 wall s per simulated s for the flag and 0.25 for the five.
 inline SimulationSettings flagDefaultSimulation() {
     SimulationSettings s;
     s.integrator = QStringLiteral("xpbd");
     s.dt = 1.0 / 60.0;
     s.substeps = 1;
-    s.solverSubsteps = 8;
+    s.solverSubsteps = 24;
     return s;
 }
 
