@@ -142,6 +142,11 @@ SimulationSettings StripsScenePlugin::defaultSimulation() const {
     s.integrator = QStringLiteral("implicit");
     s.dt = 1.0 / 60.0;
     s.substeps = 1;
+    // Provot's limit at 5 %: released and blown across the floor the strips stretched 30 %
+    // over 10 s; the limit holds them to 7 % (issue 13: at most 10 % at the defaults,
+    // docs/solvers.md). 8 % held them only to 12 %: implicit Euler overshoots the limit
+    // within a step.
+    s.strainLimit = 0.05;
     return s;
 }
 

@@ -121,6 +121,10 @@ SimulationSettings TheatreScenePlugin::defaultSimulation() const {
     s.integrator = QStringLiteral("rk4");
     s.dt = 1.0 / 600.0;
     s.substeps = 1;
+    // Provot's limit at 8 %: opening and closing stretched the curtains 13.4 % over 10 s,
+    // the limit holds them to 8.0 % with the same hang (lowest point 0.182 m either way;
+    // issue 13: at most 10 % at the defaults, docs/solvers.md).
+    s.strainLimit = 0.08;
     return s;
 }
 
