@@ -57,7 +57,9 @@ if(XVFB_RUN)
     set_tests_properties(window.tests PROPERTIES LABELS "app;xvfb" TIMEOUT 300
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     add_test(NAME window.newuser COMMAND ${XVFB} $<TARGET_FILE:telar_newuser_tests>)
-    set_tests_properties(window.newuser PROPERTIES LABELS "app;xvfb" TIMEOUT 300
+    # Alone: its recording test bounds the window's stalls (400 ms), which a soak test on the
+    # other core must not eat into.
+    set_tests_properties(window.newuser PROPERTIES LABELS "app;xvfb" TIMEOUT 300 RUN_SERIAL ON
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     add_test(NAME window.soak COMMAND ${XVFB} $<TARGET_FILE:telar_window_tests>
                                       --gtest_filter=EveryScene/SoakTest.*)
