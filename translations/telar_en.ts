@@ -213,157 +213,157 @@ An empty scene is open instead.</translation>
 <context>
     <name>SimulationSchema</name>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="104"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="93"/>
         <source>Explicit Euler</source>
         <translation>Explicit Euler</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="106"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="95"/>
         <source>Semi-implicit Euler</source>
         <translation>Semi-implicit Euler</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="108"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="97"/>
         <source>Velocity Verlet</source>
         <translation>Velocity Verlet</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="110"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="99"/>
         <source>Runge–Kutta 4</source>
         <translation>Runge–Kutta 4</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="112"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="101"/>
         <source>Implicit Euler (Baraff–Witkin)</source>
         <translation>Implicit Euler (Baraff–Witkin)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="114"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="103"/>
         <source>XPBD (position based)</source>
         <translation>XPBD (position based)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="120"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="109"/>
         <source>Solver</source>
         <translation>Solver</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="121"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="110"/>
         <source>Health</source>
         <translation>Health</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="125"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="114"/>
         <source>Integrator</source>
         <translation>Integrator</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="126"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="115"/>
         <source>How each step advances positions and velocities (seed §3.7.1)</source>
         <translation>How each step advances positions and velocities (seed §3.7.1)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="129"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="118"/>
         <source>Time step</source>
         <translation>Time step</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="130"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="119"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="131"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="120"/>
         <source>Simulated time per step; scene logic runs once per step</source>
         <translation>Simulated time per step; scene logic runs once per step</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="136"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="125"/>
         <source>Substeps</source>
         <translation>Substeps</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="137"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="126"/>
         <source>Physics steps per time step (h = dt / substeps)</source>
         <translation>Physics steps per time step (h = dt / substeps)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="140"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="129"/>
         <source>Random seed</source>
         <translation>Random seed</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="141"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="130"/>
         <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
         <translation>Seeds the random parts of forces (gusts); the same seed gives the same run</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="147"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="136"/>
         <source>Solver substeps</source>
         <translation>Solver substeps</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="148"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="137"/>
         <source>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</source>
         <translation>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="152"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="141"/>
         <source>Solver iterations</source>
         <translation>Solver iterations</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="153"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="142"/>
         <source>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</source>
         <translation>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="158"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="147"/>
         <source>Long-range attachments</source>
         <translation>Long-range attachments</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="159"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="148"/>
         <source>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</source>
         <translation>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="164"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="153"/>
         <source>Coarse stretch limits</source>
         <translation>Coarse stretch limits</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="165"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="154"/>
         <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
         <translation>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="171"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="160"/>
         <source>Strain limit</source>
         <translation>Strain limit</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="172"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="161"/>
         <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
         <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="179"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="168"/>
         <source>Strain warning</source>
         <translation>Strain warning</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="180"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="169"/>
         <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</source>
         <translation>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="188"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="177"/>
         <source>Unhealthy strain</source>
         <translation>Unhealthy strain</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="189"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="178"/>
         <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
         <translation>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</translation>
     </message>
@@ -440,37 +440,27 @@ An empty scene is open instead.</translation>
         <translation>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="28"/>
-        <source>a list</source>
-        <translation>a list</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="30"/>
-        <source>an object</source>
-        <translation>an object</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="94"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="83"/>
         <source>%1: %2 is not a number (%3)</source>
         <translation>%1: %2 is not a number (%3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="97"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="86"/>
         <source>%1: %2 is out of range (%3)</source>
         <translation>%1: %2 is out of range (%3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="325"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="314"/>
         <source>seconds, %1 to %2</source>
         <translation>seconds, %1 to %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="340"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="329"/>
         <source>0 = off, up to %1</source>
         <translation>0 = off, up to %1</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="343"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="332"/>
         <source>a strain, %1 to %2</source>
         <translation>a strain, %1 to %2</translation>
     </message>
@@ -480,12 +470,12 @@ An empty scene is open instead.</translation>
         <translation>%1: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="83"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="72"/>
         <source>%1: %2 is not a whole number (%3 to %4)</source>
         <translation>%1: %2 is not a whole number (%3 to %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="85"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="74"/>
         <source>%1: %2 is out of range (%3 to %4)</source>
         <translation>%1: %2 is out of range (%3 to %4)</translation>
     </message>
@@ -496,44 +486,44 @@ An empty scene is open instead.</translation>
         <translation>none loaded</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="315"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="303"/>
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 is not a string (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="319"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="308"/>
         <source>%1: unknown integrator &quot;%2&quot; (one of %3)</source>
         <translation>%1: unknown integrator &quot;%2&quot; (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="335"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="324"/>
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="353"/>
-        <location filename="../core/scene/SimulationSchema.cpp" line="362"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="342"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="352"/>
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="360"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="350"/>
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="310"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="299"/>
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/EditPlan.cpp" line="141"/>
-        <location filename="../core/scene/SimulationSchema.cpp" line="385"/>
+        <location filename="../core/runner/EditPlan.cpp" line="138"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="373"/>
         <source>%1: &quot;%2&quot; is not true or false</source>
         <translation>%1: &quot;%2&quot; is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="390"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="378"/>
         <source>%1: &quot;%2&quot; is not a number</source>
         <translation>%1: &quot;%2&quot; is not a number</translation>
     </message>
@@ -2583,12 +2573,12 @@ An empty scene is open instead.</translation>
         <translation>Let every strip still hanging go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="165"/>
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="174"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="179"/>
         <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
         <translation>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</translation>
     </message>
@@ -2751,7 +2741,7 @@ An empty scene is open instead.</translation>
         <translation>Stop the curtain where it is.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="142"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="146"/>
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>

@@ -213,157 +213,157 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>SimulationSchema</name>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="104"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="93"/>
         <source>Explicit Euler</source>
         <translation>Euler explícito</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="106"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="95"/>
         <source>Semi-implicit Euler</source>
         <translation>Euler semiimplícito</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="108"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="97"/>
         <source>Velocity Verlet</source>
         <translation>Verlet de velocidades</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="110"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="99"/>
         <source>Runge–Kutta 4</source>
         <translation>Runge–Kutta 4</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="112"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="101"/>
         <source>Implicit Euler (Baraff–Witkin)</source>
         <translation>Euler implícito (Baraff–Witkin)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="114"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="103"/>
         <source>XPBD (position based)</source>
         <translation>XPBD (basado en posiciones)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="120"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="109"/>
         <source>Solver</source>
         <translation>Resolutor</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="121"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="110"/>
         <source>Health</source>
         <translation>Salud</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="125"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="114"/>
         <source>Integrator</source>
         <translation>Integrador</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="126"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="115"/>
         <source>How each step advances positions and velocities (seed §3.7.1)</source>
         <translation>Cómo avanza cada paso las posiciones y velocidades (semilla §3.7.1)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="129"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="118"/>
         <source>Time step</source>
         <translation>Paso de tiempo</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="130"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="119"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="131"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="120"/>
         <source>Simulated time per step; scene logic runs once per step</source>
         <translation>Tiempo simulado por paso; la lógica de la escena se ejecuta una vez por paso</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="136"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="125"/>
         <source>Substeps</source>
         <translation>Subpasos</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="137"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="126"/>
         <source>Physics steps per time step (h = dt / substeps)</source>
         <translation>Pasos de física por paso de tiempo (h = dt / subpasos)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="140"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="129"/>
         <source>Random seed</source>
         <translation>Semilla aleatoria</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="141"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="130"/>
         <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
         <translation>Inicializa las partes aleatorias de las fuerzas (rachas); la misma semilla da la misma simulación</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="147"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="136"/>
         <source>Solver substeps</source>
         <translation>Subpasos del resolutor</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="148"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="137"/>
         <source>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</source>
         <translation>Solo XPBD: subpasos por paso de física (Macklin et al. 2019); con más subpasos la tela es más rígida y el paso más lento</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="152"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="141"/>
         <source>Solver iterations</source>
         <translation>Iteraciones del resolutor</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="153"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="142"/>
         <source>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</source>
         <translation>XPBD: pasadas de restricciones por subpaso (0 = 1); Euler implícito: máximo de iteraciones de gradiente conjugado por paso (0 = 200)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="158"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="147"/>
         <source>Long-range attachments</source>
         <translation>Anclajes de largo alcance</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="159"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="148"/>
         <source>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</source>
         <translation>Solo XPBD: cada partícula se mantiene al alcance de los puntos fijos, de modo que una tela colgada no se estira por su peso (Kim et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="164"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="153"/>
         <source>Coarse stretch limits</source>
         <translation>Límites de estiramiento a gran escala</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="165"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="154"/>
         <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
         <translation>Solo XPBD: una tela sin puntos fijos tampoco puede estirarse a lo largo de grandes distancias, de modo que no se rasga donde cae sobre un obstáculo (docs/solvers.md)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="171"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="160"/>
         <source>Strain limit</source>
         <translation>Límite de deformación</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="172"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="161"/>
         <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
         <translation>Todos los integradores: tras cada paso, los muelles estructurales se acortan hasta como mucho (1 + límite) × su longitud en reposo (Provot 1995); 0 = desactivado</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="179"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="168"/>
         <source>Strain warning</source>
         <translation>Aviso de deformación</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="180"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="169"/>
         <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording&apos;s info warn that the cloth is over-stretched; the simulation goes on</source>
         <translation>Por encima de esta deformación máxima de los muelles (0,5 = estirado al 150 %) la barra de estado, el resumen de la ejecución y la información de la grabación avisan de que la tela está demasiado estirada; la simulación sigue</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="188"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="177"/>
         <source>Unhealthy strain</source>
         <translation>Deformación no sana</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="189"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="178"/>
         <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
         <translation>Con esta deformación máxima de los muelles (9 = diez veces la longitud en reposo) la simulación se detiene por no estar sana</translation>
     </message>
@@ -440,37 +440,27 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>simulation.dt=%1 s con %2 subpasos durante %3 s costaría %4 pasos de física; una ejecución puede dar como mucho %5 (suba simulation.dt, baje simulation.substeps o acorte --duration)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="28"/>
-        <source>a list</source>
-        <translation>una lista</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="30"/>
-        <source>an object</source>
-        <translation>un objeto</translation>
-    </message>
-    <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="94"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="83"/>
         <source>%1: %2 is not a number (%3)</source>
         <translation>%1: %2 no es un número (%3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="97"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="86"/>
         <source>%1: %2 is out of range (%3)</source>
         <translation>%1: %2 está fuera de rango (%3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="325"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="314"/>
         <source>seconds, %1 to %2</source>
         <translation>segundos, de %1 a %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="340"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="329"/>
         <source>0 = off, up to %1</source>
         <translation>0 = desactivado, hasta %1</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="343"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="332"/>
         <source>a strain, %1 to %2</source>
         <translation>una deformación, de %1 a %2</translation>
     </message>
@@ -480,12 +470,12 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>%1: clave desconocida (se conserva, no se usa)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="83"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="72"/>
         <source>%1: %2 is not a whole number (%3 to %4)</source>
         <translation>%1: %2 no es un número entero (de %3 a %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="85"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="74"/>
         <source>%1: %2 is out of range (%3 to %4)</source>
         <translation>%1: %2 está fuera de rango (de %3 a %4)</translation>
     </message>
@@ -496,44 +486,44 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>ninguno cargado</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="315"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="303"/>
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 no es una cadena (una de %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="319"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="308"/>
         <source>%1: unknown integrator &quot;%2&quot; (one of %3)</source>
         <translation>%1: integrador desconocido &quot;%2&quot; (uno de %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="335"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="324"/>
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 no es verdadero ni falso</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="353"/>
-        <location filename="../core/scene/SimulationSchema.cpp" line="362"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="342"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="352"/>
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 está fuera de rango (de 0 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="360"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="350"/>
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 no es un número entero (de 0 a %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="310"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="299"/>
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: ajuste de simulación desconocido (uno de %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/EditPlan.cpp" line="141"/>
-        <location filename="../core/scene/SimulationSchema.cpp" line="385"/>
+        <location filename="../core/runner/EditPlan.cpp" line="138"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="373"/>
         <source>%1: &quot;%2&quot; is not true or false</source>
         <translation>%1: &quot;%2&quot; no es verdadero ni falso</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="390"/>
+        <location filename="../core/scene/SimulationSchema.cpp" line="378"/>
         <source>%1: &quot;%2&quot; is not a number</source>
         <translation>%1: &quot;%2&quot; no es un número</translation>
     </message>
@@ -2583,12 +2573,12 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>Suelta todas las tiras que aún cuelgan.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="165"/>
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>escena: %1 barras × %2 tiras × %3×%4 partículas son %5 partículas, por encima del máximo %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="174"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="179"/>
         <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
         <translation>scene.width: %1 tiras de %2 m de ancho no caben una al lado de otra en una barra de %3 m</translation>
     </message>
@@ -2751,7 +2741,7 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>Detiene el telón donde está.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="142"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="146"/>
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: cada mitad (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>

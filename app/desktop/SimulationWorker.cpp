@@ -16,7 +16,7 @@ constexpr double kMaxLag = 0.1;              // s behind real time before giving
 } // namespace
 
 SimulationWorker::SimulationWorker(const PluginRegistry& registry)
-    : registry_(registry), runner_(std::make_unique<Runner>(registry)) {
+    : runner_(std::make_unique<Runner>(registry)) {
     timer_ = new QTimer(this); // moves to the simulation thread with its parent
     timer_->setTimerType(Qt::PreciseTimer);
     timer_->setInterval(kTickMs);

@@ -72,7 +72,6 @@ private:
     void publishScene(bool fresh);
     void checkHealth();
 
-    const PluginRegistry& registry_;
     std::unique_ptr<Runner> runner_;
     QTimer* timer_ = nullptr;
     bool playing_ = false;

@@ -285,11 +285,8 @@ std::optional<QString> ParamSchema::parse(const QString& key, const QString& tex
         break;
     }
     case ParamType::Bool:
-        if (t == QLatin1String("true") || t == QLatin1String("1") || t == QLatin1String("on"))
-            v = true;
-        else if (t == QLatin1String("false") || t == QLatin1String("0") ||
-                 t == QLatin1String("off"))
-            v = false;
+        if (const std::optional<bool> b = parseBoolText(t))
+            v = *b;
         else
             return QStringLiteral("%1%2: \"%3\" is not true or false").arg(prefix, key, text);
         break;
@@ -373,6 +370,19 @@ QJsonObject ParamSchema::toJson() const {
         params.append(o);
     }
     return QJsonObject{{QStringLiteral("parameters"), params}};
+}
+
+std::optional<bool> parseBoolText(const QString& text) {
+    const QString t = text.trimmed();
+    if (t == QLatin1String("true") || t == QLatin1String("on") || t == QLatin1String("1"))
+        return true;
+    if (t == QLatin1String("false") || t == QLatin1String("off") || t == QLatin1String("0"))
+        return false;
+    return std::nullopt;
+}
+
+QString describeValue(const QVariant& v) {
+    return describe(v);
 }
 
 bool isNumberValue(const QVariant& v) {

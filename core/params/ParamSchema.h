@@ -79,6 +79,11 @@ QString paramString(const ParamValues& v, const QString& key);
 physics::Vec3 paramVec3(const ParamValues& v, const QString& key);
 QVariant vec3ToVariant(const physics::Vec3& v);
 physics::Vec3 variantToVec3(const QVariant& v);
+/// "true", "on", "1" → true; "false", "off", "0" → false (surrounding spaces ignored);
+/// nullopt for anything else. The one reading of a switch typed on a command line.
+std::optional<bool> parseBoolText(const QString& text);
+/// v as a message shows it: a string quoted, a list as [a, b], "an object", "null".
+QString describeValue(const QVariant& v);
 /// Whether v holds a number (as JSON and the command line give them: double, int, ...), not a
 /// string or a bool.
 bool isNumberValue(const QVariant& v);

@@ -133,11 +133,8 @@ Result<EditPlan> planEditText(const PluginRegistry& reg, const SceneDescription&
         if (i < 0 || i >= current.forces.size())
             return planEdit(reg, current, path, text); // names the forces
         if (path.isForceSwitch()) {
-            const QString t = text.trimmed();
-            if (t == QLatin1String("true") || t == QLatin1String("on") || t == QLatin1String("1"))
-                return planEdit(reg, current, path, true);
-            if (t == QLatin1String("false") || t == QLatin1String("off") || t == QLatin1String("0"))
-                return planEdit(reg, current, path, false);
+            if (const std::optional<bool> on = parseBoolText(text))
+                return planEdit(reg, current, path, *on);
             return R::failure(tr("%1: \"%2\" is not true or false").arg(path.toString(), text));
         }
         const ForcePlugin* fp = reg.force(current.forces[i].id);

@@ -21,18 +21,6 @@ QString num(double v) {
     return QString::number(v, 'g', 10);
 }
 
-QString describe(const QVariant& v) {
-    if (v.typeId() == QMetaType::QString)
-        return QStringLiteral("\"%1\"").arg(v.toString());
-    if (v.typeId() == QMetaType::QVariantList)
-        return tr("a list");
-    if (v.typeId() == QMetaType::QVariantMap)
-        return tr("an object");
-    if (!v.isValid() || v.isNull())
-        return QStringLiteral("null");
-    return v.toString();
-}
-
 bool setErr(QString* error, const QString& msg) {
     if (error)
         *error = msg;
@@ -79,8 +67,9 @@ bool wholeNumber(const QVariant& v, const QString& name, const Def& def, int* ou
     const QString lo = QString::number(static_cast<int>(def.lo));
     const QString hi = QString::number(static_cast<int>(def.hi));
     if (!isNumberValue(v) || !std::isfinite(d) || std::floor(d) != d)
-        return setErr(error,
-                      tr("%1: %2 is not a whole number (%3 to %4)").arg(name, describe(v), lo, hi));
+        return setErr(
+            error,
+            tr("%1: %2 is not a whole number (%3 to %4)").arg(name, describeValue(v), lo, hi));
     if (d < def.lo || d > def.hi)
         return setErr(error, tr("%1: %2 is out of range (%3 to %4)").arg(name, num(d), lo, hi));
     *out = static_cast<int>(d);
@@ -91,7 +80,7 @@ bool wholeNumber(const QVariant& v, const QString& name, const Def& def, int* ou
 bool realNumber(const QVariant& v, const QString& name, const Def& def, const QString& what,
                 double* out, QString* error) {
     if (!isNumberValue(v))
-        return setErr(error, tr("%1: %2 is not a number (%3)").arg(name, describe(v), what));
+        return setErr(error, tr("%1: %2 is not a number (%3)").arg(name, describeValue(v), what));
     const double d = v.toDouble();
     if (!std::isfinite(d) || d < def.lo || d > def.hi)
         return setErr(error, tr("%1: %2 is out of range (%3)").arg(name, num(d), what));
@@ -311,9 +300,9 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
                                  .arg(name, simulationKeys().join(QStringLiteral(", "))));
     if (key == QLatin1String("integrator")) {
         if (v.typeId() != QMetaType::QString)
-            return setErr(
-                error, tr("%1: %2 is not a string (one of %3)")
-                           .arg(name, describe(v), knownIntegrators().join(QStringLiteral(", "))));
+            return setErr(error, tr("%1: %2 is not a string (one of %3)")
+                                     .arg(name, describeValue(v),
+                                          knownIntegrators().join(QStringLiteral(", "))));
         const QString id = v.toString();
         if (!knownIntegrators().contains(id))
             return setErr(error, tr("%1: unknown integrator \"%2\" (one of %3)")
@@ -332,7 +321,7 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
         return wholeNumber(v, name, *def, &s->solverIterations, error);
     if (def->type == ParamType::Bool) {
         if (v.typeId() != QMetaType::Bool)
-            return setErr(error, tr("%1: %2 is not true or false").arg(name, describe(v)));
+            return setErr(error, tr("%1: %2 is not true or false").arg(name, describeValue(v)));
         (key == QLatin1String("longRange") ? s->longRange : s->multilevel) = v.toBool();
         return true;
     }
@@ -356,8 +345,9 @@ bool setSimulationValue(SimulationSettings* s, const QString& key, const QVarian
     }
     const double d = v.toDouble();
     if (!isNumberValue(v) || !std::isfinite(d) || std::floor(d) != d)
-        return setErr(error,
-                      tr("%1: %2 is not a whole number (0 to %3)").arg(name, describe(v), maxSeed));
+        return setErr(
+            error,
+            tr("%1: %2 is not a whole number (0 to %3)").arg(name, describeValue(v), maxSeed));
     if (d < def->lo || d > def->hi)
         return setErr(error, tr("%1: %2 is out of range (0 to %3)").arg(name, num(d), maxSeed));
     s->seed = v.typeId() == QMetaType::Double ? static_cast<quint64>(d)
@@ -378,10 +368,8 @@ bool parseSimulationValue(SimulationSettings* s, const QString& key, const QStri
             return setSimulationValue(s, key, u, error, prefix);
     }
     if (def->type == ParamType::Bool) {
-        if (t == QLatin1String("true") || t == QLatin1String("on") || t == QLatin1String("1"))
-            return setSimulationValue(s, key, true, error, prefix);
-        if (t == QLatin1String("false") || t == QLatin1String("off") || t == QLatin1String("0"))
-            return setSimulationValue(s, key, false, error, prefix);
+        if (const std::optional<bool> b = parseBoolText(t))
+            return setSimulationValue(s, key, *b, error, prefix);
         return setErr(error, tr("%1: \"%2\" is not true or false").arg(prefix + key, text));
     }
     bool ok = false;

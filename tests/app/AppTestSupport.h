@@ -1,7 +1,8 @@
 #pragma once
 // Shared helpers of the app tests: the build's own plugins, a check that the scenes a test
-// drives are there (a missing plugin fails the test, it does not skip it), and a wait that
-// keeps the event loop turning.
+// drives are there (a missing plugin fails the test, it does not skip it), a window that asks
+// nothing, and a wait that keeps the event loop turning.
+#include "MainWindow.h"
 #include "plugin/PluginRegistry.h"
 
 #include <QCoreApplication>
@@ -32,6 +33,20 @@ inline QString missingScenes(std::initializer_list<const char*> ids) {
             missing << QString::fromLatin1(id);
     return missing.join(QStringLiteral(", "));
 }
+
+/// The window with its questions answered by the test (nothing modal opens): unsaved
+/// changes are discarded, messages are collected instead of shown.
+class QuietWindow : public desktop::MainWindow {
+public:
+    using desktop::MainWindow::MainWindow;
+    QStringList messages;
+
+protected:
+    SaveChoice askSaveChanges() override { return SaveChoice::Discard; }
+    void showMessage(const QString& title, const QString& text) override {
+        messages << title + QStringLiteral(": ") + text;
+    }
+};
 
 /// Turns the event loop for `ms` milliseconds (timers, queued frames, repaints).
 inline void waitMs(int ms) {

@@ -49,18 +49,7 @@ using namespace telar::desktop;
 namespace {
 using telar::test::registry;
 
-/// The window with its questions answered by the test (no modal dialog of its own).
-class TestWindow : public MainWindow {
-public:
-    using MainWindow::MainWindow;
-    QStringList messages;
-
-protected:
-    SaveChoice askSaveChanges() override { return SaveChoice::Discard; }
-    void showMessage(const QString& title, const QString& text) override {
-        messages << title + QStringLiteral(": ") + text;
-    }
-};
+using TestWindow = telar::test::QuietWindow;
 
 using telar::test::waitMs;
 

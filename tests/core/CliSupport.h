@@ -24,6 +24,8 @@ struct CliRun {
 
 struct CliOptions {
     int timeoutMs = 120000;
+    /// More environment variables for the child, "NAME=VALUE" each.
+    QStringList env;
     /// Runs in the child before exec (e.g. setrlimit); must be async-signal-safe.
     std::function<void()> childSetup;
 };
@@ -33,6 +35,8 @@ inline CliRun runCli(const QStringList& args, const CliOptions& o = {}) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("TELAR_PLUGIN_PATH"), QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+    for (const QString& kv : o.env)
+        env.insert(kv.section(QLatin1Char('='), 0, 0), kv.section(QLatin1Char('='), 1));
     p.setProcessEnvironment(env);
     if (o.childSetup)
         p.setChildProcessModifier(o.childSetup);

@@ -101,46 +101,6 @@ TEST(Exporters, ObjAndPc2HaveTheDocumentedLayout) {
     EXPECT_EQ(faces, 12);
 }
 
-TEST(Exporters, ObjHasAMaterialAndItsTextureBesideIt) {
-    QTemporaryDir tmp;
-    const QByteArray png = "\x89PNG\r\n\x1a\n-not-decoded-by-the-exporter";
-    const QString texture = tmp.filePath("print.png");
-    {
-        QFile f(texture);
-        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(png);
-    }
-    RecordingInfo info = test::sampleInfo();
-    info.look.cloths[0].texture = texture;
-    QByteArray bytes;
-    {
-        QBuffer buf(&bytes);
-        buf.open(QIODevice::WriteOnly);
-        RecordingWriter w;
-        QString error;
-        ASSERT_TRUE(w.open(&buf, info, &error)) << error.toStdString();
-        for (std::uint64_t k = 0; k < 3; ++k)
-            ASSERT_TRUE(w.addFrame(test::sampleFrame(info, k), &error));
-        ASSERT_TRUE(w.finish(&error));
-    }
-    RecordingReader rec;
-    ASSERT_TRUE(rec.openBytes(bytes));
-    const QString out = tmp.filePath("out");
-    const auto res = Exporters::exportObjPc2(rec, out);
-    ASSERT_TRUE(res.ok) << res.error.toStdString();
-    // The texture travels with the OBJ, and nothing points at a path of this machine.
-    EXPECT_EQ(readAll(out + "/flag_texture.png"), png);
-    const QByteArray obj = readAll(out + "/flag.obj");
-    EXPECT_TRUE(obj.contains("mtllib flag.mtl\n"));
-    EXPECT_TRUE(obj.contains("usemtl flag\n"));
-    EXPECT_FALSE(obj.contains(texture.toUtf8()));
-    const QByteArray mtl = readAll(out + "/flag.mtl");
-    EXPECT_TRUE(mtl.contains("newmtl flag\n"));
-    EXPECT_TRUE(mtl.contains("map_Kd flag_texture.png\n")) << mtl.toStdString();
-    // The untextured cloth gets its colour (#ff0000).
-    EXPECT_TRUE(readAll(out + "/small_one.mtl").contains("Kd 1 0 0\n"));
-}
-
 namespace {
 /// A 3-frame recording whose cloth 0 has `texture` as its texture.
 QByteArray recordingWithTexture(const QString& texture) {
@@ -159,6 +119,35 @@ QByteArray recordingWithTexture(const QString& texture) {
     return w.finish(&error) ? bytes : QByteArray();
 }
 } // namespace
+
+TEST(Exporters, ObjHasAMaterialAndItsTextureBesideIt) {
+    QTemporaryDir tmp;
+    const QByteArray png = "\x89PNG\r\n\x1a\n-not-decoded-by-the-exporter";
+    const QString texture = tmp.filePath("print.png");
+    {
+        QFile f(texture);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(png);
+    }
+    const QByteArray bytes = recordingWithTexture(texture);
+    ASSERT_FALSE(bytes.isEmpty()) << "the sample recording could not be written";
+    RecordingReader rec;
+    ASSERT_TRUE(rec.openBytes(bytes));
+    const QString out = tmp.filePath("out");
+    const auto res = Exporters::exportObjPc2(rec, out);
+    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    // The texture travels with the OBJ, and nothing points at a path of this machine.
+    EXPECT_EQ(readAll(out + "/flag_texture.png"), png);
+    const QByteArray obj = readAll(out + "/flag.obj");
+    EXPECT_TRUE(obj.contains("mtllib flag.mtl\n"));
+    EXPECT_TRUE(obj.contains("usemtl flag\n"));
+    EXPECT_FALSE(obj.contains(texture.toUtf8()));
+    const QByteArray mtl = readAll(out + "/flag.mtl");
+    EXPECT_TRUE(mtl.contains("newmtl flag\n"));
+    EXPECT_TRUE(mtl.contains("map_Kd flag_texture.png\n")) << mtl.toStdString();
+    // The untextured cloth gets its colour (#ff0000).
+    EXPECT_TRUE(readAll(out + "/small_one.mtl").contains("Kd 1 0 0\n"));
+}
 
 TEST(Exporters, ATextureThatCannotBeCopiedIsReportedAndNamedInTheMaterial) {
     // Issue 17 point 8: a missing, unreadable or non-file texture is not silently dropped

@@ -21,11 +21,7 @@ using telar::test::testRegistry;
 
 using telar::test::str;
 
-namespace {
-SceneDescription testCloth() {
-    return telar::test::testClothDefaults();
-}
-} // namespace
+using telar::test::testClothDefaults;
 
 // --- ParamPath ------------------------------------------------------------------------
 
@@ -183,7 +179,7 @@ TEST(SimulationSchema, IntegratorChoicesAreTheSolversThatExist) {
 TEST(RunnerEdit, SaysWhatEachEditDid) {
     Runner r(testRegistry());
     QString e;
-    ASSERT_TRUE(r.load(testCloth(), &e)) << str(e);
+    ASSERT_TRUE(r.load(testClothDefaults(), &e)) << str(e);
     for (int i = 0; i < 10; ++i)
         r.step();
     const double t = r.time();
@@ -221,7 +217,7 @@ TEST(RunnerEdit, SaysWhatEachEditDid) {
 TEST(RunnerEdit, AFailedEditNamesTheKeyAndChangesNothing) {
     Runner r(testRegistry());
     QString e;
-    ASSERT_TRUE(r.load(testCloth(), &e)) << str(e);
+    ASSERT_TRUE(r.load(testClothDefaults(), &e)) << str(e);
     const SceneDescription before = r.description();
     const Result<EditEffect> res = r.edit(ParamPath::simulation("dt"), 0.5);
     ASSERT_FALSE(res);
@@ -238,7 +234,7 @@ TEST(RunnerEdit, AFailedEditNamesTheKeyAndChangesNothing) {
 TEST(RunnerEdit, ApplyingADescriptionSaysWhatItNeeded) {
     Runner r(testRegistry());
     QString e;
-    ASSERT_TRUE(r.load(testCloth(), &e)) << str(e);
+    ASSERT_TRUE(r.load(testClothDefaults(), &e)) << str(e);
     r.step();
     SceneDescription d = r.description();
     d.simulation.dt = 0.004;

@@ -16,16 +16,12 @@ using telar::test::testRegistry;
 
 using telar::test::str;
 
-namespace {
-SceneDescription testCloth() {
-    return telar::test::testClothDefaults();
-}
-} // namespace
+using telar::test::testClothDefaults;
 
 // --- SceneAssembly ----------------------------------------------------------------------
 
 TEST(SceneAssembly, BuildsTheSceneItsForcesAndItsSolver) {
-    SceneDescription d = testCloth();
+    SceneDescription d = testClothDefaults();
     d.simulation.integrator = "xpbd";
     d.simulation.strainLimit = 0.2;
     d.simulation.unhealthyStrain = 4.0;
@@ -45,13 +41,13 @@ TEST(SceneAssembly, BuildsTheSceneItsForcesAndItsSolver) {
 
 TEST(SceneAssembly, NamesWhatItCouldNotBuild) {
     const SceneAssembly a(testRegistry());
-    SceneDescription d = testCloth();
+    SceneDescription d = testClothDefaults();
     d.sceneId = "nope";
     Result<BuiltScene> b = a.build(d);
     ASSERT_FALSE(b);
     EXPECT_TRUE(b.error().startsWith("scene.id: unknown scene \"nope\" (available: test-cloth"))
         << str(b.error());
-    d = testCloth();
+    d = testClothDefaults();
     d.forces[1].id = "gone";
     b = a.build(d);
     ASSERT_FALSE(b);
@@ -59,7 +55,7 @@ TEST(SceneAssembly, NamesWhatItCouldNotBuild) {
 }
 
 TEST(SceneAssembly, ForceSlotsSkipDisabledForces) {
-    SceneDescription d = testCloth();
+    SceneDescription d = testClothDefaults();
     const SceneAssembly a(testRegistry());
     Result<BuiltScene> b = a.build(d);
     ASSERT_TRUE(b);
@@ -72,7 +68,7 @@ TEST(SceneAssembly, ForceSlotsSkipDisabledForces) {
 }
 
 TEST(SceneAssembly, ReplacedForcesKeepTheControllersSwitch) {
-    const SceneDescription d = testCloth();
+    const SceneDescription d = testClothDefaults();
     const SceneAssembly a(testRegistry());
     Result<BuiltScene> b = a.build(d);
     ASSERT_TRUE(b);
@@ -92,7 +88,7 @@ TEST(SceneAssembly, ReplacedForcesKeepTheControllersSwitch) {
 // --- EditPlan -------------------------------------------------------------------------------
 
 TEST(EditPlan, PlansWithoutTouchingAWorld) {
-    const SceneDescription d = testCloth();
+    const SceneDescription d = testClothDefaults();
     auto p = planEdit(testRegistry(), d, ParamPath::scene("width"), 9);
     ASSERT_TRUE(p) << str(p.error());
     EXPECT_EQ(p->effect, EditEffect::SceneRebuilt);
@@ -121,7 +117,7 @@ TEST(EditPlan, PlansWithoutTouchingAWorld) {
 }
 
 TEST(EditPlan, ADescriptionChangeNeedsTheDearestOfItsEdits) {
-    const SceneDescription d = testCloth();
+    const SceneDescription d = testClothDefaults();
     SceneDescription n = d;
     EXPECT_EQ(planDescriptionChange(testRegistry(), d, n).effect(), EditEffect::Live);
     n.simulation.substeps = 3;

@@ -1,6 +1,7 @@
 // telar-cli sweep and fit on the local executor, against the test plugins: the grid, the
 // run folders, results in index order, failures reported by name, the resume, bad specs,
 // the fit's search and its refusals, the plot. (The Slurm executor: scripts/ci-slurm.sh.)
+#include "CliSupport.h"
 #include "FitSearch.h"
 #include "SweepExecutor.h"
 #include "SweepSpec.h"
@@ -25,29 +26,18 @@ using namespace telar::cli;
 
 namespace {
 
+/// A telar-cli run with its output as text (the sweep's messages are matched as QString).
 struct Result {
     int code = -1;
     QString out, err;
 };
 
 Result cli(const QStringList& args, const QStringList& extraEnv = {}) {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("TELAR_PLUGIN_PATH", TELAR_TEST_PLUGIN_DIR);
-    for (const QString& kv : extraEnv)
-        env.insert(kv.section('=', 0, 0), kv.section('=', 1));
-    p.setProcessEnvironment(env);
-    p.start(TELAR_CLI_PATH, args);
-    Result r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    telar::test::CliOptions o;
+    o.timeoutMs = 300000;
+    o.env = extraEnv;
+    const telar::test::CliRun r = telar::test::runCli(args, o);
+    return {r.code, r.outText(), r.errText()};
 }
 
 QString write(const QTemporaryDir& d, const QString& name, const QByteArray& text) {

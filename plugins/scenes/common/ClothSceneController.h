@@ -9,14 +9,10 @@ namespace telar::scenes {
 
 class ClothSceneController : public SceneController {
 public:
-    /// massKey: "totalMass" when each cloth's mass in kg is live, "" when it is not.
-    ClothSceneController(ParamValues values, QString massKey)
-        : values_(std::move(values)), massKey_(std::move(massKey)) {}
+    explicit ClothSceneController(ParamValues values) : values_(std::move(values)) {}
 
     bool applyLive(physics::World& w, const QString& key, const QVariant& v) override {
         // The spring keys and the cloths' mass ("totalMass") are core's (clothparams).
-        if (key != massKey_ && key == QLatin1String("totalMass"))
-            return false;
         if (!clothparams::applyLive(w, key, v))
             return false;
         values_[key] = v;
@@ -25,7 +21,6 @@ public:
 
 protected:
     ParamValues values_;
-    QString massKey_;
 };
 
 } // namespace telar::scenes

@@ -10,8 +10,7 @@ namespace telar::scenes {
 class DropController final : public ClothSceneController {
 public:
     DropController(ParamValues values, const physics::World& w)
-        : ClothSceneController(std::move(values), QStringLiteral("totalMass")),
-          startX_(w.state().x) {}
+        : ClothSceneController(std::move(values)), startX_(w.state().x) {}
 
     void update(physics::World& w, double /*t*/, double /*dt*/) override {
         if (!resetPending_ || w.state().x.size() != startX_.size())

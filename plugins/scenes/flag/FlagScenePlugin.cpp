@@ -123,7 +123,7 @@ SceneInstance FlagScenePlugin::build(const ParamValues& v) const {
     look.camera.fovDegrees = 45.0;
 
     inst.world->finalize();
-    inst.controller = std::make_unique<scenes::FlagController>(v, QStringLiteral("totalMass"));
+    inst.controller = std::make_unique<scenes::FlagController>(v);
     return inst;
 }
 

@@ -10,7 +10,7 @@ namespace telar::scenes {
 class FlagsController final : public ClothSceneController {
 public:
     FlagsController(ParamValues values, bool windOn)
-        : ClothSceneController(std::move(values), QStringLiteral("totalMass")), on_(windOn) {}
+        : ClothSceneController(std::move(values)), on_(windOn) {}
 
     void update(physics::World& w, double /*t*/, double /*dt*/) override { apply(w); }
     void action(physics::World& w, const QString& id, bool on) override {
