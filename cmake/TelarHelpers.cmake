@@ -21,7 +21,7 @@ function(telar_add_plugin target)
     cmake_parse_arguments(P "" "KIND;CLASS_NAME;RESOURCE_PREFIX" "SOURCES;RESOURCES" ${ARGN})
     qt_add_plugin(${target} SHARED CLASS_NAME ${P_CLASS_NAME})
     target_sources(${target} PRIVATE ${P_SOURCES})
-    target_link_libraries(${target} PRIVATE telar_core)
+    target_link_libraries(${target} PRIVATE telar_sdk) # the SDK only: no physics, no host
     set_target_properties(${target} PROPERTIES
         LIBRARY_OUTPUT_DIRECTORY ${TELAR_PLUGIN_BUILD_DIR}/${P_KIND}s
         AUTOMOC ON

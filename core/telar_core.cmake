@@ -1,5 +1,22 @@
-# telar_core: document, plugin host, runner, recording, files. QtCore only (no QtGui).
+# telar_sdk: what a plugin links, and all it links (docs/plugin-sdk.md): the SDK's
+# interfaces and value types (sdk/) and the parameter schema. No physics, no host.
 find_package(Qt6 REQUIRED COMPONENTS Core)
+set(TELAR_SDK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/params/ParamSchema.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ClothParams.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sdk/SceneAction.cpp)
+file(GLOB TELAR_SDK_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/*.h)
+set(TELAR_SDK_VALUE_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/params/ParamSchema.h
+    ${CMAKE_CURRENT_SOURCE_DIR}/params/ParamSpec.h ${CMAKE_CURRENT_SOURCE_DIR}/util/Result.h)
+add_library(telar_sdk SHARED ${TELAR_SDK_SOURCES} ${TELAR_SDK_HEADERS} ${TELAR_SDK_VALUE_HEADERS})
+set_target_properties(telar_sdk PROPERTIES AUTOMOC OFF INSTALL_RPATH "")
+target_include_directories(telar_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:include/telar>)
+target_link_libraries(telar_sdk PUBLIC Qt6::Core Eigen3::Eigen)
+target_compile_definitions(telar_sdk PRIVATE TELAR_SDK_BUILD)
+target_compile_definitions(telar_sdk PUBLIC QT_NO_KEYWORDS)
+telar_target_defaults(telar_sdk)
+install(TARGETS telar_sdk LIBRARY DESTINATION ${TELAR_LIB_INSTALL_DIR})
+
+# telar_core: document, plugin host, runner, recording, files. QtCore only (no QtGui).
 file(GLOB TELAR_CORE_SOURCES CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/params/*.cpp
@@ -15,10 +32,11 @@ file(GLOB TELAR_CORE_HEADERS CONFIGURE_DEPENDS
     ${CMAKE_CURRENT_SOURCE_DIR}/runner/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/recording/*.h
     ${CMAKE_CURRENT_SOURCE_DIR}/util/*.h)
+list(REMOVE_ITEM TELAR_CORE_SOURCES ${TELAR_SDK_SOURCES})
 add_library(telar_core SHARED ${TELAR_CORE_SOURCES} ${TELAR_CORE_HEADERS})
 set_target_properties(telar_core PROPERTIES AUTOMOC ON INSTALL_RPATH "$ORIGIN") # telar_physics
 target_include_directories(telar_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(telar_core PUBLIC telar_physics Qt6::Core)
+target_link_libraries(telar_core PUBLIC telar_sdk telar_physics Qt6::Core)
 target_compile_definitions(telar_core PRIVATE
     TELAR_PLUGIN_BUILD_DIR="${TELAR_PLUGIN_BUILD_DIR}"
     TELAR_PLUGIN_INSTALL_REL="${TELAR_PLUGIN_INSTALL_DIR}"

@@ -3,9 +3,9 @@
 #include "ExitCodes.h"
 #include "io/PrintableText.h"
 #include "io/SafeFile.h"
-#include "plugin/ScenePlugin.h"
 #include "recording/Exporters.h"
 #include "recording/RecordingReader.h"
+#include "sdk/ScenePlugin.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>

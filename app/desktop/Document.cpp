@@ -24,8 +24,7 @@ QString Document::displayName() const {
     if (desc_.sceneId.isEmpty())
         return tr("Untitled");
     // The scene type's name in the current language ("Sin título: bandera"), not its id.
-    const ScenePlugin* p = registry_.scene(desc_.sceneId);
-    return tr("Untitled %1").arg(p && !p->name().isEmpty() ? p->name() : desc_.sceneId);
+    return tr("Untitled %1").arg(registry_.displayName(QStringLiteral("scene"), desc_.sceneId));
 }
 
 void Document::adopt(const SceneDescription& d, const QString& path) {
@@ -239,16 +238,17 @@ void Document::addForce(const QString& forceId) {
     f.values = p->schema().defaults();
     f.enabled = true;
     d.forces.append(f);
-    pushDescription(d, tr("Add %1").arg(p->name()));
+    pushDescription(d, tr("Add %1").arg(registry_.displayName(QStringLiteral("force"), forceId)));
 }
 
 void Document::removeForce(int index) {
     if (index < 0 || index >= desc_.forces.size())
         return;
     SceneDescription d = desc_;
-    const ForcePlugin* p = registry_.force(d.forces[index].id);
     d.forces.removeAt(index);
-    pushDescription(d, tr("Remove %1").arg(p ? p->name() : desc_.forces[index].id));
+    pushDescription(
+        d, tr("Remove %1")
+               .arg(registry_.displayName(QStringLiteral("force"), desc_.forces[index].id)));
 }
 
 void Document::moveForce(int from, int to) {
@@ -257,8 +257,8 @@ void Document::moveForce(int from, int to) {
         return;
     SceneDescription d = desc_;
     d.forces.move(from, to);
-    const ForcePlugin* p = registry_.force(d.forces[to].id);
-    pushDescription(d, tr("Move %1").arg(p ? p->name() : d.forces[to].id));
+    pushDescription(
+        d, tr("Move %1").arg(registry_.displayName(QStringLiteral("force"), d.forces[to].id)));
 }
 
 void Document::setCamera(const CameraSpec& c) {

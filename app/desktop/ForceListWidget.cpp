@@ -3,8 +3,8 @@
 #include "Document.h"
 #include "ParamForm.h"
 
-#include "plugin/ForcePlugin.h"
 #include "plugin/PluginRegistry.h"
+#include "sdk/ForcePlugin.h"
 
 #include <QEvent>
 #include <QHBoxLayout>
@@ -125,10 +125,10 @@ void ForceListWidget::retranslateUi() {
             const QString id = a->data().toString();
             if (id.isEmpty())
                 continue;
-            // The plugin's name is translated; its metadata's is not.
-            if (const ForcePlugin* p = doc_->registry().force(id)) {
-                a->setText(p->name().isEmpty() ? id : p->name());
-                a->setToolTip(p->description());
+            // The metadata's name in the interface's language.
+            if (const PluginInfo* p = doc_->registry().info(QStringLiteral("force"), id)) {
+                a->setText(p->displayName());
+                a->setToolTip(p->displayDescription());
             }
         }
 }
@@ -140,11 +140,13 @@ void ForceListWidget::rebuild() {
     const auto& forces = doc_->description().forces;
     for (int i = 0; i < forces.size(); ++i) {
         const ForceInstance& f = forces[i];
-        const ForcePlugin* p = doc_->registry().force(f.id);
-        auto* item = new QListWidgetItem(p ? p->name() : tr("%1 (not loaded)").arg(f.id), list_);
+        const PluginInfo* p = doc_->registry().info(QStringLiteral("force"), f.id);
+        auto* item =
+            new QListWidgetItem(p ? p->displayName() : tr("%1 (not loaded)").arg(f.id), list_);
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
         item->setCheckState(f.enabled ? Qt::Checked : Qt::Unchecked);
-        item->setToolTip(p ? p->description() : tr("The plugin of this force is not loaded"));
+        item->setToolTip(p ? p->displayDescription()
+                           : tr("The plugin of this force is not loaded"));
         item->setData(Qt::UserRole, f.id);
     }
     const int row =

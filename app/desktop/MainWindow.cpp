@@ -231,13 +231,9 @@ void MainWindow::createMenus() {
     newMenu_ = file->addMenu(style()->standardIcon(QStyle::SP_FileIcon), tr("&New from Template"));
     newMenu_->setObjectName(QStringLiteral("menuNew"));
     for (const PluginInfo& info : registry_.scenes()) {
-        // The plugin's own name and description are translated; the metadata's are not.
-        const ScenePlugin* plugin = registry_.scene(info.id);
-        const QString name = plugin && !plugin->name().isEmpty() ? plugin->name()
-                             : info.name.isEmpty()               ? info.id
-                                                                 : info.name;
-        const QString about =
-            plugin && !plugin->description().isEmpty() ? plugin->description() : info.description;
+        // The metadata's name and description in the interface's language.
+        const QString name = info.displayName();
+        const QString about = info.displayDescription();
         QAction* a = newMenu_->addAction(name);
         a->setObjectName(QStringLiteral("newScene:") + info.id);
         a->setToolTip(about);
@@ -556,8 +552,10 @@ void MainWindow::rebuildSceneForm() {
     sceneScroll_->setWidget(sceneForm_);
     fitDockToForm(sceneScroll_);
     if (auto* dock = findChild<QDockWidget*>(QStringLiteral("sceneDock"))) {
-        const ScenePlugin* p = registry_.scene(d.sceneId);
-        dock->setWindowTitle(p ? tr("Scene: %1").arg(p->name()) : tr("Scene"));
+        dock->setWindowTitle(
+            registry_.scene(d.sceneId)
+                ? tr("Scene: %1").arg(registry_.displayName(QStringLiteral("scene"), d.sceneId))
+                : tr("Scene"));
     }
 }
 

@@ -1,8 +1,8 @@
 #include "PluginsDialog.h"
 
-#include "plugin/ForcePlugin.h"
 #include "plugin/PluginRegistry.h"
-#include "plugin/ScenePlugin.h"
+#include "sdk/ForcePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 #include <QDialogButtonBox>
 #include <QHeaderView>
@@ -21,30 +21,21 @@ PluginsDialog::PluginsDialog(const PluginRegistry& registry, QWidget* parent) : 
     tree->setHeaderLabels({tr("Plugin"), tr("Id"), tr("Version"), tr("File / reason")});
     tree->setRootIsDecorated(true);
     tree->setAlternatingRowColors(true);
-    // A loaded plugin's own name and description are in the interface's language; the
-    // metadata's (read before loading) are English and only a fallback.
-    auto addGroup = [&](const QString& title, const QList<PluginInfo>& plugins, auto lookup) {
+    // The metadata's name and description, in the interface's language.
+    auto addGroup = [&](const QString& title, const QList<PluginInfo>& plugins) {
         auto* group = new QTreeWidgetItem(tree, {tr("%1 (%2)").arg(title).arg(plugins.size())});
         group->setFirstColumnSpanned(true);
         for (const PluginInfo& p : plugins) {
-            QString name = p.name.isEmpty() ? p.id : p.name;
-            QString about = p.description;
-            if (const auto* plugin = lookup(p.id)) {
-                if (!plugin->name().isEmpty())
-                    name = plugin->name();
-                if (!plugin->description().isEmpty())
-                    about = plugin->description();
-            }
+            const QString name = p.displayName();
+            const QString about = p.displayDescription();
             auto* item = new QTreeWidgetItem(group, {name, p.id, p.version, p.file});
             item->setToolTip(0, about);
             item->setToolTip(3, p.file);
         }
         group->setExpanded(true);
     };
-    addGroup(tr("Scenes"), registry.scenes(),
-             [&registry](const QString& id) { return registry.scene(id); });
-    addGroup(tr("Forces"), registry.forces(),
-             [&registry](const QString& id) { return registry.force(id); });
+    addGroup(tr("Scenes"), registry.scenes());
+    addGroup(tr("Forces"), registry.forces());
     const QList<PluginFailure> failures = registry.failures();
     auto* failed = new QTreeWidgetItem(tree, {tr("Failed (%1)").arg(failures.size())});
     failed->setFirstColumnSpanned(true);

@@ -206,7 +206,7 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
     w.setTime(frame.time);
     if (SceneController* from = rerun.controller())
         if (SceneController* to = runner.controller())
-            to->restoreState(w, from->saveState());
+            to->restoreState(*runner.context(), from->saveState());
     if (note)
         *note = reproduced ? tr("Resumed with a rebuilt scene: state copied from the frame")
                            : tr("The recording does not re-run to this frame (it had live "

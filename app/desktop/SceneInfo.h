@@ -1,9 +1,9 @@
 #pragma once
 // What the GUI thread knows about the scene being simulated: the parts that change only
 // when the scene is (re)built. Per-frame data travels separately as FrameSnapshot.
-#include "plugin/SceneAction.h"
-#include "plugin/SceneLook.h"
 #include "runner/FrameSnapshot.h"
+#include "sdk/SceneAction.h"
+#include "sdk/SceneLook.h"
 
 #include <QHash>
 #include <QList>

@@ -132,8 +132,8 @@ ParamSpec& ParamSchema::addEnum(const QString& key, const QString& label, const 
 }
 
 ParamSpec& ParamSchema::addVec3(const QString& key, const QString& label, const QString& group,
-                                const physics::Vec3& def, double min, double max,
-                                const QString& unit, const QString& tooltip, ApplyMode apply) {
+                                const Vec3& def, double min, double max, const QString& unit,
+                                const QString& tooltip, ApplyMode apply) {
     ParamSpec& s = addDouble(key, label, group, 0.0, min, max, unit, tooltip, apply);
     s.type = ParamType::Vec3;
     s.defaultValue = vec3ToVariant(def);
@@ -425,18 +425,18 @@ bool paramBool(const ParamValues& v, const QString& key) {
 QString paramString(const ParamValues& v, const QString& key) {
     return v.value(key).toString();
 }
-physics::Vec3 paramVec3(const ParamValues& v, const QString& key) {
+Vec3 paramVec3(const ParamValues& v, const QString& key) {
     return variantToVec3(v.value(key));
 }
 
-QVariant vec3ToVariant(const physics::Vec3& v) {
+QVariant vec3ToVariant(const Vec3& v) {
     return QVariantList{v.x(), v.y(), v.z()};
 }
 
-physics::Vec3 variantToVec3(const QVariant& v) {
+Vec3 variantToVec3(const QVariant& v) {
     const QVariantList l = v.toList();
     if (l.size() != 3)
-        return physics::Vec3::Zero();
+        return Vec3::Zero();
     return {l[0].toDouble(), l[1].toDouble(), l[2].toDouble()};
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 #include "ParamSpec.h"
-#include "physics/Types.h"
+#include "sdk/Math.h"
 
 #include <QJsonObject>
 #include <QVariantMap>
@@ -31,7 +31,7 @@ public:
                        const QList<EnumItem>& items, const QString& def,
                        const QString& tooltip = {}, ApplyMode apply = ApplyMode::Rebuild);
     ParamSpec& addVec3(const QString& key, const QString& label, const QString& group,
-                       const physics::Vec3& def, double min, double max, const QString& unit = {},
+                       const Vec3& def, double min, double max, const QString& unit = {},
                        const QString& tooltip = {}, ApplyMode apply = ApplyMode::Rebuild);
     ParamSpec& addColor(const QString& key, const QString& label, const QString& group,
                         const QString& def, const QString& tooltip = {},
@@ -76,9 +76,9 @@ double paramDouble(const ParamValues& v, const QString& key);
 int paramInt(const ParamValues& v, const QString& key);
 bool paramBool(const ParamValues& v, const QString& key);
 QString paramString(const ParamValues& v, const QString& key);
-physics::Vec3 paramVec3(const ParamValues& v, const QString& key);
-QVariant vec3ToVariant(const physics::Vec3& v);
-physics::Vec3 variantToVec3(const QVariant& v);
+Vec3 paramVec3(const ParamValues& v, const QString& key);
+QVariant vec3ToVariant(const Vec3& v);
+Vec3 variantToVec3(const QVariant& v);
 /// "true", "on", "1" → true; "false", "off", "0" → false (surrounding spaces ignored);
 /// nullopt for anything else. The one reading of a switch typed on a command line.
 std::optional<bool> parseBoolText(const QString& text);

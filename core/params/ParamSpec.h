@@ -11,7 +11,12 @@ namespace telar {
 /// Value representation per type (in ParamValues / QVariant):
 ///   Double → double, Int → int, Bool → bool, Enum → QString (item id),
 ///   Vec3 → QVariantList of 3 doubles, Color → QString "#rrggbb", String/File → QString.
+// ParamType::Vec3 is scoped, so it never hides telar::Vec3 (sdk/Math.h); g++'s -Wshadow warns
+// about it all the same when both are visible.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
 enum class ParamType { Double, Int, Bool, Enum, Vec3, Color, String, File };
+#pragma GCC diagnostic pop
 
 /// What an edit of a parameter needs, from the cheapest to the dearest. Live: applied to the
 /// running simulation at once. Forces: the force objects are made again (same place, same

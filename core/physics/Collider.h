@@ -24,6 +24,8 @@ public:
                        CollisionStats& stats) = 0;
     /// How deep particle position p is inside the obstacle (<= 0 outside).
     virtual double penetration(const Vec3& p) const = 0;
+    /// Sets the Coulomb friction of cloth on it; false when it has none.
+    virtual bool setFriction(double /*mu*/) { return false; }
     /// Appends the free particles of s (positions at the start of a step of length h) that
     /// may touch the obstacle during the step: gap < margin + 2 h · approach speed. For
     /// integrators that constrain contacts inside their solve; the default reports none
@@ -51,6 +53,10 @@ public:
     SphereCollider(const Vec3& c, double r, const Vec3& vel = Vec3::Zero(), double mu = 0.0)
         : center(c), radius(r), velocity(vel), friction(mu) {}
     std::string kind() const override { return "sphere"; }
+    bool setFriction(double mu) override {
+        friction = mu;
+        return true;
+    }
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;
@@ -74,6 +80,10 @@ public:
 class FloorCollider final : public Collider {
 public:
     std::string kind() const override { return "floor"; }
+    bool setFriction(double mu) override {
+        friction = mu;
+        return true;
+    }
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;

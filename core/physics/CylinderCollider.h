@@ -13,6 +13,10 @@ public:
     CylinderCollider(const Vec3& a, const Vec3& b, double r, double mu = 0.2)
         : radius(r), friction(mu), a_(a), b_(b) {}
     std::string kind() const override { return "cylinder"; }
+    bool setFriction(double mu) override {
+        friction = mu;
+        return true;
+    }
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;

@@ -5,6 +5,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace telar::physics {
@@ -49,6 +50,9 @@ public:
     virtual bool hasJacobians() const { return false; }
     virtual void addJacobians(const StateView& /*s*/, const ForceContext& /*ctx*/,
                               JacobianBlocks& /*j*/) const {}
+
+    /// A named control value sent by a scene (SceneContext::setForceControl); false = unknown.
+    virtual bool setControl(std::string_view /*key*/, double /*value*/) { return false; }
 
     /// Inactive forces are skipped (e.g. the flag's "cut wind" action).
     bool isActive() const { return active_; }

@@ -86,6 +86,17 @@ void WindForce::setParams(const Params& p) {
     }
 }
 
+bool WindForce::setControl(std::string_view key, double value) {
+    if (key != "rampStart")
+        return false;
+    if (p_.rampStart != value) {
+        Params p = p_;
+        p.rampStart = value;
+        setParams(p);
+    }
+    return true;
+}
+
 const std::vector<WindForce::Lull>& WindForce::schedule(int cloth, double t) const {
     const auto c = static_cast<std::size_t>(cloth);
     while (lulls_.size() <= c) {

@@ -1,8 +1,10 @@
 #pragma once
 // The standard force fields of the seed (§3.4, §3.6, §3.7.2). The force plugins in
-// plugins/forces/ wrap these so that the physics stays testable without Qt.
+// plugins/forces/ ask the host for these through the SDK (sdk/ForceSpecs.h holds their
+// parameters), so that the physics stays testable without Qt.
 #include "Force.h"
-#include "Random.h"
+#include "sdk/ForceSpecs.h"
+#include "sdk/Random.h"
 
 #include <vector>
 
@@ -60,13 +62,7 @@ private:
 /// ε²)^(falloff/2) (falloff 2 = inverse square, 0 = constant pull), cut off beyond maxRadius.
 class AttractorForce final : public Force {
 public:
-    struct Params {
-        Vec3 center = Vec3::Zero();
-        double strength = 1.0;   ///< N/kg at 1 m (negative repels)
-        double falloff = 2.0;    ///< exponent of 1/r
-        double softening = 0.05; ///< ε, m: keeps the pull finite at the centre
-        double maxRadius = 1e9;  ///< m
-    };
+    using Params = AttractorSpec;
     explicit AttractorForce(const Params& p) : p_(p) {}
     std::string kind() const override { return "attractor"; }
     void accumulate(const StateView& s, const ForceContext& ctx, std::span<Vec3> f) const override;
@@ -85,20 +81,7 @@ private:
 /// cloth has its own independent gust schedule drawn from (seed, cloth index).
 class WindForce final : public Force {
 public:
-    struct Params {
-        Vec3 velocity = Vec3(6, 0, 0); ///< full wind velocity, m/s
-        double normalCoeff = 0.6;      ///< c_n, kg/m³ (≈ ½ ρ_air C_d)
-        double tangentCoeff = 0.02;    ///< c_t, kg/m²/s... (skin friction)
-        double rampTime = 2.0;         ///< s to reach full speed (0 = at once)
-        double rampStart = 0.0;        ///< s, when the ramp begins: calm before (scenes that
-                                       ///< switch the wind on later move it)
-        bool gusts = true;
-        double gustMeanInterval = 3.0; ///< mean time between lulls, s
-        double gustDuration = 0.8;     ///< mean lull length, s
-        double gustFloor = 0.15;       ///< wind fraction left during a lull
-        double turbulence = 0.15;      ///< relative amplitude of the smooth direction wobble
-        std::uint64_t seed = 1;
-    };
+    using Params = WindSpec;
     explicit WindForce(const Params& p) : p_(p) {}
     std::string kind() const override { return "wind"; }
     void accumulate(const StateView& s, const ForceContext& ctx, std::span<Vec3> f) const override;
@@ -109,6 +92,8 @@ public:
     double gustFactor(int cloth, double t) const;
     const Params& params() const { return p_; }
     void setParams(const Params& p);
+    /// "rampStart" (s): the ramp begins again then (a scene switching the wind back on).
+    bool setControl(std::string_view key, double value) override;
 
 private:
     struct Lull {

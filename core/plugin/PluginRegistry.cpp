@@ -4,7 +4,9 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonObject>
+#include <QLocale>
 #include <QPluginLoader>
+#include <QRegularExpression>
 #include <QtGlobal>
 
 #include <algorithm>
@@ -124,6 +126,15 @@ bool PluginRegistry::loadFile(const QString& file) {
     info.name = md.value(QStringLiteral("name")).toString();
     info.description = md.value(QStringLiteral("description")).toString();
     info.version = md.value(QStringLiteral("version")).toString();
+    // Identity comes from here only; "name[es]" and "description[es]" translate it.
+    for (auto it = md.begin(); it != md.end(); ++it) {
+        static const QRegularExpression localizedKey(
+            QStringLiteral("^(name|description)\\[(\\w+)\\]$"));
+        const QRegularExpressionMatch m = localizedKey.match(it.key());
+        if (m.hasMatch() && it.value().isString())
+            (m.captured(1) == QLatin1String("name") ? info.names : info.descriptions)
+                .insert(m.captured(2), it.value().toString());
+    }
     const QJsonValue api = md.value(QStringLiteral("apiVersion"));
 
     if (info.id.isEmpty())
@@ -172,29 +183,49 @@ bool PluginRegistry::loadFile(const QString& file) {
 
     auto entry = std::make_unique<Entry>();
     entry->info = info;
-    QString actualId;
-    if (expectedKind == QLatin1String("scene")) {
+    if (expectedKind == QLatin1String("scene"))
         entry->scene = qobject_cast<ScenePlugin*>(obj);
-        if (entry->scene)
-            actualId = entry->scene->id();
-    } else {
+    else
         entry->force = qobject_cast<ForcePlugin*>(obj);
-        if (entry->force)
-            actualId = entry->force->id();
-    }
     if (!entry->scene && !entry->force)
         return fail(QCoreApplication::translate("PluginRegistry",
                                                 "plugin '%1': declares %2 but does not implement "
                                                 "it (missing Q_INTERFACES?)")
                         .arg(info.id, iid));
-    if (actualId != info.id)
-        return fail(QCoreApplication::translate("PluginRegistry",
-                                                "plugin id mismatch: metadata says '%1' but id() "
-                                                "returns '%2'")
-                        .arg(info.id, actualId));
     entry->loader = std::move(loader);
     entries_.push_back(std::move(entry));
     return true;
+}
+
+namespace {
+QString localized(const QMap<QString, QString>& byLanguage, const QString& text) {
+    const QString lang = QLocale().name().section(QLatin1Char('_'), 0, 0);
+    if (const auto it = byLanguage.find(lang); it != byLanguage.end() && !it->isEmpty())
+        return *it;
+    if (text.isEmpty())
+        return text;
+    // The app's own catalogue may know it (it translates by source text).
+    return QCoreApplication::translate("PluginMetadata", text.toUtf8().constData());
+}
+} // namespace
+
+QString PluginInfo::displayName() const {
+    const QString n = localized(names, name);
+    return n.isEmpty() ? id : n;
+}
+
+QString PluginInfo::displayDescription() const {
+    return localized(descriptions, description);
+}
+
+QString PluginRegistry::displayName(const QString& kind, const QString& id) const {
+    const PluginInfo* i = info(kind, id);
+    return i ? i->displayName() : id;
+}
+
+QString PluginRegistry::displayDescription(const QString& kind, const QString& id) const {
+    const PluginInfo* i = info(kind, id);
+    return i ? i->displayDescription() : QString();
 }
 
 const ScenePlugin* PluginRegistry::scene(const QString& id) const {

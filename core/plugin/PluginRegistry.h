@@ -1,8 +1,9 @@
 #pragma once
-#include "ForcePlugin.h"
-#include "ScenePlugin.h"
+#include "sdk/ForcePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 #include <QList>
+#include <QMap>
 #include <QString>
 #include <QStringList>
 
@@ -20,6 +21,12 @@ struct PluginInfo {
     QString version;
     int apiVersion = 0;
     QString file;
+    /// Translations from the metadata ("name[es]", "description[es]"), by language code.
+    QMap<QString, QString> names, descriptions;
+    /// The name and description in the current locale's language (QLocale()), falling back
+    /// to the app's translator, then to the metadata's own text; the id when there is no name.
+    QString displayName() const;
+    QString displayDescription() const;
 };
 
 struct PluginFailure {
@@ -56,6 +63,9 @@ public:
     QList<PluginInfo> scenes() const; ///< sorted by id
     QList<PluginInfo> forces() const;
     const PluginInfo* info(const QString& kind, const QString& id) const;
+    /// info(kind, id)->displayName(), or the id itself for a plugin that is not loaded.
+    QString displayName(const QString& kind, const QString& id) const;
+    QString displayDescription(const QString& kind, const QString& id) const;
     QList<PluginFailure> failures() const { return failures_; }
 
 private:

@@ -2,7 +2,7 @@
 // What a recording knows besides its frames: where it came from (scene id, the scene
 // description bytes, app version), its timing, and the topology and look that every frame
 // refers to. Written once at the start of a .telarrec file.
-#include "plugin/SceneLook.h"
+#include "sdk/SceneLook.h"
 
 #include <QByteArray>
 #include <QString>

@@ -83,8 +83,7 @@ Runner::~Runner() {
 }
 
 void Runner::install(BuiltScene&& b) {
-    // The controller may point into the world: drop it first.
-    d_->scene.clear();
+    d_->scene.clear(); // the controller first, the world last
     d_->scene = std::move(b);
     d_->counters = RunCounters{};
     d_->secondsPerStep = 0.0;
@@ -155,6 +154,9 @@ const std::vector<Runner::ActionEvent>& Runner::actionLog() const {
 SceneController* Runner::controller() {
     return d_->scene.controller.get();
 }
+SceneContext* Runner::context() {
+    return d_->scene.context.get();
+}
 bool Runner::actionState(const QString& id) const {
     if (const SceneController* c = d_->scene.controller.get())
         if (const std::optional<bool> state = c->toggleState(id))
@@ -169,7 +171,7 @@ const QStringList& Runner::warnings() const {
     return d_->warnings;
 }
 int Runner::worldForceSlot(int index) const {
-    return SceneAssembly::forceSlot(d_->scene, d_->desc, index);
+    return SceneAssembly::forceSlot(d_->desc, index);
 }
 
 std::optional<physics::HealthIssue> Runner::step() {
@@ -179,6 +181,7 @@ std::optional<physics::HealthIssue> Runner::step() {
     if (d.desc.sceneId.isEmpty())
         return std::nullopt;
     physics::World& w = *d.scene.world;
+    SceneContext& ctx = *d.scene.context;
     SceneController* c = d.scene.controller.get();
     const double t = w.time();
     const double dt = d.desc.simulation.dt;
@@ -186,7 +189,7 @@ std::optional<physics::HealthIssue> Runner::step() {
 
     for (const ActionSchedule::Action& a : d.schedule.take(t, timeEps(dt))) {
         if (c)
-            c->action(w, a.id, a.on);
+            c->action(ctx, a.id, a.on);
         d.actionStates[a.id] = a.on;
         d.log.push_back(ActionEvent{t, a.id, a.on});
     }
@@ -194,7 +197,7 @@ std::optional<physics::HealthIssue> Runner::step() {
     QElapsedTimer timer;
     timer.start();
     if (c)
-        c->update(w, t, dt);
+        c->update(ctx, t, dt);
     const double h = dt / n;
     int done = 0;
     for (; done < n; ++done) {
@@ -273,8 +276,8 @@ Result<EditEffect> Runner::carryOut(const Result<EditPlan>& planned) {
     switch (plan.effect) {
     case EditEffect::Live:
         if (!plan.liveSceneKey.isEmpty()) {
-            if (!c ||
-                !c->applyLive(w, plan.liveSceneKey, plan.next.values.value(plan.liveSceneKey)))
+            if (!c || !c->applyLive(*d_->scene.context, plan.liveSceneKey,
+                                    plan.next.values.value(plan.liveSceneKey)))
                 return rebuild(plan.next); // the controller cannot take it live
             break;
         }
@@ -335,7 +338,7 @@ Result<EditEffect> Runner::apply(const SceneDescription& d) {
             change.rebuild = true;
         else
             for (const QString& k : change.liveScene)
-                if (!c->applyLive(*d_->scene.world, k, nd.values.value(k))) {
+                if (!c->applyLive(*d_->scene.context, k, nd.values.value(k))) {
                     change.rebuild = true;
                     break;
                 }

@@ -79,6 +79,8 @@ public:
 
     /// The scene plugin's controller (may be null), e.g. to save/restore its state.
     SceneController* controller();
+    /// What the controller works through (null before a scene is loaded).
+    SceneContext* context();
     /// The state of action `id`: what the scene's controller reports for a Toggle
     /// (SceneController::toggleState), else the last state sent (false before any). Lets a
     /// caller flip a Toggle and a check mark mirror the scene.

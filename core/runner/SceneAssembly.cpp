@@ -1,7 +1,7 @@
 #include "SceneAssembly.h"
 
-#include "physics/Random.h"
 #include "plugin/PluginRegistry.h"
+#include "sdk/Random.h"
 
 #include <QCoreApplication>
 
@@ -25,7 +25,7 @@ bool setErr(QString* error, const QString& msg) {
 /// A force's own seed: the simulation seed mixed with its index, so that two wind
 /// instances in one scene gust independently while the same file always gusts the same.
 quint64 mixSeed(quint64 seed, int index) {
-    physics::SplitMix64 r(seed ^ (0xD1B54A32D192ED03ull * static_cast<quint64>(index + 1)));
+    SplitMix64 r(seed ^ (0xD1B54A32D192ED03ull * static_cast<quint64>(index + 1)));
     return r.next();
 }
 
@@ -51,9 +51,10 @@ std::unique_ptr<physics::Force> SceneAssembly::createForce(const SceneDescriptio
                           .arg(f.id, availableForces(reg_)));
         return nullptr;
     }
-    std::unique_ptr<physics::Force> force;
-    try {
-        force = fp->create(f.values, mixSeed(d.simulation.seed, i));
+    ForceMaker maker(f.id);
+    bool made = false;
+    try { // the SDK says a plugin must not throw; one that does still fails cleanly
+        made = fp->create(f.values, mixSeed(d.simulation.seed, i), maker);
     } catch (const std::exception& e) {
         setErr(error, tr("force.%1 (%2): %3").arg(i).arg(f.id, QString::fromUtf8(e.what())));
         return nullptr;
@@ -61,9 +62,14 @@ std::unique_ptr<physics::Force> SceneAssembly::createForce(const SceneDescriptio
         setErr(error, tr("force.%1 (%2): the plugin failed").arg(i).arg(f.id));
         return nullptr;
     }
-    if (!force)
+    std::unique_ptr<physics::Force> force = maker.take();
+    if (!maker.error().isEmpty())
+        setErr(error, tr("force.%1 (%2): %3").arg(i).arg(f.id, maker.error()));
+    else if (!made)
+        setErr(error, tr("force.%1 (%2): the plugin failed").arg(i).arg(f.id));
+    else if (!force)
         setErr(error, tr("force.%1 (%2): the plugin created no force").arg(i).arg(f.id));
-    return force;
+    return made && maker.error().isEmpty() ? std::move(force) : nullptr;
 }
 
 bool SceneAssembly::createForces(const SceneDescription& d,
@@ -95,46 +101,51 @@ Result<BuiltScene> SceneAssembly::build(const SceneDescription& d) const {
     if (!sp)
         return R::failure(tr("scene.id: unknown scene \"%1\" (available: %2)")
                               .arg(d.sceneId, availableScenes(reg_)));
-    SceneInstance inst;
-    try {
-        inst = sp->build(d.values);
+    BuiltScene out;
+    out.world = std::make_unique<physics::World>();
+    out.context = std::make_unique<WorldContext>(*out.world);
+    WorldBuilder builder(*out.context, out.look);
+    bool built = false;
+    try { // the SDK says a plugin must not throw; one that does still fails cleanly
+        built = sp->build(d.values, builder);
     } catch (const std::exception& e) {
         return R::failure(tr("scene \"%1\": %2").arg(d.sceneId, QString::fromUtf8(e.what())));
     } catch (...) {
         return R::failure(tr("scene \"%1\": the plugin failed to build it").arg(d.sceneId));
     }
-    if (!inst.world)
-        return R::failure(tr("scene \"%1\": the plugin built no world").arg(d.sceneId));
-    BuiltScene out;
-    out.baseForces = inst.world->forces().size();
+    out.controller = builder.takeController();
+    if (!built || builder.failed()) {
+        const QString why = builder.error();
+        out.clear();
+        return why.isEmpty()
+                   ? R::failure(tr("scene \"%1\": the plugin failed to build it").arg(d.sceneId))
+                   : R::failure(tr("scene \"%1\": %2").arg(d.sceneId, why));
+    }
     std::vector<std::unique_ptr<physics::Force>> forces;
     QString error;
     if (!createForces(d, &forces, &error)) {
-        inst.controller.reset();
+        out.clear();
         return R::failure(error);
     }
     for (auto& f : forces)
-        inst.world->addForce(std::move(f));
+        out.world->addForce(std::move(f));
     auto integ = makeIntegrator(d.simulation);
     if (!integ) {
-        inst.controller.reset();
+        out.clear();
         return R::failure(
             tr("simulation.integrator: unknown integrator \"%1\" (one of %2)")
                 .arg(d.simulation.integrator, knownIntegrators().join(QStringLiteral(", "))));
     }
-    inst.world->setIntegrator(std::move(integ));
-    applyWorldSettings(*inst.world, d.simulation);
-    inst.world->finalize();
-    out.world = std::move(inst.world);
-    out.look = std::move(inst.look);
-    out.controller = std::move(inst.controller);
+    out.world->setIntegrator(std::move(integ));
+    applyWorldSettings(*out.world, d.simulation);
+    out.world->finalize();
     return out;
 }
 
-int SceneAssembly::forceSlot(const BuiltScene& s, const SceneDescription& d, int index) {
+int SceneAssembly::forceSlot(const SceneDescription& d, int index) {
     if (index < 0 || index >= d.forces.size() || !d.forces[index].enabled)
         return -1;
-    int slot = static_cast<int>(s.baseForces);
+    int slot = 0;
     for (int j = 0; j < index; ++j)
         if (d.forces[j].enabled)
             ++slot;
@@ -150,21 +161,21 @@ bool SceneAssembly::replaceForces(BuiltScene& s, const SceneDescription& old,
     int oldCount = 0;
     for (const ForceInstance& f : old.forces)
         oldCount += f.enabled ? 1 : 0;
-    const auto first = list.begin() + static_cast<std::ptrdiff_t>(s.baseForces);
+    const auto first = list.begin();
     // Keep the on/off state a controller gave to a force that is still the same one.
     int k = 0;
     for (int i = 0; i < nd.forces.size(); ++i) {
         if (!nd.forces[i].enabled)
             continue;
-        const int os = forceSlot(s, old, i);
+        const int os = forceSlot(old, i);
         if (os >= 0 && i < old.forces.size() && old.forces[i].id == nd.forces[i].id &&
             static_cast<std::size_t>(os) < list.size())
             fresh[k]->setActive(list[os]->isActive());
         ++k;
     }
     list.erase(first, first + std::min<std::ptrdiff_t>(oldCount, list.end() - first));
-    list.insert(list.begin() + static_cast<std::ptrdiff_t>(s.baseForces),
-                std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
+    list.insert(list.begin(), std::make_move_iterator(fresh.begin()),
+                std::make_move_iterator(fresh.end()));
     return true;
 }
 

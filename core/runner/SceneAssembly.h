@@ -2,7 +2,7 @@
 // Scene building, the runner's first part: a description made into a world through the
 // plugins (the scene's cloths and bodies, the description's forces, the integrator and its
 // knobs), and the force objects made again when they are edited.
-#include "plugin/ScenePlugin.h"
+#include "plugin/SceneHost.h"
 #include "scene/SceneDescription.h"
 #include "util/Result.h"
 
@@ -13,15 +13,16 @@ namespace telar {
 class PluginRegistry;
 
 /// A world made from a description, with what came with it.
+/// Its forces are the description's enabled ones, in order (a scene plugin adds none).
 struct BuiltScene {
     std::unique_ptr<physics::World> world;
+    std::unique_ptr<WorldContext> context; ///< the plugin's handles into world
     SceneLook look;
-    std::unique_ptr<SceneController> controller; ///< may be null; may point into world
-    std::size_t baseForces = 0; ///< forces the scene itself put in the world, before the
-                                ///< description's own
-    /// Drops the controller before the world it may point into.
+    std::unique_ptr<SceneController> controller; ///< may be null
+    /// Drops the controller, then the context, then the world.
     void clear() {
         controller.reset();
+        context.reset();
         world.reset();
     }
 };
@@ -38,7 +39,7 @@ public:
     bool replaceForces(BuiltScene& s, const SceneDescription& old, const SceneDescription& nd,
                        QString* error) const;
     /// The world force slot of description force `index`; -1 when disabled or out of range.
-    static int forceSlot(const BuiltScene& s, const SceneDescription& d, int index);
+    static int forceSlot(const SceneDescription& d, int index);
     /// The integrator the settings name, with its knobs; null for an unknown id.
     static std::unique_ptr<physics::Integrator> makeIntegrator(const SimulationSettings& s);
     /// Sets the world's settings that are not the solver (strain limit, unhealthy level).

@@ -1,8 +1,9 @@
 #pragma once
 #include "physics/SolverSettings.h"
-#include "plugin/SceneLook.h"
-#include "plugin/ScenePlugin.h"
+#include "physics/Types.h"
 #include "scene/SimulationSchema.h"
+#include "sdk/SceneLook.h"
+#include "sdk/ScenePlugin.h"
 
 #include <QString>
 #include <QStringList>

@@ -4,7 +4,7 @@
 // `telar-cli` (--set, schema, help) and the Simulation dock all read this description.
 #include "params/ParamSchema.h"
 #include "physics/SolverSettings.h"
-#include "plugin/ScenePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 #include <QString>
 #include <QStringList>

@@ -16,9 +16,9 @@
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
-#include "plugin/ScenePlugin.h"
 #include "recording/RecordingReader.h"
 #include "runner/FrameSnapshot.h"
+#include "sdk/ScenePlugin.h"
 
 #include <gtest/gtest.h>
 

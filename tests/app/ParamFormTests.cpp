@@ -35,7 +35,7 @@ ParamSchema everyType() {
     s.addBool("gusts", "Gusts", "Wind", true);
     s.addEnum("country", "Country", "Look", {{"es", "Spain"}, {"fr", "France"}, {"it", "Italy"}},
               "fr");
-    s.addVec3("velocity", "Velocity", "Wind", physics::Vec3(6, 0, 1), -50, 50, "m/s");
+    s.addVec3("velocity", "Velocity", "Wind", Vec3(6, 0, 1), -50, 50, "m/s");
     s.addColor("tint", "Tint", "Look", "#ff8000");
     s.addString("name", "Name", "Look", "cloth");
     s.addFile("texture", "Texture", "Look", "", "Images (*.png)");

@@ -16,9 +16,9 @@
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
-#include "plugin/ScenePlugin.h"
 #include "runner/Runner.h"
 #include "scene/SceneDescription.h"
+#include "sdk/ScenePlugin.h"
 
 #include <gtest/gtest.h>
 
@@ -551,8 +551,9 @@ TEST_F(WindowTest, At1024x700InBothLanguagesNothingIsClippedOrOverlaps) {
     EXPECT_NE(windLabel.toStdString(), "Wind on/off") << "the plugin's label is in Spanish";
     QAction* flagTemplate = window->action(QStringLiteral("newScene:flag"));
     ASSERT_NE(flagTemplate, nullptr);
-    EXPECT_EQ(flagTemplate->text().toStdString(),
-              registry().scene(QStringLiteral("flag"))->name().toStdString());
+    EXPECT_EQ(
+        flagTemplate->text().toStdString(),
+        registry().displayName(QStringLiteral("scene"), QStringLiteral("flag")).toStdString());
     EXPECT_NE(flagTemplate->text(), QStringLiteral("Flag"));
     // The Play/Pause button keeps the icon of its state through the switch.
     window->setPlaying(true);
@@ -607,7 +608,8 @@ TEST_F(WindowTest, SwitchingToSpanishAfterLoadingInEnglishRefitsTheDocksAndTrans
     const QList<QTreeWidgetItem*> rows =
         tree->findItems(QStringLiteral("flags"), Qt::MatchExactly | Qt::MatchRecursive, 1);
     ASSERT_EQ(rows.size(), 1);
-    EXPECT_EQ(rows[0]->text(0), registry().scene(QStringLiteral("flags"))->name());
+    EXPECT_EQ(rows[0]->text(0),
+              registry().displayName(QStringLiteral("scene"), QStringLiteral("flags")));
     QString metadataName;
     for (const PluginInfo& info : registry().scenes())
         if (info.id == QLatin1String("flags"))

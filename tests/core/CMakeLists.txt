@@ -9,7 +9,7 @@ function(telar_add_test_plugin target)
     cmake_parse_arguments(P "" "DIR;CLASS_NAME" "SOURCES" ${ARGN})
     qt_add_plugin(${target} SHARED CLASS_NAME ${P_CLASS_NAME})
     target_sources(${target} PRIVATE ${P_SOURCES})
-    target_link_libraries(${target} PRIVATE telar_core)
+    target_link_libraries(${target} PRIVATE telar_sdk) # what a real plugin links, no more
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/broken)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${P_DIR} AUTOMOC ON)
     telar_rpath_to_libs(${target} ${P_DIR})
@@ -42,8 +42,6 @@ telar_add_test_plugin(broken_dup_a DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME DupFo
     SOURCES broken/DupForce.cpp)
 telar_add_test_plugin(broken_dup_b DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME DupForcePlugin
     SOURCES broken/DupForce.cpp)
-telar_add_test_plugin(broken_id_mismatch DIR ${TELAR_TEST_BROKEN_DIR} CLASS_NAME IdMismatchPlugin
-    SOURCES broken/IdMismatch.cpp)
 add_library(broken_not_a_plugin SHARED broken/NotAPlugin.cpp)
 set_target_properties(broken_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TELAR_TEST_BROKEN_DIR}
                       INSTALL_RPATH "")

@@ -17,7 +17,7 @@ ParamSchema schema() {
     s.addInt("n", "Grid", "Cloth", 16, 2, 256);
     s.addBool("b", "Pinned", "Cloth", true);
     s.addEnum("e", "Mode", "Cloth", {{"a", "A"}, {"b", "B"}}, "a");
-    s.addVec3("v", "Wind", "Wind", physics::Vec3(1, 0, 0), -50, 50, "m/s");
+    s.addVec3("v", "Wind", "Wind", Vec3(1, 0, 0), -50, 50, "m/s");
     s.addColor("c", "Colour", "Look", "#ff8800");
     s.addString("s", "Name", "Look", "x");
     return s;
@@ -40,7 +40,7 @@ TEST(ParamSchema, ValidateGivesCanonicalValues) {
     EXPECT_FALSE(s.validate("c", "#FF00AA", &out));
     EXPECT_EQ(out.toString(), "#ff00aa");
     EXPECT_FALSE(s.validate("v", QVariantList{1, 2, qlonglong(3)}, &out));
-    EXPECT_EQ(variantToVec3(out), physics::Vec3(1, 2, 3));
+    EXPECT_EQ(variantToVec3(out), Vec3(1, 2, 3));
 }
 
 TEST(ParamSchema, MessagesNameKeyValueAndLimits) {
@@ -74,7 +74,7 @@ TEST(ParamSchema, ParseCommandLineText) {
     EXPECT_FALSE(s.parse("b", "off", &out));
     EXPECT_EQ(out.toBool(), false);
     EXPECT_FALSE(s.parse("v", "1, 2 3", &out));
-    EXPECT_EQ(variantToVec3(out), physics::Vec3(1, 2, 3));
+    EXPECT_EQ(variantToVec3(out), Vec3(1, 2, 3));
     EXPECT_FALSE(s.parse("e", "b", &out));
     EXPECT_EQ(out.toString(), "b");
     EXPECT_EQ(err(s.parse("n", "many", &out, "scene.")), "scene.n: \"many\" is not a number");

@@ -5,6 +5,7 @@
 #include "plugin/PluginRegistry.h"
 
 #include <QDir>
+#include <QLocale>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -57,7 +58,6 @@ TEST(PluginRegistry, LoadsTheGoodTestPlugins) {
     EXPECT_EQ(reg.forces()[0].id, "test-push"); // sorted by id
     EXPECT_EQ(reg.forces()[1].id, "test-wind");
     ASSERT_NE(reg.scene("test-cloth"), nullptr);
-    EXPECT_EQ(reg.scene("test-cloth")->id(), "test-cloth");
     ASSERT_NE(reg.force("test-wind"), nullptr);
     EXPECT_EQ(reg.force("test-cloth"), nullptr); // kinds are separate
     EXPECT_EQ(reg.scene("test-wind"), nullptr);
@@ -107,25 +107,44 @@ TEST_F(BrokenPlugins, WrongIidIsRefused) {
 
 TEST_F(BrokenPlugins, WrongApiVersionIsRefused) {
     // Newer than this build: the plugin needs a newer Telar.
-    EXPECT_TRUE(reasonMentions(reg, "broken_wrong_api",
-                               {"API version", "99", "test-wrong-api", "2 to 3", "newer Telar"}));
+    EXPECT_TRUE(
+        reasonMentions(reg, "broken_wrong_api",
+                       {"API version", "99", "test-wrong-api", "apiVersion 4", "newer Telar"}));
     EXPECT_EQ(reg.scene("test-wrong-api"), nullptr);
-    // Older than the compatible range: it must be rebuilt.
+    // Older than the compatible range (3, the API before the SDK): it must be rebuilt.
     EXPECT_TRUE(reasonMentions(reg, "broken_old_api",
-                               {"API version 1", "test-old-api", "2 to 3", "rebuild"}));
+                               {"API version 3", "test-old-api", "apiVersion 4", "rebuild"}));
     EXPECT_EQ(reg.scene("test-old-api"), nullptr);
 }
 
-// A plugin built against an older API inside the compatible range still loads (test-push
-// declares apiVersion 2, the compatible version; this build is 3).
-TEST(PluginApi, APluginOfTheCompatibleOlderApiLoads) {
-    EXPECT_EQ(kPluginCompatVersion, 2);
-    EXPECT_EQ(kPluginApiVersion, 3);
-    const PluginInfo* push = testRegistry().info("force", "test-push");
-    ASSERT_NE(push, nullptr);
-    EXPECT_EQ(push->apiVersion, 2);
-    EXPECT_NE(testRegistry().force("test-push"), nullptr);
-    EXPECT_EQ(testRegistry().info("force", "test-wind")->apiVersion, 3);
+// The SDK (API 4) broke every older plugin, so the compatible range is 4 alone; the test
+// plugins, built against the SDK only (telar_sdk), load.
+TEST(PluginApi, ThePluginsOfTheSdkApiLoad) {
+    EXPECT_EQ(kPluginCompatVersion, 4);
+    EXPECT_EQ(kPluginApiVersion, 4);
+    for (const char* id : {"test-push", "test-wind"}) {
+        const PluginInfo* p = testRegistry().info("force", id);
+        ASSERT_NE(p, nullptr) << id;
+        EXPECT_EQ(p->apiVersion, 4);
+        EXPECT_NE(testRegistry().force(id), nullptr);
+    }
+}
+
+// Identity is the metadata's alone: the name and its translations come from the JSON.
+TEST(PluginApi, TheNameComesFromTheMetadataInTheLocaleLanguage) {
+    const PluginInfo* cloth = testRegistry().info("scene", "test-cloth");
+    ASSERT_NE(cloth, nullptr);
+    EXPECT_EQ(cloth->name, "Test cloth");
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::Spanish, QLocale::Spain));
+    EXPECT_EQ(cloth->displayName(), "Tela de prueba");
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    EXPECT_EQ(cloth->displayName(), "Test cloth");
+    // No translation for German: the metadata's own text.
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    EXPECT_EQ(cloth->displayName(), "Test cloth");
+    EXPECT_EQ(testRegistry().displayName("scene", "no-such-scene"), "no-such-scene");
+    QLocale::setDefault(before);
 }
 
 TEST_F(BrokenPlugins, KindNotMatchingTheInterfaceIsRefused) {
@@ -143,13 +162,6 @@ TEST_F(BrokenPlugins, DuplicateIdFirstWins) {
     EXPECT_TRUE(reg.info("force", "test-dup")->file.contains("broken_dup_a"));
     EXPECT_TRUE(reasonMentions(reg, "broken_dup_b", {"duplicate", "test-dup", "broken_dup_a"}));
     EXPECT_EQ(failureFor(reg, "broken_dup_a"), nullptr);
-}
-
-TEST_F(BrokenPlugins, IdMismatchIsRefused) {
-    EXPECT_TRUE(reasonMentions(reg, "broken_id_mismatch",
-                               {"mismatch", "test-mismatch-meta", "test-mismatch-code"}));
-    EXPECT_EQ(reg.force("test-mismatch-meta"), nullptr);
-    EXPECT_EQ(reg.force("test-mismatch-code"), nullptr);
 }
 
 TEST_F(BrokenPlugins, NonPluginLibraryAndTextFileAreRefused) {

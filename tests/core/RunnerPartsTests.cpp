@@ -30,9 +30,9 @@ TEST(SceneAssembly, BuildsTheSceneItsForcesAndItsSolver) {
     ASSERT_TRUE(b) << str(b.error());
     const physics::World& w = *b->world;
     EXPECT_EQ(w.state().size(), 6u * 5u);
-    EXPECT_EQ(b->baseForces, 0u);
-    ASSERT_EQ(w.forces().size(), 2u);
-    EXPECT_EQ(w.forces()[0]->kind(), "constant");
+    ASSERT_EQ(w.forces().size(), 2u);              // the description's, in order: a scene adds none
+    EXPECT_EQ(w.forces()[0]->kind(), "test-push"); // the plugin's own field, named by its id
+    EXPECT_EQ(w.forces()[1]->kind(), "wind");      // the host's wind, asked for through the SDK
     EXPECT_EQ(b.value().world->integrator().id(), "xpbd");
     EXPECT_EQ(w.strainLimit(), 0.2);
     EXPECT_DOUBLE_EQ(b.value().world->healthLimits().maxStretchRatio, 5.0);
@@ -59,12 +59,12 @@ TEST(SceneAssembly, ForceSlotsSkipDisabledForces) {
     const SceneAssembly a(testRegistry());
     Result<BuiltScene> b = a.build(d);
     ASSERT_TRUE(b);
-    EXPECT_EQ(SceneAssembly::forceSlot(*b, d, 0), 0);
-    EXPECT_EQ(SceneAssembly::forceSlot(*b, d, 1), 1);
-    EXPECT_EQ(SceneAssembly::forceSlot(*b, d, 2), -1);
+    EXPECT_EQ(SceneAssembly::forceSlot(d, 0), 0);
+    EXPECT_EQ(SceneAssembly::forceSlot(d, 1), 1);
+    EXPECT_EQ(SceneAssembly::forceSlot(d, 2), -1);
     d.forces[0].enabled = false;
-    EXPECT_EQ(SceneAssembly::forceSlot(*b, d, 0), -1);
-    EXPECT_EQ(SceneAssembly::forceSlot(*b, d, 1), 0);
+    EXPECT_EQ(SceneAssembly::forceSlot(d, 0), -1);
+    EXPECT_EQ(SceneAssembly::forceSlot(d, 1), 0);
 }
 
 TEST(SceneAssembly, ReplacedForcesKeepTheControllersSwitch) {

@@ -45,7 +45,7 @@ TEST(Runner, LoadBuildsSceneForcesAndIntegrator) {
     EXPECT_EQ(r.world().cloths().size(), 1u);
     EXPECT_EQ(r.world().state().size(), 6u * 5u);
     ASSERT_EQ(r.world().forces().size(), 2u);
-    EXPECT_EQ(r.world().forces()[0]->kind(), "constant");
+    EXPECT_EQ(r.world().forces()[0]->kind(), "test-push"); // the test plugin's own field
     EXPECT_EQ(r.world().forces()[1]->kind(), "wind");
     EXPECT_EQ(r.world().integrator().id(), "rk4");
     EXPECT_EQ(r.actions().size(), 3);
@@ -228,7 +228,7 @@ TEST(Runner, ForceEditsReplaceTheForceInPlace) {
     ASSERT_TRUE(r.setValueText("force.0.acceleration", "0,-1,0", &e)) << str(e);
     EXPECT_NEAR(r.time(), 0.05, 1e-9); // no rebuild
     ASSERT_EQ(forces.size(), 3u);
-    EXPECT_EQ(forces[0]->kind(), "constant");
+    EXPECT_EQ(forces[0]->kind(), "test-push"); // the test plugin's own field
     EXPECT_EQ(forces[1]->kind(), "wind");
     EXPECT_EQ(r.description().forces[0].values["acceleration"].toList()[1].toDouble(), -1.0);
     ASSERT_TRUE(r.setValueText("force.0.strength", "2", &e)) << str(e); // a "rebuild" key
@@ -240,7 +240,7 @@ TEST(Runner, ForceEditsReplaceTheForceInPlace) {
     EXPECT_EQ(r.worldForceSlot(0), 0);
     EXPECT_EQ(r.worldForceSlot(1), -1);
     EXPECT_EQ(r.worldForceSlot(2), 1);
-    EXPECT_EQ(forces[1]->kind(), "constant");
+    EXPECT_EQ(forces[1]->kind(), "test-push"); // the test plugin's own field
     // Editing a disabled force only changes the description.
     ASSERT_TRUE(r.setValueText("force.1.velocity", "3,0,0", &e)) << str(e);
     ASSERT_EQ(forces.size(), 2u);

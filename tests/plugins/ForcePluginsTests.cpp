@@ -1,5 +1,6 @@
 // The force plugins: schemas, and forces that do what the schema says.
 #include "SceneHarness.h"
+#include "plugin/SceneHost.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +22,10 @@ std::unique_ptr<physics::Force> make(const char* id, const ParamValues& override
     ParamValues v;
     if (auto err = p.schema().validateAll(overrides, &v))
         throw std::runtime_error(err->toStdString());
-    return p.create(v, seed);
+    ForceMaker maker{QString::fromLatin1(id)}; // what the runner makes it through
+    if (!p.create(v, seed, maker))
+        throw std::runtime_error(maker.error().toStdString());
+    return maker.take();
 }
 
 /// Force on one particle of mass m at x moving with v.
@@ -40,7 +44,6 @@ TEST(ForcePlugins, AllFiveLoadWithMatchingMetadata) {
         const PluginInfo* info = test::plugins().info(QStringLiteral("force"), QLatin1String(id));
         ASSERT_NE(info, nullptr) << id;
         EXPECT_EQ(info->apiVersion, kPluginApiVersion);
-        EXPECT_EQ(force(id).id(), QLatin1String(id));
         EXPECT_FALSE(force(id).schema().isEmpty());
         EXPECT_EQ(make(id)->kind(), std::string(id)) << "physics kind matches the plugin id";
     }

@@ -29,7 +29,9 @@ TEST(SceneSchemas, DefaultsValidateAndEveryParameterIsLabelledAndGrouped) {
             EXPECT_NE(s.find(QLatin1String(key)), nullptr) << id << " has " << key;
         const PluginInfo* info = test::plugins().info(QStringLiteral("scene"), QLatin1String(id));
         ASSERT_NE(info, nullptr);
-        EXPECT_EQ(info->name, p->name());
+        EXPECT_FALSE(info->name.isEmpty());
+        EXPECT_FALSE(info->names.value(QStringLiteral("es")).isEmpty())
+            << ": Spanish in the metadata";
     }
 }
 

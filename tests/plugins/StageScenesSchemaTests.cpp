@@ -31,7 +31,9 @@ TEST(StageScenes, SchemasAreCompleteAndLabelled) {
         EXPECT_EQ(s.find(QStringLiteral("columns"))->maximum, 256.0) << id;
         const PluginInfo* info = test::plugins().info(QStringLiteral("scene"), QLatin1String(id));
         ASSERT_NE(info, nullptr) << id;
-        EXPECT_EQ(info->name, p->name()) << id;
+        EXPECT_FALSE(info->name.isEmpty()) << id;
+        EXPECT_FALSE(info->names.value(QStringLiteral("es")).isEmpty())
+            << id << ": Spanish in the metadata";
         for (const SceneAction& a : p->actions()) {
             EXPECT_FALSE(a.label.isEmpty()) << id << " " << a.id.toStdString();
             EXPECT_FALSE(a.defaultKey.isEmpty()) << id << " " << a.id.toStdString();

@@ -138,7 +138,7 @@ TEST(TheatreScene, StopHoldsTheCurtainWhereItIs) {
     ASSERT_TRUE(h.step());
     const QVariantMap opening = h.runner().controller()->saveState();
     EXPECT_EQ(opening.value(QStringLiteral("motion")).toString(), QStringLiteral("opening"));
-    h.runner().controller()->restoreState(h.world(), state);
+    h.runner().controller()->restoreState(*h.runner().context(), state);
     ASSERT_TRUE(h.advanceTo(3.5));
     EXPECT_NEAR(topGap(h.world()), stopped, 0.01);
 }

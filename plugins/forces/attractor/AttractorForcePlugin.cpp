@@ -1,21 +1,11 @@
 #include "AttractorForcePlugin.h"
 
-#include "physics/StandardForces.h"
-
 namespace telar {
-
-QString AttractorForcePlugin::name() const {
-    return tr("Attractor");
-}
-
-QString AttractorForcePlugin::description() const {
-    return tr("A point that pulls (or pushes) particles, the seed's Atraccion.");
-}
 
 ParamSchema AttractorForcePlugin::schema() const {
     ParamSchema s;
     const QString g = tr("Attractor");
-    s.addVec3(QStringLiteral("center"), tr("Centre"), g, physics::Vec3(0, 1, 0), -1000.0, 1000.0,
+    s.addVec3(QStringLiteral("center"), tr("Centre"), g, Vec3(0, 1, 0), -1000.0, 1000.0,
               QStringLiteral("m"), tr("The point that attracts the particles."), ApplyMode::Live);
     s.addDouble(QStringLiteral("strength"), tr("Strength"), g, 2.0, -1000.0, 1000.0,
                 QStringLiteral("N/kg"),
@@ -38,15 +28,16 @@ ParamSchema AttractorForcePlugin::schema() const {
     return s;
 }
 
-std::unique_ptr<physics::Force> AttractorForcePlugin::create(const ParamValues& values,
-                                                             quint64 /*seed*/) const {
-    physics::AttractorForce::Params p;
+bool AttractorForcePlugin::create(const ParamValues& values, quint64 /*seed*/,
+                                  ForceSink& out) const {
+    AttractorSpec p;
     p.center = paramVec3(values, QStringLiteral("center"));
     p.strength = paramDouble(values, QStringLiteral("strength"));
     p.falloff = paramDouble(values, QStringLiteral("falloff"));
     p.softening = paramDouble(values, QStringLiteral("softening"));
     p.maxRadius = paramDouble(values, QStringLiteral("maxRadius"));
-    return std::make_unique<physics::AttractorForce>(p);
+    out.attractor(p);
+    return true;
 }
 
 } // namespace telar

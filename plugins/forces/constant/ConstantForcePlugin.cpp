@@ -1,22 +1,12 @@
 #include "ConstantForcePlugin.h"
 
-#include "physics/StandardForces.h"
-
 namespace telar {
-
-QString ConstantForcePlugin::name() const {
-    return tr("Constant force");
-}
-
-QString ConstantForcePlugin::description() const {
-    return tr("The same force on every particle, the seed's FuerzaExterna (§3.7.2).");
-}
 
 ParamSchema ConstantForcePlugin::schema() const {
     ParamSchema s;
     // The seed's example: new FuerzaExterna(new Vector3D(0.0f, 0.5f, 1.0f)).
-    s.addVec3(QStringLiteral("force"), tr("Force"), tr("Force"), physics::Vec3(0.0, 0.5, 1.0),
-              -1.0e4, 1.0e4, QStringLiteral("N/kg"),
+    s.addVec3(QStringLiteral("force"), tr("Force"), tr("Force"), Vec3(0.0, 0.5, 1.0), -1.0e4, 1.0e4,
+              QStringLiteral("N/kg"),
               tr("The force on every particle: N per kg of its mass when per unit mass, else "
                  "N per particle."),
               ApplyMode::Live);
@@ -27,11 +17,13 @@ ParamSchema ConstantForcePlugin::schema() const {
     return s;
 }
 
-std::unique_ptr<physics::Force> ConstantForcePlugin::create(const ParamValues& values,
-                                                            quint64 /*seed*/) const {
-    return std::make_unique<physics::ConstantForce>(
-        paramVec3(values, QStringLiteral("force")),
-        paramBool(values, QStringLiteral("perUnitMass")));
+bool ConstantForcePlugin::create(const ParamValues& values, quint64 /*seed*/,
+                                 ForceSink& out) const {
+    ConstantSpec s;
+    s.force = paramVec3(values, QStringLiteral("force"));
+    s.perUnitMass = paramBool(values, QStringLiteral("perUnitMass"));
+    out.constant(s);
+    return true;
 }
 
 } // namespace telar

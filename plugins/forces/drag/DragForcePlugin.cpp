@@ -1,16 +1,6 @@
 #include "DragForcePlugin.h"
 
-#include "physics/StandardForces.h"
-
 namespace telar {
-
-QString DragForcePlugin::name() const {
-    return tr("Air drag");
-}
-
-QString DragForcePlugin::description() const {
-    return tr("Linear drag against the motion of every particle, the seed's rozamiento (§3.4).");
-}
 
 ParamSchema DragForcePlugin::schema() const {
     ParamSchema s;
@@ -32,11 +22,12 @@ ParamSchema DragForcePlugin::schema() const {
     return s;
 }
 
-std::unique_ptr<physics::Force> DragForcePlugin::create(const ParamValues& values,
-                                                        quint64 /*seed*/) const {
-    return std::make_unique<physics::DragForce>(
-        paramDouble(values, QStringLiteral("coefficient")),
-        paramBool(values, QStringLiteral("massProportional")));
+bool DragForcePlugin::create(const ParamValues& values, quint64 /*seed*/, ForceSink& out) const {
+    DragSpec s;
+    s.coefficient = paramDouble(values, QStringLiteral("coefficient"));
+    s.massProportional = paramBool(values, QStringLiteral("massProportional"));
+    out.drag(s);
+    return true;
 }
 
 } // namespace telar

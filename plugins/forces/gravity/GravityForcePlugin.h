@@ -1,5 +1,5 @@
 #pragma once
-#include "plugin/ForcePlugin.h"
+#include "sdk/ForcePlugin.h"
 
 namespace telar {
 
@@ -9,11 +9,8 @@ class GravityForcePlugin final : public QObject, public ForcePlugin {
     Q_PLUGIN_METADATA(IID TELAR_FORCE_PLUGIN_IID FILE "gravity.json")
     Q_INTERFACES(telar::ForcePlugin)
 public:
-    QString id() const override { return QStringLiteral("gravity"); }
-    QString name() const override;
-    QString description() const override;
     ParamSchema schema() const override;
-    std::unique_ptr<physics::Force> create(const ParamValues& values, quint64 seed) const override;
+    bool create(const ParamValues& values, quint64 seed, ForceSink& out) const override;
 };
 
 } // namespace telar

@@ -1,21 +1,10 @@
 #include "WindForcePlugin.h"
 
-#include "physics/StandardForces.h"
-
 namespace telar {
 
-QString WindForcePlugin::name() const {
-    return tr("Wind");
-}
-
-QString WindForcePlugin::description() const {
-    return tr("Gusty wind acting through the cloth's normals, the seed's FuerzaViento (§3.7.2, "
-              "§5.1).");
-}
-
 ParamSchema WindForcePlugin::schema() const {
-    // Defaults from physics::WindForce::Params, which are tuned for a 1.5 m flag.
-    const physics::WindForce::Params d;
+    // Defaults from WindSpec (the physics core takes the same struct), tuned for a 1.5 m flag.
+    const WindSpec d;
     ParamSchema s;
     const QString wind = tr("Wind");
     const QString air = tr("Air");
@@ -63,9 +52,8 @@ ParamSchema WindForcePlugin::schema() const {
     return s;
 }
 
-std::unique_ptr<physics::Force> WindForcePlugin::create(const ParamValues& values,
-                                                        quint64 seed) const {
-    physics::WindForce::Params p;
+bool WindForcePlugin::create(const ParamValues& values, quint64 seed, ForceSink& out) const {
+    WindSpec p;
     p.velocity = paramVec3(values, QStringLiteral("velocity"));
     p.normalCoeff = paramDouble(values, QStringLiteral("normalCoeff"));
     p.tangentCoeff = paramDouble(values, QStringLiteral("tangentCoeff"));
@@ -76,7 +64,8 @@ std::unique_ptr<physics::Force> WindForcePlugin::create(const ParamValues& value
     p.gustFloor = paramDouble(values, QStringLiteral("gustFloor"));
     p.turbulence = paramDouble(values, QStringLiteral("turbulence"));
     p.seed = seed;
-    return std::make_unique<physics::WindForce>(p);
+    out.wind(p);
+    return true;
 }
 
 } // namespace telar

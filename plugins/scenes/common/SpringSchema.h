@@ -1,8 +1,8 @@
 #pragma once
-// What the flag, five-flags and drop scenes share beyond core's cloth parameters
-// (plugin/ClothParams.h, which names, ranges and applies the spring keys for every scene).
+// What the flag, five-flags and drop scenes share beyond the SDK's cloth parameters
+// (sdk/ClothParams.h, which names, ranges and applies the spring keys for every scene).
 // Header-only: each scene plugin compiles its own copy.
-#include "plugin/ClothParams.h"
+#include "sdk/ClothParams.h"
 
 namespace telar::scenes {
 
@@ -13,11 +13,9 @@ inline clothparams::SpringDefaults flagSprings() {
     return {{400.0, 0.04}, {4.0, 0.002}, {150.0, 0.03}};
 }
 
-/// Switches every wind force of the world on or off.
-inline void setWindActive(physics::World& w, bool on) {
-    for (const auto& f : w.forces())
-        if (f->kind() == "wind")
-            f->setActive(on);
+/// Switches every wind force of the scene on or off.
+inline void setWindActive(SceneContext& s, bool on) {
+    s.setForcesActive(QStringLiteral("wind"), on);
 }
 
 } // namespace telar::scenes

@@ -1,31 +1,19 @@
 #include "CurtainScenePlugin.h"
 
 #include "CurtainController.h"
-#include "plugin/ClothParams.h"
+#include "sdk/ClothParams.h"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace telar {
 
 namespace {
-
-using physics::Vec3;
 
 QString key(const char* k) {
     return QString::fromLatin1(k);
 }
 
 } // namespace
-
-QString CurtainScenePlugin::name() const {
-    return tr("Curtain and sphere");
-}
-
-QString CurtainScenePlugin::description() const {
-    return tr("A curtain hangs from its rail and moves in the wind; steer the sphere into it "
-              "with the arrow keys and Page Up (seed §5.3).");
-}
 
 ParamSchema CurtainScenePlugin::schema() const {
     ParamSchema s;
@@ -143,62 +131,57 @@ SimulationSettings CurtainScenePlugin::defaultSimulation() const {
     return s;
 }
 
-SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
-    SceneInstance inst;
-    inst.world = std::make_unique<physics::World>();
-    physics::World& w = *inst.world;
-
-    physics::ClothBuilder cb;
-    cb.name = "curtain";
-    clothparams::apply(v, &cb);
+bool CurtainScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
+    ClothDesc cd;
+    cd.name = QStringLiteral("curtain");
+    cd = clothparams::clothDesc(v, cd);
     const double width = paramDouble(v, key("width"));
     const double rail = paramDouble(v, key("railHeight"));
     const double height = clothparams::height(v);
     // The top row hangs just under the rail; the curtain spans x in [−width/2, width/2].
-    cb.origin = Vec3(-0.5 * width, rail - 0.03, 0.0);
-    cb.u = Vec3(1, 0, 0);
-    cb.v = Vec3(0, -1, 0);
-    const int hooks = std::min(paramInt(v, key("hooks")), cb.width);
+    cd.origin = Vec3(-0.5 * width, rail - 0.03, 0.0);
+    cd.u = Vec3(1, 0, 0);
+    cd.v = Vec3(0, -1, 0);
+    const int hooks = std::min(paramInt(v, key("hooks")), cd.columns);
     for (int k = 0; k < hooks; ++k) {
-        const int i = static_cast<int>(std::lround(k * (cb.width - 1.0) / (hooks - 1)));
-        cb.pins.emplace_back(i, 0);
+        const int i = static_cast<int>(std::lround(k * (cd.columns - 1.0) / (hooks - 1)));
+        cd.pins.push_back({i, 0});
     }
-    if (rail - 0.03 - height < -0.5)
-        throw std::invalid_argument(
-            tr("scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high")
-                .arg(height, 0, 'f', 2)
-                .arg(rail, 0, 'f', 2)
-                .toStdString());
-    try {
-        clothparams::build(v, cb, w);
-    } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(std::string("scene: ") + e.what());
+    if (rail - 0.03 - height < -0.5) {
+        b.fail(tr("scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high")
+                   .arg(height, 0, 'f', 2)
+                   .arg(rail, 0, 'f', 2));
+        return false;
     }
+    if (b.addCloth(cd).isNull())
+        return false;
 
     // The floor catches the sphere and the curtain's hem.
     const double half = 0.5 * paramDouble(v, key("floorSize"));
-    auto floor = std::make_unique<physics::FloorCollider>();
-    floor->y = 0.0;
-    floor->xMin = floor->zMin = -half;
-    floor->xMax = floor->zMax = half;
-    floor->friction = paramDouble(v, key("floorFriction"));
-    floor->skin = 0.005;
-    w.addCollider(std::move(floor));
+    FloorDesc floor;
+    floor.y = 0.0;
+    floor.xMin = floor.zMin = -half;
+    floor.xMax = floor.zMax = half;
+    floor.friction = paramDouble(v, key("floorFriction"));
+    floor.skin = 0.005;
+    const ColliderId floorId = b.addFloor(floor);
 
-    physics::Body b;
-    b.name = "sphere";
-    b.radius = paramDouble(v, key("sphereRadius"));
-    b.mass = paramDouble(v, key("sphereMass"));
-    b.drag = paramDouble(v, key("sphereDrag"));
-    b.fixed = false;
-    b.gravity = true;
-    b.clothMargin = 0.5 * cb.spacing; // keeps the drawn cloth outside the drawn sphere
-    b.x = paramVec3(v, key("sphereStart"));
-    b.x.y() = std::max(b.x.y(), b.radius); // never start inside the floor
-    const int body = w.addBody(b, paramDouble(v, key("sphereFriction")));
-    w.finalize();
+    SphereBodyDesc sphere;
+    sphere.name = QStringLiteral("sphere");
+    sphere.radius = paramDouble(v, key("sphereRadius"));
+    sphere.mass = paramDouble(v, key("sphereMass"));
+    sphere.drag = paramDouble(v, key("sphereDrag"));
+    sphere.fixed = false;
+    sphere.gravity = true;
+    sphere.clothMargin = 0.5 * cd.spacing; // keeps the drawn cloth outside the drawn sphere
+    sphere.center = paramVec3(v, key("sphereStart"));
+    sphere.center.y() = std::max(sphere.center.y(), sphere.radius); // never inside the floor
+    sphere.clothFriction = paramDouble(v, key("sphereFriction"));
+    const BodyId body = b.addSphereBody(sphere);
+    if (body.isNull())
+        return false;
 
-    SceneLook& look = inst.look;
+    SceneLook& look = b.look();
     look.cloths.push_back(
         {paramString(v, key("curtainTexture")), paramString(v, key("curtainColor")), true});
     look.bodies.push_back({paramString(v, key("sphereColor")), QString()});
@@ -233,11 +216,12 @@ SceneInstance CurtainScenePlugin::build(const ParamValues& v) const {
 
     CurtainController::Settings cs;
     cs.body = body;
+    cs.floor = floorId;
     cs.pushForce = paramDouble(v, key("pushForce"));
     cs.liftForce = paramDouble(v, key("liftForce"));
-    cs.start = b.x;
-    inst.controller = std::make_unique<CurtainController>(cs);
-    return inst;
+    cs.start = sphere.center;
+    b.setController(new CurtainController(cs));
+    return true;
 }
 
 } // namespace telar

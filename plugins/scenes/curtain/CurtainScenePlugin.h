@@ -1,5 +1,5 @@
 #pragma once
-#include "plugin/ScenePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 namespace telar {
 
@@ -13,14 +13,11 @@ class CurtainScenePlugin final : public QObject, public ScenePlugin {
     Q_PLUGIN_METADATA(IID TELAR_SCENE_PLUGIN_IID FILE "curtain.json")
     Q_INTERFACES(telar::ScenePlugin)
 public:
-    QString id() const override { return QStringLiteral("curtain"); }
-    QString name() const override;
-    QString description() const override;
     ParamSchema schema() const override;
     QList<SceneAction> actions() const override;
     QList<ForceRef> defaultForces() const override;
     SimulationSettings defaultSimulation() const override;
-    SceneInstance build(const ParamValues& values) const override;
+    bool build(const ParamValues& values, SceneBuilder& b) const override;
 };
 
 } // namespace telar

@@ -9,24 +9,23 @@ namespace telar::scenes {
 /// (the clock keeps running, so recordings stay continuous).
 class DropController final : public ClothSceneController {
 public:
-    DropController(ParamValues values, const physics::World& w)
-        : ClothSceneController(std::move(values)), startX_(w.state().x) {}
+    DropController(ParamValues values, ClothId cloth, std::vector<Vec3> start)
+        : ClothSceneController(std::move(values)), cloth_(cloth), start_(std::move(start)) {}
 
-    void update(physics::World& w, double /*t*/, double /*dt*/) override {
-        if (!resetPending_ || w.state().x.size() != startX_.size())
+    void update(SceneContext& s, double /*t*/, double /*dt*/) override {
+        if (!resetPending_)
             return;
         resetPending_ = false;
-        w.state().x = startX_;
-        for (auto& v : w.state().v)
-            v.setZero();
+        s.resetCloth(cloth_, start_.data(), static_cast<int>(start_.size()));
     }
-    void action(physics::World& /*w*/, const QString& id, bool on) override {
+    void action(SceneContext& /*s*/, const QString& id, bool on) override {
         if (id == QLatin1String("reset-drop") && on)
             resetPending_ = true;
     }
 
 private:
-    std::vector<physics::Vec3> startX_;
+    ClothId cloth_;
+    std::vector<Vec3> start_;
     bool resetPending_ = false;
 };
 

@@ -3,10 +3,8 @@
 #include "DropController.h"
 #include "SpringSchema.h"
 
-#include "physics/ClothBuilder.h"
-
 #include <cmath>
-#include <stdexcept>
+#include <vector>
 
 namespace telar {
 
@@ -16,27 +14,18 @@ QString sphereKey(int k, const char* what) {
 }
 
 struct SphereDefault {
-    physics::Vec3 center;
+    Vec3 center;
     double radius;
     const char* color;
 };
 // Three spheres at different heights under the cloth (seed §5.2: "a distintas alturas"),
 // placed so that the cloth meets them one after the other and drapes down between them.
 const SphereDefault kSphereDefaults[DropScenePlugin::kSpheres] = {
-    {physics::Vec3(-0.35, 0.85, -0.2), 0.35, "#3b6fb6"},
-    {physics::Vec3(0.5, 0.5, 0.35), 0.3, "#e0a526"},
-    {physics::Vec3(0.3, 0.26, -0.6), 0.25, "#3f9b5a"},
+    {Vec3(-0.35, 0.85, -0.2), 0.35, "#3b6fb6"},
+    {Vec3(0.5, 0.5, 0.35), 0.3, "#e0a526"},
+    {Vec3(0.3, 0.26, -0.6), 0.25, "#3f9b5a"},
 };
 } // namespace
-
-QString DropScenePlugin::name() const {
-    return tr("Cloth on spheres");
-}
-
-QString DropScenePlugin::description() const {
-    return tr("A horizontal cloth falls freely onto fixed spheres at different heights and "
-              "drapes over them (seed §5.2).");
-}
 
 ParamSchema DropScenePlugin::schema() const {
     ParamSchema s;
@@ -121,7 +110,7 @@ QList<ForceRef> DropScenePlugin::defaultForces() const {
     // Still air: the wind force with no wind resists the cloth's motion through its normals,
     // so the cloth falls like fabric (terminal speed ~3 m/s) and its edges flutter.
     ForceRef air{QStringLiteral("wind"),
-                 {{QStringLiteral("velocity"), vec3ToVariant(physics::Vec3::Zero())},
+                 {{QStringLiteral("velocity"), vec3ToVariant(Vec3::Zero())},
                   {QStringLiteral("normalCoeff"), 0.15},
                   {QStringLiteral("tangentCoeff"), 0.01},
                   {QStringLiteral("rampTime"), 0.0},
@@ -143,76 +132,79 @@ SimulationSettings DropScenePlugin::defaultSimulation() const {
     return s;
 }
 
-SceneInstance DropScenePlugin::build(const ParamValues& v) const {
-    SceneInstance inst;
-    inst.world = std::make_unique<physics::World>();
-    physics::World& w = *inst.world;
-    SceneLook& look = inst.look;
+bool DropScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
+    SceneLook& look = b.look();
 
-    physics::ClothBuilder b;
-    b.name = "cloth";
+    ClothDesc d;
+    d.name = QStringLiteral("cloth");
     const double sx = paramDouble(v, QStringLiteral("sizeX"));
     const double sz = paramDouble(v, QStringLiteral("sizeZ"));
-    b.width = paramInt(v, QStringLiteral("columns"));
-    b.spacing = sx / (b.width - 1);
-    b.height = 1 + static_cast<int>(std::lround(sz / b.spacing));
-    if (b.height < 2 || b.height > 256)
-        throw std::invalid_argument(
-            QStringLiteral("scene.sizeZ: %1 rows (depth / spacing) are outside 2..256; change "
-                           "the depth or the columns")
-                .arg(b.height)
-                .toStdString());
-    b.totalMass = paramDouble(v, QStringLiteral("totalMass"));
-    b.structural = clothparams::springs(v, physics::SpringKind::Structural);
-    b.bend = clothparams::springs(v, physics::SpringKind::Bend);
-    b.shear = clothparams::springs(v, physics::SpringKind::Shear);
+    d.columns = paramInt(v, QStringLiteral("columns"));
+    d.spacing = sx / (d.columns - 1);
+    d.rows = 1 + static_cast<int>(std::lround(sz / d.spacing));
+    if (d.rows < 2 || d.rows > 256) {
+        b.fail(QStringLiteral("scene.sizeZ: %1 rows (depth / spacing) are outside 2..256; change "
+                              "the depth or the columns")
+                   .arg(d.rows));
+        return false;
+    }
+    d.totalMass = paramDouble(v, QStringLiteral("totalMass"));
+    d.structural = clothparams::springs(v, SpringFamily::Structural);
+    d.bend = clothparams::springs(v, SpringFamily::Bend);
+    d.shear = clothparams::springs(v, SpringFamily::Shear);
     const double tilt = paramDouble(v, QStringLiteral("tilt")) * std::acos(-1.0) / 180.0;
     const double h = paramDouble(v, QStringLiteral("dropHeight"));
-    const double depth = (b.height - 1) * b.spacing;
-    b.u = physics::Vec3(1, 0, 0);
-    b.v = physics::Vec3(0, -std::sin(tilt), std::cos(tilt));
-    b.origin = physics::Vec3(-0.5 * sx, h, 0.0) - 0.5 * depth * b.v;
-    b.addTo(w);
+    const double depth = (d.rows - 1) * d.spacing;
+    d.u = Vec3(1, 0, 0);
+    d.v = Vec3(0, -std::sin(tilt), std::cos(tilt));
+    d.origin = Vec3(-0.5 * sx, h, 0.0) - 0.5 * depth * d.v;
+    const ClothId cloth = b.addCloth(d);
+    if (cloth.isNull())
+        return false;
+    std::vector<Vec3> start(static_cast<std::size_t>(d.columns * d.rows));
+    b.view().positions(cloth, start.data(), static_cast<int>(start.size()));
 
     const double floorY = paramDouble(v, QStringLiteral("floorHeight"));
-    if (floorY >= h)
-        throw std::invalid_argument("scene.floorHeight: the floor must be below the drop height");
+    if (floorY >= h) {
+        b.fail(QStringLiteral("scene.floorHeight: the floor must be below the drop height"));
+        return false;
+    }
     const double friction = paramDouble(v, QStringLiteral("sphereFriction"));
     for (int k = 0; k < kSpheres; ++k) {
         if (!paramBool(v, sphereKey(k, "Enabled")))
             continue;
-        physics::Body body;
-        body.name = "sphere" + std::to_string(k + 1);
-        body.x = paramVec3(v, sphereKey(k, "Center"));
+        SphereBodyDesc body;
+        body.name = QStringLiteral("sphere%1").arg(k + 1);
+        body.center = paramVec3(v, sphereKey(k, "Center"));
         body.radius = paramDouble(v, sphereKey(k, "Radius"));
         body.fixed = true;
-        body.clothMargin = 0.5 * b.spacing; // keeps the drawn cloth outside the drawn sphere
+        body.clothMargin = 0.5 * d.spacing; // keeps the drawn cloth outside the drawn sphere
+        body.clothFriction = friction;
         // A cloth particle starting inside a sphere would be thrown out violently.
-        const auto& x = w.state().x;
-        for (std::size_t i = 0; i < x.size(); ++i)
-            if ((x[i] - body.x).norm() < body.radius + body.clothMargin)
-                throw std::invalid_argument(
-                    QStringLiteral("scene.sphere%1Center: sphere %1 reaches into the cloth's "
-                                   "starting position; lower it or raise the drop height")
-                        .arg(k + 1)
-                        .toStdString());
-        w.addBody(body, friction);
+        for (const Vec3& x : start)
+            if ((x - body.center).norm() < body.radius + body.clothMargin) {
+                b.fail(QStringLiteral("scene.sphere%1Center: sphere %1 reaches into the cloth's "
+                                      "starting position; lower it or raise the drop height")
+                           .arg(k + 1));
+                return false;
+            }
+        b.addSphereBody(body);
         BodyLook bl;
         bl.color = paramString(v, sphereKey(k, "Color"));
         look.bodies.push_back(bl);
     }
 
     const double half = 0.5 * paramDouble(v, QStringLiteral("floorSize"));
-    auto floor = std::make_unique<physics::FloorCollider>();
-    floor->y = floorY;
-    floor->xMin = floor->zMin = -half;
-    floor->xMax = floor->zMax = half;
-    floor->friction = paramDouble(v, QStringLiteral("floorFriction"));
-    w.addCollider(std::move(floor));
+    FloorDesc floor;
+    floor.y = floorY;
+    floor.xMin = floor.zMin = -half;
+    floor.xMax = floor.zMax = half;
+    floor.friction = paramDouble(v, QStringLiteral("floorFriction"));
+    b.addFloor(floor);
     Prop floorProp;
     floorProp.kind = Prop::Kind::Plane;
-    floorProp.a = physics::Vec3(0, floorY, 0);
-    floorProp.b = physics::Vec3(half, 0, half);
+    floorProp.a = Vec3(0, floorY, 0);
+    floorProp.b = Vec3(half, 0, half);
     floorProp.color = paramString(v, QStringLiteral("floorColor"));
     look.props.push_back(floorProp);
 
@@ -223,13 +215,12 @@ SceneInstance DropScenePlugin::build(const ParamValues& v) const {
     look.skyTop = QStringLiteral("#8fa9c4");
     look.skyBottom = QStringLiteral("#eef2f6");
     const double reach = std::max(sx, sz);
-    look.camera.position = physics::Vec3(1.1 * reach, floorY + 0.8 * h + 0.4, 1.45 * reach);
-    look.camera.target = physics::Vec3(0.0, floorY + 0.35 * h, 0.0);
+    look.camera.position = Vec3(1.1 * reach, floorY + 0.8 * h + 0.4, 1.45 * reach);
+    look.camera.target = Vec3(0.0, floorY + 0.35 * h, 0.0);
     look.camera.fovDegrees = 45.0;
 
-    w.finalize();
-    inst.controller = std::make_unique<scenes::DropController>(v, w);
-    return inst;
+    b.setController(new scenes::DropController(v, cloth, std::move(start)));
+    return true;
 }
 
 } // namespace telar

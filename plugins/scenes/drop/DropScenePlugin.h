@@ -1,5 +1,5 @@
 #pragma once
-#include "plugin/ScenePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 namespace telar {
 
@@ -13,14 +13,11 @@ class DropScenePlugin final : public QObject, public ScenePlugin {
 public:
     static constexpr int kSpheres = 3;
 
-    QString id() const override { return QStringLiteral("drop"); }
-    QString name() const override;
-    QString description() const override;
     ParamSchema schema() const override;
     QList<SceneAction> actions() const override;
     QList<ForceRef> defaultForces() const override;
     SimulationSettings defaultSimulation() const override;
-    SceneInstance build(const ParamValues& values) const override;
+    bool build(const ParamValues& values, SceneBuilder& b) const override;
 };
 
 } // namespace telar

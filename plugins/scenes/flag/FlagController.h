@@ -1,5 +1,6 @@
 #pragma once
 #include "ClothSceneController.h"
+#include "SpringSchema.h"
 
 namespace telar::scenes {
 
@@ -10,19 +11,17 @@ class FlagController final : public ClothSceneController {
 public:
     using ClothSceneController::ClothSceneController;
 
-    void update(physics::World& w, double /*t*/, double /*dt*/) override {
-        setWindActive(w, !cut_);
-    }
-    void action(physics::World& w, const QString& id, bool on) override {
+    void update(SceneContext& s, double /*t*/, double /*dt*/) override { setWindActive(s, !cut_); }
+    void action(SceneContext& s, const QString& id, bool on) override {
         if (id == QLatin1String("cut-wind")) {
             cut_ = on;
-            setWindActive(w, !cut_);
+            setWindActive(s, !cut_);
         }
     }
     QVariantMap saveState() const override { return {{QStringLiteral("windCut"), cut_}}; }
-    void restoreState(physics::World& w, const QVariantMap& s) override {
-        cut_ = s.value(QStringLiteral("windCut"), false).toBool();
-        setWindActive(w, !cut_);
+    void restoreState(SceneContext& s, const QVariantMap& state) override {
+        cut_ = state.value(QStringLiteral("windCut"), false).toBool();
+        setWindActive(s, !cut_);
     }
     bool windCut() const { return cut_; }
 

@@ -10,14 +10,6 @@ namespace {
 const QString kTexture = QStringLiteral(":/scenes/flag/flag.png");
 } // namespace
 
-QString FlagScenePlugin::name() const {
-    return tr("Flag");
-}
-
-QString FlagScenePlugin::description() const {
-    return tr("A flag on a pole in a gusty wind; hold Space to cut the wind (seed §5.1).");
-}
-
 ParamSchema FlagScenePlugin::schema() const {
     ParamSchema s;
     const QString cloth = tr("Flag");
@@ -86,27 +78,26 @@ SimulationSettings FlagScenePlugin::defaultSimulation() const {
     return scenes::flagDefaultSimulation();
 }
 
-SceneInstance FlagScenePlugin::build(const ParamValues& v) const {
-    SceneInstance inst;
-    inst.world = std::make_unique<physics::World>();
-    SceneLook& look = inst.look;
+bool FlagScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
+    SceneLook& look = b.look();
 
     scenes::FlagRig rig;
-    rig.name = "flag";
+    rig.name = QStringLiteral("flag");
     rig.columns = paramInt(v, QStringLiteral("columns"));
     rig.length = paramDouble(v, QStringLiteral("length"));
     rig.height = paramDouble(v, QStringLiteral("height"));
     rig.mass = paramDouble(v, QStringLiteral("totalMass"));
     rig.pins = paramInt(v, QStringLiteral("pins"));
     rig.yawDegrees = paramDouble(v, QStringLiteral("initialAngle"));
-    rig.structural = clothparams::springs(v, physics::SpringKind::Structural);
-    rig.bend = clothparams::springs(v, physics::SpringKind::Bend);
-    rig.shear = clothparams::springs(v, physics::SpringKind::Shear);
+    rig.structural = clothparams::springs(v, SpringFamily::Structural);
+    rig.bend = clothparams::springs(v, SpringFamily::Bend);
+    rig.shear = clothparams::springs(v, SpringFamily::Shear);
     rig.poleHeight = paramDouble(v, QStringLiteral("poleHeight"));
     rig.poleRadius = paramDouble(v, QStringLiteral("poleRadius"));
     rig.poleColor = paramString(v, QStringLiteral("poleColor"));
-    rig.addTo(*inst.world, look);
-    scenes::addGround(*inst.world, look, paramString(v, QStringLiteral("groundColor")));
+    if (rig.addTo(b).isNull())
+        return false;
+    scenes::addGround(b, paramString(v, QStringLiteral("groundColor")));
 
     ClothLook cl;
     cl.texture = paramString(v, QStringLiteral("texture"));
@@ -117,14 +108,12 @@ SceneInstance FlagScenePlugin::build(const ParamValues& v) const {
     // Three-quarter view from the front and a little downwind: the whole flying flag and
     // the top of the pole in frame, the ground below.
     const double top = rig.topHeight();
-    look.camera.position =
-        physics::Vec3(1.2 * rig.length, top - 0.9 * rig.height, 1.2 + 2.0 * rig.length);
-    look.camera.target = physics::Vec3(0.55 * rig.length, top - 0.6 * rig.height, 0.0);
+    look.camera.position = Vec3(1.2 * rig.length, top - 0.9 * rig.height, 1.2 + 2.0 * rig.length);
+    look.camera.target = Vec3(0.55 * rig.length, top - 0.6 * rig.height, 0.0);
     look.camera.fovDegrees = 45.0;
 
-    inst.world->finalize();
-    inst.controller = std::make_unique<scenes::FlagController>(v);
-    return inst;
+    b.setController(new scenes::FlagController(v));
+    return true;
 }
 
 } // namespace telar

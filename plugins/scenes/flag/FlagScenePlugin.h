@@ -1,5 +1,5 @@
 #pragma once
-#include "plugin/ScenePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 namespace telar {
 
@@ -11,14 +11,11 @@ class FlagScenePlugin final : public QObject, public ScenePlugin {
     Q_PLUGIN_METADATA(IID TELAR_SCENE_PLUGIN_IID FILE "flag.json")
     Q_INTERFACES(telar::ScenePlugin)
 public:
-    QString id() const override { return QStringLiteral("flag"); }
-    QString name() const override;
-    QString description() const override;
     ParamSchema schema() const override;
     QList<SceneAction> actions() const override;
     QList<ForceRef> defaultForces() const override;
     SimulationSettings defaultSimulation() const override;
-    SceneInstance build(const ParamValues& values) const override;
+    bool build(const ParamValues& values, SceneBuilder& b) const override;
 };
 
 } // namespace telar

@@ -1,5 +1,6 @@
 #pragma once
 #include "ClothSceneController.h"
+#include "SpringSchema.h"
 
 namespace telar::scenes {
 
@@ -12,22 +13,22 @@ public:
     FlagsController(ParamValues values, bool windOn)
         : ClothSceneController(std::move(values)), on_(windOn) {}
 
-    void update(physics::World& w, double /*t*/, double /*dt*/) override { apply(w); }
-    void action(physics::World& w, const QString& id, bool on) override {
+    void update(SceneContext& s, double /*t*/, double /*dt*/) override { apply(s); }
+    void action(SceneContext& s, const QString& id, bool on) override {
         if (id == QLatin1String("toggle-wind")) {
             if (on && !on_)
-                rampStart_ = w.time();
+                rampStart_ = s.time();
             on_ = on;
-            apply(w);
+            apply(s);
         }
     }
     QVariantMap saveState() const override {
         return {{QStringLiteral("windOn"), on_}, {QStringLiteral("rampStart"), rampStart_}};
     }
-    void restoreState(physics::World& w, const QVariantMap& s) override {
-        on_ = s.value(QStringLiteral("windOn"), true).toBool();
-        rampStart_ = s.value(QStringLiteral("rampStart"), 0.0).toDouble();
-        apply(w);
+    void restoreState(SceneContext& s, const QVariantMap& state) override {
+        on_ = state.value(QStringLiteral("windOn"), true).toBool();
+        rampStart_ = state.value(QStringLiteral("rampStart"), 0.0).toDouble();
+        apply(s);
     }
     bool windOn() const { return on_; }
     std::optional<bool> toggleState(const QString& id) const override {
@@ -37,15 +38,9 @@ public:
     }
 
 private:
-    void apply(physics::World& w) const {
-        setWindActive(w, on_);
-        for (const auto& f : w.forces())
-            if (auto* wind = dynamic_cast<physics::WindForce*>(f.get());
-                wind && wind->params().rampStart != rampStart_) {
-                physics::WindForce::Params p = wind->params();
-                p.rampStart = rampStart_;
-                wind->setParams(p);
-            }
+    void apply(SceneContext& s) const {
+        setWindActive(s, on_);
+        s.setForceControl(QStringLiteral("wind"), QStringLiteral("rampStart"), rampStart_);
     }
 
     bool on_;

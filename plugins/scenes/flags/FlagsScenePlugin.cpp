@@ -12,15 +12,6 @@ QString textureKey(int k) {
 }
 } // namespace
 
-QString FlagsScenePlugin::name() const {
-    return tr("Row of flags");
-}
-
-QString FlagsScenePlugin::description() const {
-    return tr("Five different flags on five poles in a gusty wind, each with its own gusts; W "
-              "switches the wind (seed §5.1.2).");
-}
-
 ParamSchema FlagsScenePlugin::schema() const {
     ParamSchema s;
     const QString flags = tr("Flags");
@@ -97,10 +88,8 @@ SimulationSettings FlagsScenePlugin::defaultSimulation() const {
     return scenes::flagDefaultSimulation();
 }
 
-SceneInstance FlagsScenePlugin::build(const ParamValues& v) const {
-    SceneInstance inst;
-    inst.world = std::make_unique<physics::World>();
-    SceneLook& look = inst.look;
+bool FlagsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
+    SceneLook& look = b.look();
 
     const int n = paramInt(v, QStringLiteral("flagCount"));
     const double spacing = paramDouble(v, QStringLiteral("poleSpacing"));
@@ -111,36 +100,35 @@ SceneInstance FlagsScenePlugin::build(const ParamValues& v) const {
     rig.mass = paramDouble(v, QStringLiteral("totalMass"));
     rig.pins = paramInt(v, QStringLiteral("pins"));
     rig.yawDegrees = paramDouble(v, QStringLiteral("initialAngle"));
-    rig.structural = clothparams::springs(v, physics::SpringKind::Structural);
-    rig.bend = clothparams::springs(v, physics::SpringKind::Bend);
-    rig.shear = clothparams::springs(v, physics::SpringKind::Shear);
+    rig.structural = clothparams::springs(v, SpringFamily::Structural);
+    rig.bend = clothparams::springs(v, SpringFamily::Bend);
+    rig.shear = clothparams::springs(v, SpringFamily::Shear);
     rig.poleHeight = paramDouble(v, QStringLiteral("poleHeight"));
     rig.poleRadius = paramDouble(v, QStringLiteral("poleRadius"));
     rig.poleColor = paramString(v, QStringLiteral("poleColor"));
     for (int k = 0; k < n; ++k) {
-        rig.name = "flag" + std::to_string(k + 1);
-        rig.poleBase = physics::Vec3((k - 0.5 * (n - 1)) * spacing, 0.0, 0.0);
-        rig.addTo(*inst.world, look);
+        rig.name = QStringLiteral("flag%1").arg(k + 1);
+        rig.poleBase = Vec3((k - 0.5 * (n - 1)) * spacing, 0.0, 0.0);
+        if (rig.addTo(b).isNull())
+            return false;
         ClothLook cl;
         cl.texture = paramString(v, textureKey(k));
         cl.color = QStringLiteral("#ffffff");
         look.cloths.push_back(cl);
     }
     // A paved square rather than grass: the ceremonial setting of the seed's §5.1.2.
-    scenes::addGround(*inst.world, look, paramString(v, QStringLiteral("groundColor")));
+    scenes::addGround(b, paramString(v, QStringLiteral("groundColor")));
     look.skyTop = QStringLiteral("#5b95cf");
     look.skyBottom = QStringLiteral("#e4eef8");
     // From the front, slightly downwind and above: the whole row in frame.
     const double rowHalf = 0.5 * (n - 1) * spacing + rig.length;
     const double top = rig.topHeight();
-    look.camera.position = physics::Vec3(0.5 * rig.length + 0.5, top - 0.5, 1.5 + 1.6 * rowHalf);
-    look.camera.target = physics::Vec3(0.5 * rig.length, top - 0.7 * rig.height, 0.0);
+    look.camera.position = Vec3(0.5 * rig.length + 0.5, top - 0.5, 1.5 + 1.6 * rowHalf);
+    look.camera.target = Vec3(0.5 * rig.length, top - 0.7 * rig.height, 0.0);
     look.camera.fovDegrees = 40.0;
 
-    inst.world->finalize();
-    inst.controller =
-        std::make_unique<scenes::FlagsController>(v, paramBool(v, QStringLiteral("windAtStart")));
-    return inst;
+    b.setController(new scenes::FlagsController(v, paramBool(v, QStringLiteral("windAtStart"))));
+    return true;
 }
 
 } // namespace telar

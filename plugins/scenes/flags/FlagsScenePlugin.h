@@ -1,5 +1,5 @@
 #pragma once
-#include "plugin/ScenePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 namespace telar {
 
@@ -14,14 +14,11 @@ class FlagsScenePlugin final : public QObject, public ScenePlugin {
 public:
     static constexpr int kMaxFlags = 5;
 
-    QString id() const override { return QStringLiteral("flags"); }
-    QString name() const override;
-    QString description() const override;
     ParamSchema schema() const override;
     QList<SceneAction> actions() const override;
     QList<ForceRef> defaultForces() const override;
     SimulationSettings defaultSimulation() const override;
-    SceneInstance build(const ParamValues& values) const override;
+    bool build(const ParamValues& values, SceneBuilder& b) const override;
 };
 
 } // namespace telar

@@ -1,18 +1,15 @@
 #include "StripsScenePlugin.h"
 
 #include "StripsController.h"
-#include "physics/Random.h"
-#include "plugin/ClothParams.h"
+#include "sdk/ClothParams.h"
+#include "sdk/Random.h"
 
 #include <algorithm>
 #include <numeric>
-#include <stdexcept>
 
 namespace telar {
 
 namespace {
-
-using physics::Vec3;
 
 QString key(const char* k) {
     return QString::fromLatin1(k);
@@ -22,16 +19,6 @@ QString key(const char* k) {
 constexpr long kMaxParticles = 200000;
 
 } // namespace
-
-QString StripsScenePlugin::name() const {
-    return tr("Strips in the wind");
-}
-
-QString StripsScenePlugin::description() const {
-    return tr("Strips with icons hang from poles above a white floor with nothing beneath; "
-              "press R to let the next ones go and watch the wind carry them over the edge "
-              "(seed §5.5).");
-}
 
 ParamSchema StripsScenePlugin::schema() const {
     ParamSchema s;
@@ -150,43 +137,38 @@ SimulationSettings StripsScenePlugin::defaultSimulation() const {
     return s;
 }
 
-SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
-    SceneInstance inst;
-    inst.world = std::make_unique<physics::World>();
-    physics::World& w = *inst.world;
-
+bool StripsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     const int poleCount = paramInt(v, key("poleCount"));
     const int perPole = paramInt(v, key("stripsPerPole"));
-    physics::ClothBuilder cb;
-    clothparams::apply(v, &cb);
-    const long total = static_cast<long>(poleCount) * perPole * cb.width * cb.height;
-    if (total > kMaxParticles)
-        throw std::invalid_argument(
-            tr("scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the "
-               "maximum %6")
-                .arg(poleCount)
-                .arg(perPole)
-                .arg(cb.width)
-                .arg(cb.height)
-                .arg(total)
-                .arg(kMaxParticles)
-                .toStdString());
+    ClothDesc cb = clothparams::clothDesc(v);
+    const long total = static_cast<long>(poleCount) * perPole * cb.columns * cb.rows;
+    if (total > kMaxParticles) {
+        b.fail(tr("scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the "
+                  "maximum %6")
+                   .arg(poleCount)
+                   .arg(perPole)
+                   .arg(cb.columns)
+                   .arg(cb.rows)
+                   .arg(total)
+                   .arg(kMaxParticles));
+        return false;
+    }
     const double poleLength = paramDouble(v, key("poleLength"));
     const double stripWidth = paramDouble(v, key("width"));
     const double pitch = poleLength / perPole;
-    if (stripWidth > pitch * 1.001)
-        throw std::invalid_argument(
-            tr("scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole")
-                .arg(perPole)
-                .arg(stripWidth, 0, 'g', 3)
-                .arg(poleLength, 0, 'g', 3)
-                .toStdString());
+    if (stripWidth > pitch * 1.001) {
+        b.fail(tr("scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole")
+                   .arg(perPole)
+                   .arg(stripWidth, 0, 'g', 3)
+                   .arg(poleLength, 0, 'g', 3));
+        return false;
+    }
     const double poleRadius = 0.03;
     const double h0 = paramDouble(v, key("poleHeight"));
     const double rise = paramDouble(v, key("poleRise"));
     const double spacing = paramDouble(v, key("poleSpacing"));
 
-    SceneLook& look = inst.look;
+    SceneLook& look = b.look();
     const QString tint = paramString(v, key("stripTint"));
     std::vector<StripsController::Strip> strips;
     // Front pole (p = 0) nearest the viewer (largest z) and lowest.
@@ -201,26 +183,20 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
         pole.color = paramString(v, key("poleColor"));
         look.props.push_back(pole);
         for (int k = 0; k < perPole; ++k) {
-            cb.name = QStringLiteral("strip %1.%2").arg(p + 1).arg(k + 1).toStdString();
+            cb.name = QStringLiteral("strip %1.%2").arg(p + 1).arg(k + 1);
             const double cx = -0.5 * poleLength + (k + 0.5) * pitch;
             cb.origin = Vec3(cx - 0.5 * stripWidth, y - poleRadius - 0.005, z);
             cb.u = Vec3(1, 0, 0);
             cb.v = Vec3(0, -1, 0);
             cb.pins.clear();
-            for (int i = 0; i < cb.width; ++i)
-                cb.pins.emplace_back(i, 0);
-            int ci = 0;
-            try {
-                ci = clothparams::build(v, cb, w);
-            } catch (const std::invalid_argument& e) {
-                throw std::invalid_argument(std::string("scene: ") + e.what());
-            }
-            const physics::Cloth& cl = w.cloths()[static_cast<std::size_t>(ci)];
+            for (int i = 0; i < cb.columns; ++i)
+                cb.pins.push_back({i, 0});
             StripsController::Strip st;
-            for (int i = 0; i < cl.width; ++i)
-                st.pins.push_back(cl.global(i, 0));
-            st.invMass = static_cast<double>(cl.count()) / cb.totalMass;
-            strips.push_back(std::move(st));
+            st.cloth = b.addCloth(cb);
+            if (st.cloth.isNull())
+                return false;
+            st.columns = cb.columns;
+            strips.push_back(st);
             // Neighbours get different icons; each pole starts further along the set.
             const int icon = (k + 5 * p) % kIconCount;
             look.cloths.push_back({QStringLiteral(":/scenes/strips/icons/icon%1.png")
@@ -232,17 +208,16 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
     // The tatami: a finite white floor; beyond its edges, the void.
     const double fw = paramDouble(v, key("floorWidth"));
     const double fd = paramDouble(v, key("floorDepth"));
-    auto floor = std::make_unique<physics::FloorCollider>();
-    floor->y = 0.0;
+    FloorDesc floor;
+    floor.y = 0.0;
     const double fx = paramDouble(v, key("floorShift"));
-    floor->xMin = fx - 0.5 * fw;
-    floor->xMax = fx + 0.5 * fw;
-    floor->zMin = -0.5 * fd;
-    floor->zMax = 0.5 * fd;
-    floor->friction = paramDouble(v, key("floorFriction"));
-    floor->skin = 0.003;
-    w.addCollider(std::move(floor));
-    w.finalize();
+    floor.xMin = fx - 0.5 * fw;
+    floor.xMax = fx + 0.5 * fw;
+    floor.zMin = -0.5 * fd;
+    floor.zMax = 0.5 * fd;
+    floor.friction = paramDouble(v, key("floorFriction"));
+    floor.skin = 0.003;
+    const ColliderId floorId = b.addFloor(floor);
 
     // A thin slab, so that its edges read as edges from any angle.
     Prop slab;
@@ -263,21 +238,21 @@ SceneInstance StripsScenePlugin::build(const ParamValues& v) const {
     std::iota(order.begin(), order.end(), 0);
     const QString how = paramString(v, key("releaseOrder"));
     if (how == QLatin1String("shuffled")) {
-        physics::SplitMix64 rng(static_cast<std::uint64_t>(paramInt(v, key("releaseSeed"))) *
-                                    0x9E3779B97F4A7C15ull +
-                                1);
+        SplitMix64 rng(static_cast<std::uint64_t>(paramInt(v, key("releaseSeed"))) *
+                           0x9E3779B97F4A7C15ull +
+                       1);
         for (std::size_t i = order.size(); i > 1; --i) {
             const auto j = static_cast<std::size_t>(rng.uniform() * static_cast<double>(i));
             std::swap(order[i - 1], order[std::min(j, i - 1)]);
         }
     } else if (how == QLatin1String("left-first")) {
         std::stable_sort(order.begin(), order.end(),
-                         [perPole](int a, int b) { return a % perPole < b % perPole; });
+                         [perPole](int x, int y) { return x % perPole < y % perPole; });
     } // front-first: the build order already is pole by pole from the front
 
-    inst.controller = std::make_unique<StripsController>(std::move(strips), std::move(order),
-                                                         paramInt(v, key("releaseBatch")));
-    return inst;
+    b.setController(new StripsController(std::move(strips), std::move(order), floorId,
+                                         paramInt(v, key("releaseBatch"))));
+    return true;
 }
 
 } // namespace telar

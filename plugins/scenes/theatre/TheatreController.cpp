@@ -1,25 +1,23 @@
 #include "TheatreController.h"
 
-#include "plugin/ClothParams.h"
+#include "sdk/ClothParams.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace telar {
 
-void TheatreController::update(physics::World& w, double /*t*/, double dt) {
-    auto& s = w.state();
+void TheatreController::update(SceneContext& s, double /*t*/, double dt) {
     bool moving = false;
     for (const Half& h : halves_) {
         // Walk from the outer pin inwards: each pin's next position is bounded by its
         // outer neighbour's next position.
         double prevNext = h.outer;
         for (int k = 0; k < kPins; ++k) {
-            const physics::Index p = h.pins[static_cast<std::size_t>(k)];
-            if (p >= s.size())
+            const GridPoint p = h.pins[static_cast<std::size_t>(k)];
+            if (!s.setPinned(h.cloth, p, true)) // pins stay pins, whatever happened before
                 continue;
-            s.invMass[p] = 0.0; // pins stay pins, whatever happened before
-            const double q = h.inward * s.x[p].x();
+            const double q = h.inward * s.position(h.cloth, p).x();
             double next = q;
             if (k == 0) {
                 next = h.outer;
@@ -37,7 +35,7 @@ void TheatreController::update(physics::World& w, double /*t*/, double dt) {
             const double vel = dt > 0.0 ? (next - q) / dt : 0.0;
             if (std::abs(next - q) > 1e-9)
                 moving = true;
-            s.v[p] = physics::Vec3(h.inward * vel, 0.0, 0.0);
+            s.setVelocity(h.cloth, p, Vec3(h.inward * vel, 0.0, 0.0));
             prevNext = next;
         }
     }
@@ -45,7 +43,7 @@ void TheatreController::update(physics::World& w, double /*t*/, double dt) {
         motion_ = Motion::Still;
 }
 
-void TheatreController::action(physics::World& w, const QString& id, bool on) {
+void TheatreController::action(SceneContext& s, const QString& id, bool on) {
     if (!on)
         return;
     if (id == QLatin1String("open"))
@@ -55,11 +53,11 @@ void TheatreController::action(physics::World& w, const QString& id, bool on) {
     else if (id == QLatin1String("stop"))
         motion_ = Motion::Still;
     if (motion_ == Motion::Still)
-        update(w, w.time(), 0.0);
+        update(s, s.time(), 0.0);
 }
 
-bool TheatreController::applyLive(physics::World& w, const QString& key, const QVariant& v) {
-    if (clothparams::applyLive(w, key, v))
+bool TheatreController::applyLive(SceneContext& s, const QString& key, const QVariant& v) {
+    if (clothparams::applyLive(s, key, v))
         return true;
     if (key == QLatin1String("pinSpeed")) {
         bool ok = false;
@@ -69,12 +67,8 @@ bool TheatreController::applyLive(physics::World& w, const QString& key, const Q
         speed_ = x;
         return true;
     }
-    if (key == QLatin1String("floorFriction")) {
-        for (const auto& c : w.colliders())
-            if (auto* f = dynamic_cast<physics::FloorCollider*>(c.get()))
-                f->friction = v.toDouble();
-        return true;
-    }
+    if (key == QLatin1String("floorFriction"))
+        return s.setColliderFriction(floor_, v.toDouble());
     return false;
 }
 
@@ -83,12 +77,12 @@ QVariantMap TheatreController::saveState() const {
     return {{QStringLiteral("motion"), QString::fromLatin1(names[static_cast<int>(motion_)])}};
 }
 
-void TheatreController::restoreState(physics::World& w, const QVariantMap& s) {
-    const QString m = s.value(QStringLiteral("motion")).toString();
+void TheatreController::restoreState(SceneContext& s, const QVariantMap& state) {
+    const QString m = state.value(QStringLiteral("motion")).toString();
     motion_ = m == QLatin1String("opening")   ? Motion::Opening
               : m == QLatin1String("closing") ? Motion::Closing
                                               : Motion::Still;
-    update(w, w.time(), 0.0);
+    update(s, s.time(), 0.0);
 }
 
 } // namespace telar

@@ -1,5 +1,5 @@
 #pragma once
-#include "plugin/ScenePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 #include <array>
 #include <vector>
@@ -24,7 +24,8 @@ public:
     static constexpr std::array<double, kPins> kSpeedFactor{0.0, 1.0, 2.0, 4.0, 8.0};
 
     struct Half {
-        std::array<physics::Index, kPins> pins{}; ///< world particle indices, outer → inner
+        ClothId cloth;                       ///< the half
+        std::array<GridPoint, kPins> pins{}; ///< its pinned particles, outer → inner
         double inward = 1.0; ///< +1: closing moves towards +x (left half), −1: right half
         double outer = 0.0;  ///< inward coordinate (inward · x) of the fixed outer pin, m
         std::array<double, kPins> closedOffset{}; ///< pin k's inward offset from the outer
@@ -33,19 +34,20 @@ public:
     };
     enum class Motion { Still, Opening, Closing };
 
-    TheatreController(std::vector<Half> halves, double speed)
-        : halves_(std::move(halves)), speed_(speed) {}
+    TheatreController(std::vector<Half> halves, ColliderId floor, double speed)
+        : halves_(std::move(halves)), floor_(floor), speed_(speed) {}
 
-    void update(physics::World& w, double t, double dt) override;
-    void action(physics::World& w, const QString& id, bool on) override;
-    bool applyLive(physics::World& w, const QString& key, const QVariant& v) override;
+    void update(SceneContext& s, double t, double dt) override;
+    void action(SceneContext& s, const QString& id, bool on) override;
+    bool applyLive(SceneContext& s, const QString& key, const QVariant& v) override;
     QVariantMap saveState() const override;
-    void restoreState(physics::World& w, const QVariantMap& s) override;
+    void restoreState(SceneContext& s, const QVariantMap& state) override;
 
     Motion motion() const { return motion_; }
 
 private:
     std::vector<Half> halves_;
+    ColliderId floor_;
     double speed_; ///< v, m/s
     Motion motion_ = Motion::Still;
 };

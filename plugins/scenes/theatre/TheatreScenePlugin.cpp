@@ -1,17 +1,14 @@
 #include "TheatreScenePlugin.h"
 
 #include "TheatreController.h"
-#include "plugin/ClothParams.h"
+#include "sdk/ClothParams.h"
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace telar {
 
 namespace {
-
-using physics::Vec3;
 
 QString key(const char* k) {
     return QString::fromLatin1(k);
@@ -28,15 +25,6 @@ Prop box(const Vec3& centre, const Vec3& half, const QString& color, const QStri
 }
 
 } // namespace
-
-QString TheatreScenePlugin::name() const {
-    return tr("Theatre curtain");
-}
-
-QString TheatreScenePlugin::description() const {
-    return tr("A gathered velvet stage curtain in two halves: press O to open it and C to "
-              "close it (seed §5.4).");
-}
 
 ParamSchema TheatreScenePlugin::schema() const {
     ParamSchema s;
@@ -128,30 +116,27 @@ SimulationSettings TheatreScenePlugin::defaultSimulation() const {
     return s;
 }
 
-SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
-    SceneInstance inst;
-    inst.world = std::make_unique<physics::World>();
-    physics::World& w = *inst.world;
-
-    physics::ClothBuilder cb;
-    clothparams::apply(v, &cb);
-    if (cb.width < 5)
-        throw std::invalid_argument("scene.columns: the theatre curtain needs at least 5 "
-                                    "particles across, one per pin");
+bool TheatreScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
+    ClothDesc cb = clothparams::clothDesc(v);
+    if (cb.columns < 5) {
+        b.fail(QStringLiteral("scene.columns: the theatre curtain needs at least 5 particles "
+                              "across, one per pin"));
+        return false;
+    }
     const double rail = paramDouble(v, key("railHeight"));
     const double top = rail - 0.02;
     const double height = clothparams::height(v);
-    if (top - height < -0.5)
-        throw std::invalid_argument(
-            tr("scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high")
-                .arg(height, 0, 'f', 2)
-                .arg(rail, 0, 'f', 2)
-                .toStdString());
+    if (top - height < -0.5) {
+        b.fail(tr("scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high")
+                   .arg(height, 0, 'f', 2)
+                   .arg(rail, 0, 'f', 2));
+        return false;
+    }
     const double gather = paramDouble(v, key("closedGather"));
     const double openGather = std::min(paramDouble(v, key("openGather")), gather);
     const double overlap = paramDouble(v, key("overlap"));
     const double s = cb.spacing;
-    const int last = cb.width - 1;
+    const int last = cb.columns - 1;
     // Pin columns: 0, ¼, ½, ¾ and all the way across.
     std::array<int, TheatreController::kPins> pinCol{};
     for (int k = 0; k < TheatreController::kPins; ++k)
@@ -167,49 +152,48 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
     std::vector<TheatreController::Half> halves;
     for (int side = 0; side < 2; ++side) {
         const double inward = side == 0 ? 1.0 : -1.0;
-        cb.name = side == 0 ? "left half" : "right half";
+        cb.name = side == 0 ? QStringLiteral("left half") : QStringLiteral("right half");
         // The right half is the left one turned 180° about the y axis: its u runs −x.
         cb.origin = Vec3(-inward * outer, top, 0.0);
         cb.u = Vec3(inward, 0, 0);
         cb.v = Vec3(0, -1, 0);
         cb.pins.clear();
         for (int c : pinCol)
-            cb.pins.emplace_back(c, 0);
-        int ci = 0;
-        try {
-            ci = clothparams::build(v, cb, w);
-        } catch (const std::invalid_argument& e) {
-            throw std::invalid_argument(std::string("scene: ") + e.what());
-        }
-        const physics::Cloth& cl = w.cloths()[static_cast<std::size_t>(ci)];
+            cb.pins.push_back({c, 0});
+        const ClothId cloth = b.addCloth(cb);
+        if (cloth.isNull())
+            return false;
         // The halves hang one behind the other (left upstage) so they can overlap.
         const double depth = side == 0 ? -0.6 * pleat - 0.02 : 0.6 * pleat + 0.02;
-        for (int j = 0; j < cl.height; ++j)
-            for (int i = 0; i < cl.width; ++i) {
-                auto& x = w.state().x[cl.global(i, j)];
+        std::vector<Vec3> start(static_cast<std::size_t>(cb.columns * cb.rows));
+        b.view().positions(cloth, start.data(), static_cast<int>(start.size()));
+        for (int j = 0; j < cb.rows; ++j)
+            for (int i = 0; i < cb.columns; ++i) {
+                Vec3& x = start[static_cast<std::size_t>(j * cb.columns + i)];
                 x.x() = -inward * outer + inward * gather * s * i;
                 x.z() = depth + pleat * std::sin(0.5 * std::numbers::pi * i);
             }
+        b.setStartPositions(cloth, start.data(), static_cast<int>(start.size()));
         TheatreController::Half h;
+        h.cloth = cloth;
         h.inward = inward;
         h.outer = inward * (-inward * outer);
         for (int k = 0; k < TheatreController::kPins; ++k) {
-            h.pins[k] = cl.global(pinCol[k], 0);
+            h.pins[k] = {pinCol[k], 0};
             h.closedOffset[k] = gather * s * pinCol[k];
             h.openOffset[k] = openGather * s * pinCol[k];
         }
         halves.push_back(h);
     }
 
-    auto floor = std::make_unique<physics::FloorCollider>();
-    floor->y = 0.0;
-    floor->friction = paramDouble(v, key("floorFriction"));
-    floor->skin = 0.005;
-    w.addCollider(std::move(floor));
-    w.finalize();
+    FloorDesc floor;
+    floor.y = 0.0;
+    floor.friction = paramDouble(v, key("floorFriction"));
+    floor.skin = 0.005;
+    const ColliderId floorId = b.addFloor(floor);
 
     // --- look ------------------------------------------------------------------------
-    SceneLook& look = inst.look;
+    SceneLook& look = b.look();
     const QString tex = paramString(v, key("curtainTexture"));
     const QString tint = paramString(v, key("curtainColor"));
     look.cloths.push_back({tex, tint, true});
@@ -267,9 +251,9 @@ SceneInstance TheatreScenePlugin::build(const ParamValues& v) const {
     look.camera.target = Vec3(0.0, 2.2, 0.0);
     look.camera.fovDegrees = 40.0;
 
-    inst.controller =
-        std::make_unique<TheatreController>(std::move(halves), paramDouble(v, key("pinSpeed")));
-    return inst;
+    b.setController(
+        new TheatreController(std::move(halves), floorId, paramDouble(v, key("pinSpeed"))));
+    return true;
 }
 
 } // namespace telar

@@ -1,15 +1,8 @@
 #pragma once
-// Shared body of the force plugins below: a valid ForcePlugin whose id() comes from a macro.
-#include "physics/StandardForces.h"
-#include "plugin/ForcePlugin.h"
+// Shared body of the force plugins below: a valid ForcePlugin (gravity through the SDK).
+#include "sdk/ForcePlugin.h"
 
-#define TELAR_BROKEN_FORCE_BODY(ID)                                                                \
-    QString id() const override {                                                                  \
-        return QStringLiteral(ID);                                                                 \
-    }                                                                                              \
-    QString name() const override {                                                                \
-        return QStringLiteral(ID);                                                                 \
-    }                                                                                              \
+#define TELAR_BROKEN_FORCE_BODY                                                                    \
     telar::ParamSchema schema() const override {                                                   \
         return {};                                                                                 \
     }

@@ -8,10 +8,10 @@ class DupForcePlugin : public QObject, public telar::ForcePlugin {
     Q_PLUGIN_METADATA(IID TELAR_FORCE_PLUGIN_IID FILE "meta_dup.json")
     Q_INTERFACES(telar::ForcePlugin)
 public:
-    TELAR_BROKEN_FORCE_BODY("test-dup")
-    std::unique_ptr<telar::physics::Force> create(const telar::ParamValues&,
-                                                  quint64) const override {
-        return std::make_unique<telar::physics::GravityForce>();
+    TELAR_BROKEN_FORCE_BODY
+    bool create(const telar::ParamValues&, quint64, telar::ForceSink& out) const override {
+        out.gravity({});
+        return true;
     }
 };
 

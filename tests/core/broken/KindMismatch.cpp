@@ -1,5 +1,5 @@
 // The force IID with "kind": "scene" in its metadata.
-#include "plugin/PluginIds.h"
+#include "sdk/PluginIds.h"
 
 #include <QObject>
 #include <QtPlugin>

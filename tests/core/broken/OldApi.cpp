@@ -1,5 +1,5 @@
 // Telar's scene IID, but built for API 1, older than the oldest API this build loads.
-#include "plugin/PluginIds.h"
+#include "sdk/PluginIds.h"
 
 #include <QObject>
 #include <QtPlugin>

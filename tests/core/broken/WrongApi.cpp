@@ -1,5 +1,5 @@
 // Telar's scene IID, but the metadata declares an API version this build does not have.
-#include "plugin/PluginIds.h"
+#include "sdk/PluginIds.h"
 
 #include <QObject>
 #include <QtPlugin>

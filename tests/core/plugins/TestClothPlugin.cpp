@@ -1,7 +1,5 @@
 #include "TestClothPlugin.h"
 
-#include "physics/ClothBuilder.h"
-
 #include <stdexcept>
 
 using namespace telar;
@@ -10,20 +8,21 @@ namespace {
 
 class TestClothController final : public SceneController {
 public:
-    explicit TestClothController(double particleInvMass) : invMass_(particleInvMass) {}
-    void update(physics::World&, double t, double) override {
+    explicit TestClothController(ClothId cloth) : cloth_(cloth) {}
+    void update(SceneContext&, double t, double) override {
         ++updates_;
         lastT_ = t;
     }
-    void action(physics::World& w, const QString& id, bool on) override {
-        events_ << QVariantMap{{QStringLiteral("time"), w.time()},
+    void action(SceneContext& s, const QString& id, bool on) override {
+        events_ << QVariantMap{{QStringLiteral("time"), s.time()},
                                {QStringLiteral("id"), id},
                                {QStringLiteral("on"), on}};
-        if (id == QLatin1String("release"))
-            for (double& im : w.state().invMass)
-                im = invMass_;
+        if (id == QLatin1String("release")) // every particle free, the top row too
+            for (int j = 0; j < s.rows(cloth_); ++j)
+                for (int i = 0; i < s.columns(cloth_); ++i)
+                    s.setPinned(cloth_, {i, j}, false);
     }
-    bool applyLive(physics::World&, const QString& key, const QVariant& v) override {
+    bool applyLive(SceneContext&, const QString& key, const QVariant& v) override {
         if (key == QLatin1String("liveLift")) {
             liveLift_ = v.toDouble();
             return true;
@@ -38,7 +37,7 @@ public:
     }
 
 private:
-    double invMass_;
+    ClothId cloth_;
     QVariantList events_;
     qlonglong updates_ = 0;
     double lastT_ = -1.0;
@@ -60,7 +59,7 @@ ParamSchema TestClothPlugin::schema() const {
     s.addBool(QStringLiteral("pinTop"), QStringLiteral("Pin top row"), QStringLiteral("Cloth"),
               true);
     s.addVec3(QStringLiteral("offset"), QStringLiteral("Offset"), QStringLiteral("Cloth"),
-              physics::Vec3(0, 2, 0), -100.0, 100.0, QStringLiteral("m"));
+              Vec3(0, 2, 0), -100.0, 100.0, QStringLiteral("m"));
     s.addEnum(QStringLiteral("style"), QStringLiteral("Style"), QStringLiteral("Look"),
               {{QStringLiteral("plain"), QStringLiteral("Plain")},
                {QStringLiteral("striped"), QStringLiteral("Striped")}},
@@ -109,26 +108,26 @@ SimulationSettings TestClothPlugin::defaultSimulation() const {
     return s;
 }
 
-SceneInstance TestClothPlugin::build(const ParamValues& v) const {
+bool TestClothPlugin::build(const ParamValues& v, SceneBuilder& b) const {
+    // The SDK says a plugin must not throw; this one does on purpose, to show the host copes.
     if (paramString(v, QStringLiteral("label")) == QLatin1String("throw"))
         throw std::invalid_argument("label \"throw\" cannot be built");
-    physics::ClothBuilder b;
-    b.name = paramString(v, QStringLiteral("label")).toStdString();
-    b.width = paramInt(v, QStringLiteral("width"));
-    b.height = paramInt(v, QStringLiteral("height"));
-    b.sizeAlongU(paramDouble(v, QStringLiteral("size")));
-    b.origin = paramVec3(v, QStringLiteral("offset"));
-    b.totalMass = paramDouble(v, QStringLiteral("mass"));
-    b.structural.stiffness = paramDouble(v, QStringLiteral("stiffness"));
+    ClothDesc d;
+    d.name = paramString(v, QStringLiteral("label"));
+    d.columns = paramInt(v, QStringLiteral("width"));
+    d.rows = paramInt(v, QStringLiteral("height"));
+    d.spacing = paramDouble(v, QStringLiteral("size")) / (d.columns - 1);
+    d.origin = paramVec3(v, QStringLiteral("offset"));
+    d.totalMass = paramDouble(v, QStringLiteral("mass"));
+    d.structural.stiffness = paramDouble(v, QStringLiteral("stiffness"));
     if (paramBool(v, QStringLiteral("pinTop")))
-        for (int i = 0; i < b.width; ++i)
-            b.pins.emplace_back(i, 0);
-    SceneInstance inst;
-    inst.world = std::make_unique<physics::World>();
-    b.addTo(*inst.world);
-    inst.look.cloths.push_back(ClothLook{});
-    inst.look.cloths.back().color = paramString(v, QStringLiteral("color"));
-    const double particleMass = b.totalMass / (b.width * b.height);
-    inst.controller = std::make_unique<TestClothController>(1.0 / particleMass);
-    return inst;
+        for (int i = 0; i < d.columns; ++i)
+            d.pins.push_back({i, 0});
+    const ClothId cloth = b.addCloth(d);
+    if (cloth.isNull())
+        return false;
+    b.look().cloths.push_back(ClothLook{});
+    b.look().cloths.back().color = paramString(v, QStringLiteral("color"));
+    b.setController(new TestClothController(cloth));
+    return true;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // A small, fully known scene for the core tests: one hanging W×H cloth, three actions
 // (press, hold, toggle) and a controller that records what it was told.
-#include "plugin/ScenePlugin.h"
+#include "sdk/ScenePlugin.h"
 
 #include <QObject>
 
@@ -11,11 +11,9 @@ class TestClothPlugin : public QObject, public telar::ScenePlugin {
     Q_INTERFACES(telar::ScenePlugin)
 
 public:
-    QString id() const override { return QStringLiteral("test-cloth"); }
-    QString name() const override { return QStringLiteral("Test cloth"); }
     telar::ParamSchema schema() const override;
     QList<telar::SceneAction> actions() const override;
     QList<telar::ForceRef> defaultForces() const override;
     telar::SimulationSettings defaultSimulation() const override;
-    telar::SceneInstance build(const telar::ParamValues& values) const override;
+    bool build(const telar::ParamValues& values, telar::SceneBuilder& b) const override;
 };

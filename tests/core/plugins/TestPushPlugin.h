@@ -1,6 +1,6 @@
 #pragma once
 // Two force plugins for the core tests: a constant push (per unit mass) and seeded wind.
-#include "plugin/ForcePlugin.h"
+#include "sdk/ForcePlugin.h"
 
 #include <QObject>
 
@@ -10,9 +10,7 @@ class TestPushPlugin : public QObject, public telar::ForcePlugin {
     Q_INTERFACES(telar::ForcePlugin)
 
 public:
-    QString id() const override { return QStringLiteral("test-push"); }
-    QString name() const override { return QStringLiteral("Test push"); }
     telar::ParamSchema schema() const override;
-    std::unique_ptr<telar::physics::Force> create(const telar::ParamValues& values,
-                                                  quint64 seed) const override;
+    bool create(const telar::ParamValues& values, quint64 seed,
+                telar::ForceSink& out) const override;
 };

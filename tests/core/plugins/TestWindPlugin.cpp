@@ -1,21 +1,20 @@
 #include "TestWindPlugin.h"
 
-#include "physics/StandardForces.h"
-
 using namespace telar;
 
 ParamSchema TestWindPlugin::schema() const {
     ParamSchema s;
     s.addVec3(QStringLiteral("velocity"), QStringLiteral("Velocity"), QStringLiteral("Wind"),
-              physics::Vec3(1, 0, 0), -100.0, 100.0, QStringLiteral("m/s"), {}, ApplyMode::Live);
+              Vec3(1, 0, 0), -100.0, 100.0, QStringLiteral("m/s"), {}, ApplyMode::Live);
     s.addBool(QStringLiteral("gusts"), QStringLiteral("Gusts"), QStringLiteral("Wind"), true);
     return s;
 }
 
-std::unique_ptr<physics::Force> TestWindPlugin::create(const ParamValues& v, quint64 seed) const {
-    physics::WindForce::Params p;
+bool TestWindPlugin::create(const ParamValues& v, quint64 seed, ForceSink& out) const {
+    WindSpec p;
     p.velocity = paramVec3(v, QStringLiteral("velocity"));
     p.gusts = paramBool(v, QStringLiteral("gusts"));
     p.seed = seed;
-    return std::make_unique<physics::WindForce>(p);
+    out.wind(p);
+    return true;
 }

@@ -1,5 +1,5 @@
 #pragma once
-#include "plugin/ForcePlugin.h"
+#include "sdk/ForcePlugin.h"
 
 #include <QObject>
 
@@ -9,9 +9,7 @@ class TestWindPlugin : public QObject, public telar::ForcePlugin {
     Q_INTERFACES(telar::ForcePlugin)
 
 public:
-    QString id() const override { return QStringLiteral("test-wind"); }
-    QString name() const override { return QStringLiteral("Test wind"); }
     telar::ParamSchema schema() const override;
-    std::unique_ptr<telar::physics::Force> create(const telar::ParamValues& values,
-                                                  quint64 seed) const override;
+    bool create(const telar::ParamValues& values, quint64 seed,
+                telar::ForceSink& out) const override;
 };

@@ -14,15 +14,15 @@ QString tr(const char* s) {
 }
 
 struct SpringKeys {
-    physics::SpringKind kind;
+    SpringFamily kind;
     const char* stiffness;
     const char* damping;
 };
 
 constexpr SpringKeys kSpringKeys[] = {
-    {physics::SpringKind::Structural, "structuralStiffness", "structuralDamping"},
-    {physics::SpringKind::Bend, "bendStiffness", "bendDamping"},
-    {physics::SpringKind::Shear, "shearStiffness", "shearDamping"},
+    {SpringFamily::Structural, "structuralStiffness", "structuralDamping"},
+    {SpringFamily::Bend, "bendStiffness", "bendDamping"},
+    {SpringFamily::Shear, "shearStiffness", "shearDamping"},
 };
 
 } // namespace
@@ -50,7 +50,7 @@ void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
 
 void addSprings(ParamSchema& s, const SpringDefaults& d) {
     const QString group = tr("Springs");
-    const physics::SpringParams* defs[] = {&d.structural, &d.bend, &d.shear};
+    const SpringValues* defs[] = {&d.structural, &d.bend, &d.shear};
     const char* names[] = {QT_TRANSLATE_NOOP("ClothParams", "Structural"),
                            QT_TRANSLATE_NOOP("ClothParams", "Bend"),
                            QT_TRANSLATE_NOOP("ClothParams", "Shear")};
@@ -80,22 +80,12 @@ void addSprings(ParamSchema& s, const SpringDefaults& d) {
     }
 }
 
-physics::SpringParams springs(const ParamValues& v, physics::SpringKind kind) {
+SpringValues springs(const ParamValues& v, SpringFamily kind) {
     for (const SpringKeys& k : kSpringKeys)
         if (k.kind == kind)
             return {paramDouble(v, QString::fromLatin1(k.stiffness)),
                     paramDouble(v, QString::fromLatin1(k.damping))};
     return {};
-}
-
-void apply(const ParamValues& v, physics::ClothBuilder* b) {
-    b->width = paramInt(v, QStringLiteral("columns"));
-    b->height = paramInt(v, QStringLiteral("rows"));
-    b->sizeAlongU(paramDouble(v, QStringLiteral("width")));
-    b->totalMass = paramDouble(v, QStringLiteral("totalMass"));
-    b->structural = springs(v, physics::SpringKind::Structural);
-    b->bend = springs(v, physics::SpringKind::Bend);
-    b->shear = springs(v, physics::SpringKind::Shear);
 }
 
 double height(const ParamValues& v) {
@@ -106,27 +96,28 @@ double spacingAlongV(const ParamValues& v) {
     return height(v) / std::max(1, paramInt(v, QStringLiteral("rows")) - 1);
 }
 
-int build(const ParamValues& v, const physics::ClothBuilder& b, physics::World& w) {
-    physics::ClothBuilder rect = b;
+ClothDesc clothDesc(const ParamValues& v, ClothDesc d) {
+    d.columns = paramInt(v, QStringLiteral("columns"));
+    d.rows = paramInt(v, QStringLiteral("rows"));
+    d.spacing = paramDouble(v, QStringLiteral("width")) / (d.columns - 1);
+    d.totalMass = paramDouble(v, QStringLiteral("totalMass"));
+    d.structural = springs(v, SpringFamily::Structural);
+    d.bend = springs(v, SpringFamily::Bend);
+    d.shear = springs(v, SpringFamily::Shear);
     const double sv = spacingAlongV(v);
-    // Square cells (to round-off) keep the builder's square grid.
-    rect.spacingV = std::abs(sv - b.spacing) <= 1e-12 * b.spacing ? 0.0 : sv;
-    return rect.addTo(w);
+    // Square cells (to round-off) keep a square grid.
+    d.spacingV = std::abs(sv - d.spacing) <= 1e-12 * d.spacing ? 0.0 : sv;
+    return d;
 }
 
-bool applyLive(physics::World& w, const QString& key, const QVariant& value) {
+bool applyLive(SceneContext& s, const QString& key, const QVariant& value) {
     if (key == QLatin1String("totalMass")) {
         bool ok = false;
         const double m = value.toDouble(&ok);
         if (!ok || !(m > 0.0))
             return false;
-        auto& s = w.state();
-        for (const physics::Cloth& c : w.cloths()) {
-            const double invM = static_cast<double>(c.count()) / m;
-            for (physics::Index k = 0; k < c.count(); ++k)
-                if (s.invMass[c.first + k] != 0.0)
-                    s.invMass[c.first + k] = invM;
-        }
+        for (int c = 0; c < s.clothCount(); ++c)
+            s.setClothMass(s.cloth(c), m);
         return true;
     }
     for (const SpringKeys& k : kSpringKeys) {
@@ -138,16 +129,10 @@ bool applyLive(physics::World& w, const QString& key, const QVariant& value) {
         const double x = value.toDouble(&ok);
         if (!ok || !(x >= 0.0))
             return false;
-        // Keep the other half of the pair as it is now in the world.
-        physics::SpringParams p;
-        const physics::SpringSet& sp = w.springs();
-        for (std::size_t s = 0; s < sp.size(); ++s)
-            if (sp.kind(s) == k.kind) {
-                p = {sp.stiffness(s), sp.damping(s)};
-                break;
-            }
-        (isK ? p.stiffness : p.damping) = x;
-        w.springs().setParams(k.kind, p);
+        if (isK)
+            s.setSpringStiffness(k.kind, x);
+        else
+            s.setSpringDamping(k.kind, x);
         return true;
     }
     return false;

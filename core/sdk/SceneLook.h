@@ -1,7 +1,7 @@
 #pragma once
 // What a scene looks like besides its simulated state: textures, props, sky, camera.
 // Plain data, read by the viewport and stored in recordings.
-#include "physics/Types.h"
+#include "sdk/Math.h"
 
 #include <QString>
 
@@ -27,17 +27,17 @@ struct BodyLook {
 struct Prop {
     enum class Kind { Cylinder, Box, Sphere, Plane };
     Kind kind = Kind::Cylinder;
-    physics::Vec3 a = physics::Vec3::Zero(); ///< Cylinder: one end; Box/Sphere/Plane: centre
-    physics::Vec3 b = physics::Vec3::Zero(); ///< Cylinder: other end; Box: half extents; Plane:
-                                             ///< (half x, 0, half z)
-    double radius = 0.02;                    ///< Cylinder/Sphere, m
+    Vec3 a = Vec3::Zero(); ///< Cylinder: one end; Box/Sphere/Plane: centre
+    Vec3 b = Vec3::Zero(); ///< Cylinder: other end; Box: half extents; Plane:
+                           ///< (half x, 0, half z)
+    double radius = 0.02;  ///< Cylinder/Sphere, m
     QString color = "#808080";
     QString texture;
 };
 
 struct CameraSpec {
-    physics::Vec3 position = physics::Vec3(0, 1.5, 4);
-    physics::Vec3 target = physics::Vec3(0, 0.5, 0);
+    Vec3 position = Vec3(0, 1.5, 4);
+    Vec3 target = Vec3(0, 0.5, 0);
     double fovDegrees = 45.0;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 // The plugin interface ids, each kept in exactly one constant with its version. Used by
 // Q_DECLARE_INTERFACE and by every plugin's Q_PLUGIN_METADATA: never retype them.
-#define TELAR_SCENE_PLUGIN_IID "org.telar.ScenePlugin/2"
-#define TELAR_FORCE_PLUGIN_IID "org.telar.ForcePlugin/1"
+#define TELAR_SCENE_PLUGIN_IID "org.telar.ScenePlugin/3"
+#define TELAR_FORCE_PLUGIN_IID "org.telar.ForcePlugin/2"
 
 namespace telar {
 /// The plugin API a plugin was built against, declared in its metadata as "apiVersion". The
@@ -11,6 +11,8 @@ namespace telar {
 /// older plugins do not see raises only the first.
 /// 2: ScenePlugin::toggleState() (a new virtual, so plugins built for 1 are refused).
 /// 3: ApplyMode::Forces and ApplyMode::Solver (Live and Rebuild keep their values).
-inline constexpr int kPluginApiVersion = 3;
-inline constexpr int kPluginCompatVersion = 2;
+/// 4: the SDK (core/sdk): plugins build through SceneBuilder, steer through SceneContext and
+///    make forces through ForceSink; identity from the metadata only. Breaks 2 and 3.
+inline constexpr int kPluginApiVersion = 4;
+inline constexpr int kPluginCompatVersion = 4;
 } // namespace telar

@@ -1,7 +1,7 @@
 #pragma once
 #include <cstdint>
 
-namespace telar::physics {
+namespace telar {
 
 /// SplitMix64 (Steele, Lea & Flood 2014): tiny, fast, and — unlike the standard library's
 /// distributions — gives the same numbers on every platform, which recordings rely on.
@@ -22,4 +22,4 @@ private:
     std::uint64_t s_;
 };
 
-} // namespace telar::physics
+} // namespace telar

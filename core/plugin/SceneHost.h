@@ -1,0 +1,131 @@
+#pragma once
+// The host side of the plugin SDK (core/sdk): the SceneContext and SceneBuilder a scene
+// plugin works through, and the ForceSink a force plugin makes its force through, all over
+// one physics::World. Plugins never see these classes, only the SDK interfaces.
+#include "physics/World.h"
+#include "sdk/ForcePlugin.h"
+#include "sdk/ScenePlugin.h"
+
+#include <memory>
+#include <vector>
+
+namespace telar {
+
+/// A scene's handles resolved against its world. One per world: its serial is stamped into
+/// every handle it gives out, so a handle from another (older) world is refused.
+class WorldContext final : public SceneContext {
+public:
+    explicit WorldContext(physics::World& w);
+
+    physics::World& world() { return w_; }
+    std::uint16_t serial() const { return serial_; }
+    ClothId clothHandle(int index) const;
+    BodyId bodyHandle(int index) const;
+    ColliderId colliderHandle(int index) const;
+    /// The cloth's index in the world, or -1 for a null, stale or out-of-range handle.
+    int clothIndex(ClothId c) const;
+    int bodyIndex(BodyId b) const;
+    int colliderIndex(ColliderId c) const;
+    /// Remembers the mass of a cloth just added (its unpinned particles' share).
+    void addClothMass(double kg) { clothMass_.push_back(kg); }
+
+    // SceneView
+    double time() const override;
+    int clothCount() const override;
+    ClothId cloth(int index) const override { return clothHandle(index); }
+    int columns(ClothId c) const override;
+    int rows(ClothId c) const override;
+    Vec3 position(ClothId c, GridPoint p) const override;
+    Vec3 velocity(ClothId c, GridPoint p) const override;
+    bool isPinned(ClothId c, GridPoint p) const override;
+    bool positions(ClothId c, Vec3* out, int count) const override;
+    int bodyCount() const override;
+    BodyId body(int index) const override { return bodyHandle(index); }
+    Vec3 bodyPosition(BodyId b) const override;
+    Vec3 bodyVelocity(BodyId b) const override;
+    // SceneContext
+    bool setPosition(ClothId c, GridPoint p, const Vec3& x) override;
+    bool setVelocity(ClothId c, GridPoint p, const Vec3& v) override;
+    bool resetCloth(ClothId c, const Vec3* x, int count) override;
+    bool setPinned(ClothId c, GridPoint p, bool pinned) override;
+    bool setClothMass(ClothId c, double kg) override;
+    void setSpringStiffness(SpringFamily f, double k) override;
+    void setSpringDamping(SpringFamily f, double c) override;
+    SpringValues springValues(SpringFamily f) const override;
+    bool setBodyPosition(BodyId b, const Vec3& x) override;
+    bool setBodyVelocity(BodyId b, const Vec3& v) override;
+    bool setBodyControlForce(BodyId b, const Vec3& f) override;
+    bool setBodyDrag(BodyId b, double c) override;
+    bool setColliderFriction(ColliderId c, double mu) override;
+    int setForcesActive(const QString& forceId, bool on) override;
+    int setForceControl(const QString& forceId, const QString& key, double value) override;
+
+private:
+    /// The world index of particle p of cloth c, or -1.
+    long particle(ClothId c, GridPoint p) const;
+    physics::Body* bodyAt(BodyId b);
+    const physics::Body* bodyAt(BodyId b) const;
+    void setSpringValue(SpringFamily f, bool stiffness, double x);
+
+    physics::World& w_;
+    std::uint16_t serial_;
+    std::vector<double> clothMass_; ///< kg per cloth
+};
+
+/// What ScenePlugin::build works through: adds to the context's world and look.
+class WorldBuilder final : public SceneBuilder {
+public:
+    WorldBuilder(WorldContext& ctx, SceneLook& look) : ctx_(ctx), look_(look) {}
+
+    const SceneView& view() const override { return ctx_; }
+    ClothId addCloth(const ClothDesc& d) override;
+    BodyId addSphereBody(const SphereBodyDesc& d) override;
+    ColliderId addFloor(const FloorDesc& d) override;
+    ColliderId addCylinder(const CylinderDesc& d) override;
+    bool setStartPositions(ClothId c, const Vec3* x, int count) override;
+    ColliderId bodyCollider(BodyId b) const override;
+    SceneLook& look() override { return look_; }
+    void setController(SceneController* c) override { controller_.reset(c); }
+    void fail(const QString& message) override;
+    bool failed() const override { return !error_.isEmpty(); }
+
+    const QString& error() const { return error_; }
+    std::unique_ptr<SceneController> takeController() { return std::move(controller_); }
+
+private:
+    ColliderId addCollider(std::unique_ptr<physics::Collider> c);
+
+    WorldContext& ctx_;
+    SceneLook& look_;
+    std::unique_ptr<SceneController> controller_;
+    std::vector<int> bodyColliders_; ///< per body, its sphere's collider index
+    QString error_;
+};
+
+/// What ForcePlugin::create makes its force through.
+class ForceMaker final : public ForceSink {
+public:
+    /// kind: the force plugin's id, given to a plugin's own field.
+    explicit ForceMaker(QString kind) : kind_(std::move(kind)) {}
+
+    void gravity(const GravitySpec& s) override;
+    void drag(const DragSpec& s) override;
+    void constant(const ConstantSpec& s) override;
+    void attractor(const AttractorSpec& s) override;
+    void wind(const WindSpec& s) override;
+    void field(ForceField* f) override;
+    void fail(const QString& message) override;
+
+    /// The force made (null after a failure or when nothing was made).
+    std::unique_ptr<physics::Force> take() { return std::move(made_); }
+    const QString& error() const { return error_; }
+
+private:
+    void set(std::unique_ptr<physics::Force> f);
+
+    QString kind_;
+    std::unique_ptr<physics::Force> made_;
+    QString error_;
+};
+
+} // namespace telar

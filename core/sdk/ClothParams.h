@@ -1,0 +1,62 @@
+#pragma once
+// The cloth parameters most scene plugins share (grid, size, mass, the three spring
+// families of the seed §3.2), so that every scene names them the same way in forms,
+// files and `--set scene.<key>=...`.
+#include "params/ParamSchema.h"
+#include "sdk/Export.h"
+#include "sdk/SceneBuilder.h"
+
+namespace telar {
+
+/// Default values a scene offers for its cloth parameters.
+struct ClothParamDefaults {
+    int columns = 32;                     ///< particles along u
+    int rows = 32;                        ///< particles along v
+    double width = 2.0;                   ///< m along u
+    double height = 2.0;                  ///< m along v
+    double mass = 1.0;                    ///< kg, whole cloth
+    SpringValues structural{200.0, 0.05}; ///< N/m, N·s/m
+    SpringValues bend{20.0, 0.01};
+    SpringValues shear{50.0, 0.02};
+    int maxGrid = 256;      ///< largest grid side offered
+    double maxWidth = 20.0; ///< m, also the largest height
+};
+
+namespace clothparams {
+
+/// Default values of the three spring families (stiffness N/m, damping N·s/m).
+struct SpringDefaults {
+    SpringValues structural, bend, shear;
+};
+
+/// Adds {structural,bend,shear}{Stiffness,Damping} to s, all Live, in the "Springs" group:
+/// the same labels, ranges and steps in every scene.
+TELAR_SDK_EXPORT void addSprings(ParamSchema& s, const SpringDefaults& d);
+
+/// Adds columns, rows, width, height, totalMass and the springs (addSprings) to s. Mass,
+/// stiffness and damping are live; the rest rebuilds. Size and resolution are
+/// independent: a coarser grid is the same cloth.
+/// `massLabel` names what the mass is (e.g. "Mass per strip").
+TELAR_SDK_EXPORT void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
+                            const QString& massLabel = {});
+
+/// The cloth these values describe (columns, rows, width, height, totalMass and the springs;
+/// name, origin, u, v and pins left as given in `base`): spacing along u from the width and
+/// along v from the height, so cells are taller or wider than square when they differ.
+TELAR_SDK_EXPORT ClothDesc clothDesc(const ParamValues& v, ClothDesc base = {});
+
+/// The spring values of one family from validated values.
+TELAR_SDK_EXPORT SpringValues springs(const ParamValues& v, SpringFamily f);
+
+/// Cloth height in metres ("height").
+TELAR_SDK_EXPORT double height(const ParamValues& v);
+/// Rest distance between neighbours along v, m.
+TELAR_SDK_EXPORT double spacingAlongV(const ParamValues& v);
+
+/// If key is one of the live spring keys, sets that value on every spring of its family;
+/// "totalMass" gives every cloth that mass (pins stay pinned). Otherwise returns false and
+/// changes nothing.
+TELAR_SDK_EXPORT bool applyLive(SceneContext& s, const QString& key, const QVariant& value);
+
+} // namespace clothparams
+} // namespace telar
