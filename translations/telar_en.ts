@@ -23,32 +23,32 @@ An empty scene is open instead.</translation>
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="54"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="54"/>
         <source>Structural</source>
         <translation>Structural</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="55"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="55"/>
         <source>Bend</source>
         <translation>Bend</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="56"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="56"/>
         <source>Shear</source>
         <translation>Shear</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="58"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="58"/>
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
         <translation>springs to the four neighbours: stretching (seed §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="60"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="60"/>
         <source>springs two particles apart: bending (seed §3.2.2)</source>
         <translation>springs two particles apart: bending (seed §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="61"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="61"/>
         <source>diagonal springs: trellising (seed §3.2.3)</source>
         <translation>diagonal springs: trellising (seed §3.2.3)</translation>
     </message>
@@ -135,79 +135,74 @@ An empty scene is open instead.</translation>
 <context>
     <name>PluginRegistry</name>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="92"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="94"/>
         <source>file does not exist</source>
         <translation>file does not exist</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="97"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="99"/>
         <source>not a Qt plugin (no plugin metadata): %1</source>
         <translation>not a Qt plugin (no plugin metadata): %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="108"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="110"/>
         <source>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</source>
         <translation>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="116"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="118"/>
         <source>no &quot;MetaData&quot; object in the plugin metadata</source>
         <translation>no &quot;MetaData&quot; object in the plugin metadata</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="130"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="141"/>
         <source>metadata has no &quot;id&quot; string</source>
         <translation>metadata has no &quot;id&quot; string</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="132"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="143"/>
         <source>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</source>
         <translation>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="141"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="152"/>
         <source>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build loads %2)</source>
         <translation>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build loads %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="148"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="159"/>
         <source>plugin &apos;%1&apos;: wrong API version %2 (this build loads apiVersion %3%4)</source>
         <translation>plugin &apos;%1&apos;: wrong API version %2 (this build loads apiVersion %3%4)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="153"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="164"/>
         <source>; the plugin needs a newer Telar</source>
         <translation>; the plugin needs a newer Telar</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="155"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="166"/>
         <source>; rebuild the plugin against this SDK</source>
         <translation>; rebuild the plugin against this SDK</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="158"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="169"/>
         <source>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</source>
         <translation>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="166"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="177"/>
         <source>plugin &apos;%1&apos;: cannot load: %2</source>
         <translation>plugin &apos;%1&apos;: cannot load: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="170"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="181"/>
         <source>plugin &apos;%1&apos;: no instance: %2</source>
         <translation>plugin &apos;%1&apos;: no instance: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="186"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="191"/>
         <source>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</source>
         <translation>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</translation>
-    </message>
-    <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="191"/>
-        <source>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</source>
-        <translation>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</translation>
     </message>
 </context>
 <context>
@@ -430,12 +425,12 @@ An empty scene is open instead.</translation>
         <translation>%1: no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="397"/>
+        <location filename="../core/runner/Runner.cpp" line="400"/>
         <source>--duration %1: not a duration</source>
         <translation>--duration %1: not a duration</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="402"/>
+        <location filename="../core/runner/Runner.cpp" line="405"/>
         <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
         <translation>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</translation>
     </message>
@@ -581,63 +576,57 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::AttractorForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="7"/>
         <source>Attractor</source>
         <translation>Attractor</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12"/>
-        <source>A point that pulls (or pushes) particles, the seed&apos;s Atraccion.</source>
-        <translation>A point that pulls (or pushes) particles, the seed&apos;s Atraccion.</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="18"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8"/>
         <source>Centre</source>
         <translation>Centre</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="9"/>
         <source>The point that attracts the particles.</source>
         <translation>The point that attracts the particles.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="10"/>
         <source>Strength</source>
         <translation>Strength</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12"/>
         <source>Pull per kg of particle mass at 1 m from the centre; negative repels.</source>
         <translation>Pull per kg of particle mass at 1 m from the centre; negative repels.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="15"/>
         <source>Falloff exponent</source>
         <translation>Falloff exponent</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="26"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="16"/>
         <source>How the pull weakens with distance r: 1/r^n (2 = inverse square, 0 = the same pull everywhere).</source>
         <translation>How the pull weakens with distance r: 1/r^n (2 = inverse square, 0 = the same pull everywhere).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="31"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="21"/>
         <source>Softening</source>
         <translation>Softening</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="32"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22"/>
         <source>ε in 1/(r² + ε²)^(n/2): keeps the pull finite near the centre.</source>
         <translation>ε in 1/(r² + ε²)^(n/2): keeps the pull finite near the centre.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="34"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="24"/>
         <source>Maximum radius</source>
         <translation>Maximum radius</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="35"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25"/>
         <source>Particles farther than this feel no pull.</source>
         <translation>Particles farther than this feel no pull.</translation>
     </message>
@@ -646,32 +635,22 @@ An empty scene is open instead.</translation>
     <name>telar::ConstantForcePlugin</name>
     <message>
         <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="8"/>
-        <source>Constant force</source>
-        <translation>Constant force</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="12"/>
-        <source>The same force on every particle, the seed&apos;s FuerzaExterna (§3.7.2).</source>
-        <translation>The same force on every particle, the seed&apos;s FuerzaExterna (§3.7.2).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="18"/>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="13"/>
         <source>Force</source>
         <translation>Force</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="10"/>
         <source>The force on every particle: N per kg of its mass when per unit mass, else N per particle.</source>
         <translation>The force on every particle: N per kg of its mass when per unit mass, else N per particle.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="13"/>
         <source>Per unit mass</source>
         <translation>Per unit mass</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="24"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="14"/>
         <source>Scale the force by each particle&apos;s mass (an acceleration field), so that the effect does not depend on the grid resolution.</source>
         <translation>Scale the force by each particle&apos;s mass (an acceleration field), so that the effect does not depend on the grid resolution.</translation>
     </message>
@@ -679,220 +658,210 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::CurtainScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="22"/>
-        <source>Curtain and sphere</source>
-        <translation>Curtain and sphere</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="26"/>
-        <source>A curtain hangs from its rail and moves in the wind; steer the sphere into it with the arrow keys and Page Up (seed §5.3).</source>
-        <translation>A curtain hangs from its rail and moves in the wind; steer the sphere into it with the arrow keys and Page Up (seed §5.3).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="42"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="30"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="32"/>
         <source>Curtain</source>
         <translation>Curtain</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="33"/>
         <source>Rail height</source>
         <translation>Rail height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="46"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="34"/>
         <source>Height of the curtain rail; the curtain hangs from it.</source>
         <translation>Height of the curtain rail; the curtain hangs from it.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="36"/>
         <source>Hooks</source>
         <translation>Hooks</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="37"/>
         <source>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: &quot;fijamos varias de sus partículas superiores&quot;). Between hooks the top edge sags a little.</source>
         <translation>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: &quot;fijamos varias de sus partículas superiores&quot;). Between hooks the top edge sags a little.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="85"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="40"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="84"/>
         <source>Colour</source>
         <translation>Colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="41"/>
         <source>The curtain&apos;s colour, or the tint over its texture.</source>
         <translation>The curtain&apos;s colour, or the tint over its texture.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="42"/>
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44"/>
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Images (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45"/>
         <source>An image stretched over the curtain; empty for a plain colour.</source>
         <translation>An image stretched over the curtain; empty for a plain colour.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48"/>
         <source>Sphere</source>
         <translation>Sphere</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="49"/>
         <source>Radius</source>
         <translation>Radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="51"/>
         <source>Mass</source>
         <translation>Mass</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53"/>
         <source>Air drag</source>
         <translation>Air drag</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="55"/>
         <source>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</source>
         <translation>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="59"/>
         <source>Start position</source>
         <translation>Start position</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61"/>
         <source>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</source>
         <translation>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63"/>
         <source>Push force</source>
         <translation>Push force</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="64"/>
         <source>Horizontal force while an arrow key is held.</source>
         <translation>Horizontal force while an arrow key is held.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="78"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="66"/>
         <source>Lift force</source>
         <translation>Lift force</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="79"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="67"/>
         <source>Upward force while Page Up is held; above mass · g the sphere rises.</source>
         <translation>Upward force while Page Up is held; above mass · g the sphere rises.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="82"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="70"/>
         <source>Friction with the cloth</source>
         <translation>Friction with the cloth</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71"/>
         <source>Coulomb coefficient between the sphere and the cloth sliding over it.</source>
         <translation>Coulomb coefficient between the sphere and the cloth sliding over it.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76"/>
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="77"/>
         <source>Size</source>
         <translation>Size</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="78"/>
         <source>Side of the square floor.</source>
         <translation>Side of the square floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="80"/>
         <source>Friction</source>
         <translation>Friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="93"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="81"/>
         <source>Coulomb coefficient of the floor, for the sphere and the curtain&apos;s hem.</source>
         <translation>Coulomb coefficient of the floor, for the sphere and the curtain&apos;s hem.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="92"/>
         <source>Forward</source>
         <translation>Forward</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="93"/>
         <source>Push the sphere towards the curtain.</source>
         <translation>Push the sphere towards the curtain.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="94"/>
         <source>Back</source>
         <translation>Back</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="95"/>
         <source>Push the sphere away from the curtain.</source>
         <translation>Push the sphere away from the curtain.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96"/>
         <source>Left</source>
         <translation>Left</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96"/>
         <source>Push the sphere left.</source>
         <translation>Push the sphere left.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="97"/>
         <source>Right</source>
         <translation>Right</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="97"/>
         <source>Push the sphere right.</source>
         <translation>Push the sphere right.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="98"/>
         <source>Up</source>
         <translation>Up</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="99"/>
         <source>Lift the sphere against gravity.</source>
         <translation>Lift the sphere against gravity.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="112"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="100"/>
         <source>Reset sphere</source>
         <translation>Reset sphere</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="113"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="101"/>
         <source>Put the sphere back at its start position, at rest.</source>
         <translation>Put the sphere back at its start position, at rest.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="168"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="151"/>
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -900,38 +869,28 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::DragForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="8"/>
-        <source>Air drag</source>
-        <translation>Air drag</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="12"/>
-        <source>Linear drag against the motion of every particle, the seed&apos;s rozamiento (§3.4).</source>
-        <translation>Linear drag against the motion of every particle, the seed&apos;s rozamiento (§3.4).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="9"/>
         <source>Coefficient</source>
         <translation>Coefficient</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="9"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="18"/>
         <source>Drag</source>
         <translation>Drag</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="21"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="11"/>
         <source>How strongly the medium brakes the cloth: 1/s when mass proportional (dv/dt = -c v), else N·s/m per particle (f = -c v). Near 0: no friction; large: the cloth seems to move in a viscous liquid (seed §3.4).</source>
         <translation>How strongly the medium brakes the cloth: 1/s when mass proportional (dv/dt = -c v), else N·s/m per particle (f = -c v). Near 0: no friction; large: the cloth seems to move in a viscous liquid (seed §3.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="18"/>
         <source>Proportional to mass</source>
         <translation>Proportional to mass</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="29"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
         <source>Scale the drag by each particle&apos;s mass, so that the braking does not depend on the grid resolution.</source>
         <translation>Scale the drag by each particle&apos;s mass, so that the braking does not depend on the grid resolution.</translation>
     </message>
@@ -939,172 +898,162 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::DropScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33"/>
-        <source>Cloth on spheres</source>
-        <translation>Cloth on spheres</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37"/>
-        <source>A horizontal cloth falls freely onto fixed spheres at different heights and drapes over them (seed §5.2).</source>
-        <translation>A horizontal cloth falls freely onto fixed spheres at different heights and drapes over them (seed §5.2).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="32"/>
         <source>Cloth</source>
         <translation>Cloth</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="44"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="34"/>
         <source>Particles along x; the rows follow from the depth so that the cells are square (at most 256 per side).</source>
         <translation>Particles along x; the rows follow from the depth so that the cells are square (at most 256 per side).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="36"/>
         <source>Width</source>
         <translation>Width</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37"/>
         <source>Along x.</source>
         <translation>Along x.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="39"/>
         <source>Depth</source>
         <translation>Depth</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="40"/>
         <source>Along z; rounded to whole cells.</source>
         <translation>Along z; rounded to whole cells.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="42"/>
         <source>Mass</source>
         <translation>Mass</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43"/>
         <source>Mass of the whole cloth (a tablecloth: ~125 g/m²).</source>
         <translation>Mass of the whole cloth (a tablecloth: ~125 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="46"/>
         <source>Drop height</source>
         <translation>Drop height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47"/>
         <source>Height of the flat cloth when it is released.</source>
         <translation>Height of the flat cloth when it is released.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="49"/>
         <source>Tilt</source>
         <translation>Tilt</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50"/>
         <source>Initial tilt of the cloth about the x axis (0 = horizontal, as in the seed).</source>
         <translation>Initial tilt of the cloth about the x axis (0 = horizontal, as in the seed).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="68"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57"/>
         <source>Spheres</source>
         <translation>Spheres</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60"/>
         <source>Sphere %1</source>
         <translation>Sphere %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61"/>
         <source>Sphere %1 centre</source>
         <translation>Sphere %1 centre</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="63"/>
         <source>Sphere %1 radius</source>
         <translation>Sphere %1 radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="66"/>
         <source>Sphere %1 colour</source>
         <translation>Sphere %1 colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="69"/>
         <source>Sphere friction</source>
         <translation>Sphere friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="70"/>
         <source>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</source>
         <translation>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="75"/>
         <source>Floor height</source>
         <translation>Floor height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="78"/>
         <source>Floor size</source>
         <translation>Floor size</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="90"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="79"/>
         <source>Side of the square floor; the cloth falls off its edges.</source>
         <translation>Side of the square floor; the cloth falls off its edges.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="81"/>
         <source>Floor friction</source>
         <translation>Floor friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="84"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="96"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="85"/>
         <source>Cloth texture</source>
         <translation>Cloth texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="97"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="86"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Images (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="87"/>
         <source>Cloth tint</source>
         <translation>Cloth tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
         <source>Floor colour</source>
         <translation>Floor colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="108"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="97"/>
         <source>Drop again</source>
         <translation>Drop again</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
         <source>Puts the cloth back up, flat and at rest, and lets it fall again.</source>
         <translation>Puts the cloth back up, flat and at rest, and lets it fall again.</translation>
     </message>
@@ -1170,143 +1119,137 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::FlagScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="14"/>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="15"/>
         <source>Flag</source>
         <translation>Flag</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="18"/>
-        <source>A flag on a pole in a gusty wind; hold Space to cut the wind (seed §5.1).</source>
-        <translation>A flag on a pole in a gusty wind; hold Space to cut the wind (seed §5.1).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="24"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="16"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="17"/>
         <source>Particles along the flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
         <translation>Particles along the flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="19"/>
         <source>Length</source>
         <translation>Length</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="28"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="20"/>
         <source>From the pole (hoist) to the free edge (fly).</source>
         <translation>From the pole (hoist) to the free edge (fly).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="22"/>
         <source>Height</source>
         <translation>Height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="31"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23"/>
         <source>Along the pole; rounded to whole cells.</source>
         <translation>Along the pole; rounded to whole cells.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25"/>
         <source>Mass</source>
         <translation>Mass</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="35"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27"/>
         <source>Mass of the whole flag (flag fabric weighs about 130 g/m²).</source>
         <translation>Mass of the whole flag (flag fabric weighs about 130 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="37"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="29"/>
         <source>Pinned points</source>
         <translation>Pinned points</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30"/>
         <source>Points of the pole edge tied to the pole, top and bottom included (the seed uses four).</source>
         <translation>Points of the pole edge tied to the pole, top and bottom included (the seed uses four).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="32"/>
         <source>Initial angle</source>
         <translation>Initial angle</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="42"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="34"/>
         <source>Angle of the still flag about the pole at the start, from the wind direction (a little breaks the symmetry).</source>
         <translation>Angle of the still flag about the pole at the start, from the wind direction (a little breaks the symmetry).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="39"/>
         <source>Pole</source>
         <translation>Pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40"/>
         <source>Pole height</source>
         <translation>Pole height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="41"/>
         <source>The flag&apos;s top edge sits just below the pole&apos;s top.</source>
         <translation>The flag&apos;s top edge sits just below the pole&apos;s top.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="43"/>
         <source>Pole radius</source>
         <translation>Pole radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48"/>
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Images (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="50"/>
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
         <translation>Image on the flag: left edge at the pole, top edge at the top.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51"/>
         <source>Tint</source>
         <translation>Tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="52"/>
         <source>Multiplies the texture (the colour of the flag when there is none).</source>
         <translation>Multiplies the texture (the colour of the flag when there is none).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="62"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="54"/>
         <source>Pole colour</source>
         <translation>Pole colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56"/>
         <source>Ground colour</source>
         <translation>Ground colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64"/>
         <source>Cut wind</source>
         <translation>Cut wind</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="67"/>
         <source>While held there is no wind and the flag drops; on release the wind comes back at once.</source>
         <translation>While held there is no wind and the flag drops; on release the wind comes back at once.</translation>
     </message>
@@ -1314,168 +1257,158 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::FlagsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="16"/>
-        <source>Row of flags</source>
-        <translation>Row of flags</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20"/>
-        <source>Five different flags on five poles in a gusty wind, each with its own gusts; W switches the wind (seed §5.1.2).</source>
-        <translation>Five different flags on five poles in a gusty wind, each with its own gusts; W switches the wind (seed §5.1.2).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26"/>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="17"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="18"/>
         <source>Flags</source>
         <translation>Flags</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="28"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="19"/>
         <source>How many poles stand in the row.</source>
         <translation>How many poles stand in the row.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="21"/>
         <source>Particles along each flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
         <translation>Particles along each flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="23"/>
         <source>Length</source>
         <translation>Length</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="24"/>
         <source>From the pole (hoist) to the free edge (fly).</source>
         <translation>From the pole (hoist) to the free edge (fly).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="35"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26"/>
         <source>Height</source>
         <translation>Height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27"/>
         <source>Along the pole; rounded to whole cells.</source>
         <translation>Along the pole; rounded to whole cells.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29"/>
         <source>Mass of each flag</source>
         <translation>Mass of each flag</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="39"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30"/>
         <source>Flag fabric weighs about 130 g/m².</source>
         <translation>Flag fabric weighs about 130 g/m².</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32"/>
         <source>Pinned points</source>
         <translation>Pinned points</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33"/>
         <source>Points of each pole edge tied to the pole, top and bottom included.</source>
         <translation>Points of each pole edge tied to the pole, top and bottom included.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="43"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="34"/>
         <source>Initial angle</source>
         <translation>Initial angle</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36"/>
         <source>Angle of the still flags about their poles at the start, from the wind direction.</source>
         <translation>Angle of the still flags about their poles at the start, from the wind direction.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41"/>
         <source>Poles</source>
         <translation>Poles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42"/>
         <source>Pole height</source>
         <translation>Pole height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45"/>
         <source>Pole radius</source>
         <translation>Pole radius</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="48"/>
         <source>Pole spacing</source>
         <translation>Pole spacing</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50"/>
         <source>Distance between neighbouring poles, along the wind; more than a flag&apos;s length keeps the flags apart.</source>
         <translation>Distance between neighbouring poles, along the wind; more than a flag&apos;s length keeps the flags apart.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
         <source>Wind at start</source>
         <translation>Wind at start</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
         <source>Wind</source>
         <translation>Wind</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="55"/>
         <source>Whether the wind blows from the start; &quot;toggle-wind&quot; (W) switches it. The seed starts calm and lets the user call the wind.</source>
         <translation>Whether the wind blows from the start; &quot;toggle-wind&quot; (W) switches it. The seed starts calm and lets the user call the wind.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="58"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="69"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="60"/>
         <source>Flag %1 texture</source>
         <translation>Flag %1 texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="62"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Images (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
         <translation>Image on the flag: left edge at the pole, top edge at the top.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64"/>
         <source>Pole colour</source>
         <translation>Pole colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="66"/>
         <source>Ground colour</source>
         <translation>Ground colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67"/>
         <source>The square the poles stand on.</source>
         <translation>The square the poles stand on.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="74"/>
         <source>Wind on/off</source>
         <translation>Wind on/off</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="77"/>
         <source>Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.</source>
         <translation>Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.</translation>
     </message>
@@ -1483,23 +1416,17 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::GravityForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="7"/>
         <source>Gravity</source>
         <translation>Gravity</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="12"/>
-        <source>Uniform gravitational acceleration, f = m g (seed §2.5).</source>
-        <translation>Uniform gravitational acceleration, f = m g (seed §2.5).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="7"/>
         <source>Acceleration</source>
         <translation>Acceleration</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="9"/>
         <source>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</source>
         <translation>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</translation>
     </message>
@@ -1923,28 +1850,28 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="124"/>
+        <location filename="../core/runner/Runner.cpp" line="123"/>
         <source>no scene loaded</source>
         <translation>no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="239"/>
+        <location filename="../core/runner/Runner.cpp" line="242"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</source>
         <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="241"/>
+        <location filename="../core/runner/Runner.cpp" line="244"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</source>
         <translation>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="252"/>
+        <location filename="../core/runner/Runner.cpp" line="255"/>
         <source>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</source>
         <translation>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="303"/>
-        <location filename="../core/runner/Runner.cpp" line="312"/>
+        <location filename="../core/runner/Runner.cpp" line="306"/>
+        <location filename="../core/runner/Runner.cpp" line="315"/>
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
     </message>
@@ -2098,42 +2025,41 @@ An empty scene is open instead.</translation>
         <translation>force.%1: unknown force &quot;%2&quot; (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="58"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="59"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="67"/>
         <source>force.%1 (%2): %3</source>
         <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="61"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="62"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="69"/>
         <source>force.%1 (%2): the plugin failed</source>
         <translation>force.%1 (%2): the plugin failed</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="65"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="71"/>
         <source>force.%1 (%2): the plugin created no force</source>
         <translation>force.%1 (%2): the plugin created no force</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="96"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="102"/>
         <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
         <translation>scene.id: unknown scene &quot;%1&quot; (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="102"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="112"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="122"/>
         <source>scene &quot;%1&quot;: %2</source>
         <translation>scene &quot;%1&quot;: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="104"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="114"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="121"/>
         <source>scene &quot;%1&quot;: the plugin failed to build it</source>
         <translation>scene &quot;%1&quot;: the plugin failed to build it</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="107"/>
-        <source>scene &quot;%1&quot;: the plugin built no world</source>
-        <translation>scene &quot;%1&quot;: the plugin built no world</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="122"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="136"/>
         <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
         <translation>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</translation>
     </message>
@@ -2360,225 +2286,215 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::StripsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="27"/>
-        <source>Strips in the wind</source>
-        <translation>Strips in the wind</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="31"/>
-        <source>Strips with icons hang from poles above a white floor with nothing beneath; press R to let the next ones go and watch the wind carry them over the edge (seed §5.5).</source>
-        <translation>Strips with icons hang from poles above a white floor with nothing beneath; press R to let the next ones go and watch the wind carry them over the edge (seed §5.5).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="36"/>
         <source>Strips</source>
         <translation>Strips</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="36"/>
         <source>Mass per strip</source>
         <translation>Mass per strip</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="39"/>
         <source>Poles</source>
         <translation>Poles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="40"/>
         <source>Horizontal poles, one behind the other, each a little higher.</source>
         <translation>Horizontal poles, one behind the other, each a little higher.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="41"/>
         <source>Strips per pole</source>
         <translation>Strips per pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="42"/>
         <source>Pole length</source>
         <translation>Pole length</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="44"/>
         <source>Height of the front pole</source>
         <translation>Height of the front pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="47"/>
         <source>Rise per pole</source>
         <translation>Rise per pole</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48"/>
         <source>Each pole further back hangs this much higher, so that every strip is in view.</source>
         <translation>Each pole further back hangs this much higher, so that every strip is in view.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51"/>
         <source>Spacing</source>
         <translation>Spacing</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="65"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52"/>
         <source>Distance between neighbouring poles, front to back.</source>
         <translation>Distance between neighbouring poles, front to back.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="67"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="96"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="83"/>
         <source>Colour</source>
         <translation>Colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99"/>
         <source>Release</source>
         <translation>Release</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="58"/>
         <source>Strips per press</source>
         <translation>Strips per press</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="58"/>
         <source>strips</source>
         <translation>strips</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="59"/>
         <source>How many strips each press of Release lets go.</source>
         <translation>How many strips each press of Release lets go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60"/>
         <source>Order</source>
         <translation>Order</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="61"/>
         <source>Shuffled</source>
         <translation>Shuffled</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="62"/>
         <source>Front pole first</source>
         <translation>Front pole first</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="63"/>
         <source>Left to right</source>
         <translation>Left to right</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64"/>
         <source>Which strips go first.</source>
         <translation>Which strips go first.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="65"/>
         <source>Shuffle seed</source>
         <translation>Shuffle seed</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="79"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="66"/>
         <source>The same seed gives the same shuffled order.</source>
         <translation>The same seed gives the same shuffled order.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="68"/>
         <source>Floor</source>
         <translation>Floor</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="69"/>
         <source>Width (x)</source>
         <translation>Width (x)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70"/>
         <source>The floor is a finite rectangle: past its edges there is nothing.</source>
         <translation>The floor is a finite rectangle: past its edges there is nothing.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72"/>
         <source>Downwind shift</source>
         <translation>Downwind shift</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="87"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74"/>
         <source>x of the floor&apos;s centre: the strips drift downwind (+x) as they fall.</source>
         <translation>x of the floor&apos;s centre: the strips drift downwind (+x) as they fall.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76"/>
         <source>Depth (z)</source>
         <translation>Depth (z)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78"/>
         <source>Friction</source>
         <translation>Friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="79"/>
         <source>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</source>
         <translation>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="86"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="87"/>
         <source>Strip tint</source>
         <translation>Strip tint</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="88"/>
         <source>Multiplies the strips&apos; icon textures.</source>
         <translation>Multiplies the strips&apos; icon textures.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="102"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="89"/>
         <source>Sky, top</source>
         <translation>Sky, top</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91"/>
         <source>Sky, bottom</source>
         <translation>Sky, bottom</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="105"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="92"/>
         <source>The void under the floor.</source>
         <translation>The void under the floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100"/>
         <source>Let the next strips go.</source>
         <translation>Let the next strips go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101"/>
         <source>Release all</source>
         <translation>Release all</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="115"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="102"/>
         <source>Let every strip still hanging go.</source>
         <translation>Let every strip still hanging go.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="165"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="146"/>
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="179"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160"/>
         <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
         <translation>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</translation>
     </message>
@@ -2586,162 +2502,152 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::TheatreScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="33"/>
-        <source>Theatre curtain</source>
-        <translation>Theatre curtain</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="37"/>
-        <source>A gathered velvet stage curtain in two halves: press O to open it and C to close it (seed §5.4).</source>
-        <translation>A gathered velvet stage curtain in two halves: press O to open it and C to close it (seed §5.4).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="41"/>
         <source>Curtain (each half)</source>
         <translation>Curtain (each half)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="41"/>
         <source>Mass of each half</source>
         <translation>Mass of each half</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="43"/>
         <source>Stage</source>
         <translation>Stage</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="44"/>
         <source>Rail height</source>
         <translation>Rail height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="45"/>
         <source>Height of the curtain rail above the stage floor.</source>
         <translation>Height of the curtain rail above the stage floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="47"/>
         <source>Gather when closed</source>
         <translation>Gather when closed</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="48"/>
         <source>Pin spacing over the cloth&apos;s rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: &quot;a una distancia menor que la que les correspondería si la tela estuviese estirada&quot;).</source>
         <translation>Pin spacing over the cloth&apos;s rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: &quot;a una distancia menor que la que les correspondería si la tela estuviese estirada&quot;).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52"/>
         <source>Gather when open</source>
         <translation>Gather when open</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="65"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
         <source>Pin spacing over the rest spacing when the curtain is fully open.</source>
         <translation>Pin spacing over the rest spacing when the curtain is fully open.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55"/>
         <source>Pin speed v</source>
         <translation>Pin speed v</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="68"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56"/>
         <source>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</source>
         <translation>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="60"/>
         <source>Centre overlap</source>
         <translation>Centre overlap</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="61"/>
         <source>How far each closed half reaches past the centre line; the halves hang one behind the other.</source>
         <translation>How far each closed half reaches past the centre line; the halves hang one behind the other.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64"/>
         <source>Floor friction</source>
         <translation>Floor friction</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="65"/>
         <source>Coulomb coefficient of the stage floor for the hem.</source>
         <translation>Coulomb coefficient of the stage floor for the hem.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="68"/>
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="69"/>
         <source>Curtain texture</source>
         <translation>Curtain texture</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="71"/>
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Images (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72"/>
         <source>Image over each half; empty for a plain colour.</source>
         <translation>Image over each half; empty for a plain colour.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="73"/>
         <source>Curtain colour</source>
         <translation>Curtain colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="74"/>
         <source>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</source>
         <translation>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="77"/>
         <source>Proscenium colour</source>
         <translation>Proscenium colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="91"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="79"/>
         <source>Trim colour</source>
         <translation>Trim colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="87"/>
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="88"/>
         <source>Draw both halves apart, towards the wings.</source>
         <translation>Draw both halves apart, towards the wings.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="89"/>
         <source>Close</source>
         <translation>Close</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="90"/>
         <source>Draw both halves together.</source>
         <translation>Draw both halves together.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="91"/>
         <source>Stop</source>
         <translation>Stop</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="92"/>
         <source>Stop the curtain where it is.</source>
         <translation>Stop the curtain where it is.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="146"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="130"/>
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</translation>
     </message>
@@ -2749,109 +2655,103 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::WindForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="9"/>
         <source>Wind</source>
         <translation>Wind</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12"/>
-        <source>Gusty wind acting through the cloth&apos;s normals, the seed&apos;s FuerzaViento (§3.7.2, §5.1).</source>
-        <translation>Gusty wind acting through the cloth&apos;s normals, the seed&apos;s FuerzaViento (§3.7.2, §5.1).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="21"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="10"/>
         <source>Air</source>
         <translation>Air</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22"/>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="11"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37"/>
         <source>Gusts</source>
         <translation>Gusts</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12"/>
         <source>Velocity</source>
         <translation>Velocity</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="25"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="14"/>
         <source>Full wind velocity once ramped up (6 m/s is a moderate breeze).</source>
         <translation>Full wind velocity once ramped up (6 m/s is a moderate breeze).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="27"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="16"/>
         <source>Ramp-up time</source>
         <translation>Ramp-up time</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="29"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="18"/>
         <source>Time for the wind to grow smoothly from calm to full speed (seed §5.1: &quot;un viento gradual&quot;); 0 = at once.</source>
         <translation>Time for the wind to grow smoothly from calm to full speed (seed §5.1: &quot;un viento gradual&quot;); 0 = at once.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22"/>
         <source>Turbulence</source>
         <translation>Turbulence</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="34"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23"/>
         <source>Relative amplitude of the slow, smooth wobble of wind speed and direction.</source>
         <translation>Relative amplitude of the slow, smooth wobble of wind speed and direction.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="26"/>
         <source>Pressure coefficient</source>
         <translation>Pressure coefficient</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="39"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="28"/>
         <source>c_n in f = A c_n |w·n| (w·n) n: about ½ ρ_air C_d (0.6 for air).</source>
         <translation>c_n in f = A c_n |w·n| (w·n) n: about ½ ρ_air C_d (0.6 for air).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="31"/>
         <source>Skin friction coefficient</source>
         <translation>Skin friction coefficient</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="44"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33"/>
         <source>c_t of the friction of the wind sliding along the cloth: pulls a flag taut downwind.</source>
         <translation>c_t of the friction of the wind sliding along the cloth: pulls a flag taut downwind.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="38"/>
         <source>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: &quot;viento racheado&quot;).</source>
         <translation>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: &quot;viento racheado&quot;).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="52"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="41"/>
         <source>Mean interval</source>
         <translation>Mean interval</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="53"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42"/>
         <source>Average time between two lulls.</source>
         <translation>Average time between two lulls.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="56"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="45"/>
         <source>Lull duration</source>
         <translation>Lull duration</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="57"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="46"/>
         <source>Average length of a lull.</source>
         <translation>Average length of a lull.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="59"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48"/>
         <source>Lull strength</source>
         <translation>Lull strength</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="60"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49"/>
         <source>Fraction of the wind left at the bottom of a lull (0 = calm).</source>
         <translation>Fraction of the wind left at the bottom of a lull (0 = calm).</translation>
     </message>
@@ -3013,83 +2913,83 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::clothparams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33"/>
-        <location filename="../core/plugin/ClothParams.cpp" line="34"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="33"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="34"/>
         <source>particles</source>
         <translation>particles</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="33"/>
         <source>Particles along the cloth&apos;s width.</source>
         <translation>Particles along the cloth&apos;s width.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="32"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="32"/>
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="34"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="34"/>
         <source>Rows</source>
         <translation>Rows</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="35"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="35"/>
         <source>Particles along the cloth&apos;s height.</source>
         <translation>Particles along the cloth&apos;s height.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="36"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="36"/>
         <source>Width</source>
         <translation>Width</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="37"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="37"/>
         <source>Rest width of the cloth.</source>
         <translation>Rest width of the cloth.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="39"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="39"/>
         <source>Height</source>
         <translation>Height</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="41"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="41"/>
         <source>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</source>
         <translation>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="44"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="44"/>
         <source>Total mass</source>
         <translation>Total mass</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="46"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="46"/>
         <source>Mass of the cloth, spread evenly over its particles.</source>
         <translation>Mass of the cloth, spread evenly over its particles.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="52"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="52"/>
         <source>Springs</source>
         <translation>Springs</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="65"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="65"/>
         <source>%1 stiffness</source>
         <translation>%1 stiffness</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="67"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="67"/>
         <source>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
         <translation>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="76"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="76"/>
         <source>Damping along the spring axis of the %1: takes out vibration.</source>
         <translation>Damping along the spring axis of the %1: takes out vibration.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="74"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="74"/>
         <source>%1 damping</source>
         <translation>%1 damping</translation>
     </message>
@@ -3364,33 +3264,33 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>Untitled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="28"/>
+        <location filename="../app/desktop/Document.cpp" line="27"/>
         <source>Untitled %1</source>
         <translation>Untitled %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="148"/>
-        <location filename="../app/desktop/Document.cpp" line="158"/>
+        <location filename="../app/desktop/Document.cpp" line="147"/>
+        <location filename="../app/desktop/Document.cpp" line="157"/>
         <source>%1: no such parameter</source>
         <translation>%1: no such parameter</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="220"/>
+        <location filename="../app/desktop/Document.cpp" line="219"/>
         <source>Enabled</source>
         <translation>Enabled</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="222"/>
+        <location filename="../app/desktop/Document.cpp" line="221"/>
         <source>Change %1</source>
         <translation>Change %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="242"/>
+        <location filename="../app/desktop/Document.cpp" line="241"/>
         <source>Add %1</source>
         <translation>Add %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="251"/>
+        <location filename="../app/desktop/Document.cpp" line="250"/>
         <source>Remove %1</source>
         <translation>Remove %1</translation>
     </message>
@@ -3589,17 +3489,17 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>Forces acting on the scene; untick one to switch it off</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="144"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="145"/>
         <source>%1 (not loaded)</source>
         <translation>%1 (not loaded)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="147"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="149"/>
         <source>The plugin of this force is not loaded</source>
         <translation>The plugin of this force is not loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="168"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="170"/>
         <source>Add a force with the Add button.</source>
         <translation>Add a force with the Add button.</translation>
     </message>
@@ -3740,180 +3640,180 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="250"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="246"/>
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="252"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="248"/>
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="257"/>
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="265"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="270"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="266"/>
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="273"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="269"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="280"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="276"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="284"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="280"/>
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="291"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="287"/>
         <source>Start a new scene of any type</source>
         <translation>Start a new scene of any type</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="306"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="302"/>
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="313"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="560"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="574"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="309"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="558"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="572"/>
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="323"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="319"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152"/>
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="329"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="325"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149"/>
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="384"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="380"/>
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="385"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="381"/>
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="386"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="806"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="382"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="804"/>
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="387"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="383"/>
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="289"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="401"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="285"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="397"/>
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="413"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="409"/>
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="427"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="423"/>
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="430"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="447"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="426"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="443"/>
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="442"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="438"/>
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="456"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="499"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="452"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="495"/>
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="478"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="474"/>
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="479"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="475"/>
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="487"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="483"/>
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="494"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="490"/>
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="500"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="496"/>
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="535"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="531"/>
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="538"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="534"/>
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="560"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="557"/>
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="601"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="599"/>
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. It is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="612"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="610"/>
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="613"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="611"/>
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -3922,47 +3822,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 The surface is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="691"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="689"/>
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="778"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="776"/>
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="793"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="791"/>
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ stretched %1 % (warning above %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="796"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="794"/>
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="799"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="797"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="800"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="798"/>
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="801"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="799"/>
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="805"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="803"/>
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="808"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="806"/>
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -3970,17 +3870,17 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="812"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="810"/>
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="885"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="883"/>
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="886"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="884"/>
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4102,27 +4002,27 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         <translation>File / reason</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="27"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="26"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="44"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="37"/>
         <source>Scenes</source>
         <translation>Scenes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="46"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="38"/>
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="49"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="40"/>
         <source>Failed (%1)</source>
         <translation>Failed (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="62"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="53"/>
         <source>Searched: %1</source>
         <translation>Searched: %1</translation>
     </message>

@@ -23,32 +23,32 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="54"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="54"/>
         <source>Structural</source>
         <translation>Estructurales</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="55"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="55"/>
         <source>Bend</source>
         <translation>Flexión</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="56"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="56"/>
         <source>Shear</source>
         <translation>Cizalla</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="58"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="58"/>
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
         <translation>muelles a los cuatro vecinos: estiramiento (semilla §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="60"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="60"/>
         <source>springs two particles apart: bending (seed §3.2.2)</source>
         <translation>muelles entre partículas separadas por una: flexión (semilla §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="61"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="61"/>
         <source>diagonal springs: trellising (seed §3.2.3)</source>
         <translation>muelles diagonales: cizalla (semilla §3.2.3)</translation>
     </message>
@@ -135,79 +135,74 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>PluginRegistry</name>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="92"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="94"/>
         <source>file does not exist</source>
         <translation>el archivo no existe</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="97"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="99"/>
         <source>not a Qt plugin (no plugin metadata): %1</source>
         <translation>no es un plugin de Qt (sin metadatos de plugin): %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="108"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="110"/>
         <source>wrong interface IID &quot;%1&quot; (expected &quot;%2&quot; or &quot;%3&quot;)</source>
         <translation>IID de interfaz incorrecto &quot;%1&quot; (se esperaba &quot;%2&quot; o &quot;%3&quot;)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="116"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="118"/>
         <source>no &quot;MetaData&quot; object in the plugin metadata</source>
         <translation>no hay objeto &quot;MetaData&quot; en los metadatos del plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="130"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="141"/>
         <source>metadata has no &quot;id&quot; string</source>
         <translation>los metadatos no tienen la cadena &quot;id&quot;</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="132"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="143"/>
         <source>plugin &apos;%1&apos;: metadata &quot;kind&quot; is &quot;%2&quot; but its interface is a %3 plugin</source>
         <translation>plugin «%1»: el &quot;kind&quot; de los metadatos es &quot;%2&quot; pero su interfaz es de plugin de %3</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="141"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="152"/>
         <source>plugin &apos;%1&apos;: metadata has no numeric &quot;apiVersion&quot; (this build loads %2)</source>
         <translation>complemento «%1»: los metadatos no tienen un «apiVersion» numérico (esta versión carga %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="148"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="159"/>
         <source>plugin &apos;%1&apos;: wrong API version %2 (this build loads apiVersion %3%4)</source>
         <translation>complemento «%1»: versión de API %2 incorrecta (esta versión carga apiVersion %3%4)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="153"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="164"/>
         <source>; the plugin needs a newer Telar</source>
         <translation>; el complemento necesita un Telar más reciente</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="155"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="166"/>
         <source>; rebuild the plugin against this SDK</source>
         <translation>; recompile el complemento con este SDK</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="158"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="169"/>
         <source>duplicate %1 plugin id &apos;%2&apos; (already loaded from %3)</source>
         <translation>id de plugin de %1 «%2» duplicado (ya cargado desde %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="166"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="177"/>
         <source>plugin &apos;%1&apos;: cannot load: %2</source>
         <translation>plugin «%1»: no se puede cargar: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="170"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="181"/>
         <source>plugin &apos;%1&apos;: no instance: %2</source>
         <translation>plugin «%1»: sin instancia: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="186"/>
+        <location filename="../core/plugin/PluginRegistry.cpp" line="191"/>
         <source>plugin &apos;%1&apos;: declares %2 but does not implement it (missing Q_INTERFACES?)</source>
         <translation>plugin «%1»: declara %2 pero no lo implementa (¿falta Q_INTERFACES?)</translation>
-    </message>
-    <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="191"/>
-        <source>plugin id mismatch: metadata says &apos;%1&apos; but id() returns &apos;%2&apos;</source>
-        <translation>id de plugin distinto: los metadatos dicen «%1» pero id() devuelve «%2»</translation>
     </message>
 </context>
 <context>
@@ -430,12 +425,12 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>%1: no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="397"/>
+        <location filename="../core/runner/Runner.cpp" line="400"/>
         <source>--duration %1: not a duration</source>
         <translation>--duration %1: no es una duración</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="402"/>
+        <location filename="../core/runner/Runner.cpp" line="405"/>
         <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
         <translation>simulation.dt=%1 s con %2 subpasos durante %3 s costaría %4 pasos de física; una ejecución puede dar como mucho %5 (suba simulation.dt, baje simulation.substeps o acorte --duration)</translation>
     </message>
@@ -581,63 +576,57 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::AttractorForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="7"/>
         <source>Attractor</source>
         <translation>Atractor</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12"/>
-        <source>A point that pulls (or pushes) particles, the seed&apos;s Atraccion.</source>
-        <translation>Un punto que atrae (o repele) las partículas, la Atraccion de la semilla.</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="18"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="8"/>
         <source>Centre</source>
         <translation>Centro</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="9"/>
         <source>The point that attracts the particles.</source>
         <translation>El punto que atrae las partículas.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="10"/>
         <source>Strength</source>
         <translation>Intensidad</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="12"/>
         <source>Pull per kg of particle mass at 1 m from the centre; negative repels.</source>
         <translation>Atracción por kg de masa de partícula a 1 m del centro; negativa repele.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="15"/>
         <source>Falloff exponent</source>
         <translation>Exponente de caída</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="26"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="16"/>
         <source>How the pull weakens with distance r: 1/r^n (2 = inverse square, 0 = the same pull everywhere).</source>
         <translation>Cómo se debilita la atracción con la distancia r: 1/r^n (2 = inversa del cuadrado, 0 = la misma atracción en todas partes).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="31"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="21"/>
         <source>Softening</source>
         <translation>Suavizado</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="32"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="22"/>
         <source>ε in 1/(r² + ε²)^(n/2): keeps the pull finite near the centre.</source>
         <translation>ε en 1/(r² + ε²)^(n/2): mantiene finita la atracción cerca del centro.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="34"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="24"/>
         <source>Maximum radius</source>
         <translation>Radio máximo</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="35"/>
+        <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25"/>
         <source>Particles farther than this feel no pull.</source>
         <translation>Las partículas más lejanas no sienten atracción.</translation>
     </message>
@@ -646,32 +635,22 @@ En su lugar se ha abierto una escena vacía.</translation>
     <name>telar::ConstantForcePlugin</name>
     <message>
         <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="8"/>
-        <source>Constant force</source>
-        <translation>Fuerza constante</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="12"/>
-        <source>The same force on every particle, the seed&apos;s FuerzaExterna (§3.7.2).</source>
-        <translation>La misma fuerza sobre cada partícula, la FuerzaExterna de la semilla (§3.7.2).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="18"/>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="13"/>
         <source>Force</source>
         <translation>Fuerza</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="10"/>
         <source>The force on every particle: N per kg of its mass when per unit mass, else N per particle.</source>
         <translation>La fuerza sobre cada partícula: N por kg de su masa si es por unidad de masa, si no N por partícula.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="13"/>
         <source>Per unit mass</source>
         <translation>Por unidad de masa</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="24"/>
+        <location filename="../plugins/forces/constant/ConstantForcePlugin.cpp" line="14"/>
         <source>Scale the force by each particle&apos;s mass (an acceleration field), so that the effect does not depend on the grid resolution.</source>
         <translation>Escala la fuerza con la masa de cada partícula (un campo de aceleración), para que el efecto no dependa de la resolución de la malla.</translation>
     </message>
@@ -679,220 +658,210 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::CurtainScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="22"/>
-        <source>Curtain and sphere</source>
-        <translation>Telón y esfera</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="26"/>
-        <source>A curtain hangs from its rail and moves in the wind; steer the sphere into it with the arrow keys and Page Up (seed §5.3).</source>
-        <translation>Un telón cuelga de su riel y se mueve con el viento; dirige la esfera contra él con las flechas y Re Pág (semilla §5.3).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="42"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="30"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="32"/>
         <source>Curtain</source>
         <translation>Telón</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="33"/>
         <source>Rail height</source>
         <translation>Altura del riel</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="46"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="34"/>
         <source>Height of the curtain rail; the curtain hangs from it.</source>
         <translation>Altura del riel del telón; el telón cuelga de él.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="36"/>
         <source>Hooks</source>
         <translation>Ganchos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="37"/>
         <source>Number of top particles fixed to the rail, evenly spaced from edge to edge (seed §5.3: &quot;fijamos varias de sus partículas superiores&quot;). Between hooks the top edge sags a little.</source>
         <translation>Número de partículas superiores fijadas al riel, repartidas de borde a borde (semilla §5.3: &quot;fijamos varias de sus partículas superiores&quot;). Entre ganchos el borde superior se comba un poco.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="52"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="85"/>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="40"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="84"/>
         <source>Colour</source>
         <translation>Color</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="41"/>
         <source>The curtain&apos;s colour, or the tint over its texture.</source>
         <translation>El color del telón, o el tinte sobre su textura.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="42"/>
         <source>Texture</source>
         <translation>Textura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="44"/>
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Imágenes (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="45"/>
         <source>An image stretched over the curtain; empty for a plain colour.</source>
         <translation>Una imagen extendida sobre el telón; vacío para un color liso.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="48"/>
         <source>Sphere</source>
         <translation>Esfera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="49"/>
         <source>Radius</source>
         <translation>Radio</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="51"/>
         <source>Mass</source>
         <translation>Masa</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="65"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="53"/>
         <source>Air drag</source>
         <translation>Rozamiento con el aire</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="55"/>
         <source>Friction with the medium, f = −c v (seed §3.5.1: the sphere feels gravity and the medium like a particle). Sets the top speed: push force / drag.</source>
         <translation>Rozamiento con el medio, f = −c v (semilla §3.5.1: la esfera siente la gravedad y el medio como una partícula). Fija la velocidad máxima: fuerza de empuje / rozamiento.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="59"/>
         <source>Start position</source>
         <translation>Posición inicial</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="61"/>
         <source>Where the sphere starts (the curtain hangs in the plane z = 0, the sphere in front of it at z &gt; 0).</source>
         <translation>Dónde empieza la esfera (el telón cuelga en el plano z = 0, la esfera delante, en z &gt; 0).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="63"/>
         <source>Push force</source>
         <translation>Fuerza de empuje</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="64"/>
         <source>Horizontal force while an arrow key is held.</source>
         <translation>Fuerza horizontal mientras se mantiene pulsada una flecha.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="78"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="66"/>
         <source>Lift force</source>
         <translation>Fuerza de elevación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="79"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="67"/>
         <source>Upward force while Page Up is held; above mass · g the sphere rises.</source>
         <translation>Fuerza hacia arriba mientras se mantiene Re Pág; por encima de masa · g la esfera sube.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="82"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="70"/>
         <source>Friction with the cloth</source>
         <translation>Rozamiento con la tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="71"/>
         <source>Coulomb coefficient between the sphere and the cloth sliding over it.</source>
         <translation>Coeficiente de Coulomb entre la esfera y la tela que se desliza sobre ella.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="88"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="76"/>
         <source>Floor</source>
         <translation>Suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="77"/>
         <source>Size</source>
         <translation>Tamaño</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="90"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="78"/>
         <source>Side of the square floor.</source>
         <translation>Lado del suelo cuadrado.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="80"/>
         <source>Friction</source>
         <translation>Rozamiento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="93"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="81"/>
         <source>Coulomb coefficient of the floor, for the sphere and the curtain&apos;s hem.</source>
         <translation>Coeficiente de Coulomb del suelo, para la esfera y el bajo del telón.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="92"/>
         <source>Forward</source>
         <translation>Adelante</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="105"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="93"/>
         <source>Push the sphere towards the curtain.</source>
         <translation>Empuja la esfera hacia el telón.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="106"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="94"/>
         <source>Back</source>
         <translation>Atrás</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="107"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="95"/>
         <source>Push the sphere away from the curtain.</source>
         <translation>Aleja la esfera del telón.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96"/>
         <source>Left</source>
         <translation>Izquierda</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="108"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="96"/>
         <source>Push the sphere left.</source>
         <translation>Empuja la esfera a la izquierda.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="97"/>
         <source>Right</source>
         <translation>Derecha</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="109"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="97"/>
         <source>Push the sphere right.</source>
         <translation>Empuja la esfera a la derecha.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="110"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="98"/>
         <source>Up</source>
         <translation>Arriba</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="99"/>
         <source>Lift the sphere against gravity.</source>
         <translation>Eleva la esfera contra la gravedad.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="112"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="100"/>
         <source>Reset sphere</source>
         <translation>Reiniciar esfera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="113"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="101"/>
         <source>Put the sphere back at its start position, at rest.</source>
         <translation>Devuelve la esfera a su posición inicial, en reposo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="168"/>
+        <location filename="../plugins/scenes/curtain/CurtainScenePlugin.cpp" line="151"/>
         <source>scene.railHeight: the curtain (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: el telón (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>
@@ -900,38 +869,28 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::DragForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="8"/>
-        <source>Air drag</source>
-        <translation>Rozamiento con el aire</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="12"/>
-        <source>Linear drag against the motion of every particle, the seed&apos;s rozamiento (§3.4).</source>
-        <translation>Rozamiento lineal contra el movimiento de cada partícula, el rozamiento de la semilla (§3.4).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="9"/>
         <source>Coefficient</source>
         <translation>Coeficiente</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="9"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="18"/>
         <source>Drag</source>
         <translation>Rozamiento</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="21"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="11"/>
         <source>How strongly the medium brakes the cloth: 1/s when mass proportional (dv/dt = -c v), else N·s/m per particle (f = -c v). Near 0: no friction; large: the cloth seems to move in a viscous liquid (seed §3.4).</source>
         <translation>Cuánto frena el medio a la tela: 1/s si es proporcional a la masa (dv/dt = -c v), si no N·s/m por partícula (f = -c v). Cerca de 0: sin rozamiento; grande: la tela parece moverse en un líquido viscoso (semilla §3.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="28"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="18"/>
         <source>Proportional to mass</source>
         <translation>Proporcional a la masa</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="29"/>
+        <location filename="../plugins/forces/drag/DragForcePlugin.cpp" line="19"/>
         <source>Scale the drag by each particle&apos;s mass, so that the braking does not depend on the grid resolution.</source>
         <translation>Escala el rozamiento con la masa de cada partícula, para que el frenado no dependa de la resolución de la malla.</translation>
     </message>
@@ -939,172 +898,162 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::DropScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33"/>
-        <source>Cloth on spheres</source>
-        <translation>Tela sobre esferas</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37"/>
-        <source>A horizontal cloth falls freely onto fixed spheres at different heights and drapes over them (seed §5.2).</source>
-        <translation>Una tela horizontal cae libremente sobre esferas fijas a distintas alturas y se posa sobre ellas (semilla §5.2).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="32"/>
         <source>Cloth</source>
         <translation>Tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="44"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="33"/>
         <source>Columns</source>
         <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="34"/>
         <source>Particles along x; the rows follow from the depth so that the cells are square (at most 256 per side).</source>
         <translation>Partículas a lo largo de x; las filas se deducen de la profundidad para que las celdas sean cuadradas (como mucho 256 por lado).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="36"/>
         <source>Width</source>
         <translation>Anchura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="37"/>
         <source>Along x.</source>
         <translation>A lo largo de x.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="39"/>
         <source>Depth</source>
         <translation>Profundidad</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="40"/>
         <source>Along z; rounded to whole cells.</source>
         <translation>A lo largo de z; redondeada a celdas enteras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="42"/>
         <source>Mass</source>
         <translation>Masa</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="43"/>
         <source>Mass of the whole cloth (a tablecloth: ~125 g/m²).</source>
         <translation>Masa de toda la tela (un mantel: ~125 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="46"/>
         <source>Drop height</source>
         <translation>Altura de caída</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="47"/>
         <source>Height of the flat cloth when it is released.</source>
         <translation>Altura de la tela plana cuando se suelta.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="49"/>
         <source>Tilt</source>
         <translation>Inclinación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="50"/>
         <source>Initial tilt of the cloth about the x axis (0 = horizontal, as in the seed).</source>
         <translation>Inclinación inicial de la tela alrededor del eje x (0 = horizontal, como en la semilla).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="68"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="57"/>
         <source>Spheres</source>
         <translation>Esferas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="60"/>
         <source>Sphere %1</source>
         <translation>Esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="61"/>
         <source>Sphere %1 centre</source>
         <translation>Centro de la esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="63"/>
         <source>Sphere %1 radius</source>
         <translation>Radio de la esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="66"/>
         <source>Sphere %1 colour</source>
         <translation>Color de la esfera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="69"/>
         <source>Sphere friction</source>
         <translation>Rozamiento de las esferas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="70"/>
         <source>Coulomb friction of the cloth on the spheres: 0 lets the cloth slide off (the seed&apos;s frictionless spheres), higher keeps it draped.</source>
         <translation>Rozamiento de Coulomb de la tela sobre las esferas: 0 deja que la tela resbale (las esferas sin rozamiento de la semilla), más la mantiene posada.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="74"/>
         <source>Floor</source>
         <translation>Suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="75"/>
         <source>Floor height</source>
         <translation>Altura del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="78"/>
         <source>Floor size</source>
         <translation>Tamaño del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="90"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="79"/>
         <source>Side of the square floor; the cloth falls off its edges.</source>
         <translation>Lado del suelo cuadrado; la tela cae por sus bordes.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="81"/>
         <source>Floor friction</source>
         <translation>Rozamiento del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="95"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="84"/>
         <source>Look</source>
         <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="96"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="85"/>
         <source>Cloth texture</source>
         <translation>Textura de la tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="97"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="86"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Imágenes (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="98"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="87"/>
         <source>Cloth tint</source>
         <translation>Tinte de la tela</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="89"/>
         <source>Floor colour</source>
         <translation>Color del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="108"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="97"/>
         <source>Drop again</source>
         <translation>Soltar de nuevo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="111"/>
+        <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="100"/>
         <source>Puts the cloth back up, flat and at rest, and lets it fall again.</source>
         <translation>Vuelve a subir la tela, plana y en reposo, y la deja caer otra vez.</translation>
     </message>
@@ -1170,143 +1119,137 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::FlagScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="14"/>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="15"/>
         <source>Flag</source>
         <translation>Bandera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="18"/>
-        <source>A flag on a pole in a gusty wind; hold Space to cut the wind (seed §5.1).</source>
-        <translation>Una bandera en un mástil con viento racheado; mantén Espacio para cortar el viento (semilla §5.1).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="24"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="16"/>
         <source>Columns</source>
         <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="17"/>
         <source>Particles along the flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
         <translation>Partículas a lo largo de la bandera; las filas se deducen de la altura para que las celdas sean cuadradas (como mucho 256 por lado).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="19"/>
         <source>Length</source>
         <translation>Longitud</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="28"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="20"/>
         <source>From the pole (hoist) to the free edge (fly).</source>
         <translation>Del mástil (grátil) al borde libre (batiente).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="22"/>
         <source>Height</source>
         <translation>Altura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="31"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="23"/>
         <source>Along the pole; rounded to whole cells.</source>
         <translation>A lo largo del mástil; redondeada a celdas enteras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="25"/>
         <source>Mass</source>
         <translation>Masa</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="35"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="27"/>
         <source>Mass of the whole flag (flag fabric weighs about 130 g/m²).</source>
         <translation>Masa de toda la bandera (la tela de bandera pesa unos 130 g/m²).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="37"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="29"/>
         <source>Pinned points</source>
         <translation>Puntos fijos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="30"/>
         <source>Points of the pole edge tied to the pole, top and bottom included (the seed uses four).</source>
         <translation>Puntos del borde del mástil atados a él, incluidos el superior y el inferior (la semilla usa cuatro).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="32"/>
         <source>Initial angle</source>
         <translation>Ángulo inicial</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="42"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="34"/>
         <source>Angle of the still flag about the pole at the start, from the wind direction (a little breaks the symmetry).</source>
         <translation>Ángulo de la bandera quieta alrededor del mástil al empezar, respecto a la dirección del viento (un poco rompe la simetría).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="39"/>
         <source>Pole</source>
         <translation>Mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="40"/>
         <source>Pole height</source>
         <translation>Altura del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="41"/>
         <source>The flag&apos;s top edge sits just below the pole&apos;s top.</source>
         <translation>El borde superior de la bandera queda justo debajo de la punta del mástil.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="43"/>
         <source>Pole radius</source>
         <translation>Radio del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="47"/>
         <source>Look</source>
         <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="48"/>
         <source>Texture</source>
         <translation>Textura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="49"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Imágenes (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="58"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="50"/>
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
         <translation>Imagen de la bandera: borde izquierdo en el mástil, borde superior arriba.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="51"/>
         <source>Tint</source>
         <translation>Tinte</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="52"/>
         <source>Multiplies the texture (the colour of the flag when there is none).</source>
         <translation>Multiplica la textura (el color de la bandera cuando no hay textura).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="62"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="54"/>
         <source>Pole colour</source>
         <translation>Color del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="56"/>
         <source>Ground colour</source>
         <translation>Color del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="64"/>
         <source>Cut wind</source>
         <translation>Cortar el viento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/flag/FlagScenePlugin.cpp" line="67"/>
         <source>While held there is no wind and the flag drops; on release the wind comes back at once.</source>
         <translation>Mientras se mantiene no hay viento y la bandera cae; al soltar, el viento vuelve enseguida.</translation>
     </message>
@@ -1314,168 +1257,158 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::FlagsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="16"/>
-        <source>Row of flags</source>
-        <translation>Fila de banderas</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20"/>
-        <source>Five different flags on five poles in a gusty wind, each with its own gusts; W switches the wind (seed §5.1.2).</source>
-        <translation>Cinco banderas distintas en cinco mástiles con viento racheado, cada una con sus propias rachas; W activa o desactiva el viento (semilla §5.1.2).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26"/>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="17"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="18"/>
         <source>Flags</source>
         <translation>Banderas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="28"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="19"/>
         <source>How many poles stand in the row.</source>
         <translation>Cuántos mástiles hay en la fila.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="20"/>
         <source>Columns</source>
         <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="21"/>
         <source>Particles along each flag&apos;s length; the rows follow from the height so that the cells are square (at most 256 per side).</source>
         <translation>Partículas a lo largo de cada bandera; las filas se deducen de la altura para que las celdas sean cuadradas (como mucho 256 por lado).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="23"/>
         <source>Length</source>
         <translation>Longitud</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="24"/>
         <source>From the pole (hoist) to the free edge (fly).</source>
         <translation>Del mástil (grátil) al borde libre (batiente).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="35"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="26"/>
         <source>Height</source>
         <translation>Altura</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="27"/>
         <source>Along the pole; rounded to whole cells.</source>
         <translation>A lo largo del mástil; redondeada a celdas enteras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="29"/>
         <source>Mass of each flag</source>
         <translation>Masa de cada bandera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="39"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="30"/>
         <source>Flag fabric weighs about 130 g/m².</source>
         <translation>La tela de bandera pesa unos 130 g/m².</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="32"/>
         <source>Pinned points</source>
         <translation>Puntos fijos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="33"/>
         <source>Points of each pole edge tied to the pole, top and bottom included.</source>
         <translation>Puntos del borde de cada mástil atados a él, incluidos el superior y el inferior.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="43"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="34"/>
         <source>Initial angle</source>
         <translation>Ángulo inicial</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="36"/>
         <source>Angle of the still flags about their poles at the start, from the wind direction.</source>
         <translation>Ángulo de las banderas quietas alrededor de sus mástiles al empezar, respecto a la dirección del viento.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="41"/>
         <source>Poles</source>
         <translation>Mástiles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="51"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="42"/>
         <source>Pole height</source>
         <translation>Altura del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="45"/>
         <source>Pole radius</source>
         <translation>Radio del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="48"/>
         <source>Pole spacing</source>
         <translation>Separación entre mástiles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="50"/>
         <source>Distance between neighbouring poles, along the wind; more than a flag&apos;s length keeps the flags apart.</source>
         <translation>Distancia entre mástiles vecinos, a lo largo del viento; más que la longitud de una bandera las mantiene separadas.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
         <source>Wind at start</source>
         <translation>Viento al empezar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="54"/>
         <source>Wind</source>
         <translation>Viento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="55"/>
         <source>Whether the wind blows from the start; &quot;toggle-wind&quot; (W) switches it. The seed starts calm and lets the user call the wind.</source>
         <translation>Si el viento sopla desde el principio; &quot;toggle-wind&quot; (W) lo activa o desactiva. La semilla empieza en calma y deja que el usuario llame al viento.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="58"/>
         <source>Look</source>
         <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="69"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="60"/>
         <source>Flag %1 texture</source>
         <translation>Textura de la bandera %1</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="62"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp)</source>
         <translation>Imágenes (*.png *.jpg *.jpeg *.bmp)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="63"/>
         <source>Image on the flag: left edge at the pole, top edge at the top.</source>
         <translation>Imagen de la bandera: borde izquierdo en el mástil, borde superior arriba.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="64"/>
         <source>Pole colour</source>
         <translation>Color del mástil</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="66"/>
         <source>Ground colour</source>
         <translation>Color del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="67"/>
         <source>The square the poles stand on.</source>
         <translation>El cuadrado sobre el que están los mástiles.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="74"/>
         <source>Wind on/off</source>
         <translation>Viento sí/no</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/flags/FlagsScenePlugin.cpp" line="77"/>
         <source>Switches the wind on all the flags off, or on again: it then grows from calm over its ramp-up time.</source>
         <translation>Apaga el viento sobre todas las banderas, o lo vuelve a encender: entonces crece desde la calma durante su tiempo de subida.</translation>
     </message>
@@ -1483,23 +1416,17 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::GravityForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="7"/>
         <source>Gravity</source>
         <translation>Gravedad</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="12"/>
-        <source>Uniform gravitational acceleration, f = m g (seed §2.5).</source>
-        <translation>Aceleración gravitatoria uniforme, f = m g (semilla §2.5).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="17"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="7"/>
         <source>Acceleration</source>
         <translation>Aceleración</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="19"/>
+        <location filename="../plugins/forces/gravity/GravityForcePlugin.cpp" line="9"/>
         <source>Gravitational acceleration; y is up (Earth: 0, -9.81, 0).</source>
         <translation>Aceleración de la gravedad; y hacia arriba (Tierra: 0, -9.81, 0).</translation>
     </message>
@@ -1923,28 +1850,28 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::Runner</name>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="124"/>
+        <location filename="../core/runner/Runner.cpp" line="123"/>
         <source>no scene loaded</source>
         <translation>no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="239"/>
+        <location filename="../core/runner/Runner.cpp" line="242"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has no actions)</source>
         <translation>acción desconocida &quot;%1&quot; (la escena &quot;%2&quot; no tiene acciones)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="241"/>
+        <location filename="../core/runner/Runner.cpp" line="244"/>
         <source>unknown action &quot;%1&quot; (scene &quot;%2&quot; has: %3)</source>
         <translation>acción desconocida &quot;%1&quot; (la escena &quot;%2&quot; tiene: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="252"/>
+        <location filename="../core/runner/Runner.cpp" line="255"/>
         <source>action &quot;%1&quot;: time %2 is not a time &gt;= 0 s</source>
         <translation>acción &quot;%1&quot;: el tiempo %2 no es un tiempo &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="303"/>
-        <location filename="../core/runner/Runner.cpp" line="312"/>
+        <location filename="../core/runner/Runner.cpp" line="306"/>
+        <location filename="../core/runner/Runner.cpp" line="315"/>
         <source>%1: no scene loaded</source>
         <translation>%1: no hay ninguna escena cargada</translation>
     </message>
@@ -2098,42 +2025,41 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>force.%1: fuerza desconocida &quot;%2&quot; (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="58"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="59"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="67"/>
         <source>force.%1 (%2): %3</source>
         <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="61"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="62"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="69"/>
         <source>force.%1 (%2): the plugin failed</source>
         <translation>force.%1 (%2): el plugin ha fallado</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="65"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="71"/>
         <source>force.%1 (%2): the plugin created no force</source>
         <translation>force.%1 (%2): el plugin no ha creado ninguna fuerza</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="96"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="102"/>
         <source>scene.id: unknown scene &quot;%1&quot; (available: %2)</source>
         <translation>scene.id: escena desconocida &quot;%1&quot; (disponibles: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="102"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="112"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="122"/>
         <source>scene &quot;%1&quot;: %2</source>
         <translation>escena &quot;%1&quot;: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="104"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="114"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="121"/>
         <source>scene &quot;%1&quot;: the plugin failed to build it</source>
         <translation>escena &quot;%1&quot;: el plugin no ha podido construirla</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="107"/>
-        <source>scene &quot;%1&quot;: the plugin built no world</source>
-        <translation>escena &quot;%1&quot;: el plugin no ha construido ningún mundo</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="122"/>
+        <location filename="../core/runner/SceneAssembly.cpp" line="136"/>
         <source>simulation.integrator: unknown integrator &quot;%1&quot; (one of %2)</source>
         <translation>simulation.integrator: integrador desconocido &quot;%1&quot; (uno de %2)</translation>
     </message>
@@ -2360,225 +2286,215 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::StripsScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="27"/>
-        <source>Strips in the wind</source>
-        <translation>Tiras al viento</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="31"/>
-        <source>Strips with icons hang from poles above a white floor with nothing beneath; press R to let the next ones go and watch the wind carry them over the edge (seed §5.5).</source>
-        <translation>Tiras con iconos cuelgan de barras sobre un suelo blanco sin nada debajo; pulsa R para soltar las siguientes y mira cómo el viento las lleva más allá del borde (semilla §5.5).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="36"/>
         <source>Strips</source>
         <translation>Tiras</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="49"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="36"/>
         <source>Mass per strip</source>
         <translation>Masa por tira</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="38"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="39"/>
         <source>Poles</source>
         <translation>Mástiles</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="40"/>
         <source>Horizontal poles, one behind the other, each a little higher.</source>
         <translation>Barras horizontales, una detrás de otra, cada una un poco más alta.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="41"/>
         <source>Strips per pole</source>
         <translation>Tiras por barra</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="42"/>
         <source>Pole length</source>
         <translation>Longitud de la barra</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="44"/>
         <source>Height of the front pole</source>
         <translation>Altura de la barra delantera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="47"/>
         <source>Rise per pole</source>
         <translation>Subida por barra</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="61"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="48"/>
         <source>Each pole further back hangs this much higher, so that every strip is in view.</source>
         <translation>Cada barra más atrás cuelga así de más alta, para que se vean todas las tiras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="51"/>
         <source>Spacing</source>
         <translation>Separación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="65"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="52"/>
         <source>Distance between neighbouring poles, front to back.</source>
         <translation>Distancia entre barras vecinas, de delante hacia atrás.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="67"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="96"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="54"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="83"/>
         <source>Colour</source>
         <translation>Color</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70"/>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="112"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99"/>
         <source>Release</source>
         <translation>Soltar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="58"/>
         <source>Strips per press</source>
         <translation>Tiras por pulsación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="71"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="58"/>
         <source>strips</source>
         <translation>tiras</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="59"/>
         <source>How many strips each press of Release lets go.</source>
         <translation>Cuántas tiras suelta cada pulsación de Soltar.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="60"/>
         <source>Order</source>
         <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="61"/>
         <source>Shuffled</source>
         <translation>Al azar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="75"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="62"/>
         <source>Front pole first</source>
         <translation>Primero la barra delantera</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="63"/>
         <source>Left to right</source>
         <translation>De izquierda a derecha</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="64"/>
         <source>Which strips go first.</source>
         <translation>Qué tiras se sueltan primero.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="65"/>
         <source>Shuffle seed</source>
         <translation>Semilla del orden</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="79"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="66"/>
         <source>The same seed gives the same shuffled order.</source>
         <translation>La misma semilla da el mismo orden al azar.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="68"/>
         <source>Floor</source>
         <translation>Suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="82"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="69"/>
         <source>Width (x)</source>
         <translation>Anchura (x)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="70"/>
         <source>The floor is a finite rectangle: past its edges there is nothing.</source>
         <translation>El suelo es un rectángulo finito: más allá de sus bordes no hay nada.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="72"/>
         <source>Downwind shift</source>
         <translation>Desplazamiento a sotavento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="87"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="74"/>
         <source>x of the floor&apos;s centre: the strips drift downwind (+x) as they fall.</source>
         <translation>x del centro del suelo: las tiras derivan a sotavento (+x) al caer.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="76"/>
         <source>Depth (z)</source>
         <translation>Profundidad (z)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="78"/>
         <source>Friction</source>
         <translation>Rozamiento</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="92"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="79"/>
         <source>Coulomb coefficient: the wind must beat it to drag the strips across (seed §5.5).</source>
         <translation>Coeficiente de Coulomb: el viento debe vencerlo para arrastrar las tiras (semilla §5.5).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="86"/>
         <source>Look</source>
         <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="87"/>
         <source>Strip tint</source>
         <translation>Tinte de las tiras</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="88"/>
         <source>Multiplies the strips&apos; icon textures.</source>
         <translation>Multiplica las texturas de icono de las tiras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="102"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="89"/>
         <source>Sky, top</source>
         <translation>Cielo, arriba</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="91"/>
         <source>Sky, bottom</source>
         <translation>Cielo, abajo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="105"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="92"/>
         <source>The void under the floor.</source>
         <translation>El vacío bajo el suelo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="113"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="100"/>
         <source>Let the next strips go.</source>
         <translation>Suelta las siguientes tiras.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="114"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="101"/>
         <source>Release all</source>
         <translation>Soltar todas</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="115"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="102"/>
         <source>Let every strip still hanging go.</source>
         <translation>Suelta todas las tiras que aún cuelgan.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="165"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="146"/>
         <source>scene: %1 poles × %2 strips × %3×%4 particles is %5 particles, above the maximum %6</source>
         <translation>escena: %1 barras × %2 tiras × %3×%4 partículas son %5 partículas, por encima del máximo %6</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="179"/>
+        <location filename="../plugins/scenes/strips/StripsScenePlugin.cpp" line="160"/>
         <source>scene.width: %1 strips %2 m wide do not fit side by side on a %3 m pole</source>
         <translation>scene.width: %1 tiras de %2 m de ancho no caben una al lado de otra en una barra de %3 m</translation>
     </message>
@@ -2586,162 +2502,152 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::TheatreScenePlugin</name>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="33"/>
-        <source>Theatre curtain</source>
-        <translation>Telón de teatro</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="37"/>
-        <source>A gathered velvet stage curtain in two halves: press O to open it and C to close it (seed §5.4).</source>
-        <translation>Un telón de terciopelo fruncido en dos mitades: pulsa O para abrirlo y C para cerrarlo (semilla §5.4).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="41"/>
         <source>Curtain (each half)</source>
         <translation>Telón (cada mitad)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="41"/>
         <source>Mass of each half</source>
         <translation>Masa de cada mitad</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="43"/>
         <source>Stage</source>
         <translation>Escenario</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="44"/>
         <source>Rail height</source>
         <translation>Altura del riel</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="57"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="45"/>
         <source>Height of the curtain rail above the stage floor.</source>
         <translation>Altura del riel del telón sobre el suelo del escenario.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="59"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="47"/>
         <source>Gather when closed</source>
         <translation>Frunce cerrado</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="60"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="48"/>
         <source>Pin spacing over the cloth&apos;s rest spacing when the curtain is closed: below 1 the cloth hangs in folds (seed §5.4: &quot;a una distancia menor que la que les correspondería si la tela estuviese estirada&quot;).</source>
         <translation>Separación de los enganches respecto a la separación en reposo de la tela con el telón cerrado: por debajo de 1 la tela cuelga en pliegues (semilla §5.4: &quot;a una distancia menor que la que les correspondería si la tela estuviese estirada&quot;).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="52"/>
         <source>Gather when open</source>
         <translation>Frunce abierto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="65"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="53"/>
         <source>Pin spacing over the rest spacing when the curtain is fully open.</source>
         <translation>Separación de los enganches respecto a la de reposo con el telón del todo abierto.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="67"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="55"/>
         <source>Pin speed v</source>
         <translation>Velocidad de enganche v</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="68"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="56"/>
         <source>Speed of the second pin; the others move at 0, v, 2v, 4v and 8v from the outer edge inwards (seed §5.4).</source>
         <translation>Velocidad del segundo enganche; los demás se mueven a 0, v, 2v, 4v y 8v desde el borde exterior hacia dentro (semilla §5.4).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="60"/>
         <source>Centre overlap</source>
         <translation>Solape en el centro</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="73"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="61"/>
         <source>How far each closed half reaches past the centre line; the halves hang one behind the other.</source>
         <translation>Cuánto pasa cada mitad cerrada más allá de la línea central; las mitades cuelgan una detrás de otra.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="76"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="64"/>
         <source>Floor friction</source>
         <translation>Rozamiento del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="77"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="65"/>
         <source>Coulomb coefficient of the stage floor for the hem.</source>
         <translation>Coeficiente de Coulomb del suelo del escenario para el bajo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="80"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="68"/>
         <source>Look</source>
         <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="81"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="69"/>
         <source>Curtain texture</source>
         <translation>Textura del telón</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="83"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="71"/>
         <source>Images (*.png *.jpg *.jpeg)</source>
         <translation>Imágenes (*.png *.jpg *.jpeg)</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="84"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="72"/>
         <source>Image over each half; empty for a plain colour.</source>
         <translation>Imagen sobre cada mitad; vacío para un color liso.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="85"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="73"/>
         <source>Curtain colour</source>
         <translation>Color del telón</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="86"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="74"/>
         <source>Tint over the texture, or the colour when there is no texture (e.g. #8b0a1a).</source>
         <translation>Tinte sobre la textura, o el color cuando no hay textura (p. ej. #8b0a1a).</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="89"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="77"/>
         <source>Proscenium colour</source>
         <translation>Color del proscenio</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="91"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="79"/>
         <source>Trim colour</source>
         <translation>Color de los adornos</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="99"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="87"/>
         <source>Open</source>
         <translation>Abrir</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="100"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="88"/>
         <source>Draw both halves apart, towards the wings.</source>
         <translation>Separa las dos mitades hacia los laterales.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="101"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="89"/>
         <source>Close</source>
         <translation>Cerrar</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="102"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="90"/>
         <source>Draw both halves together.</source>
         <translation>Junta las dos mitades.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="103"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="91"/>
         <source>Stop</source>
         <translation>Detener</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="104"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="92"/>
         <source>Stop the curtain where it is.</source>
         <translation>Detiene el telón donde está.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="146"/>
+        <location filename="../plugins/scenes/theatre/TheatreScenePlugin.cpp" line="130"/>
         <source>scene.railHeight: each half (%1 m tall) does not fit under a rail %2 m high</source>
         <translation>scene.railHeight: cada mitad (%1 m de alto) no cabe bajo un riel de %2 m de altura</translation>
     </message>
@@ -2749,109 +2655,103 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::WindForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="8"/>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="20"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="9"/>
         <source>Wind</source>
         <translation>Viento</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12"/>
-        <source>Gusty wind acting through the cloth&apos;s normals, the seed&apos;s FuerzaViento (§3.7.2, §5.1).</source>
-        <translation>Viento racheado que actúa a través de las normales de la tela, la FuerzaViento de la semilla (§3.7.2, §5.1).</translation>
-    </message>
-    <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="21"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="10"/>
         <source>Air</source>
         <translation>Aire</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22"/>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="11"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37"/>
         <source>Gusts</source>
         <translation>Rachas</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="12"/>
         <source>Velocity</source>
         <translation>Velocidad</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="25"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="14"/>
         <source>Full wind velocity once ramped up (6 m/s is a moderate breeze).</source>
         <translation>Velocidad del viento una vez alcanzada (6 m/s es una brisa moderada).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="27"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="16"/>
         <source>Ramp-up time</source>
         <translation>Tiempo de subida</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="29"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="18"/>
         <source>Time for the wind to grow smoothly from calm to full speed (seed §5.1: &quot;un viento gradual&quot;); 0 = at once.</source>
         <translation>Tiempo para que el viento crezca suavemente de la calma a toda velocidad (semilla §5.1: &quot;un viento gradual&quot;); 0 = de golpe.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="22"/>
         <source>Turbulence</source>
         <translation>Turbulencia</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="34"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="23"/>
         <source>Relative amplitude of the slow, smooth wobble of wind speed and direction.</source>
         <translation>Amplitud relativa de la oscilación lenta y suave de la velocidad y dirección del viento.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="37"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="26"/>
         <source>Pressure coefficient</source>
         <translation>Coeficiente de presión</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="39"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="28"/>
         <source>c_n in f = A c_n |w·n| (w·n) n: about ½ ρ_air C_d (0.6 for air).</source>
         <translation>c_n en f = A c_n |w·n| (w·n) n: aproximadamente ½ ρ_aire C_d (0.6 para el aire).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="31"/>
         <source>Skin friction coefficient</source>
         <translation>Coeficiente de rozamiento superficial</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="44"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="33"/>
         <source>c_t of the friction of the wind sliding along the cloth: pulls a flag taut downwind.</source>
         <translation>c_t del rozamiento del viento que se desliza por la tela: tensa una bandera a sotavento.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="38"/>
         <source>Random lulls now and then, different for every cloth (seed §5.1, §5.1.2: &quot;viento racheado&quot;).</source>
         <translation>Calmas aleatorias de vez en cuando, distintas para cada tela (semilla §5.1, §5.1.2: &quot;viento racheado&quot;).</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="52"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="41"/>
         <source>Mean interval</source>
         <translation>Intervalo medio</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="53"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="42"/>
         <source>Average time between two lulls.</source>
         <translation>Tiempo medio entre dos calmas.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="56"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="45"/>
         <source>Lull duration</source>
         <translation>Duración de la calma</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="57"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="46"/>
         <source>Average length of a lull.</source>
         <translation>Duración media de una calma.</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="59"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="48"/>
         <source>Lull strength</source>
         <translation>Intensidad de la calma</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="60"/>
+        <location filename="../plugins/forces/wind/WindForcePlugin.cpp" line="49"/>
         <source>Fraction of the wind left at the bottom of a lull (0 = calm).</source>
         <translation>Fracción del viento que queda en lo más hondo de una calma (0 = calma total).</translation>
     </message>
@@ -3013,83 +2913,83 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::clothparams</name>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33"/>
-        <location filename="../core/plugin/ClothParams.cpp" line="34"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="33"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="34"/>
         <source>particles</source>
         <translation>partículas</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="33"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="33"/>
         <source>Particles along the cloth&apos;s width.</source>
         <translation>Partículas a lo ancho de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="32"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="32"/>
         <source>Columns</source>
         <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="34"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="34"/>
         <source>Rows</source>
         <translation>Filas</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="35"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="35"/>
         <source>Particles along the cloth&apos;s height.</source>
         <translation>Partículas a lo alto de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="36"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="36"/>
         <source>Width</source>
         <translation>Anchura</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="37"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="37"/>
         <source>Rest width of the cloth.</source>
         <translation>Anchura en reposo de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="39"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="39"/>
         <source>Height</source>
         <translation>Altura</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="41"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="41"/>
         <source>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</source>
         <translation>Altura en reposo de la tela. Conviene que las celdas sean casi cuadradas: anchura / (columnas − 1) ≈ altura / (filas − 1).</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="44"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="44"/>
         <source>Total mass</source>
         <translation>Masa total</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="46"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="46"/>
         <source>Mass of the cloth, spread evenly over its particles.</source>
         <translation>Masa de la tela, repartida por igual entre sus partículas.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="52"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="52"/>
         <source>Springs</source>
         <translation>Muelles</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="65"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="65"/>
         <source>%1 stiffness</source>
         <translation>Rigidez de %1</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="67"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="67"/>
         <source>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
         <translation>Constante de Hooke k de los muelles: %1. Por muelle: una malla más fina necesita muelles más rígidos para el mismo tejido, y un paso de tiempo menor.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="76"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="76"/>
         <source>Damping along the spring axis of the %1: takes out vibration.</source>
         <translation>Amortiguamiento a lo largo del eje del muelle: %1; quita la vibración.</translation>
     </message>
     <message>
-        <location filename="../core/plugin/ClothParams.cpp" line="74"/>
+        <location filename="../core/sdk/ClothParams.cpp" line="74"/>
         <source>%1 damping</source>
         <translation>Amortiguamiento de %1</translation>
     </message>
@@ -3364,33 +3264,33 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>Sin título</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="28"/>
+        <location filename="../app/desktop/Document.cpp" line="27"/>
         <source>Untitled %1</source>
         <translation>Sin título %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="148"/>
-        <location filename="../app/desktop/Document.cpp" line="158"/>
+        <location filename="../app/desktop/Document.cpp" line="147"/>
+        <location filename="../app/desktop/Document.cpp" line="157"/>
         <source>%1: no such parameter</source>
         <translation>%1: no existe ese parámetro</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="220"/>
+        <location filename="../app/desktop/Document.cpp" line="219"/>
         <source>Enabled</source>
         <translation>Activada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="222"/>
+        <location filename="../app/desktop/Document.cpp" line="221"/>
         <source>Change %1</source>
         <translation>Cambiar %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="242"/>
+        <location filename="../app/desktop/Document.cpp" line="241"/>
         <source>Add %1</source>
         <translation>Añadir %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Document.cpp" line="251"/>
+        <location filename="../app/desktop/Document.cpp" line="250"/>
         <source>Remove %1</source>
         <translation>Quitar %1</translation>
     </message>
@@ -3589,17 +3489,17 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>Fuerzas que actúan sobre la escena; desmarque una para desactivarla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="144"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="145"/>
         <source>%1 (not loaded)</source>
         <translation>%1 (no cargado)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="147"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="149"/>
         <source>The plugin of this force is not loaded</source>
         <translation>El plugin de esta fuerza no está cargado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ForceListWidget.cpp" line="168"/>
+        <location filename="../app/desktop/ForceListWidget.cpp" line="170"/>
         <source>Add a force with the Add button.</source>
         <translation>Añada una fuerza con el botón Añadir.</translation>
     </message>
@@ -3740,180 +3640,180 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>&amp;Nuevo a partir de plantilla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="250"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="246"/>
         <source>No scene plugins loaded</source>
         <translation>No hay plugins de escena cargados</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="252"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="248"/>
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="257"/>
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="265"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="261"/>
         <source>&amp;Simulation</source>
         <translation>&amp;Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="270"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="266"/>
         <source>S&amp;cene</source>
         <translation>Es&amp;cena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="273"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="269"/>
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="280"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="276"/>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="284"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="280"/>
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="291"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="287"/>
         <source>Start a new scene of any type</source>
         <translation>Empezar una escena nueva de cualquier tipo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="306"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="302"/>
         <source>Scene Actions</source>
         <translation>Acciones de la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="313"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="560"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="574"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="309"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="558"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="572"/>
         <source>Scene</source>
         <translation>Escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="323"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="319"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152"/>
         <source>Forces</source>
         <translation>Fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="329"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="325"/>
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149"/>
         <source>Simulation</source>
         <translation>Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="384"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="380"/>
         <source>Simulated time</source>
         <translation>Tiempo simulado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="385"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="381"/>
         <source>Frames drawn per second</source>
         <translation>Fotogramas dibujados por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="386"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="806"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="382"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="804"/>
         <source>Simulation steps per second</source>
         <translation>Pasos de simulación por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="387"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="383"/>
         <source>Particles simulated</source>
         <translation>Partículas simuladas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="289"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="401"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="285"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="397"/>
         <source>New Scene</source>
         <translation>Escena nueva</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="413"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="409"/>
         <source>Open</source>
         <translation>Abrir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="427"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="423"/>
         <source>Save</source>
         <translation>Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="430"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="447"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="426"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="443"/>
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="442"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="438"/>
         <source>Save As</source>
         <translation>Guardar como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="456"/>
-        <location filename="../app/desktop/MainWindow.cpp" line="499"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="452"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="495"/>
         <source>Revert</source>
         <translation>Revertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="478"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="474"/>
         <source>Unsaved Changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="479"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="475"/>
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 tiene cambios sin guardar. ¿Guardarlos antes?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="487"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="483"/>
         <source>Open Scene</source>
         <translation>Abrir escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="494"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="490"/>
         <source>Save Scene</source>
         <translation>Guardar escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="500"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="496"/>
         <source>Discard every change since %1 was last saved?</source>
         <translation>¿Descartar todos los cambios desde que se guardó %1 por última vez?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="535"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="531"/>
         <source>No recent files</source>
         <translation>No hay archivos recientes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="538"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="534"/>
         <source>&amp;Clear List</source>
         <translation>&amp;Vaciar la lista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="560"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="557"/>
         <source>Scene: %1</source>
         <translation>Escena: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="601"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="599"/>
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. Se dibuja en su color liso hasta que se corrija la textura.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="612"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="610"/>
         <source>Texture</source>
         <translation>Textura</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="613"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="611"/>
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -3922,47 +3822,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 La superficie se dibuja en su color liso hasta que se corrija la textura.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="691"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="689"/>
         <source>This scene has no actions</source>
         <translation>Esta escena no tiene acciones</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="778"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="776"/>
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulación detenida: %1 — cambie un parámetro o reinicie</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="793"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="791"/>
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ estirada un %1 % (aviso por encima del %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="796"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="794"/>
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>La mayor deformación de los muelles supera simulation.warnStrain: ninguna tela real se estira tanto</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="799"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="797"/>
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="800"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="798"/>
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="801"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="799"/>
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="805"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="803"/>
         <source>Simulation steps per second — slower than real time</source>
         <translation>Pasos de simulación por segundo — más lento que el tiempo real</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="808"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="806"/>
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n partícula</numerusform>
@@ -3970,17 +3870,17 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="812"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="810"/>
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="885"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="883"/>
         <source>About Telar</source>
         <translation>Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="886"/>
+        <location filename="../app/desktop/MainWindow.cpp" line="884"/>
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Crea y simula escenas de tela: banderas, telones, tiras y telas que caen sobre esferas, como sistemas masa-muelle (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Hecho con Qt %2 y Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4102,27 +4002,27 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         <translation>Archivo / motivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="27"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="26"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="44"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="37"/>
         <source>Scenes</source>
         <translation>Escenas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="46"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="38"/>
         <source>Forces</source>
         <translation>Fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="49"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="40"/>
         <source>Failed (%1)</source>
         <translation>Fallidos (%1)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/PluginsDialog.cpp" line="62"/>
+        <location filename="../app/desktop/PluginsDialog.cpp" line="53"/>
         <source>Searched: %1</source>
         <translation>Buscado en: %1</translation>
     </message>

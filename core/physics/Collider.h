@@ -26,6 +26,14 @@ public:
     virtual double penetration(const Vec3& p) const = 0;
     /// Sets the Coulomb friction of cloth on it; false when it has none.
     virtual bool setFriction(double /*mu*/) { return false; }
+    /// The World body this obstacle follows, or -1 (the world then moves it with follow()).
+    virtual int followedBody() const { return -1; }
+    /// Puts a body-following obstacle where its body is (centre, velocity, radius with margin).
+    virtual void follow(const Vec3& /*centre*/, const Vec3& /*velocity*/, double /*radius*/) {}
+    /// Keeps a rigid body sphere (centre x, velocity v, centre at the step's start prev) out
+    /// of the obstacle after a step of length dt; the default lets bodies through.
+    virtual void collideBody(Vec3& /*x*/, Vec3& /*v*/, const Vec3& /*prev*/, double /*radius*/,
+                             double /*dt*/) const {}
     /// Appends the free particles of s (positions at the start of a step of length h) that
     /// may touch the obstacle during the step: gap < margin + 2 h · approach speed. For
     /// integrators that constrain contacts inside their solve; the default reports none
@@ -57,6 +65,12 @@ public:
         friction = mu;
         return true;
     }
+    int followedBody() const override { return bodyIndex; }
+    void follow(const Vec3& c, const Vec3& vel, double r) override {
+        center = c;
+        velocity = vel;
+        radius = r;
+    }
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;
@@ -84,6 +98,8 @@ public:
         friction = mu;
         return true;
     }
+    /// A body landing on the floor from above stays on it, with friction.
+    void collideBody(Vec3& x, Vec3& v, const Vec3& prev, double radius, double dt) const override;
     void apply(ParticleState& s, std::span<const Vec3> prevX, double dt,
                CollisionStats& stats) override;
     double penetration(const Vec3& p) const override;

@@ -219,4 +219,16 @@ double FloorCollider::penetration(const Vec3& p) const {
     return y - p.y();
 }
 
+void FloorCollider::collideBody(Vec3& x, Vec3& v, const Vec3& prev, double radius,
+                                double dt) const {
+    if (!contains(x))
+        return;
+    const double top = y + radius;
+    if (x.y() < top && prev.y() >= top - 1e-3) {
+        x.y() = top;
+        // Semi-implicit Euler moved x with the whole pre-friction velocity.
+        contact(x, v, prev, friction, dt, 1.0);
+    }
+}
+
 } // namespace telar::physics

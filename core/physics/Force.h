@@ -51,6 +51,9 @@ public:
     virtual void addJacobians(const StateView& /*s*/, const ForceContext& /*ctx*/,
                               JacobianBlocks& /*j*/) const {}
 
+    /// The uniform acceleration this field gives rigid bodies (gravity), m/s²; false = none.
+    virtual bool bodyAcceleration(Vec3* /*a*/) const { return false; }
+
     /// A named control value sent by a scene (SceneContext::setForceControl); false = unknown.
     virtual bool setControl(std::string_view /*key*/, double /*value*/) { return false; }
 

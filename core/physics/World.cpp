@@ -57,10 +57,10 @@ void World::finalize() {
 
 Vec3 World::gravity() const {
     Vec3 g = Vec3::Zero();
+    Vec3 a;
     for (const auto& f : forces_)
-        if (f->isActive())
-            if (const auto* gf = dynamic_cast<const GravityForce*>(f.get()))
-                g += gf->acceleration();
+        if (f->isActive() && f->bodyAcceleration(&a))
+            g += a;
     return g;
 }
 
@@ -94,16 +94,15 @@ void World::externalJacobians(const StateView& s, JacobianBlocks& j) {
 void World::placeBodyColliders(double alpha) {
     // Bodies were stepped before the particles: place their spheres where they are at
     // this fraction of the step.
-    for (const auto& c : colliders_)
-        if (auto* sc = dynamic_cast<SphereCollider*>(c.get()))
-            if (sc->bodyIndex >= 0 && sc->bodyIndex < static_cast<int>(bodies_.size()) &&
-                static_cast<std::size_t>(sc->bodyIndex) < bodyStartX_.size()) {
-                const Body& b = bodies_[sc->bodyIndex];
-                sc->center =
-                    bodyStartX_[sc->bodyIndex] + alpha * (b.x - bodyStartX_[sc->bodyIndex]);
-                sc->velocity = b.v;
-                sc->radius = b.radius + b.clothMargin;
-            }
+    for (const auto& c : colliders_) {
+        const int k = c->followedBody();
+        if (k >= 0 && k < static_cast<int>(bodies_.size()) &&
+            static_cast<std::size_t>(k) < bodyStartX_.size()) {
+            const Body& b = bodies_[k];
+            c->follow(bodyStartX_[k] + alpha * (b.x - bodyStartX_[k]), b.v,
+                      b.radius + b.clothMargin);
+        }
+    }
 }
 
 void World::collide(ParticleState& s, std::span<const Vec3> prevX, double h, double alpha) {
@@ -127,10 +126,9 @@ void World::contacts(const ParticleState& s, double h, double margin, std::vecto
         const std::size_t first = out.size();
         c->contacts(s, h, margin, out);
         // A body sphere moves with the body's new velocity over this step.
-        if (const auto* sc = dynamic_cast<const SphereCollider*>(c.get()))
-            if (sc->bodyIndex >= 0 && sc->bodyIndex < static_cast<int>(bodies_.size()))
-                for (std::size_t k = first; k < out.size(); ++k)
-                    out[k].velocity = bodies_[sc->bodyIndex].v;
+        if (const int b = c->followedBody(); b >= 0 && b < static_cast<int>(bodies_.size()))
+            for (std::size_t k = first; k < out.size(); ++k)
+                out[k].velocity = bodies_[b].v;
     }
 }
 
@@ -164,29 +162,17 @@ void World::stepBodies(double dt) {
             b.v += dt * a; // semi-implicit Euler: bodies are few and smooth
         }
         b.x += dt * b.v;
-        for (const auto& c : colliders_) {
-            const auto* floor = dynamic_cast<const FloorCollider*>(c.get());
-            if (!floor || !floor->contains(b.x))
-                continue;
-            const double top = floor->y + b.radius;
-            if (b.x.y() < top && prev.y() >= top - 1e-3) {
-                b.x.y() = top;
-                // Semi-implicit Euler moved x with the whole pre-friction velocity.
-                FloorCollider::contact(b.x, b.v, prev, floor->friction, dt, 1.0);
-            }
-        }
+        for (const auto& c : colliders_)
+            c->collideBody(b.x, b.v, prev, b.radius, dt);
     }
 }
 
 void World::syncBodyColliders() {
     for (const auto& c : colliders_)
-        if (auto* s = dynamic_cast<SphereCollider*>(c.get()))
-            if (s->bodyIndex >= 0 && s->bodyIndex < static_cast<int>(bodies_.size())) {
-                const Body& b = bodies_[s->bodyIndex];
-                s->center = b.x;
-                s->velocity = b.v;
-                s->radius = b.radius + b.clothMargin;
-            }
+        if (const int k = c->followedBody(); k >= 0 && k < static_cast<int>(bodies_.size())) {
+            const Body& b = bodies_[k];
+            c->follow(b.x, b.v, b.radius + b.clothMargin);
+        }
 }
 
 std::optional<HealthIssue> World::step(double dt) {

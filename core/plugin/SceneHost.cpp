@@ -5,6 +5,7 @@
 #include "physics/StandardForces.h"
 
 #include <atomic>
+#include <cmath>
 #include <stdexcept>
 
 namespace telar {
@@ -207,7 +208,7 @@ bool WorldContext::setPinned(ClothId c, GridPoint p, bool pinned) {
 }
 bool WorldContext::setClothMass(ClothId c, double kg) {
     const int k = clothIndex(c);
-    if (k < 0 || !(kg > 0.0))
+    if (k < 0 || !(kg > 0.0) || !std::isfinite(kg))
         return false;
     if (clothMass_.size() < w_.cloths().size())
         clothMass_.resize(w_.cloths().size(), 1.0);

@@ -20,3 +20,9 @@ foreach(dir ${plugin_dirs})
 endforeach()
 
 gtest_discover_tests(telar_plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugins)
+
+# The plugins include and link the SDK only (issue 12).
+add_test(NAME plugins.sdkOnly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/SdkOnlyCheck.sh ${PROJECT_SOURCE_DIR}/plugins
+                 ${TELAR_PLUGIN_BUILD_DIR})
+set_tests_properties(plugins.sdkOnly PROPERTIES LABELS plugins)
