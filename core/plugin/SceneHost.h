@@ -84,7 +84,14 @@ public:
     ColliderId addCylinder(const CylinderDesc& d) override;
     bool setStartPositions(ClothId c, const Vec3* x, int count) override;
     ColliderId bodyCollider(BodyId b) const override;
-    SceneLook& look() override { return look_; }
+    void addClothLook(const ClothLook& l) override { look_.cloths.push_back(l); }
+    void addBodyLook(const BodyLook& l) override { look_.bodies.push_back(l); }
+    void addProp(const Prop& p) override { look_.props.push_back(p); }
+    void setSky(const QString& top, const QString& bottom) override {
+        look_.skyTop = top;
+        look_.skyBottom = bottom;
+    }
+    void setCamera(const CameraSpec& c) override { look_.camera = c; }
     void setController(SceneController* c) override { controller_.reset(c); }
     void fail(const QString& message) override;
     bool failed() const override { return !error_.isEmpty(); }

@@ -79,9 +79,13 @@ public:
     virtual bool setStartPositions(ClothId c, const Vec3* x, int count) = 0;
     /// The collider that follows a body (its sphere), for setColliderFriction.
     virtual ColliderId bodyCollider(BodyId b) const = 0;
-    /// How the scene looks (textures, props, sky, camera); cloths and bodies parallel to the
-    /// order they were added.
-    virtual SceneLook& look() = 0;
+    // How the scene looks, by value (sdk/SceneLook.h): a cloth's and a body's look go with
+    // the cloths and bodies in the order added; props are drawn only, never simulated.
+    virtual void addClothLook(const ClothLook& l) = 0;
+    virtual void addBodyLook(const BodyLook& l) = 0;
+    virtual void addProp(const Prop& p) = 0;
+    virtual void setSky(const QString& top, const QString& bottom) = 0; ///< "#rrggbb"
+    virtual void setCamera(const CameraSpec& c) = 0;
     /// The scene's controller; the host takes it over and deletes it (through its virtual
     /// destructor) when the scene goes. Null = none.
     virtual void setController(SceneController* c) = 0;

@@ -95,13 +95,13 @@ struct FlagRig {
         poleProp.b = pole.b;
         poleProp.radius = poleRadius;
         poleProp.color = poleColor;
-        b.look().props.push_back(poleProp);
+        b.addProp(poleProp);
         Prop finial;
         finial.kind = Prop::Kind::Sphere;
         finial.a = pole.b + Vec3(0, poleRadius, 0);
         finial.radius = 1.8 * poleRadius;
         finial.color = finialColor;
-        b.look().props.push_back(finial);
+        b.addProp(finial);
         return cloth;
     }
 };
@@ -118,7 +118,7 @@ inline void addGround(SceneBuilder& b, const QString& color, double halfSize = 3
     ground.a = Vec3::Zero();
     ground.b = Vec3(halfSize, 0, halfSize);
     ground.color = color;
-    b.look().props.push_back(ground);
+    b.addProp(ground);
 }
 
 /// The forces a flag scene starts with: gravity, light mass-proportional drag, and a fresh

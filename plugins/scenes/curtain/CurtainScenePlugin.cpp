@@ -181,10 +181,9 @@ bool CurtainScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     if (body.isNull())
         return false;
 
-    SceneLook& look = b.look();
-    look.cloths.push_back(
+    b.addClothLook(
         {paramString(v, key("curtainTexture")), paramString(v, key("curtainColor")), true});
-    look.bodies.push_back({paramString(v, key("sphereColor")), QString()});
+    b.addBodyLook({paramString(v, key("sphereColor")), QString()});
     // The rail with a finial at each end.
     Prop rod;
     rod.kind = Prop::Kind::Cylinder;
@@ -192,27 +191,24 @@ bool CurtainScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     rod.b = Vec3(0.5 * width + 0.15, rail, 0.0);
     rod.radius = 0.02;
     rod.color = QStringLiteral("#b08d57");
-    look.props.push_back(rod);
+    b.addProp(rod);
     for (double sx : {-1.0, 1.0}) {
         Prop knob;
         knob.kind = Prop::Kind::Sphere;
         knob.a = Vec3(sx * (0.5 * width + 0.17), rail, 0.0);
         knob.radius = 0.04;
         knob.color = rod.color;
-        look.props.push_back(knob);
+        b.addProp(knob);
     }
     Prop ground;
     ground.kind = Prop::Kind::Plane;
     ground.a = Vec3::Zero();
     ground.b = Vec3(half, 0.0, half);
     ground.color = paramString(v, key("floorColor"));
-    look.props.push_back(ground);
-    look.skyTop = QStringLiteral("#7fb2e5");
-    look.skyBottom = QStringLiteral("#f2f5f8");
+    b.addProp(ground);
+    b.setSky(QStringLiteral("#7fb2e5"), QStringLiteral("#f2f5f8"));
     // Three-quarter view from the sphere's side: the sphere, the curtain and the dent.
-    look.camera.position = Vec3(3.0, 1.9, 3.9);
-    look.camera.target = Vec3(0.0, 1.0, 0.3);
-    look.camera.fovDegrees = 45.0;
+    b.setCamera({Vec3(3.0, 1.9, 3.9), Vec3(0.0, 1.0, 0.3), 45.0});
 
     CurtainController::Settings cs;
     cs.body = body;

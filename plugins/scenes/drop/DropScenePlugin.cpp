@@ -133,7 +133,6 @@ SimulationSettings DropScenePlugin::defaultSimulation() const {
 }
 
 bool DropScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
-    SceneLook& look = b.look();
 
     ClothDesc d;
     d.name = QStringLiteral("cloth");
@@ -191,7 +190,7 @@ bool DropScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
         b.addSphereBody(body);
         BodyLook bl;
         bl.color = paramString(v, sphereKey(k, "Color"));
-        look.bodies.push_back(bl);
+        b.addBodyLook(bl);
     }
 
     const double half = 0.5 * paramDouble(v, QStringLiteral("floorSize"));
@@ -206,18 +205,16 @@ bool DropScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     floorProp.a = Vec3(0, floorY, 0);
     floorProp.b = Vec3(half, 0, half);
     floorProp.color = paramString(v, QStringLiteral("floorColor"));
-    look.props.push_back(floorProp);
+    b.addProp(floorProp);
 
     ClothLook cl;
     cl.texture = paramString(v, QStringLiteral("clothTexture"));
     cl.color = paramString(v, QStringLiteral("clothColor"));
-    look.cloths.push_back(cl);
-    look.skyTop = QStringLiteral("#8fa9c4");
-    look.skyBottom = QStringLiteral("#eef2f6");
+    b.addClothLook(cl);
+    b.setSky(QStringLiteral("#8fa9c4"), QStringLiteral("#eef2f6"));
     const double reach = std::max(sx, sz);
-    look.camera.position = Vec3(1.1 * reach, floorY + 0.8 * h + 0.4, 1.45 * reach);
-    look.camera.target = Vec3(0.0, floorY + 0.35 * h, 0.0);
-    look.camera.fovDegrees = 45.0;
+    b.setCamera({Vec3(1.1 * reach, floorY + 0.8 * h + 0.4, 1.45 * reach),
+                 Vec3(0.0, floorY + 0.35 * h, 0.0), 45.0});
 
     b.setController(new scenes::DropController(v, cloth, std::move(start)));
     return true;

@@ -79,7 +79,6 @@ SimulationSettings FlagScenePlugin::defaultSimulation() const {
 }
 
 bool FlagScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
-    SceneLook& look = b.look();
 
     scenes::FlagRig rig;
     rig.name = QStringLiteral("flag");
@@ -102,15 +101,13 @@ bool FlagScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     ClothLook cl;
     cl.texture = paramString(v, QStringLiteral("texture"));
     cl.color = paramString(v, QStringLiteral("clothColor"));
-    look.cloths.push_back(cl);
-    look.skyTop = QStringLiteral("#4f8fd0");
-    look.skyBottom = QStringLiteral("#dcebf7");
+    b.addClothLook(cl);
+    b.setSky(QStringLiteral("#4f8fd0"), QStringLiteral("#dcebf7"));
     // Three-quarter view from the front and a little downwind: the whole flying flag and
     // the top of the pole in frame, the ground below.
     const double top = rig.topHeight();
-    look.camera.position = Vec3(1.2 * rig.length, top - 0.9 * rig.height, 1.2 + 2.0 * rig.length);
-    look.camera.target = Vec3(0.55 * rig.length, top - 0.6 * rig.height, 0.0);
-    look.camera.fovDegrees = 45.0;
+    b.setCamera({Vec3(1.2 * rig.length, top - 0.9 * rig.height, 1.2 + 2.0 * rig.length),
+                 Vec3(0.55 * rig.length, top - 0.6 * rig.height, 0.0), 45.0});
 
     b.setController(new scenes::FlagController(v));
     return true;

@@ -89,7 +89,6 @@ SimulationSettings FlagsScenePlugin::defaultSimulation() const {
 }
 
 bool FlagsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
-    SceneLook& look = b.look();
 
     const int n = paramInt(v, QStringLiteral("flagCount"));
     const double spacing = paramDouble(v, QStringLiteral("poleSpacing"));
@@ -114,18 +113,16 @@ bool FlagsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
         ClothLook cl;
         cl.texture = paramString(v, textureKey(k));
         cl.color = QStringLiteral("#ffffff");
-        look.cloths.push_back(cl);
+        b.addClothLook(cl);
     }
     // A paved square rather than grass: the ceremonial setting of the seed's §5.1.2.
     scenes::addGround(b, paramString(v, QStringLiteral("groundColor")));
-    look.skyTop = QStringLiteral("#5b95cf");
-    look.skyBottom = QStringLiteral("#e4eef8");
+    b.setSky(QStringLiteral("#5b95cf"), QStringLiteral("#e4eef8"));
     // From the front, slightly downwind and above: the whole row in frame.
     const double rowHalf = 0.5 * (n - 1) * spacing + rig.length;
     const double top = rig.topHeight();
-    look.camera.position = Vec3(0.5 * rig.length + 0.5, top - 0.5, 1.5 + 1.6 * rowHalf);
-    look.camera.target = Vec3(0.5 * rig.length, top - 0.7 * rig.height, 0.0);
-    look.camera.fovDegrees = 40.0;
+    b.setCamera({Vec3(0.5 * rig.length + 0.5, top - 0.5, 1.5 + 1.6 * rowHalf),
+                 Vec3(0.5 * rig.length, top - 0.7 * rig.height, 0.0), 40.0});
 
     b.setController(new scenes::FlagsController(v, paramBool(v, QStringLiteral("windAtStart"))));
     return true;

@@ -168,7 +168,6 @@ bool StripsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     const double rise = paramDouble(v, key("poleRise"));
     const double spacing = paramDouble(v, key("poleSpacing"));
 
-    SceneLook& look = b.look();
     const QString tint = paramString(v, key("stripTint"));
     std::vector<StripsController::Strip> strips;
     // Front pole (p = 0) nearest the viewer (largest z) and lowest.
@@ -181,7 +180,7 @@ bool StripsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
         pole.b = Vec3(0.5 * poleLength + 0.15, y, z);
         pole.radius = poleRadius;
         pole.color = paramString(v, key("poleColor"));
-        look.props.push_back(pole);
+        b.addProp(pole);
         for (int k = 0; k < perPole; ++k) {
             cb.name = QStringLiteral("strip %1.%2").arg(p + 1).arg(k + 1);
             const double cx = -0.5 * poleLength + (k + 0.5) * pitch;
@@ -199,9 +198,9 @@ bool StripsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
             strips.push_back(st);
             // Neighbours get different icons; each pole starts further along the set.
             const int icon = (k + 5 * p) % kIconCount;
-            look.cloths.push_back({QStringLiteral(":/scenes/strips/icons/icon%1.png")
-                                       .arg(icon, 2, 10, QLatin1Char('0')),
-                                   tint, true});
+            b.addClothLook({QStringLiteral(":/scenes/strips/icons/icon%1.png")
+                                .arg(icon, 2, 10, QLatin1Char('0')),
+                            tint, true});
         }
     }
 
@@ -225,13 +224,10 @@ bool StripsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     slab.a = Vec3(fx, -0.04, 0.0);
     slab.b = Vec3(0.5 * fw, 0.04, 0.5 * fd);
     slab.color = paramString(v, key("floorColor"));
-    look.props.push_back(slab);
-    look.skyTop = paramString(v, key("skyTop"));
-    look.skyBottom = paramString(v, key("skyBottom"));
+    b.addProp(slab);
+    b.setSky(paramString(v, key("skyTop")), paramString(v, key("skyBottom")));
     // From the front left, looking downwind: the poles, the floor and its far edge.
-    look.camera.position = Vec3(-4.0, 2.3, 5.6);
-    look.camera.target = Vec3(0.6, 1.5, -0.2);
-    look.camera.fovDegrees = 50.0;
+    b.setCamera({Vec3(-4.0, 2.3, 5.6), Vec3(0.6, 1.5, -0.2), 50.0});
 
     // Release order.
     std::vector<int> order(strips.size());

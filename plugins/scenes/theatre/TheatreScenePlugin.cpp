@@ -193,36 +193,31 @@ bool TheatreScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     const ColliderId floorId = b.addFloor(floor);
 
     // --- look ------------------------------------------------------------------------
-    SceneLook& look = b.look();
     const QString tex = paramString(v, key("curtainTexture"));
     const QString tint = paramString(v, key("curtainColor"));
-    look.cloths.push_back({tex, tint, true});
-    look.cloths.push_back({tex, tint, true});
+    b.addClothLook({tex, tint, true});
+    b.addClothLook({tex, tint, true});
     const QString frame = paramString(v, key("frameColor"));
     const QString trim = paramString(v, key("trimColor"));
     const double openHalf = outer + 0.35; // inner edge of the proscenium pillars
     const double frameTop = rail + 0.7;
     // The stage: planks in front of the curtain, darker boards behind.
-    look.props.push_back(box(Vec3(0, -0.06, 1.5), Vec3(openHalf + 2.0, 0.06, 4.0),
-                             QStringLiteral("#6b4a2e"),
-                             QStringLiteral(":/scenes/theatre/textures/planks.png")));
+    b.addProp(box(Vec3(0, -0.06, 1.5), Vec3(openHalf + 2.0, 0.06, 4.0), QStringLiteral("#6b4a2e"),
+                  QStringLiteral(":/scenes/theatre/textures/planks.png")));
     // The apron's front face and the orchestra pit's black.
-    look.props.push_back(
-        box(Vec3(0, -0.6, 5.55), Vec3(openHalf + 2.0, 0.6, 0.05), QStringLiteral("#2a1a10")));
+    b.addProp(box(Vec3(0, -0.6, 5.55), Vec3(openHalf + 2.0, 0.6, 0.05), QStringLiteral("#2a1a10")));
     // Proscenium: two pillars and a header, with gold trim along the opening.
     for (double sx : {-1.0, 1.0}) {
-        look.props.push_back(box(Vec3(sx * (openHalf + 0.6), 0.5 * frameTop, 0.45),
-                                 Vec3(0.6, 0.5 * frameTop, 0.2), frame));
-        look.props.push_back(box(Vec3(sx * (openHalf + 0.03), 0.5 * frameTop, 0.67),
-                                 Vec3(0.05, 0.5 * frameTop, 0.03), trim));
+        b.addProp(box(Vec3(sx * (openHalf + 0.6), 0.5 * frameTop, 0.45),
+                      Vec3(0.6, 0.5 * frameTop, 0.2), frame));
+        b.addProp(box(Vec3(sx * (openHalf + 0.03), 0.5 * frameTop, 0.67),
+                      Vec3(0.05, 0.5 * frameTop, 0.03), trim));
     }
-    look.props.push_back(
-        box(Vec3(0, frameTop + 0.5, 0.45), Vec3(openHalf + 1.2, 0.5 + 0.02, 0.2), frame));
-    look.props.push_back(
-        box(Vec3(0, frameTop - 0.03, 0.67), Vec3(openHalf + 0.05, 0.05, 0.03), trim));
+    b.addProp(box(Vec3(0, frameTop + 0.5, 0.45), Vec3(openHalf + 1.2, 0.5 + 0.02, 0.2), frame));
+    b.addProp(box(Vec3(0, frameTop - 0.03, 0.67), Vec3(openHalf + 0.05, 0.05, 0.03), trim));
     // A velvet valance hides the rail.
-    look.props.push_back(box(Vec3(0, rail + 0.3, 0.28), Vec3(openHalf + 0.1, 0.4, 0.04),
-                             QStringLiteral("#7d0c19"), tex));
+    b.addProp(box(Vec3(0, rail + 0.3, 0.28), Vec3(openHalf + 0.1, 0.4, 0.04),
+                  QStringLiteral("#7d0c19"), tex));
     // The rail itself, for when the valance is lowered.
     Prop rod;
     rod.kind = Prop::Kind::Cylinder;
@@ -230,11 +225,10 @@ bool TheatreScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     rod.b = Vec3(outer + 0.3, rail, 0.0);
     rod.radius = 0.03;
     rod.color = QStringLiteral("#2b2b2b");
-    look.props.push_back(rod);
+    b.addProp(rod);
     // Back wall of the stage.
-    look.props.push_back(box(Vec3(0, 0.5 * frameTop, -2.5),
-                             Vec3(openHalf + 2.0, 0.5 * frameTop, 0.05),
-                             QStringLiteral("#140a0a")));
+    b.addProp(box(Vec3(0, 0.5 * frameTop, -2.5), Vec3(openHalf + 2.0, 0.5 * frameTop, 0.05),
+                  QStringLiteral("#140a0a")));
     // Footlights along the front edge.
     for (int k = 0; k <= 10; ++k) {
         Prop lamp;
@@ -242,14 +236,11 @@ bool TheatreScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
         lamp.a = Vec3(-openHalf + 2.0 * openHalf * k / 10.0, 0.07, 5.3);
         lamp.radius = 0.07;
         lamp.color = QStringLiteral("#ffe29a");
-        look.props.push_back(lamp);
+        b.addProp(lamp);
     }
-    look.skyTop = QStringLiteral("#050303");
-    look.skyBottom = QStringLiteral("#1c0f0f");
+    b.setSky(QStringLiteral("#050303"), QStringLiteral("#1c0f0f"));
     // From the stalls, a little above the stage.
-    look.camera.position = Vec3(0.0, 2.4, 12.0);
-    look.camera.target = Vec3(0.0, 2.2, 0.0);
-    look.camera.fovDegrees = 40.0;
+    b.setCamera({Vec3(0.0, 2.4, 12.0), Vec3(0.0, 2.2, 0.0), 40.0});
 
     b.setController(
         new TheatreController(std::move(halves), floorId, paramDouble(v, key("pinSpeed"))));

@@ -126,8 +126,9 @@ bool TestClothPlugin::build(const ParamValues& v, SceneBuilder& b) const {
     const ClothId cloth = b.addCloth(d);
     if (cloth.isNull())
         return false;
-    b.look().cloths.push_back(ClothLook{});
-    b.look().cloths.back().color = paramString(v, QStringLiteral("color"));
+    ClothLook look;
+    look.color = paramString(v, QStringLiteral("color"));
+    b.addClothLook(look);
     b.setController(new TestClothController(cloth));
     return true;
 }
