@@ -339,22 +339,22 @@ int runExport(const std::vector<std::string>& args) {
     sigaction(SIGINT, &sa, &old);
     const auto res = Exporters::exportObjPc2(r, QString::fromStdString(out), opts);
     sigaction(SIGINT, &old, nullptr);
-    if (res.cancelled) {
+    if (res.cancelled()) {
         if (tty)
             std::fputc('\n', stderr);
         std::cerr << "telar-cli export: interrupted; no files were written\n";
         return kExitInterrupted;
     }
-    if (!res.ok) {
-        std::cerr << "telar-cli export: " << printable(res.error).toStdString() << "\n";
-        return res.ioError ? kExitIo : kExitBadInput;
+    if (!res) {
+        std::cerr << "telar-cli export: " << printable(res.error()).toStdString() << "\n";
+        return res.ioError() ? kExitIo : kExitBadInput;
     }
-    for (const QString& w : res.warnings)
+    for (const QString& w : res->warnings)
         std::cerr << "telar-cli export: warning: " << printable(w).toStdString() << "\n";
-    std::cout << "wrote " << res.files.size() << " files to " << out << " (" << r.frameCount()
+    std::cout << "wrote " << res->files.size() << " files to " << out << " (" << r.frameCount()
               << " frames, " << r.info().cloths.size() << " cloths at " << r.info().fps
               << " fps)\n";
-    QStringList files = res.files;
+    QStringList files = res->files;
     files.sort();
     for (const QString& f : files)
         std::cout << "  " << QFileInfo(f).fileName().toStdString() << "\n";

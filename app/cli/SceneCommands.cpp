@@ -265,18 +265,18 @@ int runNew(const std::vector<std::string>& args) {
     const QString out = QString::fromStdString(*p.value("output"));
     PluginRegistry reg;
     loadPlugins(reg);
-    SceneDescription d;
-    QString e;
-    if (!makeDefaultDescription(reg, id, &d, &e))
-        usageError(e + failureHint(reg));
+    const Result<SceneDescription> made = makeDefaultDescription(reg, id);
+    if (!made)
+        usageError(made.error() + failureHint(reg));
+    const SceneDescription& d = *made;
     bool io = false;
     if (const QString bad = SafeFile::checkDestination(out, &io); !bad.isEmpty()) {
         if (io)
             throw IoError(bad.toStdString());
         usageError(bad);
     }
-    if (!SceneFile::write(out, d, reg, &e))
-        throw IoError(e.toStdString());
+    if (const Status written = SceneFile::write(out, d, reg); !written)
+        throw IoError(written.error().toStdString());
     std::cout << "wrote " << out.toStdString() << " (scene " << id.toStdString() << ", "
               << d.forces.size() << " forces)\n";
     return 0;
@@ -324,23 +324,22 @@ SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStri
         what.endsWith(QLatin1String(".telar")) || what.contains(QLatin1Char('/'));
     // A scene id wins over a file of the same name in the current folder.
     if (looksLikeFile || (fi.exists() && !reg.scene(what))) {
-        const SceneFile::ReadResult r = SceneFile::read(what, reg);
-        if (!r.ok && r.ioError)
-            throw IoError(r.error.toStdString());
-        if (!r.ok)
-            usageError(r.error +
-                       (r.error.contains(QLatin1String("unknown")) ? failureHint(reg) : QString()));
-        *warnings << r.warnings;
-        return r.description;
+        const Result<SceneFile::Contents> r = SceneFile::read(what, reg);
+        if (r.ioError())
+            throw IoError(r.error().toStdString());
+        if (!r)
+            usageError(r.error() + (r.error().contains(QLatin1String("unknown")) ? failureHint(reg)
+                                                                                 : QString()));
+        *warnings << r->warnings;
+        return r->description;
     }
-    SceneDescription d;
-    QString e;
     if (!reg.scene(what))
         usageError(tr("\"%1\" is neither a scene id (available: %2) nor a scene file%3")
                        .arg(what, availableScenes(reg), failureHint(reg)));
-    if (!makeDefaultDescription(reg, what, &d, &e))
-        usageError(e);
-    return d;
+    const Result<SceneDescription> d = makeDefaultDescription(reg, what);
+    if (!d)
+        usageError(d.error());
+    return *d;
 }
 
 struct PlannedAction {
@@ -398,7 +397,7 @@ void applySettings(const PluginRegistry& reg, const SceneDescription& d, Runner&
         QString firstError;
         for (const Pending& v : pending) {
             QString e;
-            if (!runner.setValueText(v.key, v.value, &e)) {
+            if (!runner.setValueText(v.key, v.value).into(&e)) {
                 if (refused.empty())
                     firstError = tr("--set %1: %2").arg(v.given, e);
                 refused.push_back(v);
@@ -503,7 +502,7 @@ int runRun(const std::vector<std::string>& args) {
     const SceneDescription d = loadScene(reg, what, &warnings);
     Runner runner(reg);
     QString e;
-    if (!runner.load(d, &e))
+    if (!runner.load(d).into(&e))
         usageError(e);
     for (const QString& w : runner.warnings())
         if (!warnings.contains(w) && !std::any_of(warnings.begin(), warnings.end(),
@@ -545,7 +544,7 @@ int runRun(const std::vector<std::string>& args) {
             if (sa.id == a.id && sa.kind == SceneAction::Kind::Toggle && !a.on)
                 on = !toggles[a.id];
         toggles[a.id] = on;
-        if (!runner.scheduleAction(a.time, a.id, on, &e))
+        if (!runner.scheduleAction(a.time, a.id, on).into(&e))
             usageError(QStringLiteral("--action %1: ").arg(a.text) + e);
     }
 
@@ -568,7 +567,7 @@ int runRun(const std::vector<std::string>& args) {
     timer.start();
     RunRecorder recorder;
     if (!recordPath.empty() &&
-        !recorder.start(runner, reg, QString::fromStdString(recordPath), recordFps, &e)) {
+        !recorder.start(runner, reg, QString::fromStdString(recordPath), recordFps).into(&e)) {
         std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
         return recorder.ioError() ? kExitIo : kExitBadInput;
     }
@@ -591,7 +590,7 @@ int runRun(const std::vector<std::string>& args) {
         return recorder.ioError() ? kExitIo : kExitBadInput;
     }
     // An unhealthy run still keeps the frames recorded up to the last healthy step.
-    if (!recordPath.empty() && !recorder.finish(runner, &e)) {
+    if (!recordPath.empty() && !recorder.finish(runner).into(&e)) {
         std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
         return recorder.ioError() ? kExitIo : kExitBadInput;
     }

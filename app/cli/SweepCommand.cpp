@@ -156,21 +156,20 @@ Executor parseExecutor(const ArgParser& p) {
 /// The base scene of the spec: a file, or the defaults of a scene id.
 SceneDescription baseScene(const PluginRegistry& reg, const SweepSpec& spec, const QString& file) {
     if (spec.scene.startsWith(QLatin1Char('/'))) {
-        const SceneFile::ReadResult r = SceneFile::read(spec.scene, reg);
-        if (!r.ok)
-            throw SpecError((file + QStringLiteral(": scene: ") + r.error).toStdString());
-        return r.description;
+        const Result<SceneFile::Contents> r = SceneFile::read(spec.scene, reg);
+        if (!r)
+            throw SpecError((file + QStringLiteral(": scene: ") + r.error()).toStdString());
+        return r->description;
     }
-    SceneDescription d;
-    QString e;
     if (!reg.scene(spec.scene))
         throw SpecError(QStringLiteral("%1: scene: \"%2\" is neither a scene id (available: %3) "
                                        "nor a .telar file")
                             .arg(file, spec.scene, availableScenes(reg))
                             .toStdString());
-    if (!makeDefaultDescription(reg, spec.scene, &d, &e))
-        throw SpecError((file + QStringLiteral(": scene: ") + e).toStdString());
-    return d;
+    const Result<SceneDescription> d = makeDefaultDescription(reg, spec.scene);
+    if (!d)
+        throw SpecError((file + QStringLiteral(": scene: ") + d.error()).toStdString());
+    return *d;
 }
 
 /// Each run's scene file: the base scene with "set" and the run's values applied, checked
@@ -179,21 +178,23 @@ std::vector<QByteArray> runScenes(const PluginRegistry& reg, const SweepSpec& sp
                                   const std::vector<RunPoint>& points, const QString& file) {
     const SceneDescription base = baseScene(reg, spec, file);
     Runner runner(reg);
-    QString e;
-    if (!runner.load(base, &e))
-        throw SpecError((file + QStringLiteral(": scene: ") + e).toStdString());
+    if (const Status loaded = runner.load(base); !loaded)
+        throw SpecError((file + QStringLiteral(": scene: ") + loaded.error()).toStdString());
     auto apply = [&](const QString& where, const QString& key, const QJsonValue& v) {
         QString k = key;
         if (!k.contains(QLatin1Char('.')) && reg.scene(base.sceneId)->schema().find(k))
             k = QStringLiteral("scene.") + k;
-        if (!runner.setValueText(k, valueText(v), &e))
-            throw SpecError(QStringLiteral("%1: %2: %3").arg(file, where, e).toStdString());
+        if (const auto set = runner.setValueText(k, valueText(v)); !set)
+            throw SpecError(
+                QStringLiteral("%1: %2: %3").arg(file, where, set.error()).toStdString());
     };
     std::vector<QByteArray> out;
     out.reserve(points.size());
     for (const RunPoint& p : points) {
-        if (p.index > 0 && !runner.applyDescription(base, &e))
-            throw SpecError((file + QStringLiteral(": scene: ") + e).toStdString());
+        if (p.index > 0)
+            if (const auto reapplied = runner.apply(base); !reapplied)
+                throw SpecError(
+                    (file + QStringLiteral(": scene: ") + reapplied.error()).toStdString());
         for (const auto& [k, v] : spec.fixed)
             apply(QStringLiteral("set.") + k, k, v);
         for (const auto& [k, v] : p.values)

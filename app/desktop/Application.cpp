@@ -45,35 +45,35 @@ std::optional<SceneDescription> initialDescription(const PluginRegistry& reg, co
                                                    QString* fileError = nullptr) {
     SceneDescription d;
     if (!cl.file.isEmpty()) {
-        SceneFile::ReadResult r = SceneFile::read(cl.file, reg);
-        if (!r.ok) {
-            say(r.error);
+        const Result<SceneFile::Contents> r = SceneFile::read(cl.file, reg);
+        if (!r) {
+            say(r.error());
             if (fileError)
-                *fileError = r.error;
+                *fileError = r.error();
             return std::nullopt;
         }
-        for (const QString& w : r.warnings)
+        for (const QString& w : r->warnings)
             say(QStringLiteral("warning: %1").arg(w));
-        d = r.description;
+        d = r->description;
     } else {
         const QString id = cl.scene.isEmpty() ? QStringLiteral("flag") : cl.scene;
-        QString error;
-        if (!makeDefaultDescription(reg, id, &d, &error)) {
-            say(QStringLiteral("--scene %1: %2").arg(id, error));
+        const Result<SceneDescription> made = makeDefaultDescription(reg, id);
+        if (!made) {
+            say(QStringLiteral("--scene %1: %2").arg(id, made.error()));
             return std::nullopt;
         }
+        d = *made;
     }
     if (!cl.settings.isEmpty()) {
         Runner r(reg);
-        QString error;
-        if (!r.load(d, &error)) {
-            say(error);
+        if (const Status loaded = r.load(d); !loaded) {
+            say(loaded.error());
             return std::nullopt;
         }
         for (const QString& s : cl.settings) {
             const int eq = s.indexOf(QLatin1Char('='));
-            if (!r.setValueText(s.left(eq), s.mid(eq + 1), &error)) {
-                say(QStringLiteral("--set %1: %2").arg(s, error));
+            if (const auto set = r.setValueText(s.left(eq), s.mid(eq + 1)); !set) {
+                say(QStringLiteral("--set %1: %2").arg(s, set.error()));
                 return std::nullopt;
             }
         }
@@ -107,15 +107,14 @@ StartPlan planStart(const PluginRegistry& reg, const CommandLine& cl) {
         return plan;
     }
     // The window opens on an empty scene of the default type and says what went wrong.
-    SceneDescription d;
-    QString error;
-    if (!makeDefaultDescription(reg, QStringLiteral("flag"), &d, &error) &&
-        (reg.scenes().isEmpty() ||
-         !makeDefaultDescription(reg, reg.scenes().first().id, &d, &error))) {
+    Result<SceneDescription> d = makeDefaultDescription(reg, QStringLiteral("flag"));
+    if (!d && !reg.scenes().isEmpty())
+        d = makeDefaultDescription(reg, reg.scenes().first().id);
+    if (!d) {
         plan.exitCode = 2;
         return plan;
     }
-    plan.description = d;
+    plan.description = *d;
     plan.problem = cannotOpen(cl.file, fileError);
     return plan;
 }

@@ -148,7 +148,7 @@ void DiagnosticsDock::loadRecording() {
     double keMax = 0.0, strainMax = 0.0;
     for (std::uint64_t k = 0; k < n; k += stride) {
         FrameSnapshot f;
-        if (!rec.readFrame(k, &f, nullptr, false))
+        if (!rec.readFrame(k, &f, false))
             break;
         ke.append({f.time, f.kineticEnergy});
         strain.append({f.time, f.maxStrain});

@@ -41,28 +41,25 @@ void Document::adopt(const SceneDescription& d, const QString& path) {
 }
 
 bool Document::newScene(const QString& sceneId, QString* error) {
-    SceneDescription d;
-    if (!makeDefaultDescription(registry_, sceneId, &d, error))
-        return false;
-    adopt(d, QString());
+    const Result<SceneDescription> d = makeDefaultDescription(registry_, sceneId);
+    if (!d)
+        return d.into(error);
+    adopt(*d, QString());
     return true;
 }
 
 bool Document::open(const QString& path, QString* error, QStringList* warnings) {
-    SceneFile::ReadResult r = SceneFile::read(path, registry_);
-    if (!r.ok) {
-        if (error)
-            *error = r.error;
-        return false;
-    }
+    const Result<SceneFile::Contents> r = SceneFile::read(path, registry_);
+    if (!r)
+        return r.into(error);
     if (warnings)
-        *warnings = r.warnings;
-    adopt(r.description, QFileInfo(path).absoluteFilePath());
+        *warnings = r->warnings;
+    adopt(r->description, QFileInfo(path).absoluteFilePath());
     return true;
 }
 
 bool Document::save(const QString& path, QString* error) {
-    if (!SceneFile::write(path, desc_, registry_, error))
+    if (!SceneFile::write(path, desc_, registry_).into(error))
         return false;
     const QString absolute = QFileInfo(path).absoluteFilePath();
     const bool changed = absolute != path_;
@@ -160,11 +157,10 @@ bool Document::setValue(const QString& path, const QVariant& v, QString* error) 
         }
         ParamSchema one;
         one.add(*s);
-        if (auto e = one.validate(s->key, v, &canonical, p->prefix())) {
-            if (error)
-                *error = *e;
-            return false;
-        }
+        const Result<QVariant> valid = one.validate(s->key, v, p->prefix());
+        if (!valid)
+            return valid.into(error);
+        canonical = *valid;
     }
     if (value(path) == canonical)
         return true;
@@ -174,12 +170,8 @@ bool Document::setValue(const QString& path, const QVariant& v, QString* error) 
         break;
     case ParamPath::Root::Simulation: {
         // The dock's schema is core's simulation schema, so this only fails on a bug.
-        QString e;
-        if (!setSimulationValue(&desc_.simulation, p->key(), canonical, &e)) {
-            if (error)
-                *error = e;
-            return false;
-        }
+        if (const Status set = setSimulationValue(&desc_.simulation, p->key(), canonical); !set)
+            return set.into(error);
         break;
     }
     case ParamPath::Root::Force: {

@@ -89,7 +89,7 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
     const QString last = settings.value(QStringLiteral("export/output")).toString();
     if (!last.isEmpty())
         output_->setText(format() == QLatin1String("png") ? freshFolderName(last) : last);
-    onFinished = [this](const Exporters::Result& r, const QString& folder) {
+    onFinished = [this](const Exporters::Exported& r, const QString& folder) {
         QMessageBox box(r.warnings.isEmpty() ? QMessageBox::Information : QMessageBox::Warning,
                         tr("Export Recording"), finishedText(r, folder), QMessageBox::Close, this);
         QPushButton* open = box.addButton(tr("Open Folder"), QMessageBox::ActionRole);
@@ -99,7 +99,7 @@ ExportDialog::ExportDialog(const PluginRegistry& registry, const QString& record
     };
 }
 
-QString ExportDialog::finishedText(const Exporters::Result& r, const QString& folder) const {
+QString ExportDialog::finishedText(const Exporters::Exported& r, const QString& folder) const {
     QString text = tr("Exported %1: %n file(s) in %2.", nullptr, int(r.files.size()))
                        .arg(recordingName_, QDir::toNativeSeparators(folder));
     for (const QString& w : r.warnings)
@@ -177,31 +177,26 @@ void ExportDialog::updateHint() {
 }
 
 void ExportDialog::accept() {
-    const Exporters::Result r = runExport();
-    if (r.ok) {
+    const Result<Exporters::Exported> r = runExport();
+    if (r) {
         const QString out = output();
         const QString folder = format() == QLatin1String("mp4") ? QFileInfo(out).absolutePath()
                                                                 : QFileInfo(out).absoluteFilePath();
         QDialog::accept();
         if (onFinished)
-            onFinished(r, folder);
-    } else if (!r.cancelled) {
-        QMessageBox::warning(this, tr("Export Recording"), r.error);
+            onFinished(*r, folder);
+    } else if (!r.cancelled()) {
+        QMessageBox::warning(this, tr("Export Recording"), r.error());
     }
 }
 
-Exporters::Result ExportDialog::runExport() {
-    Exporters::Result result;
+Result<Exporters::Exported> ExportDialog::runExport() {
     RecordingReader rec;
-    if (!rec.open(recording_)) {
-        result.error = rec.error();
-        return result;
-    }
+    if (!rec.open(recording_))
+        return Failure{rec.error()};
     const auto format = RecordingExport::formatFromName(format_->currentData().toString());
-    if (output_->text().trimmed().isEmpty()) {
-        result.error = tr("choose where to export to");
-        return result;
-    }
+    if (output_->text().trimmed().isEmpty())
+        return Failure{tr("choose where to export to")};
     QProgressDialog progress(tr("Exporting %1…").arg(recordingName_), tr("Cancel"), 0, 100, this);
     progress.setObjectName(QStringLiteral("exportProgress"));
     progress.setWindowModality(Qt::WindowModal);
@@ -215,10 +210,11 @@ Exporters::Result ExportDialog::runExport() {
             progress.cancel();
         return !progress.wasCanceled();
     };
-    result = RecordingExport::run(rec, *format, output_->text().trimmed(),
-                                  QSize(width_->value(), height_->value()), registry_, opts);
+    Result<Exporters::Exported> result =
+        RecordingExport::run(rec, *format, output_->text().trimmed(),
+                             QSize(width_->value(), height_->value()), registry_, opts);
     progress.reset();
-    if (result.ok) {
+    if (result) {
         QSettings settings;
         settings.setValue(QStringLiteral("export/format"), format_->currentData().toString());
         settings.setValue(QStringLiteral("export/output"), output_->text().trimmed());

@@ -38,12 +38,12 @@ public:
     static QString freshFolderName(const QString& path);
     /// After a successful export from the dialog: says where the files are and offers to
     /// open the folder (tests replace it).
-    std::function<void(const Exporters::Result&, const QString& folder)> onFinished;
+    std::function<void(const Exporters::Exported&, const QString& folder)> onFinished;
     /// The text onFinished shows: the files, the folder, then a line per warning (a texture
     /// the OBJ export could not copy).
-    QString finishedText(const Exporters::Result& r, const QString& folder) const;
+    QString finishedText(const Exporters::Exported& r, const QString& folder) const;
     /// Runs the export (with its progress dialog). Also what OK does.
-    Exporters::Result runExport();
+    Result<Exporters::Exported> runExport();
 
     /// Cancel after this many frames (tests: a cancel half-way). < 0: never.
     int cancelAfterFrames = -1;

@@ -37,7 +37,7 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
     }
     Runner runner(registry_);
     QString error;
-    if (!runner.load(desc_, &error)) {
+    if (!runner.load(desc_).into(&error)) {
         say(error);
         return 2;
     }

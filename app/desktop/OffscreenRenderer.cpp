@@ -40,19 +40,19 @@ OffscreenRenderer::OffscreenRenderer(SceneInfoPtr scene, QSize size)
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 QString savePng(const QImage& image, const QString& path) {
-    QString why;
-    SafeFile::Temporary t = SafeFile::createTemporary(path, &why);
-    if (!t)
-        return why;
+    Result<SafeFile::Temporary> made = SafeFile::createTemporary(path);
+    if (!made)
+        return made.error();
+    SafeFile::Temporary& t = made.value();
     if (!image.save(t.file.get(), "PNG")) {
-        why = SafeFile::writeError(*t.file, path);
+        const QString why = SafeFile::writeError(*t.file, path);
         t.discard();
         return why;
     }
     t.file->close();
-    if (!SafeFile::replace(t.path, path, &why)) {
+    if (const Status moved = SafeFile::replace(t.path, path); !moved) {
         t.discard();
-        return why;
+        return moved.error();
     }
     t.file.reset();
     return {};

@@ -92,8 +92,7 @@ void PlaybackController::seekFrame(std::uint64_t k) {
 void PlaybackController::show(std::uint64_t k, double t) {
     if (!frame_ || k != index_) {
         auto f = std::make_shared<FrameSnapshot>();
-        QString error;
-        if (!reader_->readFrame(k, f.get(), &error))
+        if (!reader_->readFrame(k, f.get()))
             return; // the file changed under us: keep the last good frame
         frame_ = std::move(f);
         index_ = k;

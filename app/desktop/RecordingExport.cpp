@@ -21,16 +21,14 @@ QString tr(const char* s) {
     return QCoreApplication::translate("RecordingExport", s);
 }
 
-Exporters::Result failed(const QString& why) {
-    Exporters::Result r;
-    r.error = why;
-    return r;
+using Outcome = Result<Exporters::Exported>;
+
+Failure failed(const QString& why) {
+    return Failure{why};
 }
 
-Exporters::Result cancelled() {
-    Exporters::Result r;
-    r.cancelled = true;
-    return r;
+Failure cancelled() {
+    return Failure::cancelled();
 }
 
 bool keepGoing(const Exporters::Options& opts, std::uint64_t done, std::uint64_t total) {
@@ -40,9 +38,9 @@ bool keepGoing(const Exporters::Options& opts, std::uint64_t done, std::uint64_t
 }
 
 /// Renders every frame into `dir` as frame_00000.png...; false when cancelled or failed.
-Exporters::Result renderFrames(const RecordingReader& rec, const QString& dir, QSize size,
-                               const PluginRegistry& registry, const Exporters::Options& opts,
-                               std::uint64_t total) {
+Outcome renderFrames(const RecordingReader& rec, const QString& dir, QSize size,
+                     const PluginRegistry& registry, const Exporters::Options& opts,
+                     std::uint64_t total) {
     QString note;
     OffscreenRenderer renderer(sceneInfoOfRecording(rec, registry, &note), size);
     if (!renderer.viewport()->scene())
@@ -55,14 +53,13 @@ Exporters::Result renderFrames(const RecordingReader& rec, const QString& dir, Q
         renderer.viewport()->resetView();
     }
     renderer.settle();
-    Exporters::Result r;
+    Exporters::Exported r;
     for (std::uint64_t k = 0; k < rec.frameCount(); ++k) {
         if (!keepGoing(opts, k, total))
             return cancelled();
         auto frame = std::make_shared<FrameSnapshot>();
-        QString error;
-        if (!rec.readFrame(k, frame.get(), &error))
-            return failed(error);
+        if (Status read = rec.readFrame(k, frame.get()); !read)
+            return failed(read.error());
         const QImage img = renderer.render(frame);
         if (img.isNull())
             return failed(tr("no frame was rendered (Qt 3D needs an OpenGL-capable display, "
@@ -70,15 +67,11 @@ Exporters::Result renderFrames(const RecordingReader& rec, const QString& dir, Q
         const QString file =
             QDir(dir).filePath(QStringLiteral("frame_%1.png").arg(k, 5, 10, QLatin1Char('0')));
         QFile f(file);
-        if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered) || !img.save(&f, "PNG")) {
-            Exporters::Result bad = failed(SafeFile::writeError(f, file));
-            bad.ioError = true;
-            return bad;
-        }
+        if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered) || !img.save(&f, "PNG"))
+            return Failure::io(SafeFile::writeError(f, file));
         r.files << file;
     }
     keepGoing(opts, rec.frameCount(), total); // the last frame is done (MP4: encoding is next)
-    r.ok = true;
     return r;
 }
 } // namespace
@@ -109,8 +102,8 @@ QString ffmpeg() {
     return QStandardPaths::findExecutable(QStringLiteral("ffmpeg"));
 }
 
-Exporters::Result run(const RecordingReader& rec, Format format, const QString& out, QSize size,
-                      const PluginRegistry& registry, const Exporters::Options& opts) {
+Outcome run(const RecordingReader& rec, Format format, const QString& out, QSize size,
+            const PluginRegistry& registry, const Exporters::Options& opts) {
     if (format == Format::ObjPc2)
         return Exporters::exportObjPc2(rec, out, opts);
     const QFileInfo target(out);
@@ -125,15 +118,12 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
             return failed(tr("folder '%1' is not empty").arg(out));
         // A fresh folder of our own: an existing OUT.part (someone else's) is never touched,
         // and only this folder is removed on failure.
-        QString why;
-        const QString part = SafeFile::createTemporaryFolder(target.absoluteFilePath(), &why);
-        if (part.isEmpty()) {
-            Exporters::Result r = failed(why);
-            r.ioError = true;
-            return r;
-        }
-        Exporters::Result r = renderFrames(rec, part, size, registry, opts, frames);
-        if (!r.ok) {
+        const Result<QString> made = SafeFile::createTemporaryFolder(target.absoluteFilePath());
+        if (!made)
+            return made.failure();
+        const QString part = *made;
+        Outcome r = renderFrames(rec, part, size, registry, opts, frames);
+        if (!r) {
             QDir(part).removeRecursively();
             return r;
         }
@@ -143,7 +133,7 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
             QDir(part).removeRecursively();
             return failed(tr("cannot rename '%1' to '%2'").arg(part, out));
         }
-        for (QString& f : r.files)
+        for (QString& f : r->files)
             f.replace(part, target.absoluteFilePath());
         return r;
     }
@@ -158,20 +148,16 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
     QTemporaryDir tmp(QDir::tempPath() + QStringLiteral("/telar-export-XXXXXX"));
     if (!tmp.isValid())
         return failed(tr("cannot create a temporary folder: %1").arg(tmp.errorString()));
-    Exporters::Result r = renderFrames(rec, tmp.path(), size, registry, opts, frames + 1);
-    if (!r.ok)
+    Outcome r = renderFrames(rec, tmp.path(), size, registry, opts, frames + 1);
+    if (!r)
         return r;
     // A fresh, exclusively created name for ffmpeg to fill: never a planted link, never a
     // file of someone else's.
-    QString why;
-    SafeFile::Temporary temp = SafeFile::createTemporary(target.absoluteFilePath(), &why);
-    if (!temp) {
-        Exporters::Result refused = failed(why);
-        refused.ioError = true;
-        return refused;
-    }
-    temp.file->close();
-    const QString part = temp.path;
+    Result<SafeFile::Temporary> temp = SafeFile::createTemporary(target.absoluteFilePath());
+    if (!temp)
+        return temp.failure();
+    temp->file->close();
+    const QString part = temp->path;
     QProcess p;
     p.setProcessChannelMode(QProcess::MergedChannels);
     const double fps = rec.info().fps > 0.0 ? rec.info().fps : 30.0;
@@ -200,15 +186,12 @@ Exporters::Result run(const RecordingReader& rec, Format format, const QString& 
             tr("ffmpeg failed: %1")
                 .arg(QString::fromLocal8Bit(p.readAll()).trimmed().section(QLatin1Char('\n'), -1)));
     }
-    if (!SafeFile::replace(part, target.absoluteFilePath(), &why)) {
+    if (const Status moved = SafeFile::replace(part, target.absoluteFilePath()); !moved) {
         QFile::remove(part);
-        Exporters::Result notMoved = failed(why);
-        notMoved.ioError = true;
-        return notMoved;
+        return moved.failure();
     }
     keepGoing(opts, frames + 1, frames + 1);
-    Exporters::Result done;
-    done.ok = true;
+    Exporters::Exported done;
     done.files << target.absoluteFilePath();
     return done;
 }

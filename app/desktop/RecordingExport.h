@@ -29,7 +29,8 @@ QString formatName(Format f);
 QString ffmpeg();
 
 /// Runs one export. Progress counts frames (plus one step for encoding an MP4).
-Exporters::Result run(const RecordingReader& rec, Format format, const QString& out, QSize size,
-                      const PluginRegistry& registry, const Exporters::Options& opts = {});
+Result<Exporters::Exported> run(const RecordingReader& rec, Format format, const QString& out,
+                                QSize size, const PluginRegistry& registry,
+                                const Exporters::Options& opts = {});
 
 } // namespace telar::desktop::RecordingExport

@@ -41,14 +41,13 @@ std::shared_ptr<SceneInfo> infoFromTopology(const RecordingInfo& ri) {
 
 std::optional<SceneDescription> descriptionOfRecording(const RecordingReader& rec,
                                                        const PluginRegistry& reg, QString* error) {
-    const SceneFile::ReadResult parsed =
+    const Result<SceneFile::Contents> parsed =
         SceneFile::parse(rec.info().sceneDescription, rec.name(), reg);
-    if (!parsed.ok) {
-        if (error)
-            *error = parsed.error;
+    if (!parsed) {
+        (void)parsed.into(error);
         return std::nullopt;
     }
-    return parsed.description;
+    return parsed->description;
 }
 
 SceneInfoPtr sceneInfoOfRecording(const RecordingReader& rec, const PluginRegistry& reg,
@@ -65,7 +64,7 @@ SceneInfoPtr sceneInfoOfRecording(const RecordingReader& rec, const PluginRegist
     QString error;
     const auto desc = descriptionOfRecording(rec, reg, &error);
     Runner runner(reg);
-    if (!desc || !runner.load(*desc, &error)) {
+    if (!desc || !runner.load(*desc).into(&error)) {
         if (note)
             *note = tr("The scene '%1' could not be rebuilt (%2): showing the look stored in "
                        "the recording")
@@ -122,14 +121,14 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
     if (progress)
         progress(0.0);
     FrameSnapshot frame;
-    if (!rec.readFrame(k, &frame, error, false))
-        return false;
+    if (Status read = rec.readFrame(k, &frame, false); !read)
+        return read.into(error);
     const auto original = descriptionOfRecording(rec, reg, error);
     if (!original)
         return false;
     // Re-run the recording to frame k: exact state when it reproduces the frame.
     Runner rerun(reg);
-    if (!rerun.load(*original, error))
+    if (!rerun.load(*original).into(error))
         return false;
     for (const RecordedAction& a : rec.actions())
         if (a.time < frame.time - 1e-12)
@@ -139,14 +138,14 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
     const bool reproduced = rerun.healthy() && positionError(rerun, frame) < 1e-5;
 
     if (reproduced) {
-        if (!runner.load(*original, error))
+        if (!runner.load(*original).into(error))
             return false;
         for (const RecordedAction& a : rec.actions())
             if (a.time < frame.time - 1e-12)
                 runner.scheduleAction(a.time, a.id, a.on);
         advanceReporting(runner, frame.time, 0.5, 1.0, progress);
         const double t = runner.time();
-        if (!runner.applyDescription(current, error))
+        if (!runner.apply(current).into(error))
             return false;
         if (runner.time() >= t - 1e-12) {
             if (note)
@@ -154,10 +153,10 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
             return true; // every change applied live: the exact state, new parameters
         }
         // A rebuild parameter changed: the scene restarted; transfer the state below.
-    } else if (!runner.load(current, error)) {
+    } else if (!runner.load(current).into(error)) {
         return false;
     }
-    if (runner.time() != 0.0 && !runner.load(current, error))
+    if (runner.time() != 0.0 && !runner.load(current).into(error))
         return false;
 
     physics::World& w = runner.world();
@@ -168,7 +167,7 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
         return false;
     }
     FrameSnapshot previous;
-    const bool havePrevious = k > 0 && rec.readFrame(k - 1, &previous, nullptr, false);
+    const bool havePrevious = k > 0 && rec.readFrame(k - 1, &previous, false);
     const double dtFrames = havePrevious ? frame.time - previous.time : 0.0;
     auto& x = w.state().x;
     auto& v = w.state().v;

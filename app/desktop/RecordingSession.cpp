@@ -54,7 +54,7 @@ bool RecordingSession::start(double fps, QString* error, int parent, double bran
         frames_ = rec->writer().frameCount();
     });
     sim_->withRunner([&](Runner& r) {
-        ok = rec->start(r, registry_, path, fps, &message);
+        ok = rec->start(r, registry_, path, fps).into(&message);
         if (ok) {
             frames_ = rec->writer().frameCount();
             armed_ = true;
@@ -79,7 +79,7 @@ bool RecordingSession::stop(QString* error) {
     QString message;
     RunRecorder* rec = recorder_.get();
     const QString path = rec->writer().path();
-    sim_->withRunner([&](Runner& r) { ok = !failed_ && rec->finish(r, &message); });
+    sim_->withRunner([&](Runner& r) { ok = !failed_ && rec->finish(r).into(&message); });
     if (failed_)
         message = rec->error();
     recorder_.reset();
@@ -150,7 +150,7 @@ bool RecordingSession::saveAs(const QString& fromPath, const QString& path, QStr
     }
     // Through a fresh temporary, renamed into place: never through a planted link, and a
     // failure leaves `path` as it was.
-    if (!SafeFile::copy(from, path, error))
+    if (!SafeFile::copy(from, path).into(error))
         return false;
     markSaved();
     return true;

@@ -61,23 +61,24 @@ int exportRecordingCommand(const PluginRegistry& registry, const QString& path,
         }
         return true;
     };
-    const Exporters::Result r = RecordingExport::run(rec, *format, out, size, registry, opts);
+    const Result<Exporters::Exported> r =
+        RecordingExport::run(rec, *format, out, size, registry, opts);
     std::fprintf(stderr, "\n");
-    if (r.cancelled) {
+    if (r.cancelled()) {
         say(QStringLiteral("export interrupted; nothing was written"));
         return 130;
     }
-    if (!r.ok) {
+    if (!r) {
         // A file that cannot be written is an I/O failure; a bad output path or a missing
         // tool is bad input for the command.
-        say(printable(r.error));
-        return r.ioError ? kExitIo : 2;
+        say(printable(r.error()));
+        return r.ioError() ? kExitIo : 2;
     }
-    for (const QString& w : r.warnings)
+    for (const QString& w : r->warnings)
         say(QStringLiteral("warning: %1").arg(printable(w)));
     std::printf(
         "%s\n",
-        qPrintable(QStringLiteral("exported %1 file(s) to %2").arg(r.files.size()).arg(out)));
+        qPrintable(QStringLiteral("exported %1 file(s) to %2").arg(r->files.size()).arg(out)));
     return 0;
 }
 
@@ -118,9 +119,8 @@ int grabRecording(const PluginRegistry& registry, const QString& path, double at
     for (const QString& t : renderer.settle())
         say(QStringLiteral("texture '%1' could not be loaded").arg(t));
     auto frame = std::make_shared<FrameSnapshot>();
-    QString error;
-    if (!rec.readFrame(rec.frameAt(rec.firstTime() + at), frame.get(), &error)) {
-        say(error);
+    if (Status read = rec.readFrame(rec.frameAt(rec.firstTime() + at), frame.get()); !read) {
+        say(read.error());
         return 2;
     }
     const QImage img = renderer.render(frame, 60000);

@@ -27,7 +27,7 @@ SimulationWorker::SimulationWorker(const PluginRegistry& registry)
 SimulationWorker::~SimulationWorker() = default;
 
 bool SimulationWorker::load(const SceneDescription& d, QString* error) {
-    if (!runner_->load(d, error))
+    if (!runner_->load(d).into(error))
         return false;
     publishScene(true);
     checkHealth();
@@ -52,7 +52,7 @@ void SimulationWorker::setValue(const QString& path, const QVariant& value) {
 
 void SimulationWorker::applyDescription(const SceneDescription& d) {
     QString error;
-    if (!runner_->applyDescription(d, &error))
+    if (!runner_->apply(d).into(&error))
         Q_EMIT errorOccurred(error);
     publishScene(false);
     checkHealth();
@@ -60,7 +60,7 @@ void SimulationWorker::applyDescription(const SceneDescription& d) {
 
 void SimulationWorker::action(const QString& id, bool on) {
     QString error;
-    if (!runner_->action(id, on, &error))
+    if (!runner_->action(id, on).into(&error))
         Q_EMIT errorOccurred(error);
     if (!playing_) {
         // Paused: the action takes effect with the next step, like a key on a paused game.
@@ -103,7 +103,7 @@ void SimulationWorker::stepOnce() {
 
 void SimulationWorker::reset() {
     QString error;
-    if (!runner_->reset(&error))
+    if (!runner_->reset().into(&error))
         Q_EMIT errorOccurred(error);
     simAnchor_ = runner_->time();
     wallAnchorNs_ = wall_.nsecsElapsed();

@@ -342,7 +342,7 @@ bool TimelineDock::saveRecordingAs(const QString& givenPath) {
     if (inPlayback() && session_->recording(playback_->path())) {
         ok = session_->saveAs(playback_->path(), path, &error);
     } else if (inPlayback() && playback_->path() != session_->finishedPath()) {
-        ok = SafeFile::copy(playback_->path(), path, &error);
+        ok = SafeFile::copy(playback_->path(), path).into(&error);
     } else {
         ok = session_->saveAs(path, &error);
     }

@@ -27,33 +27,30 @@ void setIo(bool* ioError, bool v) {
 }
 
 /// Opens `path` for reading without blocking and checks that it is a regular file.
-/// Returns the descriptor (blocking again) or -1 with *why.
-int openRegular(const QString& path, QString* why, bool* ioError, struct stat* st) {
+/// Returns the descriptor (blocking again), or why not (Io when the reason is the OS's).
+Result<int> openRegular(const QString& path, struct stat* st) {
     const QByteArray native = QFile::encodeName(path);
     const int fd = ::open(native.constData(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
         const int e = errno;
-        *why = tr("cannot open: %1").arg(osReason(e));
-        // A path that names nothing is bad input, like a wrong option; the rest is the OS's.
-        setIo(ioError, e != EISDIR && e != ENOENT && e != ENOTDIR);
         if (e == EISDIR)
-            *why = tr("is a folder, not a file");
-        return -1;
+            return Failure{tr("is a folder, not a file")};
+        // A path that names nothing is bad input, like a wrong option; the rest is the OS's.
+        Failure f{tr("cannot open: %1").arg(osReason(e))};
+        if (e != ENOENT && e != ENOTDIR)
+            f.kind = Failure::Kind::Io;
+        return f;
     }
     if (::fstat(fd, st) != 0) {
         const int e = errno;
         ::close(fd);
-        *why = tr("cannot read: %1").arg(osReason(e));
-        setIo(ioError, true);
-        return -1;
+        return Failure::io(tr("cannot read: %1").arg(osReason(e)));
     }
     if (!S_ISREG(st->st_mode)) {
         ::close(fd);
-        *why = S_ISDIR(st->st_mode) ? tr("is a folder, not a file")
-                                    : tr("not a regular file (%1); only regular files are read")
-                                          .arg(kindName(unsigned(st->st_mode)));
-        setIo(ioError, false);
-        return -1;
+        return Failure{S_ISDIR(st->st_mode) ? tr("is a folder, not a file")
+                                            : tr("not a regular file (%1); only regular files are read")
+                                                  .arg(kindName(unsigned(st->st_mode)))};
     }
     const int flags = ::fcntl(fd, F_GETFL);
     if (flags >= 0)
@@ -103,72 +100,57 @@ QString whyNotRegular(const QString& path) {
         .arg(kindName(unsigned(st.st_mode)));
 }
 
-std::unique_ptr<QFile> openForReading(const QString& path, QString* error, bool* ioError) {
-    QString why;
+Result<std::unique_ptr<QFile>> openForReading(const QString& path) {
     struct stat st {};
-    setIo(ioError, false);
-    const int fd = openRegular(path, &why, ioError, &st);
-    if (fd < 0) {
-        *error = QStringLiteral("%1: %2").arg(path, why);
-        return nullptr;
-    }
+    const Result<int> fd = openRegular(path, &st);
+    if (!fd)
+        return fd.failure().at(path);
     auto f = std::make_unique<QFile>();
     // Unbuffered: callers read in large pieces; QFile's buffer would only copy.
-    if (!f->open(fd, QIODevice::ReadOnly | QIODevice::Unbuffered, QFileDevice::AutoCloseHandle)) {
-        ::close(fd);
-        *error = QStringLiteral("%1: %2").arg(path, tr("cannot open: %1").arg(f->errorString()));
-        setIo(ioError, true);
-        return nullptr;
+    if (!f->open(*fd, QIODevice::ReadOnly | QIODevice::Unbuffered, QFileDevice::AutoCloseHandle)) {
+        ::close(*fd);
+        return Failure::io(tr("cannot open: %1").arg(f->errorString())).at(path);
     }
     return f;
 }
 
-bool readAll(const QString& path, qint64 limit, QByteArray* out, QString* error, bool* ioError) {
-    QString why;
+Result<QByteArray> readAll(const QString& path, qint64 limit) {
     struct stat st {};
-    setIo(ioError, false);
-    const int fd = openRegular(path, &why, ioError, &st);
-    if (fd < 0) {
-        *error = QStringLiteral("%1: %2").arg(path, why);
-        return false;
-    }
+    const Result<int> opened = openRegular(path, &st);
+    if (!opened)
+        return opened.failure().at(path);
+    const int fd = *opened;
     auto tooLarge = [&](qint64 n, bool atLeast) {
         ::close(fd);
-        *error = tr("%1: file too large (%2%3 bytes; at most %4 are read)")
-                     .arg(path, atLeast ? tr("more than ") : QString())
-                     .arg(atLeast ? limit : n)
-                     .arg(limit);
-        setIo(ioError, false);
-        return false;
+        return Failure{tr("%1: file too large (%2%3 bytes; at most %4 are read)")
+                           .arg(path, atLeast ? tr("more than ") : QString())
+                           .arg(atLeast ? limit : n)
+                           .arg(limit)};
     };
     if (qint64(st.st_size) > limit)
         return tooLarge(qint64(st.st_size), false);
     // The size is only a hint (the file may grow while it is read): read at most limit + 1.
-    out->clear();
-    out->reserve(qsizetype(st.st_size));
+    QByteArray out;
+    out.reserve(qsizetype(st.st_size));
     char buf[1 << 16];
-    while (out->size() <= limit) {
-        const qint64 want = std::min<qint64>(qint64(sizeof buf), limit + 1 - out->size());
+    while (out.size() <= limit) {
+        const qint64 want = std::min<qint64>(qint64(sizeof buf), limit + 1 - out.size());
         const ssize_t n = ::read(fd, buf, size_t(want));
         if (n < 0 && errno == EINTR)
             continue;
         if (n < 0) {
             const int e = errno;
             ::close(fd);
-            *error = tr("%1: cannot read: %2").arg(path, osReason(e));
-            setIo(ioError, true);
-            return false;
+            return Failure::io(tr("%1: cannot read: %2").arg(path, osReason(e)));
         }
         if (n == 0)
             break;
-        out->append(buf, qsizetype(n));
+        out.append(buf, qsizetype(n));
     }
-    if (out->size() > limit) {
-        out->clear();
+    if (out.size() > limit)
         return tooLarge(limit + 1, true);
-    }
     ::close(fd);
-    return true;
+    return out;
 }
 
 QString checkDestination(const QString& path, bool* ioError) {
@@ -210,7 +192,7 @@ void Temporary::discard() {
     path.clear();
 }
 
-Temporary createTemporary(const QString& path, QString* error) {
+Result<Temporary> createTemporary(const QString& path) {
     for (int attempt = 0; attempt < 100; ++attempt) {
         const QString name = path + QLatin1Char('.') + randomSuffix() + QStringLiteral(".part");
         // O_EXCL: never an existing file, nor a symbolic link planted at the name.
@@ -219,77 +201,69 @@ Temporary createTemporary(const QString& path, QString* error) {
         if (fd < 0) {
             if (errno == EEXIST)
                 continue;
-            *error = tr("%1: cannot write: %2").arg(path, osReason(errno));
-            return {};
+            return Failure::io(tr("%1: cannot write: %2").arg(path, osReason(errno)));
         }
         Temporary t{std::make_unique<QFile>(), name};
         if (!t.file->open(fd, QIODevice::WriteOnly | QIODevice::Unbuffered,
                           QFileDevice::AutoCloseHandle)) {
-            *error = tr("%1: cannot write: %2").arg(path, t.file->errorString());
+            const QString why = tr("%1: cannot write: %2").arg(path, t.file->errorString());
             ::close(fd);
             t.discard();
-            return {};
+            return Failure::io(why);
         }
         return t;
     }
-    *error = tr("%1: cannot write: no free temporary name").arg(path);
-    return {};
+    return Failure::io(tr("%1: cannot write: no free temporary name").arg(path));
 }
 
-QString createTemporaryFolder(const QString& path, QString* error) {
+Result<QString> createTemporaryFolder(const QString& path) {
     for (int attempt = 0; attempt < 100; ++attempt) {
         const QString name = path + QLatin1Char('.') + randomSuffix() + QStringLiteral(".part");
         if (::mkdir(QFile::encodeName(name).constData(), 0777) == 0)
             return name;
-        if (errno != EEXIST) {
-            *error = tr("%1: cannot create a folder: %2").arg(name, osReason(errno));
-            return {};
-        }
+        if (errno != EEXIST)
+            return Failure::io(tr("%1: cannot create a folder: %2").arg(name, osReason(errno)));
     }
-    *error = tr("%1: cannot create a folder: no free temporary name").arg(path);
-    return {};
+    return Failure::io(tr("%1: cannot create a folder: no free temporary name").arg(path));
 }
 
-bool replace(const QString& from, const QString& to, QString* error) {
-    if (std::rename(QFile::encodeName(from).constData(), QFile::encodeName(to).constData()) != 0) {
-        *error = tr("%1: cannot move into place: %2").arg(to, osReason(errno));
-        return false;
-    }
-    return true;
+Status replace(const QString& from, const QString& to) {
+    if (std::rename(QFile::encodeName(from).constData(), QFile::encodeName(to).constData()) != 0)
+        return Failure::io(tr("%1: cannot move into place: %2").arg(to, osReason(errno)));
+    return Status::success();
 }
 
-bool copy(const QString& from, const QString& to, QString* error, bool* ioError) {
-    auto in = openForReading(from, error, ioError);
-    if (!in)
-        return false;
-    setIo(ioError, true);
-    Temporary out = createTemporary(to, error);
-    if (!out)
-        return false;
+Status copy(const QString& from, const QString& to) {
+    Result<std::unique_ptr<QFile>> opened = openForReading(from);
+    if (!opened)
+        return opened.failure();
+    QFile& in = *opened.value();
+    Result<Temporary> created = createTemporary(to);
+    if (!created)
+        return created.failure();
+    Temporary& out = created.value();
     auto fail = [&](const QString& why) {
-        *error = why;
         out.discard();
-        return false;
+        return Failure::io(why);
     };
     QByteArray buf;
     while (true) {
-        buf = in->read(1 << 20);
+        buf = in.read(1 << 20);
         if (buf.isEmpty()) {
-            if (in->error() != QFileDevice::NoError)
-                return fail(tr("%1: cannot read: %2").arg(from, in->errorString()));
+            if (in.error() != QFileDevice::NoError)
+                return fail(tr("%1: cannot read: %2").arg(from, in.errorString()));
             break;
         }
         if (!writeAll(*out.file, buf))
             return fail(writeError(*out.file, to));
     }
     out.file->close();
-    if (!replace(out.path, to, error)) {
+    if (Status moved = replace(out.path, to); !moved) {
         out.discard();
-        return false;
+        return moved;
     }
     out.file.reset();
-    setIo(ioError, false);
-    return true;
+    return Status::success();
 }
 
 bool writeAll(QIODevice& device, const char* data, qint64 n) {

@@ -17,6 +17,8 @@
 #include <QFile>
 #include <QString>
 
+#include "util/Result.h"
+
 #include <memory>
 #include <utility>
 
@@ -34,15 +36,13 @@ QString kindName(unsigned mode);
 /// e.g. "not a regular file (a FIFO)" or "cannot open: No such file or directory".
 QString whyNotRegular(const QString& path);
 
-/// Opens a regular file for reading; nullptr (with *error "PATH: why") for anything else.
-/// *ioError is set when the reason is the OS's (permissions, missing file), not the
-/// kind of file.
-std::unique_ptr<QFile> openForReading(const QString& path, QString* error, bool* ioError = nullptr);
+/// Opens a regular file for reading; "PATH: why" for anything else, an Io failure when the
+/// reason is the OS's (permissions, a read error), not the kind of file or a missing one.
+Result<std::unique_ptr<QFile>> openForReading(const QString& path);
 
 /// Reads a whole regular file of at most `limit` bytes (reading no more than limit + 1).
-/// False with *error naming the path and the reason.
-bool readAll(const QString& path, qint64 limit, QByteArray* out, QString* error,
-             bool* ioError = nullptr);
+/// A failure names the path and the reason (Io as for openForReading).
+Result<QByteArray> readAll(const QString& path, qint64 limit);
 
 /// Empty if a file can be written at `path`: its folder exists and is writable and `path`
 /// is not a folder or a special file. Else why not (checked before a long run starts).
@@ -59,17 +59,18 @@ struct Temporary {
 };
 
 /// A new file `<path>.XXXXXX.part` (unique, created exclusively, mode 0666 & ~umask),
-/// open for unbuffered writing. Empty with *error when it cannot be created.
-Temporary createTemporary(const QString& path, QString* error);
+/// open for unbuffered writing. An Io failure when it cannot be created.
+Result<Temporary> createTemporary(const QString& path);
 
-/// A new empty folder `<path>.XXXXXX.part` created exclusively; empty with *error if not.
-QString createTemporaryFolder(const QString& path, QString* error);
+/// A new empty folder `<path>.XXXXXX.part` created exclusively (its path); Io failure if not.
+Result<QString> createTemporaryFolder(const QString& path);
 
-/// rename(2) `from` over `to`; false with *error "TO: cannot move into place: reason".
-bool replace(const QString& from, const QString& to, QString* error);
+/// rename(2) `from` over `to`; an Io failure "TO: cannot move into place: reason".
+Status replace(const QString& from, const QString& to);
 
 /// Copies `from` (a regular file) to `to` through a temporary, replacing `to` atomically.
-bool copy(const QString& from, const QString& to, QString* error, bool* ioError = nullptr);
+/// Io when the OS refused (as openForReading for `from`).
+Status copy(const QString& from, const QString& to);
 
 /// Writes all `n` bytes. A short write (the file-size limit or a full disk reached part-way)
 /// is followed by a write of the rest, which fails with the OS reason in errorString().

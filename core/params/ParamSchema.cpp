@@ -29,14 +29,14 @@ QString describe(const QVariant& v) {
     return v.toString();
 }
 
-std::optional<QString> checkRange(const ParamSpec& s, double d, const QString& name) {
+Status checkRange(const ParamSpec& s, double d, const QString& name) {
     if (!std::isfinite(d))
-        return QStringLiteral("%1: %2 is not a finite number").arg(name, num(d));
+        return Failure{QStringLiteral("%1: %2 is not a finite number").arg(name, num(d))};
     if (d < s.minimum)
-        return QStringLiteral("%1: %2 is below the minimum %3").arg(name, num(d), num(s.minimum));
+        return Failure{QStringLiteral("%1: %2 is below the minimum %3").arg(name, num(d), num(s.minimum))};
     if (d > s.maximum)
-        return QStringLiteral("%1: %2 is above the maximum %3").arg(name, num(d), num(s.maximum));
-    return std::nullopt;
+        return Failure{QStringLiteral("%1: %2 is above the maximum %3").arg(name, num(d), num(s.maximum))};
+    return Status::success();
 }
 
 } // namespace
@@ -179,99 +179,92 @@ ParamValues ParamSchema::defaults() const {
     return v;
 }
 
-std::optional<QString> ParamSchema::validate(const QString& key, const QVariant& value,
-                                             QVariant* out, const QString& prefix) const {
+Result<QVariant> ParamSchema::validate(const QString& key, const QVariant& value,
+                                       const QString& prefix) const {
     const QString name = prefix + key;
     const ParamSpec* s = find(key);
     if (!s)
-        return QStringLiteral("%1: unknown parameter").arg(name);
+        return Failure{QStringLiteral("%1: unknown parameter").arg(name)};
     switch (s->type) {
     case ParamType::Double: {
         if (!isNumberValue(value))
-            return QStringLiteral("%1: %2 is not a number").arg(name, describe(value));
+            return Failure{QStringLiteral("%1: %2 is not a number").arg(name, describe(value))};
         const double d = value.toDouble();
         if (s->integral && (!std::isfinite(d) || std::floor(d) != d))
-            return QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value));
-        if (auto e = checkRange(*s, d, name))
-            return e;
-        *out = d;
-        return std::nullopt;
+            return Failure{QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value))};
+        if (Status e = checkRange(*s, d, name); !e)
+            return e.failure();
+        return QVariant(d);
     }
     case ParamType::Int: {
         if (!isNumberValue(value))
-            return QStringLiteral("%1: %2 is not a number").arg(name, describe(value));
+            return Failure{QStringLiteral("%1: %2 is not a number").arg(name, describe(value))};
         const double d = value.toDouble();
         if (!std::isfinite(d) || std::floor(d) != d)
-            return QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value));
-        if (auto e = checkRange(*s, d, name))
-            return e;
+            return Failure{QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value))};
+        if (Status e = checkRange(*s, d, name); !e)
+            return e.failure();
         if (std::abs(d) > 2.0e9)
-            return QStringLiteral("%1: %2 is too large").arg(name, num(d));
-        *out = static_cast<int>(d);
-        return std::nullopt;
+            return Failure{QStringLiteral("%1: %2 is too large").arg(name, num(d))};
+        return QVariant(static_cast<int>(d));
     }
     case ParamType::Bool:
         if (value.typeId() != QMetaType::Bool)
-            return QStringLiteral("%1: %2 is not true or false").arg(name, describe(value));
-        *out = value.toBool();
-        return std::nullopt;
+            return Failure{QStringLiteral("%1: %2 is not true or false").arg(name, describe(value))};
+        return QVariant(value.toBool());
     case ParamType::Enum: {
         if (value.typeId() != QMetaType::QString)
-            return QStringLiteral("%1: %2 is not a string").arg(name, describe(value));
+            return Failure{QStringLiteral("%1: %2 is not a string").arg(name, describe(value))};
         QStringList ids;
         for (const EnumItem& it : s->enumItems) {
             if (it.id == value.toString()) {
-                *out = it.id;
-                return std::nullopt;
+                return QVariant(it.id);
             }
             ids << it.id;
         }
-        return QStringLiteral("%1: \"%2\" is not one of %3")
-            .arg(name, value.toString(), ids.join(QStringLiteral(", ")));
+        return Failure{QStringLiteral("%1: \"%2\" is not one of %3")
+            .arg(name, value.toString(), ids.join(QStringLiteral(", ")))};
     }
     case ParamType::Vec3: {
         const QVariantList l = value.toList();
         if (value.typeId() != QMetaType::QVariantList || l.size() != 3)
-            return QStringLiteral("%1: %2 is not a list of 3 numbers").arg(name, describe(value));
+            return Failure{QStringLiteral("%1: %2 is not a list of 3 numbers").arg(name, describe(value))};
         QVariantList canon;
         for (int i = 0; i < 3; ++i) {
             if (!isNumberValue(l[i]))
-                return QStringLiteral("%1[%2]: %3 is not a number")
+                return Failure{QStringLiteral("%1[%2]: %3 is not a number")
                     .arg(name)
                     .arg(i)
-                    .arg(describe(l[i]));
-            if (auto e = checkRange(*s, l[i].toDouble(), QStringLiteral("%1[%2]").arg(name).arg(i)))
-                return e;
+                    .arg(describe(l[i]))};
+            if (Status e = checkRange(*s, l[i].toDouble(), QStringLiteral("%1[%2]").arg(name).arg(i)); !e)
+                return e.failure();
             canon << l[i].toDouble();
         }
-        *out = canon;
-        return std::nullopt;
+        return QVariant(canon);
     }
     case ParamType::Color: {
         double rgb[3];
         if (value.typeId() != QMetaType::QString || !parseColor(value.toString(), rgb))
-            return QStringLiteral("%1: %2 is not a colour like \"#ff8800\"")
-                .arg(name, describe(value));
-        *out = value.toString().toLower();
-        return std::nullopt;
+            return Failure{QStringLiteral("%1: %2 is not a colour like \"#ff8800\"")
+                .arg(name, describe(value))};
+        return QVariant(value.toString().toLower());
     }
     case ParamType::String:
     case ParamType::File:
         if (value.typeId() != QMetaType::QString)
-            return QStringLiteral("%1: %2 is not a string").arg(name, describe(value));
+            return Failure{QStringLiteral("%1: %2 is not a string").arg(name, describe(value))};
         if (value.toString().size() > 4096)
-            return QStringLiteral("%1: text longer than 4096 characters").arg(name);
-        *out = value.toString();
-        return std::nullopt;
+            return Failure{QStringLiteral("%1: text longer than 4096 characters").arg(name)};
+        return QVariant(value.toString());
     }
-    return QStringLiteral("%1: unsupported type").arg(name);
+    return Failure{QStringLiteral("%1: unsupported type").arg(name)};
 }
 
-std::optional<QString> ParamSchema::parse(const QString& key, const QString& text, QVariant* out,
-                                          const QString& prefix) const {
+Result<QVariant> ParamSchema::parse(const QString& key, const QString& text,
+                                    const QString& prefix) const {
     const ParamSpec* s = find(key);
     if (!s)
-        return QStringLiteral("%1%2: unknown parameter").arg(prefix, key);
+        return Failure{QStringLiteral("%1%2: unknown parameter").arg(prefix, key)};
     const QString t = text.trimmed();
     QVariant v;
     switch (s->type) {
@@ -280,7 +273,7 @@ std::optional<QString> ParamSchema::parse(const QString& key, const QString& tex
         bool ok = false;
         const double d = t.toDouble(&ok);
         if (!ok)
-            return QStringLiteral("%1%2: \"%3\" is not a number").arg(prefix, key, text);
+            return Failure{QStringLiteral("%1%2: \"%3\" is not a number").arg(prefix, key, text)};
         v = d;
         break;
     }
@@ -288,7 +281,7 @@ std::optional<QString> ParamSchema::parse(const QString& key, const QString& tex
         if (const std::optional<bool> b = parseBoolText(t))
             v = *b;
         else
-            return QStringLiteral("%1%2: \"%3\" is not true or false").arg(prefix, key, text);
+            return Failure{QStringLiteral("%1%2: \"%3\" is not true or false").arg(prefix, key, text)};
         break;
     case ParamType::Vec3: {
         // "x,y,z", "x y z" or, as the scene file writes vectors, "[x, y, z]".
@@ -303,7 +296,7 @@ std::optional<QString> ParamSchema::parse(const QString& key, const QString& tex
             bool ok = false;
             const double d = p.toDouble(&ok);
             if (!ok)
-                return QStringLiteral("%1%2: \"%3\" is not a number").arg(prefix, key, p);
+                return Failure{QStringLiteral("%1%2: \"%3\" is not a number").arg(prefix, key, p)};
             l << d;
         }
         v = l;
@@ -312,11 +305,11 @@ std::optional<QString> ParamSchema::parse(const QString& key, const QString& tex
     default:
         v = t;
     }
-    return validate(key, v, out, prefix);
+    return validate(key, v, prefix);
 }
 
-std::optional<QString> ParamSchema::validateAll(const ParamValues& values, ParamValues* out,
-                                                const QString& prefix, QStringList* unknown) const {
+Result<ParamValues> ParamSchema::validateAll(const ParamValues& values, const QString& prefix,
+                                            QStringList* unknown) const {
     ParamValues result;
     for (const ParamSpec& s : specs_) {
         auto it = values.find(s.key);
@@ -324,16 +317,15 @@ std::optional<QString> ParamSchema::validateAll(const ParamValues& values, Param
             result.insert(s.key, s.defaultValue);
             continue;
         }
-        QVariant canon;
-        if (auto e = validate(s.key, it.value(), &canon, prefix))
-            return e;
-        result.insert(s.key, canon);
+        Result<QVariant> canon = validate(s.key, it.value(), prefix);
+        if (!canon)
+            return canon.failure();
+        result.insert(s.key, std::move(canon).value());
     }
     for (auto it = values.begin(); it != values.end(); ++it)
         if (!find(it.key()) && unknown)
             unknown->append(prefix + it.key());
-    *out = result;
-    return std::nullopt;
+    return result;
 }
 
 QJsonObject ParamSchema::toJson() const {

@@ -1,6 +1,7 @@
 #pragma once
 #include "ParamSpec.h"
 #include "physics/Types.h"
+#include "util/Result.h"
 
 #include <QJsonObject>
 #include <QVariantMap>
@@ -50,19 +51,18 @@ public:
     /// Every key with its default value.
     ParamValues defaults() const;
 
-    /// Checks `value` against the spec of `key` and converts it to the canonical
-    /// representation (e.g. an integral double 3.0 to int 3 for Int). On error returns
-    /// the message "<prefix><key>: ..." and leaves *out untouched.
-    std::optional<QString> validate(const QString& key, const QVariant& value, QVariant* out,
-                                    const QString& prefix = {}) const;
+    /// Checks `value` against the spec of `key` and gives it in the canonical
+    /// representation (e.g. an integral double 3.0 as int 3 for Int). A failure's message
+    /// is "<prefix><key>: ...".
+    Result<QVariant> validate(const QString& key, const QVariant& value,
+                              const QString& prefix = {}) const;
     /// Parses text as typed on a command line ("0.5", "true", "1,2,3", "#ff0000", enum id).
-    std::optional<QString> parse(const QString& key, const QString& text, QVariant* out,
-                                 const QString& prefix = {}) const;
+    Result<QVariant> parse(const QString& key, const QString& text,
+                           const QString& prefix = {}) const;
     /// Validates all of `values`: fills missing keys with defaults; unknown keys are
-    /// reported in *unknown (if given) and dropped. Returns the first error, if any.
-    std::optional<QString> validateAll(const ParamValues& values, ParamValues* out,
-                                       const QString& prefix = {},
-                                       QStringList* unknown = nullptr) const;
+    /// reported in *unknown (if given) and dropped. A failure is the first error.
+    Result<ParamValues> validateAll(const ParamValues& values, const QString& prefix = {},
+                                    QStringList* unknown = nullptr) const;
 
     /// JSON description (for `telar-cli schema`).
     QJsonObject toJson() const;

@@ -27,24 +27,24 @@ QString tr(const char* s) {
 class PendingFiles {
 public:
     ~PendingFiles() { discard(); }
-    QFile* add(const QString& finalPath, QString* error) {
-        SafeFile::Temporary t = SafeFile::createTemporary(finalPath, error);
+    Result<QFile*> add(const QString& finalPath) {
+        Result<SafeFile::Temporary> t = SafeFile::createTemporary(finalPath);
         if (!t)
-            return nullptr;
+            return t.failure();
         finals_ << finalPath;
-        files_.push_back(std::move(t));
+        files_.push_back(std::move(t).value());
         return files_.back().file.get();
     }
-    bool commit(QString* error) {
+    Status commit() {
         for (auto& t : files_)
             t.file->close(); // unbuffered: every write has already reached the OS
         for (std::size_t i = 0; i < files_.size(); ++i) {
-            if (!SafeFile::replace(files_[i].path, finals_[qsizetype(i)], error))
-                return false;
+            if (Status moved = SafeFile::replace(files_[i].path, finals_[qsizetype(i)]); !moved)
+                return moved;
             files_[i].file.reset(); // in place now: not a temporary to remove any more
         }
         files_.clear();
-        return true;
+        return Status::success();
     }
     void discard() {
         for (auto& t : files_)
@@ -199,69 +199,51 @@ QString clothFileName(const QString& name, int index, QStringList* taken) {
     return unique;
 }
 
-Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Options& opts) {
-    Result r;
+Result<Exported> exportObjPc2(const RecordingReader& rec, const QString& outDir,
+                              const Options& opts) {
     const RecordingInfo& info = rec.info();
-    if (!rec.isOpen()) {
-        r.error = tr("no recording is open");
-        return r;
-    }
-    if (rec.frameCount() == 0) {
-        r.error = tr("%1: the recording has no frames to export").arg(rec.name());
-        return r;
-    }
-    if (info.cloths.empty()) {
-        r.error = tr("%1: the recording has no cloth to export").arg(rec.name());
-        return r;
-    }
-    if (rec.frameCount() > 0x7FFFFFFFull) {
-        r.error = tr("%1: too many frames for a PC2 file").arg(rec.name());
-        return r;
-    }
+    if (!rec.isOpen())
+        return Failure{tr("no recording is open")};
+    if (rec.frameCount() == 0)
+        return Failure{tr("%1: the recording has no frames to export").arg(rec.name())};
+    if (info.cloths.empty())
+        return Failure{tr("%1: the recording has no cloth to export").arg(rec.name())};
+    if (rec.frameCount() > 0x7FFFFFFFull)
+        return Failure{tr("%1: too many frames for a PC2 file").arg(rec.name())};
     QDir dir(outDir);
     const bool created = !dir.exists();
-    if (created && !QDir().mkpath(outDir)) {
-        r.error = tr("%1: cannot create the folder").arg(outDir);
-        r.ioError = true;
-        return r;
-    }
-    auto removeCreatedDir = [&] {
+    if (created && !QDir().mkpath(outDir))
+        return Failure::io(tr("%1: cannot create the folder").arg(outDir));
+    PendingFiles pending;
+    // Every failure below leaves nothing behind: the temporaries and a folder made here go.
+    auto fail = [&](Failure f) {
+        pending.discard();
         if (created)
             QDir().rmdir(outDir); // only if still empty
+        return f;
     };
 
-    PendingFiles pending;
+    Exported done;
     std::vector<QFile*> pc2;
     QStringList taken;
     const auto frames = rec.frameCount();
     for (std::size_t ci = 0; ci < info.cloths.size(); ++ci) {
         const QString base = dir.filePath(clothFileName(info.cloths[ci].name, int(ci), &taken));
-        QFile* f = pending.add(base + QStringLiteral(".pc2"), &r.error);
-        if (!f || !SafeFile::writeAll(*f, pc2Header(info.cloths[ci].vertexCount, frames))) {
-            r.ioError = true;
-            if (f)
-                r.error = SafeFile::writeError(*f, base + QStringLiteral(".pc2"));
-            pending.discard();
-            removeCreatedDir();
-            return r;
-        }
-        pc2.push_back(f);
+        const Result<QFile*> f = pending.add(base + QStringLiteral(".pc2"));
+        if (!f)
+            return fail(Failure::io(f.error()));
+        if (!SafeFile::writeAll(**f, pc2Header(info.cloths[ci].vertexCount, frames)))
+            return fail(Failure::io(SafeFile::writeError(**f, base + QStringLiteral(".pc2"))));
+        pc2.push_back(*f);
     }
 
     FrameSnapshot frame;
     QByteArray buf;
     for (std::uint64_t k = 0; k < frames; ++k) {
-        if ((opts.cancel && opts.cancel->load()) || (opts.progress && !opts.progress(k, frames))) {
-            r.cancelled = true;
-            pending.discard();
-            removeCreatedDir();
-            return r;
-        }
-        if (!rec.readFrame(k, &frame, &r.error, false)) {
-            pending.discard();
-            removeCreatedDir();
-            return r;
-        }
+        if ((opts.cancel && opts.cancel->load()) || (opts.progress && !opts.progress(k, frames)))
+            return fail(Failure::cancelled());
+        if (Status read = rec.readFrame(k, &frame, false); !read)
+            return fail(read.failure());
         if (k == 0) {
             for (std::size_t ci = 0; ci < info.cloths.size(); ++ci) {
                 const QString base = pending.finals()[qsizetype(ci)].chopped(4);
@@ -272,13 +254,16 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                 QString missing;
                 const QString texture = textureCopyName(look, base, &missing);
                 if (!missing.isEmpty())
-                    r.warnings << tr("%1: the texture '%2' was not exported (%3); the material "
-                                     "has the cloth's colour only")
-                                      .arg(QFileInfo(base).fileName() + QStringLiteral(".mtl"),
-                                           printable(look.texture), missing);
+                    done.warnings << tr("%1: the texture '%2' was not exported (%3); the "
+                                        "material has the cloth's colour only")
+                                         .arg(QFileInfo(base).fileName() + QStringLiteral(".mtl"),
+                                              printable(look.texture), missing);
                 if (!texture.isEmpty()) {
                     const QString src = textureSource(look.texture);
-                    QFile* copy = pending.add(dir.filePath(texture), &r.error);
+                    const Result<QFile*> copy = pending.add(dir.filePath(texture));
+                    // A texture that cannot be copied is the texture's fault, not the OS's.
+                    if (!copy)
+                        return fail(Failure{copy.error()});
                     QByteArray bytes;
                     QString readError;
                     if (src.startsWith(QLatin1Char(':'))) { // a Qt resource: Qt's own bytes
@@ -287,20 +272,17 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                             bytes = resource.readAll();
                         else
                             readError = tr("%1: not an embedded resource").arg(src);
+                    } else if (Result<QByteArray> read = SafeFile::readAll(src, kMaxTexture)) {
+                        bytes = std::move(read).value();
                     } else {
-                        SafeFile::readAll(src, kMaxTexture, &bytes, &readError);
+                        readError = read.error();
                     }
-                    if (!copy || bytes.isEmpty() || !SafeFile::writeAll(*copy, bytes)) {
-                        if (copy)
-                            r.error =
-                                tr("%1: cannot copy the texture '%2'%3")
-                                    .arg(dir.filePath(texture), look.texture,
-                                         readError.isEmpty() ? QString()
-                                                             : QStringLiteral(": ") + readError);
-                        pending.discard();
-                        removeCreatedDir();
-                        return r;
-                    }
+                    if (bytes.isEmpty() || !SafeFile::writeAll(**copy, bytes))
+                        return fail(Failure{
+                            tr("%1: cannot copy the texture '%2'%3")
+                                .arg(dir.filePath(texture), look.texture,
+                                     readError.isEmpty() ? QString()
+                                                         : QStringLiteral(": ") + readError)});
                 }
                 QByteArray material = printable(info.cloths[ci].name).toUtf8();
                 for (char& ch : material)
@@ -309,26 +291,16 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
                 if (material.isEmpty())
                     material = QByteArray("cloth") + QByteArray::number(int(ci));
                 const QString mtlName = QFileInfo(base).fileName() + QStringLiteral(".mtl");
-                QFile* mtl = pending.add(dir.filePath(mtlName), &r.error);
-                const QByteArray mtlBytes = mtlText(material, look, texture, missing);
-                if (!mtl || !SafeFile::writeAll(*mtl, mtlBytes)) {
-                    r.ioError = mtl != nullptr;
-                    if (mtl)
-                        r.error = SafeFile::writeError(*mtl, dir.filePath(mtlName));
-                    pending.discard();
-                    removeCreatedDir();
-                    return r;
-                }
-                QFile* obj = pending.add(objPath, &r.error);
-                const QByteArray text = obj ? objText(info, int(ci), frame, mtlName) : QByteArray();
-                if (!obj || !SafeFile::writeAll(*obj, text)) {
-                    r.ioError = true;
-                    if (obj)
-                        r.error = SafeFile::writeError(*obj, objPath);
-                    pending.discard();
-                    removeCreatedDir();
-                    return r;
-                }
+                const Result<QFile*> mtl = pending.add(dir.filePath(mtlName));
+                if (!mtl)
+                    return fail(Failure{mtl.error()});
+                if (!SafeFile::writeAll(**mtl, mtlText(material, look, texture, missing)))
+                    return fail(Failure::io(SafeFile::writeError(**mtl, dir.filePath(mtlName))));
+                const Result<QFile*> obj = pending.add(objPath);
+                if (!obj)
+                    return fail(Failure::io(obj.error()));
+                if (!SafeFile::writeAll(**obj, objText(info, int(ci), frame, mtlName)))
+                    return fail(Failure::io(SafeFile::writeError(**obj, objPath)));
             }
         }
         for (std::size_t ci = 0; ci < info.cloths.size(); ++ci) {
@@ -340,26 +312,20 @@ Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Opt
             else
                 for (float x : p)
                     w.f32(x);
-            if (!SafeFile::writeAll(*pc2[ci], buf)) {
-                r.ioError = true;
-                r.error = SafeFile::writeError(*pc2[ci], pending.finals()[qsizetype(ci)]);
-                pending.discard();
-                removeCreatedDir();
-                return r;
-            }
+            if (!SafeFile::writeAll(*pc2[ci], buf))
+                return fail(Failure::io(
+                    SafeFile::writeError(*pc2[ci], pending.finals()[qsizetype(ci)])));
         }
     }
     if (opts.progress)
         opts.progress(frames, frames);
     const QStringList finals = pending.finals();
-    if (!pending.commit(&r.error)) {
-        r.ioError = true;
+    if (Status moved = pending.commit(); !moved) {
         pending.discard();
-        return r;
+        return Failure::io(moved.error());
     }
-    r.ok = true;
-    r.files = finals;
-    return r;
+    done.files = finals;
+    return done;
 }
 
 } // namespace telar::Exporters

@@ -14,6 +14,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "util/Result.h"
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -31,14 +33,12 @@ struct Options {
     const std::atomic<bool>* cancel = nullptr;
 };
 
-struct Result {
-    bool ok = false;
-    bool cancelled = false;
-    QString error;        ///< one line when !ok and !cancelled
-    bool ioError = false; ///< the failure was the OS's (a file could not be written or read)
-    QStringList files;    ///< written files (when ok)
-    /// One line each: what an export that succeeded left out (a cloth's texture that could
-    /// not be copied beside the OBJ: its material has the colour only). Shown to the user.
+/// What an export that succeeded wrote. A failed export is a Failure: one line, Io when the
+/// OS refused (a file could not be written or read), Cancelled (no message) when cancelled.
+struct Exported {
+    QStringList files; ///< written files
+    /// One line each: what the export left out (a cloth's texture that could not be copied
+    /// beside the OBJ: its material has the colour only). Shown to the user.
     QStringList warnings;
 };
 
@@ -46,7 +46,8 @@ struct Result {
 /// "cloth<index>" when empty, unique among `taken`.
 QString clothFileName(const QString& name, int index, QStringList* taken);
 
-Result exportObjPc2(const RecordingReader& rec, const QString& outDir, const Options& opts = {});
+Result<Exported> exportObjPc2(const RecordingReader& rec, const QString& outDir,
+                              const Options& opts = {});
 
 } // namespace Exporters
 } // namespace telar

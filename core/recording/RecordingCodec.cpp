@@ -46,24 +46,20 @@ QByteArray encodeMeta(const RecordingInfo& info) {
     return b;
 }
 
-bool decodeMeta(const QByteArray& payload, RecordingInfo* info, QString* error) {
+Status decodeMeta(const QByteArray& payload, RecordingInfo* info) {
     LittleEndianReader r(payload);
     info->appVersion = r.string();
     info->sceneId = r.string();
     info->fps = r.f64();
     info->dt = r.f64();
     info->framesPerChunk = r.u32();
-    if (r.failed()) {
-        *error = tr("the META chunk is too short");
-        return false;
-    }
-    if (!std::isfinite(info->fps) || info->fps <= 0.0 || info->fps > 1e6) {
-        *error = tr("the frame rate %1 is not a positive number").arg(info->fps);
-        return false;
-    }
+    if (r.failed()) 
+        return Failure{tr("the META chunk is too short")};
+    if (!std::isfinite(info->fps) || info->fps <= 0.0 || info->fps > 1e6) 
+        return Failure{tr("the frame rate %1 is not a positive number").arg(info->fps)};
     if (!std::isfinite(info->dt) || info->dt < 0.0)
         info->dt = 0.0;
-    return true;
+    return Status::success();
 }
 
 QByteArray encodeTopology(const RecordingInfo& info) {
@@ -117,25 +113,22 @@ QByteArray encodeTopology(const RecordingInfo& info) {
     return b;
 }
 
-bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* error) {
+Status decodeTopology(const QByteArray& payload, RecordingInfo* info) {
     LittleEndianReader r(payload);
     info->cloths.clear();
     info->bodies.clear();
     info->look = SceneLook{};
     // A count read past the end is 0: say that the chunk ended, not that 0 is too many.
     auto endedEarly = [&](const QString& what) {
-        *error = tr("the topology chunk (%1 bytes) ends before %2").arg(payload.size()).arg(what);
-        return false;
+        return Failure{tr("the topology chunk (%1 bytes) ends before %2").arg(payload.size()).arg(what)};
     };
     const std::uint32_t clothCount = r.u32();
     if (r.failed())
         return endedEarly(tr("its cloth count"));
-    if (!r.canHold(clothCount, kMinClothBytes)) {
-        *error = tr("the topology announces %1 cloths, more than its %2 bytes can hold")
+    if (!r.canHold(clothCount, kMinClothBytes)) 
+        return Failure{tr("the topology announces %1 cloths, more than its %2 bytes can hold")
                      .arg(clothCount)
-                     .arg(payload.size());
-        return false;
-    }
+                     .arg(payload.size())};
     info->cloths.resize(clothCount);
     info->look.cloths.resize(clothCount);
     for (std::uint32_t ci = 0; ci < clothCount; ++ci) {
@@ -147,26 +140,18 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
         const std::uint32_t triCount = r.u32();
         if (r.failed())
             return endedEarly(tr("the triangle count of cloth %1").arg(ci));
-        if (!r.canHold(triCount, 12)) {
-            *error =
-                tr("cloth %1: %2 triangles do not fit in the topology chunk").arg(ci).arg(triCount);
-            return false;
-        }
+        if (!r.canHold(triCount, 12)) 
+            return Failure{tr("cloth %1: %2 triangles do not fit in the topology chunk").arg(ci).arg(triCount)};
         c.triangles.resize(triCount);
         for (auto& t : c.triangles) {
             t = {r.u32(), r.u32(), r.u32()};
-            if (t[0] >= c.vertexCount || t[1] >= c.vertexCount || t[2] >= c.vertexCount) {
-                *error = tr("cloth %1: a triangle refers to a vertex past its %2 vertices")
+            if (t[0] >= c.vertexCount || t[1] >= c.vertexCount || t[2] >= c.vertexCount) 
+                return Failure{tr("cloth %1: a triangle refers to a vertex past its %2 vertices")
                              .arg(ci)
-                             .arg(c.vertexCount);
-                return false;
-            }
+                             .arg(c.vertexCount)};
         }
-        if (!r.canHold(c.vertexCount, 8)) {
-            *error =
-                tr("cloth %1: %2 UVs do not fit in the topology chunk").arg(ci).arg(c.vertexCount);
-            return false;
-        }
+        if (!r.canHold(c.vertexCount, 8)) 
+            return Failure{tr("cloth %1: %2 UVs do not fit in the topology chunk").arg(ci).arg(c.vertexCount)};
         c.uvs.resize(c.vertexCount);
         for (auto& uv : c.uvs)
             uv = {r.f32(), r.f32()};
@@ -178,10 +163,8 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
     const std::uint32_t bodyCount = r.u32();
     if (r.failed())
         return endedEarly(tr("its body count"));
-    if (!r.canHold(bodyCount, kMinBodyBytes)) {
-        *error = tr("the topology announces %1 bodies, more than it can hold").arg(bodyCount);
-        return false;
-    }
+    if (!r.canHold(bodyCount, kMinBodyBytes)) 
+        return Failure{tr("the topology announces %1 bodies, more than it can hold").arg(bodyCount)};
     info->bodies.resize(bodyCount);
     info->look.bodies.resize(bodyCount);
     for (std::uint32_t bi = 0; bi < bodyCount; ++bi) {
@@ -192,10 +175,8 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
     const std::uint32_t propCount = r.u32();
     if (r.failed())
         return endedEarly(tr("its prop count"));
-    if (!r.canHold(propCount, kMinPropBytes)) {
-        *error = tr("the topology announces %1 props, more than it can hold").arg(propCount);
-        return false;
-    }
+    if (!r.canHold(propCount, kMinPropBytes)) 
+        return Failure{tr("the topology announces %1 props, more than it can hold").arg(propCount)};
     info->look.props.resize(propCount);
     for (Prop& p : info->look.props) {
         const std::uint8_t kind = r.u8();
@@ -211,17 +192,12 @@ bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* err
     info->look.camera.position = readVec(r);
     info->look.camera.target = readVec(r);
     info->look.camera.fovDegrees = r.f64();
-    if (r.failed()) {
-        *error = tr("the topology chunk ends early");
-        return false;
-    }
+    if (r.failed()) 
+        return Failure{tr("the topology chunk ends early")};
     // A frame must fit in a u32-length chunk.
-    if (info->frameSize() > 0xFFFFFFFFull) {
-        *error =
-            tr("one frame would take %1 bytes, more than a chunk can hold").arg(info->frameSize());
-        return false;
-    }
-    return true;
+    if (info->frameSize() > 0xFFFFFFFFull) 
+        return Failure{tr("one frame would take %1 bytes, more than a chunk can hold").arg(info->frameSize())};
+    return Status::success();
 }
 
 QByteArray encodeActions(const std::vector<RecordedAction>& actions) {
@@ -235,25 +211,21 @@ QByteArray encodeActions(const std::vector<RecordedAction>& actions) {
     return b;
 }
 
-bool decodeActions(const QByteArray& payload, std::uint32_t count, std::vector<RecordedAction>* out,
-                   QString* error) {
+Status decodeActions(const QByteArray& payload, std::uint32_t count,
+                     std::vector<RecordedAction>* out) {
     LittleEndianReader r(payload);
-    if (!r.canHold(count, kMinActionBytes)) {
-        *error = tr("%1 actions do not fit in their chunk").arg(count);
-        return false;
-    }
+    if (!r.canHold(count, kMinActionBytes)) 
+        return Failure{tr("%1 actions do not fit in their chunk").arg(count)};
     for (std::uint32_t i = 0; i < count; ++i) {
         RecordedAction a;
         a.time = r.f64();
         a.id = r.string();
         a.on = r.u8() != 0;
-        if (r.failed()) {
-            *error = tr("the actions chunk ends early");
-            return false;
-        }
+        if (r.failed()) 
+            return Failure{tr("the actions chunk ends early")};
         out->push_back(std::move(a));
     }
-    return true;
+    return Status::success();
 }
 
 QString checkFrame(const RecordingInfo& info, const FrameSnapshot& f) {

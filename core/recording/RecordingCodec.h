@@ -4,6 +4,7 @@
 // checked against the bytes left in the payload before anything is allocated.
 #include "RecordingInfo.h"
 #include "runner/FrameSnapshot.h"
+#include "util/Result.h"
 
 #include <QByteArray>
 #include <QString>
@@ -13,15 +14,16 @@
 namespace telar::RecordingCodec {
 
 QByteArray encodeMeta(const RecordingInfo& info);
-bool decodeMeta(const QByteArray& payload, RecordingInfo* info, QString* error);
+Status decodeMeta(const QByteArray& payload, RecordingInfo* info);
 
 QByteArray encodeTopology(const RecordingInfo& info);
 /// Checks triangle indices against vertex counts and UVs against vertices.
-bool decodeTopology(const QByteArray& payload, RecordingInfo* info, QString* error);
+Status decodeTopology(const QByteArray& payload, RecordingInfo* info);
 
 QByteArray encodeActions(const std::vector<RecordedAction>& actions);
-bool decodeActions(const QByteArray& payload, std::uint32_t count, std::vector<RecordedAction>* out,
-                   QString* error);
+/// Appends the `count` actions to *out.
+Status decodeActions(const QByteArray& payload, std::uint32_t count,
+                     std::vector<RecordedAction>* out);
 
 /// Appends one frame. The frame must match the topology (checkFrame first).
 void encodeFrame(const RecordingInfo& info, const FrameSnapshot& f, QByteArray* out);

@@ -52,17 +52,15 @@ void RecordingReader::close() {
 bool RecordingReader::open(const QString& path) {
     const QString name = QFileInfo(path).fileName();
     // Regular files only: a FIFO would block the reader forever and a device has no size.
-    QString why;
-    bool io = false;
-    std::unique_ptr<QFile> file = SafeFile::openForReading(path, &why, &io);
+    Result<std::unique_ptr<QFile>> file = SafeFile::openForReading(path);
     if (!file) {
         close();
         name_ = name;
-        error_ = why;
-        ioError_ = io;
+        error_ = file.error();
+        ioError_ = file.ioError();
         return false;
     }
-    return openDevice(std::move(file), name);
+    return openDevice(std::move(file).value(), name);
 }
 
 bool RecordingReader::openBytes(const QByteArray& bytes, const QString& name) {
@@ -393,24 +391,23 @@ bool RecordingReader::walk() {
             pos = payloadPos + c.length;
             continue;
         }
-        QString why;
         if (c.tag == kTagMeta) {
-            if (!RecordingCodec::decodeMeta(payload, &info_, &why))
-                return fatal(why);
+            if (Status s = RecordingCodec::decodeMeta(payload, &info_); !s)
+                return fatal(s.error());
             haveMeta = true;
         } else if (c.tag == kTagTopology) {
             if (!haveMeta)
                 return fatal(tr("the topology comes before the META chunk"));
             if (haveTopo)
                 return fatal(tr("a second topology chunk at byte %1").arg(pos));
-            if (!RecordingCodec::decodeTopology(payload, &info_, &why))
-                return fatal(why);
+            if (Status s = RecordingCodec::decodeTopology(payload, &info_); !s)
+                return fatal(s.error());
             haveTopo = true;
         } else if (c.tag == kTagScene) {
             info_.sceneDescription = payload;
         } else if (c.tag == kTagActions) {
-            if (!RecordingCodec::decodeActions(payload, c.count, &actions_, &why)) {
-                corrupted(pos, why);
+            if (Status s = RecordingCodec::decodeActions(payload, c.count, &actions_); !s) {
+                corrupted(pos, s.error());
                 break;
             }
         } else if (c.tag == kTagEnd) {
@@ -496,14 +493,10 @@ bool RecordingReader::readFrameTime(std::uint64_t k, double* t) const {
     return true;
 }
 
-bool RecordingReader::readFrame(std::uint64_t k, FrameSnapshot* out, QString* error,
-                                bool normals) const {
-    if (!device_ || k >= frameCount_) {
-        if (error)
-            *error =
-                tr("%1: no frame %2 (the recording has %3)").arg(name_).arg(k).arg(frameCount_);
-        return false;
-    }
+Status RecordingReader::readFrame(std::uint64_t k, FrameSnapshot* out, bool normals) const {
+    if (!device_ || k >= frameCount_)
+        return Failure{
+            tr("%1: no frame %2 (the recording has %3)").arg(name_).arg(k).arg(frameCount_)};
     auto it =
         std::upper_bound(chunks_.begin(), chunks_.end(), k,
                          [](std::uint64_t v, const FrameChunk& c) { return v < c.firstFrame; });
@@ -511,17 +504,14 @@ bool RecordingReader::readFrame(std::uint64_t k, FrameSnapshot* out, QString* er
     const auto fs = std::int64_t(info_.frameSize());
     const std::int64_t at = it->offset + std::int64_t(k - it->firstFrame) * fs;
     QByteArray buf(qsizetype(fs), Qt::Uninitialized);
-    if (!readAt(at, buf.data(), fs) || !RecordingCodec::frameIntact(info_, buf.constData())) {
-        if (error)
-            *error = tr("%1: frame %2 at byte %3 cannot be read or changed since the file was "
-                        "opened")
-                         .arg(name_)
-                         .arg(k)
-                         .arg(at);
-        return false;
-    }
+    if (!readAt(at, buf.data(), fs) || !RecordingCodec::frameIntact(info_, buf.constData()))
+        return Failure{tr("%1: frame %2 at byte %3 cannot be read or changed since the file was "
+                          "opened")
+                           .arg(name_)
+                           .arg(k)
+                           .arg(at)};
     RecordingCodec::decodeFrame(info_, buf.constData(), out, normals);
-    return true;
+    return Status::success();
 }
 
 double RecordingReader::maxRecordedStrain() const {

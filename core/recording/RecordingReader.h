@@ -19,6 +19,7 @@
 // Not thread-safe: readFrame() moves the device's position.
 #include "RecordingInfo.h"
 #include "runner/FrameSnapshot.h"
+#include "util/Result.h"
 
 #include <QByteArray>
 #include <QString>
@@ -90,9 +91,8 @@ public:
     bool finished() const { return finished_; }
 
     /// Reads frame k (0-based). Normals are computed from the triangles when `normals`.
-    /// False (with *error) if k is out of range or the bytes changed since open().
-    bool readFrame(std::uint64_t k, FrameSnapshot* out, QString* error = nullptr,
-                   bool normals = true) const;
+    /// A failure if k is out of range or the bytes changed since open().
+    Status readFrame(std::uint64_t k, FrameSnapshot* out, bool normals = true) const;
     /// The largest structural strain stored in the frames (each frame records its own), or
     /// 0 without frames. Reads 4 bytes per frame.
     double maxRecordedStrain() const;

@@ -26,44 +26,42 @@ QString RecordingWriter::temporaryPath() const {
     return temp_.path;
 }
 
-bool RecordingWriter::fail(const QString& why, QString* error) {
+Failure RecordingWriter::fail(const QString& why) {
     if (failure_.isEmpty())
         failure_ = why;
-    if (error)
-        *error = why;
-    return false;
+    return Failure{why, ioError_ ? Failure::Kind::Io : Failure::Kind::Invalid};
 }
 
-bool RecordingWriter::open(const QString& path, const RecordingInfo& info, QString* error) {
+Status RecordingWriter::open(const QString& path, const RecordingInfo& info) {
     abort();
     ioError_ = false;
     // Refuse a folder, a device or a missing folder now, not after the whole run.
     bool io = false;
     if (const QString bad = SafeFile::checkDestination(path, &io); !bad.isEmpty()) {
         ioError_ = io;
-        return fail(bad, error);
+        return fail(bad);
     }
     // A fresh, exclusively created temporary: never a planted symbolic link, never the
     // .part of an earlier (killed) run, which keeps its frames.
-    QString why;
-    temp_ = SafeFile::createTemporary(path, &why);
-    if (!temp_) {
+    Result<SafeFile::Temporary> temp = SafeFile::createTemporary(path);
+    if (!temp) {
         ioError_ = true;
-        return fail(why, error);
+        return fail(temp.error());
     }
+    temp_ = std::move(temp).value();
     path_ = path;
     device_ = temp_.file.get();
-    return start(info, error);
+    return start(info);
 }
 
-bool RecordingWriter::open(QIODevice* device, const RecordingInfo& info, QString* error) {
+Status RecordingWriter::open(QIODevice* device, const RecordingInfo& info) {
     abort();
     ioError_ = false;
     device_ = device;
-    return start(info, error);
+    return start(info);
 }
 
-bool RecordingWriter::start(const RecordingInfo& info, QString* error) {
+Status RecordingWriter::start(const RecordingInfo& info) {
     info_ = info;
     if (info_.framesPerChunk == 0)
         info_.framesPerChunk = 1;
@@ -81,21 +79,21 @@ bool RecordingWriter::start(const RecordingInfo& info, QString* error) {
     if (!SafeFile::writeAll(*device_, header)) {
         const QString why = writeFailure();
         abort();
-        return fail(why, error);
+        return fail(why);
     }
     written_ += std::uint64_t(header.size());
-    if (!writeChunk(RecordingFormat::kTagMeta, 0, RecordingCodec::encodeMeta(info_), error) ||
-        !writeChunk(RecordingFormat::kTagTopology, 0, RecordingCodec::encodeTopology(info_),
-                    error) ||
-        !writeChunk(RecordingFormat::kTagScene, 0, info_.sceneDescription, error)) {
+    Status s = writeChunk(RecordingFormat::kTagMeta, 0, RecordingCodec::encodeMeta(info_));
+    if (s)
+        s = writeChunk(RecordingFormat::kTagTopology, 0, RecordingCodec::encodeTopology(info_));
+    if (s)
+        s = writeChunk(RecordingFormat::kTagScene, 0, info_.sceneDescription);
+    if (!s)
         abort();
-        return false;
-    }
-    return true;
+    return s;
 }
 
-bool RecordingWriter::writeChunk(const std::array<char, 4>& tag, std::uint32_t count,
-                                 const QByteArray& payload, QString* error) {
+Status RecordingWriter::writeChunk(const std::array<char, 4>& tag, std::uint32_t count,
+                                   const QByteArray& payload) {
     RecordingFormat::ChunkHeader h{};
     h.tag = tag;
     h.length = std::uint32_t(payload.size());
@@ -106,46 +104,45 @@ bool RecordingWriter::writeChunk(const std::array<char, 4>& tag, std::uint32_t c
     // The file is unbuffered: each chunk reaches the OS at once (a crash of the app loses at
     // most the chunk being filled) and a failed write (full disk) is seen here, at once.
     if (!SafeFile::writeAll(*device_, hb) || !SafeFile::writeAll(*device_, payload))
-        return fail(writeFailure(), error);
+        return fail(writeFailure());
     written_ += std::uint64_t(hb.size() + payload.size());
-    return true;
+    return Status::success();
 }
 
-bool RecordingWriter::addAction(const RecordedAction& a, QString* error) {
+Status RecordingWriter::addAction(const RecordedAction& a) {
     if (!device_)
-        return fail(tr("the recording is not open"), error);
+        return fail(tr("the recording is not open"));
     pendingActions_.push_back(a);
     ++actions_;
-    return true;
+    return Status::success();
 }
 
-bool RecordingWriter::flushFrames(QString* error) {
+Status RecordingWriter::flushFrames() {
     if (!pendingActions_.empty()) {
-        if (!writeChunk(RecordingFormat::kTagActions, std::uint32_t(pendingActions_.size()),
-                        RecordingCodec::encodeActions(pendingActions_), error))
-            return false;
+        if (Status s = writeChunk(RecordingFormat::kTagActions,
+                                  std::uint32_t(pendingActions_.size()),
+                                  RecordingCodec::encodeActions(pendingActions_));
+            !s)
+            return s;
         pendingActions_.clear();
     }
     if (pendingCount_ > 0) {
-        if (!writeChunk(RecordingFormat::kTagFrames, pendingCount_, pendingFrames_, error))
-            return false;
+        if (Status s = writeChunk(RecordingFormat::kTagFrames, pendingCount_, pendingFrames_); !s)
+            return s;
         pendingFrames_.resize(0); // keeps the capacity for the next chunk
         pendingCount_ = 0;
     }
-    return true;
+    return Status::success();
 }
 
-bool RecordingWriter::addFrame(const FrameSnapshot& frame, QString* error) {
+Status RecordingWriter::addFrame(const FrameSnapshot& frame) {
     if (!device_)
-        return fail(tr("the recording is not open"), error);
+        return fail(tr("the recording is not open"));
     if (!failure_.isEmpty())
-        return fail(failure_, error);
+        return fail(failure_);
     const QString bad = RecordingCodec::checkFrame(info_, frame);
-    if (!bad.isEmpty()) {
-        if (error)
-            *error = tr("frame %1 does not fit the recording: %2").arg(frames_).arg(bad);
-        return false;
-    }
+    if (!bad.isEmpty())
+        return Failure{tr("frame %1 does not fit the recording: %2").arg(frames_).arg(bad)};
     if (pendingCount_ == 0)
         pendingFrames_.reserve(qsizetype(info_.frameSize() * info_.framesPerChunk));
     RecordingCodec::encodeFrame(info_, frame, &pendingFrames_);
@@ -153,46 +150,49 @@ bool RecordingWriter::addFrame(const FrameSnapshot& frame, QString* error) {
     ++frames_;
     lastTime_ = frame.time;
     if (pendingCount_ >= info_.framesPerChunk)
-        return flushFrames(error);
-    return true;
+        return flushFrames();
+    return Status::success();
 }
 
-bool RecordingWriter::finish(QString* error) {
+Status RecordingWriter::finish() {
     if (!device_)
-        return fail(tr("the recording is not open"), error);
+        return fail(tr("the recording is not open"));
     if (!failure_.isEmpty()) {
         const QString why = failure_;
         abort();
-        return fail(why, error);
+        return fail(why);
     }
     QByteArray end;
     LittleEndianWriter w(&end);
     w.u64(frames_);
     w.u64(actions_);
     w.f64(lastTime_);
-    if (!flushFrames(error) || !writeChunk(RecordingFormat::kTagEnd, 0, end, error)) {
+    Status s = flushFrames();
+    if (s)
+        s = writeChunk(RecordingFormat::kTagEnd, 0, end);
+    if (!s) {
         abort();
-        return false;
+        return s;
     }
     if (temp_) {
         temp_.file->close();
-        QString why;
         // rename(2) replaces an existing file atomically; QFile::rename would refuse.
-        if (!SafeFile::replace(temp_.path, path_, &why)) {
+        if (Status moved = SafeFile::replace(temp_.path, path_); !moved) {
             // The recording is complete: keep it under its temporary name rather than lose it.
-            why = tr("%1; the finished recording is kept as %2").arg(why, temp_.path);
+            const QString why =
+                tr("%1; the finished recording is kept as %2").arg(moved.error(), temp_.path);
             ioError_ = true;
             temp_.file.reset();
             temp_.path.clear();
             abort();
-            return fail(why, error);
+            return fail(why);
         }
         temp_.file.reset();
         temp_.path.clear();
     }
     device_ = nullptr;
     path_.clear();
-    return true;
+    return Status::success();
 }
 
 QString RecordingWriter::writeFailure() {

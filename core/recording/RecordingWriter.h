@@ -13,6 +13,7 @@
 #include "RecordingInfo.h"
 #include "io/SafeFile.h"
 #include "runner/FrameSnapshot.h"
+#include "util/Result.h"
 
 #include <QByteArray>
 #include <QFile>
@@ -35,17 +36,17 @@ public:
     RecordingWriter& operator=(const RecordingWriter&) = delete;
 
     /// Starts `path` (through `<path>.part`): writes the header, META, TOPO and SCEN chunks.
-    bool open(const QString& path, const RecordingInfo& info, QString* error);
+    Status open(const QString& path, const RecordingInfo& info);
     /// Writes into a caller-owned open device (tests, fuzz seeds); finish() does not close it.
-    bool open(QIODevice* device, const RecordingInfo& info, QString* error);
+    Status open(QIODevice* device, const RecordingInfo& info);
 
     /// Logs an action at simulated time t; written before the frames that follow it.
-    bool addAction(const RecordedAction& a, QString* error = nullptr);
+    Status addAction(const RecordedAction& a);
     /// Appends a frame (its shape must match the topology given to open()).
-    bool addFrame(const FrameSnapshot& frame, QString* error = nullptr);
+    Status addFrame(const FrameSnapshot& frame);
 
     /// Flushes the last chunk, writes END and renames the file into place.
-    bool finish(QString* error);
+    Status finish();
     /// Stops and removes the temporary file.
     void abort();
 
@@ -63,11 +64,11 @@ public:
     bool ioError() const { return ioError_; }
 
 private:
-    bool start(const RecordingInfo& info, QString* error);
-    bool writeChunk(const std::array<char, 4>& tag, std::uint32_t count, const QByteArray& payload,
-                    QString* error);
-    bool flushFrames(QString* error);
-    bool fail(const QString& why, QString* error);
+    Status start(const RecordingInfo& info);
+    Status writeChunk(const std::array<char, 4>& tag, std::uint32_t count, const QByteArray& payload);
+    Status flushFrames();
+    /// Keeps the first failure (later frames are refused with it); Io when ioError_.
+    Failure fail(const QString& why);
     QString writeFailure();
 
     RecordingInfo info_;

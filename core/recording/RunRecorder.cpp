@@ -39,36 +39,39 @@ double RunRecorder::recordableFps(double fps, double dt) {
     return fps * dt > 1.0 + 1e-9 ? 1.0 / dt : fps;
 }
 
-bool RunRecorder::start(const Runner& runner, const PluginRegistry& reg, const QString& path,
-                        double fps, QString* error) {
+Status RunRecorder::start(const Runner& runner, const PluginRegistry& reg, const QString& path,
+                          double fps) {
     fps = recordableFps(fps, runner.description().simulation.dt);
     fps_ = fps;
-    if (!writer_.open(path, infoFor(runner, reg, fps), error))
-        return false;
-    return begin(runner, error);
+    if (Status s = writer_.open(path, infoFor(runner, reg, fps)); !s)
+        return s;
+    return begin(runner);
 }
 
-bool RunRecorder::start(const Runner& runner, const PluginRegistry& reg, QIODevice* device,
-                        double fps, QString* error) {
+Status RunRecorder::start(const Runner& runner, const PluginRegistry& reg, QIODevice* device,
+                          double fps) {
     fps = recordableFps(fps, runner.description().simulation.dt);
     fps_ = fps;
-    if (!writer_.open(device, infoFor(runner, reg, fps), error))
-        return false;
-    return begin(runner, error);
+    if (Status s = writer_.open(device, infoFor(runner, reg, fps)); !s)
+        return s;
+    return begin(runner);
 }
 
-bool RunRecorder::begin(const Runner& runner, QString* error) {
+Failure RunRecorder::failure() const {
+    return Failure{error_, writer_.ioError() ? Failure::Kind::Io : Failure::Kind::Invalid};
+}
+
+Status RunRecorder::begin(const Runner& runner) {
     error_.clear();
     t0_ = runner.time();
     nextFrame_ = 0;
     actionsSeen_ = runner.actionLog().size();
     if (!afterStep(runner)) {
-        if (error)
-            *error = error_;
+        const Failure f = failure();
         writer_.abort();
-        return false;
+        return f;
     }
-    return true;
+    return Status::success();
 }
 
 void RunRecorder::logActions(const Runner& runner) {
@@ -77,7 +80,8 @@ void RunRecorder::logActions(const Runner& runner) {
         actionsSeen_ = 0;
     for (; actionsSeen_ < log.size(); ++actionsSeen_) {
         const auto& a = log[actionsSeen_];
-        writer_.addAction({a.time, a.id, a.on});
+        // Fails only when the writer is not open; the next addFrame() or finish() says so.
+        (void)writer_.addAction({a.time, a.id, a.on});
     }
 }
 
@@ -90,9 +94,8 @@ bool RunRecorder::afterStep(const Runner& runner) {
     const double t = runner.time();
     if (t + eps < t0_ + double(nextFrame_) / fps_)
         return true;
-    QString e;
-    if (!writer_.addFrame(runner.snapshot(), &e)) {
-        error_ = e;
+    if (Status s = writer_.addFrame(runner.snapshot()); !s) {
+        error_ = s.error();
         return false;
     }
     // Skip frame times already passed (fps above 1/dt): at most one frame per step.
@@ -101,39 +104,37 @@ bool RunRecorder::afterStep(const Runner& runner) {
     return true;
 }
 
-bool RunRecorder::finish(const Runner& runner, QString* error) {
+Status RunRecorder::finish(const Runner& runner) {
     if (!error_.isEmpty()) {
-        if (error)
-            *error = error_;
+        const Failure f = failure();
         writer_.abort();
-        return false;
+        return f;
     }
     logActions(runner);
-    return writer_.finish(error);
+    return writer_.finish();
 }
 
-bool RunRecorder::resimulate(const RecordingReader& rec, const PluginRegistry& reg, QIODevice* out,
-                             QString* error) {
-    const SceneFile::ReadResult parsed =
+Status RunRecorder::resimulate(const RecordingReader& rec, const PluginRegistry& reg,
+                               QIODevice* out) {
+    const Result<SceneFile::Contents> parsed =
         SceneFile::parse(rec.info().sceneDescription, rec.name(), reg);
-    if (!parsed.ok) {
-        *error = tr("%1: its scene description cannot be used: %2").arg(rec.name(), parsed.error);
-        return false;
-    }
+    if (!parsed)
+        return Failure{
+            tr("%1: its scene description cannot be used: %2").arg(rec.name(), parsed.error())};
     Runner runner(reg);
-    if (!runner.load(parsed.description, error))
-        return false;
+    if (Status s = runner.load(parsed->description); !s)
+        return s;
     double end = rec.lastTime();
     for (const RecordedAction& a : rec.actions()) {
-        if (!runner.scheduleAction(a.time, a.id, a.on, error))
-            return false;
+        if (Status s = runner.scheduleAction(a.time, a.id, a.on); !s)
+            return s;
         end = std::max(end, a.time);
     }
     RunRecorder recorder;
-    if (!recorder.start(runner, reg, out, rec.info().fps, error))
-        return false;
+    if (Status s = recorder.start(runner, reg, out, rec.info().fps); !s)
+        return s;
     runScene(runner, end - runner.time(), [&](const Runner& r) { recorder.afterStep(r); });
-    return recorder.finish(runner, error);
+    return recorder.finish(runner);
 }
 
 } // namespace telar

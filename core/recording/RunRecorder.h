@@ -30,15 +30,13 @@ public:
 
     /// Starts recording into `path` and writes the current state as frame 0. An fps above
     /// 1/dt records at 1/dt (recordableFps; writer().info().fps says which).
-    bool start(const Runner& runner, const PluginRegistry& reg, const QString& path, double fps,
-               QString* error);
+    Status start(const Runner& runner, const PluginRegistry& reg, const QString& path, double fps);
     /// Same into a caller-owned device.
-    bool start(const Runner& runner, const PluginRegistry& reg, QIODevice* device, double fps,
-               QString* error);
+    Status start(const Runner& runner, const PluginRegistry& reg, QIODevice* device, double fps);
     /// Call after every step. False once writing failed (error() says why).
     bool afterStep(const Runner& runner);
     /// Writes the actions not yet written and closes the recording.
-    bool finish(const Runner& runner, QString* error);
+    Status finish(const Runner& runner);
     void abort() { writer_.abort(); }
 
     QString error() const { return error_; }
@@ -49,11 +47,12 @@ public:
     /// Re-runs a recording from its own scene description and actions and records the
     /// result into `out`, with the same fps and frame count. With a deterministic
     /// simulation the bytes equal the original's.
-    static bool resimulate(const RecordingReader& rec, const PluginRegistry& reg, QIODevice* out,
-                           QString* error);
+    static Status resimulate(const RecordingReader& rec, const PluginRegistry& reg, QIODevice* out);
 
 private:
-    bool begin(const Runner& runner, QString* error);
+    Status begin(const Runner& runner);
+    /// error_ as a Failure (Io when the writer's was the OS's).
+    Failure failure() const;
     void logActions(const Runner& runner);
 
     RecordingWriter writer_;

@@ -34,11 +34,11 @@ Result<EditPlan> planScene(const PluginRegistry& reg, const SceneDescription& cu
     if (!spec)
         return R::failure(tr("%1: unknown parameter of scene \"%2\" (known: %3)")
                               .arg(path.toString(), current.sceneId, keyList(schema)));
-    QVariant canon;
-    if (auto e = schema.validate(key, value, &canon, path.prefix()))
-        return R::failure(*e);
+    const Result<QVariant> canon = schema.validate(key, value, path.prefix());
+    if (!canon)
+        return canon.failure();
     EditPlan plan{current, EditEffect::SceneRebuilt, {}};
-    plan.next.values.insert(key, canon);
+    plan.next.values.insert(key, *canon);
     if (spec->apply == ApplyMode::Live) {
         plan.effect = EditEffect::Live;
         plan.liveSceneKey = key;
@@ -68,11 +68,11 @@ Result<EditPlan> planForce(const PluginRegistry& reg, const SceneDescription& cu
         return R::failure(
             tr("%1: unknown parameter of force \"%2\" (known: %3)")
                 .arg(path.toString(), f.id, keyList(schema, {QStringLiteral("enabled")})));
-    QVariant canon;
-    if (auto e = schema.validate(path.key(), value, &canon, path.prefix()))
-        return R::failure(*e);
+    const Result<QVariant> canon = schema.validate(path.key(), value, path.prefix());
+    if (!canon)
+        return canon.failure();
     // Live or not, a force is cheap: a fresh one replaces it at the same place.
-    f.values.insert(path.key(), canon);
+    f.values.insert(path.key(), *canon);
     return plan;
 }
 
@@ -106,9 +106,9 @@ Result<EditPlan> planEdit(const PluginRegistry& reg, const SceneDescription& cur
         break;
     }
     EditPlan plan{current, effectOf(simulationApplyMode(path.key())), {}};
-    QString error;
-    if (!setSimulationValue(&plan.next.simulation, path.key(), value, &error, path.prefix()))
-        return R::failure(error);
+    if (Status set = setSimulationValue(&plan.next.simulation, path.key(), value, path.prefix());
+        !set)
+        return set.failure();
     return plan;
 }
 
@@ -123,10 +123,10 @@ Result<EditPlan> planEditText(const PluginRegistry& reg, const SceneDescription&
         const ParamSchema schema = sp ? sp->schema() : ParamSchema();
         if (!schema.find(path.key()))
             return planEdit(reg, current, path, text); // names the known keys
-        QVariant v;
-        if (auto e = schema.parse(path.key(), text, &v, path.prefix()))
-            return R::failure(*e);
-        return planEdit(reg, current, path, v);
+        const Result<QVariant> v = schema.parse(path.key(), text, path.prefix());
+        if (!v)
+            return v.failure();
+        return planEdit(reg, current, path, *v);
     }
     case ParamPath::Root::Force: {
         const int i = path.forceIndex();
@@ -141,18 +141,17 @@ Result<EditPlan> planEditText(const PluginRegistry& reg, const SceneDescription&
         const ParamSchema schema = fp ? fp->schema() : ParamSchema();
         if (!schema.find(path.key()))
             return planEdit(reg, current, path, text);
-        QVariant v;
-        if (auto e = schema.parse(path.key(), text, &v, path.prefix()))
-            return R::failure(*e);
-        return planEdit(reg, current, path, v);
+        const Result<QVariant> v = schema.parse(path.key(), text, path.prefix());
+        if (!v)
+            return v.failure();
+        return planEdit(reg, current, path, *v);
     }
     case ParamPath::Root::Simulation:
         break;
     }
     SimulationSettings s = current.simulation;
-    QString error;
-    if (!parseSimulationValue(&s, path.key(), text, &error, path.prefix()))
-        return R::failure(error);
+    if (Status parsed = parseSimulationValue(&s, path.key(), text, path.prefix()); !parsed)
+        return parsed.failure();
     return planEdit(reg, current, path, simulationValue(s, path.key()));
 }
 

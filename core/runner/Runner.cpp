@@ -19,12 +19,6 @@ QString tr(const char* s) {
     return QCoreApplication::translate("Runner", s);
 }
 
-bool setErr(QString* error, const QString& msg) {
-    if (error)
-        *error = msg;
-    return false;
-}
-
 /// Tolerance when comparing simulated times (sums of dt drift by a few ulps).
 double timeEps(double dt) {
     return 1e-9 + dt * 1e-6;
@@ -97,32 +91,34 @@ void Runner::install(BuiltScene&& b) {
 Result<EditEffect> Runner::rebuild(const SceneDescription& next) {
     Result<BuiltScene> b = d_->assembly.build(next);
     if (!b)
-        return Result<EditEffect>::failure(b.error());
+        return b.failure();
     install(std::move(b.value()));
     d_->desc = next;
     return EditEffect::SceneRebuilt;
 }
 
-bool Runner::load(const SceneDescription& d, QString* error) {
+Status Runner::load(const SceneDescription& d) {
     SceneDescription v = d;
     QStringList warnings;
-    if (!validateDescription(d_->reg, &v, error, &warnings))
-        return false;
+    if (Status valid = validateDescription(d_->reg, &v, &warnings); !valid)
+        return valid;
     Result<BuiltScene> b = d_->assembly.build(v);
     if (!b)
-        return b.into(error);
+        return b.failure();
     d_->schedule.clear();
     install(std::move(b.value()));
     d_->desc = v;
     d_->actions = d_->reg.scene(v.sceneId)->actions();
     d_->warnings = warnings;
-    return true;
+    return Status::success();
 }
 
-bool Runner::reset(QString* error) {
+Status Runner::reset() {
     if (d_->desc.sceneId.isEmpty())
-        return setErr(error, tr("no scene loaded"));
-    return rebuild(d_->desc).into(error);
+        return Failure{tr("no scene loaded")};
+    if (Result<EditEffect> r = rebuild(d_->desc); !r)
+        return r.failure();
+    return Status::success();
 }
 
 const SceneDescription& Runner::description() const {
@@ -232,26 +228,25 @@ std::optional<physics::HealthIssue> Runner::advanceTo(double t) {
     return d_->issue;
 }
 
-bool Runner::action(const QString& id, bool on, QString* error) {
+Status Runner::action(const QString& id, bool on) {
     const QList<SceneAction>& actions = d_->actions;
     if (!findAction(actions, id))
-        return setErr(error, actions.isEmpty()
-                                 ? tr("unknown action \"%1\" (scene \"%2\" has no actions)")
-                                       .arg(id, d_->desc.sceneId)
-                                 : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
-                                       .arg(id, d_->desc.sceneId, actionList(actions)));
+        return Failure{actions.isEmpty()
+                           ? tr("unknown action \"%1\" (scene \"%2\" has no actions)")
+                                 .arg(id, d_->desc.sceneId)
+                           : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
+                                 .arg(id, d_->desc.sceneId, actionList(actions))};
     d_->schedule.now(id, on);
-    return true;
+    return Status::success();
 }
 
-bool Runner::scheduleAction(double t, const QString& id, bool on, QString* error) {
+Status Runner::scheduleAction(double t, const QString& id, bool on) {
     if (!findAction(d_->actions, id))
-        return action(id, on, error); // same message
+        return action(id, on); // same message
     if (!std::isfinite(t) || t < 0.0)
-        return setErr(
-            error, tr("action \"%1\": time %2 is not a time >= 0 s").arg(id, QString::number(t)));
+        return Failure{tr("action \"%1\": time %2 is not a time >= 0 s").arg(id, QString::number(t))};
     d_->schedule.at(t, id, on);
-    return true;
+    return Status::success();
 }
 
 Result<EditEffect> Runner::edit(const ParamPath& path, const QVariant& value) {
@@ -265,7 +260,7 @@ Result<EditEffect> Runner::editText(const ParamPath& path, const QString& text) 
 Result<EditEffect> Runner::carryOut(const Result<EditPlan>& planned) {
     using R = Result<EditEffect>;
     if (!planned)
-        return R::failure(planned.error());
+        return planned.failure();
     const EditPlan& plan = *planned;
     physics::World& w = *d_->scene.world;
     SceneController* c = d_->scene.controller.get();
@@ -298,34 +293,33 @@ Result<EditEffect> Runner::carryOut(const Result<EditPlan>& planned) {
     return plan.effect;
 }
 
-bool Runner::setValue(const QString& path, const QVariant& value, QString* error) {
+Result<EditEffect> Runner::setValue(const QString& path, const QVariant& value) {
     if (d_->desc.sceneId.isEmpty())
-        return setErr(error, tr("%1: no scene loaded").arg(path));
+        return Failure{tr("%1: no scene loaded").arg(path)};
     const Result<ParamPath> p = parsePath(path, d_->desc);
     if (!p)
-        return p.into(error);
-    return edit(*p, value).into(error);
+        return p.failure();
+    return edit(*p, value);
 }
 
-bool Runner::setValueText(const QString& path, const QString& text, QString* error) {
+Result<EditEffect> Runner::setValueText(const QString& path, const QString& text) {
     if (d_->desc.sceneId.isEmpty())
-        return setErr(error, tr("%1: no scene loaded").arg(path));
+        return Failure{tr("%1: no scene loaded").arg(path)};
     const Result<ParamPath> p = parsePath(path, d_->desc);
     if (!p)
-        return p.into(error);
-    return editText(*p, text).into(error);
+        return p.failure();
+    return editText(*p, text);
 }
 
 Result<EditEffect> Runner::apply(const SceneDescription& d) {
     using R = Result<EditEffect>;
     SceneDescription nd = d;
     QStringList warnings;
-    QString error;
-    if (!validateDescription(d_->reg, &nd, &error, &warnings))
-        return R::failure(error);
+    if (Status valid = validateDescription(d_->reg, &nd, &warnings); !valid)
+        return valid.failure();
     if (d_->desc.sceneId.isEmpty() || nd.sceneId != d_->desc.sceneId) {
-        if (!load(nd, &error))
-            return R::failure(error);
+        if (Status loaded = load(nd); !loaded)
+            return loaded.failure();
         return EditEffect::SceneRebuilt;
     }
     DescriptionChange change = planDescriptionChange(d_->reg, d_->desc, nd);
@@ -346,6 +340,8 @@ Result<EditEffect> Runner::apply(const SceneDescription& d) {
             d_->warnings = warnings;
         return r;
     }
+    // SceneAssembly is still on the bool + QString* convention.
+    QString error;
     if (change.forces && !d_->assembly.replaceForces(d_->scene, d_->desc, nd, &error))
         return R::failure(error);
     if (change.solver)
@@ -354,10 +350,6 @@ Result<EditEffect> Runner::apply(const SceneDescription& d) {
     d_->desc = nd;
     d_->warnings = warnings;
     return change.effect();
-}
-
-bool Runner::applyDescription(const SceneDescription& d, QString* error) {
-    return apply(d).into(error);
 }
 
 FrameSnapshot Runner::snapshot() const {

@@ -28,10 +28,10 @@ public:
     explicit Runner(const PluginRegistry& registry);
     ~Runner();
 
-    /// Builds the scene. On failure returns false, sets *error, and keeps the old scene.
-    bool load(const SceneDescription& d, QString* error);
+    /// Builds the scene. On failure the old scene stays.
+    Status load(const SceneDescription& d);
     /// Rebuilds from the current description (time back to 0).
-    bool reset(QString* error);
+    Status reset();
     const SceneDescription& description() const;
 
     physics::World& world();
@@ -48,10 +48,11 @@ public:
     bool healthy() const;
     const std::optional<physics::HealthIssue>& issue() const;
 
-    /// Queues an action applied before the next step. Unknown id → false + *error.
-    bool action(const QString& id, bool on, QString* error = nullptr);
+    /// Queues an action applied before the next step. Unknown id → a failure naming the
+    /// scene's actions.
+    Status action(const QString& id, bool on);
     /// Schedules an action at simulated time t (telar-cli --action T:ID[:on|off]).
-    bool scheduleAction(double t, const QString& id, bool on, QString* error = nullptr);
+    Status scheduleAction(double t, const QString& id, bool on);
 
     /// Sets one value. What it needs follows the parameter's apply mode (live, forces,
     /// solver, rebuild) and the result says what was done; a failure names the key and the
@@ -61,10 +62,10 @@ public:
     Result<EditEffect> editText(const ParamPath& path, const QString& text);
     /// Replaces the whole description (undo/redo): live where possible, else rebuild.
     Result<EditEffect> apply(const SceneDescription& d);
-    /// edit(), editText() and apply() on the bool + message convention, with the path as text.
-    bool setValue(const QString& path, const QVariant& value, QString* error);
-    bool setValueText(const QString& path, const QString& text, QString* error);
-    bool applyDescription(const SceneDescription& d, QString* error);
+    /// edit() and editText() with the path as text ("scene.gridWidth", "force.0.strength");
+    /// a malformed force path names the scene's forces.
+    Result<EditEffect> setValue(const QString& path, const QVariant& value);
+    Result<EditEffect> setValueText(const QString& path, const QString& text);
 
     FrameSnapshot snapshot() const;
     RunSummary summary() const;

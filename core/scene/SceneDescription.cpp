@@ -19,12 +19,6 @@ QString num(double v) {
     return QString::number(v, 'g', 10);
 }
 
-bool setErr(QString* error, const QString& msg) {
-    if (error)
-        *error = msg;
-    return false;
-}
-
 /// Moves unknown value keys into d->unknown under their JSON path, with a warning each.
 void keepUnknown(SceneDescription* d, const ParamValues& values, const ParamSchema& schema,
                  const QString& path, QStringList* warnings) {
@@ -81,12 +75,10 @@ QString availableForces(const PluginRegistry& reg) {
     return ids.isEmpty() ? tr("none loaded") : ids.join(QStringLiteral(", "));
 }
 
-bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
-                            SceneDescription* out, QString* error) {
+Result<SceneDescription> makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId) {
     const ScenePlugin* sp = reg.scene(sceneId);
     if (!sp)
-        return setErr(
-            error, tr("unknown scene \"%1\" (available: %2)").arg(sceneId, availableScenes(reg)));
+        return Failure{tr("unknown scene \"%1\" (available: %2)").arg(sceneId, availableScenes(reg))};
     SceneDescription d;
     d.sceneId = sceneId;
     if (const PluginInfo* i = reg.info(QStringLiteral("scene"), sceneId))
@@ -95,9 +87,9 @@ bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
     const QList<ForceRef> refs = sp->defaultForces();
     for (const ForceRef& r : refs) {
         if (!reg.force(r.id))
-            return setErr(error, tr("scene \"%1\" needs the force plugin \"%2\", which is not "
+            return Failure{tr("scene \"%1\" needs the force plugin \"%2\", which is not "
                                     "loaded (available: %3)")
-                                     .arg(sceneId, r.id, availableForces(reg)));
+                                     .arg(sceneId, r.id, availableForces(reg))};
         ForceInstance f;
         f.id = r.id;
         if (const PluginInfo* i = reg.info(QStringLiteral("force"), r.id))
@@ -107,22 +99,21 @@ bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
         d.forces << f;
     }
     d.simulation = sp->defaultSimulation();
-    QString e;
-    if (!validateDescription(reg, &d, &e))
-        return setErr(error, tr("scene \"%1\": its own defaults are invalid: %2").arg(sceneId, e));
-    *out = d;
-    return true;
+    if (Status valid = validateDescription(reg, &d); !valid)
+        return Failure{
+            tr("scene \"%1\": its own defaults are invalid: %2").arg(sceneId, valid.error())};
+    return d;
 }
 
-bool validateDescription(const PluginRegistry& reg, SceneDescription* out, QString* error,
-                         QStringList* warnings) {
+Status validateDescription(const PluginRegistry& reg, SceneDescription* out,
+                           QStringList* warnings) {
     // Work on a copy: on error *out is left as it was.
     SceneDescription copy = *out;
     SceneDescription* d = &copy;
     const ScenePlugin* sp = reg.scene(d->sceneId);
     if (!sp)
-        return setErr(error, tr("scene.id: unknown scene \"%1\" (available: %2)")
-                                 .arg(d->sceneId, availableScenes(reg)));
+        return Failure{tr("scene.id: unknown scene \"%1\" (available: %2)")
+                                 .arg(d->sceneId, availableScenes(reg))};
     if (warnings) {
         const PluginInfo* i = reg.info(QStringLiteral("scene"), d->sceneId);
         if (i && !d->sceneVersion.isEmpty() && majorOf(d->sceneVersion) > majorOf(i->version))
@@ -131,9 +122,9 @@ bool validateDescription(const PluginRegistry& reg, SceneDescription* out, QStri
                                  .arg(d->sceneId, d->sceneVersion, i->version));
     }
     const ParamSchema schema = sp->schema();
-    ParamValues values;
-    if (auto e = schema.validateAll(d->values, &values, QStringLiteral("scene.values.")))
-        return setErr(error, *e);
+    Result<ParamValues> values = schema.validateAll(d->values, QStringLiteral("scene.values."));
+    if (!values)
+        return values.failure();
     keepUnknown(d, d->values, schema, QStringLiteral("scene.values."), warnings);
 
     QList<ForceInstance> forces = d->forces;
@@ -142,8 +133,8 @@ bool validateDescription(const PluginRegistry& reg, SceneDescription* out, QStri
         const QString path = QStringLiteral("forces[%1].").arg(i);
         const ForcePlugin* fp = reg.force(f.id);
         if (!fp)
-            return setErr(error, tr("%1id: unknown force \"%2\" (available: %3)")
-                                     .arg(path, f.id, availableForces(reg)));
+            return Failure{tr("%1id: unknown force \"%2\" (available: %3)")
+                                     .arg(path, f.id, availableForces(reg))};
         if (warnings) {
             const PluginInfo* info = reg.info(QStringLiteral("force"), f.id);
             if (info && !f.version.isEmpty() && majorOf(f.version) > majorOf(info->version))
@@ -152,29 +143,29 @@ bool validateDescription(const PluginRegistry& reg, SceneDescription* out, QStri
                                      .arg(path, f.id, f.version, info->version));
         }
         const ParamSchema fs = fp->schema();
-        ParamValues fv;
-        if (auto e = fs.validateAll(f.values, &fv, path + QStringLiteral("values.")))
-            return setErr(error, *e);
+        Result<ParamValues> fv = fs.validateAll(f.values, path + QStringLiteral("values."));
+        if (!fv)
+            return fv.failure();
         keepUnknown(d, f.values, fs, path + QStringLiteral("values."), warnings);
-        f.values = fv;
+        f.values = std::move(fv).value();
     }
 
-    if (!validateSimulation(d->simulation, error))
-        return false;
+    if (Status valid = validateSimulation(d->simulation); !valid)
+        return valid;
     if (d->hasCamera) {
         const CameraSpec& c = d->camera;
         if (!c.position.allFinite())
-            return setErr(error, tr("camera.position: not finite"));
+            return Failure{tr("camera.position: not finite")};
         if (!c.target.allFinite())
-            return setErr(error, tr("camera.target: not finite"));
+            return Failure{tr("camera.target: not finite")};
         if (!std::isfinite(c.fovDegrees) || c.fovDegrees <= 1.0 || c.fovDegrees >= 179.0)
-            return setErr(error, tr("camera.fov: %1 is out of range (degrees, > 1 and < 179)")
-                                     .arg(num(c.fovDegrees)));
+            return Failure{tr("camera.fov: %1 is out of range (degrees, > 1 and < 179)")
+                                     .arg(num(c.fovDegrees))};
     }
-    d->values = values;
+    d->values = std::move(values).value();
     d->forces = forces;
     *out = copy;
-    return true;
+    return Status::success();
 }
 
 } // namespace telar

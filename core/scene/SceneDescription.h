@@ -3,6 +3,7 @@
 #include "plugin/SceneLook.h"
 #include "plugin/ScenePlugin.h"
 #include "scene/SimulationSchema.h"
+#include "util/Result.h"
 
 #include <QString>
 #include <QStringList>
@@ -38,14 +39,14 @@ struct SceneDescription {
 class PluginRegistry;
 
 /// A new description of scene `sceneId` with the plugin's defaults and default forces.
-/// Returns false with *error set if the plugin (or one of its forces) is missing.
-bool makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId,
-                            SceneDescription* out, QString* error);
+/// A failure if the plugin (or one of its forces) is missing.
+Result<SceneDescription> makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId);
 
 /// Validates every value of d against the plugins' schemas (filling missing keys with
-/// defaults); error messages name the JSON path: "forces[1].strength: ...".
-bool validateDescription(const PluginRegistry& reg, SceneDescription* d, QString* error,
-                         QStringList* warnings = nullptr);
+/// defaults); error messages name the JSON path: "forces[1].strength: ...". On failure *d
+/// is left as it was.
+Status validateDescription(const PluginRegistry& reg, SceneDescription* d,
+                           QStringList* warnings = nullptr);
 
 /// "a, b, c" of the loaded scene / force plugin ids, for "available: ..." messages.
 QString availableScenes(const PluginRegistry& reg);

@@ -271,9 +271,8 @@ struct Reader {
             if (it.value().isString() && it.key() != QLatin1String("integrator") &&
                 it.key() != QLatin1String("longRange") && it.key() != QLatin1String("multilevel"))
                 return fail(path, tr("%1 is not a number").arg(jsonType(it.value())));
-            QString e;
-            if (!setSimulationValue(&d->simulation, it.key(), v, &e))
-                return fail(QString(), e);
+            if (Status set = setSimulationValue(&d->simulation, it.key(), v); !set)
+                return fail(QString(), set.error());
         }
         return true;
     }
@@ -393,14 +392,15 @@ QString oneLine(const QString& s) {
     return printable(s); // "\x1b", like every other message that quotes a file
 }
 
-ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg);
+Result<Contents> parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg);
 
 } // namespace
 
-ReadResult parse(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
-    ReadResult r = parseImpl(bytes, name, reg);
-    r.error = oneLine(r.error);
-    for (QString& w : r.warnings)
+Result<Contents> parse(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
+    Result<Contents> r = parseImpl(bytes, name, reg);
+    if (!r)
+        return Failure{oneLine(r.error()), r.failure().kind};
+    for (QString& w : r->warnings)
         w = oneLine(w);
     return r;
 }
@@ -454,48 +454,42 @@ bool findDuplicateKey(const QByteArray& bytes, qsizetype* offset, QString* key) 
     return false;
 }
 
-ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
-    ReadResult r;
+Result<Contents> parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
+    Contents r;
     if (bytes.size() > kMaxFileBytes) {
-        r.error = tr("%1: file too large (%2 bytes; a scene file is at most %3)")
-                      .arg(name, QString::number(bytes.size()), QString::number(kMaxFileBytes));
-        return r;
+        return Failure{tr("%1: file too large (%2 bytes; a scene file is at most %3)")
+                      .arg(name, QString::number(bytes.size()), QString::number(kMaxFileBytes))};
     }
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &pe);
     if (pe.error != QJsonParseError::NoError) {
         int line = 1, col = 1;
         lineColumn(bytes, pe.offset, &line, &col);
-        r.error = QStringLiteral("%1:%2:%3: %4")
-                      .arg(name, QString::number(line), QString::number(col), parseErrorText(pe));
-        return r;
+        return Failure{QStringLiteral("%1:%2:%3: %4")
+                      .arg(name, QString::number(line), QString::number(col), parseErrorText(pe))};
     }
     if (!doc.isObject()) {
-        r.error = tr("%1: not a Telar scene file (the top level is not a JSON object)").arg(name);
-        return r;
+        return Failure{tr("%1: not a Telar scene file (the top level is not a JSON object)").arg(name)};
     }
     qsizetype dupAt = 0;
     QString dupKey;
     if (findDuplicateKey(bytes, &dupAt, &dupKey)) {
         int line = 1, col = 1;
         lineColumn(bytes, dupAt, &line, &col);
-        r.error = tr("%1:%2:%3: duplicate key \"%4\" (each key may appear once in an object)")
-                      .arg(name, QString::number(line), QString::number(col), dupKey.left(80));
-        return r;
+        return Failure{tr("%1:%2:%3: duplicate key \"%4\" (each key may appear once in an object)")
+                      .arg(name, QString::number(line), QString::number(col), dupKey.left(80))};
     }
     const QJsonObject root = doc.object();
     const QJsonValue format = root.value(QStringLiteral("format"));
     if (format.toString() != QLatin1String("telar-scene")) {
-        r.error = format.isUndefined()
+        return Failure{format.isUndefined()
                       ? tr("%1: not a Telar scene file (no \"format\": \"telar-scene\")").arg(name)
-                      : tr("%1: format: %2 is not \"telar-scene\"").arg(name, jsonType(format));
-        return r;
+                      : tr("%1: format: %2 is not \"telar-scene\"").arg(name, jsonType(format))};
     }
 
     Reader rd{name, &r.description, &r.warnings, {}};
     if (!rd.readVersion(root) || !rd.readScene(root)) {
-        r.error = rd.error;
-        return r;
+        return Failure{rd.error};
     }
     const QJsonValue app = root.value(QStringLiteral("app"));
     if (!app.isUndefined() && !app.isString())
@@ -510,38 +504,31 @@ ReadResult parseImpl(const QByteArray& bytes, const QString& name, const PluginR
 
     const ScenePlugin* sp = reg.scene(r.description.sceneId);
     if (!sp) {
-        r.error = tr("%1: scene.id: unknown scene \"%2\" (available: %3)")
-                      .arg(name, r.description.sceneId, availableScenes(reg));
-        return r;
+        return Failure{tr("%1: scene.id: unknown scene \"%2\" (available: %3)")
+                      .arg(name, r.description.sceneId, availableScenes(reg))};
     }
     if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp) || !rd.readCamera(root)) {
-        r.error = rd.error;
-        return r;
+        return Failure{rd.error};
     }
-    QString e;
     QStringList w;
-    if (!validateDescription(reg, &r.description, &e, &w)) {
-        r.error = QStringLiteral("%1: %2").arg(name, e);
-        return r;
-    }
+    if (Status valid = validateDescription(reg, &r.description, &w); !valid)
+        return valid.failure().at(name);
     for (const QString& s : w)
         r.warnings << QStringLiteral("%1: %2").arg(name, s);
     r.warnings.removeDuplicates();
-    r.ok = true;
     return r;
 }
 
 } // namespace
 
-ReadResult read(const QString& path, const PluginRegistry& reg) {
-    ReadResult r;
+Result<Contents> read(const QString& path, const PluginRegistry& reg) {
     const QString name = QFileInfo(path).fileName().isEmpty() ? path : QFileInfo(path).fileName();
     // Regular files only, and never more than the limit + 1 bytes: a FIFO would block and
     // /dev/zero would never end (its size is 0).
-    QByteArray bytes;
-    if (!SafeFile::readAll(path, kMaxFileBytes, &bytes, &r.error, &r.ioError))
-        return r;
-    return parse(bytes, name, reg);
+    const Result<QByteArray> bytes = SafeFile::readAll(path, kMaxFileBytes);
+    if (!bytes)
+        return bytes.failure();
+    return parse(*bytes, name, reg);
 }
 
 QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
@@ -587,8 +574,7 @@ QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
-bool write(const QString& path, const SceneDescription& d, const PluginRegistry& reg,
-           QString* error) {
+Status write(const QString& path, const SceneDescription& d, const PluginRegistry& reg) {
     const QByteArray bytes = serialize(d, reg);
     QSaveFile f(path);
     // Only ever replace the file atomically: never write in place, even where the
@@ -596,26 +582,19 @@ bool write(const QString& path, const SceneDescription& d, const PluginRegistry&
     f.setDirectWriteFallback(false);
     // Unbuffered: a buffered QSaveFile flushes at commit() and (Qt 6.4) commits a file cut
     // short by a partial write (file-size limit, full disk). Unbuffered, write() reports it.
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
-        if (error)
-            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
-        return false;
-    }
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
+        return Failure::io(tr("%1: cannot write: %2").arg(path, f.errorString()));
     if (!SafeFile::writeAll(f, bytes)) {
-        if (error)
-            *error = tr("%1: cannot write: %2")
-                         .arg(path, f.error() == QFileDevice::NoError ? tr("short write (disk full "
-                                                                           "or file too large)")
-                                                                      : f.errorString());
+        const QString why = tr("%1: cannot write: %2")
+                                .arg(path, f.error() == QFileDevice::NoError
+                                               ? tr("short write (disk full or file too large)")
+                                               : f.errorString());
         f.cancelWriting();
-        return false;
+        return Failure::io(why);
     }
-    if (!f.commit()) {
-        if (error)
-            *error = tr("%1: cannot write: %2").arg(path, f.errorString());
-        return false;
-    }
-    return true;
+    if (!f.commit())
+        return Failure::io(tr("%1: cannot write: %2").arg(path, f.errorString()));
+    return Status::success();
 }
 
 } // namespace telar::SceneFile

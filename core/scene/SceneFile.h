@@ -5,6 +5,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "util/Result.h"
+
 namespace telar {
 
 /// The .telar scene file: JSON with "format": "telar-scene", "version" (major.minor),
@@ -18,22 +20,22 @@ namespace SceneFile {
 inline constexpr int kFormatMajor = 1;
 inline constexpr int kFormatMinor = 1;
 
-struct ReadResult {
-    bool ok = false;
+/// A scene file read and validated.
+struct Contents {
     SceneDescription description;
-    QString error; ///< "flag.telar:12:7: expected ','" or "flag.telar: forces[1].strength: ..."
     QStringList warnings; ///< unknown keys etc.
-    bool ioError = false; ///< the file could not be read for an OS reason (not its content)
 };
 
-/// Parses and validates. `name` is used in messages (usually the file name).
-ReadResult parse(const QByteArray& bytes, const QString& name, const PluginRegistry& reg);
-ReadResult read(const QString& path, const PluginRegistry& reg);
+/// Parses and validates. `name` is used in messages (usually the file name): a failure reads
+/// "flag.telar:12:7: expected ','" or "flag.telar: forces[1].strength: ...".
+Result<Contents> parse(const QByteArray& bytes, const QString& name, const PluginRegistry& reg);
+/// Reads and parses; an Io failure when the file could not be read for an OS reason (not its
+/// content).
+Result<Contents> read(const QString& path, const PluginRegistry& reg);
 
 QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg);
-/// Atomic (QSaveFile): on failure the old file is intact and *error says why.
-bool write(const QString& path, const SceneDescription& d, const PluginRegistry& reg,
-           QString* error);
+/// Atomic (QSaveFile): on failure (Io) the old file is intact and the message says why.
+Status write(const QString& path, const SceneDescription& d, const PluginRegistry& reg);
 
 } // namespace SceneFile
 } // namespace telar

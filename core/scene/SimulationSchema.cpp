@@ -21,12 +21,6 @@ QString num(double v) {
     return QString::number(v, 'g', 10);
 }
 
-bool setErr(QString* error, const QString& msg) {
-    if (error)
-        *error = msg;
-    return false;
-}
-
 /// The language-free facts of one setting. The order is the scene file's and the dock's.
 struct Def {
     const char* key;
@@ -62,30 +56,28 @@ const Def* findDef(const QString& key) {
 }
 
 /// A whole number in the setting's range (the substeps and iteration counts).
-bool wholeNumber(const QVariant& v, const QString& name, const Def& def, int* out, QString* error) {
+Status wholeNumber(const QVariant& v, const QString& name, const Def& def, int* out) {
     const double d = v.toDouble();
     const QString lo = QString::number(static_cast<int>(def.lo));
     const QString hi = QString::number(static_cast<int>(def.hi));
     if (!isNumberValue(v) || !std::isfinite(d) || std::floor(d) != d)
-        return setErr(
-            error,
-            tr("%1: %2 is not a whole number (%3 to %4)").arg(name, describeValue(v), lo, hi));
+        return Failure{tr("%1: %2 is not a whole number (%3 to %4)").arg(name, describeValue(v), lo, hi)};
     if (d < def.lo || d > def.hi)
-        return setErr(error, tr("%1: %2 is out of range (%3 to %4)").arg(name, num(d), lo, hi));
+        return Failure{tr("%1: %2 is out of range (%3 to %4)").arg(name, num(d), lo, hi)};
     *out = static_cast<int>(d);
-    return true;
+    return Status::success();
 }
 
 /// A finite number in the setting's range; `what` describes the range for the message.
-bool realNumber(const QVariant& v, const QString& name, const Def& def, const QString& what,
-                double* out, QString* error) {
+Status realNumber(const QVariant& v, const QString& name, const Def& def, const QString& what,
+                  double* out) {
     if (!isNumberValue(v))
-        return setErr(error, tr("%1: %2 is not a number (%3)").arg(name, describeValue(v), what));
+        return Failure{tr("%1: %2 is not a number (%3)").arg(name, describeValue(v), what)};
     const double d = v.toDouble();
     if (!std::isfinite(d) || d < def.lo || d > def.hi)
-        return setErr(error, tr("%1: %2 is out of range (%3)").arg(name, num(d), what));
+        return Failure{tr("%1: %2 is out of range (%3)").arg(name, num(d), what)};
     *out = d;
-    return true;
+    return Status::success();
 }
 
 QString integratorLabel(const QString& id) {
@@ -283,100 +275,94 @@ QStringList knownIntegrators() {
     return ids;
 }
 
-bool validateSimulation(const SimulationSettings& s, QString* error, const QString& prefix) {
+Status validateSimulation(const SimulationSettings& s, const QString& prefix) {
     SimulationSettings tmp = s;
     for (const QString& k : simulationKeys())
-        if (!setSimulationValue(&tmp, k, simulationValue(s, k), error, prefix))
-            return false;
-    return true;
+        if (Status set = setSimulationValue(&tmp, k, simulationValue(s, k), prefix); !set)
+            return set;
+    return Status::success();
 }
 
-bool setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
-                        QString* error, const QString& prefix) {
+Status setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
+                          const QString& prefix) {
     const QString name = prefix + key;
     const Def* def = findDef(key);
     if (!def)
-        return setErr(error, tr("%1: unknown simulation setting (one of %2)")
-                                 .arg(name, simulationKeys().join(QStringLiteral(", "))));
+        return Failure{tr("%1: unknown simulation setting (one of %2)")
+                                 .arg(name, simulationKeys().join(QStringLiteral(", ")))};
     if (key == QLatin1String("integrator")) {
         if (v.typeId() != QMetaType::QString)
-            return setErr(error, tr("%1: %2 is not a string (one of %3)")
+            return Failure{tr("%1: %2 is not a string (one of %3)")
                                      .arg(name, describeValue(v),
-                                          knownIntegrators().join(QStringLiteral(", "))));
+                                          knownIntegrators().join(QStringLiteral(", ")))};
         const QString id = v.toString();
         if (!knownIntegrators().contains(id))
-            return setErr(error, tr("%1: unknown integrator \"%2\" (one of %3)")
-                                     .arg(name, id, knownIntegrators().join(QStringLiteral(", "))));
+            return Failure{tr("%1: unknown integrator \"%2\" (one of %3)")
+                                     .arg(name, id, knownIntegrators().join(QStringLiteral(", ")))};
         s->integrator = id;
-        return true;
+        return Status::success();
     }
     if (key == QLatin1String("dt"))
         return realNumber(v, name, *def, tr("seconds, %1 to %2").arg(num(def->lo), num(def->hi)),
-                          &s->dt, error);
+                          &s->dt);
     if (key == QLatin1String("substeps"))
-        return wholeNumber(v, name, *def, &s->substeps, error);
+        return wholeNumber(v, name, *def, &s->substeps);
     if (key == QLatin1String("solverSubsteps"))
-        return wholeNumber(v, name, *def, &s->solverSubsteps, error);
+        return wholeNumber(v, name, *def, &s->solverSubsteps);
     if (key == QLatin1String("solverIterations"))
-        return wholeNumber(v, name, *def, &s->solverIterations, error);
+        return wholeNumber(v, name, *def, &s->solverIterations);
     if (def->type == ParamType::Bool) {
         if (v.typeId() != QMetaType::Bool)
-            return setErr(error, tr("%1: %2 is not true or false").arg(name, describeValue(v)));
+            return Failure{tr("%1: %2 is not true or false").arg(name, describeValue(v))};
         (key == QLatin1String("longRange") ? s->longRange : s->multilevel) = v.toBool();
-        return true;
+        return Status::success();
     }
     if (key == QLatin1String("strainLimit"))
-        return realNumber(v, name, *def, tr("0 = off, up to %1").arg(num(def->hi)), &s->strainLimit,
-                          error);
+        return realNumber(v, name, *def, tr("0 = off, up to %1").arg(num(def->hi)), &s->strainLimit);
     if (key == QLatin1String("warnStrain") || key == QLatin1String("unhealthyStrain"))
         return realNumber(v, name, *def, tr("a strain, %1 to %2").arg(num(def->lo), num(def->hi)),
-                          key == QLatin1String("warnStrain") ? &s->warnStrain : &s->unhealthyStrain,
-                          error);
+                          key == QLatin1String("warnStrain") ? &s->warnStrain : &s->unhealthyStrain);
     // The seed: a whole number up to 2^53 (exact in a JSON number and in a double).
     const QString maxSeed = QString::number(static_cast<qulonglong>(def->hi));
     if (v.typeId() == QMetaType::ULongLong || v.typeId() == QMetaType::UInt) {
         const qulonglong u = v.toULongLong();
         if (static_cast<double>(u) > def->hi)
-            return setErr(
-                error,
-                tr("%1: %2 is out of range (0 to %3)").arg(name, QString::number(u), maxSeed));
+            return Failure{tr("%1: %2 is out of range (0 to %3)").arg(name, QString::number(u), maxSeed)};
         s->seed = u;
-        return true;
+        return Status::success();
     }
     const double d = v.toDouble();
     if (!isNumberValue(v) || !std::isfinite(d) || std::floor(d) != d)
-        return setErr(
-            error,
-            tr("%1: %2 is not a whole number (0 to %3)").arg(name, describeValue(v), maxSeed));
+        return Failure{tr("%1: %2 is not a whole number (0 to %3)").arg(name, describeValue(v), maxSeed)};
     if (d < def->lo || d > def->hi)
-        return setErr(error, tr("%1: %2 is out of range (0 to %3)").arg(name, num(d), maxSeed));
+        return Failure{tr("%1: %2 is out of range (0 to %3)").arg(name, num(d), maxSeed)};
     s->seed = v.typeId() == QMetaType::Double ? static_cast<quint64>(d)
                                               : static_cast<quint64>(v.toLongLong());
-    return true;
+    return Status::success();
 }
 
-bool parseSimulationValue(SimulationSettings* s, const QString& key, const QString& text,
-                          QString* error, const QString& prefix) {
+Status parseSimulationValue(SimulationSettings* s, const QString& key, const QString& text,
+                            const QString& prefix) {
     const QString t = text.trimmed();
     const Def* def = findDef(key);
     if (!def || def->type == ParamType::Enum)
-        return setSimulationValue(s, key, t, error, prefix);
+        return setSimulationValue(s, key, t, prefix);
     if (key == QLatin1String("seed")) {
         bool ok = false;
         const qulonglong u = t.toULongLong(&ok);
         if (ok)
-            return setSimulationValue(s, key, u, error, prefix);
+            return setSimulationValue(s, key, u, prefix);
     }
     if (def->type == ParamType::Bool) {
         if (const std::optional<bool> b = parseBoolText(t))
-            return setSimulationValue(s, key, *b, error, prefix);
-        return setErr(error, tr("%1: \"%2\" is not true or false").arg(prefix + key, text));
+            return setSimulationValue(s, key, *b, prefix);
+        return Failure{tr("%1: \"%2\" is not true or false").arg(prefix + key, text)};
     }
     bool ok = false;
     const double d = t.toDouble(&ok);
     if (!ok)
-        return setErr(error, tr("%1: \"%2\" is not a number").arg(prefix + key, text));
-    return setSimulationValue(s, key, d, error, prefix);
+        return Failure{tr("%1: \"%2\" is not a number").arg(prefix + key, text)};
+    return setSimulationValue(s, key, d, prefix);
 }
 
 } // namespace telar

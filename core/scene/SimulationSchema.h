@@ -5,6 +5,7 @@
 #include "params/ParamSchema.h"
 #include "physics/SolverSettings.h"
 #include "plugin/ScenePlugin.h"
+#include "util/Result.h"
 
 #include <QString>
 #include <QStringList>
@@ -52,13 +53,13 @@ inline constexpr double kMinHealthStrain = 1e-6;
 inline constexpr double kMaxHealthStrain = 1000.0;
 
 /// Checks every setting; the message names "<prefix><key>" and the allowed values.
-bool validateSimulation(const SimulationSettings& s, QString* error,
-                        const QString& prefix = QStringLiteral("simulation."));
+Status validateSimulation(const SimulationSettings& s,
+                          const QString& prefix = QStringLiteral("simulation."));
 /// Validates and sets one setting from a JSON-like value (string, number, bool).
-bool setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
-                        QString* error, const QString& prefix = QStringLiteral("simulation."));
+Status setSimulationValue(SimulationSettings* s, const QString& key, const QVariant& v,
+                          const QString& prefix = QStringLiteral("simulation."));
 /// Same from command-line text ("rk4", "0.001", "4", "on").
-bool parseSimulationValue(SimulationSettings* s, const QString& key, const QString& text,
-                          QString* error, const QString& prefix = QStringLiteral("simulation."));
+Status parseSimulationValue(SimulationSettings* s, const QString& key, const QString& text,
+                            const QString& prefix = QStringLiteral("simulation."));
 
 } // namespace telar

@@ -63,10 +63,10 @@ int main(int argc, char** argv) {
     }
     PluginRegistry reg;
     reg.scanDefault();
-    SceneDescription d;
     QString error;
     Runner runner(reg);
-    if (!makeDefaultDescription(reg, args[1], &d, &error) || !runner.load(d, &error)) {
+    const Result<SceneDescription> d = makeDefaultDescription(reg, args[1]);
+    if (!d.into(&error) || !runner.load(*d).into(&error)) {
         std::fprintf(stderr, "telar_capture_check: %s\n", qPrintable(error));
         return 2;
     }

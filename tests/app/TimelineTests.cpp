@@ -70,7 +70,10 @@ protected:
         window->setPlaying(false);
         SceneDescription d;
         QString error;
-        ASSERT_TRUE(makeDefaultDescription(registry(), QStringLiteral("flag"), &d, &error));
+        const Result<SceneDescription> made = makeDefaultDescription(registry(), QStringLiteral("flag"));
+        if (made)
+            d = *made;
+        ASSERT_TRUE(made.into(&error));
         window->startWith(d);
         window->timeline()->askDiscardRecordings = [](int) { return true; };
     }
@@ -123,7 +126,7 @@ TEST_F(TimelineTest, RecordSaveReopenScrubGivesTheSimulatedPositions) {
     // ...and those are the positions the simulation had at that time.
     Runner r(registry());
     QString error;
-    ASSERT_TRUE(r.load(window->document()->description(), &error)) << error.toStdString();
+    ASSERT_TRUE(r.load(window->document()->description()).into(&error)) << error.toStdString();
     r.advanceTo(expected.time);
     EXPECT_DOUBLE_EQ(r.time(), expected.time);
     EXPECT_LT(maxDiff(expected.cloths[0].positions, r, 0), 1e-6);
@@ -157,7 +160,7 @@ TEST_F(TimelineTest, BranchRestoresTheRecordedStateAndRecordsFromThere) {
     // The reference: an independent run to the frame's time (positions AND velocities).
     Runner ref(registry());
     QString error;
-    ASSERT_TRUE(ref.load(window->document()->description(), &error));
+    ASSERT_TRUE(ref.load(window->document()->description()).into(&error));
     ref.advanceTo(frame.time);
 
     ASSERT_TRUE(tl->resumeHere(false, false));
@@ -303,17 +306,17 @@ TEST_F(TimelineTest, CancelledExportLeavesNothing) {
     dialog.setFormat(QStringLiteral("obj-pc2"));
     dialog.setOutput(out);
     dialog.cancelAfterFrames = 4;
-    const Exporters::Result r = dialog.runExport();
-    EXPECT_TRUE(r.cancelled);
-    EXPECT_FALSE(r.ok);
+    const Result<Exporters::Exported> r = dialog.runExport();
+    EXPECT_TRUE(r.cancelled());
+    EXPECT_FALSE(r.ok());
     // Nothing with a final name, nothing temporary either.
     const QStringList left = QDir(out).entryList(QDir::Files | QDir::NoDotAndDotDot);
     EXPECT_TRUE(left.isEmpty()) << left.join(QLatin1Char(' ')).toStdString();
     EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.part")}).isEmpty());
     // The same export not cancelled writes one OBJ and one PC2.
     dialog.cancelAfterFrames = -1;
-    const Exporters::Result ok = dialog.runExport();
-    EXPECT_TRUE(ok.ok) << ok.error.toStdString();
+    const Result<Exporters::Exported> ok = dialog.runExport();
+    EXPECT_TRUE(ok.ok()) << ok.error().toStdString();
     EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.obj")}).size(), 1);
     EXPECT_EQ(QDir(out).entryList({QStringLiteral("*.pc2")}).size(), 1);
 }
@@ -334,10 +337,10 @@ TEST_F(TimelineTest, ExportSaysWhereItWentRemembersItsChoicesAndWritesAMaterial)
         EXPECT_EQ(dialog.suggestedBaseName(), QStringLiteral("Recording 1"));
         dialog.setFormat(QStringLiteral("obj-pc2"));
         dialog.setOutput(out);
-        dialog.onFinished = [&](const Exporters::Result& r, const QString& folder) {
+        dialog.onFinished = [&](const Exporters::Exported& r, const QString& folder) {
             ++finished;
             finishedFolder = folder;
-            EXPECT_TRUE(r.ok);
+            EXPECT_FALSE(r.files.isEmpty()); // called after a successful export only
         };
         dialog.accept();
     }
@@ -383,18 +386,21 @@ TEST_F(TimelineTest, TheExportDialogSaysWhenTheTextureCouldNotGoWithTheObj) {
     ASSERT_TRUE(print.save(texture));
     SceneDescription d;
     QString error;
-    ASSERT_TRUE(makeDefaultDescription(registry(), QStringLiteral("flag"), &d, &error));
+    const Result<SceneDescription> made = makeDefaultDescription(registry(), QStringLiteral("flag"));
+    if (made)
+        d = *made;
+    ASSERT_TRUE(made.into(&error));
     d.values.insert(QStringLiteral("texture"), texture);
     Runner runner(registry());
-    ASSERT_TRUE(runner.load(d, &error)) << error.toStdString();
+    ASSERT_TRUE(runner.load(d).into(&error)) << error.toStdString();
     const QString rec = dir.filePath(QStringLiteral("moved.telarrec"));
     RunRecorder recorder;
-    ASSERT_TRUE(recorder.start(runner, registry(), rec, 30.0, &error)) << error.toStdString();
+    ASSERT_TRUE(recorder.start(runner, registry(), rec, 30.0).into(&error)) << error.toStdString();
     for (int i = 0; i < 20; ++i) {
         runner.step();
         ASSERT_TRUE(recorder.afterStep(runner));
     }
-    ASSERT_TRUE(recorder.finish(runner, &error)) << error.toStdString();
+    ASSERT_TRUE(recorder.finish(runner).into(&error)) << error.toStdString();
     ASSERT_TRUE(QFile::remove(texture)); // moved away after recording
 
     const QString out = dir.filePath(QStringLiteral("blender"));
@@ -405,9 +411,9 @@ TEST_F(TimelineTest, TheExportDialogSaysWhenTheTextureCouldNotGoWithTheObj) {
         dialog.setRecordingName(QStringLiteral("Recording 1"));
         dialog.setFormat(QStringLiteral("obj-pc2"));
         dialog.setOutput(out);
-        dialog.onFinished = [&](const Exporters::Result& r, const QString& folder) {
+        dialog.onFinished = [&](const Exporters::Exported& r, const QString& folder) {
             ++finished;
-            EXPECT_TRUE(r.ok);
+            EXPECT_FALSE(r.files.isEmpty()); // called after a successful export only
             ASSERT_EQ(r.warnings.size(), 1) << r.warnings.join('\n').toStdString();
             EXPECT_TRUE(r.warnings[0].contains(texture)) << r.warnings[0].toStdString();
             text = dialog.finishedText(r, folder);

@@ -90,9 +90,9 @@ TEST(Cli, NewWritesAReadableSceneFile) {
     const Result r = cli({"new", "test-cloth", "-o", path});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     const auto read = telar::SceneFile::read(path, testRegistry());
-    ASSERT_TRUE(read.ok) << read.error.toStdString();
-    EXPECT_EQ(read.description.values["width"].toInt(), 6);
-    EXPECT_EQ(read.description.forces.size(), 2);
+    ASSERT_TRUE(read.ok()) << read.error().toStdString();
+    EXPECT_EQ(read->description.values["width"].toInt(), 6);
+    EXPECT_EQ(read->description.forces.size(), 2);
 }
 
 TEST(Cli, TheFlagsStartCalmAndToggleWindCallsTheWind) {

@@ -40,19 +40,19 @@ TEST(Exporters, ObjAndPc2HaveTheDocumentedLayout) {
         return true;
     };
     const auto res = Exporters::exportObjPc2(rec, out, opts);
-    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    ASSERT_TRUE(res.ok()) << res.error().toStdString();
     EXPECT_EQ(lastDone, 10u);
     EXPECT_EQ(calls, 11u);
     QStringList names = QDir(out).entryList(QDir::Files, QDir::Name);
     // The sample's texture is a resource this test does not have: a material without it.
     EXPECT_EQ(names, QStringList({"flag.mtl", "flag.obj", "flag.pc2", "small_one.mtl",
                                   "small_one.obj", "small_one.pc2"}));
-    EXPECT_EQ(res.files.size(), 6);
+    EXPECT_EQ(res->files.size(), 6);
     // ... and the export says so (issue 17 point 8: never silently dropped).
-    ASSERT_EQ(res.warnings.size(), 1) << res.warnings.join('\n').toStdString();
-    EXPECT_TRUE(res.warnings[0].contains(":/scenes/flag/spain.png"))
-        << res.warnings[0].toStdString();
-    EXPECT_TRUE(res.warnings[0].contains("flag.mtl")) << res.warnings[0].toStdString();
+    ASSERT_EQ(res->warnings.size(), 1) << res->warnings.join('\n').toStdString();
+    EXPECT_TRUE(res->warnings[0].contains(":/scenes/flag/spain.png"))
+        << res->warnings[0].toStdString();
+    EXPECT_TRUE(res->warnings[0].contains("flag.mtl")) << res->warnings[0].toStdString();
 
     const RecordingInfo info = test::sampleInfo();
     const QByteArray pc2 = readAll(out + "/flag.pc2");
@@ -111,12 +111,12 @@ QByteArray recordingWithTexture(const QString& texture) {
     buf.open(QIODevice::WriteOnly);
     RecordingWriter w;
     QString error;
-    if (!w.open(&buf, info, &error))
+    if (!w.open(&buf, info).into(&error))
         return {};
     for (std::uint64_t k = 0; k < 3; ++k)
-        if (!w.addFrame(test::sampleFrame(info, k), &error))
+        if (!w.addFrame(test::sampleFrame(info, k)).into(&error))
             return {};
-    return w.finish(&error) ? bytes : QByteArray();
+    return w.finish().into(&error) ? bytes : QByteArray();
 }
 } // namespace
 
@@ -135,7 +135,7 @@ TEST(Exporters, ObjHasAMaterialAndItsTextureBesideIt) {
     ASSERT_TRUE(rec.openBytes(bytes));
     const QString out = tmp.filePath("out");
     const auto res = Exporters::exportObjPc2(rec, out);
-    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    ASSERT_TRUE(res.ok()) << res.error().toStdString();
     // The texture travels with the OBJ, and nothing points at a path of this machine.
     EXPECT_EQ(readAll(out + "/flag_texture.png"), png);
     const QByteArray obj = readAll(out + "/flag.obj");
@@ -163,9 +163,9 @@ TEST(Exporters, ATextureThatCannotBeCopiedIsReportedAndNamedInTheMaterial) {
         const QString out = tmp.filePath("out");
         QDir(out).removeRecursively();
         const auto res = Exporters::exportObjPc2(rec, out);
-        ASSERT_TRUE(res.ok) << res.error.toStdString() << " (the geometry is still exported)";
-        ASSERT_EQ(res.warnings.size(), 1) << res.warnings.join('\n').toStdString();
-        const QString w = res.warnings[0];
+        ASSERT_TRUE(res.ok()) << res.error().toStdString() << " (the geometry is still exported)";
+        ASSERT_EQ(res->warnings.size(), 1) << res->warnings.join('\n').toStdString();
+        const QString w = res->warnings[0];
         EXPECT_TRUE(w.contains(texture)) << w.toStdString();
         EXPECT_TRUE(w.contains("flag.mtl")) << w.toStdString();
         EXPECT_TRUE(w.contains(texture == folder ? "folder" : "No such file"))
@@ -187,8 +187,8 @@ TEST(Exporters, ATextureThatCannotBeCopiedIsReportedAndNamedInTheMaterial) {
     RecordingReader rec;
     ASSERT_TRUE(rec.openBytes(recordingWithTexture(ok.fileName())));
     const auto res = Exporters::exportObjPc2(rec, tmp.filePath("fine"));
-    ASSERT_TRUE(res.ok) << res.error.toStdString();
-    EXPECT_TRUE(res.warnings.isEmpty()) << res.warnings.join('\n').toStdString();
+    ASSERT_TRUE(res.ok()) << res.error().toStdString();
+    EXPECT_TRUE(res->warnings.isEmpty()) << res->warnings.join('\n').toStdString();
     EXPECT_TRUE(readAll(tmp.filePath("fine/flag.mtl")).contains("map_Kd flag_texture.png\n"));
 }
 
@@ -201,8 +201,8 @@ TEST(Exporters, CancelledExportLeavesNothing) {
     opts.progress = [](std::uint64_t done, std::uint64_t) { return done < 5; };
     const QString fresh = tmp.filePath("fresh");
     auto res = Exporters::exportObjPc2(rec, fresh, opts);
-    EXPECT_FALSE(res.ok);
-    EXPECT_TRUE(res.cancelled);
+    EXPECT_FALSE(res.ok());
+    EXPECT_TRUE(res.cancelled());
     EXPECT_FALSE(QDir(fresh).exists());
     // Into an existing folder: its other files stay, nothing is added.
     const QString existing = tmp.filePath("existing");
@@ -214,7 +214,7 @@ TEST(Exporters, CancelledExportLeavesNothing) {
     Exporters::Options opts2;
     opts2.cancel = &cancel;
     res = Exporters::exportObjPc2(rec, existing, opts2);
-    EXPECT_TRUE(res.cancelled);
+    EXPECT_TRUE(res.cancelled());
     EXPECT_EQ(QDir(existing).entryList(QDir::Files), QStringList({"keep.txt"}));
 }
 
@@ -226,10 +226,10 @@ TEST(Exporters, FailureIsOneLine) {
     ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
     blocker.close();
     const auto res = Exporters::exportObjPc2(rec, tmp.filePath("file/sub"));
-    EXPECT_FALSE(res.ok);
-    EXPECT_FALSE(res.cancelled);
-    EXPECT_FALSE(res.error.isEmpty());
-    EXPECT_FALSE(res.error.contains('\n'));
+    EXPECT_FALSE(res.ok());
+    EXPECT_FALSE(res.cancelled());
+    EXPECT_FALSE(res.error().isEmpty());
+    EXPECT_FALSE(res.error().contains('\n'));
 }
 
 TEST(Exporters, ClothFileNamesAreSafeAndUnique) {

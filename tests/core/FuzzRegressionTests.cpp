@@ -63,13 +63,13 @@ TEST(FuzzRegressions, SceneInputsNeverCrash) {
     for (const QString& path : files) {
         SCOPED_TRACE(path.toStdString());
         const auto r = SceneFile::parse(readAll(path), QFileInfo(path).fileName(), fuzzRegistry());
-        if (!r.ok) {
-            EXPECT_FALSE(r.error.isEmpty());
+        if (!r.ok()) {
+            EXPECT_FALSE(r.error().isEmpty());
             continue;
         }
-        const QByteArray bytes = SceneFile::serialize(r.description, fuzzRegistry());
+        const QByteArray bytes = SceneFile::serialize(r->description, fuzzRegistry());
         const auto again = SceneFile::parse(bytes, "again.telar", fuzzRegistry());
-        ASSERT_TRUE(again.ok) << again.error.toStdString();
-        EXPECT_EQ(SceneFile::serialize(again.description, fuzzRegistry()), bytes);
+        ASSERT_TRUE(again.ok()) << again.error().toStdString();
+        EXPECT_EQ(SceneFile::serialize(again->description, fuzzRegistry()), bytes);
     }
 }

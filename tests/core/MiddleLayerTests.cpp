@@ -118,11 +118,10 @@ TEST(SimulationSchema, TheSchemaAndTheFileAcceptTheSameRanges) {
         for (const Case c :
              {Case{spec.minimum, true}, Case{spec.maximum, true},
               Case{spec.maximum + outside, false}, Case{spec.minimum - outsideLow, false}}) {
-            QVariant canon;
-            const bool bySchema = !schema.validate(spec.key, c.v, &canon).has_value();
+            const bool bySchema = schema.validate(spec.key, c.v).ok();
             SimulationSettings s;
             QString e;
-            const bool byFile = setSimulationValue(&s, spec.key, c.v, &e);
+            const bool byFile = setSimulationValue(&s, spec.key, c.v).into(&e);
             EXPECT_EQ(bySchema, c.ok) << str(spec.key) << " = " << c.v << " (schema)";
             EXPECT_EQ(byFile, c.ok) << str(spec.key) << " = " << c.v << ": " << str(e);
         }
@@ -137,12 +136,13 @@ TEST(SimulationSchema, TheSeedReachesTwoToTheFiftyThree) {
     ASSERT_NE(seed, nullptr);
     EXPECT_TRUE(seed->integral);
     EXPECT_EQ(seed->maximum, kMaxSeed);
-    QVariant canon;
-    EXPECT_FALSE(schema.validate("seed", 4294967296.0 * 1024.0, &canon).has_value());
-    EXPECT_TRUE(schema.validate("seed", 2.5, &canon).has_value()) << "a seed is a whole number";
+    const Result<QVariant> big = schema.validate("seed", 4294967296.0 * 1024.0);
+    EXPECT_TRUE(big.ok()) << str(big.error());
+    const QVariant canon = big.ok() ? *big : QVariant();
+    EXPECT_FALSE(schema.validate("seed", 2.5).ok()) << "a seed is a whole number";
     SimulationSettings s;
     QString e;
-    ASSERT_TRUE(setSimulationValue(&s, "seed", canon, &e)) << str(e);
+    ASSERT_TRUE(setSimulationValue(&s, "seed", canon).into(&e)) << str(e);
     EXPECT_EQ(s.seed, 4398046511104ull);
 }
 
@@ -179,7 +179,7 @@ TEST(SimulationSchema, IntegratorChoicesAreTheSolversThatExist) {
 TEST(RunnerEdit, SaysWhatEachEditDid) {
     Runner r(testRegistry());
     QString e;
-    ASSERT_TRUE(r.load(testClothDefaults(), &e)) << str(e);
+    ASSERT_TRUE(r.load(testClothDefaults()).into(&e)) << str(e);
     for (int i = 0; i < 10; ++i)
         r.step();
     const double t = r.time();
@@ -217,7 +217,7 @@ TEST(RunnerEdit, SaysWhatEachEditDid) {
 TEST(RunnerEdit, AFailedEditNamesTheKeyAndChangesNothing) {
     Runner r(testRegistry());
     QString e;
-    ASSERT_TRUE(r.load(testClothDefaults(), &e)) << str(e);
+    ASSERT_TRUE(r.load(testClothDefaults()).into(&e)) << str(e);
     const SceneDescription before = r.description();
     const Result<EditEffect> res = r.edit(ParamPath::simulation("dt"), 0.5);
     ASSERT_FALSE(res);
@@ -226,7 +226,7 @@ TEST(RunnerEdit, AFailedEditNamesTheKeyAndChangesNothing) {
     const Result<EditEffect> noForce = r.edit(ParamPath::force(9, "strength"), 1.0);
     ASSERT_FALSE(noForce);
     EXPECT_TRUE(noForce.error().startsWith("force.9: no such force")) << str(noForce.error());
-    EXPECT_FALSE(r.setValue("force.x.strength", 1.0, &e));
+    EXPECT_FALSE(r.setValue("force.x.strength", 1.0).into(&e));
     EXPECT_TRUE(e.startsWith("force.x.strength: expected force.<index>.<key> (the scene has 2"))
         << str(e);
 }
@@ -234,7 +234,7 @@ TEST(RunnerEdit, AFailedEditNamesTheKeyAndChangesNothing) {
 TEST(RunnerEdit, ApplyingADescriptionSaysWhatItNeeded) {
     Runner r(testRegistry());
     QString e;
-    ASSERT_TRUE(r.load(testClothDefaults(), &e)) << str(e);
+    ASSERT_TRUE(r.load(testClothDefaults()).into(&e)) << str(e);
     r.step();
     SceneDescription d = r.description();
     d.simulation.dt = 0.004;
@@ -300,8 +300,11 @@ TEST(ClothKeys, ALiveSpringEditReachesEverySpringOfItsFamily) {
         Runner r(reg);
         SceneDescription d;
         QString e;
-        ASSERT_TRUE(makeDefaultDescription(reg, id, &d, &e)) << str(e);
-        ASSERT_TRUE(r.load(d, &e)) << str(e);
+        const Result<SceneDescription> made = makeDefaultDescription(reg, id);
+        if (made)
+            d = *made;
+        ASSERT_TRUE(made.into(&e)) << str(e);
+        ASSERT_TRUE(r.load(d).into(&e)) << str(e);
         r.step();
         const auto res = r.edit(ParamPath::scene("bendStiffness"), 123.5);
         ASSERT_TRUE(res) << id << ": " << str(res.error());

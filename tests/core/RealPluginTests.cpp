@@ -40,16 +40,19 @@ TEST(RealPlugins, EverySceneRoundTripsAndRuns) {
         SCOPED_TRACE(info.id.toStdString());
         SceneDescription d;
         QString e;
-        ASSERT_TRUE(makeDefaultDescription(reg, info.id, &d, &e)) << e.toStdString();
+        const Result<SceneDescription> made = makeDefaultDescription(reg, info.id);
+        if (made)
+            d = *made;
+        ASSERT_TRUE(made.into(&e)) << e.toStdString();
         const QByteArray bytes = SceneFile::serialize(d, reg);
         const auto r = SceneFile::parse(bytes, info.id + ".telar", reg);
-        ASSERT_TRUE(r.ok) << r.error.toStdString();
-        EXPECT_TRUE(r.warnings.isEmpty()) << r.warnings.join("; ").toStdString();
-        EXPECT_TRUE(r.description == d);
-        EXPECT_EQ(SceneFile::serialize(r.description, reg), bytes);
+        ASSERT_TRUE(r.ok()) << r.error().toStdString();
+        EXPECT_TRUE(r->warnings.isEmpty()) << r->warnings.join("; ").toStdString();
+        EXPECT_TRUE(r->description == d);
+        EXPECT_EQ(SceneFile::serialize(r->description, reg), bytes);
 
         Runner runner(reg);
-        ASSERT_TRUE(runner.load(r.description, &e)) << e.toStdString();
+        ASSERT_TRUE(runner.load(r->description).into(&e)) << e.toStdString();
         // The world's forces follow the description's enabled forces.
         int enabled = 0;
         for (const ForceInstance& f : d.forces)
@@ -63,7 +66,7 @@ TEST(RealPlugins, EverySceneRoundTripsAndRuns) {
         EXPECT_EQ(runner.look().cloths.size(), runner.world().cloths().size());
         // Every action is accepted.
         for (const SceneAction& a : runner.actions())
-            EXPECT_TRUE(runner.action(a.id, true, &e)) << e.toStdString();
+            EXPECT_TRUE(runner.action(a.id, true).into(&e)) << e.toStdString();
         EXPECT_FALSE(runner.step());
     }
 }

@@ -78,15 +78,15 @@ QByteArray sampleRecording(std::uint64_t frames, std::uint32_t framesPerChunk) {
     RecordingWriter w;
     QString error;
     const RecordingInfo info = sampleInfo(framesPerChunk);
-    if (!w.open(&buf, info, &error))
+    if (!w.open(&buf, info).into(&error))
         throw std::runtime_error(error.toStdString());
     for (std::uint64_t k = 0; k < frames; ++k) {
         if (k == 2)
             w.addAction({double(k) / info.fps, "cut-wind", true});
-        if (!w.addFrame(sampleFrame(info, k), &error))
+        if (!w.addFrame(sampleFrame(info, k)).into(&error))
             throw std::runtime_error(error.toStdString());
     }
-    if (!w.finish(&error))
+    if (!w.finish().into(&error))
         throw std::runtime_error(error.toStdString());
     return bytes;
 }

@@ -128,8 +128,9 @@ TEST(Recording, RoundTripKeepsEveryFrameExactly) {
         ASSERT_EQ(f.cloths[0].normals.size(), f.cloths[0].positions.size());
     }
     FrameSnapshot f;
-    QString error;
-    EXPECT_FALSE(r.readFrame(10, &f, &error));
+    const Status read = r.readFrame(10, &f);
+    EXPECT_FALSE(read.ok());
+    const QString error = read.error();
     EXPECT_TRUE(error.contains("no frame 10")) << error.toStdString();
 }
 
@@ -165,13 +166,13 @@ TEST(Recording, WriterRefusesAFrameOfAnotherShape) {
     buf.open(QIODevice::WriteOnly);
     RecordingWriter w;
     QString error;
-    ASSERT_TRUE(w.open(&buf, sampleInfo(), &error));
+    ASSERT_TRUE(w.open(&buf, sampleInfo()).into(&error));
     FrameSnapshot f = sampleFrame(sampleInfo(), 0);
     f.cloths[1].positions.pop_back();
-    EXPECT_FALSE(w.addFrame(f, &error));
+    EXPECT_FALSE(w.addFrame(f).into(&error));
     EXPECT_TRUE(error.contains("cloth 1")) << error.toStdString();
-    EXPECT_TRUE(w.addFrame(sampleFrame(sampleInfo(), 0), &error));
-    EXPECT_TRUE(w.finish(&error));
+    EXPECT_TRUE(w.addFrame(sampleFrame(sampleInfo(), 0)).into(&error));
+    EXPECT_TRUE(w.finish().into(&error));
 }
 
 TEST(Recording, FileAppearsOnlyWhenFinished) {
@@ -180,7 +181,7 @@ TEST(Recording, FileAppearsOnlyWhenFinished) {
     QString error;
     {
         RecordingWriter w;
-        ASSERT_TRUE(w.open(path, sampleInfo(), &error)) << error.toStdString();
+        ASSERT_TRUE(w.open(path, sampleInfo()).into(&error)) << error.toStdString();
         for (int k = 0; k < 9; ++k)
             ASSERT_TRUE(w.addFrame(sampleFrame(sampleInfo(), std::uint64_t(k))));
         EXPECT_FALSE(QFile::exists(path));
@@ -190,7 +191,7 @@ TEST(Recording, FileAppearsOnlyWhenFinished) {
         ASSERT_TRUE(partial.open(w.temporaryPath())) << partial.error().toStdString();
         EXPECT_EQ(partial.frameCount(), 8u);
         EXPECT_EQ(partial.damage().kind, RecordingReader::Damage::Kind::Unfinished);
-        ASSERT_TRUE(w.finish(&error)) << error.toStdString();
+        ASSERT_TRUE(w.finish().into(&error)) << error.toStdString();
     }
     EXPECT_TRUE(QFile::exists(path));
     EXPECT_TRUE(QDir(dir.path()).entryList({QStringLiteral("*.part")}).isEmpty());
@@ -199,7 +200,7 @@ TEST(Recording, FileAppearsOnlyWhenFinished) {
     EXPECT_EQ(r.frameCount(), 9u);
     {
         RecordingWriter w;
-        ASSERT_TRUE(w.open(dir.filePath("gone.telarrec"), sampleInfo(), &error));
+        ASSERT_TRUE(w.open(dir.filePath("gone.telarrec"), sampleInfo()).into(&error));
         w.addFrame(sampleFrame(sampleInfo(), 0));
         // destroyed without finish(): nothing left
     }

@@ -111,21 +111,21 @@ TEST(HostilePaths, SceneFileRefusesAFifoWithoutBlocking) {
     const QString fifo = makeFifo(dir, "scene.telar");
     QElapsedTimer clock;
     clock.start();
-    const SceneFile::ReadResult r = SceneFile::read(fifo, testRegistry());
+    const Result<SceneFile::Contents> r = SceneFile::read(fifo, testRegistry());
     EXPECT_LT(clock.elapsed(), 5000);
-    EXPECT_FALSE(r.ok);
-    EXPECT_TRUE(r.error.contains(fifo)) << r.error.toStdString();
-    EXPECT_TRUE(r.error.contains("FIFO")) << r.error.toStdString();
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(r.error().contains(fifo)) << r.error().toStdString();
+    EXPECT_TRUE(r.error().contains("FIFO")) << r.error().toStdString();
 }
 
 TEST(HostilePaths, SceneFileRefusesALinkToDevZero) {
     QTemporaryDir dir;
     const QString link = dir.filePath("zero.telar");
     ASSERT_EQ(symlink("/dev/zero", QFile::encodeName(link).constData()), 0);
-    const SceneFile::ReadResult r = SceneFile::read(link, testRegistry());
-    EXPECT_FALSE(r.ok);
-    EXPECT_TRUE(r.error.contains("not a regular file")) << r.error.toStdString();
-    EXPECT_TRUE(r.error.contains("character device")) << r.error.toStdString();
+    const Result<SceneFile::Contents> r = SceneFile::read(link, testRegistry());
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(r.error().contains("not a regular file")) << r.error().toStdString();
+    EXPECT_TRUE(r.error().contains("character device")) << r.error().toStdString();
 }
 
 TEST(HostilePaths, RecordingReaderRefusesAFifoAndADevice) {
@@ -145,11 +145,12 @@ TEST(HostilePaths, ReadAllStopsAtTheLimitPlusOneByte) {
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.write(QByteArray(1000, 'x'));
     f.close();
-    QByteArray got;
-    QString error;
-    EXPECT_TRUE(SafeFile::readAll(path, 1000, &got, &error)) << error.toStdString();
-    EXPECT_EQ(got.size(), 1000);
-    EXPECT_FALSE(SafeFile::readAll(path, 999, &got, &error));
+    const Result<QByteArray> got = SafeFile::readAll(path, 1000);
+    EXPECT_TRUE(got.ok()) << got.error().toStdString();
+    EXPECT_EQ(got.ok() ? got->size() : 0, 1000);
+    const Result<QByteArray> over = SafeFile::readAll(path, 999);
+    EXPECT_FALSE(over.ok());
+    const QString error = over.error();
     EXPECT_TRUE(error.contains("too large")) << error.toStdString();
     EXPECT_TRUE(error.contains(path)) << error.toStdString();
 }
@@ -158,12 +159,12 @@ TEST(HostilePaths, ReadAllDoesNotTrustTheSizeTheFileClaims) {
     // /proc files claim size 0 and hold more: the limit holds on the bytes actually read.
     const QString path = QStringLiteral("/proc/self/maps");
     ASSERT_EQ(QFileInfo(path).size(), 0);
-    QByteArray got;
-    QString error;
-    EXPECT_FALSE(SafeFile::readAll(path, 16, &got, &error));
-    EXPECT_TRUE(error.contains("too large")) << error.toStdString();
-    EXPECT_TRUE(SafeFile::readAll(path, 1 << 24, &got, &error)) << error.toStdString();
-    EXPECT_GT(got.size(), 16);
+    const Result<QByteArray> small = SafeFile::readAll(path, 16);
+    EXPECT_FALSE(small.ok());
+    EXPECT_TRUE(small.error().contains("too large")) << small.error().toStdString();
+    const Result<QByteArray> got = SafeFile::readAll(path, 1 << 24);
+    EXPECT_TRUE(got.ok()) << got.error().toStdString();
+    EXPECT_GT(got.ok() ? got->size() : 0, 16);
 }
 
 TEST(HostilePaths, CliRunOnAFifoOrDevZeroFailsAtOnceWithBadInput) {
@@ -218,11 +219,11 @@ TEST(Temporaries, APlantedPartLinkIsNotFollowed) {
               0);
     RecordingWriter w;
     QString error;
-    ASSERT_TRUE(w.open(out, sampleInfo(), &error)) << error.toStdString();
+    ASSERT_TRUE(w.open(out, sampleInfo()).into(&error)) << error.toStdString();
     EXPECT_NE(w.temporaryPath(), out + ".part");
     for (int k = 0; k < 6; ++k)
         ASSERT_TRUE(w.addFrame(sampleFrame(sampleInfo(), k)));
-    ASSERT_TRUE(w.finish(&error)) << error.toStdString();
+    ASSERT_TRUE(w.finish().into(&error)) << error.toStdString();
     EXPECT_EQ(fileBytes(victim), QByteArray("precious"));
     RecordingReader r;
     ASSERT_TRUE(r.open(out)) << r.error().toStdString();
@@ -241,14 +242,14 @@ TEST(Temporaries, AKilledRunsPartSurvivesTheNextRun) {
     }
     RecordingWriter w;
     QString error;
-    ASSERT_TRUE(w.open(out, sampleInfo(), &error)) << error.toStdString();
+    ASSERT_TRUE(w.open(out, sampleInfo()).into(&error)) << error.toStdString();
     ASSERT_TRUE(w.addFrame(sampleFrame(sampleInfo(), 0)));
     EXPECT_EQ(fileBytes(out + ".part"), killed); // not truncated while the new run goes
-    ASSERT_TRUE(w.finish(&error));
+    ASSERT_TRUE(w.finish().into(&error));
     EXPECT_EQ(fileBytes(out + ".part"), killed);
     // A second run killed mid-way leaves its own .part, which reads as unfinished.
     auto* w2 = new RecordingWriter;
-    ASSERT_TRUE(w2->open(out, sampleInfo(), &error));
+    ASSERT_TRUE(w2->open(out, sampleInfo()).into(&error));
     ASSERT_TRUE(w2->addFrame(sampleFrame(sampleInfo(), 0)));
     const QString temp = w2->temporaryPath();
     EXPECT_TRUE(QFile::exists(temp));
@@ -274,8 +275,8 @@ TEST(Temporaries, ObjExportDoesNotWriteThroughPlantedLinks) {
               0);
     RecordingReader r;
     ASSERT_TRUE(r.openBytes(sampleRecording(5)));
-    const Exporters::Result res = Exporters::exportObjPc2(r, out);
-    ASSERT_TRUE(res.ok) << res.error.toStdString();
+    const Result<Exporters::Exported> res = Exporters::exportObjPc2(r, out);
+    ASSERT_TRUE(res.ok()) << res.error().toStdString();
     EXPECT_EQ(fileBytes(victim), QByteArray("precious"));
     EXPECT_TRUE(QFileInfo(out + "/flag.pc2").isFile());
     EXPECT_FALSE(QFileInfo(out + "/flag.pc2").isSymLink());
@@ -391,7 +392,7 @@ TEST(WriteErrors, AFullDeviceGivesTheOsReasonAtTheFirstWrite) {
     ASSERT_TRUE(full.open(QIODevice::WriteOnly | QIODevice::Unbuffered));
     RecordingWriter w;
     QString error;
-    EXPECT_FALSE(w.open(&full, sampleInfo(), &error));
+    EXPECT_FALSE(w.open(&full, sampleInfo()).into(&error));
     EXPECT_TRUE(error.contains(SafeFile::osReason(ENOSPC))) << error.toStdString();
     EXPECT_TRUE(w.ioError());
 }
@@ -428,16 +429,16 @@ TEST(Injection, ANewlineInAClothNameCannotStartAnObjLine) {
     buf.open(QIODevice::WriteOnly);
     RecordingWriter w;
     QString error;
-    ASSERT_TRUE(w.open(&buf, info, &error));
+    ASSERT_TRUE(w.open(&buf, info).into(&error));
     for (int k = 0; k < 3; ++k)
         ASSERT_TRUE(w.addFrame(sampleFrame(info, k)));
-    ASSERT_TRUE(w.finish(&error));
+    ASSERT_TRUE(w.finish().into(&error));
     RecordingReader r;
     ASSERT_TRUE(r.openBytes(buf.data()));
     QTemporaryDir dir;
-    const Exporters::Result res = Exporters::exportObjPc2(r, dir.filePath("out"));
-    ASSERT_TRUE(res.ok) << res.error.toStdString();
-    for (const QString& f : res.files) {
+    const Result<Exporters::Exported> res = Exporters::exportObjPc2(r, dir.filePath("out"));
+    ASSERT_TRUE(res.ok()) << res.error().toStdString();
+    for (const QString& f : res->files) {
         if (!f.endsWith(".obj"))
             continue;
         // The exporter's own material lines (one of each, naming the .mtl beside the OBJ)
@@ -449,7 +450,7 @@ TEST(Injection, ANewlineInAClothNameCannotStartAnObjLine) {
                 const QByteArray target = line.mid(7);
                 EXPECT_FALSE(target.contains('/')) << line.toStdString();
                 EXPECT_TRUE(
-                    res.files.contains(QFileInfo(f).dir().filePath(QString::fromUtf8(target))))
+                    res->files.contains(QFileInfo(f).dir().filePath(QString::fromUtf8(target))))
                     << "mtllib names the exported .mtl: " << line.toStdString();
             }
             usemtl += line.startsWith("usemtl");
@@ -475,9 +476,9 @@ TEST(Injection, InfoPrintsNoEscapeSequencesFromTheFile) {
     const QString path = dir.filePath("esc.telarrec");
     RecordingWriter w;
     QString error;
-    ASSERT_TRUE(w.open(path, info, &error)) << error.toStdString();
+    ASSERT_TRUE(w.open(path, info).into(&error)) << error.toStdString();
     ASSERT_TRUE(w.addFrame(sampleFrame(info, 0)));
-    ASSERT_TRUE(w.finish(&error));
+    ASSERT_TRUE(w.finish().into(&error));
     const CliResult r = cli({"info", path});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_FALSE(r.out.contains('\x1b')) << r.out.toStdString();
@@ -566,16 +567,16 @@ TEST(Injection, DuplicateJsonKeysAreRefusedWithTheirLocation) {
     const QByteArray bytes = "{\"format\": \"telar-scene\", \"version\": 1,\n"
                              " \"scene\": {\"id\": \"test-cloth\"},\n"
                              " \"scene\": {\"id\": \"test-cloth\", \"values\": {\"width\": 9}}}";
-    const SceneFile::ReadResult r = SceneFile::parse(bytes, "dup.telar", testRegistry());
-    EXPECT_FALSE(r.ok);
-    EXPECT_TRUE(r.error.startsWith("dup.telar:3:2: duplicate key \"scene\""))
-        << r.error.toStdString();
+    const Result<SceneFile::Contents> r = SceneFile::parse(bytes, "dup.telar", testRegistry());
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(r.error().startsWith("dup.telar:3:2: duplicate key \"scene\""))
+        << r.error().toStdString();
     // Nested objects too, and an escaped spelling of the same key.
     const QByteArray nested = "{\"format\": \"telar-scene\", \"version\": 1, \"scene\": "
                               "{\"id\": \"test-cloth\", \"\\u0069d\": \"x\"}}";
-    const SceneFile::ReadResult n = SceneFile::parse(nested, "n.telar", testRegistry());
-    EXPECT_FALSE(n.ok);
-    EXPECT_TRUE(n.error.contains("duplicate key \"id\"")) << n.error.toStdString();
+    const Result<SceneFile::Contents> n = SceneFile::parse(nested, "n.telar", testRegistry());
+    EXPECT_FALSE(n.ok());
+    EXPECT_TRUE(n.error().contains("duplicate key \"id\"")) << n.error().toStdString();
 }
 
 // --- 7. honest health --------------------------------------------------------------------------
@@ -584,11 +585,14 @@ namespace {
 RunSummary runTestCloth(const QStringList& sets, double duration, bool* healthy) {
     SceneDescription d;
     QString e;
-    EXPECT_TRUE(makeDefaultDescription(testRegistry(), "test-cloth", &d, &e)) << e.toStdString();
+    const Result<SceneDescription> made = makeDefaultDescription(testRegistry(), "test-cloth");
+    if (made)
+        d = *made;
+    EXPECT_TRUE(made.into(&e)) << e.toStdString();
     Runner runner(testRegistry());
-    EXPECT_TRUE(runner.load(d, &e)) << e.toStdString();
+    EXPECT_TRUE(runner.load(d).into(&e)) << e.toStdString();
     for (const QString& s : sets)
-        EXPECT_TRUE(runner.setValueText(s.section('=', 0, 0), s.section('=', 1), &e))
+        EXPECT_TRUE(runner.setValueText(s.section('=', 0, 0), s.section('=', 1)).into(&e))
             << e.toStdString();
     const auto issue = runScene(runner, duration);
     *healthy = !issue.has_value();
@@ -669,10 +673,11 @@ TEST(Messages, AVectorIsAcceptedAsTheFileFormatWritesIt) {
     ParamSchema s;
     s.addVec3("velocity", "Velocity", "Wind", physics::Vec3(0, 0, 0), -100, 100);
     for (const char* text : {"[60,0,0]", "[60, 0, 0]", "60,0,0", "60 0 0"}) {
-        QVariant v;
-        const auto e = s.parse("velocity", text, &v, "force.2.");
-        EXPECT_FALSE(e.has_value()) << text << ": " << e.value_or("").toStdString();
-        EXPECT_EQ(paramVec3({{"velocity", v}}, "velocity"), physics::Vec3(60, 0, 0)) << text;
+        const Result<QVariant> v = s.parse("velocity", text, "force.2.");
+        EXPECT_TRUE(v.ok()) << text << ": " << v.error().toStdString();
+        EXPECT_EQ(paramVec3({{"velocity", v.ok() ? *v : QVariant()}}, "velocity"),
+                  physics::Vec3(60, 0, 0))
+            << text;
     }
 }
 
@@ -683,12 +688,12 @@ TEST(Messages, ATruncatedTopologySaysItEndedEarly) {
     topo.truncate(topo.size() - 2);
     for (qsizetype cut : {qsizetype(0), qsizetype(2), topo.size()}) {
         RecordingInfo meta = sampleInfo();
-        EXPECT_FALSE(RecordingCodec::decodeTopology(topo.left(cut), &meta, &error));
+        EXPECT_FALSE(RecordingCodec::decodeTopology(topo.left(cut), &meta).into(&error));
         EXPECT_FALSE(error.contains("announces 0")) << error.toStdString();
         EXPECT_TRUE(error.contains("ends")) << error.toStdString();
     }
     RecordingInfo meta = sampleInfo();
-    EXPECT_FALSE(RecordingCodec::decodeTopology(QByteArray(2, '\0'), &meta, &error));
+    EXPECT_FALSE(RecordingCodec::decodeTopology(QByteArray(2, '\0'), &meta).into(&error));
     EXPECT_TRUE(error.contains("ends before its cloth count")) << error.toStdString();
 }
 
@@ -702,10 +707,11 @@ TEST(Temporaries, ATemporaryFolderNeverTakesAnExistingPartFolder) {
         ASSERT_TRUE(keep.open(QIODevice::WriteOnly));
         keep.write("mine");
     }
-    QString error;
-    const QString a = SafeFile::createTemporaryFolder(out, &error);
-    const QString b = SafeFile::createTemporaryFolder(out, &error);
-    ASSERT_FALSE(a.isEmpty()) << error.toStdString();
+    const Result<QString> madeA = SafeFile::createTemporaryFolder(out);
+    const Result<QString> madeB = SafeFile::createTemporaryFolder(out);
+    const QString a = madeA.ok() ? *madeA : QString();
+    const QString b = madeB.ok() ? *madeB : QString();
+    ASSERT_FALSE(a.isEmpty()) << madeA.error().toStdString();
     EXPECT_NE(a, out + ".part");
     EXPECT_NE(a, b);
     EXPECT_TRUE(QDir(a).isEmpty());

@@ -26,7 +26,10 @@ namespace {
 SceneDescription testScene() {
     SceneDescription d;
     QString e;
-    EXPECT_TRUE(makeDefaultDescription(testRegistry(), "test-cloth", &d, &e)) << e.toStdString();
+    const Result<SceneDescription> made = makeDefaultDescription(testRegistry(), "test-cloth");
+    if (made)
+        d = *made;
+    EXPECT_TRUE(made.into(&e)) << e.toStdString();
     return d;
 }
 
@@ -35,17 +38,17 @@ SceneDescription testScene() {
 QByteArray recordRun(double duration, double fps) {
     Runner runner(testRegistry());
     QString e;
-    EXPECT_TRUE(runner.load(testScene(), &e)) << e.toStdString();
-    EXPECT_TRUE(runner.scheduleAction(0.1, "hold-lift", true, &e));
-    EXPECT_TRUE(runner.scheduleAction(0.2, "hold-lift", false, &e));
-    EXPECT_TRUE(runner.scheduleAction(0.3, "release", true, &e));
+    EXPECT_TRUE(runner.load(testScene()).into(&e)) << e.toStdString();
+    EXPECT_TRUE(runner.scheduleAction(0.1, "hold-lift", true).into(&e));
+    EXPECT_TRUE(runner.scheduleAction(0.2, "hold-lift", false).into(&e));
+    EXPECT_TRUE(runner.scheduleAction(0.3, "release", true).into(&e));
     QByteArray bytes;
     QBuffer buf(&bytes);
     buf.open(QIODevice::WriteOnly);
     RunRecorder rec;
-    EXPECT_TRUE(rec.start(runner, testRegistry(), &buf, fps, &e)) << e.toStdString();
+    EXPECT_TRUE(rec.start(runner, testRegistry(), &buf, fps).into(&e)) << e.toStdString();
     runScene(runner, duration, [&](const Runner& r) { EXPECT_TRUE(rec.afterStep(r)); });
-    EXPECT_TRUE(rec.finish(runner, &e)) << e.toStdString();
+    EXPECT_TRUE(rec.finish(runner).into(&e)) << e.toStdString();
     return bytes;
 }
 
@@ -109,7 +112,7 @@ TEST(RunRecording, ResimulatingFromTheRecordingGivesTheSameBytes) {
     QBuffer buf(&again);
     buf.open(QIODevice::WriteOnly);
     QString e;
-    ASSERT_TRUE(RunRecorder::resimulate(r, testRegistry(), &buf, &e)) << e.toStdString();
+    ASSERT_TRUE(RunRecorder::resimulate(r, testRegistry(), &buf).into(&e)) << e.toStdString();
     EXPECT_EQ(again.size(), original.size());
     EXPECT_EQ(again, original);
 }
@@ -202,23 +205,26 @@ TEST(RunRecording, EveryBuiltSceneResimulatesToTheSameBytes) {
         SCOPED_TRACE(s.id.toStdString());
         SceneDescription d;
         QString e;
-        ASSERT_TRUE(makeDefaultDescription(reg, s.id, &d, &e)) << e.toStdString();
+        const Result<SceneDescription> made = makeDefaultDescription(reg, s.id);
+        if (made)
+            d = *made;
+        ASSERT_TRUE(made.into(&e)) << e.toStdString();
         Runner runner(reg);
-        ASSERT_TRUE(runner.load(d, &e)) << e.toStdString();
+        ASSERT_TRUE(runner.load(d).into(&e)) << e.toStdString();
         QByteArray original;
         QBuffer buf(&original);
         buf.open(QIODevice::WriteOnly);
         RunRecorder rec;
-        ASSERT_TRUE(rec.start(runner, reg, &buf, 30.0, &e)) << e.toStdString();
+        ASSERT_TRUE(rec.start(runner, reg, &buf, 30.0).into(&e)) << e.toStdString();
         runScene(runner, 0.3, [&](const Runner& r) { rec.afterStep(r); });
-        ASSERT_TRUE(rec.finish(runner, &e)) << e.toStdString();
+        ASSERT_TRUE(rec.finish(runner).into(&e)) << e.toStdString();
         RecordingReader r;
         ASSERT_TRUE(r.openBytes(original, s.id + ".telarrec")) << r.error().toStdString();
         EXPECT_EQ(r.frameCount(), 10u);
         QByteArray again;
         QBuffer buf2(&again);
         buf2.open(QIODevice::WriteOnly);
-        ASSERT_TRUE(RunRecorder::resimulate(r, reg, &buf2, &e)) << e.toStdString();
+        ASSERT_TRUE(RunRecorder::resimulate(r, reg, &buf2).into(&e)) << e.toStdString();
         EXPECT_TRUE(again == original) << again.size() << " vs " << original.size() << " bytes";
     }
 }
@@ -229,15 +235,15 @@ TEST(RunRecording, XpbdKnobsAreRecordedAndResimulated) {
     auto record = [](const SceneDescription& d) {
         Runner runner(testRegistry());
         QString e;
-        EXPECT_TRUE(runner.load(d, &e)) << e.toStdString();
-        EXPECT_TRUE(runner.scheduleAction(0.2, "release", true, &e));
+        EXPECT_TRUE(runner.load(d).into(&e)) << e.toStdString();
+        EXPECT_TRUE(runner.scheduleAction(0.2, "release", true).into(&e));
         QByteArray bytes;
         QBuffer buf(&bytes);
         buf.open(QIODevice::WriteOnly);
         RunRecorder rec;
-        EXPECT_TRUE(rec.start(runner, testRegistry(), &buf, 20.0, &e)) << e.toStdString();
+        EXPECT_TRUE(rec.start(runner, testRegistry(), &buf, 20.0).into(&e)) << e.toStdString();
         runScene(runner, 0.4, [&](const Runner& r) { EXPECT_TRUE(rec.afterStep(r)); });
-        EXPECT_TRUE(rec.finish(runner, &e)) << e.toStdString();
+        EXPECT_TRUE(rec.finish(runner).into(&e)) << e.toStdString();
         return bytes;
     };
     SceneDescription d = testScene();
@@ -263,7 +269,7 @@ TEST(RunRecording, XpbdKnobsAreRecordedAndResimulated) {
     QBuffer buf(&again);
     buf.open(QIODevice::WriteOnly);
     QString e;
-    ASSERT_TRUE(RunRecorder::resimulate(r, testRegistry(), &buf, &e)) << e.toStdString();
+    ASSERT_TRUE(RunRecorder::resimulate(r, testRegistry(), &buf).into(&e)) << e.toStdString();
     EXPECT_EQ(again.size(), original.size());
     EXPECT_TRUE(again == original);
 }

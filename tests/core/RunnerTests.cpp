@@ -21,7 +21,10 @@ namespace {
 SceneDescription defaults() {
     SceneDescription d;
     QString e;
-    EXPECT_TRUE(makeDefaultDescription(testRegistry(), "test-cloth", &d, &e)) << e.toStdString();
+    const Result<SceneDescription> made = makeDefaultDescription(testRegistry(), "test-cloth");
+    if (made)
+        d = *made;
+    EXPECT_TRUE(made.into(&e)) << e.toStdString();
     return d;
 }
 
@@ -29,7 +32,7 @@ struct Loaded {
     Runner runner{testRegistry()};
     explicit Loaded(const SceneDescription& d = defaults()) {
         QString e;
-        EXPECT_TRUE(runner.load(d, &e)) << e.toStdString();
+        EXPECT_TRUE(runner.load(d).into(&e)) << e.toStdString();
     }
 };
 
@@ -59,11 +62,11 @@ TEST(Runner, LoadFailureKeepsTheOldScene) {
     SceneDescription bad = defaults();
     bad.values["width"] = 1000;
     QString e;
-    EXPECT_FALSE(l.runner.load(bad, &e));
+    EXPECT_FALSE(l.runner.load(bad).into(&e));
     EXPECT_TRUE(e.contains("scene.values.width")) << str(e);
     bad = defaults();
     bad.values["label"] = "throw"; // the plugin's build() throws
-    EXPECT_FALSE(l.runner.load(bad, &e));
+    EXPECT_FALSE(l.runner.load(bad).into(&e));
     EXPECT_TRUE(e.contains("cannot be built")) << str(e);
     EXPECT_EQ(l.runner.world().state().size(), 30u);
     EXPECT_EQ(l.runner.description().values["label"].toString(), "cloth");
@@ -85,10 +88,10 @@ TEST(Runner, ScheduledActionsFireAtTheirTimes) {
     Loaded l;
     Runner& r = l.runner;
     QString e;
-    ASSERT_TRUE(r.scheduleAction(0.1, "toggle-pin", true, &e));
-    ASSERT_TRUE(r.scheduleAction(0.05, "release", true, &e)); // out of order on purpose
-    ASSERT_TRUE(r.scheduleAction(0.07, "hold-lift", true, &e));
-    ASSERT_TRUE(r.scheduleAction(0.08, "hold-lift", false, &e));
+    ASSERT_TRUE(r.scheduleAction(0.1, "toggle-pin", true).into(&e));
+    ASSERT_TRUE(r.scheduleAction(0.05, "release", true).into(&e)); // out of order on purpose
+    ASSERT_TRUE(r.scheduleAction(0.07, "hold-lift", true).into(&e));
+    ASSERT_TRUE(r.scheduleAction(0.08, "hold-lift", false).into(&e));
     const double topY = r.world().state().x[0].y();
     r.advanceTo(0.04);
     EXPECT_TRUE(events(r).isEmpty());
@@ -118,7 +121,7 @@ TEST(Runner, QueuedActionAppliesBeforeTheNextStep) {
     Runner& r = l.runner;
     r.advanceTo(0.02);
     QString e;
-    ASSERT_TRUE(r.action("release", true, &e));
+    ASSERT_TRUE(r.action("release", true).into(&e));
     EXPECT_TRUE(events(r).isEmpty());
     r.step();
     ASSERT_EQ(events(r).size(), 1);
@@ -128,12 +131,12 @@ TEST(Runner, QueuedActionAppliesBeforeTheNextStep) {
 TEST(Runner, UnknownActionListsTheScenesActions) {
     Loaded l;
     QString e;
-    EXPECT_FALSE(l.runner.action("jump", true, &e));
+    EXPECT_FALSE(l.runner.action("jump", true).into(&e));
     EXPECT_EQ(e,
               "unknown action \"jump\" (scene \"test-cloth\" has: release, hold-lift, toggle-pin)");
-    EXPECT_FALSE(l.runner.scheduleAction(1.0, "jump", true, &e));
+    EXPECT_FALSE(l.runner.scheduleAction(1.0, "jump", true).into(&e));
     EXPECT_TRUE(e.contains("release, hold-lift, toggle-pin"));
-    EXPECT_FALSE(l.runner.scheduleAction(-1.0, "release", true, &e));
+    EXPECT_FALSE(l.runner.scheduleAction(-1.0, "release", true).into(&e));
     EXPECT_TRUE(e.contains(">= 0")) << str(e);
 }
 
@@ -141,40 +144,40 @@ TEST(Runner, SetValueValidationMessages) {
     Loaded l;
     Runner& r = l.runner;
     QString e;
-    EXPECT_FALSE(r.setValue("scene.width", 400, &e));
+    EXPECT_FALSE(r.setValue("scene.width", 400).into(&e));
     EXPECT_EQ(e, "scene.width: 400 is above the maximum 64");
-    EXPECT_FALSE(r.setValueText("scene.width", "abc", &e));
+    EXPECT_FALSE(r.setValueText("scene.width", "abc").into(&e));
     EXPECT_EQ(e, "scene.width: \"abc\" is not a number");
-    EXPECT_FALSE(r.setValueText("scene.nope", "1", &e));
+    EXPECT_FALSE(r.setValueText("scene.nope", "1").into(&e));
     EXPECT_TRUE(e.startsWith("scene.nope: unknown parameter")) << str(e);
     EXPECT_TRUE(e.contains("width, height, size")) << str(e);
-    EXPECT_FALSE(r.setValueText("scene.style", "fancy", &e));
+    EXPECT_FALSE(r.setValueText("scene.style", "fancy").into(&e));
     EXPECT_EQ(e, "scene.style: \"fancy\" is not one of plain, striped");
-    EXPECT_FALSE(r.setValueText("force.0.acceleration", "1,2", &e));
+    EXPECT_FALSE(r.setValueText("force.0.acceleration", "1,2").into(&e));
     EXPECT_TRUE(e.startsWith("force.0.acceleration:")) << str(e);
-    EXPECT_FALSE(r.setValueText("force.0.strength", "500", &e));
+    EXPECT_FALSE(r.setValueText("force.0.strength", "500").into(&e));
     EXPECT_EQ(e, "force.0.strength: 500 is above the maximum 100");
-    EXPECT_FALSE(r.setValueText("force.0.bogus", "1", &e));
+    EXPECT_FALSE(r.setValueText("force.0.bogus", "1").into(&e));
     EXPECT_TRUE(e.contains("enabled, acceleration, strength")) << str(e);
-    EXPECT_FALSE(r.setValueText("force.7.strength", "1", &e));
+    EXPECT_FALSE(r.setValueText("force.7.strength", "1").into(&e));
     EXPECT_EQ(e, "force.7: no such force (the scene has 2: 0 test-push, 1 test-wind)");
-    EXPECT_FALSE(r.setValueText("force.x", "1", &e));
+    EXPECT_FALSE(r.setValueText("force.x", "1").into(&e));
     EXPECT_TRUE(e.contains("force.<index>.<key>")) << str(e);
-    EXPECT_FALSE(r.setValueText("force.1.enabled", "maybe", &e));
+    EXPECT_FALSE(r.setValueText("force.1.enabled", "maybe").into(&e));
     EXPECT_TRUE(e.contains("true or false")) << str(e);
-    EXPECT_FALSE(r.setValueText("simulation.dt", "0", &e));
+    EXPECT_FALSE(r.setValueText("simulation.dt", "0").into(&e));
     EXPECT_EQ(e, "simulation.dt: 0 is out of range (seconds, 1e-06 to 0.1)");
-    EXPECT_FALSE(r.setValueText("simulation.dt", "fast", &e));
+    EXPECT_FALSE(r.setValueText("simulation.dt", "fast").into(&e));
     EXPECT_TRUE(e.contains("simulation.dt")) << str(e);
-    EXPECT_FALSE(r.setValueText("simulation.substeps", "0", &e));
+    EXPECT_FALSE(r.setValueText("simulation.substeps", "0").into(&e));
     EXPECT_EQ(e, "simulation.substeps: 0 is out of range (1 to 1000)");
-    EXPECT_FALSE(r.setValueText("simulation.integrator", "magic", &e));
+    EXPECT_FALSE(r.setValueText("simulation.integrator", "magic").into(&e));
     EXPECT_TRUE(e.contains("euler, symplectic, verlet, rk4")) << str(e);
-    EXPECT_FALSE(r.setValueText("simulation.seed", "-3", &e));
+    EXPECT_FALSE(r.setValueText("simulation.seed", "-3").into(&e));
     EXPECT_TRUE(e.contains("simulation.seed")) << str(e);
-    EXPECT_FALSE(r.setValueText("simulation.warp", "1", &e));
+    EXPECT_FALSE(r.setValueText("simulation.warp", "1").into(&e));
     EXPECT_TRUE(e.contains("integrator, dt, substeps, seed")) << str(e);
-    EXPECT_FALSE(r.setValueText("camera.fov", "1", &e));
+    EXPECT_FALSE(r.setValueText("camera.fov", "1").into(&e));
     EXPECT_TRUE(e.contains("scene.<key>")) << str(e);
     // Nothing changed.
     EXPECT_TRUE(r.description() == defaults());
@@ -185,18 +188,18 @@ TEST(Runner, LiveEditKeepsTimeRebuildResets) {
     Runner& r = l.runner;
     r.advanceTo(0.1);
     QString e;
-    ASSERT_TRUE(r.setValueText("scene.liveLift", "2.5", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("scene.liveLift", "2.5").into(&e)) << str(e);
     EXPECT_NEAR(r.time(), 0.1, 1e-9); // live: same world
     EXPECT_EQ(r.controller()->saveState()["liveLift"].toDouble(), 2.5);
     EXPECT_EQ(r.description().values["liveLift"].toDouble(), 2.5);
 
-    ASSERT_TRUE(r.setValueText("scene.liveRefused", "1", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("scene.liveRefused", "1").into(&e)) << str(e);
     EXPECT_EQ(r.time(), 0.0); // the controller said no: rebuilt
     EXPECT_EQ(r.description().values["liveRefused"].toDouble(), 1.0);
     EXPECT_EQ(r.description().values["liveLift"].toDouble(), 2.5); // kept in the description
 
     r.advanceTo(0.05);
-    ASSERT_TRUE(r.setValueText("scene.width", "8", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("scene.width", "8").into(&e)) << str(e);
     EXPECT_EQ(r.time(), 0.0);
     EXPECT_EQ(r.steps(), 0u);
     EXPECT_EQ(r.world().state().size(), 8u * 5u);
@@ -207,10 +210,10 @@ TEST(Runner, RebuildReplaysTheSchedule) {
     Loaded l;
     Runner& r = l.runner;
     QString e;
-    ASSERT_TRUE(r.scheduleAction(0.02, "release", true, &e));
+    ASSERT_TRUE(r.scheduleAction(0.02, "release", true).into(&e));
     r.advanceTo(0.05);
     EXPECT_EQ(events(r).size(), 1);
-    ASSERT_TRUE(r.setValueText("scene.stiffness", "300", &e));
+    ASSERT_TRUE(r.setValueText("scene.stiffness", "300").into(&e));
     r.advanceTo(0.05);
     EXPECT_EQ(events(r).size(), 1); // the new controller saw it again
     EXPECT_EQ(r.actionLog().size(), 1u);
@@ -225,26 +228,26 @@ TEST(Runner, ForceEditsReplaceTheForceInPlace) {
     ASSERT_EQ(forces.size(), 3u);
     r.advanceTo(0.05);
     QString e;
-    ASSERT_TRUE(r.setValueText("force.0.acceleration", "0,-1,0", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("force.0.acceleration", "0,-1,0").into(&e)) << str(e);
     EXPECT_NEAR(r.time(), 0.05, 1e-9); // no rebuild
     ASSERT_EQ(forces.size(), 3u);
     EXPECT_EQ(forces[0]->kind(), "constant");
     EXPECT_EQ(forces[1]->kind(), "wind");
     EXPECT_EQ(r.description().forces[0].values["acceleration"].toList()[1].toDouble(), -1.0);
-    ASSERT_TRUE(r.setValueText("force.0.strength", "2", &e)) << str(e); // a "rebuild" key
+    ASSERT_TRUE(r.setValueText("force.0.strength", "2").into(&e)) << str(e); // a "rebuild" key
     EXPECT_NEAR(r.time(), 0.05, 1e-9);
 
     // Disabling the wind removes it; the push after it moves up one slot.
-    ASSERT_TRUE(r.setValueText("force.1.enabled", "false", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("force.1.enabled", "false").into(&e)) << str(e);
     ASSERT_EQ(forces.size(), 2u);
     EXPECT_EQ(r.worldForceSlot(0), 0);
     EXPECT_EQ(r.worldForceSlot(1), -1);
     EXPECT_EQ(r.worldForceSlot(2), 1);
     EXPECT_EQ(forces[1]->kind(), "constant");
     // Editing a disabled force only changes the description.
-    ASSERT_TRUE(r.setValueText("force.1.velocity", "3,0,0", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("force.1.velocity", "3,0,0").into(&e)) << str(e);
     ASSERT_EQ(forces.size(), 2u);
-    ASSERT_TRUE(r.setValue("force.1.enabled", true, &e)) << str(e);
+    ASSERT_TRUE(r.setValue("force.1.enabled", true).into(&e)) << str(e);
     ASSERT_EQ(forces.size(), 3u);
     ASSERT_EQ(forces[1]->kind(), "wind");
     auto* wind = dynamic_cast<physics::WindForce*>(forces[1].get());
@@ -258,7 +261,7 @@ TEST(Runner, ForceKeepsTheOnOffStateAControllerGaveIt) {
     Runner& r = l.runner;
     r.world().forces()[1]->setActive(false); // as a "cut wind" action would
     QString e;
-    ASSERT_TRUE(r.setValueText("force.1.velocity", "2,0,0", &e));
+    ASSERT_TRUE(r.setValueText("force.1.velocity", "2,0,0").into(&e));
     EXPECT_FALSE(r.world().forces()[1]->isActive());
 }
 
@@ -276,7 +279,7 @@ TEST(Runner, ForceSeedsMixTheIndexAndAreReproducible) {
     EXPECT_NE(s1.first, s1.second);
     EXPECT_EQ(s1, s2);
     QString e;
-    ASSERT_TRUE(l1.runner.setValueText("simulation.seed", "8", &e)) << str(e);
+    ASSERT_TRUE(l1.runner.setValueText("simulation.seed", "8").into(&e)) << str(e);
     const auto s3 = seeds(l1.runner);
     EXPECT_NE(s3.first, s1.first);
     EXPECT_EQ(l1.runner.description().simulation.seed, 8u);
@@ -287,10 +290,10 @@ TEST(Runner, SimulationSettingsApplyWithoutRebuild) {
     Runner& r = l.runner;
     r.advanceTo(0.05);
     QString e;
-    ASSERT_TRUE(r.setValueText("simulation.integrator", "verlet", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("simulation.integrator", "verlet").into(&e)) << str(e);
     EXPECT_EQ(r.world().integrator().id(), "verlet");
-    ASSERT_TRUE(r.setValueText("simulation.dt", "0.01", &e));
-    ASSERT_TRUE(r.setValueText("simulation.substeps", "4", &e));
+    ASSERT_TRUE(r.setValueText("simulation.dt", "0.01").into(&e));
+    ASSERT_TRUE(r.setValueText("simulation.substeps", "4").into(&e));
     const double t0 = r.time();
     r.step();
     EXPECT_NEAR(r.time() - t0, 0.01, 1e-12);
@@ -326,7 +329,7 @@ TEST(Runner, UnhealthyStopsWithTheTime) {
     EXPECT_EQ(sum.steps, 9u);
     // A reset makes it healthy again.
     QString e;
-    ASSERT_TRUE(r.reset(&e));
+    ASSERT_TRUE(r.reset().into(&e));
     EXPECT_TRUE(r.healthy());
     EXPECT_EQ(r.time(), 0.0);
 }
@@ -377,16 +380,16 @@ TEST(Runner, ApplyDescriptionLiveWherePossible) {
     d.values["liveLift"] = 1.5;
     d.forces[0].values["strength"] = 0.5;
     QString e;
-    ASSERT_TRUE(r.applyDescription(d, &e)) << str(e);
+    ASSERT_TRUE(r.apply(d).into(&e)) << str(e);
     EXPECT_NEAR(r.time(), 0.05, 1e-9);
     EXPECT_EQ(r.controller()->saveState()["liveLift"].toDouble(), 1.5);
     EXPECT_TRUE(r.description() == d);
     d.values["height"] = 3;
-    ASSERT_TRUE(r.applyDescription(d, &e));
+    ASSERT_TRUE(r.apply(d).into(&e));
     EXPECT_EQ(r.time(), 0.0);
     EXPECT_EQ(r.world().state().size(), 18u);
     d.forces.removeAt(1);
-    ASSERT_TRUE(r.applyDescription(d, &e));
+    ASSERT_TRUE(r.apply(d).into(&e));
     EXPECT_EQ(r.world().forces().size(), 1u);
 }
 
@@ -404,8 +407,8 @@ TEST(Runner, NothingLoadedIsHarmless) {
     EXPECT_FALSE(r.step());
     EXPECT_FALSE(runScene(r, 1.0));
     QString e;
-    EXPECT_FALSE(r.setValueText("scene.width", "3", &e));
-    EXPECT_FALSE(r.reset(&e));
+    EXPECT_FALSE(r.setValueText("scene.width", "3").into(&e));
+    EXPECT_FALSE(r.reset().into(&e));
     EXPECT_EQ(r.snapshot().cloths.size(), 0u);
     EXPECT_EQ(r.summary().particles, 0u);
 }
@@ -460,28 +463,28 @@ TEST(Runner, SolverKnobsApplyLiveAndOnLoad) {
     r.advanceTo(0.05);
     const auto* before = &r.world().integrator();
     QString e;
-    ASSERT_TRUE(r.setValueText("simulation.solverSubsteps", "3", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("simulation.solverSubsteps", "3").into(&e)) << str(e);
     EXPECT_NEAR(r.time(), 0.05, 1e-9); // live: same world, a new solver
     EXPECT_EQ(r.description().simulation.solverSubsteps, 3);
     EXPECT_NE(&r.world().integrator(), before);
-    ASSERT_TRUE(r.setValueText("simulation.longRange", "false", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("simulation.longRange", "false").into(&e)) << str(e);
     EXPECT_FALSE(r.description().simulation.longRange);
-    ASSERT_TRUE(r.setValueText("simulation.solverIterations", "2", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("simulation.solverIterations", "2").into(&e)) << str(e);
     EXPECT_EQ(r.description().simulation.solverIterations, 2);
-    ASSERT_TRUE(r.setValueText("simulation.strainLimit", "0", &e)) << str(e);
+    ASSERT_TRUE(r.setValueText("simulation.strainLimit", "0").into(&e)) << str(e);
     EXPECT_EQ(r.world().strainLimit(), 0.0);
     EXPECT_NEAR(r.time(), 0.05, 1e-9);
-    EXPECT_FALSE(r.setValueText("simulation.solverSubsteps", "0", &e));
+    EXPECT_FALSE(r.setValueText("simulation.solverSubsteps", "0").into(&e));
     EXPECT_EQ(e, "simulation.solverSubsteps: 0 is out of range (1 to 1000)");
-    EXPECT_FALSE(r.setValueText("simulation.strainLimit", "2", &e));
+    EXPECT_FALSE(r.setValueText("simulation.strainLimit", "2").into(&e));
     EXPECT_EQ(e, "simulation.strainLimit: 2 is out of range (0 = off, up to 1)");
-    EXPECT_FALSE(r.setValueText("simulation.longRange", "perhaps", &e));
+    EXPECT_FALSE(r.setValueText("simulation.longRange", "perhaps").into(&e));
     EXPECT_EQ(e, "simulation.longRange: \"perhaps\" is not true or false");
     // applyDescription makes the solver again when a knob differs, without a rebuild.
     SceneDescription nd = r.description();
     nd.simulation.solverSubsteps = 5;
     nd.simulation.strainLimit = 0.3;
-    ASSERT_TRUE(r.applyDescription(nd, &e)) << str(e);
+    ASSERT_TRUE(r.apply(nd).into(&e)) << str(e);
     EXPECT_NEAR(r.time(), 0.05, 1e-9);
     EXPECT_EQ(r.world().strainLimit(), 0.3);
     EXPECT_EQ(r.description().simulation.solverSubsteps, 5);
@@ -493,7 +496,7 @@ TEST(Runner, SolverKnobsChangeTheRun) {
     d.simulation.integrator = QStringLiteral("xpbd");
     Loaded a(d);
     QString e;
-    ASSERT_TRUE(a.runner.setValueText("simulation.solverSubsteps", "2", &e)) << str(e);
+    ASSERT_TRUE(a.runner.setValueText("simulation.solverSubsteps", "2").into(&e)) << str(e);
     d.simulation.solverSubsteps = 2;
     Loaded b(d);
     SceneDescription d8 = defaults();

@@ -29,7 +29,10 @@ namespace {
 SceneDescription defaults() {
     SceneDescription d;
     QString e;
-    EXPECT_TRUE(makeDefaultDescription(testRegistry(), "test-cloth", &d, &e)) << e.toStdString();
+    const Result<SceneDescription> made = makeDefaultDescription(testRegistry(), "test-cloth");
+    if (made)
+        d = *made;
+    EXPECT_TRUE(made.into(&e)) << e.toStdString();
     return d;
 }
 
@@ -39,7 +42,7 @@ QByteArray minimal(const QByteArray& extra = {}) {
            extra + "}";
 }
 
-SceneFile::ReadResult parse(const QByteArray& b) {
+Result<SceneFile::Contents> parse(const QByteArray& b) {
     return SceneFile::parse(b, QStringLiteral("flag.telar"), testRegistry());
 }
 
@@ -65,8 +68,8 @@ QByteArray withValue(const QStringList& path, const QJsonValue& v) {
     return QJsonDocument(root).toJson();
 }
 
-std::string msg(const SceneFile::ReadResult& r) {
-    return r.error.toStdString();
+std::string msg(const Result<SceneFile::Contents>& r) {
+    return r.error().toStdString();
 }
 
 } // namespace
@@ -89,7 +92,10 @@ TEST(SceneFile, DefaultDescriptionHasPluginDefaults) {
 TEST(SceneFile, UnknownSceneForDefaultsNamesTheAvailableOnes) {
     SceneDescription d;
     QString e;
-    EXPECT_FALSE(makeDefaultDescription(testRegistry(), "nope", &d, &e));
+    const Result<SceneDescription> made = makeDefaultDescription(testRegistry(), "nope");
+    if (made)
+        d = *made;
+    EXPECT_FALSE(made.into(&e));
     EXPECT_TRUE(e.contains("nope")) << e.toStdString();
     EXPECT_TRUE(e.contains("test-cloth")) << e.toStdString();
 }
@@ -113,15 +119,15 @@ TEST(SceneFile, RoundTripThroughAFile) {
     QTemporaryDir dir;
     const QString path = dir.filePath("round.telar");
     QString e;
-    ASSERT_TRUE(SceneFile::write(path, d, testRegistry(), &e)) << e.toStdString();
+    ASSERT_TRUE(SceneFile::write(path, d, testRegistry()).into(&e)) << e.toStdString();
     const auto r = SceneFile::read(path, testRegistry());
-    ASSERT_TRUE(r.ok) << msg(r);
-    EXPECT_TRUE(r.warnings.isEmpty()) << r.warnings.join("; ").toStdString();
-    EXPECT_TRUE(r.description == d);
-    EXPECT_EQ(r.description.simulation.dt, d.simulation.dt); // bit-exact doubles
-    EXPECT_EQ(r.description.forces[0].values["strength"].toDouble(), 0.1 + 0.2);
+    ASSERT_TRUE(r.ok()) << msg(r);
+    EXPECT_TRUE(r->warnings.isEmpty()) << r->warnings.join("; ").toStdString();
+    EXPECT_TRUE(r->description == d);
+    EXPECT_EQ(r->description.simulation.dt, d.simulation.dt); // bit-exact doubles
+    EXPECT_EQ(r->description.forces[0].values["strength"].toDouble(), 0.1 + 0.2);
     // And serializing again gives the same bytes.
-    EXPECT_EQ(SceneFile::serialize(r.description, testRegistry()),
+    EXPECT_EQ(SceneFile::serialize(r->description, testRegistry()),
               SceneFile::serialize(d, testRegistry()));
 }
 
@@ -145,32 +151,32 @@ TEST(SceneFile, WritesTheDocumentedLayout) {
 
 TEST(SceneFile, MissingKeysTakeDefaults) {
     const auto r = parse(minimal());
-    ASSERT_TRUE(r.ok) << msg(r);
+    ASSERT_TRUE(r.ok()) << msg(r);
     SceneDescription expected = defaults();
     expected.sceneVersion.clear(); // the file did not say which version wrote it
-    EXPECT_TRUE(r.description == expected);
+    EXPECT_TRUE(r->description == expected);
     const auto r2 = parse(minimal(", \"forces\": [], \"simulation\": {\"dt\": 0.01}"));
-    ASSERT_TRUE(r2.ok) << msg(r2);
-    EXPECT_TRUE(r2.description.forces.isEmpty()); // an empty list is kept empty
-    EXPECT_EQ(r2.description.simulation.dt, 0.01);
-    EXPECT_EQ(r2.description.simulation.substeps, 2); // the scene's default
+    ASSERT_TRUE(r2.ok()) << msg(r2);
+    EXPECT_TRUE(r2->description.forces.isEmpty()); // an empty list is kept empty
+    EXPECT_EQ(r2->description.simulation.dt, 0.01);
+    EXPECT_EQ(r2->description.simulation.substeps, 2); // the scene's default
     const auto r3 = parse(minimal(", \"forces\": [{\"id\": \"test-wind\"}]"));
-    ASSERT_TRUE(r3.ok) << msg(r3);
-    EXPECT_TRUE(r3.description.forces[0].enabled);
-    EXPECT_EQ(r3.description.forces[0].values.value("gusts").toBool(), true); // plugin default
+    ASSERT_TRUE(r3.ok()) << msg(r3);
+    EXPECT_TRUE(r3->description.forces[0].enabled);
+    EXPECT_EQ(r3->description.forces[0].values.value("gusts").toBool(), true); // plugin default
 }
 
 TEST(SceneFile, SyntaxErrorsGiveLineAndColumn) {
     // Missing comma after the "format" member, on line 3.
     const QByteArray b = "{\n  \"format\": \"telar-scene\"\n  \"version\": \"1.0\"\n}\n";
     const auto r = parse(b);
-    ASSERT_FALSE(r.ok);
-    EXPECT_TRUE(QRegularExpression("^flag\\.telar:3:\\d+: expected ','").match(r.error).hasMatch())
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(QRegularExpression("^flag\\.telar:3:\\d+: expected ','").match(r.error()).hasMatch())
         << msg(r);
     const auto r2 = parse("{\"a\": 1,\n\n   \"b\" 2}");
-    ASSERT_FALSE(r2.ok);
-    EXPECT_TRUE(r2.error.startsWith("flag.telar:3:")) << msg(r2);
-    EXPECT_TRUE(r2.error.contains("expected ':'")) << msg(r2);
+    ASSERT_FALSE(r2.ok());
+    EXPECT_TRUE(r2.error().startsWith("flag.telar:3:")) << msg(r2);
+    EXPECT_TRUE(r2.error().contains("expected ':'")) << msg(r2);
 }
 
 TEST(SceneFile, TruncatedJsonIsAnErrorAtTheEnd) {
@@ -178,59 +184,59 @@ TEST(SceneFile, TruncatedJsonIsAnErrorAtTheEnd) {
     for (qsizetype cut :
          {qsizetype(0), qsizetype(1), full.size() / 3, full.size() / 2, full.size() - 3}) {
         const auto r = parse(full.left(cut));
-        ASSERT_FALSE(r.ok) << cut;
-        EXPECT_TRUE(QRegularExpression("^flag\\.telar:\\d+:\\d+: ").match(r.error).hasMatch())
+        ASSERT_FALSE(r.ok()) << cut;
+        EXPECT_TRUE(QRegularExpression("^flag\\.telar:\\d+:\\d+: ").match(r.error()).hasMatch())
             << msg(r);
     }
 }
 
 TEST(SceneFile, NotASceneFile) {
-    EXPECT_TRUE(parse("[1, 2]").error.contains("not a Telar scene file"));
-    EXPECT_TRUE(parse("{}").error.contains("telar-scene"));
-    EXPECT_TRUE(parse("{\"format\": \"other\"}").error.contains("format"));
+    EXPECT_TRUE(parse("[1, 2]").error().contains("not a Telar scene file"));
+    EXPECT_TRUE(parse("{}").error().contains("telar-scene"));
+    EXPECT_TRUE(parse("{\"format\": \"other\"}").error().contains("format"));
     EXPECT_TRUE(parse("{\"format\": \"telar-scene\", \"version\": \"1.0\"}")
-                    .error.contains("scene: missing"));
+                    .error().contains("scene: missing"));
 }
 
 TEST(SceneFile, WrongTypesNameTheJsonPath) {
     auto r = parse(withValue({"scene", "values", "width"}, "abc"));
-    EXPECT_EQ(r.error, "flag.telar: scene.values.width: \"abc\" is not a number");
+    EXPECT_EQ(r.error(), "flag.telar: scene.values.width: \"abc\" is not a number");
     r = parse(withValue({"forces", "0", "values", "strength"}, "abc"));
-    EXPECT_EQ(r.error, "flag.telar: forces[0].values.strength: \"abc\" is not a number");
+    EXPECT_EQ(r.error(), "flag.telar: forces[0].values.strength: \"abc\" is not a number");
     r = parse(withValue({"forces", "1", "values", "velocity"}, QJsonArray{1, "x", 3}));
-    EXPECT_EQ(r.error, "flag.telar: forces[1].values.velocity[1]: \"x\" is not a number");
+    EXPECT_EQ(r.error(), "flag.telar: forces[1].values.velocity[1]: \"x\" is not a number");
     r = parse(withValue({"forces", "1", "enabled"}, "yes"));
-    EXPECT_TRUE(r.error.contains("forces[1].enabled")) << msg(r);
+    EXPECT_TRUE(r.error().contains("forces[1].enabled")) << msg(r);
     r = parse(withValue({"forces"}, QJsonObject{}));
-    EXPECT_TRUE(r.error.contains("forces: an object is not a list")) << msg(r);
+    EXPECT_TRUE(r.error().contains("forces: an object is not a list")) << msg(r);
     r = parse(withValue({"forces", "0"}, 3));
-    EXPECT_TRUE(r.error.contains("forces[0]")) << msg(r);
+    EXPECT_TRUE(r.error().contains("forces[0]")) << msg(r);
     r = parse(withValue({"scene", "values"}, QJsonArray{}));
-    EXPECT_TRUE(r.error.contains("scene.values")) << msg(r);
+    EXPECT_TRUE(r.error().contains("scene.values")) << msg(r);
     r = parse(withValue({"scene", "values", "pinTop"}, 1));
-    EXPECT_TRUE(r.error.contains("scene.values.pinTop: 1 is not true or false")) << msg(r);
+    EXPECT_TRUE(r.error().contains("scene.values.pinTop: 1 is not true or false")) << msg(r);
     r = parse(withValue({"scene", "values", "style"}, "fancy"));
-    EXPECT_TRUE(r.error.contains("plain, striped")) << msg(r);
+    EXPECT_TRUE(r.error().contains("plain, striped")) << msg(r);
     r = parse(withValue({"scene", "values", "width"}, 2.5));
-    EXPECT_TRUE(r.error.contains("not a whole number")) << msg(r);
+    EXPECT_TRUE(r.error().contains("not a whole number")) << msg(r);
     r = parse(withValue({"simulation", "substeps"}, "many"));
-    EXPECT_TRUE(r.error.contains("simulation.substeps")) << msg(r);
+    EXPECT_TRUE(r.error().contains("simulation.substeps")) << msg(r);
     r = parse(withValue({"simulation", "integrator"}, 4));
-    EXPECT_TRUE(r.error.contains("simulation.integrator")) << msg(r);
+    EXPECT_TRUE(r.error().contains("simulation.integrator")) << msg(r);
     r = parse(withValue({"camera"}, QJsonObject{{"position", QJsonArray{1, 2}}}));
-    EXPECT_TRUE(r.error.contains("camera.position")) << msg(r);
+    EXPECT_TRUE(r.error().contains("camera.position")) << msg(r);
     r = parse(withValue({"scene", "id"}, 5));
-    EXPECT_TRUE(r.error.contains("scene.id")) << msg(r);
+    EXPECT_TRUE(r.error().contains("scene.id")) << msg(r);
 }
 
 TEST(SceneFile, NonFiniteNumbersAreRefused) {
     // JSON has no NaN literal; numbers too large for a double are the way in.
     auto r = parse(withValue({"scene", "values", "size"}, QJsonValue(1.0))
                        .replace("\"size\": 1", "\"size\": 1e999"));
-    EXPECT_FALSE(r.ok);
+    EXPECT_FALSE(r.ok());
     r = parse(minimal(", \"simulation\": {\"dt\": 1e999}"));
-    EXPECT_FALSE(r.ok);
-    EXPECT_FALSE(r.error.isEmpty());
+    EXPECT_FALSE(r.ok());
+    EXPECT_FALSE(r.error().isEmpty());
     // Through the API: NaN and infinities never get past validation.
     for (double bad :
          {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
@@ -238,69 +244,69 @@ TEST(SceneFile, NonFiniteNumbersAreRefused) {
         SceneDescription d = defaults();
         d.values["size"] = bad;
         QString e;
-        EXPECT_FALSE(validateDescription(testRegistry(), &d, &e));
+        EXPECT_FALSE(validateDescription(testRegistry(), &d).into(&e));
         EXPECT_TRUE(e.contains("scene.values.size")) << e.toStdString();
         d = defaults();
         d.forces[1].values["velocity"] = QVariantList{1.0, bad, 0.0};
-        EXPECT_FALSE(validateDescription(testRegistry(), &d, &e));
+        EXPECT_FALSE(validateDescription(testRegistry(), &d).into(&e));
         EXPECT_TRUE(e.contains("forces[1].values.velocity[1]")) << e.toStdString();
         d = defaults();
         d.simulation.dt = bad;
-        EXPECT_FALSE(validateDescription(testRegistry(), &d, &e));
+        EXPECT_FALSE(validateDescription(testRegistry(), &d).into(&e));
         EXPECT_TRUE(e.contains("simulation.dt")) << e.toStdString();
         d = defaults();
         d.hasCamera = true;
         d.camera.fovDegrees = bad;
-        EXPECT_FALSE(validateDescription(testRegistry(), &d, &e));
+        EXPECT_FALSE(validateDescription(testRegistry(), &d).into(&e));
         EXPECT_TRUE(e.contains("camera.fov")) << e.toStdString();
     }
 }
 
 TEST(SceneFile, HugeGridIsRefusedBeforeBuilding) {
     const auto r = parse(withValue({"scene", "values", "width"}, 100000));
-    ASSERT_FALSE(r.ok);
-    EXPECT_EQ(r.error, "flag.telar: scene.values.width: 100000 is above the maximum 64");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), "flag.telar: scene.values.width: 100000 is above the maximum 64");
     const auto r2 = parse(withValue({"scene", "values", "height"}, 1e300));
-    EXPECT_FALSE(r2.ok);
+    EXPECT_FALSE(r2.ok());
 }
 
 TEST(SceneFile, DtMustBePositiveAndSmall) {
     for (double dt : {0.0, -0.001, 0.5, 1e-7}) {
         const auto r = parse(withValue({"simulation", "dt"}, dt));
-        ASSERT_FALSE(r.ok) << dt;
-        EXPECT_TRUE(r.error.contains("simulation.dt")) << msg(r);
-        EXPECT_TRUE(r.error.contains("(seconds, 1e-06 to 0.1)")) << msg(r);
+        ASSERT_FALSE(r.ok()) << dt;
+        EXPECT_TRUE(r.error().contains("simulation.dt")) << msg(r);
+        EXPECT_TRUE(r.error().contains("(seconds, 1e-06 to 0.1)")) << msg(r);
     }
     for (double dt : {1e-6, 0.1})
-        EXPECT_TRUE(parse(withValue({"simulation", "dt"}, dt)).ok) << dt;
+        EXPECT_TRUE(parse(withValue({"simulation", "dt"}, dt)).ok()) << dt;
     auto r = parse(withValue({"simulation", "substeps"}, 0));
-    EXPECT_TRUE(r.error.contains("simulation.substeps: 0 is out of range (1 to 1000)")) << msg(r);
+    EXPECT_TRUE(r.error().contains("simulation.substeps: 0 is out of range (1 to 1000)")) << msg(r);
     r = parse(withValue({"simulation", "seed"}, -1));
-    EXPECT_TRUE(r.error.contains("simulation.seed")) << msg(r);
+    EXPECT_TRUE(r.error().contains("simulation.seed")) << msg(r);
     r = parse(withValue({"simulation", "integrator"}, "magic"));
-    EXPECT_TRUE(r.error.contains("unknown integrator \"magic\"")) << msg(r);
-    EXPECT_TRUE(r.error.contains("rk4")) << msg(r);
+    EXPECT_TRUE(r.error().contains("unknown integrator \"magic\"")) << msg(r);
+    EXPECT_TRUE(r.error().contains("rk4")) << msg(r);
 }
 
 TEST(SceneFile, UnknownPluginIds) {
     auto r = parse(withValue({"scene", "id"}, "no-such-scene"));
-    EXPECT_EQ(r.error, "flag.telar: scene.id: unknown scene \"no-such-scene\" (available: "
+    EXPECT_EQ(r.error(), "flag.telar: scene.id: unknown scene \"no-such-scene\" (available: "
                        "test-cloth)");
     r = parse(withValue({"forces", "1", "id"}, "no-such-force"));
-    EXPECT_EQ(r.error, "flag.telar: forces[1].id: unknown force \"no-such-force\" (available: "
+    EXPECT_EQ(r.error(), "flag.telar: forces[1].id: unknown force \"no-such-force\" (available: "
                        "test-push, test-wind)");
 }
 
 TEST(SceneFile, FutureVersionIsRefused) {
     auto r = parse(withValue({"version"}, "2.0"));
-    ASSERT_FALSE(r.ok);
-    EXPECT_TRUE(r.error.contains("newer Telar")) << msg(r);
-    EXPECT_TRUE(r.error.contains("2.0")) << msg(r);
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(r.error().contains("newer Telar")) << msg(r);
+    EXPECT_TRUE(r.error().contains("2.0")) << msg(r);
     // A newer minor version of the same major is read.
     r = parse(withValue({"version"}, "1.7"));
-    EXPECT_TRUE(r.ok) << msg(r);
+    EXPECT_TRUE(r.ok()) << msg(r);
     r = parse(withValue({"version"}, "banana"));
-    EXPECT_TRUE(r.error.contains("version")) << msg(r);
+    EXPECT_TRUE(r.error().contains("version")) << msg(r);
 }
 
 TEST(SceneFile, UnknownKeysWithDotsAndBracketsRoundTripExactly) {
@@ -321,12 +327,12 @@ TEST(SceneFile, UnknownKeysWithDotsAndBracketsRoundTripExactly) {
     sim["s]"] = 6;
     o["simulation"] = sim;
     const auto r = parse(QJsonDocument(o).toJson());
-    ASSERT_TRUE(r.ok) << msg(r);
-    EXPECT_EQ(r.warnings.size(), 6) << r.warnings.join("\n").toStdString();
-    EXPECT_TRUE(r.description.unknown.contains("a\\.b"));
-    EXPECT_TRUE(r.description.unknown.contains("scene.values.v\\.1"));
+    ASSERT_TRUE(r.ok()) << msg(r);
+    EXPECT_EQ(r->warnings.size(), 6) << r->warnings.join("\n").toStdString();
+    EXPECT_TRUE(r->description.unknown.contains("a\\.b"));
+    EXPECT_TRUE(r->description.unknown.contains("scene.values.v\\.1"));
     const QJsonObject back =
-        QJsonDocument::fromJson(SceneFile::serialize(r.description, testRegistry())).object();
+        QJsonDocument::fromJson(SceneFile::serialize(r->description, testRegistry())).object();
     EXPECT_EQ(back["a.b"], QJsonValue(1));
     EXPECT_EQ(back["x[2]"], QJsonValue(2));
     EXPECT_EQ(back["back\\slash."], QJsonValue(3));
@@ -357,34 +363,34 @@ TEST(SceneFile, UnknownKeysAreKeptAndWarned) {
     sim["gpu"] = true;
     o["simulation"] = sim;
     const auto r = parse(QJsonDocument(o).toJson());
-    ASSERT_TRUE(r.ok) << msg(r);
-    EXPECT_EQ(r.warnings.size(), 5) << r.warnings.join("\n").toStdString();
+    ASSERT_TRUE(r.ok()) << msg(r);
+    EXPECT_EQ(r->warnings.size(), 5) << r->warnings.join("\n").toStdString();
     for (const char* p : {"futureFeature", "scene.values.sparkle", "scene.note",
                           "forces[1].values.swirl", "simulation.gpu"}) {
-        EXPECT_TRUE(r.description.unknown.contains(p)) << p;
+        EXPECT_TRUE(r->description.unknown.contains(p)) << p;
         EXPECT_TRUE(
-            r.warnings.join("\n").contains(QStringLiteral("flag.telar: %1: unknown").arg(p)))
+            r->warnings.join("\n").contains(QStringLiteral("flag.telar: %1: unknown").arg(p)))
             << p;
     }
-    EXPECT_FALSE(r.description.values.contains("sparkle")); // not handed to the plugin
+    EXPECT_FALSE(r->description.values.contains("sparkle")); // not handed to the plugin
     // Written back where they were.
     const QJsonObject back =
-        QJsonDocument::fromJson(SceneFile::serialize(r.description, testRegistry())).object();
+        QJsonDocument::fromJson(SceneFile::serialize(r->description, testRegistry())).object();
     EXPECT_EQ(back["futureFeature"]["a"].toInt(), 1);
     EXPECT_EQ(back["scene"]["values"]["sparkle"].toDouble(), 0.5);
     EXPECT_EQ(back["scene"]["note"].toString(), "hi");
     EXPECT_EQ(back["forces"][1]["values"]["swirl"][1].toInt(), 2);
     EXPECT_EQ(back["simulation"]["gpu"].toBool(), true);
-    const auto again = parse(SceneFile::serialize(r.description, testRegistry()));
-    ASSERT_TRUE(again.ok);
-    EXPECT_TRUE(again.description == r.description);
+    const auto again = parse(SceneFile::serialize(r->description, testRegistry()));
+    ASSERT_TRUE(again.ok());
+    EXPECT_TRUE(again->description == r->description);
 }
 
 TEST(SceneFile, WriteIsAtomicWhenTheDiskRefuses) {
     QTemporaryDir dir;
     const QString path = dir.filePath("keep.telar");
     QString e;
-    ASSERT_TRUE(SceneFile::write(path, defaults(), testRegistry(), &e));
+    ASSERT_TRUE(SceneFile::write(path, defaults(), testRegistry()).into(&e));
     QFile f(path);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     const QByteArray before = f.readAll();
@@ -400,7 +406,7 @@ TEST(SceneFile, WriteIsAtomicWhenTheDiskRefuses) {
     rlimit small = old;
     small.rlim_cur = 512;
     ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
-    const bool ok = SceneFile::write(path, big, testRegistry(), &e);
+    const bool ok = SceneFile::write(path, big, testRegistry()).into(&e);
     setrlimit(RLIMIT_FSIZE, &old);
     std::signal(SIGXFSZ, oldHandler);
     EXPECT_FALSE(ok);
@@ -417,30 +423,30 @@ TEST(SceneFile, WriteIntoAReadOnlyFolderKeepsTheOldFile) {
     QTemporaryDir dir;
     const QString path = dir.filePath("keep.telar");
     QString e;
-    ASSERT_TRUE(SceneFile::write(path, defaults(), testRegistry(), &e));
+    ASSERT_TRUE(SceneFile::write(path, defaults(), testRegistry()).into(&e));
     QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner);
     SceneDescription d = defaults();
     d.values["width"] = 12;
-    EXPECT_FALSE(SceneFile::write(path, d, testRegistry(), &e));
+    EXPECT_FALSE(SceneFile::write(path, d, testRegistry()).into(&e));
     QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
     const auto r = SceneFile::read(path, testRegistry());
-    ASSERT_TRUE(r.ok);
-    EXPECT_EQ(r.description.values["width"].toInt(), 6);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->description.values["width"].toInt(), 6);
 }
 
 TEST(SceneFile, WriteIntoAMissingFolderFails) {
     QString e;
-    EXPECT_FALSE(SceneFile::write("/nonexistent/dir/x.telar", defaults(), testRegistry(), &e));
+    EXPECT_FALSE(SceneFile::write("/nonexistent/dir/x.telar", defaults(), testRegistry()).into(&e));
     EXPECT_TRUE(e.contains("/nonexistent/dir/x.telar")) << e.toStdString();
 }
 
 TEST(SceneFile, ReadErrorsNameTheFile) {
     auto r = SceneFile::read("/nonexistent/flag.telar", testRegistry());
-    EXPECT_FALSE(r.ok);
-    EXPECT_TRUE(r.error.contains("/nonexistent/flag.telar")) << msg(r);
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(r.error().contains("/nonexistent/flag.telar")) << msg(r);
     QTemporaryDir dir;
     r = SceneFile::read(dir.path(), testRegistry());
-    EXPECT_TRUE(r.error.contains("folder")) << msg(r);
+    EXPECT_TRUE(r.error().contains("folder")) << msg(r);
 }
 
 TEST(SceneFile, MutatedInputsNeverCrash) {
@@ -460,7 +466,7 @@ TEST(SceneFile, MutatedInputsNeverCrash) {
     sc["values"] = vals;
     seed["scene"] = sc;
     const QByteArray good = QJsonDocument(seed).toJson();
-    ASSERT_TRUE(parse(good).ok) << msg(parse(good));
+    ASSERT_TRUE(parse(good).ok()) << msg(parse(good));
     std::mt19937 rng(1234);
     const char pieces[] = "{}[]\",:0123456789.eE-+ tfnul\\\n";
     int ok = 0, bad = 0;
@@ -487,20 +493,20 @@ TEST(SceneFile, MutatedInputsNeverCrash) {
             }
         }
         const auto r = parse(b);
-        if (r.ok) {
+        if (r.ok()) {
             ++ok;
             QString e;
-            SceneDescription d = r.description;
-            EXPECT_TRUE(validateDescription(testRegistry(), &d, &e)) << e.toStdString();
+            SceneDescription d = r->description;
+            EXPECT_TRUE(validateDescription(testRegistry(), &d).into(&e)) << e.toStdString();
             // What it writes reads back and writes the same bytes again (a fixed point).
-            const QByteArray again = SceneFile::serialize(r.description, testRegistry());
+            const QByteArray again = SceneFile::serialize(r->description, testRegistry());
             const auto r2 = parse(again);
-            ASSERT_TRUE(r2.ok) << msg(r2) << "\n" << again.toStdString();
-            EXPECT_EQ(SceneFile::serialize(r2.description, testRegistry()), again);
+            ASSERT_TRUE(r2.ok()) << msg(r2) << "\n" << again.toStdString();
+            EXPECT_EQ(SceneFile::serialize(r2->description, testRegistry()), again);
         } else {
             ++bad;
-            EXPECT_FALSE(r.error.isEmpty());
-            EXPECT_FALSE(r.error.contains('\n')) << msg(r);
+            EXPECT_FALSE(r.error().isEmpty());
+            EXPECT_FALSE(r.error().contains('\n')) << msg(r);
         }
     }
     EXPECT_GT(ok, 0);
@@ -525,45 +531,45 @@ TEST(SceneFile, SolverKnobsRoundTrip) {
     EXPECT_EQ(sim["multilevel"], QJsonValue(false));
     EXPECT_EQ(sim["strainLimit"].toDouble(), 0.125);
     const auto r = parse(bytes);
-    ASSERT_TRUE(r.ok) << msg(r);
-    EXPECT_TRUE(r.warnings.isEmpty()) << r.warnings.join('\n').toStdString();
-    EXPECT_TRUE(r.description == d);
-    EXPECT_EQ(r.description.simulation.solverSubsteps, 3);
-    EXPECT_EQ(r.description.simulation.solverIterations, 5);
-    EXPECT_FALSE(r.description.simulation.longRange);
-    EXPECT_FALSE(r.description.simulation.multilevel);
-    EXPECT_EQ(r.description.simulation.strainLimit, 0.125);
-    EXPECT_EQ(SceneFile::serialize(r.description, testRegistry()), bytes);
+    ASSERT_TRUE(r.ok()) << msg(r);
+    EXPECT_TRUE(r->warnings.isEmpty()) << r->warnings.join('\n').toStdString();
+    EXPECT_TRUE(r->description == d);
+    EXPECT_EQ(r->description.simulation.solverSubsteps, 3);
+    EXPECT_EQ(r->description.simulation.solverIterations, 5);
+    EXPECT_FALSE(r->description.simulation.longRange);
+    EXPECT_FALSE(r->description.simulation.multilevel);
+    EXPECT_EQ(r->description.simulation.strainLimit, 0.125);
+    EXPECT_EQ(SceneFile::serialize(r->description, testRegistry()), bytes);
 }
 
 TEST(SceneFile, SolverKnobsOutOfRangeNameTheKey) {
     auto r = parse(withValue({"simulation", "solverSubsteps"}, 0));
-    ASSERT_FALSE(r.ok);
-    EXPECT_EQ(r.error, "flag.telar: simulation.solverSubsteps: 0 is out of range (1 to 1000)");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), "flag.telar: simulation.solverSubsteps: 0 is out of range (1 to 1000)");
     r = parse(withValue({"simulation", "solverSubsteps"}, 2.5));
-    EXPECT_EQ(r.error,
+    EXPECT_EQ(r.error(),
               "flag.telar: simulation.solverSubsteps: 2.5 is not a whole number (1 to 1000)");
     r = parse(withValue({"simulation", "solverIterations"}, -1));
-    EXPECT_EQ(r.error, "flag.telar: simulation.solverIterations: -1 is out of range (0 to 10000)");
+    EXPECT_EQ(r.error(), "flag.telar: simulation.solverIterations: -1 is out of range (0 to 10000)");
     r = parse(withValue({"simulation", "strainLimit"}, 1.5));
-    EXPECT_EQ(r.error,
+    EXPECT_EQ(r.error(),
               "flag.telar: simulation.strainLimit: 1.5 is out of range (0 = off, up to 1)");
     r = parse(withValue({"simulation", "strainLimit"}, "0.1"));
-    EXPECT_FALSE(r.ok);
-    EXPECT_TRUE(r.error.contains("simulation.strainLimit")) << msg(r);
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(r.error().contains("simulation.strainLimit")) << msg(r);
     r = parse(withValue({"simulation", "longRange"}, 1));
-    EXPECT_EQ(r.error, "flag.telar: simulation.longRange: 1 is not true or false");
+    EXPECT_EQ(r.error(), "flag.telar: simulation.longRange: 1 is not true or false");
     r = parse(withValue({"simulation", "longRange"}, "yes"));
-    EXPECT_EQ(r.error, "flag.telar: simulation.longRange: \"yes\" is not true or false");
+    EXPECT_EQ(r.error(), "flag.telar: simulation.longRange: \"yes\" is not true or false");
 }
 
 TEST(SceneFile, OldFileWithoutSolverKnobsLoadsWithDefaults) {
     // A format 1.0 file, as Telar wrote it before the knobs existed.
     const auto r = parse(minimal(", \"simulation\": {\"integrator\": \"xpbd\", \"dt\": 0.01, "
                                  "\"substeps\": 2, \"seed\": 7}"));
-    ASSERT_TRUE(r.ok) << msg(r);
-    EXPECT_TRUE(r.warnings.isEmpty()) << r.warnings.join('\n').toStdString();
-    const SimulationSettings& s = r.description.simulation;
+    ASSERT_TRUE(r.ok()) << msg(r);
+    EXPECT_TRUE(r->warnings.isEmpty()) << r->warnings.join('\n').toStdString();
+    const SimulationSettings& s = r->description.simulation;
     EXPECT_EQ(s.integrator, "xpbd");
     EXPECT_EQ(s.substeps, 2);
     EXPECT_EQ(s.seed, 7u);
@@ -584,17 +590,17 @@ TEST(SceneFile, OldFileWithoutSolverKnobsLoadsWithDefaults) {
 TEST(SceneFile, SolverKnobsFromCommandLineText) {
     SimulationSettings s;
     QString e;
-    ASSERT_TRUE(parseSimulationValue(&s, "solverSubsteps", "16", &e)) << e.toStdString();
-    ASSERT_TRUE(parseSimulationValue(&s, "solverIterations", "4", &e)) << e.toStdString();
-    ASSERT_TRUE(parseSimulationValue(&s, "longRange", "off", &e)) << e.toStdString();
-    ASSERT_TRUE(parseSimulationValue(&s, "strainLimit", "0.1", &e)) << e.toStdString();
+    ASSERT_TRUE(parseSimulationValue(&s, "solverSubsteps", "16").into(&e)) << e.toStdString();
+    ASSERT_TRUE(parseSimulationValue(&s, "solverIterations", "4").into(&e)) << e.toStdString();
+    ASSERT_TRUE(parseSimulationValue(&s, "longRange", "off").into(&e)) << e.toStdString();
+    ASSERT_TRUE(parseSimulationValue(&s, "strainLimit", "0.1").into(&e)) << e.toStdString();
     EXPECT_EQ(s.solverSubsteps, 16);
     EXPECT_EQ(s.solverIterations, 4);
     EXPECT_FALSE(s.longRange);
     EXPECT_EQ(s.strainLimit, 0.1);
-    EXPECT_FALSE(parseSimulationValue(&s, "longRange", "maybe", &e));
+    EXPECT_FALSE(parseSimulationValue(&s, "longRange", "maybe").into(&e));
     EXPECT_EQ(e, "simulation.longRange: \"maybe\" is not true or false");
-    EXPECT_FALSE(parseSimulationValue(&s, "solverSubsteps", "1001", &e));
+    EXPECT_FALSE(parseSimulationValue(&s, "solverSubsteps", "1001").into(&e));
     EXPECT_EQ(e, "simulation.solverSubsteps: 1001 is out of range (1 to 1000)");
     EXPECT_TRUE(simulationKeyApplies("solverSubsteps", "xpbd"));
     EXPECT_FALSE(simulationKeyApplies("solverSubsteps", "rk4"));

@@ -30,7 +30,10 @@ inline std::string str(const QString& s) {
 inline SceneDescription testClothDefaults() {
     SceneDescription d;
     QString e;
-    EXPECT_TRUE(makeDefaultDescription(testRegistry(), QStringLiteral("test-cloth"), &d, &e))
+    const Result<SceneDescription> made = makeDefaultDescription(testRegistry(), QStringLiteral("test-cloth"));
+    if (made)
+        d = *made;
+    EXPECT_TRUE(made.into(&e))
         << e.toStdString();
     return d;
 }

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     info.sceneDescription = R"({"format": "telar-scene", "scene": {"id": "sample"}})";
     RecordingWriter rw;
     QString error;
-    if (!rw.open(QString::fromLocal8Bit(argv[1]), info, &error)) {
+    if (!rw.open(QString::fromLocal8Bit(argv[1]), info).into(&error)) {
         std::fprintf(stderr, "%s\n", qPrintable(error));
         return 2;
     }
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
             rw.addAction({f.time, "cut-wind", true});
         rw.addFrame(f);
     }
-    if (!rw.finish(&error)) {
+    if (!rw.finish().into(&error)) {
         std::fprintf(stderr, "%s\n", qPrintable(error));
         return 2;
     }

@@ -45,11 +45,10 @@ QByteArray withChecksumsFixed(QByteArray b) {
         const F::ChunkHeader h = F::decodeChunkHeader(b.constData() + pos);
         const qsizetype payload = pos + F::kChunkHeaderSize;
         const qsizetype len = std::min<qsizetype>(qsizetype(h.length), b.size() - payload);
-        QString error;
         if (h.tag == F::kTagMeta)
-            RecordingCodec::decodeMeta(b.mid(payload, len), &info, &error);
+            (void)RecordingCodec::decodeMeta(b.mid(payload, len), &info);
         if (h.tag == F::kTagTopology)
-            haveTopo = RecordingCodec::decodeTopology(b.mid(payload, len), &info, &error);
+            haveTopo = RecordingCodec::decodeTopology(b.mid(payload, len), &info).ok();
         if (h.tag == F::kTagFrames && haveTopo) {
             const auto fs = qsizetype(info.frameSize());
             for (qsizetype f = payload; f + fs <= payload + len; f += fs)
@@ -89,13 +88,12 @@ std::vector<ChunkSpan> chunksOf(const QByteArray& b) {
 /// Frame size of a recording whose META and TOPO decode, else 0.
 qsizetype frameSizeOf(const QByteArray& b, const std::vector<ChunkSpan>& chunks) {
     RecordingInfo info;
-    QString error;
     bool meta = false;
     for (const ChunkSpan& c : chunks) {
         if (c.header.tag == F::kTagMeta)
-            meta = RecordingCodec::decodeMeta(b.mid(c.payload, c.length), &info, &error);
+            meta = RecordingCodec::decodeMeta(b.mid(c.payload, c.length), &info).ok();
         if (c.header.tag == F::kTagTopology && meta &&
-            RecordingCodec::decodeTopology(b.mid(c.payload, c.length), &info, &error))
+            RecordingCodec::decodeTopology(b.mid(c.payload, c.length), &info))
             return qsizetype(info.frameSize());
     }
     return 0;
@@ -112,7 +110,7 @@ void exercise(const QByteArray& bytes) {
     FrameSnapshot f;
     const std::uint64_t n = std::min<std::uint64_t>(r.frameCount(), 64);
     for (std::uint64_t k = 0; k < n; ++k)
-        if (!r.readFrame(k, &f, nullptr, true))
+        if (!r.readFrame(k, &f, true))
             __builtin_trap(); // frames counted at open must be readable
     (void)r.frameAt(r.firstTime());
     (void)r.frameAt(r.lastTime() * 0.5);

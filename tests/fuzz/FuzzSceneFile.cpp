@@ -31,21 +31,21 @@ extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const QByteArray bytes(reinterpret_cast<const char*>(data), qsizetype(size));
-    const SceneFile::ReadResult r =
+    const Result<SceneFile::Contents> r =
         SceneFile::parse(bytes, QStringLiteral("fuzz.telar"), *gRegistry);
-    if (!r.ok) {
-        if (r.error.isEmpty())
+    if (!r.ok()) {
+        if (r.error().isEmpty())
             __builtin_trap(); // a refusal must say why
         return 0;
     }
     // serialize() fills what the input left out (the plugin's version, defaults), so the
     // property is a fixed point: what it writes reads back to a description that writes
     // the same bytes again.
-    const QByteArray again = SceneFile::serialize(r.description, *gRegistry);
-    const SceneFile::ReadResult r2 =
+    const QByteArray again = SceneFile::serialize(r->description, *gRegistry);
+    const Result<SceneFile::Contents> r2 =
         SceneFile::parse(again, QStringLiteral("again.telar"), *gRegistry);
-    if (!r2.ok || SceneFile::serialize(r2.description, *gRegistry) != again) {
-        std::fprintf(stderr, "round trip failed: %s\n%s\n", qPrintable(r2.error),
+    if (!r2.ok() || SceneFile::serialize(r2->description, *gRegistry) != again) {
+        std::fprintf(stderr, "round trip failed: %s\n%s\n", qPrintable(r2.error()),
                      again.constData());
         __builtin_trap();
     }

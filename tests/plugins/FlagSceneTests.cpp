@@ -119,8 +119,7 @@ TEST(FlagScene, CutWindSurvivesARebuiltWindForce) {
     ASSERT_TRUE(r.step());
     QString error;
     // A live edit replaces the wind force with a fresh one (active by default)...
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("force.2.velocity"), QVariantList{9.0, 0.0, 0.0},
-                                    &error))
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("force.2.velocity"), QVariantList{9.0, 0.0, 0.0}).into(&error))
         << error.toStdString();
     ASSERT_TRUE(r.step());
     auto* wind = r.findForce<physics::WindForce>();
@@ -137,9 +136,9 @@ TEST(FlagScene, SpringsAndMassAreLive) {
     SceneRun r(QStringLiteral("flag"));
     ASSERT_TRUE(r.advanceTo(1.0));
     QString error;
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 800.0, &error))
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 800.0).into(&error))
         << error.toStdString();
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.4, &error))
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.4).into(&error))
         << error.toStdString();
     EXPECT_GE(r.time(), 1.0) << "applied without a rebuild";
     const auto& springs = r.world().springs();

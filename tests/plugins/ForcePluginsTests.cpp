@@ -18,10 +18,10 @@ const ForcePlugin& force(const char* id) {
 std::unique_ptr<physics::Force> make(const char* id, const ParamValues& overrides = {},
                                      quint64 seed = 1) {
     const ForcePlugin& p = force(id);
-    ParamValues v;
-    if (auto err = p.schema().validateAll(overrides, &v))
-        throw std::runtime_error(err->toStdString());
-    return p.create(v, seed);
+    const Result<ParamValues> v = p.schema().validateAll(overrides);
+    if (!v)
+        throw std::runtime_error(v.error().toStdString());
+    return p.create(*v, seed);
 }
 
 /// Force on one particle of mass m at x moving with v.

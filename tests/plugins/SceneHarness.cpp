@@ -16,15 +16,16 @@ const PluginRegistry& plugins() {
 SceneRun::SceneRun(const QString& sceneId, const ParamValues& overrides,
                    std::optional<SimulationSettings> sim)
     : runner_(std::make_unique<Runner>(plugins())) {
-    SceneDescription d;
+    Result<SceneDescription> made = makeDefaultDescription(plugins(), sceneId);
+    if (!made)
+        throw std::invalid_argument(made.error().toStdString());
+    SceneDescription& d = made.value();
     QString error;
-    if (!makeDefaultDescription(plugins(), sceneId, &d, &error))
-        throw std::invalid_argument(error.toStdString());
     for (auto it = overrides.begin(); it != overrides.end(); ++it)
         d.values[it.key()] = it.value();
     if (sim)
         d.simulation = *sim;
-    if (!validateDescription(plugins(), &d, &error) || !runner_->load(d, &error))
+    if (!validateDescription(plugins(), &d).into(&error) || !runner_->load(d).into(&error))
         throw std::invalid_argument(error.toStdString());
 }
 
@@ -44,7 +45,7 @@ bool SceneRun::advanceTo(double t) {
 
 void SceneRun::action(const QString& id, bool on) {
     QString error;
-    if (!runner_->action(id, on, &error))
+    if (!runner_->action(id, on).into(&error))
         throw std::invalid_argument(error.toStdString());
 }
 

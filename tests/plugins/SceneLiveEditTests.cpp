@@ -26,7 +26,7 @@ void expectAllLiveKeysApplyWithoutRebuild(const QString& sceneId) {
         else if (s.type == telar::ParamType::Int)
             v = std::max(static_cast<int>(s.minimum), s.defaultValue.toInt() - 1);
         QString err;
-        ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.") + s.key, v, &err))
+        ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.") + s.key, v).into(&err))
             << err.toStdString();
         EXPECT_NEAR(r.time(), 0.2, 1e-9)
             << sceneId.toStdString() << ": scene." << s.key.toStdString() << " rebuilt the scene";
@@ -50,7 +50,7 @@ TEST(SceneLiveEdits, StripsLiveKeysApplyWithoutRebuild) {
 TEST(SceneLiveEdits, SpringStiffnessReachesTheWorld) {
     SceneRun r(QStringLiteral("theatre"));
     QString err;
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 777.0, &err));
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 777.0).into(&err));
     const auto& sp = r.world().springs();
     for (std::size_t s = 0; s < sp.size(); ++s)
         if (sp.kind(s) == telar::physics::SpringKind::Structural) {
@@ -64,7 +64,7 @@ TEST(SceneLiveEdits, StripMassAppliesToHangingAndLaterReleasedStrips) {
     SceneRun r(QStringLiteral("strips"),
                {{QStringLiteral("poleCount"), 1}, {QStringLiteral("stripsPerPole"), 2}});
     QString err;
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.032, &err));
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.032).into(&err));
     r.action(QStringLiteral("release-all"), true);
     ASSERT_TRUE(r.step());
     const auto& w = r.world();

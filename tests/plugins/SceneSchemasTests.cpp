@@ -15,8 +15,7 @@ TEST(SceneSchemas, DefaultsValidateAndEveryParameterIsLabelledAndGrouped) {
         const ScenePlugin* p = test::plugins().scene(QLatin1String(id));
         ASSERT_NE(p, nullptr) << id;
         const ParamSchema s = p->schema();
-        ParamValues out;
-        EXPECT_FALSE(s.validateAll(s.defaults(), &out).has_value()) << id;
+        EXPECT_TRUE(s.validateAll(s.defaults()).ok()) << id;
         for (const ParamSpec& spec : s.specs()) {
             EXPECT_FALSE(spec.label.isEmpty()) << id << "." << spec.key.toStdString();
             EXPECT_FALSE(spec.group.isEmpty()) << id << "." << spec.key.toStdString();
@@ -69,7 +68,7 @@ TEST(SceneSchemas, ARebuildParameterRebuildsTheScene) {
     test::SceneRun r(QStringLiteral("flag"));
     ASSERT_TRUE(r.advanceTo(0.5));
     QString error;
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.columns"), 12, &error))
+    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.columns"), 12).into(&error))
         << error.toStdString();
     EXPECT_EQ(r.cloth().width, 12);
     EXPECT_LT(r.time(), 1e-9) << "rebuilt from the start";

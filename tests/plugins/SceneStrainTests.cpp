@@ -32,7 +32,7 @@ TEST_P(SceneStrain, PeakStrainOverTenSecondsAtTheDefaultsIsAtMostTenPercent) {
     SceneRun h(QString::fromLatin1(c.scene));
     for (const Timed& a : c.actions) {
         QString e;
-        ASSERT_TRUE(h.runner().scheduleAction(a.t, QString::fromLatin1(a.id), a.on, &e))
+        ASSERT_TRUE(h.runner().scheduleAction(a.t, QString::fromLatin1(a.id), a.on).into(&e))
             << e.toStdString();
     }
     ASSERT_TRUE(h.advanceTo(10.0)) << c.scene;

@@ -18,8 +18,7 @@ TEST(StageScenes, SchemasAreCompleteAndLabelled) {
         const ScenePlugin* p = test::plugins().scene(QLatin1String(id));
         ASSERT_NE(p, nullptr) << id;
         const ParamSchema s = p->schema();
-        ParamValues out;
-        EXPECT_FALSE(s.validateAll(s.defaults(), &out).has_value()) << id;
+        EXPECT_TRUE(s.validateAll(s.defaults()).ok()) << id;
         for (const ParamSpec& spec : s.specs()) {
             EXPECT_FALSE(spec.label.isEmpty()) << id << "." << spec.key.toStdString();
             EXPECT_FALSE(spec.group.isEmpty()) << id << "." << spec.key.toStdString();
