@@ -48,9 +48,10 @@ Result<int> openRegular(const QString& path, struct stat* st) {
     }
     if (!S_ISREG(st->st_mode)) {
         ::close(fd);
-        return Failure{S_ISDIR(st->st_mode) ? tr("is a folder, not a file")
-                                            : tr("not a regular file (%1); only regular files are read")
-                                                  .arg(kindName(unsigned(st->st_mode)))};
+        return Failure{S_ISDIR(st->st_mode)
+                           ? tr("is a folder, not a file")
+                           : tr("not a regular file (%1); only regular files are read")
+                                 .arg(kindName(unsigned(st->st_mode)))};
     }
     const int flags = ::fcntl(fd, F_GETFL);
     if (flags >= 0)

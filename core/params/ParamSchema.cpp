@@ -33,9 +33,11 @@ Status checkRange(const ParamSpec& s, double d, const QString& name) {
     if (!std::isfinite(d))
         return Failure{QStringLiteral("%1: %2 is not a finite number").arg(name, num(d))};
     if (d < s.minimum)
-        return Failure{QStringLiteral("%1: %2 is below the minimum %3").arg(name, num(d), num(s.minimum))};
+        return Failure{
+            QStringLiteral("%1: %2 is below the minimum %3").arg(name, num(d), num(s.minimum))};
     if (d > s.maximum)
-        return Failure{QStringLiteral("%1: %2 is above the maximum %3").arg(name, num(d), num(s.maximum))};
+        return Failure{
+            QStringLiteral("%1: %2 is above the maximum %3").arg(name, num(d), num(s.maximum))};
     return Status::success();
 }
 
@@ -191,7 +193,8 @@ Result<QVariant> ParamSchema::validate(const QString& key, const QVariant& value
             return Failure{QStringLiteral("%1: %2 is not a number").arg(name, describe(value))};
         const double d = value.toDouble();
         if (s->integral && (!std::isfinite(d) || std::floor(d) != d))
-            return Failure{QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value))};
+            return Failure{
+                QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value))};
         if (Status e = checkRange(*s, d, name); !e)
             return e.failure();
         return QVariant(d);
@@ -201,7 +204,8 @@ Result<QVariant> ParamSchema::validate(const QString& key, const QVariant& value
             return Failure{QStringLiteral("%1: %2 is not a number").arg(name, describe(value))};
         const double d = value.toDouble();
         if (!std::isfinite(d) || std::floor(d) != d)
-            return Failure{QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value))};
+            return Failure{
+                QStringLiteral("%1: %2 is not a whole number").arg(name, describe(value))};
         if (Status e = checkRange(*s, d, name); !e)
             return e.failure();
         if (std::abs(d) > 2.0e9)
@@ -210,7 +214,8 @@ Result<QVariant> ParamSchema::validate(const QString& key, const QVariant& value
     }
     case ParamType::Bool:
         if (value.typeId() != QMetaType::Bool)
-            return Failure{QStringLiteral("%1: %2 is not true or false").arg(name, describe(value))};
+            return Failure{
+                QStringLiteral("%1: %2 is not true or false").arg(name, describe(value))};
         return QVariant(value.toBool());
     case ParamType::Enum: {
         if (value.typeId() != QMetaType::QString)
@@ -223,20 +228,23 @@ Result<QVariant> ParamSchema::validate(const QString& key, const QVariant& value
             ids << it.id;
         }
         return Failure{QStringLiteral("%1: \"%2\" is not one of %3")
-            .arg(name, value.toString(), ids.join(QStringLiteral(", ")))};
+                           .arg(name, value.toString(), ids.join(QStringLiteral(", ")))};
     }
     case ParamType::Vec3: {
         const QVariantList l = value.toList();
         if (value.typeId() != QMetaType::QVariantList || l.size() != 3)
-            return Failure{QStringLiteral("%1: %2 is not a list of 3 numbers").arg(name, describe(value))};
+            return Failure{
+                QStringLiteral("%1: %2 is not a list of 3 numbers").arg(name, describe(value))};
         QVariantList canon;
         for (int i = 0; i < 3; ++i) {
             if (!isNumberValue(l[i]))
                 return Failure{QStringLiteral("%1[%2]: %3 is not a number")
-                    .arg(name)
-                    .arg(i)
-                    .arg(describe(l[i]))};
-            if (Status e = checkRange(*s, l[i].toDouble(), QStringLiteral("%1[%2]").arg(name).arg(i)); !e)
+                                   .arg(name)
+                                   .arg(i)
+                                   .arg(describe(l[i]))};
+            if (Status e =
+                    checkRange(*s, l[i].toDouble(), QStringLiteral("%1[%2]").arg(name).arg(i));
+                !e)
                 return e.failure();
             canon << l[i].toDouble();
         }
@@ -246,7 +254,7 @@ Result<QVariant> ParamSchema::validate(const QString& key, const QVariant& value
         double rgb[3];
         if (value.typeId() != QMetaType::QString || !parseColor(value.toString(), rgb))
             return Failure{QStringLiteral("%1: %2 is not a colour like \"#ff8800\"")
-                .arg(name, describe(value))};
+                               .arg(name, describe(value))};
         return QVariant(value.toString().toLower());
     }
     case ParamType::String:
@@ -281,7 +289,8 @@ Result<QVariant> ParamSchema::parse(const QString& key, const QString& text,
         if (const std::optional<bool> b = parseBoolText(t))
             v = *b;
         else
-            return Failure{QStringLiteral("%1%2: \"%3\" is not true or false").arg(prefix, key, text)};
+            return Failure{
+                QStringLiteral("%1%2: \"%3\" is not true or false").arg(prefix, key, text)};
         break;
     case ParamType::Vec3: {
         // "x,y,z", "x y z" or, as the scene file writes vectors, "[x, y, z]".
@@ -309,7 +318,7 @@ Result<QVariant> ParamSchema::parse(const QString& key, const QString& text,
 }
 
 Result<ParamValues> ParamSchema::validateAll(const ParamValues& values, const QString& prefix,
-                                            QStringList* unknown) const {
+                                             QStringList* unknown) const {
     ParamValues result;
     for (const ParamSpec& s : specs_) {
         auto it = values.find(s.key);

@@ -278,10 +278,10 @@ Result<Exported> exportObjPc2(const RecordingReader& rec, const QString& outDir,
                         readError = read.error();
                     }
                     if (bytes.isEmpty() || !SafeFile::writeAll(**copy, bytes))
-                        return fail(Failure{
-                            tr("%1: cannot copy the texture '%2'%3")
-                                .arg(dir.filePath(texture), look.texture,
-                                     readError.isEmpty() ? QString()
+                        return fail(Failure{tr("%1: cannot copy the texture '%2'%3")
+                                                .arg(dir.filePath(texture), look.texture,
+                                                     readError.isEmpty()
+                                                         ? QString()
                                                          : QStringLiteral(": ") + readError)});
                 }
                 QByteArray material = printable(info.cloths[ci].name).toUtf8();
@@ -313,8 +313,8 @@ Result<Exported> exportObjPc2(const RecordingReader& rec, const QString& outDir,
                 for (float x : p)
                     w.f32(x);
             if (!SafeFile::writeAll(*pc2[ci], buf))
-                return fail(Failure::io(
-                    SafeFile::writeError(*pc2[ci], pending.finals()[qsizetype(ci)])));
+                return fail(
+                    Failure::io(SafeFile::writeError(*pc2[ci], pending.finals()[qsizetype(ci)])));
         }
     }
     if (opts.progress)

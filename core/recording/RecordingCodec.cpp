@@ -53,9 +53,9 @@ Status decodeMeta(const QByteArray& payload, RecordingInfo* info) {
     info->fps = r.f64();
     info->dt = r.f64();
     info->framesPerChunk = r.u32();
-    if (r.failed()) 
+    if (r.failed())
         return Failure{tr("the META chunk is too short")};
-    if (!std::isfinite(info->fps) || info->fps <= 0.0 || info->fps > 1e6) 
+    if (!std::isfinite(info->fps) || info->fps <= 0.0 || info->fps > 1e6)
         return Failure{tr("the frame rate %1 is not a positive number").arg(info->fps)};
     if (!std::isfinite(info->dt) || info->dt < 0.0)
         info->dt = 0.0;
@@ -120,15 +120,16 @@ Status decodeTopology(const QByteArray& payload, RecordingInfo* info) {
     info->look = SceneLook{};
     // A count read past the end is 0: say that the chunk ended, not that 0 is too many.
     auto endedEarly = [&](const QString& what) {
-        return Failure{tr("the topology chunk (%1 bytes) ends before %2").arg(payload.size()).arg(what)};
+        return Failure{
+            tr("the topology chunk (%1 bytes) ends before %2").arg(payload.size()).arg(what)};
     };
     const std::uint32_t clothCount = r.u32();
     if (r.failed())
         return endedEarly(tr("its cloth count"));
-    if (!r.canHold(clothCount, kMinClothBytes)) 
+    if (!r.canHold(clothCount, kMinClothBytes))
         return Failure{tr("the topology announces %1 cloths, more than its %2 bytes can hold")
-                     .arg(clothCount)
-                     .arg(payload.size())};
+                           .arg(clothCount)
+                           .arg(payload.size())};
     info->cloths.resize(clothCount);
     info->look.cloths.resize(clothCount);
     for (std::uint32_t ci = 0; ci < clothCount; ++ci) {
@@ -140,18 +141,21 @@ Status decodeTopology(const QByteArray& payload, RecordingInfo* info) {
         const std::uint32_t triCount = r.u32();
         if (r.failed())
             return endedEarly(tr("the triangle count of cloth %1").arg(ci));
-        if (!r.canHold(triCount, 12)) 
-            return Failure{tr("cloth %1: %2 triangles do not fit in the topology chunk").arg(ci).arg(triCount)};
+        if (!r.canHold(triCount, 12))
+            return Failure{tr("cloth %1: %2 triangles do not fit in the topology chunk")
+                               .arg(ci)
+                               .arg(triCount)};
         c.triangles.resize(triCount);
         for (auto& t : c.triangles) {
             t = {r.u32(), r.u32(), r.u32()};
-            if (t[0] >= c.vertexCount || t[1] >= c.vertexCount || t[2] >= c.vertexCount) 
+            if (t[0] >= c.vertexCount || t[1] >= c.vertexCount || t[2] >= c.vertexCount)
                 return Failure{tr("cloth %1: a triangle refers to a vertex past its %2 vertices")
-                             .arg(ci)
-                             .arg(c.vertexCount)};
+                                   .arg(ci)
+                                   .arg(c.vertexCount)};
         }
-        if (!r.canHold(c.vertexCount, 8)) 
-            return Failure{tr("cloth %1: %2 UVs do not fit in the topology chunk").arg(ci).arg(c.vertexCount)};
+        if (!r.canHold(c.vertexCount, 8))
+            return Failure{
+                tr("cloth %1: %2 UVs do not fit in the topology chunk").arg(ci).arg(c.vertexCount)};
         c.uvs.resize(c.vertexCount);
         for (auto& uv : c.uvs)
             uv = {r.f32(), r.f32()};
@@ -163,8 +167,9 @@ Status decodeTopology(const QByteArray& payload, RecordingInfo* info) {
     const std::uint32_t bodyCount = r.u32();
     if (r.failed())
         return endedEarly(tr("its body count"));
-    if (!r.canHold(bodyCount, kMinBodyBytes)) 
-        return Failure{tr("the topology announces %1 bodies, more than it can hold").arg(bodyCount)};
+    if (!r.canHold(bodyCount, kMinBodyBytes))
+        return Failure{
+            tr("the topology announces %1 bodies, more than it can hold").arg(bodyCount)};
     info->bodies.resize(bodyCount);
     info->look.bodies.resize(bodyCount);
     for (std::uint32_t bi = 0; bi < bodyCount; ++bi) {
@@ -175,7 +180,7 @@ Status decodeTopology(const QByteArray& payload, RecordingInfo* info) {
     const std::uint32_t propCount = r.u32();
     if (r.failed())
         return endedEarly(tr("its prop count"));
-    if (!r.canHold(propCount, kMinPropBytes)) 
+    if (!r.canHold(propCount, kMinPropBytes))
         return Failure{tr("the topology announces %1 props, more than it can hold").arg(propCount)};
     info->look.props.resize(propCount);
     for (Prop& p : info->look.props) {
@@ -192,11 +197,12 @@ Status decodeTopology(const QByteArray& payload, RecordingInfo* info) {
     info->look.camera.position = readVec(r);
     info->look.camera.target = readVec(r);
     info->look.camera.fovDegrees = r.f64();
-    if (r.failed()) 
+    if (r.failed())
         return Failure{tr("the topology chunk ends early")};
     // A frame must fit in a u32-length chunk.
-    if (info->frameSize() > 0xFFFFFFFFull) 
-        return Failure{tr("one frame would take %1 bytes, more than a chunk can hold").arg(info->frameSize())};
+    if (info->frameSize() > 0xFFFFFFFFull)
+        return Failure{
+            tr("one frame would take %1 bytes, more than a chunk can hold").arg(info->frameSize())};
     return Status::success();
 }
 
@@ -214,14 +220,14 @@ QByteArray encodeActions(const std::vector<RecordedAction>& actions) {
 Status decodeActions(const QByteArray& payload, std::uint32_t count,
                      std::vector<RecordedAction>* out) {
     LittleEndianReader r(payload);
-    if (!r.canHold(count, kMinActionBytes)) 
+    if (!r.canHold(count, kMinActionBytes))
         return Failure{tr("%1 actions do not fit in their chunk").arg(count)};
     for (std::uint32_t i = 0; i < count; ++i) {
         RecordedAction a;
         a.time = r.f64();
         a.id = r.string();
         a.on = r.u8() != 0;
-        if (r.failed()) 
+        if (r.failed())
             return Failure{tr("the actions chunk ends early")};
         out->push_back(std::move(a));
     }

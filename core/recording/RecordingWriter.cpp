@@ -119,9 +119,9 @@ Status RecordingWriter::addAction(const RecordedAction& a) {
 
 Status RecordingWriter::flushFrames() {
     if (!pendingActions_.empty()) {
-        if (Status s = writeChunk(RecordingFormat::kTagActions,
-                                  std::uint32_t(pendingActions_.size()),
-                                  RecordingCodec::encodeActions(pendingActions_));
+        if (Status s =
+                writeChunk(RecordingFormat::kTagActions, std::uint32_t(pendingActions_.size()),
+                           RecordingCodec::encodeActions(pendingActions_));
             !s)
             return s;
         pendingActions_.clear();

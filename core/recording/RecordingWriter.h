@@ -65,7 +65,8 @@ public:
 
 private:
     Status start(const RecordingInfo& info);
-    Status writeChunk(const std::array<char, 4>& tag, std::uint32_t count, const QByteArray& payload);
+    Status writeChunk(const std::array<char, 4>& tag, std::uint32_t count,
+                      const QByteArray& payload);
     Status flushFrames();
     /// Keeps the first failure (later frames are refused with it); Io when ioError_.
     Failure fail(const QString& why);

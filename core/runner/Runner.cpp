@@ -231,11 +231,10 @@ std::optional<physics::HealthIssue> Runner::advanceTo(double t) {
 Status Runner::action(const QString& id, bool on) {
     const QList<SceneAction>& actions = d_->actions;
     if (!findAction(actions, id))
-        return Failure{actions.isEmpty()
-                           ? tr("unknown action \"%1\" (scene \"%2\" has no actions)")
-                                 .arg(id, d_->desc.sceneId)
-                           : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
-                                 .arg(id, d_->desc.sceneId, actionList(actions))};
+        return Failure{actions.isEmpty() ? tr("unknown action \"%1\" (scene \"%2\" has no actions)")
+                                               .arg(id, d_->desc.sceneId)
+                                         : tr("unknown action \"%1\" (scene \"%2\" has: %3)")
+                                               .arg(id, d_->desc.sceneId, actionList(actions))};
     d_->schedule.now(id, on);
     return Status::success();
 }
@@ -244,7 +243,8 @@ Status Runner::scheduleAction(double t, const QString& id, bool on) {
     if (!findAction(d_->actions, id))
         return action(id, on); // same message
     if (!std::isfinite(t) || t < 0.0)
-        return Failure{tr("action \"%1\": time %2 is not a time >= 0 s").arg(id, QString::number(t))};
+        return Failure{
+            tr("action \"%1\": time %2 is not a time >= 0 s").arg(id, QString::number(t))};
     d_->schedule.at(t, id, on);
     return Status::success();
 }

@@ -78,7 +78,8 @@ QString availableForces(const PluginRegistry& reg) {
 Result<SceneDescription> makeDefaultDescription(const PluginRegistry& reg, const QString& sceneId) {
     const ScenePlugin* sp = reg.scene(sceneId);
     if (!sp)
-        return Failure{tr("unknown scene \"%1\" (available: %2)").arg(sceneId, availableScenes(reg))};
+        return Failure{
+            tr("unknown scene \"%1\" (available: %2)").arg(sceneId, availableScenes(reg))};
     SceneDescription d;
     d.sceneId = sceneId;
     if (const PluginInfo* i = reg.info(QStringLiteral("scene"), sceneId))
@@ -88,8 +89,8 @@ Result<SceneDescription> makeDefaultDescription(const PluginRegistry& reg, const
     for (const ForceRef& r : refs) {
         if (!reg.force(r.id))
             return Failure{tr("scene \"%1\" needs the force plugin \"%2\", which is not "
-                                    "loaded (available: %3)")
-                                     .arg(sceneId, r.id, availableForces(reg))};
+                              "loaded (available: %3)")
+                               .arg(sceneId, r.id, availableForces(reg))};
         ForceInstance f;
         f.id = r.id;
         if (const PluginInfo* i = reg.info(QStringLiteral("force"), r.id))
@@ -113,7 +114,7 @@ Status validateDescription(const PluginRegistry& reg, SceneDescription* out,
     const ScenePlugin* sp = reg.scene(d->sceneId);
     if (!sp)
         return Failure{tr("scene.id: unknown scene \"%1\" (available: %2)")
-                                 .arg(d->sceneId, availableScenes(reg))};
+                           .arg(d->sceneId, availableScenes(reg))};
     if (warnings) {
         const PluginInfo* i = reg.info(QStringLiteral("scene"), d->sceneId);
         if (i && !d->sceneVersion.isEmpty() && majorOf(d->sceneVersion) > majorOf(i->version))
@@ -134,7 +135,7 @@ Status validateDescription(const PluginRegistry& reg, SceneDescription* out,
         const ForcePlugin* fp = reg.force(f.id);
         if (!fp)
             return Failure{tr("%1id: unknown force \"%2\" (available: %3)")
-                                     .arg(path, f.id, availableForces(reg))};
+                               .arg(path, f.id, availableForces(reg))};
         if (warnings) {
             const PluginInfo* info = reg.info(QStringLiteral("force"), f.id);
             if (info && !f.version.isEmpty() && majorOf(f.version) > majorOf(info->version))
@@ -160,7 +161,7 @@ Status validateDescription(const PluginRegistry& reg, SceneDescription* out,
             return Failure{tr("camera.target: not finite")};
         if (!std::isfinite(c.fovDegrees) || c.fovDegrees <= 1.0 || c.fovDegrees >= 179.0)
             return Failure{tr("camera.fov: %1 is out of range (degrees, > 1 and < 179)")
-                                     .arg(num(c.fovDegrees))};
+                               .arg(num(c.fovDegrees))};
     }
     d->values = std::move(values).value();
     d->forces = forces;

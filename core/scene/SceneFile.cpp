@@ -454,37 +454,43 @@ bool findDuplicateKey(const QByteArray& bytes, qsizetype* offset, QString* key) 
     return false;
 }
 
-Result<Contents> parseImpl(const QByteArray& bytes, const QString& name, const PluginRegistry& reg) {
+Result<Contents> parseImpl(const QByteArray& bytes, const QString& name,
+                           const PluginRegistry& reg) {
     Contents r;
     if (bytes.size() > kMaxFileBytes) {
-        return Failure{tr("%1: file too large (%2 bytes; a scene file is at most %3)")
-                      .arg(name, QString::number(bytes.size()), QString::number(kMaxFileBytes))};
+        return Failure{
+            tr("%1: file too large (%2 bytes; a scene file is at most %3)")
+                .arg(name, QString::number(bytes.size()), QString::number(kMaxFileBytes))};
     }
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &pe);
     if (pe.error != QJsonParseError::NoError) {
         int line = 1, col = 1;
         lineColumn(bytes, pe.offset, &line, &col);
-        return Failure{QStringLiteral("%1:%2:%3: %4")
-                      .arg(name, QString::number(line), QString::number(col), parseErrorText(pe))};
+        return Failure{
+            QStringLiteral("%1:%2:%3: %4")
+                .arg(name, QString::number(line), QString::number(col), parseErrorText(pe))};
     }
     if (!doc.isObject()) {
-        return Failure{tr("%1: not a Telar scene file (the top level is not a JSON object)").arg(name)};
+        return Failure{
+            tr("%1: not a Telar scene file (the top level is not a JSON object)").arg(name)};
     }
     qsizetype dupAt = 0;
     QString dupKey;
     if (findDuplicateKey(bytes, &dupAt, &dupKey)) {
         int line = 1, col = 1;
         lineColumn(bytes, dupAt, &line, &col);
-        return Failure{tr("%1:%2:%3: duplicate key \"%4\" (each key may appear once in an object)")
-                      .arg(name, QString::number(line), QString::number(col), dupKey.left(80))};
+        return Failure{
+            tr("%1:%2:%3: duplicate key \"%4\" (each key may appear once in an object)")
+                .arg(name, QString::number(line), QString::number(col), dupKey.left(80))};
     }
     const QJsonObject root = doc.object();
     const QJsonValue format = root.value(QStringLiteral("format"));
     if (format.toString() != QLatin1String("telar-scene")) {
-        return Failure{format.isUndefined()
-                      ? tr("%1: not a Telar scene file (no \"format\": \"telar-scene\")").arg(name)
-                      : tr("%1: format: %2 is not \"telar-scene\"").arg(name, jsonType(format))};
+        return Failure{
+            format.isUndefined()
+                ? tr("%1: not a Telar scene file (no \"format\": \"telar-scene\")").arg(name)
+                : tr("%1: format: %2 is not \"telar-scene\"").arg(name, jsonType(format))};
     }
 
     Reader rd{name, &r.description, &r.warnings, {}};
@@ -505,7 +511,7 @@ Result<Contents> parseImpl(const QByteArray& bytes, const QString& name, const P
     const ScenePlugin* sp = reg.scene(r.description.sceneId);
     if (!sp) {
         return Failure{tr("%1: scene.id: unknown scene \"%2\" (available: %3)")
-                      .arg(name, r.description.sceneId, availableScenes(reg))};
+                           .arg(name, r.description.sceneId, availableScenes(reg))};
     }
     if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp) || !rd.readCamera(root)) {
         return Failure{rd.error};

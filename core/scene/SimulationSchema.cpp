@@ -61,7 +61,8 @@ Status wholeNumber(const QVariant& v, const QString& name, const Def& def, int* 
     const QString lo = QString::number(static_cast<int>(def.lo));
     const QString hi = QString::number(static_cast<int>(def.hi));
     if (!isNumberValue(v) || !std::isfinite(d) || std::floor(d) != d)
-        return Failure{tr("%1: %2 is not a whole number (%3 to %4)").arg(name, describeValue(v), lo, hi)};
+        return Failure{
+            tr("%1: %2 is not a whole number (%3 to %4)").arg(name, describeValue(v), lo, hi)};
     if (d < def.lo || d > def.hi)
         return Failure{tr("%1: %2 is out of range (%3 to %4)").arg(name, num(d), lo, hi)};
     *out = static_cast<int>(d);
@@ -289,16 +290,16 @@ Status setSimulationValue(SimulationSettings* s, const QString& key, const QVari
     const Def* def = findDef(key);
     if (!def)
         return Failure{tr("%1: unknown simulation setting (one of %2)")
-                                 .arg(name, simulationKeys().join(QStringLiteral(", ")))};
+                           .arg(name, simulationKeys().join(QStringLiteral(", ")))};
     if (key == QLatin1String("integrator")) {
         if (v.typeId() != QMetaType::QString)
-            return Failure{tr("%1: %2 is not a string (one of %3)")
-                                     .arg(name, describeValue(v),
-                                          knownIntegrators().join(QStringLiteral(", ")))};
+            return Failure{
+                tr("%1: %2 is not a string (one of %3)")
+                    .arg(name, describeValue(v), knownIntegrators().join(QStringLiteral(", ")))};
         const QString id = v.toString();
         if (!knownIntegrators().contains(id))
             return Failure{tr("%1: unknown integrator \"%2\" (one of %3)")
-                                     .arg(name, id, knownIntegrators().join(QStringLiteral(", ")))};
+                               .arg(name, id, knownIntegrators().join(QStringLiteral(", ")))};
         s->integrator = id;
         return Status::success();
     }
@@ -318,22 +319,26 @@ Status setSimulationValue(SimulationSettings* s, const QString& key, const QVari
         return Status::success();
     }
     if (key == QLatin1String("strainLimit"))
-        return realNumber(v, name, *def, tr("0 = off, up to %1").arg(num(def->hi)), &s->strainLimit);
+        return realNumber(v, name, *def, tr("0 = off, up to %1").arg(num(def->hi)),
+                          &s->strainLimit);
     if (key == QLatin1String("warnStrain") || key == QLatin1String("unhealthyStrain"))
         return realNumber(v, name, *def, tr("a strain, %1 to %2").arg(num(def->lo), num(def->hi)),
-                          key == QLatin1String("warnStrain") ? &s->warnStrain : &s->unhealthyStrain);
+                          key == QLatin1String("warnStrain") ? &s->warnStrain
+                                                             : &s->unhealthyStrain);
     // The seed: a whole number up to 2^53 (exact in a JSON number and in a double).
     const QString maxSeed = QString::number(static_cast<qulonglong>(def->hi));
     if (v.typeId() == QMetaType::ULongLong || v.typeId() == QMetaType::UInt) {
         const qulonglong u = v.toULongLong();
         if (static_cast<double>(u) > def->hi)
-            return Failure{tr("%1: %2 is out of range (0 to %3)").arg(name, QString::number(u), maxSeed)};
+            return Failure{
+                tr("%1: %2 is out of range (0 to %3)").arg(name, QString::number(u), maxSeed)};
         s->seed = u;
         return Status::success();
     }
     const double d = v.toDouble();
     if (!isNumberValue(v) || !std::isfinite(d) || std::floor(d) != d)
-        return Failure{tr("%1: %2 is not a whole number (0 to %3)").arg(name, describeValue(v), maxSeed)};
+        return Failure{
+            tr("%1: %2 is not a whole number (0 to %3)").arg(name, describeValue(v), maxSeed)};
     if (d < def->lo || d > def->hi)
         return Failure{tr("%1: %2 is out of range (0 to %3)").arg(name, num(d), maxSeed)};
     s->seed = v.typeId() == QMetaType::Double ? static_cast<quint64>(d)

@@ -31,8 +31,7 @@ struct Failure {
     }
 };
 
-template <class T>
-class [[nodiscard]] Result {
+template <class T> class [[nodiscard]] Result {
 public:
     Result(T value) : v_(std::move(value)) {} // NOLINT: implicit, like std::expected
     Result(Failure f) : v_(std::move(f)) {}   // NOLINT
@@ -67,8 +66,7 @@ private:
 };
 
 /// Success without a value, or a Failure.
-template <>
-class [[nodiscard]] Result<void> {
+template <> class [[nodiscard]] Result<void> {
 public:
     Result() = default;
     Result(Failure f) : f_(std::move(f)) {} // NOLINT: implicit, like std::expected

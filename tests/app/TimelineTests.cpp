@@ -70,7 +70,8 @@ protected:
         window->setPlaying(false);
         SceneDescription d;
         QString error;
-        const Result<SceneDescription> made = makeDefaultDescription(registry(), QStringLiteral("flag"));
+        const Result<SceneDescription> made =
+            makeDefaultDescription(registry(), QStringLiteral("flag"));
         if (made)
             d = *made;
         ASSERT_TRUE(made.into(&error));
@@ -386,7 +387,8 @@ TEST_F(TimelineTest, TheExportDialogSaysWhenTheTextureCouldNotGoWithTheObj) {
     ASSERT_TRUE(print.save(texture));
     SceneDescription d;
     QString error;
-    const Result<SceneDescription> made = makeDefaultDescription(registry(), QStringLiteral("flag"));
+    const Result<SceneDescription> made =
+        makeDefaultDescription(registry(), QStringLiteral("flag"));
     if (made)
         d = *made;
     ASSERT_TRUE(made.into(&error));

@@ -26,8 +26,7 @@ std::string err(const std::optional<QString>& e) {
     return e ? e->toStdString() : std::string("(none)");
 }
 /// A result as the message (nullopt when it succeeded, which sets *out), as the tests read it.
-template <class T>
-std::optional<QString> check(const Result<T>& r, T* out) {
+template <class T> std::optional<QString> check(const Result<T>& r, T* out) {
     if (!r)
         return r.error();
     *out = *r;
@@ -54,9 +53,11 @@ TEST(ParamSchema, ValidateGivesCanonicalValues) {
 TEST(ParamSchema, MessagesNameKeyValueAndLimits) {
     const ParamSchema s = schema();
     QVariant out = 42;
-    EXPECT_EQ(err(check(s.validate("k", 0.5, "scene."), &out)), "scene.k: 0.5 is below the minimum 1");
+    EXPECT_EQ(err(check(s.validate("k", 0.5, "scene."), &out)),
+              "scene.k: 0.5 is below the minimum 1");
     EXPECT_EQ(out.toInt(), 42); // untouched on error
-    EXPECT_EQ(err(check(s.validate("n", 300, "scene."), &out)), "scene.n: 300 is above the maximum 256");
+    EXPECT_EQ(err(check(s.validate("n", 300, "scene."), &out)),
+              "scene.n: 300 is above the maximum 256");
     EXPECT_EQ(err(check(s.validate("n", 2.5), &out)), "n: 2.5 is not a whole number");
     EXPECT_EQ(err(check(s.validate("k", "abc"), &out)), "k: \"abc\" is not a number");
     EXPECT_EQ(err(check(s.validate("k", std::numeric_limits<double>::quiet_NaN()), &out)),
@@ -85,7 +86,8 @@ TEST(ParamSchema, ParseCommandLineText) {
     EXPECT_EQ(variantToVec3(out), physics::Vec3(1, 2, 3));
     EXPECT_FALSE(check(s.parse("e", "b"), &out));
     EXPECT_EQ(out.toString(), "b");
-    EXPECT_EQ(err(check(s.parse("n", "many", "scene."), &out)), "scene.n: \"many\" is not a number");
+    EXPECT_EQ(err(check(s.parse("n", "many", "scene."), &out)),
+              "scene.n: \"many\" is not a number");
     EXPECT_EQ(err(check(s.parse("b", "yes"), &out)), "b: \"yes\" is not true or false");
 }
 

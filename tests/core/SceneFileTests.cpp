@@ -171,7 +171,8 @@ TEST(SceneFile, SyntaxErrorsGiveLineAndColumn) {
     const QByteArray b = "{\n  \"format\": \"telar-scene\"\n  \"version\": \"1.0\"\n}\n";
     const auto r = parse(b);
     ASSERT_FALSE(r.ok());
-    EXPECT_TRUE(QRegularExpression("^flag\\.telar:3:\\d+: expected ','").match(r.error()).hasMatch())
+    EXPECT_TRUE(
+        QRegularExpression("^flag\\.telar:3:\\d+: expected ','").match(r.error()).hasMatch())
         << msg(r);
     const auto r2 = parse("{\"a\": 1,\n\n   \"b\" 2}");
     ASSERT_FALSE(r2.ok());
@@ -195,7 +196,8 @@ TEST(SceneFile, NotASceneFile) {
     EXPECT_TRUE(parse("{}").error().contains("telar-scene"));
     EXPECT_TRUE(parse("{\"format\": \"other\"}").error().contains("format"));
     EXPECT_TRUE(parse("{\"format\": \"telar-scene\", \"version\": \"1.0\"}")
-                    .error().contains("scene: missing"));
+                    .error()
+                    .contains("scene: missing"));
 }
 
 TEST(SceneFile, WrongTypesNameTheJsonPath) {
@@ -291,10 +293,10 @@ TEST(SceneFile, DtMustBePositiveAndSmall) {
 TEST(SceneFile, UnknownPluginIds) {
     auto r = parse(withValue({"scene", "id"}, "no-such-scene"));
     EXPECT_EQ(r.error(), "flag.telar: scene.id: unknown scene \"no-such-scene\" (available: "
-                       "test-cloth)");
+                         "test-cloth)");
     r = parse(withValue({"forces", "1", "id"}, "no-such-force"));
     EXPECT_EQ(r.error(), "flag.telar: forces[1].id: unknown force \"no-such-force\" (available: "
-                       "test-push, test-wind)");
+                         "test-push, test-wind)");
 }
 
 TEST(SceneFile, FutureVersionIsRefused) {
@@ -550,7 +552,8 @@ TEST(SceneFile, SolverKnobsOutOfRangeNameTheKey) {
     EXPECT_EQ(r.error(),
               "flag.telar: simulation.solverSubsteps: 2.5 is not a whole number (1 to 1000)");
     r = parse(withValue({"simulation", "solverIterations"}, -1));
-    EXPECT_EQ(r.error(), "flag.telar: simulation.solverIterations: -1 is out of range (0 to 10000)");
+    EXPECT_EQ(r.error(),
+              "flag.telar: simulation.solverIterations: -1 is out of range (0 to 10000)");
     r = parse(withValue({"simulation", "strainLimit"}, 1.5));
     EXPECT_EQ(r.error(),
               "flag.telar: simulation.strainLimit: 1.5 is out of range (0 = off, up to 1)");

@@ -30,11 +30,11 @@ inline std::string str(const QString& s) {
 inline SceneDescription testClothDefaults() {
     SceneDescription d;
     QString e;
-    const Result<SceneDescription> made = makeDefaultDescription(testRegistry(), QStringLiteral("test-cloth"));
+    const Result<SceneDescription> made =
+        makeDefaultDescription(testRegistry(), QStringLiteral("test-cloth"));
     if (made)
         d = *made;
-    EXPECT_TRUE(made.into(&e))
-        << e.toStdString();
+    EXPECT_TRUE(made.into(&e)) << e.toStdString();
     return d;
 }
 

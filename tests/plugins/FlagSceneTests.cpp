@@ -119,7 +119,9 @@ TEST(FlagScene, CutWindSurvivesARebuiltWindForce) {
     ASSERT_TRUE(r.step());
     QString error;
     // A live edit replaces the wind force with a fresh one (active by default)...
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("force.2.velocity"), QVariantList{9.0, 0.0, 0.0}).into(&error))
+    ASSERT_TRUE(r.runner()
+                    .setValue(QStringLiteral("force.2.velocity"), QVariantList{9.0, 0.0, 0.0})
+                    .into(&error))
         << error.toStdString();
     ASSERT_TRUE(r.step());
     auto* wind = r.findForce<physics::WindForce>();
@@ -136,7 +138,8 @@ TEST(FlagScene, SpringsAndMassAreLive) {
     SceneRun r(QStringLiteral("flag"));
     ASSERT_TRUE(r.advanceTo(1.0));
     QString error;
-    ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 800.0).into(&error))
+    ASSERT_TRUE(
+        r.runner().setValue(QStringLiteral("scene.structuralStiffness"), 800.0).into(&error))
         << error.toStdString();
     ASSERT_TRUE(r.runner().setValue(QStringLiteral("scene.totalMass"), 0.4).into(&error))
         << error.toStdString();
