@@ -269,11 +269,10 @@ int runNew(const std::vector<std::string>& args) {
     if (!made)
         usageError(made.error() + failureHint(reg));
     const SceneDescription& d = *made;
-    bool io = false;
-    if (const QString bad = SafeFile::checkDestination(out, &io); !bad.isEmpty()) {
-        if (io)
-            throw IoError(bad.toStdString());
-        usageError(bad);
+    if (const Status usable = SafeFile::checkDestination(out); !usable) {
+        if (usable.ioError())
+            throw IoError(usable.error().toStdString());
+        usageError(usable.error());
     }
     if (const Status written = SceneFile::write(out, d, reg); !written)
         throw IoError(written.error().toStdString());
@@ -396,10 +395,9 @@ void applySettings(const PluginRegistry& reg, const SceneDescription& d, Runner&
         std::vector<Pending> refused;
         QString firstError;
         for (const Pending& v : pending) {
-            QString e;
-            if (!runner.setValueText(v.key, v.value).into(&e)) {
+            if (const auto set = runner.setValueText(v.key, v.value); !set) {
                 if (refused.empty())
-                    firstError = tr("--set %1: %2").arg(v.given, e);
+                    firstError = tr("--set %1: %2").arg(v.given, set.error());
                 refused.push_back(v);
             }
         }
@@ -501,9 +499,8 @@ int runRun(const std::vector<std::string>& args) {
     QStringList warnings;
     const SceneDescription d = loadScene(reg, what, &warnings);
     Runner runner(reg);
-    QString e;
-    if (!runner.load(d).into(&e))
-        usageError(e);
+    if (const Status loaded = runner.load(d); !loaded)
+        usageError(loaded.error());
     for (const QString& w : runner.warnings())
         if (!warnings.contains(w) && !std::any_of(warnings.begin(), warnings.end(),
                                                   [&](const QString& x) { return x.endsWith(w); }))
@@ -544,8 +541,8 @@ int runRun(const std::vector<std::string>& args) {
             if (sa.id == a.id && sa.kind == SceneAction::Kind::Toggle && !a.on)
                 on = !toggles[a.id];
         toggles[a.id] = on;
-        if (!runner.scheduleAction(a.time, a.id, on).into(&e))
-            usageError(QStringLiteral("--action %1: ").arg(a.text) + e);
+        if (const Status s = runner.scheduleAction(a.time, a.id, on); !s)
+            usageError(QStringLiteral("--action %1: ").arg(a.text) + s.error());
     }
 
     for (const QString& w : warnings)
@@ -566,10 +563,14 @@ int runRun(const std::vector<std::string>& args) {
     QElapsedTimer timer;
     timer.start();
     RunRecorder recorder;
-    if (!recordPath.empty() &&
-        !recorder.start(runner, reg, QString::fromStdString(recordPath), recordFps).into(&e)) {
-        std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
-        return recorder.ioError() ? kExitIo : kExitBadInput;
+    if (!recordPath.empty()) {
+        const Status started =
+            recorder.start(runner, reg, QString::fromStdString(recordPath), recordFps);
+        if (!started) {
+            std::cerr << "telar-cli run: --record " << printable(started.error()).toStdString()
+                      << "\n";
+            return recorder.ioError() ? kExitIo : kExitBadInput;
+        }
     }
     RunProgress progress(runner.time(), duration);
     bool recordFailed = false;
@@ -590,10 +591,12 @@ int runRun(const std::vector<std::string>& args) {
         return recorder.ioError() ? kExitIo : kExitBadInput;
     }
     // An unhealthy run still keeps the frames recorded up to the last healthy step.
-    if (!recordPath.empty() && !recorder.finish(runner).into(&e)) {
-        std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
-        return recorder.ioError() ? kExitIo : kExitBadInput;
-    }
+    if (!recordPath.empty())
+        if (const Status finished = recorder.finish(runner); !finished) {
+            std::cerr << "telar-cli run: --record " << printable(finished.error()).toStdString()
+                      << "\n";
+            return recorder.ioError() ? kExitIo : kExitBadInput;
+        }
     const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     const RunSummary s = runner.summary();
     const QString scene = d.sceneId;

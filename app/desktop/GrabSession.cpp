@@ -36,9 +36,8 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
         return 2;
     }
     Runner runner(registry_);
-    QString error;
-    if (!runner.load(desc_).into(&error)) {
-        say(error);
+    if (const Status loaded = runner.load(desc_); !loaded) {
+        say(loaded.error());
         return 2;
     }
     // Bounded work, like telar-cli run: a tiny dt must not mean hours without a word.

@@ -51,17 +51,15 @@ void SimulationWorker::setValue(const QString& path, const QVariant& value) {
 }
 
 void SimulationWorker::applyDescription(const SceneDescription& d) {
-    QString error;
-    if (!runner_->apply(d).into(&error))
-        Q_EMIT errorOccurred(error);
+    if (const Result<EditEffect> r = runner_->apply(d); !r)
+        Q_EMIT errorOccurred(r.error());
     publishScene(false);
     checkHealth();
 }
 
 void SimulationWorker::action(const QString& id, bool on) {
-    QString error;
-    if (!runner_->action(id, on).into(&error))
-        Q_EMIT errorOccurred(error);
+    if (const Status s = runner_->action(id, on); !s)
+        Q_EMIT errorOccurred(s.error());
     if (!playing_) {
         // Paused: the action takes effect with the next step, like a key on a paused game.
     }
@@ -102,9 +100,8 @@ void SimulationWorker::stepOnce() {
 }
 
 void SimulationWorker::reset() {
-    QString error;
-    if (!runner_->reset().into(&error))
-        Q_EMIT errorOccurred(error);
+    if (const Status s = runner_->reset(); !s)
+        Q_EMIT errorOccurred(s.error());
     simAnchor_ = runner_->time();
     wallAnchorNs_ = wall_.nsecsElapsed();
     publishScene(false);

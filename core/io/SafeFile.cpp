@@ -21,11 +21,6 @@ QString tr(const char* s) {
     return QCoreApplication::translate("SafeFile", s);
 }
 
-void setIo(bool* ioError, bool v) {
-    if (ioError)
-        *ioError = v;
-}
-
 /// Opens `path` for reading without blocking and checks that it is a regular file.
 /// Returns the descriptor (blocking again), or why not (Io when the reason is the OS's).
 Result<int> openRegular(const QString& path, struct stat* st) {
@@ -154,34 +149,34 @@ Result<QByteArray> readAll(const QString& path, qint64 limit) {
     return out;
 }
 
-QString checkDestination(const QString& path, bool* ioError) {
-    setIo(ioError, false);
+Status checkDestination(const QString& path) {
     if (path.isEmpty())
-        return tr("no file name given");
+        return Failure{tr("no file name given")};
     const QByteArray native = QFile::encodeName(path);
     struct stat st {};
     if (::stat(native.constData(), &st) == 0) {
         if (S_ISDIR(st.st_mode))
-            return tr("%1: is a folder; give a file name").arg(path);
+            return Failure{tr("%1: is a folder; give a file name").arg(path)};
         if (!S_ISREG(st.st_mode))
-            return tr("%1: is %2, not a regular file; give another file name")
-                .arg(path, kindName(unsigned(st.st_mode)));
+            return Failure{tr("%1: is %2, not a regular file; give another file name")
+                               .arg(path, kindName(unsigned(st.st_mode)))};
     }
     const QString dir = QFileInfo(path).absolutePath();
     struct stat ds {};
     if (::stat(QFile::encodeName(dir).constData(), &ds) != 0) {
         const int e = errno;
-        setIo(ioError, e != ENOENT && e != ENOTDIR);
-        return tr("%1: folder %2 cannot be used: %3").arg(path, dir, osReason(e));
+        Failure f{tr("%1: folder %2 cannot be used: %3").arg(path, dir, osReason(e))};
+        if (e != ENOENT && e != ENOTDIR)
+            f.kind = Failure::Kind::Io;
+        return f;
     }
     if (!S_ISDIR(ds.st_mode))
-        return tr("%1: %2 is not a folder").arg(path, dir);
+        return Failure{tr("%1: %2 is not a folder").arg(path, dir)};
     if (::access(QFile::encodeName(dir).constData(), W_OK | X_OK) != 0) {
         const int e = errno;
-        setIo(ioError, true);
-        return tr("%1: cannot write in folder %2: %3").arg(path, dir, osReason(e));
+        return Failure::io(tr("%1: cannot write in folder %2: %3").arg(path, dir, osReason(e)));
     }
-    return {};
+    return Status::success();
 }
 
 void Temporary::discard() {

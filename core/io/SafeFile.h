@@ -44,9 +44,10 @@ Result<std::unique_ptr<QFile>> openForReading(const QString& path);
 /// A failure names the path and the reason (Io as for openForReading).
 Result<QByteArray> readAll(const QString& path, qint64 limit);
 
-/// Empty if a file can be written at `path`: its folder exists and is writable and `path`
-/// is not a folder or a special file. Else why not (checked before a long run starts).
-QString checkDestination(const QString& path, bool* ioError = nullptr);
+/// Success if a file can be written at `path`: its folder exists and is writable and `path`
+/// is not a folder or a special file. Else why not, Io when the reason is the OS's (checked
+/// before a long run starts).
+Status checkDestination(const QString& path);
 
 /// A temporary file being written: `file` is open for unbuffered writing (it was opened
 /// from a descriptor, so its fileName() is empty: `path` is its name).

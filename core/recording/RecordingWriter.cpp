@@ -36,10 +36,9 @@ Status RecordingWriter::open(const QString& path, const RecordingInfo& info) {
     abort();
     ioError_ = false;
     // Refuse a folder, a device or a missing folder now, not after the whole run.
-    bool io = false;
-    if (const QString bad = SafeFile::checkDestination(path, &io); !bad.isEmpty()) {
-        ioError_ = io;
-        return fail(bad);
+    if (const Status usable = SafeFile::checkDestination(path); !usable) {
+        ioError_ = usable.ioError();
+        return fail(usable.error());
     }
     // A fresh, exclusively created temporary: never a planted symbolic link, never the
     // .part of an earlier (killed) run, which keeps its frames.
