@@ -132,7 +132,7 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
         return false;
     for (const RecordedAction& a : rec.actions())
         if (a.time < frame.time - 1e-12)
-            rerun.scheduleAction(a.time, a.id, a.on);
+            (void)rerun.scheduleAction(a.time, a.id, a.on); // an unknown id: as if not taken
     advanceReporting(rerun, frame.time, 0.0, 0.5, progress);
     // Positions are stored as float: a reproduced frame agrees to float rounding.
     const bool reproduced = rerun.healthy() && positionError(rerun, frame) < 1e-5;
@@ -142,7 +142,7 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
             return false;
         for (const RecordedAction& a : rec.actions())
             if (a.time < frame.time - 1e-12)
-                runner.scheduleAction(a.time, a.id, a.on);
+                (void)runner.scheduleAction(a.time, a.id, a.on);
         advanceReporting(runner, frame.time, 0.5, 1.0, progress);
         const double t = runner.time();
         if (!runner.apply(current).into(error))

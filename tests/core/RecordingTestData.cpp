@@ -82,7 +82,7 @@ QByteArray sampleRecording(std::uint64_t frames, std::uint32_t framesPerChunk) {
         throw std::runtime_error(error.toStdString());
     for (std::uint64_t k = 0; k < frames; ++k) {
         if (k == 2)
-            w.addAction({double(k) / info.fps, "cut-wind", true});
+            (void)w.addAction({double(k) / info.fps, "cut-wind", true}); // open: cannot fail
         if (!w.addFrame(sampleFrame(info, k)).into(&error))
             throw std::runtime_error(error.toStdString());
     }

@@ -201,7 +201,7 @@ TEST(Recording, FileAppearsOnlyWhenFinished) {
     {
         RecordingWriter w;
         ASSERT_TRUE(w.open(dir.filePath("gone.telarrec"), sampleInfo()).into(&error));
-        w.addFrame(sampleFrame(sampleInfo(), 0));
+        (void)w.addFrame(sampleFrame(sampleInfo(), 0));
         // destroyed without finish(): nothing left
     }
     EXPECT_FALSE(QFile::exists(dir.filePath("gone.telarrec")));

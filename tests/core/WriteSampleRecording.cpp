@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
         }
         f.bodies.push_back({physics::Vec3(0, 1, 0), 0.2});
         if (k == 10)
-            rw.addAction({f.time, "cut-wind", true});
-        rw.addFrame(f);
+            (void)rw.addAction({f.time, "cut-wind", true}); // finish() reports any failure
+        (void)rw.addFrame(f);
     }
     if (!rw.finish().into(&error)) {
         std::fprintf(stderr, "%s\n", qPrintable(error));
