@@ -265,18 +265,17 @@ int runNew(const std::vector<std::string>& args) {
     const QString out = QString::fromStdString(*p.value("output"));
     PluginRegistry reg;
     loadPlugins(reg);
-    SceneDescription d;
-    QString e;
-    if (!makeDefaultDescription(reg, id, &d, &e))
-        usageError(e + failureHint(reg));
-    bool io = false;
-    if (const QString bad = SafeFile::checkDestination(out, &io); !bad.isEmpty()) {
-        if (io)
-            throw IoError(bad.toStdString());
-        usageError(bad);
+    const Result<SceneDescription> made = makeDefaultDescription(reg, id);
+    if (!made)
+        usageError(made.error() + failureHint(reg));
+    const SceneDescription& d = *made;
+    if (const Status usable = SafeFile::checkDestination(out); !usable) {
+        if (usable.ioError())
+            throw IoError(usable.error().toStdString());
+        usageError(usable.error());
     }
-    if (!SceneFile::write(out, d, reg, &e))
-        throw IoError(e.toStdString());
+    if (const Status written = SceneFile::write(out, d, reg); !written)
+        throw IoError(written.error().toStdString());
     std::cout << "wrote " << out.toStdString() << " (scene " << id.toStdString() << ", "
               << d.forces.size() << " forces)\n";
     return 0;
@@ -324,23 +323,22 @@ SceneDescription loadScene(const PluginRegistry& reg, const QString& what, QStri
         what.endsWith(QLatin1String(".telar")) || what.contains(QLatin1Char('/'));
     // A scene id wins over a file of the same name in the current folder.
     if (looksLikeFile || (fi.exists() && !reg.scene(what))) {
-        const SceneFile::ReadResult r = SceneFile::read(what, reg);
-        if (!r.ok && r.ioError)
-            throw IoError(r.error.toStdString());
-        if (!r.ok)
-            usageError(r.error +
-                       (r.error.contains(QLatin1String("unknown")) ? failureHint(reg) : QString()));
-        *warnings << r.warnings;
-        return r.description;
+        const Result<SceneFile::Contents> r = SceneFile::read(what, reg);
+        if (r.ioError())
+            throw IoError(r.error().toStdString());
+        if (!r)
+            usageError(r.error() + (r.error().contains(QLatin1String("unknown")) ? failureHint(reg)
+                                                                                 : QString()));
+        *warnings << r->warnings;
+        return r->description;
     }
-    SceneDescription d;
-    QString e;
     if (!reg.scene(what))
         usageError(tr("\"%1\" is neither a scene id (available: %2) nor a scene file%3")
                        .arg(what, availableScenes(reg), failureHint(reg)));
-    if (!makeDefaultDescription(reg, what, &d, &e))
-        usageError(e);
-    return d;
+    const Result<SceneDescription> d = makeDefaultDescription(reg, what);
+    if (!d)
+        usageError(d.error());
+    return *d;
 }
 
 struct PlannedAction {
@@ -397,10 +395,9 @@ void applySettings(const PluginRegistry& reg, const SceneDescription& d, Runner&
         std::vector<Pending> refused;
         QString firstError;
         for (const Pending& v : pending) {
-            QString e;
-            if (!runner.setValueText(v.key, v.value, &e)) {
+            if (const auto set = runner.setValueText(v.key, v.value); !set) {
                 if (refused.empty())
-                    firstError = tr("--set %1: %2").arg(v.given, e);
+                    firstError = tr("--set %1: %2").arg(v.given, set.error());
                 refused.push_back(v);
             }
         }
@@ -502,9 +499,8 @@ int runRun(const std::vector<std::string>& args) {
     QStringList warnings;
     const SceneDescription d = loadScene(reg, what, &warnings);
     Runner runner(reg);
-    QString e;
-    if (!runner.load(d, &e))
-        usageError(e);
+    if (const Status loaded = runner.load(d); !loaded)
+        usageError(loaded.error());
     for (const QString& w : runner.warnings())
         if (!warnings.contains(w) && !std::any_of(warnings.begin(), warnings.end(),
                                                   [&](const QString& x) { return x.endsWith(w); }))
@@ -545,8 +541,8 @@ int runRun(const std::vector<std::string>& args) {
             if (sa.id == a.id && sa.kind == SceneAction::Kind::Toggle && !a.on)
                 on = !toggles[a.id];
         toggles[a.id] = on;
-        if (!runner.scheduleAction(a.time, a.id, on, &e))
-            usageError(QStringLiteral("--action %1: ").arg(a.text) + e);
+        if (const Status s = runner.scheduleAction(a.time, a.id, on); !s)
+            usageError(QStringLiteral("--action %1: ").arg(a.text) + s.error());
     }
 
     for (const QString& w : warnings)
@@ -567,10 +563,14 @@ int runRun(const std::vector<std::string>& args) {
     QElapsedTimer timer;
     timer.start();
     RunRecorder recorder;
-    if (!recordPath.empty() &&
-        !recorder.start(runner, reg, QString::fromStdString(recordPath), recordFps, &e)) {
-        std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
-        return recorder.ioError() ? kExitIo : kExitBadInput;
+    if (!recordPath.empty()) {
+        const Status started =
+            recorder.start(runner, reg, QString::fromStdString(recordPath), recordFps);
+        if (!started) {
+            std::cerr << "telar-cli run: --record " << printable(started.error()).toStdString()
+                      << "\n";
+            return recorder.ioError() ? kExitIo : kExitBadInput;
+        }
     }
     RunProgress progress(runner.time(), duration);
     bool recordFailed = false;
@@ -591,10 +591,12 @@ int runRun(const std::vector<std::string>& args) {
         return recorder.ioError() ? kExitIo : kExitBadInput;
     }
     // An unhealthy run still keeps the frames recorded up to the last healthy step.
-    if (!recordPath.empty() && !recorder.finish(runner, &e)) {
-        std::cerr << "telar-cli run: --record " << printable(e).toStdString() << "\n";
-        return recorder.ioError() ? kExitIo : kExitBadInput;
-    }
+    if (!recordPath.empty())
+        if (const Status finished = recorder.finish(runner); !finished) {
+            std::cerr << "telar-cli run: --record " << printable(finished.error()).toStdString()
+                      << "\n";
+            return recorder.ioError() ? kExitIo : kExitBadInput;
+        }
     const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     const RunSummary s = runner.summary();
     const QString scene = d.sceneId;

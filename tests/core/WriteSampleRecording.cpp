@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     info.sceneDescription = R"({"format": "telar-scene", "scene": {"id": "sample"}})";
     RecordingWriter rw;
     QString error;
-    if (!rw.open(QString::fromLocal8Bit(argv[1]), info, &error)) {
+    if (!rw.open(QString::fromLocal8Bit(argv[1]), info).into(&error)) {
         std::fprintf(stderr, "%s\n", qPrintable(error));
         return 2;
     }
@@ -64,10 +64,10 @@ int main(int argc, char** argv) {
         }
         f.bodies.push_back({physics::Vec3(0, 1, 0), 0.2});
         if (k == 10)
-            rw.addAction({f.time, "cut-wind", true});
-        rw.addFrame(f);
+            (void)rw.addAction({f.time, "cut-wind", true}); // finish() reports any failure
+        (void)rw.addFrame(f);
     }
-    if (!rw.finish(&error)) {
+    if (!rw.finish().into(&error)) {
         std::fprintf(stderr, "%s\n", qPrintable(error));
         return 2;
     }

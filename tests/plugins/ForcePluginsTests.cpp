@@ -19,11 +19,11 @@ const ForcePlugin& force(const char* id) {
 std::unique_ptr<physics::Force> make(const char* id, const ParamValues& overrides = {},
                                      quint64 seed = 1) {
     const ForcePlugin& p = force(id);
-    ParamValues v;
-    if (auto err = p.schema().validateAll(overrides, &v))
-        throw std::runtime_error(err->toStdString());
+    const Result<ParamValues> v = p.schema().validateAll(overrides);
+    if (!v)
+        throw std::runtime_error(v.error().toStdString());
     ForceMaker maker{QString::fromLatin1(id)}; // what the runner makes it through
-    if (!p.create(v, seed, maker))
+    if (!p.create(*v, seed, maker))
         throw std::runtime_error(maker.error().toStdString());
     return maker.take();
 }
