@@ -9,12 +9,14 @@ set(TELAR_SDK_VALUE_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/params/ParamSchema.h
 add_library(telar_sdk SHARED ${TELAR_SDK_SOURCES} ${TELAR_SDK_HEADERS} ${TELAR_SDK_VALUE_HEADERS})
 set_target_properties(telar_sdk PROPERTIES AUTOMOC OFF INSTALL_RPATH "")
 target_include_directories(telar_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                            $<INSTALL_INTERFACE:include/telar>)
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/telar>)
 target_link_libraries(telar_sdk PUBLIC Qt6::Core Eigen3::Eigen)
+target_compile_features(telar_sdk PUBLIC cxx_std_20) # the headers need it (= default, ...)
 target_compile_definitions(telar_sdk PRIVATE TELAR_SDK_BUILD)
 target_compile_definitions(telar_sdk PUBLIC QT_NO_KEYWORDS)
 telar_target_defaults(telar_sdk)
-install(TARGETS telar_sdk LIBRARY DESTINATION ${TELAR_LIB_INSTALL_DIR})
+# Installed with its headers and a CMake package (find_package(Telar), Telar::sdk).
+include(TelarSdkPackage)
 
 # telar_core: document, plugin host, runner, recording, files. QtCore only (no QtGui).
 file(GLOB TELAR_CORE_SOURCES CONFIGURE_DEPENDS
