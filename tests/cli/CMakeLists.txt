@@ -53,4 +53,15 @@ add_test(NAME install.runpath
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
                  -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-check
                  -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/RunpathCheck.sh
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallRunpath.cmake)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallAndCheck.cmake)
+# The installed SDK (docs/plugin-sdk.md): examples/force-plugin and examples/scene-plugin
+# configured and built against `cmake --install` into a scratch prefix (find_package(Telar)),
+# loaded into the installed telar-cli through TELAR_PLUGIN_PATH and run (scripts/check-sdk.sh;
+# CI runs the same script on the installed Debian package). About a minute: it compiles.
+add_test(NAME install.sdk-examples
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+                 -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-sdk
+                 -DCHECK=${PROJECT_SOURCE_DIR}/scripts/check-sdk.sh
+                 "-DARGS=${PROJECT_SOURCE_DIR}/examples;${CMAKE_CURRENT_BINARY_DIR}/sdk-examples"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallAndCheck.cmake)
+set_tests_properties(install.sdk-examples PROPERTIES LABELS sdk TIMEOUT 600)
