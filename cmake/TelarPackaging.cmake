@@ -20,7 +20,11 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
 # and .telarrec files with Telar; Mesa: the Qt3D viewport on machines without a GPU driver.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
     "ffmpeg, shared-mime-info, desktop-file-utils, libgl1-mesa-dri, fonts-dejavu-core")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender, xvfb, xauth")
+# One package, the plugin SDK included (headers in /usr/include/telar, the CMake package in
+# /usr/lib/cmake/Telar, the examples in /usr/share/doc/telar/examples): building a plugin
+# also needs a compiler, CMake, Qt 6 Core's and Eigen's development files, suggested here.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS
+    "blender, xvfb, xauth, cmake, g++, make, qt6-base-dev, libeigen3-dev")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "author and simulate cloth scenes\n Telar simulates cloth as a mass-spring grid (structural, bend and shear\n springs) under gravity, drag and wind, colliding with spheres and floors,\n with RK4, implicit Euler and XPBD solvers. Scenes and forces are plugins;\n scenes are edited in forms with undo, shown live in a 3D viewport, recorded,\n played back and exported as OBJ + PC2, PNG or MP4. telar-cli runs the same\n scenes headless.")
+    "author and simulate cloth scenes\n Telar simulates cloth as a mass-spring grid (structural, bend and shear\n springs) under gravity, drag and wind, colliding with spheres and floors,\n with RK4, implicit Euler and XPBD solvers. Scenes and forces are plugins;\n scenes are edited in forms with undo, shown live in a 3D viewport, recorded,\n played back and exported as OBJ + PC2, PNG or MP4. telar-cli runs the same\n scenes headless. The plugin SDK (headers, a CMake package, examples) builds\n scene and force plugins of one's own.")
 include(CPack)

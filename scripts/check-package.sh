@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # check-package.sh DEB: installs the Debian package with apt on this (fresh) machine and
 # checks what it gives: the two programs, the plugins they find, the desktop file, icon,
-# MIME types and man pages, a headless run and a capture of the window under Xvfb; then
-# removes it and checks that it is gone. Run as root; CI runs it in a fresh root.
+# MIME types and man pages, a headless run and a capture of the window under Xvfb, and the
+# plugin SDK: with the build tools installed, the example plugins shipped in the package
+# are built against it and run (check-sdk.sh, beside this script); then removes it and
+# checks that it is gone. Run as root; CI runs it in a fresh root.
 set -euo pipefail
 deb=$(realpath "$1")
+check_sdk=$(dirname "$(realpath "${BASH_SOURCE[0]}")")/check-sdk.sh
 fail() {
     echo "check-package: $*" >&2
     exit 1
@@ -24,7 +27,11 @@ for f in /usr/share/applications/org.telar.Telar.desktop \
     /usr/share/icons/hicolor/scalable/apps/telar.svg \
     /usr/share/icons/hicolor/256x256/apps/telar.png \
     /usr/share/mime/packages/org.telar.Telar.xml \
-    /usr/share/man/man1/telar.1.gz /usr/share/man/man1/telar-cli.1.gz; do
+    /usr/share/man/man1/telar.1.gz /usr/share/man/man1/telar-cli.1.gz \
+    /usr/include/telar/sdk/ScenePlugin.h /usr/include/telar/params/ParamSchema.h \
+    /usr/include/telar/util/Result.h /usr/lib/cmake/Telar/TelarConfig.cmake \
+    /usr/lib/cmake/Telar/TelarPlugin.cmake /usr/share/doc/telar/plugin-sdk.md \
+    /usr/share/doc/telar/examples/banner-vortex.telar; do
     [ -s "$f" ] || fail "$f is missing"
 done
 # shared-mime-info (a Recommends) compiles the types through its dpkg trigger.
@@ -66,8 +73,19 @@ xvfb-run -a -s "-screen 0 1280x800x24" telar --scene flag --grab /tmp/check-pack
     fail "the capture with the flag equals the one without it: the cloth was not drawn"
 echo "check-package: capture of the installed app: $dims, $size bytes, the flag drawn"
 
+# The SDK: what a plugin's build needs (the package only suggests it), then both examples
+# built against the installed package and run through TELAR_PLUGIN_PATH.
+t=$SECONDS
+apt-get install -y -q --no-install-recommends cmake g++ make qt6-base-dev libeigen3-dev \
+    >/tmp/check-package-sdk-apt.log 2>&1 ||
+    { tail -20 /tmp/check-package-sdk-apt.log >&2; fail "apt-get install of the build tools failed"; }
+echo "check-package: build tools for the SDK installed in $((SECONDS - t)) s"
+bash "$check_sdk" /usr /usr/share/doc/telar/examples /tmp/check-sdk || fail "the plugin SDK check failed"
+echo "check-package: the plugin SDK checked in $((SECONDS - t)) s"
+
 apt-get remove -y -q telar >/dev/null
-for f in /usr/bin/telar /usr/bin/telar-cli /usr/lib/telar; do
+for f in /usr/bin/telar /usr/bin/telar-cli /usr/lib/telar /usr/include/telar /usr/lib/cmake/Telar \
+    /usr/share/doc/telar/examples; do
     [ ! -e "$f" ] || fail "$f is still there after apt-get remove"
 done
 echo "check-package: installed, ran and removed cleanly"
