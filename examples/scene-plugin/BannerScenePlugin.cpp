@@ -93,19 +93,20 @@ bool BannerScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     if (cloth.isNull())
         return false; // the builder recorded why
 
-    SceneLook& look = b.look();
     ClothLook cl;
     cl.color = paramString(v, key("color"));
-    look.cloths.push_back(cl);
+    b.addClothLook(cl);
     Prop rod;
     rod.kind = Prop::Kind::Cylinder;
     rod.a = Vec3(-0.5 * width - 0.1, pole + 0.02, 0.0);
     rod.b = Vec3(0.5 * width + 0.1, pole + 0.02, 0.0);
     rod.radius = 0.02;
     rod.color = QStringLiteral("#6b4f2a");
-    look.props.push_back(rod);
-    look.camera.position = Vec3(0.0, pole - 0.4, 3.2);
-    look.camera.target = Vec3(0.0, pole - 0.6, 0.0);
+    b.addProp(rod);
+    CameraSpec camera;
+    camera.position = Vec3(0.0, pole - 0.4, 3.2);
+    camera.target = Vec3(0.0, pole - 0.6, 0.0);
+    b.setCamera(camera);
 
     b.setController(new BannerController(cloth, right));
     return true;

@@ -171,8 +171,9 @@ TEST_F(BrokenPlugins, NonPluginLibraryAndTextFileAreRefused) {
 
 TEST_F(BrokenPlugins, NonLibraryFilesAreIgnoredAndEveryOtherFileIsAccountedFor) {
     EXPECT_EQ(failureFor(reg, "README.txt"), nullptr);
-    // 9 broken files + the duplicate that loaded: scanning went on past every failure.
-    EXPECT_EQ(reg.failures().size(), 9);
+    // 8 refused (7 broken files and the second of the two duplicates; the first loaded):
+    // scanning went on past every failure.
+    EXPECT_EQ(reg.failures().size(), 8);
     EXPECT_EQ(reg.forces().size(), 1);
     for (const PluginFailure& f : reg.failures()) {
         EXPECT_FALSE(f.reason.isEmpty()) << f.file.toStdString();
@@ -186,5 +187,5 @@ TEST(PluginRegistry, GoodAndBrokenTogether) {
     reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
     EXPECT_EQ(reg.scenes().size(), 1);
     EXPECT_EQ(reg.forces().size(), 3);
-    EXPECT_EQ(reg.failures().size(), 9);
+    EXPECT_EQ(reg.failures().size(), 8);
 }
