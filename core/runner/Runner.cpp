@@ -261,13 +261,11 @@ Result<EditEffect> Runner::editText(const ParamPath& path, const QString& text) 
 }
 
 Result<EditEffect> Runner::carryOut(const Result<EditPlan>& planned) {
-    using R = Result<EditEffect>;
     if (!planned)
         return planned.failure();
     const EditPlan& plan = *planned;
     physics::World& w = *d_->scene.world;
     SceneController* c = d_->scene.controller.get();
-    QString error;
     switch (plan.effect) {
     case EditEffect::Live:
         if (!plan.liveSceneKey.isEmpty()) {
@@ -279,8 +277,8 @@ Result<EditEffect> Runner::carryOut(const Result<EditPlan>& planned) {
         SceneAssembly::applyWorldSettings(w, plan.next.simulation);
         break;
     case EditEffect::ForcesReplaced:
-        if (!d_->assembly.replaceForces(d_->scene, d_->desc, plan.next, &error))
-            return R::failure(error);
+        if (const Status st = d_->assembly.replaceForces(d_->scene, d_->desc, plan.next); !st)
+            return st.failure();
         break;
     case EditEffect::SolverRebuilt:
         // A knob is fixed when the solver is made: make it again. World holds positions
@@ -343,10 +341,9 @@ Result<EditEffect> Runner::apply(const SceneDescription& d) {
             d_->warnings = warnings;
         return r;
     }
-    // SceneAssembly is still on the bool + QString* convention.
-    QString error;
-    if (change.forces && !d_->assembly.replaceForces(d_->scene, d_->desc, nd, &error))
-        return R::failure(error);
+    if (change.forces)
+        if (const Status st = d_->assembly.replaceForces(d_->scene, d_->desc, nd); !st)
+            return st.failure();
     if (change.solver)
         d_->scene.world->setIntegrator(SceneAssembly::makeIntegrator(nd.simulation));
     SceneAssembly::applyWorldSettings(*d_->scene.world, nd.simulation);

@@ -16,12 +16,6 @@ QString tr(const char* s) {
     return QCoreApplication::translate("Runner", s);
 }
 
-bool setErr(QString* error, const QString& msg) {
-    if (error)
-        *error = msg;
-    return false;
-}
-
 /// A force's own seed: the simulation seed mixed with its index, so that two wind
 /// instances in one scene gust independently while the same file always gusts the same.
 quint64 mixSeed(quint64 seed, int index) {
@@ -41,49 +35,46 @@ QString forceListText(const SceneDescription& d) {
                                  .arg(parts.join(QStringLiteral(", ")));
 }
 
-std::unique_ptr<physics::Force> SceneAssembly::createForce(const SceneDescription& d, int i,
-                                                           QString* error) const {
+Result<std::unique_ptr<physics::Force>> SceneAssembly::createForce(const SceneDescription& d,
+                                                                   int i) const {
+    using R = Result<std::unique_ptr<physics::Force>>;
     const ForceInstance& f = d.forces[i];
     const ForcePlugin* fp = reg_.force(f.id);
-    if (!fp) {
-        setErr(error, tr("force.%1: unknown force \"%2\" (available: %3)")
-                          .arg(i)
-                          .arg(f.id, availableForces(reg_)));
-        return nullptr;
-    }
+    if (!fp)
+        return R::failure(tr("force.%1: unknown force \"%2\" (available: %3)")
+                              .arg(i)
+                              .arg(f.id, availableForces(reg_)));
     ForceMaker maker(f.id);
     bool made = false;
     try { // the SDK says a plugin must not throw; one that does still fails cleanly
         made = fp->create(f.values, mixSeed(d.simulation.seed, i), maker);
     } catch (const std::exception& e) {
-        setErr(error, tr("force.%1 (%2): %3").arg(i).arg(f.id, QString::fromUtf8(e.what())));
-        return nullptr;
+        return R::failure(tr("force.%1 (%2): %3").arg(i).arg(f.id, QString::fromUtf8(e.what())));
     } catch (...) {
-        setErr(error, tr("force.%1 (%2): the plugin failed").arg(i).arg(f.id));
-        return nullptr;
+        return R::failure(tr("force.%1 (%2): the plugin failed").arg(i).arg(f.id));
     }
     std::unique_ptr<physics::Force> force = maker.take();
     if (!maker.error().isEmpty())
-        setErr(error, tr("force.%1 (%2): %3").arg(i).arg(f.id, maker.error()));
-    else if (!made)
-        setErr(error, tr("force.%1 (%2): the plugin failed").arg(i).arg(f.id));
-    else if (!force)
-        setErr(error, tr("force.%1 (%2): the plugin created no force").arg(i).arg(f.id));
-    return made && maker.error().isEmpty() ? std::move(force) : nullptr;
+        return R::failure(tr("force.%1 (%2): %3").arg(i).arg(f.id, maker.error()));
+    if (!made)
+        return R::failure(tr("force.%1 (%2): the plugin failed").arg(i).arg(f.id));
+    if (!force)
+        return R::failure(tr("force.%1 (%2): the plugin created no force").arg(i).arg(f.id));
+    return force;
 }
 
-bool SceneAssembly::createForces(const SceneDescription& d,
-                                 std::vector<std::unique_ptr<physics::Force>>* out,
-                                 QString* error) const {
+Result<std::vector<std::unique_ptr<physics::Force>>>
+SceneAssembly::createForces(const SceneDescription& d) const {
+    std::vector<std::unique_ptr<physics::Force>> out;
     for (int i = 0; i < d.forces.size(); ++i) {
         if (!d.forces[i].enabled)
             continue;
-        auto f = createForce(d, i, error);
+        auto f = createForce(d, i);
         if (!f)
-            return false;
-        out->push_back(std::move(f));
+            return f.failure();
+        out.push_back(std::move(f.value()));
     }
-    return true;
+    return out;
 }
 
 std::unique_ptr<physics::Integrator> SceneAssembly::makeIntegrator(const SimulationSettings& s) {
@@ -121,13 +112,12 @@ Result<BuiltScene> SceneAssembly::build(const SceneDescription& d) const {
                    ? R::failure(tr("scene \"%1\": the plugin failed to build it").arg(d.sceneId))
                    : R::failure(tr("scene \"%1\": %2").arg(d.sceneId, why));
     }
-    std::vector<std::unique_ptr<physics::Force>> forces;
-    QString error;
-    if (!createForces(d, &forces, &error)) {
+    auto forces = createForces(d);
+    if (!forces) {
         out.clear();
-        return R::failure(error);
+        return forces.failure();
     }
-    for (auto& f : forces)
+    for (auto& f : forces.value())
         out.world->addForce(std::move(f));
     auto integ = makeIntegrator(d.simulation);
     if (!integ) {
@@ -152,11 +142,12 @@ int SceneAssembly::forceSlot(const SceneDescription& d, int index) {
     return slot;
 }
 
-bool SceneAssembly::replaceForces(BuiltScene& s, const SceneDescription& old,
-                                  const SceneDescription& nd, QString* error) const {
-    std::vector<std::unique_ptr<physics::Force>> fresh;
-    if (!createForces(nd, &fresh, error))
-        return false;
+Status SceneAssembly::replaceForces(BuiltScene& s, const SceneDescription& old,
+                                    const SceneDescription& nd) const {
+    auto made = createForces(nd);
+    if (!made)
+        return made.failure();
+    std::vector<std::unique_ptr<physics::Force>>& fresh = made.value();
     auto& list = s.world->forces();
     int oldCount = 0;
     for (const ForceInstance& f : old.forces)
@@ -176,7 +167,7 @@ bool SceneAssembly::replaceForces(BuiltScene& s, const SceneDescription& old,
     list.erase(first, first + std::min<std::ptrdiff_t>(oldCount, list.end() - first));
     list.insert(list.begin(), std::make_move_iterator(fresh.begin()),
                 std::make_move_iterator(fresh.end()));
-    return true;
+    return Status::success();
 }
 
 } // namespace telar

@@ -36,8 +36,8 @@ public:
     /// Replaces the description forces in s (made from `old`) by fresh ones made from nd, at
     /// the same place; a force that is still the same one keeps the on/off state its
     /// controller gave it. On failure s is unchanged.
-    bool replaceForces(BuiltScene& s, const SceneDescription& old, const SceneDescription& nd,
-                       QString* error) const;
+    Status replaceForces(BuiltScene& s, const SceneDescription& old,
+                         const SceneDescription& nd) const;
     /// The world force slot of description force `index`; -1 when disabled or out of range.
     static int forceSlot(const SceneDescription& d, int index);
     /// The integrator the settings name, with its knobs; null for an unknown id.
@@ -46,10 +46,9 @@ public:
     static void applyWorldSettings(physics::World& w, const SimulationSettings& s);
 
 private:
-    std::unique_ptr<physics::Force> createForce(const SceneDescription& d, int i,
-                                                QString* error) const;
-    bool createForces(const SceneDescription& d, std::vector<std::unique_ptr<physics::Force>>* out,
-                      QString* error) const;
+    Result<std::unique_ptr<physics::Force>> createForce(const SceneDescription& d, int i) const;
+    Result<std::vector<std::unique_ptr<physics::Force>>>
+    createForces(const SceneDescription& d) const;
 
     const PluginRegistry& reg_;
 };

@@ -77,8 +77,8 @@ TEST(SceneAssembly, ReplacedForcesKeepTheControllersSwitch) {
     const physics::Force* before = s.world->forces()[1].get();
     SceneDescription nd = d;
     nd.forces[0].enabled = false;
-    QString e;
-    ASSERT_TRUE(a.replaceForces(s, d, nd, &e)) << str(e);
+    const Status st = a.replaceForces(s, d, nd);
+    ASSERT_TRUE(st) << str(st.error());
     ASSERT_EQ(s.world->forces().size(), 1u) << "the disabled force left the world";
     EXPECT_NE(s.world->forces()[0].get(), before) << "a fresh force object";
     EXPECT_EQ(s.world->forces()[0]->kind(), "wind");
