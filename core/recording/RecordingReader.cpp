@@ -49,7 +49,13 @@ void RecordingReader::close() {
     lostFrames_.clear();
 }
 
-bool RecordingReader::open(const QString& path) {
+Status RecordingReader::status() const {
+    if (isOpen())
+        return Status::success();
+    return ioError_ ? Status(Failure::io(error_)) : Status(Failure{error_});
+}
+
+Status RecordingReader::open(const QString& path) {
     const QString name = QFileInfo(path).fileName();
     // Regular files only: a FIFO would block the reader forever and a device has no size.
     Result<std::unique_ptr<QFile>> file = SafeFile::openForReading(path);
@@ -58,29 +64,29 @@ bool RecordingReader::open(const QString& path) {
         name_ = name;
         error_ = file.error();
         ioError_ = file.ioError();
-        return false;
+        return status();
     }
     return openDevice(std::move(file).value(), name);
 }
 
-bool RecordingReader::openBytes(const QByteArray& bytes, const QString& name) {
+Status RecordingReader::openBytes(const QByteArray& bytes, const QString& name) {
     auto buffer = std::make_unique<QBuffer>();
     buffer->setData(bytes);
     buffer->open(QIODevice::ReadOnly);
     return openDevice(std::move(buffer), name);
 }
 
-bool RecordingReader::openDevice(std::unique_ptr<QIODevice> device, const QString& name) {
+Status RecordingReader::openDevice(std::unique_ptr<QIODevice> device, const QString& name) {
     close();
     name_ = name;
-    if (!device || !device->isOpen() || !device->isReadable() || device->isSequential())
-        return fatal(tr("cannot read: not a random-access device open for reading"));
-    device_ = std::move(device);
-    if (!walk()) {
-        device_.reset();
-        return false;
+    if (!device || !device->isOpen() || !device->isReadable() || device->isSequential()) {
+        fatal(tr("cannot read: not a random-access device open for reading"));
+        return status();
     }
-    return true;
+    device_ = std::move(device);
+    if (!walk())
+        device_.reset();
+    return status();
 }
 
 bool RecordingReader::fatal(const QString& why) {

@@ -55,12 +55,13 @@ public:
     RecordingReader(const RecordingReader&) = delete;
     RecordingReader& operator=(const RecordingReader&) = delete;
 
-    /// Opens a file. `false` with error() set when it cannot be used at all.
-    bool open(const QString& path);
+    /// Opens a file; a failure (an Io one for an OS reason) when it cannot be used at all. The
+    /// reader keeps the message too (error(), ioError()) for the calls that follow.
+    Status open(const QString& path);
     /// Reads from memory (the bytes are shared, not copied).
-    bool openBytes(const QByteArray& bytes, const QString& name = QStringLiteral("recording"));
+    Status openBytes(const QByteArray& bytes, const QString& name = QStringLiteral("recording"));
     /// Reads from a random-access device opened for reading, which the reader then owns.
-    bool openDevice(std::unique_ptr<QIODevice> device, const QString& name);
+    Status openDevice(std::unique_ptr<QIODevice> device, const QString& name);
     void close();
 
     bool isOpen() const { return device_ != nullptr; }
@@ -105,6 +106,8 @@ private:
         std::uint32_t count; ///< usable frames
         std::uint64_t firstFrame;
     };
+    /// Success when open, else the failure error() and ioError() describe.
+    Status status() const;
     bool fatal(const QString& why);
     bool ioFatal(const QString& why);
     bool readAt(std::int64_t offset, char* dst, std::int64_t n) const;

@@ -214,7 +214,7 @@ TEST(Recording, CutAtEveryChunkBoundaryKeepsTheCompleteChunks) {
     int checked = 0;
     for (const auto& c : l.chunks) {
         RecordingReader r;
-        const bool ok = r.openBytes(bytes.left(c.offset), "cut.telarrec");
+        const bool ok = r.openBytes(bytes.left(c.offset), "cut.telarrec").ok();
         if (c.offset < l.topologyEnd) {
             EXPECT_FALSE(ok);
             EXPECT_FALSE(r.error().isEmpty());
@@ -237,7 +237,7 @@ TEST(Recording, CutAtEveryByteKeepsEveryCompleteFrame) {
     const RecordingInfo info = sampleInfo();
     for (qsizetype cut = 0; cut < bytes.size(); ++cut) {
         RecordingReader r;
-        const bool ok = r.openBytes(bytes.left(cut), "cut.telarrec");
+        const bool ok = r.openBytes(bytes.left(cut), "cut.telarrec").ok();
         if (cut < l.topologyEnd) {
             EXPECT_FALSE(ok) << cut;
             EXPECT_FALSE(r.error().isEmpty());
@@ -283,7 +283,7 @@ TEST(Recording, FlippedByteIsReportedAndOtherFramesKept) {
         QByteArray bad = bytes;
         bad[at] = char(bad[at] ^ 0x10);
         RecordingReader r;
-        const bool ok = r.openBytes(bad, "bad.telarrec");
+        const bool ok = r.openBytes(bad, "bad.telarrec").ok();
         if (at < l.topologyEnd) {
             EXPECT_FALSE(ok) << at;
             EXPECT_FALSE(r.error().isEmpty()) << at;
