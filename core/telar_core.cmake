@@ -12,7 +12,6 @@ target_include_directories(telar_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/telar>)
 target_link_libraries(telar_sdk PUBLIC Qt6::Core Eigen3::Eigen)
 target_compile_features(telar_sdk PUBLIC cxx_std_20) # the headers need it (= default, ...)
-target_compile_definitions(telar_sdk PRIVATE TELAR_SDK_BUILD)
 target_compile_definitions(telar_sdk PUBLIC QT_NO_KEYWORDS)
 telar_target_defaults(telar_sdk)
 # Installed with its headers and a CMake package (find_package(Telar), Telar::sdk).

@@ -17,12 +17,10 @@ public:
     std::string kind() const override { return "gravity"; }
     void accumulate(const StateView& s, const ForceContext& ctx, std::span<Vec3> f) const override;
     bool hasJacobians() const override { return true; }
-    const Vec3& acceleration() const { return g_; }
     bool bodyAcceleration(Vec3* a) const override {
         *a = g_;
         return true;
     }
-    void setAcceleration(const Vec3& g) { g_ = g; }
 
 private:
     Vec3 g_; ///< m/s²

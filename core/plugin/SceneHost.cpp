@@ -338,12 +338,7 @@ BodyId WorldBuilder::addSphereBody(const SphereBodyDesc& d) {
     b.drag = d.drag;
     b.fixed = d.fixed;
     b.gravity = d.gravity;
-    const int collider = static_cast<int>(ctx_.world().colliders().size());
-    const int index = ctx_.world().addBody(b, d.clothFriction);
-    if (bodyColliders_.size() <= static_cast<std::size_t>(index))
-        bodyColliders_.resize(static_cast<std::size_t>(index) + 1, -1);
-    bodyColliders_[static_cast<std::size_t>(index)] = collider;
-    return ctx_.bodyHandle(index);
+    return ctx_.bodyHandle(ctx_.world().addBody(b, d.clothFriction));
 }
 
 bool WorldBuilder::setStartPositions(ClothId c, const Vec3* x, int count) {
@@ -359,9 +354,11 @@ bool WorldBuilder::setStartPositions(ClothId c, const Vec3* x, int count) {
 
 ColliderId WorldBuilder::bodyCollider(BodyId b) const {
     const int k = ctx_.bodyIndex(b);
-    if (k < 0 || static_cast<std::size_t>(k) >= bodyColliders_.size())
-        return {};
-    return ctx_.colliderHandle(bodyColliders_[static_cast<std::size_t>(k)]);
+    const auto& colliders = ctx_.world().colliders();
+    for (std::size_t c = 0; k >= 0 && c < colliders.size(); ++c)
+        if (colliders[c]->followedBody() == k) // the world's own link, kept nowhere else
+            return ctx_.colliderHandle(static_cast<int>(c));
+    return {};
 }
 
 ColliderId WorldBuilder::addCollider(std::unique_ptr<physics::Collider> c) {

@@ -105,7 +105,6 @@ private:
     WorldContext& ctx_;
     SceneLook& look_;
     std::unique_ptr<SceneController> controller_;
-    std::vector<int> bodyColliders_; ///< per body, its sphere's collider index
     QString error_;
 };
 

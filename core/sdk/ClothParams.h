@@ -3,7 +3,6 @@
 // families of the seed §3.2), so that every scene names them the same way in forms,
 // files and `--set scene.<key>=...`.
 #include "params/ParamSchema.h"
-#include "sdk/Export.h"
 #include "sdk/SceneBuilder.h"
 
 namespace telar {
@@ -31,32 +30,32 @@ struct SpringDefaults {
 
 /// Adds {structural,bend,shear}{Stiffness,Damping} to s, all Live, in the "Springs" group:
 /// the same labels, ranges and steps in every scene.
-TELAR_SDK_EXPORT void addSprings(ParamSchema& s, const SpringDefaults& d);
+void addSprings(ParamSchema& s, const SpringDefaults& d);
 
 /// Adds columns, rows, width, height, totalMass and the springs (addSprings) to s. Mass,
 /// stiffness and damping are live; the rest rebuilds. Size and resolution are
 /// independent: a coarser grid is the same cloth.
 /// `massLabel` names what the mass is (e.g. "Mass per strip").
-TELAR_SDK_EXPORT void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
-                            const QString& massLabel = {});
+void addTo(ParamSchema& s, const ClothParamDefaults& d, const QString& group,
+           const QString& massLabel = {});
 
 /// The cloth these values describe (columns, rows, width, height, totalMass and the springs;
 /// name, origin, u, v and pins left as given in `base`): spacing along u from the width and
 /// along v from the height, so cells are taller or wider than square when they differ.
-TELAR_SDK_EXPORT ClothDesc clothDesc(const ParamValues& v, ClothDesc base = {});
+ClothDesc clothDesc(const ParamValues& v, ClothDesc base = {});
 
 /// The spring values of one family from validated values.
-TELAR_SDK_EXPORT SpringValues springs(const ParamValues& v, SpringFamily f);
+SpringValues springs(const ParamValues& v, SpringFamily f);
 
 /// Cloth height in metres ("height").
-TELAR_SDK_EXPORT double height(const ParamValues& v);
+double height(const ParamValues& v);
 /// Rest distance between neighbours along v, m.
-TELAR_SDK_EXPORT double spacingAlongV(const ParamValues& v);
+double spacingAlongV(const ParamValues& v);
 
 /// If key is one of the live spring keys, sets that value on every spring of its family;
 /// "totalMass" gives every cloth that mass (pins stay pinned). Otherwise returns false and
 /// changes nothing.
-TELAR_SDK_EXPORT bool applyLive(SceneContext& s, const QString& key, const QVariant& value);
+bool applyLive(SceneContext& s, const QString& key, const QVariant& value);
 
 } // namespace clothparams
 } // namespace telar
