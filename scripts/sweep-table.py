@@ -17,6 +17,8 @@ def label(r):
     name = r["integrator"]
     if r.get("substeps"):
         name += f" ×{r['substeps']}"
+    if r.get("limit_rounds"):
+        name += f" limit {100 * r['stretch_limit']:g} % +{r['limit_rounds']} rounds"
     return name
 
 

@@ -127,6 +127,7 @@ void print(const BenchResult& r, bool json) {
            << ",\"long_range\":" << (r.config.solver.longRange ? "true" : "false")
            << ",\"multilevel\":" << (r.config.solver.multilevel ? "true" : "false")
            << ",\"stretch_limit\":" << r.config.solver.stretchLimit
+           << ",\"limit_rounds\":" << r.config.solver.limitRounds
            << ",\"inner_contacts\":" << (r.config.solver.innerContacts ? "true" : "false")
            << ",\"strain_limit\":" << r.config.strainLimit << ",\"threads\":" << r.threads
            << ",\"repeats\":" << r.repeats << ",\"wall_per_sim_s\":" << r.wallPerSimSecond
@@ -148,6 +149,9 @@ void print(const BenchResult& r, bool json) {
             os << " substeps=" << r.substeps;
         if (r.config.strainLimit > 0)
             os << " strain_limit=" << r.config.strainLimit;
+        if (r.config.solver.limitRounds > 0)
+            os << " stretch_limit=" << r.config.solver.stretchLimit
+               << " limit_rounds=" << r.config.solver.limitRounds;
         os << " threads=" << r.threads << " wall/sim=" << r.wallPerSimSecond
            << " particle-steps/s=" << r.particleStepsPerSecond << " peakRSS=" << r.peakRssMiB
            << "MiB"
@@ -196,15 +200,18 @@ constexpr double kSweepBudgetSeconds = 60.0;
 
 /// The sweep: for N = 64, 128, 256, every scenario, every solver at settings that keep it
 /// healthy (explicit ones at their default step, implicit at 1/60 s, XPBD at 1/60 s with
-/// 2..16 substeps): wall time per simulated second against strain, the Pareto front.
+/// 2..16 substeps, and 3 substeps with a 2.5 % hard limit and up to 8 rounds of it): wall
+/// time per simulated second against strain, the Pareto front.
 int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
     struct Variant {
         std::string integrator;
         int substeps;
+        double stretchLimit = SolverSettings{}.stretchLimit;
+        int limitRounds = 0;
     };
-    const std::vector<Variant> variants = {{"symplectic", 0}, {"rk4", 0},  {"implicit", 0},
-                                           {"xpbd", 2},       {"xpbd", 3}, {"xpbd", 4},
-                                           {"xpbd", 8},       {"xpbd", 16}};
+    const std::vector<Variant> variants = {{"symplectic", 0}, {"rk4", 0},   {"implicit", 0},
+                                           {"xpbd", 2},       {"xpbd", 3},  {"xpbd", 4},
+                                           {"xpbd", 8},       {"xpbd", 16}, {"xpbd", 3, 0.025, 8}};
     bool allHealthy = true;
     for (int grid : {64, 128, 256})
         for (const char* scenario : {"swing", "drop", "hang"})
@@ -214,6 +221,8 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
                 cfg.scenario = scenario;
                 cfg.integrator = var.integrator;
                 cfg.solver.substeps = var.substeps;
+                cfg.solver.stretchLimit = var.stretchLimit;
+                cfg.solver.limitRounds = var.limitRounds;
                 const double dt = bench::defaultTimeStep(cfg);
                 // Predict from a short probe run of a few steps (with a 20 % margin).
                 BenchConfig probe = cfg;
@@ -225,7 +234,8 @@ int runSweep(const BenchConfig& base, int repeat, int threads, bool json) {
                     if (json)
                         os << "{\"scenario\":\"" << scenario << "\",\"grid\":" << grid
                            << ",\"integrator\":\"" << var.integrator
-                           << "\",\"substeps\":" << var.substeps << ",\"dt\":" << dt
+                           << "\",\"substeps\":" << var.substeps
+                           << ",\"limit_rounds\":" << var.limitRounds << ",\"dt\":" << dt
                            << ",\"skipped\":true,\"predicted_wall_s\":" << predicted << "}";
                     else
                         os << scenario << " N=" << grid << " " << var.integrator
@@ -248,7 +258,7 @@ int runBench(const std::vector<std::string>& args) {
     ArgParser p(args,
                 {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
                  "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit",
-                 "inner-contacts", "stretch-limit"},
+                 "inner-contacts", "stretch-limit", "limit-rounds"},
                 {"json", "sweep"});
     if (!p.positional().empty())
         throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
@@ -286,6 +296,7 @@ int runBench(const std::vector<std::string>& args) {
         throw UsageError("--inner-contacts: expected on or off, got '" + inner + "'");
     cfg.solver.innerContacts = inner == "on";
     cfg.solver.stretchLimit = p.number("stretch-limit", SolverSettings{}.stretchLimit, 0.0, 10.0);
+    cfg.solver.limitRounds = p.integer("limit-rounds", 0, 0, 1000);
     cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
     const int repeat = p.integer("repeat", 1, 1, 1000);
     // Both cores by default: every parallel loop is deterministic, so the figures other

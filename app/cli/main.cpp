@@ -18,7 +18,8 @@ const char* const kBenchUsage =
     "  bench   [--scenario hang|drop|swing] [--grid N] [--integrator ID] [--dt S]\n"
     "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
     "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
-    "          [--inner-contacts on|off] [--stretch-limit L] [--strain-limit L]\n"
+    "          [--inner-contacts on|off] [--stretch-limit L] [--limit-rounds R]\n"
+    "          [--strain-limit L]\n"
     "          [--sweep]   (N = 64..256: wall s per simulated s against strain)\n";
 const char* const kBenchDetail =
     "Runs a fixed scenario on a 1 m x 1 m, 1 kg cloth of N x N particles and prints one\n"
@@ -38,6 +39,8 @@ const char* const kBenchDetail =
     "                    xpbd: long-range attachments, coarse levels, contacts inside\n"
     "                    the substeps (default on)\n"
     "  --stretch-limit L xpbd: hard limit on a spring's stretch, as a fraction (0 = off)\n"
+    "  --limit-rounds R  xpbd: up to R more rounds of that limit per substep while springs\n"
+    "                    stay over 1.2 x it (default 0)\n"
     "  --strain-limit L  Provot strain limit after each step, as a fraction (0 = off)\n"
     "  --repeat R        wall times are medians over R runs\n"
     "  --threads T       worker threads (default: every core)\n"

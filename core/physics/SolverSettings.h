@@ -15,6 +15,8 @@ struct SolverSettings {
     double stretchLimit = 0.05; ///< XPBD: structural springs kept within (1 + limit) × rest
                                 ///< length by hard sweeps in every substep (Provot 1995);
                                 ///< 0 = off
+    int limitRounds = 0;        ///< XPBD: most extra rounds of the hard limit per substep while
+                                ///< springs stay over 1.2 × the limit (XpbdSolver::step); 0 = none
     bool innerContacts = true;  ///< XPBD: contacts projected inside every substep, before
                                 ///< and after the constraints (Macklin et al. 2019)
 };

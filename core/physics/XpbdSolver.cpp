@@ -26,12 +26,26 @@ constexpr std::size_t kTethersPerParticle = 2; // Tether::pin holds two
 /// shortens nothing, so they cost one sweep of the structural constraints except at an
 /// impact (drop N = 128: peak strain 44 % with 1, 25 % with 4, 21 % with 16).
 constexpr int kStretchSweeps = 4;
+/// A spring within (1 + (1 + kLimitTolerance) × limit) of its rest length counts as
+/// within the hard limit when the rounds decide whether to go on: each substep's gravity
+/// and spring sweep push some springs a little over the limit again, which one more sweep
+/// takes back, so demanding exactly the limit would run every round at rest.
+constexpr double kLimitTolerance = 0.2;
+/// Sweeps of one global round of the hard limit, and of one round near the hot springs.
+constexpr int kRoundSweeps = 2;
+constexpr int kNearHotSweeps = 8;
+/// At most this many hot springs go to a round near them; more to a global round (with
+/// the contacts and the coarse levels, which carry a correction across the cloth).
+constexpr std::size_t kNearHotMax = 512;
+/// Rings of particles around the ends of a hot spring whose springs a near round sweeps.
+constexpr int kNearHotRings = 3;
 } // namespace
 
 XpbdSolver::XpbdSolver(const SolverSettings& s)
     : substeps_(s.substeps > 0 ? s.substeps : 8), iterations_(s.iterations > 0 ? s.iterations : 1),
       longRange_(s.longRange), multilevel_(s.multilevel), innerContacts_(s.innerContacts),
-      tetherSlack_(std::max(0.0, s.tetherSlack)), stretchLimit_(std::max(0.0, s.stretchLimit)) {}
+      tetherSlack_(std::max(0.0, s.tetherSlack)), stretchLimit_(std::max(0.0, s.stretchLimit)),
+      limitRounds_(std::max(0, s.limitRounds)) {}
 
 bool XpbdSolver::topologyChanged(const ParticleState& s, const SpringSet& springs) const {
     return s.size() != particleCount_ || springs.size() != cons_.size();
@@ -74,6 +88,25 @@ void XpbdSolver::rebuild(const ParticleState& s, const SpringSet& springs,
     }
     alphaT_.assign(m, 0.0);
     lambda_.assign(iterations_ > 1 ? m : 0, 0.0);
+    // The structural constraints at each particle, for the rounds near hot springs.
+    const std::size_t firstS = colourStart_[firstStructuralColour_];
+    hot_.assign(m - firstS, 0);
+    atStart_.assign(s.size() + 1, 0);
+    for (std::size_t k = firstS; k < m; ++k) {
+        ++atStart_[cons_[k].a + 1];
+        ++atStart_[cons_[k].b + 1];
+    }
+    for (std::size_t i = 0; i < s.size(); ++i)
+        atStart_[i + 1] += atStart_[i];
+    atCons_.resize(atStart_.back());
+    std::vector<Index> fill(atStart_.begin(), atStart_.end() - 1);
+    for (std::size_t k = firstS; k < m; ++k) {
+        atCons_[fill[cons_[k].a]++] = static_cast<Index>(k);
+        atCons_[fill[cons_[k].b]++] = static_cast<Index>(k);
+    }
+    consStamp_.assign(m, 0);
+    particleStamp_.assign(s.size(), 0);
+    stamp_ = 0;
     paramsRevision_ = ~std::uint64_t{0}; // forces refreshParams()
     particleCount_ = s.size();
     pinned_.clear(); // forces buildTethers()
@@ -273,71 +306,172 @@ void XpbdSolver::project(ParticleState& s) {
 #endif
 }
 
-void XpbdSolver::limitStretch(ParticleState& s) {
+namespace {
+/// One unilateral stretch limit: shortens c to maxLen = ratio × rest if it is longer.
+/// Returns 0 when it was not, 1 when it was, 3 when it was longer than tolerated × rest
+/// (bit 1: still counts as hot).
+[[gnu::always_inline]] inline std::uint8_t
+limitOne(const XpbdLimitItem& c, Vec3* x, const double* w, double ratio, double tolerated) {
+    const double wa = w[c.a], wb = w[c.b];
+    const Vec3 d = x[c.b] - x[c.a];
+    const double len2 = d.squaredNorm();
+    const double maxLen = ratio * c.rest;
+    if (len2 <= maxLen * maxLen || wa + wb <= 0.0)
+        return 0;
+    const double len = std::sqrt(len2);
+    const Vec3 corr = ((len - maxLen) / (len * (wa + wb))) * d;
+    x[c.a] += wa * corr;
+    x[c.b] -= wb * corr;
+    return len > tolerated * c.rest ? 3 : 1;
+}
+} // namespace
+
+std::size_t XpbdSolver::limitStretch(ParticleState& s, int maxSweeps) {
     Vec3* x = s.x.data();
     const double* w = s.invMass.data();
     const Constraint* cons = cons_.data();
     const Index* cstart = colourStart_.data();
     const std::size_t colours = colourStart_.empty() ? 0 : colourStart_.size() - 1;
     const std::size_t first = firstStructuralColour_;
+    const std::size_t firstS = cstart[first];
     const double ratio = 1.0 + stretchLimit_;
-    // Returns how many constraints it shortened.
+    const double tolerated = 1.0 + (1.0 + kLimitTolerance) * stretchLimit_;
+    std::uint8_t* hot = hot_.data() - firstS;
+    // Returns how many constraints it shortened and how many of them were beyond the
+    // tolerance; marks the latter in hot.
+    // Without rounds to follow, nothing reads the marks: the plain sweep skips them.
+    const bool mark = limitRounds_ > 0;
     auto sweep = [=](std::size_t b, std::size_t e) {
-        std::size_t fixes = 0;
+        std::array<std::size_t, 2> fixes{};
+        if (!mark) {
+            for (std::size_t k = b; k < e; ++k) {
+                const Constraint& c = cons[k];
+                fixes[0] += limitOne({c.a, c.b, c.rest}, x, w, ratio, tolerated) & 1;
+            }
+            return fixes;
+        }
         for (std::size_t k = b; k < e; ++k) {
             const Constraint& c = cons[k];
-            const double wa = w[c.a], wb = w[c.b];
-            const Vec3 d = x[c.b] - x[c.a];
-            const double len2 = d.squaredNorm();
-            const double maxLen = ratio * c.rest;
-            if (len2 <= maxLen * maxLen || wa + wb <= 0.0)
-                continue;
-            const double len = std::sqrt(len2);
-            const Vec3 corr = ((len - maxLen) / (len * (wa + wb))) * d;
-            x[c.a] += wa * corr;
-            x[c.b] -= wb * corr;
-            ++fixes;
+            const std::uint8_t r = limitOne({c.a, c.b, c.rest}, x, w, ratio, tolerated);
+            hot[k] = r >> 1;
+            fixes[0] += r & 1;
+            fixes[1] += r >> 1;
         }
         return fixes;
     };
     [[maybe_unused]] const bool parallel =
         threadCount() > 1 && cons_.size() >= kXpbdParallelThreshold;
 #if defined(TELAR_HAVE_OPENMP)
-    // The sweeps stop after one that shortened nothing. The count is an integer sum over
+    // The sweeps stop after one that shortened nothing. The counts are integer sums over
     // the threads' shares, the same for any thread count, so every thread takes the same
     // decision and the result does not depend on the thread count.
     constexpr int kMaxThreads = 64;
-    std::array<std::size_t, kMaxThreads> counts{};
+    std::array<std::array<std::size_t, 2>, kMaxThreads> counts{};
+    std::size_t lastHot = 0;
 #pragma omp parallel if (parallel) num_threads(std::min(threadCount(), kMaxThreads))
     {
         const std::size_t tid = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t nth = static_cast<std::size_t>(omp_get_num_threads());
-        for (int it = 0; it < kStretchSweeps; ++it) {
-            std::size_t mine = 0;
+        for (int it = 0; it < maxSweeps; ++it) {
+            std::array<std::size_t, 2> mine{};
             for (std::size_t c = first; c < colours; ++c) {
                 const std::size_t b = cstart[c], len = cstart[c + 1] - b;
-                mine += sweep(b + len * tid / nth, b + len * (tid + 1) / nth);
+                const auto f = sweep(b + len * tid / nth, b + len * (tid + 1) / nth);
+                mine[0] += f[0];
+                mine[1] += f[1];
 #pragma omp barrier
             }
             counts[tid] = mine;
 #pragma omp barrier
-            std::size_t total = 0;
-            for (std::size_t q = 0; q < nth; ++q)
-                total += counts[q];
+            std::size_t total = 0, hotTotal = 0;
+            for (std::size_t q = 0; q < nth; ++q) {
+                total += counts[q][0];
+                hotTotal += counts[q][1];
+            }
+            if (tid == 0)
+                lastHot = hotTotal;
 #pragma omp barrier
             if (total == 0)
                 break;
         }
     }
 #else
-    for (int it = 0; it < kStretchSweeps; ++it) {
-        std::size_t total = 0;
-        for (std::size_t c = first; c < colours; ++c)
-            total += sweep(cstart[c], cstart[c + 1]);
+    std::size_t lastHot = 0;
+    for (int it = 0; it < maxSweeps; ++it) {
+        std::size_t total = 0, hotTotal = 0;
+        for (std::size_t c = first; c < colours; ++c) {
+            const auto f = sweep(cstart[c], cstart[c + 1]);
+            total += f[0];
+            hotTotal += f[1];
+        }
+        lastHot = hotTotal;
         if (total == 0)
             break;
     }
 #endif
+    return lastHot;
+}
+
+std::size_t XpbdSolver::limitNearHot(ParticleState& s, int maxSweeps) {
+    const std::size_t firstS = colourStart_[firstStructuralColour_];
+    const std::size_t m = cons_.size();
+    // The particles within kNearHotRings of a hot spring's ends, then every structural
+    // spring at one of them, in colour order (ascending index): the same list, and so the
+    // same result, for any thread count.
+    if (++stamp_ == 0) { // wrapped: clear the stamps
+        std::fill(consStamp_.begin(), consStamp_.end(), 0);
+        std::fill(particleStamp_.begin(), particleStamp_.end(), 0);
+        stamp_ = 1;
+    }
+    ring_.clear();
+    auto addParticle = [this](Index p) {
+        if (particleStamp_[p] != stamp_) {
+            particleStamp_[p] = stamp_;
+            ring_.push_back(p);
+        }
+    };
+    for (std::size_t k = firstS; k < m; ++k)
+        if (hot_[k - firstS]) {
+            addParticle(cons_[k].a);
+            addParticle(cons_[k].b);
+        }
+    std::size_t begin = 0;
+    for (int r = 1; r < kNearHotRings; ++r) {
+        const std::size_t end = ring_.size();
+        for (std::size_t q = begin; q < end; ++q)
+            for (Index e = atStart_[ring_[q]]; e < atStart_[ring_[q] + 1]; ++e) {
+                const Constraint& c = cons_[atCons_[e]];
+                addParticle(c.a);
+                addParticle(c.b);
+            }
+        begin = end;
+    }
+    nearHot_.clear();
+    for (const Index p : ring_)
+        for (Index e = atStart_[p]; e < atStart_[p + 1]; ++e)
+            if (consStamp_[atCons_[e]] != stamp_) {
+                consStamp_[atCons_[e]] = stamp_;
+                nearHot_.push_back(atCons_[e]);
+            }
+    std::sort(nearHot_.begin(), nearHot_.end());
+
+    Vec3* x = s.x.data();
+    const double* w = s.invMass.data();
+    const double ratio = 1.0 + stretchLimit_;
+    const double tolerated = 1.0 + (1.0 + kLimitTolerance) * stretchLimit_;
+    std::size_t total = 0;
+    for (int it = 0; it < maxSweeps; ++it) {
+        total = 0;
+        for (const Index k : nearHot_) {
+            const Constraint& c = cons_[k];
+            const std::uint8_t h = limitOne({c.a, c.b, c.rest}, x, w, ratio, tolerated) >> 1;
+            hot_[k - firstS] = h;
+            total += h;
+        }
+        if (total == 0)
+            break;
+    }
+    return total;
 }
 
 void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys) {
@@ -394,8 +528,23 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
         // The hard limits last but for the contacts, which win: a substep never ends
         // inside an obstacle (before, the springs pulled the drop's cloth up to 35 mm
         // into the sphere at impact, which the colliders then pushed out).
-        if (stretchLimit_ > 0.0)
-            limitStretch(s);
+        if (stretchLimit_ > 0.0) {
+            // While springs stay over the limit, more rounds: with many, the contacts, the
+            // coarse levels and sweeps over the whole cloth (an impact, where the
+            // correction has to cross the cloth); with a few, sweeps near them only
+            // (a cloth at rest, where a spring or two go over again in every substep).
+            std::size_t hot = limitStretch(s, kStretchSweeps);
+            for (int r = 0; r < limitRounds_ && hot > 0; ++r) {
+                if (hot <= kNearHotMax) {
+                    hot = limitNearHot(s, kNearHotSweeps);
+                    continue;
+                }
+                if (innerContacts_)
+                    sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
+                hierarchy_.apply(s.x, s.invMass);
+                hot = limitStretch(s, kRoundSweeps);
+            }
+        }
         if (innerContacts_)
             sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
         const double invH = 1.0 / h;

@@ -40,6 +40,12 @@ namespace telar::physics {
 /// pushed back in (and keeps the collision figures). Constraints are
 /// projected colour by colour (ConstraintColoring); a colour's constraints share no
 /// particle and run in parallel, so results are bit-identical for any thread count.
+/// A structural spring as the hard stretch limit sees it.
+struct XpbdLimitItem {
+    Index a, b;
+    double rest; ///< m
+};
+
 class XpbdSolver final : public Integrator {
 public:
     explicit XpbdSolver(const SolverSettings& s = {});
@@ -78,9 +84,14 @@ private:
     bool springsChanged(const SpringSet& springs) const;
     bool massesChanged(const ParticleState& s) const;
     void project(ParticleState& s);
-    /// One unilateral sweep over the structural constraints: |x_b - x_a| <= (1 + limit) L0
-    /// (Provot 1995's strain limit, inside the substep).
-    void limitStretch(ParticleState& s);
+    /// Up to maxSweeps unilateral sweeps over every structural constraint,
+    /// |x_b - x_a| <= (1 + limit) L0 (Provot 1995's strain limit, inside the substep).
+    /// Returns how many constraints the last sweep found beyond the tolerance
+    /// (1 + (1 + kLimitTolerance) limit) L0, and marks them in hot_.
+    std::size_t limitStretch(ParticleState& s, int maxSweeps);
+    /// The same sweeps over the hot constraints and their neighbourhood only (serial, in
+    /// colour order): cheap when a few constraints are left over the limit.
+    std::size_t limitNearHot(ParticleState& s, int maxSweeps);
 
     int substeps_;
     int iterations_;
@@ -89,6 +100,7 @@ private:
     bool innerContacts_;
     double tetherSlack_;
     double stretchLimit_;
+    int limitRounds_;
 
     std::vector<Constraint> cons_;          // in colour order
     std::vector<Index> springOf_;           // spring index of cons_[k]
@@ -106,6 +118,14 @@ private:
     std::uint64_t paramsRevision_ = ~std::uint64_t{0};
     std::vector<double> paramsInvMass_;
     std::vector<Vec3> xPrev_, f_;
+    // The hard limit's rounds: per structural constraint (index k - first structural), 1
+    // when the last sweep over it found it beyond the tolerance; per particle, the
+    // structural constraints at it (CSR); scratch for the neighbourhood of the hot ones.
+    std::vector<std::uint8_t> hot_;
+    std::vector<Index> atStart_, atCons_;
+    std::vector<Index> nearHot_, ring_;
+    std::vector<std::uint32_t> consStamp_, particleStamp_;
+    std::uint32_t stamp_ = 0;
 };
 
 } // namespace telar::physics

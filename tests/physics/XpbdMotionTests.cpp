@@ -1,6 +1,7 @@
 // XPBD in motion (issue 13): the swing scenario, the hard stretch limit and the coarse
 // levels on pinned cloths, and contacts projected inside every substep. No timing here.
 #include "BenchScenario.h"
+#include "physics/Parallel.h"
 #include "physics/XpbdSolver.h"
 
 #include <gtest/gtest.h>
@@ -112,6 +113,52 @@ TEST(XpbdSolver, ContactsInsideTheSubstepsLeaveNothingForTheColliders) {
     ASSERT_TRUE(after.healthy);
     EXPECT_LE(inner.overshoot, 1e-3);
     EXPECT_GT(after.overshoot, 0.02);
+}
+
+SolverSettings stiffRounds(int rounds) {
+    SolverSettings s;
+    s.substeps = 3;
+    s.stretchLimit = 0.025;
+    s.limitRounds = rounds;
+    return s;
+}
+
+TEST(XpbdSolver, LimitRoundsCutTheDropsPeakStrainAtImpact) {
+    // At impact the sweeps of one substep cannot carry the sphere's stop across the
+    // cloth: with a 2.5 % limit the drop (N = 64, 3 substeps) peaks at 17.5 %. Rounds of
+    // contacts, coarse levels and limit sweeps while springs stay over 3 % bring it to
+    // 7.8 %, and the cloth at rest on the sphere from 5.0 % to 4.1 % at 2 s.
+    const Motion plain = runXpbd("drop", 64, stiffRounds(0), 2.0);
+    const Motion rounds = runXpbd("drop", 64, stiffRounds(8), 2.0);
+    ASSERT_TRUE(plain.healthy);
+    ASSERT_TRUE(rounds.healthy);
+    EXPECT_GT(plain.peakStrain, 0.15);
+    EXPECT_LT(rounds.peakStrain, 0.09);
+    EXPECT_LE(rounds.overshoot, 1e-3);
+}
+
+TEST(XpbdSolver, LimitRoundsGiveTheSameResultOnOneAndTwoThreads) {
+    // The global rounds decide from integer counts summed over the threads and the rounds
+    // near the hot springs run serially in colour order: the same positions to the bit.
+    auto run = [](int threads) {
+        telar::physics::setThreadCount(threads);
+        BenchConfig c;
+        c.scenario = "drop";
+        c.grid = 64;
+        c.integrator = "xpbd";
+        c.solver = stiffRounds(8);
+        auto w = telar::bench::buildScenario(c);
+        for (int k = 0; k < 45; ++k) // 0.75 s: the impact and the first rest
+            w->step(1.0 / 60.0);
+        return w->state().x;
+    };
+    const int before = telar::physics::threadCount();
+    const auto one = run(1);
+    const auto two = run(2);
+    telar::physics::setThreadCount(before);
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i)
+        ASSERT_EQ(one[i], two[i]) << "particle " << i;
 }
 
 } // namespace
