@@ -4,6 +4,7 @@
 
 #include "io/PrintableText.h"
 #include "io/SafeFile.h"
+#include "physics/ClothIntersections.h"
 #include "physics/Parallel.h"
 #include "plugin/PluginRegistry.h"
 #include "recording/RunRecorder.h"
@@ -21,6 +22,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -407,6 +409,58 @@ void applySettings(const PluginRegistry& reg, const SceneDescription& d, Runner&
     }
 }
 
+/// Pairs of cloth triangles passing through each other (issue 15), counted every 1/60 s
+/// of simulated time during a run and at its end; the counting time is kept apart so
+/// that it can be taken out of the run's wall time.
+struct IntersectionFigures {
+    static constexpr double kEvery = 1.0 / 60.0; ///< s of simulated time between counts
+    physics::IntersectionCount now;
+    std::size_t peakTotal = 0;
+    std::vector<std::size_t> peakPerPair;
+    double next = -1.0;
+    double wall = 0.0; ///< s spent counting
+
+    void count(const Runner& r) {
+        QElapsedTimer t;
+        t.start();
+        now = physics::countIntersections(r.world().cloths(), r.world().state().x);
+        peakTotal = std::max(peakTotal, now.total);
+        peakPerPair.resize(now.perPair.size(), 0);
+        for (std::size_t k = 0; k < now.perPair.size(); ++k)
+            peakPerPair[k] = std::max(peakPerPair[k], now.perPair[k]);
+        wall += static_cast<double>(t.nsecsElapsed()) * 1e-9;
+    }
+    void sample(const Runner& r) {
+        if (next < 0.0)
+            next = r.time();
+        if (r.time() + 1e-12 < next)
+            return;
+        count(r);
+        next += kEvery * std::max(1.0, std::floor((r.time() - next) / kEvery) + 1.0);
+    }
+    void finish(const Runner& r) { count(r); }
+    /// intersections, peakIntersections, and per pair of cloths (a cloth with itself too).
+    void addTo(QJsonObject& o, const Runner& r) const {
+        o[QStringLiteral("intersections")] = static_cast<qint64>(now.total);
+        o[QStringLiteral("peakIntersections")] = static_cast<qint64>(peakTotal);
+        const auto& cloths = r.world().cloths();
+        const std::size_t n = cloths.size();
+        QJsonArray pairs;
+        for (std::size_t a = 0; a < n; ++a)
+            for (std::size_t b = a; b < n; ++b) {
+                const std::size_t k = a * n + b;
+                pairs.append(QJsonObject{
+                    {QStringLiteral("a"), QString::fromStdString(cloths[a].name)},
+                    {QStringLiteral("b"), QString::fromStdString(cloths[b].name)},
+                    {QStringLiteral("intersections"),
+                     static_cast<qint64>(k < now.perPair.size() ? now.perPair[k] : 0)},
+                    {QStringLiteral("peakIntersections"),
+                     static_cast<qint64>(k < peakPerPair.size() ? peakPerPair[k] : 0)}});
+            }
+        o[QStringLiteral("clothPairs")] = pairs;
+    }
+};
+
 QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary& s, double wall,
                         const QStringList& warnings) {
     QJsonArray cloths, bodies, warn;
@@ -574,8 +628,10 @@ int runRun(const std::vector<std::string>& args) {
     }
     RunProgress progress(runner.time(), duration);
     bool recordFailed = false;
+    IntersectionFigures crossings;
     const auto issue = runSceneWhile(runner, duration, [&](const Runner& r) {
         progress.update(r.time());
+        crossings.sample(r);
         // Stop at the first failed write: the rest of the run could not be kept.
         if (!recordPath.empty() && !recorder.afterStep(r)) {
             recordFailed = true;
@@ -597,7 +653,8 @@ int runRun(const std::vector<std::string>& args) {
                       << "\n";
             return recorder.ioError() ? kExitIo : kExitBadInput;
         }
-    const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+    crossings.finish(runner);
+    const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9 - crossings.wall;
     const RunSummary s = runner.summary();
     const QString scene = d.sceneId;
     if (s.strainWarning) {
@@ -610,6 +667,7 @@ int runRun(const std::vector<std::string>& args) {
     }
     if (p.flag("json")) {
         QJsonObject o = summaryJson(scene, runner, s, wall, warnings);
+        crossings.addTo(o, runner);
         if (!recordPath.empty())
             o[QStringLiteral("recording")] =
                 QJsonObject{{QStringLiteral("file"), QString::fromStdString(recordPath)},
@@ -620,6 +678,9 @@ int runRun(const std::vector<std::string>& args) {
         printJson(o);
     } else {
         printSummaryText(scene, runner, s, wall);
+        std::cout << "intersections        " << crossings.now.total << " at the end, "
+                  << crossings.peakTotal << " at most (triangle pairs passing through each "
+                  << "other, every 1/60 s)\n";
         if (!recordPath.empty())
             std::cout << "recorded " << recorder.writer().frameCount() << " frames at " << recordFps
                       << " fps to " << recordPath << " ("

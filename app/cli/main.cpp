@@ -15,7 +15,7 @@
 
 namespace {
 const char* const kBenchUsage =
-    "  bench   [--scenario hang|drop|swing] [--grid N] [--integrator ID] [--dt S]\n"
+    "  bench   [--scenario hang|drop|swing|fold] [--grid N] [--integrator ID] [--dt S]\n"
     "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
     "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
     "          [--inner-contacts on|off] [--stretch-limit L] [--limit-rounds R]\n"
@@ -25,8 +25,9 @@ const char* const kBenchDetail =
     "Runs a fixed scenario on a 1 m x 1 m, 1 kg cloth of N x N particles and prints one\n"
     "line of figures (wall s per simulated s, strain at the end and peak strain, overshoot\n"
     "into the sphere, penetration, peak particle speed, symmetry).\n"
-    "  --scenario        hang (from two top corners), drop (on a sphere above a floor) or\n"
-    "                    swing (horizontal, pinned at two corners, falls and swings)\n"
+    "  --scenario        hang (from two top corners), drop (on a sphere above a floor),\n"
+    "                    swing (horizontal, pinned at two corners, falls and swings) or\n"
+    "                    fold (tilted 30 degrees, dropped onto a floor, folds on itself)\n"
     "  --grid N          particles per side (default 32)\n"
     "  --integrator ID   euler, symplectic, verlet, rk4 (default), implicit, xpbd\n"
     "  --dt S            time step (default: a fraction of the stability limit; 1/60 s\n"
@@ -45,7 +46,9 @@ const char* const kBenchDetail =
     "  --repeat R        wall times are medians over R runs\n"
     "  --threads T       worker threads (default: every core)\n"
     "  --sweep           every scenario, N and solver within a time budget\n"
-    "  --json            one JSON object instead of a line\n";
+    "  --json            one JSON object instead of a line\n"
+    "Every run also counts the pairs of cloth triangles that pass through each other, at\n"
+    "the end and the most at any 1/60 s (intersections, peak_intersections).\n";
 
 void usage(std::ostream& os) {
     os << "usage: telar-cli COMMAND [OPTIONS]     (telar-cli COMMAND --help: one command)\n"

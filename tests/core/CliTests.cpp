@@ -119,6 +119,23 @@ TEST(Cli, TheFlagsStartCalmAndToggleWindCallsTheWind) {
         << "calm: centres at " << hanging << " m, with the wind " << flying << " m";
 }
 
+TEST(Cli, RunCountsIntersectionsPerPairOfCloths) {
+    // Issue 15 point 2: one cloth falling freely never passes through itself; the JSON has
+    // the count at the end, the most at any 1/60 s, and one entry for the cloth with itself.
+    const Result r = cli({"run", "test-cloth", "--duration", "0.5", "--json", "--action",
+                          "0.1:release", "--set", "scene.width=8"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QJsonObject o = r.json();
+    ASSERT_TRUE(o.contains("intersections"));
+    ASSERT_TRUE(o.contains("peakIntersections"));
+    EXPECT_EQ(o["intersections"].toInt(), 0);
+    EXPECT_EQ(o["peakIntersections"].toInt(), 0);
+    const QJsonArray pairs = o["clothPairs"].toArray();
+    ASSERT_EQ(pairs.size(), 1);
+    EXPECT_EQ(pairs[0]["a"].toString(), pairs[0]["b"].toString());
+    EXPECT_EQ(pairs[0]["intersections"].toInt(), 0);
+}
+
 TEST(Cli, RunPrintsTheSummary) {
     const Result r = cli({"run", "test-cloth", "--duration", "0.5", "--json", "--action",
                           "0.2:release", "--set", "scene.width=8", "--set", "simulation.dt=0.01"});
