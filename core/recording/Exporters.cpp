@@ -260,10 +260,11 @@ Result<Exported> exportObjPc2(const RecordingReader& rec, const QString& outDir,
                                               printable(look.texture), missing);
                 if (!texture.isEmpty()) {
                     const QString src = textureSource(look.texture);
+                    // No temporary file for the copy is the system's fault (exit 4); a
+                    // texture that cannot be read is the texture's (below, exit 2).
                     const Result<QFile*> copy = pending.add(dir.filePath(texture));
-                    // A texture that cannot be copied is the texture's fault, not the OS's.
                     if (!copy)
-                        return fail(Failure{copy.error()});
+                        return fail(Failure::io(copy.error()));
                     QByteArray bytes;
                     QString readError;
                     if (src.startsWith(QLatin1Char(':'))) { // a Qt resource: Qt's own bytes
@@ -293,7 +294,7 @@ Result<Exported> exportObjPc2(const RecordingReader& rec, const QString& outDir,
                 const QString mtlName = QFileInfo(base).fileName() + QStringLiteral(".mtl");
                 const Result<QFile*> mtl = pending.add(dir.filePath(mtlName));
                 if (!mtl)
-                    return fail(Failure{mtl.error()});
+                    return fail(Failure::io(mtl.error()));
                 if (!SafeFile::writeAll(**mtl, mtlText(material, look, texture, missing)))
                     return fail(Failure::io(SafeFile::writeError(**mtl, dir.filePath(mtlName))));
                 const Result<QFile*> obj = pending.add(objPath);

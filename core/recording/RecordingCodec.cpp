@@ -141,6 +141,8 @@ Status decodeTopology(const QByteArray& payload, RecordingInfo* info) {
         const std::uint32_t triCount = r.u32();
         if (r.failed())
             return endedEarly(tr("the triangle count of cloth %1").arg(ci));
+        if (c.vertexCount == 0) // a writer never makes one: ClothBuilder needs 2 × 2
+            return Failure{tr("cloth %1 has no vertices").arg(ci)};
         if (!r.canHold(triCount, 12))
             return Failure{tr("cloth %1: %2 triangles do not fit in the topology chunk")
                                .arg(ci)
@@ -297,7 +299,8 @@ void decodeFrame(const RecordingInfo& info, const char* p, FrameSnapshot* f, boo
         auto& pos = f->cloths[ci].positions;
         pos.resize(std::size_t(info.cloths[ci].vertexCount) * 3);
         if constexpr (Q_BYTE_ORDER == Q_LITTLE_ENDIAN) {
-            std::memcpy(pos.data(), r.current(), pos.size() * sizeof(float));
+            if (!pos.empty()) // memcpy may not be given the null data() of an empty vector
+                std::memcpy(pos.data(), r.current(), pos.size() * sizeof(float));
             r.skip(pos.size() * sizeof(float));
         } else {
             for (float& x : pos)
