@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace telar::bench {
@@ -12,7 +13,6 @@ namespace telar::bench {
 using namespace telar::physics;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 /// Implicit Euler is stable at any step; 1/60 s keeps its damping and its CG cost modest.
 constexpr double kImplicitTimeStep = 1.0 / 60.0;
 /// XPBD: a 60 Hz frame, cut into SolverSettings::substeps substeps.
@@ -34,6 +34,15 @@ ClothBuilder clothFor(const BenchConfig& c) {
     b.shear = params(0.5 * c.stiffness, 0.1);
     b.bend = params(0.05 * c.stiffness, 0.05);
     return b;
+}
+/// A 10 m × 10 m floor at height y, μ = 0.5 (drop and fold).
+void addFloor(World& w, double y) {
+    auto floor = std::make_unique<FloorCollider>();
+    floor->y = y;
+    floor->xMin = floor->zMin = -5.0;
+    floor->xMax = floor->zMax = 5.0;
+    floor->friction = 0.5;
+    w.addCollider(std::move(floor));
 }
 /// Both scenarios are mirror-symmetric about x = 0 (drop also about z = 0), but the
 /// builder's origin + i·spacing rounds differently on the two halves (by ~1e-16 m).
@@ -102,28 +111,18 @@ std::unique_ptr<World> buildScenario(const BenchConfig& c) {
         b.v = Vec3(0, 0, 1);
         b.pins = {{0, 0}, {c.grid - 1, 0}};
     } else if (c.scenario == "fold") {
-        const double tilt = 30.0 * kPi / 180.0;
+        const double tilt = 30.0 * std::numbers::pi / 180.0;
         b.u = Vec3(1, 0, 0);
         b.v = Vec3(0, -std::sin(tilt), std::cos(tilt));
         b.origin = Vec3(-0.5, 1.0, 0.0) - 0.5 * b.v;
-        auto floor = std::make_unique<FloorCollider>();
-        floor->y = 0.0;
-        floor->xMin = floor->zMin = -5.0;
-        floor->xMax = floor->zMax = 5.0;
-        floor->friction = 0.5;
-        w->addCollider(std::move(floor));
+        addFloor(*w, 0.0);
     } else {
         b.origin = Vec3(-0.5, 1.0, -0.5);
         b.u = Vec3(1, 0, 0);
         b.v = Vec3(0, 0, 1);
         auto sphere = std::make_unique<SphereCollider>(Vec3::Zero(), 0.3);
         w->addCollider(std::move(sphere));
-        auto floor = std::make_unique<FloorCollider>();
-        floor->y = -0.5;
-        floor->xMin = floor->zMin = -5.0;
-        floor->xMax = floor->zMax = 5.0;
-        floor->friction = 0.5;
-        w->addCollider(std::move(floor));
+        addFloor(*w, -0.5);
     }
     b.addTo(*w);
     makeMirrorExact(*w, c.scenario == "drop");

@@ -417,8 +417,8 @@ struct IntersectionFigures {
     physics::IntersectionCount now;
     std::size_t peakTotal = 0;
     std::vector<std::size_t> peakPerPair;
-    double next = -1.0;
-    double wall = 0.0; ///< s spent counting
+    double next = -1.0; ///< simulated time of the next count; < 0 before the first
+    double wall = 0.0;  ///< s spent counting
 
     void count(const Runner& r) {
         QElapsedTimer t;
@@ -431,12 +431,10 @@ struct IntersectionFigures {
         wall += static_cast<double>(t.nsecsElapsed()) * 1e-9;
     }
     void sample(const Runner& r) {
-        if (next < 0.0)
-            next = r.time();
         if (r.time() + 1e-12 < next)
             return;
         count(r);
-        next += kEvery * std::max(1.0, std::floor((r.time() - next) / kEvery) + 1.0);
+        next = r.time() + kEvery;
     }
     void finish(const Runner& r) { count(r); }
     /// intersections, peakIntersections, and per pair of cloths (a cloth with itself too).

@@ -66,8 +66,8 @@ struct BoxHash {
                        static_cast<std::uint64_t>(k) * 83492791ULL;
         return static_cast<std::size_t>(h % buckets);
     }
-    /// Calls f(bucket) for every cell of [lo, hi] (at most maxCells, else for every
-    /// bucket: a box that large is rare and correctness comes first).
+    /// Calls f(bucket) for every cell of [lo, hi]; for a box of more cells than there are
+    /// buckets, for every bucket once instead (rare, and the same candidates).
     template <class F> void forCells(const Vec3& lo, const Vec3& hi, F&& f) const {
         const std::int64_t i0 = coord(lo.x(), origin.x()), i1 = coord(hi.x(), origin.x());
         const std::int64_t j0 = coord(lo.y(), origin.y()), j1 = coord(hi.y(), origin.y());
@@ -101,7 +101,7 @@ void fillBuckets(const BoxHash& h, std::span<const Vec3> lo, std::span<const Vec
 }
 
 /// A hash whose cells are about the size of a typical box.
-BoxHash makeHash(std::span<const Vec3> lo, std::span<const Vec3> hi, double minCell) {
+BoxHash makeHash(std::span<const Vec3> lo, std::span<const Vec3> hi) {
     BoxHash h;
     if (lo.empty())
         return h;
@@ -112,7 +112,7 @@ BoxHash makeHash(std::span<const Vec3> lo, std::span<const Vec3> hi, double minC
         origin = origin.cwiseMin(lo[t]);
     }
     std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-    h.cell = std::max({sizes[sizes.size() / 2], minCell, 1e-6});
+    h.cell = std::max(sizes[sizes.size() / 2], 1e-6);
     h.origin = origin;
     h.buckets = std::max<std::size_t>(64, 2 * lo.size());
     return h;
@@ -146,7 +146,7 @@ IntersectionCount countIntersections(std::span<const Cloth> cloths, std::span<co
         lo[t] = a.cwiseMin(b).cwiseMin(c);
         hi[t] = a.cwiseMax(b).cwiseMax(c);
     }
-    const BoxHash h = makeHash(lo, hi, 0.0);
+    const BoxHash h = makeHash(lo, hi);
     std::vector<std::uint32_t> start, items;
     fillBuckets(h, lo, hi, start, items);
     std::vector<std::uint32_t> seen(tris.size(), 0);

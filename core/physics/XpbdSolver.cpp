@@ -88,15 +88,24 @@ void XpbdSolver::rebuild(const ParticleState& s, const SpringSet& springs,
     }
     alphaT_.assign(m, 0.0);
     lambda_.assign(iterations_ > 1 ? m : 0, 0.0);
-    // The structural constraints at each particle, for the rounds near hot springs.
+    if (limitRounds_ > 0)
+        buildNearHotIndex(s.size());
+    paramsRevision_ = ~std::uint64_t{0}; // forces refreshParams()
+    particleCount_ = s.size();
+    pinned_.clear(); // forces buildTethers()
+}
+
+void XpbdSolver::buildNearHotIndex(std::size_t particles) {
+    // The structural constraints at each particle (CSR), for the rounds near hot springs.
+    const std::size_t m = cons_.size();
     const std::size_t firstS = colourStart_[firstStructuralColour_];
     hot_.assign(m - firstS, 0);
-    atStart_.assign(s.size() + 1, 0);
+    atStart_.assign(particles + 1, 0);
     for (std::size_t k = firstS; k < m; ++k) {
         ++atStart_[cons_[k].a + 1];
         ++atStart_[cons_[k].b + 1];
     }
-    for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t i = 0; i < particles; ++i)
         atStart_[i + 1] += atStart_[i];
     atCons_.resize(atStart_.back());
     std::vector<Index> fill(atStart_.begin(), atStart_.end() - 1);
@@ -105,11 +114,8 @@ void XpbdSolver::rebuild(const ParticleState& s, const SpringSet& springs,
         atCons_[fill[cons_[k].b]++] = static_cast<Index>(k);
     }
     consStamp_.assign(m, 0);
-    particleStamp_.assign(s.size(), 0);
+    particleStamp_.assign(particles, 0);
     stamp_ = 0;
-    paramsRevision_ = ~std::uint64_t{0}; // forces refreshParams()
-    particleCount_ = s.size();
-    pinned_.clear(); // forces buildTethers()
 }
 
 void XpbdSolver::buildTethers(const ParticleState& s, std::span<const Cloth> cloths) {
@@ -311,18 +317,18 @@ namespace {
 /// Returns 0 when it was not, 1 when it was, 3 when it was longer than tolerated × rest
 /// (bit 1: still counts as hot).
 [[gnu::always_inline]] inline std::uint8_t
-limitOne(const XpbdLimitItem& c, Vec3* x, const double* w, double ratio, double tolerated) {
-    const double wa = w[c.a], wb = w[c.b];
-    const Vec3 d = x[c.b] - x[c.a];
+limitOne(Index a, Index b, double rest, Vec3* x, const double* w, double ratio, double tolerated) {
+    const double wa = w[a], wb = w[b];
+    const Vec3 d = x[b] - x[a];
     const double len2 = d.squaredNorm();
-    const double maxLen = ratio * c.rest;
+    const double maxLen = ratio * rest;
     if (len2 <= maxLen * maxLen || wa + wb <= 0.0)
         return 0;
     const double len = std::sqrt(len2);
     const Vec3 corr = ((len - maxLen) / (len * (wa + wb))) * d;
-    x[c.a] += wa * corr;
-    x[c.b] -= wb * corr;
-    return len > tolerated * c.rest ? 3 : 1;
+    x[a] += wa * corr;
+    x[b] -= wb * corr;
+    return len > tolerated * rest ? 3 : 1;
 }
 } // namespace
 
@@ -336,7 +342,7 @@ std::size_t XpbdSolver::limitStretch(ParticleState& s, int maxSweeps) {
     const std::size_t firstS = cstart[first];
     const double ratio = 1.0 + stretchLimit_;
     const double tolerated = 1.0 + (1.0 + kLimitTolerance) * stretchLimit_;
-    std::uint8_t* hot = hot_.data() - firstS;
+    std::uint8_t* hot = hot_.data(); // by k - firstS
     // Returns how many constraints it shortened and how many of them were beyond the
     // tolerance; marks the latter in hot.
     // Without rounds to follow, nothing reads the marks: the plain sweep skips them.
@@ -346,14 +352,14 @@ std::size_t XpbdSolver::limitStretch(ParticleState& s, int maxSweeps) {
         if (!mark) {
             for (std::size_t k = b; k < e; ++k) {
                 const Constraint& c = cons[k];
-                fixes[0] += limitOne({c.a, c.b, c.rest}, x, w, ratio, tolerated) & 1;
+                fixes[0] += limitOne(c.a, c.b, c.rest, x, w, ratio, tolerated) & 1;
             }
             return fixes;
         }
         for (std::size_t k = b; k < e; ++k) {
             const Constraint& c = cons[k];
-            const std::uint8_t r = limitOne({c.a, c.b, c.rest}, x, w, ratio, tolerated);
-            hot[k] = r >> 1;
+            const std::uint8_t r = limitOne(c.a, c.b, c.rest, x, w, ratio, tolerated);
+            hot[k - firstS] = r >> 1;
             fixes[0] += r & 1;
             fixes[1] += r >> 1;
         }
@@ -464,7 +470,7 @@ std::size_t XpbdSolver::limitNearHot(ParticleState& s, int maxSweeps) {
         total = 0;
         for (const Index k : nearHot_) {
             const Constraint& c = cons_[k];
-            const std::uint8_t h = limitOne({c.a, c.b, c.rest}, x, w, ratio, tolerated) >> 1;
+            const std::uint8_t h = limitOne(c.a, c.b, c.rest, x, w, ratio, tolerated) >> 1;
             hot_[k - firstS] = h;
             total += h;
         }

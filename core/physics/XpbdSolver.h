@@ -40,12 +40,6 @@ namespace telar::physics {
 /// pushed back in (and keeps the collision figures). Constraints are
 /// projected colour by colour (ConstraintColoring); a colour's constraints share no
 /// particle and run in parallel, so results are bit-identical for any thread count.
-/// A structural spring as the hard stretch limit sees it.
-struct XpbdLimitItem {
-    Index a, b;
-    double rest; ///< m
-};
-
 class XpbdSolver final : public Integrator {
 public:
     explicit XpbdSolver(const SolverSettings& s = {});
@@ -92,6 +86,8 @@ private:
     /// The same sweeps over the hot constraints and their neighbourhood only (serial, in
     /// colour order): cheap when a few constraints are left over the limit.
     std::size_t limitNearHot(ParticleState& s, int maxSweeps);
+    /// hot_, the structural constraints at each particle and the stamps (rounds only).
+    void buildNearHotIndex(std::size_t particles);
 
     int substeps_;
     int iterations_;

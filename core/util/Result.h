@@ -31,7 +31,32 @@ struct Failure {
     }
 };
 
-template <class T> class [[nodiscard]] Result {
+namespace detail {
+/// What Result<T> and Result<void> say alike about their failure, from their ok() and
+/// failure().
+template <class R> class FailureQueries {
+public:
+    /// The message; empty when ok().
+    QString error() const { return self().ok() ? QString() : self().failure().message; }
+    /// True when it failed for an OS reason (Failure::Kind::Io).
+    bool ioError() const { return !self().ok() && self().failure().kind == Failure::Kind::Io; }
+    /// True when it was cancelled (Failure::Kind::Cancelled).
+    bool cancelled() const {
+        return !self().ok() && self().failure().kind == Failure::Kind::Cancelled;
+    }
+    /// For callers still on the bool + QString* convention.
+    bool into(QString* message) const {
+        if (!self().ok() && message)
+            *message = self().failure().message;
+        return self().ok();
+    }
+
+private:
+    const R& self() const { return static_cast<const R&>(*this); }
+};
+} // namespace detail
+
+template <class T> class [[nodiscard]] Result : public detail::FailureQueries<Result<T>> {
 public:
     Result(T value) : v_(std::move(value)) {} // NOLINT: implicit, like std::expected
     Result(Failure f) : v_(std::move(f)) {}   // NOLINT
@@ -45,28 +70,15 @@ public:
     const T& operator*() const { return value(); }
     const T* operator->() const { return &value(); }
     T* operator->() { return &value(); }
-    /// The message; empty when ok().
-    QString error() const { return ok() ? QString() : std::get<1>(v_).message; }
     /// The failure (only when !ok()), e.g. to pass it on as another Result's.
     const Failure& failure() const { return std::get<1>(v_); }
-    /// True when it failed for an OS reason (Failure::Kind::Io).
-    bool ioError() const { return !ok() && failure().kind == Failure::Kind::Io; }
-    /// True when it was cancelled (Failure::Kind::Cancelled).
-    bool cancelled() const { return !ok() && failure().kind == Failure::Kind::Cancelled; }
-
-    /// For callers still on the bool + QString* convention.
-    bool into(QString* error) const {
-        if (!ok() && error)
-            *error = std::get<1>(v_).message;
-        return ok();
-    }
 
 private:
     std::variant<T, Failure> v_;
 };
 
 /// Success without a value, or a Failure.
-template <> class [[nodiscard]] Result<void> {
+template <> class [[nodiscard]] Result<void> : public detail::FailureQueries<Result<void>> {
 public:
     Result() = default;
     Result(Failure f) : f_(std::move(f)) {} // NOLINT: implicit, like std::expected
@@ -75,19 +87,8 @@ public:
 
     bool ok() const { return !f_.has_value(); }
     explicit operator bool() const { return ok(); }
-    /// The message; empty when ok().
-    QString error() const { return ok() ? QString() : f_->message; }
     /// The failure (only when !ok()).
     const Failure& failure() const { return *f_; }
-    bool ioError() const { return !ok() && f_->kind == Failure::Kind::Io; }
-    bool cancelled() const { return !ok() && f_->kind == Failure::Kind::Cancelled; }
-
-    /// For callers still on the bool + QString* convention.
-    bool into(QString* error) const {
-        if (!ok() && error)
-            *error = f_->message;
-        return ok();
-    }
 
 private:
     std::optional<Failure> f_;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace {
 
@@ -94,7 +95,7 @@ TEST(BenchScenario, FoldStartsTiltedThirtyDegreesAboveAFloor) {
     EXPECT_NEAR(x[cl.global(0, 8)].y(), 0.75, 1e-12);
     const double slope = std::atan2(x[cl.global(0, 0)].y() - x[cl.global(0, 8)].y(),
                                     x[cl.global(0, 8)].z() - x[cl.global(0, 0)].z());
-    EXPECT_NEAR(slope * 180.0 / 3.14159265358979323846, 30.0, 1e-9);
+    EXPECT_NEAR(slope * 180.0 / std::numbers::pi, 30.0, 1e-9);
     ASSERT_EQ(w->colliders().size(), 1u);
     EXPECT_EQ(w->colliders().front()->kind(), "floor");
     for (const Vec3& p : x)
