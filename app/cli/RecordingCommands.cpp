@@ -115,6 +115,10 @@ QJsonObject infoJson(const RecordingReader& r) {
     for (const RecordedAction& a : r.actions())
         actions.append(QJsonObject{{"time", a.time}, {"id", a.id}, {"on", a.on}});
     o["actions"] = actions;
+    QJsonArray drags;
+    for (const RecordedDrag& e : r.drags())
+        drags.append(dragEventJson(e));
+    o["drags"] = drags;
     const auto& d = r.damage();
     if (d.kind == RecordingReader::Damage::Kind::None) {
         o["damage"] = QJsonValue::Null;
@@ -200,6 +204,7 @@ void printInfo(const RecordingReader& r) {
     for (const RecordedAction& a : r.actions())
         s += QStringLiteral("  %1 s  %2%3\n")
                  .arg(seconds(a.time), P(a.id), a.on ? QString() : tr(" (off)"));
+    s += tr("drag events: %1\n").arg(r.drags().size());
     s += tr("damage: %1\n")
              .arg(r.damage().kind == RecordingReader::Damage::Kind::None ? tr("none")
                                                                          : P(r.damage().message));

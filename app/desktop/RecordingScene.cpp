@@ -113,6 +113,13 @@ void advanceReporting(Runner& runner, double t, double from, double to,
             progress(from + (to - from) * i / kSlices);
     }
 }
+/// The recording's drag events before time t, scheduled in `runner` (an event naming a
+/// particle the scene does not have is dropped, as if not taken).
+void scheduleDrags(Runner& runner, const RecordingReader& rec, double t) {
+    for (const RecordedDrag& e : rec.drags())
+        if (e.time < t - 1e-12)
+            (void)runner.scheduleDrag(e);
+}
 } // namespace
 
 bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
@@ -133,6 +140,7 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
     for (const RecordedAction& a : rec.actions())
         if (a.time < frame.time - 1e-12)
             (void)rerun.scheduleAction(a.time, a.id, a.on); // an unknown id: as if not taken
+    scheduleDrags(rerun, rec, frame.time);
     advanceReporting(rerun, frame.time, 0.0, 0.5, progress);
     // Positions are stored as float: a reproduced frame agrees to float rounding.
     const bool reproduced = rerun.healthy() && positionError(rerun, frame) < 1e-5;
@@ -143,7 +151,10 @@ bool branchRunner(Runner& runner, const RecordingReader& rec, std::uint64_t k,
         for (const RecordedAction& a : rec.actions())
             if (a.time < frame.time - 1e-12)
                 (void)runner.scheduleAction(a.time, a.id, a.on);
+        scheduleDrags(runner, rec, frame.time);
         advanceReporting(runner, frame.time, 0.5, 1.0, progress);
+        if (runner.holding())
+            runner.release(); // the branch goes on from here without the recorded hand
         const double t = runner.time();
         if (!runner.apply(current).into(error))
             return false;

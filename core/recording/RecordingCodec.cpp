@@ -32,6 +32,7 @@ constexpr std::uint64_t kMinClothBytes = 4 + 4 + 4 + 4 + 4 + 4 + 4 + 1; // empty
 constexpr std::uint64_t kMinBodyBytes = 4 + 4 + 4;
 constexpr std::uint64_t kMinPropBytes = 1 + 48 + 8 + 4 + 4;
 constexpr std::uint64_t kMinActionBytes = 8 + 4 + 1;
+constexpr std::uint64_t kDragBytes = 8 + 1 + 3 * 4 + 3 * 8;
 
 } // namespace
 
@@ -232,6 +233,54 @@ Status decodeActions(const QByteArray& payload, std::uint32_t count,
         if (r.failed())
             return Failure{tr("the actions chunk ends early")};
         out->push_back(std::move(a));
+    }
+    return Status::success();
+}
+
+QByteArray encodeDrags(const std::vector<RecordedDrag>& drags) {
+    QByteArray b;
+    LittleEndianWriter w(&b);
+    for (const RecordedDrag& e : drags) {
+        w.f64(e.time);
+        w.u8(static_cast<std::uint8_t>(e.kind));
+        w.u32(static_cast<std::uint32_t>(e.cloth));
+        w.u32(static_cast<std::uint32_t>(e.column));
+        w.u32(static_cast<std::uint32_t>(e.row));
+        for (int k = 0; k < 3; ++k)
+            w.f64(e.target[k]);
+    }
+    return b;
+}
+
+Status decodeDrags(const QByteArray& payload, std::uint32_t count, std::vector<RecordedDrag>* out) {
+    LittleEndianReader r(payload);
+    if (!r.canHold(count, kDragBytes))
+        return Failure{tr("%1 drag events do not fit in their chunk").arg(count)};
+    for (std::uint32_t i = 0; i < count; ++i) {
+        RecordedDrag e;
+        e.time = r.f64();
+        const std::uint8_t kind = r.u8();
+        const std::uint32_t cloth = r.u32(), column = r.u32(), row = r.u32();
+        for (int k = 0; k < 3; ++k)
+            e.target[k] = r.f64();
+        if (r.failed())
+            return Failure{tr("the drag chunk ends early")};
+        if (kind > 2)
+            return Failure{tr("drag event %1 has an unknown kind %2").arg(i).arg(kind)};
+        if (cloth > 1u << 30 || column > 1u << 30 || row > 1u << 30)
+            return Failure{tr("drag event %1 names particle (%2, %3) of cloth %4, past any grid")
+                               .arg(i)
+                               .arg(column)
+                               .arg(row)
+                               .arg(cloth)};
+        if (!std::isfinite(e.time) || e.time < 0.0 || !e.target.allFinite())
+            return Failure{
+                tr("drag event %1 has a time or target that is not a finite number").arg(i)};
+        e.kind = static_cast<DragEvent::Kind>(kind);
+        e.cloth = static_cast<int>(cloth);
+        e.column = static_cast<int>(column);
+        e.row = static_cast<int>(row);
+        out->push_back(e);
     }
     return Status::success();
 }

@@ -25,6 +25,10 @@ QByteArray encodeActions(const std::vector<RecordedAction>& actions);
 Status decodeActions(const QByteArray& payload, std::uint32_t count,
                      std::vector<RecordedAction>* out);
 
+QByteArray encodeDrags(const std::vector<RecordedDrag>& drags);
+/// Appends the `count` drag events to *out (an unknown kind or a non-finite number is refused).
+Status decodeDrags(const QByteArray& payload, std::uint32_t count, std::vector<RecordedDrag>* out);
+
 /// Appends one frame. The frame must match the topology (checkFrame first).
 void encodeFrame(const RecordingInfo& info, const FrameSnapshot& f, QByteArray* out);
 /// Empty if the frame fits the topology, else why not.

@@ -12,6 +12,9 @@
 //   SCEN  the scene description it came from (.telar JSON bytes)
 //   then, as the run goes on, repeated:
 //   ACTN  actions the user took since the previous chunk (time, id, on/off)
+//   DRAG  (since 1.1) particles the user dragged since the previous chunk: per event f64
+//         time, u8 kind (0 grab, 1 move, 2 release), u32 cloth, column, row, f64 x, y, z
+//         of the target (doubles, so that a replay steers exactly as the run did)
 //   FRMS  `count` frames of equal size (see frameSize())
 //   END   frame count, action count, duration: the recording was finished cleanly
 //
@@ -35,7 +38,7 @@ namespace telar::RecordingFormat {
 
 inline constexpr char kMagic[8] = {'T', 'E', 'L', 'A', 'R', 'R', 'E', 'C'};
 inline constexpr std::uint16_t kVersionMajor = 1;
-inline constexpr std::uint16_t kVersionMinor = 0;
+inline constexpr std::uint16_t kVersionMinor = 1; ///< 1: DRAG chunks
 /// Written as a little-endian u32: bytes 04 03 02 01. A file whose bytes read 01 02 03 04
 /// came from a writer that used big-endian and is refused.
 inline constexpr std::uint32_t kEndianMarker = 0x01020304u;
@@ -62,13 +65,14 @@ inline constexpr Tag kTagMeta = {'M', 'E', 'T', 'A'};
 inline constexpr Tag kTagTopology = {'T', 'O', 'P', 'O'};
 inline constexpr Tag kTagScene = {'S', 'C', 'E', 'N'};
 inline constexpr Tag kTagActions = {'A', 'C', 'T', 'N'};
+inline constexpr Tag kTagDrags = {'D', 'R', 'A', 'G'};
 inline constexpr Tag kTagFrames = {'F', 'R', 'M', 'S'};
 inline constexpr Tag kTagEnd = {'E', 'N', 'D', ' '};
 
 struct ChunkHeader {          // 24 bytes
     Tag tag;                  ///< kTag*
     std::uint32_t length;     ///< payload bytes after this header
-    std::uint32_t count;      ///< FRMS: frames; ACTN: actions; others: 0
+    std::uint32_t count;      ///< FRMS: frames; ACTN: actions; DRAG: events; others: 0
     std::uint32_t sequence;   ///< 0, 1, 2... in file order: catches spliced files
     std::uint32_t payloadCrc; ///< CRC-32 of the payload
     std::uint32_t headerCrc;  ///< CRC-32 of the 20 bytes before it

@@ -1,4 +1,5 @@
 #pragma once
+#include "scene/Authoring.h"
 // What a recording knows besides its frames: where it came from (scene id, the scene
 // description bytes, app version), its timing, and the topology and look that every frame
 // refers to. Written once at the start of a .telarrec file.
@@ -52,6 +53,9 @@ struct RecordingInfo {
 };
 
 /// A scene action taken while recording (a key press, a toggle), at simulated time `time`.
+/// A drag event taken while recording (scene/Authoring.h), at simulated time `time`.
+using RecordedDrag = DragEvent;
+
 struct RecordedAction {
     double time = 0.0; ///< s
     QString id;

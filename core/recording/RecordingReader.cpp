@@ -39,6 +39,7 @@ void RecordingReader::close() {
     damage_ = {};
     info_ = {};
     actions_.clear();
+    drags_.clear();
     chunks_.clear();
     frameCount_ = 0;
     size_ = 0;
@@ -375,10 +376,11 @@ bool RecordingReader::walk() {
                 break;
             }
             // The header is sound, so its length is: skip only this chunk.
-            const QString what = c.tag == kTagScene ? tr("the scene description is lost")
-                                 : c.tag == kTagActions
-                                     ? tr("%1 recorded actions are lost").arg(c.count)
-                                     : tr("skipped");
+            const QString what =
+                c.tag == kTagScene     ? tr("the scene description is lost")
+                : c.tag == kTagActions ? tr("%1 recorded actions are lost").arg(c.count)
+                : c.tag == kTagDrags   ? tr("%1 recorded drag events are lost").arg(c.count)
+                                       : tr("skipped");
             if (damage_.kind == Damage::Kind::None)
                 setDamage(Damage::Kind::Corrupted, pos, 0, false,
                           tr("corrupted at byte %1 (%2 chunk checksum mismatch): %3; the frames "
@@ -413,6 +415,11 @@ bool RecordingReader::walk() {
             info_.sceneDescription = payload;
         } else if (c.tag == kTagActions) {
             if (Status s = RecordingCodec::decodeActions(payload, c.count, &actions_); !s) {
+                corrupted(pos, s.error());
+                break;
+            }
+        } else if (c.tag == kTagDrags) {
+            if (Status s = RecordingCodec::decodeDrags(payload, c.count, &drags_); !s) {
                 corrupted(pos, s.error());
                 break;
             }

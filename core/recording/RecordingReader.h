@@ -82,6 +82,8 @@ public:
     std::uint16_t versionMinor() const { return versionMinor_; }
     const RecordingInfo& info() const { return info_; }
     const std::vector<RecordedAction>& actions() const { return actions_; }
+    /// Drag events, in time order (recordings of version 1.1 and later).
+    const std::vector<RecordedDrag>& drags() const { return drags_; }
     std::uint64_t frameCount() const { return frameCount_; }
     /// Simulated time of the first and last frames (0 when there are none).
     double firstTime() const { return firstTime_; }
@@ -125,6 +127,7 @@ private:
     Damage damage_;
     RecordingInfo info_;
     std::vector<RecordedAction> actions_;
+    std::vector<RecordedDrag> drags_;
     std::vector<FrameChunk> chunks_;
     std::uint64_t frameCount_ = 0;
     std::int64_t size_ = 0;

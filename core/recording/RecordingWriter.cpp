@@ -70,6 +70,7 @@ Status RecordingWriter::start(const RecordingInfo& info) {
     pendingFrames_.clear();
     pendingCount_ = 0;
     pendingActions_.clear();
+    pendingDrags_.clear();
     lastTime_ = 0.0;
     if (info_.frameSize() > 0xFFFFFFFFull / info_.framesPerChunk)
         info_.framesPerChunk = std::uint32_t(std::max<std::uint64_t>(
@@ -116,7 +117,21 @@ Status RecordingWriter::addAction(const RecordedAction& a) {
     return Status::success();
 }
 
+Status RecordingWriter::addDrag(const RecordedDrag& e) {
+    if (!device_)
+        return fail(tr("the recording is not open"));
+    pendingDrags_.push_back(e);
+    return Status::success();
+}
+
 Status RecordingWriter::flushFrames() {
+    if (!pendingDrags_.empty()) {
+        if (Status s = writeChunk(RecordingFormat::kTagDrags, std::uint32_t(pendingDrags_.size()),
+                                  RecordingCodec::encodeDrags(pendingDrags_));
+            !s)
+            return s;
+        pendingDrags_.clear();
+    }
     if (!pendingActions_.empty()) {
         if (Status s =
                 writeChunk(RecordingFormat::kTagActions, std::uint32_t(pendingActions_.size()),
@@ -210,6 +225,7 @@ void RecordingWriter::abort() {
     pendingFrames_.clear();
     pendingCount_ = 0;
     pendingActions_.clear();
+    pendingDrags_.clear();
 }
 
 } // namespace telar

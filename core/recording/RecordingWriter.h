@@ -42,6 +42,8 @@ public:
 
     /// Logs an action at simulated time t; written before the frames that follow it.
     Status addAction(const RecordedAction& a);
+    /// A drag event, written with the next chunk of frames (DRAG).
+    Status addDrag(const RecordedDrag& e);
     /// Appends a frame (its shape must match the topology given to open()).
     Status addFrame(const FrameSnapshot& frame);
 
@@ -79,6 +81,7 @@ private:
     QByteArray pendingFrames_;
     std::uint32_t pendingCount_ = 0;
     std::vector<RecordedAction> pendingActions_;
+    std::vector<RecordedDrag> pendingDrags_;
     std::uint64_t frames_ = 0, actions_ = 0, written_ = 0;
     std::uint32_t sequence_ = 0;
     double lastTime_ = 0.0;

@@ -66,6 +66,7 @@ Status RunRecorder::begin(const Runner& runner) {
     t0_ = runner.time();
     nextFrame_ = 0;
     actionsSeen_ = runner.actionLog().size();
+    dragsSeen_ = runner.dragLog().size();
     if (!afterStep(runner)) {
         const Failure f = failure();
         writer_.abort();
@@ -83,6 +84,11 @@ void RunRecorder::logActions(const Runner& runner) {
         // Fails only when the writer is not open; the next addFrame() or finish() says so.
         (void)writer_.addAction({a.time, a.id, a.on});
     }
+    const auto& drags = runner.dragLog();
+    if (drags.size() < dragsSeen_)
+        dragsSeen_ = 0;
+    for (; dragsSeen_ < drags.size(); ++dragsSeen_)
+        (void)writer_.addDrag(drags[dragsSeen_]);
 }
 
 bool RunRecorder::afterStep(const Runner& runner) {
@@ -129,6 +135,11 @@ Status RunRecorder::resimulate(const RecordingReader& rec, const PluginRegistry&
         if (Status s = runner.scheduleAction(a.time, a.id, a.on); !s)
             return s;
         end = std::max(end, a.time);
+    }
+    for (const RecordedDrag& e : rec.drags()) {
+        if (Status s = runner.scheduleDrag(e); !s)
+            return Failure{tr("%1: recorded %2").arg(rec.name(), s.error())};
+        end = std::max(end, e.time);
     }
     RunRecorder recorder;
     if (Status s = recorder.start(runner, reg, out, rec.info().fps); !s)

@@ -60,6 +60,7 @@ private:
     double t0_ = 0.0;
     std::uint64_t nextFrame_ = 0;
     std::size_t actionsSeen_ = 0;
+    std::size_t dragsSeen_ = 0;
     QString error_;
 };
 

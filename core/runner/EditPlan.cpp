@@ -186,6 +186,8 @@ DescriptionChange planDescriptionChange(const PluginRegistry& reg, const SceneDe
         c.rebuild = true;
     }
     c.forces = next.forces != old.forces;
+    c.pins = next.pins != old.pins;
+    c.rebuild = c.rebuild || next.drags != old.drags; // scripted from time 0
     for (const QString& k : simulationKeys()) {
         if (simulationValue(next.simulation, k) == simulationValue(old.simulation, k))
             continue;

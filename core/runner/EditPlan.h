@@ -38,6 +38,7 @@ struct DescriptionChange {
     bool rebuild = false;  ///< a rebuild parameter changed
     bool forces = false;   ///< the forces, or a setting that seeds them, changed
     bool solver = false;   ///< the integrator or one of its knobs changed
+    bool pins = false;     ///< the pins set by hand changed (applied live)
     QStringList liveScene; ///< live scene parameters that changed (the controller may refuse)
     EditEffect effect() const;
 };

@@ -1,6 +1,7 @@
 #include "Runner.h"
 
 #include "ActionSchedule.h"
+#include "ManualInput.h"
 #include "RunScene.h"
 #include "plugin/PluginRegistry.h"
 
@@ -62,6 +63,7 @@ struct Runner::Impl {
     std::optional<physics::HealthIssue> issue;
     std::vector<ActionEvent> log;
     ActionSchedule schedule;
+    ManualInput manual;
     std::map<QString, bool> actionStates;
     RunCounters counters;
     double secondsPerStep = 0.0; ///< moving average of wall seconds per physics step
@@ -91,8 +93,11 @@ Result<EditEffect> Runner::rebuild(const SceneDescription& next) {
     Result<BuiltScene> b = d_->assembly.build(next);
     if (!b)
         return b.failure();
+    if (Status hand = ManualInput::check(next, *b.value().world); !hand)
+        return hand.failure();
     install(std::move(b.value()));
     d_->desc = next;
+    d_->manual.install(*d_->scene.world, *d_->scene.context, next);
     return EditEffect::SceneRebuilt;
 }
 
@@ -104,9 +109,13 @@ Status Runner::load(const SceneDescription& d) {
     Result<BuiltScene> b = d_->assembly.build(v);
     if (!b)
         return b.failure();
+    if (Status hand = ManualInput::check(v, *b.value().world); !hand)
+        return hand;
     d_->schedule.clear();
+    d_->manual = ManualInput{};
     install(std::move(b.value()));
     d_->desc = v;
+    d_->manual.install(*d_->scene.world, *d_->scene.context, v);
     d_->actions = d_->reg.scene(v.sceneId)->actions();
     d_->warnings = warnings;
     return Status::success();
@@ -189,6 +198,7 @@ std::optional<physics::HealthIssue> Runner::step() {
         d.actionStates[a.id] = a.on;
         d.log.push_back(ActionEvent{t, a.id, a.on});
     }
+    d.manual.beforeStep(w, t, dt, timeEps(dt));
 
     QElapsedTimer timer;
     timer.start();
@@ -341,15 +351,78 @@ Result<EditEffect> Runner::apply(const SceneDescription& d) {
             d_->warnings = warnings;
         return r;
     }
+    if (change.pins) {
+        if (Status hand = ManualInput::check(nd, *d_->scene.world); !hand)
+            return hand.failure();
+    }
     if (change.forces)
         if (const Status st = d_->assembly.replaceForces(d_->scene, d_->desc, nd); !st)
             return st.failure();
+    if (change.pins)
+        d_->manual.applyPins(*d_->scene.world, *d_->scene.context, nd.pins);
     if (change.solver)
         d_->scene.world->setIntegrator(SceneAssembly::makeIntegrator(nd.simulation));
     SceneAssembly::applyWorldSettings(*d_->scene.world, nd.simulation);
     d_->desc = nd;
     d_->warnings = warnings;
     return change.effect();
+}
+
+Status Runner::grab(int cloth, int column, int row, const physics::Vec3& target) {
+    if (d_->desc.sceneId.isEmpty())
+        return Failure{tr("no scene loaded")};
+    DragEvent e;
+    e.kind = DragEvent::Kind::Grab;
+    e.cloth = cloth;
+    e.column = column;
+    e.row = row;
+    e.target = target;
+    if (!target.allFinite())
+        return Failure{tr("grab: the target is not a finite point")};
+    if (Status s = ManualInput::checkGrab(e, *d_->scene.world, QStringLiteral("grab")); !s)
+        return s;
+    d_->manual.queue(e);
+    return Status::success();
+}
+
+Status Runner::moveGrab(const physics::Vec3& target) {
+    if (!target.allFinite())
+        return Failure{tr("drag: the target is not a finite point")};
+    DragEvent e;
+    e.kind = DragEvent::Kind::Move;
+    e.target = target;
+    d_->manual.queue(e);
+    return Status::success();
+}
+
+void Runner::release() {
+    DragEvent e;
+    e.kind = DragEvent::Kind::Release;
+    d_->manual.queue(e);
+}
+
+bool Runner::holding() const {
+    return d_->manual.holding();
+}
+
+long Runner::heldParticle() const {
+    return d_->manual.heldParticle();
+}
+
+Status Runner::scheduleDrag(const DragEvent& e) {
+    if (!std::isfinite(e.time) || e.time < 0.0)
+        return Failure{tr("drag: time %1 is not a time >= 0 s").arg(e.time)};
+    if (e.kind != DragEvent::Kind::Release && !e.target.allFinite())
+        return Failure{tr("drag: the target is not a finite point")};
+    if (!d_->desc.sceneId.isEmpty())
+        if (Status s = ManualInput::checkGrab(e, *d_->scene.world, QStringLiteral("drag")); !s)
+            return s;
+    d_->manual.schedule(e);
+    return Status::success();
+}
+
+const std::vector<DragEvent>& Runner::dragLog() const {
+    return d_->manual.log();
 }
 
 FrameSnapshot Runner::snapshot() const {

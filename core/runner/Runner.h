@@ -67,6 +67,22 @@ public:
     Result<EditEffect> setValue(const QString& path, const QVariant& value);
     Result<EditEffect> setValueText(const QString& path, const QString& text);
 
+    /// Drags (scene/Authoring.h): grabs particle (column, row) of cloth `cloth` and pulls it
+    /// to `target` (m) from the next step on; a failure names what is not in the scene.
+    Status grab(int cloth, int column, int row, const physics::Vec3& target);
+    /// Moves the target of the particle held (nothing when none is held by then).
+    Status moveGrab(const physics::Vec3& target);
+    /// Lets go of the particle held, from the next step on.
+    void release();
+    bool holding() const;
+    /// World index of the particle held, -1 when none.
+    long heldParticle() const;
+    /// A drag event at its time (re-simulating a recording); stays across rebuilds.
+    Status scheduleDrag(const DragEvent& e);
+    /// Drag events applied since the last load/rebuild that the description does not hold
+    /// (the user's, the scheduled ones), with the times of the steps they came before.
+    const std::vector<DragEvent>& dragLog() const;
+
     FrameSnapshot snapshot() const;
     RunSummary summary() const;
 

@@ -58,7 +58,8 @@ bool SceneDescription::operator==(const SceneDescription& o) const {
     };
     return sceneId == o.sceneId && sceneVersion == o.sceneVersion && values == o.values &&
            forces == o.forces && simulation == o.simulation && hasCamera == o.hasCamera &&
-           (!hasCamera || camEq(camera, o.camera)) && unknown == o.unknown;
+           (!hasCamera || camEq(camera, o.camera)) && pins == o.pins && drags == o.drags &&
+           unknown == o.unknown;
 }
 
 QString availableScenes(const PluginRegistry& reg) {

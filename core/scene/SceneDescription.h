@@ -1,4 +1,5 @@
 #pragma once
+#include "Authoring.h"
 #include "physics/SolverSettings.h"
 #include "physics/Types.h"
 #include "scene/SimulationSchema.h"
@@ -31,6 +32,11 @@ struct SceneDescription {
     SimulationSettings simulation;
     bool hasCamera = false;
     CameraSpec camera;
+    /// Pins set or cleared by hand on top of the scene's own, in the order given (a later
+    /// edit of the same particle wins).
+    QList<PinEdit> pins;
+    /// Scripted drags (events in time order), replayed in every run of the description.
+    QList<DragEvent> drags;
     /// Unknown keys found when reading, kept so that saving does not lose them (JSON path → value).
     QVariantMap unknown;
 

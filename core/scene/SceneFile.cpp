@@ -277,6 +277,120 @@ struct Reader {
         return true;
     }
 
+    /// A whole number >= 0 at o[key] (required).
+    bool index(const QJsonObject& o, const QString& key, const QString& path, int* out) {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined())
+            return fail(path, tr("missing (expected a whole number >= 0)"));
+        const double x = v.toDouble(-1.0);
+        if (!v.isDouble() || !(x >= 0.0) || x != std::floor(x) || x > 1e9)
+            return fail(path, tr("%1 is not a whole number >= 0").arg(jsonType(v)));
+        *out = static_cast<int>(x);
+        return true;
+    }
+
+    /// The particle (cloth, column, row) of a pin or a grab.
+    bool particle(const QJsonObject& o, const QString& path, int* cloth, int* column, int* row) {
+        return index(o, QStringLiteral("cloth"), path + QStringLiteral(".cloth"), cloth) &&
+               index(o, QStringLiteral("column"), path + QStringLiteral(".column"), column) &&
+               index(o, QStringLiteral("row"), path + QStringLiteral(".row"), row);
+    }
+
+    /// A list of objects at root[key]; false + error when present and not one.
+    bool objectList(const QJsonObject& root, const QString& key, QList<QJsonObject>* out) {
+        const QJsonValue v = root.value(key);
+        if (v.isUndefined())
+            return true;
+        if (!v.isArray())
+            return fail(key, tr("%1 is not a list").arg(jsonType(v)));
+        const QJsonArray a = v.toArray();
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            if (!a[i].isObject())
+                return fail(QStringLiteral("%1[%2]").arg(key).arg(i),
+                            tr("%1 is not an object").arg(jsonType(a[i])));
+            out->append(a[i].toObject());
+        }
+        return true;
+    }
+
+    bool readPins(const QJsonObject& root) {
+        QList<QJsonObject> list;
+        if (!objectList(root, QStringLiteral("pins"), &list))
+            return false;
+        for (qsizetype i = 0; i < list.size(); ++i) {
+            const QJsonObject& o = list[i];
+            const QString path = QStringLiteral("pins[%1]").arg(i);
+            PinEdit p;
+            if (!particle(o, path, &p.cloth, &p.column, &p.row))
+                return false;
+            const QJsonValue on = o.value(QStringLiteral("pinned"));
+            if (!on.isUndefined() && !on.isBool())
+                return fail(path + QStringLiteral(".pinned"),
+                            tr("%1 is not true or false").arg(jsonType(on)));
+            p.pinned = on.toBool(true);
+            for (auto it = o.begin(); it != o.end(); ++it)
+                if (!QStringList{QStringLiteral("cloth"), QStringLiteral("column"),
+                                 QStringLiteral("row"), QStringLiteral("pinned")}
+                         .contains(it.key()))
+                    unknownKey(path + QLatin1Char('.') + jsonPathKey(it.key()), it.value());
+            d->pins.append(p);
+        }
+        return true;
+    }
+
+    bool readDrags(const QJsonObject& root) {
+        QList<QJsonObject> list;
+        if (!objectList(root, QStringLiteral("drags"), &list))
+            return false;
+        double last = 0.0;
+        for (qsizetype i = 0; i < list.size(); ++i) {
+            const QJsonObject& o = list[i];
+            const QString path = QStringLiteral("drags[%1]").arg(i);
+            DragEvent e;
+            const QJsonValue ev = o.value(QStringLiteral("event"));
+            if (ev.isUndefined())
+                return fail(path + QStringLiteral(".event"),
+                            tr("missing (expected \"grab\", \"move\" or \"release\")"));
+            if (!ev.isString() || !dragKindFromName(ev.toString(), &e.kind))
+                return fail(path + QStringLiteral(".event"),
+                            tr("%1 is not \"grab\", \"move\" or \"release\"").arg(jsonType(ev)));
+            const QJsonValue tv = o.value(QStringLiteral("time"));
+            if (!tv.isDouble() || !std::isfinite(tv.toDouble()) || tv.toDouble() < 0.0)
+                return fail(path + QStringLiteral(".time"),
+                            tv.isUndefined() ? tr("missing (expected a time >= 0 s)")
+                                             : tr("%1 is not a time >= 0 s").arg(jsonType(tv)));
+            e.time = tv.toDouble();
+            if (e.time < last)
+                return fail(path + QStringLiteral(".time"),
+                            tr("%1 s comes before the previous drag event (%2 s): drags are "
+                               "listed in time order")
+                                .arg(e.time)
+                                .arg(last));
+            last = e.time;
+            QStringList known{QStringLiteral("event"), QStringLiteral("time")};
+            if (e.kind == DragEvent::Kind::Grab) {
+                if (!particle(o, path, &e.cloth, &e.column, &e.row))
+                    return false;
+                known << QStringLiteral("cloth") << QStringLiteral("column")
+                      << QStringLiteral("row");
+            }
+            if (e.kind != DragEvent::Kind::Release) {
+                const QJsonValue target = o.value(QStringLiteral("target"));
+                if (target.isUndefined())
+                    return fail(path + QStringLiteral(".target"),
+                                tr("missing (expected [x, y, z] in m)"));
+                if (!vec3(target, path + QStringLiteral(".target"), &e.target))
+                    return false;
+                known << QStringLiteral("target");
+            }
+            for (auto it = o.begin(); it != o.end(); ++it)
+                if (!known.contains(it.key()))
+                    unknownKey(path + QLatin1Char('.') + jsonPathKey(it.key()), it.value());
+            d->drags.append(e);
+        }
+        return true;
+    }
+
     bool readCamera(const QJsonObject& root) {
         const QJsonValue cv = root.value(QStringLiteral("camera"));
         if (cv.isUndefined())
@@ -500,10 +614,10 @@ Result<Contents> parseImpl(const QByteArray& bytes, const QString& name,
     const QJsonValue app = root.value(QStringLiteral("app"));
     if (!app.isUndefined() && !app.isString())
         r.warnings << tr("%1: app: %2 is not a version string (ignored)").arg(name, jsonType(app));
-    static const QStringList known = {QStringLiteral("format"), QStringLiteral("version"),
-                                      QStringLiteral("app"),    QStringLiteral("scene"),
-                                      QStringLiteral("forces"), QStringLiteral("simulation"),
-                                      QStringLiteral("camera")};
+    static const QStringList known = {
+        QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("app"),
+        QStringLiteral("scene"),  QStringLiteral("forces"),  QStringLiteral("simulation"),
+        QStringLiteral("camera"), QStringLiteral("pins"),    QStringLiteral("drags")};
     for (auto it = root.begin(); it != root.end(); ++it)
         if (!known.contains(it.key()))
             rd.unknownKey(jsonPathKey(it.key()), it.value());
@@ -513,7 +627,8 @@ Result<Contents> parseImpl(const QByteArray& bytes, const QString& name,
         return Failure{tr("%1: scene.id: unknown scene \"%2\" (available: %3)")
                            .arg(name, r.description.sceneId, availableScenes(reg))};
     }
-    if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp) || !rd.readCamera(root)) {
+    if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp) || !rd.readCamera(root) ||
+        !rd.readPins(root) || !rd.readDrags(root)) {
         return Failure{rd.error};
     }
     QStringList w;
@@ -575,6 +690,21 @@ QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
             QJsonObject{{QStringLiteral("position"), vec3Json(d.camera.position)},
                         {QStringLiteral("target"), vec3Json(d.camera.target)},
                         {QStringLiteral("fov"), d.camera.fovDegrees}};
+    if (!d.pins.isEmpty()) {
+        QJsonArray pins;
+        for (const PinEdit& p : d.pins)
+            pins.append(QJsonObject{{QStringLiteral("cloth"), p.cloth},
+                                    {QStringLiteral("column"), p.column},
+                                    {QStringLiteral("row"), p.row},
+                                    {QStringLiteral("pinned"), p.pinned}});
+        root[QStringLiteral("pins")] = pins;
+    }
+    if (!d.drags.isEmpty()) {
+        QJsonArray drags;
+        for (const DragEvent& e : d.drags)
+            drags.append(dragEventJson(e));
+        root[QStringLiteral("drags")] = drags;
+    }
     for (auto it = d.unknown.begin(); it != d.unknown.end(); ++it)
         insertAt(root, splitPath(it.key()), 0, QJsonValue::fromVariant(it.value()));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);

@@ -18,7 +18,7 @@ namespace telar {
 namespace SceneFile {
 
 inline constexpr int kFormatMajor = 1;
-inline constexpr int kFormatMinor = 1;
+inline constexpr int kFormatMinor = 2; ///< 2: pins and drags
 
 /// A scene file read and validated.
 struct Contents {

@@ -91,7 +91,7 @@ TEST(RecordingFormat, HeaderIsLittleEndianWithMagicAndSize) {
     const QByteArray h = RecordingFormat::encodeHeader(RecordingFormat::makeHeader());
     ASSERT_EQ(h.size(), 32);
     EXPECT_EQ(h.left(8), QByteArray("TELARREC"));
-    EXPECT_EQ(h.mid(8, 4), QByteArray("\x01\x00\x00\x00", 4)); // major 1, minor 0
+    EXPECT_EQ(h.mid(8, 4), QByteArray("\x01\x00\x01\x00", 4)); // major 1, minor 1 (DRAG chunks)
     EXPECT_EQ(h.mid(12, 4), QByteArray("\x04\x03\x02\x01", 4));
     EXPECT_EQ(h.mid(16, 4), QByteArray("\x04\x00\x20\x00", 4)); // float size 4, header 32
 }
@@ -325,7 +325,7 @@ TEST(Recording, ForeignFilesAreRefusedWithAReason) {
     magic[3] = 'X';
     refuse(magic, "TELARREC");
     refuse(good.left(20), "cut off inside the file header");
-    refuse(withHeader(good, [](auto& h) { h.versionMajor = 2; }), "version 2.0 is not supported");
+    refuse(withHeader(good, [](auto& h) { h.versionMajor = 2; }), "version 2.1 is not supported");
     refuse(withHeader(good, [](auto& h) { h.endianMarker = 0x04030201u; }), "big-endian");
     refuse(withHeader(good, [](auto& h) { h.endianMarker = 0x12345678u; }), "byte-order");
     refuse(withHeader(good, [](auto& h) { h.floatSize = 8; }), "8-byte floats");

@@ -135,7 +135,7 @@ TEST(SceneFile, WritesTheDocumentedLayout) {
     const QJsonObject o =
         QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
     EXPECT_EQ(o["format"].toString(), "telar-scene");
-    EXPECT_EQ(o["version"].toString(), "1.1");
+    EXPECT_EQ(o["version"].toString(), "1.2");
     EXPECT_FALSE(o["app"].toString().isEmpty());
     EXPECT_EQ(o["scene"]["id"].toString(), "test-cloth");
     EXPECT_EQ(o["scene"]["version"].toString(), "1.2.0");
