@@ -174,10 +174,11 @@ int runApplication(int argc, char** argv) {
 
     if (!cl.grab.isEmpty()) {
         GrabSession grab(registry, *desc);
-        return grab.run(cl.grab, cl.after, cl.size, cl.hideCloths);
+        return grab.run(cl.grab, cl.after, cl.size, cl.hideCloths, cl.view);
     }
 
     MainWindow window(registry);
+    window.setViewMode(cl.view);
     if (cl.paused || cl.measure > 0.0)
         window.setPlaying(false);
     QString problem = plan.problem;

@@ -6,7 +6,13 @@
 #include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QGeometry>
 #include <Qt3DExtras/QDiffuseSpecularMaterial>
+#include <Qt3DExtras/QPerVertexColorMaterial>
+#include <Qt3DRender/QDepthTest>
+#include <Qt3DRender/QEffect>
 #include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QPointSize>
+#include <Qt3DRender/QRenderPass>
+#include <Qt3DRender/QTechnique>
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QTextureImage>
 
@@ -17,13 +23,117 @@
 #include <QOpenGLFunctions>
 #include <QUrl>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace telar::desktop {
 
 namespace {
 constexpr int kFloatsPerVertex = 6; // position xyz, normal xyz
+
+/// The edges of the triangles, each once (a < b), as pairs of local indices.
+std::vector<quint32> triangleEdges(const ClothTopology& t) {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(t.triangles.size() * 3);
+    for (const auto& tri : t.triangles)
+        for (int e = 0; e < 3; ++e) {
+            const std::uint64_t a = tri[e], b = tri[(e + 1) % 3];
+            keys.push_back(a < b ? (a << 32) | b : (b << 32) | a);
+        }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    std::vector<quint32> out;
+    out.reserve(keys.size() * 2);
+    for (std::uint64_t k : keys) {
+        out.push_back(static_cast<quint32>(k >> 32));
+        out.push_back(static_cast<quint32>(k & 0xffffffffu));
+    }
+    return out;
+}
+
+std::vector<quint32> springIndices(const std::vector<ClothTopology::Spring>& springs) {
+    std::vector<quint32> out;
+    out.reserve(springs.size() * 2);
+    for (const ClothTopology::Spring& s : springs) {
+        out.push_back(s.a);
+        out.push_back(s.b);
+    }
+    return out;
+}
+
+Qt3DCore::QAttribute* positionAttribute(Qt3DCore::QBuffer* buffer, uint count, int stride,
+                                        Qt3DCore::QNode* parent) {
+    using Qt3DCore::QAttribute;
+    auto* position = new QAttribute(parent);
+    position->setName(QAttribute::defaultPositionAttributeName());
+    position->setAttributeType(QAttribute::VertexAttribute);
+    position->setVertexBaseType(QAttribute::Float);
+    position->setVertexSize(3);
+    position->setBuffer(buffer);
+    position->setByteStride(static_cast<uint>(stride));
+    position->setByteOffset(0);
+    position->setCount(count);
+    return position;
+}
+Qt3DCore::QAttribute* normalAttribute(Qt3DCore::QBuffer* buffer, uint count,
+                                      Qt3DCore::QNode* parent) {
+    using Qt3DCore::QAttribute;
+    auto* normal = new QAttribute(parent);
+    normal->setName(QAttribute::defaultNormalAttributeName());
+    normal->setAttributeType(QAttribute::VertexAttribute);
+    normal->setVertexBaseType(QAttribute::Float);
+    normal->setVertexSize(3);
+    normal->setBuffer(buffer);
+    normal->setByteStride(kFloatsPerVertex * sizeof(float));
+    normal->setByteOffset(3 * sizeof(float));
+    normal->setCount(count);
+    return normal;
+}
 } // namespace
+
+QString viewModeName(ViewMode m) {
+    switch (m) {
+    case ViewMode::Shaded:
+        return QStringLiteral("shaded");
+    case ViewMode::Wireframe:
+        return QStringLiteral("wireframe");
+    case ViewMode::Particles:
+        return QStringLiteral("particles");
+    case ViewMode::Springs:
+        return QStringLiteral("springs");
+    case ViewMode::Strain:
+        break;
+    }
+    return QStringLiteral("strain");
+}
+
+bool viewModeFromName(const QString& name, ViewMode* m) {
+    for (ViewMode c : {ViewMode::Shaded, ViewMode::Wireframe, ViewMode::Particles,
+                       ViewMode::Springs, ViewMode::Strain})
+        if (viewModeName(c) == name) {
+            *m = c;
+            return true;
+        }
+    return false;
+}
+
+std::array<float, 3> strainColor(double strain) {
+    // Five stops, evenly spaced over [0, kStrainMapTop]: blue, cyan, green, yellow, red.
+    static constexpr std::array<std::array<float, 3>, 5> stops = {{{0.15f, 0.30f, 0.95f},
+                                                                   {0.10f, 0.80f, 0.90f},
+                                                                   {0.20f, 0.80f, 0.25f},
+                                                                   {0.98f, 0.85f, 0.10f},
+                                                                   {0.90f, 0.12f, 0.10f}}};
+    const double t = std::clamp(std::isfinite(strain) ? strain / kStrainMapTop : 1.0, 0.0, 1.0) *
+                     double(stops.size() - 1);
+    const auto k = std::min<std::size_t>(static_cast<std::size_t>(t), stops.size() - 2);
+    const float f = static_cast<float>(t - double(k));
+    std::array<float, 3> c{};
+    for (int a = 0; a < 3; ++a)
+        c[a] = stops[k][a] + (stops[k + 1][a] - stops[k][a]) * f;
+    return c;
+}
 
 bool ClothMesh::softwareRasterizer() {
     // Asked once, of a context of the same kind as Qt 3D's (GUI thread).
@@ -62,32 +172,16 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
     const std::size_t copies = doubleSided_ ? 2 : 1;
     const auto vertexCount = static_cast<uint>(count_ * copies);
 
-    auto* geometry = new Qt3DCore::QGeometry(this);
+    surface_ = new Qt3DCore::QEntity(this);
+    auto* geometry = new Qt3DCore::QGeometry(surface_);
 
-    vertices_ = new Qt3DCore::QBuffer(geometry);
+    // Owned by the cloth's root: the overlays draw from them too.
+    vertices_ = new Qt3DCore::QBuffer(this);
     vertices_->setData(QByteArray(qsizetype(vertexCount * kFloatsPerVertex * sizeof(float)), 0));
+    geometry->addAttribute(
+        positionAttribute(vertices_, vertexCount, kFloatsPerVertex * sizeof(float), geometry));
 
-    auto* position = new QAttribute(geometry);
-    position->setName(QAttribute::defaultPositionAttributeName());
-    position->setAttributeType(QAttribute::VertexAttribute);
-    position->setVertexBaseType(QAttribute::Float);
-    position->setVertexSize(3);
-    position->setBuffer(vertices_);
-    position->setByteStride(kFloatsPerVertex * sizeof(float));
-    position->setByteOffset(0);
-    position->setCount(vertexCount);
-    geometry->addAttribute(position);
-
-    auto* normal = new QAttribute(geometry);
-    normal->setName(QAttribute::defaultNormalAttributeName());
-    normal->setAttributeType(QAttribute::VertexAttribute);
-    normal->setVertexBaseType(QAttribute::Float);
-    normal->setVertexSize(3);
-    normal->setBuffer(vertices_);
-    normal->setByteStride(kFloatsPerVertex * sizeof(float));
-    normal->setByteOffset(3 * sizeof(float));
-    normal->setCount(vertexCount);
-    geometry->addAttribute(normal);
+    geometry->addAttribute(normalAttribute(vertices_, vertexCount, geometry));
 
     QByteArray uvBytes(qsizetype(vertexCount * 2 * sizeof(float)), Qt::Uninitialized);
     auto* uv = reinterpret_cast<float*>(uvBytes.data());
@@ -108,6 +202,18 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
     texCoord->setByteStride(2 * sizeof(float));
     texCoord->setCount(vertexCount);
     geometry->addAttribute(texCoord);
+
+    colors_ = new Qt3DCore::QBuffer(geometry); // the strain map's, filled in strain mode only
+    colors_->setData(QByteArray(qsizetype(vertexCount * 3 * sizeof(float)), 0));
+    auto* color = new QAttribute(geometry);
+    color->setName(QAttribute::defaultColorAttributeName());
+    color->setAttributeType(QAttribute::VertexAttribute);
+    color->setVertexBaseType(QAttribute::Float);
+    color->setVertexSize(3);
+    color->setBuffer(colors_);
+    color->setByteStride(3 * sizeof(float));
+    color->setCount(vertexCount);
+    geometry->addAttribute(color);
 
     const std::size_t triangles = topology.triangles.size();
     QByteArray indexBytes(qsizetype(triangles * copies * 3 * sizeof(quint32)), Qt::Uninitialized);
@@ -133,13 +239,13 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
     indices->setCount(static_cast<uint>(triangles * copies * 3));
     geometry->addAttribute(indices);
 
-    auto* renderer = new Qt3DRender::QGeometryRenderer(this);
+    auto* renderer = new Qt3DRender::QGeometryRenderer(surface_);
     renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
     renderer->setGeometry(geometry);
     renderer->setVertexCount(static_cast<int>(triangles * copies * 3));
-    addComponent(renderer);
+    surface_->addComponent(renderer);
 
-    material_ = new Qt3DExtras::QDiffuseSpecularMaterial(this);
+    material_ = new Qt3DExtras::QDiffuseSpecularMaterial(surface_);
     tint_ = QColor(look.color).isValid() ? QColor(look.color) : QColor(208, 208, 208);
     material_->setSpecular(QColor(14, 14, 14)); // cloth is matte: a faint sheen only
     material_->setShininess(6.0f);
@@ -170,7 +276,161 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
     } else {
         useColor();
     }
-    addComponent(material_);
+    surface_->addComponent(material_);
+    heat_ = new Qt3DExtras::QPerVertexColorMaterial(surface_);
+
+    using GR = Qt3DRender::QGeometryRenderer;
+    wire_ = overlay(triangleEdges(topology), GR::Lines, QColor(30, 40, 60), 0.0f, false);
+    points_ = overlay({}, GR::Points, QColor(20, 30, 50), 4.0f, false);
+    // Structural dark blue, bending orange, shear green (physics::SpringKind order).
+    const std::array<QColor, 3> familyColors{QColor(25, 45, 140), QColor(230, 120, 20),
+                                             QColor(30, 150, 60)};
+    for (std::size_t f = 0; f < springs_.size(); ++f)
+        springs_[f] =
+            overlay(springIndices(topology.springs[f]), GR::Lines, familyColors[f], 0.0f, false);
+    structural_ = topology.springs[0];
+
+    pins_ = new Qt3DCore::QEntity(this);
+    auto* pinGeometry = new Qt3DCore::QGeometry(pins_);
+    pinBuffer_ = new Qt3DCore::QBuffer(pinGeometry);
+    pinPositions_ = positionAttribute(pinBuffer_, 0, kFloatsPerVertex * sizeof(float), pinGeometry);
+    pinNormals_ = normalAttribute(pinBuffer_, 0, pinGeometry);
+    pinGeometry->addAttribute(pinPositions_);
+    pinGeometry->addAttribute(pinNormals_);
+    auto* pinRenderer = new GR(pins_);
+    pinRenderer->setPrimitiveType(GR::Points);
+    pinRenderer->setGeometry(pinGeometry);
+    pinRenderer->setVertexCount(0);
+    pins_->addComponent(pinRenderer);
+    pins_->addComponent(flatMaterial(QColor(235, 50, 40), 9.0f, true, pins_));
+    setMode(ViewMode::Shaded);
+}
+
+Qt3DRender::QMaterial* ClothMesh::flatMaterial(const QColor& color, float pointSize, bool onTop,
+                                               Qt3DCore::QNode* parent) {
+    // Nearly flat: Qt 3D's shader multiplies the ambient by the diffuse colour, so a white
+    // ambient gives the colour itself (× 0.6) and the lights add at most as much again.
+    auto* m = new Qt3DExtras::QDiffuseSpecularMaterial(parent);
+    m->setDiffuse(
+        QColor::fromRgbF(color.redF() * 0.6f, color.greenF() * 0.6f, color.blueF() * 0.6f));
+    m->setSpecular(QColor(0, 0, 0));
+    m->setAmbient(QColor(255, 255, 255));
+    for (Qt3DRender::QTechnique* t : m->effect()->techniques())
+        for (Qt3DRender::QRenderPass* pass : t->renderPasses()) {
+            if (pointSize > 0.0f) {
+                auto* size = new Qt3DRender::QPointSize(pass);
+                size->setSizeMode(Qt3DRender::QPointSize::Fixed);
+                size->setValue(pointSize);
+                pass->addRenderState(size);
+            }
+            if (onTop) {
+                auto* depth = new Qt3DRender::QDepthTest(pass);
+                depth->setDepthFunction(Qt3DRender::QDepthTest::Always);
+                pass->addRenderState(depth);
+            }
+        }
+    return m;
+}
+
+Qt3DCore::QEntity* ClothMesh::overlay(const std::vector<quint32>& indices, int primitive,
+                                      const QColor& color, float pointSize, bool onTop) {
+    using Qt3DCore::QAttribute;
+    auto* entity = new Qt3DCore::QEntity(this);
+    auto* geometry = new Qt3DCore::QGeometry(entity);
+    // The first copy of the vertices only: the front side's positions, and its normals
+    // (unused by the flat colour, but Qt 3D's shader normalises them: none would be NaN).
+    geometry->addAttribute(positionAttribute(vertices_, static_cast<uint>(count_),
+                                             kFloatsPerVertex * sizeof(float), geometry));
+    geometry->addAttribute(normalAttribute(vertices_, static_cast<uint>(count_), geometry));
+    auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
+    if (!indices.empty()) {
+        auto* indexBuffer = new Qt3DCore::QBuffer(geometry);
+        indexBuffer->setData(QByteArray(reinterpret_cast<const char*>(indices.data()),
+                                        qsizetype(indices.size() * sizeof(quint32))));
+        auto* index = new QAttribute(geometry);
+        index->setAttributeType(QAttribute::IndexAttribute);
+        index->setVertexBaseType(QAttribute::UnsignedInt);
+        index->setBuffer(indexBuffer);
+        index->setCount(static_cast<uint>(indices.size()));
+        geometry->addAttribute(index);
+        renderer->setVertexCount(static_cast<int>(indices.size()));
+    } else {
+        renderer->setVertexCount(static_cast<int>(count_));
+    }
+    renderer->setPrimitiveType(
+        static_cast<Qt3DRender::QGeometryRenderer::PrimitiveType>(primitive));
+    renderer->setGeometry(geometry);
+    entity->addComponent(renderer);
+    entity->addComponent(flatMaterial(color, pointSize, onTop, entity));
+    return entity;
+}
+
+void ClothMesh::setMode(ViewMode mode) {
+    const ViewMode old = mode_;
+    mode_ = mode;
+    surface_->setEnabled(mode == ViewMode::Shaded || mode == ViewMode::Strain);
+    wire_->setEnabled(mode == ViewMode::Wireframe);
+    points_->setEnabled(mode == ViewMode::Particles);
+    for (Qt3DCore::QEntity* e : springs_)
+        e->setEnabled(mode == ViewMode::Springs);
+    if ((old == ViewMode::Strain) != (mode == ViewMode::Strain) || old == mode) {
+        surface_->removeComponent(material_);
+        surface_->removeComponent(heat_);
+        surface_->addComponent(mode == ViewMode::Strain ? static_cast<Qt3DRender::QMaterial*>(heat_)
+                                                        : material_);
+    }
+    if (mode == ViewMode::Strain)
+        updateStrain();
+}
+
+void ClothMesh::updateStrain() {
+    if (positions_.size() != count_ * 3)
+        return;
+    strain_.assign(count_, 0.0f);
+    const float* p = positions_.data();
+    for (const ClothTopology::Spring& s : structural_) {
+        if (s.a >= count_ || s.b >= count_ || !(s.rest > 0.0f))
+            continue;
+        const float dx = p[s.b * 3] - p[s.a * 3], dy = p[s.b * 3 + 1] - p[s.a * 3 + 1],
+                    dz = p[s.b * 3 + 2] - p[s.a * 3 + 2];
+        const float e = std::sqrt(dx * dx + dy * dy + dz * dz) / s.rest - 1.0f;
+        strain_[s.a] = std::max(strain_[s.a], e);
+        strain_[s.b] = std::max(strain_[s.b], e);
+    }
+    const std::size_t copies = doubleSided_ ? 2 : 1;
+    QByteArray bytes(qsizetype(count_ * copies * 3 * sizeof(float)), Qt::Uninitialized);
+    auto* out = reinterpret_cast<float*>(bytes.data());
+    for (std::size_t k = 0; k < count_; ++k) {
+        const std::array<float, 3> c = strainColor(strain_[k]);
+        for (std::size_t copy = 0; copy < copies; ++copy)
+            std::copy(c.begin(), c.end(), out + (copy * count_ + k) * 3);
+    }
+    colors_->setData(bytes);
+}
+
+void ClothMesh::updatePins(const FrameSnapshot::ClothFrame& frame) {
+    if (frame.pinned == pinned_ && frame.pinned.empty())
+        return;
+    pinned_ = frame.pinned;
+    QByteArray bytes(qsizetype(pinned_.size() * kFloatsPerVertex * sizeof(float)),
+                     Qt::Uninitialized);
+    auto* out = reinterpret_cast<float*>(bytes.data());
+    std::size_t n = 0;
+    for (std::uint32_t k : pinned_)
+        if (k < count_) {
+            float* v = out + n * kFloatsPerVertex;
+            std::copy_n(frame.positions.data() + k * 3, 3, v);
+            v[3] = 0.0f; // any unit normal: the points are drawn unlit
+            v[4] = 0.0f;
+            v[5] = 1.0f;
+            ++n;
+        }
+    bytes.resize(qsizetype(n * kFloatsPerVertex * sizeof(float)));
+    pinBuffer_->setData(bytes);
+    pinPositions_->setCount(static_cast<uint>(n));
+    pinNormals_->setCount(static_cast<uint>(n));
+    if (auto* r = pins_->componentsOfType<Qt3DRender::QGeometryRenderer>().value(0))
+        r->setVertexCount(static_cast<int>(n));
 }
 
 void ClothMesh::useColor() {
@@ -209,6 +469,10 @@ void ClothMesh::setFrame(const FrameSnapshot::ClothFrame& frame) {
         }
     }
     vertices_->setData(bytes);
+    positions_ = frame.positions;
+    if (mode_ == ViewMode::Strain)
+        updateStrain();
+    updatePins(frame);
 }
 
 } // namespace telar::desktop

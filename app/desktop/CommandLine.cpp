@@ -28,6 +28,8 @@ QString CommandLine::usage() {
         "  --paused          do not start playing\n"
         "  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit\n"
         "  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)\n"
+        "  --view MODE       draw cloths as shaded (default), wireframe, particles, springs\n"
+        "                    or strain (a heat map of the springs' stretch)\n"
         "  --play REC        show a recording (.telarrec); with --grab, capture it\n"
         "  --at SECONDS      with --play: the recording's time to show (default: start)\n"
         "  --export REC --format png|mp4|obj-pc2 -o OUT\n"
@@ -76,6 +78,12 @@ std::optional<QString> CommandLine::parse(const QStringList& args, CommandLine* 
             if (value.isEmpty())
                 return tr("--scene: empty scene id");
             c.scene = value;
+        } else if (name == QLatin1String("--view")) {
+            if (auto e = needValue(i, name, &value))
+                return e;
+            if (!viewModeFromName(value, &c.view))
+                return tr("--view: \"%1\" is not shaded, wireframe, particles, springs or strain")
+                    .arg(value.left(40));
         } else if (name == QLatin1String("--grab")) {
             if (auto e = needValue(i, name, &value))
                 return e;

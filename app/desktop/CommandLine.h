@@ -1,4 +1,6 @@
 #pragma once
+#include "ViewMode.h"
+
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -8,7 +10,7 @@
 namespace telar::desktop {
 
 /// telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
-///       [--set KEY=VALUE]... [--paused] [--measure SECONDS] [--hide-cloths]
+///       [--set KEY=VALUE]... [--paused] [--measure SECONDS] [--hide-cloths] [--view MODE]
 struct CommandLine {
     QString file;
     QString scene; ///< empty: flag (when no file)
@@ -19,7 +21,8 @@ struct CommandLine {
     QStringList settings;    ///< "scene.gridWidth=128", applied like telar-cli --set
     bool paused = false;     ///< start paused
     bool hideCloths = false; ///< --grab without the cloths (tests measure the cloth's coverage)
-    double measure = 0.0;    ///< > 0: play that many wall seconds, print figures, quit
+    ViewMode view = ViewMode::Shaded; ///< --view MODE
+    double measure = 0.0;             ///< > 0: play that many wall seconds, print figures, quit
     // recordings (timeline branch)
     QString play;                 ///< --play REC: show a recording (with --grab: capture it)
     bool playGivenAsFile = false; ///< `play` came as FILE (a file manager opening it)

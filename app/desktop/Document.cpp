@@ -8,6 +8,8 @@
 #include "plugin/PluginRegistry.h"
 #include "scene/SceneFile.h"
 
+#include <algorithm>
+
 #include <QFileInfo>
 
 namespace telar::desktop {
@@ -258,6 +260,20 @@ void Document::setCamera(const CameraSpec& c) {
     d.hasCamera = true;
     d.camera = c;
     pushDescription(d, tr("Store camera"));
+}
+
+void Document::setPin(int cloth, int column, int row, bool pinned) {
+    SceneDescription d = desc_;
+    const auto same = [&](const PinEdit& p) {
+        return p.cloth == cloth && p.column == column && p.row == row;
+    };
+    const auto it = std::find_if(d.pins.begin(), d.pins.end(), same);
+    const bool undoesEdit = it != d.pins.end() && it->pinned != pinned;
+    d.pins.removeIf(same);
+    if (!undoesEdit)
+        d.pins.append(PinEdit{cloth, column, row, pinned});
+    pushDescription(d, pinned ? tr("Pin particle (%1, %2)").arg(column).arg(row)
+                              : tr("Unpin particle (%1, %2)").arg(column).arg(row));
 }
 
 void Document::setForceEnabled(int index, bool enabled) {

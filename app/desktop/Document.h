@@ -65,6 +65,10 @@ public:
     void setForceEnabled(int index, bool enabled);
     /// Stores a camera in the scene (saved with it); undoable.
     void setCamera(const CameraSpec& c);
+    /// Pins (pinned) or unpins particle (column, row) of cloth `cloth`, in the description's
+    /// `pins`; undoable. Undoing an earlier edit of the same particle removes it (the scene's
+    /// own state comes back) rather than adding the opposite one.
+    void setPin(int cloth, int column, int row, bool pinned);
 
 Q_SIGNALS:
     void valueChanged(const QString& path, const QVariant& value);

@@ -29,7 +29,8 @@ void say(const QString& s) {
 GrabSession::GrabSession(const PluginRegistry& registry, SceneDescription description)
     : registry_(registry), desc_(std::move(description)) {}
 
-int GrabSession::run(const QString& pngPath, double after, QSize size, bool hideCloths) {
+int GrabSession::run(const QString& pngPath, double after, QSize size, bool hideCloths,
+                     ViewMode mode) {
     const QFileInfo out(pngPath);
     if (!out.absoluteDir().exists()) {
         say(QStringLiteral("--grab: folder '%1' does not exist").arg(out.absolutePath()));
@@ -74,6 +75,7 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
     }
     view.setFrame(std::make_shared<FrameSnapshot>(runner.snapshot()));
     view.setClothsVisible(!hideCloths);
+    view.setViewMode(mode);
     view.show();
 
     QElapsedTimer clock;

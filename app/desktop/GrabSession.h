@@ -1,4 +1,5 @@
 #pragma once
+#include "ViewMode.h"
 #include "scene/SceneDescription.h"
 
 #include <QSize>
@@ -18,7 +19,8 @@ public:
     GrabSession(const PluginRegistry& registry, SceneDescription description);
     /// Exit code: 0 written, 1 could not render or write, 2 bad scene, 3 unhealthy (the
     /// image is still written, to show what went wrong).
-    int run(const QString& pngPath, double after, QSize size, bool hideCloths = false);
+    int run(const QString& pngPath, double after, QSize size, bool hideCloths = false,
+            ViewMode mode = ViewMode::Shaded);
 
 private:
     const PluginRegistry& registry_;

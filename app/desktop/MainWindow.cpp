@@ -16,6 +16,7 @@
 
 #include <QAbstractSpinBox>
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -41,6 +42,7 @@
 #include <QWindow>
 
 #include <algorithm>
+#include <array>
 
 namespace telar::desktop {
 
@@ -124,6 +126,18 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     connect(viewport_, &Viewport::texturesFailed, this, &MainWindow::onTexturesFailed,
             Qt::QueuedConnection);
     connect(sim_, &SimulationController::sceneChanged, this, &MainWindow::onSceneChanged);
+    connect(viewport_, &Viewport::grabStarted, this,
+            [this](int cloth, int column, int row, const QVector3D& target) {
+                sim_->grab(cloth, column, row, physics::Vec3(target.x(), target.y(), target.z()));
+                if (!sim_->isPlaying())
+                    statusBar()->showMessage(
+                        tr("The cloth follows the mouse while the simulation plays (F5)"), 5000);
+            });
+    connect(viewport_, &Viewport::grabMoved, this, [this](const QVector3D& target) {
+        sim_->moveGrab(physics::Vec3(target.x(), target.y(), target.z()));
+    });
+    connect(viewport_, &Viewport::grabReleased, sim_, &SimulationController::release);
+    connect(viewport_, &Viewport::pinClicked, this, &MainWindow::togglePin);
     connect(sim_, &SimulationController::playingChanged, this, [this](bool playing) {
         const QSignalBlocker block(playAction_);
         playAction_->setChecked(playing);
@@ -216,6 +230,35 @@ void MainWindow::createActions() {
                               QKeySequence(tr("Ctrl+0")), QStyle::SP_BrowserReload);
     resetView->setToolTip(tr("Back to the scene's camera (Ctrl+0)"));
     connect(resetView, &QAction::triggered, viewport_, &Viewport::resetView);
+    QAction* frameAll =
+        make(QStringLiteral("actionFrameAll"), tr("&Frame All"), QKeySequence(Qt::Key_F));
+    frameAll->setToolTip(tr("Look at everything in the scene from the current direction (F)"));
+    connect(frameAll, &QAction::triggered, viewport_, &Viewport::frameAll);
+    QAction* grab =
+        make(QStringLiteral("actionGrabTool"), tr("&Grab Cloth"), QKeySequence(Qt::Key_G));
+    grab->setCheckable(true);
+    grab->setToolTip(
+        tr("Drag the cloth with the left button while the simulation plays; a drag "
+           "beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)"));
+    connect(grab, &QAction::toggled, viewport_, &Viewport::setGrabTool);
+    auto* modes = new QActionGroup(this);
+    modes->setObjectName(QStringLiteral("viewModes"));
+    const std::array<std::pair<ViewMode, QString>, 5> modeNames{
+        {{ViewMode::Shaded, tr("&Shaded")},
+         {ViewMode::Wireframe, tr("&Wireframe")},
+         {ViewMode::Particles, tr("&Particles")},
+         {ViewMode::Springs, tr("Sp&rings")},
+         {ViewMode::Strain, tr("S&train Map")}}};
+    for (std::size_t k = 0; k < modeNames.size(); ++k) {
+        const auto [mode, label] = modeNames[k];
+        QAction* a = make(QStringLiteral("actionViewMode%1").arg(k), label,
+                          QKeySequence(QStringLiteral("Ctrl+%1").arg(k + 1)));
+        a->setCheckable(true);
+        a->setChecked(mode == ViewMode::Shaded);
+        a->setActionGroup(modes);
+        connect(a, &QAction::triggered, viewport_,
+                [this, mode = mode] { viewport_->setViewMode(mode); });
+    }
     QAction* storeCam =
         make(QStringLiteral("actionStoreCamera"), tr("&Store Camera in Scene"), QKeySequence());
     storeCam->setToolTip(tr("Save the current view with the scene as its starting camera"));
@@ -268,7 +311,14 @@ void MainWindow::createMenus() {
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(action(QStringLiteral("actionResetView")));
+    viewMenu_->addAction(action(QStringLiteral("actionFrameAll")));
     viewMenu_->addAction(action(QStringLiteral("actionStoreCamera")));
+    viewMenu_->addSeparator();
+    QMenu* modesMenu = viewMenu_->addMenu(tr("&Draw Cloth As"));
+    modesMenu->setObjectName(QStringLiteral("menuViewMode"));
+    for (int k = 0; k < 5; ++k)
+        modesMenu->addAction(action(QStringLiteral("actionViewMode%1").arg(k)));
+    viewMenu_->addAction(action(QStringLiteral("actionGrabTool")));
     viewMenu_->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         viewMenu_->addAction(dock->toggleViewAction());
@@ -298,6 +348,8 @@ void MainWindow::createMenus() {
     mainToolBar_->addAction(playAction_);
     mainToolBar_->addAction(action(QStringLiteral("actionStep")));
     mainToolBar_->addAction(action(QStringLiteral("actionReset")));
+    mainToolBar_->addSeparator();
+    mainToolBar_->addAction(action(QStringLiteral("actionGrabTool")));
     mainToolBar_->addAction(action(QStringLiteral("actionResetView")));
     sceneToolBar_ = addToolBar(tr("Scene Actions"));
     sceneToolBar_->setObjectName(QStringLiteral("sceneToolBar"));
@@ -827,6 +879,31 @@ void MainWindow::updateSolverKnobs() {
     for (const QString& k : simForm_->keys())
         if (QWidget* e = simForm_->editor(k))
             e->setEnabled(simulationKeyApplies(k, integrator));
+}
+
+void MainWindow::setViewMode(ViewMode mode) {
+    viewport_->setViewMode(mode);
+    if (QAction* a = action(QStringLiteral("actionViewMode%1").arg(static_cast<int>(mode))))
+        a->setChecked(true);
+}
+
+void MainWindow::togglePin(int cloth, int column, int row) {
+    // Pinned now (in the frame shown) → unpin; else pin.
+    bool pinned = false;
+    if (const FramePtr frame = sim_->latestFrame();
+        frame && static_cast<std::size_t>(cloth) < frame->cloths.size()) {
+        const SceneInfoPtr scene = sim_->scene();
+        const auto width = scene && static_cast<std::size_t>(cloth) < scene->cloths.size()
+                               ? static_cast<std::uint32_t>(scene->cloths[cloth].width)
+                               : 0u;
+        const std::uint32_t local = static_cast<std::uint32_t>(row) * width + std::uint32_t(column);
+        const auto& list = frame->cloths[static_cast<std::size_t>(cloth)].pinned;
+        pinned = std::find(list.begin(), list.end(), local) != list.end();
+    }
+    doc_->setPin(cloth, column, row, !pinned);
+    statusBar()->showMessage(pinned ? tr("Unpinned particle (%1, %2)").arg(column).arg(row)
+                                    : tr("Pinned particle (%1, %2)").arg(column).arg(row),
+                             4000);
 }
 
 void MainWindow::storeCamera() {

@@ -1,5 +1,6 @@
 #pragma once
 #include "SceneInfo.h"
+#include "ViewMode.h"
 
 #include "scene/SceneDescription.h"
 
@@ -61,6 +62,8 @@ public:
     bool maybeSave();
 
     void setPlaying(bool playing);
+    /// How the viewport draws cloths (View ▸ Draw Cloth As).
+    void setViewMode(ViewMode mode);
     QStringList recentFiles() const;
     /// Dock sizes for the window's size (when no layout was saved, or after --size).
     void sizeDocksForWindow();
@@ -110,6 +113,8 @@ private:
     void showPlugins();
     void showAbout();
     void storeCamera();
+    /// Ctrl+click in the view: pins the particle, or unpins it when it is pinned.
+    void togglePin(int cloth, int column, int row);
     void releaseHeldKeys();
     void createTimeline();
     void addTimelineMenus();

@@ -27,6 +27,21 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
         }
         info->cloths.push_back(std::move(t));
     }
+    const physics::SpringSet& springs = w.springs();
+    for (std::size_t s = 0; s < springs.size(); ++s) {
+        int i = 0, j = 0;
+        const int k = w.clothOf(springs.endA(s), &i, &j);
+        if (k < 0 || k != w.clothOf(springs.endB(s)))
+            continue;
+        const physics::Cloth& c = w.cloths()[static_cast<std::size_t>(k)];
+        const auto family = static_cast<std::size_t>(springs.kind(s));
+        if (family >= 3)
+            continue;
+        info->cloths[static_cast<std::size_t>(k)].springs[family].push_back(
+            {static_cast<std::uint32_t>(springs.endA(s) - c.first),
+             static_cast<std::uint32_t>(springs.endB(s) - c.first),
+             static_cast<float>(springs.restLength(s))});
+    }
     info->look = look;
     info->actions = actions;
     info->particles = w.state().size();

@@ -31,6 +31,14 @@ struct ClothTopology {
     int height = 0;
     std::vector<std::array<std::uint32_t, 3>> triangles; ///< local indices
     std::vector<std::array<float, 2>> uvs;               ///< per particle
+    /// One spring between local particles a and b, its rest length in m.
+    struct Spring {
+        std::uint32_t a = 0, b = 0;
+        float rest = 0.0f;
+    };
+    /// The cloth's springs by physics::SpringKind (structural, bend, shear): drawn in the springs
+    /// view, and the structural ones give the strain heat map.
+    std::array<std::vector<Spring>, 3> springs;
     std::size_t count() const { return static_cast<std::size_t>(width) * height; }
 };
 

@@ -86,6 +86,22 @@ void SimulationController::action(const QString& id, bool on) {
         worker_, [w = worker_, id, on] { w->action(id, on); }, Qt::QueuedConnection);
 }
 
+void SimulationController::grab(int cloth, int column, int row, const physics::Vec3& target) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, cloth, column, row, target] { w->grab(cloth, column, row, target); },
+        Qt::QueuedConnection);
+}
+
+void SimulationController::moveGrab(const physics::Vec3& target) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, target] { w->moveGrab(target); }, Qt::QueuedConnection);
+}
+
+void SimulationController::release() {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->release(); }, Qt::QueuedConnection);
+}
+
 void SimulationController::setPlaying(bool playing) {
     QMetaObject::invokeMethod(
         worker_, [w = worker_, playing] { w->setPlaying(playing); }, Qt::QueuedConnection);

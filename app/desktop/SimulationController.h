@@ -31,6 +31,10 @@ public:
     void setValue(const QString& path, const QVariant& value);
     void applyDescription(const SceneDescription& d);
     void action(const QString& id, bool on);
+    /// Drags: the particle follows the target from the next step on (scene/Authoring.h).
+    void grab(int cloth, int column, int row, const physics::Vec3& target);
+    void moveGrab(const physics::Vec3& target);
+    void release();
     void setPlaying(bool playing);
     void step();
     void reset();

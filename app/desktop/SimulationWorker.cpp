@@ -65,6 +65,20 @@ void SimulationWorker::action(const QString& id, bool on) {
     }
 }
 
+void SimulationWorker::grab(int cloth, int column, int row, const physics::Vec3& target) {
+    if (const Status s = runner_->grab(cloth, column, row, target); !s)
+        Q_EMIT errorOccurred(s.error());
+}
+
+void SimulationWorker::moveGrab(const physics::Vec3& target) {
+    if (const Status s = runner_->moveGrab(target); !s)
+        Q_EMIT errorOccurred(s.error());
+}
+
+void SimulationWorker::release() {
+    runner_->release();
+}
+
 void SimulationWorker::setPlaying(bool playing) {
     if (playing && !runner_->healthy())
         playing = false;

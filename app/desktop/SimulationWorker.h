@@ -40,6 +40,10 @@ public:
     void setValue(const QString& path, const QVariant& value);
     void applyDescription(const SceneDescription& d);
     void action(const QString& id, bool on);
+    /// Drags (Runner::grab, moveGrab, release): take effect with the next step.
+    void grab(int cloth, int column, int row, const physics::Vec3& target);
+    void moveGrab(const physics::Vec3& target);
+    void release();
     void setPlaying(bool playing);
     void stepOnce();
     void reset();

@@ -21,17 +21,21 @@
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QTextureImage>
 
+#include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QPainter>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
 
 namespace telar::desktop {
 
@@ -49,6 +53,9 @@ QColor colorOr(const QString& text, const QColor& fallback) {
 }
 
 constexpr float kMaxPitch = 1.55f; // just short of straight up/down: keeps "up" defined
+
+/// Pixels the mouse may move between a Ctrl+press and its release for it to be a click.
+constexpr int kClickSlop = 4;
 
 /// Multisampling costs a software rasteriser (Mesa llvmpipe under Xvfb or in a VM) about
 /// as many times its fill rate as there are samples, CPU the simulation thread needs:
@@ -76,6 +83,43 @@ int multisampleCount() {
 }
 } // namespace
 
+/// The strain map's key, under the 3D view in strain mode: the colours from 0 to
+/// kStrainMapTop and what they mean.
+class StrainLegend : public QWidget {
+public:
+    explicit StrainLegend(QWidget* parent) : QWidget(parent) {
+        setObjectName(QStringLiteral("strainLegend"));
+        setFixedHeight(fontMetrics().height() * 2 + 6);
+        setToolTip(Viewport::tr("Each particle coloured by the largest strain (stretch beyond "
+                                "rest length) of its structural springs"));
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        QPainter p(this);
+        p.fillRect(rect(), palette().window());
+        const int h = fontMetrics().height();
+        const QString left = Viewport::tr("0 %");
+        const QString right = Viewport::tr("≥ %1 %").arg(kStrainMapTop * 100.0, 0, 'f', 0);
+        const QString title = Viewport::tr("Strain");
+        const int x0 =
+            fontMetrics().horizontalAdvance(title) + 16 + fontMetrics().horizontalAdvance(left) + 6;
+        const int x1 = width() - fontMetrics().horizontalAdvance(right) - 14;
+        p.drawText(QRect(6, 0, x0, height()), Qt::AlignVCenter | Qt::AlignLeft,
+                   title + QStringLiteral("   ") + left);
+        if (x1 > x0 + 10) {
+            QLinearGradient g(x0, 0, x1, 0);
+            for (int k = 0; k <= 10; ++k) {
+                const auto c = strainColor(kStrainMapTop * k / 10.0);
+                g.setColorAt(k / 10.0, QColor::fromRgbF(c[0], c[1], c[2]));
+            }
+            p.fillRect(QRect(x0, (height() - h) / 2, x1 - x0, h), g);
+        }
+        p.drawText(QRect(x1 + 6, 0, width() - x1 - 6, height()), Qt::AlignVCenter | Qt::AlignLeft,
+                   right);
+    }
+};
+
 Viewport::Viewport(QWidget* parent) : QWidget(parent) {
     window_ = new Qt3DExtras::Qt3DWindow();
     QSurfaceFormat format = window_->format();
@@ -88,6 +132,9 @@ Viewport::Viewport(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(container_);
+    legend_ = new StrainLegend(this);
+    legend_->hide();
+    layout->addWidget(legend_);
 
     auto* forward = window_->defaultFrameGraph();
     forward->setClearColor(QColor(0xab, 0xcc, 0xeb));
@@ -159,6 +206,73 @@ void Viewport::setClothsVisible(bool visible) {
         mesh->setEnabled(visible);
 }
 
+void Viewport::setViewMode(ViewMode mode) {
+    mode_ = mode;
+    for (ClothMesh* mesh : cloths_)
+        mesh->setMode(mode);
+    legend_->setVisible(mode == ViewMode::Strain);
+}
+
+void Viewport::setGrabTool(bool on) {
+    grabTool_ = on;
+    if (!on && drag_ == Drag::Grab) {
+        drag_ = Drag::None;
+        Q_EMIT grabReleased();
+    }
+}
+
+QWindow* Viewport::window3D() const {
+    return window_;
+}
+
+Ray Viewport::rayAt(QPointF pixel) const {
+    return cameraRay(camera(), QSizeF(window_->size()), pixel);
+}
+
+std::optional<ClothHit> Viewport::pickAt(QPointF pixel) const {
+    if (!scene_ || !frame_)
+        return std::nullopt;
+    return pickCloth(*scene_, *frame_, rayAt(pixel));
+}
+
+void Viewport::frameAll() {
+    // The centre of what is there, then framed(): back along the current line of sight
+    // from there until everything fits.
+    physics::Vec3 lo = physics::Vec3::Constant(std::numeric_limits<double>::infinity());
+    physics::Vec3 hi = -lo;
+    auto include = [&](const physics::Vec3& p) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    };
+    if (frame_) {
+        for (const auto& cloth : frame_->cloths)
+            for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3)
+                include(physics::Vec3(cloth.positions[k], cloth.positions[k + 1],
+                                      cloth.positions[k + 2]));
+        for (const auto& b : frame_->bodies) {
+            include(b.position - physics::Vec3::Constant(b.radius));
+            include(b.position + physics::Vec3::Constant(b.radius));
+        }
+    }
+    if (scene_)
+        for (const Prop& p : scene_->look.props) {
+            if (p.kind == Prop::Kind::Plane)
+                continue;
+            include(p.a);
+            if (p.kind == Prop::Kind::Cylinder)
+                include(p.b);
+        }
+    if (!(lo.array() <= hi.array()).all())
+        return; // nothing to look at
+    CameraSpec c = camera();
+    const physics::Vec3 dir = (c.position - c.target).normalized();
+    c.target = (lo + hi) / 2;
+    c.position = c.target + dir * 1e-3;
+    const QSize s = window_->size();
+    const double aspect = s.height() > 0 && s.width() > 0 ? double(s.width()) / s.height() : 1.6;
+    setCamera(framed(c, aspect));
+}
+
 void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     scene_ = std::move(info);
     frame_.reset();
@@ -182,6 +296,7 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     for (std::size_t k = 0; k < scene_->cloths.size(); ++k) {
         const ClothLook clothLook = k < look.cloths.size() ? look.cloths[k] : ClothLook{};
         auto* mesh = new ClothMesh(scene_->cloths[k], clothLook, content_);
+        mesh->setMode(mode_);
         cloths_.push_back(mesh);
         if (!mesh->textureProblem().isEmpty())
             textureProblems_.append(mesh->textureProblem());
@@ -448,16 +563,46 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::MouseButtonPress: {
         auto* e = static_cast<QMouseEvent*>(event);
         lastMouse_ = e->position().toPoint();
-        const bool pan = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
-                         (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
-        drag_ = pan ? Drag::Pan : e->button() == Qt::LeftButton ? Drag::Orbit : Drag::None;
+        pressMouse_ = lastMouse_;
         container_->setFocus(Qt::MouseFocusReason);
+        const bool left = e->button() == Qt::LeftButton;
+        if (left && (e->modifiers() & Qt::ControlModifier)) {
+            // A pin edit on release, if the mouse has not moved: a click, not a drag.
+            pinPending_ = pickAt(e->position());
+            drag_ = Drag::None;
+            return true;
+        }
+        if (left && grabTool_ && !(e->modifiers() & Qt::ShiftModifier)) {
+            if (const std::optional<ClothHit> hit = pickAt(e->position())) {
+                const CameraSpec c = camera();
+                grabNormal_ = (c.position - c.target).normalized();
+                grabPlane_ = hit->particle;
+                // The cursor's point in the plane through the particle: moving the mouse by
+                // d moves the target by d there, so the particle stays under the cursor.
+                const std::optional<physics::Vec3> onPlane =
+                    rayPlane(rayAt(e->position()), grabPlane_, grabNormal_);
+                grabOffset_ =
+                    onPlane ? physics::Vec3(*onPlane - hit->particle) : physics::Vec3::Zero();
+                drag_ = Drag::Grab;
+                Q_EMIT grabStarted(hit->cloth, hit->column, hit->row, toQt(hit->particle));
+                return true;
+            }
+        }
+        const bool pan = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
+                         (left && (e->modifiers() & Qt::ShiftModifier));
+        drag_ = pan ? Drag::Pan : left ? Drag::Orbit : Drag::None;
         return drag_ != Drag::None;
     }
     case QEvent::MouseMove: {
         if (drag_ == Drag::None)
             break;
         auto* e = static_cast<QMouseEvent*>(event);
+        if (drag_ == Drag::Grab) {
+            if (const std::optional<physics::Vec3> onPlane =
+                    rayPlane(rayAt(e->position()), grabPlane_, grabNormal_))
+                Q_EMIT grabMoved(toQt(*onPlane - grabOffset_));
+            return true;
+        }
         const QPoint p = e->position().toPoint();
         const QPoint d = p - lastMouse_;
         lastMouse_ = p;
@@ -479,12 +624,25 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         applyCamera();
         return true;
     }
-    case QEvent::MouseButtonRelease:
+    case QEvent::MouseButtonRelease: {
+        auto* e = static_cast<QMouseEvent*>(event);
+        if (pinPending_) {
+            const std::optional<ClothHit> hit = std::exchange(pinPending_, std::nullopt);
+            if ((e->position().toPoint() - pressMouse_).manhattanLength() <= kClickSlop)
+                Q_EMIT pinClicked(hit->cloth, hit->column, hit->row);
+            return true;
+        }
+        if (drag_ == Drag::Grab) {
+            drag_ = Drag::None;
+            Q_EMIT grabReleased();
+            return true;
+        }
         if (drag_ != Drag::None) {
             drag_ = Drag::None;
             return true;
         }
         break;
+    }
     case QEvent::Wheel: {
         auto* e = static_cast<QWheelEvent*>(event);
         const float steps = float(e->angleDelta().y()) / 120.0f;

@@ -1,5 +1,7 @@
 #pragma once
+#include "ClothMesh.h"
 #include "SceneInfo.h"
+#include "ViewportPick.h"
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -24,12 +26,18 @@ class QAbstractTexture;
 
 namespace telar::desktop {
 
-class ClothMesh;
 class SkyBackground;
+class StrainLegend;
 
 /// The 3D view: cloths as dynamic meshes, bodies as spheres, the scene's props, a sky
 /// gradient and a directional light, seen through an orbit camera (left drag orbits,
 /// right or middle drag — or Shift+left — pans, the wheel zooms).
+///
+/// It is also where the user touches the cloth: with the grab tool on, a left drag that
+/// starts on a cloth pulls its nearest particle in the plane facing the camera
+/// (grabStarted / grabMoved / grabReleased; a drag that starts beside the cloth still
+/// orbits); Ctrl+click on a cloth asks to pin or unpin the particle under the cursor
+/// (pinClicked). Cloths are drawn in one of the ViewMode's.
 ///
 /// It never touches the simulation: it pulls the newest FrameSnapshot from a frame source
 /// at display rate and uploads it only when it is new. How often it draws depends on the
@@ -69,6 +77,21 @@ public:
     void setAlwaysRender(bool always);
     /// Shows or hides every cloth (props and bodies stay).
     void setClothsVisible(bool visible);
+    void setViewMode(ViewMode mode);
+    ViewMode viewMode() const { return mode_; }
+    /// The grab tool: a left drag on a cloth pulls it (off: every plain left drag orbits).
+    void setGrabTool(bool on);
+    bool grabTool() const { return grabTool_; }
+    /// Looks at everything in the scene (cloths, bodies, props but the ground) from the
+    /// current direction, as close as fits the view.
+    void frameAll();
+    /// The ray through a point of the 3D view (its own pixels, top-left origin).
+    Ray rayAt(QPointF pixel) const;
+    /// The cloth particle under a point of the 3D view in the frame shown, if any.
+    std::optional<ClothHit> pickAt(QPointF pixel) const;
+    /// The widget that shows the 3D window (mouse events for tests go to window3D()).
+    QWidget* container() const { return container_; }
+    QWindow* window3D() const;
     /// Captures the next rendered frame through Qt3DRender::QRenderCapture.
     void capture(std::function<void(const QImage&)> done);
     /// True once every texture has loaded (or failed); failures are listed in *errors.
@@ -89,6 +112,14 @@ public:
 
 Q_SIGNALS:
     void cameraChanged();
+    /// The user pressed on particle (column, row) of cloth `cloth` with the grab tool; the
+    /// target is where the particle is (m).
+    void grabStarted(int cloth, int column, int row, const QVector3D& target);
+    /// The held particle's target moved (m): the cursor's point in the grab plane.
+    void grabMoved(const QVector3D& target);
+    void grabReleased();
+    /// Ctrl+click on particle (column, row) of cloth `cloth`.
+    void pinClicked(int cloth, int column, int row);
     /// After setScene() (or later, when Qt 3D fails to decode one): textures not drawn.
     void texturesFailed(const QStringList& problems);
 
@@ -122,7 +153,15 @@ private:
     bool atHome_ = false;         ///< the view is home_ (not moved since): refit on resize
     bool fitOnNextFrame_ = false; ///< setScene() reset the camera before any frame
     QPoint lastMouse_;
-    enum class Drag { None, Orbit, Pan } drag_ = Drag::None;
+    QPoint pressMouse_;
+    std::optional<ClothHit> pinPending_; ///< a Ctrl+press on a cloth, until its release
+    enum class Drag { None, Orbit, Pan, Grab } drag_ = Drag::None;
+    ViewMode mode_ = ViewMode::Shaded;
+    bool grabTool_ = false;
+    physics::Vec3 grabPlane_ = physics::Vec3::Zero();   ///< a point of the grab plane, m
+    physics::Vec3 grabNormal_ = physics::Vec3::UnitZ(); ///< its normal: towards the camera
+    physics::Vec3 grabOffset_ = physics::Vec3::Zero();  ///< cursor point − particle at the press
+    StrainLegend* legend_ = nullptr;
 
     // frame rate
     QElapsedTimer fpsClock_;

@@ -14,8 +14,9 @@ struct FrameSnapshot {
     double time = 0.0;      ///< s
     std::uint64_t step = 0; ///< dt steps since the start
     struct ClothFrame {
-        std::vector<float> positions; ///< xyz per particle
-        std::vector<float> normals;   ///< xyz per particle, unit
+        std::vector<float> positions;      ///< xyz per particle
+        std::vector<float> normals;        ///< xyz per particle, unit
+        std::vector<std::uint32_t> pinned; ///< local indices of the pinned particles
     };
     std::vector<ClothFrame> cloths;
     struct BodyFrame {

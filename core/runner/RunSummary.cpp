@@ -29,6 +29,8 @@ FrameSnapshot takeSnapshot(const physics::World& w, const RunCounters& c,
                     f.positions[3 * k + a] = static_cast<float>(p[a]);
                     f.normals[3 * k + a] = static_cast<float>(nn[a]);
                 }
+                if (w.state().invMass[cloth.first + k] == 0.0)
+                    f.pinned.push_back(static_cast<std::uint32_t>(k));
             }
         }
         s.cloths.push_back(std::move(f));

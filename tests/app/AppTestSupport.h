@@ -3,7 +3,12 @@
 // drives are there (a missing plugin fails the test, it does not skip it), a window that asks
 // nothing, and a wait that keeps the event loop turning.
 #include "MainWindow.h"
+#include "Viewport.h"
 #include "plugin/PluginRegistry.h"
+
+#include <QMatrix4x4>
+#include <QPointF>
+#include <QWindow>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -54,6 +59,20 @@ inline void waitMs(int ms) {
     clock.start();
     while (clock.elapsed() < ms)
         QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+/// Where the viewport's camera draws point p, in its 3D window's pixels: Qt's own
+/// perspective and look-at matrices (what Qt 3D's camera uses), not the picking code's ray.
+inline QPointF project(const desktop::Viewport& view, const physics::Vec3& p) {
+    const CameraSpec c = view.camera();
+    const QSize s = view.window3D()->size();
+    QMatrix4x4 m;
+    m.perspective(float(c.fovDegrees), float(s.width()) / float(s.height()), 0.05f, 100.0f);
+    m.lookAt(QVector3D(float(c.position.x()), float(c.position.y()), float(c.position.z())),
+             QVector3D(float(c.target.x()), float(c.target.y()), float(c.target.z())),
+             QVector3D(0, 1, 0));
+    const QVector3D ndc = m.map(QVector3D(float(p.x()), float(p.y()), float(p.z())));
+    return QPointF((ndc.x() + 1.0) / 2.0 * s.width(), (1.0 - ndc.y()) / 2.0 * s.height());
 }
 
 } // namespace telar::test

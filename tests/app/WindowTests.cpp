@@ -618,3 +618,159 @@ TEST_F(WindowTest, SwitchingToSpanishAfterLoadingInEnglishRefitsTheDocksAndTrans
     Language::apply(QStringLiteral("en"));
     waitMs(100);
 }
+
+// --- issue 18: touching the cloth in the real window -----------------------------------------
+
+namespace {
+/// The newest frame the window's simulation published, waited for.
+FramePtr frameOf(TestWindow& w) {
+    QElapsedTimer clock;
+    clock.start();
+    FramePtr f = w.simulation()->latestFrame();
+    while (!f && clock.elapsed() < 5000) {
+        waitMs(20);
+        f = w.simulation()->latestFrame();
+    }
+    return f;
+}
+
+physics::Vec3 positionIn(const FrameSnapshot& f, int cloth, std::uint32_t local) {
+    const auto& p = f.cloths[static_cast<std::size_t>(cloth)].positions;
+    return physics::Vec3(p[local * 3], p[local * 3 + 1], p[local * 3 + 2]);
+}
+
+bool pinnedIn(const FrameSnapshot& f, int cloth, std::uint32_t local) {
+    const auto& list = f.cloths[static_cast<std::size_t>(cloth)].pinned;
+    return std::find(list.begin(), list.end(), local) != list.end();
+}
+
+/// Steps once and waits for the frame after it.
+FramePtr stepAndWait(TestWindow& w) {
+    const FramePtr before = w.simulation()->latestFrame();
+    w.simulation()->step();
+    QElapsedTimer clock;
+    clock.start();
+    FramePtr f = before;
+    while (f == before && clock.elapsed() < 5000) {
+        waitMs(20);
+        f = w.simulation()->latestFrame();
+    }
+    return f;
+}
+} // namespace
+
+TEST_F(WindowTest, CtrlClickOnTheClothPinsTheParticleThereAndUndoTakesThePinBack) {
+    TELAR_REQUIRE_SCENES("drop");
+    open("drop");
+    waitMs(300);
+    Viewport* view = window->viewport();
+    const FramePtr f = frameOf(*window);
+    ASSERT_TRUE(f);
+    const SceneInfoPtr scene = window->simulation()->scene();
+    ASSERT_TRUE(scene && !scene->cloths.empty());
+    const int width = scene->cloths[0].width;
+    const int i = width / 3, j = scene->cloths[0].height / 2;
+    const auto local = static_cast<std::uint32_t>(j * width + i);
+    ASSERT_FALSE(pinnedIn(*f, 0, local));
+    const QPointF px = telar::test::project(*view, positionIn(*f, 0, local));
+    QTest::mouseClick(view->window3D(), Qt::LeftButton, Qt::ControlModifier, px.toPoint());
+    waitMs(200);
+    const QList<PinEdit>& pins = window->document()->description().pins;
+    ASSERT_EQ(pins.size(), 1);
+    // The particle nearest the click: the one aimed at, or a neighbour when the click's
+    // rounding to a whole pixel crosses into the next one.
+    EXPECT_EQ(pins[0].cloth, 0);
+    EXPECT_LE(std::abs(pins[0].column - i) + std::abs(pins[0].row - j), 1);
+    EXPECT_TRUE(pins[0].pinned);
+    const auto pinnedLocal = static_cast<std::uint32_t>(pins[0].row * width + pins[0].column);
+    const physics::Vec3 where = positionIn(*f, 0, pinnedLocal);
+    FramePtr g = stepAndWait(*window);
+    for (int k = 0; k < 20; ++k)
+        g = stepAndWait(*window);
+    ASSERT_TRUE(g);
+    EXPECT_TRUE(pinnedIn(*g, 0, pinnedLocal));
+    EXPECT_LT((positionIn(*g, 0, pinnedLocal) - where).norm(), 1e-5) << "held where it was";
+    EXPECT_GT((positionIn(*g, 0, local + 2) - positionIn(*f, 0, local + 2)).norm(), 1e-3)
+        << "the rest of the cloth falls";
+    EXPECT_TRUE(window->isWindowModified()) << "a pin is an edit of the scene";
+
+    // Ctrl+click on it again unpins it (one more undo step), and undo takes that back.
+    const QPointF again = telar::test::project(*view, positionIn(*g, 0, pinnedLocal));
+    QTest::mouseClick(view->window3D(), Qt::LeftButton, Qt::ControlModifier, again.toPoint());
+    waitMs(200);
+    EXPECT_TRUE(window->document()->description().pins.isEmpty());
+    window->document()->undoStack()->undo();
+    EXPECT_EQ(window->document()->description().pins.size(), 1);
+    window->document()->undoStack()->undo();
+    EXPECT_TRUE(window->document()->description().pins.isEmpty());
+    g = stepAndWait(*window);
+    g = stepAndWait(*window);
+    ASSERT_TRUE(g);
+    EXPECT_FALSE(pinnedIn(*g, 0, pinnedLocal));
+    // A Ctrl+drag is not a click: no pin.
+    const QPointF start = telar::test::project(*view, positionIn(*g, 0, local));
+    QTest::mousePress(view->window3D(), Qt::LeftButton, Qt::ControlModifier, start.toPoint());
+    QTest::mouseMove(view->window3D(), (start + QPointF(40, 0)).toPoint());
+    QTest::mouseRelease(view->window3D(), Qt::LeftButton, Qt::ControlModifier,
+                        (start + QPointF(40, 0)).toPoint());
+    waitMs(100);
+    EXPECT_TRUE(window->document()->description().pins.isEmpty());
+}
+
+TEST_F(WindowTest, TheGrabToolPullsTheClothUnderTheCursorAndADragBesideItStillOrbits) {
+    TELAR_REQUIRE_SCENES("curtain");
+    open("curtain");
+    Viewport* view = window->viewport();
+    QAction* grab = window->action(QStringLiteral("actionGrabTool"));
+    ASSERT_TRUE(grab);
+    grab->trigger();
+    EXPECT_TRUE(view->grabTool());
+    window->setPlaying(true);
+    waitMs(800); // the curtain settles on its rail
+    const FramePtr f = frameOf(*window);
+    ASSERT_TRUE(f);
+    const SceneInfoPtr scene = window->simulation()->scene();
+    const int width = scene->cloths[0].width;
+    const int i = width / 2, j = scene->cloths[0].height * 3 / 4;
+    const auto local = static_cast<std::uint32_t>(j * width + i);
+    const QPointF start = telar::test::project(*view, positionIn(*f, 0, local));
+    QWindow* w3 = view->window3D();
+    QTest::mousePress(w3, Qt::LeftButton, Qt::NoModifier, start.toPoint());
+    const QPointF end = start + QPointF(-60, -50);
+    for (int k = 1; k <= 10; ++k) {
+        QTest::mouseMove(w3, (start + (end - start) * (k / 10.0)).toPoint());
+        waitMs(30);
+    }
+    waitMs(1200); // at most 10 m/s: the held particle is there within a few steps
+    long held = -1;
+    physics::Vec3 heldAt = physics::Vec3::Zero();
+    window->simulation()->withRunner([&](Runner& r) {
+        held = r.heldParticle();
+        if (held >= 0)
+            heldAt = r.world().state().x[static_cast<std::size_t>(held)];
+    });
+    ASSERT_GE(held, 0) << "the press on the cloth grabbed it";
+    // On screen the held particle is under the cursor.
+    const QPointF drawn = telar::test::project(*view, heldAt);
+    EXPECT_LT((drawn - end).manhattanLength(), 4.0)
+        << "particle drawn at " << drawn.x() << ", " << drawn.y() << ", cursor at " << end.x()
+        << ", " << end.y();
+    const CameraSpec before = view->camera();
+    EXPECT_NEAR((view->camera().position - before.position).norm(), 0.0, 1e-9)
+        << "grabbing does not orbit";
+    QTest::mouseRelease(w3, Qt::LeftButton, Qt::NoModifier, end.toPoint());
+    waitMs(200);
+    window->simulation()->withRunner([&](Runner& r) { held = r.heldParticle(); });
+    EXPECT_EQ(held, -1) << "let go on release";
+
+    // A drag that starts beside the cloth (the sky at the top of the view) orbits.
+    const QPoint sky(20, 20);
+    ASSERT_FALSE(view->pickAt(sky).has_value());
+    QTest::mousePress(w3, Qt::LeftButton, Qt::NoModifier, sky);
+    QTest::mouseMove(w3, sky + QPoint(50, 10));
+    QTest::mouseRelease(w3, Qt::LeftButton, Qt::NoModifier, sky + QPoint(50, 10));
+    waitMs(100);
+    EXPECT_GT((view->camera().position - before.position).norm(), 0.05);
+    window->simulation()->withRunner([&](Runner& r) { held = r.heldParticle(); });
+    EXPECT_EQ(held, -1);
+}
