@@ -475,6 +475,17 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
             {QStringLiteral("position"), vec3Json(s.bodies[i])}});
     for (const QString& w : warnings)
         warn.append(w);
+    // What the user added, pinned and dragged: the scene file's own entries.
+    QJsonArray objects, pins, drags;
+    for (const SceneObject& obj : r.description().objects)
+        objects.append(objectJson(obj));
+    for (const PinEdit& p : r.description().pins)
+        pins.append(QJsonObject{{QStringLiteral("cloth"), p.cloth},
+                                {QStringLiteral("column"), p.column},
+                                {QStringLiteral("row"), p.row},
+                                {QStringLiteral("pinned"), p.pinned}});
+    for (const DragEvent& e : r.description().drags)
+        drags.append(dragEventJson(e));
     const double physicsSteps = static_cast<double>(s.steps) * r.description().simulation.substeps;
     QJsonObject o{{QStringLiteral("scene"), scene},
                   {QStringLiteral("particles"), static_cast<qint64>(s.particles)},
@@ -494,6 +505,9 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
                   {QStringLiteral("healthy"), s.healthy},
                   {QStringLiteral("cloths"), cloths},
                   {QStringLiteral("bodies"), bodies},
+                  {QStringLiteral("objects"), objects},
+                  {QStringLiteral("pins"), pins},
+                  {QStringLiteral("drags"), drags},
                   {QStringLiteral("warnings"), warn}};
     if (!s.healthy)
         o[QStringLiteral("issue")] = s.issue;

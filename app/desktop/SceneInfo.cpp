@@ -1,6 +1,7 @@
 #include "SceneInfo.h"
 
 #include "physics/Normals.h"
+#include "physics/ShapeColliders.h"
 #include "physics/World.h"
 #include "runner/Runner.h"
 
@@ -50,6 +51,37 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
 
 std::shared_ptr<SceneInfo> SceneInfo::fromRunner(const Runner& r) {
     auto info = fromWorld(r.world(), r.look(), r.actions());
+    // The mesh objects are added in order, as mesh colliders: their colours by that order.
+    QStringList colors;
+    for (const SceneObject& o : r.description().objects)
+        if (o.type == SceneObject::Type::Mesh)
+            colors << o.color;
+    for (const auto& c : r.world().colliders()) {
+        const auto* mesh = dynamic_cast<const physics::MeshCollider*>(c.get());
+        if (!mesh)
+            continue;
+        MeshShape s;
+        s.color =
+            colors.value(static_cast<qsizetype>(info->meshes.size()), QStringLiteral("#8fb3d9"));
+        std::vector<physics::Vec3> n(mesh->vertices().size(), physics::Vec3::Zero());
+        for (const auto& t : mesh->triangles()) {
+            const physics::Vec3 face = (mesh->vertices()[t[1]] - mesh->vertices()[t[0]])
+                                           .cross(mesh->vertices()[t[2]] - mesh->vertices()[t[0]]);
+            for (physics::Index k : t) {
+                n[k] += face;
+                s.indices.push_back(k);
+            }
+        }
+        for (std::size_t k = 0; k < n.size(); ++k) {
+            const physics::Vec3 unit =
+                n[k].norm() > 0.0 ? physics::Vec3(n[k].normalized()) : physics::Vec3::UnitY();
+            for (int a = 0; a < 3; ++a) {
+                s.positions.push_back(static_cast<float>(mesh->vertices()[k][a]));
+                s.normals.push_back(static_cast<float>(unit[a]));
+            }
+        }
+        info->meshes.push_back(std::move(s));
+    }
     info->sceneId = r.description().sceneId;
     for (const SceneAction& a : r.actions())
         if (a.kind == SceneAction::Kind::Toggle)

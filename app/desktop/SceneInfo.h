@@ -42,12 +42,21 @@ struct ClothTopology {
     std::size_t count() const { return static_cast<std::size_t>(width) * height; }
 };
 
+/// A static triangle mesh to draw (a mesh collider the user added), in world coordinates.
+struct MeshShape {
+    std::vector<float> positions;       ///< xyz per vertex, m
+    std::vector<float> normals;         ///< xyz per vertex (averaged over its faces)
+    std::vector<std::uint32_t> indices; ///< three per triangle
+    QString color;
+};
+
 /// Immutable once published; shared between threads through shared_ptr<const SceneInfo>.
 struct SceneInfo {
     QString sceneId;
     std::vector<ClothTopology> cloths;
     SceneLook look;
     QList<SceneAction> actions;
+    std::vector<MeshShape> meshes;
     /// The state of every Toggle action when this was published (Runner::actionState).
     QHash<QString, bool> toggles;
     std::size_t particles = 0;

@@ -4,7 +4,10 @@
 #include "SkyBackground.h"
 #include "TextureCheck.h"
 
+#include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
+#include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QCuboidMesh>
 #include <Qt3DExtras/QCylinderMesh>
@@ -16,6 +19,7 @@
 #include <Qt3DLogic/QFrameAction>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QTexture>
@@ -325,6 +329,7 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         bodies_.push_back(transform);
     }
     buildProps(look);
+    buildMeshes();
     const auto textures = content_->findChildren<Qt3DRender::QAbstractTexture*>();
     textures_.assign(textures.begin(), textures.end());
     textureProblems_.removeDuplicates();
@@ -335,6 +340,54 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         fitHome_ = true;
         fitOnNextFrame_ = true;
         resetView();
+    }
+}
+
+void Viewport::buildMeshes() {
+    using Qt3DCore::QAttribute;
+    for (const MeshShape& m : scene_->meshes) {
+        const auto count = static_cast<uint>(m.positions.size() / 3);
+        if (count == 0 || m.normals.size() != m.positions.size() || m.indices.empty())
+            continue;
+        auto* entity = new Qt3DCore::QEntity(content_);
+        auto* geometry = new Qt3DCore::QGeometry(entity);
+        auto attribute = [&](const std::vector<float>& values, const QString& name) {
+            auto* buffer = new Qt3DCore::QBuffer(geometry);
+            buffer->setData(QByteArray(reinterpret_cast<const char*>(values.data()),
+                                       qsizetype(values.size() * sizeof(float))));
+            auto* a = new QAttribute(geometry);
+            a->setName(name);
+            a->setAttributeType(QAttribute::VertexAttribute);
+            a->setVertexBaseType(QAttribute::Float);
+            a->setVertexSize(3);
+            a->setBuffer(buffer);
+            a->setByteStride(3 * sizeof(float));
+            a->setCount(count);
+            geometry->addAttribute(a);
+        };
+        attribute(m.positions, QAttribute::defaultPositionAttributeName());
+        attribute(m.normals, QAttribute::defaultNormalAttributeName());
+        auto* indexBuffer = new Qt3DCore::QBuffer(geometry);
+        indexBuffer->setData(QByteArray(reinterpret_cast<const char*>(m.indices.data()),
+                                        qsizetype(m.indices.size() * sizeof(std::uint32_t))));
+        auto* index = new QAttribute(geometry);
+        index->setAttributeType(QAttribute::IndexAttribute);
+        index->setVertexBaseType(QAttribute::UnsignedInt);
+        index->setBuffer(indexBuffer);
+        index->setCount(static_cast<uint>(m.indices.size()));
+        geometry->addAttribute(index);
+        auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
+        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
+        renderer->setGeometry(geometry);
+        renderer->setVertexCount(static_cast<int>(m.indices.size()));
+        auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(entity);
+        const QColor c = colorOr(m.color, QColor(0x8f, 0xb3, 0xd9));
+        material->setDiffuse(c);
+        material->setAmbient(c.darker(250));
+        material->setSpecular(QColor(40, 40, 40));
+        material->setShininess(16.0f);
+        entity->addComponent(renderer);
+        entity->addComponent(material);
     }
 }
 

@@ -130,6 +130,8 @@ private:
     void pullFrame();
     void applyCamera();
     void buildProps(const SceneLook& look);
+    /// The scene's mesh colliders (SceneInfo::meshes), drawn in their colours.
+    void buildMeshes();
 
     Qt3DExtras::Qt3DWindow* window_ = nullptr;
     QWidget* container_ = nullptr;

@@ -10,6 +10,7 @@ add_library(telar_physics SHARED
     Integrators.cpp
     Normals.cpp
     Parallel.cpp
+    ShapeColliders.cpp
     SpringSet.cpp
     StandardForces.cpp
     StrainLimiter.cpp

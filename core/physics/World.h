@@ -51,6 +51,7 @@ public:
     std::vector<std::unique_ptr<Force>>& forces() { return forces_; }
     const std::vector<std::unique_ptr<Force>>& forces() const { return forces_; }
     std::vector<std::unique_ptr<Collider>>& colliders() { return colliders_; }
+    const std::vector<std::unique_ptr<Collider>>& colliders() const { return colliders_; }
     std::vector<Body>& bodies() { return bodies_; }
     const std::vector<Body>& bodies() const { return bodies_; }
     Integrator& integrator() { return *integrator_; }

@@ -188,6 +188,7 @@ DescriptionChange planDescriptionChange(const PluginRegistry& reg, const SceneDe
     c.forces = next.forces != old.forces;
     c.pins = next.pins != old.pins;
     c.rebuild = c.rebuild || next.drags != old.drags; // scripted from time 0
+    c.rebuild = c.rebuild || next.objects != old.objects;
     for (const QString& k : simulationKeys()) {
         if (simulationValue(next.simulation, k) == simulationValue(old.simulation, k))
             continue;

@@ -1,9 +1,14 @@
 #include "SceneAssembly.h"
 
+#include "io/ObjMesh.h"
+#include "physics/ShapeColliders.h"
+#include "physics/World.h"
 #include "plugin/PluginRegistry.h"
 #include "sdk/Random.h"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
 
 #include <algorithm>
 
@@ -86,6 +91,104 @@ void SceneAssembly::applyWorldSettings(physics::World& w, const SimulationSettin
     w.healthLimits().maxStretchRatio = 1.0 + s.unhealthyStrain;
 }
 
+QString SceneAssembly::meshPath(const SceneDescription& d, const QString& file) {
+    if (QFileInfo(file).isAbsolute() || d.folder.isEmpty())
+        return file;
+    return QDir(d.folder).filePath(file);
+}
+
+Status SceneAssembly::addObjects(const SceneDescription& d, WorldBuilder& builder,
+                                 BuiltScene& out) {
+    using T = SceneObject::Type;
+    for (qsizetype k = 0; k < d.objects.size(); ++k) {
+        const SceneObject& o = d.objects[k];
+        const QString path = QStringLiteral("objects[%1]").arg(k);
+        const QString name = o.name.isEmpty() ? objectTypeName(o.type) : o.name;
+        switch (o.type) {
+        case T::Sphere: {
+            SphereBodyDesc s;
+            s.name = name;
+            s.center = o.center;
+            s.radius = o.radius;
+            s.fixed = true;
+            s.gravity = false;
+            s.clothFriction = o.friction;
+            if (builder.addSphereBody(s).isNull())
+                return Failure{tr("%1: %2").arg(path, builder.error())};
+            builder.addBodyLook(BodyLook{o.color, QString()});
+            break;
+        }
+        case T::Box: {
+            auto box = std::make_unique<physics::BoxCollider>(o.center, o.half);
+            box->friction = o.friction;
+            out.world->addCollider(std::move(box));
+            Prop p;
+            p.kind = Prop::Kind::Box;
+            p.a = o.center;
+            p.b = o.half;
+            p.color = o.color;
+            builder.addProp(p);
+            break;
+        }
+        case T::Capsule: {
+            auto capsule = std::make_unique<physics::CapsuleCollider>(o.a, o.b, o.radius);
+            capsule->friction = o.friction;
+            out.world->addCollider(std::move(capsule));
+            Prop body;
+            body.kind = Prop::Kind::Cylinder;
+            body.a = o.a;
+            body.b = o.b;
+            body.radius = o.radius;
+            body.color = o.color;
+            builder.addProp(body);
+            for (const physics::Vec3& end : {o.a, o.b}) {
+                Prop cap = body;
+                cap.kind = Prop::Kind::Sphere;
+                cap.a = end;
+                builder.addProp(cap);
+            }
+            break;
+        }
+        case T::Mesh: {
+            Result<TriangleMesh> mesh = readObjMesh(meshPath(d, o.file));
+            if (!mesh)
+                return Failure{tr("%1.file: %2").arg(path, mesh.error()), mesh.failure().kind};
+            for (physics::Vec3& v : mesh->vertices)
+                v = o.center + o.scale * v;
+            try {
+                auto collider = std::make_unique<physics::MeshCollider>(
+                    std::move(mesh->vertices), std::move(mesh->triangles), o.thickness);
+                collider->friction = o.friction;
+                out.world->addCollider(std::move(collider));
+            } catch (const std::exception& e) {
+                return Failure{tr("%1.file: %2").arg(path, QString::fromUtf8(e.what()))};
+            }
+            break;
+        }
+        case T::Cloth: {
+            ClothDesc c;
+            c.name = name;
+            c.columns = o.columns;
+            c.rows = o.rows;
+            c.spacing = o.width / (o.columns - 1);
+            c.spacingV = o.height / (o.rows - 1);
+            c.totalMass = o.mass;
+            c.u = Vec3(1, 0, 0);
+            c.v = o.horizontal ? Vec3(0, 0, 1) : Vec3(0, -1, 0);
+            c.origin = o.center - 0.5 * o.width * c.u - 0.5 * o.height * c.v;
+            if (o.pinTop)
+                for (int i = 0; i < o.columns; ++i)
+                    c.pins.append(GridPoint{i, 0});
+            if (builder.addCloth(c).isNull())
+                return Failure{tr("%1: %2").arg(path, builder.error())};
+            builder.addClothLook(ClothLook{QString(), o.color, true});
+            break;
+        }
+        }
+    }
+    return Status::success();
+}
+
 Result<BuiltScene> SceneAssembly::build(const SceneDescription& d) const {
     using R = Result<BuiltScene>;
     const ScenePlugin* sp = reg_.scene(d.sceneId);
@@ -111,6 +214,10 @@ Result<BuiltScene> SceneAssembly::build(const SceneDescription& d) const {
         return why.isEmpty()
                    ? R::failure(tr("scene \"%1\": the plugin failed to build it").arg(d.sceneId))
                    : R::failure(tr("scene \"%1\": %2").arg(d.sceneId, why));
+    }
+    if (Status added = addObjects(d, builder, out); !added) {
+        out.clear();
+        return added.failure();
     }
     auto forces = createForces(d);
     if (!forces) {

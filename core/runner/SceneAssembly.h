@@ -42,6 +42,11 @@ public:
     static int forceSlot(const SceneDescription& d, int index);
     /// The integrator the settings name, with its knobs; null for an unknown id.
     static std::unique_ptr<physics::Integrator> makeIntegrator(const SimulationSettings& s);
+    /// Adds d's objects (spheres, boxes, capsules, meshes, cloths) to a scene just built by
+    /// its plugin; a failure names the object ("objects[2].file: …").
+    static Status addObjects(const SceneDescription& d, WorldBuilder& builder, BuiltScene& out);
+    /// Where a mesh object's file is: relative paths from the scene file's folder.
+    static QString meshPath(const SceneDescription& d, const QString& file);
     /// Sets the world's settings that are not the solver (strain limit, unhealthy level).
     static void applyWorldSettings(physics::World& w, const SimulationSettings& s);
 

@@ -47,6 +47,43 @@ struct DragEvent {
 /// times 2, so the cloth around it follows without tearing.
 inline constexpr double kDragSpeed = 10.0;
 
+/// Something the user added to a scene on top of what its plugin builds (the scene file's
+/// `objects`): it takes part in the simulation exactly like the scene's own. Each type uses
+/// some of the fields:
+/// - sphere: center, radius, friction: a fixed sphere body (drawn, listed with the bodies);
+/// - box: center, half (half extents), friction: a solid axis-aligned box;
+/// - capsule: a, b, radius, friction: every point within radius of the segment a–b;
+/// - mesh: file (OBJ), center (added to its vertices), scale, thickness, friction: a static
+///   triangle mesh, cloth kept `thickness` from it on the side it comes from;
+/// - cloth: center, width, height, columns, rows, horizontal (in the xz plane, else in xy),
+///   mass, pinTop (its row 0 pinned, the edge at +y or −z), color: a cloth grid.
+struct SceneObject {
+    enum class Type { Sphere, Box, Capsule, Mesh, Cloth };
+    Type type = Type::Sphere;
+    QString name;
+    physics::Vec3 center = physics::Vec3(0, 0.5, 0); ///< m
+    double radius = 0.25;                            ///< m
+    physics::Vec3 half = physics::Vec3(0.25, 0.25, 0.25);
+    physics::Vec3 a = physics::Vec3(0, 0.25, 0), b = physics::Vec3(0, 0.75, 0); ///< m
+    QString file;                     ///< mesh: the OBJ file (relative paths from the scene file)
+    double scale = 1.0;               ///< mesh: its coordinates × scale, m per unit
+    double thickness = 0.004;         ///< mesh: m (made up: a few mm, like a cloth's own)
+    double friction = 0.3;            ///< Coulomb μ of cloth on it (made up: a middling value)
+    double width = 1.0, height = 1.0; ///< cloth: m along its columns and rows
+    int columns = 16, rows = 16;      ///< cloth: particles
+    bool horizontal = true;
+    double mass = 0.5; ///< cloth: kg
+    bool pinTop = false;
+    QString color = QStringLiteral("#8fb3d9");
+    bool operator==(const SceneObject&) const = default;
+};
+
+/// "sphere", "box", "capsule", "mesh", "cloth".
+QString objectTypeName(SceneObject::Type t);
+bool objectTypeFromName(const QString& name, SceneObject::Type* t);
+/// The object as an entry of a scene file's `objects` (only its type's fields).
+QJsonObject objectJson(const SceneObject& o);
+
 /// "grab", "move", "release" (the scene file's and the CLI's names).
 QString dragKindName(DragEvent::Kind k);
 /// The kind a name stands for; false for an unknown name.

@@ -59,7 +59,7 @@ bool SceneDescription::operator==(const SceneDescription& o) const {
     return sceneId == o.sceneId && sceneVersion == o.sceneVersion && values == o.values &&
            forces == o.forces && simulation == o.simulation && hasCamera == o.hasCamera &&
            (!hasCamera || camEq(camera, o.camera)) && pins == o.pins && drags == o.drags &&
-           unknown == o.unknown;
+           objects == o.objects && unknown == o.unknown;
 }
 
 QString availableScenes(const PluginRegistry& reg) {

@@ -37,6 +37,11 @@ struct SceneDescription {
     QList<PinEdit> pins;
     /// Scripted drags (events in time order), replayed in every run of the description.
     QList<DragEvent> drags;
+    /// Objects added on top of the scene's own (spheres, boxes, capsules, meshes, cloths).
+    QList<SceneObject> objects;
+    /// The folder of the file it was read from ("" when none): relative mesh files are found
+    /// from there. Not saved, not compared.
+    QString folder;
     /// Unknown keys found when reading, kept so that saving does not lose them (JSON path → value).
     QVariantMap unknown;
 

@@ -11,6 +11,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonParseError>
+#include <QRegularExpression>
 #include <QSaveFile>
 #include <QSet>
 
@@ -391,6 +392,141 @@ struct Reader {
         return true;
     }
 
+    /// An optional number at o[key] in [lo, hi].
+    bool number(const QJsonObject& o, const QString& key, const QString& path, double lo, double hi,
+                const char* unit, double* out) {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined())
+            return true;
+        const double x = v.toDouble();
+        if (!v.isDouble() || !std::isfinite(x))
+            return fail(path, tr("%1 is not a number").arg(jsonType(v)));
+        if (x < lo || x > hi)
+            return fail(path, tr("%1 is out of range (%2 to %3 %4)")
+                                  .arg(jsonType(v), QString::number(lo), QString::number(hi),
+                                       QString::fromUtf8(unit)));
+        *out = x;
+        return true;
+    }
+    bool flag(const QJsonObject& o, const QString& key, const QString& path, bool* out) {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined())
+            return true;
+        if (!v.isBool())
+            return fail(path, tr("%1 is not true or false").arg(jsonType(v)));
+        *out = v.toBool();
+        return true;
+    }
+    bool point(const QJsonObject& o, const QString& key, const QString& path, physics::Vec3* out) {
+        const QJsonValue v = o.value(key);
+        if (v.isUndefined())
+            return true;
+        if (!vec3(v, path, out))
+            return false;
+        if (out->cwiseAbs().maxCoeff() > 1e4)
+            return fail(
+                path,
+                tr("%1 m is farther than 10 km from the origin").arg(out->cwiseAbs().maxCoeff()));
+        return true;
+    }
+
+    bool readObject(const QJsonObject& o, const QString& path, SceneObject* out) {
+        using T = SceneObject::Type;
+        const QJsonValue tv = o.value(QStringLiteral("type"));
+        if (tv.isUndefined())
+            return fail(path + QStringLiteral(".type"),
+                        tr("missing (expected sphere, box, capsule, mesh or cloth)"));
+        if (!tv.isString() || !objectTypeFromName(tv.toString(), &out->type))
+            return fail(path + QStringLiteral(".type"),
+                        tr("%1 is not sphere, box, capsule, mesh or cloth").arg(jsonType(tv)));
+        QStringList known{QStringLiteral("type"), QStringLiteral("name"), QStringLiteral("color")};
+        auto at = [&](const char* key) {
+            known << QString::fromLatin1(key);
+            return path + QLatin1Char('.') + QString::fromLatin1(key);
+        };
+        auto key = [](const char* k) { return QString::fromLatin1(k); };
+        if (!string(o, key("name"), path + QStringLiteral(".name"), &out->name) ||
+            !string(o, key("color"), path + QStringLiteral(".color"), &out->color))
+            return false;
+        if (out->name.size() > 200)
+            return fail(path + QStringLiteral(".name"), tr("longer than 200 characters"));
+        static const QRegularExpression rgb(QStringLiteral("^#[0-9a-fA-F]{6}$"));
+        if (!rgb.match(out->color).hasMatch())
+            return fail(path + QStringLiteral(".color"),
+                        tr("\"%1\" is not a colour like \"#8fb3d9\"").arg(out->color.left(40)));
+        bool ok = true;
+        if (out->type != T::Cloth)
+            ok = number(o, key("friction"), at("friction"), 0.0, 10.0, "", &out->friction);
+        switch (out->type) {
+        case T::Sphere:
+            ok = ok && point(o, key("center"), at("center"), &out->center) &&
+                 number(o, key("radius"), at("radius"), 1e-3, 100.0, "m", &out->radius);
+            break;
+        case T::Box:
+            ok = ok && point(o, key("center"), at("center"), &out->center) &&
+                 point(o, key("half"), at("half"), &out->half);
+            if (ok && out->half.minCoeff() < 1e-3)
+                return fail(path + QStringLiteral(".half"),
+                            tr("every half extent must be at least 1 mm"));
+            break;
+        case T::Capsule:
+            ok = ok && point(o, key("a"), at("a"), &out->a) &&
+                 point(o, key("b"), at("b"), &out->b) &&
+                 number(o, key("radius"), at("radius"), 1e-3, 100.0, "m", &out->radius);
+            break;
+        case T::Mesh:
+            if (!o.value(key("file")).isString() || o.value(key("file")).toString().isEmpty())
+                return fail(at("file"), o.value(key("file")).isUndefined()
+                                            ? tr("missing (expected the path of an OBJ file)")
+                                            : tr("%1 is not the path of an OBJ file")
+                                                  .arg(jsonType(o.value(key("file")))));
+            out->file = o.value(key("file")).toString();
+            known << key("file");
+            ok = ok && point(o, key("center"), at("center"), &out->center) &&
+                 number(o, key("scale"), at("scale"), 1e-6, 1e6, "", &out->scale) &&
+                 number(o, key("thickness"), at("thickness"), 0.0, 0.1, "m", &out->thickness);
+            break;
+        case T::Cloth: {
+            double columns = out->columns, rows = out->rows;
+            ok = point(o, key("center"), at("center"), &out->center) &&
+                 number(o, key("width"), at("width"), 1e-3, 100.0, "m", &out->width) &&
+                 number(o, key("height"), at("height"), 1e-3, 100.0, "m", &out->height) &&
+                 number(o, key("columns"), at("columns"), 2, 256, "", &columns) &&
+                 number(o, key("rows"), at("rows"), 2, 256, "", &rows) &&
+                 number(o, key("mass"), at("mass"), 1e-4, 1e4, "kg", &out->mass) &&
+                 flag(o, key("horizontal"), at("horizontal"), &out->horizontal) &&
+                 flag(o, key("pinTop"), at("pinTop"), &out->pinTop);
+            if (ok && (columns != std::floor(columns) || rows != std::floor(rows)))
+                return fail(path, tr("columns and rows are whole numbers"));
+            out->columns = static_cast<int>(columns);
+            out->rows = static_cast<int>(rows);
+            break;
+        }
+        }
+        if (!ok)
+            return false;
+        for (auto it = o.begin(); it != o.end(); ++it)
+            if (!known.contains(it.key()))
+                unknownKey(path + QLatin1Char('.') + jsonPathKey(it.key()), it.value());
+        return true;
+    }
+
+    bool readObjects(const QJsonObject& root) {
+        QList<QJsonObject> list;
+        if (!objectList(root, QStringLiteral("objects"), &list))
+            return false;
+        if (list.size() > 256)
+            return fail(QStringLiteral("objects"),
+                        tr("%1 objects: a scene holds at most 256").arg(list.size()));
+        for (qsizetype i = 0; i < list.size(); ++i) {
+            SceneObject obj;
+            if (!readObject(list[i], QStringLiteral("objects[%1]").arg(i), &obj))
+                return false;
+            d->objects.append(obj);
+        }
+        return true;
+    }
+
     bool readCamera(const QJsonObject& root) {
         const QJsonValue cv = root.value(QStringLiteral("camera"));
         if (cv.isUndefined())
@@ -614,10 +750,11 @@ Result<Contents> parseImpl(const QByteArray& bytes, const QString& name,
     const QJsonValue app = root.value(QStringLiteral("app"));
     if (!app.isUndefined() && !app.isString())
         r.warnings << tr("%1: app: %2 is not a version string (ignored)").arg(name, jsonType(app));
-    static const QStringList known = {
-        QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("app"),
-        QStringLiteral("scene"),  QStringLiteral("forces"),  QStringLiteral("simulation"),
-        QStringLiteral("camera"), QStringLiteral("pins"),    QStringLiteral("drags")};
+    static const QStringList known = {QStringLiteral("format"), QStringLiteral("version"),
+                                      QStringLiteral("app"),    QStringLiteral("scene"),
+                                      QStringLiteral("forces"), QStringLiteral("simulation"),
+                                      QStringLiteral("camera"), QStringLiteral("pins"),
+                                      QStringLiteral("drags"),  QStringLiteral("objects")};
     for (auto it = root.begin(); it != root.end(); ++it)
         if (!known.contains(it.key()))
             rd.unknownKey(jsonPathKey(it.key()), it.value());
@@ -628,7 +765,7 @@ Result<Contents> parseImpl(const QByteArray& bytes, const QString& name,
                            .arg(name, r.description.sceneId, availableScenes(reg))};
     }
     if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp) || !rd.readCamera(root) ||
-        !rd.readPins(root) || !rd.readDrags(root)) {
+        !rd.readPins(root) || !rd.readDrags(root) || !rd.readObjects(root)) {
         return Failure{rd.error};
     }
     QStringList w;
@@ -649,7 +786,10 @@ Result<Contents> read(const QString& path, const PluginRegistry& reg) {
     const Result<QByteArray> bytes = SafeFile::readAll(path, kMaxFileBytes);
     if (!bytes)
         return bytes.failure();
-    return parse(*bytes, name, reg);
+    Result<Contents> r = parse(*bytes, name, reg);
+    if (r)
+        r->description.folder = QFileInfo(path).absolutePath();
+    return r;
 }
 
 QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
@@ -704,6 +844,12 @@ QByteArray serialize(const SceneDescription& d, const PluginRegistry& reg) {
         for (const DragEvent& e : d.drags)
             drags.append(dragEventJson(e));
         root[QStringLiteral("drags")] = drags;
+    }
+    if (!d.objects.isEmpty()) {
+        QJsonArray objects;
+        for (const SceneObject& o : d.objects)
+            objects.append(objectJson(o));
+        root[QStringLiteral("objects")] = objects;
     }
     for (auto it = d.unknown.begin(); it != d.unknown.end(); ++it)
         insertAt(root, splitPath(it.key()), 0, QJsonValue::fromVariant(it.value()));
