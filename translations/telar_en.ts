@@ -53,53 +53,6 @@ An empty scene is open instead.</translation>
     </message>
 </context>
 <context>
-    <name>Exporters</name>
-    <message>
-        <source>the recording has no scene to show</source>
-        <translation type="vanished">the recording has no scene to show</translation>
-    </message>
-    <message>
-        <source>no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</source>
-        <translation type="vanished">no frame was rendered (Qt 3D needs an OpenGL-capable display, e.g. xvfb-run)</translation>
-    </message>
-    <message>
-        <source>folder '%1' does not exist</source>
-        <translation type="vanished">folder '%1' does not exist</translation>
-    </message>
-    <message>
-        <source>'%1' is a file, not a folder</source>
-        <translation type="vanished">'%1' is a file, not a folder</translation>
-    </message>
-    <message>
-        <source>folder '%1' is not empty</source>
-        <translation type="vanished">folder '%1' is not empty</translation>
-    </message>
-    <message>
-        <source>cannot rename '%1' to '%2'</source>
-        <translation type="vanished">cannot rename '%1' to '%2'</translation>
-    </message>
-    <message>
-        <source>ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</source>
-        <translation type="vanished">ffmpeg is not installed: MP4 export needs it (export a PNG sequence instead)</translation>
-    </message>
-    <message>
-        <source>'%1' is a folder, not a file</source>
-        <translation type="vanished">'%1' is a folder, not a file</translation>
-    </message>
-    <message>
-        <source>cannot create a temporary folder: %1</source>
-        <translation type="vanished">cannot create a temporary folder: %1</translation>
-    </message>
-    <message>
-        <source>cannot start ffmpeg (%1)</source>
-        <translation type="vanished">cannot start ffmpeg (%1)</translation>
-    </message>
-    <message>
-        <source>ffmpeg failed: %1</source>
-        <translation type="vanished">ffmpeg failed: %1</translation>
-    </message>
-</context>
-<context>
     <name>Language</name>
     <message>
         <location filename="../app/desktop/Language.cpp" line="118" />
@@ -115,7 +68,7 @@ An empty scene is open instead.</translation>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="57" />
+        <location filename="../app/desktop/MainWindow.cpp" line="58" />
         <source>Telar scenes (*.telar);;All files (*)</source>
         <translation>Telar scenes (*.telar);;All files (*)</translation>
     </message>
@@ -362,12 +315,12 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar</name>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="32" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="37" />
         <source>the scene has no forces</source>
         <translation>the scene has no forces</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="33" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="38" />
         <source>the scene has %1: %2</source>
         <translation>the scene has %1: %2</translation>
     </message>
@@ -579,6 +532,36 @@ An empty scene is open instead.</translation>
         <location filename="../core/runner/ManualInput.cpp" line="37" />
         <source>%1.row: %2 is outside cloth %3 (rows 0 to %4)</source>
         <translation>%1.row: %2 is outside cloth %3 (rows 0 to %4)</translation>
+    </message>
+    <message>
+        <location filename="../core/io/ObjMesh.cpp" line="36" />
+        <source>%1: a vertex needs three coordinates</source>
+        <translation>%1: a vertex needs three coordinates</translation>
+    </message>
+    <message>
+        <location filename="../core/io/ObjMesh.cpp" line="42" />
+        <source>%1: '%2' is not a finite number</source>
+        <translation>%1: '%2' is not a finite number</translation>
+    </message>
+    <message>
+        <location filename="../core/io/ObjMesh.cpp" line="48" />
+        <source>%1: a face needs at least three corners</source>
+        <translation>%1: a face needs at least three corners</translation>
+    </message>
+    <message>
+        <location filename="../core/io/ObjMesh.cpp" line="57" />
+        <source>%1: corner '%2' names no vertex defined so far (there are %3)</source>
+        <translation>%1: corner '%2' names no vertex defined so far (there are %3)</translation>
+    </message>
+    <message>
+        <location filename="../core/io/ObjMesh.cpp" line="81" />
+        <source>%1: every face has zero area (%2 faces)</source>
+        <translation>%1: every face has zero area (%2 faces)</translation>
+    </message>
+    <message>
+        <location filename="../core/io/ObjMesh.cpp" line="82" />
+        <source>%1: no faces (a mesh collider needs triangles: 'f' lines)</source>
+        <translation>%1: no faces (a mesh collider needs triangles: 'f' lines)</translation>
     </message>
 </context>
 <context>
@@ -2086,46 +2069,58 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::SceneAssembly</name>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="44" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="49" />
         <source>force.%1: unknown force "%2" (available: %3)</source>
         <translation>force.%1: unknown force "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="52" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="58" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="57" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="63" />
         <source>force.%1 (%2): %3</source>
         <translation>force.%1 (%2): %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="54" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="60" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="59" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="65" />
         <source>force.%1 (%2): the plugin failed</source>
         <translation>force.%1 (%2): the plugin failed</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="62" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="67" />
         <source>force.%1 (%2): the plugin created no force</source>
         <translation>force.%1 (%2): the plugin created no force</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="93" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="117" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="183" />
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="155" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="164" />
+        <source>%1.file: %2</source>
+        <translation>%1.file: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="196" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="103" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="113" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="206" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="216" />
         <source>scene "%1": %2</source>
         <translation>scene "%1": %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="105" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="112" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="208" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="215" />
         <source>scene "%1": the plugin failed to build it</source>
         <translation>scene "%1": the plugin failed to build it</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="126" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="233" />
         <source>simulation.integrator: unknown integrator "%1" (one of %2)</source>
         <translation>simulation.integrator: unknown integrator "%1" (one of %2)</translation>
     </message>
@@ -2133,134 +2128,134 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::SceneFile</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="46" />
+        <location filename="../core/scene/SceneFile.cpp" line="47" />
         <source>a list</source>
         <translation>a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="48" />
+        <location filename="../core/scene/SceneFile.cpp" line="49" />
         <source>an object</source>
         <translation>an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="52" />
+        <location filename="../core/scene/SceneFile.cpp" line="53" />
         <source>nothing</source>
         <translation>nothing</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="59" />
+        <location filename="../core/scene/SceneFile.cpp" line="60" />
         <source>expected ',' or '}'</source>
         <translation>expected ',' or '}'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="61" />
+        <location filename="../core/scene/SceneFile.cpp" line="62" />
         <source>expected ':'</source>
         <translation>expected ':'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="63" />
+        <location filename="../core/scene/SceneFile.cpp" line="64" />
         <source>expected ',' or ']'</source>
         <translation>expected ',' or ']'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="65" />
+        <location filename="../core/scene/SceneFile.cpp" line="66" />
         <source>expected ','</source>
         <translation>expected ','</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="67" />
+        <location filename="../core/scene/SceneFile.cpp" line="68" />
         <source>expected a value (number, string, true, false, null, [ or {)</source>
         <translation>expected a value (number, string, true, false, null, [ or {)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="69" />
+        <location filename="../core/scene/SceneFile.cpp" line="70" />
         <source>unexpected end of file after a number</source>
         <translation>unexpected end of file after a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="71" />
+        <location filename="../core/scene/SceneFile.cpp" line="72" />
         <source>invalid number</source>
         <translation>invalid number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="73" />
+        <location filename="../core/scene/SceneFile.cpp" line="74" />
         <source>invalid escape sequence in a string</source>
         <translation>invalid escape sequence in a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="75" />
+        <location filename="../core/scene/SceneFile.cpp" line="76" />
         <source>invalid UTF-8 in a string</source>
         <translation>invalid UTF-8 in a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="77" />
+        <location filename="../core/scene/SceneFile.cpp" line="78" />
         <source>unterminated string</source>
         <translation>unterminated string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="79" />
+        <location filename="../core/scene/SceneFile.cpp" line="80" />
         <source>expected an object</source>
         <translation>expected an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="81" />
+        <location filename="../core/scene/SceneFile.cpp" line="82" />
         <source>nested too deeply</source>
         <translation>nested too deeply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="83" />
+        <location filename="../core/scene/SceneFile.cpp" line="84" />
         <source>document too large</source>
         <translation>document too large</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="85" />
+        <location filename="../core/scene/SceneFile.cpp" line="86" />
         <source>unexpected text after the end of the document</source>
         <translation>unexpected text after the end of the document</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="576" />
+        <location filename="../core/scene/SceneFile.cpp" line="712" />
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
         <translation>%1: file too large (%2 bytes; a scene file is at most %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="590" />
+        <location filename="../core/scene/SceneFile.cpp" line="726" />
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
         <translation>%1: not a Telar scene file (the top level is not a JSON object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="598" />
+        <location filename="../core/scene/SceneFile.cpp" line="734" />
         <source>%1:%2:%3: duplicate key "%4" (each key may appear once in an object)</source>
         <translation>%1:%2:%3: duplicate key "%4" (each key may appear once in an object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="606" />
+        <location filename="../core/scene/SceneFile.cpp" line="742" />
         <source>%1: not a Telar scene file (no "format": "telar-scene")</source>
         <translation>%1: not a Telar scene file (no "format": "telar-scene")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="607" />
+        <location filename="../core/scene/SceneFile.cpp" line="743" />
         <source>%1: format: %2 is not "telar-scene"</source>
         <translation>%1: format: %2 is not "telar-scene"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="616" />
+        <location filename="../core/scene/SceneFile.cpp" line="752" />
         <source>%1: app: %2 is not a version string (ignored)</source>
         <translation>%1: app: %2 is not a version string (ignored)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="627" />
+        <location filename="../core/scene/SceneFile.cpp" line="764" />
         <source>%1: scene.id: unknown scene "%2" (available: %3)</source>
         <translation>%1: scene.id: unknown scene "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="722" />
-        <location filename="../core/scene/SceneFile.cpp" line="724" />
-        <location filename="../core/scene/SceneFile.cpp" line="732" />
+        <location filename="../core/scene/SceneFile.cpp" line="868" />
+        <location filename="../core/scene/SceneFile.cpp" line="870" />
+        <location filename="../core/scene/SceneFile.cpp" line="878" />
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="726" />
+        <location filename="../core/scene/SceneFile.cpp" line="872" />
         <source>short write (disk full or file too large)</source>
         <translation>short write (disk full or file too large)</translation>
     </message>
@@ -2268,128 +2263,185 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::SceneFile::Reader</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="122" />
+        <location filename="../core/scene/SceneFile.cpp" line="123" />
         <source>%1: %2: unknown key (kept, not used)</source>
         <translation>%1: %2: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="130" />
+        <location filename="../core/scene/SceneFile.cpp" line="131" />
         <source>missing (expected a string)</source>
         <translation>missing (expected a string)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="134" />
+        <location filename="../core/scene/SceneFile.cpp" line="135" />
         <source>%1 is not a string</source>
         <translation>%1 is not a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="143" />
-        <location filename="../core/scene/SceneFile.cpp" line="197" />
-        <location filename="../core/scene/SceneFile.cpp" line="232" />
-        <location filename="../core/scene/SceneFile.cpp" line="262" />
-        <location filename="../core/scene/SceneFile.cpp" line="310" />
-        <location filename="../core/scene/SceneFile.cpp" line="399" />
+        <location filename="../core/scene/SceneFile.cpp" line="144" />
+        <location filename="../core/scene/SceneFile.cpp" line="198" />
+        <location filename="../core/scene/SceneFile.cpp" line="233" />
+        <location filename="../core/scene/SceneFile.cpp" line="263" />
+        <location filename="../core/scene/SceneFile.cpp" line="311" />
+        <location filename="../core/scene/SceneFile.cpp" line="535" />
         <source>%1 is not an object</source>
         <translation>%1 is not an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="150" />
+        <location filename="../core/scene/SceneFile.cpp" line="151" />
         <source>%1 is not a list of 3 numbers</source>
         <translation>%1 is not a list of 3 numbers</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="154" />
-        <location filename="../core/scene/SceneFile.cpp" line="273" />
-        <location filename="../core/scene/SceneFile.cpp" line="412" />
+        <location filename="../core/scene/SceneFile.cpp" line="155" />
+        <location filename="../core/scene/SceneFile.cpp" line="274" />
+        <location filename="../core/scene/SceneFile.cpp" line="403" />
+        <location filename="../core/scene/SceneFile.cpp" line="548" />
         <source>%1 is not a number</source>
         <translation>%1 is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="157" />
+        <location filename="../core/scene/SceneFile.cpp" line="158" />
         <source>not a finite number</source>
         <translation>not a finite number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="172" />
+        <location filename="../core/scene/SceneFile.cpp" line="173" />
         <source>missing (expected e.g. "%1.%2")</source>
         <translation>missing (expected e.g. "%1.%2")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="174" />
+        <location filename="../core/scene/SceneFile.cpp" line="175" />
         <source>%1 is not a version</source>
         <translation>%1 is not a version</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="178" />
+        <location filename="../core/scene/SceneFile.cpp" line="179" />
         <source>"%1" is not a version like "%2.%3"</source>
         <translation>"%1" is not a version like "%2.%3"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="182" />
+        <location filename="../core/scene/SceneFile.cpp" line="183" />
         <source>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</source>
         <translation>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="187" />
+        <location filename="../core/scene/SceneFile.cpp" line="188" />
         <source>"%1" is not a known scene format version</source>
         <translation>"%1" is not a known scene format version</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="194" />
+        <location filename="../core/scene/SceneFile.cpp" line="195" />
         <source>missing (expected {"id": ..., "values": {...}})</source>
         <translation>missing (expected {"id": ..., "values": {...}})</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="227" />
-        <location filename="../core/scene/SceneFile.cpp" line="305" />
+        <location filename="../core/scene/SceneFile.cpp" line="228" />
+        <location filename="../core/scene/SceneFile.cpp" line="306" />
         <source>%1 is not a list</source>
         <translation>%1 is not a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="244" />
-        <location filename="../core/scene/SceneFile.cpp" line="329" />
+        <location filename="../core/scene/SceneFile.cpp" line="245" />
+        <location filename="../core/scene/SceneFile.cpp" line="330" />
+        <location filename="../core/scene/SceneFile.cpp" line="416" />
         <source>%1 is not true or false</source>
         <translation>%1 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="284" />
+        <location filename="../core/scene/SceneFile.cpp" line="285" />
         <source>missing (expected a whole number &gt;= 0)</source>
         <translation>missing (expected a whole number &gt;= 0)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="287" />
+        <location filename="../core/scene/SceneFile.cpp" line="288" />
         <source>%1 is not a whole number &gt;= 0</source>
         <translation>%1 is not a whole number &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="353" />
+        <location filename="../core/scene/SceneFile.cpp" line="354" />
         <source>missing (expected "grab", "move" or "release")</source>
         <translation>missing (expected "grab", "move" or "release")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="356" />
+        <location filename="../core/scene/SceneFile.cpp" line="357" />
         <source>%1 is not "grab", "move" or "release"</source>
         <translation>%1 is not "grab", "move" or "release"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="360" />
+        <location filename="../core/scene/SceneFile.cpp" line="361" />
         <source>missing (expected a time &gt;= 0 s)</source>
         <translation>missing (expected a time &gt;= 0 s)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="361" />
+        <location filename="../core/scene/SceneFile.cpp" line="362" />
         <source>%1 is not a time &gt;= 0 s</source>
         <translation>%1 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="365" />
+        <location filename="../core/scene/SceneFile.cpp" line="366" />
         <source>%1 s comes before the previous drag event (%2 s): drags are listed in time order</source>
         <translation>%1 s comes before the previous drag event (%2 s): drags are listed in time order</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="381" />
+        <location filename="../core/scene/SceneFile.cpp" line="382" />
         <source>missing (expected [x, y, z] in m)</source>
         <translation>missing (expected [x, y, z] in m)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="405" />
+        <source>%1 is out of range (%2 to %3 %4)</source>
+        <translation>%1 is out of range (%2 to %3 %4)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="429" />
+        <source>%1 m is farther than 10 km from the origin</source>
+        <translation>%1 m is farther than 10 km from the origin</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="438" />
+        <source>missing (expected sphere, box, capsule, mesh or cloth)</source>
+        <translation>missing (expected sphere, box, capsule, mesh or cloth)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="441" />
+        <source>%1 is not sphere, box, capsule, mesh or cloth</source>
+        <translation>%1 is not sphere, box, capsule, mesh or cloth</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="452" />
+        <source>longer than 200 characters</source>
+        <translation>longer than 200 characters</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="456" />
+        <source>"%1" is not a colour like "#8fb3d9"</source>
+        <translation>"%1" is not a colour like "#8fb3d9"</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="470" />
+        <source>every half extent must be at least 1 mm</source>
+        <translation>every half extent must be at least 1 mm</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="480" />
+        <source>missing (expected the path of an OBJ file)</source>
+        <translation>missing (expected the path of an OBJ file)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="481" />
+        <source>%1 is not the path of an OBJ file</source>
+        <translation>%1 is not the path of an OBJ file</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="500" />
+        <source>columns and rows are whole numbers</source>
+        <translation>columns and rows are whole numbers</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneFile.cpp" line="520" />
+        <source>%1 objects: a scene holds at most 256</source>
+        <translation>%1 objects: a scene holds at most 256</translation>
     </message>
 </context>
 <context>
@@ -3016,12 +3068,12 @@ An empty scene is open instead.</translation>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="580" />
+        <location filename="../app/cli/SceneCommands.cpp" line="594" />
         <source>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</source>
         <translation>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="659" />
+        <location filename="../app/cli/SceneCommands.cpp" line="673" />
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</translation>
     </message>
@@ -3198,48 +3250,6 @@ An empty scene is open instead.</translation>
 </context>
 <context>
     <name>telar::desktop::CommandLine</name>
-    <message>
-        <source>usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
-             [--set KEY=VALUE]... [--paused] [--measure SECONDS]
-       telar --help | --version
-  FILE              a .telar scene file to open, or a .telarrec recording to play
-  --scene ID        start a new scene of this type (default: flag)
-  --grab PNG        simulate, save a capture of the viewport to PNG and quit
-  --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)
-  --size WxH        viewport size of the capture / window size, e.g. 1280x720
-  --set KEY=VALUE   set a parameter first, e.g. --set scene.columns=40
-                    (telar-cli schema SCENE_ID lists the keys)
-  --paused          do not start playing
-  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit
-  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)
-  --play REC        show a recording (.telarrec); with --grab, capture it
-  --at SECONDS      with --play: the recording's time to show (default: start)
-  --export REC --format png|mp4|obj-pc2 -o OUT
-                    export a recording (png: a new folder of frames) and quit
-exit codes: 0 done, 2 bad input (or no display to open the window on),
-            3 the simulation became unhealthy, 4 could not render or write a file
-</source>
-        <translation type="vanished">usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
-             [--set KEY=VALUE]... [--paused] [--measure SECONDS]
-       telar --help | --version
-  FILE              a .telar scene file to open, or a .telarrec recording to play
-  --scene ID        start a new scene of this type (default: flag)
-  --grab PNG        simulate, save a capture of the viewport to PNG and quit
-  --after SECONDS   simulated time of the capture (exact, not wall-clock; default 0)
-  --size WxH        viewport size of the capture / window size, e.g. 1280x720
-  --set KEY=VALUE   set a parameter first, e.g. --set scene.columns=40
-                    (telar-cli schema SCENE_ID lists the keys)
-  --paused          do not start playing
-  --measure SECONDS play for SECONDS, print frame and step rates as JSON, quit
-  --hide-cloths     with --grab: leave the cloths out (to measure their coverage)
-  --play REC        show a recording (.telarrec); with --grab, capture it
-  --at SECONDS      with --play: the recording's time to show (default: start)
-  --export REC --format png|mp4|obj-pc2 -o OUT
-                    export a recording (png: a new folder of frames) and quit
-exit codes: 0 done, 2 bad input (or no display to open the window on),
-            3 the simulation became unhealthy, 4 could not render or write a file
-</translation>
-    </message>
     <message>
         <location filename="../app/desktop/CommandLine.cpp" line="17" />
         <source>usage: telar [FILE] [--scene ID] [--grab PNG [--after SECONDS]] [--size WxH]
@@ -3453,11 +3463,13 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
     </message>
     <message>
         <location filename="../app/desktop/Document.cpp" line="235" />
+        <location filename="../app/desktop/Document.cpp" line="282" />
         <source>Add %1</source>
         <translation>Add %1</translation>
     </message>
     <message>
         <location filename="../app/desktop/Document.cpp" line="244" />
+        <location filename="../app/desktop/Document.cpp" line="291" />
         <source>Remove %1</source>
         <translation>Remove %1</translation>
     </message>
@@ -3480,6 +3492,11 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <location filename="../app/desktop/Document.cpp" line="276" />
         <source>Unpin particle (%1, %2)</source>
         <translation>Unpin particle (%1, %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/Document.cpp" line="300" />
+        <source>Edit %1</source>
+        <translation>Edit %1</translation>
     </message>
 </context>
 <context>
@@ -3684,368 +3701,388 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="144" />
+        <location filename="../app/desktop/MainWindow.cpp" line="146" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="144" />
-        <location filename="../app/desktop/MainWindow.cpp" line="208" />
+        <location filename="../app/desktop/MainWindow.cpp" line="146" />
+        <location filename="../app/desktop/MainWindow.cpp" line="210" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138" />
         <source>&amp;Play</source>
         <translation>&amp;Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="182" />
+        <location filename="../app/desktop/MainWindow.cpp" line="184" />
         <source>&amp;Open…</source>
         <translation>&amp;Open…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="189" />
+        <location filename="../app/desktop/MainWindow.cpp" line="191" />
         <source>&amp;Save</source>
         <translation>&amp;Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="192" />
+        <location filename="../app/desktop/MainWindow.cpp" line="194" />
         <source>Save &amp;As…</source>
         <translation>Save &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="194" />
+        <location filename="../app/desktop/MainWindow.cpp" line="196" />
         <source>&amp;Revert</source>
         <translation>&amp;Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="196" />
+        <location filename="../app/desktop/MainWindow.cpp" line="198" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="199" />
+        <location filename="../app/desktop/MainWindow.cpp" line="201" />
         <source>&amp;Undo</source>
         <translation>&amp;Undo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="203" />
+        <location filename="../app/desktop/MainWindow.cpp" line="205" />
         <source>&amp;Redo</source>
         <translation>&amp;Redo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="205" />
+        <location filename="../app/desktop/MainWindow.cpp" line="207" />
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="210" />
+        <location filename="../app/desktop/MainWindow.cpp" line="212" />
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="212" />
+        <location filename="../app/desktop/MainWindow.cpp" line="214" />
         <source>Play or pause the simulation (F5)</source>
         <translation>Play or pause the simulation (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="214" />
+        <location filename="../app/desktop/MainWindow.cpp" line="216" />
         <source>S&amp;tep</source>
         <translation>S&amp;tep</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="216" />
+        <location filename="../app/desktop/MainWindow.cpp" line="218" />
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pause and advance by one time step (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="221" />
+        <location filename="../app/desktop/MainWindow.cpp" line="223" />
         <source>&amp;Reset</source>
         <translation>&amp;Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="221" />
+        <location filename="../app/desktop/MainWindow.cpp" line="223" />
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="223" />
+        <location filename="../app/desktop/MainWindow.cpp" line="225" />
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Restart the scene from time 0 with the current parameters (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="229" />
+        <location filename="../app/desktop/MainWindow.cpp" line="231" />
         <source>Reset &amp;View</source>
         <translation>Reset &amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="230" />
+        <location filename="../app/desktop/MainWindow.cpp" line="232" />
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="231" />
+        <location filename="../app/desktop/MainWindow.cpp" line="233" />
         <source>Back to the scene's camera (Ctrl+0)</source>
         <translation>Back to the scene's camera (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="234" />
+        <location filename="../app/desktop/MainWindow.cpp" line="236" />
         <source>&amp;Frame All</source>
         <translation>&amp;Frame All</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="235" />
+        <location filename="../app/desktop/MainWindow.cpp" line="237" />
         <source>Look at everything in the scene from the current direction (F)</source>
         <translation>Look at everything in the scene from the current direction (F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="238" />
+        <location filename="../app/desktop/MainWindow.cpp" line="239" />
+        <source>Frame &amp;Selected</source>
+        <translation>Frame &amp;Selected</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="240" />
+        <source>Shift+F</source>
+        <translation>Shift+F</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="242" />
+        <source>Look at the object selected in the Objects dock from the current direction (Shift+F)</source>
+        <translation>Look at the object selected in the Objects dock from the current direction (Shift+F)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="245" />
         <source>&amp;Grab Cloth</source>
         <translation>&amp;Grab Cloth</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="241" />
+        <location filename="../app/desktop/MainWindow.cpp" line="248" />
         <source>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</source>
         <translation>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="247" />
+        <location filename="../app/desktop/MainWindow.cpp" line="254" />
         <source>&amp;Shaded</source>
         <translation>&amp;Shaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="248" />
+        <location filename="../app/desktop/MainWindow.cpp" line="255" />
         <source>&amp;Wireframe</source>
         <translation>&amp;Wireframe</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="249" />
+        <location filename="../app/desktop/MainWindow.cpp" line="256" />
         <source>&amp;Particles</source>
         <translation>&amp;Particles</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="250" />
+        <location filename="../app/desktop/MainWindow.cpp" line="257" />
         <source>Sp&amp;rings</source>
         <translation>Sp&amp;rings</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="251" />
+        <location filename="../app/desktop/MainWindow.cpp" line="258" />
         <source>S&amp;train Map</source>
         <translation>S&amp;train Map</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="263" />
+        <location filename="../app/desktop/MainWindow.cpp" line="270" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Store Camera in Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="264" />
+        <location filename="../app/desktop/MainWindow.cpp" line="271" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Save the current view with the scene as its starting camera</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="266" />
+        <location filename="../app/desktop/MainWindow.cpp" line="273" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="268" />
+        <location filename="../app/desktop/MainWindow.cpp" line="275" />
         <source>&amp;About Telar</source>
         <translation>&amp;About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="273" />
+        <location filename="../app/desktop/MainWindow.cpp" line="280" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="274" />
+        <location filename="../app/desktop/MainWindow.cpp" line="281" />
         <source>&amp;New from Template</source>
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="289" />
+        <location filename="../app/desktop/MainWindow.cpp" line="296" />
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="291" />
+        <location filename="../app/desktop/MainWindow.cpp" line="298" />
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="300" />
+        <location filename="../app/desktop/MainWindow.cpp" line="307" />
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="304" />
+        <location filename="../app/desktop/MainWindow.cpp" line="311" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="309" />
+        <location filename="../app/desktop/MainWindow.cpp" line="316" />
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="312" />
+        <location filename="../app/desktop/MainWindow.cpp" line="319" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="317" />
+        <location filename="../app/desktop/MainWindow.cpp" line="325" />
         <source>&amp;Draw Cloth As</source>
         <translation>&amp;Draw Cloth As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="326" />
+        <location filename="../app/desktop/MainWindow.cpp" line="334" />
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="330" />
+        <location filename="../app/desktop/MainWindow.cpp" line="338" />
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="337" />
+        <location filename="../app/desktop/MainWindow.cpp" line="345" />
         <source>Start a new scene of any type</source>
         <translation>Start a new scene of any type</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="354" />
+        <location filename="../app/desktop/MainWindow.cpp" line="362" />
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="361" />
-        <location filename="../app/desktop/MainWindow.cpp" line="610" />
-        <location filename="../app/desktop/MainWindow.cpp" line="624" />
+        <location filename="../app/desktop/MainWindow.cpp" line="369" />
+        <location filename="../app/desktop/MainWindow.cpp" line="627" />
+        <location filename="../app/desktop/MainWindow.cpp" line="641" />
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="371" />
+        <location filename="../app/desktop/MainWindow.cpp" line="379" />
+        <source>Objects</source>
+        <translation>Objects</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="388" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152" />
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="377" />
+        <location filename="../app/desktop/MainWindow.cpp" line="394" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149" />
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="432" />
+        <location filename="../app/desktop/MainWindow.cpp" line="449" />
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="433" />
+        <location filename="../app/desktop/MainWindow.cpp" line="450" />
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="434" />
-        <location filename="../app/desktop/MainWindow.cpp" line="856" />
+        <location filename="../app/desktop/MainWindow.cpp" line="451" />
+        <location filename="../app/desktop/MainWindow.cpp" line="874" />
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="435" />
+        <location filename="../app/desktop/MainWindow.cpp" line="452" />
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="335" />
-        <location filename="../app/desktop/MainWindow.cpp" line="449" />
+        <location filename="../app/desktop/MainWindow.cpp" line="343" />
+        <location filename="../app/desktop/MainWindow.cpp" line="466" />
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="134" />
+        <location filename="../app/desktop/MainWindow.cpp" line="136" />
         <source>The cloth follows the mouse while the simulation plays (F5)</source>
         <translation>The cloth follows the mouse while the simulation plays (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="461" />
+        <location filename="../app/desktop/MainWindow.cpp" line="478" />
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="475" />
+        <location filename="../app/desktop/MainWindow.cpp" line="492" />
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="478" />
         <location filename="../app/desktop/MainWindow.cpp" line="495" />
+        <location filename="../app/desktop/MainWindow.cpp" line="512" />
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="490" />
+        <location filename="../app/desktop/MainWindow.cpp" line="507" />
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="504" />
-        <location filename="../app/desktop/MainWindow.cpp" line="547" />
+        <location filename="../app/desktop/MainWindow.cpp" line="521" />
+        <location filename="../app/desktop/MainWindow.cpp" line="564" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="526" />
+        <location filename="../app/desktop/MainWindow.cpp" line="543" />
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="527" />
+        <location filename="../app/desktop/MainWindow.cpp" line="544" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="535" />
+        <location filename="../app/desktop/MainWindow.cpp" line="552" />
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="542" />
+        <location filename="../app/desktop/MainWindow.cpp" line="559" />
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="548" />
+        <location filename="../app/desktop/MainWindow.cpp" line="565" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="583" />
+        <location filename="../app/desktop/MainWindow.cpp" line="600" />
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="586" />
+        <location filename="../app/desktop/MainWindow.cpp" line="603" />
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="609" />
+        <location filename="../app/desktop/MainWindow.cpp" line="626" />
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="651" />
+        <location filename="../app/desktop/MainWindow.cpp" line="669" />
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. It is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="662" />
+        <location filename="../app/desktop/MainWindow.cpp" line="680" />
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="663" />
+        <location filename="../app/desktop/MainWindow.cpp" line="681" />
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -4054,47 +4091,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 The surface is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="741" />
+        <location filename="../app/desktop/MainWindow.cpp" line="759" />
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="828" />
+        <location filename="../app/desktop/MainWindow.cpp" line="846" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="843" />
+        <location filename="../app/desktop/MainWindow.cpp" line="861" />
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ stretched %1 % (warning above %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="846" />
+        <location filename="../app/desktop/MainWindow.cpp" line="864" />
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="849" />
+        <location filename="../app/desktop/MainWindow.cpp" line="867" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="850" />
+        <location filename="../app/desktop/MainWindow.cpp" line="868" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="851" />
+        <location filename="../app/desktop/MainWindow.cpp" line="869" />
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="855" />
+        <location filename="../app/desktop/MainWindow.cpp" line="873" />
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="858" />
+        <location filename="../app/desktop/MainWindow.cpp" line="876" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -4102,27 +4139,32 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="862" />
+        <location filename="../app/desktop/MainWindow.cpp" line="880" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="904" />
+        <location filename="../app/desktop/MainWindow.cpp" line="905" />
+        <source>Select an added object in the Objects dock first</source>
+        <translation>Select an added object in the Objects dock first</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="953" />
         <source>Unpinned particle (%1, %2)</source>
         <translation>Unpinned particle (%1, %2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="905" />
+        <location filename="../app/desktop/MainWindow.cpp" line="954" />
         <source>Pinned particle (%1, %2)</source>
         <translation>Pinned particle (%1, %2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="960" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1016" />
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="961" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1017" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4160,6 +4202,238 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="103" />
         <source>Recording %1</source>
         <translation>Recording %1</translation>
+    </message>
+</context>
+<context>
+    <name>telar::desktop::ObjectsDock</name>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="27" />
+        <source>Sphere</source>
+        <translation>Sphere</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="29" />
+        <source>Box</source>
+        <translation>Box</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="31" />
+        <source>Capsule</source>
+        <translation>Capsule</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="33" />
+        <source>Mesh (OBJ)</source>
+        <translation>Mesh (OBJ)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="37" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="250" />
+        <source>Cloth</source>
+        <translation>Cloth</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="52" />
+        <source>Shape</source>
+        <translation>Shape</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="52" />
+        <source>Contact</source>
+        <translation>Contact</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="53" />
+        <source>Look</source>
+        <translation>Look</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="57" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="62" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="84" />
+        <source>Centre</source>
+        <translation>Centre</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="59" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="72" />
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="64" />
+        <source>Half extents</source>
+        <translation>Half extents</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="68" />
+        <source>End A</source>
+        <translation>End A</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="70" />
+        <source>End B</source>
+        <translation>End B</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="75" />
+        <source>Offset</source>
+        <translation>Offset</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="77" />
+        <source>Added to every vertex of the file</source>
+        <translation>Added to every vertex of the file</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="78" />
+        <source>Scale</source>
+        <translation>Scale</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="79" />
+        <source>Metres per unit of the file</source>
+        <translation>Metres per unit of the file</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="80" />
+        <source>Thickness</source>
+        <translation>Thickness</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="81" />
+        <source>The cloth stays this far from the mesh's triangles</source>
+        <translation>The cloth stays this far from the mesh's triangles</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="86" />
+        <source>Width</source>
+        <translation>Width</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="87" />
+        <source>Height</source>
+        <translation>Height</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="88" />
+        <source>Columns</source>
+        <translation>Columns</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="89" />
+        <source>Rows</source>
+        <translation>Rows</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="90" />
+        <source>Horizontal</source>
+        <translation>Horizontal</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="91" />
+        <source>In the xz plane (else upright, in xy)</source>
+        <translation>In the xz plane (else upright, in xy)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="92" />
+        <source>Mass</source>
+        <translation>Mass</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="94" />
+        <source>Pin first row</source>
+        <translation>Pin first row</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="98" />
+        <source>Friction μ</source>
+        <translation>Friction μ</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="99" />
+        <source>Coulomb friction of cloth on it</source>
+        <translation>Coulomb friction of cloth on it</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="100" />
+        <source>Colour</source>
+        <translation>Colour</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="170" />
+        <source>Add</source>
+        <translation>Add</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="171" />
+        <source>Add an object to the scene</source>
+        <translation>Add an object to the scene</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="180" />
+        <source>Mesh from OBJ File…</source>
+        <translation>Mesh from OBJ File…</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="183" />
+        <source>Add a Mesh Collider</source>
+        <translation>Add a Mesh Collider</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="184" />
+        <source>Wavefront OBJ (*.obj)</source>
+        <translation>Wavefront OBJ (*.obj)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="187" />
+        <source>Mesh</source>
+        <translation>Mesh</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="190" />
+        <source>Remove</source>
+        <translation>Remove</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="192" />
+        <source>Remove the selected object (the scene's own cannot be removed)</source>
+        <translation>Remove the selected object (the scene's own cannot be removed)</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="205" />
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="205" />
+        <source>Type</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="209" />
+        <source>In the scene</source>
+        <translation>In the scene</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="210" />
+        <source>Added</source>
+        <translation>Added</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="252" />
+        <source>%1 × %2 particles</source>
+        <translation>%1 × %2 particles</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="260" />
+        <source>Sphere %1</source>
+        <translation>Sphere %1</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="260" />
+        <source>Body</source>
+        <translation>Body</translation>
     </message>
 </context>
 <context>
@@ -4568,22 +4842,22 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::Viewport</name>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="93" />
+        <location filename="../app/desktop/Viewport.cpp" line="97" />
         <source>Each particle coloured by the largest strain (stretch beyond rest length) of its structural springs</source>
         <translation>Each particle coloured by the largest strain (stretch beyond rest length) of its structural springs</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="102" />
+        <location filename="../app/desktop/Viewport.cpp" line="106" />
         <source>0 %</source>
         <translation>0 %</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="103" />
+        <location filename="../app/desktop/Viewport.cpp" line="107" />
         <source>≥ %1 %</source>
         <translation>≥ %1 %</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="104" />
+        <location filename="../app/desktop/Viewport.cpp" line="108" />
         <source>Strain</source>
         <translation>Strain</translation>
     </message>

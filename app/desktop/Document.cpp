@@ -276,6 +276,32 @@ void Document::setPin(int cloth, int column, int row, bool pinned) {
                               : tr("Unpin particle (%1, %2)").arg(column).arg(row));
 }
 
+void Document::addObject(const SceneObject& o) {
+    SceneDescription d = desc_;
+    d.objects.append(o);
+    pushDescription(d, tr("Add %1").arg(o.name.isEmpty() ? objectTypeName(o.type) : o.name));
+}
+
+void Document::removeObject(int index) {
+    if (index < 0 || index >= desc_.objects.size())
+        return;
+    SceneDescription d = desc_;
+    const SceneObject gone = d.objects.takeAt(index);
+    pushDescription(
+        d, tr("Remove %1").arg(gone.name.isEmpty() ? objectTypeName(gone.type) : gone.name));
+}
+
+void Document::setObject(int index, const SceneObject& o, const QString& field) {
+    if (index < 0 || index >= desc_.objects.size() || desc_.objects[index] == o)
+        return;
+    SceneDescription d = desc_;
+    d.objects[index] = o;
+    const QString name = o.name.isEmpty() ? objectTypeName(o.type) : o.name;
+    undo_.push(new DescriptionCommand(this, desc_, d, tr("Edit %1").arg(name),
+                                      QStringLiteral("object.%1.%2").arg(index).arg(field),
+                                      mergeSerial_));
+}
+
 void Document::setForceEnabled(int index, bool enabled) {
     editValue(QStringLiteral("force.%1.enabled").arg(index), enabled);
     endEdit();

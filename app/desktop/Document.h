@@ -69,6 +69,12 @@ public:
     /// `pins`; undoable. Undoing an earlier edit of the same particle removes it (the scene's
     /// own state comes back) rather than adding the opposite one.
     void setPin(int cloth, int column, int row, bool pinned);
+    /// Objects added to the scene (SceneDescription::objects); each an undoable step.
+    void addObject(const SceneObject& o);
+    void removeObject(int index);
+    /// Replaces object `index`; consecutive edits of one field (`field`) merge into one undo
+    /// step until endEdit().
+    void setObject(int index, const SceneObject& o, const QString& field);
 
 Q_SIGNALS:
     void valueChanged(const QString& path, const QVariant& value);

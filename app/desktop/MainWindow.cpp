@@ -2,6 +2,7 @@
 
 #include "Document.h"
 #include "ForceListWidget.h"
+#include "ObjectsDock.h"
 #include "ParamEditor.h"
 #include "ParamForm.h"
 #include "PluginsDialog.h"
@@ -113,6 +114,7 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     });
     connect(doc_, &Document::structureChanged, this, [this] {
         sim_->applyDescription(doc_->description());
+        objects_->refresh();
         if (sceneForm_)
             sceneForm_->setValues(doc_->description().values);
         if (doc_->description().hasCamera)
@@ -234,6 +236,11 @@ void MainWindow::createActions() {
         make(QStringLiteral("actionFrameAll"), tr("&Frame All"), QKeySequence(Qt::Key_F));
     frameAll->setToolTip(tr("Look at everything in the scene from the current direction (F)"));
     connect(frameAll, &QAction::triggered, viewport_, &Viewport::frameAll);
+    QAction* frameSelected = make(QStringLiteral("actionFrameSelected"), tr("Frame &Selected"),
+                                  QKeySequence(tr("Shift+F")));
+    frameSelected->setToolTip(
+        tr("Look at the object selected in the Objects dock from the current direction (Shift+F)"));
+    connect(frameSelected, &QAction::triggered, this, &MainWindow::frameSelected);
     QAction* grab =
         make(QStringLiteral("actionGrabTool"), tr("&Grab Cloth"), QKeySequence(Qt::Key_G));
     grab->setCheckable(true);
@@ -312,6 +319,7 @@ void MainWindow::createMenus() {
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(action(QStringLiteral("actionResetView")));
     viewMenu_->addAction(action(QStringLiteral("actionFrameAll")));
+    viewMenu_->addAction(action(QStringLiteral("actionFrameSelected")));
     viewMenu_->addAction(action(QStringLiteral("actionStoreCamera")));
     viewMenu_->addSeparator();
     QMenu* modesMenu = viewMenu_->addMenu(tr("&Draw Cloth As"));
@@ -367,6 +375,15 @@ void MainWindow::createDocks() {
     sceneScroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     sceneDock->setWidget(sceneScroll_);
     addDockWidget(Qt::LeftDockWidgetArea, sceneDock);
+
+    auto* objectsDock = new QDockWidget(tr("Objects"), this);
+    objectsDock->setObjectName(QStringLiteral("objectsDock"));
+    objects_ = new ObjectsDock(doc_, objectsDock);
+    objectsDock->setWidget(objects_);
+    addDockWidget(Qt::LeftDockWidgetArea, objectsDock);
+    tabifyDockWidget(sceneDock, objectsDock);
+    sceneDock->raise();
+    connect(objects_, &ObjectsDock::problem, this, &MainWindow::showMessage);
 
     auto* forceDock = new QDockWidget(tr("Forces"), this);
     forceDock->setObjectName(QStringLiteral("forcesDock"));
@@ -645,6 +662,7 @@ void MainWindow::onSceneChanged(const SceneInfoPtr& info, bool fresh) {
         viewport_->resetView();
     }
     rebuildSceneActions(info);
+    objects_->setScene(info);
 }
 
 void MainWindow::onTexturesFailed(const QStringList& problems) {
@@ -881,6 +899,37 @@ void MainWindow::updateSolverKnobs() {
             e->setEnabled(simulationKeyApplies(k, integrator));
 }
 
+void MainWindow::frameSelected() {
+    const int k = objects_->selectedObject();
+    if (k < 0 || k >= doc_->description().objects.size()) {
+        statusBar()->showMessage(tr("Select an added object in the Objects dock first"), 4000);
+        return;
+    }
+    const SceneObject& o = doc_->description().objects[k];
+    using T = SceneObject::Type;
+    physics::Vec3 half = physics::Vec3::Constant(o.radius);
+    physics::Vec3 center = o.center;
+    switch (o.type) {
+    case T::Box:
+        half = o.half;
+        break;
+    case T::Capsule:
+        center = (o.a + o.b) / 2;
+        half = (o.b - o.a).cwiseAbs() / 2 + physics::Vec3::Constant(o.radius);
+        break;
+    case T::Cloth:
+        half = o.horizontal ? physics::Vec3(o.width / 2, 0.05, o.height / 2)
+                            : physics::Vec3(o.width / 2, o.height / 2, 0.05);
+        break;
+    case T::Mesh:
+        half = physics::Vec3::Constant(0.5 * o.scale);
+        break;
+    case T::Sphere:
+        break;
+    }
+    viewport_->frameBox(center - half, center + half);
+}
+
 void MainWindow::setViewMode(ViewMode mode) {
     viewport_->setViewMode(mode);
     if (QAction* a = action(QStringLiteral("actionViewMode%1").arg(static_cast<int>(mode))))
@@ -912,11 +961,18 @@ void MainWindow::storeCamera() {
 
 // --- settings, dialogs ------------------------------------------------------------------
 
+namespace {
+/// The saved dock layout's version: 2 since the Objects dock (tabbed with the Scene dock).
+constexpr int kDockLayoutVersion = 2;
+} // namespace
+
 void MainWindow::readSettings() {
     QSettings s;
     if (!restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray()))
         resize(1280, 800);
-    if (!restoreState(s.value(QStringLiteral("windowState")).toByteArray()))
+    // A layout saved by a build with other docks (before the Objects dock) is not restored:
+    // Qt would put the new dock over another one.
+    if (!restoreState(s.value(QStringLiteral("windowState")).toByteArray(), kDockLayoutVersion))
         sizeDocksForWindow();
 }
 
@@ -937,7 +993,7 @@ void MainWindow::sizeDocksForWindow() {
 void MainWindow::writeSettings() {
     QSettings s;
     s.setValue(QStringLiteral("geometry"), saveGeometry());
-    s.setValue(QStringLiteral("windowState"), saveState());
+    s.setValue(QStringLiteral("windowState"), saveState(kDockLayoutVersion));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

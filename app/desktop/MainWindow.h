@@ -26,6 +26,7 @@ class DiagnosticsDock;
 class SimulationController;
 class TimelineDock;
 class Viewport;
+class ObjectsDock;
 
 /// The main window: viewport in the centre, Scene / Forces / Simulation docks, menus,
 /// toolbars and the status bar. It owns the Document and the SimulationController and
@@ -115,6 +116,8 @@ private:
     void storeCamera();
     /// Ctrl+click in the view: pins the particle, or unpins it when it is pinned.
     void togglePin(int cloth, int column, int row);
+    /// View ▸ Frame Selected: the object selected in the Objects dock.
+    void frameSelected();
     void releaseHeldKeys();
     void createTimeline();
     void addTimelineMenus();
@@ -128,6 +131,7 @@ private:
     Document* doc_ = nullptr;
     SimulationController* sim_ = nullptr;
     Viewport* viewport_ = nullptr;
+    ObjectsDock* objects_ = nullptr;
     ForceListWidget* forces_ = nullptr;
     ParamForm* sceneForm_ = nullptr;
     ParamForm* simForm_ = nullptr;

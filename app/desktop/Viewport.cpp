@@ -268,13 +268,23 @@ void Viewport::frameAll() {
         }
     if (!(lo.array() <= hi.array()).all())
         return; // nothing to look at
+    frameBox(lo, hi);
+}
+
+void Viewport::frameBox(const physics::Vec3& lo, const physics::Vec3& hi) {
+    if (!lo.allFinite() || !hi.allFinite() || !(lo.array() <= hi.array()).all())
+        return;
     CameraSpec c = camera();
     const physics::Vec3 dir = (c.position - c.target).normalized();
     c.target = (lo + hi) / 2;
     c.position = c.target + dir * 1e-3;
     const QSize s = window_->size();
     const double aspect = s.height() > 0 && s.width() > 0 ? double(s.width()) / s.height() : 1.6;
-    setCamera(framed(c, aspect));
+    std::vector<physics::Vec3> corners;
+    for (int k = 0; k < 8; ++k)
+        corners.emplace_back((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(),
+                             (k & 4) ? hi.z() : lo.z());
+    setCamera(framed(c, aspect, &corners));
 }
 
 void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
@@ -530,7 +540,8 @@ void Viewport::resetView() {
     atHome_ = true;
 }
 
-CameraSpec Viewport::framed(const CameraSpec& c, double aspect) const {
+CameraSpec Viewport::framed(const CameraSpec& c, double aspect,
+                            const std::vector<physics::Vec3>* only) const {
     // For a point q (relative to the target) seen from target + dir * d, looking at the
     // target: it is in view when |q·right| <= tanH (d - q·dir) and |q·up| <= tanV (d - q·dir),
     // so d >= q·dir + max(|q·right| / tanH, |q·up| / tanV). The farthest of those, with a
@@ -554,12 +565,15 @@ CameraSpec Viewport::framed(const CameraSpec& c, double aspect) const {
         need = std::max(
             need, q.dot(dir) + std::max(std::abs(q.dot(right)) / tanH, std::abs(q.dot(up)) / tanV));
     };
-    if (frame_)
+    if (only)
+        for (const physics::Vec3& p : *only)
+            include(p);
+    if (frame_ && !only)
         for (const auto& cloth : frame_->cloths)
             for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3)
                 include(physics::Vec3(cloth.positions[k], cloth.positions[k + 1],
                                       cloth.positions[k + 2]));
-    if (scene_)
+    if (scene_ && !only)
         for (const Prop& p : scene_->look.props) {
             switch (p.kind) {
             case Prop::Kind::Cylinder:

@@ -70,7 +70,9 @@ public:
     }
     /// The camera `c` moved back along its line of sight until the scene's content (the
     /// frame shown, the props) fits the view at aspect ratio `aspect` (width / height).
-    CameraSpec framed(const CameraSpec& c, double aspect) const;
+    /// With `only`: until those points fit (instead of the content).
+    CameraSpec framed(const CameraSpec& c, double aspect,
+                      const std::vector<physics::Vec3>* only = nullptr) const;
 
     /// Renders continuously (true) or only when something changed (false, the default:
     /// keeps the CPU for the simulation when Mesa renders in software).
@@ -85,6 +87,8 @@ public:
     /// Looks at everything in the scene (cloths, bodies, props but the ground) from the
     /// current direction, as close as fits the view.
     void frameAll();
+    /// Looks at the box [lo, hi] from the current direction, as close as fits the view.
+    void frameBox(const physics::Vec3& lo, const physics::Vec3& hi);
     /// The ray through a point of the 3D view (its own pixels, top-left origin).
     Ray rayAt(QPointF pixel) const;
     /// The cloth particle under a point of the 3D view in the frame shown, if any.

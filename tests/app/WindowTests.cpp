@@ -8,11 +8,13 @@
 #include "DoubleEditor.h"
 #include "Language.h"
 #include "MainWindow.h"
+#include "ObjectsDock.h"
 #include "OffscreenRenderer.h"
 #include "ParamForm.h"
 #include "PluginsDialog.h"
 #include "SimulationController.h"
 #include "TextureCheck.h"
+#include "Vec3Editor.h"
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
@@ -34,6 +36,7 @@
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
+#include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -456,7 +459,9 @@ QStringList clippedValues(QWidget* root) {
 QStringList overlaps(QMainWindow* w) {
     QList<QWidget*> parts{w->centralWidget()};
     for (QDockWidget* d : w->findChildren<QDockWidget*>())
-        if (d->isVisible() && !d->isFloating()) // a tab behind another is not visible
+        // A tab behind another is hidden, or parked outside the window (Qt 6.4 on xcb).
+        if (d->isVisible() && !d->isFloating() &&
+            w->rect().intersects(QRect(d->mapTo(w, QPoint(0, 0)), d->size())))
             parts << d;
     QStringList bad;
     for (int i = 0; i < parts.size(); ++i)
@@ -773,4 +778,79 @@ TEST_F(WindowTest, TheGrabToolPullsTheClothUnderTheCursorAndADragBesideItStillOr
     EXPECT_GT((view->camera().position - before.position).norm(), 0.05);
     window->simulation()->withRunner([&](Runner& r) { held = r.heldParticle(); });
     EXPECT_EQ(held, -1);
+}
+
+TEST_F(WindowTest, TheObjectsDockAddsMovesRenamesAndRemovesASphereWithUndo) {
+    TELAR_REQUIRE_SCENES("drop");
+    open("drop");
+    auto* dock = window->findChild<ObjectsDock*>();
+    ASSERT_TRUE(dock);
+    window->findChild<QDockWidget*>(QStringLiteral("objectsDock"))->raise();
+    std::size_t bodiesBefore = 0;
+    window->simulation()->withRunner([&](Runner& r) { bodiesBefore = r.world().bodies().size(); });
+    QAction* add = window->findChild<QAction*>(QStringLiteral("addObject:sphere"));
+    ASSERT_TRUE(add);
+    add->trigger();
+    waitMs(200);
+    ASSERT_EQ(window->document()->description().objects.size(), 1);
+    EXPECT_EQ(window->document()->description().objects[0].type, SceneObject::Type::Sphere);
+    EXPECT_EQ(dock->selectedObject(), 0) << "the new object is selected";
+    std::size_t bodies = 0;
+    physics::Vec3 at = physics::Vec3::Zero();
+    auto look = [&] {
+        window->simulation()->withRunner([&](Runner& r) {
+            bodies = r.world().bodies().size();
+            if (!r.world().bodies().empty())
+                at = r.world().bodies().back().x;
+        });
+    };
+    look();
+    EXPECT_EQ(bodies, bodiesBefore + 1) << "the added sphere is simulated";
+
+    // Typed coordinates: the form's centre editor, x to 0.8 m.
+    ASSERT_TRUE(dock->form());
+    auto* centre = dynamic_cast<Vec3Editor*>(dock->form()->editor(QStringLiteral("center")));
+    ASSERT_TRUE(centre);
+    centre->spinBox(0)->setValue(0.8);
+    centre->spinBox(0)->editingFinished();
+    waitMs(200);
+    EXPECT_DOUBLE_EQ(window->document()->description().objects[0].center.x(), 0.8);
+    look();
+    EXPECT_NEAR(at.x(), 0.8, 1e-12) << "the body is where it was typed";
+    // One undo step takes the move back; the sphere stays.
+    window->document()->undoStack()->undo();
+    waitMs(200);
+    EXPECT_DOUBLE_EQ(window->document()->description().objects[0].center.x(), 0.0);
+    look();
+    EXPECT_NEAR(at.x(), 0.0, 1e-12);
+
+    // Renamed in place.
+    QTreeWidgetItem* item = dock->tree()->currentItem();
+    ASSERT_TRUE(item);
+    item->setText(0, QStringLiteral("bowling ball"));
+    waitMs(100);
+    EXPECT_EQ(window->document()->description().objects[0].name, "bowling ball");
+
+    // Removed, and back with undo.
+    window->findChild<QPushButton*>(QStringLiteral("removeObjectButton"))->click();
+    waitMs(200);
+    EXPECT_TRUE(window->document()->description().objects.isEmpty());
+    look();
+    EXPECT_EQ(bodies, bodiesBefore);
+    window->document()->undoStack()->undo();
+    waitMs(200);
+    ASSERT_EQ(window->document()->description().objects.size(), 1);
+    EXPECT_EQ(window->document()->description().objects[0].name, "bowling ball");
+
+    // A broken OBJ file is refused with the file and the line; nothing is added.
+    QTemporaryDir dir;
+    QFile obj(dir.filePath(QStringLiteral("bad.obj")));
+    ASSERT_TRUE(obj.open(QIODevice::WriteOnly));
+    obj.write("v 0 0 0\nv 1 0 0\nf 1 2 3\n");
+    obj.close();
+    QString error;
+    EXPECT_FALSE(dock->addMesh(obj.fileName(), &error));
+    EXPECT_EQ(error, "bad.obj:3: corner '3' names no vertex defined so far (there are 2)");
+    EXPECT_EQ(window->document()->description().objects.size(), 1);
+    window->grab().save(QStringLiteral("window-objects-dock.png"));
 }
