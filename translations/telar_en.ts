@@ -3701,388 +3701,398 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="146" />
+        <location filename="../app/desktop/MainWindow.cpp" line="151" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="146" />
-        <location filename="../app/desktop/MainWindow.cpp" line="210" />
+        <location filename="../app/desktop/MainWindow.cpp" line="151" />
+        <location filename="../app/desktop/MainWindow.cpp" line="215" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138" />
         <source>&amp;Play</source>
         <translation>&amp;Play</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="184" />
+        <location filename="../app/desktop/MainWindow.cpp" line="189" />
         <source>&amp;Open…</source>
         <translation>&amp;Open…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="191" />
+        <location filename="../app/desktop/MainWindow.cpp" line="196" />
         <source>&amp;Save</source>
         <translation>&amp;Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="194" />
+        <location filename="../app/desktop/MainWindow.cpp" line="199" />
         <source>Save &amp;As…</source>
         <translation>Save &amp;As…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="196" />
+        <location filename="../app/desktop/MainWindow.cpp" line="201" />
         <source>&amp;Revert</source>
         <translation>&amp;Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="198" />
+        <location filename="../app/desktop/MainWindow.cpp" line="203" />
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="201" />
+        <location filename="../app/desktop/MainWindow.cpp" line="206" />
         <source>&amp;Undo</source>
         <translation>&amp;Undo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="205" />
+        <location filename="../app/desktop/MainWindow.cpp" line="210" />
         <source>&amp;Redo</source>
         <translation>&amp;Redo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="207" />
+        <location filename="../app/desktop/MainWindow.cpp" line="212" />
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="212" />
+        <location filename="../app/desktop/MainWindow.cpp" line="217" />
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="214" />
+        <location filename="../app/desktop/MainWindow.cpp" line="219" />
         <source>Play or pause the simulation (F5)</source>
         <translation>Play or pause the simulation (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="216" />
+        <location filename="../app/desktop/MainWindow.cpp" line="221" />
         <source>S&amp;tep</source>
         <translation>S&amp;tep</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="218" />
+        <location filename="../app/desktop/MainWindow.cpp" line="223" />
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pause and advance by one time step (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="223" />
+        <location filename="../app/desktop/MainWindow.cpp" line="228" />
         <source>&amp;Reset</source>
         <translation>&amp;Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="223" />
+        <location filename="../app/desktop/MainWindow.cpp" line="228" />
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="225" />
+        <location filename="../app/desktop/MainWindow.cpp" line="230" />
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Restart the scene from time 0 with the current parameters (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="231" />
+        <location filename="../app/desktop/MainWindow.cpp" line="236" />
         <source>Reset &amp;View</source>
         <translation>Reset &amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="232" />
+        <location filename="../app/desktop/MainWindow.cpp" line="237" />
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="233" />
+        <location filename="../app/desktop/MainWindow.cpp" line="238" />
         <source>Back to the scene's camera (Ctrl+0)</source>
         <translation>Back to the scene's camera (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="236" />
+        <location filename="../app/desktop/MainWindow.cpp" line="241" />
         <source>&amp;Frame All</source>
         <translation>&amp;Frame All</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="237" />
+        <location filename="../app/desktop/MainWindow.cpp" line="242" />
         <source>Look at everything in the scene from the current direction (F)</source>
         <translation>Look at everything in the scene from the current direction (F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="239" />
+        <location filename="../app/desktop/MainWindow.cpp" line="244" />
+        <source>Show &amp;Forces</source>
+        <translation>Show &amp;Forces</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="247" />
+        <source>Arrows for the wind, constant forces and attractors</source>
+        <translation>Arrows for the wind, constant forces and attractors</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="249" />
         <source>Frame &amp;Selected</source>
         <translation>Frame &amp;Selected</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="240" />
+        <location filename="../app/desktop/MainWindow.cpp" line="250" />
         <source>Shift+F</source>
         <translation>Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="242" />
+        <location filename="../app/desktop/MainWindow.cpp" line="252" />
         <source>Look at the object selected in the Objects dock from the current direction (Shift+F)</source>
         <translation>Look at the object selected in the Objects dock from the current direction (Shift+F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="245" />
+        <location filename="../app/desktop/MainWindow.cpp" line="255" />
         <source>&amp;Grab Cloth</source>
         <translation>&amp;Grab Cloth</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="248" />
+        <location filename="../app/desktop/MainWindow.cpp" line="258" />
         <source>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</source>
         <translation>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="254" />
+        <location filename="../app/desktop/MainWindow.cpp" line="264" />
         <source>&amp;Shaded</source>
         <translation>&amp;Shaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="255" />
+        <location filename="../app/desktop/MainWindow.cpp" line="265" />
         <source>&amp;Wireframe</source>
         <translation>&amp;Wireframe</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="256" />
+        <location filename="../app/desktop/MainWindow.cpp" line="266" />
         <source>&amp;Particles</source>
         <translation>&amp;Particles</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="257" />
+        <location filename="../app/desktop/MainWindow.cpp" line="267" />
         <source>Sp&amp;rings</source>
         <translation>Sp&amp;rings</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="258" />
+        <location filename="../app/desktop/MainWindow.cpp" line="268" />
         <source>S&amp;train Map</source>
         <translation>S&amp;train Map</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="270" />
+        <location filename="../app/desktop/MainWindow.cpp" line="280" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Store Camera in Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="271" />
+        <location filename="../app/desktop/MainWindow.cpp" line="281" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Save the current view with the scene as its starting camera</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="273" />
+        <location filename="../app/desktop/MainWindow.cpp" line="283" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="275" />
+        <location filename="../app/desktop/MainWindow.cpp" line="285" />
         <source>&amp;About Telar</source>
         <translation>&amp;About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="280" />
+        <location filename="../app/desktop/MainWindow.cpp" line="290" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="281" />
+        <location filename="../app/desktop/MainWindow.cpp" line="291" />
         <source>&amp;New from Template</source>
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="296" />
+        <location filename="../app/desktop/MainWindow.cpp" line="306" />
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="298" />
+        <location filename="../app/desktop/MainWindow.cpp" line="308" />
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="307" />
+        <location filename="../app/desktop/MainWindow.cpp" line="317" />
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="311" />
+        <location filename="../app/desktop/MainWindow.cpp" line="321" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="316" />
+        <location filename="../app/desktop/MainWindow.cpp" line="326" />
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="319" />
+        <location filename="../app/desktop/MainWindow.cpp" line="329" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="325" />
+        <location filename="../app/desktop/MainWindow.cpp" line="335" />
         <source>&amp;Draw Cloth As</source>
         <translation>&amp;Draw Cloth As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="334" />
+        <location filename="../app/desktop/MainWindow.cpp" line="345" />
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="338" />
+        <location filename="../app/desktop/MainWindow.cpp" line="349" />
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="345" />
+        <location filename="../app/desktop/MainWindow.cpp" line="356" />
         <source>Start a new scene of any type</source>
         <translation>Start a new scene of any type</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="362" />
+        <location filename="../app/desktop/MainWindow.cpp" line="373" />
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="369" />
-        <location filename="../app/desktop/MainWindow.cpp" line="627" />
-        <location filename="../app/desktop/MainWindow.cpp" line="641" />
+        <location filename="../app/desktop/MainWindow.cpp" line="380" />
+        <location filename="../app/desktop/MainWindow.cpp" line="638" />
+        <location filename="../app/desktop/MainWindow.cpp" line="652" />
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="379" />
+        <location filename="../app/desktop/MainWindow.cpp" line="390" />
         <source>Objects</source>
         <translation>Objects</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="388" />
+        <location filename="../app/desktop/MainWindow.cpp" line="399" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152" />
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="394" />
+        <location filename="../app/desktop/MainWindow.cpp" line="405" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149" />
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="449" />
+        <location filename="../app/desktop/MainWindow.cpp" line="460" />
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="450" />
+        <location filename="../app/desktop/MainWindow.cpp" line="461" />
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="451" />
-        <location filename="../app/desktop/MainWindow.cpp" line="874" />
+        <location filename="../app/desktop/MainWindow.cpp" line="462" />
+        <location filename="../app/desktop/MainWindow.cpp" line="885" />
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="452" />
+        <location filename="../app/desktop/MainWindow.cpp" line="463" />
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="343" />
-        <location filename="../app/desktop/MainWindow.cpp" line="466" />
+        <location filename="../app/desktop/MainWindow.cpp" line="354" />
+        <location filename="../app/desktop/MainWindow.cpp" line="477" />
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="136" />
+        <location filename="../app/desktop/MainWindow.cpp" line="141" />
         <source>The cloth follows the mouse while the simulation plays (F5)</source>
         <translation>The cloth follows the mouse while the simulation plays (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="478" />
+        <location filename="../app/desktop/MainWindow.cpp" line="489" />
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="492" />
+        <location filename="../app/desktop/MainWindow.cpp" line="503" />
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="495" />
-        <location filename="../app/desktop/MainWindow.cpp" line="512" />
+        <location filename="../app/desktop/MainWindow.cpp" line="506" />
+        <location filename="../app/desktop/MainWindow.cpp" line="523" />
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="507" />
+        <location filename="../app/desktop/MainWindow.cpp" line="518" />
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="521" />
-        <location filename="../app/desktop/MainWindow.cpp" line="564" />
+        <location filename="../app/desktop/MainWindow.cpp" line="532" />
+        <location filename="../app/desktop/MainWindow.cpp" line="575" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="543" />
+        <location filename="../app/desktop/MainWindow.cpp" line="554" />
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="544" />
+        <location filename="../app/desktop/MainWindow.cpp" line="555" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="552" />
+        <location filename="../app/desktop/MainWindow.cpp" line="563" />
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="559" />
+        <location filename="../app/desktop/MainWindow.cpp" line="570" />
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="565" />
+        <location filename="../app/desktop/MainWindow.cpp" line="576" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="600" />
+        <location filename="../app/desktop/MainWindow.cpp" line="611" />
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="603" />
+        <location filename="../app/desktop/MainWindow.cpp" line="614" />
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="626" />
+        <location filename="../app/desktop/MainWindow.cpp" line="637" />
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="669" />
+        <location filename="../app/desktop/MainWindow.cpp" line="680" />
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. It is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="680" />
+        <location filename="../app/desktop/MainWindow.cpp" line="691" />
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="681" />
+        <location filename="../app/desktop/MainWindow.cpp" line="692" />
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -4091,47 +4101,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 The surface is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="759" />
+        <location filename="../app/desktop/MainWindow.cpp" line="770" />
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="846" />
+        <location filename="../app/desktop/MainWindow.cpp" line="857" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="861" />
+        <location filename="../app/desktop/MainWindow.cpp" line="872" />
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ stretched %1 % (warning above %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="864" />
+        <location filename="../app/desktop/MainWindow.cpp" line="875" />
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="867" />
+        <location filename="../app/desktop/MainWindow.cpp" line="878" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="868" />
+        <location filename="../app/desktop/MainWindow.cpp" line="879" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="869" />
+        <location filename="../app/desktop/MainWindow.cpp" line="880" />
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="873" />
+        <location filename="../app/desktop/MainWindow.cpp" line="884" />
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="876" />
+        <location filename="../app/desktop/MainWindow.cpp" line="887" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -4139,32 +4149,32 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="880" />
+        <location filename="../app/desktop/MainWindow.cpp" line="891" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="905" />
+        <location filename="../app/desktop/MainWindow.cpp" line="920" />
         <source>Select an added object in the Objects dock first</source>
         <translation>Select an added object in the Objects dock first</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="953" />
+        <location filename="../app/desktop/MainWindow.cpp" line="968" />
         <source>Unpinned particle (%1, %2)</source>
         <translation>Unpinned particle (%1, %2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="954" />
+        <location filename="../app/desktop/MainWindow.cpp" line="969" />
         <source>Pinned particle (%1, %2)</source>
         <translation>Pinned particle (%1, %2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1016" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1031" />
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1017" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1032" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4228,7 +4238,7 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
     </message>
     <message>
         <location filename="../app/desktop/ObjectsDock.cpp" line="37" />
-        <location filename="../app/desktop/ObjectsDock.cpp" line="250" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="249" />
         <source>Cloth</source>
         <translation>Cloth</translation>
     </message>
@@ -4361,67 +4371,67 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         <translation>Colour</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="170" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="169" />
         <source>Add</source>
         <translation>Add</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="171" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="170" />
         <source>Add an object to the scene</source>
         <translation>Add an object to the scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="180" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="179" />
         <source>Mesh from OBJ File…</source>
         <translation>Mesh from OBJ File…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="183" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="182" />
         <source>Add a Mesh Collider</source>
         <translation>Add a Mesh Collider</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="184" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="183" />
         <source>Wavefront OBJ (*.obj)</source>
         <translation>Wavefront OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="187" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="186" />
         <source>Mesh</source>
         <translation>Mesh</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="190" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="189" />
         <source>Remove</source>
         <translation>Remove</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="192" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="191" />
         <source>Remove the selected object (the scene's own cannot be removed)</source>
         <translation>Remove the selected object (the scene's own cannot be removed)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="205" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="204" />
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="205" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="204" />
         <source>Type</source>
         <translation>Type</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="209" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="208" />
         <source>In the scene</source>
         <translation>In the scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="210" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="209" />
         <source>Added</source>
         <translation>Added</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="252" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="253" />
         <source>%1 × %2 particles</source>
         <translation>%1 × %2 particles</translation>
     </message>
@@ -4842,22 +4852,22 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
 <context>
     <name>telar::desktop::Viewport</name>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="97" />
+        <location filename="../app/desktop/Viewport.cpp" line="98" />
         <source>Each particle coloured by the largest strain (stretch beyond rest length) of its structural springs</source>
         <translation>Each particle coloured by the largest strain (stretch beyond rest length) of its structural springs</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="106" />
+        <location filename="../app/desktop/Viewport.cpp" line="107" />
         <source>0 %</source>
         <translation>0 %</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="107" />
+        <location filename="../app/desktop/Viewport.cpp" line="108" />
         <source>≥ %1 %</source>
         <translation>≥ %1 %</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="108" />
+        <location filename="../app/desktop/Viewport.cpp" line="109" />
         <source>Strain</source>
         <translation>Strain</translation>
     </message>

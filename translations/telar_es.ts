@@ -3701,388 +3701,398 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
 <context>
     <name>telar::desktop::MainWindow</name>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="146" />
+        <location filename="../app/desktop/MainWindow.cpp" line="151" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138" />
         <source>&amp;Pause</source>
         <translation>&amp;Pausa</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="146" />
-        <location filename="../app/desktop/MainWindow.cpp" line="210" />
+        <location filename="../app/desktop/MainWindow.cpp" line="151" />
+        <location filename="../app/desktop/MainWindow.cpp" line="215" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="138" />
         <source>&amp;Play</source>
         <translation>&amp;Reproducir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="184" />
+        <location filename="../app/desktop/MainWindow.cpp" line="189" />
         <source>&amp;Open…</source>
         <translation>&amp;Abrir…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="191" />
+        <location filename="../app/desktop/MainWindow.cpp" line="196" />
         <source>&amp;Save</source>
         <translation>&amp;Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="194" />
+        <location filename="../app/desktop/MainWindow.cpp" line="199" />
         <source>Save &amp;As…</source>
         <translation>Guardar &amp;como…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="196" />
+        <location filename="../app/desktop/MainWindow.cpp" line="201" />
         <source>&amp;Revert</source>
         <translation>Re&amp;vertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="198" />
+        <location filename="../app/desktop/MainWindow.cpp" line="203" />
         <source>&amp;Quit</source>
         <translation>&amp;Salir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="201" />
+        <location filename="../app/desktop/MainWindow.cpp" line="206" />
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="205" />
+        <location filename="../app/desktop/MainWindow.cpp" line="210" />
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="207" />
+        <location filename="../app/desktop/MainWindow.cpp" line="212" />
         <source>Ctrl+Y</source>
         <translation>Ctrl+Y</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="212" />
+        <location filename="../app/desktop/MainWindow.cpp" line="217" />
         <source>Ctrl+Space</source>
         <translation>Ctrl+Space</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="214" />
+        <location filename="../app/desktop/MainWindow.cpp" line="219" />
         <source>Play or pause the simulation (F5)</source>
         <translation>Reproduce o pausa la simulación (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="216" />
+        <location filename="../app/desktop/MainWindow.cpp" line="221" />
         <source>S&amp;tep</source>
         <translation>&amp;Paso</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="218" />
+        <location filename="../app/desktop/MainWindow.cpp" line="223" />
         <source>Pause and advance by one time step (F6)</source>
         <translation>Pausa y avanza un paso de tiempo (F6)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="223" />
+        <location filename="../app/desktop/MainWindow.cpp" line="228" />
         <source>&amp;Reset</source>
         <translation>Re&amp;iniciar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="223" />
+        <location filename="../app/desktop/MainWindow.cpp" line="228" />
         <source>Ctrl+R</source>
         <translation>Ctrl+R</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="225" />
+        <location filename="../app/desktop/MainWindow.cpp" line="230" />
         <source>Restart the scene from time 0 with the current parameters (Ctrl+R)</source>
         <translation>Reinicia la escena desde el tiempo 0 con los parámetros actuales (Ctrl+R)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="231" />
+        <location filename="../app/desktop/MainWindow.cpp" line="236" />
         <source>Reset &amp;View</source>
         <translation>Restablecer &amp;vista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="232" />
+        <location filename="../app/desktop/MainWindow.cpp" line="237" />
         <source>Ctrl+0</source>
         <translation>Ctrl+0</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="233" />
+        <location filename="../app/desktop/MainWindow.cpp" line="238" />
         <source>Back to the scene's camera (Ctrl+0)</source>
         <translation>Vuelve a la cámara de la escena (Ctrl+0)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="236" />
+        <location filename="../app/desktop/MainWindow.cpp" line="241" />
         <source>&amp;Frame All</source>
         <translation>&amp;Encuadrar todo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="237" />
+        <location filename="../app/desktop/MainWindow.cpp" line="242" />
         <source>Look at everything in the scene from the current direction (F)</source>
         <translation>Mirar todo lo que hay en la escena desde la dirección actual (F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="239" />
+        <location filename="../app/desktop/MainWindow.cpp" line="244" />
+        <source>Show &amp;Forces</source>
+        <translation>Mostrar las &amp;fuerzas</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="247" />
+        <source>Arrows for the wind, constant forces and attractors</source>
+        <translation>Flechas para el viento, las fuerzas constantes y los atractores</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/MainWindow.cpp" line="249" />
         <source>Frame &amp;Selected</source>
         <translation>Encuadrar la &amp;selección</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="240" />
+        <location filename="../app/desktop/MainWindow.cpp" line="250" />
         <source>Shift+F</source>
         <translation>Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="242" />
+        <location filename="../app/desktop/MainWindow.cpp" line="252" />
         <source>Look at the object selected in the Objects dock from the current direction (Shift+F)</source>
         <translation>Mirar el objeto seleccionado en el panel Objetos desde la dirección actual (Shift+F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="245" />
+        <location filename="../app/desktop/MainWindow.cpp" line="255" />
         <source>&amp;Grab Cloth</source>
         <translation>&amp;Agarrar la tela</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="248" />
+        <location filename="../app/desktop/MainWindow.cpp" line="258" />
         <source>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</source>
         <translation>Arrastrar la tela con el botón izquierdo mientras la simulación avanza; un arrastre fuera de la tela sigue girando la vista. Ctrl+clic fija o suelta una partícula. (G)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="254" />
+        <location filename="../app/desktop/MainWindow.cpp" line="264" />
         <source>&amp;Shaded</source>
         <translation>&amp;Sombreada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="255" />
+        <location filename="../app/desktop/MainWindow.cpp" line="265" />
         <source>&amp;Wireframe</source>
         <translation>&amp;Alambre</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="256" />
+        <location filename="../app/desktop/MainWindow.cpp" line="266" />
         <source>&amp;Particles</source>
         <translation>&amp;Partículas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="257" />
+        <location filename="../app/desktop/MainWindow.cpp" line="267" />
         <source>Sp&amp;rings</source>
         <translation>&amp;Muelles</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="258" />
+        <location filename="../app/desktop/MainWindow.cpp" line="268" />
         <source>S&amp;train Map</source>
         <translation>Mapa de &amp;deformación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="270" />
+        <location filename="../app/desktop/MainWindow.cpp" line="280" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Guardar la cámara en la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="271" />
+        <location filename="../app/desktop/MainWindow.cpp" line="281" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Guarda la vista actual con la escena como su cámara inicial</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="273" />
+        <location filename="../app/desktop/MainWindow.cpp" line="283" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="275" />
+        <location filename="../app/desktop/MainWindow.cpp" line="285" />
         <source>&amp;About Telar</source>
         <translation>&amp;Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="280" />
+        <location filename="../app/desktop/MainWindow.cpp" line="290" />
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="281" />
+        <location filename="../app/desktop/MainWindow.cpp" line="291" />
         <source>&amp;New from Template</source>
         <translation>&amp;Nuevo a partir de plantilla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="296" />
+        <location filename="../app/desktop/MainWindow.cpp" line="306" />
         <source>No scene plugins loaded</source>
         <translation>No hay plugins de escena cargados</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="298" />
+        <location filename="../app/desktop/MainWindow.cpp" line="308" />
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="307" />
+        <location filename="../app/desktop/MainWindow.cpp" line="317" />
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="311" />
+        <location filename="../app/desktop/MainWindow.cpp" line="321" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="316" />
+        <location filename="../app/desktop/MainWindow.cpp" line="326" />
         <source>S&amp;cene</source>
         <translation>Es&amp;cena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="319" />
+        <location filename="../app/desktop/MainWindow.cpp" line="329" />
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="325" />
+        <location filename="../app/desktop/MainWindow.cpp" line="335" />
         <source>&amp;Draw Cloth As</source>
         <translation>&amp;Dibujar la tela como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="334" />
+        <location filename="../app/desktop/MainWindow.cpp" line="345" />
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="338" />
+        <location filename="../app/desktop/MainWindow.cpp" line="349" />
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="345" />
+        <location filename="../app/desktop/MainWindow.cpp" line="356" />
         <source>Start a new scene of any type</source>
         <translation>Empezar una escena nueva de cualquier tipo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="362" />
+        <location filename="../app/desktop/MainWindow.cpp" line="373" />
         <source>Scene Actions</source>
         <translation>Acciones de la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="369" />
-        <location filename="../app/desktop/MainWindow.cpp" line="627" />
-        <location filename="../app/desktop/MainWindow.cpp" line="641" />
+        <location filename="../app/desktop/MainWindow.cpp" line="380" />
+        <location filename="../app/desktop/MainWindow.cpp" line="638" />
+        <location filename="../app/desktop/MainWindow.cpp" line="652" />
         <source>Scene</source>
         <translation>Escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="379" />
+        <location filename="../app/desktop/MainWindow.cpp" line="390" />
         <source>Objects</source>
         <translation>Objetos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="388" />
+        <location filename="../app/desktop/MainWindow.cpp" line="399" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152" />
         <source>Forces</source>
         <translation>Fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="394" />
+        <location filename="../app/desktop/MainWindow.cpp" line="405" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149" />
         <source>Simulation</source>
         <translation>Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="449" />
+        <location filename="../app/desktop/MainWindow.cpp" line="460" />
         <source>Simulated time</source>
         <translation>Tiempo simulado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="450" />
+        <location filename="../app/desktop/MainWindow.cpp" line="461" />
         <source>Frames drawn per second</source>
         <translation>Fotogramas dibujados por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="451" />
-        <location filename="../app/desktop/MainWindow.cpp" line="874" />
+        <location filename="../app/desktop/MainWindow.cpp" line="462" />
+        <location filename="../app/desktop/MainWindow.cpp" line="885" />
         <source>Simulation steps per second</source>
         <translation>Pasos de simulación por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="452" />
+        <location filename="../app/desktop/MainWindow.cpp" line="463" />
         <source>Particles simulated</source>
         <translation>Partículas simuladas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="343" />
-        <location filename="../app/desktop/MainWindow.cpp" line="466" />
+        <location filename="../app/desktop/MainWindow.cpp" line="354" />
+        <location filename="../app/desktop/MainWindow.cpp" line="477" />
         <source>New Scene</source>
         <translation>Escena nueva</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="136" />
+        <location filename="../app/desktop/MainWindow.cpp" line="141" />
         <source>The cloth follows the mouse while the simulation plays (F5)</source>
         <translation>La tela sigue al ratón mientras la simulación avanza (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="478" />
+        <location filename="../app/desktop/MainWindow.cpp" line="489" />
         <source>Open</source>
         <translation>Abrir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="492" />
+        <location filename="../app/desktop/MainWindow.cpp" line="503" />
         <source>Save</source>
         <translation>Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="495" />
-        <location filename="../app/desktop/MainWindow.cpp" line="512" />
+        <location filename="../app/desktop/MainWindow.cpp" line="506" />
+        <location filename="../app/desktop/MainWindow.cpp" line="523" />
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="507" />
+        <location filename="../app/desktop/MainWindow.cpp" line="518" />
         <source>Save As</source>
         <translation>Guardar como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="521" />
-        <location filename="../app/desktop/MainWindow.cpp" line="564" />
+        <location filename="../app/desktop/MainWindow.cpp" line="532" />
+        <location filename="../app/desktop/MainWindow.cpp" line="575" />
         <source>Revert</source>
         <translation>Revertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="543" />
+        <location filename="../app/desktop/MainWindow.cpp" line="554" />
         <source>Unsaved Changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="544" />
+        <location filename="../app/desktop/MainWindow.cpp" line="555" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 tiene cambios sin guardar. ¿Guardarlos antes?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="552" />
+        <location filename="../app/desktop/MainWindow.cpp" line="563" />
         <source>Open Scene</source>
         <translation>Abrir escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="559" />
+        <location filename="../app/desktop/MainWindow.cpp" line="570" />
         <source>Save Scene</source>
         <translation>Guardar escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="565" />
+        <location filename="../app/desktop/MainWindow.cpp" line="576" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>¿Descartar todos los cambios desde que se guardó %1 por última vez?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="600" />
+        <location filename="../app/desktop/MainWindow.cpp" line="611" />
         <source>No recent files</source>
         <translation>No hay archivos recientes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="603" />
+        <location filename="../app/desktop/MainWindow.cpp" line="614" />
         <source>&amp;Clear List</source>
         <translation>&amp;Vaciar la lista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="626" />
+        <location filename="../app/desktop/MainWindow.cpp" line="637" />
         <source>Scene: %1</source>
         <translation>Escena: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="669" />
+        <location filename="../app/desktop/MainWindow.cpp" line="680" />
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. Se dibuja en su color liso hasta que se corrija la textura.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="680" />
+        <location filename="../app/desktop/MainWindow.cpp" line="691" />
         <source>Texture</source>
         <translation>Textura</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="681" />
+        <location filename="../app/desktop/MainWindow.cpp" line="692" />
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -4091,47 +4101,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 La superficie se dibuja en su color liso hasta que se corrija la textura.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="759" />
+        <location filename="../app/desktop/MainWindow.cpp" line="770" />
         <source>This scene has no actions</source>
         <translation>Esta escena no tiene acciones</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="846" />
+        <location filename="../app/desktop/MainWindow.cpp" line="857" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulación detenida: %1 — cambie un parámetro o reinicie</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="861" />
+        <location filename="../app/desktop/MainWindow.cpp" line="872" />
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ estirada un %1 % (aviso por encima del %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="864" />
+        <location filename="../app/desktop/MainWindow.cpp" line="875" />
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>La mayor deformación de los muelles supera simulation.warnStrain: ninguna tela real se estira tanto</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="867" />
+        <location filename="../app/desktop/MainWindow.cpp" line="878" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="868" />
+        <location filename="../app/desktop/MainWindow.cpp" line="879" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="869" />
+        <location filename="../app/desktop/MainWindow.cpp" line="880" />
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="873" />
+        <location filename="../app/desktop/MainWindow.cpp" line="884" />
         <source>Simulation steps per second — slower than real time</source>
         <translation>Pasos de simulación por segundo — más lento que el tiempo real</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="876" />
+        <location filename="../app/desktop/MainWindow.cpp" line="887" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n partícula</numerusform>
@@ -4139,32 +4149,32 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="880" />
+        <location filename="../app/desktop/MainWindow.cpp" line="891" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="905" />
+        <location filename="../app/desktop/MainWindow.cpp" line="920" />
         <source>Select an added object in the Objects dock first</source>
         <translation>Seleccione antes un objeto añadido en el panel Objetos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="953" />
+        <location filename="../app/desktop/MainWindow.cpp" line="968" />
         <source>Unpinned particle (%1, %2)</source>
         <translation>Partícula (%1, %2) soltada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="954" />
+        <location filename="../app/desktop/MainWindow.cpp" line="969" />
         <source>Pinned particle (%1, %2)</source>
         <translation>Partícula (%1, %2) fijada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1016" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1031" />
         <source>About Telar</source>
         <translation>Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1017" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1032" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Crea y simula escenas de tela: banderas, telones, tiras y telas que caen sobre esferas, como sistemas masa-muelle (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Hecho con Qt %2 y Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4228,7 +4238,7 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
     </message>
     <message>
         <location filename="../app/desktop/ObjectsDock.cpp" line="37" />
-        <location filename="../app/desktop/ObjectsDock.cpp" line="250" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="249" />
         <source>Cloth</source>
         <translation>Tela</translation>
     </message>
@@ -4361,67 +4371,67 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         <translation>Color</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="170" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="169" />
         <source>Add</source>
         <translation>Añadir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="171" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="170" />
         <source>Add an object to the scene</source>
         <translation>Añadir un objeto a la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="180" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="179" />
         <source>Mesh from OBJ File…</source>
         <translation>Malla desde un archivo OBJ…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="183" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="182" />
         <source>Add a Mesh Collider</source>
         <translation>Añadir un colisionador de malla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="184" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="183" />
         <source>Wavefront OBJ (*.obj)</source>
         <translation>Wavefront OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="187" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="186" />
         <source>Mesh</source>
         <translation>Malla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="190" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="189" />
         <source>Remove</source>
         <translation>Quitar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="192" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="191" />
         <source>Remove the selected object (the scene's own cannot be removed)</source>
         <translation>Quitar el objeto seleccionado (los propios de la escena no se pueden quitar)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="205" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="204" />
         <source>Name</source>
         <translation>Nombre</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="205" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="204" />
         <source>Type</source>
         <translation>Tipo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="209" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="208" />
         <source>In the scene</source>
         <translation>En la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="210" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="209" />
         <source>Added</source>
         <translation>Añadidos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/ObjectsDock.cpp" line="252" />
+        <location filename="../app/desktop/ObjectsDock.cpp" line="253" />
         <source>%1 × %2 particles</source>
         <translation>%1 × %2 partículas</translation>
     </message>
@@ -4842,22 +4852,22 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
 <context>
     <name>telar::desktop::Viewport</name>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="97" />
+        <location filename="../app/desktop/Viewport.cpp" line="98" />
         <source>Each particle coloured by the largest strain (stretch beyond rest length) of its structural springs</source>
         <translation>Cada partícula coloreada según la mayor deformación (estiramiento más allá de la longitud en reposo) de sus muelles estructurales</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="106" />
+        <location filename="../app/desktop/Viewport.cpp" line="107" />
         <source>0 %</source>
         <translation>0 %</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="107" />
+        <location filename="../app/desktop/Viewport.cpp" line="108" />
         <source>≥ %1 %</source>
         <translation>≥ %1 %</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Viewport.cpp" line="108" />
+        <location filename="../app/desktop/Viewport.cpp" line="109" />
         <source>Strain</source>
         <translation>Deformación</translation>
     </message>

@@ -76,6 +76,7 @@ int GrabSession::run(const QString& pngPath, double after, QSize size, bool hide
     view.setFrame(std::make_shared<FrameSnapshot>(runner.snapshot()));
     view.setClothsVisible(!hideCloths);
     view.setViewMode(mode);
+    view.setForceMarkers(Viewport::forceMarkers(runner.description()));
     view.show();
 
     QElapsedTimer clock;

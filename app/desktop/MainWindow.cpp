@@ -93,6 +93,8 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     createStatusBar();
 
     connect(doc_, &Document::descriptionReplaced, this, [this] {
+        updateForceMarkers();
+        objects_->refresh();
         rebuildSceneForm();
         simForm_->setValues(simulationFormValues());
         updateSolverKnobs();
@@ -101,6 +103,8 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     });
     connect(doc_, &Document::valueChanged, this, [this](const QString& path, const QVariant& v) {
         sim_->setValue(path, v);
+        if (path.startsWith(QLatin1String("force.")))
+            updateForceMarkers();
         const Result<ParamPath> p = ParamPath::parse(path);
         if (!p)
             return;
@@ -115,6 +119,7 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     connect(doc_, &Document::structureChanged, this, [this] {
         sim_->applyDescription(doc_->description());
         objects_->refresh();
+        updateForceMarkers();
         if (sceneForm_)
             sceneForm_->setValues(doc_->description().values);
         if (doc_->description().hasCamera)
@@ -236,6 +241,12 @@ void MainWindow::createActions() {
         make(QStringLiteral("actionFrameAll"), tr("&Frame All"), QKeySequence(Qt::Key_F));
     frameAll->setToolTip(tr("Look at everything in the scene from the current direction (F)"));
     connect(frameAll, &QAction::triggered, viewport_, &Viewport::frameAll);
+    QAction* showForces =
+        make(QStringLiteral("actionShowForces"), tr("Show &Forces"), QKeySequence());
+    showForces->setCheckable(true);
+    showForces->setChecked(true);
+    showForces->setToolTip(tr("Arrows for the wind, constant forces and attractors"));
+    connect(showForces, &QAction::toggled, viewport_, &Viewport::setForceMarkersVisible);
     QAction* frameSelected = make(QStringLiteral("actionFrameSelected"), tr("Frame &Selected"),
                                   QKeySequence(tr("Shift+F")));
     frameSelected->setToolTip(
@@ -326,6 +337,7 @@ void MainWindow::createMenus() {
     modesMenu->setObjectName(QStringLiteral("menuViewMode"));
     for (int k = 0; k < 5; ++k)
         modesMenu->addAction(action(QStringLiteral("actionViewMode%1").arg(k)));
+    viewMenu_->addAction(action(QStringLiteral("actionShowForces")));
     viewMenu_->addAction(action(QStringLiteral("actionGrabTool")));
     viewMenu_->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
@@ -897,6 +909,10 @@ void MainWindow::updateSolverKnobs() {
     for (const QString& k : simForm_->keys())
         if (QWidget* e = simForm_->editor(k))
             e->setEnabled(simulationKeyApplies(k, integrator));
+}
+
+void MainWindow::updateForceMarkers() {
+    viewport_->setForceMarkers(Viewport::forceMarkers(doc_->description()));
 }
 
 void MainWindow::frameSelected() {

@@ -118,6 +118,8 @@ private:
     void togglePin(int cloth, int column, int row);
     /// View ▸ Frame Selected: the object selected in the Objects dock.
     void frameSelected();
+    /// The viewport's force arrows from the description's forces.
+    void updateForceMarkers();
     void releaseHeldKeys();
     void createTimeline();
     void addTimelineMenus();

@@ -9,6 +9,7 @@
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
+#include <Qt3DExtras/QConeMesh>
 #include <Qt3DExtras/QCuboidMesh>
 #include <Qt3DExtras/QCylinderMesh>
 #include <Qt3DExtras/QDiffuseSpecularMaterial>
@@ -292,6 +293,7 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     frame_.reset();
     delete content_; // deletes every child node of the old scene
     content_ = nullptr;
+    markerRoot_ = nullptr;
     cloths_.clear();
     bodies_.clear();
     textures_.clear();
@@ -340,6 +342,9 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     }
     buildProps(look);
     buildMeshes();
+    markerRoot_ = nullptr;  // went with the old content
+    markersAtFrame_ = true; // placed over the cloths once a frame shows where they are
+    buildForceMarkers();
     const auto textures = content_->findChildren<Qt3DRender::QAbstractTexture*>();
     textures_.assign(textures.begin(), textures.end());
     textureProblems_.removeDuplicates();
@@ -350,6 +355,139 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         fitHome_ = true;
         fitOnNextFrame_ = true;
         resetView();
+    }
+}
+
+std::vector<Viewport::ForceMarker> Viewport::forceMarkers(const SceneDescription& d) {
+    std::vector<ForceMarker> out;
+    auto vec = [](const QVariant& v) {
+        const QVariantList l = v.toList();
+        return l.size() == 3 ? physics::Vec3(l[0].toDouble(), l[1].toDouble(), l[2].toDouble())
+                             : physics::Vec3::Zero();
+    };
+    for (const ForceInstance& f : d.forces) {
+        if (!f.enabled)
+            continue;
+        ForceMarker m;
+        if (f.id == QLatin1String("wind")) {
+            m.vector = vec(f.values.value(QStringLiteral("velocity")));
+        } else if (f.id == QLatin1String("constant")) {
+            m.vector = vec(f.values.value(QStringLiteral("force")));
+            m.color = QStringLiteral("#d07a2f");
+        } else if (f.id == QLatin1String("attractor")) {
+            m.kind = ForceMarker::Kind::Attractor;
+            m.center = vec(f.values.value(QStringLiteral("center")));
+            m.pushes = f.values.value(QStringLiteral("strength")).toDouble() < 0.0;
+            m.color = QStringLiteral("#8a3fc0");
+        } else {
+            continue;
+        }
+        out.push_back(m);
+    }
+    return out;
+}
+
+void Viewport::setForceMarkers(const std::vector<ForceMarker>& markers) {
+    markers_ = markers;
+    buildForceMarkers();
+}
+
+void Viewport::setForceMarkersVisible(bool visible) {
+    markersVisible_ = visible;
+    if (markerRoot_)
+        markerRoot_->setEnabled(visible);
+}
+
+void Viewport::addArrow(Qt3DCore::QEntity* parent, const physics::Vec3& from,
+                        const physics::Vec3& along, const QColor& color) {
+    const double length = along.norm();
+    if (!(length > 1e-6))
+        return;
+    const QVector3D dir = toQt(along / length);
+    const QQuaternion turn = QQuaternion::rotationTo(QVector3D(0, 1, 0), dir);
+    const double head = std::min(0.35 * length, 0.12);
+    auto part = [&](Qt3DCore::QComponent* mesh, const physics::Vec3& middle) {
+        auto* e = new Qt3DCore::QEntity(parent);
+        auto* t = new Qt3DCore::QTransform(e);
+        t->setTranslation(toQt(middle));
+        t->setRotation(turn);
+        auto* m = new Qt3DExtras::QDiffuseSpecularMaterial(e);
+        m->setDiffuse(color);
+        m->setAmbient(color.darker(200));
+        m->setSpecular(QColor(30, 30, 30));
+        e->addComponent(mesh);
+        e->addComponent(t);
+        e->addComponent(m);
+    };
+    const physics::Vec3 unit = along / length;
+    auto* shaft = new Qt3DExtras::QCylinderMesh();
+    shaft->setRadius(float(std::max(0.006, 0.02 * length)));
+    shaft->setLength(float(length - head));
+    shaft->setSlices(12);
+    part(shaft, from + unit * ((length - head) / 2));
+    auto* cone = new Qt3DExtras::QConeMesh();
+    cone->setBottomRadius(float(std::max(0.018, 0.06 * length)));
+    cone->setTopRadius(0.0f);
+    cone->setLength(float(head));
+    cone->setSlices(16);
+    part(cone, from + unit * (length - head / 2));
+    ++arrowCount_;
+}
+
+void Viewport::buildForceMarkers() {
+    if (markerRoot_) {
+        // Later, not now: nodes made in this turn of the event loop still have Qt 3D's
+        // construction events queued, which must not find their parent gone.
+        markerRoot_->setEnabled(false);
+        markerRoot_->deleteLater();
+        markerRoot_ = nullptr;
+    }
+    arrowCount_ = 0;
+    if (!content_ || markers_.empty())
+        return;
+    markerRoot_ = new Qt3DCore::QEntity(content_);
+    markerRoot_->setEnabled(markersVisible_);
+    // Flows go above the cloths: the top of their box at the time, at its centre.
+    physics::Vec3 lo = physics::Vec3::Constant(std::numeric_limits<double>::infinity());
+    physics::Vec3 hi = -lo;
+    if (frame_)
+        for (const auto& cloth : frame_->cloths)
+            for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3) {
+                const physics::Vec3 p(cloth.positions[k], cloth.positions[k + 1],
+                                      cloth.positions[k + 2]);
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+    if (!(lo.array() <= hi.array()).all()) {
+        lo = physics::Vec3(-0.5, 0.5, -0.5);
+        hi = physics::Vec3(0.5, 1.5, 0.5);
+    }
+    int flows = 0;
+    for (const ForceMarker& m : markers_) {
+        const QColor color = colorOr(m.color, QColor(0x2f, 0x6f, 0xd0));
+        if (m.kind == ForceMarker::Kind::Flow) {
+            const double size = m.vector.norm();
+            if (!(size > 0.0))
+                continue;
+            // 0.1 m per unit (m/s or N/kg), between 0.3 and 1.2 m: readable, never huge.
+            const physics::Vec3 along = m.vector / size * std::clamp(0.1 * size, 0.3, 1.2);
+            const physics::Vec3 middle((lo.x() + hi.x()) / 2, hi.y() + 0.25 + 0.2 * flows,
+                                       (lo.z() + hi.z()) / 2);
+            addArrow(markerRoot_, middle - along / 2, along, color);
+            ++flows;
+        } else {
+            constexpr double kReach = 0.3; // m: six arrows from this far
+            for (int axis = 0; axis < 3; ++axis)
+                for (double sign : {-1.0, 1.0}) {
+                    physics::Vec3 d = physics::Vec3::Zero();
+                    d[axis] = sign * kReach;
+                    const physics::Vec3 tip = m.center + d * 0.25;
+                    if (m.pushes)
+                        addArrow(markerRoot_, tip, d * 0.75, color);
+                    else
+                        addArrow(markerRoot_, m.center + d, -d * 0.75, color);
+                }
+        }
     }
 }
 
@@ -490,6 +628,10 @@ void Viewport::setFrame(const FramePtr& frame) {
     const std::size_t n = std::min(cloths_.size(), frame->cloths.size());
     for (std::size_t k = 0; k < n; ++k)
         cloths_[k]->setFrame(frame->cloths[k]);
+    if (markersAtFrame_) {
+        markersAtFrame_ = false;
+        buildForceMarkers();
+    }
     const std::size_t b = std::min(bodies_.size(), frame->bodies.size());
     for (std::size_t k = 0; k < b; ++k) {
         bodies_[k]->setTranslation(toQt(frame->bodies[k].position));

@@ -3,6 +3,8 @@
 #include "SceneInfo.h"
 #include "ViewportPick.h"
 
+#include "scene/SceneDescription.h"
+
 #include <QElapsedTimer>
 #include <QImage>
 #include <QStringList>
@@ -87,6 +89,21 @@ public:
     /// Looks at everything in the scene (cloths, bodies, props but the ground) from the
     /// current direction, as close as fits the view.
     void frameAll();
+    /// What the forces look like in the view: an arrow along a wind's velocity or a constant
+    /// force (above the cloths), arrows into an attractor's centre (out of it when it pushes).
+    struct ForceMarker {
+        enum class Kind { Flow, Attractor } kind = Kind::Flow;
+        physics::Vec3 vector = physics::Vec3::Zero(); ///< Flow: the direction and size
+        physics::Vec3 center = physics::Vec3::Zero(); ///< Attractor
+        bool pushes = false;                          ///< Attractor: negative strength
+        QString color = QStringLiteral("#2f6fd0");
+    };
+    /// The markers of d's enabled wind, constant and attractor forces.
+    static std::vector<ForceMarker> forceMarkers(const SceneDescription& d);
+    /// The force markers drawn (none hides them); kept across setScene().
+    void setForceMarkers(const std::vector<ForceMarker>& markers);
+    void setForceMarkersVisible(bool visible);
+    std::size_t forceArrowCount() const { return arrowCount_; }
     /// Looks at the box [lo, hi] from the current direction, as close as fits the view.
     void frameBox(const physics::Vec3& lo, const physics::Vec3& hi);
     /// The ray through a point of the 3D view (its own pixels, top-left origin).
@@ -136,6 +153,10 @@ private:
     void buildProps(const SceneLook& look);
     /// The scene's mesh colliders (SceneInfo::meshes), drawn in their colours.
     void buildMeshes();
+    void buildForceMarkers();
+    /// An arrow from `from` along `along` (its length), a shaft and a cone, under parent.
+    void addArrow(Qt3DCore::QEntity* parent, const physics::Vec3& from, const physics::Vec3& along,
+                  const QColor& color);
 
     Qt3DExtras::Qt3DWindow* window_ = nullptr;
     QWidget* container_ = nullptr;
@@ -168,6 +189,11 @@ private:
     physics::Vec3 grabNormal_ = physics::Vec3::UnitZ(); ///< its normal: towards the camera
     physics::Vec3 grabOffset_ = physics::Vec3::Zero();  ///< cursor point − particle at the press
     StrainLegend* legend_ = nullptr;
+    std::vector<ForceMarker> markers_;
+    Qt3DCore::QEntity* markerRoot_ = nullptr;
+    bool markersVisible_ = true;
+    bool markersAtFrame_ = false;
+    std::size_t arrowCount_ = 0;
 
     // frame rate
     QElapsedTimer fpsClock_;

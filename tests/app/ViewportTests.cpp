@@ -285,3 +285,35 @@ TEST(Viewport, FrameAllBringsEveryParticleIntoViewFromFarAndFromInside) {
         EXPECT_LT((after.position - after.target).norm(), 4.0) << "as close as fits";
     }
 }
+
+TEST(Viewport, ForcesAreDrawnAsArrowsAWindOneAndAnAttractorSixInward) {
+    HandScene scene;
+    Viewport view;
+    showScene(view, scene);
+    SceneDescription d;
+    ForceInstance wind;
+    wind.id = QStringLiteral("wind");
+    wind.values = {{QStringLiteral("velocity"), QVariantList{6.0, 0.0, 0.0}}};
+    ForceInstance attractor;
+    attractor.id = QStringLiteral("attractor");
+    attractor.values = {{QStringLiteral("center"), QVariantList{0.0, 1.0, 0.5}},
+                        {QStringLiteral("strength"), -2.0}};
+    ForceInstance off = wind;
+    off.enabled = false;
+    ForceInstance gravity;
+    gravity.id = QStringLiteral("gravity");
+    d.forces = {wind, attractor, off, gravity};
+    const std::vector<Viewport::ForceMarker> markers = Viewport::forceMarkers(d);
+    ASSERT_EQ(markers.size(), 2u) << "a disabled force and gravity get none";
+    EXPECT_EQ(markers[0].vector, physics::Vec3(6, 0, 0));
+    EXPECT_TRUE(markers[1].pushes) << "a negative strength pushes";
+    view.setForceMarkers(markers);
+    EXPECT_EQ(view.forceArrowCount(), 7u);
+    const auto with = grab(view);
+    view.setForceMarkersVisible(false);
+    const auto without = grab(view);
+    ASSERT_TRUE(with && without);
+    EXPECT_GT(nonSkyFraction(*with, QColor(scene.look.skyTop), QColor(scene.look.skyBottom)),
+              nonSkyFraction(*without, QColor(scene.look.skyTop), QColor(scene.look.skyBottom)))
+        << "the arrows are drawn";
+}

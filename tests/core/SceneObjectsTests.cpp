@@ -7,9 +7,13 @@
 #include "physics/ShapeColliders.h"
 #include "physics/World.h"
 #include "plugin/PluginRegistry.h"
+#include "recording/RecordingReader.h"
+#include "recording/RunRecorder.h"
+#include "runner/RunScene.h"
 #include "runner/Runner.h"
 #include "scene/SceneFile.h"
 
+#include <QBuffer>
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -280,4 +284,54 @@ TEST(SceneObjects, ObjectsRoundTripThroughTheFileAndBrokenOnesNameTheirPath) {
     ASSERT_FALSE(s.ok());
     EXPECT_TRUE(s.error().startsWith("objects[0].file: ")) << s.error().toStdString();
     EXPECT_TRUE(s.error().contains("ball.obj")) << s.error().toStdString();
+}
+
+TEST(SceneObjects, AFileWithObjectsPinsAndDragsRecordsAndReSimulatesToTheSameBytes) {
+    SceneDescription d = scene();
+    SceneObject ball;
+    ball.type = SceneObject::Type::Sphere;
+    ball.center = Vec3(0, 0.3, 0);
+    ball.radius = 0.3;
+    SceneObject box;
+    box.type = SceneObject::Type::Box;
+    box.center = Vec3(0.6, 0.2, 0);
+    box.half = Vec3(0.2, 0.2, 0.2);
+    d.objects = {ball, box, clothAt(1.0)};
+    d.pins = {PinEdit{1, 0, 0, true}};
+    DragEvent grab;
+    grab.time = 0.3;
+    grab.cloth = 1;
+    grab.column = 20;
+    grab.row = 20;
+    grab.target = Vec3(0.7, 1.2, 0.6);
+    DragEvent off;
+    off.kind = DragEvent::Kind::Release;
+    off.time = 0.6;
+    d.drags = {grab, off};
+    // Through the file first, as telar-cli run FILE reads it.
+    const Result<SceneFile::Contents> read =
+        SceneFile::parse(SceneFile::serialize(d, testRegistry()), "a.telar", testRegistry());
+    ASSERT_TRUE(read.ok()) << read.error().toStdString();
+    Runner runner(testRegistry());
+    ASSERT_TRUE(runner.load(read->description).ok());
+    QByteArray bytes;
+    QBuffer buf(&bytes);
+    buf.open(QIODevice::WriteOnly);
+    RunRecorder rec;
+    ASSERT_TRUE(rec.start(runner, testRegistry(), &buf, 30.0).ok());
+    runScene(runner, 1.0, [&](const Runner& r) { EXPECT_TRUE(rec.afterStep(r)); });
+    ASSERT_TRUE(rec.finish(runner).ok());
+    EXPECT_TRUE(runner.healthy());
+    // The pinned corner of the added cloth stayed where it was built.
+    const physics::Cloth& added = runner.world().cloths().back();
+    EXPECT_EQ(runner.world().state().invMass[added.global(0, 0)], 0.0);
+
+    RecordingReader reader;
+    ASSERT_TRUE(reader.openBytes(bytes, "a.telarrec").ok());
+    QByteArray again;
+    QBuffer out(&again);
+    out.open(QIODevice::WriteOnly);
+    const Status s = RunRecorder::resimulate(reader, testRegistry(), &out);
+    ASSERT_TRUE(s.ok()) << s.error().toStdString();
+    EXPECT_EQ(again, bytes);
 }
