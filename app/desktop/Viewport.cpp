@@ -291,7 +291,14 @@ void Viewport::frameBox(const physics::Vec3& lo, const physics::Vec3& hi) {
 void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     scene_ = std::move(info);
     frame_.reset();
-    delete content_; // deletes every child node of the old scene
+    // Every child node of the old scene goes with it, later: nodes made in this turn of the
+    // event loop (force arrows, a scene built a moment ago) still have Qt 3D's construction
+    // events queued, which must not find their parent deleted.
+    if (content_) {
+        content_->setEnabled(false);
+        content_->setParent(static_cast<Qt3DCore::QNode*>(nullptr));
+        content_->deleteLater();
+    }
     content_ = nullptr;
     markerRoot_ = nullptr;
     cloths_.clear();
