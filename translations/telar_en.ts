@@ -3814,198 +3814,198 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>Look at everything in the scene from the current direction (F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="244" />
+        <location filename="../app/desktop/MainWindow.cpp" line="245" />
         <source>Show &amp;Forces</source>
         <translation>Show &amp;Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="247" />
+        <location filename="../app/desktop/MainWindow.cpp" line="248" />
         <source>Arrows for the wind, constant forces and attractors</source>
         <translation>Arrows for the wind, constant forces and attractors</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="249" />
+        <location filename="../app/desktop/MainWindow.cpp" line="250" />
         <source>Frame &amp;Selected</source>
         <translation>Frame &amp;Selected</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="250" />
+        <location filename="../app/desktop/MainWindow.cpp" line="251" />
         <source>Shift+F</source>
         <translation>Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="252" />
+        <location filename="../app/desktop/MainWindow.cpp" line="253" />
         <source>Look at the object selected in the Objects dock from the current direction (Shift+F)</source>
         <translation>Look at the object selected in the Objects dock from the current direction (Shift+F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="255" />
+        <location filename="../app/desktop/MainWindow.cpp" line="256" />
         <source>&amp;Grab Cloth</source>
         <translation>&amp;Grab Cloth</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="258" />
+        <location filename="../app/desktop/MainWindow.cpp" line="259" />
         <source>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</source>
         <translation>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="264" />
+        <location filename="../app/desktop/MainWindow.cpp" line="265" />
         <source>&amp;Shaded</source>
         <translation>&amp;Shaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="265" />
+        <location filename="../app/desktop/MainWindow.cpp" line="266" />
         <source>&amp;Wireframe</source>
         <translation>&amp;Wireframe</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="266" />
+        <location filename="../app/desktop/MainWindow.cpp" line="267" />
         <source>&amp;Particles</source>
         <translation>&amp;Particles</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="267" />
+        <location filename="../app/desktop/MainWindow.cpp" line="268" />
         <source>Sp&amp;rings</source>
         <translation>Sp&amp;rings</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="268" />
+        <location filename="../app/desktop/MainWindow.cpp" line="269" />
         <source>S&amp;train Map</source>
         <translation>S&amp;train Map</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="280" />
+        <location filename="../app/desktop/MainWindow.cpp" line="281" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Store Camera in Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="281" />
+        <location filename="../app/desktop/MainWindow.cpp" line="282" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Save the current view with the scene as its starting camera</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="283" />
+        <location filename="../app/desktop/MainWindow.cpp" line="284" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="285" />
+        <location filename="../app/desktop/MainWindow.cpp" line="286" />
         <source>&amp;About Telar</source>
         <translation>&amp;About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="290" />
+        <location filename="../app/desktop/MainWindow.cpp" line="291" />
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="291" />
+        <location filename="../app/desktop/MainWindow.cpp" line="292" />
         <source>&amp;New from Template</source>
         <translation>&amp;New from Template</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="306" />
+        <location filename="../app/desktop/MainWindow.cpp" line="307" />
         <source>No scene plugins loaded</source>
         <translation>No scene plugins loaded</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="308" />
+        <location filename="../app/desktop/MainWindow.cpp" line="309" />
         <source>Open &amp;Recent</source>
         <translation>Open &amp;Recent</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="317" />
+        <location filename="../app/desktop/MainWindow.cpp" line="318" />
         <source>&amp;Edit</source>
         <translation>&amp;Edit</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="321" />
+        <location filename="../app/desktop/MainWindow.cpp" line="322" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="326" />
+        <location filename="../app/desktop/MainWindow.cpp" line="327" />
         <source>S&amp;cene</source>
         <translation>S&amp;cene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="329" />
+        <location filename="../app/desktop/MainWindow.cpp" line="330" />
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="335" />
+        <location filename="../app/desktop/MainWindow.cpp" line="336" />
         <source>&amp;Draw Cloth As</source>
         <translation>&amp;Draw Cloth As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="345" />
+        <location filename="../app/desktop/MainWindow.cpp" line="346" />
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="349" />
+        <location filename="../app/desktop/MainWindow.cpp" line="350" />
         <source>Main</source>
         <translation>Main</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="356" />
+        <location filename="../app/desktop/MainWindow.cpp" line="357" />
         <source>Start a new scene of any type</source>
         <translation>Start a new scene of any type</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="373" />
+        <location filename="../app/desktop/MainWindow.cpp" line="374" />
         <source>Scene Actions</source>
         <translation>Scene Actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="380" />
-        <location filename="../app/desktop/MainWindow.cpp" line="638" />
-        <location filename="../app/desktop/MainWindow.cpp" line="652" />
+        <location filename="../app/desktop/MainWindow.cpp" line="381" />
+        <location filename="../app/desktop/MainWindow.cpp" line="639" />
+        <location filename="../app/desktop/MainWindow.cpp" line="653" />
         <source>Scene</source>
         <translation>Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="390" />
+        <location filename="../app/desktop/MainWindow.cpp" line="391" />
         <source>Objects</source>
         <translation>Objects</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="399" />
+        <location filename="../app/desktop/MainWindow.cpp" line="400" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152" />
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="405" />
+        <location filename="../app/desktop/MainWindow.cpp" line="406" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149" />
         <source>Simulation</source>
         <translation>Simulation</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="460" />
+        <location filename="../app/desktop/MainWindow.cpp" line="461" />
         <source>Simulated time</source>
         <translation>Simulated time</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="461" />
+        <location filename="../app/desktop/MainWindow.cpp" line="462" />
         <source>Frames drawn per second</source>
         <translation>Frames drawn per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="462" />
-        <location filename="../app/desktop/MainWindow.cpp" line="885" />
+        <location filename="../app/desktop/MainWindow.cpp" line="463" />
+        <location filename="../app/desktop/MainWindow.cpp" line="886" />
         <source>Simulation steps per second</source>
         <translation>Simulation steps per second</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="463" />
+        <location filename="../app/desktop/MainWindow.cpp" line="464" />
         <source>Particles simulated</source>
         <translation>Particles simulated</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="354" />
-        <location filename="../app/desktop/MainWindow.cpp" line="477" />
+        <location filename="../app/desktop/MainWindow.cpp" line="355" />
+        <location filename="../app/desktop/MainWindow.cpp" line="478" />
         <source>New Scene</source>
         <translation>New Scene</translation>
     </message>
@@ -4015,84 +4015,84 @@ exit codes: 0 done, 2 bad input (or no display to open the window on),
         <translation>The cloth follows the mouse while the simulation plays (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="489" />
+        <location filename="../app/desktop/MainWindow.cpp" line="490" />
         <source>Open</source>
         <translation>Open</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="503" />
+        <location filename="../app/desktop/MainWindow.cpp" line="504" />
         <source>Save</source>
         <translation>Save</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="506" />
-        <location filename="../app/desktop/MainWindow.cpp" line="523" />
+        <location filename="../app/desktop/MainWindow.cpp" line="507" />
+        <location filename="../app/desktop/MainWindow.cpp" line="524" />
         <source>Saved %1</source>
         <translation>Saved %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="518" />
+        <location filename="../app/desktop/MainWindow.cpp" line="519" />
         <source>Save As</source>
         <translation>Save As</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="532" />
-        <location filename="../app/desktop/MainWindow.cpp" line="575" />
+        <location filename="../app/desktop/MainWindow.cpp" line="533" />
+        <location filename="../app/desktop/MainWindow.cpp" line="576" />
         <source>Revert</source>
         <translation>Revert</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="554" />
+        <location filename="../app/desktop/MainWindow.cpp" line="555" />
         <source>Unsaved Changes</source>
         <translation>Unsaved Changes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="555" />
+        <location filename="../app/desktop/MainWindow.cpp" line="556" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 has unsaved changes. Save them first?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="563" />
+        <location filename="../app/desktop/MainWindow.cpp" line="564" />
         <source>Open Scene</source>
         <translation>Open Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="570" />
+        <location filename="../app/desktop/MainWindow.cpp" line="571" />
         <source>Save Scene</source>
         <translation>Save Scene</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="576" />
+        <location filename="../app/desktop/MainWindow.cpp" line="577" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>Discard every change since %1 was last saved?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="611" />
+        <location filename="../app/desktop/MainWindow.cpp" line="612" />
         <source>No recent files</source>
         <translation>No recent files</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="614" />
+        <location filename="../app/desktop/MainWindow.cpp" line="615" />
         <source>&amp;Clear List</source>
         <translation>&amp;Clear List</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="637" />
+        <location filename="../app/desktop/MainWindow.cpp" line="638" />
         <source>Scene: %1</source>
         <translation>Scene: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="680" />
+        <location filename="../app/desktop/MainWindow.cpp" line="681" />
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. It is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="691" />
+        <location filename="../app/desktop/MainWindow.cpp" line="692" />
         <source>Texture</source>
         <translation>Texture</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="692" />
+        <location filename="../app/desktop/MainWindow.cpp" line="693" />
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -4101,47 +4101,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 The surface is drawn in its plain colour until the texture is fixed.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="770" />
+        <location filename="../app/desktop/MainWindow.cpp" line="771" />
         <source>This scene has no actions</source>
         <translation>This scene has no actions</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="857" />
+        <location filename="../app/desktop/MainWindow.cpp" line="858" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulation stopped: %1 — change a parameter or Reset</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="872" />
+        <location filename="../app/desktop/MainWindow.cpp" line="873" />
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ stretched %1 % (warning above %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="875" />
+        <location filename="../app/desktop/MainWindow.cpp" line="876" />
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="878" />
+        <location filename="../app/desktop/MainWindow.cpp" line="879" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="879" />
+        <location filename="../app/desktop/MainWindow.cpp" line="880" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="880" />
+        <location filename="../app/desktop/MainWindow.cpp" line="881" />
         <source>%1 steps/s</source>
         <translation>%1 steps/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="884" />
+        <location filename="../app/desktop/MainWindow.cpp" line="885" />
         <source>Simulation steps per second — slower than real time</source>
         <translation>Simulation steps per second — slower than real time</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="887" />
+        <location filename="../app/desktop/MainWindow.cpp" line="888" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n particle</numerusform>
@@ -4149,32 +4149,32 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="891" />
+        <location filename="../app/desktop/MainWindow.cpp" line="892" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="920" />
+        <location filename="../app/desktop/MainWindow.cpp" line="921" />
         <source>Select an added object in the Objects dock first</source>
         <translation>Select an added object in the Objects dock first</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="968" />
+        <location filename="../app/desktop/MainWindow.cpp" line="969" />
         <source>Unpinned particle (%1, %2)</source>
         <translation>Unpinned particle (%1, %2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="969" />
+        <location filename="../app/desktop/MainWindow.cpp" line="970" />
         <source>Pinned particle (%1, %2)</source>
         <translation>Pinned particle (%1, %2)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1031" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1032" />
         <source>About Telar</source>
         <translation>About Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1032" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1033" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4444,6 +4444,21 @@ The surface is drawn in its plain colour until the texture is fixed.</translatio
         <location filename="../app/desktop/ObjectsDock.cpp" line="260" />
         <source>Body</source>
         <translation>Body</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="264" />
+        <source>Floor</source>
+        <translation>Floor</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="265" />
+        <source>Pole</source>
+        <translation>Pole</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="267" />
+        <source>Obstacle</source>
+        <translation>Obstacle</translation>
     </message>
 </context>
 <context>

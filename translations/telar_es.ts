@@ -3814,198 +3814,198 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>Mirar todo lo que hay en la escena desde la dirección actual (F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="244" />
+        <location filename="../app/desktop/MainWindow.cpp" line="245" />
         <source>Show &amp;Forces</source>
         <translation>Mostrar las &amp;fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="247" />
+        <location filename="../app/desktop/MainWindow.cpp" line="248" />
         <source>Arrows for the wind, constant forces and attractors</source>
         <translation>Flechas para el viento, las fuerzas constantes y los atractores</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="249" />
+        <location filename="../app/desktop/MainWindow.cpp" line="250" />
         <source>Frame &amp;Selected</source>
         <translation>Encuadrar la &amp;selección</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="250" />
+        <location filename="../app/desktop/MainWindow.cpp" line="251" />
         <source>Shift+F</source>
         <translation>Shift+F</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="252" />
+        <location filename="../app/desktop/MainWindow.cpp" line="253" />
         <source>Look at the object selected in the Objects dock from the current direction (Shift+F)</source>
         <translation>Mirar el objeto seleccionado en el panel Objetos desde la dirección actual (Shift+F)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="255" />
+        <location filename="../app/desktop/MainWindow.cpp" line="256" />
         <source>&amp;Grab Cloth</source>
         <translation>&amp;Agarrar la tela</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="258" />
+        <location filename="../app/desktop/MainWindow.cpp" line="259" />
         <source>Drag the cloth with the left button while the simulation plays; a drag beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)</source>
         <translation>Arrastrar la tela con el botón izquierdo mientras la simulación avanza; un arrastre fuera de la tela sigue girando la vista. Ctrl+clic fija o suelta una partícula. (G)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="264" />
+        <location filename="../app/desktop/MainWindow.cpp" line="265" />
         <source>&amp;Shaded</source>
         <translation>&amp;Sombreada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="265" />
+        <location filename="../app/desktop/MainWindow.cpp" line="266" />
         <source>&amp;Wireframe</source>
         <translation>&amp;Alambre</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="266" />
+        <location filename="../app/desktop/MainWindow.cpp" line="267" />
         <source>&amp;Particles</source>
         <translation>&amp;Partículas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="267" />
+        <location filename="../app/desktop/MainWindow.cpp" line="268" />
         <source>Sp&amp;rings</source>
         <translation>&amp;Muelles</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="268" />
+        <location filename="../app/desktop/MainWindow.cpp" line="269" />
         <source>S&amp;train Map</source>
         <translation>Mapa de &amp;deformación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="280" />
+        <location filename="../app/desktop/MainWindow.cpp" line="281" />
         <source>&amp;Store Camera in Scene</source>
         <translation>&amp;Guardar la cámara en la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="281" />
+        <location filename="../app/desktop/MainWindow.cpp" line="282" />
         <source>Save the current view with the scene as its starting camera</source>
         <translation>Guarda la vista actual con la escena como su cámara inicial</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="283" />
+        <location filename="../app/desktop/MainWindow.cpp" line="284" />
         <source>&amp;Plugins…</source>
         <translation>&amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="285" />
+        <location filename="../app/desktop/MainWindow.cpp" line="286" />
         <source>&amp;About Telar</source>
         <translation>&amp;Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="290" />
+        <location filename="../app/desktop/MainWindow.cpp" line="291" />
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="291" />
+        <location filename="../app/desktop/MainWindow.cpp" line="292" />
         <source>&amp;New from Template</source>
         <translation>&amp;Nuevo a partir de plantilla</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="306" />
+        <location filename="../app/desktop/MainWindow.cpp" line="307" />
         <source>No scene plugins loaded</source>
         <translation>No hay plugins de escena cargados</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="308" />
+        <location filename="../app/desktop/MainWindow.cpp" line="309" />
         <source>Open &amp;Recent</source>
         <translation>Abrir &amp;reciente</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="317" />
+        <location filename="../app/desktop/MainWindow.cpp" line="318" />
         <source>&amp;Edit</source>
         <translation>&amp;Editar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="321" />
+        <location filename="../app/desktop/MainWindow.cpp" line="322" />
         <source>&amp;Simulation</source>
         <translation>&amp;Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="326" />
+        <location filename="../app/desktop/MainWindow.cpp" line="327" />
         <source>S&amp;cene</source>
         <translation>Es&amp;cena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="329" />
+        <location filename="../app/desktop/MainWindow.cpp" line="330" />
         <source>&amp;View</source>
         <translation>&amp;Ver</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="335" />
+        <location filename="../app/desktop/MainWindow.cpp" line="336" />
         <source>&amp;Draw Cloth As</source>
         <translation>&amp;Dibujar la tela como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="345" />
+        <location filename="../app/desktop/MainWindow.cpp" line="346" />
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="349" />
+        <location filename="../app/desktop/MainWindow.cpp" line="350" />
         <source>Main</source>
         <translation>Principal</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="356" />
+        <location filename="../app/desktop/MainWindow.cpp" line="357" />
         <source>Start a new scene of any type</source>
         <translation>Empezar una escena nueva de cualquier tipo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="373" />
+        <location filename="../app/desktop/MainWindow.cpp" line="374" />
         <source>Scene Actions</source>
         <translation>Acciones de la escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="380" />
-        <location filename="../app/desktop/MainWindow.cpp" line="638" />
-        <location filename="../app/desktop/MainWindow.cpp" line="652" />
+        <location filename="../app/desktop/MainWindow.cpp" line="381" />
+        <location filename="../app/desktop/MainWindow.cpp" line="639" />
+        <location filename="../app/desktop/MainWindow.cpp" line="653" />
         <source>Scene</source>
         <translation>Escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="390" />
+        <location filename="../app/desktop/MainWindow.cpp" line="391" />
         <source>Objects</source>
         <translation>Objetos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="399" />
+        <location filename="../app/desktop/MainWindow.cpp" line="400" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="152" />
         <source>Forces</source>
         <translation>Fuerzas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="405" />
+        <location filename="../app/desktop/MainWindow.cpp" line="406" />
         <location filename="../app/desktop/MainWindowTimeline.cpp" line="149" />
         <source>Simulation</source>
         <translation>Simulación</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="460" />
+        <location filename="../app/desktop/MainWindow.cpp" line="461" />
         <source>Simulated time</source>
         <translation>Tiempo simulado</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="461" />
+        <location filename="../app/desktop/MainWindow.cpp" line="462" />
         <source>Frames drawn per second</source>
         <translation>Fotogramas dibujados por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="462" />
-        <location filename="../app/desktop/MainWindow.cpp" line="885" />
+        <location filename="../app/desktop/MainWindow.cpp" line="463" />
+        <location filename="../app/desktop/MainWindow.cpp" line="886" />
         <source>Simulation steps per second</source>
         <translation>Pasos de simulación por segundo</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="463" />
+        <location filename="../app/desktop/MainWindow.cpp" line="464" />
         <source>Particles simulated</source>
         <translation>Partículas simuladas</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="354" />
-        <location filename="../app/desktop/MainWindow.cpp" line="477" />
+        <location filename="../app/desktop/MainWindow.cpp" line="355" />
+        <location filename="../app/desktop/MainWindow.cpp" line="478" />
         <source>New Scene</source>
         <translation>Escena nueva</translation>
     </message>
@@ -4015,84 +4015,84 @@ códigos de salida: 0 hecho, 2 entrada incorrecta (o ninguna pantalla en la que 
         <translation>La tela sigue al ratón mientras la simulación avanza (F5)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="489" />
+        <location filename="../app/desktop/MainWindow.cpp" line="490" />
         <source>Open</source>
         <translation>Abrir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="503" />
+        <location filename="../app/desktop/MainWindow.cpp" line="504" />
         <source>Save</source>
         <translation>Guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="506" />
-        <location filename="../app/desktop/MainWindow.cpp" line="523" />
+        <location filename="../app/desktop/MainWindow.cpp" line="507" />
+        <location filename="../app/desktop/MainWindow.cpp" line="524" />
         <source>Saved %1</source>
         <translation>Guardado %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="518" />
+        <location filename="../app/desktop/MainWindow.cpp" line="519" />
         <source>Save As</source>
         <translation>Guardar como</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="532" />
-        <location filename="../app/desktop/MainWindow.cpp" line="575" />
+        <location filename="../app/desktop/MainWindow.cpp" line="533" />
+        <location filename="../app/desktop/MainWindow.cpp" line="576" />
         <source>Revert</source>
         <translation>Revertir</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="554" />
+        <location filename="../app/desktop/MainWindow.cpp" line="555" />
         <source>Unsaved Changes</source>
         <translation>Cambios sin guardar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="555" />
+        <location filename="../app/desktop/MainWindow.cpp" line="556" />
         <source>%1 has unsaved changes. Save them first?</source>
         <translation>%1 tiene cambios sin guardar. ¿Guardarlos antes?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="563" />
+        <location filename="../app/desktop/MainWindow.cpp" line="564" />
         <source>Open Scene</source>
         <translation>Abrir escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="570" />
+        <location filename="../app/desktop/MainWindow.cpp" line="571" />
         <source>Save Scene</source>
         <translation>Guardar escena</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="576" />
+        <location filename="../app/desktop/MainWindow.cpp" line="577" />
         <source>Discard every change since %1 was last saved?</source>
         <translation>¿Descartar todos los cambios desde que se guardó %1 por última vez?</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="611" />
+        <location filename="../app/desktop/MainWindow.cpp" line="612" />
         <source>No recent files</source>
         <translation>No hay archivos recientes</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="614" />
+        <location filename="../app/desktop/MainWindow.cpp" line="615" />
         <source>&amp;Clear List</source>
         <translation>&amp;Vaciar la lista</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="637" />
+        <location filename="../app/desktop/MainWindow.cpp" line="638" />
         <source>Scene: %1</source>
         <translation>Escena: %1</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="680" />
+        <location filename="../app/desktop/MainWindow.cpp" line="681" />
         <source>%1. It is drawn in its plain colour until the texture is fixed.</source>
         <translation>%1. Se dibuja en su color liso hasta que se corrija la textura.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="691" />
+        <location filename="../app/desktop/MainWindow.cpp" line="692" />
         <source>Texture</source>
         <translation>Textura</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="692" />
+        <location filename="../app/desktop/MainWindow.cpp" line="693" />
         <source>%1.
 
 The surface is drawn in its plain colour until the texture is fixed.</source>
@@ -4101,47 +4101,47 @@ The surface is drawn in its plain colour until the texture is fixed.</source>
 La superficie se dibuja en su color liso hasta que se corrija la textura.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="770" />
+        <location filename="../app/desktop/MainWindow.cpp" line="771" />
         <source>This scene has no actions</source>
         <translation>Esta escena no tiene acciones</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="857" />
+        <location filename="../app/desktop/MainWindow.cpp" line="858" />
         <source>⚠ Simulation stopped: %1 — change a parameter or Reset</source>
         <translation>⚠ Simulación detenida: %1 — cambie un parámetro o reinicie</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="872" />
+        <location filename="../app/desktop/MainWindow.cpp" line="873" />
         <source>⚠ stretched %1 % (warning above %2 %)</source>
         <translation>⚠ estirada un %1 % (aviso por encima del %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="875" />
+        <location filename="../app/desktop/MainWindow.cpp" line="876" />
         <source>The largest spring strain is above simulation.warnStrain: no real cloth stretches this far</source>
         <translation>La mayor deformación de los muelles supera simulation.warnStrain: ninguna tela real se estira tanto</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="878" />
+        <location filename="../app/desktop/MainWindow.cpp" line="879" />
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="879" />
+        <location filename="../app/desktop/MainWindow.cpp" line="880" />
         <source>%1 fps</source>
         <translation>%1 fps</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="880" />
+        <location filename="../app/desktop/MainWindow.cpp" line="881" />
         <source>%1 steps/s</source>
         <translation>%1 pasos/s</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="884" />
+        <location filename="../app/desktop/MainWindow.cpp" line="885" />
         <source>Simulation steps per second — slower than real time</source>
         <translation>Pasos de simulación por segundo — más lento que el tiempo real</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/desktop/MainWindow.cpp" line="887" />
+        <location filename="../app/desktop/MainWindow.cpp" line="888" />
         <source>%n particle(s)</source>
         <translation>
             <numerusform>%n partícula</numerusform>
@@ -4149,32 +4149,32 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         </translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="891" />
+        <location filename="../app/desktop/MainWindow.cpp" line="892" />
         <source>%1[*] — Telar</source>
         <translation>%1[*] — Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="920" />
+        <location filename="../app/desktop/MainWindow.cpp" line="921" />
         <source>Select an added object in the Objects dock first</source>
         <translation>Seleccione antes un objeto añadido en el panel Objetos</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="968" />
+        <location filename="../app/desktop/MainWindow.cpp" line="969" />
         <source>Unpinned particle (%1, %2)</source>
         <translation>Partícula (%1, %2) soltada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="969" />
+        <location filename="../app/desktop/MainWindow.cpp" line="970" />
         <source>Pinned particle (%1, %2)</source>
         <translation>Partícula (%1, %2) fijada</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1031" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1032" />
         <source>About Telar</source>
         <translation>Acerca de Telar</translation>
     </message>
     <message>
-        <location filename="../app/desktop/MainWindow.cpp" line="1032" />
+        <location filename="../app/desktop/MainWindow.cpp" line="1033" />
         <source>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Author and simulate cloth scenes: flags, curtains, strips and cloth dropped on spheres, as mass-spring systems (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Built with Qt %2 and Qt 3D.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Telar %1&lt;/h3&gt;&lt;p&gt;Crea y simula escenas de tela: banderas, telones, tiras y telas que caen sobre esferas, como sistemas masa-muelle (Provot 1995; Baraff &amp;amp; Witkin 1998).&lt;/p&gt;&lt;p&gt;Hecho con Qt %2 y Qt 3D.&lt;/p&gt;</translation>
     </message>
@@ -4444,6 +4444,21 @@ La superficie se dibuja en su color liso hasta que se corrija la textura.</trans
         <location filename="../app/desktop/ObjectsDock.cpp" line="260" />
         <source>Body</source>
         <translation>Cuerpo</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="264" />
+        <source>Floor</source>
+        <translation>Suelo</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="265" />
+        <source>Pole</source>
+        <translation>Poste</translation>
+    </message>
+    <message>
+        <location filename="../app/desktop/ObjectsDock.cpp" line="267" />
+        <source>Obstacle</source>
+        <translation>Obstáculo</translation>
     </message>
 </context>
 <context>

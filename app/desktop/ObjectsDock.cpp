@@ -260,6 +260,13 @@ void ObjectsDock::fillSceneRows() {
             auto* item = new QTreeWidgetItem(ownRoot_, {tr("Sphere %1").arg(k + 1), tr("Body")});
             item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
         }
+        for (const QString& kind : scene_->obstacles) {
+            const QString label = kind == QLatin1String("floor")      ? tr("Floor")
+                                  : kind == QLatin1String("cylinder") ? tr("Pole")
+                                                                      : kind;
+            auto* item = new QTreeWidgetItem(ownRoot_, {label, tr("Obstacle")});
+            item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+        }
     }
     filling_ = false;
 }

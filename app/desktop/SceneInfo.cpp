@@ -51,6 +51,18 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
 
 std::shared_ptr<SceneInfo> SceneInfo::fromRunner(const Runner& r) {
     auto info = fromWorld(r.world(), r.look(), r.actions());
+    // The scene's own obstacles come first; the boxes, capsules and meshes added follow.
+    int addedShapes = 0;
+    for (const SceneObject& o : r.description().objects)
+        addedShapes += o.type == SceneObject::Type::Box || o.type == SceneObject::Type::Capsule ||
+                               o.type == SceneObject::Type::Mesh
+                           ? 1
+                           : 0;
+    QStringList statics;
+    for (const auto& c : r.world().colliders())
+        if (c->followedBody() < 0)
+            statics << QString::fromStdString(c->kind());
+    info->obstacles = statics.mid(0, std::max<qsizetype>(0, statics.size() - addedShapes));
     // The mesh objects are added in order, as mesh colliders: their colours by that order.
     QStringList colors;
     for (const SceneObject& o : r.description().objects)

@@ -57,6 +57,9 @@ struct SceneInfo {
     SceneLook look;
     QList<SceneAction> actions;
     std::vector<MeshShape> meshes;
+    /// The scene's own static obstacles (not bodies, not the objects added), by collider
+    /// kind: "floor", "cylinder", … (the Objects dock lists them).
+    QStringList obstacles;
     /// The state of every Toggle action when this was published (Runner::actionState).
     QHash<QString, bool> toggles;
     std::size_t particles = 0;

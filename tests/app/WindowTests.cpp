@@ -788,6 +788,13 @@ TEST_F(WindowTest, TheObjectsDockAddsMovesRenamesAndRemovesASphereWithUndo) {
     window->findChild<QDockWidget*>(QStringLiteral("objectsDock"))->raise();
     std::size_t bodiesBefore = 0;
     window->simulation()->withRunner([&](Runner& r) { bodiesBefore = r.world().bodies().size(); });
+    // The scene's own: its cloth, three spheres and its floor.
+    QStringList own;
+    QTreeWidgetItem* ownRoot = dock->tree()->topLevelItem(0);
+    for (int k = 0; k < ownRoot->childCount(); ++k)
+        own << ownRoot->child(k)->text(1) + QLatin1Char(':') + ownRoot->child(k)->text(0);
+    EXPECT_EQ(own.join(", "), "Cloth:cloth, Body:Sphere 1, Body:Sphere 2, Body:Sphere 3, "
+                              "Obstacle:Floor");
     QAction* add = window->findChild<QAction*>(QStringLiteral("addObject:sphere"));
     ASSERT_TRUE(add);
     add->trigger();

@@ -4,6 +4,9 @@ import sys, xml.etree.ElementTree as E
 # The desktop app's usage text in Spanish is kept beside this script (it is long).
 USAGE_ES = open('translations/tools/usage_es.txt', encoding='utf-8').read()
 NEW = {
+ 'Floor': 'Suelo',
+ 'Pole': 'Poste',
+ 'Obstacle': 'Obstáculo',
  'Show &Forces': 'Mostrar las &fuerzas',
  'Arrows for the wind, constant forces and attractors': 'Flechas para el viento, las fuerzas constantes y los atractores',
  '%1: a vertex needs three coordinates': '%1: un vértice necesita tres coordenadas',
