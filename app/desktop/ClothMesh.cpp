@@ -409,8 +409,8 @@ void ClothMesh::updateStrain() {
 }
 
 void ClothMesh::updatePins(const FrameSnapshot::ClothFrame& frame) {
-    if (frame.pinned == pinned_ && frame.pinned.empty())
-        return;
+    if (frame.pinned.empty() && pinned_.empty())
+        return; // nothing pinned before or now: the (empty) buffer stays
     pinned_ = frame.pinned;
     QByteArray bytes(qsizetype(pinned_.size() * kFloatsPerVertex * sizeof(float)),
                      Qt::Uninitialized);

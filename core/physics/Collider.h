@@ -14,6 +14,13 @@ struct CollisionStats {
     std::size_t contacts = 0;          ///< particle contacts resolved in the last step
 };
 
+/// Whether a particle at gap `gap` from an obstacle, approaching it at `approach` m/s, may
+/// reach its surface within a step of length h: twice the ballistic reach plus the caller's
+/// margin (the band Collider::contacts() reports).
+inline bool contactInBand(double gap, double approach, double h, double margin) {
+    return gap < margin + 2.0 * h * (approach > 0.0 ? approach : 0.0);
+}
+
 /// A constraint applied after each step: moves particles out of the obstacle and fixes
 /// their velocities. prevX holds the positions at the start of the step.
 class Collider {

@@ -11,11 +11,6 @@ namespace {
 /// the step to be caught: one that dropped past an edge is never lifted.
 constexpr double kCatchTolerance = 1e-3;
 
-/// Whether a particle at gap `gap` approaching at `approach` m/s may reach the surface
-/// within a step of length h (twice the ballistic reach, plus the caller's margin).
-bool inBand(double gap, double approach, double h, double margin) {
-    return gap < margin + 2.0 * h * std::max(0.0, approach);
-}
 } // namespace
 
 // --- SphereCollider ---------------------------------------------------------------------
@@ -94,7 +89,7 @@ void SphereCollider::contacts(const ParticleState& s, double h, double margin,
             continue; // no normal: apply() handles it after the step
         const Vec3 nrm = d / dist;
         const double gap = dist - target;
-        if (!inBand(gap, -(s.v[i] - velocity).dot(nrm), h, margin))
+        if (!contactInBand(gap, -(s.v[i] - velocity).dot(nrm), h, margin))
             continue;
         out.push_back({static_cast<Index>(i), nrm, gap, velocity, friction});
     }
@@ -204,7 +199,7 @@ void FloorCollider::contacts(const ParticleState& s, double h, double margin,
         if (!contains(x) || x.y() < y - kCatchTolerance)
             continue;
         const double gap = x.y() - top;
-        if (!inBand(gap, -s.v[i].y(), h, margin))
+        if (!contactInBand(gap, -s.v[i].y(), h, margin))
             continue;
         out.push_back({static_cast<Index>(i), Vec3::UnitY(), gap, Vec3::Zero(), friction});
     }

@@ -11,12 +11,6 @@
 namespace telar::physics {
 
 namespace {
-/// Whether a particle at gap `gap` approaching at `approach` m/s may reach the surface
-/// within a step of length h (the sphere's rule: twice the ballistic reach plus a margin).
-bool inBand(double gap, double approach, double h, double margin) {
-    return gap < margin + 2.0 * h * std::max(0.0, approach);
-}
-
 /// Squared distance from p to the box [lo, hi] (0 inside).
 double boxDistance2(const Vec3& p, const Vec3& lo, const Vec3& hi) {
     const Vec3 d = (lo - p).cwiseMax(Vec3::Zero()).cwiseMax(p - hi);
@@ -57,8 +51,7 @@ void ShapeCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double 
                     v -= std::min(1.0, friction * removed / vtl) * vt;
             }
         }
-        s.x[i] += (skin - d) * nrm;
-        after = std::max(after, 0.0);
+        s.x[i] += (skin - d) * nrm; // on the surface: nothing left inside (after stays)
     }
     stats.maxPenetrationBefore = before;
     stats.maxPenetrationAfter = after;
@@ -84,7 +77,7 @@ void ShapeCollider::contacts(const ParticleState& s, double h, double margin,
         if (!closest(s.x[i], s.x[i], reach, &d, &nrm))
             continue;
         const double gap = d - skin;
-        if (!inBand(gap, -s.v[i].dot(nrm), h, margin))
+        if (!contactInBand(gap, -s.v[i].dot(nrm), h, margin))
             continue;
         out.push_back({static_cast<Index>(i), nrm, gap, Vec3::Zero(), friction});
     }
