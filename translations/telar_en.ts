@@ -22,112 +22,112 @@ An empty scene is open instead.</translation>
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="51" />
+        <location filename="../core/sdk/ClothParams.cpp" line="54" />
         <source>Areal density</source>
         <translation>Areal density</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="52" />
+        <location filename="../core/sdk/ClothParams.cpp" line="55" />
         <source>Tensile stiffness, warp</source>
         <translation>Tensile stiffness, warp</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="53" />
+        <location filename="../core/sdk/ClothParams.cpp" line="56" />
         <source>Tensile stiffness, weft</source>
         <translation>Tensile stiffness, weft</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="54" />
+        <location filename="../core/sdk/ClothParams.cpp" line="57" />
         <source>Shear rigidity</source>
         <translation>Shear rigidity</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="55" />
+        <location filename="../core/sdk/ClothParams.cpp" line="58" />
         <source>Bending rigidity, warp</source>
         <translation>Bending rigidity, warp</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="56" />
+        <location filename="../core/sdk/ClothParams.cpp" line="59" />
         <source>Bending rigidity, weft</source>
         <translation>Bending rigidity, weft</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="57" />
+        <location filename="../core/sdk/ClothParams.cpp" line="60" />
         <source>Damping time</source>
         <translation>Damping time</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="58" />
+        <location filename="../core/sdk/ClothParams.cpp" line="61" />
         <source>Thickness</source>
         <translation>Thickness</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="62" />
+        <location filename="../core/sdk/ClothParams.cpp" line="65" />
         <source>Mass per area of the fabric (its weight, g/m²).</source>
         <translation>Mass per area of the fabric (its weight, g/m²).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="63" />
+        <location filename="../core/sdk/ClothParams.cpp" line="66" />
         <source>Tension per unit width per unit strain along the warp (the cloth's width, u).</source>
         <translation>Tension per unit width per unit strain along the warp (the cloth's width, u).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="65" />
+        <location filename="../core/sdk/ClothParams.cpp" line="68" />
         <source>Tension per unit width per unit strain along the weft (the cloth's height, v).</source>
         <translation>Tension per unit width per unit strain along the weft (the cloth's height, v).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="67" />
+        <location filename="../core/sdk/ClothParams.cpp" line="70" />
         <source>In-plane shear force per unit width per radian.</source>
         <translation>In-plane shear force per unit width per radian.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="68" />
+        <location filename="../core/sdk/ClothParams.cpp" line="71" />
         <source>Moment per unit width per unit curvature for bending along the warp (KES-F B-1, FAST B-1).</source>
         <translation>Moment per unit width per unit curvature for bending along the warp (KES-F B-1, FAST B-1).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="70" />
+        <location filename="../core/sdk/ClothParams.cpp" line="73" />
         <source>Moment per unit width per unit curvature for bending along the weft (KES-F B-2, FAST B-2).</source>
         <translation>Moment per unit width per unit curvature for bending along the weft (KES-F B-2, FAST B-2).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="72" />
+        <location filename="../core/sdk/ClothParams.cpp" line="75" />
         <source>Stiffness-proportional damping: each spring's damping is this time × its stiffness.</source>
         <translation>Stiffness-proportional damping: each spring's damping is this time × its stiffness.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="74" />
+        <location filename="../core/sdk/ClothParams.cpp" line="77" />
         <source>Thickness of the fabric (for contact).</source>
         <translation>Thickness of the fabric (for contact).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="184" />
+        <location filename="../core/sdk/ClothParams.cpp" line="207" />
         <source>Structural</source>
         <translation>Structural</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="185" />
+        <location filename="../core/sdk/ClothParams.cpp" line="208" />
         <source>Bend</source>
         <translation>Bend</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="186" />
+        <location filename="../core/sdk/ClothParams.cpp" line="209" />
         <source>Shear</source>
         <translation>Shear</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="188" />
+        <location filename="../core/sdk/ClothParams.cpp" line="211" />
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
         <translation>springs to the four neighbours: stretching (seed §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="190" />
+        <location filename="../core/sdk/ClothParams.cpp" line="213" />
         <source>springs two particles apart: bending (seed §3.2.2)</source>
         <translation>springs two particles apart: bending (seed §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="191" />
+        <location filename="../core/sdk/ClothParams.cpp" line="214" />
         <source>diagonal springs: trellising (seed §3.2.3)</source>
         <translation>diagonal springs: trellising (seed §3.2.3)</translation>
     </message>
@@ -176,52 +176,52 @@ An empty scene is open instead.</translation>
         <translation>no "MetaData" object in the plugin metadata</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="141" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="142" />
         <source>metadata has no "id" string</source>
         <translation>metadata has no "id" string</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="143" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="144" />
         <source>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</source>
         <translation>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="152" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="153" />
         <source>plugin '%1': metadata has no numeric "apiVersion" (this build loads %2)</source>
         <translation>plugin '%1': metadata has no numeric "apiVersion" (this build loads %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="159" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="160" />
         <source>plugin '%1': wrong API version %2 (this build loads apiVersion %3%4)</source>
         <translation>plugin '%1': wrong API version %2 (this build loads apiVersion %3%4)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="164" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="165" />
         <source>; the plugin needs a newer Telar</source>
         <translation>; the plugin needs a newer Telar</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="166" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="167" />
         <source>; rebuild the plugin against this SDK</source>
         <translation>; rebuild the plugin against this SDK</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="169" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="170" />
         <source>duplicate %1 plugin id '%2' (already loaded from %3)</source>
         <translation>duplicate %1 plugin id '%2' (already loaded from %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="177" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="178" />
         <source>plugin '%1': cannot load: %2</source>
         <translation>plugin '%1': cannot load: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="181" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="182" />
         <source>plugin '%1': no instance: %2</source>
         <translation>plugin '%1': no instance: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="191" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="192" />
         <source>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</source>
         <translation>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</translation>
     </message>
@@ -446,12 +446,12 @@ An empty scene is open instead.</translation>
         <translation>%1: no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="462" />
+        <location filename="../core/runner/Runner.cpp" line="467" />
         <source>--duration %1: not a duration</source>
         <translation>--duration %1: not a duration</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="467" />
+        <location filename="../core/runner/Runner.cpp" line="472" />
         <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
         <translation>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</translation>
     </message>
@@ -574,22 +574,27 @@ An empty scene is open instead.</translation>
         <translation>%1id: unknown force "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="143" />
+        <location filename="../core/scene/SceneDescription.cpp" line="142" />
+        <source>%1id: "%2" is an internal-force model, chosen per cloth (scene.fabricModel), not a force of the scene's list</source>
+        <translation>%1id: "%2" is an internal-force model, chosen per cloth (scene.fabricModel), not a force of the scene's list</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="148" />
         <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
         <translation>%1version: written by force "%2" %3, loaded is %4: some values may not apply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="160" />
+        <location filename="../core/scene/SceneDescription.cpp" line="165" />
         <source>camera.position: not finite</source>
         <translation>camera.position: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="162" />
+        <location filename="../core/scene/SceneDescription.cpp" line="167" />
         <source>camera.target: not finite</source>
         <translation>camera.target: not finite</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="164" />
+        <location filename="../core/scene/SceneDescription.cpp" line="169" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</translation>
     </message>
@@ -700,6 +705,129 @@ An empty scene is open instead.</translation>
         <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25" />
         <source>Particles farther than this feel no pull.</source>
         <translation>Particles farther than this feel no pull.</translation>
+    </message>
+</context>
+<context>
+    <name>telar::CantileverScenePlugin</name>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="28" />
+        <source>Strip</source>
+        <translation>Strip</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="29" />
+        <source>Length</source>
+        <translation>Length</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="31" />
+        <source>Of the whole strip, on the platform and over its edge; rounded to whole cells.</source>
+        <translation>Of the whole strip, on the platform and over its edge; rounded to whole cells.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="34" />
+        <source>Width</source>
+        <translation>Width</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="35" />
+        <source>ASTM D1388: 25 mm.</source>
+        <translation>ASTM D1388: 25 mm.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="37" />
+        <source>Spacing</source>
+        <translation>Spacing</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="39" />
+        <source>Distance between neighbouring particles; along the strip it is adjusted slightly so that the overhang is a whole number of cells and a half.</source>
+        <translation>Distance between neighbouring particles; along the strip it is adjusted slightly so that the overhang is a whole number of cells and a half.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="44" />
+        <source>Overhang</source>
+        <translation>Overhang</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="46" />
+        <source>How far the strip reaches beyond the platform's edge (at most the strip's length less a cell and a half). At twice the bending length c = (B / w)^(1/3) its tip lies 41.5° below the edge; the default is that of the default fabric along its warp.</source>
+        <translation>How far the strip reaches beyond the platform's edge (at most the strip's length less a cell and a half). At twice the bending length c = (B / w)^(1/3) its tip lies 41.5° below the edge; the default is that of the default fabric along its warp.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="52" />
+        <source>Cut along</source>
+        <translation>Cut along</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="53" />
+        <source>Warp</source>
+        <translation>Warp</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="53" />
+        <source>Weft</source>
+        <translation>Weft</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="55" />
+        <source>The strip's length along the fabric's warp (its bending rigidity B_warp) or along its weft.</source>
+        <translation>The strip's length along the fabric's warp (its bending rigidity B_warp) or along its weft.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="58" />
+        <source>The fabric the strip is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</source>
+        <translation>The fabric the strip is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="61" />
+        <source>Look</source>
+        <translation>Look</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="62" />
+        <source>Strip colour</source>
+        <translation>Strip colour</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="64" />
+        <source>Platform colour</source>
+        <translation>Platform colour</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="66" />
+        <source>41.5° line colour</source>
+        <translation>41.5° line colour</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="74" />
+        <source>Push over the edge</source>
+        <translation>Push over the edge</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="76" />
+        <source>Slides the strip one cell further over the platform's edge (the grid's spacing: the edge stays midway between the last two held columns).</source>
+        <translation>Slides the strip one cell further over the platform's edge (the grid's spacing: the edge stays midway between the last two held columns).</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="80" />
+        <source>Pull back</source>
+        <translation>Pull back</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="82" />
+        <source>Slides the strip one cell back onto the platform.</source>
+        <translation>Slides the strip one cell back onto the platform.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="85" />
+        <source>Lay flat again</source>
+        <translation>Lay flat again</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="87" />
+        <source>Puts the strip back flat, at rest and at the overhang it was built with, to bend down again.</source>
+        <translation>Puts the strip back flat, at rest and at the overhang it was built with, to bend down again.</translation>
     </message>
 </context>
 <context>
@@ -967,6 +1095,89 @@ An empty scene is open instead.</translation>
     </message>
 </context>
 <context>
+    <name>telar::DrapeScenePlugin</name>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="21" />
+        <source>Specimen</source>
+        <translation>Specimen</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="22" />
+        <source>Specimen diameter</source>
+        <translation>Specimen diameter</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="24" />
+        <source>The fabric disc (ISO 9073-9: 300 mm): the grid's cells whose centre lies inside it.</source>
+        <translation>The fabric disc (ISO 9073-9: 300 mm): the grid's cells whose centre lies inside it.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="27" />
+        <source>Pedestal diameter</source>
+        <translation>Pedestal diameter</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="29" />
+        <source>The disc the specimen is held on (180 mm): its particles within it are held. The specimen must reach beyond it by at least four spacings.</source>
+        <translation>The disc the specimen is held on (180 mm): its particles within it are held. The specimen must reach beyond it by at least four spacings.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="32" />
+        <source>Spacing</source>
+        <translation>Spacing</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="34" />
+        <source>Distance between neighbouring particles of the square grid the disc is cut from.</source>
+        <translation>Distance between neighbouring particles of the square grid the disc is cut from.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="38" />
+        <source>Pedestal height</source>
+        <translation>Pedestal height</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="39" />
+        <source>Height of the specimen above the floor.</source>
+        <translation>Height of the specimen above the floor.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="42" />
+        <source>The fabric the specimen is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</source>
+        <translation>The fabric the specimen is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="45" />
+        <source>Look</source>
+        <translation>Look</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="46" />
+        <source>Specimen colour</source>
+        <translation>Specimen colour</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="48" />
+        <source>Pedestal colour</source>
+        <translation>Pedestal colour</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="50" />
+        <source>Floor colour</source>
+        <translation>Floor colour</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="58" />
+        <source>Lay flat again</source>
+        <translation>Lay flat again</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="60" />
+        <source>Puts the specimen back flat and at rest, to drape again.</source>
+        <translation>Puts the specimen back flat and at rest, to drape again.</translation>
+    </message>
+</context>
+<context>
     <name>telar::DropScenePlugin</name>
     <message>
         <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="32" />
@@ -1127,6 +1338,24 @@ An empty scene is open instead.</translation>
         <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="101" />
         <source>Puts the cloth back up, flat and at rest, and lets it fall again.</source>
         <translation>Puts the cloth back up, flat and at rest, and lets it fall again.</translation>
+    </message>
+</context>
+<context>
+    <name>telar::EnergiesForcePlugin</name>
+    <message>
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <source>Fabric damping</source>
+        <translation>Fabric damping</translation>
+    </message>
+    <message>
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <source>Energies</source>
+        <translation>Energies</translation>
+    </message>
+    <message>
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="25" />
+        <source>Damp the stretch of each neighbour pair by the fabric's damping time × its tangent stiffness (the study's energies have no dissipation of their own).</source>
+        <translation>Damp the stretch of each neighbour pair by the fabric's damping time × its tangent stiffness (the study's energies have no dissipation of their own).</translation>
     </message>
 </context>
 <context>
@@ -1963,7 +2192,7 @@ An empty scene is open instead.</translation>
     <name>telar::Runner</name>
     <message>
         <location filename="../core/runner/Runner.cpp" line="126" />
-        <location filename="../core/runner/Runner.cpp" line="373" />
+        <location filename="../core/runner/Runner.cpp" line="378" />
         <source>no scene loaded</source>
         <translation>no scene loaded</translation>
     </message>
@@ -1983,24 +2212,24 @@ An empty scene is open instead.</translation>
         <translation>action "%1": time %2 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="309" />
-        <location filename="../core/runner/Runner.cpp" line="318" />
+        <location filename="../core/runner/Runner.cpp" line="311" />
+        <location filename="../core/runner/Runner.cpp" line="320" />
         <source>%1: no scene loaded</source>
         <translation>%1: no scene loaded</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="381" />
+        <location filename="../core/runner/Runner.cpp" line="386" />
         <source>grab: the target is not a finite point</source>
         <translation>grab: the target is not a finite point</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="390" />
-        <location filename="../core/runner/Runner.cpp" line="416" />
+        <location filename="../core/runner/Runner.cpp" line="395" />
+        <location filename="../core/runner/Runner.cpp" line="421" />
         <source>drag: the target is not a finite point</source>
         <translation>drag: the target is not a finite point</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="414" />
+        <location filename="../core/runner/Runner.cpp" line="419" />
         <source>drag: time %1 is not a time &gt;= 0 s</source>
         <translation>drag: time %1 is not a time &gt;= 0 s</translation>
     </message>
@@ -2200,9 +2429,29 @@ An empty scene is open instead.</translation>
         <translation>scene "%1": the plugin failed to build it</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="238" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="246" />
         <source>simulation.integrator: unknown integrator "%1" (one of %2)</source>
         <translation>simulation.integrator: unknown integrator "%1" (one of %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="261" />
+        <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give</source>
+        <translation>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="285" />
+        <source>cloth "%1": unknown internal-force model "%2" (available: %3)</source>
+        <translation>cloth "%1": unknown internal-force model "%2" (available: %3)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="297" />
+        <source>cloth "%1": the internal-force model "%2" failed: %3</source>
+        <translation>cloth "%1": the internal-force model "%2" failed: %3</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
+        <source>it created no force</source>
+        <translation>it created no force</translation>
     </message>
 </context>
 <context>
@@ -3118,47 +3367,47 @@ An empty scene is open instead.</translation>
         <translation> (%1 plugin file(s) failed to load: see telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="199" />
+        <location filename="../app/cli/SceneCommands.cpp" line="204" />
         <source>unknown plugin "%1" (scenes: %2; forces: %3)%4</source>
         <translation>unknown plugin "%1" (scenes: %2; forces: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="338" />
+        <location filename="../app/cli/SceneCommands.cpp" line="343" />
         <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>"%1" is neither a scene id (available: %2) nor a scene file%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="357" />
+        <location filename="../app/cli/SceneCommands.cpp" line="362" />
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="360" />
+        <location filename="../app/cli/SceneCommands.cpp" line="365" />
         <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
         <translation>--action %1: "%2" is not a time in seconds &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="368" />
+        <location filename="../app/cli/SceneCommands.cpp" line="373" />
         <source>--action %1: "%2" is not on or off</source>
         <translation>--action %1: "%2" is not on or off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="386" />
+        <location filename="../app/cli/SceneCommands.cpp" line="391" />
         <source>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag's wind; telar-cli schema SCENE lists a scene's keys and forces)</source>
         <translation>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag's wind; telar-cli schema SCENE lists a scene's keys and forces)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="402" />
+        <location filename="../app/cli/SceneCommands.cpp" line="407" />
         <source>--set %1: %2</source>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="594" />
+        <location filename="../app/cli/SceneCommands.cpp" line="599" />
         <source>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</source>
         <translation>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="673" />
+        <location filename="../app/cli/SceneCommands.cpp" line="678" />
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</translation>
     </message>
@@ -3166,115 +3415,140 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::clothparams</name>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="162" />
-        <location filename="../core/sdk/ClothParams.cpp" line="163" />
+        <location filename="../core/sdk/ClothParams.cpp" line="185" />
+        <location filename="../core/sdk/ClothParams.cpp" line="186" />
         <source>particles</source>
         <translation>particles</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="162" />
+        <location filename="../core/sdk/ClothParams.cpp" line="185" />
         <source>Particles along the cloth's width.</source>
         <translation>Particles along the cloth's width.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="161" />
+        <location filename="../core/sdk/ClothParams.cpp" line="184" />
         <source>Columns</source>
         <translation>Columns</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="95" />
-        <location filename="../core/sdk/ClothParams.cpp" line="102" />
-        <location filename="../core/sdk/ClothParams.cpp" line="104" />
+        <location filename="../core/sdk/ClothParams.cpp" line="96" />
+        <location filename="../core/sdk/ClothParams.cpp" line="103" />
+        <location filename="../core/sdk/ClothParams.cpp" line="105" />
         <source>Fabric</source>
         <translation>Fabric</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="85" />
+        <location filename="../core/sdk/ClothParams.cpp" line="86" />
         <source>Springs (per-spring constants)</source>
         <translation>Springs (per-spring constants)</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="89" />
+        <location filename="../core/sdk/ClothParams.cpp" line="90" />
         <source>Custom fabric</source>
         <translation>Custom fabric</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="97" />
+        <location filename="../core/sdk/ClothParams.cpp" line="98" />
         <source>What the cloth is made of: a preset in physical units (its mass from the fabric), or the per-spring constants and the mass above.</source>
         <translation>What the cloth is made of: a preset in physical units (its mass from the fabric), or the per-spring constants and the mass above.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="105" />
+        <location filename="../core/sdk/ClothParams.cpp" line="106" />
         <source>What the cloth is made of. A fabric is in physical units and behaves the same at every resolution; its values and their sources are in docs/fabrics.md and `telar-cli fabrics`. "Springs" uses the per-spring constants and the total mass; "Custom fabric" the values below.</source>
         <translation>What the cloth is made of. A fabric is in physical units and behaves the same at every resolution; its values and their sources are in docs/fabrics.md and `telar-cli fabrics`. "Springs" uses the per-spring constants and the total mass; "Custom fabric" the values below.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="119" />
+        <location filename="../core/sdk/ClothParams.cpp" line="110" />
+        <source>Internal forces</source>
+        <translation>Internal forces</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="111" />
+        <source>Springs and bending elements</source>
+        <translation>Springs and bending elements</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="112" />
+        <source>The study's energies (§2)</source>
+        <translation>The study's energies (§2)</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="114" />
+        <source>How a fabric's internal forces are made: springs and bending elements for the actual cells, or the study's particle energies (repel, stretch, bend, trellis; Breen, House &amp; Wozny 1994), which need an explicit integrator and a small time step. Not used with "Springs" as the fabric.</source>
+        <translation>How a fabric's internal forces are made: springs and bending elements for the actual cells, or the study's particle energies (repel, stretch, bend, trellis; Breen, House &amp; Wozny 1994), which need an explicit integrator and a small time step. Not used with "Springs" as the fabric.</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="129" />
         <source>Used when the fabric is "Custom fabric".</source>
         <translation>Used when the fabric is "Custom fabric".</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="163" />
+        <location filename="../core/sdk/ClothParams.cpp" line="175" />
+        <source>fabricModel: "%1" needs a fabric in physical units (fabric is "springs")</source>
+        <translation>fabricModel: "%1" needs a fabric in physical units (fabric is "springs")</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="186" />
         <source>Rows</source>
         <translation>Rows</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="164" />
+        <location filename="../core/sdk/ClothParams.cpp" line="187" />
         <source>Particles along the cloth's height.</source>
         <translation>Particles along the cloth's height.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="165" />
+        <location filename="../core/sdk/ClothParams.cpp" line="188" />
         <source>Width</source>
         <translation>Width</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="166" />
+        <location filename="../core/sdk/ClothParams.cpp" line="189" />
         <source>Rest width of the cloth.</source>
         <translation>Rest width of the cloth.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="168" />
+        <location filename="../core/sdk/ClothParams.cpp" line="191" />
         <source>Height</source>
         <translation>Height</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="170" />
+        <location filename="../core/sdk/ClothParams.cpp" line="193" />
         <source>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</source>
         <translation>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="173" />
+        <location filename="../core/sdk/ClothParams.cpp" line="196" />
         <source>Total mass</source>
         <translation>Total mass</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="175" />
+        <location filename="../core/sdk/ClothParams.cpp" line="198" />
         <source>Mass of the cloth, spread evenly over its particles.</source>
         <translation>Mass of the cloth, spread evenly over its particles.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="182" />
+        <location filename="../core/sdk/ClothParams.cpp" line="205" />
         <source>Springs</source>
         <translation>Springs</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="195" />
+        <location filename="../core/sdk/ClothParams.cpp" line="218" />
         <source>%1 stiffness</source>
         <translation>%1 stiffness</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="197" />
+        <location filename="../core/sdk/ClothParams.cpp" line="220" />
         <source>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
         <translation>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="206" />
+        <location filename="../core/sdk/ClothParams.cpp" line="229" />
         <source>Damping along the spring axis of the %1: takes out vibration.</source>
         <translation>Damping along the spring axis of the %1: takes out vibration.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="204" />
+        <location filename="../core/sdk/ClothParams.cpp" line="227" />
         <source>%1 damping</source>
         <translation>%1 damping</translation>
     </message>
@@ -3360,7 +3634,7 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::desktop::ClothMesh</name>
     <message>
-        <location filename="../app/desktop/ClothMesh.cpp" line="272" />
+        <location filename="../app/desktop/ClothMesh.cpp" line="273" />
         <source>texture '%1' could not be decoded</source>
         <translation>texture '%1' could not be decoded</translation>
     </message>

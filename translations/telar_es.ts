@@ -22,112 +22,112 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>ClothParams</name>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="51" />
+        <location filename="../core/sdk/ClothParams.cpp" line="54" />
         <source>Areal density</source>
         <translation>Densidad superficial</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="52" />
+        <location filename="../core/sdk/ClothParams.cpp" line="55" />
         <source>Tensile stiffness, warp</source>
         <translation>Rigidez a la tracción, urdimbre</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="53" />
+        <location filename="../core/sdk/ClothParams.cpp" line="56" />
         <source>Tensile stiffness, weft</source>
         <translation>Rigidez a la tracción, trama</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="54" />
+        <location filename="../core/sdk/ClothParams.cpp" line="57" />
         <source>Shear rigidity</source>
         <translation>Rigidez a la cizalla</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="55" />
+        <location filename="../core/sdk/ClothParams.cpp" line="58" />
         <source>Bending rigidity, warp</source>
         <translation>Rigidez a la flexión, urdimbre</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="56" />
+        <location filename="../core/sdk/ClothParams.cpp" line="59" />
         <source>Bending rigidity, weft</source>
         <translation>Rigidez a la flexión, trama</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="57" />
+        <location filename="../core/sdk/ClothParams.cpp" line="60" />
         <source>Damping time</source>
         <translation>Tiempo de amortiguamiento</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="58" />
+        <location filename="../core/sdk/ClothParams.cpp" line="61" />
         <source>Thickness</source>
         <translation>Grosor</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="62" />
+        <location filename="../core/sdk/ClothParams.cpp" line="65" />
         <source>Mass per area of the fabric (its weight, g/m²).</source>
         <translation>Masa por unidad de superficie del tejido (su gramaje, g/m²).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="63" />
+        <location filename="../core/sdk/ClothParams.cpp" line="66" />
         <source>Tension per unit width per unit strain along the warp (the cloth's width, u).</source>
         <translation>Tensión por unidad de anchura y de deformación a lo largo de la urdimbre (el ancho de la tela, u).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="65" />
+        <location filename="../core/sdk/ClothParams.cpp" line="68" />
         <source>Tension per unit width per unit strain along the weft (the cloth's height, v).</source>
         <translation>Tensión por unidad de anchura y de deformación a lo largo de la trama (el alto de la tela, v).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="67" />
+        <location filename="../core/sdk/ClothParams.cpp" line="70" />
         <source>In-plane shear force per unit width per radian.</source>
         <translation>Fuerza de cizalla en el plano por unidad de anchura y por radián.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="68" />
+        <location filename="../core/sdk/ClothParams.cpp" line="71" />
         <source>Moment per unit width per unit curvature for bending along the warp (KES-F B-1, FAST B-1).</source>
         <translation>Momento por unidad de anchura y de curvatura al doblar a lo largo de la urdimbre (KES-F B-1, FAST B-1).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="70" />
+        <location filename="../core/sdk/ClothParams.cpp" line="73" />
         <source>Moment per unit width per unit curvature for bending along the weft (KES-F B-2, FAST B-2).</source>
         <translation>Momento por unidad de anchura y de curvatura al doblar a lo largo de la trama (KES-F B-2, FAST B-2).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="72" />
+        <location filename="../core/sdk/ClothParams.cpp" line="75" />
         <source>Stiffness-proportional damping: each spring's damping is this time × its stiffness.</source>
         <translation>Amortiguamiento proporcional a la rigidez: el de cada muelle es este tiempo × su rigidez.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="74" />
+        <location filename="../core/sdk/ClothParams.cpp" line="77" />
         <source>Thickness of the fabric (for contact).</source>
         <translation>Grosor del tejido (para el contacto).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="184" />
+        <location filename="../core/sdk/ClothParams.cpp" line="207" />
         <source>Structural</source>
         <translation>Estructurales</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="185" />
+        <location filename="../core/sdk/ClothParams.cpp" line="208" />
         <source>Bend</source>
         <translation>Flexión</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="186" />
+        <location filename="../core/sdk/ClothParams.cpp" line="209" />
         <source>Shear</source>
         <translation>Cizalla</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="188" />
+        <location filename="../core/sdk/ClothParams.cpp" line="211" />
         <source>springs to the four neighbours: stretching (seed §3.2.1)</source>
         <translation>muelles a los cuatro vecinos: estiramiento (semilla §3.2.1)</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="190" />
+        <location filename="../core/sdk/ClothParams.cpp" line="213" />
         <source>springs two particles apart: bending (seed §3.2.2)</source>
         <translation>muelles entre partículas separadas por una: flexión (semilla §3.2.2)</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="191" />
+        <location filename="../core/sdk/ClothParams.cpp" line="214" />
         <source>diagonal springs: trellising (seed §3.2.3)</source>
         <translation>muelles diagonales: cizalla (semilla §3.2.3)</translation>
     </message>
@@ -176,52 +176,52 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>no hay objeto "MetaData" en los metadatos del plugin</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="141" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="142" />
         <source>metadata has no "id" string</source>
         <translation>los metadatos no tienen la cadena "id"</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="143" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="144" />
         <source>plugin '%1': metadata "kind" is "%2" but its interface is a %3 plugin</source>
         <translation>plugin «%1»: el "kind" de los metadatos es "%2" pero su interfaz es de plugin de %3</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="152" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="153" />
         <source>plugin '%1': metadata has no numeric "apiVersion" (this build loads %2)</source>
         <translation>complemento «%1»: los metadatos no tienen un «apiVersion» numérico (esta versión carga %2)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="159" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="160" />
         <source>plugin '%1': wrong API version %2 (this build loads apiVersion %3%4)</source>
         <translation>complemento «%1»: versión de API %2 incorrecta (esta versión carga apiVersion %3%4)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="164" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="165" />
         <source>; the plugin needs a newer Telar</source>
         <translation>; el complemento necesita un Telar más reciente</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="166" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="167" />
         <source>; rebuild the plugin against this SDK</source>
         <translation>; recompile el complemento con este SDK</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="169" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="170" />
         <source>duplicate %1 plugin id '%2' (already loaded from %3)</source>
         <translation>id de plugin de %1 «%2» duplicado (ya cargado desde %3)</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="177" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="178" />
         <source>plugin '%1': cannot load: %2</source>
         <translation>plugin «%1»: no se puede cargar: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="181" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="182" />
         <source>plugin '%1': no instance: %2</source>
         <translation>plugin «%1»: sin instancia: %2</translation>
     </message>
     <message>
-        <location filename="../core/plugin/PluginRegistry.cpp" line="191" />
+        <location filename="../core/plugin/PluginRegistry.cpp" line="192" />
         <source>plugin '%1': declares %2 but does not implement it (missing Q_INTERFACES?)</source>
         <translation>plugin «%1»: declara %2 pero no lo implementa (¿falta Q_INTERFACES?)</translation>
     </message>
@@ -446,12 +446,12 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>%1: no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="462" />
+        <location filename="../core/runner/Runner.cpp" line="467" />
         <source>--duration %1: not a duration</source>
         <translation>--duration %1: no es una duración</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="467" />
+        <location filename="../core/runner/Runner.cpp" line="472" />
         <source>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</source>
         <translation>simulation.dt=%1 s con %2 subpasos durante %3 s costaría %4 pasos de física; una ejecución puede dar como mucho %5 (suba simulation.dt, baje simulation.substeps o acorte --duration)</translation>
     </message>
@@ -574,22 +574,27 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>%1id: fuerza desconocida "%2" (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="143" />
+        <location filename="../core/scene/SceneDescription.cpp" line="142" />
+        <source>%1id: "%2" is an internal-force model, chosen per cloth (scene.fabricModel), not a force of the scene's list</source>
+        <translation>%1id: «%2» es un modelo de fuerzas internas, que se elige por tela (scene.fabricModel), no una fuerza de la lista de la escena</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SceneDescription.cpp" line="148" />
         <source>%1version: written by force "%2" %3, loaded is %4: some values may not apply</source>
         <translation>%1version: escrito por la fuerza "%2" %3, la cargada es %4: puede que algunos valores no se apliquen</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="160" />
+        <location filename="../core/scene/SceneDescription.cpp" line="165" />
         <source>camera.position: not finite</source>
         <translation>camera.position: no es finita</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="162" />
+        <location filename="../core/scene/SceneDescription.cpp" line="167" />
         <source>camera.target: not finite</source>
         <translation>camera.target: no es finito</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneDescription.cpp" line="164" />
+        <location filename="../core/scene/SceneDescription.cpp" line="169" />
         <source>camera.fov: %1 is out of range (degrees, &gt; 1 and &lt; 179)</source>
         <translation>camera.fov: %1 está fuera de rango (grados, &gt; 1 y &lt; 179)</translation>
     </message>
@@ -700,6 +705,129 @@ En su lugar se ha abierto una escena vacía.</translation>
         <location filename="../plugins/forces/attractor/AttractorForcePlugin.cpp" line="25" />
         <source>Particles farther than this feel no pull.</source>
         <translation>Las partículas más lejanas no sienten atracción.</translation>
+    </message>
+</context>
+<context>
+    <name>telar::CantileverScenePlugin</name>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="28" />
+        <source>Strip</source>
+        <translation>Tira</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="29" />
+        <source>Length</source>
+        <translation>Longitud</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="31" />
+        <source>Of the whole strip, on the platform and over its edge; rounded to whole cells.</source>
+        <translation>De toda la tira, sobre la plataforma y más allá de su borde; redondeada a celdas enteras.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="34" />
+        <source>Width</source>
+        <translation>Anchura</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="35" />
+        <source>ASTM D1388: 25 mm.</source>
+        <translation>ASTM D1388: 25 mm.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="37" />
+        <source>Spacing</source>
+        <translation>Separación</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="39" />
+        <source>Distance between neighbouring particles; along the strip it is adjusted slightly so that the overhang is a whole number of cells and a half.</source>
+        <translation>Distancia entre partículas vecinas; a lo largo de la tira se ajusta ligeramente para que el voladizo mida un número entero de celdas y media.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="44" />
+        <source>Overhang</source>
+        <translation>Voladizo</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="46" />
+        <source>How far the strip reaches beyond the platform's edge (at most the strip's length less a cell and a half). At twice the bending length c = (B / w)^(1/3) its tip lies 41.5° below the edge; the default is that of the default fabric along its warp.</source>
+        <translation>Cuánto sobresale la tira del borde de la plataforma (como mucho, la longitud de la tira menos una celda y media). Con el doble de la longitud de flexión c = (B / w)^(1/3) su punta queda 41,5° por debajo del borde; el valor por omisión es el del tejido por omisión a lo largo de su urdimbre.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="52" />
+        <source>Cut along</source>
+        <translation>Cortada a lo largo de</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="53" />
+        <source>Warp</source>
+        <translation>Urdimbre</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="53" />
+        <source>Weft</source>
+        <translation>Trama</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="55" />
+        <source>The strip's length along the fabric's warp (its bending rigidity B_warp) or along its weft.</source>
+        <translation>La longitud de la tira a lo largo de la urdimbre del tejido (su rigidez a la flexión B_urdimbre) o de su trama.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="58" />
+        <source>The fabric the strip is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</source>
+        <translation>El tejido del que se corta la tira: uno predefinido en unidades físicas (docs/fabrics.md) o los valores a medida de abajo.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="61" />
+        <source>Look</source>
+        <translation>Aspecto</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="62" />
+        <source>Strip colour</source>
+        <translation>Color de la tira</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="64" />
+        <source>Platform colour</source>
+        <translation>Color de la plataforma</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="66" />
+        <source>41.5° line colour</source>
+        <translation>Color de la línea de 41,5°</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="74" />
+        <source>Push over the edge</source>
+        <translation>Empujar más allá del borde</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="76" />
+        <source>Slides the strip one cell further over the platform's edge (the grid's spacing: the edge stays midway between the last two held columns).</source>
+        <translation>Desliza la tira una celda más allá del borde de la plataforma (la separación de la malla: el borde sigue a medio camino entre las dos últimas columnas sujetas).</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="80" />
+        <source>Pull back</source>
+        <translation>Retirar</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="82" />
+        <source>Slides the strip one cell back onto the platform.</source>
+        <translation>Desliza la tira una celda de vuelta sobre la plataforma.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="85" />
+        <source>Lay flat again</source>
+        <translation>Volver a extender</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/cantilever/CantileverScenePlugin.cpp" line="87" />
+        <source>Puts the strip back flat, at rest and at the overhang it was built with, to bend down again.</source>
+        <translation>Vuelve a poner la tira plana, en reposo y con el voladizo con que se construyó, para que se doble otra vez.</translation>
     </message>
 </context>
 <context>
@@ -967,6 +1095,89 @@ En su lugar se ha abierto una escena vacía.</translation>
     </message>
 </context>
 <context>
+    <name>telar::DrapeScenePlugin</name>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="21" />
+        <source>Specimen</source>
+        <translation>Probeta</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="22" />
+        <source>Specimen diameter</source>
+        <translation>Diámetro de la probeta</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="24" />
+        <source>The fabric disc (ISO 9073-9: 300 mm): the grid's cells whose centre lies inside it.</source>
+        <translation>El disco de tejido (ISO 9073-9: 300 mm): las celdas de la malla cuyo centro queda dentro de él.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="27" />
+        <source>Pedestal diameter</source>
+        <translation>Diámetro del pedestal</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="29" />
+        <source>The disc the specimen is held on (180 mm): its particles within it are held. The specimen must reach beyond it by at least four spacings.</source>
+        <translation>El disco sobre el que se sujeta la probeta (180 mm): se sujetan sus partículas que quedan dentro de él. La probeta debe sobresalir de él al menos cuatro separaciones.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="32" />
+        <source>Spacing</source>
+        <translation>Separación</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="34" />
+        <source>Distance between neighbouring particles of the square grid the disc is cut from.</source>
+        <translation>Distancia entre partículas vecinas de la malla cuadrada de la que se corta el disco.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="38" />
+        <source>Pedestal height</source>
+        <translation>Altura del pedestal</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="39" />
+        <source>Height of the specimen above the floor.</source>
+        <translation>Altura de la probeta sobre el suelo.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="42" />
+        <source>The fabric the specimen is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</source>
+        <translation>El tejido del que se corta la probeta: uno predefinido en unidades físicas (docs/fabrics.md) o los valores a medida de abajo.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="45" />
+        <source>Look</source>
+        <translation>Aspecto</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="46" />
+        <source>Specimen colour</source>
+        <translation>Color de la probeta</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="48" />
+        <source>Pedestal colour</source>
+        <translation>Color del pedestal</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="50" />
+        <source>Floor colour</source>
+        <translation>Color del suelo</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="58" />
+        <source>Lay flat again</source>
+        <translation>Volver a extender</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="60" />
+        <source>Puts the specimen back flat and at rest, to drape again.</source>
+        <translation>Vuelve a poner la probeta plana y en reposo, para que caiga otra vez.</translation>
+    </message>
+</context>
+<context>
     <name>telar::DropScenePlugin</name>
     <message>
         <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="32" />
@@ -1127,6 +1338,24 @@ En su lugar se ha abierto una escena vacía.</translation>
         <location filename="../plugins/scenes/drop/DropScenePlugin.cpp" line="101" />
         <source>Puts the cloth back up, flat and at rest, and lets it fall again.</source>
         <translation>Vuelve a subir la tela, plana y en reposo, y la deja caer otra vez.</translation>
+    </message>
+</context>
+<context>
+    <name>telar::EnergiesForcePlugin</name>
+    <message>
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <source>Fabric damping</source>
+        <translation>Amortiguamiento del tejido</translation>
+    </message>
+    <message>
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <source>Energies</source>
+        <translation>Energías</translation>
+    </message>
+    <message>
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="25" />
+        <source>Damp the stretch of each neighbour pair by the fabric's damping time × its tangent stiffness (the study's energies have no dissipation of their own).</source>
+        <translation>Amortigua el estiramiento de cada par de vecinas con el tiempo de amortiguamiento del tejido × su rigidez tangente (las energías del estudio no disipan por sí mismas).</translation>
     </message>
 </context>
 <context>
@@ -1963,7 +2192,7 @@ En su lugar se ha abierto una escena vacía.</translation>
     <name>telar::Runner</name>
     <message>
         <location filename="../core/runner/Runner.cpp" line="126" />
-        <location filename="../core/runner/Runner.cpp" line="373" />
+        <location filename="../core/runner/Runner.cpp" line="378" />
         <source>no scene loaded</source>
         <translation>no hay ninguna escena cargada</translation>
     </message>
@@ -1983,24 +2212,24 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>acción "%1": el tiempo %2 no es un tiempo &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="309" />
-        <location filename="../core/runner/Runner.cpp" line="318" />
+        <location filename="../core/runner/Runner.cpp" line="311" />
+        <location filename="../core/runner/Runner.cpp" line="320" />
         <source>%1: no scene loaded</source>
         <translation>%1: no hay ninguna escena cargada</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="381" />
+        <location filename="../core/runner/Runner.cpp" line="386" />
         <source>grab: the target is not a finite point</source>
         <translation>agarre: el destino no es un punto finito</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="390" />
-        <location filename="../core/runner/Runner.cpp" line="416" />
+        <location filename="../core/runner/Runner.cpp" line="395" />
+        <location filename="../core/runner/Runner.cpp" line="421" />
         <source>drag: the target is not a finite point</source>
         <translation>arrastre: el destino no es un punto finito</translation>
     </message>
     <message>
-        <location filename="../core/runner/Runner.cpp" line="414" />
+        <location filename="../core/runner/Runner.cpp" line="419" />
         <source>drag: time %1 is not a time &gt;= 0 s</source>
         <translation>arrastre: el tiempo %1 no es un tiempo &gt;= 0 s</translation>
     </message>
@@ -2200,9 +2429,29 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>escena "%1": el plugin no ha podido construirla</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="238" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="246" />
         <source>simulation.integrator: unknown integrator "%1" (one of %2)</source>
         <translation>simulation.integrator: integrador desconocido "%1" (uno de %2)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="261" />
+        <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give</source>
+        <translation>simulation.integrator: la tela «%1» tiene el modelo de fuerzas internas «%2», cuyas fuerzas solo admiten los integradores explícitos (euler, symplectic, verlet, rk4); «%3» necesita jacobianos o restricciones que el modelo no da</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="285" />
+        <source>cloth "%1": unknown internal-force model "%2" (available: %3)</source>
+        <translation>tela «%1»: modelo de fuerzas internas «%2» desconocido (disponibles: %3)</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="297" />
+        <source>cloth "%1": the internal-force model "%2" failed: %3</source>
+        <translation>tela «%1»: el modelo de fuerzas internas «%2» falló: %3</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
+        <source>it created no force</source>
+        <translation>no creó ninguna fuerza</translation>
     </message>
 </context>
 <context>
@@ -3118,47 +3367,47 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation> (%1 archivo(s) de plugin no se han podido cargar: vea telar-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="199" />
+        <location filename="../app/cli/SceneCommands.cpp" line="204" />
         <source>unknown plugin "%1" (scenes: %2; forces: %3)%4</source>
         <translation>plugin desconocido "%1" (escenas: %2; fuerzas: %3)%4</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="338" />
+        <location filename="../app/cli/SceneCommands.cpp" line="343" />
         <source>"%1" is neither a scene id (available: %2) nor a scene file%3</source>
         <translation>"%1" no es ni un id de escena (disponibles: %2) ni un archivo de escena%3</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="357" />
+        <location filename="../app/cli/SceneCommands.cpp" line="362" />
         <source>--action %1: expected T:ID or T:ID:on|off (e.g. 2.5:cut-wind)</source>
         <translation>--action %1: se esperaba T:ID o T:ID:on|off (p. ej. 2.5:cut-wind)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="360" />
+        <location filename="../app/cli/SceneCommands.cpp" line="365" />
         <source>--action %1: "%2" is not a time in seconds &gt;= 0</source>
         <translation>--action %1: "%2" no es un tiempo en segundos &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="368" />
+        <location filename="../app/cli/SceneCommands.cpp" line="373" />
         <source>--action %1: "%2" is not on or off</source>
         <translation>--action %1: "%2" no es on ni off</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="386" />
+        <location filename="../app/cli/SceneCommands.cpp" line="391" />
         <source>--set %1: expected KEY=VALUE (e.g. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] for the flag's wind; telar-cli schema SCENE lists a scene's keys and forces)</source>
         <translation>--set %1: se esperaba CLAVE=VALOR (p. ej. scene.columns=32, simulation.dt=0.001, force.2.velocity=[8,0,0] para el viento de la bandera; telar-cli schema ESCENA lista las claves y fuerzas de una escena)</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="402" />
+        <location filename="../app/cli/SceneCommands.cpp" line="407" />
         <source>--set %1: %2</source>
         <translation>--set %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="594" />
+        <location filename="../app/cli/SceneCommands.cpp" line="599" />
         <source>--action %1: at %2 s, after the last step of the run starts (%3 s: --duration %4 s ends at %5 s, in steps of simulation.dt = %6 s); it would never happen</source>
         <translation>--action %1: a los %2 s, después de que empiece el último paso de la ejecución (%3 s: --duration %4 s termina a los %5 s, en pasos de simulation.dt = %6 s); nunca ocurriría</translation>
     </message>
     <message>
-        <location filename="../app/cli/SceneCommands.cpp" line="673" />
+        <location filename="../app/cli/SceneCommands.cpp" line="678" />
         <source>the cloth stretched to %1 % strain, above the warning level of %2 % (simulation.warnStrain): the result is not a believable cloth</source>
         <translation>la tela se estiró hasta una deformación del %1 %, por encima del nivel de aviso del %2 % (simulation.warnStrain): el resultado no es una tela creíble</translation>
     </message>
@@ -3166,115 +3415,140 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::clothparams</name>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="162" />
-        <location filename="../core/sdk/ClothParams.cpp" line="163" />
+        <location filename="../core/sdk/ClothParams.cpp" line="185" />
+        <location filename="../core/sdk/ClothParams.cpp" line="186" />
         <source>particles</source>
         <translation>partículas</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="162" />
+        <location filename="../core/sdk/ClothParams.cpp" line="185" />
         <source>Particles along the cloth's width.</source>
         <translation>Partículas a lo ancho de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="161" />
+        <location filename="../core/sdk/ClothParams.cpp" line="184" />
         <source>Columns</source>
         <translation>Columnas</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="95" />
-        <location filename="../core/sdk/ClothParams.cpp" line="102" />
-        <location filename="../core/sdk/ClothParams.cpp" line="104" />
+        <location filename="../core/sdk/ClothParams.cpp" line="96" />
+        <location filename="../core/sdk/ClothParams.cpp" line="103" />
+        <location filename="../core/sdk/ClothParams.cpp" line="105" />
         <source>Fabric</source>
         <translation>Tejido</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="85" />
+        <location filename="../core/sdk/ClothParams.cpp" line="86" />
         <source>Springs (per-spring constants)</source>
         <translation>Muelles (constantes por muelle)</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="89" />
+        <location filename="../core/sdk/ClothParams.cpp" line="90" />
         <source>Custom fabric</source>
         <translation>Tejido a medida</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="97" />
+        <location filename="../core/sdk/ClothParams.cpp" line="98" />
         <source>What the cloth is made of: a preset in physical units (its mass from the fabric), or the per-spring constants and the mass above.</source>
         <translation>De qué está hecha la tela: un tejido predefinido en unidades físicas (su masa sale del tejido), o las constantes por muelle y la masa de arriba.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="105" />
+        <location filename="../core/sdk/ClothParams.cpp" line="106" />
         <source>What the cloth is made of. A fabric is in physical units and behaves the same at every resolution; its values and their sources are in docs/fabrics.md and `telar-cli fabrics`. "Springs" uses the per-spring constants and the total mass; "Custom fabric" the values below.</source>
         <translation>De qué está hecha la tela. Un tejido está en unidades físicas y se comporta igual a cualquier resolución; sus valores y sus fuentes están en docs/fabrics.md y en `telar-cli fabrics`. «Muelles» usa las constantes por muelle y la masa total; «Tejido a medida», los valores de abajo.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="119" />
+        <location filename="../core/sdk/ClothParams.cpp" line="110" />
+        <source>Internal forces</source>
+        <translation>Fuerzas internas</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="111" />
+        <source>Springs and bending elements</source>
+        <translation>Muelles y elementos de flexión</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="112" />
+        <source>The study's energies (§2)</source>
+        <translation>Las energías del estudio (§2)</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="114" />
+        <source>How a fabric's internal forces are made: springs and bending elements for the actual cells, or the study's particle energies (repel, stretch, bend, trellis; Breen, House &amp; Wozny 1994), which need an explicit integrator and a small time step. Not used with "Springs" as the fabric.</source>
+        <translation>Cómo se forman las fuerzas internas de un tejido: muelles y elementos de flexión para las celdas reales, o las energías de partículas del estudio (repulsión, estiramiento, flexión, cizalla; Breen, House y Wozny 1994), que necesitan un integrador explícito y un paso de tiempo pequeño. No se usa con «Muelles» como tejido.</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="129" />
         <source>Used when the fabric is "Custom fabric".</source>
         <translation>Se usa cuando el tejido es «Tejido a medida».</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="163" />
+        <location filename="../core/sdk/ClothParams.cpp" line="175" />
+        <source>fabricModel: "%1" needs a fabric in physical units (fabric is "springs")</source>
+        <translation>fabricModel: «%1» necesita un tejido en unidades físicas (el tejido es «springs»)</translation>
+    </message>
+    <message>
+        <location filename="../core/sdk/ClothParams.cpp" line="186" />
         <source>Rows</source>
         <translation>Filas</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="164" />
+        <location filename="../core/sdk/ClothParams.cpp" line="187" />
         <source>Particles along the cloth's height.</source>
         <translation>Partículas a lo alto de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="165" />
+        <location filename="../core/sdk/ClothParams.cpp" line="188" />
         <source>Width</source>
         <translation>Anchura</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="166" />
+        <location filename="../core/sdk/ClothParams.cpp" line="189" />
         <source>Rest width of the cloth.</source>
         <translation>Anchura en reposo de la tela.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="168" />
+        <location filename="../core/sdk/ClothParams.cpp" line="191" />
         <source>Height</source>
         <translation>Altura</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="170" />
+        <location filename="../core/sdk/ClothParams.cpp" line="193" />
         <source>Rest height of the cloth. Cells are best kept near square: width / (columns − 1) ≈ height / (rows − 1).</source>
         <translation>Altura en reposo de la tela. Conviene que las celdas sean casi cuadradas: anchura / (columnas − 1) ≈ altura / (filas − 1).</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="173" />
+        <location filename="../core/sdk/ClothParams.cpp" line="196" />
         <source>Total mass</source>
         <translation>Masa total</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="175" />
+        <location filename="../core/sdk/ClothParams.cpp" line="198" />
         <source>Mass of the cloth, spread evenly over its particles.</source>
         <translation>Masa de la tela, repartida por igual entre sus partículas.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="182" />
+        <location filename="../core/sdk/ClothParams.cpp" line="205" />
         <source>Springs</source>
         <translation>Muelles</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="195" />
+        <location filename="../core/sdk/ClothParams.cpp" line="218" />
         <source>%1 stiffness</source>
         <translation>Rigidez de %1</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="197" />
+        <location filename="../core/sdk/ClothParams.cpp" line="220" />
         <source>Hooke constant k of the %1. Per spring: a finer grid needs stiffer springs for the same fabric, and a smaller time step.</source>
         <translation>Constante de Hooke k de los muelles: %1. Por muelle: una malla más fina necesita muelles más rígidos para el mismo tejido, y un paso de tiempo menor.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="206" />
+        <location filename="../core/sdk/ClothParams.cpp" line="229" />
         <source>Damping along the spring axis of the %1: takes out vibration.</source>
         <translation>Amortiguamiento a lo largo del eje del muelle: %1; quita la vibración.</translation>
     </message>
     <message>
-        <location filename="../core/sdk/ClothParams.cpp" line="204" />
+        <location filename="../core/sdk/ClothParams.cpp" line="227" />
         <source>%1 damping</source>
         <translation>Amortiguamiento de %1</translation>
     </message>
@@ -3360,7 +3634,7 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::desktop::ClothMesh</name>
     <message>
-        <location filename="../app/desktop/ClothMesh.cpp" line="272" />
+        <location filename="../app/desktop/ClothMesh.cpp" line="273" />
         <source>texture '%1' could not be decoded</source>
         <translation>la textura '%1' no se pudo descodificar</translation>
     </message>

@@ -4,6 +4,7 @@
 
 #include "physics/Cantilever.h"
 #include "physics/Drape.h"
+#include "plugin/PluginRegistry.h"
 #include "plugin/SceneHost.h"
 #include "sdk/FabricLibrary.h"
 
@@ -12,6 +13,7 @@
 #include <QJsonObject>
 #include <QLocale>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -94,15 +96,76 @@ const FabricPreset& presetOrThrow(const std::string& id) {
     throw UsageError("--fabric: unknown fabric '" + id + "' (known: " + known + ")");
 }
 
-int runDrape(const ArgParser& p, const FabricPreset& preset, const std::string& model) {
+/// The internal-force model's force for the measurement (--model), from its plugin; the
+/// registry is kept for as long as the forces made from it live.
+struct ModelChoice {
+    std::string id; ///< "springs" or a cloth model plugin's id
+    std::shared_ptr<PluginRegistry> registry;
+
+    /// Sets the setup's model, its force and an explicit solver; nothing for springs.
+    template <class Setup> void applyTo(Setup& s) const {
+        if (id == "springs")
+            return;
+        s.model = id;
+        s.solver = "symplectic";
+        auto reg = registry;
+        const QString model = QString::fromStdString(id);
+        s.modelForce = [reg, model]() -> std::unique_ptr<physics::Force> {
+            const ForcePlugin* fp = reg->force(model);
+            ForceMaker maker(model);
+            // The test settles a static shape under its own drag (Cantilever.cpp, Drape.cpp):
+            // the fabric's stiffness-proportional damping would only bound the explicit step.
+            ParamValues values = fp ? fp->schema().defaults() : ParamValues{};
+            values.insert(QStringLiteral("damping"), false);
+            if (!fp || !fp->create(values, 0, maker))
+                throw std::runtime_error("the model '" + model.toStdString() +
+                                         "' made no force: " + maker.error().toStdString());
+            std::unique_ptr<physics::Force> f = maker.take();
+            if (!f)
+                throw std::runtime_error("the model '" + model.toStdString() + "' made no force");
+            return f;
+        };
+    }
+};
+
+ModelChoice chooseModel(const std::string& id) {
+    ModelChoice m{id, nullptr};
+    if (id == "springs")
+        return m;
+    m.registry = std::make_shared<PluginRegistry>();
+    m.registry->scanDefault();
+    std::string known = "springs";
+    for (const PluginInfo& i : m.registry->clothModels()) {
+        known += ", " + i.id.toStdString();
+        if (i.id.toStdString() == id)
+            return m;
+    }
+    throw UsageError("--model: unknown internal-force model '" + id + "' (known: " + known +
+                     "; telar-cli plugins lists the cloth models)");
+}
+
+/// Wall time of a measurement and its time per physics step.
+struct Timing {
+    double wall = 0.0;
+    double perStep = 0.0;
+};
+
+int runDrape(const ArgParser& p, const FabricPreset& preset, const ModelChoice& modelChoice) {
+    const std::string& model = modelChoice.id;
     if (p.has("direction"))
         throw UsageError("--direction: the drape test has none (its specimen is a disc)");
     physics::DrapeSetup s;
     s.fabric = physicsFabric(preset.values);
     s.spacing = p.number("spacing", 5.0, 2.0, 30.0) * 1e-3;
+    modelChoice.applyTo(s);
+    const auto start = std::chrono::steady_clock::now();
     const physics::DrapeResult r = physics::measureDrape(s);
+    Timing time;
+    time.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    time.perStep = r.steps > 0 ? time.wall / static_cast<double>(r.steps) : 0.0;
     if (!r.healthy) {
-        std::cerr << "telar-cli measure: the specimen's simulation became unhealthy\n";
+        std::cerr << "telar-cli measure: the specimen's simulation became unhealthy: " << r.issue
+                  << "\n";
         return kExitUnhealthy;
     }
     if (p.flag("json")) {
@@ -119,6 +182,9 @@ int runDrape(const ArgParser& p, const FabricPreset& preset, const std::string& 
             {QStringLiteral("specimen_area_m2"), r.specimenArea},
             {QStringLiteral("disc_area_m2"), r.discArea},
             {QStringLiteral("simulated_s"), r.simulated},
+            {QStringLiteral("steps"), static_cast<double>(r.steps)},
+            {QStringLiteral("wall_s"), time.wall},
+            {QStringLiteral("wall_us_per_step"), time.perStep * 1e6},
         };
         if (p.flag("profile")) {
             QJsonArray prof;
@@ -129,14 +195,16 @@ int runDrape(const ArgParser& p, const FabricPreset& preset, const std::string& 
         printJson(o);
         return kExitOk;
     }
-    std::printf("drape (Cusick; ISO 9073-9), %s, spacing %s mm, %s s settled\n",
-                preset.id.toStdString().c_str(), num(s.spacing * 1e3).c_str(),
+    std::printf("drape (Cusick; ISO 9073-9), %s, %s, spacing %s mm, %s s settled\n",
+                preset.id.toStdString().c_str(), model.c_str(), num(s.spacing * 1e3).c_str(),
                 num(r.simulated, 3).c_str());
     std::printf("  drape coefficient  %.3f\n", r.drapeCoefficient);
     std::printf("  nodes              %d\n", r.nodes);
     std::printf("  shadow area        %s cm² (specimen %s, disc %s)\n",
                 num(r.shadowArea * 1e4, 5).c_str(), num(r.specimenArea * 1e4, 5).c_str(),
                 num(r.discArea * 1e4, 5).c_str());
+    std::printf("  time               %s s (%ld steps, %s µs each)\n", num(time.wall, 3).c_str(),
+                r.steps, num(time.perStep * 1e6, 3).c_str());
     return kExitOk;
 }
 
@@ -187,17 +255,13 @@ int runMeasure(const std::vector<std::string>& args) {
     const std::string test = p.positional()[0];
     if (test != "cantilever" && test != "drape")
         throw UsageError("unknown test '" + test + "' (cantilever, drape)");
-    const std::string model = p.string("model", "springs");
-    if (model == "energies")
-        throw UsageError("--model energies: the study's energy model is not available in this "
-                         "build; use springs");
-    if (model != "springs")
-        throw UsageError("--model: '" + model + "' is not springs");
     if (!p.value("fabric"))
         throw UsageError("--fabric ID is required (telar-cli fabrics lists them)");
     const FabricPreset& preset = presetOrThrow(*p.value("fabric"));
+    const ModelChoice modelChoice = chooseModel(p.string("model", "springs"));
+    const std::string& model = modelChoice.id;
     if (test == "drape")
-        return runDrape(p, preset, model);
+        return runDrape(p, preset, modelChoice);
     const std::string direction = p.string("direction", "warp");
     if (direction != "warp" && direction != "weft")
         throw UsageError("--direction: '" + direction + "' is not warp or weft");
@@ -205,7 +269,12 @@ int runMeasure(const std::vector<std::string>& args) {
     s.fabric = physicsFabric(preset.values);
     s.spacing = p.number("spacing", 5.0, 0.5, 50.0) * 1e-3;
     s.alongWeft = direction == "weft";
+    modelChoice.applyTo(s);
+    const auto start = std::chrono::steady_clock::now();
     const physics::CantileverResult r = physics::measureCantilever(s);
+    Timing time;
+    time.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    time.perStep = r.steps > 0 ? time.wall / static_cast<double>(r.steps) : 0.0;
     if (!r.healthy) {
         std::cerr << "telar-cli measure: the strip's simulation became unhealthy\n";
         return kExitUnhealthy;
@@ -227,17 +296,24 @@ int runMeasure(const std::vector<std::string>& args) {
             {QStringLiteral("error_percent"), errorPercent},
             {QStringLiteral("tip_angle_deg"), r.tipAngleDegrees},
             {QStringLiteral("simulations"), r.simulations},
+            {QStringLiteral("steps"), static_cast<double>(r.steps)},
+            {QStringLiteral("wall_s"), time.wall},
+            {QStringLiteral("wall_us_per_step"), time.perStep * 1e6},
         });
         return kExitOk;
     }
-    std::printf("cantilever (Peirce; ASTM D1388), %s along the %s, spacing %s mm\n",
-                preset.id.toStdString().c_str(), direction.c_str(), num(s.spacing * 1e3).c_str());
+    std::printf("cantilever (Peirce; ASTM D1388), %s along the %s, %s, spacing %s mm\n",
+                preset.id.toStdString().c_str(), direction.c_str(), model.c_str(),
+                num(s.spacing * 1e3).c_str());
     std::printf("  overhang l            %s mm (tip %s° below the edge)\n",
                 num(r.overhang * 1e3, 5).c_str(), num(r.tipAngleDegrees, 4).c_str());
     std::printf("  bending length c=l/2  %s mm\n", num(r.bendingLength * 1e3, 5).c_str());
     std::printf("  flexural rigidity G   %s µN·m\n", num(r.flexuralRigidity * 1e6, 5).c_str());
     std::printf("  expected (B/w)^(1/3)  %s mm (%+.2f %%)\n",
                 num(r.expectedLength * 1e3, 5).c_str(), errorPercent);
+    std::printf("  time                  %s s (%d strips, %ld steps, %s µs each)\n",
+                num(time.wall, 3).c_str(), r.simulations, r.steps,
+                num(time.perStep * 1e6, 3).c_str());
     return kExitOk;
 }
 

@@ -153,6 +153,9 @@ int runPlugins(const std::vector<std::string>& args) {
             scenes.append(infoJson(i));
         for (const PluginInfo& i : reg.forces())
             forces.append(infoJson(i));
+        QJsonArray models;
+        for (const PluginInfo& i : reg.clothModels())
+            models.append(infoJson(i));
         for (const PluginFailure& f : reg.failures())
             failures.append(QJsonObject{{QStringLiteral("file"), f.file},
                                         {QStringLiteral("reason"), f.reason}});
@@ -160,6 +163,7 @@ int runPlugins(const std::vector<std::string>& args) {
             folders.append(f);
         printJson(QJsonObject{{QStringLiteral("scenes"), scenes},
                               {QStringLiteral("forces"), forces},
+                              {QStringLiteral("models"), models},
                               {QStringLiteral("failures"), failures},
                               {QStringLiteral("folders"), folders}});
         return 0;
@@ -172,6 +176,7 @@ int runPlugins(const std::vector<std::string>& args) {
     };
     list("scenes", reg.scenes());
     list("forces", reg.forces());
+    list("cloth models", reg.clothModels());
     if (!reg.failures().isEmpty()) {
         std::cout << "failures (" << reg.failures().size() << "):\n";
         for (const PluginFailure& f : reg.failures())

@@ -169,6 +169,7 @@ float ClothMesh::textureAnisotropy() {
 ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DCore::QNode* parent)
     : Qt3DCore::QEntity(parent), count_(topology.count()), doubleSided_(look.doubleSided) {
     using Qt3DCore::QAttribute;
+    inside_ = topology.inside;
     const std::size_t copies = doubleSided_ ? 2 : 1;
     const auto vertexCount = static_cast<uint>(count_ * copies);
 
@@ -281,7 +282,12 @@ ClothMesh::ClothMesh(const ClothTopology& topology, const ClothLook& look, Qt3DC
 
     using GR = Qt3DRender::QGeometryRenderer;
     wire_ = overlay(triangleEdges(topology), GR::Lines, QColor(30, 40, 60), 0.0f, false);
-    points_ = overlay({}, GR::Points, QColor(20, 30, 50), 4.0f, false);
+    // A cloth cut to an outline shows the particles of its cells only.
+    std::vector<quint32> inside;
+    for (std::size_t k = 0; !topology.inside.empty() && k < count_; ++k)
+        if (topology.isInside(k))
+            inside.push_back(static_cast<quint32>(k));
+    points_ = overlay(inside, GR::Points, QColor(20, 30, 50), 4.0f, false);
     // Structural dark blue, bending orange, shear green (physics::SpringKind order).
     const std::array<QColor, 3> familyColors{QColor(25, 45, 140), QColor(230, 120, 20),
                                              QColor(30, 150, 60)};
@@ -411,7 +417,11 @@ void ClothMesh::updateStrain() {
 void ClothMesh::updatePins(const FrameSnapshot::ClothFrame& frame) {
     if (frame.pinned.empty() && pinned_.empty())
         return; // nothing pinned before or now: the (empty) buffer stays
-    pinned_ = frame.pinned;
+    // The particles outside a cut cloth are held by the host, not pinned by anyone: no pins.
+    pinned_.clear();
+    for (std::uint32_t k : frame.pinned)
+        if (inside_.empty() || (k < inside_.size() && inside_[k]))
+            pinned_.push_back(k);
     QByteArray bytes(qsizetype(pinned_.size() * kFloatsPerVertex * sizeof(float)),
                      Qt::Uninitialized);
     auto* out = reinterpret_cast<float*>(bytes.data());

@@ -51,7 +51,7 @@ public:
     void setFrame(const FrameSnapshot::ClothFrame& frame);
     void setMode(ViewMode mode);
     ViewMode mode() const { return mode_; }
-    /// Particles pinned in the last frame (local indices).
+    /// Particles pinned in the last frame (local indices), those outside a cut cloth left out.
     const std::vector<std::uint32_t>& pinned() const { return pinned_; }
     /// Largest structural strain of each particle in the last frame (empty until a frame in
     /// strain mode).
@@ -101,6 +101,7 @@ private:
     std::vector<ClothTopology::Spring> structural_;
     ViewMode mode_ = ViewMode::Shaded;
     std::vector<std::uint32_t> pinned_;
+    std::vector<std::uint8_t> inside_; ///< ClothTopology::inside
     std::vector<float> strain_;
     std::vector<float> positions_; ///< the last frame's (xyz per particle)
 };

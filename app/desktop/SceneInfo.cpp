@@ -19,6 +19,12 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
         for (const auto& tri : c.triangles)
             t.triangles.push_back({tri[0], tri[1], tri[2]});
         t.uvs = c.uvs;
+        if (!c.cells.empty()) {
+            t.inside.resize(t.count());
+            for (int j = 0; j < c.height; ++j)
+                for (int i = 0; i < c.width; ++i)
+                    t.inside[c.local(i, j)] = c.inside(i, j) ? 1 : 0;
+        }
         if (t.uvs.size() != t.count()) { // be robust to a builder that left UVs out
             t.uvs.resize(t.count());
             for (int j = 0; j < c.height; ++j)

@@ -39,6 +39,13 @@ struct ClothTopology {
     /// The cloth's springs by physics::SpringKind (structural, bend, shear): drawn in the springs
     /// view, and the structural ones give the strain heat map.
     std::array<std::vector<Spring>, 3> springs;
+    /// Per particle 1 if it is a corner of one of the cloth's cells (physics::Cloth::inside);
+    /// empty when every particle is (a cloth not cut to an outline). A particle outside is
+    /// held by the host and has no triangle: it is drawn neither as a pin nor as a point.
+    std::vector<std::uint8_t> inside;
+    bool isInside(std::size_t k) const {
+        return inside.empty() || (k < inside.size() && inside[k]);
+    }
     std::size_t count() const { return static_cast<std::size_t>(width) * height; }
 };
 

@@ -38,11 +38,18 @@ void validate(const CantileverSetup& s) {
         throw std::invalid_argument("gravity must be > 0");
     if (!makeIntegrator(s.solver))
         throw std::invalid_argument("unknown solver '" + s.solver + "'");
+    if (!s.model.empty()) {
+        if (!s.modelForce)
+            throw std::invalid_argument("model '" + s.model + "': no force to make it");
+        if (s.solver == "xpbd" || s.solver == "implicit")
+            throw std::invalid_argument("model '" + s.model +
+                                        "' needs an explicit solver (rk4), not '" + s.solver + "'");
+    }
 }
 
 } // namespace
 
-double cantileverTipAngle(const CantileverSetup& s, double overhang) {
+double cantileverTipAngle(const CantileverSetup& s, double overhang, long* stepsTaken) {
     // Columns at x = (i − 1/2) h: the pinned pair at ∓h/2 holds the slope 0 at the edge
     // x = 0, and the tip at (n − 3/2) h = the overhang.
     const int n = std::max(4, static_cast<int>(std::lround(overhang / s.spacing + 1.5)));
@@ -58,6 +65,7 @@ double cantileverTipAngle(const CantileverSetup& s, double overhang) {
         std::swap(f.bendingWarp, f.bendingWeft);
     }
     b.fabric = f;
+    b.model = s.model;
     b.width = n;
     b.height = rows;
     b.spacing = h;
@@ -70,6 +78,8 @@ double cantileverTipAngle(const CantileverSetup& s, double overhang) {
         b.pins.emplace_back(1, j);
     }
     b.addTo(w);
+    if (!s.model.empty())
+        w.addForce(s.modelForce());
     w.addForce(std::make_unique<GravityForce>(Vec3(0, -s.gravity, 0)));
     // Its first bending mode (a uniform cantilever, small deflection): ω = 3.52 √(B / (ρ l⁴));
     // damped near critically, so that it settles well within the run.
@@ -81,11 +91,16 @@ double cantileverTipAngle(const CantileverSetup& s, double overhang) {
     w.setIntegrator(makeIntegrator(s.solver, settings));
     w.finalize();
     const double period = 2.0 * std::numbers::pi / omega;
-    const double dt = std::min(1.0 / 120.0, period / 40.0);
+    double dt = std::min(1.0 / 120.0, period / 40.0);
+    if (s.solver != "xpbd" && s.solver != "implicit")
+        dt = std::min(dt, explicitStepBound(f, std::min(h, hv), !s.model.empty()));
     const int steps = static_cast<int>(std::ceil(6.0 * period / dt)) + 60;
-    for (int k = 0; k < steps; ++k)
+    for (int k = 0; k < steps; ++k) {
+        if (stepsTaken)
+            ++*stepsTaken;
         if (w.step(dt))
             return std::nan("");
+    }
     double tx = 0.0, ty = 0.0;
     const Cloth& c = w.cloths()[0];
     for (int j = 0; j < rows; ++j) {
@@ -104,7 +119,7 @@ CantileverResult measureCantilever(const CantileverSetup& s) {
     double lo = 0.8 * r.expectedLength, hi = 3.0 * r.expectedLength;
     auto angle = [&](double l) {
         ++r.simulations;
-        const double a = cantileverTipAngle(s, l);
+        const double a = cantileverTipAngle(s, l, &r.steps);
         if (std::isnan(a))
             r.healthy = false;
         return a;

@@ -1,6 +1,9 @@
 #pragma once
 #include "Fabric.h"
+#include "Force.h"
 
+#include <functional>
+#include <memory>
 #include <string>
 
 namespace telar::physics {
@@ -25,6 +28,11 @@ struct CantileverSetup {
     double gravity = 9.81;       ///< m/s²
     std::string solver = "xpbd"; ///< any makeIntegrator() id that handles stiff cloth
     double tolerance = 1e-4;     ///< m, on the overhang
+    /// The strip's internal-force model: empty for springs and bending elements, or the id
+    /// of the force modelForce makes (Cloth::model, e.g. "energies"), which then needs an
+    /// explicit solver ("rk4"); the step is bounded by explicitStepBound().
+    std::string model;
+    std::function<std::unique_ptr<Force>()> modelForce;
 };
 
 struct CantileverResult {
@@ -34,12 +42,13 @@ struct CantileverResult {
     double expectedLength = 0.0;   ///< (B / w)^(1/3) from the fabric's own B, m
     double tipAngleDegrees = 0.0;  ///< at the overhang found
     int simulations = 0;           ///< strips settled during the search
+    long steps = 0;                ///< physics steps taken in all of them
     bool healthy = true;           ///< false: a settle run became unhealthy
 };
 
 /// Settles one strip with the given overhang and returns the tip's angle below the edge,
 /// degrees (NaN if the run became unhealthy).
-double cantileverTipAngle(const CantileverSetup& s, double overhang);
+double cantileverTipAngle(const CantileverSetup& s, double overhang, long* steps = nullptr);
 
 /// Searches the overhang whose tip angle is s.angleDegrees. Throws std::invalid_argument
 /// naming a bad fabric or setup value.

@@ -31,6 +31,11 @@ struct Cloth {
     /// The fabric its springs and bending elements were made from; empty for a cloth of
     /// per-spring constants (the seed's model), which bends by springs two apart.
     std::optional<Fabric> fabric;
+    /// Its internal-force model: empty for springs (and the fabric's bending elements), or
+    /// the id of the force that supplies all its internal forces from `fabric` ("energies",
+    /// the study's §2). Such a cloth has structural springs of zero stiffness, kept only
+    /// so that strain is measured and limited as for any other cloth.
+    std::string model;
     /// Per grid cell ((width − 1) × (height − 1), row-major), 1 if the cloth has it: a cloth
     /// cut to an outline (a fabric cloth only). Empty: every cell. A particle of no cell is
     /// outside the cloth: pinned where it is, with no spring, bending element or triangle.

@@ -32,6 +32,8 @@ void ClothBuilder::validate() const {
     for (const SpringParams* p : {&structural, &bend, &shear})
         if (!(p->stiffness >= 0.0) || !(p->damping >= 0.0))
             fail("spring stiffness and damping must be ≥ 0");
+    if (!model.empty() && !fabric)
+        fail("model \"" + model + "\": only a fabric cloth can have an internal-force model");
     if (!keepCells.empty()) {
         if (!fabric)
             fail("only a fabric cloth can be cut to an outline");
@@ -126,8 +128,13 @@ int ClothBuilder::addTo(World& w) const {
         }
 
     SpringSet& sp = w.springs();
+    if (fabric && !model.empty()) { // the model's force does the rest
+        c.model = model;
+        addFabricSprings(c, sp, /*measureOnly=*/true);
+        return w.addCloth(std::move(c));
+    }
     if (fabric) {
-        addFabricSprings(c, sp);
+        addFabricSprings(c, sp, false);
         w.bending().addCloth(c, *fabric);
         return w.addCloth(std::move(c));
     }
@@ -164,11 +171,13 @@ int ClothBuilder::addTo(World& w) const {
     return w.addCloth(std::move(c));
 }
 
-void ClothBuilder::addFabricSprings(const Cloth& c, SpringSet& sp) const {
+void ClothBuilder::addFabricSprings(const Cloth& c, SpringSet& sp, bool measureOnly) const {
     const double sv = spacingAlongV();
     const FabricSprings k = fabricSprings(*fabric, spacing, sv);
-    const SpringParams alongU{k.structuralU, k.dampingU}, alongV{k.structuralV, k.dampingV},
-        diagonal{k.shear, k.dampingShear};
+    const SpringParams none{0.0, 0.0};
+    const SpringParams alongU = measureOnly ? none : SpringParams{k.structuralU, k.dampingU},
+                       alongV = measureOnly ? none : SpringParams{k.structuralV, k.dampingV},
+                       diagonal{k.shear, k.dampingShear};
     auto restLength = [&](int i0, int j0, int i1, int j1) {
         return (c.rest[c.local(i1, j1)] - c.rest[c.local(i0, j0)]).norm();
     };
@@ -181,7 +190,7 @@ void ClothBuilder::addFabricSprings(const Cloth& c, SpringSet& sp) const {
             if (j + 1 < height && c.hasEdgeV(i, j))
                 sp.add(p, c.global(i, j + 1), restLength(i, j, i, j + 1), SpringKind::Structural,
                        alongV);
-            if (c.hasCell(i, j)) {
+            if (c.hasCell(i, j) && !measureOnly) {
                 sp.add(p, c.global(i + 1, j + 1), restLength(i, j, i + 1, j + 1), SpringKind::Shear,
                        diagonal);
                 sp.add(c.global(i + 1, j), c.global(i, j + 1), restLength(i + 1, j, i, j + 1),

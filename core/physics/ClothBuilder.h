@@ -42,6 +42,10 @@ struct ClothBuilder {
     /// Cuts a fabric cloth to an outline: per cell ((width − 1) × (height − 1), row-major)
     /// 1 to keep it (Cloth::cells). Empty: the whole grid.
     std::vector<std::uint8_t> keepCells;
+    /// A fabric cloth's internal-force model (Cloth::model): empty for springs and bending
+    /// elements, or the id of the force that supplies its internal forces (the world must
+    /// be given that force; the builder makes only zero-stiffness structural springs).
+    std::string model;
 
     /// The mass the cloth gets: totalMass, or the fabric's areal density × rest area.
     double mass() const;
@@ -59,7 +63,8 @@ struct ClothBuilder {
     int addTo(World& w) const;
 
 private:
-    void addFabricSprings(const Cloth& c, SpringSet& sp) const;
+    /// measureOnly: zero-stiffness structural springs only (a cloth of another model).
+    void addFabricSprings(const Cloth& c, SpringSet& sp, bool measureOnly) const;
 };
 
 /// The mass a particle (i, j) of a fabric cloth carries: the fabric of the quarter cells

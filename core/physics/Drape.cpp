@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -123,6 +124,13 @@ DrapeResult measureDrape(const DrapeSetup& s) {
         throw std::invalid_argument("gravity must be > 0 and the duration ≥ 0");
     if (!makeIntegrator(s.solver))
         throw std::invalid_argument("unknown solver '" + s.solver + "'");
+    if (!s.model.empty()) {
+        if (!s.modelForce)
+            throw std::invalid_argument("model '" + s.model + "': no force to make it");
+        if (s.solver == "xpbd" || s.solver == "implicit")
+            throw std::invalid_argument("model '" + s.model +
+                                        "' needs an explicit solver (rk4), not '" + s.solver + "'");
+    }
     const double R = 0.5 * s.specimenDiameter, Rd = 0.5 * s.discDiameter, h = s.spacing;
     // An even number of cells across, centred: the grid is symmetric about both axes.
     const int cellsAcross = 2 * static_cast<int>(std::ceil(R / h));
@@ -135,6 +143,7 @@ DrapeResult measureDrape(const DrapeSetup& s) {
     b.u = Vec3(1, 0, 0);
     b.v = Vec3(0, 0, 1);
     b.fabric = s.fabric;
+    b.model = s.model;
     b.keepCells.assign(static_cast<std::size_t>(cellsAcross) * cellsAcross, 0);
     int kept = 0;
     for (int j = 0; j < cellsAcross; ++j)
@@ -154,6 +163,20 @@ DrapeResult measureDrape(const DrapeSetup& s) {
         }
     World w;
     b.addTo(w);
+    // A real specimen is never perfectly flat: a seeded ±0.05 mm jitter of the free
+    // particles' heights keeps a symmetric start (a symmetric integrator, such as the
+    // explicit ones, from the exact flat grid) from keeping the grid's four-fold symmetry and
+    // settling into four folds. The same on every run and thread count.
+    std::uint64_t z = 0x9E3779B97F4A7C15ull; // xorshift64
+    for (std::size_t p = 0; p < w.state().x.size(); ++p) {
+        z ^= z << 13;
+        z ^= z >> 7;
+        z ^= z << 17;
+        if (w.state().invMass[p] > 0.0)
+            w.state().x[p].y() += 1e-4 * (static_cast<double>(z >> 11) * 0x1p-53 - 0.5);
+    }
+    if (!s.model.empty())
+        w.addForce(s.modelForce());
     w.addForce(std::make_unique<GravityForce>(Vec3(0, -s.gravity, 0)));
     // The overhang beyond the disc as a cantilever: its first mode ω = 3.52 √(B / (ρ L⁴)),
     // damped near critically.
@@ -169,15 +192,19 @@ DrapeResult measureDrape(const DrapeSetup& s) {
     w.finalize();
     const double period = 2.0 * std::numbers::pi / std::max(omega, 1.0);
     const double duration = s.duration > 0.0 ? s.duration : std::clamp(6.0 * period, 3.0, 12.0);
-    const double dt = 1.0 / 120.0;
+    double dt = 1.0 / 120.0;
+    if (s.solver != "xpbd" && s.solver != "implicit")
+        dt = std::min(dt, explicitStepBound(s.fabric, h, !s.model.empty()));
     DrapeResult r;
     const int steps = static_cast<int>(std::ceil(duration / dt));
     for (int k = 0; k < steps; ++k) {
-        if (w.step(dt)) {
+        if (const std::optional<HealthIssue> bad = w.step(dt)) {
             r.healthy = false;
+            r.issue = bad->message();
             break;
         }
         r.simulated += dt;
+        ++r.steps;
     }
     const Cloth& c = w.cloths()[0];
     std::vector<std::array<Index, 3>> tris;

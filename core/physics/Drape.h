@@ -1,8 +1,11 @@
 #pragma once
 #include "Fabric.h"
+#include "Force.h"
 #include "Types.h"
 
 #include <array>
+#include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -28,6 +31,11 @@ struct DrapeSetup {
     double gravity = 9.81;          ///< m/s²
     std::string solver = "xpbd";
     double duration = 0.0; ///< simulated s; 0: long enough for the fabric (see .cpp)
+    /// The strip's internal-force model: empty for springs and bending elements, or the id
+    /// of the force modelForce makes (Cloth::model, e.g. "energies"), which then needs an
+    /// explicit solver ("rk4"); the step is bounded by explicitStepBound().
+    std::string model;
+    std::function<std::unique_ptr<Force>()> modelForce;
 };
 
 struct DrapeResult {
@@ -37,7 +45,9 @@ struct DrapeResult {
     double specimenArea = 0.0;     ///< A_0, m² (of the cut grid)
     double discArea = 0.0;         ///< A_d, m²
     double simulated = 0.0;        ///< s
+    long steps = 0;                ///< physics steps taken
     bool healthy = true;
+    std::string issue; ///< why the run became unhealthy (HealthIssue::message), if it did
     std::vector<double> profile; ///< the shadow's radius every degree, m
 };
 

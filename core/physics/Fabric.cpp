@@ -48,4 +48,16 @@ FabricSprings fabricSprings(const Fabric& f, double hu, double hv) {
     return s;
 }
 
+double explicitStepBound(const Fabric& f, double h, bool studyEnergies) {
+    const double rho = f.arealDensity, e = std::max(f.tensileWarp, f.tensileWeft);
+    // Tangent tensile stiffness: E for springs; for the study's ψ = E ε⁵ / (5 ε*³),
+    // ψ'' = 4 E (ε / ε*)³, at ε = 0.3 ε*.
+    const double tangent = studyEnergies ? 4.0 * e * 0.027 : e;
+    const double stretch = 8.0 * tangent / (rho * h * h);
+    const double shear = 8.0 * f.shearRigidity / (rho * h * h);
+    const double bend = 64.0 * std::max(f.bendingWarp, f.bendingWeft) / (rho * h * h * h * h);
+    const double omega = std::sqrt(4.0 * (stretch + shear + bend)); // × 4: quarter masses
+    return 1.5 / omega;
+}
+
 } // namespace telar::physics

@@ -37,4 +37,11 @@ struct FabricSprings {
 };
 FabricSprings fabricSprings(const Fabric& f, double hu, double hv);
 
+/// A step the explicit integrators (RK4) take stably on a cloth of f at neighbour spacing h,
+/// s: 1.5 / ω_max, ω_max from the zigzag modes of its stretch, shear and bending (edge
+/// particles carry a quarter of a cell). studyEnergies: the study's stretch energy, whose
+/// stiffness grows from 0 with the strain, taken at 30 % of the KES end strain (490.3 N/m
+/// / E); otherwise the springs' full tensile stiffness.
+double explicitStepBound(const Fabric& f, double h, bool studyEnergies);
+
 } // namespace telar::physics

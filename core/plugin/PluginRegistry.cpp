@@ -126,6 +126,7 @@ bool PluginRegistry::loadFile(const QString& file) {
     info.name = md.value(QStringLiteral("name")).toString();
     info.description = md.value(QStringLiteral("description")).toString();
     info.version = md.value(QStringLiteral("version")).toString();
+    info.clothModel = md.value(QStringLiteral("clothModel")).toBool(false);
     // Identity comes from here only; "name[es]" and "description[es]" translate it.
     for (auto it = md.begin(); it != md.end(); ++it) {
         static const QRegularExpression localizedKey(
@@ -255,7 +256,17 @@ QList<PluginInfo> PluginRegistry::scenes() const {
 QList<PluginInfo> PluginRegistry::forces() const {
     QList<PluginInfo> out;
     for (const auto& e : entries_)
-        if (e->force)
+        if (e->force && !e->info.clothModel)
+            out << e->info;
+    std::sort(out.begin(), out.end(),
+              [](const PluginInfo& a, const PluginInfo& b) { return a.id < b.id; });
+    return out;
+}
+
+QList<PluginInfo> PluginRegistry::clothModels() const {
+    QList<PluginInfo> out;
+    for (const auto& e : entries_)
+        if (e->force && e->info.clothModel)
             out << e->info;
     std::sort(out.begin(), out.end(),
               [](const PluginInfo& a, const PluginInfo& b) { return a.id < b.id; });

@@ -21,6 +21,10 @@ struct PluginInfo {
     QString version;
     int apiVersion = 0;
     QString file;
+    /// A force plugin whose metadata says "clothModel": true: an internal-force model that
+    /// the host adds for the cloths built with it (FabricClothOptions::model), never a force
+    /// a user adds to a scene's list.
+    bool clothModel = false;
     /// Translations from the metadata ("name[es]", "description[es]"), by language code.
     QMap<QString, QString> names, descriptions;
     /// The name and description in the current locale's language (QLocale()), falling back
@@ -61,7 +65,10 @@ public:
     const ScenePlugin* scene(const QString& id) const;
     const ForcePlugin* force(const QString& id) const;
     QList<PluginInfo> scenes() const; ///< sorted by id
+    /// The force plugins a scene's force list may name (not the cloth models), by id.
     QList<PluginInfo> forces() const;
+    /// The internal-force models ("clothModel": true), by id; force() finds them too.
+    QList<PluginInfo> clothModels() const;
     const PluginInfo* info(const QString& kind, const QString& id) const;
     /// info(kind, id)->displayName(), or the id itself for a plugin that is not loaded.
     QString displayName(const QString& kind, const QString& id) const;

@@ -48,9 +48,12 @@ public:
     void accumulate(const physics::StateView& s, const physics::ForceContext& ctx,
                     std::span<physics::Vec3> f) const override {
         ranges_.resize(ctx.cloths.size());
-        for (std::size_t c = 0; c < ctx.cloths.size(); ++c)
-            ranges_[c] = {static_cast<int>(ctx.cloths[c].first), ctx.cloths[c].width,
-                          ctx.cloths[c].height};
+        materials_.resize(ctx.cloths.size());
+        for (std::size_t c = 0; c < ctx.cloths.size(); ++c) {
+            const physics::Cloth& cl = ctx.cloths[c];
+            ranges_[c] = {static_cast<int>(cl.first), cl.width, cl.height};
+            materials_[c] = material(cl);
+        }
         ForceInput in;
         in.x = s.x.data();
         in.v = s.v.data();
@@ -59,6 +62,7 @@ public:
         in.t = s.t;
         in.cloths = ranges_.data();
         in.clothCount = static_cast<int>(ranges_.size());
+        in.materials = materials_.data();
         field_->accumulate(in, f.data());
     }
     bool setControl(std::string_view key, double value) override {
@@ -67,9 +71,28 @@ public:
     }
 
 private:
+    static ClothMaterial material(const physics::Cloth& cl) {
+        ClothMaterial m;
+        m.spacingU = cl.spacing;
+        m.spacingV = cl.height > 1 && !cl.rest.empty()
+                         ? (cl.restPosition(0, 1) - cl.restPosition(0, 0)).norm()
+                         : cl.spacing;
+        if (cl.fabric) {
+            const physics::Fabric& f = *cl.fabric;
+            m.hasFabric = true;
+            m.fabric = FabricDesc{f.arealDensity, f.tensileWarp, f.tensileWeft, f.shearRigidity,
+                                  f.bendingWarp,  f.bendingWeft, f.dampingTime, f.thickness};
+        }
+        m.model = cl.model.empty() ? "springs" : cl.model.c_str();
+        m.cells = cl.cells.empty() ? nullptr : cl.cells.data();
+        m.rest = cl.rest.empty() ? nullptr : cl.rest.data();
+        return m;
+    }
+
     std::string kind_;
     std::unique_ptr<ForceField> field_;
     mutable std::vector<ClothRange> ranges_;
+    mutable std::vector<ClothMaterial> materials_;
 };
 
 } // namespace
@@ -337,7 +360,13 @@ ClothId WorldBuilder::addFabricCloth(const ClothDesc& d, const FabricDesc& f) {
     return addClothOf(d, &f);
 }
 
-ClothId WorldBuilder::addClothOf(const ClothDesc& d, const FabricDesc* f) {
+ClothId WorldBuilder::addFabricClothWith(const ClothDesc& d, const FabricDesc& f,
+                                         const FabricClothOptions& o) {
+    return addClothOf(d, &f, &o);
+}
+
+ClothId WorldBuilder::addClothOf(const ClothDesc& d, const FabricDesc* f,
+                                 const FabricClothOptions* o) {
     physics::ClothBuilder b;
     b.name = d.name.toStdString();
     b.width = d.columns;
@@ -353,12 +382,27 @@ ClothId WorldBuilder::addClothOf(const ClothDesc& d, const FabricDesc* f) {
     b.shear = params(d.shear);
     if (f)
         b.fabric = physicsFabric(*f);
+    if (o) {
+        if (o->model.isEmpty()) {
+            fail(QStringLiteral("scene: cloth \"%1\": no internal-force model named").arg(d.name));
+            return {};
+        }
+        if (o->model != QLatin1String("springs"))
+            b.model = o->model.toStdString();
+        if (!o->keepCells.isEmpty()) {
+            b.keepCells.reserve(static_cast<std::size_t>(o->keepCells.size()));
+            for (bool keep : o->keepCells)
+                b.keepCells.push_back(keep ? 1 : 0);
+        }
+    }
     b.pins.reserve(static_cast<std::size_t>(d.pins.size()));
     for (const GridPoint& p : d.pins)
         b.pins.emplace_back(p.i, p.j);
     try {
         const int index = b.addTo(ctx_.world());
         ctx_.addClothMass(b.mass());
+        if (!b.model.empty() && !models_.contains(QString::fromStdString(b.model)))
+            models_ << QString::fromStdString(b.model);
         return ctx_.clothHandle(index);
     } catch (const std::exception& e) {
         fail(QStringLiteral("scene: ") + QString::fromStdString(e.what()));

@@ -6,6 +6,8 @@
 #include "sdk/ForcePlugin.h"
 #include "sdk/ScenePlugin.h"
 
+#include <QStringList>
+
 #include <memory>
 #include <vector>
 
@@ -85,6 +87,8 @@ public:
     const SceneView& view() const override { return ctx_; }
     ClothId addCloth(const ClothDesc& d) override;
     ClothId addFabricCloth(const ClothDesc& d, const FabricDesc& f) override;
+    ClothId addFabricClothWith(const ClothDesc& d, const FabricDesc& f,
+                               const FabricClothOptions& o) override;
     BodyId addSphereBody(const SphereBodyDesc& d) override;
     ColliderId addFloor(const FloorDesc& d) override;
     ColliderId addCylinder(const CylinderDesc& d) override;
@@ -104,15 +108,20 @@ public:
 
     const QString& error() const { return error_; }
     std::unique_ptr<SceneController> takeController() { return std::move(controller_); }
+    /// The internal-force models the cloths built so far name (besides springs), each once:
+    /// the assembly adds their forces.
+    const QStringList& clothModels() const { return models_; }
 
 private:
     ColliderId addCollider(std::unique_ptr<physics::Collider> c);
-    ClothId addClothOf(const ClothDesc& d, const FabricDesc* f);
+    ClothId addClothOf(const ClothDesc& d, const FabricDesc* f,
+                       const FabricClothOptions* o = nullptr);
 
     WorldContext& ctx_;
     SceneLook& look_;
     std::unique_ptr<SceneController> controller_;
     QString error_;
+    QStringList models_;
 };
 
 /// What ForcePlugin::create makes its force through.

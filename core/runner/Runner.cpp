@@ -295,6 +295,8 @@ Result<EditEffect> Runner::carryOut(const Result<EditPlan>& planned) {
         // and velocities; a solver only keeps caches it rebuilds (XPBD's colouring, the
         // implicit solver's warm start), so a live edit runs like a load with the knob
         // (Runner.SolverKnobsChangeTheRun).
+        if (const Status ok = SceneAssembly::checkIntegrator(w, plan.next.simulation); !ok)
+            return ok.failure();
         w.setIntegrator(SceneAssembly::makeIntegrator(plan.next.simulation));
         break;
     case EditEffect::SceneRebuilt:
@@ -355,6 +357,9 @@ Result<EditEffect> Runner::apply(const SceneDescription& d) {
         if (Status hand = ManualInput::check(nd, *d_->scene.world); !hand)
             return hand.failure();
     }
+    if (change.solver)
+        if (const Status ok = SceneAssembly::checkIntegrator(*d_->scene.world, nd.simulation); !ok)
+            return ok.failure();
     if (change.forces)
         if (const Status st = d_->assembly.replaceForces(d_->scene, d_->desc, nd); !st)
             return st.failure();

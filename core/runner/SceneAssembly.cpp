@@ -231,6 +231,14 @@ Result<BuiltScene> SceneAssembly::build(const SceneDescription& d) const {
     }
     for (auto& f : forces.value())
         out.world->addForce(std::move(f));
+    if (Status models = addClothModels(d, builder.clothModels(), *out.world); !models) {
+        out.clear();
+        return models.failure();
+    }
+    if (Status ok = checkIntegrator(*out.world, d.simulation); !ok) {
+        out.clear();
+        return ok.failure();
+    }
     auto integ = makeIntegrator(d.simulation);
     if (!integ) {
         out.clear();
@@ -242,6 +250,57 @@ Result<BuiltScene> SceneAssembly::build(const SceneDescription& d) const {
     applyWorldSettings(*out.world, d.simulation);
     out.world->finalize();
     return out;
+}
+
+Status SceneAssembly::checkIntegrator(const physics::World& w, const SimulationSettings& s) {
+    const QString integ = s.integrator;
+    if (integ != QLatin1String("implicit") && integ != QLatin1String("xpbd"))
+        return Status::success();
+    for (const physics::Cloth& c : w.cloths())
+        if (!c.model.empty())
+            return Failure{
+                tr("simulation.integrator: cloth \"%1\" has the internal-force model "
+                   "\"%2\", whose forces only the explicit integrators (euler, "
+                   "symplectic, verlet, rk4) take; \"%3\" needs Jacobians or "
+                   "constraints the model does not give")
+                    .arg(QString::fromStdString(c.name), QString::fromStdString(c.model), integ)};
+    return Status::success();
+}
+
+Status SceneAssembly::addClothModels(const SceneDescription& d, const QStringList& models,
+                                     physics::World& w) const {
+    for (const QString& id : models) {
+        QString cloth; // the first cloth of that model, for the messages
+        for (const physics::Cloth& c : w.cloths())
+            if (QString::fromStdString(c.model) == id) {
+                cloth = QString::fromStdString(c.name);
+                break;
+            }
+        const PluginInfo* info = reg_.info(QStringLiteral("force"), id);
+        const ForcePlugin* fp = reg_.force(id);
+        if (!fp || !info || !info->clothModel) {
+            QStringList known{QStringLiteral("springs")};
+            for (const PluginInfo& i : reg_.clothModels())
+                known << i.id;
+            return Failure{tr("cloth \"%1\": unknown internal-force model \"%2\" (available: %3)")
+                               .arg(cloth, id, known.join(QStringLiteral(", ")))};
+        }
+        ForceMaker maker(id);
+        bool made = false;
+        try {
+            made = fp->create(fp->schema().defaults(), d.simulation.seed, maker);
+        } catch (...) {
+            made = false;
+        }
+        std::unique_ptr<physics::Force> force = maker.take();
+        if (!made || !force)
+            return Failure{
+                tr("cloth \"%1\": the internal-force model \"%2\" failed: %3")
+                    .arg(cloth, id,
+                         maker.error().isEmpty() ? tr("it created no force") : maker.error())};
+        w.addForce(std::move(force));
+    }
+    return Status::success();
 }
 
 int SceneAssembly::forceSlot(const SceneDescription& d, int index) {

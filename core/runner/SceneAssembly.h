@@ -47,6 +47,9 @@ public:
     static Status addObjects(const SceneDescription& d, WorldBuilder& builder, BuiltScene& out);
     /// Where a mesh object's file is: relative paths from the scene file's folder.
     static QString meshPath(const SceneDescription& d, const QString& file);
+    /// Refuses an integrator that cannot take the forces of w's internal-force models (the
+    /// implicit and XPBD solvers, which need Jacobians or constraints); names the cloth.
+    static Status checkIntegrator(const physics::World& w, const SimulationSettings& s);
     /// Sets the world's settings that are not the solver (strain limit, unhealthy level).
     static void applyWorldSettings(physics::World& w, const SimulationSettings& s);
 
@@ -54,6 +57,11 @@ private:
     Result<std::unique_ptr<physics::Force>> createForce(const SceneDescription& d, int i) const;
     Result<std::vector<std::unique_ptr<physics::Force>>>
     createForces(const SceneDescription& d) const;
+    /// Adds the force of each internal-force model the built cloths name (after the scene's
+    /// forces, so replaceForces never touches them); refuses an unknown model and an
+    /// integrator that cannot take a model's forces.
+    Status addClothModels(const SceneDescription& d, const QStringList& models,
+                          physics::World& w) const;
 
     const PluginRegistry& reg_;
 };

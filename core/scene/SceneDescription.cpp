@@ -137,6 +137,11 @@ Status validateDescription(const PluginRegistry& reg, SceneDescription* out,
         if (!fp)
             return Failure{tr("%1id: unknown force \"%2\" (available: %3)")
                                .arg(path, f.id, availableForces(reg))};
+        if (const PluginInfo* info = reg.info(QStringLiteral("force"), f.id);
+            info && info->clothModel)
+            return Failure{tr("%1id: \"%2\" is an internal-force model, chosen per cloth "
+                              "(scene.fabricModel), not a force of the scene's list")
+                               .arg(path, f.id)};
         if (warnings) {
             const PluginInfo* info = reg.info(QStringLiteral("force"), f.id);
             if (info && !f.version.isEmpty() && majorOf(f.version) > majorOf(info->version))

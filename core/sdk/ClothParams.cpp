@@ -107,6 +107,14 @@ void addFabric(ParamSchema& s, const QString& defaultFabric) {
                  "at every resolution; its values and their sources are in docs/fabrics.md and "
                  "`telar-cli fabrics`. \"Springs\" uses the per-spring constants and the total "
                  "mass; \"Custom fabric\" the values below."));
+    s.addEnum(QStringLiteral("fabricModel"), tr("Internal forces"), group,
+              {{QStringLiteral("springs"), tr("Springs and bending elements")},
+               {QStringLiteral("energies"), tr("The study's energies (§2)")}},
+              QStringLiteral("springs"),
+              tr("How a fabric's internal forces are made: springs and bending elements for the "
+                 "actual cells, or the study's particle energies (repel, stretch, bend, trellis; "
+                 "Breen, House & Wozny 1994), which need an explicit integrator and a small time "
+                 "step. Not used with \"Springs\" as the fabric."));
     const ParamValues defaults = fabricValues(QStringLiteral("cotton-plain"));
     const FabricDesc fallback;
     for (std::size_t k = 0; k < std::size(kFabricKeys); ++k) {
@@ -154,8 +162,20 @@ ParamValues fabricValues(const QString& id) {
 }
 
 ClothId addCloth(SceneBuilder& b, const ClothDesc& d, const ParamValues& v) {
-    if (const std::optional<FabricDesc> f = fabric(v))
-        return b.addFabricCloth(d, *f);
+    const QString model = v.value(QStringLiteral("fabricModel")).toString();
+    const bool ownModel = !model.isEmpty() && model != QLatin1String("springs");
+    if (const std::optional<FabricDesc> f = fabric(v)) {
+        if (!ownModel)
+            return b.addFabricCloth(d, *f);
+        FabricClothOptions o;
+        o.model = model;
+        return b.addFabricClothWith(d, *f, o);
+    }
+    if (ownModel) {
+        b.fail(tr("fabricModel: \"%1\" needs a fabric in physical units (fabric is \"springs\")")
+                   .arg(model));
+        return {};
+    }
     return b.addCloth(d);
 }
 

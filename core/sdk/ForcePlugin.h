@@ -2,6 +2,7 @@
 // The force plugin interface: a schema, and a factory that either asks the host for one of
 // its standard fields (sdk/ForceSpecs.h) or hands over a field of its own (ForceField).
 #include "params/ParamSchema.h"
+#include "sdk/FabricDesc.h"
 #include "sdk/ForceSpecs.h"
 #include "sdk/PluginIds.h"
 
@@ -17,6 +18,21 @@ struct ClothRange {
     int rows = 0;
 };
 
+/// A cloth's rest geometry and material, for an internal-force model (API 5).
+struct ClothMaterial {
+    double spacingU = 0.0; ///< rest distance of neighbours along u (columns), m
+    double spacingV = 0.0; ///< along v (rows), m
+    bool hasFabric = false;
+    FabricDesc fabric; ///< SI units; meaningful when hasFabric
+    /// The cloth's internal-force model: "springs", or the id of the clothModel force plugin
+    /// that supplies its internal forces (UTF-8, never null).
+    const char* model = "springs";
+    /// Per cell ((columns − 1) × (rows − 1), row-major) 1 if the cloth has it; null = every cell.
+    const unsigned char* cells = nullptr;
+    /// Rest positions by local index (columns × rows), m; null = the flat grid of the spacings.
+    const Vec3* rest = nullptr;
+};
+
 /// The state a field reads: contiguous arrays of `count` particles at time t (possibly an
 /// intermediate stage of a multi-stage integrator: never keep these pointers).
 struct ForceInput {
@@ -27,6 +43,8 @@ struct ForceInput {
     double t = 0.0; ///< s
     const ClothRange* cloths = nullptr;
     int clothCount = 0;
+    /// API 5, appended: per cloth (clothCount of them) its rest geometry and material.
+    const ClothMaterial* materials = nullptr;
 };
 
 /// A force field of the plugin's own. accumulate() adds to f[0..count) and must not change

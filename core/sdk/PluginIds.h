@@ -14,7 +14,9 @@ namespace telar {
 /// 4: the SDK (core/sdk): plugins build through SceneBuilder, steer through SceneContext and
 ///    make forces through ForceSink; identity from the metadata only. Breaks 2 and 3.
 /// 5: fabrics in physical units (sdk/FabricDesc.h, SceneBuilder::addFabricCloth, appended
-///    after every member of 4, and clothparams' fabric keys). Plugins built for 4 still load.
+///    after every member of 4, and clothparams' fabric keys); internal-force models (force
+///    plugins with "clothModel": true, FabricClothOptions, ForceInput::materials appended).
+///    Plugins built for 4 still load.
 inline constexpr int kPluginApiVersion = 5;
 inline constexpr int kPluginCompatVersion = 4;
 } // namespace telar

@@ -64,6 +64,19 @@ struct CylinderDesc {
     double friction = 0.0;
 };
 
+/// What a fabric cloth may have besides addFabricCloth's (SceneBuilder::addFabricClothWith).
+struct FabricClothOptions {
+    /// Its internal forces: "springs" (the fabric discretised into structural and shear
+    /// springs and bending elements for the actual cells) or the id of an internal-force model:
+    /// a force plugin whose metadata says "clothModel": true ("energies", the study's §2), which
+    /// then supplies all of the cloth's internal forces from the same fabric.
+    QString model = QStringLiteral("springs");
+    /// Cuts the cloth to an outline: per cell ((columns − 1) × (rows − 1), row-major, cell
+    /// (i, j) between particles i, i + 1 and j, j + 1) true to keep it. Empty: every cell. A
+    /// particle of no kept cell is outside the cloth: fixed, never drawn, with no force.
+    QList<bool> keepCells;
+};
+
 /// Given to ScenePlugin::build. Adding fails (a null handle, and fail() is recorded with the
 /// reason) for an impossible description; the build is then refused with that message.
 class SceneBuilder {
@@ -99,6 +112,10 @@ public:
     /// the fabric (d's totalMass and spring values are not used). Declared after every
     /// API 4 member, so plugins built for API 4 keep working.
     virtual ClothId addFabricCloth(const ClothDesc& d, const FabricDesc& f) = 0;
+    /// addFabricCloth with an internal-force model and an outline (API 5, appended). Fails
+    /// for an unknown model, which the build reports when the scene is assembled.
+    virtual ClothId addFabricClothWith(const ClothDesc& d, const FabricDesc& f,
+                                       const FabricClothOptions& o) = 0;
 
 protected:
     virtual ~SceneBuilder() = default;

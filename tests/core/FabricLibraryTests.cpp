@@ -143,9 +143,23 @@ TEST(FabricLibrary, MeasureCantileverGivesTheBendingLengthAndRefusesWhatItCannot
           QStringList{"measure", "cantilever", "--fabric", "denim", "--spacing", "0"},
           QStringList{"measure", "drape", "--fabric", "denim", "--direction", "weft"},
           QStringList{"measure", "fold", "--fabric", "denim"},
-          QStringList{"measure", "cantilever", "--fabric", "denim", "--model", "energies"}}) {
+          QStringList{"measure", "cantilever", "--fabric", "denim", "--model", "kawabata"}}) {
         const test::CliRun b = test::runCli(bad);
         EXPECT_EQ(b.code, 2) << bad.join(' ').toStdString();
         EXPECT_FALSE(b.errText().isEmpty());
     }
+}
+
+TEST(FabricLibrary, MeasureCantileverWithTheStudysEnergiesGivesTheBendingLengthToo) {
+    // The same strip made of the study's energies (plugins/forces/energies) instead of springs
+    // and bending elements: its bending term alone sets c, so it too meets (B / w)^(1/3).
+    const test::CliRun r = test::runCli({"measure", "cantilever", "--fabric", "denim", "--spacing",
+                                         "10", "--model", "energies", "--json"});
+    ASSERT_EQ(r.code, 0) << r.errText().toStdString();
+    const QJsonObject o = r.json();
+    EXPECT_EQ(o["model"].toString(), QStringLiteral("energies"));
+    EXPECT_NEAR(o["bending_length_m"].toDouble() / o["expected_bending_length_m"].toDouble(), 1.0,
+                0.05);
+    EXPECT_GT(o["steps"].toDouble(), 0.0);
+    EXPECT_GT(o["wall_us_per_step"].toDouble(), 0.0);
 }

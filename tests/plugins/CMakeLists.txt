@@ -1,7 +1,10 @@
 # Scene and force plugin behaviour, run headless. Every *Tests.cpp here joins one binary;
 # SceneHarness loads the built plugins from the build tree's plugin folder.
 file(GLOB PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Tests.cpp)
-add_executable(telar_plugin_tests ${PLUGIN_TEST_SOURCES} SceneHarness.h SceneHarness.cpp)
+add_executable(telar_plugin_tests ${PLUGIN_TEST_SOURCES} SceneHarness.h SceneHarness.cpp
+    # The energy model's mathematics, tested on its own (EnergiesModelTests.cpp).
+    ${PROJECT_SOURCE_DIR}/plugins/forces/energies/StudyEnergies.cpp)
+target_include_directories(telar_plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/forces/energies)
 target_link_libraries(telar_plugin_tests PRIVATE telar_core GTest::gtest_main)
 target_compile_definitions(telar_plugin_tests PRIVATE
     TELAR_TEST_PLUGIN_DIR="${TELAR_PLUGIN_BUILD_DIR}")

@@ -23,10 +23,11 @@ struct FlagRig {
     int pins = 4;           ///< pinned points along the pole edge, top and bottom included
     double yawDegrees = 10; ///< initial angle of the cloth about the pole from +x (towards -z)
     SpringValues structural, bend, shear;
-    std::optional<FabricDesc> fabric; ///< instead of the springs and the mass, when set
-    Vec3 poleBase = Vec3::Zero();     ///< m, on the ground
-    double poleHeight = 3.0;          ///< m
-    double poleRadius = 0.035;        ///< m
+    std::optional<FabricDesc> fabric;          ///< instead of the springs and the mass, when set
+    QString model = QStringLiteral("springs"); ///< a fabric's internal-force model
+    Vec3 poleBase = Vec3::Zero();              ///< m, on the ground
+    double poleHeight = 3.0;                   ///< m
+    double poleRadius = 0.035;                 ///< m
     QString poleColor = QStringLiteral("#d9d9d9");
     QString finialColor = QStringLiteral("#d4af37");
 
@@ -81,7 +82,9 @@ struct FlagRig {
         for (int k = 0; k < pins; ++k)
             d.pins.push_back(
                 {0, pins == 1 ? 0 : static_cast<int>(std::lround(k * (r - 1.0) / (pins - 1)))});
-        const ClothId cloth = fabric ? b.addFabricCloth(d, *fabric) : b.addCloth(d);
+        FabricClothOptions options;
+        options.model = model.isEmpty() ? QStringLiteral("springs") : model;
+        const ClothId cloth = fabric ? b.addFabricClothWith(d, *fabric, options) : b.addCloth(d);
         // The pole is solid: a flag that drops in a lull hangs beside it, never through it.
         CylinderDesc pole;
         pole.a = poleBase;

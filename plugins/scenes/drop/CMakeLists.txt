@@ -1,5 +1,5 @@
 telar_add_plugin(telar_scene_drop KIND scene CLASS_NAME DropScenePlugin
-    SOURCES DropScenePlugin.h DropScenePlugin.cpp DropController.h drop.json
+    SOURCES DropScenePlugin.h DropScenePlugin.cpp ../common/ResetClothController.h drop.json
             ../common/SpringSchema.h ../common/ClothSceneController.h
     RESOURCES cloth.png
     RESOURCE_PREFIX /scenes/drop)

@@ -1,6 +1,6 @@
 #include "DropScenePlugin.h"
 
-#include "DropController.h"
+#include "ResetClothController.h"
 #include "SpringSchema.h"
 
 #include <cmath>
@@ -224,7 +224,8 @@ bool DropScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     b.setCamera({Vec3(1.1 * reach, floorY + 0.8 * h + 0.4, 1.45 * reach),
                  Vec3(0.0, floorY + 0.35 * h, 0.0), 45.0});
 
-    b.setController(new scenes::DropController(v, cloth, std::move(start)));
+    b.setController(
+        new scenes::ResetClothController(v, cloth, std::move(start), QStringLiteral("reset-drop")));
     return true;
 }
 

@@ -104,6 +104,7 @@ bool FlagsScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     rig.bend = clothparams::springs(v, SpringFamily::Bend);
     rig.shear = clothparams::springs(v, SpringFamily::Shear);
     rig.fabric = clothparams::fabric(v);
+    rig.model = v.value(QStringLiteral("fabricModel")).toString();
     rig.poleHeight = paramDouble(v, QStringLiteral("poleHeight"));
     rig.poleRadius = paramDouble(v, QStringLiteral("poleRadius"));
     rig.poleColor = paramString(v, QStringLiteral("poleColor"));
