@@ -65,7 +65,7 @@ const Command kCommands[] = {
      "  --json            one JSON object\n"},
     {"measure", runMeasure,
      "  measure cantilever|drape --fabric ID [--spacing MM] [--direction warp|weft]\n"
-     "          [--json] [--profile]\n",
+     "          [--model springs|energies] [--duration S] [--json] [--profile]\n",
      "Simulates Peirce's cantilever test (ASTM D1388) on a 25 mm strip of a fabric: the\n"
      "overhang l at which its tip lies 41.5 degrees below the platform's edge, the bending\n"
      "length c = l/2 and the flexural rigidity G = w c^3, against the fabric's own\n"
@@ -75,6 +75,10 @@ const Command kCommands[] = {
      "  --fabric ID       a preset (telar-cli fabrics)\n"
      "  --spacing MM      particle spacing, mm (default 5)\n"
      "  --direction D     cantilever: warp (default) or weft, the strip's length along it\n"
+     "  --model M         the cloth's internal forces: springs (springs and bending\n"
+     "                    elements, default) or energies (the study's, seed section 2;\n"
+     "                    explicit integration, slower)\n"
+     "  --duration S      drape: simulated seconds to settle (default: by the fabric)\n"
      "  --json            one JSON object\n"
      "  --profile         drape, with --json: the shadow's radius every degree\n"},
     {"info", runInfo, "  info REC\n",

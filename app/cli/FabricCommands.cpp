@@ -157,6 +157,8 @@ int runDrape(const ArgParser& p, const FabricPreset& preset, const ModelChoice& 
     physics::DrapeSetup s;
     s.fabric = physicsFabric(preset.values);
     s.spacing = p.number("spacing", 5.0, 2.0, 30.0) * 1e-3;
+    if (p.has("duration"))
+        s.duration = p.number("duration", 0.0, 0.1, 120.0);
     modelChoice.applyTo(s);
     const auto start = std::chrono::steady_clock::now();
     const physics::DrapeResult r = physics::measureDrape(s);
@@ -249,7 +251,7 @@ int runFabrics(const std::vector<std::string>& args) {
 }
 
 int runMeasure(const std::vector<std::string>& args) {
-    ArgParser p(args, {"fabric", "spacing", "model", "direction"}, {"json", "profile"});
+    ArgParser p(args, {"fabric", "spacing", "model", "direction", "duration"}, {"json", "profile"});
     if (p.positional().size() != 1)
         throw UsageError("needs one test: cantilever or drape");
     const std::string test = p.positional()[0];
@@ -262,6 +264,8 @@ int runMeasure(const std::vector<std::string>& args) {
     const std::string& model = modelChoice.id;
     if (test == "drape")
         return runDrape(p, preset, modelChoice);
+    if (p.has("duration"))
+        throw UsageError("--duration: the cantilever settles each try for as long as it needs");
     const std::string direction = p.string("direction", "warp");
     if (direction != "warp" && direction != "weft")
         throw UsageError("--direction: '" + direction + "' is not warp or weft");
