@@ -2434,22 +2434,22 @@ An empty scene is open instead.</translation>
         <translation>simulation.integrator: unknown integrator "%1" (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="261" />
-        <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give</source>
-        <translation>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give</translation>
+        <location filename="../core/runner/SceneAssembly.cpp" line="262" />
+        <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</source>
+        <translation>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="285" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="286" />
         <source>cloth "%1": unknown internal-force model "%2" (available: %3)</source>
         <translation>cloth "%1": unknown internal-force model "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="297" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
         <source>cloth "%1": the internal-force model "%2" failed: %3</source>
         <translation>cloth "%1": the internal-force model "%2" failed: %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="301" />
         <source>it created no force</source>
         <translation>it created no force</translation>
     </message>

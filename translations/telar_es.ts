@@ -2434,22 +2434,22 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>simulation.integrator: integrador desconocido "%1" (uno de %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="261" />
-        <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give</source>
-        <translation>simulation.integrator: la tela «%1» tiene el modelo de fuerzas internas «%2», cuyas fuerzas solo admiten los integradores explícitos (euler, symplectic, verlet, rk4); «%3» necesita jacobianos o restricciones que el modelo no da</translation>
+        <location filename="../core/runner/SceneAssembly.cpp" line="262" />
+        <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</source>
+        <translation>simulation.integrator: la tela «%1» tiene el modelo de fuerzas internas «%2», cuyas fuerzas solo admiten los integradores explícitos (euler, symplectic, verlet, rk4); «%3» necesita jacobianos o restricciones que el modelo no da. Elija primero uno de ellos, con un simulation.dt pequeño (0,0002 s para una malla de 3 cm)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="285" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="286" />
         <source>cloth "%1": unknown internal-force model "%2" (available: %3)</source>
         <translation>tela «%1»: modelo de fuerzas internas «%2» desconocido (disponibles: %3)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="297" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
         <source>cloth "%1": the internal-force model "%2" failed: %3</source>
         <translation>tela «%1»: el modelo de fuerzas internas «%2» falló: %3</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="301" />
         <source>it created no force</source>
         <translation>no creó ninguna fuerza</translation>
     </message>

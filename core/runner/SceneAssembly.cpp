@@ -262,7 +262,8 @@ Status SceneAssembly::checkIntegrator(const physics::World& w, const SimulationS
                 tr("simulation.integrator: cloth \"%1\" has the internal-force model "
                    "\"%2\", whose forces only the explicit integrators (euler, "
                    "symplectic, verlet, rk4) take; \"%3\" needs Jacobians or "
-                   "constraints the model does not give")
+                   "constraints the model does not give. Choose one of them first, with a "
+                   "small simulation.dt (0.0002 s for a 3 cm grid)")
                     .arg(QString::fromStdString(c.name), QString::fromStdString(c.model), integ)};
     return Status::success();
 }
