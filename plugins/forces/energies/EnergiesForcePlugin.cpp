@@ -2,19 +2,26 @@
 
 #include "StudyEnergies.h"
 
+#include <memory>
+
 namespace telar {
 
 namespace {
 
+/// Keeps the elements of the cloths it last saw: a world's cloths do not change between
+/// evaluations, so they are built once (again only when the input's cloths differ).
 class EnergiesField final : public ForceField {
 public:
     explicit EnergiesField(bool damping) : damping_(damping) {}
     void accumulate(const ForceInput& in, Vec3* f) const override {
-        energies::addForces(in, f, {}, damping_);
+        if (!elements_ || !elements_->matches(in))
+            elements_ = std::make_unique<energies::Elements>(in);
+        elements_->addForces(in.x, in.v, f, {}, damping_);
     }
 
 private:
     bool damping_;
+    mutable std::unique_ptr<energies::Elements> elements_;
 };
 
 } // namespace

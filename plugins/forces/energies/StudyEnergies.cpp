@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <numbers>
 
 // The study's §2, term by term, and what had to be completed or corrected:
@@ -85,11 +86,7 @@ template <class Fn> void forEachModelCloth(const ForceInput& in, Fn&& fn) {
 
 // --- stretch and repel -------------------------------------------------------------------
 
-struct Pair {
-    double cs;      ///< C_s, J
-    double w;       ///< rest length, m
-    double tensile; ///< E, N/m
-};
+using Pair = Elements::Pair;
 
 /// U(r), U'(r), U''(r) of one neighbour pair.
 void pairEnergy(const Pair& p, double r, double* u, double* du, double* ddu) {
@@ -108,9 +105,9 @@ void pairEnergy(const Pair& p, double r, double* u, double* du, double* ddu) {
     }
 }
 
-Pair makePair(double area, double w, double tensile) {
+Pair makePair(int a, int b, double area, double w, double tensile, double tau) {
     const double strainAtKes = kKesMaxLoad / tensile; // ε*, EMT
-    return {area * tensile / (5.0 * strainAtKes * strainAtKes * strainAtKes), w, tensile};
+    return {a, b, area * tensile / (5.0 * strainAtKes * strainAtKes * strainAtKes), w, tau};
 }
 
 template <class Visit> void forEachPair(const ClothRef& c, Visit&& visit) {
@@ -120,14 +117,14 @@ template <class Visit> void forEachPair(const ClothRef& c, Visit&& visit) {
         for (int i = 0; i < c.nu; ++i) {
             if (i + 1 < c.nu)
                 if (const int n = c.cellsAroundU(i, j); n > 0)
-                    visit(c.g(i, j), c.g(i + 1, j),
-                          makePair(n * half, (c.rest(i + 1, j) - c.rest(i, j)).norm(),
-                                   f.tensileWarp));
+                    visit(makePair(c.g(i, j), c.g(i + 1, j), n * half,
+                                   (c.rest(i + 1, j) - c.rest(i, j)).norm(), f.tensileWarp,
+                                   f.dampingTime));
             if (j + 1 < c.nv)
                 if (const int n = c.cellsAroundV(i, j); n > 0)
-                    visit(c.g(i, j), c.g(i, j + 1),
-                          makePair(n * half, (c.rest(i, j + 1) - c.rest(i, j)).norm(),
-                                   f.tensileWeft));
+                    visit(makePair(c.g(i, j), c.g(i, j + 1), n * half,
+                                   (c.rest(i, j + 1) - c.rest(i, j)).norm(), f.tensileWeft,
+                                   f.dampingTime));
         }
 }
 
@@ -236,69 +233,125 @@ double curvatureSlope(double theta, double w) {
     return -kQuarter * kQuarter * b / (theta * theta);
 }
 
-double energy(const ForceInput& in, Terms terms) {
-    double total = 0.0;
+std::vector<Elements::Signature> Elements::signatureOf(const ForceInput& in) {
+    std::vector<Signature> out;
+    if (!in.materials || !in.cloths)
+        return out;
+    for (int c = 0; c < in.clothCount; ++c) {
+        const ClothMaterial& m = in.materials[c];
+        const FabricDesc& f = m.fabric;
+        out.push_back({in.cloths[c].first,
+                       in.cloths[c].columns,
+                       in.cloths[c].rows,
+                       m.spacingU,
+                       m.spacingV,
+                       m.rest,
+                       m.cells,
+                       {f.arealDensity, f.tensileWarp, f.tensileWeft, f.shearRigidity,
+                        f.bendingWarp, f.bendingWeft, f.dampingTime, f.thickness},
+                       isModelCloth(in, c)});
+    }
+    return out;
+}
+
+Elements::Elements(const ForceInput& in) : signature_(signatureOf(in)) {
     forEachModelCloth(in, [&](const ClothRef& c) {
-        if (terms.stretch)
-            forEachPair(c, [&](int a, int b, const Pair& p) {
-                double u, du, ddu;
-                pairEnergy(p, (in.x[a] - in.x[b]).norm(), &u, &du, &ddu);
-                total += u;
-            });
-        if (terms.bend)
-            forEachTriplet(c, [&](int a, int mid, int b, double w, double weight) {
-                const Angle t = angleOf(in.x[a] - in.x[mid], in.x[b] - in.x[mid]);
-                double dUdc;
-                total += tripletEnergy(t.cos, t.sin, w, weight, &dUdc);
-            });
-        if (terms.trellis)
-            forEachCorner(c, [&](int p, int q, int r, double rest, double g) {
-                const Angle t = angleOf(in.x[q] - in.x[p], in.x[r] - in.x[p]);
-                const double d = std::atan2(t.sin, t.cos) - rest;
-                total += 0.5 * g * d * d;
-            });
+        forEachPair(c, [&](const Pair& p) { pairs_.push_back(p); });
+        forEachTriplet(c, [&](int a, int mid, int b, double w, double weight) {
+            triplets_.push_back({a, mid, b, w, weight});
+        });
+        forEachCorner(c, [&](int p, int q, int r, double rest, double g) {
+            corners_.push_back({p, q, r, rest, g});
+        });
     });
+}
+
+bool Elements::matches(const ForceInput& in) const {
+    const int count = in.materials && in.cloths ? in.clothCount : 0;
+    if (count != static_cast<int>(signature_.size()))
+        return false;
+    for (int k = 0; k < count; ++k) {
+        const Signature& b = signature_[static_cast<std::size_t>(k)];
+        const ClothMaterial& m = in.materials[k];
+        const FabricDesc& f = m.fabric;
+        const double fabric[8] = {f.arealDensity, f.tensileWarp, f.tensileWeft, f.shearRigidity,
+                                  f.bendingWarp,  f.bendingWeft, f.dampingTime, f.thickness};
+        if (in.cloths[k].first != b.first || in.cloths[k].columns != b.columns ||
+            in.cloths[k].rows != b.rows || m.spacingU != b.spacingU || m.spacingV != b.spacingV ||
+            m.rest != b.rest || m.cells != b.cells || isModelCloth(in, k) != b.energies ||
+            !std::equal(std::begin(fabric), std::end(fabric), std::begin(b.fabric)))
+            return false;
+    }
+    return true;
+}
+
+double Elements::energy(const Vec3* x, Terms terms) const {
+    double total = 0.0;
+    if (terms.stretch)
+        for (const Pair& p : pairs_) {
+            double u, du, ddu;
+            pairEnergy(p, (x[p.a] - x[p.b]).norm(), &u, &du, &ddu);
+            total += u;
+        }
+    if (terms.bend)
+        for (const Triplet& t : triplets_) {
+            const Angle a = angleOf(x[t.a] - x[t.mid], x[t.b] - x[t.mid]);
+            double dUdc;
+            total += tripletEnergy(a.cos, a.sin, t.w, t.weight, &dUdc);
+        }
+    if (terms.trellis)
+        for (const Corner& c : corners_) {
+            const Angle a = angleOf(x[c.q] - x[c.p], x[c.r] - x[c.p]);
+            const double d = std::atan2(a.sin, a.cos) - c.rest;
+            total += 0.5 * c.weight * d * d;
+        }
     return total;
 }
 
+void Elements::addForces(const Vec3* x, const Vec3* v, Vec3* f, Terms terms, bool damping) const {
+    const bool damp = damping && v != nullptr;
+    if (terms.stretch)
+        for (const Pair& p : pairs_) {
+            const Vec3 d = x[p.a] - x[p.b];
+            const double r = d.norm();
+            if (!(r > 0.0))
+                continue;
+            double u, du, ddu;
+            pairEnergy(p, r, &u, &du, &ddu);
+            const Vec3 n = d / r;
+            double s = du;
+            if (damp && p.tau > 0.0) // stiffness-proportional damping along the pair
+                s += p.tau * ddu * (v[p.a] - v[p.b]).dot(n);
+            f[p.a] -= s * n;
+            f[p.b] += s * n;
+        }
+    if (terms.bend)
+        for (const Triplet& t : triplets_) {
+            const Angle a = angleOf(x[t.a] - x[t.mid], x[t.b] - x[t.mid]);
+            double dUdc;
+            tripletEnergy(a.cos, a.sin, t.w, t.weight, &dUdc);
+            f[t.a] -= dUdc * a.dca;
+            f[t.b] -= dUdc * a.dcb;
+            f[t.mid] += dUdc * (a.dca + a.dcb);
+        }
+    if (terms.trellis)
+        for (const Corner& c : corners_) {
+            const Angle a = angleOf(x[c.q] - x[c.p], x[c.r] - x[c.p]);
+            const double phi = std::atan2(a.sin, a.cos);
+            // dU/dcos = g (Φ − Φ₀) dΦ/dcos, dΦ/dcos = −1 / sin Φ.
+            const double dUdc = -c.weight * (phi - c.rest) / std::max(a.sin, 1e-9);
+            f[c.q] -= dUdc * a.dca;
+            f[c.r] -= dUdc * a.dcb;
+            f[c.p] += dUdc * (a.dca + a.dcb);
+        }
+}
+
+double energy(const ForceInput& in, Terms terms) {
+    return Elements(in).energy(in.x, terms);
+}
+
 void addForces(const ForceInput& in, Vec3* f, Terms terms, bool damping) {
-    forEachModelCloth(in, [&](const ClothRef& c) {
-        const double tau = damping && in.v ? c.m->fabric.dampingTime : 0.0;
-        if (terms.stretch)
-            forEachPair(c, [&](int a, int b, const Pair& p) {
-                const Vec3 d = in.x[a] - in.x[b];
-                const double r = d.norm();
-                if (!(r > 0.0))
-                    return;
-                double u, du, ddu;
-                pairEnergy(p, r, &u, &du, &ddu);
-                const Vec3 n = d / r;
-                double s = du;
-                if (tau > 0.0) // stiffness-proportional damping along the pair
-                    s += tau * ddu * (in.v[a] - in.v[b]).dot(n);
-                f[a] -= s * n;
-                f[b] += s * n;
-            });
-        if (terms.bend)
-            forEachTriplet(c, [&](int a, int mid, int b, double w, double weight) {
-                const Angle t = angleOf(in.x[a] - in.x[mid], in.x[b] - in.x[mid]);
-                double dUdc;
-                tripletEnergy(t.cos, t.sin, w, weight, &dUdc);
-                f[a] -= dUdc * t.dca;
-                f[b] -= dUdc * t.dcb;
-                f[mid] += dUdc * (t.dca + t.dcb);
-            });
-        if (terms.trellis)
-            forEachCorner(c, [&](int p, int q, int r, double rest, double g) {
-                const Angle t = angleOf(in.x[q] - in.x[p], in.x[r] - in.x[p]);
-                const double phi = std::atan2(t.sin, t.cos);
-                // dU/dcos = g (Φ − Φ₀) dΦ/dcos, dΦ/dcos = −1 / sin Φ.
-                const double dUdc = -g * (phi - rest) / std::max(t.sin, 1e-9);
-                f[q] -= dUdc * t.dca;
-                f[r] -= dUdc * t.dcb;
-                f[p] += dUdc * (t.dca + t.dcb);
-            });
-    });
+    Elements(in).addForces(in.x, in.v, f, terms, damping);
 }
 
 double highestFrequency(const ForceInput& in, int cloth, double strain) {
