@@ -49,8 +49,12 @@ plugins=$(telar-cli plugins)
 echo "$plugins"
 scenes=$(sed -n 's/^scenes (\([0-9]*\)):$/\1/p' <<<"$plugins")
 forces=$(sed -n 's/^forces (\([0-9]*\)):$/\1/p' <<<"$plugins")
-echo "check-package: telar-cli plugins lists ${scenes:-0} scenes and ${forces:-0} forces"
-[ "${scenes:-0}" -eq 6 ] && [ "${forces:-0}" -eq 5 ] || fail "expected 11 plugins (6 scenes, 5 forces)"
+models=$(sed -n 's/^cloth models (\([0-9]*\)):$/\1/p' <<<"$plugins")
+echo "check-package: telar-cli plugins lists ${scenes:-0} scenes, ${forces:-0} forces and" \
+    "${models:-0} cloth models"
+[ "${scenes:-0}" -eq 8 ] && [ "${forces:-0}" -eq 5 ] && [ "${models:-0}" -eq 1 ] ||
+    fail "expected 14 plugins (8 scenes: the seed's 6, cantilever and drape; 5 forces; 1 cloth" \
+        "model, the study's energies)"
 ! grep -q '^failures (' <<<"$plugins" || fail "a plugin failed to load"
 grep -q "/usr/lib/telar/plugins/scenes/" <<<"$plugins" || fail "the plugins are not the installed ones"
 
