@@ -70,12 +70,26 @@ std::optional<SceneDescription> initialDescription(const PluginRegistry& reg, co
             say(loaded.error());
             return std::nullopt;
         }
-        for (const QString& s : cl.settings) {
-            const int eq = s.indexOf(QLatin1Char('='));
-            if (const auto set = r.setValueText(s.left(eq), s.mid(eq + 1)); !set) {
-                say(QStringLiteral("--set %1: %2").arg(s, set.error()));
+        // As telar-cli run: a value refused while another is still unset (the study's
+        // energies before an explicit integrator) is tried again after the others, so the
+        // order on the command line does not matter; one still refused is named.
+        QStringList pending = cl.settings;
+        while (!pending.isEmpty()) {
+            QStringList refused;
+            QString firstError;
+            for (const QString& s : pending) {
+                const int eq = s.indexOf(QLatin1Char('='));
+                if (const auto set = r.setValueText(s.left(eq), s.mid(eq + 1)); !set) {
+                    if (refused.isEmpty())
+                        firstError = QStringLiteral("--set %1: %2").arg(s, set.error());
+                    refused << s;
+                }
+            }
+            if (refused.size() == pending.size()) {
+                say(firstError);
                 return std::nullopt;
             }
+            pending = refused;
         }
         d = r.description();
     }

@@ -863,3 +863,28 @@ TEST_F(WindowTest, TheObjectsDockAddsMovesRenamesAndRemovesASphereWithUndo) {
     EXPECT_EQ(error, "bad.obj:3: corner '3' names no vertex defined so far (there are 2)");
     EXPECT_EQ(window->document()->description().objects.size(), 1);
 }
+
+TEST(StartPlan, SetValuesApplyInAnyOrder) {
+    // The study's energies need an explicit integrator: given before it, the model is tried
+    // again once the integrator is set (as telar-cli run does); a value refused for good is
+    // still named and exits 2.
+    TELAR_REQUIRE_SCENES("drop");
+    CommandLine cl;
+    ASSERT_FALSE(
+        CommandLine::parse({QStringLiteral("--scene"), QStringLiteral("drop"),
+                            QStringLiteral("--set"), QStringLiteral("scene.fabric=silk"),
+                            QStringLiteral("--set"), QStringLiteral("scene.fabricModel=energies"),
+                            QStringLiteral("--set"), QStringLiteral("simulation.integrator=rk4")},
+                           &cl));
+    const StartPlan plan = planStart(registry(), cl);
+    ASSERT_TRUE(plan.description) << plan.problem.toStdString();
+    EXPECT_EQ(plan.description->values.value(QStringLiteral("fabricModel")).toString(),
+              QStringLiteral("energies"));
+    EXPECT_EQ(plan.description->simulation.integrator, QStringLiteral("rk4"));
+    CommandLine bad;
+    ASSERT_FALSE(
+        CommandLine::parse({QStringLiteral("--scene"), QStringLiteral("drop"),
+                            QStringLiteral("--set"), QStringLiteral("scene.fabricModel=energies")},
+                           &bad));
+    EXPECT_EQ(planStart(registry(), bad).exitCode, 2) << "fabric springs: refused";
+}
