@@ -14,7 +14,7 @@ An empty scene is open instead.</source>
 An empty scene is open instead.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Application.cpp" line="205" />
+        <location filename="../app/desktop/Application.cpp" line="219" />
         <source>Open</source>
         <translation>Open</translation>
     </message>
@@ -1343,17 +1343,17 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::EnergiesForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="31" />
         <source>Fabric damping</source>
         <translation>Fabric damping</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="31" />
         <source>Energies</source>
         <translation>Energies</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="25" />
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="32" />
         <source>Damp the stretch of each neighbour pair by the fabric's damping time × its tangent stiffness (the study's energies have no dissipation of their own).</source>
         <translation>Damp the stretch of each neighbour pair by the fabric's damping time × its tangent stiffness (the study's energies have no dissipation of their own).</translation>
     </message>
@@ -2434,22 +2434,27 @@ An empty scene is open instead.</translation>
         <translation>simulation.integrator: unknown integrator "%1" (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="262" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="265" />
         <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</source>
         <translation>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="286" />
-        <source>cloth "%1": unknown internal-force model "%2" (available: %3)</source>
-        <translation>cloth "%1": unknown internal-force model "%2" (available: %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
-        <source>cloth "%1": the internal-force model "%2" failed: %3</source>
-        <translation>cloth "%1": the internal-force model "%2" failed: %3</translation>
+        <location filename="../core/runner/SceneAssembly.cpp" line="285" />
+        <source>unknown internal-force model "%1" (available: %2)</source>
+        <translation>unknown internal-force model "%1" (available: %2)</translation>
     </message>
     <message>
         <location filename="../core/runner/SceneAssembly.cpp" line="301" />
+        <source>the internal-force model "%1" failed: %2</source>
+        <translation>the internal-force model "%1" failed: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="317" />
+        <source>cloth "%1": %2</source>
+        <translation>cloth "%1": %2</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="302" />
         <source>it created no force</source>
         <translation>it created no force</translation>
     </message>

@@ -14,7 +14,7 @@ An empty scene is open instead.</source>
 En su lugar se ha abierto una escena vacía.</translation>
     </message>
     <message>
-        <location filename="../app/desktop/Application.cpp" line="205" />
+        <location filename="../app/desktop/Application.cpp" line="219" />
         <source>Open</source>
         <translation>Abrir</translation>
     </message>
@@ -1343,17 +1343,17 @@ En su lugar se ha abierto una escena vacía.</translation>
 <context>
     <name>telar::EnergiesForcePlugin</name>
     <message>
-        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="31" />
         <source>Fabric damping</source>
         <translation>Amortiguamiento del tejido</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="24" />
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="31" />
         <source>Energies</source>
         <translation>Energías</translation>
     </message>
     <message>
-        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="25" />
+        <location filename="../plugins/forces/energies/EnergiesForcePlugin.cpp" line="32" />
         <source>Damp the stretch of each neighbour pair by the fabric's damping time × its tangent stiffness (the study's energies have no dissipation of their own).</source>
         <translation>Amortigua el estiramiento de cada par de vecinas con el tiempo de amortiguamiento del tejido × su rigidez tangente (las energías del estudio no disipan por sí mismas).</translation>
     </message>
@@ -2434,22 +2434,27 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>simulation.integrator: integrador desconocido "%1" (uno de %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="262" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="265" />
         <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</source>
         <translation>simulation.integrator: la tela «%1» tiene el modelo de fuerzas internas «%2», cuyas fuerzas solo admiten los integradores explícitos (euler, symplectic, verlet, rk4); «%3» necesita jacobianos o restricciones que el modelo no da. Elija primero uno de ellos, con un simulation.dt pequeño (0,0002 s para una malla de 3 cm)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="286" />
-        <source>cloth "%1": unknown internal-force model "%2" (available: %3)</source>
-        <translation>tela «%1»: modelo de fuerzas internas «%2» desconocido (disponibles: %3)</translation>
-    </message>
-    <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="299" />
-        <source>cloth "%1": the internal-force model "%2" failed: %3</source>
-        <translation>tela «%1»: el modelo de fuerzas internas «%2» falló: %3</translation>
+        <location filename="../core/runner/SceneAssembly.cpp" line="285" />
+        <source>unknown internal-force model "%1" (available: %2)</source>
+        <translation>modelo de fuerzas internas «%1» desconocido (disponibles: %2)</translation>
     </message>
     <message>
         <location filename="../core/runner/SceneAssembly.cpp" line="301" />
+        <source>the internal-force model "%1" failed: %2</source>
+        <translation>el modelo de fuerzas internas «%1» falló: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="317" />
+        <source>cloth "%1": %2</source>
+        <translation>tela «%1»: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/runner/SceneAssembly.cpp" line="302" />
         <source>it created no force</source>
         <translation>no creó ninguna fuerza</translation>
     </message>

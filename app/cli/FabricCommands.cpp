@@ -6,6 +6,7 @@
 #include "physics/Drape.h"
 #include "plugin/PluginRegistry.h"
 #include "plugin/SceneHost.h"
+#include "runner/SceneAssembly.h"
 #include "sdk/FabricLibrary.h"
 
 #include <QJsonArray>
@@ -111,19 +112,13 @@ struct ModelChoice {
         auto reg = registry;
         const QString model = QString::fromStdString(id);
         s.modelForce = [reg, model]() -> std::unique_ptr<physics::Force> {
-            const ForcePlugin* fp = reg->force(model);
-            ForceMaker maker(model);
             // The test settles a static shape under its own drag (Cantilever.cpp, Drape.cpp):
             // the fabric's stiffness-proportional damping would only bound the explicit step.
-            ParamValues values = fp ? fp->schema().defaults() : ParamValues{};
-            values.insert(QStringLiteral("damping"), false);
-            if (!fp || !fp->create(values, 0, maker))
-                throw std::runtime_error("the model '" + model.toStdString() +
-                                         "' made no force: " + maker.error().toStdString());
-            std::unique_ptr<physics::Force> f = maker.take();
+            auto f =
+                SceneAssembly::makeClothModel(*reg, model, {{QStringLiteral("damping"), false}});
             if (!f)
-                throw std::runtime_error("the model '" + model.toStdString() + "' made no force");
-            return f;
+                throw std::runtime_error(f.error().toStdString());
+            return std::move(f.value());
         };
     }
 };

@@ -41,7 +41,7 @@ void validate(const CantileverSetup& s) {
     if (!s.model.empty()) {
         if (!s.modelForce)
             throw std::invalid_argument("model '" + s.model + "': no force to make it");
-        if (s.solver == "xpbd" || s.solver == "implicit")
+        if (!isExplicitIntegrator(s.solver))
             throw std::invalid_argument("model '" + s.model +
                                         "' needs an explicit solver (rk4), not '" + s.solver + "'");
     }
@@ -92,7 +92,7 @@ double cantileverTipAngle(const CantileverSetup& s, double overhang, long* steps
     w.finalize();
     const double period = 2.0 * std::numbers::pi / omega;
     double dt = std::min(1.0 / 120.0, period / 40.0);
-    if (s.solver != "xpbd" && s.solver != "implicit")
+    if (isExplicitIntegrator(s.solver))
         dt = std::min(dt, explicitStepBound(f, std::min(h, hv), !s.model.empty()));
     const int steps = static_cast<int>(std::ceil(6.0 * period / dt)) + 60;
     for (int k = 0; k < steps; ++k) {

@@ -127,7 +127,7 @@ DrapeResult measureDrape(const DrapeSetup& s) {
     if (!s.model.empty()) {
         if (!s.modelForce)
             throw std::invalid_argument("model '" + s.model + "': no force to make it");
-        if (s.solver == "xpbd" || s.solver == "implicit")
+        if (!isExplicitIntegrator(s.solver))
             throw std::invalid_argument("model '" + s.model +
                                         "' needs an explicit solver (rk4), not '" + s.solver + "'");
     }
@@ -193,7 +193,7 @@ DrapeResult measureDrape(const DrapeSetup& s) {
     const double period = 2.0 * std::numbers::pi / std::max(omega, 1.0);
     const double duration = s.duration > 0.0 ? s.duration : std::clamp(6.0 * period, 3.0, 12.0);
     double dt = 1.0 / 120.0;
-    if (s.solver != "xpbd" && s.solver != "implicit")
+    if (isExplicitIntegrator(s.solver))
         dt = std::min(dt, explicitStepBound(s.fabric, h, !s.model.empty()));
     DrapeResult r;
     const int steps = static_cast<int>(std::ceil(duration / dt));

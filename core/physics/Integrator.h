@@ -77,6 +77,10 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& id,
                                            const SolverSettings& settings = {});
 /// The ids makeIntegrator() knows, for messages.
 std::span<const char* const> integratorIds();
+/// Whether integrator `id` takes forces as they are, with no Jacobians or constraints
+/// ("euler", "symplectic", "verlet", "rk4"): the only ones an internal-force model without
+/// them (a ForceField) can drive, and the ones whose step the stiffest mode bounds.
+bool isExplicitIntegrator(const std::string& id);
 
 /// Explicit (forward) Euler: x += h v, v += h a(x, v). First order; unstable for stiff springs.
 class ExplicitEuler final : public Integrator {

@@ -23,6 +23,10 @@ std::span<const char* const> integratorIds() {
     return kIds;
 }
 
+bool isExplicitIntegrator(const std::string& id) {
+    return id == "euler" || id == "symplectic" || id == "verlet" || id == "rk4";
+}
+
 std::unique_ptr<Integrator> makeIntegrator(const std::string& id, const SolverSettings& settings) {
     if (id == "euler")
         return std::make_unique<ExplicitEuler>();

@@ -254,7 +254,10 @@ Result<BuiltScene> SceneAssembly::build(const SceneDescription& d) const {
 
 Status SceneAssembly::checkIntegrator(const physics::World& w, const SimulationSettings& s) {
     const QString integ = s.integrator;
-    if (integ != QLatin1String("implicit") && integ != QLatin1String("xpbd"))
+    // An unknown id is refused by name later (build); only a known solver that cannot take
+    // a model's forces is refused here.
+    const std::string id = integ.toStdString();
+    if (physics::isExplicitIntegrator(id) || !physics::makeIntegrator(id))
         return Status::success();
     for (const physics::Cloth& c : w.cloths())
         if (!c.model.empty())
@@ -268,38 +271,52 @@ Status SceneAssembly::checkIntegrator(const physics::World& w, const SimulationS
     return Status::success();
 }
 
+Result<std::unique_ptr<physics::Force>> SceneAssembly::makeClothModel(const PluginRegistry& reg,
+                                                                      const QString& id,
+                                                                      const ParamValues& set,
+                                                                      quint64 seed) {
+    using R = Result<std::unique_ptr<physics::Force>>;
+    const PluginInfo* info = reg.info(QStringLiteral("force"), id);
+    const ForcePlugin* fp = reg.force(id);
+    if (!fp || !info || !info->clothModel) {
+        QStringList known{QStringLiteral("springs")};
+        for (const PluginInfo& i : reg.clothModels())
+            known << i.id;
+        return R::failure(tr("unknown internal-force model \"%1\" (available: %2)")
+                              .arg(id, known.join(QStringLiteral(", "))));
+    }
+    ParamValues values = fp->schema().defaults();
+    for (auto it = set.begin(); it != set.end(); ++it)
+        values.insert(it.key(), it.value());
+    ForceMaker maker(id);
+    bool made = false;
+    try { // the SDK says a plugin must not throw; one that does still fails cleanly
+        made = fp->create(values, seed, maker);
+    } catch (...) {
+        made = false;
+    }
+    std::unique_ptr<physics::Force> force = maker.take();
+    if (!made || !force)
+        return R::failure(
+            tr("the internal-force model \"%1\" failed: %2")
+                .arg(id, maker.error().isEmpty() ? tr("it created no force") : maker.error()));
+    return force;
+}
+
 Status SceneAssembly::addClothModels(const SceneDescription& d, const QStringList& models,
                                      physics::World& w) const {
     for (const QString& id : models) {
-        QString cloth; // the first cloth of that model, for the messages
-        for (const physics::Cloth& c : w.cloths())
-            if (QString::fromStdString(c.model) == id) {
-                cloth = QString::fromStdString(c.name);
-                break;
-            }
-        const PluginInfo* info = reg_.info(QStringLiteral("force"), id);
-        const ForcePlugin* fp = reg_.force(id);
-        if (!fp || !info || !info->clothModel) {
-            QStringList known{QStringLiteral("springs")};
-            for (const PluginInfo& i : reg_.clothModels())
-                known << i.id;
-            return Failure{tr("cloth \"%1\": unknown internal-force model \"%2\" (available: %3)")
-                               .arg(cloth, id, known.join(QStringLiteral(", ")))};
+        auto force = makeClothModel(reg_, id, {}, d.simulation.seed);
+        if (!force) {
+            QString cloth; // the first cloth of that model, for the message
+            for (const physics::Cloth& c : w.cloths())
+                if (QString::fromStdString(c.model) == id) {
+                    cloth = QString::fromStdString(c.name);
+                    break;
+                }
+            return Failure{tr("cloth \"%1\": %2").arg(cloth, force.error())};
         }
-        ForceMaker maker(id);
-        bool made = false;
-        try {
-            made = fp->create(fp->schema().defaults(), d.simulation.seed, maker);
-        } catch (...) {
-            made = false;
-        }
-        std::unique_ptr<physics::Force> force = maker.take();
-        if (!made || !force)
-            return Failure{
-                tr("cloth \"%1\": the internal-force model \"%2\" failed: %3")
-                    .arg(cloth, id,
-                         maker.error().isEmpty() ? tr("it created no force") : maker.error())};
-        w.addForce(std::move(force));
+        w.addForce(std::move(force.value()));
     }
     return Status::success();
 }

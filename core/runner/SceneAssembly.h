@@ -47,6 +47,12 @@ public:
     static Status addObjects(const SceneDescription& d, WorldBuilder& builder, BuiltScene& out);
     /// Where a mesh object's file is: relative paths from the scene file's folder.
     static QString meshPath(const SceneDescription& d, const QString& file);
+    /// The force of internal-force model `id` (a force plugin with "clothModel": true), made
+    /// with its defaults overridden by `set`; fails naming an unknown model or its failure.
+    static Result<std::unique_ptr<physics::Force>> makeClothModel(const PluginRegistry& reg,
+                                                                  const QString& id,
+                                                                  const ParamValues& set = {},
+                                                                  quint64 seed = 0);
     /// Refuses an integrator that cannot take the forces of w's internal-force models (the
     /// implicit and XPBD solvers, which need Jacobians or constraints); names the cloth.
     static Status checkIntegrator(const physics::World& w, const SimulationSettings& s);

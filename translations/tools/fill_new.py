@@ -204,6 +204,9 @@ NEW = {
     "The study's energies (§2)": 'Las energías del estudio (§2)',
     'How a fabric\'s internal forces are made: springs and bending elements for the actual cells, or the study\'s particle energies (repel, stretch, bend, trellis; Breen, House & Wozny 1994), which need an explicit integrator and a small time step. Not used with "Springs" as the fabric.': 'Cómo se forman las fuerzas internas de un tejido: muelles y elementos de flexión para las celdas reales, o las energías de partículas del estudio (repulsión, estiramiento, flexión, cizalla; Breen, House y Wozny 1994), que necesitan un integrador explícito y un paso de tiempo pequeño. No se usa con «Muelles» como tejido.',
     'fabricModel: "%1" needs a fabric in physical units (fabric is "springs")': 'fabricModel: «%1» necesita un tejido en unidades físicas (el tejido es «springs»)',
+    'unknown internal-force model "%1" (available: %2)': 'modelo de fuerzas internas «%1» desconocido (disponibles: %2)',
+    'the internal-force model "%1" failed: %2': 'el modelo de fuerzas internas «%1» falló: %2',
+    'cloth "%1": %2': 'tela «%1»: %2',
 }
 def spanish(s):
     return USAGE_ES if s.startswith('usage: telar [FILE]') else NEW.get(s)

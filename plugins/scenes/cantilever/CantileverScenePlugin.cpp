@@ -96,12 +96,7 @@ QList<ForceRef> CantileverScenePlugin::defaultForces() const {
     const FabricDesc f = scenes::presetFabric(kDefaultFabric);
     const double omega =
         scenes::cantileverOmega(f.bendingWarp, f.arealDensity, defaultOverhangMm() * kMm);
-    ForceRef gravity{QStringLiteral("gravity"), {}, true};
-    ForceRef drag{QStringLiteral("drag"),
-                  {{QStringLiteral("coefficient"), std::round(20.0 * omega) / 10.0},
-                   {QStringLiteral("massProportional"), true}},
-                  true};
-    return {gravity, drag};
+    return scenes::settlingForces(omega);
 }
 
 SimulationSettings CantileverScenePlugin::defaultSimulation() const {

@@ -5,6 +5,9 @@
 #include "sdk/ClothParams.h"
 #include "sdk/FabricLibrary.h"
 
+#include "sdk/ScenePlugin.h"
+
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -45,6 +48,18 @@ inline FabricDesc alongWeft(FabricDesc f) {
     std::swap(f.tensileWarp, f.tensileWeft);
     std::swap(f.bendingWarp, f.bendingWeft);
     return f;
+}
+
+/// The tests' default forces: gravity and a mass-proportional drag of 2ω (near-critical for
+/// the first bending mode ω, as the measurements damp), at least `minimum` 1/s.
+inline QList<ForceRef> settlingForces(double omega, double minimum = 0.0) {
+    ForceRef gravity{QStringLiteral("gravity"), {}, true};
+    ForceRef drag{
+        QStringLiteral("drag"),
+        {{QStringLiteral("coefficient"), std::max(minimum, std::round(20.0 * omega) / 10.0)},
+         {QStringLiteral("massProportional"), true}},
+        true};
+    return {gravity, drag};
 }
 
 } // namespace telar::scenes

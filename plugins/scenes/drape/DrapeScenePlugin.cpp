@@ -69,12 +69,7 @@ QList<ForceRef> DrapeScenePlugin::defaultForces() const {
     const double omega =
         scenes::cantileverOmega(std::max(1e-9, std::min(f.bendingWarp, f.bendingWeft)),
                                 f.arealDensity, 0.5 * (kSpecimenMm - kDiscMm) * kMm);
-    ForceRef gravity{QStringLiteral("gravity"), {}, true};
-    ForceRef drag{QStringLiteral("drag"),
-                  {{QStringLiteral("coefficient"), std::max(2.0, std::round(20.0 * omega) / 10.0)},
-                   {QStringLiteral("massProportional"), true}},
-                  true};
-    return {gravity, drag};
+    return scenes::settlingForces(omega, 2.0);
 }
 
 SimulationSettings DrapeScenePlugin::defaultSimulation() const {
