@@ -1117,62 +1117,62 @@ An empty scene is open instead.</translation>
         <translation>Pedestal diameter</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="29" />
-        <source>The disc the specimen is held on (180 mm): its particles within it are held. The specimen must reach beyond it by at least four spacings.</source>
-        <translation>The disc the specimen is held on (180 mm): its particles within it are held. The specimen must reach beyond it by at least four spacings.</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="32" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="33" />
         <source>Spacing</source>
         <translation>Spacing</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="34" />
-        <source>Distance between neighbouring particles of the square grid the disc is cut from.</source>
-        <translation>Distance between neighbouring particles of the square grid the disc is cut from.</translation>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="29" />
+        <source>The disc the specimen is held on (180 mm): the particles nearest the centre whose cells make up its area are held. The specimen must reach beyond it by at least four spacings.</source>
+        <translation>The disc the specimen is held on (180 mm): the particles nearest the centre whose cells make up its area are held. The specimen must reach beyond it by at least four spacings.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="38" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="35" />
+        <source>Distance between neighbouring particles of the square grid the disc is cut from, adjusted slightly (under 1 % for the 180 mm pedestal up to 15 mm) so that the held cells cover the pedestal's area exactly. The measurement takes 9.6 m/s × (1/120 s) / spacing XPBD substeps (11 at 7.5 mm): set Simulation ▸ Solver substeps to match at another spacing.</source>
+        <translation>Distance between neighbouring particles of the square grid the disc is cut from, adjusted slightly (under 1 % for the 180 mm pedestal up to 15 mm) so that the held cells cover the pedestal's area exactly. The measurement takes 9.6 m/s × (1/120 s) / spacing XPBD substeps (11 at 7.5 mm): set Simulation ▸ Solver substeps to match at another spacing.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="43" />
         <source>Pedestal height</source>
         <translation>Pedestal height</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="39" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="44" />
         <source>Height of the specimen above the floor.</source>
         <translation>Height of the specimen above the floor.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="42" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="47" />
         <source>The fabric the specimen is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</source>
         <translation>The fabric the specimen is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="45" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="50" />
         <source>Look</source>
         <translation>Look</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="46" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="51" />
         <source>Specimen colour</source>
         <translation>Specimen colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="53" />
         <source>Pedestal colour</source>
         <translation>Pedestal colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="50" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="55" />
         <source>Floor colour</source>
         <translation>Floor colour</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="58" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="63" />
         <source>Lay flat again</source>
         <translation>Lay flat again</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="60" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="65" />
         <source>Puts the specimen back flat and at rest, to drape again.</source>
         <translation>Puts the specimen back flat and at rest, to drape again.</translation>
     </message>

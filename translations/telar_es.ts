@@ -1117,62 +1117,62 @@ En su lugar se ha abierto una escena vacía.</translation>
         <translation>Diámetro del pedestal</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="29" />
-        <source>The disc the specimen is held on (180 mm): its particles within it are held. The specimen must reach beyond it by at least four spacings.</source>
-        <translation>El disco sobre el que se sujeta la probeta (180 mm): se sujetan sus partículas que quedan dentro de él. La probeta debe sobresalir de él al menos cuatro separaciones.</translation>
-    </message>
-    <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="32" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="33" />
         <source>Spacing</source>
         <translation>Separación</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="34" />
-        <source>Distance between neighbouring particles of the square grid the disc is cut from.</source>
-        <translation>Distancia entre partículas vecinas de la malla cuadrada de la que se corta el disco.</translation>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="29" />
+        <source>The disc the specimen is held on (180 mm): the particles nearest the centre whose cells make up its area are held. The specimen must reach beyond it by at least four spacings.</source>
+        <translation>El disco sobre el que se sujeta la probeta (180 mm): se sujetan las partículas más cercanas al centro cuyas celdas suman su área. La probeta debe sobresalir de él al menos cuatro espaciados.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="38" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="35" />
+        <source>Distance between neighbouring particles of the square grid the disc is cut from, adjusted slightly (under 1 % for the 180 mm pedestal up to 15 mm) so that the held cells cover the pedestal's area exactly. The measurement takes 9.6 m/s × (1/120 s) / spacing XPBD substeps (11 at 7.5 mm): set Simulation ▸ Solver substeps to match at another spacing.</source>
+        <translation>Distancia entre partículas vecinas de la malla cuadrada de la que se corta el disco, ajustada ligeramente (menos de un 1 % con el pedestal de 180 mm hasta 15 mm) para que las celdas sujetas cubran exactamente el área del pedestal. La medida usa 9,6 m/s × (1/120 s) / espaciado subpasos de XPBD (11 a 7,5 mm): ajuste Simulación ▸ Subpasos del resolutor para que coincida con otro espaciado.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="43" />
         <source>Pedestal height</source>
         <translation>Altura del pedestal</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="39" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="44" />
         <source>Height of the specimen above the floor.</source>
         <translation>Altura de la probeta sobre el suelo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="42" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="47" />
         <source>The fabric the specimen is cut from: a preset in physical units (docs/fabrics.md) or the custom values below.</source>
         <translation>El tejido del que se corta la probeta: uno predefinido en unidades físicas (docs/fabrics.md) o los valores a medida de abajo.</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="45" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="50" />
         <source>Look</source>
         <translation>Aspecto</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="46" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="51" />
         <source>Specimen colour</source>
         <translation>Color de la probeta</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="48" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="53" />
         <source>Pedestal colour</source>
         <translation>Color del pedestal</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="50" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="55" />
         <source>Floor colour</source>
         <translation>Color del suelo</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="58" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="63" />
         <source>Lay flat again</source>
         <translation>Volver a extender</translation>
     </message>
     <message>
-        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="60" />
+        <location filename="../plugins/scenes/drape/DrapeScenePlugin.cpp" line="65" />
         <source>Puts the specimen back flat and at rest, to drape again.</source>
         <translation>Vuelve a poner la probeta plana y en reposo, para que caiga otra vez.</translation>
     </message>

@@ -65,7 +65,8 @@ const Command kCommands[] = {
      "  --json            one JSON object\n"},
     {"measure", runMeasure,
      "  measure cantilever|drape --fabric ID [--spacing MM] [--direction warp|weft]\n"
-     "          [--model springs|energies] [--duration S] [--json] [--profile]\n",
+     "          [--model springs|energies] [--duration S] [--substeps N] [--json]\n"
+     "          [--profile]\n",
      "Simulates Peirce's cantilever test (ASTM D1388) on a 25 mm strip of a fabric: the\n"
      "overhang l at which its tip lies 41.5 degrees below the platform's edge, the bending\n"
      "length c = l/2 and the flexural rigidity G = w c^3, against the fabric's own\n"
@@ -79,6 +80,9 @@ const Command kCommands[] = {
      "                    elements, default) or energies (the study's, seed section 2;\n"
      "                    explicit integration, slower)\n"
      "  --duration S      drape: simulated seconds to settle (default: by the fabric)\n"
+     "  --substeps N      drape with springs: XPBD substeps per 1/120 s step (default:\n"
+     "                    9.6 m/s x 1/120 s / spacing, 11 at 7.5 mm; more for a study of\n"
+     "                    how the result converges, docs/fabrics.md)\n"
      "  --json            one JSON object\n"
      "  --profile         drape, with --json: the shadow's radius every degree\n"},
     {"info", runInfo, "  info REC\n",

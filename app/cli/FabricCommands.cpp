@@ -154,6 +154,12 @@ int runDrape(const ArgParser& p, const FabricPreset& preset, const ModelChoice& 
     s.spacing = p.number("spacing", 5.0, 2.0, 30.0) * 1e-3;
     if (p.has("duration"))
         s.duration = p.number("duration", 0.0, 0.1, 120.0);
+    if (p.has("substeps")) {
+        if (model != "springs")
+            throw UsageError("--substeps: the " + model +
+                             " model runs an explicit solver, which has no substeps");
+        s.substeps = p.integer("substeps", 0, 1, 4096);
+    }
     modelChoice.applyTo(s);
     const auto start = std::chrono::steady_clock::now();
     const physics::DrapeResult r = physics::measureDrape(s);
@@ -170,7 +176,8 @@ int runDrape(const ArgParser& p, const FabricPreset& preset, const ModelChoice& 
             {QStringLiteral("test"), QStringLiteral("drape")},
             {QStringLiteral("fabric"), preset.id},
             {QStringLiteral("model"), QString::fromStdString(model)},
-            {QStringLiteral("spacing_m"), s.spacing},
+            {QStringLiteral("spacing_m"), r.spacing},
+            {QStringLiteral("spacing_asked_m"), s.spacing},
             {QStringLiteral("specimen_diameter_m"), s.specimenDiameter},
             {QStringLiteral("disc_diameter_m"), s.discDiameter},
             {QStringLiteral("drape_coefficient"), r.drapeCoefficient},
@@ -183,6 +190,8 @@ int runDrape(const ArgParser& p, const FabricPreset& preset, const ModelChoice& 
             {QStringLiteral("wall_s"), time.wall},
             {QStringLiteral("wall_us_per_step"), time.perStep * 1e6},
         };
+        if (s.model.empty())
+            o.insert(QStringLiteral("substeps"), r.substeps);
         if (p.flag("profile")) {
             QJsonArray prof;
             for (const double v : r.profile)
@@ -193,7 +202,7 @@ int runDrape(const ArgParser& p, const FabricPreset& preset, const ModelChoice& 
         return kExitOk;
     }
     std::printf("drape (Cusick; ISO 9073-9), %s, %s, spacing %s mm, %s s settled\n",
-                preset.id.toStdString().c_str(), model.c_str(), num(s.spacing * 1e3).c_str(),
+                preset.id.toStdString().c_str(), model.c_str(), num(r.spacing * 1e3).c_str(),
                 num(r.simulated, 3).c_str());
     std::printf("  drape coefficient  %.3f\n", r.drapeCoefficient);
     std::printf("  nodes              %d\n", r.nodes);
@@ -246,7 +255,8 @@ int runFabrics(const std::vector<std::string>& args) {
 }
 
 int runMeasure(const std::vector<std::string>& args) {
-    ArgParser p(args, {"fabric", "spacing", "model", "direction", "duration"}, {"json", "profile"});
+    ArgParser p(args, {"fabric", "spacing", "model", "direction", "duration", "substeps"},
+                {"json", "profile"});
     if (p.positional().size() != 1)
         throw UsageError("needs one test: cantilever or drape");
     const std::string test = p.positional()[0];
@@ -261,6 +271,9 @@ int runMeasure(const std::vector<std::string>& args) {
         return runDrape(p, preset, modelChoice);
     if (p.has("duration"))
         throw UsageError("--duration: the cantilever settles each try for as long as it needs");
+    if (p.has("substeps"))
+        throw UsageError("--substeps: only the drape test takes it (the cantilever's solver "
+                         "is fixed, core/physics/Cantilever.cpp)");
     const std::string direction = p.string("direction", "warp");
     if (direction != "warp" && direction != "weft")
         throw UsageError("--direction: '" + direction + "' is not warp or weft");

@@ -113,6 +113,41 @@ int countNodes(std::span<const double> profile, double prominence) {
     return nodes;
 }
 
+DrapeClamp drapeClamp(double nominal, double discDiameter) {
+    const double Rd = 0.5 * discDiameter;
+    DrapeClamp best;
+    if (!(nominal > 0.0) || !(Rd > 0.0))
+        return best;
+    // The integer radii² i² + j² of the particles out to a little beyond the rim, ascending.
+    const int m = static_cast<int>(std::ceil(Rd / nominal)) + 3;
+    std::vector<int> r2;
+    r2.reserve(static_cast<std::size_t>(2 * m + 1) * (2 * m + 1));
+    for (int j = -m; j <= m; ++j)
+        for (int i = -m; i <= m; ++i)
+            r2.push_back(i * i + j * j);
+    std::sort(r2.begin(), r2.end());
+    double bestMiss = 0.0;
+    for (std::size_t k = 0; k < r2.size(); ++k) {
+        if (k + 1 < r2.size() && r2[k + 1] == r2[k])
+            continue; // not yet the ring's last particle
+        if (r2[k] > m * m)
+            break; // rings beyond here are cut short by the square searched
+        const int count = static_cast<int>(k + 1);
+        const double h = std::sqrt(std::numbers::pi * Rd * Rd / count);
+        const double miss = std::abs(h - nominal);
+        if (best.count == 0 || miss < bestMiss) {
+            bestMiss = miss;
+            best = {h, r2[k], count};
+        }
+    }
+    return best;
+}
+
+int drapeSubsteps(double spacing) {
+    constexpr double kSpeed = 9.6, kStep = 1.0 / 120.0; // m/s, s
+    return std::max(1, static_cast<int>(std::lround(kSpeed * kStep / spacing)));
+}
+
 DrapeResult measureDrape(const DrapeSetup& s) {
     if (const std::string why = s.fabric.check(); !why.empty())
         throw std::invalid_argument("fabric: " + why);
@@ -120,6 +155,8 @@ DrapeResult measureDrape(const DrapeSetup& s) {
         throw std::invalid_argument("spacing must be between 2 and 30 mm");
     if (!(s.discDiameter > 0.0) || !(s.specimenDiameter > s.discDiameter + 4.0 * s.spacing))
         throw std::invalid_argument("the specimen must reach beyond the disc by a few spacings");
+    if (s.substeps < 0 || s.substeps > 4096)
+        throw std::invalid_argument("substeps must be between 1 and 4096 (0: the default)");
     if (!(s.gravity > 0.0) || !std::isfinite(s.gravity) || !(s.duration >= 0.0))
         throw std::invalid_argument("gravity must be > 0 and the duration ≥ 0");
     if (!makeIntegrator(s.solver))
@@ -131,7 +168,9 @@ DrapeResult measureDrape(const DrapeSetup& s) {
             throw std::invalid_argument("model '" + s.model +
                                         "' needs an explicit solver (rk4), not '" + s.solver + "'");
     }
-    const double R = 0.5 * s.specimenDiameter, Rd = 0.5 * s.discDiameter, h = s.spacing;
+    const double R = 0.5 * s.specimenDiameter, Rd = 0.5 * s.discDiameter;
+    const DrapeClamp clamp = drapeClamp(s.spacing, s.discDiameter);
+    const double h = clamp.spacing;
     // An even number of cells across, centred: the grid is symmetric about both axes.
     const int cellsAcross = 2 * static_cast<int>(std::ceil(R / h));
     const int n = cellsAcross + 1;
@@ -155,12 +194,11 @@ DrapeResult measureDrape(const DrapeSetup& s) {
                 ++kept;
             }
         }
+    const int half = cellsAcross / 2;
     for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const double px = i * h - 0.5 * cellsAcross * h, pz = j * h - 0.5 * cellsAcross * h;
-            if (px * px + pz * pz <= Rd * Rd)
+        for (int i = 0; i < n; ++i)
+            if ((i - half) * (i - half) + (j - half) * (j - half) <= clamp.ring)
                 b.pins.emplace_back(i, j);
-        }
     World w;
     b.addTo(w);
     // A real specimen is never perfectly flat: a seeded ±0.05 mm jitter of the free
@@ -185,7 +223,7 @@ DrapeResult measureDrape(const DrapeSetup& s) {
     const double omega = 3.516 * std::sqrt(bMin / (s.fabric.arealDensity * std::pow(overhang, 4)));
     w.addForce(std::make_unique<DragForce>(std::max(2.0 * omega, 2.0), true));
     SolverSettings settings;
-    settings.substeps = 8;
+    settings.substeps = s.substeps > 0 ? s.substeps : drapeSubsteps(h);
     settings.longRange = false; // the particles outside the cut are held: no tethers to them
     settings.multilevel = false;
     w.setIntegrator(makeIntegrator(s.solver, settings));
@@ -196,6 +234,8 @@ DrapeResult measureDrape(const DrapeSetup& s) {
     if (isExplicitIntegrator(s.solver))
         dt = std::min(dt, explicitStepBound(s.fabric, h, !s.model.empty()));
     DrapeResult r;
+    r.spacing = h;
+    r.substeps = settings.substeps;
     const int steps = static_cast<int>(std::ceil(duration / dt));
     for (int k = 0; k < steps; ++k) {
         if (const std::optional<HealthIssue> bad = w.step(dt)) {

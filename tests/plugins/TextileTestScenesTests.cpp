@@ -156,13 +156,17 @@ TEST(TextileScenes, TheDrapeSceneDrapesAsTheMeasurement) {
     const physics::DrapeResult m = physics::measureDrape(s);
     ASSERT_TRUE(m.healthy);
 
+    // The grid's spacing is the one that makes the held cells cover the pedestal exactly.
+    EXPECT_NEAR(m.spacing, spacing, 0.01 * spacing);
     SceneRun r(QStringLiteral("drape"));
+    EXPECT_DOUBLE_EQ(r.cloth().spacing, m.spacing);
+    EXPECT_EQ(r.simulation().solverSubsteps, m.substeps) << "the measurement's substeps";
     EXPECT_FALSE(r.simulation().longRange);
     EXPECT_FALSE(r.simulation().multilevel);
     const physics::Cloth& c = r.cloth();
     ASSERT_FALSE(c.cells.empty()) << "cut to a disc";
     const auto kept = std::count(c.cells.begin(), c.cells.end(), std::uint8_t{1});
-    EXPECT_NEAR(kept * spacing * spacing, m.specimenArea, 1e-12) << "the measurement's cut";
+    EXPECT_NEAR(kept * m.spacing * m.spacing, m.specimenArea, 1e-12) << "the measurement's cut";
     // Held: the particles within the pedestal and those outside the cut.
     int inside = 0, heldInside = 0;
     for (int j = 0; j < c.height; ++j)
@@ -176,10 +180,10 @@ TEST(TextileScenes, TheDrapeSceneDrapesAsTheMeasurement) {
             heldInside += held ? 1 : 0;
         }
     EXPECT_GT(inside, heldInside);
-    EXPECT_NEAR(heldInside * spacing * spacing, m.discArea, 0.05 * m.discArea);
+    EXPECT_NEAR(heldInside * m.spacing * m.spacing, m.discArea, 1e-9) << "the measurement's clamp";
 
     ASSERT_TRUE(r.advanceTo(m.simulated)) << r.issue()->message();
-    const double dc = drapeCoefficient(r, spacing, 0.18);
+    const double dc = drapeCoefficient(r, m.spacing, 0.18);
     std::printf("%s at %.1f mm: DC %.3f in the scene after %.2f s, %.3f measured (%d nodes)\n",
                 id.toStdString().c_str(), spacing * 1e3, dc, r.time(), m.drapeCoefficient, m.nodes);
     EXPECT_GT(dc, 0.0);

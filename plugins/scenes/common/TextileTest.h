@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace telar::scenes {
 
@@ -60,6 +61,39 @@ inline QList<ForceRef> settlingForces(double omega, double minimum = 0.0) {
          {QStringLiteral("massProportional"), true}},
         true};
     return {gravity, drag};
+}
+
+/// Where the drape test's clamp holds a square grid of about `nominal` spacing centred on a
+/// particle (m): the particles with i² + j² ≤ ring (grid steps from the centre), whose cells
+/// of h² make up the disc's area, at the spacing h that makes it exact. The same rule as
+/// core/physics/Drape's drapeClamp, which documents why (TextileScenes.* checks that the
+/// scene and the measurement agree).
+struct DrapeClamp {
+    double spacing = 0.0; ///< m
+    int ring = 0;
+};
+inline DrapeClamp drapeClamp(double nominal, double discDiameter) {
+    const double rd = 0.5 * discDiameter;
+    DrapeClamp best;
+    if (!(nominal > 0.0) || !(rd > 0.0))
+        return best;
+    const int m = static_cast<int>(std::ceil(rd / nominal)) + 3;
+    std::vector<int> r2;
+    for (int j = -m; j <= m; ++j)
+        for (int i = -m; i <= m; ++i)
+            r2.push_back(i * i + j * j);
+    std::sort(r2.begin(), r2.end());
+    double bestMiss = -1.0;
+    for (std::size_t k = 0; k < r2.size() && r2[k] <= m * m; ++k) {
+        if (k + 1 < r2.size() && r2[k + 1] == r2[k])
+            continue;
+        const double h = std::sqrt(3.14159265358979323846 * rd * rd / static_cast<double>(k + 1));
+        if (bestMiss < 0.0 || std::abs(h - nominal) < bestMiss) {
+            bestMiss = std::abs(h - nominal);
+            best = {h, r2[k]};
+        }
+    }
+    return best;
 }
 
 } // namespace telar::scenes

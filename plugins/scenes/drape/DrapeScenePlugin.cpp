@@ -26,13 +26,18 @@ ParamSchema DrapeScenePlugin::schema() const {
         .step = 10.0;
     s.addDouble(QStringLiteral("discDiameter"), tr("Pedestal diameter"), specimen, kDiscMm, 20.0,
                 900.0, QStringLiteral("mm"),
-                tr("The disc the specimen is held on (180 mm): its particles within it are "
-                   "held. The specimen must reach beyond it by at least four spacings."))
+                tr("The disc the specimen is held on (180 mm): the particles nearest the "
+                   "centre whose cells make up its area are held. The specimen must reach "
+                   "beyond it by at least four spacings."))
         .step = 10.0;
     auto& h = s.addDouble(QStringLiteral("spacing"), tr("Spacing"), specimen, 7.5, 5.0, 20.0,
                           QStringLiteral("mm"),
                           tr("Distance between neighbouring particles of the square grid the "
-                             "disc is cut from."));
+                             "disc is cut from, adjusted slightly (under 1 % for the 180 mm "
+                             "pedestal up to 15 mm) so that the held cells cover the "
+                             "pedestal's area exactly. The measurement takes "
+                             "9.6 m/s × (1/120 s) / spacing XPBD substeps (11 at 7.5 mm): set "
+                             "Simulation ▸ Solver substeps to match at another spacing."));
     h.step = 0.5;
     h.decimals = 1;
     s.addDouble(QStringLiteral("pedestalHeight"), tr("Pedestal height"), specimen, 0.4, 0.1, 5.0,
@@ -73,14 +78,15 @@ QList<ForceRef> DrapeScenePlugin::defaultForces() const {
 }
 
 SimulationSettings DrapeScenePlugin::defaultSimulation() const {
-    // The measurement's solver: XPBD, 8 substeps of a 1/120 s step, no long-range
+    // The measurement's solver: XPBD, a 1/120 s step in substeps proportional to the spacing
+    // (core/physics/Drape's drapeSubsteps: 11 at the default 7.5 mm), no long-range
     // attachments (the particles outside the cut are held: no tethers to them) and no
     // coarse-grid limits.
     SimulationSettings s;
     s.integrator = QStringLiteral("xpbd");
     s.dt = 1.0 / 120.0;
     s.substeps = 1;
-    s.solverSubsteps = 8;
+    s.solverSubsteps = 11;
     s.longRange = false;
     s.multilevel = false;
     return s;
@@ -95,7 +101,9 @@ bool DrapeScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
     }
     const double R = 0.5 * paramDouble(v, QStringLiteral("specimenDiameter")) * kMm;
     const double Rd = 0.5 * paramDouble(v, QStringLiteral("discDiameter")) * kMm;
-    const double h = paramDouble(v, QStringLiteral("spacing")) * kMm;
+    const scenes::DrapeClamp clamp =
+        scenes::drapeClamp(paramDouble(v, QStringLiteral("spacing")) * kMm, 2.0 * Rd);
+    const double h = clamp.spacing;
     const double y0 = paramDouble(v, QStringLiteral("pedestalHeight"));
     if (!(2.0 * R > 2.0 * Rd + 4.0 * h)) {
         b.fail(QStringLiteral("scene.discDiameter: the specimen must reach beyond the pedestal "
@@ -128,12 +136,11 @@ bool DrapeScenePlugin::build(const ParamValues& v, SceneBuilder& b) const {
             const double cx = (i + 0.5) * h - half, cz = (j + 0.5) * h - half;
             o.keepCells.append(cx * cx + cz * cz <= R * R);
         }
+    const int mid = cellsAcross / 2;
     for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const double px = i * h - half, pz = j * h - half;
-            if (px * px + pz * pz <= Rd * Rd)
+        for (int i = 0; i < n; ++i)
+            if ((i - mid) * (i - mid) + (j - mid) * (j - mid) <= clamp.ring)
                 d.pins.push_back({i, j});
-        }
     const ClothId cloth = b.addFabricClothWith(d, *fabric, o);
     if (cloth.isNull())
         return false;
