@@ -3,6 +3,7 @@
 #include "ArgParser.h"
 #include "BenchScenario.h"
 #include "physics/ClothBuilder.h"
+#include "physics/ClothContact.h"
 #include "physics/Parallel.h"
 #include "physics/XpbdSolver.h"
 
@@ -38,6 +39,8 @@ struct BenchResult {
     double asymmetry = 0;     ///< hang: largest left/right mirror difference, m
     double kineticEnergy = 0; ///< J at the end
     double peakSpeed = 0;     ///< fastest particle after any step, m/s
+    std::size_t intersections = 0;     ///< intersecting triangle pairs at the end
+    std::size_t peakIntersections = 0; ///< most at any sampled step (every 1/60 s)
     bool healthy = true;
     std::string issue;
     int threads = 1;
@@ -50,6 +53,9 @@ double peakRssMiB() {
     getrusage(RUSAGE_SELF, &u);
     return static_cast<double>(u.ru_maxrss) / 1024.0; // ru_maxrss is in KiB on Linux
 }
+
+/// Simulated seconds between two counts of intersecting triangle pairs.
+constexpr double kIntersectionSample = 1.0 / 60.0;
 
 /// The most dt steps one bench run may take (hours at the largest grids).
 constexpr double kMaxBenchSteps = 1e8;
@@ -65,6 +71,10 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
     r.springs = world->springs().size();
     const auto steps = static_cast<std::size_t>(std::ceil(cfg.duration / dt - 1e-9));
     double penetration = 0, peakSpeed2 = 0;
+    // Intersections are counted once per 1/60 s of simulated time, outside the timing.
+    const auto sampleEvery =
+        static_cast<std::size_t>(std::max(1.0, std::floor(kIntersectionSample / dt + 1e-9)));
+    double countingWall = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     std::size_t done = 0;
     for (; done < steps; ++done) {
@@ -77,10 +87,17 @@ BenchResult runOnce(const BenchConfig& cfg, double dt) {
         r.peakStrain = std::max(r.peakStrain, world->lastMaxStrain());
         for (const Vec3& v : world->state().v)
             peakSpeed2 = std::max(peakSpeed2, v.squaredNorm());
+        if ((done + 1) % sampleEvery == 0 || done + 1 == steps) {
+            const auto c0 = std::chrono::steady_clock::now();
+            r.intersections = countIntersections(world->cloths(), world->state().x).total;
+            r.peakIntersections = std::max(r.peakIntersections, r.intersections);
+            countingWall +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+        }
     }
     r.peakSpeed = std::sqrt(peakSpeed2);
     const auto t1 = std::chrono::steady_clock::now();
-    const double wall = std::chrono::duration<double>(t1 - t0).count();
+    const double wall = std::chrono::duration<double>(t1 - t0).count() - countingWall;
     const double simulated = static_cast<double>(done) * dt;
     r.steps = done;
     r.wallPerSimSecond = simulated > 0 ? wall / simulated : 0;
@@ -128,6 +145,7 @@ void print(const BenchResult& r, bool json) {
            << ",\"multilevel\":" << (r.config.solver.multilevel ? "true" : "false")
            << ",\"stretch_limit\":" << r.config.solver.stretchLimit
            << ",\"limit_rounds\":" << r.config.solver.limitRounds
+           << ",\"self_collision\":" << (r.config.selfCollision ? "true" : "false")
            << ",\"inner_contacts\":" << (r.config.solver.innerContacts ? "true" : "false")
            << ",\"strain_limit\":" << r.config.strainLimit << ",\"threads\":" << r.threads
            << ",\"repeats\":" << r.repeats << ",\"wall_per_sim_s\":" << r.wallPerSimSecond
@@ -137,6 +155,8 @@ void print(const BenchResult& r, bool json) {
            << ",\"peak_strain\":" << r.peakStrain << ",\"penetration\":" << r.penetration
            << ",\"overshoot\":" << r.overshoot << ",\"asymmetry\":" << r.asymmetry
            << ",\"kinetic_energy\":" << r.kineticEnergy << ",\"peak_speed\":" << r.peakSpeed
+           << ",\"intersections\":" << r.intersections
+           << ",\"peak_intersections\":" << r.peakIntersections
            << ",\"healthy\":" << (r.healthy ? "true" : "false");
         if (!r.healthy)
             os << ",\"issue\":\"" << jsonEscape(r.issue) << "\"";
@@ -159,6 +179,8 @@ void print(const BenchResult& r, bool json) {
            << " peak_strain=" << r.peakStrain << " penetration=" << r.penetration
            << " overshoot=" << r.overshoot << " asymmetry=" << r.asymmetry
            << " KE=" << r.kineticEnergy << " peak_speed=" << r.peakSpeed
+           << " intersections=" << r.intersections
+           << " peak_intersections=" << r.peakIntersections
            << " healthy=" << (r.healthy ? "yes" : "no");
         if (!r.healthy)
             os << " (" << r.issue << ")";
@@ -258,14 +280,15 @@ int runBench(const std::vector<std::string>& args) {
     ArgParser p(args,
                 {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
                  "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit",
-                 "inner-contacts", "stretch-limit", "limit-rounds"},
+                 "inner-contacts", "stretch-limit", "limit-rounds", "self-collision"},
                 {"json", "sweep"});
     if (!p.positional().empty())
         throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
     BenchConfig cfg;
     cfg.scenario = p.string("scenario", "hang");
     if (!bench::isScenario(cfg.scenario))
-        throw UsageError("--scenario: unknown '" + cfg.scenario + "' (allowed: hang, drop, swing)");
+        throw UsageError("--scenario: unknown '" + cfg.scenario +
+                         "' (allowed: hang, drop, swing, fold)");
     cfg.grid = p.integer("grid", 32, 2, kMaxGridSide);
     cfg.integrator = p.string("integrator", "rk4");
     if (!makeIntegrator(cfg.integrator)) {
@@ -297,6 +320,10 @@ int runBench(const std::vector<std::string>& args) {
     cfg.solver.innerContacts = inner == "on";
     cfg.solver.stretchLimit = p.number("stretch-limit", SolverSettings{}.stretchLimit, 0.0, 10.0);
     cfg.solver.limitRounds = p.integer("limit-rounds", 0, 0, 1000);
+    const std::string self = p.string("self-collision", "off");
+    if (self != "on" && self != "off")
+        throw UsageError("--self-collision: expected on or off, got '" + self + "'");
+    cfg.selfCollision = self == "on";
     cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
     const int repeat = p.integer("repeat", 1, 1, 1000);
     // Both cores by default: every parallel loop is deterministic, so the figures other

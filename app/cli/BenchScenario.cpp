@@ -12,6 +12,7 @@ namespace telar::bench {
 using namespace telar::physics;
 
 namespace {
+constexpr double kPi = 3.14159265358979323846;
 /// Implicit Euler is stable at any step; 1/60 s keeps its damping and its CG cost modest.
 constexpr double kImplicitTimeStep = 1.0 / 60.0;
 /// XPBD: a 60 Hz frame, cut into SolverSettings::substeps substeps.
@@ -81,12 +82,13 @@ double defaultTimeStep(const BenchConfig& c) {
 }
 
 bool isScenario(const std::string& name) {
-    return name == "hang" || name == "drop" || name == "swing";
+    return name == "hang" || name == "drop" || name == "swing" || name == "fold";
 }
 
 std::unique_ptr<World> buildScenario(const BenchConfig& c) {
     if (!isScenario(c.scenario))
-        throw std::invalid_argument("--scenario: unknown '" + c.scenario + "' (hang, drop, swing)");
+        throw std::invalid_argument("--scenario: unknown '" + c.scenario +
+                                    "' (hang, drop, swing, fold)");
     auto w = std::make_unique<World>();
     ClothBuilder b = clothFor(c);
     if (c.scenario == "hang") {
@@ -99,6 +101,17 @@ std::unique_ptr<World> buildScenario(const BenchConfig& c) {
         b.u = Vec3(1, 0, 0);
         b.v = Vec3(0, 0, 1);
         b.pins = {{0, 0}, {c.grid - 1, 0}};
+    } else if (c.scenario == "fold") {
+        const double tilt = 30.0 * kPi / 180.0;
+        b.u = Vec3(1, 0, 0);
+        b.v = Vec3(0, -std::sin(tilt), std::cos(tilt));
+        b.origin = Vec3(-0.5, 1.0, 0.0) - 0.5 * b.v;
+        auto floor = std::make_unique<FloorCollider>();
+        floor->y = 0.0;
+        floor->xMin = floor->zMin = -5.0;
+        floor->xMax = floor->zMax = 5.0;
+        floor->friction = 0.5;
+        w->addCollider(std::move(floor));
     } else {
         b.origin = Vec3(-0.5, 1.0, -0.5);
         b.u = Vec3(1, 0, 0);
@@ -114,6 +127,7 @@ std::unique_ptr<World> buildScenario(const BenchConfig& c) {
     }
     b.addTo(*w);
     makeMirrorExact(*w, c.scenario == "drop");
+    w->setClothContact({c.selfCollision, false, ClothContactSettings{}.friction});
     w->addForce(std::make_unique<GravityForce>(Vec3(0, -9.81, 0)));
     auto integ = makeIntegrator(c.integrator, c.solver);
     if (!integ)

@@ -8,7 +8,7 @@
 namespace telar::bench {
 
 struct BenchConfig {
-    std::string scenario = "hang"; ///< "hang", "drop" or "swing"
+    std::string scenario = "hang"; ///< "hang", "drop", "swing" or "fold"
     int grid = 32;                 ///< N: N×N particles
     std::string integrator = "rk4";
     double dt = 0.0;                ///< s; 0 = the scenario's default for (N, K, integrator)
@@ -16,6 +16,7 @@ struct BenchConfig {
     double duration = 2.0;          ///< simulated seconds
     physics::SolverSettings solver; ///< substeps, iterations, long range (implicit, xpbd)
     double strainLimit = 0.0;       ///< Provot strain limit after each step (0 = off)
+    bool selfCollision = false;     ///< the cloth against itself (ClothContact)
 };
 
 /// Builds the world of a scenario: a 1 m × 1 m, 1 kg cloth of N×N particles.
@@ -24,7 +25,9 @@ struct BenchConfig {
 /// floor at y = -0.5.
 /// swing: horizontal at y = 0 (x, z in [-0.5, 0.5]), pinned at its two corners x = ±0.5,
 /// z = -0.5, released to fall and swing through the vertical; no collider (Provot 1995's
-/// test of super-elastic stretch near the pins). Gravity 9.81 m/s² in all three.
+/// test of super-elastic stretch near the pins). fold: centred 1 m above a floor at y = 0,
+/// tilted 30° about its x axis, no sphere: its lower edge lands first and the rest folds
+/// over it (issue 15's test of self-collision). Gravity 9.81 m/s² in all four.
 /// Whether `name` is one of the scenarios above.
 bool isScenario(const std::string& name);
 

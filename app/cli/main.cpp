@@ -15,18 +15,19 @@
 
 namespace {
 const char* const kBenchUsage =
-    "  bench   [--scenario hang|drop|swing] [--grid N] [--integrator ID] [--dt S]\n"
+    "  bench   [--scenario hang|drop|swing|fold] [--grid N] [--integrator ID] [--dt S]\n"
     "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
     "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
     "          [--inner-contacts on|off] [--stretch-limit L] [--limit-rounds R]\n"
-    "          [--strain-limit L]\n"
+    "          [--strain-limit L] [--self-collision on|off]\n"
     "          [--sweep]   (N = 64..256: wall s per simulated s against strain)\n";
 const char* const kBenchDetail =
     "Runs a fixed scenario on a 1 m x 1 m, 1 kg cloth of N x N particles and prints one\n"
     "line of figures (wall s per simulated s, strain at the end and peak strain, overshoot\n"
     "into the sphere, penetration, peak particle speed, symmetry).\n"
-    "  --scenario        hang (from two top corners), drop (on a sphere above a floor) or\n"
-    "                    swing (horizontal, pinned at two corners, falls and swings)\n"
+    "  --scenario        hang (from two top corners), drop (on a sphere above a floor),\n"
+    "                    swing (horizontal, pinned at two corners, falls and swings) or\n"
+    "                    fold (tilted 30 degrees, dropped onto a floor, folds on itself)\n"
     "  --grid N          particles per side (default 32)\n"
     "  --integrator ID   euler, symplectic, verlet, rk4 (default), implicit, xpbd\n"
     "  --dt S            time step (default: a fraction of the stability limit; 1/60 s\n"
@@ -41,6 +42,9 @@ const char* const kBenchDetail =
     "  --stretch-limit L xpbd: hard limit on a spring's stretch, as a fraction (0 = off)\n"
     "  --limit-rounds R  xpbd: up to R more rounds of that limit per substep while springs\n"
     "                    stay over 1.2 x it (default 0)\n"
+    "  --self-collision  on|off: the cloth against itself (default off); every run\n"
+    "                    reports intersecting triangle pairs at the end and the most\n"
+    "                    at any 1/60 s\n"
     "  --strain-limit L  Provot strain limit after each step, as a fraction (0 = off)\n"
     "  --repeat R        wall times are medians over R runs\n"
     "  --threads T       worker threads (default: every core)\n"

@@ -1,6 +1,7 @@
 # telar_physics: the simulation. C++20 + Eigen only: no Qt header may be reachable here.
 add_library(telar_physics SHARED
     ClothBuilder.cpp
+    ClothContact.cpp
     Colliders.cpp
     ConstraintColoring.cpp
     CylinderCollider.cpp

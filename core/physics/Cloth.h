@@ -16,6 +16,9 @@ struct Cloth {
     int width = 0;        ///< particles along u
     int height = 0;       ///< particles along v
     double spacing = 0.0; ///< rest distance of neighbours along u, m
+    /// How far other cloth surfaces are kept from this one's (ClothContact), m. 4 mm:
+    /// illustrative, a few layers of a light fabric, not a measured value.
+    double thickness = 0.004;
     /// Rest (material) shape, per particle by local index, m, in the cloth's own frame:
     /// a rigid motion of the rest shape changes no distance, so only differences matter.
     /// Every rest length and long-range distance a solver needs is taken from it (as

@@ -41,6 +41,7 @@ int ClothBuilder::addTo(World& w) const {
     c.width = width;
     c.height = height;
     c.spacing = spacing;
+    c.thickness = thickness;
     c.first = w.addParticles(n);
     ParticleState& s = w.state();
     const double invM = static_cast<double>(n) / totalMass;

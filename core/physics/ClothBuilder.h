@@ -22,6 +22,7 @@ struct ClothBuilder {
     int height = 16;             ///< particles along v (≥ 2)
     double spacing = 1.0 / 15.0; ///< rest distance of neighbours along u, m
     double spacingV = 0.0;       ///< rest distance of neighbours along v, m; 0 = spacing
+    double thickness = 0.004;    ///< Cloth::thickness, m
     Vec3 origin = Vec3::Zero();  ///< particle (0, 0), m
     Vec3 u = Vec3(1, 0, 0);      ///< column direction (unit)
     Vec3 v = Vec3(0, -1, 0);     ///< row direction (unit)

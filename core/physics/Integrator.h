@@ -46,6 +46,13 @@ public:
     virtual void projectContacts(std::span<Vec3> /*x*/, std::span<const Vec3> /*prevX*/,
                                  std::span<const double> /*invMass*/, double /*h*/,
                                  double /*alpha*/) {}
+    /// Contact between cloth surfaces (ClothContact), for integrators whose
+    /// handlesClothContacts() is true: findClothContacts() once at the start of a step of
+    /// length dt (false: none to handle), then projectClothContacts() inside it as often as
+    /// the solver likes; prevX are the positions at the start of the (sub)step.
+    virtual bool findClothContacts(const ParticleState& /*s*/, double /*dt*/) { return false; }
+    virtual void projectClothContacts(std::span<Vec3> /*x*/, std::span<const Vec3> /*prevX*/,
+                                      std::span<const double> /*invMass*/) {}
     /// Contacts to constrain inside an implicit solve (Baraff & Witkin 1998, §5.1): every
     /// free particle of s (the start of a step of length h) that may reach an obstacle
     /// within the step — gap < margin + 2 h · approach speed. Replaces `out`.
@@ -64,6 +71,9 @@ public:
     /// true: step() applies the system's colliders itself (per substep) through
     /// DynamicSystem::collide(); the world still runs them once after the step.
     virtual bool handlesCollisions() const { return false; }
+    /// true: step() projects contacts between cloth surfaces itself (find/project on the
+    /// DynamicSystem); otherwise the world resolves them after the step.
+    virtual bool handlesClothContacts() const { return false; }
 };
 
 /// "euler", "symplectic", "verlet", "rk4", "implicit", "xpbd"; nullptr for an unknown id.

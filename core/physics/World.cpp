@@ -53,6 +53,42 @@ void World::setIntegrator(std::unique_ptr<Integrator> i) {
 void World::finalize() {
     springs_.finalize(state_.size());
     finalized_ = true;
+    clothContactReady_ = false;
+}
+
+void World::setClothContact(const ClothContactSettings& s) {
+    clothSettings_ = s;
+    clothContactReady_ = false;
+}
+
+bool World::findClothContacts(const ParticleState& s, double dt) {
+    if (!clothSettings_.self && !clothSettings_.between)
+        return false;
+    if (!clothContactReady_) {
+        clothContact_.configure(cloths_, clothSettings_);
+        clothContactReady_ = true;
+    }
+    // Where each particle would be at the end of the step under the external forces
+    // alone, from its velocity: the boxes are swept from here to there and widened by a
+    // tenth of the way for what the springs change (and by the thickness).
+    const std::size_t n = s.size();
+    fscratch_.resize(n);
+    externalForces(StateView{s.x, s.v, s.invMass, t_}, fscratch_);
+    clothEnd_.resize(n);
+    double longest = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 move = dt * s.v[i] + (dt * dt * s.invMass[i]) * fscratch_[i];
+        clothEnd_[i] = s.x[i] + move;
+        longest = std::max(longest, move.squaredNorm());
+    }
+    clothContact_.find(s.x, clothEnd_, s.invMass, 0.1 * std::sqrt(longest));
+    clothPush_ = 0.0;
+    return true;
+}
+
+void World::projectClothContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
+                                 std::span<const double> invMass) {
+    clothPush_ = std::max(clothPush_, clothContact_.project(x, prevX, invMass));
 }
 
 Vec3 World::gravity() const {
@@ -175,6 +211,28 @@ void World::syncBodyColliders() {
         }
 }
 
+void World::resolveClothContactsAfterStep(double dt) {
+    // Integrators that do not handle cloth contact themselves: the pairs swept over the
+    // step just taken, projected a few times, and the velocities changed by what the
+    // projection moved (a velocity-level impulse, as Bridson et al. 2002 do after their
+    // repulsions).
+    if (!clothContactReady_) {
+        clothContact_.configure(cloths_, clothSettings_);
+        clothContactReady_ = true;
+    }
+    clothContact_.find(prevX_, state_.x, state_.invMass);
+    clothPush_ = 0.0;
+    if (clothContact_.pairCount() == 0)
+        return;
+    clothBefore_ = state_.x;
+    for (int it = 0; it < kClothContactSweeps; ++it)
+        clothPush_ = std::max(clothPush_, clothContact_.project(state_.x, prevX_, state_.invMass));
+    const double invDt = 1.0 / dt;
+    for (std::size_t i = 0; i < state_.size(); ++i)
+        if (state_.invMass[i] > 0.0)
+            state_.v[i] += invDt * (state_.x[i] - clothBefore_[i]);
+}
+
 std::optional<HealthIssue> World::step(double dt) {
     if (!finalized_)
         finalize();
@@ -187,6 +245,8 @@ std::optional<HealthIssue> World::step(double dt) {
         bodyStartX_[b] = bodies_[b].x;
     stepBodies(dt);
     integrator_->step(state_, t_, dt, *this);
+    if (!integrator_->handlesClothContacts() && (clothSettings_.self || clothSettings_.between))
+        resolveClothContactsAfterStep(dt);
     syncBodyColliders();
     if (strainLimit_ > 0.0)
         limiter_.apply(state_, springs_, cloths_, strainLimit_, dt, strainSweeps_);

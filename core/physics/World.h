@@ -1,5 +1,6 @@
 #pragma once
 #include "Body.h"
+#include "ClothContact.h"
 #include "Cloth.h"
 #include "Collider.h"
 #include "Force.h"
@@ -68,6 +69,12 @@ public:
         strainSweeps_ = sweeps > 0 ? sweeps : 1;
     }
     double strainLimit() const { return strainLimit_; }
+    /// Contact between cloth surfaces: each cloth against itself and/or against the others
+    /// (ClothContact), each cloth at its Cloth::thickness. Off by default.
+    void setClothContact(const ClothContactSettings& s);
+    const ClothContactSettings& clothContactSettings() const { return clothContact_.settings(); }
+    /// Deepest cloth-on-cloth violation the last step resolved, m.
+    double lastClothPush() const { return clothPush_; }
 
     // --- running --------------------------------------------------------------------
     /// Advances by dt. On failure the state is left as it was before the step, time is
@@ -101,11 +108,16 @@ public:
                          std::span<const double> invMass, double h, double alpha) override;
     void contacts(const ParticleState& s, double h, double margin,
                   std::vector<Contact>& out) override;
+    bool findClothContacts(const ParticleState& s, double dt) override;
+    void projectClothContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
+                              std::span<const double> invMass) override;
 
 private:
     void stepBodies(double dt);
     std::optional<HealthIssue> checkHealth(double& strain) const;
     void syncBodyColliders();
+    void resolveClothContactsAfterStep(double dt);
+    static constexpr int kClothContactSweeps = 4;
     /// Places the body spheres where their bodies are at fraction alpha of this step.
     void placeBodyColliders(double alpha);
 
@@ -128,6 +140,11 @@ private:
     std::vector<Vec3> bodyStartX_; ///< body centres at the start of the step, m
     // scratch
     std::vector<Vec3> prevX_, prevV_, fscratch_;
+    ClothContactSettings clothSettings_;
+    ClothContact clothContact_;
+    bool clothContactReady_ = false;
+    double clothPush_ = 0.0;
+    std::vector<Vec3> clothEnd_, clothBefore_;
 };
 
 } // namespace telar::physics

@@ -510,6 +510,7 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
     Vec3* xp = xPrev_.data();
     const double* w = s.invMass.data();
     const Vec3* f = f_.data();
+    const bool clothContacts = sys.findClothContacts(s, dt);
     for (int sub = 0; sub < substeps_; ++sub) {
         sys.externalForces(StateView{s.x, s.v, s.invMass, t + sub * h}, f_);
         TELAR_PARALLEL_FOR(n)
@@ -545,6 +546,9 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
                 hot = limitStretch(s, kRoundSweeps);
             }
         }
+        // Cloth on cloth after the springs and limits, before the obstacles (which win).
+        if (clothContacts)
+            sys.projectClothContacts(s.x, xPrev_, s.invMass);
         if (innerContacts_)
             sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
         const double invH = 1.0 / h;

@@ -52,6 +52,7 @@ public:
     std::string id() const override { return "xpbd"; }
     void step(ParticleState& s, double t, double h, DynamicSystem& sys) override;
     bool handlesCollisions() const override { return true; }
+    bool handlesClothContacts() const override { return true; }
 
     int substeps() const { return substeps_; }
     int iterations() const { return iterations_; }

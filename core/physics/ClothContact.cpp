@@ -1,0 +1,409 @@
+#include "ClothContact.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <cmath>
+#include <limits>
+
+namespace telar::physics {
+
+namespace {
+
+/// Closest point to p on triangle (a, b, c) as barycentric weights (Ericson, Real-Time
+/// Collision Detection, §5.1.5).
+Vec3 closestBarycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0)
+        return {1, 0, 0};
+    const Vec3 bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3)
+        return {0, 1, 0};
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+        const double v = d1 / (d1 - d3);
+        return {1 - v, v, 0};
+    }
+    const Vec3 cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6)
+        return {0, 0, 1};
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+        const double w = d2 / (d2 - d6);
+        return {1 - w, 0, w};
+    }
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+        const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return {0, 1 - w, w};
+    }
+    const double denom = 1.0 / (va + vb + vc);
+    const double v = vb * denom, w = vc * denom;
+    return {1 - v - w, v, w};
+}
+
+/// Whether segment p–q passes through triangle (a, b, c) (Möller & Trumbore 1997, with
+/// the ray parameter bounded to the segment). Coplanar segments do not count.
+bool segmentHitsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                         const Vec3& c) {
+    const Vec3 dir = q - p;
+    const Vec3 e1 = b - a, e2 = c - a;
+    const Vec3 h = dir.cross(e2);
+    const double det = e1.dot(h);
+    const double scale = e1.squaredNorm() * dir.norm() * 1e-12 + 1e-300;
+    if (std::abs(det) < scale)
+        return false;
+    const double inv = 1.0 / det;
+    const Vec3 s = p - a;
+    const double u = inv * s.dot(h);
+    if (u < 0.0 || u > 1.0)
+        return false;
+    const Vec3 qv = s.cross(e1);
+    const double v = inv * dir.dot(qv);
+    if (v < 0.0 || u + v > 1.0)
+        return false;
+    const double t = inv * e2.dot(qv);
+    return t >= 0.0 && t <= 1.0;
+}
+
+bool trianglesIntersect(const Vec3* A, const Vec3* B) {
+    for (int e = 0; e < 3; ++e) {
+        if (segmentHitsTriangle(A[e], A[(e + 1) % 3], B[0], B[1], B[2]))
+            return true;
+        if (segmentHitsTriangle(B[e], B[(e + 1) % 3], A[0], A[1], A[2]))
+            return true;
+    }
+    return false;
+}
+
+bool sharesVertex(const ContactTriangle& s, const ContactTriangle& t) {
+    for (Index a : s.v)
+        for (Index b : t.v)
+            if (a == b)
+                return true;
+    return false;
+}
+
+/// A uniform grid hashed into buckets: items are boxes, inserted into every cell they
+/// cover; a query visits the items of the cells a box covers (items of other cells that
+/// share a bucket too: the caller tests the boxes).
+struct BoxHash {
+    double cell = 1.0;
+    Vec3 origin = Vec3::Zero();
+    std::size_t buckets = 1;
+
+    std::int64_t coord(double v, double o) const {
+        return static_cast<std::int64_t>(std::floor((v - o) / cell));
+    }
+    std::size_t bucket(std::int64_t i, std::int64_t j, std::int64_t k) const {
+        const auto h = static_cast<std::uint64_t>(i) * 73856093ULL ^
+                       static_cast<std::uint64_t>(j) * 19349663ULL ^
+                       static_cast<std::uint64_t>(k) * 83492791ULL;
+        return static_cast<std::size_t>(h % buckets);
+    }
+    /// Calls f(bucket) for every cell of [lo, hi] (at most maxCells, else for every
+    /// bucket: a box that large is rare and correctness comes first).
+    template <class F> void forCells(const Vec3& lo, const Vec3& hi, F&& f) const {
+        const std::int64_t i0 = coord(lo.x(), origin.x()), i1 = coord(hi.x(), origin.x());
+        const std::int64_t j0 = coord(lo.y(), origin.y()), j1 = coord(hi.y(), origin.y());
+        const std::int64_t k0 = coord(lo.z(), origin.z()), k1 = coord(hi.z(), origin.z());
+        const double cells = double(i1 - i0 + 1) * double(j1 - j0 + 1) * double(k1 - k0 + 1);
+        if (cells > static_cast<double>(buckets)) {
+            for (std::size_t b = 0; b < buckets; ++b)
+                f(b);
+            return;
+        }
+        for (std::int64_t i = i0; i <= i1; ++i)
+            for (std::int64_t j = j0; j <= j1; ++j)
+                for (std::int64_t k = k0; k <= k1; ++k)
+                    f(bucket(i, j, k));
+    }
+};
+
+/// Fills start/items with the boxes [lo[t], hi[t]] bucketed by h (counting sort).
+void fillBuckets(const BoxHash& h, std::span<const Vec3> lo, std::span<const Vec3> hi,
+                 std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& items) {
+    start.assign(h.buckets + 1, 0);
+    for (std::size_t t = 0; t < lo.size(); ++t)
+        h.forCells(lo[t], hi[t], [&](std::size_t b) { ++start[b + 1]; });
+    for (std::size_t b = 0; b < h.buckets; ++b)
+        start[b + 1] += start[b];
+    items.resize(start.back());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < lo.size(); ++t)
+        h.forCells(lo[t], hi[t],
+                   [&](std::size_t b) { items[fill[b]++] = static_cast<std::uint32_t>(t); });
+}
+
+/// A hash whose cells are about the size of a typical box.
+BoxHash makeHash(std::span<const Vec3> lo, std::span<const Vec3> hi, double minCell) {
+    BoxHash h;
+    if (lo.empty())
+        return h;
+    std::vector<double> sizes(lo.size());
+    Vec3 origin = lo[0];
+    for (std::size_t t = 0; t < lo.size(); ++t) {
+        sizes[t] = (hi[t] - lo[t]).maxCoeff();
+        origin = origin.cwiseMin(lo[t]);
+    }
+    std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+    h.cell = std::max({sizes[sizes.size() / 2], minCell, 1e-6});
+    h.origin = origin;
+    h.buckets = std::max<std::size_t>(64, 2 * lo.size());
+    return h;
+}
+
+bool overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+    return (alo.array() <= bhi.array()).all() && (blo.array() <= ahi.array()).all();
+}
+
+} // namespace
+
+std::vector<ContactTriangle> clothTriangles(std::span<const Cloth> cloths) {
+    std::vector<ContactTriangle> out;
+    for (std::size_t c = 0; c < cloths.size(); ++c)
+        for (const auto& t : cloths[c].triangles)
+            out.push_back({{cloths[c].first + t[0], cloths[c].first + t[1], cloths[c].first + t[2]},
+                           static_cast<int>(c)});
+    return out;
+}
+
+IntersectionCount countIntersections(std::span<const Cloth> cloths, std::span<const Vec3> x) {
+    IntersectionCount out;
+    const std::size_t n = cloths.size();
+    out.perPair.assign(n * n, 0);
+    const std::vector<ContactTriangle> tris = clothTriangles(cloths);
+    if (tris.empty())
+        return out;
+    std::vector<Vec3> lo(tris.size()), hi(tris.size());
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+        const Vec3 &a = x[tris[t].v[0]], &b = x[tris[t].v[1]], &c = x[tris[t].v[2]];
+        lo[t] = a.cwiseMin(b).cwiseMin(c);
+        hi[t] = a.cwiseMax(b).cwiseMax(c);
+    }
+    const BoxHash h = makeHash(lo, hi, 0.0);
+    std::vector<std::uint32_t> start, items;
+    fillBuckets(h, lo, hi, start, items);
+    std::vector<std::uint32_t> seen(tris.size(), 0);
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+        const auto stamp = static_cast<std::uint32_t>(t + 1);
+        h.forCells(lo[t], hi[t], [&](std::size_t b) {
+            for (std::uint32_t q = start[b]; q < start[b + 1]; ++q) {
+                const std::uint32_t s = items[q];
+                if (s <= t || seen[s] == stamp)
+                    continue;
+                seen[s] = stamp;
+                if (!overlap(lo[t], hi[t], lo[s], hi[s]) || sharesVertex(tris[t], tris[s]))
+                    continue;
+                const Vec3 A[3] = {x[tris[t].v[0]], x[tris[t].v[1]], x[tris[t].v[2]]};
+                const Vec3 B[3] = {x[tris[s].v[0]], x[tris[s].v[1]], x[tris[s].v[2]]};
+                if (!trianglesIntersect(A, B))
+                    continue;
+                ++out.total;
+                const int ca = std::min(tris[t].cloth, tris[s].cloth);
+                const int cb = std::max(tris[t].cloth, tris[s].cloth);
+                ++out.perPair[static_cast<std::size_t>(ca) * n + static_cast<std::size_t>(cb)];
+            }
+        });
+    }
+    return out;
+}
+
+void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSettings& s) {
+    settings_ = s;
+    tris_ = clothTriangles(cloths);
+    Index particles = 0;
+    for (const Cloth& c : cloths)
+        particles = std::max<Index>(particles, c.first + c.count());
+    clothOf_.assign(particles, -1);
+    rest_.assign(particles, Vec3::Zero());
+    thickness_.clear();
+    exclude_.clear();
+    for (std::size_t k = 0; k < cloths.size(); ++k) {
+        const Cloth& c = cloths[k];
+        double longest = c.spacing;
+        for (int j = 0; j < c.height; ++j)
+            for (int i = 0; i < c.width; ++i) {
+                clothOf_[c.global(i, j)] = static_cast<int>(k);
+                rest_[c.global(i, j)] = c.restPosition(i, j);
+                if (j > 0)
+                    longest = std::max(longest, (c.restPosition(i, j) - c.restPosition(i, j - 1)).norm());
+            }
+        thickness_.push_back(c.thickness);
+        exclude_.push_back(2.0 * c.thickness + (getenv("EXC") ? atof(getenv("EXC")) : 1.5) * longest);
+    }
+    pairs_.clear();
+}
+
+void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
+                        std::span<const double> invMass, double widen) {
+    pairs_.clear();
+    if (tris_.empty())
+        return;
+    double maxThickness = 0.0;
+    for (double t : thickness_)
+        maxThickness = std::max(maxThickness, t);
+    const double grow = maxThickness + widen;
+    const std::size_t nt = tris_.size();
+    lo_.resize(nt);
+    hi_.resize(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+        Vec3 lo = x0[tris_[t].v[0]], hi = lo;
+        for (Index p : tris_[t].v) {
+            lo = lo.cwiseMin(x0[p]).cwiseMin(x1[p]);
+            hi = hi.cwiseMax(x0[p]).cwiseMax(x1[p]);
+        }
+        lo_[t] = lo.array() - grow;
+        hi_[t] = hi.array() + grow;
+    }
+    const BoxHash h = makeHash(lo_, hi_, 2.0 * maxThickness);
+    fillBuckets(h, lo_, hi_, bucketStart_, bucketItems_);
+    std::vector<std::uint32_t> seen(nt, 0);
+    std::uint32_t stamp = 0;
+    for (std::size_t p = 0; p < clothOf_.size(); ++p) {
+        const int cp = clothOf_[p];
+        if (cp < 0)
+            continue;
+        const Vec3 plo = x0[p].cwiseMin(x1[p]), phi = x0[p].cwiseMax(x1[p]);
+        ++stamp;
+        const std::size_t firstPair = pairs_.size();
+        h.forCells(plo, phi, [&](std::size_t bucket) {
+            for (std::uint32_t q = bucketStart_[bucket]; q < bucketStart_[bucket + 1]; ++q) {
+                const std::uint32_t t = bucketItems_[q];
+                if (seen[t] == stamp)
+                    continue;
+                seen[t] = stamp;
+                const ContactTriangle& tri = tris_[t];
+                if (tri.v[0] == p || tri.v[1] == p || tri.v[2] == p)
+                    continue;
+                if (tri.cloth == cp ? !settings_.self : !settings_.between)
+                    continue;
+                if (!overlap(plo, phi, lo_[t], hi_[t]))
+                    continue;
+                if (invMass[p] == 0.0 && invMass[tri.v[0]] == 0.0 && invMass[tri.v[1]] == 0.0 &&
+                    invMass[tri.v[2]] == 0.0)
+                    continue;
+                if (tri.cloth == cp) {
+                    double nearest = std::numeric_limits<double>::infinity();
+                    for (Index c : tri.v)
+                        nearest = std::min(nearest, (rest_[c] - rest_[p]).norm());
+                    if (nearest < exclude_[static_cast<std::size_t>(cp)])
+                        continue;
+                }
+                // The side the particle starts on: of the triangle's normal at the start.
+                const Vec3 &ta = x0[tri.v[0]], &tb = x0[tri.v[1]], &tc = x0[tri.v[2]];
+                const Vec3 n = (tb - ta).cross(tc - ta);
+                const Vec3 w = closestBarycentric(x0[p], ta, tb, tc);
+                const Vec3 qp = w[0] * ta + w[1] * tb + w[2] * tc;
+                const double thick =
+                    0.5 * (thickness_[static_cast<std::size_t>(cp)] +
+                           thickness_[static_cast<std::size_t>(tri.cloth)]);
+                // The side means something only for a particle over the triangle (within
+                // the thickness of its rim): one beside it, level with it, takes the side
+                // it is on when it first comes over it (project()).
+                const double nl = n.norm();
+                float side = 0.0f;
+                if (nl > 0.0) {
+                    const Vec3 nn = n / nl;
+                    const double d0 = (x0[p] - qp).dot(nn);
+                    if ((x0[p] - qp - d0 * nn).squaredNorm() <= thick * thick)
+                        side = d0 > 0.0 ? 1.0f : d0 < 0.0 ? -1.0f
+                                                           : ((x1[p] - x0[p]).dot(nn) > 0.0
+                                                                  ? -1.0f
+                                                                  : 1.0f);
+                }
+                pairs_.push_back({static_cast<Index>(p), t, side, static_cast<float>(thick)});
+            }
+        });
+        // A fixed order whatever the buckets visited first: by triangle.
+        std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(firstPair), pairs_.end(),
+                  [](const Pair& l, const Pair& r) { return l.triangle < r.triangle; });
+    }
+}
+
+double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
+                             std::span<const double> invMass) {
+    double worst = 0.0;
+    const double mu = settings_.friction;
+    for (Pair& pr : pairs_) {
+        const ContactTriangle& tri = tris_[pr.triangle];
+        const Index p = pr.particle;
+        Vec3& xa = x[tri.v[0]];
+        Vec3& xb = x[tri.v[1]];
+        Vec3& xc = x[tri.v[2]];
+        Vec3 n = (xb - xa).cross(xc - xa);
+        const double nl = n.norm();
+        if (nl <= 0.0)
+            continue;
+        n /= nl;
+        const Vec3 w = closestBarycentric(x[p], xa, xb, xc);
+        const Vec3 q = w[0] * xa + w[1] * xb + w[2] * xc;
+        const double thick = pr.thickness;
+        // The side: of the triangle's plane at the start of this (sub)step, where the
+        // particle was outside the thickness (the projection of the last one left it
+        // there), wherever it has moved since.
+        const double h = (x[p] - q).dot(n);
+        if ((x[p] - q - h * n).squaredNorm() > thick * thick)
+            continue; // beside the triangle
+        const Vec3 &pa = prevX[tri.v[0]], &pb = prevX[tri.v[1]], &pc = prevX[tri.v[2]];
+        const Vec3 wPrev = closestBarycentric(prevX[p], pa, pb, pc);
+        const double hPrev =
+            (prevX[p] - (wPrev[0] * pa + wPrev[1] * pb + wPrev[2] * pc)).dot((pb - pa).cross(pc - pa));
+        pr.side = hPrev > 0.0 ? 1.0f : hPrev < 0.0 ? -1.0f : (h >= 0.0 ? 1.0f : -1.0f);
+        n *= pr.side;
+        const double d = (x[p] - q).dot(n);
+        // Only a particle over the triangle (or near its rim) and closer than the
+        // thickness, or behind it, is pushed: one far off to the side is not. Behind it by
+        // more than it moved against the triangle in this (sub)step it did not pass
+        // through the triangle now but went round its edge, earlier: left alone.
+        if (d >= thick || (x[p] - q - d * n).squaredNorm() > thick * thick)
+            continue;
+        if (d < 0.0) {
+            const Vec3 qPrev0 =
+                w[0] * prevX[tri.v[0]] + w[1] * prevX[tri.v[1]] + w[2] * prevX[tri.v[2]];
+            const double moved = ((x[p] - prevX[p]) - (q - qPrev0)).norm();
+            if (-d > moved + thick)
+                continue;
+        }
+        const double wp = invMass[p];
+        const double wa = invMass[tri.v[0]], wb = invMass[tri.v[1]], wc = invMass[tri.v[2]];
+        const double denom = wp + w[0] * w[0] * wa + w[1] * w[1] * wb + w[2] * w[2] * wc;
+        if (denom <= 0.0)
+            continue;
+        const double c = thick - d; // > 0
+        if (getenv("CDBG") && c > 0.01) {
+            auto ij = [&](Index g) { return std::to_string(int(g) % 64) + "," + std::to_string(int(g) / 64); };
+            fprintf(stderr, "push %.4f p %s tri %s %s %s d %.4f side %.0f w %.2f %.2f %.2f rest %.4f\n", c, ij(p).c_str(), ij(tri.v[0]).c_str(), ij(tri.v[1]).c_str(), ij(tri.v[2]).c_str(), d, pr.side, w[0], w[1], w[2], (rest_[p]-rest_[tri.v[0]]).norm());
+        }
+        worst = std::max(worst, c);
+        const double lambda = c / denom;
+        x[p] += (wp * lambda) * n;
+        xa -= (w[0] * wa * lambda) * n;
+        xb -= (w[1] * wb * lambda) * n;
+        xc -= (w[2] * wc * lambda) * n;
+        if (mu <= 0.0)
+            continue;
+        // Friction: the particle's motion relative to the triangle's point over the step,
+        // tangential part, taken back up to μ × the push (static within that).
+        const Vec3 qPrev = w[0] * prevX[tri.v[0]] + w[1] * prevX[tri.v[1]] + w[2] * prevX[tri.v[2]];
+        const Vec3 qNow = w[0] * xa + w[1] * xb + w[2] * xc;
+        Vec3 rel = (x[p] - prevX[p]) - (qNow - qPrev);
+        rel -= rel.dot(n) * n;
+        const double rl = rel.norm();
+        if (rl <= 0.0)
+            continue;
+        const double take = std::min(1.0, mu * c / rl);
+        const Vec3 dt = (take / denom) * rel;
+        x[p] -= wp * dt;
+        xa += (w[0] * wa) * dt;
+        xb += (w[1] * wb) * dt;
+        xc += (w[2] * wc) * dt;
+    }
+    return worst;
+}
+
+} // namespace telar::physics

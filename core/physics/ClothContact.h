@@ -1,0 +1,94 @@
+#pragma once
+// Contact between cloth surfaces: a cloth against itself and cloths against each other
+// (issue 15). Point–triangle proximity with a thickness, found by a spatial hash over the
+// triangles' boxes swept over the step, resolved as unilateral position constraints.
+#include "Cloth.h"
+#include "Types.h"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace telar::physics {
+
+/// One triangle of a cloth: global particle indices and the cloth's index in the world.
+struct ContactTriangle {
+    Index v[3];
+    int cloth;
+};
+
+/// The triangles of every cloth, with global particle indices.
+std::vector<ContactTriangle> clothTriangles(std::span<const Cloth> cloths);
+
+/// Pairs of triangles that share no particle and intersect (an edge of one passes through
+/// the other), for all cloths of x. perPair[a * n + b] (a <= b, n cloths) counts the pairs
+/// between cloths a and b, a == b: a cloth with itself.
+struct IntersectionCount {
+    std::size_t total = 0;
+    std::vector<std::size_t> perPair;
+};
+IntersectionCount countIntersections(std::span<const Cloth> cloths, std::span<const Vec3> x);
+
+/// What contacts between cloth surfaces a world has.
+struct ClothContactSettings {
+    bool self = false;     ///< each cloth against itself
+    bool between = false;  ///< cloths against each other
+    double friction = 0.3; ///< Coulomb μ of cloth on cloth (illustrative, not measured)
+};
+
+/// Keeps particles at least the thickness away from the triangles of other parts of the
+/// cloth (self) and of other cloths (between). Once per step, find() collects the
+/// particle–triangle pairs whose boxes, swept from the start of the step to where the
+/// particles' velocities take them and widened by the thickness, overlap; it fixes for each
+/// pair the side of the triangle the particle starts on. project() then pushes each
+/// particle of a pair back onto its side, at the thickness (the mean of the two cloths'),
+/// moving the particle and the triangle's corners by their inverse masses; friction takes
+/// back tangential motion relative to the triangle in proportion to the push. Because the
+/// side is fixed at the start of the step, a particle that would pass through a triangle
+/// within the step is put back in front of it, however fast (no tunnelling within the
+/// swept boxes; see docs/solvers.md).
+///
+/// Neighbours in the cloth are not pairs: a particle and a triangle of the same cloth
+/// whose rest distance (to the triangle's nearest corner) is under 2 × thickness + 1.5 ×
+/// the cloth's spacing (a flat or gently curved cloth never brings them closer than the
+/// thickness). Serial and in a fixed order: the result does not depend on the thread count.
+class ClothContact {
+public:
+    void configure(std::span<const Cloth> cloths, const ClothContactSettings& s);
+    bool active() const { return settings_.self || settings_.between; }
+    const ClothContactSettings& settings() const { return settings_; }
+
+    /// Collects the pairs for a step from x0 (positions at its start) to x1 (where they
+    /// are, or are predicted to be, at its end); the swept boxes grow by the thickness and
+    /// `widen` (m, for the error of a prediction).
+    void find(std::span<const Vec3> x0, std::span<const Vec3> x1, std::span<const double> invMass,
+              double widen = 0.0);
+    /// Projects every pair found; prevX are the positions at the start of this (sub)step,
+    /// for friction. Returns the deepest violation it found, m.
+    double project(std::span<Vec3> x, std::span<const Vec3> prevX,
+                   std::span<const double> invMass);
+
+    std::size_t pairCount() const { return pairs_.size(); }
+
+private:
+    struct Pair {
+        Index particle;
+        std::uint32_t triangle;
+        float side;      ///< +1 / -1: which side of the triangle's normal the particle keeps;
+                         ///< 0: not decided yet (the particle was beside the triangle)
+        float thickness; ///< m
+    };
+
+    ClothContactSettings settings_;
+    std::vector<ContactTriangle> tris_;
+    std::vector<int> clothOf_;           ///< per particle: its cloth, -1 none
+    std::vector<Vec3> rest_;             ///< per particle: rest position in its cloth
+    std::vector<double> thickness_;      ///< per cloth, m
+    std::vector<double> exclude_;        ///< per cloth: rest distance of no contact, m
+    std::vector<Pair> pairs_;
+    // Broad-phase scratch: buckets of triangle indices (counting sort by cell hash).
+    std::vector<std::uint32_t> bucketStart_, bucketItems_;
+    std::vector<Vec3> lo_, hi_; ///< swept boxes of the triangles
+};
+
+} // namespace telar::physics
