@@ -343,17 +343,17 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         const Vec3 w = closestBarycentric(x[p], xa, xb, xc);
         const Vec3 q = w[0] * xa + w[1] * xb + w[2] * xc;
         const double thick = pr.thickness;
-        // The side: of the triangle's plane at the start of this (sub)step, where the
-        // particle was outside the thickness (the projection of the last one left it
-        // there), wherever it has moved since.
+        // The side: the particle's present side of the plane, unless its motion against
+        // the triangle in this (sub)step passed through the triangle: then the side it
+        // came from (the projection of the last substep left it outside the thickness).
         const double h = (x[p] - q).dot(n);
         if ((x[p] - q - h * n).squaredNorm() > thick * thick)
             continue; // beside the triangle
         const Vec3 &pa = prevX[tri.v[0]], &pb = prevX[tri.v[1]], &pc = prevX[tri.v[2]];
-        const Vec3 wPrev = closestBarycentric(prevX[p], pa, pb, pc);
-        const double hPrev =
-            (prevX[p] - (wPrev[0] * pa + wPrev[1] * pb + wPrev[2] * pc)).dot((pb - pa).cross(pc - pa));
-        pr.side = hPrev > 0.0 ? 1.0f : hPrev < 0.0 ? -1.0f : (h >= 0.0 ? 1.0f : -1.0f);
+        const Vec3 from = prevX[p] + (q - (w[0] * pa + w[1] * pb + w[2] * pc));
+        pr.side = h >= 0.0 ? 1.0f : -1.0f;
+        if (segmentHitsTriangle(from, x[p], xa, xb, xc))
+            pr.side = -pr.side;
         n *= pr.side;
         const double d = (x[p] - q).dot(n);
         // Only a particle over the triangle (or near its rim) and closer than the
@@ -362,13 +362,6 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         // through the triangle now but went round its edge, earlier: left alone.
         if (d >= thick || (x[p] - q - d * n).squaredNorm() > thick * thick)
             continue;
-        if (d < 0.0) {
-            const Vec3 qPrev0 =
-                w[0] * prevX[tri.v[0]] + w[1] * prevX[tri.v[1]] + w[2] * prevX[tri.v[2]];
-            const double moved = ((x[p] - prevX[p]) - (q - qPrev0)).norm();
-            if (-d > moved + thick)
-                continue;
-        }
         const double wp = invMass[p];
         const double wa = invMass[tri.v[0]], wb = invMass[tri.v[1]], wc = invMass[tri.v[2]];
         const double denom = wp + w[0] * w[0] * wa + w[1] * w[1] * wb + w[2] * w[2] * wc;

@@ -61,34 +61,25 @@ void World::setClothContact(const ClothContactSettings& s) {
     clothContactReady_ = false;
 }
 
-bool World::findClothContacts(const ParticleState& s, double dt) {
+bool World::findClothContacts(const ParticleState& /*s*/, double /*dt*/) {
     if (!clothSettings_.self && !clothSettings_.between)
         return false;
     if (!clothContactReady_) {
         clothContact_.configure(cloths_, clothSettings_);
         clothContactReady_ = true;
     }
-    // Where each particle would be at the end of the step under the external forces
-    // alone, from its velocity: the boxes are swept from here to there and widened by a
-    // tenth of the way for what the springs change (and by the thickness).
-    const std::size_t n = s.size();
-    fscratch_.resize(n);
-    externalForces(StateView{s.x, s.v, s.invMass, t_}, fscratch_);
-    clothEnd_.resize(n);
-    double longest = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 move = dt * s.v[i] + (dt * dt * s.invMass[i]) * fscratch_[i];
-        clothEnd_[i] = s.x[i] + move;
-        longest = std::max(longest, move.squaredNorm());
-    }
-    clothContact_.find(s.x, clothEnd_, s.invMass, 0.1 * std::sqrt(longest));
     clothPush_ = 0.0;
     return true;
 }
 
 void World::projectClothContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
                                  std::span<const double> invMass) {
-    clothPush_ = std::max(clothPush_, clothContact_.project(x, prevX, invMass));
+    // The pairs of the motion just made, prevX to x: what the solver did inside the
+    // substep moves particles sideways as well, which no prediction from the velocities
+    // at its start foresees.
+    clothContact_.find(prevX, x, invMass);
+    for (int it = 0; it < kClothContactSweeps && clothContact_.pairCount() > 0; ++it)
+        clothPush_ = std::max(clothPush_, clothContact_.project(x, prevX, invMass));
 }
 
 Vec3 World::gravity() const {
@@ -220,13 +211,9 @@ void World::resolveClothContactsAfterStep(double dt) {
         clothContact_.configure(cloths_, clothSettings_);
         clothContactReady_ = true;
     }
-    clothContact_.find(prevX_, state_.x, state_.invMass);
     clothPush_ = 0.0;
-    if (clothContact_.pairCount() == 0)
-        return;
     clothBefore_ = state_.x;
-    for (int it = 0; it < kClothContactSweeps; ++it)
-        clothPush_ = std::max(clothPush_, clothContact_.project(state_.x, prevX_, state_.invMass));
+    projectClothContacts(state_.x, prevX_, state_.invMass);
     const double invDt = 1.0 / dt;
     for (std::size_t i = 0; i < state_.size(); ++i)
         if (state_.invMass[i] > 0.0)

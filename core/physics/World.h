@@ -117,7 +117,7 @@ private:
     std::optional<HealthIssue> checkHealth(double& strain) const;
     void syncBodyColliders();
     void resolveClothContactsAfterStep(double dt);
-    static constexpr int kClothContactSweeps = 4;
+    static constexpr int kClothContactSweeps = 2;
     /// Places the body spheres where their bodies are at fraction alpha of this step.
     void placeBodyColliders(double alpha);
 
@@ -144,7 +144,7 @@ private:
     ClothContact clothContact_;
     bool clothContactReady_ = false;
     double clothPush_ = 0.0;
-    std::vector<Vec3> clothEnd_, clothBefore_;
+    std::vector<Vec3> clothBefore_;
 };
 
 } // namespace telar::physics

@@ -547,8 +547,11 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
             }
         }
         // Cloth on cloth after the springs and limits, before the obstacles (which win).
-        if (clothContacts)
+        if (clothContacts) {
+            if (innerContacts_)
+                sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
             sys.projectClothContacts(s.x, xPrev_, s.invMass);
+        }
         if (innerContacts_)
             sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
         const double invH = 1.0 / h;
