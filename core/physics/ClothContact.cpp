@@ -237,6 +237,23 @@ void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSe
         exclude_.push_back(2.0 * c.thickness + (getenv("EXC") ? atof(getenv("EXC")) : 1.5) * longest);
     }
     pairs_.clear();
+    edgePairs_.clear();
+    edges_.clear();
+    edgeCloth_.clear();
+    std::vector<std::pair<std::array<Index, 2>, int>> all;
+    for (const ContactTriangle& t : tris_)
+        for (int e = 0; e < 3; ++e) {
+            Index a = t.v[e], b = t.v[(e + 1) % 3];
+            if (a > b)
+                std::swap(a, b);
+            all.push_back({{a, b}, t.cloth});
+        }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    for (const auto& [e, c] : all) {
+        edges_.push_back(e);
+        edgeCloth_.push_back(c);
+    }
 }
 
 void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
@@ -323,6 +340,153 @@ void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
         std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(firstPair), pairs_.end(),
                   [](const Pair& l, const Pair& r) { return l.triangle < r.triangle; });
     }
+    findEdges(x0, x1, invMass, grow);
+}
+
+void ClothContact::findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
+                             std::span<const double> invMass, double grow) {
+    edgePairs_.clear();
+    const std::size_t ne = edges_.size();
+    elo_.resize(ne);
+    ehi_.resize(ne);
+    for (std::size_t e = 0; e < ne; ++e) {
+        const Index a = edges_[e][0], b = edges_[e][1];
+        const Vec3 lo = x0[a].cwiseMin(x1[a]).cwiseMin(x0[b]).cwiseMin(x1[b]);
+        const Vec3 hi = x0[a].cwiseMax(x1[a]).cwiseMax(x0[b]).cwiseMax(x1[b]);
+        elo_[e] = lo.array() - 0.5 * grow;
+        ehi_[e] = hi.array() + 0.5 * grow;
+    }
+    const BoxHash h = makeHash(elo_, ehi_, grow);
+    fillBuckets(h, elo_, ehi_, edgeBucketStart_, edgeBucketItems_);
+    std::vector<std::uint32_t> seen(ne, 0);
+    for (std::size_t e = 0; e < ne; ++e) {
+        const auto stamp = static_cast<std::uint32_t>(e + 1);
+        const int ce = edgeCloth_[e];
+        const Index a = edges_[e][0], b = edges_[e][1];
+        const std::size_t first = edgePairs_.size();
+        h.forCells(elo_[e], ehi_[e], [&](std::size_t bucket) {
+            for (std::uint32_t q = edgeBucketStart_[bucket]; q < edgeBucketStart_[bucket + 1];
+                 ++q) {
+                const std::uint32_t f = edgeBucketItems_[q];
+                if (f <= e || seen[f] == stamp)
+                    continue;
+                seen[f] = stamp;
+                const Index c = edges_[f][0], d = edges_[f][1];
+                if (a == c || a == d || b == c || b == d)
+                    continue;
+                const int cf = edgeCloth_[f];
+                if (ce == cf ? !settings_.self : !settings_.between)
+                    continue;
+                if (!overlap(elo_[e], ehi_[e], elo_[f], ehi_[f]))
+                    continue;
+                if (invMass[a] + invMass[b] + invMass[c] + invMass[d] == 0.0)
+                    continue;
+                if (ce == cf) {
+                    const double nearest =
+                        std::min({(rest_[a] - rest_[c]).norm(), (rest_[a] - rest_[d]).norm(),
+                                  (rest_[b] - rest_[c]).norm(), (rest_[b] - rest_[d]).norm()});
+                    if (nearest < exclude_[static_cast<std::size_t>(ce)])
+                        continue;
+                }
+                const double thick = 0.5 * (thickness_[static_cast<std::size_t>(ce)] +
+                                            thickness_[static_cast<std::size_t>(cf)]);
+                edgePairs_.push_back({static_cast<std::uint32_t>(e), f, static_cast<float>(thick)});
+            }
+        });
+        std::sort(edgePairs_.begin() + static_cast<std::ptrdiff_t>(first), edgePairs_.end(),
+                  [](const EdgePair& l, const EdgePair& r) { return l.e2 < r.e2; });
+    }
+}
+
+namespace {
+/// Closest points of segments p1–q1 and p2–q2 as parameters (s, t) in [0, 1] (Ericson,
+/// Real-Time Collision Detection, §5.1.9).
+std::pair<double, double> closestSegmentParams(const Vec3& p1, const Vec3& q1, const Vec3& p2,
+                                               const Vec3& q2) {
+    const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+    const double eps = 1e-20;
+    double s = 0.0, t = 0.0;
+    if (a <= eps && e <= eps)
+        return {0.0, 0.0};
+    if (a <= eps) {
+        t = std::clamp(f / e, 0.0, 1.0);
+        return {0.0, t};
+    }
+    const double c = d1.dot(r);
+    if (e <= eps)
+        return {std::clamp(-c / a, 0.0, 1.0), 0.0};
+    const double b = d1.dot(d2);
+    const double denom = a * e - b * b;
+    s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+    t = (b * s + f) / e;
+    if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+    } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+    }
+    return {s, t};
+}
+} // namespace
+
+void ClothContact::setHeld(std::span<const Vec3> normals) {
+    held_.assign(normals.begin(), normals.end());
+}
+
+double ClothContact::weight(Index k, const Vec3& dir, std::span<const double> invMass) const {
+    if (!held_.empty() && held_[k].dot(dir) < 0.0)
+        return 0.0; // would go into the obstacle that holds it
+    return invMass[k];
+}
+
+double ClothContact::projectEdges(std::span<Vec3> x, std::span<const Vec3> prevX,
+                                  std::span<const double> invMass) {
+    double worst = 0.0;
+    for (const EdgePair& pr : edgePairs_) {
+        const Index a = edges_[pr.e1][0], b = edges_[pr.e1][1];
+        const Index c = edges_[pr.e2][0], d = edges_[pr.e2][1];
+        const auto [s, t] = closestSegmentParams(x[a], x[b], x[c], x[d]);
+        // Interior closest points only: at an end the point–triangle pairs act.
+        if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0)
+            continue;
+        const Vec3 dv = (x[a] + s * (x[b] - x[a])) - (x[c] + t * (x[d] - x[c]));
+        const Vec3 dPrev =
+            (prevX[a] + s * (prevX[b] - prevX[a])) - (prevX[c] + t * (prevX[d] - prevX[c]));
+        const double thick = pr.thickness;
+        const double dist = dv.norm();
+        // Crossed: the direction between the closest points turned round, and they are no
+        // farther apart than their motion against each other in this (sub)step allows.
+        const double moved = (dv - dPrev).norm();
+        const bool crossed = dv.dot(dPrev) < 0.0 && dist <= moved + thick;
+        if (!crossed && dist >= thick)
+            continue;
+        // The direction to keep: from where they were at the start of the (sub)step if
+        // they crossed since (or are too close to tell), else the present one.
+        Vec3 n = crossed || dist < 1e-9 ? dPrev : dv;
+        const double nl = n.norm();
+        if (nl <= 0.0)
+            continue;
+        n /= nl;
+        const double gap = dv.dot(n);
+        const double C = thick - gap; // > 0
+        if (C <= 0.0)
+            continue;
+        const double wa = weight(a, n, invMass) * (1 - s), wb = weight(b, n, invMass) * s;
+        const double wc = weight(c, -n, invMass) * (1 - t), wd = weight(d, -n, invMass) * t;
+        const double denom = wa * (1 - s) + wb * s + wc * (1 - t) + wd * t;
+        if (denom <= 0.0)
+            continue;
+        worst = std::max(worst, C);
+        const double lever = std::max({wa, wb, wc, wd}) / denom;
+        const double lambda = std::min(C / denom, 2.0 * C / (lever * denom));
+        x[a] += (wa * lambda) * n;
+        x[b] += (wb * lambda) * n;
+        x[c] -= (wc * lambda) * n;
+        x[d] -= (wd * lambda) * n;
+    }
+    return worst;
 }
 
 double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
@@ -352,8 +516,11 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         const Vec3 &pa = prevX[tri.v[0]], &pb = prevX[tri.v[1]], &pc = prevX[tri.v[2]];
         const Vec3 from = prevX[p] + (q - (w[0] * pa + w[1] * pb + w[2] * pc));
         pr.side = h >= 0.0 ? 1.0f : -1.0f;
-        if (segmentHitsTriangle(from, x[p], xa, xb, xc))
+        const bool crossedDbg = segmentHitsTriangle(from, x[p], xa, xb, xc);
+        if (crossedDbg)
             pr.side = -pr.side;
+        if (getenv("PDBG") && (p == Index(atoi(getenv("PDBG"))) || tri.v[0] == Index(atoi(getenv("PDBG"))) || tri.v[1] == Index(atoi(getenv("PDBG"))) || tri.v[2] == Index(atoi(getenv("PDBG")))))
+            fprintf(stderr, "p %u tri %u %u %u h %.4f crossed %d from %.4f %.4f %.4f now %.4f %.4f %.4f\n", p, tri.v[0], tri.v[1], tri.v[2], h, crossedDbg, from.x(), from.y(), from.z(), x[p].x(), x[p].y(), x[p].z());
         n *= pr.side;
         const double d = (x[p] - q).dot(n);
         // Only a particle over the triangle (or near its rim) and closer than the
@@ -362,18 +529,24 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         // through the triangle now but went round its edge, earlier: left alone.
         if (d >= thick || (x[p] - q - d * n).squaredNorm() > thick * thick)
             continue;
-        const double wp = invMass[p];
-        const double wa = invMass[tri.v[0]], wb = invMass[tri.v[1]], wc = invMass[tri.v[2]];
+        const double wp = weight(p, n, invMass);
+        const double wa = weight(tri.v[0], -n, invMass), wb = weight(tri.v[1], -n, invMass),
+                     wc = weight(tri.v[2], -n, invMass);
         const double denom = wp + w[0] * w[0] * wa + w[1] * w[1] * wb + w[2] * w[2] * wc;
         if (denom <= 0.0)
             continue;
         const double c = thick - d; // > 0
+        // When what may move sits at a small barycentric weight (the rest held by an
+        // obstacle or a pin) the exact correction would throw it far: no particle moves
+        // more than twice the violation.
+        const double lever =
+            std::max({wp, w[0] * wa, w[1] * wb, w[2] * wc}) / denom;
         if (getenv("CDBG") && c > 0.01) {
             auto ij = [&](Index g) { return std::to_string(int(g) % 64) + "," + std::to_string(int(g) / 64); };
             fprintf(stderr, "push %.4f p %s tri %s %s %s d %.4f side %.0f w %.2f %.2f %.2f rest %.4f\n", c, ij(p).c_str(), ij(tri.v[0]).c_str(), ij(tri.v[1]).c_str(), ij(tri.v[2]).c_str(), d, pr.side, w[0], w[1], w[2], (rest_[p]-rest_[tri.v[0]]).norm());
         }
         worst = std::max(worst, c);
-        const double lambda = c / denom;
+        const double lambda = std::min(c / denom, 2.0 * c / (lever * denom));
         x[p] += (wp * lambda) * n;
         xa -= (w[0] * wa * lambda) * n;
         xb -= (w[1] * wb * lambda) * n;
@@ -396,7 +569,7 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         xb += (w[1] * wb) * dt;
         xc += (w[2] * wc) * dt;
     }
-    return worst;
+    return std::max(worst, projectEdges(x, prevX, invMass));
 }
 
 } // namespace telar::physics

@@ -5,6 +5,7 @@
 #include "Cloth.h"
 #include "Types.h"
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -68,7 +69,12 @@ public:
     double project(std::span<Vec3> x, std::span<const Vec3> prevX,
                    std::span<const double> invMass);
 
-    std::size_t pairCount() const { return pairs_.size(); }
+    /// Particles held by an obstacle in this (sub)step: per particle the direction the
+    /// obstacle pushed it (zero: not held). A held particle does not move against that
+    /// direction for a cloth contact (the cloth on top moves instead); empty: none held.
+    void setHeld(std::span<const Vec3> normals);
+
+    std::size_t pairCount() const { return pairs_.size() + edgePairs_.size(); }
 
 private:
     struct Pair {
@@ -79,7 +85,25 @@ private:
         float thickness; ///< m
     };
 
+    struct EdgePair {
+        std::uint32_t e1, e2;
+        float thickness; ///< m
+    };
+    void findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
+                   std::span<const double> invMass, double grow);
+    double projectEdges(std::span<Vec3> x, std::span<const Vec3> prevX,
+                        std::span<const double> invMass);
+
+    /// invMass[k], or 0 when k is held and dir points into its obstacle.
+    double weight(Index k, const Vec3& dir, std::span<const double> invMass) const;
+
     ClothContactSettings settings_;
+    std::vector<Vec3> held_;
+    std::vector<std::array<Index, 2>> edges_; ///< unique triangle edges, global indices
+    std::vector<int> edgeCloth_;
+    std::vector<EdgePair> edgePairs_;
+    std::vector<Vec3> elo_, ehi_;
+    std::vector<std::uint32_t> edgeBucketStart_, edgeBucketItems_;
     std::vector<ContactTriangle> tris_;
     std::vector<int> clothOf_;           ///< per particle: its cloth, -1 none
     std::vector<Vec3> rest_;             ///< per particle: rest position in its cloth

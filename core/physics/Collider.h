@@ -105,6 +105,8 @@ public:
     double penetration(const Vec3& p) const override;
     /// Only particles inside the rectangle and at or above the surface (within the catch
     /// tolerance of apply()) at the start of the step: the same 'caught from above' rule.
+    void project(std::span<Vec3> x, std::span<const Vec3> prevX, std::span<const double> invMass,
+                 double h) const override;
     void contacts(const ParticleState& s, double h, double margin,
                   std::vector<Contact>& out) const override;
     bool contains(const Vec3& p) const {

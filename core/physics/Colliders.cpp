@@ -193,6 +193,36 @@ void FloorCollider::apply(ParticleState& s, std::span<const Vec3> prevX, double 
     stats.contacts += contacts;
 }
 
+void FloorCollider::project(std::span<Vec3> x, std::span<const Vec3> prevX,
+                            std::span<const double> invMass, double /*h*/) const {
+    // As apply(), at the position level: a free particle that started the substep on or
+    // above the floor and is below its top goes onto it; static friction holds its
+    // tangential motion over the substep while that is within μ × the depth pushed out.
+    const double top = y + skin;
+    const std::size_t n = x.size();
+    [[maybe_unused]] const bool parallel = threadCount() > 1 && n >= kParallelThreshold;
+#if defined(TELAR_HAVE_OPENMP)
+#pragma omp parallel for schedule(static) if (parallel) num_threads(threadCount())
+#endif
+    for (std::size_t i = 0; i < n; ++i) {
+        if (invMass[i] == 0.0 || x[i].y() >= top || !contains(x[i]) ||
+            prevX[i].y() < y - kCatchTolerance)
+            continue;
+        const double depth = top - x[i].y();
+        x[i].y() = top;
+        if (friction <= 0.0)
+            continue;
+        const double dx = x[i].x() - prevX[i].x(), dz = x[i].z() - prevX[i].z();
+        const double tl = std::hypot(dx, dz);
+        const double hold = friction * depth;
+        if (tl <= 0.0)
+            continue;
+        const double back = tl <= hold ? 1.0 : hold / tl;
+        x[i].x() -= back * dx;
+        x[i].z() -= back * dz;
+    }
+}
+
 void FloorCollider::contacts(const ParticleState& s, double h, double margin,
                              std::vector<Contact>& out) const {
     const double top = y + skin;

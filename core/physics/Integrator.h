@@ -51,8 +51,11 @@ public:
     /// length dt (false: none to handle), then projectClothContacts() inside it as often as
     /// the solver likes; prevX are the positions at the start of the (sub)step.
     virtual bool findClothContacts(const ParticleState& /*s*/, double /*dt*/) { return false; }
+    /// held: per particle the direction an obstacle pushed it in this substep (zero: not
+    /// held), or empty.
     virtual void projectClothContacts(std::span<Vec3> /*x*/, std::span<const Vec3> /*prevX*/,
-                                      std::span<const double> /*invMass*/) {}
+                                      std::span<const double> /*invMass*/,
+                                      std::span<const Vec3> /*held*/ = {}) {}
     /// Contacts to constrain inside an implicit solve (Baraff & Witkin 1998, §5.1): every
     /// free particle of s (the start of a step of length h) that may reach an obstacle
     /// within the step — gap < margin + 2 h · approach speed. Replaces `out`.

@@ -1,5 +1,8 @@
 #include "World.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "Parallel.h"
 #include "StandardForces.h"
 
@@ -73,13 +76,20 @@ bool World::findClothContacts(const ParticleState& /*s*/, double /*dt*/) {
 }
 
 void World::projectClothContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
-                                 std::span<const double> invMass) {
+                                 std::span<const double> invMass, std::span<const Vec3> held) {
+    clothContact_.setHeld(held);
     // The pairs of the motion just made, prevX to x: what the solver did inside the
     // substep moves particles sideways as well, which no prediction from the velocities
     // at its start foresees.
     clothContact_.find(prevX, x, invMass);
-    for (int it = 0; it < kClothContactSweeps && clothContact_.pairCount() > 0; ++it)
-        clothPush_ = std::max(clothPush_, clothContact_.project(x, prevX, invMass));
+    if (getenv("WDBG"))
+        fprintf(stderr, "t %.3f pairs %zu up %.4f->%.4f low %.4f->%.4f w %g %g\n", t_, clothContact_.pairCount(), prevX[203].y(), x[203].y(), prevX[115].y(), x[115].y(), invMass[203], invMass[115]);
+    for (int it = 0; it < kClothContactSweeps && clothContact_.pairCount() > 0; ++it) {
+        const double pushed = clothContact_.project(x, prevX, invMass);
+        if (getenv("WDBG"))
+            fprintf(stderr, "  it %d pushed %.5f up %.4f low %.4f\n", it, pushed, x[203].y(), x[115].y());
+        clothPush_ = std::max(clothPush_, pushed);
+    }
 }
 
 Vec3 World::gravity() const {

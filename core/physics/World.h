@@ -110,7 +110,8 @@ public:
                   std::vector<Contact>& out) override;
     bool findClothContacts(const ParticleState& s, double dt) override;
     void projectClothContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
-                              std::span<const double> invMass) override;
+                              std::span<const double> invMass,
+                              std::span<const Vec3> held = {}) override;
 
 private:
     void stepBodies(double dt);

@@ -548,9 +548,17 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
         }
         // Cloth on cloth after the springs and limits, before the obstacles (which win).
         if (clothContacts) {
-            if (innerContacts_)
+            // Obstacles first; what they hold does not move for the cloth contacts (they
+            // would push it into the obstacle, and the obstacle back through the cloth).
+            held_.assign(n, Vec3::Zero());
+            if (innerContacts_) {
+                xContact_.assign(s.x.begin(), s.x.end());
                 sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
-            sys.projectClothContacts(s.x, xPrev_, s.invMass);
+                for (std::size_t i = 0; i < n; ++i)
+                    if (x[i] != xContact_[i])
+                        held_[i] = (x[i] - xContact_[i]).normalized();
+            }
+            sys.projectClothContacts(s.x, xPrev_, s.invMass, held_);
         }
         if (innerContacts_)
             sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);

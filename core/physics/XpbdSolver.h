@@ -119,6 +119,8 @@ private:
     std::uint64_t paramsRevision_ = ~std::uint64_t{0};
     std::vector<double> paramsInvMass_;
     std::vector<Vec3> xPrev_, f_;
+    std::vector<Vec3> xContact_; // before the obstacles' projection, to see what they moved
+    std::vector<Vec3> held_; // per particle: the direction an obstacle pushed it, or 0
     // The hard limit's rounds: per structural constraint (index k - first structural), 1
     // when the last sweep over it found it beyond the tolerance; per particle, the
     // structural constraints at it (CSR); scratch for the neighbourhood of the hot ones.
