@@ -1,15 +1,20 @@
 #include "ClothContact.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
-#include <string>
 #include <cmath>
 #include <limits>
 
 namespace telar::physics {
 
 namespace {
+
+/// A particle and a triangle (or two edges) of one cloth whose rest distance is under
+/// this many thicknesses are never a pair. In a flat cloth a particle is at least 0.7 ×
+/// the rest distance to the nearest corner from any triangle not at it (the diagonal of a
+/// cell passes that close), so 1.7 thicknesses keep every pair of a flat or smoothly bent
+/// cloth outside the thickness at any resolution, while a crease that brings the cloth
+/// back onto itself meets it.
+constexpr double kExcludeThicknesses = 1.7;
 
 /// Closest point to p on triangle (a, b, c) as barycentric weights (Ericson, Real-Time
 /// Collision Detection, §5.1.5).
@@ -225,16 +230,13 @@ void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSe
     exclude_.clear();
     for (std::size_t k = 0; k < cloths.size(); ++k) {
         const Cloth& c = cloths[k];
-        double longest = c.spacing;
         for (int j = 0; j < c.height; ++j)
             for (int i = 0; i < c.width; ++i) {
                 clothOf_[c.global(i, j)] = static_cast<int>(k);
                 rest_[c.global(i, j)] = c.restPosition(i, j);
-                if (j > 0)
-                    longest = std::max(longest, (c.restPosition(i, j) - c.restPosition(i, j - 1)).norm());
             }
         thickness_.push_back(c.thickness);
-        exclude_.push_back(2.0 * c.thickness + (getenv("EXC") ? atof(getenv("EXC")) : 1.5) * longest);
+        exclude_.push_back(kExcludeThicknesses * c.thickness);
     }
     pairs_.clear();
     edgePairs_.clear();
@@ -304,6 +306,18 @@ void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
                 if (invMass[p] == 0.0 && invMass[tri.v[0]] == 0.0 && invMass[tri.v[1]] == 0.0 &&
                     invMass[tri.v[2]] == 0.0)
                     continue;
+                // Farther from the triangle at both ends of the motion than the thickness
+                // plus how far they moved against each other: no contact in this motion.
+                {
+                    const Vec3 &e0 = x1[tri.v[0]], &e1 = x1[tri.v[1]], &e2 = x1[tri.v[2]];
+                    const Vec3 we = closestBarycentric(x1[p], e0, e1, e2);
+                    const double far = (x1[p] - (we[0] * e0 + we[1] * e1 + we[2] * e2)).norm();
+                    double motion = (x1[p] - x0[p]).norm();
+                    for (Index c : tri.v)
+                        motion = std::max(motion, (x1[p] - x0[p] - (x1[c] - x0[c])).norm());
+                    if (far > maxThickness + motion)
+                        continue;
+                }
                 if (tri.cloth == cp) {
                     double nearest = std::numeric_limits<double>::infinity();
                     for (Index c : tri.v)
@@ -342,6 +356,11 @@ void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
     }
     findEdges(x0, x1, invMass, grow);
 }
+
+namespace {
+std::pair<double, double> closestSegmentParams(const Vec3& p1, const Vec3& q1, const Vec3& p2,
+                                               const Vec3& q2);
+} // namespace
 
 void ClothContact::findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
                              std::span<const double> invMass, double grow) {
@@ -390,6 +409,16 @@ void ClothContact::findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
                 }
                 const double thick = 0.5 * (thickness_[static_cast<std::size_t>(ce)] +
                                             thickness_[static_cast<std::size_t>(cf)]);
+                {
+                    const auto [s1, t1] = closestSegmentParams(x1[a], x1[b], x1[c], x1[d]);
+                    const Vec3 p1 = x1[a] + s1 * (x1[b] - x1[a]), p2 = x1[c] + t1 * (x1[d] - x1[c]);
+                    const Vec3 q1 = x0[a] + s1 * (x0[b] - x0[a]), q2 = x0[c] + t1 * (x0[d] - x0[c]);
+                    const double motion = ((p1 - p2) - (q1 - q2)).norm() +
+                                          std::max({(x1[a] - x0[a]).norm(), (x1[b] - x0[b]).norm(),
+                                                    (x1[c] - x0[c]).norm(), (x1[d] - x0[d]).norm()});
+                    if ((p1 - p2).norm() > thick + motion)
+                        continue;
+                }
                 edgePairs_.push_back({static_cast<std::uint32_t>(e), f, static_cast<float>(thick)});
             }
         });
@@ -516,11 +545,8 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         const Vec3 &pa = prevX[tri.v[0]], &pb = prevX[tri.v[1]], &pc = prevX[tri.v[2]];
         const Vec3 from = prevX[p] + (q - (w[0] * pa + w[1] * pb + w[2] * pc));
         pr.side = h >= 0.0 ? 1.0f : -1.0f;
-        const bool crossedDbg = segmentHitsTriangle(from, x[p], xa, xb, xc);
-        if (crossedDbg)
+        if (segmentHitsTriangle(from, x[p], xa, xb, xc))
             pr.side = -pr.side;
-        if (getenv("PDBG") && (p == Index(atoi(getenv("PDBG"))) || tri.v[0] == Index(atoi(getenv("PDBG"))) || tri.v[1] == Index(atoi(getenv("PDBG"))) || tri.v[2] == Index(atoi(getenv("PDBG")))))
-            fprintf(stderr, "p %u tri %u %u %u h %.4f crossed %d from %.4f %.4f %.4f now %.4f %.4f %.4f\n", p, tri.v[0], tri.v[1], tri.v[2], h, crossedDbg, from.x(), from.y(), from.z(), x[p].x(), x[p].y(), x[p].z());
         n *= pr.side;
         const double d = (x[p] - q).dot(n);
         // Only a particle over the triangle (or near its rim) and closer than the
@@ -541,10 +567,6 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         // more than twice the violation.
         const double lever =
             std::max({wp, w[0] * wa, w[1] * wb, w[2] * wc}) / denom;
-        if (getenv("CDBG") && c > 0.01) {
-            auto ij = [&](Index g) { return std::to_string(int(g) % 64) + "," + std::to_string(int(g) / 64); };
-            fprintf(stderr, "push %.4f p %s tri %s %s %s d %.4f side %.0f w %.2f %.2f %.2f rest %.4f\n", c, ij(p).c_str(), ij(tri.v[0]).c_str(), ij(tri.v[1]).c_str(), ij(tri.v[2]).c_str(), d, pr.side, w[0], w[1], w[2], (rest_[p]-rest_[tri.v[0]]).norm());
-        }
         worst = std::max(worst, c);
         const double lambda = std::min(c / denom, 2.0 * c / (lever * denom));
         x[p] += (wp * lambda) * n;

@@ -1,8 +1,5 @@
 #include "World.h"
 
-#include <cstdio>
-#include <cstdlib>
-
 #include "Parallel.h"
 #include "StandardForces.h"
 
@@ -82,14 +79,9 @@ void World::projectClothContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
     // substep moves particles sideways as well, which no prediction from the velocities
     // at its start foresees.
     clothContact_.find(prevX, x, invMass);
-    if (getenv("WDBG"))
-        fprintf(stderr, "t %.3f pairs %zu up %.4f->%.4f low %.4f->%.4f w %g %g\n", t_, clothContact_.pairCount(), prevX[203].y(), x[203].y(), prevX[115].y(), x[115].y(), invMass[203], invMass[115]);
-    for (int it = 0; it < kClothContactSweeps && clothContact_.pairCount() > 0; ++it) {
-        const double pushed = clothContact_.project(x, prevX, invMass);
-        if (getenv("WDBG"))
-            fprintf(stderr, "  it %d pushed %.5f up %.4f low %.4f\n", it, pushed, x[203].y(), x[115].y());
-        clothPush_ = std::max(clothPush_, pushed);
-    }
+
+    for (int it = 0; it < kClothContactSweeps && clothContact_.pairCount() > 0; ++it)
+        clothPush_ = std::max(clothPush_, clothContact_.project(x, prevX, invMass));
 }
 
 Vec3 World::gravity() const {
