@@ -3,7 +3,7 @@
 #include "ArgParser.h"
 #include "BenchScenario.h"
 #include "physics/ClothBuilder.h"
-#include "physics/ClothContact.h"
+#include "physics/ClothIntersections.h"
 #include "physics/Parallel.h"
 #include "physics/XpbdSolver.h"
 
@@ -31,14 +31,14 @@ struct BenchResult {
     double particleStepsPerSecond = 0;
     double peakRssMiB = 0;
     double lowestY = 0;
-    double stretch = 0;       ///< hang: how far the lowest point is below 1.0 m, m
-    double maxStrain = 0;     ///< largest structural strain at the end
-    double peakStrain = 0;    ///< largest structural strain after any step
-    double penetration = 0;   ///< deepest penetration left after any step, m
-    double overshoot = 0;     ///< deepest penetration found before projection, m
-    double asymmetry = 0;     ///< hang: largest left/right mirror difference, m
-    double kineticEnergy = 0; ///< J at the end
-    double peakSpeed = 0;     ///< fastest particle after any step, m/s
+    double stretch = 0;                ///< hang: how far the lowest point is below 1.0 m, m
+    double maxStrain = 0;              ///< largest structural strain at the end
+    double peakStrain = 0;             ///< largest structural strain after any step
+    double penetration = 0;            ///< deepest penetration left after any step, m
+    double overshoot = 0;              ///< deepest penetration found before projection, m
+    double asymmetry = 0;              ///< hang: largest left/right mirror difference, m
+    double kineticEnergy = 0;          ///< J at the end
+    double peakSpeed = 0;              ///< fastest particle after any step, m/s
     std::size_t intersections = 0;     ///< intersecting triangle pairs at the end
     std::size_t peakIntersections = 0; ///< most at any sampled step (every 1/60 s)
     bool healthy = true;
@@ -179,8 +179,7 @@ void print(const BenchResult& r, bool json) {
            << " peak_strain=" << r.peakStrain << " penetration=" << r.penetration
            << " overshoot=" << r.overshoot << " asymmetry=" << r.asymmetry
            << " KE=" << r.kineticEnergy << " peak_speed=" << r.peakSpeed
-           << " intersections=" << r.intersections
-           << " peak_intersections=" << r.peakIntersections
+           << " intersections=" << r.intersections << " peak_intersections=" << r.peakIntersections
            << " healthy=" << (r.healthy ? "yes" : "no");
         if (!r.healthy)
             os << " (" << r.issue << ")";

@@ -49,7 +49,9 @@ const char* const kBenchDetail =
     "  --repeat R        wall times are medians over R runs\n"
     "  --threads T       worker threads (default: every core)\n"
     "  --sweep           every scenario, N and solver within a time budget\n"
-    "  --json            one JSON object instead of a line\n";
+    "  --json            one JSON object instead of a line\n"
+    "Every run also counts the pairs of cloth triangles that pass through each other, at\n"
+    "the end and the most at any 1/60 s (intersections, peak_intersections).\n";
 
 void usage(std::ostream& os) {
     os << "usage: telar-cli COMMAND [OPTIONS]     (telar-cli COMMAND --help: one command)\n"

@@ -2,6 +2,7 @@
 add_library(telar_physics SHARED
     ClothBuilder.cpp
     ClothContact.cpp
+    ClothIntersections.cpp
     Colliders.cpp
     ConstraintColoring.cpp
     CylinderCollider.cpp

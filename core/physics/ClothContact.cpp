@@ -75,24 +75,6 @@ bool segmentHitsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3
     return t >= 0.0 && t <= 1.0;
 }
 
-bool trianglesIntersect(const Vec3* A, const Vec3* B) {
-    for (int e = 0; e < 3; ++e) {
-        if (segmentHitsTriangle(A[e], A[(e + 1) % 3], B[0], B[1], B[2]))
-            return true;
-        if (segmentHitsTriangle(B[e], B[(e + 1) % 3], A[0], A[1], A[2]))
-            return true;
-    }
-    return false;
-}
-
-bool sharesVertex(const ContactTriangle& s, const ContactTriangle& t) {
-    for (Index a : s.v)
-        for (Index b : t.v)
-            if (a == b)
-                return true;
-    return false;
-}
-
 /// A uniform grid hashed into buckets: items are boxes, inserted into every cell they
 /// cover; a query visits the items of the cells a box covers (items of other cells that
 /// share a bucket too: the caller tests the boxes).
@@ -167,56 +149,6 @@ bool overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi)
 }
 
 } // namespace
-
-std::vector<ContactTriangle> clothTriangles(std::span<const Cloth> cloths) {
-    std::vector<ContactTriangle> out;
-    for (std::size_t c = 0; c < cloths.size(); ++c)
-        for (const auto& t : cloths[c].triangles)
-            out.push_back({{cloths[c].first + t[0], cloths[c].first + t[1], cloths[c].first + t[2]},
-                           static_cast<int>(c)});
-    return out;
-}
-
-IntersectionCount countIntersections(std::span<const Cloth> cloths, std::span<const Vec3> x) {
-    IntersectionCount out;
-    const std::size_t n = cloths.size();
-    out.perPair.assign(n * n, 0);
-    const std::vector<ContactTriangle> tris = clothTriangles(cloths);
-    if (tris.empty())
-        return out;
-    std::vector<Vec3> lo(tris.size()), hi(tris.size());
-    for (std::size_t t = 0; t < tris.size(); ++t) {
-        const Vec3 &a = x[tris[t].v[0]], &b = x[tris[t].v[1]], &c = x[tris[t].v[2]];
-        lo[t] = a.cwiseMin(b).cwiseMin(c);
-        hi[t] = a.cwiseMax(b).cwiseMax(c);
-    }
-    const BoxHash h = makeHash(lo, hi, 0.0);
-    std::vector<std::uint32_t> start, items;
-    fillBuckets(h, lo, hi, start, items);
-    std::vector<std::uint32_t> seen(tris.size(), 0);
-    for (std::size_t t = 0; t < tris.size(); ++t) {
-        const auto stamp = static_cast<std::uint32_t>(t + 1);
-        h.forCells(lo[t], hi[t], [&](std::size_t b) {
-            for (std::uint32_t q = start[b]; q < start[b + 1]; ++q) {
-                const std::uint32_t s = items[q];
-                if (s <= t || seen[s] == stamp)
-                    continue;
-                seen[s] = stamp;
-                if (!overlap(lo[t], hi[t], lo[s], hi[s]) || sharesVertex(tris[t], tris[s]))
-                    continue;
-                const Vec3 A[3] = {x[tris[t].v[0]], x[tris[t].v[1]], x[tris[t].v[2]]};
-                const Vec3 B[3] = {x[tris[s].v[0]], x[tris[s].v[1]], x[tris[s].v[2]]};
-                if (!trianglesIntersect(A, B))
-                    continue;
-                ++out.total;
-                const int ca = std::min(tris[t].cloth, tris[s].cloth);
-                const int cb = std::max(tris[t].cloth, tris[s].cloth);
-                ++out.perPair[static_cast<std::size_t>(ca) * n + static_cast<std::size_t>(cb)];
-            }
-        });
-    }
-    return out;
-}
 
 void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSettings& s) {
     settings_ = s;

@@ -3,6 +3,7 @@
 // (issue 15). Point–triangle proximity with a thickness, found by a spatial hash over the
 // triangles' boxes swept over the step, resolved as unilateral position constraints.
 #include "Cloth.h"
+#include "ClothIntersections.h"
 #include "Types.h"
 
 #include <array>
@@ -11,24 +12,6 @@
 #include <vector>
 
 namespace telar::physics {
-
-/// One triangle of a cloth: global particle indices and the cloth's index in the world.
-struct ContactTriangle {
-    Index v[3];
-    int cloth;
-};
-
-/// The triangles of every cloth, with global particle indices.
-std::vector<ContactTriangle> clothTriangles(std::span<const Cloth> cloths);
-
-/// Pairs of triangles that share no particle and intersect (an edge of one passes through
-/// the other), for all cloths of x. perPair[a * n + b] (a <= b, n cloths) counts the pairs
-/// between cloths a and b, a == b: a cloth with itself.
-struct IntersectionCount {
-    std::size_t total = 0;
-    std::vector<std::size_t> perPair;
-};
-IntersectionCount countIntersections(std::span<const Cloth> cloths, std::span<const Vec3> x);
 
 /// What contacts between cloth surfaces a world has.
 struct ClothContactSettings {

@@ -2,6 +2,7 @@
 // sheets pushed together, a fast sheet against a still one, a folded strip, threads.
 #include "physics/ClothBuilder.h"
 #include "physics/ClothContact.h"
+#include "physics/ClothIntersections.h"
 #include "physics/Parallel.h"
 #include "physics/StandardForces.h"
 #include "physics/World.h"
@@ -41,35 +42,6 @@ double gapBetween(const World& w, int upper, int lower) {
     for (Index i = 0; i < b.count(); ++i)
         highB = std::max(highB, w.state().x[b.first + i].y());
     return lowA - highB;
-}
-
-TEST(ClothIntersections, CountsCrossingSheetsAndNotTouchingOnes) {
-    // Two 2×2-particle squares (two triangles each): one in the plane y = 0, one
-    // vertical through its middle — every triangle of one crosses the other's plane
-    // inside, so pairs are found; moved up by 1 m they share no point.
-    World w;
-    ClothBuilder flat = sheet("flat", 2, 1.0, 0.0);
-    flat.addTo(w);
-    ClothBuilder wall = sheet("wall", 2, 1.0, 0.0);
-    wall.origin = Vec3(-0.25, -0.5, 0.0);
-    wall.u = Vec3(0.5, 0, 0);
-    wall.v = Vec3(0, 1, 0);
-    wall.spacing = 0.5;
-    wall.addTo(w);
-    const IntersectionCount crossing = countIntersections(w.cloths(), w.state().x);
-    EXPECT_GT(crossing.total, 0u);
-    EXPECT_EQ(crossing.perPair[0 * 2 + 1], crossing.total); // all between cloth 0 and 1
-    EXPECT_EQ(crossing.perPair[0], 0u);
-    const Cloth& c = w.cloths()[1];
-    for (Index i = 0; i < c.count(); ++i)
-        w.state().x[c.first + i].y() += 1.0;
-    EXPECT_EQ(countIntersections(w.cloths(), w.state().x).total, 0u);
-}
-
-TEST(ClothIntersections, AFlatSheetDoesNotIntersectItself) {
-    World w;
-    sheet("s", 20, 1.0, 0.0).addTo(w);
-    EXPECT_EQ(countIntersections(w.cloths(), w.state().x).total, 0u);
 }
 
 /// A world of a pinned lower sheet at y = 0 and a free upper one at `y`, falling with
