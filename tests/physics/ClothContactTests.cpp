@@ -101,10 +101,11 @@ TEST(ClothContact, AFastSheetDoesNotTunnelThroughAStillOne) {
 
 TEST(ClothContact, ExplicitIntegratorsStopTheSheetToo) {
     // Symplectic Euler resolves the pairs after its step and changes the velocities by
-    // what it moved (a velocity-level impulse).
+    // what it moved (a velocity-level impulse). 1/8000 s: these light sheets' springs
+    // are unstable at 1/2400 s even without contact.
     auto w = twoSheets(0.05, 0.0, "symplectic");
-    const double dt = 1.0 / 2400.0;
-    for (int k = 0; k < 2400; ++k)
+    const double dt = 1.0 / 8000.0;
+    for (int k = 0; k < 8000; ++k)
         ASSERT_FALSE(w->step(dt));
     EXPECT_GT(gapBetween(*w, 1, 0), 0.5 * w->cloths()[1].thickness);
     EXPECT_EQ(countIntersections(w->cloths(), w->state().x).total, 0u);
