@@ -153,6 +153,9 @@ int runPlugins(const std::vector<std::string>& args) {
             scenes.append(infoJson(i));
         for (const PluginInfo& i : reg.forces())
             forces.append(infoJson(i));
+        QJsonArray models;
+        for (const PluginInfo& i : reg.clothModels())
+            models.append(infoJson(i));
         for (const PluginFailure& f : reg.failures())
             failures.append(QJsonObject{{QStringLiteral("file"), f.file},
                                         {QStringLiteral("reason"), f.reason}});
@@ -160,6 +163,7 @@ int runPlugins(const std::vector<std::string>& args) {
             folders.append(f);
         printJson(QJsonObject{{QStringLiteral("scenes"), scenes},
                               {QStringLiteral("forces"), forces},
+                              {QStringLiteral("models"), models},
                               {QStringLiteral("failures"), failures},
                               {QStringLiteral("folders"), folders}});
         return 0;
@@ -172,6 +176,7 @@ int runPlugins(const std::vector<std::string>& args) {
     };
     list("scenes", reg.scenes());
     list("forces", reg.forces());
+    list("cloth models", reg.clothModels());
     if (!reg.failures().isEmpty()) {
         std::cout << "failures (" << reg.failures().size() << "):\n";
         for (const PluginFailure& f : reg.failures())
@@ -417,8 +422,8 @@ struct IntersectionFigures {
     physics::IntersectionCount now;
     std::size_t peakTotal = 0;
     std::vector<std::size_t> peakPerPair;
-    double next = -1.0;
-    double wall = 0.0; ///< s spent counting
+    double next = -1.0; ///< simulated time of the next count; < 0 before the first
+    double wall = 0.0;  ///< s spent counting
 
     void count(const Runner& r) {
         QElapsedTimer t;
@@ -431,12 +436,10 @@ struct IntersectionFigures {
         wall += static_cast<double>(t.nsecsElapsed()) * 1e-9;
     }
     void sample(const Runner& r) {
-        if (next < 0.0)
-            next = r.time();
         if (r.time() + 1e-12 < next)
             return;
         count(r);
-        next += kEvery * std::max(1.0, std::floor((r.time() - next) / kEvery) + 1.0);
+        next = r.time() + kEvery;
     }
     void finish(const Runner& r) { count(r); }
     /// intersections, peakIntersections, and per pair of cloths (a cloth with itself too).
@@ -477,6 +480,17 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
             {QStringLiteral("position"), vec3Json(s.bodies[i])}});
     for (const QString& w : warnings)
         warn.append(w);
+    // What the user added, pinned and dragged: the scene file's own entries.
+    QJsonArray objects, pins, drags;
+    for (const SceneObject& obj : r.description().objects)
+        objects.append(objectJson(obj));
+    for (const PinEdit& p : r.description().pins)
+        pins.append(QJsonObject{{QStringLiteral("cloth"), p.cloth},
+                                {QStringLiteral("column"), p.column},
+                                {QStringLiteral("row"), p.row},
+                                {QStringLiteral("pinned"), p.pinned}});
+    for (const DragEvent& e : r.description().drags)
+        drags.append(dragEventJson(e));
     const double physicsSteps = static_cast<double>(s.steps) * r.description().simulation.substeps;
     QJsonObject o{{QStringLiteral("scene"), scene},
                   {QStringLiteral("particles"), static_cast<qint64>(s.particles)},
@@ -496,6 +510,9 @@ QJsonObject summaryJson(const QString& scene, const Runner& r, const RunSummary&
                   {QStringLiteral("healthy"), s.healthy},
                   {QStringLiteral("cloths"), cloths},
                   {QStringLiteral("bodies"), bodies},
+                  {QStringLiteral("objects"), objects},
+                  {QStringLiteral("pins"), pins},
+                  {QStringLiteral("drags"), drags},
                   {QStringLiteral("warnings"), warn}};
     if (!s.healthy)
         o[QStringLiteral("issue")] = s.issue;

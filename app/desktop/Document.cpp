@@ -7,6 +7,9 @@
 #include "params/ParamPath.h"
 #include "plugin/PluginRegistry.h"
 #include "scene/SceneFile.h"
+#include "sdk/ClothParams.h"
+
+#include <algorithm>
 
 #include <QFileInfo>
 
@@ -191,7 +194,47 @@ void Document::replaceDescription(const SceneDescription& d) {
     Q_EMIT structureChanged();
 }
 
+bool Document::editFabric(const QString& path, const QVariant& v) {
+    // A preset chosen shows its values in the custom fields; a custom field edited makes the
+    // fabric custom, starting from the preset it was. One undo step each.
+    const QString fabricPath = QStringLiteral("scene.fabric");
+    if (!spec(fabricPath) || !path.startsWith(fabricPath))
+        return false;
+    SceneDescription after = desc_;
+    const QString current = desc_.values.value(QStringLiteral("fabric")).toString();
+    if (path == fabricPath) {
+        const ParamValues preset = clothparams::fabricValues(v.toString());
+        if (preset.isEmpty())
+            return false; // springs or custom: a plain edit
+        for (auto it = preset.begin(); it != preset.end(); ++it)
+            after.values[it.key()] = it.value();
+        after.values[QStringLiteral("fabric")] = v.toString();
+    } else {
+        if (current == QLatin1String("custom") || current == QLatin1String("springs") ||
+            clothparams::fabricValues(current).isEmpty())
+            return false;
+        const SceneDescription saved = desc_;
+        QString error;
+        {
+            const QSignalBlocker block(this);
+            const bool ok = setValue(path, v, &error);
+            after = desc_;
+            desc_ = saved;
+            if (!ok)
+                return true; // refused: nothing to undo
+        }
+        after.values[QStringLiteral("fabric")] = QStringLiteral("custom");
+    }
+    if (after.values == desc_.values)
+        return true;
+    const ParamSpec* sp = spec(path);
+    pushDescription(after, tr("Change %1").arg(sp ? sp->label : path));
+    return true;
+}
+
 void Document::editValue(const QString& path, const QVariant& v) {
+    if (editFabric(path, v))
+        return;
     const QVariant before = value(path);
     // Validate on a copy first, so a bad value never reaches the undo stack.
     SceneDescription saved = desc_;
@@ -258,6 +301,46 @@ void Document::setCamera(const CameraSpec& c) {
     d.hasCamera = true;
     d.camera = c;
     pushDescription(d, tr("Store camera"));
+}
+
+void Document::setPin(int cloth, int column, int row, bool pinned) {
+    SceneDescription d = desc_;
+    const auto same = [&](const PinEdit& p) {
+        return p.cloth == cloth && p.column == column && p.row == row;
+    };
+    const auto it = std::find_if(d.pins.begin(), d.pins.end(), same);
+    const bool undoesEdit = it != d.pins.end() && it->pinned != pinned;
+    d.pins.removeIf(same);
+    if (!undoesEdit)
+        d.pins.append(PinEdit{cloth, column, row, pinned});
+    pushDescription(d, pinned ? tr("Pin particle (%1, %2)").arg(column).arg(row)
+                              : tr("Unpin particle (%1, %2)").arg(column).arg(row));
+}
+
+void Document::addObject(const SceneObject& o) {
+    SceneDescription d = desc_;
+    d.objects.append(o);
+    pushDescription(d, tr("Add %1").arg(o.name.isEmpty() ? objectTypeName(o.type) : o.name));
+}
+
+void Document::removeObject(int index) {
+    if (index < 0 || index >= desc_.objects.size())
+        return;
+    SceneDescription d = desc_;
+    const SceneObject gone = d.objects.takeAt(index);
+    pushDescription(
+        d, tr("Remove %1").arg(gone.name.isEmpty() ? objectTypeName(gone.type) : gone.name));
+}
+
+void Document::setObject(int index, const SceneObject& o, const QString& field) {
+    if (index < 0 || index >= desc_.objects.size() || desc_.objects[index] == o)
+        return;
+    SceneDescription d = desc_;
+    d.objects[index] = o;
+    const QString name = o.name.isEmpty() ? objectTypeName(o.type) : o.name;
+    undo_.push(new DescriptionCommand(this, desc_, d, tr("Edit %1").arg(name),
+                                      QStringLiteral("object.%1.%2").arg(index).arg(field),
+                                      mergeSerial_));
 }
 
 void Document::setForceEnabled(int index, bool enabled) {

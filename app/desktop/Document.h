@@ -65,6 +65,16 @@ public:
     void setForceEnabled(int index, bool enabled);
     /// Stores a camera in the scene (saved with it); undoable.
     void setCamera(const CameraSpec& c);
+    /// Pins (pinned) or unpins particle (column, row) of cloth `cloth`, in the description's
+    /// `pins`; undoable. Undoing an earlier edit of the same particle removes it (the scene's
+    /// own state comes back) rather than adding the opposite one.
+    void setPin(int cloth, int column, int row, bool pinned);
+    /// Objects added to the scene (SceneDescription::objects); each an undoable step.
+    void addObject(const SceneObject& o);
+    void removeObject(int index);
+    /// Replaces object `index`; consecutive edits of one field (`field`) merge into one undo
+    /// step until endEdit().
+    void setObject(int index, const SceneObject& o, const QString& field);
 
 Q_SIGNALS:
     void valueChanged(const QString& path, const QVariant& value);
@@ -78,6 +88,9 @@ Q_SIGNALS:
 private:
     void adopt(const SceneDescription& d, const QString& path);
     void pushDescription(const SceneDescription& after, const QString& text);
+    /// editValue() of the scene's fabric keys when it needs more than the one value (a
+    /// preset chosen, or a preset's value edited); false when a plain edit does.
+    bool editFabric(const QString& path, const QVariant& v);
 
     const PluginRegistry& registry_;
     SceneDescription desc_;

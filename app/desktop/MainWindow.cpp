@@ -2,6 +2,7 @@
 
 #include "Document.h"
 #include "ForceListWidget.h"
+#include "ObjectsDock.h"
 #include "ParamEditor.h"
 #include "ParamForm.h"
 #include "PluginsDialog.h"
@@ -16,6 +17,7 @@
 
 #include <QAbstractSpinBox>
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -41,6 +43,7 @@
 #include <QWindow>
 
 #include <algorithm>
+#include <array>
 
 namespace telar::desktop {
 
@@ -90,6 +93,8 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     createStatusBar();
 
     connect(doc_, &Document::descriptionReplaced, this, [this] {
+        updateForceMarkers();
+        objects_->refresh();
         rebuildSceneForm();
         simForm_->setValues(simulationFormValues());
         updateSolverKnobs();
@@ -98,6 +103,8 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     });
     connect(doc_, &Document::valueChanged, this, [this](const QString& path, const QVariant& v) {
         sim_->setValue(path, v);
+        if (path.startsWith(QLatin1String("force.")))
+            updateForceMarkers();
         const Result<ParamPath> p = ParamPath::parse(path);
         if (!p)
             return;
@@ -111,6 +118,8 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     });
     connect(doc_, &Document::structureChanged, this, [this] {
         sim_->applyDescription(doc_->description());
+        objects_->refresh();
+        updateForceMarkers();
         if (sceneForm_)
             sceneForm_->setValues(doc_->description().values);
         if (doc_->description().hasCamera)
@@ -124,6 +133,18 @@ MainWindow::MainWindow(const PluginRegistry& registry, QWidget* parent)
     connect(viewport_, &Viewport::texturesFailed, this, &MainWindow::onTexturesFailed,
             Qt::QueuedConnection);
     connect(sim_, &SimulationController::sceneChanged, this, &MainWindow::onSceneChanged);
+    connect(viewport_, &Viewport::grabStarted, this,
+            [this](int cloth, int column, int row, const QVector3D& target) {
+                sim_->grab(cloth, column, row, physics::Vec3(target.x(), target.y(), target.z()));
+                if (!sim_->isPlaying())
+                    statusBar()->showMessage(
+                        tr("The cloth follows the mouse while the simulation plays (F5)"), 5000);
+            });
+    connect(viewport_, &Viewport::grabMoved, this, [this](const QVector3D& target) {
+        sim_->moveGrab(physics::Vec3(target.x(), target.y(), target.z()));
+    });
+    connect(viewport_, &Viewport::grabReleased, sim_, &SimulationController::release);
+    connect(viewport_, &Viewport::pinClicked, this, &MainWindow::togglePin);
     connect(sim_, &SimulationController::playingChanged, this, [this](bool playing) {
         const QSignalBlocker block(playAction_);
         playAction_->setChecked(playing);
@@ -216,6 +237,46 @@ void MainWindow::createActions() {
                               QKeySequence(tr("Ctrl+0")), QStyle::SP_BrowserReload);
     resetView->setToolTip(tr("Back to the scene's camera (Ctrl+0)"));
     connect(resetView, &QAction::triggered, viewport_, &Viewport::resetView);
+    QAction* frameAll =
+        make(QStringLiteral("actionFrameAll"), tr("&Frame All"), QKeySequence(Qt::Key_F));
+    frameAll->setToolTip(tr("Look at everything in the scene from the current direction (F)"));
+    connect(frameAll, &QAction::triggered, viewport_, &Viewport::frameAll);
+    QAction* showForces =
+        make(QStringLiteral("actionShowForces"), tr("Show &Forces"), QKeySequence());
+    showForces->setCheckable(true);
+    showForces->setChecked(true);
+    showForces->setToolTip(tr("Arrows for the wind, constant forces and attractors"));
+    connect(showForces, &QAction::toggled, viewport_, &Viewport::setForceMarkersVisible);
+    QAction* frameSelected = make(QStringLiteral("actionFrameSelected"), tr("Frame &Selected"),
+                                  QKeySequence(tr("Shift+F")));
+    frameSelected->setToolTip(
+        tr("Look at the object selected in the Objects dock from the current direction (Shift+F)"));
+    connect(frameSelected, &QAction::triggered, this, &MainWindow::frameSelected);
+    QAction* grab =
+        make(QStringLiteral("actionGrabTool"), tr("&Grab Cloth"), QKeySequence(Qt::Key_G));
+    grab->setCheckable(true);
+    grab->setToolTip(
+        tr("Drag the cloth with the left button while the simulation plays; a drag "
+           "beside the cloth still orbits. Ctrl+click pins or unpins a particle. (G)"));
+    connect(grab, &QAction::toggled, viewport_, &Viewport::setGrabTool);
+    auto* modes = new QActionGroup(this);
+    modes->setObjectName(QStringLiteral("viewModes"));
+    const std::array<std::pair<ViewMode, QString>, 5> modeNames{
+        {{ViewMode::Shaded, tr("&Shaded")},
+         {ViewMode::Wireframe, tr("&Wireframe")},
+         {ViewMode::Particles, tr("&Particles")},
+         {ViewMode::Springs, tr("Sp&rings")},
+         {ViewMode::Strain, tr("S&train Map")}}};
+    for (std::size_t k = 0; k < modeNames.size(); ++k) {
+        const auto [mode, label] = modeNames[k];
+        QAction* a = make(QStringLiteral("actionViewMode%1").arg(k), label,
+                          QKeySequence(QStringLiteral("Ctrl+%1").arg(k + 1)));
+        a->setCheckable(true);
+        a->setChecked(mode == ViewMode::Shaded);
+        a->setActionGroup(modes);
+        connect(a, &QAction::triggered, viewport_,
+                [this, mode = mode] { viewport_->setViewMode(mode); });
+    }
     QAction* storeCam =
         make(QStringLiteral("actionStoreCamera"), tr("&Store Camera in Scene"), QKeySequence());
     storeCam->setToolTip(tr("Save the current view with the scene as its starting camera"));
@@ -268,7 +329,16 @@ void MainWindow::createMenus() {
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(action(QStringLiteral("actionResetView")));
+    viewMenu_->addAction(action(QStringLiteral("actionFrameAll")));
+    viewMenu_->addAction(action(QStringLiteral("actionFrameSelected")));
     viewMenu_->addAction(action(QStringLiteral("actionStoreCamera")));
+    viewMenu_->addSeparator();
+    QMenu* modesMenu = viewMenu_->addMenu(tr("&Draw Cloth As"));
+    modesMenu->setObjectName(QStringLiteral("menuViewMode"));
+    for (int k = 0; k < 5; ++k)
+        modesMenu->addAction(action(QStringLiteral("actionViewMode%1").arg(k)));
+    viewMenu_->addAction(action(QStringLiteral("actionShowForces")));
+    viewMenu_->addAction(action(QStringLiteral("actionGrabTool")));
     viewMenu_->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         viewMenu_->addAction(dock->toggleViewAction());
@@ -298,6 +368,8 @@ void MainWindow::createMenus() {
     mainToolBar_->addAction(playAction_);
     mainToolBar_->addAction(action(QStringLiteral("actionStep")));
     mainToolBar_->addAction(action(QStringLiteral("actionReset")));
+    mainToolBar_->addSeparator();
+    mainToolBar_->addAction(action(QStringLiteral("actionGrabTool")));
     mainToolBar_->addAction(action(QStringLiteral("actionResetView")));
     sceneToolBar_ = addToolBar(tr("Scene Actions"));
     sceneToolBar_->setObjectName(QStringLiteral("sceneToolBar"));
@@ -315,6 +387,15 @@ void MainWindow::createDocks() {
     sceneScroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     sceneDock->setWidget(sceneScroll_);
     addDockWidget(Qt::LeftDockWidgetArea, sceneDock);
+
+    auto* objectsDock = new QDockWidget(tr("Objects"), this);
+    objectsDock->setObjectName(QStringLiteral("objectsDock"));
+    objects_ = new ObjectsDock(doc_, objectsDock);
+    objectsDock->setWidget(objects_);
+    addDockWidget(Qt::LeftDockWidgetArea, objectsDock);
+    tabifyDockWidget(sceneDock, objectsDock);
+    sceneDock->raise();
+    connect(objects_, &ObjectsDock::problem, this, &MainWindow::showMessage);
 
     auto* forceDock = new QDockWidget(tr("Forces"), this);
     forceDock->setObjectName(QStringLiteral("forcesDock"));
@@ -593,6 +674,7 @@ void MainWindow::onSceneChanged(const SceneInfoPtr& info, bool fresh) {
         viewport_->resetView();
     }
     rebuildSceneActions(info);
+    objects_->setScene(info);
 }
 
 void MainWindow::onTexturesFailed(const QStringList& problems) {
@@ -829,17 +911,84 @@ void MainWindow::updateSolverKnobs() {
             e->setEnabled(simulationKeyApplies(k, integrator));
 }
 
+void MainWindow::updateForceMarkers() {
+    viewport_->setForceMarkers(Viewport::forceMarkers(doc_->description()));
+}
+
+void MainWindow::frameSelected() {
+    const int k = objects_->selectedObject();
+    if (k < 0 || k >= doc_->description().objects.size()) {
+        statusBar()->showMessage(tr("Select an added object in the Objects dock first"), 4000);
+        return;
+    }
+    const SceneObject& o = doc_->description().objects[k];
+    using T = SceneObject::Type;
+    physics::Vec3 half = physics::Vec3::Constant(o.radius);
+    physics::Vec3 center = o.center;
+    switch (o.type) {
+    case T::Box:
+        half = o.half;
+        break;
+    case T::Capsule:
+        center = (o.a + o.b) / 2;
+        half = (o.b - o.a).cwiseAbs() / 2 + physics::Vec3::Constant(o.radius);
+        break;
+    case T::Cloth:
+        half = o.horizontal ? physics::Vec3(o.width / 2, 0.05, o.height / 2)
+                            : physics::Vec3(o.width / 2, o.height / 2, 0.05);
+        break;
+    case T::Mesh:
+        half = physics::Vec3::Constant(0.5 * o.scale);
+        break;
+    case T::Sphere:
+        break;
+    }
+    viewport_->frameBox(center - half, center + half);
+}
+
+void MainWindow::setViewMode(ViewMode mode) {
+    viewport_->setViewMode(mode);
+    if (QAction* a = action(QStringLiteral("actionViewMode%1").arg(static_cast<int>(mode))))
+        a->setChecked(true);
+}
+
+void MainWindow::togglePin(int cloth, int column, int row) {
+    // Pinned now (in the frame shown) → unpin; else pin.
+    bool pinned = false;
+    if (const FramePtr frame = sim_->latestFrame();
+        frame && static_cast<std::size_t>(cloth) < frame->cloths.size()) {
+        const SceneInfoPtr scene = sim_->scene();
+        const auto width = scene && static_cast<std::size_t>(cloth) < scene->cloths.size()
+                               ? static_cast<std::uint32_t>(scene->cloths[cloth].width)
+                               : 0u;
+        const std::uint32_t local = static_cast<std::uint32_t>(row) * width + std::uint32_t(column);
+        const auto& list = frame->cloths[static_cast<std::size_t>(cloth)].pinned;
+        pinned = std::find(list.begin(), list.end(), local) != list.end();
+    }
+    doc_->setPin(cloth, column, row, !pinned);
+    statusBar()->showMessage(pinned ? tr("Unpinned particle (%1, %2)").arg(column).arg(row)
+                                    : tr("Pinned particle (%1, %2)").arg(column).arg(row),
+                             4000);
+}
+
 void MainWindow::storeCamera() {
     doc_->setCamera(viewport_->camera());
 }
 
 // --- settings, dialogs ------------------------------------------------------------------
 
+namespace {
+/// The saved dock layout's version: 2 since the Objects dock (tabbed with the Scene dock).
+constexpr int kDockLayoutVersion = 2;
+} // namespace
+
 void MainWindow::readSettings() {
     QSettings s;
     if (!restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray()))
         resize(1280, 800);
-    if (!restoreState(s.value(QStringLiteral("windowState")).toByteArray()))
+    // A layout saved by a build with other docks (before the Objects dock) is not restored:
+    // Qt would put the new dock over another one.
+    if (!restoreState(s.value(QStringLiteral("windowState")).toByteArray(), kDockLayoutVersion))
         sizeDocksForWindow();
 }
 
@@ -860,7 +1009,7 @@ void MainWindow::sizeDocksForWindow() {
 void MainWindow::writeSettings() {
     QSettings s;
     s.setValue(QStringLiteral("geometry"), saveGeometry());
-    s.setValue(QStringLiteral("windowState"), saveState());
+    s.setValue(QStringLiteral("windowState"), saveState(kDockLayoutVersion));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -1,5 +1,6 @@
 #pragma once
 #include "SceneInfo.h"
+#include "ViewMode.h"
 
 #include "scene/SceneDescription.h"
 
@@ -25,6 +26,7 @@ class DiagnosticsDock;
 class SimulationController;
 class TimelineDock;
 class Viewport;
+class ObjectsDock;
 
 /// The main window: viewport in the centre, Scene / Forces / Simulation docks, menus,
 /// toolbars and the status bar. It owns the Document and the SimulationController and
@@ -61,6 +63,8 @@ public:
     bool maybeSave();
 
     void setPlaying(bool playing);
+    /// How the viewport draws cloths (View ▸ Draw Cloth As).
+    void setViewMode(ViewMode mode);
     QStringList recentFiles() const;
     /// Dock sizes for the window's size (when no layout was saved, or after --size).
     void sizeDocksForWindow();
@@ -110,6 +114,12 @@ private:
     void showPlugins();
     void showAbout();
     void storeCamera();
+    /// Ctrl+click in the view: pins the particle, or unpins it when it is pinned.
+    void togglePin(int cloth, int column, int row);
+    /// View ▸ Frame Selected: the object selected in the Objects dock.
+    void frameSelected();
+    /// The viewport's force arrows from the description's forces.
+    void updateForceMarkers();
     void releaseHeldKeys();
     void createTimeline();
     void addTimelineMenus();
@@ -123,6 +133,7 @@ private:
     Document* doc_ = nullptr;
     SimulationController* sim_ = nullptr;
     Viewport* viewport_ = nullptr;
+    ObjectsDock* objects_ = nullptr;
     ForceListWidget* forces_ = nullptr;
     ParamForm* sceneForm_ = nullptr;
     ParamForm* simForm_ = nullptr;

@@ -1,6 +1,7 @@
 #include "SceneInfo.h"
 
 #include "physics/Normals.h"
+#include "physics/ShapeColliders.h"
 #include "physics/World.h"
 #include "runner/Runner.h"
 
@@ -18,6 +19,12 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
         for (const auto& tri : c.triangles)
             t.triangles.push_back({tri[0], tri[1], tri[2]});
         t.uvs = c.uvs;
+        if (!c.cells.empty()) {
+            t.inside.resize(t.count());
+            for (int j = 0; j < c.height; ++j)
+                for (int i = 0; i < c.width; ++i)
+                    t.inside[c.local(i, j)] = c.inside(i, j) ? 1 : 0;
+        }
         if (t.uvs.size() != t.count()) { // be robust to a builder that left UVs out
             t.uvs.resize(t.count());
             for (int j = 0; j < c.height; ++j)
@@ -27,6 +34,21 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
         }
         info->cloths.push_back(std::move(t));
     }
+    const physics::SpringSet& springs = w.springs();
+    for (std::size_t s = 0; s < springs.size(); ++s) {
+        int i = 0, j = 0;
+        const int k = w.clothOf(springs.endA(s), &i, &j);
+        if (k < 0 || k != w.clothOf(springs.endB(s)))
+            continue;
+        const physics::Cloth& c = w.cloths()[static_cast<std::size_t>(k)];
+        const auto family = static_cast<std::size_t>(springs.kind(s));
+        if (family >= 3)
+            continue;
+        info->cloths[static_cast<std::size_t>(k)].springs[family].push_back(
+            {static_cast<std::uint32_t>(springs.endA(s) - c.first),
+             static_cast<std::uint32_t>(springs.endB(s) - c.first),
+             static_cast<float>(springs.restLength(s))});
+    }
     info->look = look;
     info->actions = actions;
     info->particles = w.state().size();
@@ -35,6 +57,49 @@ std::shared_ptr<SceneInfo> SceneInfo::fromWorld(const physics::World& w, const S
 
 std::shared_ptr<SceneInfo> SceneInfo::fromRunner(const Runner& r) {
     auto info = fromWorld(r.world(), r.look(), r.actions());
+    // The scene's own obstacles come first; the boxes, capsules and meshes added follow.
+    int addedShapes = 0;
+    for (const SceneObject& o : r.description().objects)
+        addedShapes += o.type == SceneObject::Type::Box || o.type == SceneObject::Type::Capsule ||
+                               o.type == SceneObject::Type::Mesh
+                           ? 1
+                           : 0;
+    QStringList statics;
+    for (const auto& c : r.world().colliders())
+        if (c->followedBody() < 0)
+            statics << QString::fromStdString(c->kind());
+    info->obstacles = statics.mid(0, std::max<qsizetype>(0, statics.size() - addedShapes));
+    // The mesh objects are added in order, as mesh colliders: their colours by that order.
+    QStringList colors;
+    for (const SceneObject& o : r.description().objects)
+        if (o.type == SceneObject::Type::Mesh)
+            colors << o.color;
+    for (const auto& c : r.world().colliders()) {
+        const auto* mesh = dynamic_cast<const physics::MeshCollider*>(c.get());
+        if (!mesh)
+            continue;
+        MeshShape s;
+        s.color =
+            colors.value(static_cast<qsizetype>(info->meshes.size()), QStringLiteral("#8fb3d9"));
+        std::vector<physics::Vec3> n(mesh->vertices().size(), physics::Vec3::Zero());
+        for (const auto& t : mesh->triangles()) {
+            const physics::Vec3 face = (mesh->vertices()[t[1]] - mesh->vertices()[t[0]])
+                                           .cross(mesh->vertices()[t[2]] - mesh->vertices()[t[0]]);
+            for (physics::Index k : t) {
+                n[k] += face;
+                s.indices.push_back(k);
+            }
+        }
+        for (std::size_t k = 0; k < n.size(); ++k) {
+            const physics::Vec3 unit =
+                n[k].norm() > 0.0 ? physics::Vec3(n[k].normalized()) : physics::Vec3::UnitY();
+            for (int a = 0; a < 3; ++a) {
+                s.positions.push_back(static_cast<float>(mesh->vertices()[k][a]));
+                s.normals.push_back(static_cast<float>(unit[a]));
+            }
+        }
+        info->meshes.push_back(std::move(s));
+    }
     info->sceneId = r.description().sceneId;
     for (const SceneAction& a : r.actions())
         if (a.kind == SceneAction::Kind::Toggle)

@@ -31,7 +31,30 @@ struct ClothTopology {
     int height = 0;
     std::vector<std::array<std::uint32_t, 3>> triangles; ///< local indices
     std::vector<std::array<float, 2>> uvs;               ///< per particle
+    /// One spring between local particles a and b, its rest length in m.
+    struct Spring {
+        std::uint32_t a = 0, b = 0;
+        float rest = 0.0f;
+    };
+    /// The cloth's springs by physics::SpringKind (structural, bend, shear): drawn in the springs
+    /// view, and the structural ones give the strain heat map.
+    std::array<std::vector<Spring>, 3> springs;
+    /// Per particle 1 if it is a corner of one of the cloth's cells (physics::Cloth::inside);
+    /// empty when every particle is (a cloth not cut to an outline). A particle outside is
+    /// held by the host and has no triangle: it is drawn neither as a pin nor as a point.
+    std::vector<std::uint8_t> inside;
+    bool isInside(std::size_t k) const {
+        return inside.empty() || (k < inside.size() && inside[k]);
+    }
     std::size_t count() const { return static_cast<std::size_t>(width) * height; }
+};
+
+/// A static triangle mesh to draw (a mesh collider the user added), in world coordinates.
+struct MeshShape {
+    std::vector<float> positions;       ///< xyz per vertex, m
+    std::vector<float> normals;         ///< xyz per vertex (averaged over its faces)
+    std::vector<std::uint32_t> indices; ///< three per triangle
+    QString color;
 };
 
 /// Immutable once published; shared between threads through shared_ptr<const SceneInfo>.
@@ -40,6 +63,10 @@ struct SceneInfo {
     std::vector<ClothTopology> cloths;
     SceneLook look;
     QList<SceneAction> actions;
+    std::vector<MeshShape> meshes;
+    /// The scene's own static obstacles (not bodies, not the objects added), by collider
+    /// kind: "floor", "cylinder", … (the Objects dock lists them).
+    QStringList obstacles;
     /// The state of every Toggle action when this was published (Runner::actionState).
     QHash<QString, bool> toggles;
     std::size_t particles = 0;

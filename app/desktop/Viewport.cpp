@@ -4,8 +4,12 @@
 #include "SkyBackground.h"
 #include "TextureCheck.h"
 
+#include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
+#include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
+#include <Qt3DExtras/QConeMesh>
 #include <Qt3DExtras/QCuboidMesh>
 #include <Qt3DExtras/QCylinderMesh>
 #include <Qt3DExtras/QDiffuseSpecularMaterial>
@@ -16,22 +20,27 @@
 #include <Qt3DLogic/QFrameAction>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QTextureImage>
 
+#include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QPainter>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
 
 namespace telar::desktop {
 
@@ -49,6 +58,9 @@ QColor colorOr(const QString& text, const QColor& fallback) {
 }
 
 constexpr float kMaxPitch = 1.55f; // just short of straight up/down: keeps "up" defined
+
+/// Pixels the mouse may move between a Ctrl+press and its release for it to be a click.
+constexpr int kClickSlop = 4;
 
 /// Multisampling costs a software rasteriser (Mesa llvmpipe under Xvfb or in a VM) about
 /// as many times its fill rate as there are samples, CPU the simulation thread needs:
@@ -76,6 +88,43 @@ int multisampleCount() {
 }
 } // namespace
 
+/// The strain map's key, under the 3D view in strain mode: the colours from 0 to
+/// kStrainMapTop and what they mean.
+class StrainLegend : public QWidget {
+public:
+    explicit StrainLegend(QWidget* parent) : QWidget(parent) {
+        setObjectName(QStringLiteral("strainLegend"));
+        setFixedHeight(fontMetrics().height() * 2 + 6);
+        setToolTip(Viewport::tr("Each particle coloured by the largest strain (stretch beyond "
+                                "rest length) of its structural springs"));
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        QPainter p(this);
+        p.fillRect(rect(), palette().window());
+        const int h = fontMetrics().height();
+        const QString left = Viewport::tr("0 %");
+        const QString right = Viewport::tr("≥ %1 %").arg(kStrainMapTop * 100.0, 0, 'f', 0);
+        const QString title = Viewport::tr("Strain");
+        const int x0 =
+            fontMetrics().horizontalAdvance(title) + 16 + fontMetrics().horizontalAdvance(left) + 6;
+        const int x1 = width() - fontMetrics().horizontalAdvance(right) - 14;
+        p.drawText(QRect(6, 0, x0, height()), Qt::AlignVCenter | Qt::AlignLeft,
+                   title + QStringLiteral("   ") + left);
+        if (x1 > x0 + 10) {
+            QLinearGradient g(x0, 0, x1, 0);
+            for (int k = 0; k <= 10; ++k) {
+                const auto c = strainColor(kStrainMapTop * k / 10.0);
+                g.setColorAt(k / 10.0, QColor::fromRgbF(c[0], c[1], c[2]));
+            }
+            p.fillRect(QRect(x0, (height() - h) / 2, x1 - x0, h), g);
+        }
+        p.drawText(QRect(x1 + 6, 0, width() - x1 - 6, height()), Qt::AlignVCenter | Qt::AlignLeft,
+                   right);
+    }
+};
+
 Viewport::Viewport(QWidget* parent) : QWidget(parent) {
     window_ = new Qt3DExtras::Qt3DWindow();
     QSurfaceFormat format = window_->format();
@@ -88,6 +137,9 @@ Viewport::Viewport(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(container_);
+    legend_ = new StrainLegend(this);
+    legend_->hide();
+    layout->addWidget(legend_);
 
     auto* forward = window_->defaultFrameGraph();
     forward->setClearColor(QColor(0xab, 0xcc, 0xeb));
@@ -159,11 +211,96 @@ void Viewport::setClothsVisible(bool visible) {
         mesh->setEnabled(visible);
 }
 
+void Viewport::setViewMode(ViewMode mode) {
+    mode_ = mode;
+    for (ClothMesh* mesh : cloths_)
+        mesh->setMode(mode);
+    legend_->setVisible(mode == ViewMode::Strain);
+}
+
+void Viewport::setGrabTool(bool on) {
+    grabTool_ = on;
+    if (!on && drag_ == Drag::Grab) {
+        drag_ = Drag::None;
+        Q_EMIT grabReleased();
+    }
+}
+
+QWindow* Viewport::window3D() const {
+    return window_;
+}
+
+Ray Viewport::rayAt(QPointF pixel) const {
+    return cameraRay(camera(), QSizeF(window_->size()), pixel);
+}
+
+std::optional<ClothHit> Viewport::pickAt(QPointF pixel) const {
+    if (!scene_ || !frame_)
+        return std::nullopt;
+    return pickCloth(*scene_, *frame_, rayAt(pixel));
+}
+
+void Viewport::frameAll() {
+    // The centre of what is there, then framed(): back along the current line of sight
+    // from there until everything fits.
+    physics::Vec3 lo = physics::Vec3::Constant(std::numeric_limits<double>::infinity());
+    physics::Vec3 hi = -lo;
+    auto include = [&](const physics::Vec3& p) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    };
+    if (frame_) {
+        for (const auto& cloth : frame_->cloths)
+            for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3)
+                include(physics::Vec3(cloth.positions[k], cloth.positions[k + 1],
+                                      cloth.positions[k + 2]));
+        for (const auto& b : frame_->bodies) {
+            include(b.position - physics::Vec3::Constant(b.radius));
+            include(b.position + physics::Vec3::Constant(b.radius));
+        }
+    }
+    if (scene_)
+        for (const Prop& p : scene_->look.props) {
+            if (p.kind == Prop::Kind::Plane)
+                continue;
+            include(p.a);
+            if (p.kind == Prop::Kind::Cylinder)
+                include(p.b);
+        }
+    if (!(lo.array() <= hi.array()).all())
+        return; // nothing to look at
+    frameBox(lo, hi);
+}
+
+void Viewport::frameBox(const physics::Vec3& lo, const physics::Vec3& hi) {
+    if (!lo.allFinite() || !hi.allFinite() || !(lo.array() <= hi.array()).all())
+        return;
+    CameraSpec c = camera();
+    const physics::Vec3 dir = (c.position - c.target).normalized();
+    c.target = (lo + hi) / 2;
+    c.position = c.target + dir * 1e-3;
+    const QSize s = window_->size();
+    const double aspect = s.height() > 0 && s.width() > 0 ? double(s.width()) / s.height() : 1.6;
+    std::vector<physics::Vec3> corners;
+    for (int k = 0; k < 8; ++k)
+        corners.emplace_back((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(),
+                             (k & 4) ? hi.z() : lo.z());
+    setCamera(framed(c, aspect, &corners));
+}
+
 void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     scene_ = std::move(info);
     frame_.reset();
-    delete content_; // deletes every child node of the old scene
+    // Every child node of the old scene goes with it, later: nodes made in this turn of the
+    // event loop (force arrows, a scene built a moment ago) still have Qt 3D's construction
+    // events queued, which must not find their parent deleted.
+    if (content_) {
+        content_->setEnabled(false);
+        content_->setParent(static_cast<Qt3DCore::QNode*>(nullptr));
+        content_->deleteLater();
+    }
     content_ = nullptr;
+    markerRoot_ = nullptr;
     cloths_.clear();
     bodies_.clear();
     textures_.clear();
@@ -182,6 +319,7 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
     for (std::size_t k = 0; k < scene_->cloths.size(); ++k) {
         const ClothLook clothLook = k < look.cloths.size() ? look.cloths[k] : ClothLook{};
         auto* mesh = new ClothMesh(scene_->cloths[k], clothLook, content_);
+        mesh->setMode(mode_);
         cloths_.push_back(mesh);
         if (!mesh->textureProblem().isEmpty())
             textureProblems_.append(mesh->textureProblem());
@@ -210,6 +348,10 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         bodies_.push_back(transform);
     }
     buildProps(look);
+    buildMeshes();
+    markerRoot_ = nullptr;  // went with the old content
+    markersAtFrame_ = true; // placed over the cloths once a frame shows where they are
+    buildForceMarkers();
     const auto textures = content_->findChildren<Qt3DRender::QAbstractTexture*>();
     textures_.assign(textures.begin(), textures.end());
     textureProblems_.removeDuplicates();
@@ -220,6 +362,187 @@ void Viewport::setScene(SceneInfoPtr info, bool resetCamera) {
         fitHome_ = true;
         fitOnNextFrame_ = true;
         resetView();
+    }
+}
+
+std::vector<Viewport::ForceMarker> Viewport::forceMarkers(const SceneDescription& d) {
+    std::vector<ForceMarker> out;
+    auto vec = [](const QVariant& v) {
+        const QVariantList l = v.toList();
+        return l.size() == 3 ? physics::Vec3(l[0].toDouble(), l[1].toDouble(), l[2].toDouble())
+                             : physics::Vec3::Zero();
+    };
+    for (const ForceInstance& f : d.forces) {
+        if (!f.enabled)
+            continue;
+        ForceMarker m;
+        if (f.id == QLatin1String("wind")) {
+            m.vector = vec(f.values.value(QStringLiteral("velocity")));
+        } else if (f.id == QLatin1String("constant")) {
+            m.vector = vec(f.values.value(QStringLiteral("force")));
+            m.color = QStringLiteral("#d07a2f");
+        } else if (f.id == QLatin1String("attractor")) {
+            m.kind = ForceMarker::Kind::Attractor;
+            m.center = vec(f.values.value(QStringLiteral("center")));
+            m.pushes = f.values.value(QStringLiteral("strength")).toDouble() < 0.0;
+            m.color = QStringLiteral("#8a3fc0");
+        } else {
+            continue;
+        }
+        out.push_back(m);
+    }
+    return out;
+}
+
+void Viewport::setForceMarkers(const std::vector<ForceMarker>& markers) {
+    markers_ = markers;
+    buildForceMarkers();
+}
+
+void Viewport::setForceMarkersVisible(bool visible) {
+    markersVisible_ = visible;
+    if (markerRoot_)
+        markerRoot_->setEnabled(visible);
+}
+
+void Viewport::addArrow(Qt3DCore::QEntity* parent, const physics::Vec3& from,
+                        const physics::Vec3& along, const QColor& color) {
+    const double length = along.norm();
+    if (!(length > 1e-6))
+        return;
+    const QVector3D dir = toQt(along / length);
+    const QQuaternion turn = QQuaternion::rotationTo(QVector3D(0, 1, 0), dir);
+    const double head = std::min(0.35 * length, 0.12);
+    auto part = [&](Qt3DCore::QComponent* mesh, const physics::Vec3& middle) {
+        auto* e = new Qt3DCore::QEntity(parent);
+        auto* t = new Qt3DCore::QTransform(e);
+        t->setTranslation(toQt(middle));
+        t->setRotation(turn);
+        auto* m = new Qt3DExtras::QDiffuseSpecularMaterial(e);
+        m->setDiffuse(color);
+        m->setAmbient(color.darker(200));
+        m->setSpecular(QColor(30, 30, 30));
+        e->addComponent(mesh);
+        e->addComponent(t);
+        e->addComponent(m);
+    };
+    const physics::Vec3 unit = along / length;
+    auto* shaft = new Qt3DExtras::QCylinderMesh();
+    shaft->setRadius(float(std::max(0.006, 0.02 * length)));
+    shaft->setLength(float(length - head));
+    shaft->setSlices(12);
+    part(shaft, from + unit * ((length - head) / 2));
+    auto* cone = new Qt3DExtras::QConeMesh();
+    cone->setBottomRadius(float(std::max(0.018, 0.06 * length)));
+    cone->setTopRadius(0.0f);
+    cone->setLength(float(head));
+    cone->setSlices(16);
+    part(cone, from + unit * (length - head / 2));
+    ++arrowCount_;
+}
+
+void Viewport::buildForceMarkers() {
+    if (markerRoot_) {
+        // Later, not now: nodes made in this turn of the event loop still have Qt 3D's
+        // construction events queued, which must not find their parent gone.
+        markerRoot_->setEnabled(false);
+        markerRoot_->deleteLater();
+        markerRoot_ = nullptr;
+    }
+    arrowCount_ = 0;
+    if (!content_ || markers_.empty())
+        return;
+    markerRoot_ = new Qt3DCore::QEntity(content_);
+    markerRoot_->setEnabled(markersVisible_);
+    // Flows go above the cloths: the top of their box at the time, at its centre.
+    physics::Vec3 lo = physics::Vec3::Constant(std::numeric_limits<double>::infinity());
+    physics::Vec3 hi = -lo;
+    if (frame_)
+        for (const auto& cloth : frame_->cloths)
+            for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3) {
+                const physics::Vec3 p(cloth.positions[k], cloth.positions[k + 1],
+                                      cloth.positions[k + 2]);
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+    if (!(lo.array() <= hi.array()).all()) {
+        lo = physics::Vec3(-0.5, 0.5, -0.5);
+        hi = physics::Vec3(0.5, 1.5, 0.5);
+    }
+    int flows = 0;
+    for (const ForceMarker& m : markers_) {
+        const QColor color = colorOr(m.color, QColor(0x2f, 0x6f, 0xd0));
+        if (m.kind == ForceMarker::Kind::Flow) {
+            const double size = m.vector.norm();
+            if (!(size > 0.0))
+                continue;
+            // 0.1 m per unit (m/s or N/kg), between 0.3 and 1.2 m: readable, never huge.
+            const physics::Vec3 along = m.vector / size * std::clamp(0.1 * size, 0.3, 1.2);
+            const physics::Vec3 middle((lo.x() + hi.x()) / 2, hi.y() + 0.25 + 0.2 * flows,
+                                       (lo.z() + hi.z()) / 2);
+            addArrow(markerRoot_, middle - along / 2, along, color);
+            ++flows;
+        } else {
+            constexpr double kReach = 0.3; // m: six arrows from this far
+            for (int axis = 0; axis < 3; ++axis)
+                for (double sign : {-1.0, 1.0}) {
+                    physics::Vec3 d = physics::Vec3::Zero();
+                    d[axis] = sign * kReach;
+                    const physics::Vec3 tip = m.center + d * 0.25;
+                    if (m.pushes)
+                        addArrow(markerRoot_, tip, d * 0.75, color);
+                    else
+                        addArrow(markerRoot_, m.center + d, -d * 0.75, color);
+                }
+        }
+    }
+}
+
+void Viewport::buildMeshes() {
+    using Qt3DCore::QAttribute;
+    for (const MeshShape& m : scene_->meshes) {
+        const auto count = static_cast<uint>(m.positions.size() / 3);
+        if (count == 0 || m.normals.size() != m.positions.size() || m.indices.empty())
+            continue;
+        auto* entity = new Qt3DCore::QEntity(content_);
+        auto* geometry = new Qt3DCore::QGeometry(entity);
+        auto attribute = [&](const std::vector<float>& values, const QString& name) {
+            auto* buffer = new Qt3DCore::QBuffer(geometry);
+            buffer->setData(QByteArray(reinterpret_cast<const char*>(values.data()),
+                                       qsizetype(values.size() * sizeof(float))));
+            auto* a = new QAttribute(geometry);
+            a->setName(name);
+            a->setAttributeType(QAttribute::VertexAttribute);
+            a->setVertexBaseType(QAttribute::Float);
+            a->setVertexSize(3);
+            a->setBuffer(buffer);
+            a->setByteStride(3 * sizeof(float));
+            a->setCount(count);
+            geometry->addAttribute(a);
+        };
+        attribute(m.positions, QAttribute::defaultPositionAttributeName());
+        attribute(m.normals, QAttribute::defaultNormalAttributeName());
+        auto* indexBuffer = new Qt3DCore::QBuffer(geometry);
+        indexBuffer->setData(QByteArray(reinterpret_cast<const char*>(m.indices.data()),
+                                        qsizetype(m.indices.size() * sizeof(std::uint32_t))));
+        auto* index = new QAttribute(geometry);
+        index->setAttributeType(QAttribute::IndexAttribute);
+        index->setVertexBaseType(QAttribute::UnsignedInt);
+        index->setBuffer(indexBuffer);
+        index->setCount(static_cast<uint>(m.indices.size()));
+        geometry->addAttribute(index);
+        auto* renderer = new Qt3DRender::QGeometryRenderer(entity);
+        renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
+        renderer->setGeometry(geometry);
+        renderer->setVertexCount(static_cast<int>(m.indices.size()));
+        auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(entity);
+        const QColor c = colorOr(m.color, QColor(0x8f, 0xb3, 0xd9));
+        material->setDiffuse(c);
+        material->setAmbient(c.darker(250));
+        material->setSpecular(QColor(40, 40, 40));
+        material->setShininess(16.0f);
+        entity->addComponent(renderer);
+        entity->addComponent(material);
     }
 }
 
@@ -312,6 +635,10 @@ void Viewport::setFrame(const FramePtr& frame) {
     const std::size_t n = std::min(cloths_.size(), frame->cloths.size());
     for (std::size_t k = 0; k < n; ++k)
         cloths_[k]->setFrame(frame->cloths[k]);
+    if (markersAtFrame_) {
+        markersAtFrame_ = false;
+        buildForceMarkers();
+    }
     const std::size_t b = std::min(bodies_.size(), frame->bodies.size());
     for (std::size_t k = 0; k < b; ++k) {
         bodies_[k]->setTranslation(toQt(frame->bodies[k].position));
@@ -362,7 +689,8 @@ void Viewport::resetView() {
     atHome_ = true;
 }
 
-CameraSpec Viewport::framed(const CameraSpec& c, double aspect) const {
+CameraSpec Viewport::framed(const CameraSpec& c, double aspect,
+                            const std::vector<physics::Vec3>* only) const {
     // For a point q (relative to the target) seen from target + dir * d, looking at the
     // target: it is in view when |q·right| <= tanH (d - q·dir) and |q·up| <= tanV (d - q·dir),
     // so d >= q·dir + max(|q·right| / tanH, |q·up| / tanV). The farthest of those, with a
@@ -386,12 +714,15 @@ CameraSpec Viewport::framed(const CameraSpec& c, double aspect) const {
         need = std::max(
             need, q.dot(dir) + std::max(std::abs(q.dot(right)) / tanH, std::abs(q.dot(up)) / tanV));
     };
-    if (frame_)
+    if (only)
+        for (const physics::Vec3& p : *only)
+            include(p);
+    if (frame_ && !only)
         for (const auto& cloth : frame_->cloths)
             for (std::size_t k = 0; k + 2 < cloth.positions.size(); k += 3)
                 include(physics::Vec3(cloth.positions[k], cloth.positions[k + 1],
                                       cloth.positions[k + 2]));
-    if (scene_)
+    if (scene_ && !only)
         for (const Prop& p : scene_->look.props) {
             switch (p.kind) {
             case Prop::Kind::Cylinder:
@@ -448,16 +779,46 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::MouseButtonPress: {
         auto* e = static_cast<QMouseEvent*>(event);
         lastMouse_ = e->position().toPoint();
-        const bool pan = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
-                         (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
-        drag_ = pan ? Drag::Pan : e->button() == Qt::LeftButton ? Drag::Orbit : Drag::None;
+        pressMouse_ = lastMouse_;
         container_->setFocus(Qt::MouseFocusReason);
+        const bool left = e->button() == Qt::LeftButton;
+        if (left && (e->modifiers() & Qt::ControlModifier)) {
+            // A pin edit on release, if the mouse has not moved: a click, not a drag.
+            pinPending_ = pickAt(e->position());
+            drag_ = Drag::None;
+            return true;
+        }
+        if (left && grabTool_ && !(e->modifiers() & Qt::ShiftModifier)) {
+            if (const std::optional<ClothHit> hit = pickAt(e->position())) {
+                const CameraSpec c = camera();
+                grabNormal_ = (c.position - c.target).normalized();
+                grabPlane_ = hit->particle;
+                // The cursor's point in the plane through the particle: moving the mouse by
+                // d moves the target by d there, so the particle stays under the cursor.
+                const std::optional<physics::Vec3> onPlane =
+                    rayPlane(rayAt(e->position()), grabPlane_, grabNormal_);
+                grabOffset_ =
+                    onPlane ? physics::Vec3(*onPlane - hit->particle) : physics::Vec3::Zero();
+                drag_ = Drag::Grab;
+                Q_EMIT grabStarted(hit->cloth, hit->column, hit->row, toQt(hit->particle));
+                return true;
+            }
+        }
+        const bool pan = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
+                         (left && (e->modifiers() & Qt::ShiftModifier));
+        drag_ = pan ? Drag::Pan : left ? Drag::Orbit : Drag::None;
         return drag_ != Drag::None;
     }
     case QEvent::MouseMove: {
         if (drag_ == Drag::None)
             break;
         auto* e = static_cast<QMouseEvent*>(event);
+        if (drag_ == Drag::Grab) {
+            if (const std::optional<physics::Vec3> onPlane =
+                    rayPlane(rayAt(e->position()), grabPlane_, grabNormal_))
+                Q_EMIT grabMoved(toQt(*onPlane - grabOffset_));
+            return true;
+        }
         const QPoint p = e->position().toPoint();
         const QPoint d = p - lastMouse_;
         lastMouse_ = p;
@@ -479,12 +840,25 @@ bool Viewport::eventFilter(QObject* watched, QEvent* event) {
         applyCamera();
         return true;
     }
-    case QEvent::MouseButtonRelease:
+    case QEvent::MouseButtonRelease: {
+        auto* e = static_cast<QMouseEvent*>(event);
+        if (pinPending_) {
+            const std::optional<ClothHit> hit = std::exchange(pinPending_, std::nullopt);
+            if ((e->position().toPoint() - pressMouse_).manhattanLength() <= kClickSlop)
+                Q_EMIT pinClicked(hit->cloth, hit->column, hit->row);
+            return true;
+        }
+        if (drag_ == Drag::Grab) {
+            drag_ = Drag::None;
+            Q_EMIT grabReleased();
+            return true;
+        }
         if (drag_ != Drag::None) {
             drag_ = Drag::None;
             return true;
         }
         break;
+    }
     case QEvent::Wheel: {
         auto* e = static_cast<QWheelEvent*>(event);
         const float steps = float(e->angleDelta().y()) / 120.0f;

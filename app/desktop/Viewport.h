@@ -1,5 +1,9 @@
 #pragma once
+#include "ClothMesh.h"
 #include "SceneInfo.h"
+#include "ViewportPick.h"
+
+#include "scene/SceneDescription.h"
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -24,12 +28,18 @@ class QAbstractTexture;
 
 namespace telar::desktop {
 
-class ClothMesh;
 class SkyBackground;
+class StrainLegend;
 
 /// The 3D view: cloths as dynamic meshes, bodies as spheres, the scene's props, a sky
 /// gradient and a directional light, seen through an orbit camera (left drag orbits,
 /// right or middle drag — or Shift+left — pans, the wheel zooms).
+///
+/// It is also where the user touches the cloth: with the grab tool on, a left drag that
+/// starts on a cloth pulls its nearest particle in the plane facing the camera
+/// (grabStarted / grabMoved / grabReleased; a drag that starts beside the cloth still
+/// orbits); Ctrl+click on a cloth asks to pin or unpin the particle under the cursor
+/// (pinClicked). Cloths are drawn in one of the ViewMode's.
 ///
 /// It never touches the simulation: it pulls the newest FrameSnapshot from a frame source
 /// at display rate and uploads it only when it is new. How often it draws depends on the
@@ -62,13 +72,47 @@ public:
     }
     /// The camera `c` moved back along its line of sight until the scene's content (the
     /// frame shown, the props) fits the view at aspect ratio `aspect` (width / height).
-    CameraSpec framed(const CameraSpec& c, double aspect) const;
+    /// With `only`: until those points fit (instead of the content).
+    CameraSpec framed(const CameraSpec& c, double aspect,
+                      const std::vector<physics::Vec3>* only = nullptr) const;
 
     /// Renders continuously (true) or only when something changed (false, the default:
     /// keeps the CPU for the simulation when Mesa renders in software).
     void setAlwaysRender(bool always);
     /// Shows or hides every cloth (props and bodies stay).
     void setClothsVisible(bool visible);
+    void setViewMode(ViewMode mode);
+    ViewMode viewMode() const { return mode_; }
+    /// The grab tool: a left drag on a cloth pulls it (off: every plain left drag orbits).
+    void setGrabTool(bool on);
+    bool grabTool() const { return grabTool_; }
+    /// Looks at everything in the scene (cloths, bodies, props but the ground) from the
+    /// current direction, as close as fits the view.
+    void frameAll();
+    /// What the forces look like in the view: an arrow along a wind's velocity or a constant
+    /// force (above the cloths), arrows into an attractor's centre (out of it when it pushes).
+    struct ForceMarker {
+        enum class Kind { Flow, Attractor } kind = Kind::Flow;
+        physics::Vec3 vector = physics::Vec3::Zero(); ///< Flow: the direction and size
+        physics::Vec3 center = physics::Vec3::Zero(); ///< Attractor
+        bool pushes = false;                          ///< Attractor: negative strength
+        QString color = QStringLiteral("#2f6fd0");
+    };
+    /// The markers of d's enabled wind, constant and attractor forces.
+    static std::vector<ForceMarker> forceMarkers(const SceneDescription& d);
+    /// The force markers drawn (none hides them); kept across setScene().
+    void setForceMarkers(const std::vector<ForceMarker>& markers);
+    void setForceMarkersVisible(bool visible);
+    std::size_t forceArrowCount() const { return arrowCount_; }
+    /// Looks at the box [lo, hi] from the current direction, as close as fits the view.
+    void frameBox(const physics::Vec3& lo, const physics::Vec3& hi);
+    /// The ray through a point of the 3D view (its own pixels, top-left origin).
+    Ray rayAt(QPointF pixel) const;
+    /// The cloth particle under a point of the 3D view in the frame shown, if any.
+    std::optional<ClothHit> pickAt(QPointF pixel) const;
+    /// The widget that shows the 3D window (mouse events for tests go to window3D()).
+    QWidget* container() const { return container_; }
+    QWindow* window3D() const;
     /// Captures the next rendered frame through Qt3DRender::QRenderCapture.
     void capture(std::function<void(const QImage&)> done);
     /// True once every texture has loaded (or failed); failures are listed in *errors.
@@ -89,6 +133,14 @@ public:
 
 Q_SIGNALS:
     void cameraChanged();
+    /// The user pressed on particle (column, row) of cloth `cloth` with the grab tool; the
+    /// target is where the particle is (m).
+    void grabStarted(int cloth, int column, int row, const QVector3D& target);
+    /// The held particle's target moved (m): the cursor's point in the grab plane.
+    void grabMoved(const QVector3D& target);
+    void grabReleased();
+    /// Ctrl+click on particle (column, row) of cloth `cloth`.
+    void pinClicked(int cloth, int column, int row);
     /// After setScene() (or later, when Qt 3D fails to decode one): textures not drawn.
     void texturesFailed(const QStringList& problems);
 
@@ -99,6 +151,12 @@ private:
     void pullFrame();
     void applyCamera();
     void buildProps(const SceneLook& look);
+    /// The scene's mesh colliders (SceneInfo::meshes), drawn in their colours.
+    void buildMeshes();
+    void buildForceMarkers();
+    /// An arrow from `from` along `along` (its length), a shaft and a cone, under parent.
+    void addArrow(Qt3DCore::QEntity* parent, const physics::Vec3& from, const physics::Vec3& along,
+                  const QColor& color);
 
     Qt3DExtras::Qt3DWindow* window_ = nullptr;
     QWidget* container_ = nullptr;
@@ -122,7 +180,20 @@ private:
     bool atHome_ = false;         ///< the view is home_ (not moved since): refit on resize
     bool fitOnNextFrame_ = false; ///< setScene() reset the camera before any frame
     QPoint lastMouse_;
-    enum class Drag { None, Orbit, Pan } drag_ = Drag::None;
+    QPoint pressMouse_;
+    std::optional<ClothHit> pinPending_; ///< a Ctrl+press on a cloth, until its release
+    enum class Drag { None, Orbit, Pan, Grab } drag_ = Drag::None;
+    ViewMode mode_ = ViewMode::Shaded;
+    bool grabTool_ = false;
+    physics::Vec3 grabPlane_ = physics::Vec3::Zero();   ///< a point of the grab plane, m
+    physics::Vec3 grabNormal_ = physics::Vec3::UnitZ(); ///< its normal: towards the camera
+    physics::Vec3 grabOffset_ = physics::Vec3::Zero();  ///< cursor point − particle at the press
+    StrainLegend* legend_ = nullptr;
+    std::vector<ForceMarker> markers_;
+    Qt3DCore::QEntity* markerRoot_ = nullptr;
+    bool markersVisible_ = true;
+    bool markersAtFrame_ = false;
+    std::size_t arrowCount_ = 0;
 
     // frame rate
     QElapsedTimer fpsClock_;

@@ -1,16 +1,21 @@
 # telar_physics: the simulation. C++20 + Eigen only: no Qt header may be reachable here.
 add_library(telar_physics SHARED
+    BendingSet.cpp
+    Cantilever.cpp
     ClothBuilder.cpp
     ClothContact.cpp
     ClothIntersections.cpp
     Colliders.cpp
     ConstraintColoring.cpp
     CylinderCollider.cpp
+    Drape.cpp
+    Fabric.cpp
     Force.cpp
     ImplicitEuler.cpp
     Integrators.cpp
     Normals.cpp
     Parallel.cpp
+    ShapeColliders.cpp
     SpringSet.cpp
     StandardForces.cpp
     StrainLimiter.cpp

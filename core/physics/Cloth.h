@@ -1,7 +1,10 @@
 #pragma once
+#include "Fabric.h"
 #include "Types.h"
 
 #include <array>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,32 @@ struct Cloth {
     std::vector<Vec3> rest;
     std::vector<std::array<Index, 3>> triangles; ///< local indices, two per grid cell
     std::vector<std::array<float, 2>> uvs;       ///< per particle, u in [0,1] along i, v along j
+    /// The fabric its springs and bending elements were made from; empty for a cloth of
+    /// per-spring constants (the seed's model), which bends by springs two apart.
+    std::optional<Fabric> fabric;
+    /// Its internal-force model: empty for springs (and the fabric's bending elements), or
+    /// the id of the force that supplies all its internal forces from `fabric` ("energies",
+    /// the study's §2). Such a cloth has structural springs of zero stiffness, kept only
+    /// so that strain is measured and limited as for any other cloth.
+    std::string model;
+    /// Per grid cell ((width − 1) × (height − 1), row-major), 1 if the cloth has it: a cloth
+    /// cut to an outline (a fabric cloth only). Empty: every cell. A particle of no cell is
+    /// outside the cloth: pinned where it is, with no spring, bending element or triangle.
+    std::vector<std::uint8_t> cells;
+
+    /// Whether the cloth has cell (i, j) (false outside the grid).
+    bool hasCell(int i, int j) const {
+        if (i < 0 || j < 0 || i + 1 >= width || j + 1 >= height)
+            return false;
+        return cells.empty() || cells[static_cast<std::size_t>(j * (width - 1) + i)] != 0;
+    }
+    /// Whether particle (i, j) is a corner of one of the cloth's cells.
+    bool inside(int i, int j) const {
+        return hasCell(i - 1, j - 1) || hasCell(i, j - 1) || hasCell(i - 1, j) || hasCell(i, j);
+    }
+    /// Whether the edge from (i, j) to (i + 1, j) / to (i, j + 1) borders one of its cells.
+    bool hasEdgeU(int i, int j) const { return hasCell(i, j - 1) || hasCell(i, j); }
+    bool hasEdgeV(int i, int j) const { return hasCell(i - 1, j) || hasCell(i, j); }
 
     Index count() const { return static_cast<Index>(width * height); }
     Index local(int i, int j) const { return static_cast<Index>(j * width + i); }

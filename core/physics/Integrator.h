@@ -12,6 +12,7 @@ namespace telar::physics {
 
 struct JacobianBlocks;
 class SpringSet;
+class BendingSet;
 
 /// What an integrator integrates: accelerations a(x, v, t) of all particles. Pinned
 /// particles (inverse mass 0) always get a = 0.
@@ -27,8 +28,12 @@ public:
     /// The springs, for solvers that use them directly (implicit: assembled Jacobians;
     /// XPBD: as distance constraints). nullptr: forces() is all there is.
     virtual const SpringSet* springSet() const { return nullptr; }
-    /// Forces and Jacobians of everything except springSet() (gravity, drag, wind, ...).
-    /// The defaults are right when springSet() is nullptr.
+    /// Isometric bending elements (quadratic energy, constant Jacobian), for solvers that
+    /// use them directly (XPBD: as constraints; implicit: their Jacobian blocks). forces()
+    /// includes them; externalForces() and externalJacobians() do not.
+    virtual const BendingSet* bendingSet() const { return nullptr; }
+    /// Forces and Jacobians of everything except springSet() and bendingSet() (gravity,
+    /// drag, wind, ...). The defaults are right when both are nullptr.
     virtual void externalForces(const StateView& s, std::span<Vec3> f) { forces(s, f); }
     virtual void externalJacobians(const StateView& s, JacobianBlocks& j) { jacobians(s, j); }
     /// Cloth grids (rest layout), e.g. for long-range attachments.
@@ -85,6 +90,10 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& id,
                                            const SolverSettings& settings = {});
 /// The ids makeIntegrator() knows, for messages.
 std::span<const char* const> integratorIds();
+/// Whether integrator `id` takes forces as they are, with no Jacobians or constraints
+/// ("euler", "symplectic", "verlet", "rk4"): the only ones an internal-force model without
+/// them (a ForceField) can drive, and the ones whose step the stiffest mode bounds.
+bool isExplicitIntegrator(const std::string& id);
 
 /// Explicit (forward) Euler: x += h v, v += h a(x, v). First order; unstable for stiff springs.
 class ExplicitEuler final : public Integrator {

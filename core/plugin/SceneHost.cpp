@@ -48,9 +48,12 @@ public:
     void accumulate(const physics::StateView& s, const physics::ForceContext& ctx,
                     std::span<physics::Vec3> f) const override {
         ranges_.resize(ctx.cloths.size());
-        for (std::size_t c = 0; c < ctx.cloths.size(); ++c)
-            ranges_[c] = {static_cast<int>(ctx.cloths[c].first), ctx.cloths[c].width,
-                          ctx.cloths[c].height};
+        materials_.resize(ctx.cloths.size());
+        for (std::size_t c = 0; c < ctx.cloths.size(); ++c) {
+            const physics::Cloth& cl = ctx.cloths[c];
+            ranges_[c] = {static_cast<int>(cl.first), cl.width, cl.height};
+            materials_[c] = material(cl);
+        }
         ForceInput in;
         in.x = s.x.data();
         in.v = s.v.data();
@@ -59,6 +62,7 @@ public:
         in.t = s.t;
         in.cloths = ranges_.data();
         in.clothCount = static_cast<int>(ranges_.size());
+        in.materials = materials_.data();
         field_->accumulate(in, f.data());
     }
     bool setControl(std::string_view key, double value) override {
@@ -67,9 +71,28 @@ public:
     }
 
 private:
+    static ClothMaterial material(const physics::Cloth& cl) {
+        ClothMaterial m;
+        m.spacingU = cl.spacing;
+        m.spacingV = cl.height > 1 && !cl.rest.empty()
+                         ? (cl.restPosition(0, 1) - cl.restPosition(0, 0)).norm()
+                         : cl.spacing;
+        if (cl.fabric) {
+            const physics::Fabric& f = *cl.fabric;
+            m.hasFabric = true;
+            m.fabric = FabricDesc{f.arealDensity, f.tensileWarp, f.tensileWeft, f.shearRigidity,
+                                  f.bendingWarp,  f.bendingWeft, f.dampingTime, f.thickness};
+        }
+        m.model = cl.model.empty() ? "springs" : cl.model.c_str();
+        m.cells = cl.cells.empty() ? nullptr : cl.cells.data();
+        m.rest = cl.rest.empty() ? nullptr : cl.rest.data();
+        return m;
+    }
+
     std::string kind_;
     std::unique_ptr<ForceField> field_;
     mutable std::vector<ClothRange> ranges_;
+    mutable std::vector<ClothMaterial> materials_;
 };
 
 } // namespace
@@ -199,10 +222,15 @@ bool WorldContext::setPinned(ClothId c, GridPoint p, bool pinned) {
         invM = 0.0;
     } else if (invM == 0.0) {
         const int k = clothIndex(c);
+        const physics::Cloth& cl = w_.cloths()[static_cast<std::size_t>(k)];
+        if (cl.fabric) { // its share of the fabric around it
+            invM = 1.0 / physics::fabricParticleMass(cl, p.i, p.j);
+            return true;
+        }
         const double m = static_cast<std::size_t>(k) < clothMass_.size()
                              ? clothMass_[static_cast<std::size_t>(k)]
                              : 1.0;
-        invM = static_cast<double>(w_.cloths()[static_cast<std::size_t>(k)].count()) / m;
+        invM = static_cast<double>(cl.count()) / m;
     }
     return true;
 }
@@ -214,6 +242,8 @@ bool WorldContext::setClothMass(ClothId c, double kg) {
         clothMass_.resize(w_.cloths().size(), 1.0);
     clothMass_[static_cast<std::size_t>(k)] = kg;
     const physics::Cloth& cl = w_.cloths()[static_cast<std::size_t>(k)];
+    if (cl.fabric) // its mass is its fabric's areal density × its area
+        return false;
     auto& s = w_.state();
     const double invM = static_cast<double>(cl.count()) / kg;
     for (physics::Index p = 0; p < cl.count(); ++p)
@@ -221,17 +251,32 @@ bool WorldContext::setClothMass(ClothId c, double kg) {
             s.invMass[cl.first + p] = invM;
     return true;
 }
+bool WorldContext::inFabricCloth(physics::Index particle) const {
+    const int k = w_.clothOf(particle);
+    return k >= 0 && w_.cloths()[static_cast<std::size_t>(k)].fabric.has_value();
+}
 SpringValues WorldContext::springValues(SpringFamily f) const {
     const physics::SpringSet& sp = w_.springs();
     for (std::size_t s = 0; s < sp.size(); ++s)
-        if (sp.kind(s) == kindOf(f))
+        if (sp.kind(s) == kindOf(f) && !inFabricCloth(sp.endA(s)))
             return {sp.stiffness(s), sp.damping(s)};
     return {};
 }
 void WorldContext::setSpringValue(SpringFamily f, bool stiffness, double x) {
     SpringValues v = springValues(f); // keeps the other half as it is now
     (stiffness ? v.stiffness : v.damping) = x;
-    w_.springs().setParams(kindOf(f), params(v));
+    physics::SpringSet& sp = w_.springs();
+    bool anyFabric = false;
+    for (const physics::Cloth& c : w_.cloths())
+        anyFabric = anyFabric || c.fabric.has_value();
+    if (!anyFabric) {
+        sp.setParams(kindOf(f), params(v));
+        return;
+    }
+    // A fabric cloth's springs come from its fabric: per-spring values do not apply.
+    for (std::size_t s = 0; s < sp.size(); ++s)
+        if (sp.kind(s) == kindOf(f) && !inFabricCloth(sp.endA(s)))
+            sp.setParams(s, params(v));
 }
 void WorldContext::setSpringStiffness(SpringFamily f, double k) {
     setSpringValue(f, true, k);
@@ -294,7 +339,34 @@ void WorldBuilder::fail(const QString& message) {
         error_ = message.isEmpty() ? QStringLiteral("scene: the build failed") : message;
 }
 
+physics::Fabric physicsFabric(const FabricDesc& d) {
+    physics::Fabric f;
+    f.arealDensity = d.arealDensity;
+    f.tensileWarp = d.tensileWarp;
+    f.tensileWeft = d.tensileWeft;
+    f.shearRigidity = d.shearRigidity;
+    f.bendingWarp = d.bendingWarp;
+    f.bendingWeft = d.bendingWeft;
+    f.dampingTime = d.dampingTime;
+    f.thickness = d.thickness;
+    return f;
+}
+
 ClothId WorldBuilder::addCloth(const ClothDesc& d) {
+    return addClothOf(d, nullptr);
+}
+
+ClothId WorldBuilder::addFabricCloth(const ClothDesc& d, const FabricDesc& f) {
+    return addClothOf(d, &f);
+}
+
+ClothId WorldBuilder::addFabricClothWith(const ClothDesc& d, const FabricDesc& f,
+                                         const FabricClothOptions& o) {
+    return addClothOf(d, &f, &o);
+}
+
+ClothId WorldBuilder::addClothOf(const ClothDesc& d, const FabricDesc* f,
+                                 const FabricClothOptions* o) {
     physics::ClothBuilder b;
     b.name = d.name.toStdString();
     b.width = d.columns;
@@ -308,12 +380,29 @@ ClothId WorldBuilder::addCloth(const ClothDesc& d) {
     b.structural = params(d.structural);
     b.bend = params(d.bend);
     b.shear = params(d.shear);
+    if (f)
+        b.fabric = physicsFabric(*f);
+    if (o) {
+        if (o->model.isEmpty()) {
+            fail(QStringLiteral("scene: cloth \"%1\": no internal-force model named").arg(d.name));
+            return {};
+        }
+        if (o->model != QLatin1String("springs"))
+            b.model = o->model.toStdString();
+        if (!o->keepCells.isEmpty()) {
+            b.keepCells.reserve(static_cast<std::size_t>(o->keepCells.size()));
+            for (bool keep : o->keepCells)
+                b.keepCells.push_back(keep ? 1 : 0);
+        }
+    }
     b.pins.reserve(static_cast<std::size_t>(d.pins.size()));
     for (const GridPoint& p : d.pins)
         b.pins.emplace_back(p.i, p.j);
     try {
         const int index = b.addTo(ctx_.world());
-        ctx_.addClothMass(d.totalMass);
+        ctx_.addClothMass(b.mass());
+        if (!b.model.empty() && !models_.contains(QString::fromStdString(b.model)))
+            models_ << QString::fromStdString(b.model);
         return ctx_.clothHandle(index);
     } catch (const std::exception& e) {
         fail(QStringLiteral("scene: ") + QString::fromStdString(e.what()));

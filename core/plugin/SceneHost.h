@@ -6,6 +6,8 @@
 #include "sdk/ForcePlugin.h"
 #include "sdk/ScenePlugin.h"
 
+#include <QStringList>
+
 #include <memory>
 #include <vector>
 
@@ -28,6 +30,8 @@ public:
     int colliderIndex(ColliderId c) const;
     /// Remembers the mass of a cloth just added (its unpinned particles' share).
     void addClothMass(double kg) { clothMass_.push_back(kg); }
+    /// True when the particle belongs to a cloth made from a fabric.
+    bool inFabricCloth(physics::Index particle) const;
 
     // SceneView
     double time() const override;
@@ -73,12 +77,18 @@ private:
 };
 
 /// What ScenePlugin::build works through: adds to the context's world and look.
+/// The physics core's fabric for the SDK's (the same values, SI units).
+physics::Fabric physicsFabric(const FabricDesc& d);
+
 class WorldBuilder final : public SceneBuilder {
 public:
     WorldBuilder(WorldContext& ctx, SceneLook& look) : ctx_(ctx), look_(look) {}
 
     const SceneView& view() const override { return ctx_; }
     ClothId addCloth(const ClothDesc& d) override;
+    ClothId addFabricCloth(const ClothDesc& d, const FabricDesc& f) override;
+    ClothId addFabricClothWith(const ClothDesc& d, const FabricDesc& f,
+                               const FabricClothOptions& o) override;
     BodyId addSphereBody(const SphereBodyDesc& d) override;
     ColliderId addFloor(const FloorDesc& d) override;
     ColliderId addCylinder(const CylinderDesc& d) override;
@@ -98,14 +108,20 @@ public:
 
     const QString& error() const { return error_; }
     std::unique_ptr<SceneController> takeController() { return std::move(controller_); }
+    /// The internal-force models the cloths built so far name (besides springs), each once:
+    /// the assembly adds their forces.
+    const QStringList& clothModels() const { return models_; }
 
 private:
     ColliderId addCollider(std::unique_ptr<physics::Collider> c);
+    ClothId addClothOf(const ClothDesc& d, const FabricDesc* f,
+                       const FabricClothOptions* o = nullptr);
 
     WorldContext& ctx_;
     SceneLook& look_;
     std::unique_ptr<SceneController> controller_;
     QString error_;
+    QStringList models_;
 };
 
 /// What ForcePlugin::create makes its force through.

@@ -1,6 +1,7 @@
 #pragma once
 // How a scene plugin builds its scene: describe cloths, bodies and colliders with plain
 // values and get handles back. The host owns everything built.
+#include "sdk/FabricDesc.h"
 #include "sdk/SceneLook.h"
 #include "sdk/SceneView.h"
 
@@ -63,6 +64,19 @@ struct CylinderDesc {
     double friction = 0.0;
 };
 
+/// What a fabric cloth may have besides addFabricCloth's (SceneBuilder::addFabricClothWith).
+struct FabricClothOptions {
+    /// Its internal forces: "springs" (the fabric discretised into structural and shear
+    /// springs and bending elements for the actual cells) or the id of an internal-force model:
+    /// a force plugin whose metadata says "clothModel": true ("energies", the study's §2), which
+    /// then supplies all of the cloth's internal forces from the same fabric.
+    QString model = QStringLiteral("springs");
+    /// Cuts the cloth to an outline: per cell ((columns − 1) × (rows − 1), row-major, cell
+    /// (i, j) between particles i, i + 1 and j, j + 1) true to keep it. Empty: every cell. A
+    /// particle of no kept cell is outside the cloth: fixed, never drawn, with no force.
+    QList<bool> keepCells;
+};
+
 /// Given to ScenePlugin::build. Adding fails (a null handle, and fail() is recorded with the
 /// reason) for an impossible description; the build is then refused with that message.
 class SceneBuilder {
@@ -92,6 +106,16 @@ public:
     /// Refuses the build with a message naming the value ("scene.sizeZ: 300 rows …").
     virtual void fail(const QString& message) = 0;
     virtual bool failed() const = 0;
+
+    /// A cloth of a fabric in physical units (API 5): d's grid, placement and pins, but its
+    /// mass from the fabric's areal density × its rest area and its springs and bending from
+    /// the fabric (d's totalMass and spring values are not used). Declared after every
+    /// API 4 member, so plugins built for API 4 keep working.
+    virtual ClothId addFabricCloth(const ClothDesc& d, const FabricDesc& f) = 0;
+    /// addFabricCloth with an internal-force model and an outline (API 5, appended). Fails
+    /// for an unknown model, which the build reports when the scene is assembled.
+    virtual ClothId addFabricClothWith(const ClothDesc& d, const FabricDesc& f,
+                                       const FabricClothOptions& o) = 0;
 
 protected:
     virtual ~SceneBuilder() = default;

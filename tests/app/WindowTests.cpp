@@ -8,11 +8,13 @@
 #include "DoubleEditor.h"
 #include "Language.h"
 #include "MainWindow.h"
+#include "ObjectsDock.h"
 #include "OffscreenRenderer.h"
 #include "ParamForm.h"
 #include "PluginsDialog.h"
 #include "SimulationController.h"
 #include "TextureCheck.h"
+#include "Vec3Editor.h"
 #include "Viewport.h"
 
 #include "plugin/PluginRegistry.h"
@@ -34,6 +36,7 @@
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
+#include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -456,7 +459,9 @@ QStringList clippedValues(QWidget* root) {
 QStringList overlaps(QMainWindow* w) {
     QList<QWidget*> parts{w->centralWidget()};
     for (QDockWidget* d : w->findChildren<QDockWidget*>())
-        if (d->isVisible() && !d->isFloating()) // a tab behind another is not visible
+        // A tab behind another is hidden, or parked outside the window (Qt 6.4 on xcb).
+        if (d->isVisible() && !d->isFloating() &&
+            w->rect().intersects(QRect(d->mapTo(w, QPoint(0, 0)), d->size())))
             parts << d;
     QStringList bad;
     for (int i = 0; i < parts.size(); ++i)
@@ -617,4 +622,269 @@ TEST_F(WindowTest, SwitchingToSpanishAfterLoadingInEnglishRefitsTheDocksAndTrans
     EXPECT_NE(rows[0]->text(0), metadataName) << "the metadata's name is English";
     Language::apply(QStringLiteral("en"));
     waitMs(100);
+}
+
+// --- issue 18: touching the cloth in the real window -----------------------------------------
+
+namespace {
+/// The newest frame the window's simulation published, waited for.
+FramePtr frameOf(TestWindow& w) {
+    QElapsedTimer clock;
+    clock.start();
+    FramePtr f = w.simulation()->latestFrame();
+    while (!f && clock.elapsed() < 5000) {
+        waitMs(20);
+        f = w.simulation()->latestFrame();
+    }
+    return f;
+}
+
+physics::Vec3 positionIn(const FrameSnapshot& f, int cloth, std::uint32_t local) {
+    const auto& p = f.cloths[static_cast<std::size_t>(cloth)].positions;
+    return physics::Vec3(p[local * 3], p[local * 3 + 1], p[local * 3 + 2]);
+}
+
+bool pinnedIn(const FrameSnapshot& f, int cloth, std::uint32_t local) {
+    const auto& list = f.cloths[static_cast<std::size_t>(cloth)].pinned;
+    return std::find(list.begin(), list.end(), local) != list.end();
+}
+
+/// Steps once and waits for the frame after it.
+FramePtr stepAndWait(TestWindow& w) {
+    const FramePtr before = w.simulation()->latestFrame();
+    w.simulation()->step();
+    QElapsedTimer clock;
+    clock.start();
+    FramePtr f = before;
+    while (f == before && clock.elapsed() < 5000) {
+        waitMs(20);
+        f = w.simulation()->latestFrame();
+    }
+    return f;
+}
+} // namespace
+
+TEST_F(WindowTest, CtrlClickOnTheClothPinsTheParticleThereAndUndoTakesThePinBack) {
+    TELAR_REQUIRE_SCENES("drop");
+    open("drop");
+    waitMs(300);
+    Viewport* view = window->viewport();
+    const FramePtr f = frameOf(*window);
+    ASSERT_TRUE(f);
+    const SceneInfoPtr scene = window->simulation()->scene();
+    ASSERT_TRUE(scene && !scene->cloths.empty());
+    const int width = scene->cloths[0].width;
+    const int i = width / 3, j = scene->cloths[0].height / 2;
+    const auto local = static_cast<std::uint32_t>(j * width + i);
+    ASSERT_FALSE(pinnedIn(*f, 0, local));
+    const QPointF px = telar::test::project(*view, positionIn(*f, 0, local));
+    QTest::mouseClick(view->window3D(), Qt::LeftButton, Qt::ControlModifier, px.toPoint());
+    waitMs(200);
+    const QList<PinEdit>& pins = window->document()->description().pins;
+    ASSERT_EQ(pins.size(), 1);
+    // The particle nearest the click: the one aimed at, or a neighbour when the click's
+    // rounding to a whole pixel crosses into the next one.
+    EXPECT_EQ(pins[0].cloth, 0);
+    EXPECT_LE(std::abs(pins[0].column - i) + std::abs(pins[0].row - j), 1);
+    EXPECT_TRUE(pins[0].pinned);
+    const auto pinnedLocal = static_cast<std::uint32_t>(pins[0].row * width + pins[0].column);
+    const physics::Vec3 where = positionIn(*f, 0, pinnedLocal);
+
+    // Ctrl+click on it again unpins it (one more undo step), and undo takes that back. At once,
+    // on the frame still shown: once the cloth has fallen round the pin, another part of it
+    // may lie in front of the pinned particle, and a click there would pin that instead.
+    QTest::mouseClick(view->window3D(), Qt::LeftButton, Qt::ControlModifier, px.toPoint());
+    waitMs(200);
+    EXPECT_TRUE(window->document()->description().pins.isEmpty());
+    window->document()->undoStack()->undo();
+    EXPECT_EQ(window->document()->description().pins.size(), 1);
+
+    FramePtr g = stepAndWait(*window);
+    for (int k = 0; k < 20; ++k)
+        g = stepAndWait(*window);
+    ASSERT_TRUE(g);
+    EXPECT_TRUE(pinnedIn(*g, 0, pinnedLocal));
+    EXPECT_LT((positionIn(*g, 0, pinnedLocal) - where).norm(), 1e-5) << "held where it was";
+    EXPECT_GT((positionIn(*g, 0, local + 2) - positionIn(*f, 0, local + 2)).norm(), 1e-3)
+        << "the rest of the cloth falls";
+    EXPECT_TRUE(window->isWindowModified()) << "a pin is an edit of the scene";
+
+    window->document()->undoStack()->undo();
+    EXPECT_TRUE(window->document()->description().pins.isEmpty());
+    g = stepAndWait(*window);
+    g = stepAndWait(*window);
+    ASSERT_TRUE(g);
+    EXPECT_FALSE(pinnedIn(*g, 0, pinnedLocal));
+    // A Ctrl+drag is not a click: no pin.
+    const QPointF start = telar::test::project(*view, positionIn(*g, 0, local));
+    QTest::mousePress(view->window3D(), Qt::LeftButton, Qt::ControlModifier, start.toPoint());
+    QTest::mouseMove(view->window3D(), (start + QPointF(40, 0)).toPoint());
+    QTest::mouseRelease(view->window3D(), Qt::LeftButton, Qt::ControlModifier,
+                        (start + QPointF(40, 0)).toPoint());
+    waitMs(100);
+    EXPECT_TRUE(window->document()->description().pins.isEmpty());
+}
+
+TEST_F(WindowTest, TheGrabToolPullsTheClothUnderTheCursorAndADragBesideItStillOrbits) {
+    TELAR_REQUIRE_SCENES("curtain");
+    open("curtain");
+    Viewport* view = window->viewport();
+    QAction* grab = window->action(QStringLiteral("actionGrabTool"));
+    ASSERT_TRUE(grab);
+    grab->trigger();
+    EXPECT_TRUE(view->grabTool());
+    window->setPlaying(true);
+    waitMs(800); // the curtain settles on its rail
+    const FramePtr f = frameOf(*window);
+    ASSERT_TRUE(f);
+    const SceneInfoPtr scene = window->simulation()->scene();
+    const int width = scene->cloths[0].width;
+    const int i = width / 2, j = scene->cloths[0].height * 3 / 4;
+    const auto local = static_cast<std::uint32_t>(j * width + i);
+    const QPointF start = telar::test::project(*view, positionIn(*f, 0, local));
+    QWindow* w3 = view->window3D();
+    QTest::mousePress(w3, Qt::LeftButton, Qt::NoModifier, start.toPoint());
+    const QPointF end = start + QPointF(-60, -50);
+    for (int k = 1; k <= 10; ++k) {
+        QTest::mouseMove(w3, (start + (end - start) * (k / 10.0)).toPoint());
+        waitMs(30);
+    }
+    waitMs(1200); // at most 10 m/s: the held particle is there within a few steps
+    long held = -1;
+    physics::Vec3 heldAt = physics::Vec3::Zero();
+    window->simulation()->withRunner([&](Runner& r) {
+        held = r.heldParticle();
+        if (held >= 0)
+            heldAt = r.world().state().x[static_cast<std::size_t>(held)];
+    });
+    ASSERT_GE(held, 0) << "the press on the cloth grabbed it";
+    // On screen the held particle is under the cursor.
+    const QPointF drawn = telar::test::project(*view, heldAt);
+    EXPECT_LT((drawn - end).manhattanLength(), 4.0)
+        << "particle drawn at " << drawn.x() << ", " << drawn.y() << ", cursor at " << end.x()
+        << ", " << end.y();
+    const CameraSpec before = view->camera();
+    EXPECT_NEAR((view->camera().position - before.position).norm(), 0.0, 1e-9)
+        << "grabbing does not orbit";
+    QTest::mouseRelease(w3, Qt::LeftButton, Qt::NoModifier, end.toPoint());
+    waitMs(200);
+    window->simulation()->withRunner([&](Runner& r) { held = r.heldParticle(); });
+    EXPECT_EQ(held, -1) << "let go on release";
+
+    // A drag that starts beside the cloth (the sky at the top of the view) orbits.
+    const QPoint sky(20, 20);
+    ASSERT_FALSE(view->pickAt(sky).has_value());
+    QTest::mousePress(w3, Qt::LeftButton, Qt::NoModifier, sky);
+    QTest::mouseMove(w3, sky + QPoint(50, 10));
+    QTest::mouseRelease(w3, Qt::LeftButton, Qt::NoModifier, sky + QPoint(50, 10));
+    waitMs(100);
+    EXPECT_GT((view->camera().position - before.position).norm(), 0.05);
+    window->simulation()->withRunner([&](Runner& r) { held = r.heldParticle(); });
+    EXPECT_EQ(held, -1);
+}
+
+TEST_F(WindowTest, TheObjectsDockAddsMovesRenamesAndRemovesASphereWithUndo) {
+    TELAR_REQUIRE_SCENES("drop");
+    open("drop");
+    auto* dock = window->findChild<ObjectsDock*>();
+    ASSERT_TRUE(dock);
+    window->findChild<QDockWidget*>(QStringLiteral("objectsDock"))->raise();
+    std::size_t bodiesBefore = 0;
+    window->simulation()->withRunner([&](Runner& r) { bodiesBefore = r.world().bodies().size(); });
+    // The scene's own: its cloth, three spheres and its floor.
+    QStringList own;
+    QTreeWidgetItem* ownRoot = dock->tree()->topLevelItem(0);
+    for (int k = 0; k < ownRoot->childCount(); ++k)
+        own << ownRoot->child(k)->text(1) + QLatin1Char(':') + ownRoot->child(k)->text(0);
+    EXPECT_EQ(own.join(", "), "Cloth:cloth, Body:Sphere 1, Body:Sphere 2, Body:Sphere 3, "
+                              "Obstacle:Floor");
+    QAction* add = window->findChild<QAction*>(QStringLiteral("addObject:sphere"));
+    ASSERT_TRUE(add);
+    add->trigger();
+    waitMs(200);
+    ASSERT_EQ(window->document()->description().objects.size(), 1);
+    EXPECT_EQ(window->document()->description().objects[0].type, SceneObject::Type::Sphere);
+    EXPECT_EQ(dock->selectedObject(), 0) << "the new object is selected";
+    std::size_t bodies = 0;
+    physics::Vec3 at = physics::Vec3::Zero();
+    auto look = [&] {
+        window->simulation()->withRunner([&](Runner& r) {
+            bodies = r.world().bodies().size();
+            if (!r.world().bodies().empty())
+                at = r.world().bodies().back().x;
+        });
+    };
+    look();
+    EXPECT_EQ(bodies, bodiesBefore + 1) << "the added sphere is simulated";
+
+    // Typed coordinates: the form's centre editor, x to 0.8 m.
+    ASSERT_TRUE(dock->form());
+    auto* centre = dynamic_cast<Vec3Editor*>(dock->form()->editor(QStringLiteral("center")));
+    ASSERT_TRUE(centre);
+    centre->spinBox(0)->setValue(0.8);
+    centre->spinBox(0)->editingFinished();
+    waitMs(200);
+    EXPECT_DOUBLE_EQ(window->document()->description().objects[0].center.x(), 0.8);
+    look();
+    EXPECT_NEAR(at.x(), 0.8, 1e-12) << "the body is where it was typed";
+    // One undo step takes the move back; the sphere stays.
+    window->document()->undoStack()->undo();
+    waitMs(200);
+    EXPECT_DOUBLE_EQ(window->document()->description().objects[0].center.x(), 0.0);
+    look();
+    EXPECT_NEAR(at.x(), 0.0, 1e-12);
+
+    // Renamed in place.
+    QTreeWidgetItem* item = dock->tree()->currentItem();
+    ASSERT_TRUE(item);
+    item->setText(0, QStringLiteral("bowling ball"));
+    waitMs(100);
+    EXPECT_EQ(window->document()->description().objects[0].name, "bowling ball");
+
+    // Removed, and back with undo.
+    window->findChild<QPushButton*>(QStringLiteral("removeObjectButton"))->click();
+    waitMs(200);
+    EXPECT_TRUE(window->document()->description().objects.isEmpty());
+    look();
+    EXPECT_EQ(bodies, bodiesBefore);
+    window->document()->undoStack()->undo();
+    waitMs(200);
+    ASSERT_EQ(window->document()->description().objects.size(), 1);
+    EXPECT_EQ(window->document()->description().objects[0].name, "bowling ball");
+
+    // A broken OBJ file is refused with the file and the line; nothing is added.
+    QTemporaryDir dir;
+    QFile obj(dir.filePath(QStringLiteral("bad.obj")));
+    ASSERT_TRUE(obj.open(QIODevice::WriteOnly));
+    obj.write("v 0 0 0\nv 1 0 0\nf 1 2 3\n");
+    obj.close();
+    QString error;
+    EXPECT_FALSE(dock->addMesh(obj.fileName(), &error));
+    EXPECT_EQ(error, "bad.obj:3: corner '3' names no vertex defined so far (there are 2)");
+    EXPECT_EQ(window->document()->description().objects.size(), 1);
+}
+
+TEST(StartPlan, SetValuesApplyInAnyOrder) {
+    // The study's energies need an explicit integrator: given before it, the model is tried
+    // again once the integrator is set (as telar-cli run does); a value refused for good is
+    // still named and exits 2.
+    TELAR_REQUIRE_SCENES("drop");
+    CommandLine cl;
+    ASSERT_FALSE(
+        CommandLine::parse({QStringLiteral("--scene"), QStringLiteral("drop"),
+                            QStringLiteral("--set"), QStringLiteral("scene.fabric=silk"),
+                            QStringLiteral("--set"), QStringLiteral("scene.fabricModel=energies"),
+                            QStringLiteral("--set"), QStringLiteral("simulation.integrator=rk4")},
+                           &cl));
+    const StartPlan plan = planStart(registry(), cl);
+    ASSERT_TRUE(plan.description) << plan.problem.toStdString();
+    EXPECT_EQ(plan.description->values.value(QStringLiteral("fabricModel")).toString(),
+              QStringLiteral("energies"));
+    EXPECT_EQ(plan.description->simulation.integrator, QStringLiteral("rk4"));
+    CommandLine bad;
+    ASSERT_FALSE(
+        CommandLine::parse({QStringLiteral("--scene"), QStringLiteral("drop"),
+                            QStringLiteral("--set"), QStringLiteral("scene.fabricModel=energies")},
+                           &bad));
+    EXPECT_EQ(planStart(registry(), bad).exitCode, 2) << "fabric springs: refused";
 }
