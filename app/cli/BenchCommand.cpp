@@ -145,6 +145,7 @@ void print(const BenchResult& r, bool json) {
            << ",\"multilevel\":" << (r.config.solver.multilevel ? "true" : "false")
            << ",\"stretch_limit\":" << r.config.solver.stretchLimit
            << ",\"limit_rounds\":" << r.config.solver.limitRounds
+           << ",\"self_collision\":" << (r.config.selfCollision ? "true" : "false")
            << ",\"inner_contacts\":" << (r.config.solver.innerContacts ? "true" : "false")
            << ",\"strain_limit\":" << r.config.strainLimit << ",\"threads\":" << r.threads
            << ",\"repeats\":" << r.repeats << ",\"wall_per_sim_s\":" << r.wallPerSimSecond
@@ -278,7 +279,7 @@ int runBench(const std::vector<std::string>& args) {
     ArgParser p(args,
                 {"scenario", "grid", "integrator", "dt", "stiffness", "repeat", "threads",
                  "duration", "substeps", "iterations", "long-range", "multilevel", "strain-limit",
-                 "inner-contacts", "stretch-limit", "limit-rounds"},
+                 "inner-contacts", "stretch-limit", "limit-rounds", "self-collision"},
                 {"json", "sweep"});
     if (!p.positional().empty())
         throw UsageError("bench: unexpected argument '" + p.positional().front() + "'");
@@ -318,6 +319,10 @@ int runBench(const std::vector<std::string>& args) {
     cfg.solver.innerContacts = inner == "on";
     cfg.solver.stretchLimit = p.number("stretch-limit", SolverSettings{}.stretchLimit, 0.0, 10.0);
     cfg.solver.limitRounds = p.integer("limit-rounds", 0, 0, 1000);
+    const std::string self = p.string("self-collision", "off");
+    if (self != "on" && self != "off")
+        throw UsageError("--self-collision: expected on or off, got '" + self + "'");
+    cfg.selfCollision = self == "on";
     cfg.strainLimit = p.number("strain-limit", 0.0, 0.0, 10.0);
     const int repeat = p.integer("repeat", 1, 1, 1000);
     // Both cores by default: every parallel loop is deterministic, so the figures other

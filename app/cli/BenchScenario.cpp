@@ -126,6 +126,7 @@ std::unique_ptr<World> buildScenario(const BenchConfig& c) {
     }
     b.addTo(*w);
     makeMirrorExact(*w, c.scenario == "drop");
+    w->setClothContact({c.selfCollision, false, ClothContactSettings{}.friction});
     w->addForce(std::make_unique<GravityForce>(Vec3(0, -9.81, 0)));
     auto integ = makeIntegrator(c.integrator, c.solver);
     if (!integ)

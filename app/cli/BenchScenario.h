@@ -16,6 +16,7 @@ struct BenchConfig {
     double duration = 2.0;          ///< simulated seconds
     physics::SolverSettings solver; ///< substeps, iterations, long range (implicit, xpbd)
     double strainLimit = 0.0;       ///< Provot strain limit after each step (0 = off)
+    bool selfCollision = false;     ///< the cloth against itself (ClothContact)
 };
 
 /// Builds the world of a scenario: a 1 m × 1 m, 1 kg cloth of N×N particles.

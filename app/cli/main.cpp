@@ -19,7 +19,7 @@ const char* const kBenchUsage =
     "          [--stiffness K] [--repeat R] [--threads T] [--duration S] [--json]\n"
     "          [--substeps S] [--iterations I] [--long-range on|off] [--multilevel on|off]\n"
     "          [--inner-contacts on|off] [--stretch-limit L] [--limit-rounds R]\n"
-    "          [--strain-limit L]\n"
+    "          [--strain-limit L] [--self-collision on|off]\n"
     "          [--sweep]   (N = 64..256: wall s per simulated s against strain)\n";
 const char* const kBenchDetail =
     "Runs a fixed scenario on a 1 m x 1 m, 1 kg cloth of N x N particles and prints one\n"
@@ -42,6 +42,7 @@ const char* const kBenchDetail =
     "  --stretch-limit L xpbd: hard limit on a spring's stretch, as a fraction (0 = off)\n"
     "  --limit-rounds R  xpbd: up to R more rounds of that limit per substep while springs\n"
     "                    stay over 1.2 x it (default 0)\n"
+    "  --self-collision  on|off: the cloth against itself (experimental, default off)\n"
     "  --strain-limit L  Provot strain limit after each step, as a fraction (0 = off)\n"
     "  --repeat R        wall times are medians over R runs\n"
     "  --threads T       worker threads (default: every core)\n"

@@ -3,6 +3,7 @@ add_library(telar_physics SHARED
     BendingSet.cpp
     Cantilever.cpp
     ClothBuilder.cpp
+    ClothContact.cpp
     ClothIntersections.cpp
     Colliders.cpp
     ConstraintColoring.cpp

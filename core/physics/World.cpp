@@ -54,6 +54,35 @@ void World::finalize() {
     springs_.finalize(state_.size());
     bending_.finalize(state_.size());
     finalized_ = true;
+    clothContactReady_ = false;
+}
+
+void World::setClothContact(const ClothContactSettings& s) {
+    clothSettings_ = s;
+    clothContactReady_ = false;
+}
+
+bool World::findClothContacts(const ParticleState& /*s*/, double /*dt*/) {
+    if (!clothSettings_.self && !clothSettings_.between)
+        return false;
+    if (!clothContactReady_) {
+        clothContact_.configure(cloths_, clothSettings_);
+        clothContactReady_ = true;
+    }
+    clothPush_ = 0.0;
+    return true;
+}
+
+void World::projectClothContacts(std::span<Vec3> x, std::span<const Vec3> prevX,
+                                 std::span<const double> invMass, std::span<const Vec3> held) {
+    clothContact_.setHeld(held);
+    // The pairs of the motion just made, prevX to x: what the solver did inside the
+    // substep moves particles sideways as well, which no prediction from the velocities
+    // at its start foresees.
+    clothContact_.find(prevX, x, invMass);
+
+    for (int it = 0; it < kClothContactSweeps && clothContact_.pairCount() > 0; ++it)
+        clothPush_ = std::max(clothPush_, clothContact_.project(x, prevX, invMass));
 }
 
 Vec3 World::gravity() const {
@@ -178,6 +207,24 @@ void World::syncBodyColliders() {
         }
 }
 
+void World::resolveClothContactsAfterStep(double dt) {
+    // Integrators that do not handle cloth contact themselves: the pairs swept over the
+    // step just taken, projected a few times, and the velocities changed by what the
+    // projection moved (a velocity-level impulse, as Bridson et al. 2002 do after their
+    // repulsions).
+    if (!clothContactReady_) {
+        clothContact_.configure(cloths_, clothSettings_);
+        clothContactReady_ = true;
+    }
+    clothPush_ = 0.0;
+    clothBefore_ = state_.x;
+    projectClothContacts(state_.x, prevX_, state_.invMass);
+    const double invDt = 1.0 / dt;
+    for (std::size_t i = 0; i < state_.size(); ++i)
+        if (state_.invMass[i] > 0.0)
+            state_.v[i] += invDt * (state_.x[i] - clothBefore_[i]);
+}
+
 std::optional<HealthIssue> World::step(double dt) {
     if (!finalized_)
         finalize();
@@ -190,6 +237,8 @@ std::optional<HealthIssue> World::step(double dt) {
         bodyStartX_[b] = bodies_[b].x;
     stepBodies(dt);
     integrator_->step(state_, t_, dt, *this);
+    if (!integrator_->handlesClothContacts() && (clothSettings_.self || clothSettings_.between))
+        resolveClothContactsAfterStep(dt);
     syncBodyColliders();
     if (strainLimit_ > 0.0)
         limiter_.apply(state_, springs_, cloths_, strainLimit_, dt, strainSweeps_);

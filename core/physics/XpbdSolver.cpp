@@ -519,6 +519,7 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
     Vec3* xp = xPrev_.data();
     const double* w = s.invMass.data();
     const Vec3* f = f_.data();
+    const bool clothContacts = sys.findClothContacts(s, dt);
     for (int sub = 0; sub < substeps_; ++sub) {
         sys.externalForces(StateView{s.x, s.v, s.invMass, t + sub * h}, f_);
         TELAR_PARALLEL_FOR(n)
@@ -556,6 +557,20 @@ void XpbdSolver::step(ParticleState& s, double t, double dt, DynamicSystem& sys)
                 hierarchy_.apply(s.x, s.invMass);
                 hot = limitStretch(s, kRoundSweeps);
             }
+        }
+        // Cloth on cloth after the springs and limits, before the obstacles (which win).
+        if (clothContacts) {
+            // Obstacles first; what they hold does not move for the cloth contacts (they
+            // would push it into the obstacle, and the obstacle back through the cloth).
+            held_.assign(n, Vec3::Zero());
+            if (innerContacts_) {
+                xContact_.assign(s.x.begin(), s.x.end());
+                sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
+                for (std::size_t i = 0; i < n; ++i)
+                    if (x[i] != xContact_[i])
+                        held_[i] = (x[i] - xContact_[i]).normalized();
+            }
+            sys.projectClothContacts(s.x, xPrev_, s.invMass, held_);
         }
         if (innerContacts_)
             sys.projectContacts(s.x, xPrev_, s.invMass, h, alpha);
