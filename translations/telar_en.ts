@@ -229,157 +229,182 @@ An empty scene is open instead.</translation>
 <context>
     <name>SimulationSchema</name>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="86" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="89" />
         <source>Explicit Euler</source>
         <translation>Explicit Euler</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="88" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="91" />
         <source>Semi-implicit Euler</source>
         <translation>Semi-implicit Euler</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="90" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="93" />
         <source>Velocity Verlet</source>
         <translation>Velocity Verlet</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="92" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="95" />
         <source>Runge–Kutta 4</source>
         <translation>Runge–Kutta 4</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="94" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="97" />
         <source>Implicit Euler (Baraff–Witkin)</source>
         <translation>Implicit Euler (Baraff–Witkin)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="96" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="99" />
         <source>XPBD (position based)</source>
         <translation>XPBD (position based)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="102" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="105" />
         <source>Solver</source>
         <translation>Solver</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="103" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="106" />
         <source>Health</source>
         <translation>Health</translation>
     </message>
     <message>
         <location filename="../core/scene/SimulationSchema.cpp" line="107" />
+        <source>Cloth contact</source>
+        <translation>Cloth contact</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="111" />
         <source>Integrator</source>
         <translation>Integrator</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="108" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="112" />
         <source>How each step advances positions and velocities (seed §3.7.1)</source>
         <translation>How each step advances positions and velocities (seed §3.7.1)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="111" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="115" />
         <source>Time step</source>
         <translation>Time step</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="112" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="116" />
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="113" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="117" />
         <source>Simulated time per step; scene logic runs once per step</source>
         <translation>Simulated time per step; scene logic runs once per step</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="118" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="122" />
         <source>Substeps</source>
         <translation>Substeps</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="119" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="123" />
         <source>Physics steps per time step (h = dt / substeps)</source>
         <translation>Physics steps per time step (h = dt / substeps)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="122" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="126" />
         <source>Random seed</source>
         <translation>Random seed</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="123" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="127" />
         <source>Seeds the random parts of forces (gusts); the same seed gives the same run</source>
         <translation>Seeds the random parts of forces (gusts); the same seed gives the same run</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="129" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="133" />
         <source>Solver substeps</source>
         <translation>Solver substeps</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="130" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="134" />
         <source>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</source>
         <translation>XPBD only: substeps per physics step (Macklin et al. 2019); more substeps make the cloth stiffer and the step slower</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="134" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="138" />
         <source>Solver iterations</source>
         <translation>Solver iterations</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="135" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="139" />
         <source>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</source>
         <translation>XPBD: constraint sweeps per substep (0 = 1); implicit Euler: the most conjugate-gradient iterations per step (0 = 200)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="140" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="144" />
         <source>Long-range attachments</source>
         <translation>Long-range attachments</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="141" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="145" />
         <source>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</source>
         <translation>XPBD only: each particle stays within reach of the pins, so a hanging cloth does not stretch under its weight (Kim et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="146" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="150" />
         <source>Coarse stretch limits</source>
         <translation>Coarse stretch limits</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="147" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="151" />
         <source>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</source>
         <translation>XPBD only: a cloth without pins may not stretch over long distances either, so it does not tear where it lands on an obstacle (docs/solvers.md)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="153" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="157" />
         <source>Strain limit</source>
         <translation>Strain limit</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="154" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="158" />
         <source>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</source>
         <translation>Every integrator: after each step, structural springs are shortened to at most (1 + limit) × their rest length (Provot 1995); 0 = off</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="161" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="165" />
+        <source>Self collision</source>
+        <translation>Self collision</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="166" />
+        <source>Every integrator: each cloth is kept its thickness away from its own surface, so that a fold does not pass through itself. Experimental: slower (several times at 16,000 particles), and a cloth piled on itself can over-stretch (docs/solvers.md)</source>
+        <translation>Every integrator: each cloth is kept its thickness away from its own surface, so that a fold does not pass through itself. Experimental: slower (several times at 16,000 particles), and a cloth piled on itself can over-stretch (docs/solvers.md)</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="174" />
+        <source>Every integrator: cloths are kept apart by their thicknesses (the mean of the two), so that one lies on another instead of passing through. Experimental: slower, see docs/solvers.md</source>
+        <translation>Every integrator: cloths are kept apart by their thicknesses (the mean of the two), so that one lies on another instead of passing through. Experimental: slower, see docs/solvers.md</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="173" />
+        <source>Cloth on cloth</source>
+        <translation>Cloth on cloth</translation>
+    </message>
+    <message>
+        <location filename="../core/scene/SimulationSchema.cpp" line="181" />
         <source>Strain warning</source>
         <translation>Strain warning</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="162" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="182" />
         <source>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording's info warn that the cloth is over-stretched; the simulation goes on</source>
         <translation>Above this largest spring strain (0.5 = stretched to 150 %) the status bar, the run summary and the recording's info warn that the cloth is over-stretched; the simulation goes on</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="170" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="190" />
         <source>Unhealthy strain</source>
         <translation>Unhealthy strain</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="171" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="191" />
         <source>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</source>
         <translation>At this largest spring strain (9 = ten times the rest length) the simulation stops as unhealthy</translation>
     </message>
@@ -456,27 +481,27 @@ An empty scene is open instead.</translation>
         <translation>simulation.dt=%1 s with %2 substeps for %3 s would take %4 physics steps; a run may take at most %5 (raise simulation.dt, lower simulation.substeps or shorten --duration)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="76" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="79" />
         <source>%1: %2 is not a number (%3)</source>
         <translation>%1: %2 is not a number (%3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="79" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="82" />
         <source>%1: %2 is out of range (%3)</source>
         <translation>%1: %2 is out of range (%3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="307" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="331" />
         <source>seconds, %1 to %2</source>
         <translation>seconds, %1 to %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="322" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="353" />
         <source>0 = off, up to %1</source>
         <translation>0 = off, up to %1</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="325" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="356" />
         <source>a strain, %1 to %2</source>
         <translation>a strain, %1 to %2</translation>
     </message>
@@ -486,12 +511,12 @@ An empty scene is open instead.</translation>
         <translation>%1: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="65" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="68" />
         <source>%1: %2 is not a whole number (%3 to %4)</source>
         <translation>%1: %2 is not a whole number (%3 to %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="67" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="70" />
         <source>%1: %2 is out of range (%3 to %4)</source>
         <translation>%1: %2 is out of range (%3 to %4)</translation>
     </message>
@@ -502,44 +527,44 @@ An empty scene is open instead.</translation>
         <translation>none loaded</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="297" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="321" />
         <source>%1: %2 is not a string (one of %3)</source>
         <translation>%1: %2 is not a string (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="301" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="325" />
         <source>%1: unknown integrator "%2" (one of %3)</source>
         <translation>%1: unknown integrator "%2" (one of %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="317" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="341" />
         <source>%1: %2 is not true or false</source>
         <translation>%1: %2 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="334" />
-        <location filename="../core/scene/SimulationSchema.cpp" line="343" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="365" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="374" />
         <source>%1: %2 is out of range (0 to %3)</source>
         <translation>%1: %2 is out of range (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="341" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="372" />
         <source>%1: %2 is not a whole number (0 to %3)</source>
         <translation>%1: %2 is not a whole number (0 to %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="292" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="316" />
         <source>%1: unknown simulation setting (one of %2)</source>
         <translation>%1: unknown simulation setting (one of %2)</translation>
     </message>
     <message>
         <location filename="../core/runner/EditPlan.cpp" line="138" />
-        <location filename="../core/scene/SimulationSchema.cpp" line="364" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="395" />
         <source>%1: "%2" is not true or false</source>
         <translation>%1: "%2" is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SimulationSchema.cpp" line="369" />
+        <location filename="../core/scene/SimulationSchema.cpp" line="400" />
         <source>%1: "%2" is not a number</source>
         <translation>%1: "%2" is not a number</translation>
     </message>
@@ -2400,61 +2425,61 @@ An empty scene is open instead.</translation>
         <translation>force.%1 (%2): the plugin created no force</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="119" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="188" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="127" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="196" />
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="157" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="166" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="165" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="174" />
         <source>%1.file: %2</source>
         <translation>%1.file: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="201" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="209" />
         <source>scene.id: unknown scene "%1" (available: %2)</source>
         <translation>scene.id: unknown scene "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="211" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="221" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="219" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="229" />
         <source>scene "%1": %2</source>
         <translation>scene "%1": %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="213" />
-        <location filename="../core/runner/SceneAssembly.cpp" line="220" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="221" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="228" />
         <source>scene "%1": the plugin failed to build it</source>
         <translation>scene "%1": the plugin failed to build it</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="246" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="254" />
         <source>simulation.integrator: unknown integrator "%1" (one of %2)</source>
         <translation>simulation.integrator: unknown integrator "%1" (one of %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="265" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="273" />
         <source>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</source>
         <translation>simulation.integrator: cloth "%1" has the internal-force model "%2", whose forces only the explicit integrators (euler, symplectic, verlet, rk4) take; "%3" needs Jacobians or constraints the model does not give. Choose one of them first, with a small simulation.dt (0.0002 s for a 3 cm grid)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="285" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="293" />
         <source>unknown internal-force model "%1" (available: %2)</source>
         <translation>unknown internal-force model "%1" (available: %2)</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="301" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="309" />
         <source>the internal-force model "%1" failed: %2</source>
         <translation>the internal-force model "%1" failed: %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="317" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="325" />
         <source>cloth "%1": %2</source>
         <translation>cloth "%1": %2</translation>
     </message>
     <message>
-        <location filename="../core/runner/SceneAssembly.cpp" line="302" />
+        <location filename="../core/runner/SceneAssembly.cpp" line="310" />
         <source>it created no force</source>
         <translation>it created no force</translation>
     </message>
@@ -2462,134 +2487,134 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::SceneFile</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="49" />
+        <location filename="../core/scene/SceneFile.cpp" line="50" />
         <source>a list</source>
         <translation>a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="51" />
+        <location filename="../core/scene/SceneFile.cpp" line="52" />
         <source>an object</source>
         <translation>an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="55" />
+        <location filename="../core/scene/SceneFile.cpp" line="56" />
         <source>nothing</source>
         <translation>nothing</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="62" />
+        <location filename="../core/scene/SceneFile.cpp" line="63" />
         <source>expected ',' or '}'</source>
         <translation>expected ',' or '}'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="64" />
+        <location filename="../core/scene/SceneFile.cpp" line="65" />
         <source>expected ':'</source>
         <translation>expected ':'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="66" />
+        <location filename="../core/scene/SceneFile.cpp" line="67" />
         <source>expected ',' or ']'</source>
         <translation>expected ',' or ']'</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="68" />
+        <location filename="../core/scene/SceneFile.cpp" line="69" />
         <source>expected ','</source>
         <translation>expected ','</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="70" />
+        <location filename="../core/scene/SceneFile.cpp" line="71" />
         <source>expected a value (number, string, true, false, null, [ or {)</source>
         <translation>expected a value (number, string, true, false, null, [ or {)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="72" />
+        <location filename="../core/scene/SceneFile.cpp" line="73" />
         <source>unexpected end of file after a number</source>
         <translation>unexpected end of file after a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="74" />
+        <location filename="../core/scene/SceneFile.cpp" line="75" />
         <source>invalid number</source>
         <translation>invalid number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="76" />
+        <location filename="../core/scene/SceneFile.cpp" line="77" />
         <source>invalid escape sequence in a string</source>
         <translation>invalid escape sequence in a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="78" />
+        <location filename="../core/scene/SceneFile.cpp" line="79" />
         <source>invalid UTF-8 in a string</source>
         <translation>invalid UTF-8 in a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="80" />
+        <location filename="../core/scene/SceneFile.cpp" line="81" />
         <source>unterminated string</source>
         <translation>unterminated string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="82" />
+        <location filename="../core/scene/SceneFile.cpp" line="83" />
         <source>expected an object</source>
         <translation>expected an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="84" />
+        <location filename="../core/scene/SceneFile.cpp" line="85" />
         <source>nested too deeply</source>
         <translation>nested too deeply</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="86" />
+        <location filename="../core/scene/SceneFile.cpp" line="87" />
         <source>document too large</source>
         <translation>document too large</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="88" />
+        <location filename="../core/scene/SceneFile.cpp" line="89" />
         <source>unexpected text after the end of the document</source>
         <translation>unexpected text after the end of the document</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="720" />
+        <location filename="../core/scene/SceneFile.cpp" line="732" />
         <source>%1: file too large (%2 bytes; a scene file is at most %3)</source>
         <translation>%1: file too large (%2 bytes; a scene file is at most %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="734" />
+        <location filename="../core/scene/SceneFile.cpp" line="746" />
         <source>%1: not a Telar scene file (the top level is not a JSON object)</source>
         <translation>%1: not a Telar scene file (the top level is not a JSON object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="742" />
+        <location filename="../core/scene/SceneFile.cpp" line="754" />
         <source>%1:%2:%3: duplicate key "%4" (each key may appear once in an object)</source>
         <translation>%1:%2:%3: duplicate key "%4" (each key may appear once in an object)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="750" />
+        <location filename="../core/scene/SceneFile.cpp" line="762" />
         <source>%1: not a Telar scene file (no "format": "telar-scene")</source>
         <translation>%1: not a Telar scene file (no "format": "telar-scene")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="751" />
+        <location filename="../core/scene/SceneFile.cpp" line="763" />
         <source>%1: format: %2 is not "telar-scene"</source>
         <translation>%1: format: %2 is not "telar-scene"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="760" />
+        <location filename="../core/scene/SceneFile.cpp" line="772" />
         <source>%1: app: %2 is not a version string (ignored)</source>
         <translation>%1: app: %2 is not a version string (ignored)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="772" />
+        <location filename="../core/scene/SceneFile.cpp" line="784" />
         <source>%1: scene.id: unknown scene "%2" (available: %3)</source>
         <translation>%1: scene.id: unknown scene "%2" (available: %3)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="876" />
-        <location filename="../core/scene/SceneFile.cpp" line="878" />
-        <location filename="../core/scene/SceneFile.cpp" line="886" />
+        <location filename="../core/scene/SceneFile.cpp" line="889" />
+        <location filename="../core/scene/SceneFile.cpp" line="891" />
+        <location filename="../core/scene/SceneFile.cpp" line="899" />
         <source>%1: cannot write: %2</source>
         <translation>%1: cannot write: %2</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="880" />
+        <location filename="../core/scene/SceneFile.cpp" line="893" />
         <source>short write (disk full or file too large)</source>
         <translation>short write (disk full or file too large)</translation>
     </message>
@@ -2597,188 +2622,188 @@ An empty scene is open instead.</translation>
 <context>
     <name>telar::SceneFile::Reader</name>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="125" />
+        <location filename="../core/scene/SceneFile.cpp" line="127" />
         <source>%1: %2: unknown key (kept, not used)</source>
         <translation>%1: %2: unknown key (kept, not used)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="133" />
+        <location filename="../core/scene/SceneFile.cpp" line="135" />
         <source>missing (expected a string)</source>
         <translation>missing (expected a string)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="137" />
+        <location filename="../core/scene/SceneFile.cpp" line="139" />
         <source>%1 is not a string</source>
         <translation>%1 is not a string</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="146" />
-        <location filename="../core/scene/SceneFile.cpp" line="200" />
-        <location filename="../core/scene/SceneFile.cpp" line="235" />
-        <location filename="../core/scene/SceneFile.cpp" line="265" />
-        <location filename="../core/scene/SceneFile.cpp" line="313" />
-        <location filename="../core/scene/SceneFile.cpp" line="543" />
+        <location filename="../core/scene/SceneFile.cpp" line="148" />
+        <location filename="../core/scene/SceneFile.cpp" line="204" />
+        <location filename="../core/scene/SceneFile.cpp" line="239" />
+        <location filename="../core/scene/SceneFile.cpp" line="275" />
+        <location filename="../core/scene/SceneFile.cpp" line="325" />
+        <location filename="../core/scene/SceneFile.cpp" line="555" />
         <source>%1 is not an object</source>
         <translation>%1 is not an object</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="153" />
+        <location filename="../core/scene/SceneFile.cpp" line="155" />
         <source>%1 is not a list of 3 numbers</source>
         <translation>%1 is not a list of 3 numbers</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="157" />
-        <location filename="../core/scene/SceneFile.cpp" line="276" />
-        <location filename="../core/scene/SceneFile.cpp" line="405" />
-        <location filename="../core/scene/SceneFile.cpp" line="556" />
+        <location filename="../core/scene/SceneFile.cpp" line="159" />
+        <location filename="../core/scene/SceneFile.cpp" line="288" />
+        <location filename="../core/scene/SceneFile.cpp" line="417" />
+        <location filename="../core/scene/SceneFile.cpp" line="568" />
         <source>%1 is not a number</source>
         <translation>%1 is not a number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="160" />
+        <location filename="../core/scene/SceneFile.cpp" line="162" />
         <source>not a finite number</source>
         <translation>not a finite number</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="175" />
+        <location filename="../core/scene/SceneFile.cpp" line="177" />
         <source>missing (expected e.g. "%1.%2")</source>
         <translation>missing (expected e.g. "%1.%2")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="177" />
+        <location filename="../core/scene/SceneFile.cpp" line="179" />
         <source>%1 is not a version</source>
         <translation>%1 is not a version</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="181" />
+        <location filename="../core/scene/SceneFile.cpp" line="183" />
         <source>"%1" is not a version like "%2.%3"</source>
         <translation>"%1" is not a version like "%2.%3"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="185" />
+        <location filename="../core/scene/SceneFile.cpp" line="187" />
         <source>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</source>
         <translation>written by a newer Telar (scene format %1; this build reads format %2.x): update Telar to open it</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="190" />
+        <location filename="../core/scene/SceneFile.cpp" line="192" />
         <source>"%1" is not a known scene format version</source>
         <translation>"%1" is not a known scene format version</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="197" />
+        <location filename="../core/scene/SceneFile.cpp" line="201" />
         <source>missing (expected {"id": ..., "values": {...}})</source>
         <translation>missing (expected {"id": ..., "values": {...}})</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="230" />
-        <location filename="../core/scene/SceneFile.cpp" line="308" />
+        <location filename="../core/scene/SceneFile.cpp" line="234" />
+        <location filename="../core/scene/SceneFile.cpp" line="320" />
         <source>%1 is not a list</source>
         <translation>%1 is not a list</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="247" />
-        <location filename="../core/scene/SceneFile.cpp" line="332" />
-        <location filename="../core/scene/SceneFile.cpp" line="418" />
+        <location filename="../core/scene/SceneFile.cpp" line="251" />
+        <location filename="../core/scene/SceneFile.cpp" line="344" />
+        <location filename="../core/scene/SceneFile.cpp" line="430" />
         <source>%1 is not true or false</source>
         <translation>%1 is not true or false</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="287" />
+        <location filename="../core/scene/SceneFile.cpp" line="299" />
         <source>missing (expected a whole number &gt;= 0)</source>
         <translation>missing (expected a whole number &gt;= 0)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="290" />
+        <location filename="../core/scene/SceneFile.cpp" line="302" />
         <source>%1 is not a whole number &gt;= 0</source>
         <translation>%1 is not a whole number &gt;= 0</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="356" />
+        <location filename="../core/scene/SceneFile.cpp" line="368" />
         <source>missing (expected "grab", "move" or "release")</source>
         <translation>missing (expected "grab", "move" or "release")</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="359" />
+        <location filename="../core/scene/SceneFile.cpp" line="371" />
         <source>%1 is not "grab", "move" or "release"</source>
         <translation>%1 is not "grab", "move" or "release"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="363" />
+        <location filename="../core/scene/SceneFile.cpp" line="375" />
         <source>missing (expected a time &gt;= 0 s)</source>
         <translation>missing (expected a time &gt;= 0 s)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="364" />
+        <location filename="../core/scene/SceneFile.cpp" line="376" />
         <source>%1 is not a time &gt;= 0 s</source>
         <translation>%1 is not a time &gt;= 0 s</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="368" />
+        <location filename="../core/scene/SceneFile.cpp" line="380" />
         <source>%1 s comes before the previous drag event (%2 s): drags are listed in time order</source>
         <translation>%1 s comes before the previous drag event (%2 s): drags are listed in time order</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="384" />
+        <location filename="../core/scene/SceneFile.cpp" line="396" />
         <source>missing (expected [x, y, z] in m)</source>
         <translation>missing (expected [x, y, z] in m)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="407" />
+        <location filename="../core/scene/SceneFile.cpp" line="419" />
         <source>%1 is out of range (%2 to %3 %4)</source>
         <translation>%1 is out of range (%2 to %3 %4)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="431" />
+        <location filename="../core/scene/SceneFile.cpp" line="443" />
         <source>%1 m is farther than 10 km from the origin</source>
         <translation>%1 m is farther than 10 km from the origin</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="440" />
+        <location filename="../core/scene/SceneFile.cpp" line="452" />
         <source>missing (expected sphere, box, capsule, mesh or cloth)</source>
         <translation>missing (expected sphere, box, capsule, mesh or cloth)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="443" />
+        <location filename="../core/scene/SceneFile.cpp" line="455" />
         <source>%1 is not sphere, box, capsule, mesh or cloth</source>
         <translation>%1 is not sphere, box, capsule, mesh or cloth</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="454" />
+        <location filename="../core/scene/SceneFile.cpp" line="466" />
         <source>longer than 200 characters</source>
         <translation>longer than 200 characters</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="458" />
+        <location filename="../core/scene/SceneFile.cpp" line="470" />
         <source>"%1" is not a colour like "#8fb3d9"</source>
         <translation>"%1" is not a colour like "#8fb3d9"</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="472" />
+        <location filename="../core/scene/SceneFile.cpp" line="484" />
         <source>every half extent must be at least 1 mm</source>
         <translation>every half extent must be at least 1 mm</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="482" />
+        <location filename="../core/scene/SceneFile.cpp" line="494" />
         <source>missing (expected the path of an OBJ file)</source>
         <translation>missing (expected the path of an OBJ file)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="483" />
+        <location filename="../core/scene/SceneFile.cpp" line="495" />
         <source>%1 is not the path of an OBJ file</source>
         <translation>%1 is not the path of an OBJ file</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="503" />
+        <location filename="../core/scene/SceneFile.cpp" line="515" />
         <source>columns and rows are whole numbers</source>
         <translation>columns and rows are whole numbers</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="506" />
+        <location filename="../core/scene/SceneFile.cpp" line="518" />
         <source>"%1" is not springs or a fabric preset (telar-cli fabrics lists them)</source>
         <translation>"%1" is not springs or a fabric preset (telar-cli fabrics lists them)</translation>
     </message>
     <message>
-        <location filename="../core/scene/SceneFile.cpp" line="528" />
+        <location filename="../core/scene/SceneFile.cpp" line="540" />
         <source>%1 objects: a scene holds at most 256</source>
         <translation>%1 objects: a scene holds at most 256</translation>
     </message>

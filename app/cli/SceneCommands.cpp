@@ -225,9 +225,9 @@ int runSchema(const std::vector<std::string>& args) {
                                 {QStringLiteral("values"), QJsonObject::fromVariantMap(f.values)}});
             o[QStringLiteral("actions")] = actions;
             o[QStringLiteral("defaultForces")] = forces;
-            o[QStringLiteral("simulation")] = simulationJson(sp->defaultSimulation());
+            o[QStringLiteral("simulation")] = simulationJson(reg.defaultSimulation(sp));
             o[QStringLiteral("simulationSettings")] =
-                sceneSimulationSchema(sp->defaultSimulation()).toJson().value("parameters");
+                sceneSimulationSchema(reg.defaultSimulation(sp)).toJson().value("parameters");
         }
         printJson(o);
         return 0;
@@ -257,7 +257,7 @@ int runSchema(const std::vector<std::string>& args) {
             std::cout << "\n";
         }
         std::cout << "simulation settings (simulation.<key>, defaults of this scene):\n";
-        printSchemaText(sceneSimulationSchema(sp->defaultSimulation()));
+        printSchemaText(sceneSimulationSchema(reg.defaultSimulation(sp)));
     }
     return 0;
 }

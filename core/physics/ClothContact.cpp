@@ -1,8 +1,14 @@
 #include "ClothContact.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#if defined(TELAR_HAVE_OPENMP)
+#include <omp.h>
+#endif
 
 namespace telar::physics {
 
@@ -15,6 +21,10 @@ namespace {
 /// cloth outside the thickness at any resolution, while a crease that brings the cloth
 /// back onto itself meets it.
 constexpr double kExcludeThicknesses = 1.7;
+/// ... and never closer in the rest shape than this many spacings (the first ring of
+/// neighbours, diagonals included, at √2 spacings): the springs and the bending keep them
+/// apart, and a grid coarser than the thickness would otherwise test every one of them.
+constexpr double kExcludeSpacings = 1.5;
 
 /// Closest point to p on triangle (a, b, c) as barycentric weights (Ericson, Real-Time
 /// Collision Detection, §5.1.5).
@@ -148,6 +158,46 @@ bool overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi)
     return (alo.array() <= bhi.array()).all() && (blo.array() <= ahi.array()).all();
 }
 
+/// Pair searches cost microseconds per item: worth two threads from a few hundred.
+constexpr std::size_t kContactParallelThreshold = 512;
+
+/// Calls body(share, begin, end) for contiguous shares of [0, n), one per thread, in
+/// parallel when worth it; the shares a serial run does not use stay untouched.
+template <class F> void forShares(std::size_t n, F&& body) {
+#if defined(TELAR_HAVE_OPENMP)
+    [[maybe_unused]] const bool parallel = threadCount() > 1 && n >= kContactParallelThreshold;
+#pragma omp parallel if (parallel) num_threads(threadCount())
+    {
+        const auto tid = static_cast<std::size_t>(omp_get_thread_num());
+        const auto nth = static_cast<std::size_t>(omp_get_num_threads());
+        body(tid, n * tid / nth, n * (tid + 1) / nth);
+    }
+#else
+    body(std::size_t{0}, std::size_t{0}, n);
+#endif
+}
+
+/// one(k, out, seen, stamp) for every k of [0, n), in contiguous shares, each thread into its
+/// own buffer with its own visited stamps (`seen`, over `items` items), then the buffers
+/// appended to `all` in order: the order of k, whatever the thread count.
+template <class T, class F>
+void gatherInShares(std::size_t n, std::size_t items, std::vector<std::vector<T>>& buffers,
+                    std::vector<std::vector<std::uint32_t>>& seen, std::vector<T>& all, F&& one) {
+    const auto threads = static_cast<std::size_t>(std::max(1, threadCount()));
+    buffers.resize(threads);
+    seen.resize(threads);
+    for (auto& v : buffers)
+        v.clear();
+    forShares(n, [&](std::size_t tid, std::size_t b, std::size_t e) {
+        seen[tid].assign(items, 0);
+        std::uint32_t stamp = 0;
+        for (std::size_t k = b; k < e; ++k)
+            one(k, buffers[tid], seen[tid], stamp);
+    });
+    for (const auto& v : buffers)
+        all.insert(all.end(), v.begin(), v.end());
+}
+
 } // namespace
 
 void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSettings& s) {
@@ -168,7 +218,8 @@ void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSe
                 rest_[c.global(i, j)] = c.restPosition(i, j);
             }
         thickness_.push_back(c.thickness);
-        exclude_.push_back(kExcludeThicknesses * c.thickness);
+        exclude_.push_back(
+            std::max(kExcludeThicknesses * c.thickness, kExcludeSpacings * c.spacing));
     }
     pairs_.clear();
     edgePairs_.clear();
@@ -193,35 +244,42 @@ void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSe
 void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
                         std::span<const double> invMass, double widen) {
     pairs_.clear();
+    const std::size_t np = clothOf_.size();
+    plo_.resize(np);
+    phi_.resize(np);
+    TELAR_PARALLEL_FOR(np)
+    for (std::size_t p = 0; p < np; ++p) {
+        plo_[p] = x0[p].cwiseMin(x1[p]);
+        phi_[p] = x0[p].cwiseMax(x1[p]);
+    }
     if (tris_.empty())
         return;
-    double maxThickness = 0.0;
-    for (double t : thickness_)
-        maxThickness = std::max(maxThickness, t);
+    const double maxThickness = this->maxThickness();
     const double grow = maxThickness + widen;
     const std::size_t nt = tris_.size();
     lo_.resize(nt);
     hi_.resize(nt);
+    TELAR_PARALLEL_FOR(nt)
     for (std::size_t t = 0; t < nt; ++t) {
-        Vec3 lo = x0[tris_[t].v[0]], hi = lo;
+        Vec3 lo = plo_[tris_[t].v[0]], hi = phi_[tris_[t].v[0]];
         for (Index p : tris_[t].v) {
-            lo = lo.cwiseMin(x0[p]).cwiseMin(x1[p]);
-            hi = hi.cwiseMax(x0[p]).cwiseMax(x1[p]);
+            lo = lo.cwiseMin(plo_[p]);
+            hi = hi.cwiseMax(phi_[p]);
         }
         lo_[t] = lo.array() - grow;
         hi_[t] = hi.array() + grow;
     }
     const BoxHash h = makeHash(lo_, hi_, 2.0 * maxThickness);
     fillBuckets(h, lo_, hi_, bucketStart_, bucketItems_);
-    std::vector<std::uint32_t> seen(nt, 0);
-    std::uint32_t stamp = 0;
-    for (std::size_t p = 0; p < clothOf_.size(); ++p) {
+    // The pairs of one particle, in triangle order (whatever order the buckets gave).
+    auto one = [&](std::size_t p, std::vector<Pair>& out, std::vector<std::uint32_t>& seen,
+                   std::uint32_t& stamp) {
         const int cp = clothOf_[p];
         if (cp < 0)
-            continue;
-        const Vec3 plo = x0[p].cwiseMin(x1[p]), phi = x0[p].cwiseMax(x1[p]);
+            return;
+        const Vec3 &plo = plo_[p], &phi = phi_[p];
         ++stamp;
-        const std::size_t firstPair = pairs_.size();
+        const std::size_t firstPair = out.size();
         h.forCells(plo, phi, [&](std::size_t bucket) {
             for (std::uint32_t q = bucketStart_[bucket]; q < bucketStart_[bucket + 1]; ++q) {
                 const std::uint32_t t = bucketItems_[q];
@@ -238,18 +296,8 @@ void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
                 if (invMass[p] == 0.0 && invMass[tri.v[0]] == 0.0 && invMass[tri.v[1]] == 0.0 &&
                     invMass[tri.v[2]] == 0.0)
                     continue;
-                // Farther from the triangle at both ends of the motion than the thickness
-                // plus how far they moved against each other: no contact in this motion.
-                {
-                    const Vec3 &e0 = x1[tri.v[0]], &e1 = x1[tri.v[1]], &e2 = x1[tri.v[2]];
-                    const Vec3 we = closestBarycentric(x1[p], e0, e1, e2);
-                    const double far = (x1[p] - (we[0] * e0 + we[1] * e1 + we[2] * e2)).norm();
-                    double motion = (x1[p] - x0[p]).norm();
-                    for (Index c : tri.v)
-                        motion = std::max(motion, (x1[p] - x0[p] - (x1[c] - x0[c])).norm());
-                    if (far > maxThickness + motion)
-                        continue;
-                }
+                // Neighbours in the cloth's rest shape first: the cheapest test that
+                // removes a pair.
                 if (tri.cloth == cp) {
                     double nearest = std::numeric_limits<double>::infinity();
                     for (Index c : tri.v)
@@ -257,14 +305,26 @@ void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
                     if (nearest < exclude_[static_cast<std::size_t>(cp)])
                         continue;
                 }
+                // Farther from the triangle at both ends of the motion than the thickness
+                // plus how far they moved against each other (and the widening of a
+                // predicted end): no contact in this motion.
+                {
+                    const Vec3 &e0 = x1[tri.v[0]], &e1 = x1[tri.v[1]], &e2 = x1[tri.v[2]];
+                    const Vec3 we = closestBarycentric(x1[p], e0, e1, e2);
+                    const double far = (x1[p] - (we[0] * e0 + we[1] * e1 + we[2] * e2)).norm();
+                    double motion = (x1[p] - x0[p]).norm();
+                    for (Index c : tri.v)
+                        motion = std::max(motion, (x1[p] - x0[p] - (x1[c] - x0[c])).norm());
+                    if (far > maxThickness + motion + widen)
+                        continue;
+                }
                 // The side the particle starts on: of the triangle's normal at the start.
                 const Vec3 &ta = x0[tri.v[0]], &tb = x0[tri.v[1]], &tc = x0[tri.v[2]];
                 const Vec3 n = (tb - ta).cross(tc - ta);
                 const Vec3 w = closestBarycentric(x0[p], ta, tb, tc);
                 const Vec3 qp = w[0] * ta + w[1] * tb + w[2] * tc;
-                const double thick =
-                    0.5 * (thickness_[static_cast<std::size_t>(cp)] +
-                           thickness_[static_cast<std::size_t>(tri.cloth)]);
+                const double thick = 0.5 * (thickness_[static_cast<std::size_t>(cp)] +
+                                            thickness_[static_cast<std::size_t>(tri.cloth)]);
                 // The side means something only for a particle over the triangle (within
                 // the thickness of its rim): one beside it, level with it, takes the side
                 // it is on when it first comes over it (project()).
@@ -274,19 +334,25 @@ void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
                     const Vec3 nn = n / nl;
                     const double d0 = (x0[p] - qp).dot(nn);
                     if ((x0[p] - qp - d0 * nn).squaredNorm() <= thick * thick)
-                        side = d0 > 0.0 ? 1.0f : d0 < 0.0 ? -1.0f
-                                                           : ((x1[p] - x0[p]).dot(nn) > 0.0
-                                                                  ? -1.0f
-                                                                  : 1.0f);
+                        side = d0 > 0.0   ? 1.0f
+                               : d0 < 0.0 ? -1.0f
+                                          : ((x1[p] - x0[p]).dot(nn) > 0.0 ? -1.0f : 1.0f);
                 }
-                pairs_.push_back({static_cast<Index>(p), t, side, static_cast<float>(thick)});
+                out.push_back({static_cast<Index>(p), t, side, static_cast<float>(thick)});
             }
         });
-        // A fixed order whatever the buckets visited first: by triangle.
-        std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(firstPair), pairs_.end(),
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(firstPair), out.end(),
                   [](const Pair& l, const Pair& r) { return l.triangle < r.triangle; });
-    }
-    findEdges(x0, x1, invMass, grow);
+    };
+    gatherInShares(np, nt, threadPairs_, threadSeen_, pairs_, one);
+    findEdges(x0, x1, invMass, grow, widen);
+}
+
+double ClothContact::maxThickness() const {
+    double m = 0.0;
+    for (const double t : thickness_)
+        m = std::max(m, t);
+    return m;
 }
 
 namespace {
@@ -295,26 +361,26 @@ std::pair<double, double> closestSegmentParams(const Vec3& p1, const Vec3& q1, c
 } // namespace
 
 void ClothContact::findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
-                             std::span<const double> invMass, double grow) {
+                             std::span<const double> invMass, double grow, double widen) {
     edgePairs_.clear();
     const std::size_t ne = edges_.size();
     elo_.resize(ne);
     ehi_.resize(ne);
+    TELAR_PARALLEL_FOR(ne)
     for (std::size_t e = 0; e < ne; ++e) {
         const Index a = edges_[e][0], b = edges_[e][1];
-        const Vec3 lo = x0[a].cwiseMin(x1[a]).cwiseMin(x0[b]).cwiseMin(x1[b]);
-        const Vec3 hi = x0[a].cwiseMax(x1[a]).cwiseMax(x0[b]).cwiseMax(x1[b]);
-        elo_[e] = lo.array() - 0.5 * grow;
-        ehi_[e] = hi.array() + 0.5 * grow;
+        elo_[e] = plo_[a].cwiseMin(plo_[b]).array() - 0.5 * grow;
+        ehi_[e] = phi_[a].cwiseMax(phi_[b]).array() + 0.5 * grow;
     }
     const BoxHash h = makeHash(elo_, ehi_, grow);
     fillBuckets(h, elo_, ehi_, edgeBucketStart_, edgeBucketItems_);
-    std::vector<std::uint32_t> seen(ne, 0);
-    for (std::size_t e = 0; e < ne; ++e) {
-        const auto stamp = static_cast<std::uint32_t>(e + 1);
+    // The pairs of edge e with the edges after it, in order.
+    auto one = [&](std::size_t e, std::vector<EdgePair>& out, std::vector<std::uint32_t>& seen,
+                   std::uint32_t& stamp) {
+        ++stamp;
         const int ce = edgeCloth_[e];
         const Index a = edges_[e][0], b = edges_[e][1];
-        const std::size_t first = edgePairs_.size();
+        const std::size_t first = out.size();
         h.forCells(elo_[e], ehi_[e], [&](std::size_t bucket) {
             for (std::uint32_t q = edgeBucketStart_[bucket]; q < edgeBucketStart_[bucket + 1];
                  ++q) {
@@ -345,18 +411,20 @@ void ClothContact::findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
                     const auto [s1, t1] = closestSegmentParams(x1[a], x1[b], x1[c], x1[d]);
                     const Vec3 p1 = x1[a] + s1 * (x1[b] - x1[a]), p2 = x1[c] + t1 * (x1[d] - x1[c]);
                     const Vec3 q1 = x0[a] + s1 * (x0[b] - x0[a]), q2 = x0[c] + t1 * (x0[d] - x0[c]);
-                    const double motion = ((p1 - p2) - (q1 - q2)).norm() +
-                                          std::max({(x1[a] - x0[a]).norm(), (x1[b] - x0[b]).norm(),
-                                                    (x1[c] - x0[c]).norm(), (x1[d] - x0[d]).norm()});
-                    if ((p1 - p2).norm() > thick + motion)
+                    const double motion =
+                        ((p1 - p2) - (q1 - q2)).norm() +
+                        std::max({(x1[a] - x0[a]).norm(), (x1[b] - x0[b]).norm(),
+                                  (x1[c] - x0[c]).norm(), (x1[d] - x0[d]).norm()});
+                    if ((p1 - p2).norm() > thick + motion + widen)
                         continue;
                 }
-                edgePairs_.push_back({static_cast<std::uint32_t>(e), f, static_cast<float>(thick)});
+                out.push_back({static_cast<std::uint32_t>(e), f, static_cast<float>(thick)});
             }
         });
-        std::sort(edgePairs_.begin() + static_cast<std::ptrdiff_t>(first), edgePairs_.end(),
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
                   [](const EdgePair& l, const EdgePair& r) { return l.e2 < r.e2; });
-    }
+    };
+    gatherInShares(ne, ne, threadEdgePairs_, threadSeen_, edgePairs_, one);
 }
 
 namespace {
@@ -497,8 +565,7 @@ double ClothContact::project(std::span<Vec3> x, std::span<const Vec3> prevX,
         // When what may move sits at a small barycentric weight (the rest held by an
         // obstacle or a pin) the exact correction would throw it far: no particle moves
         // more than twice the violation.
-        const double lever =
-            std::max({wp, w[0] * wa, w[1] * wb, w[2] * wc}) / denom;
+        const double lever = std::max({wp, w[0] * wa, w[1] * wb, w[2] * wc}) / denom;
         worst = std::max(worst, c);
         const double lambda = std::min(c / denom, 2.0 * c / (lever * denom));
         x[p] += (wp * lambda) * n;

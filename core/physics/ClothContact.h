@@ -32,10 +32,11 @@ struct ClothContactSettings {
 /// within the step is put back in front of it, however fast (no tunnelling within the
 /// swept boxes; see docs/solvers.md).
 ///
-/// Neighbours in the cloth are not pairs: a particle and a triangle of the same cloth
-/// whose rest distance (to the triangle's nearest corner) is under 2 × thickness + 1.5 ×
-/// the cloth's spacing (a flat or gently curved cloth never brings them closer than the
-/// thickness). Serial and in a fixed order: the result does not depend on the thread count.
+/// Neighbours in the cloth are not pairs: a particle and a triangle (or two edges) of the
+/// same cloth whose rest distance (nearest corners) is under 1.7 thicknesses or 1.5 of the
+/// cloth's spacings (a flat or gently curved cloth never brings them closer than the
+/// thickness). The search runs in parallel and the projection serially, both in a fixed
+/// order: the result does not depend on the thread count.
 class ClothContact {
 public:
     void configure(std::span<const Cloth> cloths, const ClothContactSettings& s);
@@ -44,13 +45,15 @@ public:
 
     /// Collects the pairs for a step from x0 (positions at its start) to x1 (where they
     /// are, or are predicted to be, at its end); the swept boxes grow by the thickness and
-    /// `widen` (m, for the error of a prediction).
+    /// `widen` (m, for the error of a prediction). In parallel over the particles and over
+    /// the edges; the pairs come in the same order for any thread count.
     void find(std::span<const Vec3> x0, std::span<const Vec3> x1, std::span<const double> invMass,
               double widen = 0.0);
+    /// The largest thickness of the configured cloths, m.
+    double maxThickness() const;
     /// Projects every pair found; prevX are the positions at the start of this (sub)step,
     /// for friction. Returns the deepest violation it found, m.
-    double project(std::span<Vec3> x, std::span<const Vec3> prevX,
-                   std::span<const double> invMass);
+    double project(std::span<Vec3> x, std::span<const Vec3> prevX, std::span<const double> invMass);
 
     /// Particles held by an obstacle in this (sub)step: per particle the direction the
     /// obstacle pushed it (zero: not held). A held particle does not move against that
@@ -73,7 +76,7 @@ private:
         float thickness; ///< m
     };
     void findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
-                   std::span<const double> invMass, double grow);
+                   std::span<const double> invMass, double grow, double widen);
     double projectEdges(std::span<Vec3> x, std::span<const Vec3> prevX,
                         std::span<const double> invMass);
 
@@ -88,14 +91,19 @@ private:
     std::vector<Vec3> elo_, ehi_;
     std::vector<std::uint32_t> edgeBucketStart_, edgeBucketItems_;
     std::vector<ContactTriangle> tris_;
-    std::vector<int> clothOf_;           ///< per particle: its cloth, -1 none
-    std::vector<Vec3> rest_;             ///< per particle: rest position in its cloth
-    std::vector<double> thickness_;      ///< per cloth, m
-    std::vector<double> exclude_;        ///< per cloth: rest distance of no contact, m
+    std::vector<int> clothOf_;      ///< per particle: its cloth, -1 none
+    std::vector<Vec3> rest_;        ///< per particle: rest position in its cloth
+    std::vector<double> thickness_; ///< per cloth, m
+    std::vector<double> exclude_;   ///< per cloth: rest distance of no contact, m
     std::vector<Pair> pairs_;
     // Broad-phase scratch: buckets of triangle indices (counting sort by cell hash).
     std::vector<std::uint32_t> bucketStart_, bucketItems_;
-    std::vector<Vec3> lo_, hi_; ///< swept boxes of the triangles
+    std::vector<Vec3> lo_, hi_;   ///< swept boxes of the triangles
+    std::vector<Vec3> plo_, phi_; ///< swept boxes of the particles (find())
+    // Per thread: the pairs found and the visited stamps (find(), findEdges()).
+    std::vector<std::vector<Pair>> threadPairs_;
+    std::vector<std::vector<EdgePair>> threadEdgePairs_;
+    std::vector<std::vector<std::uint32_t>> threadSeen_;
 };
 
 } // namespace telar::physics

@@ -1,8 +1,8 @@
 #pragma once
 #include "BendingSet.h"
 #include "Body.h"
-#include "ClothContact.h"
 #include "Cloth.h"
+#include "ClothContact.h"
 #include "Collider.h"
 #include "Force.h"
 #include "Health.h"
@@ -77,7 +77,9 @@ public:
     /// Contact between cloth surfaces: each cloth against itself and/or against the others
     /// (ClothContact), each cloth at its Cloth::thickness. Off by default.
     void setClothContact(const ClothContactSettings& s);
-    const ClothContactSettings& clothContactSettings() const { return clothContact_.settings(); }
+    /// The settings last given to setClothContact() (the contact itself is configured with
+    /// them at the next step).
+    const ClothContactSettings& clothContactSettings() const { return clothSettings_; }
     /// Deepest cloth-on-cloth violation the last step resolved, m.
     double lastClothPush() const { return clothPush_; }
 

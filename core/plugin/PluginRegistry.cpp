@@ -236,6 +236,20 @@ const ScenePlugin* PluginRegistry::scene(const QString& id) const {
     return nullptr;
 }
 
+SimulationSettings PluginRegistry::defaultSimulation(const ScenePlugin* sp) const {
+    int api = kPluginApiVersion;
+    for (const auto& e : entries_)
+        if (e->scene == sp)
+            api = e->info.apiVersion;
+    SimulationSettings s = sp->defaultSimulation();
+    if (api < 6) {
+        const SimulationSettings fresh;
+        s.selfCollision = fresh.selfCollision;
+        s.clothCollision = fresh.clothCollision;
+    }
+    return s;
+}
+
 const ForcePlugin* PluginRegistry::force(const QString& id) const {
     for (const auto& e : entries_)
         if (e->force && e->info.id == id)

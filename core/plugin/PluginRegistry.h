@@ -63,6 +63,11 @@ public:
     bool loadFile(const QString& file);
 
     const ScenePlugin* scene(const QString& id) const;
+    /// sp->defaultSimulation() for a scene plugin of this registry, safe for one built
+    /// against an older SDK: SimulationSettings grows at its end (API 6: selfCollision,
+    /// clothCollision), and such a plugin's smaller struct leaves those members unwritten,
+    /// so they take SimulationSettings' own defaults. Every host call goes through here.
+    SimulationSettings defaultSimulation(const ScenePlugin* sp) const;
     const ForcePlugin* force(const QString& id) const;
     QList<PluginInfo> scenes() const; ///< sorted by id
     /// The force plugins a scene's force list may name (not the cloth models), by id.

@@ -352,6 +352,13 @@ physics::Fabric physicsFabric(const FabricDesc& d) {
     return f;
 }
 
+double clothThickness(const FabricDesc* f) {
+    if (!f)
+        return kSpringClothThickness;
+    return std::isfinite(f->thickness) && f->thickness > kMinClothThickness ? f->thickness
+                                                                            : kMinClothThickness;
+}
+
 ClothId WorldBuilder::addCloth(const ClothDesc& d) {
     return addClothOf(d, nullptr);
 }
@@ -380,6 +387,7 @@ ClothId WorldBuilder::addClothOf(const ClothDesc& d, const FabricDesc* f,
     b.structural = params(d.structural);
     b.bend = params(d.bend);
     b.shear = params(d.shear);
+    b.thickness = clothThickness(f);
     if (f)
         b.fabric = physicsFabric(*f);
     if (o) {

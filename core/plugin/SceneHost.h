@@ -80,6 +80,15 @@ private:
 /// The physics core's fabric for the SDK's (the same values, SI units).
 physics::Fabric physicsFabric(const FabricDesc& d);
 
+/// Cloth::thickness of a fabric cloth is at least this, m: the measured 0.2–1 mm of most
+/// fabrics leave the cloth contact (ClothContact) too little room to catch a particle within
+/// a step, so thinner fabrics are kept 1 mm apart.
+inline constexpr double kMinClothThickness = 0.001;
+/// Cloth::thickness of a cloth of per-spring constants (no fabric), m: 4 mm, illustrative.
+inline constexpr double kSpringClothThickness = 0.004;
+/// The thickness the cloth contact keeps around a cloth of fabric f (none: springs), m.
+double clothThickness(const FabricDesc* f);
+
 class WorldBuilder final : public SceneBuilder {
 public:
     WorldBuilder(WorldContext& ctx, SceneLook& look) : ctx_(ctx), look_(look) {}

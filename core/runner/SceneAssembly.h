@@ -56,7 +56,8 @@ public:
     /// Refuses an integrator that cannot take the forces of w's internal-force models (the
     /// implicit and XPBD solvers, which need Jacobians or constraints); names the cloth.
     static Status checkIntegrator(const physics::World& w, const SimulationSettings& s);
-    /// Sets the world's settings that are not the solver (strain limit, unhealthy level).
+    /// Sets the world's settings that are not the solver (strain limit, unhealthy level,
+    /// cloth contact).
     static void applyWorldSettings(physics::World& w, const SimulationSettings& s);
 
 private:

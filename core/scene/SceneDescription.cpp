@@ -100,7 +100,7 @@ Result<SceneDescription> makeDefaultDescription(const PluginRegistry& reg, const
         f.enabled = r.enabled;
         d.forces << f;
     }
-    d.simulation = sp->defaultSimulation();
+    d.simulation = reg.defaultSimulation(sp);
     if (Status valid = validateDescription(reg, &d); !valid)
         return Failure{
             tr("scene \"%1\": its own defaults are invalid: %2").arg(sceneId, valid.error())};

@@ -17,6 +17,7 @@
 #include <QSaveFile>
 #include <QSet>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -114,6 +115,7 @@ struct Reader {
     SceneDescription* d;
     QStringList* warnings;
     QString error;
+    int formatMajor = 0, formatMinor = 0; ///< the file's format version
 
     bool fail(const QString& path, const QString& msg) {
         error = path.isEmpty() ? QStringLiteral("%1: %2").arg(name, msg)
@@ -188,6 +190,8 @@ struct Reader {
         if (major < 1)
             return fail(QStringLiteral("version"),
                         tr("\"%1\" is not a known scene format version").arg(text));
+        formatMajor = major;
+        formatMinor = std::max(0, text.section(QLatin1Char('.'), 1, 1).toInt()); // "1": 1.0
         return true;
     }
 
@@ -256,8 +260,14 @@ struct Reader {
         return true;
     }
 
-    bool readSimulation(const QJsonObject& root, const ScenePlugin* sp) {
-        d->simulation = sp->defaultSimulation();
+    bool readSimulation(const QJsonObject& root, const ScenePlugin* sp, const PluginRegistry& reg) {
+        d->simulation = reg.defaultSimulation(sp);
+        if (formatMajor == 1 && formatMinor < 3) {
+            // Written before cloth contact existed: it ran without, whatever the scene's
+            // defaults are now (the keys, if present after all, still count).
+            d->simulation.selfCollision = false;
+            d->simulation.clothCollision = false;
+        }
         const QJsonValue sv = root.value(QStringLiteral("simulation"));
         if (sv.isUndefined())
             return true;
@@ -272,7 +282,9 @@ struct Reader {
             }
             QVariant v = it.value().toVariant();
             if (it.value().isString() && it.key() != QLatin1String("integrator") &&
-                it.key() != QLatin1String("longRange") && it.key() != QLatin1String("multilevel"))
+                it.key() != QLatin1String("longRange") && it.key() != QLatin1String("multilevel") &&
+                it.key() != QLatin1String("selfCollision") &&
+                it.key() != QLatin1String("clothCollision"))
                 return fail(path, tr("%1 is not a number").arg(jsonType(it.value())));
             if (Status set = setSimulationValue(&d->simulation, it.key(), v); !set)
                 return fail(QString(), set.error());
@@ -772,8 +784,9 @@ Result<Contents> parseImpl(const QByteArray& bytes, const QString& name,
         return Failure{tr("%1: scene.id: unknown scene \"%2\" (available: %3)")
                            .arg(name, r.description.sceneId, availableScenes(reg))};
     }
-    if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp) || !rd.readCamera(root) ||
-        !rd.readPins(root) || !rd.readDrags(root) || !rd.readObjects(root)) {
+    if (!rd.readForces(root, sp, reg) || !rd.readSimulation(root, sp, reg) ||
+        !rd.readCamera(root) || !rd.readPins(root) || !rd.readDrags(root) ||
+        !rd.readObjects(root)) {
         return Failure{rd.error};
     }
     QStringList w;

@@ -12,13 +12,16 @@ namespace telar {
 /// The .telar scene file: JSON with "format": "telar-scene", "version" (major.minor),
 /// "app" (writing app version), "scene" {id, version, values}, "forces" [{id, version,
 /// enabled, values}], "simulation" {integrator, dt, substeps, seed, solverSubsteps,
-/// solverIterations, longRange, multilevel, strainLimit}, "camera".
+/// solverIterations, longRange, multilevel, strainLimit, selfCollision, clothCollision,
+/// warnStrain, unhealthyStrain}, "camera".
 /// Format history: 1.0 first; 1.1 adds the solver knobs to "simulation" (a 1.0 file has
-/// none: they take their defaults; a 1.0 reader keeps them as unknown keys).
+/// none: they take their defaults; a 1.0 reader keeps them as unknown keys); 1.2 pins and
+/// drags; 1.3 adds cloth contact (selfCollision, clothCollision) to "simulation": a file
+/// older than 1.3 runs without it, whatever the scene's defaults.
 namespace SceneFile {
 
 inline constexpr int kFormatMajor = 1;
-inline constexpr int kFormatMinor = 2; ///< 2: pins and drags
+inline constexpr int kFormatMinor = 3; ///< 2: pins and drags; 3: cloth contact
 
 /// A scene file read and validated.
 struct Contents {

@@ -32,8 +32,9 @@ struct Def {
 
 // Apply modes: dt, substeps and the health levels are read at every step, the strain limit
 // and the unhealthy level are set on the world at once (Live); the seed seeds the forces
-// (Forces); the integrator and its knobs are fixed when the solver is made (Solver).
-constexpr std::array<Def, 11> kDefs{{
+// (Forces); the integrator and its knobs are fixed when the solver is made (Solver). Cloth
+// contact is switched on the world at once (Live), for every integrator.
+constexpr std::array<Def, 13> kDefs{{
     {"integrator", ParamType::Enum, 0, 0, ApplyMode::Solver, ""},
     {"dt", ParamType::Double, kMinDt, kMaxDt, ApplyMode::Live, ""},
     {"substeps", ParamType::Int, 1, kMaxSubsteps, ApplyMode::Live, ""},
@@ -44,6 +45,8 @@ constexpr std::array<Def, 11> kDefs{{
     {"longRange", ParamType::Bool, 0, 0, ApplyMode::Solver, "xpbd"},
     {"multilevel", ParamType::Bool, 0, 0, ApplyMode::Solver, "xpbd"},
     {"strainLimit", ParamType::Double, 0, kMaxStrainLimit, ApplyMode::Live, ""},
+    {"selfCollision", ParamType::Bool, 0, 0, ApplyMode::Live, ""},
+    {"clothCollision", ParamType::Bool, 0, 0, ApplyMode::Live, ""},
     {"warnStrain", ParamType::Double, kMinHealthStrain, kMaxHealthStrain, ApplyMode::Live, ""},
     {"unhealthyStrain", ParamType::Double, kMinHealthStrain, kMaxHealthStrain, ApplyMode::Live, ""},
 }};
@@ -101,6 +104,7 @@ QString integratorLabel(const QString& id) {
 void describeSpec(ParamSpec& s) {
     const QString solver = QCoreApplication::translate("SimulationSchema", "Solver");
     const QString health = QCoreApplication::translate("SimulationSchema", "Health");
+    const QString contact = QCoreApplication::translate("SimulationSchema", "Cloth contact");
     s.group = solver;
     const QString k = s.key;
     if (k == QLatin1String("integrator")) {
@@ -156,6 +160,22 @@ void describeSpec(ParamSpec& s) {
             "Every integrator: after each step, structural springs are shortened "
             "to at most (1 + limit) × their rest length (Provot 1995); 0 = off");
         s.step = 0.01;
+    } else if (k == QLatin1String("selfCollision")) {
+        s.group = contact;
+        s.label = QCoreApplication::translate("SimulationSchema", "Self collision");
+        s.tooltip = QCoreApplication::translate(
+            "SimulationSchema",
+            "Every integrator: each cloth is kept its thickness away from its own surface, "
+            "so that a fold does not pass through itself. Experimental: slower (several times at "
+            "16,000 particles), and a cloth piled on itself can over-stretch (docs/solvers.md)");
+    } else if (k == QLatin1String("clothCollision")) {
+        s.group = contact;
+        s.label = QCoreApplication::translate("SimulationSchema", "Cloth on cloth");
+        s.tooltip = QCoreApplication::translate(
+            "SimulationSchema",
+            "Every integrator: cloths are kept apart by their thicknesses (the mean of "
+            "the two), so that one lies on another instead of passing through. Experimental: "
+            "slower, see docs/solvers.md");
     } else if (k == QLatin1String("warnStrain")) {
         s.group = health;
         s.label = QCoreApplication::translate("SimulationSchema", "Strain warning");
@@ -234,6 +254,10 @@ QVariant simulationValue(const SimulationSettings& s, const QString& key) {
         return s.multilevel;
     if (key == QLatin1String("strainLimit"))
         return s.strainLimit;
+    if (key == QLatin1String("selfCollision"))
+        return s.selfCollision;
+    if (key == QLatin1String("clothCollision"))
+        return s.clothCollision;
     if (key == QLatin1String("warnStrain"))
         return s.warnStrain;
     if (key == QLatin1String("unhealthyStrain"))
@@ -315,7 +339,14 @@ Status setSimulationValue(SimulationSettings* s, const QString& key, const QVari
     if (def->type == ParamType::Bool) {
         if (v.typeId() != QMetaType::Bool)
             return Failure{tr("%1: %2 is not true or false").arg(name, describeValue(v))};
-        (key == QLatin1String("longRange") ? s->longRange : s->multilevel) = v.toBool();
+        bool* flag = &s->multilevel;
+        if (key == QLatin1String("longRange"))
+            flag = &s->longRange;
+        else if (key == QLatin1String("selfCollision"))
+            flag = &s->selfCollision;
+        else if (key == QLatin1String("clothCollision"))
+            flag = &s->clothCollision;
+        *flag = v.toBool();
         return Status::success();
     }
     if (key == QLatin1String("strainLimit"))

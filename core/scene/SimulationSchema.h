@@ -14,8 +14,8 @@
 namespace telar {
 
 /// "integrator", "dt", "substeps", "seed", "solverSubsteps", "solverIterations", "longRange",
-/// "multilevel", "strainLimit", "warnStrain", "unhealthyStrain" (the order of the scene file
-/// and the Simulation dock).
+/// "multilevel", "strainLimit", "selfCollision", "clothCollision", "warnStrain",
+/// "unhealthyStrain" (the order of the scene file and the Simulation dock).
 QStringList simulationKeys();
 /// The settings as a ParamSchema (labels and tooltips in the current language; the limits,
 /// defaults and apply modes are those the scene file and the runner check). Built at each

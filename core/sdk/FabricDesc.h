@@ -15,7 +15,7 @@ struct FabricDesc {
     double bendingWarp = 5e-6;   ///< N·m: moment per unit width per unit curvature along u
     double bendingWeft = 5e-6;   ///< N·m, along v
     double dampingTime = 0.001;  ///< s: stiffness-proportional damping, c = τ k
-    double thickness = 0.0005;   ///< m
+    double thickness = 0.0005;   ///< m; the cloth contact keeps the cloth >= 1 mm apart
 };
 
 } // namespace telar

@@ -17,6 +17,9 @@ namespace telar {
 ///    after every member of 4, and clothparams' fabric keys); internal-force models (force
 ///    plugins with "clothModel": true, FabricClothOptions, ForceInput::materials appended).
 ///    Plugins built for 4 still load.
-inline constexpr int kPluginApiVersion = 5;
+/// 6: cloth contact, SimulationSettings::selfCollision and clothCollision appended; the host
+///    takes a plugin's defaultSimulation() through PluginRegistry::defaultSimulation(), which
+///    gives a plugin built for 4 or 5 (a smaller struct) the members' defaults (off).
+inline constexpr int kPluginApiVersion = 6;
 inline constexpr int kPluginCompatVersion = 4;
 } // namespace telar

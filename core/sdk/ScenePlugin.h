@@ -33,6 +33,11 @@ struct SimulationSettings {
     // is reported as over-stretched but goes on; at unhealthyStrain it stops as unhealthy.
     double warnStrain = 0.5;      ///< a warning above 50 % stretch
     double unhealthyStrain = 9.0; ///< stops the run (10x the rest length)
+    // Contact between cloth surfaces (issue 15), every integrator; off unless a scene or its
+    // file turns it on. Appended after every member above, so that their offsets stay those
+    // of earlier SDKs.
+    bool selfCollision = false;  ///< each cloth against itself
+    bool clothCollision = false; ///< cloths against each other
     bool operator==(const SimulationSettings&) const = default;
 };
 

@@ -165,7 +165,10 @@ set(bad_args_6 no-such-file.telar --grab bad.png)
 # Bounded work: 1e9 physics steps are refused at once, not run (the TIMEOUT catches a run).
 set(bad_args_7 --scene flag --set simulation.dt=1e-6 --grab bad.png --after 1000)
 set(bad_match_7 "--after 1000: .* physics steps")
-foreach(i RANGE 1 7)
+# A simulation switch that is neither on nor off is named (cloth contact, issue 15).
+set(bad_args_8 --scene flag --set simulation.selfCollision=maybe)
+set(bad_match_8 "simulation.selfCollision: .maybe. is not true or false")
+foreach(i RANGE 1 8)
     string(REPLACE ";" " " label "${bad_args_${i}}")
     add_test(NAME "telar.badargs.${label}"
              COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 "-DCOMMAND=$<TARGET_FILE:telar>;${bad_args_${i}}"

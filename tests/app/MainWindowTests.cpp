@@ -2,6 +2,7 @@
 // reopen keep every value, a dirty document asks before it is dropped. The questions are
 // answered by overriding the window's hooks: nothing modal ever opens.
 #include "AppTestSupport.h"
+#include "BoolEditor.h"
 #include "Document.h"
 #include "DoubleEditor.h"
 #include "ForceListWidget.h"
@@ -15,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QTemporaryDir>
@@ -121,6 +123,35 @@ TEST_F(MainWindowTest, SimulationDockEnablesTheKnobsOfTheChosenIntegrator) {
     EXPECT_TRUE(ParamEditor::tooltipFor(sub->spec()).contains("XPBD"));
     EXPECT_TRUE(
         ParamEditor::tooltipFor(form->editor("solverIterations")->spec()).contains("implicit"));
+}
+
+TEST_F(MainWindowTest, SimulationDockSwitchesClothContactWithUndo) {
+    ParamForm* form = window->simulationForm();
+    ASSERT_TRUE(form);
+    Document* doc = window->document();
+    for (const char* k : {"selfCollision", "clothCollision"}) {
+        SCOPED_TRACE(k);
+        auto* box = qobject_cast<BoolEditor*>(form->editor(k));
+        ASSERT_TRUE(box) << "a check box";
+        EXPECT_TRUE(box->isEnabled()) << "every integrator";
+        const QString path = QStringLiteral("simulation.") + k;
+        EXPECT_EQ(doc->value(path), QVariant(false));
+        EXPECT_FALSE(box->checkBox()->isChecked());
+        box->checkBox()->setChecked(true); // as the user clicking it
+        EXPECT_EQ(doc->value(path), QVariant(true));
+        EXPECT_TRUE(window->isWindowModified());
+        window->action("actionUndo")->trigger();
+        EXPECT_EQ(doc->value(path), QVariant(false));
+        EXPECT_FALSE(box->checkBox()->isChecked()) << "the form follows undo";
+        window->action("actionRedo")->trigger();
+        EXPECT_EQ(doc->value(path), QVariant(true));
+        EXPECT_TRUE(box->checkBox()->isChecked());
+        doc->editValue("simulation.integrator", QStringLiteral("implicit"));
+        EXPECT_TRUE(box->isEnabled()) << "every integrator";
+        EXPECT_EQ(doc->description().simulation.integrator, QStringLiteral("implicit"));
+    }
+    EXPECT_TRUE(doc->description().simulation.selfCollision);
+    EXPECT_TRUE(doc->description().simulation.clothCollision);
 }
 
 TEST_F(MainWindowTest, SaveAndReopenThroughTheActionsKeepsEveryValue) {

@@ -864,6 +864,32 @@ TEST_F(WindowTest, TheObjectsDockAddsMovesRenamesAndRemovesASphereWithUndo) {
     EXPECT_EQ(window->document()->description().objects.size(), 1);
 }
 
+TEST(StartPlan, TheClothContactSwitchesAreSetFromTheCommandLine) {
+    TELAR_REQUIRE_SCENES("drop");
+    CommandLine cl;
+    ASSERT_FALSE(CommandLine::parse(
+        {QStringLiteral("--scene"), QStringLiteral("drop"), QStringLiteral("--set"),
+         QStringLiteral("simulation.selfCollision=on"), QStringLiteral("--set"),
+         QStringLiteral("simulation.clothCollision=true")},
+        &cl));
+    const StartPlan plan = planStart(registry(), cl);
+    ASSERT_TRUE(plan.description) << plan.problem.toStdString();
+    EXPECT_TRUE(plan.description->simulation.selfCollision);
+    EXPECT_TRUE(plan.description->simulation.clothCollision);
+    CommandLine bad;
+    ASSERT_FALSE(CommandLine::parse({QStringLiteral("--scene"), QStringLiteral("drop"),
+                                     QStringLiteral("--set"),
+                                     QStringLiteral("simulation.selfCollision=maybe")},
+                                    &bad));
+    testing::internal::CaptureStderr();
+    const StartPlan refused = planStart(registry(), bad);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(refused.exitCode, 2);
+    EXPECT_NE(err.find("simulation.selfCollision: \"maybe\" is not true or false"),
+              std::string::npos)
+        << err;
+}
+
 TEST(StartPlan, SetValuesApplyInAnyOrder) {
     // The study's energies need an explicit integrator: given before it, the model is tried
     // again once the integrator is set (as telar-cli run does); a value refused for good is

@@ -3,8 +3,10 @@
 #include "CliSupport.h"
 #include "TestSupport.h"
 
+#include "recording/RecordingReader.h"
 #include "scene/SceneFile.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -155,6 +157,27 @@ TEST(Cli, RunPrintsTheSummary) {
     for (const char* w : {"particles", "steps/s", "lowest y", "highest y", "largest strain",
                           "kinetic energy", "deepest penetration", "healthy", "centroid"})
         EXPECT_TRUE(t.out.contains(w)) << w;
+}
+
+TEST(Cli, RunSetsTheClothContactSwitches) {
+    // Accepted, and what the run used (its recording's description) has them.
+    QTemporaryDir dir;
+    const QString rec = dir.filePath("contact.telarrec");
+    const Result r = cli({"run", "test-cloth", "--duration", "0.1", "--json", "--set",
+                          "simulation.selfCollision=on", "--set", "simulation.clothCollision=off",
+                          "--record", rec, "--fps", "20"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.json()["healthy"].toBool());
+    QFile f(rec);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    telar::RecordingReader reader;
+    ASSERT_TRUE(reader.openBytes(f.readAll(), "contact.telarrec")) << reader.error().toStdString();
+    const QJsonObject sim =
+        QJsonDocument::fromJson(reader.info().sceneDescription).object()["simulation"].toObject();
+    EXPECT_EQ(sim["selfCollision"], QJsonValue(true));
+    EXPECT_EQ(sim["clothCollision"], QJsonValue(false));
+    expectBadInput({"run", "test-cloth", "--set", "simulation.selfCollision=maybe"},
+                   {"simulation.selfCollision", "maybe", "true or false"});
 }
 
 TEST(Cli, RunAFile) {

@@ -86,7 +86,7 @@ TEST(SimulationSchema, ListsEverySettingInFileOrder) {
     for (const ParamSpec& s : schema.specs())
         keys << s.key;
     EXPECT_EQ(keys, simulationKeys());
-    EXPECT_EQ(keys.size(), 11);
+    EXPECT_EQ(keys.size(), 13);
     // Every setting of SimulationSettings has a key, and the defaults are the struct's.
     const SimulationSettings def;
     for (const ParamSpec& s : schema.specs()) {
@@ -153,7 +153,8 @@ TEST(SimulationSchema, ApplyModesSayWhatAnEditNeeds) {
     EXPECT_EQ(simulationApplyMode("longRange"), ApplyMode::Solver);
     EXPECT_EQ(simulationApplyMode("multilevel"), ApplyMode::Solver);
     EXPECT_EQ(simulationApplyMode("seed"), ApplyMode::Forces);
-    for (const char* live : {"dt", "substeps", "strainLimit", "warnStrain", "unhealthyStrain"})
+    for (const char* live : {"dt", "substeps", "strainLimit", "selfCollision", "clothCollision",
+                             "warnStrain", "unhealthyStrain"})
         EXPECT_EQ(simulationApplyMode(live), ApplyMode::Live) << live;
     const ParamSchema schema = makeSimulationSchema();
     for (const ParamSpec& s : schema.specs())
@@ -161,6 +162,33 @@ TEST(SimulationSchema, ApplyModesSayWhatAnEditNeeds) {
     EXPECT_EQ(applyModeName(ApplyMode::Solver), "solver");
     EXPECT_EQ(schema.toJson().value("parameters").toArray().at(3).toObject().value("apply"),
               "forces");
+}
+
+TEST(SimulationSchema, ClothContactSwitchesAreLiveSwitchesOffByDefault) {
+    const ParamSchema schema = makeSimulationSchema();
+    for (const char* k : {"selfCollision", "clothCollision"}) {
+        const ParamSpec* spec = schema.find(k);
+        ASSERT_NE(spec, nullptr) << k;
+        EXPECT_EQ(spec->type, ParamType::Bool) << k;
+        EXPECT_EQ(spec->defaultValue, QVariant(false)) << k;
+        EXPECT_EQ(spec->group, schema.find("selfCollision")->group) << "one group";
+        EXPECT_EQ(simulationApplyMode(k), ApplyMode::Live) << k;
+        for (const QString& integrator : knownIntegrators())
+            EXPECT_TRUE(simulationKeyApplies(k, integrator)) << k << " " << str(integrator);
+    }
+    SimulationSettings s;
+    QString e;
+    ASSERT_TRUE(parseSimulationValue(&s, "selfCollision", "on").into(&e)) << str(e);
+    EXPECT_TRUE(s.selfCollision);
+    EXPECT_FALSE(s.clothCollision);
+    ASSERT_TRUE(parseSimulationValue(&s, "clothCollision", "true").into(&e)) << str(e);
+    EXPECT_TRUE(s.clothCollision);
+    EXPECT_FALSE(parseSimulationValue(&s, "selfCollision", "maybe").into(&e));
+    EXPECT_EQ(e, "simulation.selfCollision: \"maybe\" is not true or false");
+    EXPECT_TRUE(s.selfCollision) << "a refused value changes nothing";
+    EXPECT_FALSE(setSimulationValue(&s, "clothCollision", 1).into(&e));
+    EXPECT_EQ(e, "simulation.clothCollision: 1 is not true or false");
+    EXPECT_EQ(simulationValues(s).value("selfCollision"), QVariant(true));
 }
 
 TEST(SimulationSchema, IntegratorChoicesAreTheSolversThatExist) {
@@ -256,6 +284,48 @@ TEST(RunnerEdit, ApplyingADescriptionSaysWhatItNeeded) {
     ASSERT_TRUE(res);
     EXPECT_EQ(*res, EditEffect::SceneRebuilt);
     EXPECT_EQ(r.time(), 0.0);
+}
+
+TEST(RunnerEdit, ClothContactReachesTheWorldAtLoadAndLive) {
+    Runner r(testRegistry());
+    QString e;
+    SceneDescription d = testClothDefaults();
+    d.simulation.selfCollision = true;
+    ASSERT_TRUE(r.load(d).into(&e)) << str(e);
+    EXPECT_TRUE(r.world().clothContactSettings().self) << "set when the world is built";
+    EXPECT_FALSE(r.world().clothContactSettings().between);
+    EXPECT_EQ(r.world().clothContactSettings().friction, physics::ClothContactSettings{}.friction);
+    for (int i = 0; i < 5; ++i)
+        ASSERT_FALSE(r.step()) << "healthy";
+    const double t = r.time();
+    // Toggled live: the running world follows, the run goes on.
+    Result<EditEffect> res = r.setValueText("simulation.clothCollision", "on");
+    ASSERT_TRUE(res) << str(res.error());
+    EXPECT_EQ(*res, EditEffect::Live);
+    EXPECT_TRUE(r.world().clothContactSettings().between);
+    EXPECT_TRUE(r.world().clothContactSettings().self);
+    res = r.edit(ParamPath::simulation("selfCollision"), false);
+    ASSERT_TRUE(res) << str(res.error());
+    EXPECT_EQ(*res, EditEffect::Live);
+    EXPECT_FALSE(r.world().clothContactSettings().self);
+    EXPECT_EQ(r.time(), t);
+    ASSERT_FALSE(r.step()) << "healthy";
+    // A whole description (the desktop's path) does the same.
+    SceneDescription next = r.description();
+    EXPECT_TRUE(next.simulation.clothCollision);
+    next.simulation.clothCollision = false;
+    next.simulation.selfCollision = true;
+    res = r.apply(next);
+    ASSERT_TRUE(res) << str(res.error());
+    EXPECT_EQ(*res, EditEffect::Live);
+    EXPECT_TRUE(r.world().clothContactSettings().self);
+    EXPECT_FALSE(r.world().clothContactSettings().between);
+    EXPECT_GT(r.time(), t);
+    // A rebuild makes a new world with the settings of the description.
+    ASSERT_TRUE(r.setValue("scene.width", 8).into(&e)) << str(e);
+    EXPECT_EQ(r.time(), 0.0);
+    EXPECT_TRUE(r.world().clothContactSettings().self);
+    EXPECT_FALSE(r.world().clothContactSettings().between);
 }
 
 // --- one set of cloth keys ----------------------------------------------------------------

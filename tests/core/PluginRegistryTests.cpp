@@ -3,6 +3,7 @@
 #include "TestSupport.h"
 
 #include "plugin/PluginRegistry.h"
+#include "scene/SceneDescription.h"
 
 #include <QDir>
 #include <QLocale>
@@ -52,7 +53,7 @@ TEST(PluginRegistry, LoadsTheGoodTestPlugins) {
     EXPECT_EQ(reg.scenes()[0].id, "test-cloth");
     EXPECT_EQ(reg.scenes()[0].version, "1.2.0");
     EXPECT_EQ(reg.scenes()[0].kind, "scene");
-    EXPECT_EQ(reg.scenes()[0].apiVersion, 4); // built for API 4: still loads under 5
+    EXPECT_EQ(reg.scenes()[0].apiVersion, 4); // built for API 4: still loads under 6
     EXPECT_TRUE(reg.scenes()[0].file.endsWith(".so"));
     ASSERT_EQ(reg.forces().size(), 2);
     EXPECT_EQ(reg.forces()[0].id, "test-push"); // sorted by id
@@ -63,6 +64,28 @@ TEST(PluginRegistry, LoadsTheGoodTestPlugins) {
     EXPECT_EQ(reg.scene("test-wind"), nullptr);
     ASSERT_NE(reg.info("force", "test-push"), nullptr);
     EXPECT_EQ(reg.info("scene", "test-push"), nullptr);
+}
+
+TEST(PluginRegistry, APluginBuiltForAnOlderApiGetsTheDefaultsOfWhatItsStructLacks) {
+    PluginRegistry reg;
+    reg.scanFolder(QStringLiteral(TELAR_TEST_PLUGIN_DIR));
+    const ScenePlugin* sp = reg.scene(QStringLiteral("test-cloth"));
+    ASSERT_NE(sp, nullptr);
+    ASSERT_EQ(reg.info(QStringLiteral("scene"), QStringLiteral("test-cloth"))->apiVersion, 4);
+    // The plugin writes the appended members (as stale memory would): the host drops them.
+    const SimulationSettings raw = sp->defaultSimulation();
+    ASSERT_TRUE(raw.selfCollision && raw.clothCollision);
+    const SimulationSettings s = reg.defaultSimulation(sp);
+    EXPECT_FALSE(s.selfCollision) << "appended in API 6: the default";
+    EXPECT_FALSE(s.clothCollision);
+    SimulationSettings expected = raw;
+    expected.selfCollision = expected.clothCollision = false;
+    EXPECT_EQ(s, expected) << "what API 4 had is the plugin's";
+    // And every path of the host that starts a description from the plugin.
+    const Result<SceneDescription> d = makeDefaultDescription(reg, QStringLiteral("test-cloth"));
+    ASSERT_TRUE(d) << d.error().toStdString();
+    EXPECT_FALSE(d->simulation.selfCollision);
+    EXPECT_EQ(d->simulation.integrator, QStringLiteral("rk4"));
 }
 
 TEST(PluginRegistry, ScanningTheSameFolderTwiceIsNotADuplicate) {
@@ -109,19 +132,20 @@ TEST_F(BrokenPlugins, WrongApiVersionIsRefused) {
     // Newer than this build: the plugin needs a newer Telar.
     EXPECT_TRUE(reasonMentions(
         reg, "broken_wrong_api",
-        {"API version", "99", "test-wrong-api", "apiVersion 4 to 5", "newer Telar"}));
+        {"API version", "99", "test-wrong-api", "apiVersion 4 to 6", "newer Telar"}));
     EXPECT_EQ(reg.scene("test-wrong-api"), nullptr);
     // Older than the compatible range (3, the API before the SDK): it must be rebuilt.
     EXPECT_TRUE(reasonMentions(reg, "broken_old_api",
-                               {"API version 3", "test-old-api", "apiVersion 4 to 5", "rebuild"}));
+                               {"API version 3", "test-old-api", "apiVersion 4 to 6", "rebuild"}));
     EXPECT_EQ(reg.scene("test-old-api"), nullptr);
 }
 
-// The SDK (API 4) broke every older plugin, so the compatible range starts at 4; API 5 only
-// added (fabrics), so the test plugins, built for 4 against the SDK only (telar_sdk), load.
+// The SDK (API 4) broke every older plugin, so the compatible range starts at 4; APIs 5 and 6
+// only added (fabrics; cloth contact), so the test plugins, built for 4 against the SDK only
+// (telar_sdk), load.
 TEST(PluginApi, ThePluginsOfTheSdkApiLoad) {
     EXPECT_EQ(kPluginCompatVersion, 4);
-    EXPECT_EQ(kPluginApiVersion, 5);
+    EXPECT_EQ(kPluginApiVersion, 6);
     for (const char* id : {"test-push", "test-wind"}) {
         const PluginInfo* p = testRegistry().info("force", id);
         ASSERT_NE(p, nullptr) << id;

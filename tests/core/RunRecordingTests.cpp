@@ -273,3 +273,35 @@ TEST(RunRecording, XpbdKnobsAreRecordedAndResimulated) {
     EXPECT_EQ(again.size(), original.size());
     EXPECT_TRUE(again == original);
 }
+
+// The cloth contact switches are part of the recorded description: a run with them on
+// re-simulates with them on, to the same bytes.
+TEST(RunRecording, ClothContactIsRecordedAndResimulated) {
+    SceneDescription d = testScene();
+    d.simulation.selfCollision = true;
+    d.simulation.clothCollision = true;
+    Runner runner(testRegistry());
+    QString e;
+    ASSERT_TRUE(runner.load(d).into(&e)) << e.toStdString();
+    ASSERT_TRUE(runner.world().clothContactSettings().self);
+    ASSERT_TRUE(runner.scheduleAction(0.1, "release", true).into(&e)) << e.toStdString();
+    QByteArray original;
+    QBuffer buf(&original);
+    buf.open(QIODevice::WriteOnly);
+    RunRecorder rec;
+    ASSERT_TRUE(rec.start(runner, testRegistry(), &buf, 20.0).into(&e)) << e.toStdString();
+    runScene(runner, 0.3, [&](const Runner& r) { EXPECT_TRUE(rec.afterStep(r)); });
+    ASSERT_TRUE(rec.finish(runner).into(&e)) << e.toStdString();
+
+    RecordingReader r;
+    ASSERT_TRUE(r.openBytes(original, "contact.telarrec")) << r.error().toStdString();
+    const QJsonObject sim =
+        QJsonDocument::fromJson(r.info().sceneDescription).object()["simulation"].toObject();
+    EXPECT_EQ(sim["selfCollision"], QJsonValue(true));
+    EXPECT_EQ(sim["clothCollision"], QJsonValue(true));
+    QByteArray again;
+    QBuffer buf2(&again);
+    buf2.open(QIODevice::WriteOnly);
+    ASSERT_TRUE(RunRecorder::resimulate(r, testRegistry(), &buf2).into(&e)) << e.toStdString();
+    EXPECT_TRUE(again == original) << again.size() << " vs " << original.size() << " bytes";
+}

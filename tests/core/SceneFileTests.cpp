@@ -20,6 +20,7 @@
 #include <random>
 #include <sys/resource.h>
 #include <unistd.h>
+#include <utility>
 
 using namespace telar;
 using telar::test::testRegistry;
@@ -135,7 +136,7 @@ TEST(SceneFile, WritesTheDocumentedLayout) {
     const QJsonObject o =
         QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
     EXPECT_EQ(o["format"].toString(), "telar-scene");
-    EXPECT_EQ(o["version"].toString(), "1.2");
+    EXPECT_EQ(o["version"].toString(), "1.3");
     EXPECT_FALSE(o["app"].toString().isEmpty());
     EXPECT_EQ(o["scene"]["id"].toString(), "test-cloth");
     EXPECT_EQ(o["scene"]["version"].toString(), "1.2.0");
@@ -588,6 +589,74 @@ TEST(SceneFile, OldFileWithoutSolverKnobsLoadsWithDefaults) {
     EXPECT_EQ(p.substeps, 8);
     EXPECT_EQ(p.iterations, 0);
     EXPECT_TRUE(p.longRange);
+}
+
+// --- cloth contact (format 1.3) --------------------------------------------------------
+
+TEST(SceneFile, ClothContactSwitchesRoundTrip) {
+    const QJsonObject off =
+        QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry()))
+            .object()["simulation"]
+            .toObject();
+    EXPECT_EQ(off["selfCollision"], QJsonValue(false)) << "written even when off";
+    EXPECT_EQ(off["clothCollision"], QJsonValue(false));
+    const std::pair<bool, bool> cases[] = {{true, false}, {false, true}, {true, true}};
+    for (const auto& [self, between] : cases) {
+        SceneDescription d = defaults();
+        d.simulation.selfCollision = self;
+        d.simulation.clothCollision = between;
+        const QByteArray bytes = SceneFile::serialize(d, testRegistry());
+        const QJsonObject sim = QJsonDocument::fromJson(bytes).object()["simulation"].toObject();
+        EXPECT_EQ(sim["selfCollision"], QJsonValue(self));
+        EXPECT_EQ(sim["clothCollision"], QJsonValue(between));
+        const auto r = parse(bytes);
+        ASSERT_TRUE(r.ok()) << msg(r);
+        EXPECT_TRUE(r->warnings.isEmpty()) << r->warnings.join('\n').toStdString();
+        EXPECT_TRUE(r->description == d);
+        EXPECT_EQ(r->description.simulation.selfCollision, self);
+        EXPECT_EQ(r->description.simulation.clothCollision, between);
+        EXPECT_EQ(SceneFile::serialize(r->description, testRegistry()), bytes);
+    }
+}
+
+TEST(SceneFile, AFileFromBeforeClothContactLoadsWithItOff) {
+    // A format 1.2 file as Telar wrote it before the switches existed: every other
+    // simulation key, none of these.
+    QJsonObject root =
+        QJsonDocument::fromJson(SceneFile::serialize(defaults(), testRegistry())).object();
+    root["version"] = QStringLiteral("1.2");
+    QJsonObject sim = root["simulation"].toObject();
+    sim.remove(QStringLiteral("selfCollision"));
+    sim.remove(QStringLiteral("clothCollision"));
+    sim["integrator"] = QStringLiteral("xpbd");
+    root["simulation"] = sim;
+    const auto r = parse(QJsonDocument(root).toJson());
+    ASSERT_TRUE(r.ok()) << msg(r);
+    EXPECT_TRUE(r->warnings.isEmpty()) << r->warnings.join('\n').toStdString();
+    EXPECT_EQ(r->description.simulation.integrator, "xpbd");
+    EXPECT_FALSE(r->description.simulation.selfCollision);
+    EXPECT_FALSE(r->description.simulation.clothCollision);
+    // A 1.0 file without a simulation block, too.
+    const auto old = parse(minimal());
+    ASSERT_TRUE(old.ok()) << msg(old);
+    EXPECT_FALSE(old->description.simulation.selfCollision);
+    EXPECT_FALSE(old->description.simulation.clothCollision);
+    // Written by hand into an older file, the keys still count.
+    sim["selfCollision"] = true;
+    root["simulation"] = sim;
+    const auto by = parse(QJsonDocument(root).toJson());
+    ASSERT_TRUE(by.ok()) << msg(by);
+    EXPECT_TRUE(by->description.simulation.selfCollision);
+    EXPECT_FALSE(by->description.simulation.clothCollision);
+}
+
+TEST(SceneFile, ClothContactSwitchesThatAreNotTrueOrFalseNameTheKey) {
+    auto r = parse(withValue({"simulation", "selfCollision"}, "on"));
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), "flag.telar: simulation.selfCollision: \"on\" is not true or false");
+    r = parse(withValue({"simulation", "clothCollision"}, 1));
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), "flag.telar: simulation.clothCollision: 1 is not true or false");
 }
 
 TEST(SceneFile, SolverKnobsFromCommandLineText) {

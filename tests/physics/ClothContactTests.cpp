@@ -46,14 +46,14 @@ double gapBetween(const World& w, int upper, int lower) {
 
 /// A world of a pinned lower sheet at y = 0 and a free upper one at `y`, falling with
 /// velocity `vy`, both 15×15 over 0.5 m, contact between cloths on, integrator `id`.
-std::unique_ptr<World> twoSheets(double y, double vy, const std::string& id) {
+std::unique_ptr<World> twoSheets(double y, double vy, const std::string& id, int n = 15) {
     auto w = std::make_unique<World>();
-    ClothBuilder lower = sheet("lower", 15, 0.5, 0.0);
-    for (int j = 0; j < 15; ++j)
-        for (int i = 0; i < 15; ++i)
+    ClothBuilder lower = sheet("lower", n, 0.5, 0.0);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
             lower.pins.push_back({i, j});
     lower.addTo(*w);
-    ClothBuilder upper = sheet("upper", 15, 0.45, y); // offset grid: particles over triangles
+    ClothBuilder upper = sheet("upper", n, 0.45, y); // offset grid: particles over triangles
     upper.addTo(*w);
     const Cloth& up = w->cloths()[1];
     for (Index i = 0; i < up.count(); ++i)
@@ -165,9 +165,11 @@ TEST(ClothContact, AFoldedStripStaysFolded) {
 TEST(ClothContact, SameResultOnOneAndTwoThreads) {
     auto run = [](int threads) {
         setThreadCount(threads);
-        auto w = twoSheets(0.05, -2.0, "xpbd");
+        // 2 × 24² particles: enough for the searches to run in parallel (ClothContact.cpp).
+        auto w = twoSheets(0.05, -2.0, "xpbd", 24);
+        w->setClothContact({true, true, 0.3});
         for (int k = 0; k < 40; ++k)
-            w->step(1.0 / 60.0);
+            EXPECT_FALSE(w->step(1.0 / 60.0));
         return w->state().x;
     };
     const int before = threadCount();

@@ -91,6 +91,43 @@ TEST(FabricScenes, ACustomFabricUsesTheValuesOfTheForm) {
     ASSERT_TRUE(r.advanceTo(1.0));
 }
 
+TEST(FabricScenes, AFabricClothIsAsThickAsItsFabricAndAtLeastOneMillimetre) {
+    // Cloth::thickness, what the cloth contact keeps between surfaces, in metres: the
+    // fabric's (the library's millimetres), but at least 1 mm so that the contact has room.
+    const FabricPreset* denim = FabricLibrary::builtIn().find(QStringLiteral("denim"));
+    ASSERT_NE(denim, nullptr);
+    EXPECT_DOUBLE_EQ(denim->values.thickness, 1.066e-3) << "fabrics.json: 1.066 mm";
+    for (const char* id : {"denim", "velvet", "felt"}) {
+        SCOPED_TRACE(id);
+        const FabricPreset* preset = FabricLibrary::builtIn().find(QString::fromLatin1(id));
+        ASSERT_NE(preset, nullptr);
+        ASSERT_GE(preset->values.thickness, 1e-3);
+        ParamValues v;
+        v.insert(QStringLiteral("fabric"), QString::fromLatin1(id));
+        SceneRun r(QStringLiteral("drop"), v);
+        ASSERT_TRUE(r.cloth().fabric.has_value());
+        EXPECT_DOUBLE_EQ(r.cloth().thickness, preset->values.thickness);
+    }
+    // Silk is 0.233 mm thick: kept 1 mm apart.
+    const FabricPreset* silk = FabricLibrary::builtIn().find(QStringLiteral("silk"));
+    ASSERT_NE(silk, nullptr);
+    ASSERT_LT(silk->values.thickness, 1e-3);
+    ParamValues v;
+    v.insert(QStringLiteral("fabric"), QStringLiteral("silk"));
+    EXPECT_DOUBLE_EQ(SceneRun(QStringLiteral("drop"), v).cloth().thickness, 1e-3);
+    // A custom fabric's thickness (mm in the form), every cloth of a scene of several.
+    v.insert(QStringLiteral("fabric"), QStringLiteral("custom"));
+    v.insert(QStringLiteral("fabricThickness"), 2.5);
+    SceneRun flags(QStringLiteral("flags"), v);
+    ASSERT_GT(flags.world().cloths().size(), 1u);
+    for (const physics::Cloth& c : flags.world().cloths())
+        EXPECT_DOUBLE_EQ(c.thickness, 2.5e-3) << c.name;
+    v.insert(QStringLiteral("fabricThickness"), 0.0);
+    EXPECT_DOUBLE_EQ(SceneRun(QStringLiteral("curtain"), v).cloth().thickness, 1e-3);
+    // The legacy cloth of per-spring constants: 4 mm.
+    EXPECT_DOUBLE_EQ(SceneRun(QStringLiteral("drop")).cloth().thickness, 4e-3);
+}
+
 TEST(FabricScenes, AFabricSurvivesTheSceneFileAndAnOldFileLoadsWithSprings) {
     Result<SceneDescription> made = makeDefaultDescription(test::plugins(), QStringLiteral("drop"));
     ASSERT_TRUE(made.ok());

@@ -66,6 +66,18 @@ TEST(SceneSchemas, DefaultSimulationIsXpbdWithSmallSubsteps) {
     }
 }
 
+TEST(SceneSchemas, NoSceneTurnsClothContactOnYet) {
+    // Issue 15: the switches exist; which scenes start with them is decided once the
+    // contact is fast enough for them.
+    const QList<PluginInfo> scenes = test::plugins().scenes();
+    EXPECT_GE(scenes.size(), 6);
+    for (const PluginInfo& info : scenes) {
+        const SimulationSettings s = test::plugins().scene(info.id)->defaultSimulation();
+        EXPECT_FALSE(s.selfCollision) << info.id.toStdString();
+        EXPECT_FALSE(s.clothCollision) << info.id.toStdString();
+    }
+}
+
 TEST(SceneSchemas, ARebuildParameterRebuildsTheScene) {
     test::SceneRun r(QStringLiteral("flag"));
     ASSERT_TRUE(r.advanceTo(0.5));

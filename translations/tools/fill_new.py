@@ -207,6 +207,11 @@ NEW = {
     'unknown internal-force model "%1" (available: %2)': 'modelo de fuerzas internas «%1» desconocido (disponibles: %2)',
     'the internal-force model "%1" failed: %2': 'el modelo de fuerzas internas «%1» falló: %2',
     'cloth "%1": %2': 'tela «%1»: %2',
+ 'Cloth contact': 'Contacto entre telas',
+ 'Self collision': 'Colisión consigo misma',
+ 'Every integrator: each cloth is kept its thickness away from its own surface, so that a fold does not pass through itself. Experimental: slower (several times at 16,000 particles), and a cloth piled on itself can over-stretch (docs/solvers.md)': 'Todos los integradores: cada tela se mantiene separada de su propia superficie por su grosor, para que un pliegue no se atraviese a sí mismo. Experimental: más lento (varias veces con 16.000 partículas), y una tela amontonada sobre sí misma puede estirarse de más (docs/solvers.md)',
+ 'Cloth on cloth': 'Tela sobre tela',
+ 'Every integrator: cloths are kept apart by their thicknesses (the mean of the two), so that one lies on another instead of passing through. Experimental: slower, see docs/solvers.md': 'Todos los integradores: las telas se mantienen separadas por sus grosores (la media de los dos), para que una repose sobre otra en lugar de atravesarla. Experimental: más lento, véase docs/solvers.md',
 }
 def spanish(s):
     return USAGE_ES if s.startswith('usage: telar [FILE]') else NEW.get(s)

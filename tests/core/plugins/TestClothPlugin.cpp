@@ -105,6 +105,11 @@ SimulationSettings TestClothPlugin::defaultSimulation() const {
     s.dt = 0.005;
     s.substeps = 2;
     s.seed = 7;
+    // Built for API 4 (testcloth.json), when SimulationSettings ended before the cloth
+    // contact switches: what such a plugin leaves in them is whatever the host's memory held.
+    // Set here on purpose, the host must not take them (PluginRegistry::defaultSimulation).
+    s.selfCollision = true;
+    s.clothCollision = true;
     return s;
 }
 
