@@ -21,10 +21,9 @@ namespace {
 /// cloth outside the thickness at any resolution, while a crease that brings the cloth
 /// back onto itself meets it.
 constexpr double kExcludeThicknesses = 1.7;
-/// ... and never closer in the rest shape than this many spacings (the first ring of
-/// neighbours, diagonals included, at √2 spacings): the springs and the bending keep them
-/// apart, and a grid coarser than the thickness would otherwise test every one of them.
-constexpr double kExcludeSpacings = 1.5;
+/// (Excluding the first ring of neighbours too, 1.5 spacings, was tried: it halves the
+/// search at 16,000 particles, but a coarse grid folding over a sphere then passes through
+/// itself within a cell: bench drop N = 64 had 189 intersecting pairs after 0.5 s, against 0.)
 
 /// Closest point to p on triangle (a, b, c) as barycentric weights (Ericson, Real-Time
 /// Collision Detection, §5.1.5).
@@ -218,8 +217,7 @@ void ClothContact::configure(std::span<const Cloth> cloths, const ClothContactSe
                 rest_[c.global(i, j)] = c.restPosition(i, j);
             }
         thickness_.push_back(c.thickness);
-        exclude_.push_back(
-            std::max(kExcludeThicknesses * c.thickness, kExcludeSpacings * c.spacing));
+        exclude_.push_back(kExcludeThicknesses * c.thickness);
     }
     pairs_.clear();
     edgePairs_.clear();

@@ -33,10 +33,10 @@ struct ClothContactSettings {
 /// swept boxes; see docs/solvers.md).
 ///
 /// Neighbours in the cloth are not pairs: a particle and a triangle (or two edges) of the
-/// same cloth whose rest distance (nearest corners) is under 1.7 thicknesses or 1.5 of the
-/// cloth's spacings (a flat or gently curved cloth never brings them closer than the
-/// thickness). The search runs in parallel and the projection serially, both in a fixed
-/// order: the result does not depend on the thread count.
+/// same cloth whose rest distance (nearest corners) is under 1.7 thicknesses (a flat or
+/// gently curved cloth never brings them closer than the thickness). The search runs in parallel
+/// and the projection serially, both in a fixed order: the result does not depend on the thread
+/// count.
 class ClothContact {
 public:
     void configure(std::span<const Cloth> cloths, const ClothContactSettings& s);
