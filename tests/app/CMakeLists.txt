@@ -75,13 +75,16 @@ if(XVFB_RUN)
             LABELS "app;xvfb;soak;soak-drop" TIMEOUT 150
             ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     endforeach()
-    # A texture that cannot be drawn is bad input for a batch capture: exit 2, one line.
+    # A texture that cannot be drawn is bad input for a batch capture: exit 2, one line. It
+    # is refused before any window opens, so no X server is needed: under xvfb-run the
+    # exit code was once xvfb-run's own 5 ("problem while cleaning up temporary directory",
+    # with other X tests running beside it), not Telar's.
     add_test(NAME telar.grab.badtexture
              COMMAND ${CMAKE_COMMAND} -DEXPECTED=2
-                     "-DCOMMAND=${XVFB_RUN};-a;$<TARGET_FILE:telar>;--scene;flag;--set;scene.texture=/nonexistent/flag.png;--grab;${CMAKE_CURRENT_BINARY_DIR}/badtexture.png;--after;0.1"
+                     "-DCOMMAND=$<TARGET_FILE:telar>;--scene;flag;--set;scene.texture=/nonexistent/flag.png;--grab;${CMAKE_CURRENT_BINARY_DIR}/badtexture.png;--after;0.1"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake)
-    set_tests_properties(telar.grab.badtexture PROPERTIES LABELS "app;xvfb" TIMEOUT 120
-                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    set_tests_properties(telar.grab.badtexture PROPERTIES LABELS "app" TIMEOUT 120
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;QT_QPA_PLATFORM=offscreen")
     set(capture_dir ${CMAKE_CURRENT_BINARY_DIR}/captures)
     file(MAKE_DIRECTORY ${capture_dir})
     foreach(scene flag flags drop curtain theatre strips)
