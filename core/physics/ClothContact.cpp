@@ -120,27 +120,34 @@ struct BoxHash {
     }
 };
 
-/// Fills start/items with the boxes [lo[t], hi[t]] bucketed by h (counting sort).
+/// Fills start/items with the boxes [lo[t], hi[t]] bucketed by h (counting sort, in place:
+/// bucket b's items are items[start[b], start[b + 1]); no allocation once the vectors have
+/// grown, since this runs every substep).
 void fillBuckets(const BoxHash& h, std::span<const Vec3> lo, std::span<const Vec3> hi,
                  std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& items) {
     start.assign(h.buckets + 1, 0);
     for (std::size_t t = 0; t < lo.size(); ++t)
         h.forCells(lo[t], hi[t], [&](std::size_t b) { ++start[b + 1]; });
     for (std::size_t b = 0; b < h.buckets; ++b)
-        start[b + 1] += start[b];
+        start[b + 1] += start[b]; // start[b + 1]: the end of bucket b
     items.resize(start.back());
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    // Filled from each bucket's end down, start[b + 1] ends at bucket b's beginning; shifted
+    // back by one afterwards. (The order within a bucket does not matter: every search
+    // sorts its pairs.)
     for (std::size_t t = 0; t < lo.size(); ++t)
         h.forCells(lo[t], hi[t],
-                   [&](std::size_t b) { items[fill[b]++] = static_cast<std::uint32_t>(t); });
+                   [&](std::size_t b) { items[--start[b + 1]] = static_cast<std::uint32_t>(t); });
+    std::copy(start.begin() + 1, start.end(), start.begin());
+    start.back() = static_cast<std::uint32_t>(items.size());
 }
 
-/// A hash whose cells are about the size of a typical box.
-BoxHash makeHash(std::span<const Vec3> lo, std::span<const Vec3> hi, double minCell) {
+/// A hash whose cells are about the size of a typical box (`sizes`: scratch).
+BoxHash makeHash(std::span<const Vec3> lo, std::span<const Vec3> hi, double minCell,
+                 std::vector<double>& sizes) {
     BoxHash h;
     if (lo.empty())
         return h;
-    std::vector<double> sizes(lo.size());
+    sizes.resize(lo.size());
     Vec3 origin = lo[0];
     for (std::size_t t = 0; t < lo.size(); ++t) {
         sizes[t] = (hi[t] - lo[t]).maxCoeff();
@@ -267,7 +274,7 @@ void ClothContact::find(std::span<const Vec3> x0, std::span<const Vec3> x1,
         lo_[t] = lo.array() - grow;
         hi_[t] = hi.array() + grow;
     }
-    const BoxHash h = makeHash(lo_, hi_, 2.0 * maxThickness);
+    const BoxHash h = makeHash(lo_, hi_, 2.0 * maxThickness, sizeScratch_);
     fillBuckets(h, lo_, hi_, bucketStart_, bucketItems_);
     // The pairs of one particle, in triangle order (whatever order the buckets gave).
     auto one = [&](std::size_t p, std::vector<Pair>& out, std::vector<std::uint32_t>& seen,
@@ -370,7 +377,7 @@ void ClothContact::findEdges(std::span<const Vec3> x0, std::span<const Vec3> x1,
         elo_[e] = plo_[a].cwiseMin(plo_[b]).array() - 0.5 * grow;
         ehi_[e] = phi_[a].cwiseMax(phi_[b]).array() + 0.5 * grow;
     }
-    const BoxHash h = makeHash(elo_, ehi_, grow);
+    const BoxHash h = makeHash(elo_, ehi_, grow, sizeScratch_);
     fillBuckets(h, elo_, ehi_, edgeBucketStart_, edgeBucketItems_);
     // The pairs of edge e with the edges after it, in order.
     auto one = [&](std::size_t e, std::vector<EdgePair>& out, std::vector<std::uint32_t>& seen,

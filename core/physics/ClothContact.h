@@ -18,6 +18,7 @@ struct ClothContactSettings {
     bool self = false;     ///< each cloth against itself
     bool between = false;  ///< cloths against each other
     double friction = 0.3; ///< Coulomb μ of cloth on cloth (illustrative, not measured)
+    bool operator==(const ClothContactSettings&) const = default;
 };
 
 /// Keeps particles at least the thickness away from the triangles of other parts of the
@@ -98,8 +99,9 @@ private:
     std::vector<Pair> pairs_;
     // Broad-phase scratch: buckets of triangle indices (counting sort by cell hash).
     std::vector<std::uint32_t> bucketStart_, bucketItems_;
-    std::vector<Vec3> lo_, hi_;   ///< swept boxes of the triangles
-    std::vector<Vec3> plo_, phi_; ///< swept boxes of the particles (find())
+    std::vector<Vec3> lo_, hi_;       ///< swept boxes of the triangles
+    std::vector<Vec3> plo_, phi_;     ///< swept boxes of the particles (find())
+    std::vector<double> sizeScratch_; ///< box sizes, for the hash's cell
     // Per thread: the pairs found and the visited stamps (find(), findEdges()).
     std::vector<std::vector<Pair>> threadPairs_;
     std::vector<std::vector<EdgePair>> threadEdgePairs_;

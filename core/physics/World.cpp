@@ -58,6 +58,8 @@ void World::finalize() {
 }
 
 void World::setClothContact(const ClothContactSettings& s) {
+    if (s == clothSettings_)
+        return; // configured already (or at the next step): nothing to redo
     clothSettings_ = s;
     clothContactReady_ = false;
 }
@@ -212,11 +214,7 @@ void World::resolveClothContactsAfterStep(double dt) {
     // step just taken, projected a few times, and the velocities changed by what the
     // projection moved (a velocity-level impulse, as Bridson et al. 2002 do after their
     // repulsions).
-    if (!clothContactReady_) {
-        clothContact_.configure(cloths_, clothSettings_);
-        clothContactReady_ = true;
-    }
-    clothPush_ = 0.0;
+    findClothContacts(state_, dt);
     clothBefore_ = state_.x;
     projectClothContacts(state_.x, prevX_, state_.invMass);
     const double invDt = 1.0 / dt;

@@ -75,7 +75,8 @@ public:
     }
     double strainLimit() const { return strainLimit_; }
     /// Contact between cloth surfaces: each cloth against itself and/or against the others
-    /// (ClothContact), each cloth at its Cloth::thickness. Off by default.
+    /// (ClothContact), each cloth at its Cloth::thickness. Off by default. The same settings
+    /// again change nothing.
     void setClothContact(const ClothContactSettings& s);
     /// The settings last given to setClothContact() (the contact itself is configured with
     /// them at the next step).

@@ -91,14 +91,12 @@ std::unique_ptr<physics::Integrator> SceneAssembly::makeIntegrator(const Simulat
 void SceneAssembly::applyWorldSettings(physics::World& w, const SimulationSettings& s) {
     w.setStrainLimit(s.strainLimit);
     w.healthLimits().maxStretchRatio = 1.0 + s.unhealthyStrain;
-    // Cloth contact: set only when switched, so that an unrelated live edit does not make
-    // the world configure it again; the friction stays the world's.
+    // The friction stays the world's; the world configures the contact again only when
+    // the settings change (an unrelated live edit does not).
     physics::ClothContactSettings contact = w.clothContactSettings();
-    if (contact.self != s.selfCollision || contact.between != s.clothCollision) {
-        contact.self = s.selfCollision;
-        contact.between = s.clothCollision;
-        w.setClothContact(contact);
-    }
+    contact.self = s.selfCollision;
+    contact.between = s.clothCollision;
+    w.setClothContact(contact);
 }
 
 QString SceneAssembly::meshPath(const SceneDescription& d, const QString& file) {
